@@ -1,0 +1,72 @@
+cmake_minimum_required(VERSION 3.20)
+project(itplan VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Multi-robot planning with hand-offs by Interaction Templates")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(ITPLAN_BUILD_TESTS "Build the test suite" ON)
+option(ITPLAN_BUILD_BENCH "Build the benchmarks in bench/" ON)
+option(ITPLAN_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+option(ITPLAN_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+if(ITPLAN_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(fcl QUIET)
+
+# GCC 12 reports -Wrestrict falsely inside std::string concatenation (GCC bug 105329).
+set(ITPLAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+include(cmake/ItplanModule.cmake)
+
+add_subdirectory(geometry)
+add_subdirectory(graph)
+add_subdirectory(templates)
+add_subdirectory(search)
+add_subdirectory(io)
+add_subdirectory(cli)
+
+# itplan::itplan is every module at once.
+add_library(itplan_all INTERFACE)
+set_target_properties(itplan_all PROPERTIES EXPORT_NAME itplan)
+target_link_libraries(itplan_all INTERFACE
+  itplan_geometry itplan_graph itplan_templates itplan_search itplan_io)
+add_library(itplan::itplan ALIAS itplan_all)
+install(TARGETS itplan_all EXPORT itplanTargets)
+
+if(ITPLAN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(ITPLAN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+
+include(CMakePackageConfigHelpers)
+set(ITPLAN_CMAKE_DIR lib/cmake/itplan)
+install(EXPORT itplanTargets NAMESPACE itplan:: DESTINATION ${ITPLAN_CMAKE_DIR})
+configure_package_config_file(cmake/itplanConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/itplanConfig.cmake INSTALL_DESTINATION ${ITPLAN_CMAKE_DIR})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/itplanConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/itplanConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/itplanConfigVersion.cmake
+        DESTINATION ${ITPLAN_CMAKE_DIR})

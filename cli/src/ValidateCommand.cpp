@@ -1,0 +1,38 @@
+#include "ValidateCommand.hpp"
+
+#include "ExitStatus.hpp"
+#include "Summary.hpp"
+
+#include <itplan/io/ScenarioLoader.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace itplan::cli {
+
+void add_validate_command(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<ValidateOptions>();
+  CLI::App* cmd = app.add_subcommand("validate", "Load and check a scenario; print a summary and every problem");
+  cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
+  cmd->add_flag("--strict", options->strict, "Treat warnings (unknown keys, ...) as errors");
+  cmd->callback([options, &run] { run = [options] { return run_validate(*options); }; });
+}
+
+int run_validate(const ValidateOptions& options) {
+  try {
+    const io::LoadedScenario loaded = io::load_scenario_file(options.scenario, {options.strict});
+    for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
+    print_summary(std::cout, options.scenario, loaded);
+    return kSolved;
+  } catch (const io::InputError& e) {
+    std::size_t errors = 0;
+    for (const auto& d : e.diagnostics()) {
+      std::cerr << d.str() << '\n';
+      errors += d.severity == search::Severity::error;
+    }
+    std::cout << options.scenario << ": invalid, " << errors << (errors == 1 ? " error" : " errors") << '\n';
+    return kBadInput;
+  }
+}
+
+}  // namespace itplan::cli

@@ -1,0 +1,21 @@
+// `itplan validate SCENARIO [--strict]`: load, check, summarise, list problems.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace itplan::cli {
+
+struct ValidateOptions {
+  std::string scenario;
+  bool strict = false;
+};
+
+// Registers the subcommand; `run` is set to what it does when chosen.
+void add_validate_command(CLI::App& app, std::function<int()>& run);
+
+int run_validate(const ValidateOptions& options);
+
+}  // namespace itplan::cli

@@ -1,0 +1,40 @@
+// The itplan command: parses the command line and hands over to a command.
+// No planning logic lives here.
+#include "ExitStatus.hpp"
+#include "Logging.hpp"
+#include "ValidateCommand.hpp"
+
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <exception>
+#include <functional>
+#include <iostream>
+
+int main(int argc, char** argv) {
+  using namespace itplan::cli;
+  CLI::App app{"itplan: multi-robot planning with hand-offs by Interaction Templates", "itplan"};
+  app.set_version_flag("--version", "itplan 0.1.0");
+  app.require_subcommand(1);
+  int verbose = 0;
+  bool quiet = false;
+  app.add_flag("-v,--verbose", verbose, "More log output on standard error (repeat for more)");
+  app.add_flag("-q,--quiet", quiet, "Only errors on standard error");
+
+  std::function<int()> run;
+  add_validate_command(app, run);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int status = app.exit(e);
+    return status == 0 ? 0 : kBadInput;
+  }
+  setup_logging(quiet ? -1 : verbose);
+  try {
+    return run();
+  } catch (const std::exception& e) {
+    spdlog::critical("internal error: {}", e.what());
+    return kInternalError;
+  }
+}

@@ -1,0 +1,54 @@
+# The paper's experiment (i), required cooperation (Section V-A): a river
+# 10 m wide splits a 100 m x 60 m field. One truck on each bank and one boat;
+# a dock on either bank. The payload starts on the left bank and must reach
+# the right one, so it crosses by boat with two hand-offs.
+version: 1
+name: river
+seed: 7
+
+world:
+  bounds: [0, 0, 100, 60]
+  default_terrain: land
+  terrain:
+    - kind: water
+      polygon: [[45, 0], [55, 0], [55, 60], [45, 60]]
+  obstacles:
+    - polygon: [[20, 20], [25, 20], [25, 30], [20, 30]]
+    - polygon: [[72, 38], [80, 38], [80, 44], [72, 44]]
+
+agent_types:
+  truck:
+    terrain: [land]
+    footprint: {box: [2.0, 1.0]}
+    speed: 1.5
+    angular_speed: 1.0
+  boat:
+    terrain: [water]
+    footprint: {box: [3.0, 1.2]}
+    speed: 2.0
+
+robots:
+  - {name: truck1, type: truck, start: [10, 30, 0]}
+  - {name: truck2, type: truck, start: [90, 30, 3.14159]}
+  - {name: boat1,  type: boat,  start: [50, 50, 1.5708]}
+
+templates:
+  dock:
+    handoff_cost: 4.0
+    participants:
+      - {type: truck, start: [-8, 0, 0],      goal: [-1.8, 0, 0]}
+      - {type: boat,  start: [8, 0, 3.14159], goal: [2.0, 0, 3.14159]}
+
+placements:
+  - {template: dock, pose: [45, 30, 0]}
+  - {template: dock, pose: [55, 30, 3.14159]}
+
+tasks:
+  - {name: package, start: [5, 30], goal: [95, 30], radius: 1.0}
+
+planner:
+  samples: 400
+  k: 10
+  template_samples: 60
+  resolution: 0.1
+  search: astar

@@ -1,0 +1,67 @@
+// One agent type's free space in one world, computed once (CGAL Boolean set
+// operations on an exact kernel), and the one definition of pose and motion
+// validity (FORMATS.md section 1) that every module and test uses.
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/Rng.hpp>
+#include <itplan/geometry/World.hpp>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace itplan::geometry {
+
+// Contacts closer than this count as touching. A footprint may touch the edge of
+// its terrain or the bounds (it still lies on them) but must stay farther than
+// this from every obstacle.
+inline constexpr double kContactTolerance = 1e-9;
+
+struct FreeRegion {
+  Polygon outer;               // counter-clockwise
+  std::vector<Polygon> holes;  // clockwise
+};
+
+class FreeSpace {
+ public:
+  FreeSpace(const World& world, const AgentType& type);
+  ~FreeSpace();
+  FreeSpace(FreeSpace&&) noexcept;
+  FreeSpace& operator=(FreeSpace&&) noexcept;
+
+  const AgentType& agent_type() const;
+  const World& world() const;
+
+  // Area in square metres where the type's terrain lies inside the bounds and
+  // outside every obstacle (footprint size not taken off).
+  double area() const;
+  const std::vector<FreeRegion>& regions() const;
+
+  // The footprint lies inside the bounds, entirely on terrain the type lists,
+  // and touches no obstacle.
+  bool is_valid(const Pose2& pose) const;
+
+  // Every pose along the motion, checked at steps of at most `resolution`
+  // metres of footprint travel (see motion_steps), is valid.
+  bool is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const;
+
+  // Why a pose is invalid, in words ("touches obstacle 2"); empty when valid.
+  std::string explain(const Pose2& pose) const;
+
+  // A point uniformly distributed over the free regions (by area).
+  // Returns nothing when the type has no free area.
+  std::optional<Point2> sample_point(Rng& rng) const;
+
+  // A valid pose: a uniform point of the free regions with a uniform heading,
+  // redrawn until valid. Sampling inside the free regions keeps this efficient
+  // when they are a small part of the bounds. Nothing after `max_attempts`.
+  std::optional<Pose2> sample_valid_pose(Rng& rng, int max_attempts = 1000) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace itplan::geometry

@@ -1,0 +1,53 @@
+// The world as the scenario describes it: bounds, terrain regions in painter's
+// order, and obstacles. Plain data; FreeSpace turns it into per-type geometry.
+#pragma once
+
+#include <itplan/geometry/Pose2.hpp>
+
+#include <string>
+#include <vector>
+
+namespace itplan::geometry {
+
+using Polygon = std::vector<Point2>;  // simple, either orientation, first point not repeated
+
+struct Bounds {
+  double xmin = 0.0;
+  double ymin = 0.0;
+  double xmax = 1.0;
+  double ymax = 1.0;
+
+  double width() const { return xmax - xmin; }
+  double height() const { return ymax - ymin; }
+  bool contains(const Point2& p) const {
+    return p.x() >= xmin && p.x() <= xmax && p.y() >= ymin && p.y() <= ymax;
+  }
+};
+
+struct TerrainRegion {
+  std::string kind;
+  Polygon polygon;
+  std::vector<Polygon> holes;
+};
+
+struct Obstacle {
+  Polygon polygon;
+};
+
+struct World {
+  Bounds bounds;
+  std::string default_terrain = "land";
+  std::vector<TerrainRegion> terrain;  // the last region containing a point sets its kind
+  std::vector<Obstacle> obstacles;     // impassable for every agent type
+
+  // The terrain kind at p by painter's order (the default where no region holds p).
+  const std::string& kind_at(const Point2& p) const;
+
+  // Every kind the world mentions: the default first, then regions' kinds in order.
+  std::vector<std::string> kinds() const;
+};
+
+// Point-in-polygon by crossing number; points on an edge may go either way.
+bool polygon_contains(const Polygon& polygon, const Point2& p);
+
+}  // namespace itplan::geometry

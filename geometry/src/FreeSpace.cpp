@@ -1,0 +1,304 @@
+// Pose validity by separating axes against the boundary segments near the
+// footprint, plus one point-location test; see FreeSpace.hpp for the rules.
+#include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/geometry/Motion.hpp>
+
+#include "detail/RegionGeometry.hpp"
+#include "detail/SegmentGrid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace itplan::geometry {
+namespace {
+
+using detail::Segment;
+
+// At most this many cells a side: enough to keep few segments per cell in the
+// worlds we plan in, small enough to build in microseconds.
+constexpr int kMaxCellsPerSide = 512;
+
+struct Box2 {
+  double xmin, ymin, xmax, ymax;
+};
+
+Box2 bounding_box(const Polygon& polygon) {
+  Box2 b{polygon[0].x(), polygon[0].y(), polygon[0].x(), polygon[0].y()};
+  for (const auto& p : polygon) {
+    b.xmin = std::min(b.xmin, p.x());
+    b.ymin = std::min(b.ymin, p.y());
+    b.xmax = std::max(b.xmax, p.x());
+    b.ymax = std::max(b.ymax, p.y());
+  }
+  return b;
+}
+
+double distance_to_segment(const Point2& p, const Segment& s) {
+  const Point2 d = s.b - s.a;
+  const double len2 = d.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (s.a + t * d - p).norm();
+}
+
+enum class CellState : unsigned char { free, blocked, mixed };
+
+// The footprint placed at a pose: its vertices and separating axes (polygons)
+// or its centre and radius (circles).
+struct PlacedFootprint {
+  bool circle = false;
+  Point2 centre;
+  double radius = 0;
+  std::vector<Point2> vertices;  // counter-clockwise
+  std::vector<Point2> axes;      // unit edge normals, one per direction
+  Box2 box;
+
+  // How deep the segment reaches into the footprint: positive when it meets the
+  // interior, zero when it touches, negative when apart (by the separating gap).
+  double penetration(const Segment& s) const {
+    if (circle) return radius - distance_to_segment(centre, s);
+    double depth = std::numeric_limits<double>::infinity();
+    auto along = [&](const Point2& axis) {
+      double pmin = std::numeric_limits<double>::infinity(), pmax = -pmin;
+      for (const auto& v : vertices) {
+        const double d = v.dot(axis);
+        pmin = std::min(pmin, d);
+        pmax = std::max(pmax, d);
+      }
+      const double sa = s.a.dot(axis), sb = s.b.dot(axis);
+      depth = std::min(depth, std::min(pmax, std::max(sa, sb)) - std::max(pmin, std::min(sa, sb)));
+    };
+    for (const auto& axis : axes) along(axis);
+    const Point2 d = s.b - s.a;
+    if (d.squaredNorm() > 0.0) along(Point2(-d.y(), d.x()).normalized());
+    return depth;
+  }
+};
+
+}  // namespace
+
+struct FreeSpace::Impl {
+  World world;
+  AgentType type;
+  std::vector<FreeRegion> regions;
+  double area = 0.0;
+  std::vector<detail::Triangle> triangles;
+  std::vector<double> cumulative_area;
+
+  std::vector<Segment> terrain_segments;
+  std::vector<Segment> obstacle_segments;
+  detail::SegmentGrid terrain_grid;
+  detail::SegmentGrid obstacle_grid;
+  std::vector<CellState> cell_state;
+
+  Point2 interior;
+  std::vector<Point2> local_vertices;  // counter-clockwise, robot frame
+  std::vector<Point2> local_axes;
+
+  PlacedFootprint place(const Pose2& pose) const {
+    PlacedFootprint f;
+    if (const auto* c = std::get_if<CircleFootprint>(&type.footprint)) {
+      f.circle = true;
+      f.centre = pose.position();
+      f.radius = c->radius;
+      f.box = {f.centre.x() - f.radius, f.centre.y() - f.radius, f.centre.x() + f.radius,
+               f.centre.y() + f.radius};
+      return f;
+    }
+    const Eigen::Rotation2Dd r = pose.rotation();
+    f.vertices.reserve(local_vertices.size());
+    for (const auto& v : local_vertices) f.vertices.push_back(pose.position() + r * v);
+    f.axes.reserve(local_axes.size());
+    for (const auto& a : local_axes) f.axes.push_back(r * a);
+    f.box = bounding_box(f.vertices);
+    return f;
+  }
+
+  // Inside the allowed terrain (closed curves of its boundary) and outside
+  // every obstacle, by crossing numbers over the same segments the footprint
+  // test uses, so both agree on where the boundary is.
+  bool point_free(const Point2& p) const {
+    return terrain_grid.inside(p, terrain_segments) && !obstacle_grid.inside(p, obstacle_segments);
+  }
+
+  bool valid(const Pose2& pose) const {
+    if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return false;
+    const PlacedFootprint f = place(pose);
+    const Bounds& b = world.bounds;
+    const double tol = kContactTolerance;
+    if (f.box.xmin < b.xmin - tol || f.box.ymin < b.ymin - tol || f.box.xmax > b.xmax + tol ||
+        f.box.ymax > b.ymax + tol)
+      return false;
+    const detail::CellRange range = terrain_grid.cells_overlapping(
+        f.box.xmin - tol, f.box.ymin - tol, f.box.xmax + tol, f.box.ymax + tol);
+    // The footprint is convex: if no boundary of the allowed terrain enters its
+    // interior, it lies wholly on one side, which the reference point decides.
+    if (terrain_grid.any_in(range, [&](std::uint32_t s) {
+          return f.penetration(terrain_segments[s]) > tol;
+        }))
+      return false;
+    if (obstacle_grid.any_in(range, [&](std::uint32_t s) {
+          return f.penetration(obstacle_segments[s]) >= -tol;
+        }))
+      return false;
+    const Point2 reference = pose.transform(interior);
+    const int cell = terrain_grid.cell_of(reference);
+    switch (cell_state[cell]) {
+      case CellState::free: return true;
+      case CellState::blocked: return false;
+      case CellState::mixed: break;
+    }
+    return point_free(reference);
+  }
+};
+
+FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::make_unique<Impl>()) {
+  Impl& m = *impl_;
+  m.world = world;
+  m.type = type;
+
+  detail::RegionGeometry g = detail::compute_region_geometry(world, type);
+  m.area = g.free_area;
+  for (auto& piece : g.free) m.regions.push_back({std::move(piece.outer), std::move(piece.holes)});
+  m.triangles = std::move(g.free_triangles);
+  double sum = 0.0;
+  for (const auto& t : m.triangles) {
+    sum += 0.5 * std::abs((t[1] - t[0]).x() * (t[2] - t[0]).y() - (t[1] - t[0]).y() * (t[2] - t[0]).x());
+    m.cumulative_area.push_back(sum);
+  }
+  m.terrain_segments = std::move(g.allowed_boundary);
+  m.obstacle_segments = std::move(g.obstacle_boundary);
+
+  m.interior = interior_point(type.footprint);
+  m.local_vertices = world_vertices(type.footprint, Pose2{});
+  for (std::size_t i = 0, n = m.local_vertices.size(); i < n; ++i) {
+    const Point2 e = m.local_vertices[(i + 1) % n] - m.local_vertices[i];
+    if (e.squaredNorm() == 0.0) continue;
+    const Point2 axis = Point2(-e.y(), e.x()).normalized();
+    const bool parallel = std::any_of(m.local_axes.begin(), m.local_axes.end(), [&](const Point2& a) {
+      return std::abs(a.x() * axis.y() - a.y() * axis.x()) < 1e-12;
+    });
+    if (!parallel) m.local_axes.push_back(axis);
+  }
+
+  const Bounds& b = world.bounds;
+  const double extent = std::max(b.width(), b.height());
+  const double cell = std::max(2.0 * bounding_radius(type.footprint), extent / kMaxCellsPerSide);
+  m.terrain_grid = detail::SegmentGrid(b, cell, m.terrain_segments);
+  m.obstacle_grid = detail::SegmentGrid(b, cell, m.obstacle_segments);
+  // A cell no boundary crosses lies wholly on one side of every boundary, so
+  // its centre speaks for all of it.
+  const std::vector<bool> in_terrain = m.terrain_grid.inside_cell_centres(m.terrain_segments);
+  const std::vector<bool> in_obstacle = m.obstacle_grid.inside_cell_centres(m.obstacle_segments);
+  const int cells = m.terrain_grid.columns() * m.terrain_grid.rows();
+  m.cell_state.resize(cells);
+  for (int c = 0; c < cells; ++c) {
+    if (!m.terrain_grid.cell_empty(c) || !m.obstacle_grid.cell_empty(c))
+      m.cell_state[c] = CellState::mixed;
+    else
+      m.cell_state[c] = in_terrain[c] && !in_obstacle[c] ? CellState::free : CellState::blocked;
+  }
+}
+
+FreeSpace::~FreeSpace() = default;
+FreeSpace::FreeSpace(FreeSpace&&) noexcept = default;
+FreeSpace& FreeSpace::operator=(FreeSpace&&) noexcept = default;
+
+const AgentType& FreeSpace::agent_type() const { return impl_->type; }
+const World& FreeSpace::world() const { return impl_->world; }
+double FreeSpace::area() const { return impl_->area; }
+const std::vector<FreeRegion>& FreeSpace::regions() const { return impl_->regions; }
+
+bool FreeSpace::is_valid(const Pose2& pose) const { return impl_->valid(pose); }
+
+bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const {
+  const long steps = motion_steps(from, to, bounding_radius(impl_->type.footprint), resolution);
+  for (long i = 0; i <= steps; ++i) {
+    if (!impl_->valid(interpolate(from, to, static_cast<double>(i) / static_cast<double>(steps))))
+      return false;
+  }
+  return true;
+}
+
+std::string FreeSpace::explain(const Pose2& pose) const {
+  const Impl& m = *impl_;
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+    return "the pose is not finite";
+  if (m.valid(pose)) return {};
+  const PlacedFootprint f = m.place(pose);
+  const Bounds& b = m.world.bounds;
+  if (f.box.xmin < b.xmin || f.box.ymin < b.ymin || f.box.xmax > b.xmax || f.box.ymax > b.ymax) {
+    // The box is tight for boxes and circles; for polygons check the vertices.
+    const bool out = f.circle || std::any_of(f.vertices.begin(), f.vertices.end(),
+                                             [&](const Point2& v) { return !b.contains(v); });
+    if (out) return "the footprint crosses the world bounds";
+  }
+  const Point2 reference = pose.transform(m.interior);
+  for (std::size_t i = 0; i < m.world.obstacles.size(); ++i) {
+    const Polygon& poly = m.world.obstacles[i].polygon;
+    bool touches = polygon_contains(poly, reference);
+    for (std::size_t k = 0; k < poly.size() && !touches; ++k)
+      touches = f.penetration({poly[k], poly[(k + 1) % poly.size()]}) >= -kContactTolerance;
+    if (touches) return "the footprint touches obstacle " + std::to_string(i);
+  }
+  const std::string& kind = m.world.kind_at(reference);
+  std::ostringstream allowed;
+  for (std::size_t i = 0; i < m.type.terrain.size(); ++i) allowed << (i ? ", " : "") << m.type.terrain[i];
+  if (!m.type.allows(kind)) {
+    return "it stands on terrain '" + kind + "', where agent type '" + m.type.name +
+           "' may not go (allowed: " + allowed.str() + ")";
+  }
+  // Look along the footprint's outline for the kind it reaches onto.
+  std::vector<Point2> outline;
+  if (f.circle) {
+    for (int k = 0; k < 64; ++k) {
+      const double a = 2.0 * std::numbers::pi * k / 64.0;
+      outline.push_back(f.centre + 0.999 * f.radius * Point2(std::cos(a), std::sin(a)));
+    }
+  } else {
+    for (std::size_t k = 0; k < f.vertices.size(); ++k) {
+      const Point2& a = f.vertices[k];
+      const Point2& c = f.vertices[(k + 1) % f.vertices.size()];
+      for (int t = 0; t < 16; ++t) {
+        const Point2 p = a + (c - a) * (t / 16.0);
+        outline.push_back(reference + 0.999 * (p - reference));
+      }
+    }
+  }
+  for (const auto& p : outline) {
+    const std::string& other = m.world.kind_at(p);
+    if (!m.type.allows(other)) {
+      return "the footprint reaches onto terrain '" + other + "', where agent type '" + m.type.name +
+             "' may not go (allowed: " + allowed.str() + ")";
+    }
+  }
+  return "the footprint leaves the terrain agent type '" + m.type.name + "' may stand on (allowed: " +
+         allowed.str() + ")";
+}
+
+std::optional<Point2> FreeSpace::sample_point(Rng& rng) const {
+  const Impl& m = *impl_;
+  if (m.cumulative_area.empty() || m.cumulative_area.back() <= 0.0) return std::nullopt;
+  const double pick = rng.uniform01() * m.cumulative_area.back();
+  const auto it = std::upper_bound(m.cumulative_area.begin(), m.cumulative_area.end(), pick);
+  const auto& t = m.triangles[std::min<std::size_t>(it - m.cumulative_area.begin(), m.triangles.size() - 1)];
+  double u = rng.uniform01(), v = rng.uniform01();
+  if (u + v > 1.0) {
+    u = 1.0 - u;
+    v = 1.0 - v;
+  }
+  return Point2(t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]));
+}
+
+std::optional<Pose2> FreeSpace::sample_valid_pose(Rng& rng, int max_attempts) const {
+  for (int attempt = 0; attempt < max_attempts; ++attempt) {
+    const auto p = sample_point(rng);
+    if (!p) return std::nullopt;
+    const Pose2 pose{p->x(), p->y(), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+    if (impl_->valid(pose)) return pose;
+  }
+  return std::nullopt;
+}
+
+}  // namespace itplan::geometry

@@ -1,0 +1,63 @@
+// A uniform grid over the bounds that buckets boundary segments by the cells
+// they cross, so a validity check looks only at segments near the footprint.
+#pragma once
+
+#include "RegionGeometry.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace itplan::geometry::detail {
+
+struct CellRange {
+  int i0, j0, i1, j1;  // inclusive
+};
+
+class SegmentGrid {
+ public:
+  SegmentGrid() = default;
+  SegmentGrid(const Bounds& bounds, double cell_size, const std::vector<Segment>& segments);
+
+  int columns() const { return nx_; }
+  int rows() const { return ny_; }
+  CellRange cells_overlapping(double xmin, double ymin, double xmax, double ymax) const;
+  int cell_of(const Point2& p) const;
+  Point2 cell_centre(int cell) const;
+
+  // Point location by crossing number: whether a ray from p towards +x crosses
+  // the bucketed segments an odd number of times, i.e. whether p lies inside
+  // the closed curves they form. Walks only p's row of cells.
+  bool inside(const Point2& p, const std::vector<Segment>& segments) const;
+
+  // inside() for the centre of every cell, one sweep per row.
+  std::vector<bool> inside_cell_centres(const std::vector<Segment>& segments) const;
+  bool cell_empty(int cell) const { return start_[cell] == start_[cell + 1]; }
+
+  // Calls f(segment index) for every segment bucketed in the cells; a segment
+  // crossing several cells may be reported more than once.
+  template <class F>
+  bool any_in(const CellRange& r, F&& f) const {
+    for (int j = r.j0; j <= r.j1; ++j) {
+      for (int i = r.i0; i <= r.i1; ++i) {
+        const int c = j * nx_ + i;
+        for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k)
+          if (f(index_[k])) return true;
+      }
+    }
+    return false;
+  }
+
+ private:
+  int clamp_column(double x) const;
+  // Where the segment crosses the line y = `y` counts in exactly one cell of
+  // the row: the one whose x-range holds the crossing.
+  bool crossing_in_cell(const Segment& s, double y, int column, double& x) const;
+  int clamp_row(double y) const;
+
+  double x0_ = 0, y0_ = 0, h_ = 1;
+  int nx_ = 0, ny_ = 0;
+  std::vector<std::uint32_t> start_;  // CSR: cell c holds index_[start_[c] .. start_[c+1])
+  std::vector<std::uint32_t> index_;
+};
+
+}  // namespace itplan::geometry::detail

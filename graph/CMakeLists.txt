@@ -1,0 +1,1 @@
+itplan_module(graph PUBLIC itplan_geometry)

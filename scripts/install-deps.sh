@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs, with apt, exactly the Debian 12 packages itplan needs that are not
+# installed yet. Idempotent; prints nothing when nothing is missing.
+# Usage: scripts/install-deps.sh [--bench]   (--bench adds OMPL for bench/)
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build ccache pkg-config git
+  libeigen3-dev libboost-graph-dev libfcl-dev libnlopt-cxx-dev
+  libcgal-dev libgmp-dev libmpfr-dev
+  libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  libcairo2-dev librsvg2-bin
+  clang libfuzzer-14-dev libclang-rt-14-dev
+  python3 python3-networkx
+)
+if [[ "${1:-}" == "--bench" ]]; then
+  packages+=(libompl-dev)
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$p")
+done
+((${#missing[@]} == 0)) && exit 0
+
+echo "install-deps: installing ${missing[*]}" >&2
+sudo=""
+if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+export DEBIAN_FRONTEND=noninteractive
+# A fresh machine has no package lists yet; refresh them only when needed.
+if ! $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null 2>&1; then
+  $sudo apt-get update -qq >/dev/null
+  $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi

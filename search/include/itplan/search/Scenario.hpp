@@ -1,0 +1,40 @@
+// A whole planning problem as plain values: what a scenario file holds, and what
+// a program builds in C++ without any file.
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/World.hpp>
+#include <itplan/graph/PrmSettings.hpp>
+#include <itplan/search/Task.hpp>
+#include <itplan/templates/Placement.hpp>
+#include <itplan/templates/TemplateSpec.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace itplan::search {
+
+struct PlannerSettings {
+  graph::PrmSettings prm;
+  templates::TemplateSettings templates;
+  SearchAlgorithm search = SearchAlgorithm::astar;
+};
+
+struct Scenario {
+  std::string name;
+  std::optional<std::uint64_t> seed;  // default seed; the command line overrides it
+  geometry::World world;
+  std::vector<geometry::AgentType> agent_types;
+  std::vector<Robot> robots;
+  std::vector<templates::TemplateSpec> templates;
+  std::vector<templates::Placement> placements;
+  std::vector<Task> tasks;
+  PlannerSettings planner;
+
+  const geometry::AgentType* find_agent_type(const std::string& name) const;
+  const templates::TemplateSpec* find_template(const std::string& name) const;
+};
+
+}  // namespace itplan::search

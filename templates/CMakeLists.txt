@@ -1,0 +1,1 @@
+itplan_module(templates PUBLIC itplan_geometry itplan_graph)
