@@ -1,1 +1,37 @@
+find_package(GTest REQUIRED)
+find_package(rapidcheck REQUIRED)
+include(GoogleTest)
 
+add_executable(itplan_tests
+  geometry/Pose2Test.cpp
+  geometry/PolygonCheckTest.cpp
+  geometry/FreeSpaceTest.cpp
+  geometry/FreeSpacePropertyTest.cpp
+  geometry/MotionTest.cpp
+  geometry/SamplingTest.cpp
+  io/LoaderTest.cpp
+  io/LoaderErrorTest.cpp
+  io/ScenarioCheckTest.cpp
+  cli/CliTest.cpp)
+target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest)
+target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})
+target_compile_definitions(itplan_tests PRIVATE
+  ITPLAN_EXE="$<TARGET_FILE:itplan>"
+  ITPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(itplan_tests itplan)
+gtest_discover_tests(itplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
+
+# A consumer configured and built against an installed prefix with find_package(itplan).
+add_test(NAME install.find_package_consumer
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install-test
+    -DGENERATOR=${CMAKE_GENERATOR} -DCOMPILER=${CMAKE_CXX_COMPILER}
+    -DSANITIZE=${ITPLAN_SANITIZE}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer_test.cmake)
+set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+
+if(ITPLAN_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

@@ -67,7 +67,9 @@ struct PlacedFootprint {
         pmax = std::max(pmax, d);
       }
       const double sa = s.a.dot(axis), sb = s.b.dot(axis);
-      depth = std::min(depth, std::min(pmax, std::max(sa, sb)) - std::max(pmin, std::min(sa, sb)));
+      // The separating-axis push-out distance; for the segment's own normal,
+      // where it projects to a point, how far the footprint reaches past it.
+      depth = std::min(depth, std::min(pmax - std::min(sa, sb), std::max(sa, sb) - pmin));
     };
     for (const auto& axis : axes) along(axis);
     const Point2 d = s.b - s.a;

@@ -6,6 +6,7 @@
 
 #include "detail/YamlValues.hpp"
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -46,7 +47,39 @@ class Reader {
                     std::move(path), std::move(message)});
   }
   void error(const YAML::Node& node, std::string path, std::string message) {
+    failed_.push_back(path);
     report(Severity::error, node.Mark(), std::move(path), std::move(message));
+  }
+
+  // After values failed to load, pass 3 still runs, but what it finds about a
+  // value that failed (and holds a default) would be noise: it is dropped.
+  bool world_unusable() const {
+    return std::any_of(failed_.begin(), failed_.end(), [](const std::string& f) {
+      return f == "world" || f.starts_with("world.bounds") || f.starts_with("world.default_terrain");
+    });
+  }
+  bool trustworthy(const search::Problem& problem) const {
+    const bool geometry_failed = std::any_of(failed_.begin(), failed_.end(), [](const std::string& f) {
+      return f.starts_with("world") || f.starts_with("agent_types");
+    });
+    if (geometry_failed && problem.path.starts_with("robots[") && problem.path.ends_with(".start")) return false;
+    const std::string p = field_of(problem.path);
+    return std::none_of(failed_.begin(), failed_.end(), [&](const std::string& failed) {
+      const std::string f = field_of(failed);
+      return within(p, f) || within(f, p);
+    });
+  }
+
+  // The key a path names, without list indices below it: a polygon's point
+  // "world.obstacles[0].polygon[2][1]" -> "world.obstacles[0].polygon".
+  static std::string field_of(std::string path) {
+    while (!path.empty() && path.back() == ']') path.erase(path.rfind('['));
+    return path;
+  }
+  static bool within(const std::string& path, const std::string& ancestor) {
+    if (ancestor.empty()) return true;
+    return path.starts_with(ancestor) &&
+           (path.size() == ancestor.size() || path[ancestor.size()] == '.' || path[ancestor.size()] == '[');
   }
 
   // The position of a key path, or of its nearest recorded ancestor.
@@ -67,7 +100,8 @@ class Reader {
       return false;
     }
     if (depth > kMaxNesting) {
-      error(node, path, "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
+      error(node, path.substr(0, 60) + (path.size() > 60 ? "..." : ""),
+            "nesting deeper than " + std::to_string(kMaxNesting) + " levels");
       return false;
     }
     if (node.IsSequence()) {
@@ -251,6 +285,7 @@ class Reader {
 
   std::string file_;
   bool strict_;
+  std::vector<std::string> failed_;
   long node_budget_;
   std::vector<Diagnostic> out_;
   std::map<std::string, YAML::Mark> marks_;
@@ -488,6 +523,11 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   std::vector<YAML::Node> documents;
   try {
     documents = YAML::LoadAll(text);
+  } catch (const YAML::DeepRecursion& e) {
+    reader.report(Severity::error, e.mark, "",
+                  "nesting deeper than " + std::to_string(kMaxNesting) + " levels (the parser stopped at " +
+                      std::to_string(e.depth()) + ")");
+    throw InputError(reader.diagnostics());
   } catch (const YAML::Exception& e) {
     reader.report(Severity::error, e.mark, "", "invalid YAML: " + e.msg);
     throw InputError(reader.diagnostics());
@@ -505,10 +545,13 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   }
   LoadedScenario loaded;
   loaded.scenario = reader.read(root);
-  if (!reader.has_errors()) {
+  if (!reader.world_unusable()) {
     search::ScenarioCheck check = search::check_scenario(loaded.scenario);
-    for (auto& p : check.problems)
-      reader.report(p.severity, reader.mark_of(p.path), std::move(p.path), std::move(p.message));
+    for (auto& p : check.problems) {
+      if (!reader.trustworthy(p)) continue;
+      const YAML::Mark mark = reader.mark_of(p.path);
+      reader.report(p.severity, mark, std::move(p.path), std::move(p.message));
+    }
     loaded.free_spaces = std::move(check.free_spaces);
   }
   sort_by_position(reader.diagnostics());

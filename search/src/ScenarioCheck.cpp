@@ -41,10 +41,10 @@ class Checker {
 
   ScenarioCheck run() {
     check_world();
-    const std::size_t world_errors = errors();
     check_agent_types();
-    const bool geometry_ok = errors() == 0 && world_errors == 0;
-    if (geometry_ok) {
+    // Free space needs the world and every type's terrain and footprint; a bad
+    // speed, say, does not stop the robots' starts from being checked.
+    if (geometry_errors_ == 0) {
       for (const auto& type : s_.agent_types) out_.free_spaces.emplace_back(s_.world, type);
     }
     check_robots();
@@ -61,10 +61,22 @@ class Checker {
                          [](const Problem& p) { return p.severity == Severity::error; });
   }
   void error(std::string path, std::string message) {
+    if (is_geometry_path(path)) ++geometry_errors_;
     out_.problems.push_back({Severity::error, std::move(path), std::move(message)});
   }
   void warning(std::string path, std::string message) {
     out_.problems.push_back({Severity::warning, std::move(path), std::move(message)});
+  }
+
+  // Problems that leave free space unbuildable: the world's, and each agent
+  // type's existence, name, terrain and footprint.
+  static bool is_geometry_path(const std::string& path) {
+    if (path.starts_with("world")) return true;
+    if (!path.starts_with("agent_types")) return false;
+    const std::size_t field = path.find('.', std::string_view("agent_types.").size());
+    if (field == std::string::npos) return true;
+    const std::string_view rest = std::string_view(path).substr(field + 1);
+    return rest.starts_with("terrain") || rest.starts_with("footprint");
   }
 
   bool known_kind(const std::string& kind) const {
@@ -141,7 +153,7 @@ class Checker {
         error(path + ".polygon", "expected a convex polygon, found a concave one");
       }
     }
-    if (bounds_ok_ && errors() == 0) {
+    if (bounds_ok_ && geometry_errors_ == 0) {
       const auto& b = s_.world.bounds;
       if (2.0 * geometry::bounding_radius(footprint) > std::hypot(b.width(), b.height()))
         warning(path, "the footprint is larger than the world");
@@ -296,6 +308,7 @@ class Checker {
   std::vector<std::string> kinds_;
   ScenarioCheck out_;
   bool bounds_ok_ = true;
+  std::size_t geometry_errors_ = 0;  // problems of the world, or a type's name, terrain or footprint
 };
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <CGAL/Polygon_2_algorithms.h>
 #include <CGAL/intersections.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <utility>
@@ -60,8 +61,10 @@ std::optional<PolygonProblem> check_polygon(const Polygon& polygon) {
                                 " are equal (an edge of zero length)",
                             (i + 1) % points.size()};
   }
-  if (CGAL::polygon_area_2(points.begin(), points.end(), Kernel()) == 0)
-    return PolygonProblem{"the polygon has zero area", 0};
+  const bool collinear = std::all_of(points.begin() + 2, points.end(), [&](const CPoint& p) {
+    return CGAL::collinear(points[0], points[1], p);
+  });
+  if (collinear) return PolygonProblem{"the polygon has zero area: all its points lie on one line", 0};
   if (CGAL::is_simple_2(points.begin(), points.end(), Kernel())) return std::nullopt;
 
   const std::size_t n = points.size();
