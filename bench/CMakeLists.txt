@@ -1,1 +1,9 @@
-
+# Benchmarks: not tests. Each prints its cases as ratios against a baseline
+# run in the same process.
+if(fcl_FOUND)
+  add_executable(itplan_bench_validity validity_vs_fcl.cpp)
+  target_link_libraries(itplan_bench_validity PRIVATE itplan::geometry fcl)
+  target_compile_options(itplan_bench_validity PRIVATE ${ITPLAN_WARNINGS} -Wno-shadow)
+else()
+  message(STATUS "FCL not found: itplan_bench_validity is not built")
+endif()

@@ -2,14 +2,18 @@
 // footprint, plus one point-location test; see FreeSpace.hpp for the rules.
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
+#include <itplan/geometry/PolygonCheck.hpp>
 
 #include "detail/RegionGeometry.hpp"
 #include "detail/SegmentGrid.hpp"
+
+#include <boost/container/static_vector.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 
 namespace itplan::geometry {
 namespace {
@@ -23,17 +27,6 @@ constexpr int kMaxCellsPerSide = 512;
 struct Box2 {
   double xmin, ymin, xmax, ymax;
 };
-
-Box2 bounding_box(const Polygon& polygon) {
-  Box2 b{polygon[0].x(), polygon[0].y(), polygon[0].x(), polygon[0].y()};
-  for (const auto& p : polygon) {
-    b.xmin = std::min(b.xmin, p.x());
-    b.ymin = std::min(b.ymin, p.y());
-    b.xmax = std::max(b.xmax, p.x());
-    b.ymax = std::max(b.ymax, p.y());
-  }
-  return b;
-}
 
 double distance_to_segment(const Point2& p, const Segment& s) {
   const Point2 d = s.b - s.a;
@@ -50,8 +43,8 @@ struct PlacedFootprint {
   bool circle = false;
   Point2 centre;
   double radius = 0;
-  std::vector<Point2> vertices;  // counter-clockwise
-  std::vector<Point2> axes;      // unit edge normals, one per direction
+  boost::container::static_vector<Point2, kMaxFootprintPoints> vertices;  // counter-clockwise
+  boost::container::static_vector<Point2, kMaxFootprintPoints> axes;      // unit edge normals
   Box2 box;
 
   // How deep the segment reaches into the footprint: positive when it meets the
@@ -93,28 +86,58 @@ struct FreeSpace::Impl {
   detail::SegmentGrid terrain_grid;
   detail::SegmentGrid obstacle_grid;
   std::vector<CellState> cell_state;
+  std::vector<std::uint32_t> not_free_prefix;  // (columns + 1) x (rows + 1) summed-area table
 
   Point2 interior;
   std::vector<Point2> local_vertices;  // counter-clockwise, robot frame
   std::vector<Point2> local_axes;
 
   PlacedFootprint place(const Pose2& pose) const {
+    return place(pose, Eigen::Rotation2Dd(pose.theta).toRotationMatrix());
+  }
+
+  // With the rotation computed once: Eigen's Rotation2D recomputes sine and
+  // cosine at every product.
+  PlacedFootprint place(const Pose2& pose, const Eigen::Matrix2d& r) const {
     PlacedFootprint f;
+    f.box = footprint_box(pose, r);
     if (const auto* c = std::get_if<CircleFootprint>(&type.footprint)) {
       f.circle = true;
       f.centre = pose.position();
       f.radius = c->radius;
-      f.box = {f.centre.x() - f.radius, f.centre.y() - f.radius, f.centre.x() + f.radius,
-               f.centre.y() + f.radius};
       return f;
     }
-    const Eigen::Rotation2Dd r = pose.rotation();
-    f.vertices.reserve(local_vertices.size());
     for (const auto& v : local_vertices) f.vertices.push_back(pose.position() + r * v);
-    f.axes.reserve(local_axes.size());
     for (const auto& a : local_axes) f.axes.push_back(r * a);
-    f.box = bounding_box(f.vertices);
     return f;
+  }
+
+  Box2 footprint_box(const Pose2& pose, const Eigen::Matrix2d& r) const {
+    double hx, hy;
+    if (const auto* b = std::get_if<BoxFootprint>(&type.footprint)) {
+      const double hl = 0.5 * b->length, hw = 0.5 * b->width;
+      hx = std::abs(r(0, 0)) * hl + std::abs(r(0, 1)) * hw;
+      hy = std::abs(r(1, 0)) * hl + std::abs(r(1, 1)) * hw;
+    } else if (const auto* c = std::get_if<CircleFootprint>(&type.footprint)) {
+      hx = hy = c->radius;
+    } else {
+      Box2 box{pose.x, pose.y, pose.x, pose.y};
+      for (const auto& v : local_vertices) {
+        const Point2 p = pose.position() + r * v;
+        box = {std::min(box.xmin, p.x()), std::min(box.ymin, p.y()), std::max(box.xmax, p.x()),
+               std::max(box.ymax, p.y())};
+      }
+      return box;
+    }
+    return {pose.x - hx, pose.y - hy, pose.x + hx, pose.y + hy};
+  }
+
+  // Whether every cell of the range is free (no boundary, inside): then so is
+  // whatever lies in them. O(1) by a summed-area table of the other cells.
+  bool all_free(const detail::CellRange& c) const {
+    const int w = terrain_grid.columns() + 1;
+    const auto at = [&](int i, int j) { return not_free_prefix[j * w + i]; };
+    return at(c.i1 + 1, c.j1 + 1) - at(c.i0, c.j1 + 1) - at(c.i1 + 1, c.j0) + at(c.i0, c.j0) == 0;
   }
 
   // Inside the allowed terrain (closed curves of its boundary) and outside
@@ -126,14 +149,16 @@ struct FreeSpace::Impl {
 
   bool valid(const Pose2& pose) const {
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return false;
-    const PlacedFootprint f = place(pose);
+    const Eigen::Matrix2d r = Eigen::Rotation2Dd(pose.theta).toRotationMatrix();
+    const Box2 box = footprint_box(pose, r);
     const Bounds& b = world.bounds;
     const double tol = kContactTolerance;
-    if (f.box.xmin < b.xmin - tol || f.box.ymin < b.ymin - tol || f.box.xmax > b.xmax + tol ||
-        f.box.ymax > b.ymax + tol)
+    if (box.xmin < b.xmin - tol || box.ymin < b.ymin - tol || box.xmax > b.xmax + tol || box.ymax > b.ymax + tol)
       return false;
-    const detail::CellRange range = terrain_grid.cells_overlapping(
-        f.box.xmin - tol, f.box.ymin - tol, f.box.xmax + tol, f.box.ymax + tol);
+    const detail::CellRange range =
+        terrain_grid.cells_overlapping(box.xmin - tol, box.ymin - tol, box.xmax + tol, box.ymax + tol);
+    if (all_free(range)) return true;
+    const PlacedFootprint f = place(pose, r);
     // The footprint is convex: if no boundary of the allowed terrain enters its
     // interior, it lies wholly on one side, which the reference point decides.
     if (terrain_grid.any_in(range, [&](std::uint32_t s) {
@@ -144,7 +169,7 @@ struct FreeSpace::Impl {
           return f.penetration(obstacle_segments[s]) >= -tol;
         }))
       return false;
-    const Point2 reference = pose.transform(interior);
+    const Point2 reference = pose.position() + r * interior;
     const int cell = terrain_grid.cell_of(reference);
     switch (cell_state[cell]) {
       case CellState::free: return true;
@@ -155,7 +180,36 @@ struct FreeSpace::Impl {
   }
 };
 
+namespace {
+
+// CGAL's preconditions are unchecked in release builds: refuse what it cannot take.
+void require_well_formed(const World& world, const AgentType& type) {
+  auto fail = [&](const std::string& what) {
+    throw std::invalid_argument("FreeSpace for agent type '" + type.name + "': " + what);
+  };
+  const Bounds& b = world.bounds;
+  if (!(b.xmin < b.xmax) || !(b.ymin < b.ymax) || !std::isfinite(b.width()) || !std::isfinite(b.height()))
+    fail("the bounds are empty or not finite");
+  auto check = [&](const Polygon& p, const std::string& name) {
+    if (const auto problem = check_polygon(p)) fail(name + ": " + problem->message);
+  };
+  for (std::size_t i = 0; i < world.terrain.size(); ++i) {
+    check(world.terrain[i].polygon, "terrain region " + std::to_string(i));
+    for (const auto& h : world.terrain[i].holes) check(h, "a hole of terrain region " + std::to_string(i));
+  }
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i) check(world.obstacles[i].polygon, "obstacle " + std::to_string(i));
+  if (const auto* p = std::get_if<PolygonFootprint>(&type.footprint)) {
+    if (p->points.size() > kMaxFootprintPoints) fail("the footprint has more than 64 points");
+    if (check_polygon(p->points) || !is_convex(p->points)) fail("the footprint is not a convex polygon");
+  }
+  if (!(bounding_radius(type.footprint) > 0.0) || !std::isfinite(bounding_radius(type.footprint)))
+    fail("the footprint has no size");
+}
+
+}  // namespace
+
 FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::make_unique<Impl>()) {
+  require_well_formed(world, type);
   Impl& m = *impl_;
   m.world = world;
   m.type = type;
@@ -201,6 +255,14 @@ FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::mak
     else
       m.cell_state[c] = in_terrain[c] && !in_obstacle[c] ? CellState::free : CellState::blocked;
   }
+  const int nx = m.terrain_grid.columns(), ny = m.terrain_grid.rows();
+  m.not_free_prefix.assign(static_cast<std::size_t>(nx + 1) * (ny + 1), 0);
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i)
+      m.not_free_prefix[(j + 1) * (nx + 1) + i + 1] = (m.cell_state[j * nx + i] != CellState::free) +
+                                                      m.not_free_prefix[j * (nx + 1) + i + 1] +
+                                                      m.not_free_prefix[(j + 1) * (nx + 1) + i] -
+                                                      m.not_free_prefix[j * (nx + 1) + i];
 }
 
 FreeSpace::~FreeSpace() = default;

@@ -13,7 +13,6 @@ namespace {
 using geometry::Point2;
 using geometry::Polygon;
 
-constexpr std::size_t kMaxFootprintPoints = 64;
 constexpr std::size_t kMaxParticipants = 16;
 
 std::string num(double v) {
@@ -144,8 +143,8 @@ class Checker {
       check_positive(path + ".circle", circle->radius, "radius");
     } else {
       const auto& poly = std::get<geometry::PolygonFootprint>(footprint).points;
-      if (poly.size() > kMaxFootprintPoints) {
-        error(path + ".polygon", "a footprint may have at most " + std::to_string(kMaxFootprintPoints) +
+      if (poly.size() > geometry::kMaxFootprintPoints) {
+        error(path + ".polygon", "a footprint may have at most " + std::to_string(geometry::kMaxFootprintPoints) +
                                      " points, found " + std::to_string(poly.size()));
       } else if (const auto problem = geometry::check_polygon(poly)) {
         error(path + ".polygon[" + std::to_string(problem->point) + "]", problem->message);

@@ -9,6 +9,9 @@
 
 namespace itplan::geometry {
 
+// Polygon footprints have at most this many points, so checks need no allocation.
+inline constexpr std::size_t kMaxFootprintPoints = 64;
+
 struct BoxFootprint {
   double length = 1.0;  // along the heading
   double width = 1.0;

@@ -26,6 +26,8 @@ struct FreeRegion {
 
 class FreeSpace {
  public:
+  // Throws std::invalid_argument for a world or type that search::check_scenario
+  // would reject (polygons that are not simple, empty bounds, ...).
   FreeSpace(const World& world, const AgentType& type);
   ~FreeSpace();
   FreeSpace(FreeSpace&&) noexcept;
