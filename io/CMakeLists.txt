@@ -1,4 +1,4 @@
 itplan_module(io
-  SOURCES src/Diagnostic.cpp src/YamlValues.cpp src/ScenarioLoader.cpp
+  SOURCES src/Diagnostic.cpp src/YamlValues.cpp src/YamlPrescan.cpp src/ScenarioLoader.cpp
   PUBLIC itplan_search
   PRIVATE yaml-cpp)

@@ -31,7 +31,3 @@ add_test(NAME install.find_package_consumer
     -DSANITIZE=${ITPLAN_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer_test.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
-
-if(ITPLAN_BUILD_FUZZ)
-  add_subdirectory(fuzz)
-endif()

@@ -4,6 +4,7 @@
 // depend on the file, whose key paths are mapped back to file positions.
 #include <itplan/io/ScenarioLoader.hpp>
 
+#include "detail/YamlPrescan.hpp"
 #include "detail/YamlValues.hpp"
 
 #include <yaml-cpp/depthguard.h>
@@ -522,6 +523,14 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   Reader reader(file_name, text.size(), options.strict);
   std::vector<YAML::Node> documents;
   try {
+    const detail::PrescanResult scan = detail::prescan_yaml(text);
+    if (scan.runaway) {
+      reader.report(Severity::error, scan.runaway_mark, "",
+                    "invalid YAML: the parser produced more nodes than the text holds (malformed input)");
+      throw InputError(reader.diagnostics());
+    }
+    if (scan.documents > 1)
+      reject(file_name, 1, "expected one YAML document, found " + std::to_string(scan.documents));
     documents = YAML::LoadAll(text);
   } catch (const YAML::DeepRecursion& e) {
     reader.report(Severity::error, e.mark, "",
@@ -531,9 +540,6 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   } catch (const YAML::Exception& e) {
     reader.report(Severity::error, e.mark, "", "invalid YAML: " + e.msg);
     throw InputError(reader.diagnostics());
-  }
-  if (documents.size() > 1) {
-    reject(file_name, 1, "expected one YAML document, found " + std::to_string(documents.size()));
   }
   if (documents.empty() || documents[0].IsNull())
     reject(file_name, 1, "the file is empty; expected a mapping that starts with 'version: 1'");

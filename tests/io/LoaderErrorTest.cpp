@@ -331,3 +331,20 @@ TEST(LoaderErrors, MessageFormat) {
 
 }  // namespace
 }  // namespace itplan::test
+
+namespace itplan::test {
+namespace {
+
+// yaml-cpp 0.7 (Debian 12) loops forever, allocating, on a stray comma
+// (jbeder/yaml-cpp#1040, fixed upstream by #1319); found by our fuzzer.
+TEST(LoaderErrors, StrayCommaThatLoopsYamlCpp07) {
+  EXPECT_TRUE(rejects_at(",", 1, 1, "invalid YAML: the parser produced more nodes than the text holds"));
+  EXPECT_TRUE(rejects_at("\n,\n", 2, 1, "invalid YAML"));
+  const std::string text = with_line(33, ",");
+  const auto errors = errors_of(text);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].message.find("invalid YAML"), std::string::npos) << errors[0].str();
+}
+
+}  // namespace
+}  // namespace itplan::test

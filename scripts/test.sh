@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what is missing, builds and runs the whole test suite: a release
+# build, the same suite under AddressSanitizer and UndefinedBehaviorSanitizer,
+# and the scenario fuzzer for about a minute (FUZZ_SECONDS to change it).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+start=$SECONDS
+scripts/install-deps.sh
+
+step() { printf '\n== %s (%ds)\n' "$1" $((SECONDS - start)); }
+
+step "release build and tests"
+scripts/build.sh build -DCMAKE_BUILD_TYPE=Release
+ctest --test-dir build --output-on-failure -j"$(nproc)"
+
+step "sanitizer build and tests (ASan + UBSan)"
+scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DITPLAN_SANITIZE=ON -DITPLAN_BUILD_BENCH=OFF
+ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
+
+step "fuzzing the scenario loader"
+scripts/fuzz.sh "${FUZZ_SECONDS:-60}"
+
+step "all passed"

@@ -1,0 +1,3 @@
+add_executable(fuzz_scenario FuzzScenario.cpp)
+target_link_libraries(fuzz_scenario PRIVATE itplan::io)
+target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)
