@@ -5,6 +5,9 @@
 
 #include <itplan/io/ScenarioLoader.hpp>
 
+#include <spdlog/spdlog.h>
+
+#include <chrono>
 #include <iostream>
 #include <memory>
 
@@ -20,7 +23,10 @@ void add_validate_command(CLI::App& app, std::function<int()>& run) {
 
 int run_validate(const ValidateOptions& options) {
   try {
+    const auto start = std::chrono::steady_clock::now();
     const io::LoadedScenario loaded = io::load_scenario_file(options.scenario, {options.strict});
+    spdlog::info("loaded and checked {} in {:.1f} ms", options.scenario,
+                 std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
     print_summary(std::cout, options.scenario, loaded);
     return kSolved;
