@@ -33,14 +33,16 @@ if(ITPLAN_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS graph)
 find_package(CGAL REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(fcl QUIET)
 
-# GCC 12 reports -Wrestrict falsely inside std::string concatenation (GCC bug 105329).
-set(ITPLAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
+# GCC 12 reports -Wrestrict falsely inside std::string concatenation (GCC bug 105329)
+# and -Wmaybe-uninitialized inside Boost.Graph's edge iterators (boost::optional).
+set(ITPLAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
 include(cmake/ItplanModule.cmake)
 
 add_subdirectory(geometry)

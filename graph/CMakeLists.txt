@@ -1,1 +1,3 @@
-itplan_module(graph PUBLIC itplan_geometry)
+itplan_module(graph
+  SOURCES src/Roadmap.cpp src/NearestNeighbors.cpp src/Prm.cpp
+  PUBLIC itplan_geometry Boost::headers)

@@ -1,3 +1,4 @@
 itplan_module(search
-  SOURCES src/Scenario.cpp src/ScenarioCheck.cpp
+  SOURCES src/Scenario.cpp src/ScenarioCheck.cpp src/LazySearch.cpp src/TaskNodes.cpp src/Subtask.cpp
+          src/Auction.cpp src/ItPlanner.cpp
   PUBLIC itplan_geometry itplan_graph itplan_templates)

@@ -1,1 +1,3 @@
-itplan_module(templates PUBLIC itplan_geometry itplan_graph)
+itplan_module(templates
+  SOURCES src/TemplateBuilder.cpp src/CombinedRoadmap.cpp
+  PUBLIC itplan_geometry itplan_graph)

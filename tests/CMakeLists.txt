@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 find_package(rapidcheck REQUIRED)
+find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
 add_executable(itplan_tests
@@ -12,9 +13,13 @@ add_executable(itplan_tests
   io/LoaderTest.cpp
   io/LoaderErrorTest.cpp
   io/ScenarioCheckTest.cpp
-  cli/CliTest.cpp)
+  cli/CliTest.cpp
+  templates/TemplateTest.cpp
+  search/PlannerTest.cpp
+  search/PlannerPropertyTest.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest)
+target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
+  nlohmann_json::nlohmann_json)
 target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})
 target_compile_definitions(itplan_tests PRIVATE
   ITPLAN_EXE="$<TARGET_FILE:itplan>"

@@ -1,5 +1,6 @@
 #include "ValidateCommand.hpp"
 
+#include "BadInput.hpp"
 #include "ExitStatus.hpp"
 #include "Summary.hpp"
 
@@ -31,13 +32,7 @@ int run_validate(const ValidateOptions& options) {
     print_summary(std::cout, options.scenario, loaded);
     return kSolved;
   } catch (const io::InputError& e) {
-    std::size_t errors = 0;
-    for (const auto& d : e.diagnostics()) {
-      std::cerr << d.str() << '\n';
-      errors += d.severity == search::Severity::error;
-    }
-    std::cout << options.scenario << ": invalid, " << errors << (errors == 1 ? " error" : " errors") << '\n';
-    return kBadInput;
+    return report_bad_input(e, options.scenario);
   }
 }
 

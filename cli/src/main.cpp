@@ -2,6 +2,7 @@
 // No planning logic lives here.
 #include "ExitStatus.hpp"
 #include "Logging.hpp"
+#include "PlanCommand.hpp"
 #include "ValidateCommand.hpp"
 
 #include <CLI/CLI.hpp>
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
 
   std::function<int()> run;
   add_validate_command(app, run);
+  add_plan_command(app, run);
 
   try {
     app.parse(argc, argv);

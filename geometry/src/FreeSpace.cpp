@@ -24,6 +24,10 @@ using detail::Segment;
 // worlds we plan in, small enough to build in microseconds.
 constexpr int kMaxCellsPerSide = 512;
 
+// How often the step next to a motion's end is halved where the end has
+// little clearance: down to 1/256 of the resolution.
+constexpr int kMotionRefinements = 8;
+
 struct Box2 {
   double xmin, ymin, xmax, ymax;
 };
@@ -91,39 +95,41 @@ struct FreeSpace::Impl {
   Point2 interior;
   std::vector<Point2> local_vertices;  // counter-clockwise, robot frame
   std::vector<Point2> local_axes;
+  std::vector<Point2> vertex_offsets;  // per vertex: where it moves when every edge moves out by 1
 
-  PlacedFootprint place(const Pose2& pose) const {
-    return place(pose, Eigen::Rotation2Dd(pose.theta).toRotationMatrix());
+  PlacedFootprint place(const Pose2& pose, double margin = 0.0) const {
+    return place(pose, Eigen::Rotation2Dd(pose.theta).toRotationMatrix(), margin);
   }
 
-  // With the rotation computed once: Eigen's Rotation2D recomputes sine and
-  // cosine at every product.
-  PlacedFootprint place(const Pose2& pose, const Eigen::Matrix2d& r) const {
+  // With the rotation computed once (Eigen's Rotation2D recomputes sine and
+  // cosine at every product), grown by `margin` on every side.
+  PlacedFootprint place(const Pose2& pose, const Eigen::Matrix2d& r, double margin) const {
     PlacedFootprint f;
-    f.box = footprint_box(pose, r);
+    f.box = footprint_box(pose, r, margin);
     if (const auto* c = std::get_if<CircleFootprint>(&type.footprint)) {
       f.circle = true;
       f.centre = pose.position();
-      f.radius = c->radius;
+      f.radius = c->radius + margin;
       return f;
     }
-    for (const auto& v : local_vertices) f.vertices.push_back(pose.position() + r * v);
+    for (std::size_t i = 0; i < local_vertices.size(); ++i)
+      f.vertices.push_back(pose.position() + r * (local_vertices[i] + margin * vertex_offsets[i]));
     for (const auto& a : local_axes) f.axes.push_back(r * a);
     return f;
   }
 
-  Box2 footprint_box(const Pose2& pose, const Eigen::Matrix2d& r) const {
+  Box2 footprint_box(const Pose2& pose, const Eigen::Matrix2d& r, double margin) const {
     double hx, hy;
     if (const auto* b = std::get_if<BoxFootprint>(&type.footprint)) {
-      const double hl = 0.5 * b->length, hw = 0.5 * b->width;
+      const double hl = 0.5 * b->length + margin, hw = 0.5 * b->width + margin;
       hx = std::abs(r(0, 0)) * hl + std::abs(r(0, 1)) * hw;
       hy = std::abs(r(1, 0)) * hl + std::abs(r(1, 1)) * hw;
     } else if (const auto* c = std::get_if<CircleFootprint>(&type.footprint)) {
-      hx = hy = c->radius;
+      hx = hy = c->radius + margin;
     } else {
       Box2 box{pose.x, pose.y, pose.x, pose.y};
-      for (const auto& v : local_vertices) {
-        const Point2 p = pose.position() + r * v;
+      for (std::size_t i = 0; i < local_vertices.size(); ++i) {
+        const Point2 p = pose.position() + r * (local_vertices[i] + margin * vertex_offsets[i]);
         box = {std::min(box.xmin, p.x()), std::min(box.ymin, p.y()), std::max(box.xmax, p.x()),
                std::max(box.ymax, p.y())};
       }
@@ -147,10 +153,32 @@ struct FreeSpace::Impl {
     return terrain_grid.inside(p, terrain_segments) && !obstacle_grid.inside(p, obstacle_segments);
   }
 
-  bool valid(const Pose2& pose) const {
+  // Every pose between two valid poses is valid. Between consecutive checked
+  // poses no point of the footprint moves more than D, so every pose in
+  // between lies within D/2 of one of them: the checked poses are grown by
+  // D/2. Where an end has less clearance than that, its step is refined.
+  bool motion_clear(const Pose2& from, const Pose2& to, double resolution, int refinements) const {
+    const double radius = bounding_radius(type.footprint);
+    const long steps = motion_steps(from, to, radius, resolution);
+    const double travel = std::hypot(to.x - from.x, to.y - from.y) +
+                          std::abs(angle_difference(from.theta, to.theta)) * radius;
+    const double margin = 0.5 * travel / static_cast<double>(steps);
+    for (long i = 1; i < steps; ++i) {
+      if (!valid(interpolate(from, to, static_cast<double>(i) / static_cast<double>(steps)), margin)) return false;
+    }
+    const double first = 1.0 / static_cast<double>(steps);
+    for (const auto& [end, next] : {std::pair{from, interpolate(from, to, first)}, std::pair{to, interpolate(from, to, 1.0 - first)}}) {
+      if (valid(end, margin)) continue;
+      if (refinements == 0 || !motion_clear(end, next, 0.5 * resolution, refinements - 1)) return false;
+    }
+    return true;
+  }
+
+  // The footprint grown by `margin` on every side is valid (margin 0: the rule itself).
+  bool valid(const Pose2& pose, double margin = 0.0) const {
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return false;
     const Eigen::Matrix2d r = Eigen::Rotation2Dd(pose.theta).toRotationMatrix();
-    const Box2 box = footprint_box(pose, r);
+    const Box2 box = footprint_box(pose, r, margin);
     const Bounds& b = world.bounds;
     const double tol = kContactTolerance;
     if (box.xmin < b.xmin - tol || box.ymin < b.ymin - tol || box.xmax > b.xmax + tol || box.ymax > b.ymax + tol)
@@ -158,7 +186,7 @@ struct FreeSpace::Impl {
     const detail::CellRange range =
         terrain_grid.cells_overlapping(box.xmin - tol, box.ymin - tol, box.xmax + tol, box.ymax + tol);
     if (all_free(range)) return true;
-    const PlacedFootprint f = place(pose, r);
+    const PlacedFootprint f = place(pose, r, margin);
     // The footprint is convex: if no boundary of the allowed terrain enters its
     // interior, it lies wholly on one side, which the reference point decides.
     if (terrain_grid.any_in(range, [&](std::uint32_t s) {
@@ -237,6 +265,16 @@ FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::mak
     });
     if (!parallel) m.local_axes.push_back(axis);
   }
+  // Growing a convex polygon by d moves each edge outwards by d; a vertex moves
+  // to where its two edges' offset lines meet.
+  for (std::size_t i = 0, n = m.local_vertices.size(); i < n; ++i) {
+    auto outward = [&](std::size_t a, std::size_t b) {
+      const Point2 e = m.local_vertices[b] - m.local_vertices[a];
+      return Point2(Point2(e.y(), -e.x()).normalized());
+    };
+    const Point2 before = outward((i + n - 1) % n, i), after = outward(i, (i + 1) % n);
+    m.vertex_offsets.push_back((before + after) / (1.0 + before.dot(after)));
+  }
 
   const Bounds& b = world.bounds;
   const double extent = std::max(b.width(), b.height());
@@ -277,12 +315,8 @@ const std::vector<FreeRegion>& FreeSpace::regions() const { return impl_->region
 bool FreeSpace::is_valid(const Pose2& pose) const { return impl_->valid(pose); }
 
 bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const {
-  const long steps = motion_steps(from, to, bounding_radius(impl_->type.footprint), resolution);
-  for (long i = 0; i <= steps; ++i) {
-    if (!impl_->valid(interpolate(from, to, static_cast<double>(i) / static_cast<double>(steps))))
-      return false;
-  }
-  return true;
+  if (!impl_->valid(from) || !impl_->valid(to)) return false;
+  return impl_->motion_clear(from, to, resolution, kMotionRefinements);
 }
 
 std::string FreeSpace::explain(const Pose2& pose) const {

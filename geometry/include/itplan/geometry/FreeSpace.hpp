@@ -45,8 +45,10 @@ class FreeSpace {
   // and touches no obstacle.
   bool is_valid(const Pose2& pose) const;
 
-  // Every pose along the motion, checked at steps of at most `resolution`
-  // metres of footprint travel (see motion_steps), is valid.
+  // Every pose along the motion is valid. Checked at steps of at most
+  // `resolution` metres of footprint travel (see motion_steps), each checked
+  // pose grown by half the travel between steps, so that the poses between
+  // are covered too: conservative by at most `resolution` of clearance.
   bool is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const;
 
   // Why a pose is invalid, in words ("touches obstacle 2"); empty when valid.

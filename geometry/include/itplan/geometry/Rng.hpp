@@ -22,4 +22,8 @@ class Rng {
   std::uint64_t s_[4];
 };
 
+// An independent seed for one stream of a seeded computation (a layer's PRM,
+// a template, a task's samples), so that adding one does not shift the others.
+std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+
 }  // namespace itplan::geometry

@@ -1,0 +1,118 @@
+#include "PlanCommand.hpp"
+
+#include "BadInput.hpp"
+#include "ExitStatus.hpp"
+
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/search/ItPlanner.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <unistd.h>
+
+namespace itplan::cli {
+namespace {
+
+void print_summary(std::ostream& out, const search::Scenario& s, const search::PlanResult& r, std::uint64_t seed) {
+  char line[512];
+  out << (s.name.empty() ? "scenario" : s.name) << ": " << search::to_string(r.status) << " (seed " << seed << ")\n";
+  for (const auto& t : r.tasks) {
+    const auto& task = s.tasks[t.task];
+    if (t.status != search::Status::solved) {
+      out << "task " << task.name << ": " << search::to_string(t.status) << ": " << t.message << '\n';
+      continue;
+    }
+    std::size_t handoffs = 0;
+    for (const auto& sub : t.subtasks) handoffs += sub.handoff.has_value();
+    std::snprintf(line, sizeof line, "task %s: cost %.2f s, %zu subtask(s), %zu hand-off(s)\n", task.name.c_str(), t.cost,
+                  t.subtasks.size(), handoffs);
+    out << line;
+    for (std::size_t i = 0; i < t.subtasks.size(); ++i) {
+      const auto& sub = t.subtasks[i];
+      const auto& a = sub.path.front();
+      const auto& b = sub.path.back();
+      std::snprintf(line, sizeof line, "  %zu. %s (%s): (%.2f, %.2f) -> (%.2f, %.2f), %.2f s", i + 1,
+                    s.robots[sub.robot].name.c_str(), s.agent_types[sub.type].name.c_str(), a.x, a.y, b.x, b.y,
+                    sub.duration);
+      out << line;
+      if (sub.handoff) {
+        std::snprintf(line, sizeof line, ", then hands over at placement %d (%s) in %.2f s", sub.handoff->placement,
+                      s.templates[sub.handoff->template_index].name.c_str(), sub.handoff->cost);
+        out << line;
+      }
+      out << '\n';
+    }
+  }
+  const auto& st = r.stats;
+  std::snprintf(line, sizeof line,
+                "time: templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s; roadmap %zu vertices, %zu "
+                "edges, %ld edges checked\n",
+                st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.roadmap_vertices, st.roadmap_edges,
+                st.edge_checks);
+  out << line;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<PlanOptions>();
+  CLI::App* cmd = app.add_subcommand("plan", "Plan every task with Interaction Templates; write DIR/plan.json");
+  cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
+  cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
+  cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
+  cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
+  cmd->callback([options, &run] { run = [options] { return run_plan(*options); }; });
+}
+
+int run_plan(const PlanOptions& options) {
+  io::LoadedScenario loaded;
+  try {
+    loaded = io::load_scenario_file(options.scenario);
+  } catch (const io::InputError& e) {
+    return report_bad_input(e, options.scenario);
+  }
+  for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
+  const search::Scenario& s = loaded.scenario;
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    if (!s.placements[i].pose) {
+      std::cerr << options.scenario << ": error: placements[" << i
+                << "]: automatic placement is not available yet; give the placement a pose\n";
+      return kBadInput;
+    }
+  }
+  const std::uint64_t seed = options.seed.value_or(s.seed.value_or(1));
+  const bool progress = ::isatty(STDERR_FILENO);
+  search::ItPlanner planner(s, loaded.free_spaces, seed);
+  try {
+    if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
+    planner.setup();
+  } catch (const templates::TemplateError& e) {
+    std::cerr << options.scenario << ": error: " << e.what() << '\n';
+    return kBadInput;
+  }
+  if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
+  const search::PlanResult result = planner.solve();
+  if (progress) std::cerr << "                                         \r" << std::flush;
+  for (const auto& w : result.warnings) spdlog::warn("{}", w);
+
+  const std::filesystem::path out(options.out);
+  std::filesystem::create_directories(out);
+  io::write_file_atomically(out / "plan.json", io::plan_json(s, result, seed));
+  std::string wrote = (out / "plan.json").string();
+  if (options.graphml) {
+    io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner, seed));
+    wrote += ", " + (out / "roadmap.graphml").string();
+  }
+  print_summary(std::cout, s, result, seed);
+  std::cout << "wrote " << wrote << '\n';
+  for (const auto& t : result.tasks)
+    if (t.status != search::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';
+  return result.status == search::Status::solved ? kSolved : kInfeasible;
+}
+
+}  // namespace itplan::cli

@@ -1,0 +1,24 @@
+// `itplan plan SCENARIO --out DIR [--seed N] [--graphml]`: plans every task
+// with Interaction Templates and writes DIR/plan.json (and roadmap.graphml).
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+namespace itplan::cli {
+
+struct PlanOptions {
+  std::string scenario;
+  std::string out;
+  std::optional<std::uint64_t> seed;
+  bool graphml = false;
+};
+
+void add_plan_command(CLI::App& app, std::function<int()>& run);
+int run_plan(const PlanOptions& options);
+
+}  // namespace itplan::cli

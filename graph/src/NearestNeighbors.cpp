@@ -1,0 +1,94 @@
+#include <itplan/graph/NearestNeighbors.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+
+namespace itplan::graph {
+
+NearestNeighbors::NearestNeighbors(const std::vector<geometry::Pose2>& poses, double heading_weight)
+    : w_(heading_weight) {
+  points_.reserve(poses.size());
+  for (const auto& p : poses) points_.push_back(embed(p));
+  order_.resize(poses.size());
+  for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
+  axis_.assign(poses.size(), 0);
+  build(0, static_cast<std::uint32_t>(order_.size()), 0);
+}
+
+NearestNeighbors::Point NearestNeighbors::embed(const geometry::Pose2& p) const {
+  return {p.x, p.y, w_ * std::cos(p.theta), w_ * std::sin(p.theta)};
+}
+
+double NearestNeighbors::distance(const geometry::Pose2& a, const geometry::Pose2& b, double heading_weight) {
+  const double chord = 2.0 * heading_weight * std::sin(0.5 * geometry::angle_difference(a.theta, b.theta));
+  return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + chord * chord);
+}
+
+// Split on the axis of largest spread at the median; the node sits at the middle.
+void NearestNeighbors::build(std::uint32_t begin, std::uint32_t end, int depth) {
+  if (end - begin <= 1) return;
+  Point lo = points_[order_[begin]], hi = lo;
+  for (std::uint32_t i = begin; i < end; ++i)
+    for (int d = 0; d < 4; ++d) {
+      lo[d] = std::min(lo[d], points_[order_[i]][d]);
+      hi[d] = std::max(hi[d], points_[order_[i]][d]);
+    }
+  int axis = 0;
+  for (int d = 1; d < 4; ++d)
+    if (hi[d] - lo[d] > hi[axis] - lo[axis]) axis = d;
+  const std::uint32_t mid = begin + (end - begin) / 2;
+  std::nth_element(order_.begin() + begin, order_.begin() + mid, order_.begin() + end,
+                   [&](std::uint32_t a, std::uint32_t b) {
+                     return points_[a][axis] < points_[b][axis] || (points_[a][axis] == points_[b][axis] && a < b);
+                   });
+  axis_[mid] = static_cast<std::uint8_t>(axis);
+  build(begin, mid, depth + 1);
+  build(mid + 1, end, depth + 1);
+}
+
+std::vector<std::uint32_t> NearestNeighbors::nearest(const geometry::Pose2& query, std::size_t k, long exclude) const {
+  if (k == 0 || order_.empty()) return {};
+  const Point q = embed(query);
+  using Entry = std::pair<double, std::uint32_t>;  // (squared distance, index): max-heap of the best k
+  std::priority_queue<Entry> best;
+  auto visit = [&](auto&& self, std::uint32_t begin, std::uint32_t end) -> void {
+    if (begin >= end) return;
+    const std::uint32_t mid = begin + (end - begin) / 2;
+    const std::uint32_t index = order_[mid];
+    const Point& p = points_[index];
+    if (static_cast<long>(index) != exclude) {
+      double d2 = 0.0;
+      for (int d = 0; d < 4; ++d) d2 += (p[d] - q[d]) * (p[d] - q[d]);
+      const Entry e{d2, index};
+      if (best.size() < k) best.push(e);
+      else if (e < best.top()) {
+        best.pop();
+        best.push(e);
+      }
+    }
+    if (end - begin == 1) return;
+    const int axis = axis_[mid];
+    const double diff = q[axis] - p[axis];
+    const bool left_first = diff < 0.0;
+    if (left_first) self(self, begin, mid);
+    else self(self, mid + 1, end);
+    // The other side can hold a nearer (or equally near, lower-index) point only within |diff|.
+    if (best.size() < k || diff * diff <= best.top().first) {
+      if (left_first) self(self, mid + 1, end);
+      else self(self, begin, mid);
+    }
+  };
+  visit(visit, 0, static_cast<std::uint32_t>(order_.size()));
+  std::vector<Entry> sorted;
+  while (!best.empty()) {
+    sorted.push_back(best.top());
+    best.pop();
+  }
+  std::reverse(sorted.begin(), sorted.end());
+  std::vector<std::uint32_t> out;
+  for (const auto& e : sorted) out.push_back(e.second);
+  return out;
+}
+
+}  // namespace itplan::graph

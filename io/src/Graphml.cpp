@@ -1,0 +1,82 @@
+#include <itplan/io/PlanWriter.hpp>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graphml.hpp>
+#include <boost/property_map/dynamic_property_map.hpp>
+
+#include <sstream>
+
+namespace itplan::io {
+namespace {
+
+struct NodeOut {
+  std::string agent_type, role, task;
+  double x = 0, y = 0, theta = 0;
+};
+struct EdgeOut {
+  std::string kind, template_name;
+  double weight = 0;
+  int placement = -1;
+  bool checked = false;
+};
+using ExportGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, NodeOut, EdgeOut>;
+
+const char* role_name(graph::VertexRole r) {
+  switch (r) {
+    case graph::VertexRole::roadmap: return "roadmap";
+    case graph::VertexRole::template_vertex: return "template";
+    case graph::VertexRole::interaction: return "interaction";
+    case graph::VertexRole::task_start: return "task_start";
+    case graph::VertexRole::task_goal: return "task_goal";
+  }
+  return "";
+}
+
+const char* kind_name(graph::EdgeKind k) {
+  switch (k) {
+    case graph::EdgeKind::motion: return "motion";
+    case graph::EdgeKind::interaction: return "interaction";
+    case graph::EdgeKind::task: return "task";
+  }
+  return "";
+}
+
+}  // namespace
+
+std::string roadmap_graphml(const search::Scenario& s, const search::ItPlanner& planner, std::uint64_t seed) {
+  const graph::Roadmap& r = planner.roadmap();
+  ExportGraph g(r.num_vertices());
+  for (graph::VertexId v = 0; v < r.num_vertices(); ++v) {
+    const auto& d = r.vertex(v);
+    g[v] = {d.layer >= 0 ? s.agent_types[d.layer].name : "", role_name(d.role), d.task >= 0 ? s.tasks[d.task].name : "",
+            d.pose.x, d.pose.y, d.pose.theta};
+  }
+  for (auto [e, end] = boost::edges(r.bgl()); e != end; ++e) {
+    if (!r.usable(*e)) continue;  // the graph the final search ran on
+    const auto& d = r.edge(*e);
+    EdgeOut out{kind_name(d.kind), d.kind == graph::EdgeKind::interaction ? s.templates[d.template_index].name : "",
+                d.weight, d.kind == graph::EdgeKind::interaction ? d.placement : -1,
+                d.kind != graph::EdgeKind::motion || r.verdict(*e) == graph::Verdict::valid};
+    boost::add_edge(r.source(*e), r.target(*e), out, g);
+  }
+  boost::dynamic_properties dp;
+  dp.property("agent_type", get(&NodeOut::agent_type, g));
+  dp.property("role", get(&NodeOut::role, g));
+  dp.property("x", get(&NodeOut::x, g));
+  dp.property("y", get(&NodeOut::y, g));
+  dp.property("theta", get(&NodeOut::theta, g));
+  dp.property("task", get(&NodeOut::task, g));
+  dp.property("kind", get(&EdgeOut::kind, g));
+  dp.property("weight", get(&EdgeOut::weight, g));
+  dp.property("template", get(&EdgeOut::template_name, g));
+  dp.property("placement", get(&EdgeOut::placement, g));
+  dp.property("checked", get(&EdgeOut::checked, g));
+  dp.property("scenario", boost::make_constant_property<ExportGraph*>(s.name));
+  dp.property("seed", boost::make_constant_property<ExportGraph*>(static_cast<unsigned long long>(seed)));
+  dp.property("version", boost::make_constant_property<ExportGraph*>(1));
+  std::ostringstream out;
+  boost::write_graphml(out, g, dp, true);
+  return out.str();
+}
+
+}  // namespace itplan::io

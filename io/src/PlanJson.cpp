@@ -1,0 +1,115 @@
+#include <itplan/io/PlanWriter.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cctype>
+#include <fstream>
+#include <stdexcept>
+
+namespace itplan::io {
+namespace {
+
+// Keys in the order FORMATS.md lists them.
+using json = nlohmann::ordered_json;
+
+json pose(const geometry::Pose2& p) { return json::array({p.x, p.y, p.theta}); }
+
+json subtask_json(const search::Scenario& s, const search::Subtask& sub) {
+  json path = json::array();
+  for (const auto& p : sub.path) path.push_back(pose(p));
+  json handoff = nullptr;
+  if (sub.handoff) {
+    handoff = {{"template", s.templates[sub.handoff->template_index].name},
+               {"placement", sub.handoff->placement},
+               {"cost", sub.handoff->cost}};
+  }
+  return {{"agent_type", s.agent_types[sub.type].name},
+          {"robot", s.robots[sub.robot].name},
+          {"path", path},
+          {"duration", sub.duration},
+          {"handoff", handoff}};
+}
+
+// Puts each list of numbers (a pose, a point) on one line: "[5.0, 30.0, 0.0]".
+std::string collapse_number_lists(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (text[i] == '[') {
+      const std::size_t close = text.find_first_of("[]{}\"", i + 1);
+      if (close != std::string::npos && text[close] == ']') {
+        std::string inner;
+        bool numbers = true;
+        for (std::size_t k = i + 1; k < close && numbers; ++k) {
+          const char c = text[k];
+          if (c == ' ' || c == '\n') continue;
+          numbers = std::isdigit(static_cast<unsigned char>(c)) || c == '-' || c == '+' || c == '.' || c == 'e' ||
+                    c == 'E' || c == ',';
+          inner += c == ',' ? std::string(", ") : std::string(1, c);
+        }
+        if (numbers) {
+          out += "[" + inner + "]";
+          i = close;
+          continue;
+        }
+      }
+    }
+    out += text[i];
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string plan_json(const search::Scenario& s, const search::PlanResult& result, std::uint64_t seed) {
+  json tasks = json::array();
+  for (const auto& t : result.tasks) {
+    json subtasks = json::array();
+    for (const auto& sub : t.subtasks) subtasks.push_back(subtask_json(s, sub));
+    json task = {{"task", s.tasks[t.task].name},
+                 {"status", search::to_string(t.status)},
+                 {"cost", t.status == search::Status::solved ? json(t.cost) : json(nullptr)},
+                 {"subtasks", subtasks}};
+    if (!t.message.empty()) task["message"] = t.message;
+    tasks.push_back(task);
+  }
+  json placements = json::array();
+  for (const auto& p : s.placements) placements.push_back({{"template", p.template_name}, {"pose", pose(*p.pose)}});
+  const auto& st = result.stats;
+  json stats = {{"preprocessing_s", st.templates_s + st.roadmaps_s},
+                {"planning_s", st.search_s + st.auction_s},
+                {"templates_s", st.templates_s},
+                {"roadmaps_s", st.roadmaps_s},
+                {"search_s", st.search_s},
+                {"auction_s", st.auction_s},
+                {"motion_queries", st.motion_queries},
+                {"lazy_searches", st.lazy_searches},
+                {"edge_checks", st.edge_checks},
+                {"roadmap_vertices", st.roadmap_vertices},
+                {"roadmap_edges", st.roadmap_edges}};
+  json warnings = json::array();
+  for (const auto& w : result.warnings) warnings.push_back(w);
+  json plan = {{"format", "itplan-plan"},
+               {"version", 1},
+               {"scenario", s.name},
+               {"seed", seed},
+               {"status", search::to_string(result.status)},
+               {"placements", placements},
+               {"tasks", tasks},
+               {"warnings", warnings},
+               {"stats", stats}};
+  return collapse_number_lists(plan.dump(2)) + "\n";
+}
+
+void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
+  const std::filesystem::path temporary = path.string() + ".partial";
+  {
+    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.flush();
+    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+  }
+  std::filesystem::rename(temporary, path);
+}
+
+}  // namespace itplan::io

@@ -1,0 +1,33 @@
+// Subtask assignment by a single-item auction (Section IV-F; Gerkey and
+// Mataric 2002): subtasks in time order; every robot of the subtask's type
+// bids the time to drive, on its type's roadmap, from where it will be (its
+// start, or the end of its previous subtask) to the subtask's start, plus the
+// subtask's duration; the lowest bid wins, ties to the robot listed first. A
+// robot never hands over to itself.
+#pragma once
+
+#include <itplan/search/LazySearch.hpp>
+#include <itplan/search/Subtask.hpp>
+
+#include <vector>
+
+namespace itplan::search {
+
+struct Fleet {
+  std::vector<int> type;                 // per robot
+  std::vector<graph::VertexId> at;       // per robot: where it will be
+  std::vector<double> speed;             // per robot: its type's speed, for the bidding heuristic
+};
+
+struct AuctionOutcome {
+  bool staffed = true;
+  int unstaffed = -1;  // the first subtask no robot could reach
+  long searches = 0;
+};
+
+// Assigns a robot to every subtask and moves `fleet.at` along; leaves
+// `fleet` unchanged when some subtask cannot be staffed.
+AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
+                           EdgeValidator& validator, SearchAlgorithm algorithm);
+
+}  // namespace itplan::search

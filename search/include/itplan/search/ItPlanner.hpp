@@ -1,0 +1,80 @@
+// The Interaction Templates planner, Section IV of the report, end to end:
+// build each template once (Alg. 1), tile it at its placements and join the
+// tiles with each agent type's PRM (Alg. 2) into the combined roadmap; per
+// task, add task nodes, search the combined roadmap once (lazily validated),
+// cut the path into subtasks and auction them to robots.
+#pragma once
+
+#include <itplan/search/Auction.hpp>
+#include <itplan/search/Scenario.hpp>
+#include <itplan/search/Subtask.hpp>
+#include <itplan/search/TaskNodes.hpp>
+#include <itplan/templates/CombinedRoadmap.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace itplan::search {
+
+enum class Status { solved, infeasible, timeout };
+const char* to_string(Status status);
+
+struct TaskPlan {
+  int task = -1;
+  Status status = Status::infeasible;
+  double cost = 0.0;  // sum of the subtasks' durations and hand-off costs
+  std::vector<Subtask> subtasks;
+  std::string message;  // why it is infeasible
+};
+
+struct PlanStats {
+  double templates_s = 0;  // Alg. 1
+  double roadmaps_s = 0;   // tiling, layers (Alg. 2)
+  double search_s = 0;     // task nodes and the combined-roadmap searches
+  double auction_s = 0;
+  long motion_queries = 0;  // searches of the combined roadmap for tasks (one per task, more on auction retries)
+  long lazy_searches = 0;   // all graph searches, re-searches after invalid edges included
+  long edge_checks = 0;     // motion edges validated
+  std::size_t roadmap_vertices = 0;
+  std::size_t roadmap_edges = 0;
+};
+
+struct PlanResult {
+  Status status = Status::solved;
+  std::vector<TaskPlan> tasks;
+  PlanStats stats;
+  std::vector<std::string> warnings;  // e.g. placements whose interaction poses are invalid
+};
+
+class ItPlanner {
+ public:
+  // `spaces`: one per agent type, as check_scenario builds them. Every
+  // placement must have a pose (automatic ones resolved first).
+  ItPlanner(const Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed);
+
+  // Builds the templates and the combined roadmap. Throws templates::TemplateError.
+  void setup();
+  // Plans every task in the scenario's order; robots carry on from where the
+  // previous task left them.
+  PlanResult solve();
+
+  const graph::Roadmap& roadmap() const { return combined_.roadmap; }
+  // Task nodes of each task, valid after solve().
+  const std::vector<TaskNodes>& task_nodes() const { return task_nodes_; }
+
+ private:
+  TaskPlan solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats);
+  std::string why_infeasible(const TaskNodes& nodes, const Task& task) const;
+  void forbid_unreachable_components();
+
+  const Scenario& scenario_;
+  const std::vector<geometry::FreeSpace>& spaces_;
+  std::uint64_t seed_;
+  std::vector<templates::BuiltTemplate> built_;
+  templates::CombinedRoadmap combined_;
+  std::vector<TaskNodes> task_nodes_;
+  PlanStats setup_stats_;
+};
+
+}  // namespace itplan::search

@@ -1,0 +1,33 @@
+// Decomposition of a task flow into subtasks (Section IV-F): the path through
+// the combined roadmap is cut at every interaction edge; each piece is one
+// robot's part, carried on one agent type's layer.
+#pragma once
+
+#include <itplan/graph/Roadmap.hpp>
+#include <itplan/search/LazySearch.hpp>
+
+#include <optional>
+#include <vector>
+
+namespace itplan::search {
+
+struct Handoff {
+  int template_index = -1;
+  int placement = -1;  // index into the scenario's (resolved) placements
+  double cost = 0.0;   // W, seconds
+};
+
+struct Subtask {
+  int type = -1;
+  int robot = -1;  // set by the auction
+  std::vector<graph::VertexId> vertices;
+  std::vector<geometry::Pose2> path;
+  double duration = 0.0;          // sum of the motion edges' weights
+  std::optional<Handoff> handoff; // to the next subtask; none for the last
+  graph::Edge entry;              // the task or interaction edge that leads into it
+};
+
+// Cuts a path from a task start node to a task goal node into subtasks.
+std::vector<Subtask> decompose(const graph::Roadmap& roadmap, const Path& path);
+
+}  // namespace itplan::search

@@ -1,0 +1,222 @@
+#include <itplan/search/ItPlanner.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace itplan::search {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Auction failures lead to a new search without the failed option; this many at most.
+constexpr int kMaxStaffingRetries = 64;
+
+std::string names(const std::vector<int>& types, const std::vector<geometry::AgentType>& all) {
+  std::string out;
+  for (const int t : types) out += (out.empty() ? "" : ", ") + all[t].name;
+  return out.empty() ? "none" : out;
+}
+
+int find_root(std::vector<graph::VertexId>& parent, graph::VertexId v) {
+  while (parent[v] != v) v = parent[v] = parent[parent[v]];
+  return static_cast<int>(v);
+}
+
+}  // namespace
+
+const char* to_string(Status status) {
+  switch (status) {
+    case Status::solved: return "solved";
+    case Status::infeasible: return "infeasible";
+    case Status::timeout: return "timeout";
+  }
+  return "unknown";
+}
+
+ItPlanner::ItPlanner(const Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed)
+    : scenario_(scenario), spaces_(spaces), seed_(seed) {
+  if (spaces.size() != scenario.agent_types.size())
+    throw std::invalid_argument("ItPlanner: one free space per agent type is needed");
+  for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
+    if (!scenario.placements[i].pose)
+      throw std::invalid_argument("ItPlanner: placements[" + std::to_string(i) +
+                                  "] has no pose; resolve automatic placements first");
+  }
+}
+
+void ItPlanner::setup() {
+  auto t0 = Clock::now();
+  built_.clear();
+  for (std::size_t t = 0; t < scenario_.templates.size(); ++t) {
+    geometry::Rng rng(geometry::derive_seed(seed_, 2000 + t));
+    built_.push_back(templates::build_template(scenario_.templates[t], scenario_.agent_types,
+                                               scenario_.planner.templates.template_samples, scenario_.planner.prm,
+                                               rng));
+  }
+  setup_stats_.templates_s = since(t0);
+
+  t0 = Clock::now();
+  templates::CombinedRoadmapInput in;
+  in.types = &scenario_.agent_types;
+  in.spaces = &spaces_;
+  in.templates = &built_;
+  for (const auto& p : scenario_.placements) {
+    const auto* spec = scenario_.find_template(p.template_name);
+    in.placements.push_back({static_cast<int>(spec - scenario_.templates.data()), *p.pose});
+  }
+  for (const auto& r : scenario_.robots) {
+    const auto* type = scenario_.find_agent_type(r.type);
+    in.seeds.push_back({static_cast<int>(type - scenario_.agent_types.data()), r.start});
+  }
+  in.prm = scenario_.planner.prm;
+  in.seed = seed_;
+  combined_ = templates::build_combined_roadmap(in);
+  setup_stats_.roadmaps_s = since(t0);
+}
+
+void ItPlanner::forbid_unreachable_components() {
+  // Only where a robot can go: a layer's component without a robot of its
+  // type carries no subtask, so no task or interaction edge may enter or leave it.
+  graph::Roadmap& roadmap = combined_.roadmap;
+  std::vector<graph::VertexId> parent(roadmap.num_vertices());
+  std::iota(parent.begin(), parent.end(), 0);
+  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
+    if (roadmap.edge(*e).kind != graph::EdgeKind::motion || !roadmap.usable(*e)) continue;
+    const int a = find_root(parent, roadmap.source(*e)), b = find_root(parent, roadmap.target(*e));
+    if (a != b) parent[std::max(a, b)] = static_cast<graph::VertexId>(std::min(a, b));
+  }
+  std::vector<char> staffed(roadmap.num_vertices(), 0);
+  for (const auto v : combined_.seed_vertices) staffed[find_root(parent, v)] = 1;
+  auto dead = [&](graph::VertexId v) {
+    return roadmap.vertex(v).layer >= 0 && !staffed[find_root(parent, v)];
+  };
+  std::vector<graph::Edge> doomed;
+  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
+    if (roadmap.edge(*e).kind == graph::EdgeKind::motion || roadmap.edge(*e).forbidden) continue;
+    if (dead(roadmap.source(*e)) || dead(roadmap.target(*e))) doomed.push_back(*e);
+  }
+  for (const auto& e : doomed) roadmap.forbid(e);
+}
+
+std::string ItPlanner::why_infeasible(const TaskNodes& nodes, const Task& task) const {
+  const auto& types = scenario_.agent_types;
+  std::ostringstream s;
+  s << "task '" << task.name << "': ";
+  if (nodes.start_types.empty()) {
+    s << "no agent type can stand within " << task.radius << " m of its start (" << task.start.x() << ", "
+      << task.start.y() << ")";
+    return s.str();
+  }
+  if (nodes.goal_types.empty()) {
+    s << "no agent type can stand within " << task.radius << " m of its goal (" << task.goal.x() << ", "
+      << task.goal.y() << ")";
+    return s.str();
+  }
+  std::vector<int> unstaffed;
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    const bool has_robot = std::any_of(scenario_.robots.begin(), scenario_.robots.end(),
+                                       [&](const Robot& r) { return r.type == types[t].name; });
+    if (!has_robot) unstaffed.push_back(static_cast<int>(t));
+  }
+  s << "no chain of roadmaps and hand-offs that robots can reach joins its start to its goal (types at the start: "
+    << names(nodes.start_types, types) << "; at the goal: " << names(nodes.goal_types, types)
+    << "; types without robots: " << names(unstaffed, types) << ")";
+  return s.str();
+}
+
+TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats) {
+  const Task& task = scenario_.tasks[index];
+  graph::Roadmap& roadmap = combined_.roadmap;
+  auto t0 = Clock::now();
+  geometry::Rng rng(geometry::derive_seed(seed_, 5000 + index));
+  task_nodes_.push_back(add_task_nodes(roadmap, index, task, scenario_.agent_types, spaces_, combined_.layers,
+                                       static_cast<std::size_t>(scenario_.planner.prm.k), rng));
+  const TaskNodes& nodes = task_nodes_.back();
+  forbid_unreachable_components();
+
+  // An admissible, consistent heuristic: the payload cannot move faster than
+  // the fastest type drives, nor jump farther at a hand-off than its cost allows.
+  double speed = 0.0;
+  for (const auto& t : scenario_.agent_types) speed = std::max(speed, t.speed);
+  bool usable_heuristic = true;
+  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
+    const auto& d = roadmap.edge(*e);
+    if (d.kind != graph::EdgeKind::interaction) continue;
+    const auto& a = roadmap.vertex(roadmap.source(*e)).pose;
+    const auto& b = roadmap.vertex(roadmap.target(*e)).pose;
+    const double jump = std::hypot(a.x - b.x, a.y - b.y);
+    if (d.weight > 0.0) speed = std::max(speed, jump / d.weight);
+    else if (jump > 0.0) usable_heuristic = false;
+  }
+  Heuristic heuristic;
+  if (usable_heuristic) {
+    heuristic = [&roadmap, &task, speed](graph::VertexId v) {
+      const auto& data = roadmap.vertex(v);
+      if (data.layer < 0) return 0.0;
+      const double d = std::hypot(data.pose.x - task.goal.x(), data.pose.y - task.goal.y()) - task.radius;
+      return std::max(0.0, d) / speed;
+    };
+  }
+
+  TaskPlan plan;
+  plan.task = index;
+  for (int attempt = 0; attempt <= kMaxStaffingRetries; ++attempt) {
+    t0 = Clock::now();
+    const Path path = lazy_shortest_path(roadmap, nodes.start, nodes.goal, validator, scenario_.planner.search,
+                                         heuristic);
+    ++stats.motion_queries;
+    stats.lazy_searches += path.searches;
+    stats.search_s += since(t0);
+    if (!path.found) {
+      plan.message = why_infeasible(nodes, task);
+      return plan;
+    }
+    t0 = Clock::now();
+    std::vector<Subtask> subtasks = decompose(roadmap, path);
+    const AuctionOutcome outcome = run_auction(roadmap, subtasks, fleet, validator, scenario_.planner.search);
+    stats.lazy_searches += outcome.searches;
+    stats.auction_s += since(t0);
+    if (outcome.staffed) {
+      plan.status = Status::solved;
+      plan.cost = path.cost;
+      plan.subtasks = std::move(subtasks);
+      return plan;
+    }
+    // No robot can reach that subtask: search again without that option.
+    roadmap.forbid(subtasks[outcome.unstaffed].entry);
+  }
+  plan.message = "task '" + task.name + "': no robots could be found for the subtasks of " +
+                 std::to_string(kMaxStaffingRetries) + " task flows in a row";
+  return plan;
+}
+
+PlanResult ItPlanner::solve() {
+  PlanResult result;
+  result.stats = setup_stats_;
+  result.warnings = combined_.warnings;
+  task_nodes_.clear();
+  Fleet fleet;
+  for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
+    const auto* type = scenario_.find_agent_type(scenario_.robots[r].type);
+    fleet.type.push_back(static_cast<int>(type - scenario_.agent_types.data()));
+    fleet.at.push_back(combined_.seed_vertices[r]);
+    fleet.speed.push_back(type->speed);
+  }
+  EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
+  for (std::size_t i = 0; i < scenario_.tasks.size(); ++i) {
+    result.tasks.push_back(solve_task(static_cast<int>(i), fleet, validator, result.stats));
+    if (result.tasks.back().status != Status::solved) result.status = Status::infeasible;
+  }
+  result.stats.edge_checks = validator.checks();
+  result.stats.roadmap_vertices = combined_.roadmap.num_vertices();
+  result.stats.roadmap_edges = combined_.roadmap.num_edges();
+  return result;
+}
+
+}  // namespace itplan::search

@@ -1,0 +1,46 @@
+// Alg. 1 of the Interaction Templates report: each participant plans from its
+// start to its goal in an empty world, with every other participant standing
+// at its goal as an obstacle; its roadmap and final configuration are kept,
+// and every pair of final configurations is joined by an interaction edge of
+// weight W (the hand-off cost), in both directions.
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/Rng.hpp>
+#include <itplan/graph/PrmSettings.hpp>
+#include <itplan/templates/TemplateSpec.hpp>
+
+#include <cstdint>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+namespace itplan::templates {
+
+// One participant's roadmap in the template frame; its edges were checked in
+// the empty world (the tiles' edges are checked again, lazily, in the real one).
+struct ParticipantRoadmap {
+  int type = -1;  // agent type index
+  std::vector<geometry::Pose2> poses;
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // each once
+  std::uint32_t start = 0;  // index of the start pose
+  std::uint32_t goal = 0;   // index of the final configuration (interaction pose)
+};
+
+struct BuiltTemplate {
+  std::string name;
+  double handoff_cost = 0.0;
+  std::vector<ParticipantRoadmap> participants;
+};
+
+// A template that cannot be built (a participant cannot reach its goal).
+class TemplateError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// `types` are the scenario's agent types; participant types are looked up by name.
+BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types,
+                             long samples, const graph::PrmSettings& prm, geometry::Rng& rng);
+
+}  // namespace itplan::templates

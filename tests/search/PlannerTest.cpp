@@ -1,0 +1,153 @@
+// The planner end to end on the paper's experiments and on scenarios that pin
+// down its behaviour; every plan goes through the independent checker.
+#include "support/Planning.hpp"
+
+#include <gtest/gtest.h>
+
+namespace itplan::test {
+namespace {
+
+using Types = std::vector<std::string>;
+
+TEST(Planner, RiverCrossesByBoatWithTwoHandoffs) {
+  const Planned p = plan_scenario(example("river"));
+  ASSERT_EQ(p.result.status, search::Status::solved);
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  EXPECT_EQ(p.types(), (Types{"truck", "boat", "truck"}));
+  const auto& subtasks = p.json["tasks"][0]["subtasks"];
+  EXPECT_EQ(subtasks[0]["robot"], "truck1");
+  EXPECT_EQ(subtasks[1]["robot"], "boat1");
+  EXPECT_EQ(subtasks[2]["robot"], "truck2");
+  EXPECT_EQ(subtasks[0]["handoff"]["placement"], 0);
+  EXPECT_EQ(subtasks[1]["handoff"]["placement"], 1);
+  EXPECT_EQ(p.json["stats"]["motion_queries"], 1);
+}
+
+TEST(Planner, FieldAndLakeAreSolved) {
+  for (const char* name : {"field", "lake"}) {
+    const Planned p = plan_scenario(example(name));
+    EXPECT_EQ(p.result.status, search::Status::solved) << name;
+    EXPECT_TRUE(p.check.ok()) << name << p.check.str();
+  }
+}
+
+TEST(Planner, SameSeedSamePlanByteForByteApartFromTimes) {
+  auto without_times = [](nlohmann::json j) {
+    for (const char* k : {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s"})
+      j["stats"].erase(k);
+    return j.dump();
+  };
+  const Planned a = plan_scenario(example("lake"), 11);
+  const Planned b = plan_scenario(example("lake"), 11);
+  EXPECT_EQ(without_times(a.json), without_times(b.json));
+  const Planned c = plan_scenario(example("lake"), 12);
+  EXPECT_NE(without_times(a.json), without_times(c.json));  // the seed matters
+}
+
+TEST(Planner, RiverWithoutBoatIsInfeasibleAndSaysWhy) {
+  const std::string text = replaced(example("river"), "  - {name: boat1,  type: boat,  start: [50, 50, 1.5708]}\n", "");
+  const Planned p = plan_scenario(text);
+  EXPECT_EQ(p.result.status, search::Status::infeasible);
+  EXPECT_EQ(p.json["status"], "infeasible");
+  EXPECT_TRUE(p.json["tasks"][0]["subtasks"].empty());
+  EXPECT_NE(p.result.tasks[0].message.find("types without robots: boat"), std::string::npos)
+      << p.result.tasks[0].message;
+}
+
+TEST(Planner, BoatThatCannotReachTheDocksCarriesNothing) {
+  // The only boat floats in a pond of its own: the river's layer has no robot,
+  // so no task flow may use it (and the auction never sees an unreachable subtask).
+  std::string text = replaced(example("river"), "  obstacles:\n",
+                              "    - kind: water\n      polygon: [[10, 50], [20, 50], [20, 58], [10, 58]]\n  obstacles:\n");
+  text = replaced(text, "start: [50, 50, 1.5708]", "start: [15, 54, 0]");
+  const Planned p = plan_scenario(text);
+  EXPECT_EQ(p.result.status, search::Status::infeasible);
+  EXPECT_EQ(p.json["stats"]["motion_queries"], 1);
+}
+
+TEST(Planner, OptionalCooperationIsUsedExactlyWhenItPays) {
+  // A fast boat and a cheap hand-off: across the lake by boat.
+  std::string cheap = replaced(example("lake"), "handoff_cost: 4.0", "handoff_cost: 0.5");
+  cheap = replaced(cheap, "speed: 3.0", "speed: 6.0");
+  const Planned by_boat = plan_scenario(cheap);
+  ASSERT_EQ(by_boat.result.status, search::Status::solved);
+  EXPECT_TRUE(by_boat.check.ok()) << by_boat.check.str();
+  EXPECT_EQ(by_boat.types(), (Types{"truck", "boat", "truck"}));
+  // A hand-off dearer than driving around: one truck does it all.
+  const Planned around = plan_scenario(replaced(example("lake"), "handoff_cost: 4.0", "handoff_cost: 500"));
+  ASSERT_EQ(around.result.status, search::Status::solved);
+  EXPECT_TRUE(around.check.ok()) << around.check.str();
+  EXPECT_EQ(around.types(), (Types{"truck"}));
+  EXPECT_LT(by_boat.result.tasks[0].cost, around.result.tasks[0].cost);
+}
+
+const char* const kThreeTypes = R"(version: 1
+name: yard
+world:
+  bounds: [0, 0, 100, 60]
+  default_terrain: land
+  terrain:
+    - kind: yard
+      polygon: [[0, 0], [15, 0], [15, 60], [0, 60]]
+    - kind: water
+      polygon: [[45, 0], [55, 0], [55, 60], [45, 60]]
+agent_types:
+  forklift: {terrain: [yard], footprint: {box: [1.5, 1.0]}, speed: 1.0}
+  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5}
+  boat: {terrain: [water], footprint: {box: [3.0, 1.2]}, speed: 2.0}
+robots:
+  - {name: lift, type: forklift, start: [5, 10, 0]}
+  - {name: truck1, type: truck, start: [30, 30, 0]}
+  - {name: truck2, type: truck, start: [90, 30, 3.14159]}
+  - {name: boat1, type: boat, start: [50, 50, 1.5708]}
+templates:
+  bay:
+    handoff_cost: 2.0
+    participants:
+      - {type: forklift, start: [-6, 0, 0], goal: [-1.0, 0, 0]}
+      - {type: truck, start: [7, 0, 3.14159], goal: [1.2, 0, 3.14159]}
+  dock:
+    handoff_cost: 4.0
+    participants:
+      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}
+      - {type: boat, start: [8, 0, 3.14159], goal: [2.0, 0, 3.14159]}
+placements:
+  - {template: bay, pose: [15, 30, 0]}
+  - {template: dock, pose: [45, 30, 0]}
+  - {template: dock, pose: [55, 30, 3.14159]}
+tasks:
+  - {name: crate, start: [5, 30], goal: [95, 30]}
+)";
+
+TEST(Planner, ThreeAgentTypesAndTwoKindsOfTemplate) {
+  const Planned p = plan_scenario(kThreeTypes);
+  ASSERT_EQ(p.result.status, search::Status::solved) << p.result.tasks[0].message;
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  EXPECT_EQ(p.types(), (Types{"forklift", "truck", "boat", "truck"}));
+  EXPECT_EQ(p.json["tasks"][0]["subtasks"][0]["handoff"]["template"], "bay");
+  EXPECT_EQ(p.json["tasks"][0]["subtasks"][1]["handoff"]["template"], "dock");
+}
+
+TEST(Planner, InvalidInteractionPoseIsReportedWithParticipantAndPose) {
+  // The second dock stands on dry land: its boat pose is not on water.
+  const Planned p = plan_scenario(replaced(example("river"), "pose: [55, 30, 3.14159]", "pose: [70, 30, 3.14159]"));
+  ASSERT_EQ(p.result.warnings.size(), 1u);
+  EXPECT_NE(p.result.warnings[0].find("placement 1 (dock): the interaction pose of participant 1 (boat) at [68, 30"),
+            std::string::npos)
+      << p.result.warnings[0];
+  EXPECT_EQ(p.result.status, search::Status::infeasible);
+}
+
+TEST(Planner, TwoTasksShareTheRobots) {
+  const std::string text =
+      replaced(example("river"), "tasks:\n", "tasks:\n  - {name: back, start: [95, 20], goal: [5, 20], radius: 1.0}\n");
+  const Planned p = plan_scenario(text);
+  ASSERT_EQ(p.result.status, search::Status::solved);
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  EXPECT_EQ(p.types(0), (Types{"truck", "boat", "truck"}));
+  EXPECT_EQ(p.types(1), (Types{"truck", "boat", "truck"}));
+  EXPECT_EQ(p.json["tasks"][0]["subtasks"][0]["robot"], "truck2");  // the task from the right bank first
+}
+
+}  // namespace
+}  // namespace itplan::test

@@ -1,0 +1,143 @@
+// An independent checker of plan.json files: it reads the file, not the
+// planner's structures, and re-derives everything it can from the scenario.
+// Geometry is checked with the one definition of validity, at a quarter of the
+// planner's resolution.
+#pragma once
+
+#include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/geometry/Motion.hpp>
+#include <itplan/search/Scenario.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <set>
+#include <string>
+#include <vector>
+
+namespace itplan::test {
+
+struct CheckReport {
+  std::vector<std::string> problems;
+  bool ok() const { return problems.empty(); }
+  std::string str() const {
+    std::string out;
+    for (const auto& p : problems) out += "\n  " + p;
+    return out;
+  }
+};
+
+inline CheckReport check_plan(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
+                              const nlohmann::json& plan) {
+  CheckReport report;
+  auto fail = [&](const std::string& what) { report.problems.push_back(what); };
+  constexpr double eps = 1e-6;
+  auto type_index = [&](const std::string& name) -> int {
+    for (std::size_t i = 0; i < s.agent_types.size(); ++i)
+      if (s.agent_types[i].name == name) return static_cast<int>(i);
+    return -1;
+  };
+  auto robot_type = [&](const std::string& name) -> std::string {
+    for (const auto& r : s.robots)
+      if (r.name == name) return r.type;
+    return "";
+  };
+  auto pose_of = [](const nlohmann::json& j) { return geometry::Pose2{j.at(0), j.at(1), j.at(2)}; };
+  auto same_pose = [&](const geometry::Pose2& a, const geometry::Pose2& b) {
+    return std::hypot(a.x - b.x, a.y - b.y) < eps && std::abs(geometry::angle_difference(a.theta, b.theta)) < eps;
+  };
+
+  for (const char* key : {"format", "version", "scenario", "seed", "status", "tasks", "stats"})
+    if (!plan.contains(key)) fail(std::string("missing key ") + key);
+  if (!report.ok()) return report;
+  if (plan["format"] != "itplan-plan" || plan["version"] != 1) fail("wrong format or version");
+  for (const char* key : {"preprocessing_s", "planning_s", "motion_queries", "roadmap_vertices", "roadmap_edges"})
+    if (!plan["stats"].contains(key)) fail(std::string("missing stats.") + key);
+  const auto& placements = s.placements;
+  const double resolution = s.planner.prm.resolution / 4;
+
+  for (const auto& t : plan["tasks"]) {
+    const std::string name = t.at("task");
+    const search::Task* task = nullptr;
+    for (const auto& candidate : s.tasks)
+      if (candidate.name == name) task = &candidate;
+    if (!task) {
+      fail("unknown task " + name);
+      continue;
+    }
+    const auto& subtasks = t.at("subtasks");
+    if (plan["status"] == "solved" && subtasks.empty()) fail(name + ": solved without subtasks");
+    if (subtasks.empty()) continue;
+    double cost = 0.0;
+    for (std::size_t i = 0; i < subtasks.size(); ++i) {
+      const auto& sub = subtasks[i];
+      const std::string where = name + " subtask " + std::to_string(i);
+      const int type = type_index(sub.at("agent_type"));
+      if (type < 0) {
+        fail(where + ": unknown agent type");
+        continue;
+      }
+      if (robot_type(sub.at("robot")) != sub.at("agent_type")) fail(where + ": robot of the wrong type");
+      const auto& path = sub.at("path");
+      if (path.empty()) {
+        fail(where + ": empty path");
+        continue;
+      }
+      double duration = 0.0;
+      for (std::size_t k = 0; k < path.size(); ++k) {
+        const geometry::Pose2 p = pose_of(path[k]);
+        if (!spaces[type].is_valid(p)) fail(where + ": invalid pose " + std::to_string(k));
+        if (k == 0) continue;
+        const geometry::Pose2 q = pose_of(path[k - 1]);
+        if (!spaces[type].is_motion_valid(q, p, resolution))
+          fail(where + ": invalid motion " + std::to_string(k - 1) + "-" + std::to_string(k));
+        duration += geometry::motion_duration(s.agent_types[type], q, p);
+      }
+      if (std::abs(duration - sub.at("duration").get<double>()) > eps) fail(where + ": duration does not add up");
+      cost += sub.at("duration").get<double>();
+      const geometry::Pose2 first = pose_of(path.front()), last = pose_of(path.back());
+      if (i == 0 && std::hypot(first.x - task->start.x(), first.y - task->start.y()) > task->radius + eps)
+        fail(where + ": picks up too far from the task start");
+      if (i + 1 == subtasks.size()) {
+        if (!sub.at("handoff").is_null()) fail(where + ": the last subtask hands over");
+        if (std::hypot(last.x - task->goal.x(), last.y - task->goal.y()) > task->radius + eps)
+          fail(where + ": drops off too far from the task goal");
+        continue;
+      }
+      const auto& h = sub.at("handoff");
+      if (h.is_null()) {
+        fail(where + ": no hand-off before the next subtask");
+        continue;
+      }
+      const int p = h.at("placement");
+      if (p < 0 || p >= static_cast<int>(placements.size())) {
+        fail(where + ": hand-off at an unknown placement");
+        continue;
+      }
+      const auto* spec = s.find_template(placements[p].template_name);
+      if (h.at("template") != spec->name) fail(where + ": hand-off template is not the placement's");
+      if (std::abs(h.at("cost").get<double>() - spec->handoff_cost) > eps) fail(where + ": hand-off cost is wrong");
+      cost += h.at("cost").get<double>();
+      // The subtask ends at one participant's interaction pose, the next starts at another's.
+      const auto& next = subtasks[i + 1];
+      const geometry::Pose2 next_first = pose_of(next.at("path").front());
+      bool matched = false;
+      for (std::size_t a = 0; a < spec->participants.size() && !matched; ++a) {
+        for (std::size_t b = 0; b < spec->participants.size() && !matched; ++b) {
+          if (a == b) continue;
+          const auto& pa = spec->participants[a];
+          const auto& pb = spec->participants[b];
+          matched = pa.type == sub.at("agent_type") && pb.type == next.at("agent_type") &&
+                    same_pose(last, geometry::compose(*placements[p].pose, pa.goal)) &&
+                    same_pose(next_first, geometry::compose(*placements[p].pose, pb.goal));
+        }
+      }
+      if (!matched) fail(where + ": the hand-off is not at the interaction poses of placement " + std::to_string(p));
+      if (next.at("robot") == sub.at("robot")) fail(where + ": a robot hands over to itself");
+    }
+    if (std::abs(cost - t.at("cost").get<double>()) > 1e-6) fail(name + ": cost does not add up");
+  }
+  return report;
+}
+
+}  // namespace itplan::test

@@ -1,0 +1,64 @@
+// Plans a scenario text in process and checks the result with the independent checker.
+#pragma once
+
+#include "support/PlanChecker.hpp"
+
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/search/ItPlanner.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace itplan::test {
+
+struct Planned {
+  io::LoadedScenario loaded;
+  search::PlanResult result;
+  nlohmann::json json;
+  std::string text;
+  CheckReport check;
+
+  // The agent types of the subtasks of task `t`, in order.
+  std::vector<std::string> types(std::size_t t = 0) const {
+    std::vector<std::string> out;
+    for (const auto& s : result.tasks.at(t).subtasks) out.push_back(loaded.scenario.agent_types[s.type].name);
+    return out;
+  }
+};
+
+inline Planned plan_scenario(const std::string& yaml, std::uint64_t seed = 7) {
+  Planned p;
+  p.loaded = io::load_scenario_text(yaml, "test.yaml");
+  search::ItPlanner planner(p.loaded.scenario, p.loaded.free_spaces, seed);
+  planner.setup();
+  p.result = planner.solve();
+  p.text = io::plan_json(p.loaded.scenario, p.result, seed);
+  p.json = nlohmann::json::parse(p.text);
+  p.check = check_plan(p.loaded.scenario, p.loaded.free_spaces, p.json);
+  return p;
+}
+
+inline std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+inline std::string example(const std::string& name) {
+  return read_text(std::filesystem::path(ITPLAN_SOURCE_DIR) / "examples" / (name + ".yaml"));
+}
+
+// Replaces the first occurrence of `from` (which must occur).
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << "'" << from << "' not in the scenario";
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+}  // namespace itplan::test
