@@ -36,3 +36,15 @@ add_test(NAME install.find_package_consumer
     -DSANITIZE=${ITPLAN_SANITIZE}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install/run_consumer_test.cmake)
 set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
+
+# The GraphML file read by an outside reader (networkx).
+# Debian's python3, for which scripts/install-deps.sh installs python3-networkx.
+find_program(ITPLAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(ITPLAN_PYTHON python3)
+if(ITPLAN_PYTHON)
+  foreach(example river field lake)
+    add_test(NAME io.graphml_networkx.${example}
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_graphml.py $<TARGET_FILE:itplan>
+              ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/graphml-${example})
+  endforeach()
+endif()

@@ -4,6 +4,9 @@
 #include <boost/graph/graphml.hpp>
 #include <boost/property_map/dynamic_property_map.hpp>
 
+#include <boost/make_shared.hpp>
+
+#include <charconv>
 #include <sstream>
 
 namespace itplan::io {
@@ -41,6 +44,34 @@ const char* kind_name(graph::EdgeKind k) {
   return "";
 }
 
+// Boost's own adaptor prints doubles with an ostream's default 6 digits, which
+// would round weights and poses; this one prints the shortest text that reads
+// back as the same double.
+template <class PropertyMap>
+class ExactDoubleMap : public boost::dynamic_property_map {
+ public:
+  using Key = typename boost::property_traits<PropertyMap>::key_type;
+  explicit ExactDoubleMap(PropertyMap map) : map_(map) {}
+  boost::any get(const boost::any& key) override { return boost::get(map_, boost::any_cast<Key>(key)); }
+  std::string get_string(const boost::any& key) override {
+    char buffer[32];
+    const double v = boost::get(map_, boost::any_cast<Key>(key));
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+    return std::string(buffer, end);
+  }
+  void put(const boost::any&, const boost::any&) override { throw boost::dynamic_const_put_error(); }
+  const std::type_info& key() const override { return typeid(Key); }
+  const std::type_info& value() const override { return typeid(double); }
+
+ private:
+  PropertyMap map_;
+};
+
+template <class PropertyMap>
+void exact(boost::dynamic_properties& dp, const std::string& name, PropertyMap map) {
+  dp.insert(name, boost::make_shared<ExactDoubleMap<PropertyMap>>(map));
+}
+
 }  // namespace
 
 std::string roadmap_graphml(const search::Scenario& s, const search::ItPlanner& planner, std::uint64_t seed) {
@@ -62,12 +93,12 @@ std::string roadmap_graphml(const search::Scenario& s, const search::ItPlanner& 
   boost::dynamic_properties dp;
   dp.property("agent_type", get(&NodeOut::agent_type, g));
   dp.property("role", get(&NodeOut::role, g));
-  dp.property("x", get(&NodeOut::x, g));
-  dp.property("y", get(&NodeOut::y, g));
-  dp.property("theta", get(&NodeOut::theta, g));
+  exact(dp, "x", get(&NodeOut::x, g));
+  exact(dp, "y", get(&NodeOut::y, g));
+  exact(dp, "theta", get(&NodeOut::theta, g));
   dp.property("task", get(&NodeOut::task, g));
   dp.property("kind", get(&EdgeOut::kind, g));
-  dp.property("weight", get(&EdgeOut::weight, g));
+  exact(dp, "weight", get(&EdgeOut::weight, g));
   dp.property("template", get(&EdgeOut::template_name, g));
   dp.property("placement", get(&EdgeOut::placement, g));
   dp.property("checked", get(&EdgeOut::checked, g));

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 
 namespace itplan::test {
@@ -106,6 +107,76 @@ TEST(Cli, HelpAndUsageErrors) {
   EXPECT_EQ(itplan("validate --bogus x.yaml").status, 2);
   EXPECT_EQ(itplan("frobnicate").status, 2);
   EXPECT_EQ(itplan("--version").out, "itplan 0.1.0\n");
+}
+
+}  // namespace
+}  // namespace itplan::test
+
+namespace itplan::test {
+namespace {
+
+std::string without_timings(const std::string& json) {
+  // Drop the lines of the timing figures in "stats" (keys ending in _s).
+  std::string out, line;
+  std::istringstream in(json);
+  while (std::getline(in, line))
+    if (line.find("_s\":") == std::string::npos) out += line + "\n";
+  return out;
+}
+
+TEST(CliPlan, RiverIsSolvedAndSummarised) {
+  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-river";
+  fs::remove_all(dir);
+  const CommandRun r = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --graphml");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("river: solved (seed 7)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 subtask(s), 2 hand-off(s)"), std::string::npos);
+  EXPECT_NE(r.out.find("1. truck1 (truck)"), std::string::npos);
+  EXPECT_NE(r.out.find("2. boat1 (boat)"), std::string::npos);
+  EXPECT_NE(r.out.find("3. truck2 (truck)"), std::string::npos);
+  EXPECT_NE(r.out.find("time: templates"), std::string::npos);
+  EXPECT_TRUE(fs::exists(dir / "plan.json"));
+  EXPECT_TRUE(fs::exists(dir / "roadmap.graphml"));
+  EXPECT_FALSE(fs::exists(dir / "plan.json.partial"));
+  fs::remove_all(dir);
+}
+
+TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {
+  const auto a = fs::temp_directory_path() / "itplan-cli-plan-a";
+  const auto b = fs::temp_directory_path() / "itplan-cli-plan-b";
+  ASSERT_EQ(itplan("plan " + kExamples + "lake.yaml --seed 3 --out " + a.string()).status, 0);
+  ASSERT_EQ(itplan("plan " + kExamples + "lake.yaml --seed 3 --out " + b.string()).status, 0);
+  const std::string ja = slurp(a / "plan.json"), jb = slurp(b / "plan.json");
+  EXPECT_NE(ja.find("\"seed\": 3,"), std::string::npos);
+  EXPECT_EQ(without_timings(ja), without_timings(jb));
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(CliPlan, BadInputWritesNothing) {
+  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-bad";
+  fs::remove_all(dir);
+  const std::string file = write_temp("itplan-cli-plan-bad.yaml", with_line(14, "    speed: 0"));
+  const CommandRun r = itplan("plan " + file + " --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(":14:12: error:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+  fs::remove(file);
+}
+
+TEST(CliPlan, RiverWithoutBoatIsInfeasible) {
+  std::string text = slurp(kExamples + "river.yaml");
+  text.erase(text.find("  - {name: boat1"), text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
+  const std::string file = write_temp("itplan-cli-noboat.yaml", text);
+  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-noboat";
+  const CommandRun r = itplan("plan " + file + " --out " + dir.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("task 'package': no chain of roadmaps"), std::string::npos) << r.err;
+  const std::string json = slurp(dir / "plan.json");
+  EXPECT_NE(json.find("\"status\": \"infeasible\""), std::string::npos);
+  EXPECT_NE(json.find("\"subtasks\": []"), std::string::npos);
+  fs::remove_all(dir);
+  fs::remove(file);
 }
 
 }  // namespace
