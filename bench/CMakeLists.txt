@@ -7,3 +7,7 @@ if(fcl_FOUND)
 else()
   message(STATUS "FCL not found: itplan_bench_validity is not built")
 endif()
+
+add_executable(itplan_bench_stages stages.cpp)
+target_link_libraries(itplan_bench_stages PRIVATE itplan::itplan)
+target_compile_options(itplan_bench_stages PRIVATE ${ITPLAN_WARNINGS})
