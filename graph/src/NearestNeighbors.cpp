@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <limits>
 
 namespace itplan::graph {
 
@@ -50,44 +50,55 @@ void NearestNeighbors::build(std::uint32_t begin, std::uint32_t end, int depth) 
 std::vector<std::uint32_t> NearestNeighbors::nearest(const geometry::Pose2& query, std::size_t k, long exclude) const {
   if (k == 0 || order_.empty()) return {};
   const Point q = embed(query);
-  using Entry = std::pair<double, std::uint32_t>;  // (squared distance, index): max-heap of the best k
-  std::priority_queue<Entry> best;
-  auto visit = [&](auto&& self, std::uint32_t begin, std::uint32_t end) -> void {
-    if (begin >= end) return;
-    const std::uint32_t mid = begin + (end - begin) / 2;
+  // The best k so far, sorted by (squared distance, index); k is small, so
+  // insertion into a sorted array beats a heap.
+  using Entry = std::pair<double, std::uint32_t>;
+  std::vector<Entry> best;
+  best.reserve(k + 1);
+  double worst = std::numeric_limits<double>::infinity();  // the k-th distance once full
+  auto offer = [&](double d2, std::uint32_t index) {
+    const Entry e{d2, index};
+    if (best.size() == k && !(e < best.back())) return;
+    best.insert(std::upper_bound(best.begin(), best.end(), e), e);
+    if (best.size() > k) best.pop_back();
+    if (best.size() == k) worst = best.back().first;
+  };
+  // Iterative descent with an explicit stack of ranges still to visit.
+  struct Range {
+    std::uint32_t begin, end;
+    double bound;  // squared distance from q to the splitting plane that led here
+  };
+  Range stack[128];
+  int top = 0;
+  stack[top++] = {0, static_cast<std::uint32_t>(order_.size()), 0.0};
+  while (top > 0) {
+    const Range r = stack[--top];
+    if (r.begin >= r.end || r.bound > worst) continue;
+    const std::uint32_t mid = r.begin + (r.end - r.begin) / 2;
     const std::uint32_t index = order_[mid];
     const Point& p = points_[index];
     if (static_cast<long>(index) != exclude) {
       double d2 = 0.0;
       for (int d = 0; d < 4; ++d) d2 += (p[d] - q[d]) * (p[d] - q[d]);
-      const Entry e{d2, index};
-      if (best.size() < k) best.push(e);
-      else if (e < best.top()) {
-        best.pop();
-        best.push(e);
-      }
+      if (d2 <= worst) offer(d2, index);
     }
-    if (end - begin == 1) return;
+    if (r.end - r.begin == 1) continue;
     const int axis = axis_[mid];
     const double diff = q[axis] - p[axis];
-    const bool left_first = diff < 0.0;
-    if (left_first) self(self, begin, mid);
-    else self(self, mid + 1, end);
-    // The other side can hold a nearer (or equally near, lower-index) point only within |diff|.
-    if (best.size() < k || diff * diff <= best.top().first) {
-      if (left_first) self(self, mid + 1, end);
-      else self(self, begin, mid);
+    const Range left{r.begin, mid, diff > 0.0 ? diff * diff : 0.0};
+    const Range right{mid + 1, r.end, diff < 0.0 ? diff * diff : 0.0};
+    // The far side first onto the stack, so the near side is searched first.
+    if (diff < 0.0) {
+      stack[top++] = right;
+      stack[top++] = left;
+    } else {
+      stack[top++] = left;
+      stack[top++] = right;
     }
-  };
-  visit(visit, 0, static_cast<std::uint32_t>(order_.size()));
-  std::vector<Entry> sorted;
-  while (!best.empty()) {
-    sorted.push_back(best.top());
-    best.pop();
   }
-  std::reverse(sorted.begin(), sorted.end());
   std::vector<std::uint32_t> out;
-  for (const auto& e : sorted) out.push_back(e.second);
+  out.reserve(best.size());
+  for (const auto& e : best) out.push_back(e.second);
   return out;
 }
 

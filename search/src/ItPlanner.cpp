@@ -47,6 +47,12 @@ ItPlanner::ItPlanner(const Scenario& scenario, const std::vector<geometry::FreeS
     if (!scenario.placements[i].pose)
       throw std::invalid_argument("ItPlanner: placements[" + std::to_string(i) +
                                   "] has no pose; resolve automatic placements first");
+    if (!scenario.find_template(scenario.placements[i].template_name))
+      throw std::invalid_argument("ItPlanner: placements[" + std::to_string(i) + "] names an unknown template");
+  }
+  for (const auto& r : scenario.robots) {
+    if (!scenario.find_agent_type(r.type))
+      throw std::invalid_argument("ItPlanner: robot '" + r.name + "' has an unknown agent type; check_scenario first");
   }
 }
 
