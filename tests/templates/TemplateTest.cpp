@@ -75,7 +75,7 @@ TEST(Tiling, CopiesAreRotatedByThePlacement) {
   for (graph::VertexId v = 0; v < combined.roadmap.num_vertices(); ++v) {
     const auto& data = combined.roadmap.vertex(v);
     if (data.role != graph::VertexRole::interaction) continue;
-    const auto& goal = dock().participants[data.participant].goal;
+    const geometry::Pose2 goal = dock().participants[data.participant].goal;
     // By hand: rotate by a, then translate.
     EXPECT_NEAR(data.pose.x, 50 + std::cos(a) * goal.x - std::sin(a) * goal.y, 1e-12);
     EXPECT_NEAR(data.pose.y, 50 + std::sin(a) * goal.x + std::cos(a) * goal.y, 1e-12);
