@@ -5,6 +5,10 @@
 #include <limits>
 
 namespace itplan::graph {
+namespace {
+// Ranges this small are scanned rather than split further.
+constexpr std::uint32_t kLeafSize = 8;
+}  // namespace
 
 NearestNeighbors::NearestNeighbors(const std::vector<geometry::Pose2>& poses, double heading_weight)
     : w_(heading_weight) {
@@ -14,6 +18,10 @@ NearestNeighbors::NearestNeighbors(const std::vector<geometry::Pose2>& poses, do
   for (std::uint32_t i = 0; i < order_.size(); ++i) order_[i] = i;
   axis_.assign(poses.size(), 0);
   build(0, static_cast<std::uint32_t>(order_.size()), 0);
+  // Store the points in tree order: a query then walks memory in the order it visits.
+  std::vector<Point> in_order(points_.size());
+  for (std::size_t i = 0; i < order_.size(); ++i) in_order[i] = points_[order_[i]];
+  points_ = std::move(in_order);
 }
 
 NearestNeighbors::Point NearestNeighbors::embed(const geometry::Pose2& p) const {
@@ -27,7 +35,7 @@ double NearestNeighbors::distance(const geometry::Pose2& a, const geometry::Pose
 
 // Split on the axis of largest spread at the median; the node sits at the middle.
 void NearestNeighbors::build(std::uint32_t begin, std::uint32_t end, int depth) {
-  if (end - begin <= 1) return;
+  if (end - begin <= kLeafSize) return;
   Point lo = points_[order_[begin]], hi = lo;
   for (std::uint32_t i = begin; i < end; ++i)
     for (int d = 0; d < 4; ++d) {
@@ -71,20 +79,25 @@ std::vector<std::uint32_t> NearestNeighbors::nearest(const geometry::Pose2& quer
   Range stack[128];
   int top = 0;
   stack[top++] = {0, static_cast<std::uint32_t>(order_.size()), 0.0};
+  auto consider = [&](std::uint32_t position) {
+    const std::uint32_t index = order_[position];
+    if (static_cast<long>(index) == exclude) return;
+    const Point& p = points_[position];
+    double d2 = 0.0;
+    for (int d = 0; d < 4; ++d) d2 += (p[d] - q[d]) * (p[d] - q[d]);
+    if (d2 <= worst) offer(d2, index);
+  };
   while (top > 0) {
     const Range r = stack[--top];
     if (r.begin >= r.end || r.bound > worst) continue;
-    const std::uint32_t mid = r.begin + (r.end - r.begin) / 2;
-    const std::uint32_t index = order_[mid];
-    const Point& p = points_[index];
-    if (static_cast<long>(index) != exclude) {
-      double d2 = 0.0;
-      for (int d = 0; d < 4; ++d) d2 += (p[d] - q[d]) * (p[d] - q[d]);
-      if (d2 <= worst) offer(d2, index);
+    if (r.end - r.begin <= kLeafSize) {  // a leaf: scan it
+      for (std::uint32_t i = r.begin; i < r.end; ++i) consider(i);
+      continue;
     }
-    if (r.end - r.begin == 1) continue;
+    const std::uint32_t mid = r.begin + (r.end - r.begin) / 2;
+    consider(mid);
     const int axis = axis_[mid];
-    const double diff = q[axis] - p[axis];
+    const double diff = q[axis] - points_[mid][axis];
     const Range left{r.begin, mid, diff > 0.0 ? diff * diff : 0.0};
     const Range right{mid + 1, r.end, diff < 0.0 ? diff * diff : 0.0};
     // The far side first onto the stack, so the near side is searched first.
