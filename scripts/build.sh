@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Configures (once) and builds one build folder.
+# Configures (once) and builds one build folder: every target, or only those
+# named in BUILD_TARGETS (space-separated).
 # Usage: scripts/build.sh DIR [cmake options for the first configure...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -12,4 +13,6 @@ export CCACHE_NOHASHDIR=1
 if [[ ! -f "$dir/build.ninja" ]]; then
   cmake -S . -B "$dir" -G Ninja "$@" >/dev/null
 fi
-cmake --build "$dir" -j"$(nproc)"
+targets=()
+for t in ${BUILD_TARGETS:-}; do targets+=(--target "$t"); done
+cmake --build "$dir" -j"$(nproc)" "${targets[@]}"

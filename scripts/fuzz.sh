@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-scripts/build.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+BUILD_TARGETS=fuzz_scenario scripts/build.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DITPLAN_BUILD_FUZZ=ON -DITPLAN_BUILD_TESTS=OFF -DITPLAN_BUILD_BENCH=OFF
 corpus=fuzz-corpus
 mkdir -p "$corpus" build-fuzz/findings
