@@ -92,7 +92,8 @@ int run_plan(const PlanOptions& options) {
     if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
     planner.setup();
   } catch (const templates::TemplateError& e) {
-    std::cerr << options.scenario << ": error: " << e.what() << '\n';
+    const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
+    std::cerr << loaded.source.error(path, e.what()).str() << '\n';
     return kBadInput;
   }
   if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;

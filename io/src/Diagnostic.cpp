@@ -18,6 +18,25 @@ std::string Diagnostic::str() const {
   return out + message;
 }
 
+void SourceMap::add(const std::string& path, int line, int column, bool replace) {
+  if (replace) positions_[path] = {line, column};
+  else positions_.emplace(path, std::pair{line, column});
+}
+
+std::pair<int, int> SourceMap::position(std::string path) const {
+  for (;;) {
+    if (const auto it = positions_.find(path); it != positions_.end()) return it->second;
+    const auto cut = path.find_last_of(".[");
+    if (cut == std::string::npos || cut == 0) return {1, 1};
+    path.erase(cut);
+  }
+}
+
+Diagnostic SourceMap::error(const std::string& path, std::string message) const {
+  const auto [line, column] = position(path);
+  return {search::Severity::error, file_, line, column, path, std::move(message)};
+}
+
 InputError::InputError(std::vector<Diagnostic> diagnostics)
     : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
 

@@ -34,7 +34,9 @@ std::string index(const std::string& path, std::size_t i) { return path + "[" + 
 class Reader {
  public:
   Reader(std::string file, std::size_t text_size, bool strict)
-      : file_(std::move(file)), strict_(strict), node_budget_(text_size + 64) {}
+      : file_(file), strict_(strict), node_budget_(text_size + 64), source_(std::move(file)) {}
+
+  const SourceMap& source() const { return source_; }
 
   std::vector<Diagnostic>& diagnostics() { return out_; }
   bool has_errors() const {
@@ -81,16 +83,6 @@ class Reader {
     if (ancestor.empty()) return true;
     return path.starts_with(ancestor) &&
            (path.size() == ancestor.size() || path[ancestor.size()] == '.' || path[ancestor.size()] == '[');
-  }
-
-  // The position of a key path, or of its nearest recorded ancestor.
-  YAML::Mark mark_of(std::string path) const {
-    for (;;) {
-      if (const auto it = marks_.find(path); it != marks_.end()) return it->second;
-      const auto cut = path.find_last_of(".[");
-      if (cut == std::string::npos || cut == 0) return YAML::Mark{};
-      path.erase(cut);
-    }
   }
 
   // Pass 1: nesting depth, total size (aliases can expand a short file without
@@ -162,7 +154,7 @@ class Reader {
 
   // Missing keys give invalid nodes, whose Mark() throws.
   void remember(const std::string& path, const YAML::Node& node) {
-    if (node.IsDefined()) marks_.emplace(path, node.Mark());
+    if (node.IsDefined()) source_.add(path, node.Mark().line + 1, node.Mark().column + 1);
   }
 
   std::optional<double> number(const YAML::Node& node, const std::string& path) {
@@ -269,7 +261,7 @@ class Reader {
     for (const auto& kv : node) {
       if (!kv.first.IsScalar()) continue;
       const std::string entry_path = join(path, kv.first.Scalar());
-      marks_[entry_path] = kv.first.Mark();  // a name's problems point at the name
+      source_.add(entry_path, kv.first.Mark().line + 1, kv.first.Mark().column + 1, true);  // at the name
       f(kv.first.Scalar(), kv.second, entry_path);
     }
   }
@@ -289,7 +281,7 @@ class Reader {
   std::vector<std::string> failed_;
   long node_budget_;
   std::vector<Diagnostic> out_;
-  std::map<std::string, YAML::Mark> marks_;
+  SourceMap source_;
 };
 
 void Reader::read_version(const YAML::Node& root) {
@@ -555,7 +547,10 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
     search::ScenarioCheck check = search::check_scenario(loaded.scenario);
     for (auto& p : check.problems) {
       if (!reader.trustworthy(p)) continue;
-      const YAML::Mark mark = reader.mark_of(p.path);
+      const auto [line, column] = reader.source().position(p.path);
+      YAML::Mark mark;
+      mark.line = line - 1;
+      mark.column = column - 1;
       reader.report(p.severity, mark, std::move(p.path), std::move(p.message));
     }
     loaded.free_spaces = std::move(check.free_spaces);
@@ -563,6 +558,7 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   sort_by_position(reader.diagnostics());
   if (reader.has_errors()) throw InputError(reader.diagnostics());
   loaded.warnings = std::move(reader.diagnostics());
+  loaded.source = reader.source();
   return loaded;
 }
 

@@ -42,7 +42,10 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
                              long samples, const graph::PrmSettings& prm, geometry::Rng& rng) {
   auto type_of = [&](const Participant& p) {
     const auto it = std::find_if(types.begin(), types.end(), [&](const auto& t) { return t.name == p.type; });
-    if (it == types.end()) throw TemplateError("template '" + spec.name + "': unknown agent type '" + p.type + "'");
+    if (it == types.end()) {
+      const auto i = static_cast<int>(&p - spec.participants.data());
+      throw TemplateError(spec.name, i, "template '" + spec.name + "': unknown agent type '" + p.type + "'");
+    }
     return static_cast<int>(it - types.begin());
   };
 
@@ -73,9 +76,9 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
     }
     const geometry::FreeSpace space(world, type);
     if (!space.is_valid(me.start))
-      throw TemplateError(who + ": its start " + pose_text(me.start) + " is blocked: " + space.explain(me.start));
+      throw TemplateError(spec.name, static_cast<int>(i), who + ": its start " + pose_text(me.start) + " is blocked: " + space.explain(me.start));
     if (!space.is_valid(me.goal))
-      throw TemplateError(who + ": its goal " + pose_text(me.goal) + " is blocked: " + space.explain(me.goal));
+      throw TemplateError(spec.name, static_cast<int>(i), who + ": its goal " + pose_text(me.goal) + " is blocked: " + space.explain(me.goal));
 
     // A small PRM, checked eagerly: it is built once and reused at every placement.
     graph::Roadmap roadmap;
@@ -112,7 +115,7 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
       }
     }
     if (keep[goal] == graph::kNone) {
-      throw TemplateError(who + ": no path from its start " + pose_text(me.start) + " to its goal " +
+      throw TemplateError(spec.name, static_cast<int>(i), who + ": no path from its start " + pose_text(me.start) + " to its goal " +
                           pose_text(me.goal) + " with " + std::to_string(samples) +
                           " samples (raise planner.template_samples, or move the start)");
     }

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -176,6 +177,34 @@ TEST(CliPlan, RiverWithoutBoatIsInfeasible) {
   EXPECT_NE(json.find("\"status\": \"infeasible\""), std::string::npos);
   EXPECT_NE(json.find("\"subtasks\": []"), std::string::npos);
   fs::remove_all(dir);
+  fs::remove(file);
+}
+
+}  // namespace
+}  // namespace itplan::test
+
+namespace itplan::test {
+namespace {
+
+TEST(CliPlan, TemplateThatCannotBeBuiltIsReportedAtItsParticipant) {
+  // The truck would start where the boat stands at its goal.
+  std::string text = slurp(kExamples + "river.yaml");
+  const std::string from = "{type: truck, start: [-8, 0, 0],      goal: [-1.8, 0, 0]}";
+  const std::size_t at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "{type: truck, start: [2.0, 0, 0],     goal: [-1.8, 0, 0]}");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
+  const int column = static_cast<int>(at - text.rfind('\n', at));
+  const std::string file = write_temp("itplan-cli-template.yaml", text);
+  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-template";
+  fs::remove_all(dir);
+  const CommandRun r = itplan("plan " + file + " --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+                       ": error: templates.dock.participants[0]: template 'dock': participant 0 (truck): its start"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(dir));
   fs::remove(file);
 }
 

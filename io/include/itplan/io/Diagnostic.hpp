@@ -3,8 +3,10 @@
 
 #include <itplan/search/ScenarioCheck.hpp>
 
+#include <map>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace itplan::io {
@@ -19,6 +21,24 @@ struct Diagnostic {
 
   // "FILE:LINE:COLUMN: error: PATH: MESSAGE"
   std::string str() const;
+};
+
+// Where each key path of a loaded file is, so that problems found after
+// loading (a template that cannot be built, say) are reported at their place.
+class SourceMap {
+ public:
+  SourceMap() = default;
+  explicit SourceMap(std::string file) : file_(std::move(file)) {}
+
+  // 1-based; `replace` lets a later position win (a name over its value).
+  void add(const std::string& path, int line, int column, bool replace = false);
+  // The position of the path, or of its nearest recorded ancestor; 1:1 if none.
+  std::pair<int, int> position(std::string path) const;
+  Diagnostic error(const std::string& path, std::string message) const;
+
+ private:
+  std::string file_;
+  std::map<std::string, std::pair<int, int>> positions_;
 };
 
 // Thrown when an input is rejected; holds every problem found, errors and

@@ -26,6 +26,7 @@ struct LoadedScenario {
   search::Scenario scenario;
   std::vector<Diagnostic> warnings;
   std::vector<geometry::FreeSpace> free_spaces;  // one per agent type, scenario order
+  SourceMap source;  // where each key path is in the file
 };
 
 // Throws InputError when the scenario is rejected.

@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -36,7 +37,14 @@ struct BuiltTemplate {
 // A template that cannot be built (a participant cannot reach its goal).
 class TemplateError : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  TemplateError(std::string template_name, int participant, const std::string& message)
+      : std::runtime_error(message), template_name_(std::move(template_name)), participant_(participant) {}
+  const std::string& template_name() const { return template_name_; }
+  int participant() const { return participant_; }  // index in the spec
+
+ private:
+  std::string template_name_;
+  int participant_;
 };
 
 // `types` are the scenario's agent types; participant types are looked up by name.
