@@ -12,7 +12,6 @@ std::string fmt(double v) {
   return s.str();
 }
 
-std::string pose(const geometry::Pose2& p) { return "[" + fmt(p.x) + ", " + fmt(p.y) + ", " + fmt(p.theta) + "]"; }
 std::string point(const geometry::Point2& p) { return "[" + fmt(p.x()) + ", " + fmt(p.y()) + "]"; }
 
 std::string footprint(const geometry::Footprint& f) {
@@ -46,7 +45,7 @@ void print_summary(std::ostream& out, const std::string& file, const io::LoadedS
         << loaded.free_spaces.at(i).area() << std::defaultfloat << " m^2\n";
   }
   out << "robots: " << s.robots.size() << '\n';
-  for (const auto& r : s.robots) out << "  " << r.name << " (" << r.type << ") at " << pose(r.start) << '\n';
+  for (const auto& r : s.robots) out << "  " << r.name << " (" << r.type << ") at " << geometry::to_string(r.start) << '\n';
   out << "templates: " << s.templates.size() << '\n';
   for (const auto& t : s.templates) {
     std::vector<std::string> types;
@@ -58,7 +57,7 @@ void print_summary(std::ostream& out, const std::string& file, const io::LoadedS
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     const auto& p = s.placements[i];
     out << "  " << i << ": " << p.template_name;
-    if (p.pose) out << " at " << pose(*p.pose) << '\n';
+    if (p.pose) out << " at " << geometry::to_string(*p.pose) << '\n';
     else out << " automatic, " << p.automatic->count << " between " << p.automatic->between[0] << " and "
              << p.automatic->between[1] << '\n';
   }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 namespace itplan::geometry {
 
@@ -34,6 +35,12 @@ Pose2 compose(const Pose2& a, const Pose2& b) {
 Pose2 inverse(const Pose2& p) {
   const Point2 t = -(p.rotation().inverse() * p.position());
   return {t.x(), t.y(), wrap_angle(-p.theta)};
+}
+
+std::string to_string(const Pose2& p) {
+  std::ostringstream s;
+  s << "[" << p.x << ", " << p.y << ", " << p.theta << "]";
+  return s.str();
 }
 
 }  // namespace itplan::geometry

@@ -2,19 +2,7 @@
 
 #include <itplan/geometry/Motion.hpp>
 
-#include <sstream>
-
 namespace itplan::templates {
-namespace {
-
-std::string pose_text(const geometry::Pose2& p) {
-  std::ostringstream s;
-  s.precision(6);
-  s << "[" << p.x << ", " << p.y << ", " << p.theta << "]";
-  return s.str();
-}
-
-}  // namespace
 
 CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
   const auto& types = *in.types;
@@ -38,7 +26,7 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
         if (!space.is_valid(pose)) {
           if (k == part.goal) {
             out.warnings.push_back("placement " + std::to_string(p) + " (" + t.name + "): the interaction pose of participant " +
-                                   std::to_string(j) + " (" + types[part.type].name + ") at " + pose_text(pose) +
+                                   std::to_string(j) + " (" + types[part.type].name + ") at " + geometry::to_string(pose) +
                                    " is invalid: " + space.explain(pose) + "; no hand-off there");
           }
           continue;

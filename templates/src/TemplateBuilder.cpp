@@ -7,7 +7,6 @@
 #include <cmath>
 #include <numbers>
 #include <queue>
-#include <sstream>
 
 namespace itplan::templates {
 namespace {
@@ -28,12 +27,6 @@ Polygon footprint_polygon(const geometry::Footprint& footprint, const Pose2& pos
     return out;
   }
   return geometry::world_vertices(footprint, pose);
-}
-
-std::string pose_text(const Pose2& p) {
-  std::ostringstream s;
-  s << "[" << p.x << ", " << p.y << ", " << p.theta << "]";
-  return s.str();
 }
 
 }  // namespace
@@ -76,9 +69,9 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
     }
     const geometry::FreeSpace space(world, type);
     if (!space.is_valid(me.start))
-      throw TemplateError(spec.name, static_cast<int>(i), who + ": its start " + pose_text(me.start) + " is blocked: " + space.explain(me.start));
+      throw TemplateError(spec.name, static_cast<int>(i), who + ": its start " + geometry::to_string(me.start) + " is blocked: " + space.explain(me.start));
     if (!space.is_valid(me.goal))
-      throw TemplateError(spec.name, static_cast<int>(i), who + ": its goal " + pose_text(me.goal) + " is blocked: " + space.explain(me.goal));
+      throw TemplateError(spec.name, static_cast<int>(i), who + ": its goal " + geometry::to_string(me.goal) + " is blocked: " + space.explain(me.goal));
 
     // A small PRM, checked eagerly: it is built once and reused at every placement.
     graph::Roadmap roadmap;
@@ -115,8 +108,8 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
       }
     }
     if (keep[goal] == graph::kNone) {
-      throw TemplateError(spec.name, static_cast<int>(i), who + ": no path from its start " + pose_text(me.start) + " to its goal " +
-                          pose_text(me.goal) + " with " + std::to_string(samples) +
+      throw TemplateError(spec.name, static_cast<int>(i), who + ": no path from its start " + geometry::to_string(me.start) + " to its goal " +
+                          geometry::to_string(me.goal) + " with " + std::to_string(samples) +
                           " samples (raise planner.template_samples, or move the start)");
     }
     ParticipantRoadmap out;

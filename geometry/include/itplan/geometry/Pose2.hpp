@@ -6,6 +6,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <string>
+
 namespace itplan::geometry {
 
 using Point2 = Eigen::Vector2d;
@@ -36,5 +38,8 @@ Pose2 compose(const Pose2& a, const Pose2& b);
 
 // The pose q with compose(p, q) == identity (up to rounding).
 Pose2 inverse(const Pose2& p);
+
+// "[x, y, theta]" with 6 significant digits, for messages.
+std::string to_string(const Pose2& p);
 
 }  // namespace itplan::geometry
