@@ -49,7 +49,6 @@ struct PlacedFootprint {
   double radius = 0;
   boost::container::static_vector<Point2, kMaxFootprintPoints> vertices;  // counter-clockwise
   boost::container::static_vector<Point2, kMaxFootprintPoints> axes;      // unit edge normals
-  Box2 box;
 
   // How deep the segment reaches into the footprint: positive when it meets the
   // interior, zero when it touches, negative when apart (by the separating gap).
@@ -105,7 +104,6 @@ struct FreeSpace::Impl {
   // cosine at every product), grown by `margin` on every side.
   PlacedFootprint place(const Pose2& pose, const Eigen::Matrix2d& r, double margin) const {
     PlacedFootprint f;
-    f.box = footprint_box(pose, r, margin);
     if (const auto* c = std::get_if<CircleFootprint>(&type.footprint)) {
       f.circle = true;
       f.centre = pose.position();
@@ -326,7 +324,8 @@ std::string FreeSpace::explain(const Pose2& pose) const {
   if (m.valid(pose)) return {};
   const PlacedFootprint f = m.place(pose);
   const Bounds& b = m.world.bounds;
-  if (f.box.xmin < b.xmin || f.box.ymin < b.ymin || f.box.xmax > b.xmax || f.box.ymax > b.ymax) {
+  const Box2 box = m.footprint_box(pose, Eigen::Rotation2Dd(pose.theta).toRotationMatrix(), 0.0);
+  if (box.xmin < b.xmin || box.ymin < b.ymin || box.xmax > b.xmax || box.ymax > b.ymax) {
     // The box is tight for boxes and circles; for polygons check the vertices.
     const bool out = f.circle || std::any_of(f.vertices.begin(), f.vertices.end(),
                                              [&](const Point2& v) { return !b.contains(v); });
