@@ -84,6 +84,23 @@ void ItPlanner::setup() {
   in.seed = seed_;
   combined_ = templates::build_combined_roadmap(in);
   setup_stats_.roadmaps_s = since(t0);
+
+  // For an admissible, consistent heuristic: the payload cannot move faster
+  // than the fastest type drives, nor jump farther at a hand-off than its cost
+  // allows; a free hand-off that jumps leaves no bound.
+  double speed = 0.0;
+  for (const auto& t : scenario_.agent_types) speed = std::max(speed, t.speed);
+  payload_speed_ = speed;
+  const graph::Roadmap& roadmap = combined_.roadmap;
+  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
+    const auto& d = roadmap.edge(*e);
+    if (d.kind != graph::EdgeKind::interaction) continue;
+    const auto& a = roadmap.vertex(roadmap.source(*e)).pose;
+    const auto& b = roadmap.vertex(roadmap.target(*e)).pose;
+    const double jump = std::hypot(a.x - b.x, a.y - b.y);
+    if (d.weight > 0.0 && payload_speed_) payload_speed_ = std::max(*payload_speed_, jump / d.weight);
+    else if (d.weight <= 0.0 && jump > 0.0) payload_speed_.reset();
+  }
 }
 
 void ItPlanner::forbid_unreachable_components() {
@@ -146,23 +163,9 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
   const TaskNodes& nodes = task_nodes_.back();
   forbid_unreachable_components();
 
-  // An admissible, consistent heuristic: the payload cannot move faster than
-  // the fastest type drives, nor jump farther at a hand-off than its cost allows.
-  double speed = 0.0;
-  for (const auto& t : scenario_.agent_types) speed = std::max(speed, t.speed);
-  bool usable_heuristic = true;
-  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-    const auto& d = roadmap.edge(*e);
-    if (d.kind != graph::EdgeKind::interaction) continue;
-    const auto& a = roadmap.vertex(roadmap.source(*e)).pose;
-    const auto& b = roadmap.vertex(roadmap.target(*e)).pose;
-    const double jump = std::hypot(a.x - b.x, a.y - b.y);
-    if (d.weight > 0.0) speed = std::max(speed, jump / d.weight);
-    else if (jump > 0.0) usable_heuristic = false;
-  }
   Heuristic heuristic;
-  if (usable_heuristic) {
-    heuristic = [&roadmap, &task, speed](graph::VertexId v) {
+  if (payload_speed_) {
+    heuristic = [&roadmap, &task, speed = *payload_speed_](graph::VertexId v) {
       const auto& data = roadmap.vertex(v);
       if (data.layer < 0) return 0.0;
       const double d = std::hypot(data.pose.x - task.goal.x(), data.pose.y - task.goal.y()) - task.radius;

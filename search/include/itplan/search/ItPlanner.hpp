@@ -12,6 +12,7 @@
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -75,6 +76,7 @@ class ItPlanner {
   templates::CombinedRoadmap combined_;
   std::vector<TaskNodes> task_nodes_;
   PlanStats setup_stats_;
+  std::optional<double> payload_speed_;  // the A* heuristic's speed bound; none without one
 };
 
 }  // namespace itplan::search
