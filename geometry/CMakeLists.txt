@@ -1,7 +1,7 @@
 itplan_module(geometry
   SOURCES
     src/Pose2.cpp src/Footprint.cpp src/World.cpp src/Motion.cpp src/Rng.cpp
-    src/SegmentGrid.cpp src/FreeSpace.cpp
+    src/SegmentGrid.cpp src/FreeSpace.cpp src/FootprintDistance.cpp
     src/cgal/RegionGeometryCgal.cpp src/cgal/PolygonCheckCgal.cpp
   PUBLIC Eigen3::Eigen
   PRIVATE CGAL::CGAL)

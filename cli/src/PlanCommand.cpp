@@ -48,12 +48,26 @@ void print_summary(std::ostream& out, const search::Scenario& s, const search::P
       out << '\n';
     }
   }
+  if (!r.schedule.events.empty()) {
+    std::snprintf(line, sizeof line, "makespan %.2f s (the last dropoff)\n", r.schedule.makespan);
+    out << line;
+    for (std::size_t i = 0; i < r.schedule.robots.size(); ++i) {
+      const search::RobotUse use = search::robot_use(r.schedule, static_cast<int>(i));
+      if (use.busy() == 0.0) {
+        out << "  " << s.robots[i].name << ": idle\n";
+        continue;
+      }
+      std::snprintf(line, sizeof line, "  %s: busy %.2f s (driving %.2f s, handing over %.2f s), done at %.2f s\n",
+                    s.robots[i].name.c_str(), use.busy(), use.moving, use.handing, use.finished);
+      out << line;
+    }
+  }
   const auto& st = r.stats;
   std::snprintf(line, sizeof line,
-                "time: templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s; roadmap %zu vertices, %zu "
-                "edges, %ld edges checked\n",
-                st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.roadmap_vertices, st.roadmap_edges,
-                st.edge_checks);
+                "time: templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s, schedule %.3f s; roadmap %zu "
+                "vertices, %zu edges, %ld edges checked\n",
+                st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.schedule_s, st.roadmap_vertices,
+                st.roadmap_edges, st.edge_checks);
   out << line;
 }
 
@@ -66,6 +80,9 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
   cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
+  cmd->add_option("--time-limit", options->time_limit,
+                  "Seconds for building and planning together; when they run out, plan.json says timeout (exit 4)")
+      ->check(CLI::PositiveNumber);
   cmd->callback([options, &run] { run = [options] { return run_plan(*options); }; });
 }
 
@@ -88,16 +105,19 @@ int run_plan(const PlanOptions& options) {
   const std::uint64_t seed = options.seed.value_or(s.seed.value_or(1));
   const bool progress = ::isatty(STDERR_FILENO);
   search::ItPlanner planner(s, loaded.free_spaces, seed);
+  const geometry::StopCondition stop =
+      options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
+  search::Status built = search::Status::solved;
   try {
     if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
-    planner.setup();
+    built = planner.setup(stop);
   } catch (const templates::TemplateError& e) {
     const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
     std::cerr << loaded.source.error(path, e.what()).str() << '\n';
     return kBadInput;
   }
   if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
-  const search::PlanResult result = planner.solve();
+  const search::PlanResult result = planner.solve(stop);
   if (progress) std::cerr << "                                         \r" << std::flush;
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 
@@ -105,7 +125,7 @@ int run_plan(const PlanOptions& options) {
   std::filesystem::create_directories(out);
   io::write_file_atomically(out / "plan.json", io::plan_json(s, result, seed));
   std::string wrote = (out / "plan.json").string();
-  if (options.graphml) {
+  if (options.graphml && built == search::Status::solved) {
     io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner, seed));
     wrote += ", " + (out / "roadmap.graphml").string();
   }
@@ -113,7 +133,12 @@ int run_plan(const PlanOptions& options) {
   std::cout << "wrote " << wrote << '\n';
   for (const auto& t : result.tasks)
     if (t.status != search::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';
-  return result.status == search::Status::solved ? kSolved : kInfeasible;
+  switch (result.status) {
+    case search::Status::solved: return kSolved;
+    case search::Status::infeasible: return kInfeasible;
+    case search::Status::timeout: return kTimeout;
+  }
+  return kInternalError;
 }
 
 }  // namespace itplan::cli

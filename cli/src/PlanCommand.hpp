@@ -1,5 +1,6 @@
-// `itplan plan SCENARIO --out DIR [--seed N] [--graphml]`: plans every task
-// with Interaction Templates and writes DIR/plan.json (and roadmap.graphml).
+// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--time-limit S]`:
+// plans and schedules every task with Interaction Templates and writes
+// DIR/plan.json (and roadmap.graphml).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -16,6 +17,7 @@ struct PlanOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   bool graphml = false;
+  std::optional<double> time_limit;  // seconds for building and planning together
 };
 
 void add_plan_command(CLI::App& app, std::function<int()>& run);

@@ -34,10 +34,11 @@ std::vector<VertexId> LayerIndex::nearest(const geometry::Pose2& pose, std::size
 double heading_weight(const geometry::AgentType& type) { return geometry::bounding_radius(type.footprint); }
 
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
-                                  geometry::Rng& rng) {
+                                  geometry::Rng& rng, const geometry::StopCondition& stop) {
   std::vector<VertexId> out;
   out.reserve(count);
   for (long i = 0; i < count; ++i) {
+    if (i % 256 == 255) stop.check();
     const auto pose = space.sample_valid_pose(rng);
     if (!pose) break;  // no free area, or a footprint that fits almost nowhere
     VertexData data;
@@ -49,8 +50,13 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
   return out;
 }
 
-void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type) {
-  for (const VertexId v : layer.members()) join_to_layer(roadmap, layer, v, k, type);
+void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
+                    const geometry::StopCondition& stop) {
+  std::size_t joined_count = 0;
+  for (const VertexId v : layer.members()) {
+    if (++joined_count % 256 == 0) stop.check();
+    join_to_layer(roadmap, layer, v, k, type);
+  }
 }
 
 void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::size_t k,

@@ -59,6 +59,34 @@ std::string collapse_number_lists(const std::string& text) {
   return out;
 }
 
+json schedule_json(const search::Scenario& s, const search::Schedule& schedule) {
+  json robots = json::array();
+  for (std::size_t r = 0; r < schedule.robots.size(); ++r) {
+    json trajectory = json::array();
+    for (const auto& p : schedule.robots[r].points())
+      trajectory.push_back(json::array({p.t, p.pose.x, p.pose.y, p.pose.theta}));
+    const search::RobotUse use = search::robot_use(schedule, static_cast<int>(r));
+    robots.push_back({{"robot", s.robots[r].name},
+                      {"busy_s", use.busy()},
+                      {"finished_s", use.finished},
+                      {"trajectory", trajectory}});
+  }
+  json events = json::array();
+  for (const auto& e : schedule.events) {
+    json event = {{"time", e.time},
+                  {"task", s.tasks[e.task].name},
+                  {"event", search::to_string(e.kind)},
+                  {"robot", s.robots[e.robot].name}};
+    if (e.kind == search::EventKind::handoff) {
+      event["to"] = s.robots[e.to].name;
+      event["placement"] = e.placement;
+      event["duration"] = e.duration;
+    }
+    events.push_back(event);
+  }
+  return {{"makespan", schedule.makespan}, {"robots", robots}, {"events", events}};
+}
+
 }  // namespace
 
 std::string plan_json(const search::Scenario& s, const search::PlanResult& result, std::uint64_t seed) {
@@ -77,16 +105,21 @@ std::string plan_json(const search::Scenario& s, const search::PlanResult& resul
   for (const auto& p : s.placements) placements.push_back({{"template", p.template_name}, {"pose", pose(*p.pose)}});
   const auto& st = result.stats;
   json stats = {{"preprocessing_s", st.templates_s + st.roadmaps_s},
-                {"planning_s", st.search_s + st.auction_s},
+                {"planning_s", st.search_s + st.auction_s + st.schedule_s},
                 {"templates_s", st.templates_s},
                 {"roadmaps_s", st.roadmaps_s},
                 {"search_s", st.search_s},
                 {"auction_s", st.auction_s},
+                {"schedule_s", st.schedule_s},
                 {"motion_queries", st.motion_queries},
                 {"lazy_searches", st.lazy_searches},
                 {"edge_checks", st.edge_checks},
                 {"roadmap_vertices", st.roadmap_vertices},
-                {"roadmap_edges", st.roadmap_edges}};
+                {"roadmap_edges", st.roadmap_edges},
+                {"schedule_legs", st.schedule.legs},
+                {"schedule_expansions", st.schedule.expansions},
+                {"give_ways", st.schedule.give_ways},
+                {"schedule_time_step", st.schedule_time_step}};
   json warnings = json::array();
   for (const auto& w : result.warnings) warnings.push_back(w);
   json plan = {{"format", "itplan-plan"},
@@ -96,6 +129,7 @@ std::string plan_json(const search::Scenario& s, const search::PlanResult& resul
                {"status", search::to_string(result.status)},
                {"placements", placements},
                {"tasks", tasks},
+               {"schedule", schedule_json(s, result.schedule)},
                {"warnings", warnings},
                {"stats", stats}};
   return collapse_number_lists(plan.dump(2)) + "\n";

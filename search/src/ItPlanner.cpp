@@ -56,10 +56,22 @@ ItPlanner::ItPlanner(const Scenario& scenario, const std::vector<geometry::FreeS
   }
 }
 
-void ItPlanner::setup() {
+Status ItPlanner::setup(const geometry::StopCondition& stop) {
+  ready_ = false;
+  try {
+    build(stop);
+  } catch (const geometry::TimeLimitReached&) {
+    return Status::timeout;
+  }
+  ready_ = true;
+  return Status::solved;
+}
+
+void ItPlanner::build(const geometry::StopCondition& stop) {
   auto t0 = Clock::now();
   built_.clear();
   for (std::size_t t = 0; t < scenario_.templates.size(); ++t) {
+    stop.check();
     geometry::Rng rng(geometry::derive_seed(seed_, 2000 + t));
     built_.push_back(templates::build_template(scenario_.templates[t], scenario_.agent_types,
                                                scenario_.planner.templates.template_samples, scenario_.planner.prm,
@@ -82,6 +94,7 @@ void ItPlanner::setup() {
   }
   in.prm = scenario_.planner.prm;
   in.seed = seed_;
+  in.stop = stop;
   combined_ = templates::build_combined_roadmap(in);
   setup_stats_.roadmaps_s = since(t0);
 
@@ -153,7 +166,8 @@ std::string ItPlanner::why_infeasible(const TaskNodes& nodes, const Task& task) 
   return s.str();
 }
 
-TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats) {
+TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats,
+                               const geometry::StopCondition& stop) {
   const Task& task = scenario_.tasks[index];
   graph::Roadmap& roadmap = combined_.roadmap;
   auto t0 = Clock::now();
@@ -178,7 +192,7 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
   for (int attempt = 0; attempt <= kMaxStaffingRetries; ++attempt) {
     t0 = Clock::now();
     const Path path = lazy_shortest_path(roadmap, nodes.start, nodes.goal, validator, scenario_.planner.search,
-                                         heuristic);
+                                         heuristic, {}, stop);
     ++stats.motion_queries;
     stats.lazy_searches += path.searches;
     stats.search_s += since(t0);
@@ -188,7 +202,7 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
     }
     t0 = Clock::now();
     std::vector<Subtask> subtasks = decompose(roadmap, path);
-    const AuctionOutcome outcome = run_auction(roadmap, subtasks, fleet, validator, scenario_.planner.search);
+    const AuctionOutcome outcome = run_auction(roadmap, subtasks, fleet, validator, scenario_.planner.search, stop);
     stats.lazy_searches += outcome.searches;
     stats.auction_s += since(t0);
     if (outcome.staffed) {
@@ -205,23 +219,65 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
   return plan;
 }
 
-PlanResult ItPlanner::solve() {
+PlanResult ItPlanner::solve(const geometry::StopCondition& stop) {
   PlanResult result;
   result.stats = setup_stats_;
   result.warnings = combined_.warnings;
+  auto out_of_time = [&](std::size_t from) {
+    for (std::size_t i = from; i < scenario_.tasks.size(); ++i) {
+      TaskPlan timed_out;
+      timed_out.task = static_cast<int>(i);
+      timed_out.status = Status::timeout;
+      timed_out.message = "task '" + scenario_.tasks[i].name + "': the time limit ran out before it was planned";
+      result.tasks.push_back(std::move(timed_out));
+    }
+    result.status = Status::timeout;
+  };
+  if (!ready_) {
+    out_of_time(0);
+    return result;
+  }
   task_nodes_.clear();
   Fleet fleet;
+  std::vector<std::string> names;
   for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
     const auto* type = scenario_.find_agent_type(scenario_.robots[r].type);
     fleet.type.push_back(static_cast<int>(type - scenario_.agent_types.data()));
-    fleet.at.push_back(combined_.seed_vertices[r]);
     fleet.speed.push_back(type->speed);
+    names.push_back(scenario_.robots[r].name);
   }
   EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
+  Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.seed_vertices,
+                      scenario_.planner.prm.resolution, validator);
   for (std::size_t i = 0; i < scenario_.tasks.size(); ++i) {
-    result.tasks.push_back(solve_task(static_cast<int>(i), fleet, validator, result.stats));
-    if (result.tasks.back().status != Status::solved) result.status = Status::infeasible;
+    fleet.at.clear();
+    fleet.free_at.clear();
+    for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
+      fleet.at.push_back(scheduler.parked_at(static_cast<int>(r)));
+      fleet.free_at.push_back(scheduler.free_at(static_cast<int>(r)));
+    }
+    try {
+      TaskPlan plan = solve_task(static_cast<int>(i), fleet, validator, result.stats, stop);
+      if (plan.status == Status::solved) {
+        const auto t0 = Clock::now();
+        const auto failure = scheduler.add_task(static_cast<int>(i), plan.subtasks, names, stop);
+        result.stats.schedule_s += since(t0);
+        if (failure) {
+          plan.status = Status::infeasible;
+          plan.message = "task '" + scenario_.tasks[i].name + "': " + *failure;
+          plan.subtasks.clear();
+        }
+      }
+      if (plan.status != Status::solved) result.status = Status::infeasible;
+      result.tasks.push_back(std::move(plan));
+    } catch (const geometry::TimeLimitReached&) {
+      out_of_time(i);
+      break;
+    }
   }
+  result.schedule = scheduler.schedule();
+  result.stats.schedule = scheduler.stats();
+  result.stats.schedule_time_step = scheduler.time_step();
   result.stats.edge_checks = validator.checks();
   result.stats.roadmap_vertices = combined_.roadmap.num_vertices();
   result.stats.roadmap_edges = combined_.roadmap.num_edges();

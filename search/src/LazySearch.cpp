@@ -30,9 +30,12 @@ template <class Base>
 struct TargetVisitor : Base {
   VertexId target = 0;
   std::vector<Edge>* reached_by = nullptr;
+  const geometry::StopCondition* stop = nullptr;
+  long examined = 0;
   template <class G>
   void examine_vertex(typename boost::graph_traits<G>::vertex_descriptor v, const G&) {
     if (v == target) throw FoundTarget{};
+    if (++examined % 1024 == 0) stop->check();
   }
   template <class G>
   void edge_relaxed(const Edge& e, const G& g) {
@@ -47,7 +50,7 @@ struct HeuristicAdapter : boost::astar_heuristic<Filtered, double> {
 
 // One search on the usable edges; the path and its cost, or not found.
 Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target, SearchAlgorithm algorithm,
-                 const Heuristic& heuristic, EdgeFilter filter) {
+                 const Heuristic& heuristic, EdgeFilter filter, const geometry::StopCondition& stop) {
   const Filtered g(roadmap.bgl(), Usable{&roadmap, filter});
   const std::size_t n = roadmap.num_vertices();
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
@@ -61,6 +64,7 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
       TargetVisitor<boost::default_astar_visitor> vis;
       vis.target = target;
       vis.reached_by = &reached_by;
+      vis.stop = &stop;
       HeuristicAdapter h;
       h.h = &heuristic;
       std::vector<double> rank(n, std::numeric_limits<double>::infinity());
@@ -71,6 +75,7 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
       TargetVisitor<boost::default_dijkstra_visitor> vis;
       vis.target = target;
       vis.reached_by = &reached_by;
+      vis.stop = &stop;
       boost::dijkstra_shortest_paths(g, source, boost::visitor(vis).distance_map(dist_map).weight_map(weight));
     }
   } catch (const FoundTarget&) {
@@ -107,10 +112,12 @@ bool EdgeValidator::validate(graph::Roadmap& roadmap, const Edge& e) {
 }
 
 Path lazy_shortest_path(graph::Roadmap& roadmap, VertexId source, VertexId target, EdgeValidator& validator,
-                        SearchAlgorithm algorithm, const Heuristic& heuristic, EdgeFilter filter) {
+                        SearchAlgorithm algorithm, const Heuristic& heuristic, EdgeFilter filter,
+                        const geometry::StopCondition& stop) {
   int searches = 0;
   for (;;) {
-    Path path = search_once(roadmap, source, target, algorithm, heuristic, filter);
+    stop.check();
+    Path path = search_once(roadmap, source, target, algorithm, heuristic, filter, stop);
     path.searches = ++searches;
     if (!path.found) return path;
     // Check the whole path, not only up to the first invalid edge: its other

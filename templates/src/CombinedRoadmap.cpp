@@ -75,10 +75,11 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
   // Alg. 2: each type's PRM joins its tiles and seeds.
   for (std::size_t t = 0; t < types.size(); ++t) {
     geometry::Rng rng(geometry::derive_seed(in.seed, 1000 + t));
-    for (const auto v : graph::add_samples(roadmap, static_cast<int>(t), spaces[t], in.prm.samples, rng))
+    for (const auto v : graph::add_samples(roadmap, static_cast<int>(t), spaces[t], in.prm.samples, rng, in.stop))
       members[t].push_back(v);
+    in.stop.check();
     out.layers.push_back(std::make_unique<graph::LayerIndex>(roadmap, members[t], graph::heading_weight(types[t])));
-    graph::join_k_nearest(roadmap, *out.layers.back(), static_cast<std::size_t>(in.prm.k), types[t]);
+    graph::join_k_nearest(roadmap, *out.layers.back(), static_cast<std::size_t>(in.prm.k), types[t], in.stop);
   }
   return out;
 }

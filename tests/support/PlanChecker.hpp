@@ -17,6 +17,10 @@
 
 namespace itplan::test {
 
+struct CheckReport;
+inline void check_schedule(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
+                    const nlohmann::json& plan, CheckReport& report);
+
 struct CheckReport {
   std::vector<std::string> problems;
   bool ok() const { return problems.empty(); }
@@ -137,7 +141,10 @@ inline CheckReport check_plan(const search::Scenario& s, const std::vector<geome
     }
     if (std::abs(cost - t.at("cost").get<double>()) > 1e-6) fail(name + ": cost does not add up");
   }
+  check_schedule(s, spaces, plan, report);
   return report;
 }
 
 }  // namespace itplan::test
+
+#include "ScheduleChecker.hpp"

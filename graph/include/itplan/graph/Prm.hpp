@@ -5,6 +5,7 @@
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/NearestNeighbors.hpp>
 #include <itplan/graph/PrmSettings.hpp>
 #include <itplan/graph/Roadmap.hpp>
@@ -31,13 +32,15 @@ class LayerIndex {
 // The heading weight the SE(2) distance uses for a type: its footprint's bounding radius.
 double heading_weight(const geometry::AgentType& type);
 
-// Adds `count` valid poses drawn from the free space as roadmap vertices of `layer`.
+// Adds `count` valid poses drawn from the free space as roadmap vertices of
+// `layer`. Throws geometry::TimeLimitReached when `stop` expires.
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
-                                  geometry::Rng& rng);
+                                  geometry::Rng& rng, const geometry::StopCondition& stop = {});
 
 // Joins every member to its k nearest members by unchecked motion edges
 // (weight: motion duration), skipping pairs already joined.
-void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type);
+void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
+                    const geometry::StopCondition& stop = {});
 
 // Joins one vertex (not a member) to the k nearest members.
 void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::size_t k,

@@ -1,9 +1,11 @@
 // Subtask assignment by a single-item auction (Section IV-F; Gerkey and
 // Mataric 2002): subtasks in time order; every robot of the subtask's type
-// bids the time to drive, on its type's roadmap, from where it will be (its
-// start, or the end of its previous subtask) to the subtask's start, plus the
-// subtask's duration; the lowest bid wins, ties to the robot listed first. A
-// robot never hands over to itself.
+// bids the time at which it would finish the subtask: from when and where it
+// is free (after its earlier work), it drives on its type's roadmap to the
+// subtask's start, waits for the payload (and the hand-off) if it is early,
+// and carries it. The earliest finish wins, then the shortest drive, then the
+// robot listed first. A robot never hands over to itself. Bids ignore the
+// other robots' motions; the schedule accounts for them.
 #pragma once
 
 #include <itplan/search/LazySearch.hpp>
@@ -16,6 +18,7 @@ namespace itplan::search {
 struct Fleet {
   std::vector<int> type;                 // per robot
   std::vector<graph::VertexId> at;       // per robot: where it will be
+  std::vector<double> free_at;           // per robot: from when
   std::vector<double> speed;             // per robot: its type's speed, for the bidding heuristic
 };
 
@@ -28,6 +31,7 @@ struct AuctionOutcome {
 // Assigns a robot to every subtask and moves `fleet.at` along; leaves
 // `fleet` unchanged when some subtask cannot be staffed.
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
-                           EdgeValidator& validator, SearchAlgorithm algorithm);
+                           EdgeValidator& validator, SearchAlgorithm algorithm,
+                           const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::search

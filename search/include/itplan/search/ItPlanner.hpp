@@ -2,11 +2,14 @@
 // build each template once (Alg. 1), tile it at its placements and join the
 // tiles with each agent type's PRM (Alg. 2) into the combined roadmap; per
 // task, add task nodes, search the combined roadmap once (lazily validated),
-// cut the path into subtasks and auction them to robots.
+// cut the path into subtasks, auction them to robots and schedule the robots'
+// motions in time (Schedule.hpp).
 #pragma once
 
+#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/search/Auction.hpp>
 #include <itplan/search/Scenario.hpp>
+#include <itplan/search/Schedule.hpp>
 #include <itplan/search/Subtask.hpp>
 #include <itplan/search/TaskNodes.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
@@ -26,7 +29,7 @@ struct TaskPlan {
   Status status = Status::infeasible;
   double cost = 0.0;  // sum of the subtasks' durations and hand-off costs
   std::vector<Subtask> subtasks;
-  std::string message;  // why it is infeasible
+  std::string message;  // why it is infeasible, or that time ran out
 };
 
 struct PlanStats {
@@ -34,16 +37,20 @@ struct PlanStats {
   double roadmaps_s = 0;   // tiling, layers (Alg. 2)
   double search_s = 0;     // task nodes and the combined-roadmap searches
   double auction_s = 0;
+  double schedule_s = 0;
   long motion_queries = 0;  // searches of the combined roadmap for tasks (one per task, more on auction retries)
   long lazy_searches = 0;   // all graph searches, re-searches after invalid edges included
   long edge_checks = 0;     // motion edges validated
   std::size_t roadmap_vertices = 0;
   std::size_t roadmap_edges = 0;
+  ScheduleStats schedule;
+  double schedule_time_step = 0;  // seconds between the schedule's collision checks
 };
 
 struct PlanResult {
   Status status = Status::solved;
   std::vector<TaskPlan> tasks;
+  Schedule schedule;  // the solved tasks' execution
   PlanStats stats;
   std::vector<std::string> warnings;  // e.g. placements whose interaction poses are invalid
 };
@@ -54,18 +61,23 @@ class ItPlanner {
   // placement must have a pose (automatic ones resolved first).
   ItPlanner(const Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed);
 
-  // Builds the templates and the combined roadmap. Throws templates::TemplateError.
-  void setup();
-  // Plans every task in the scenario's order; robots carry on from where the
-  // previous task left them.
-  PlanResult solve();
+  // Builds the templates and the combined roadmap: solved, or timeout when
+  // `stop` expired first. Throws templates::TemplateError.
+  Status setup(const geometry::StopCondition& stop = {});
+  // Plans every task in the scenario's order and schedules it after the
+  // tasks before it: robots are free once their earlier work is done, so
+  // tasks with different robots run at the same time. When `stop` expires,
+  // the task under way and the rest are marked timeout.
+  PlanResult solve(const geometry::StopCondition& stop = {});
 
   const graph::Roadmap& roadmap() const { return combined_.roadmap; }
   // Task nodes of each task, valid after solve().
   const std::vector<TaskNodes>& task_nodes() const { return task_nodes_; }
 
  private:
-  TaskPlan solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats);
+  void build(const geometry::StopCondition& stop);
+  TaskPlan solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats,
+                      const geometry::StopCondition& stop);
   std::string why_infeasible(const TaskNodes& nodes, const Task& task) const;
   void forbid_unreachable_components();
 
@@ -76,6 +88,7 @@ class ItPlanner {
   templates::CombinedRoadmap combined_;
   std::vector<TaskNodes> task_nodes_;
   PlanStats setup_stats_;
+  bool ready_ = false;  // setup finished
   std::optional<double> payload_speed_;  // the A* heuristic's speed bound; none without one
 };
 

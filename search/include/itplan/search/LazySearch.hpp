@@ -7,6 +7,7 @@
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/search/Task.hpp>
 
@@ -46,8 +47,9 @@ struct Path {
 // A lower bound on the cost from a vertex to the target; empty for none.
 using Heuristic = std::function<double(graph::VertexId)>;
 
+// Throws geometry::TimeLimitReached when `stop` expires.
 Path lazy_shortest_path(graph::Roadmap& roadmap, graph::VertexId source, graph::VertexId target,
                         EdgeValidator& validator, SearchAlgorithm algorithm, const Heuristic& heuristic,
-                        EdgeFilter filter = {});
+                        EdgeFilter filter = {}, const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::search

@@ -1,0 +1,105 @@
+#include <itplan/geometry/FootprintDistance.hpp>
+
+#include <itplan/geometry/PolygonCheck.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace itplan::geometry {
+namespace {
+
+// A convex footprint's world vertices without allocating, counter-clockwise.
+struct Corners {
+  std::array<Point2, kMaxFootprintPoints> p;
+  std::size_t n = 0;
+};
+
+Corners corners_of(const Footprint& f, const Pose2& pose) {
+  Corners c;
+  if (const auto* b = std::get_if<BoxFootprint>(&f)) {
+    const double hl = 0.5 * b->length, hw = 0.5 * b->width;
+    const Point2 local[4] = {{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}};
+    for (const auto& v : local) c.p[c.n++] = pose.transform(v);
+  } else if (const auto* poly = std::get_if<PolygonFootprint>(&f)) {
+    const bool reversed = signed_area(poly->points) < 0.0;
+    const std::size_t m = std::min(poly->points.size(), kMaxFootprintPoints);
+    for (std::size_t i = 0; i < m; ++i) c.p[c.n++] = pose.transform(poly->points[reversed ? m - 1 - i : i]);
+  }
+  return c;
+}
+
+double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
+  const Point2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * ab)).norm();
+}
+
+// Whether p lies in the closed convex polygon.
+bool contains(const Corners& c, const Point2& p) {
+  for (std::size_t i = 0; i < c.n; ++i) {
+    const Point2 e = c.p[(i + 1) % c.n] - c.p[i];
+    const Point2 d = p - c.p[i];
+    if (e.x() * d.y() - e.y() * d.x() < 0.0) return false;
+  }
+  return true;
+}
+
+double point_polygon_distance(const Point2& p, const Corners& c) {
+  if (contains(c, p)) return 0.0;
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < c.n; ++i) d = std::min(d, point_segment_distance(p, c.p[i], c.p[(i + 1) % c.n]));
+  return d;
+}
+
+// Separating-axis test over the edge normals of `a`: whether some edge of a
+// has all of b strictly outside it.
+bool separated_by_edge_of(const Corners& a, const Corners& b) {
+  for (std::size_t i = 0; i < a.n; ++i) {
+    const Point2 e = a.p[(i + 1) % a.n] - a.p[i];
+    bool all_outside = true;
+    for (std::size_t j = 0; j < b.n && all_outside; ++j) {
+      const Point2 d = b.p[j] - a.p[i];
+      all_outside = e.x() * d.y() - e.y() * d.x() < 0.0;
+    }
+    if (all_outside) return true;
+  }
+  return false;
+}
+
+double polygon_distance(const Corners& a, const Corners& b) {
+  if (!separated_by_edge_of(a, b) && !separated_by_edge_of(b, a)) return 0.0;
+  // Disjoint convex polygons are nearest between a vertex of one and an edge of the other.
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.n; ++i)
+    for (std::size_t j = 0; j < b.n; ++j) d = std::min(d, point_segment_distance(a.p[i], b.p[j], b.p[(j + 1) % b.n]));
+  for (std::size_t j = 0; j < b.n; ++j)
+    for (std::size_t i = 0; i < a.n; ++i) d = std::min(d, point_segment_distance(b.p[j], a.p[i], a.p[(i + 1) % a.n]));
+  return d;
+}
+
+// The centre of a circle footprint at a pose (circles are centred on the pose).
+Point2 centre(const Pose2& pose) { return {pose.x, pose.y}; }
+
+}  // namespace
+
+double footprint_distance(const Footprint& a, const Pose2& pa, const Footprint& b, const Pose2& pb) {
+  const auto* ca = std::get_if<CircleFootprint>(&a);
+  const auto* cb = std::get_if<CircleFootprint>(&b);
+  if (ca && cb) return std::max(0.0, (centre(pa) - centre(pb)).norm() - ca->radius - cb->radius);
+  if (ca) return std::max(0.0, point_polygon_distance(centre(pa), corners_of(b, pb)) - ca->radius);
+  if (cb) return std::max(0.0, point_polygon_distance(centre(pb), corners_of(a, pa)) - cb->radius);
+  return polygon_distance(corners_of(a, pa), corners_of(b, pb));
+}
+
+bool footprints_apart(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb, double rb,
+                      double margin) {
+  const double reach = ra + rb + margin;
+  const double dx = pa.x - pb.x, dy = pa.y - pb.y;
+  if (dx * dx + dy * dy > reach * reach) return true;
+  return footprint_distance(a, pa, b, pb) > margin;
+}
+
+}  // namespace itplan::geometry

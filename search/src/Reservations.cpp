@@ -1,0 +1,252 @@
+#include <itplan/search/Reservations.hpp>
+
+#include <itplan/geometry/FootprintDistance.hpp>
+#include <itplan/geometry/Motion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace itplan::search {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr long long kNever = std::numeric_limits<long long>::max();
+// A segment covering more cells than this is kept in a list every query scans.
+constexpr long kMaxCellsPerSegment = 4096;
+// Departure times tried per edge before giving up on waiting for it to clear.
+constexpr int kMaxDepartureTrials = 20000;
+
+bool stationary(const geometry::Pose2& a, const geometry::Pose2& b) {
+  return a.x == b.x && a.y == b.y && a.theta == b.theta;
+}
+
+geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
+  if (!(t1 > t0) || std::isinf(t1)) return a;
+  return geometry::interpolate(a, b, std::clamp((t - t0) / (t1 - t0), 0.0, 1.0));
+}
+
+// Grid indices k with k h in [t0, t1]; the upper one kNever for an infinite t1.
+long long first_grid(double t, double h) { return static_cast<long long>(std::ceil(t / h)); }
+long long last_grid(double t, double h) { return std::isinf(t) ? kNever : static_cast<long long>(std::floor(t / h)); }
+
+struct Range {
+  long long k0, k1;
+};
+
+}  // namespace
+
+double schedule_time_step(const std::vector<Mover>& movers, double resolution) {
+  double fastest = 0.0;
+  for (const auto& m : movers) fastest = std::max(fastest, m.point_speed);
+  return fastest > 0.0 ? resolution / fastest : 1.0;
+}
+
+Reservations::Reservations(std::vector<Mover> movers, const std::vector<geometry::Pose2>& starts, double time_step)
+    : movers_(std::move(movers)), robots_(movers_.size()), h_(time_step) {
+  if (starts.size() != movers_.size()) throw std::invalid_argument("Reservations: one start per robot");
+  if (!(h_ > 0.0)) throw std::invalid_argument("Reservations: the time step must be positive");
+  double radius = 0.0, speed = 0.0;
+  for (const auto& m : movers_) {
+    radius = std::max(radius, m.radius);
+    speed = std::max(speed, m.point_speed);
+  }
+  reach_ = radius + h_ * speed;
+  cell_ = std::max(1.0, 2.0 * reach_);
+  for (std::size_t r = 0; r < robots_.size(); ++r) reserve(static_cast<int>(r), Trajectory(0.0, starts[r]));
+}
+
+void Reservations::reserve(int robot, Trajectory trajectory) {
+  if (trajectory.empty()) throw std::invalid_argument("Reservations::reserve: empty trajectory");
+  robots_[robot].trajectory = std::move(trajectory);
+  index(robot);
+}
+
+void Reservations::index(int robot) {
+  Booking& b = robots_[robot];
+  b.segments.clear();
+  b.cells.clear();
+  b.big.clear();
+  const auto& pts = b.trajectory.points();
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    b.segments.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false});
+  b.segments.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true});
+  const double r = movers_[robot].radius;
+  for (std::uint32_t s = 0; s < b.segments.size(); ++s) {
+    const Segment& seg = b.segments[s];
+    const long cx0 = static_cast<long>(std::floor((std::min(seg.a.x, seg.b.x) - r) / cell_));
+    const long cx1 = static_cast<long>(std::floor((std::max(seg.a.x, seg.b.x) + r) / cell_));
+    const long cy0 = static_cast<long>(std::floor((std::min(seg.a.y, seg.b.y) - r) / cell_));
+    const long cy1 = static_cast<long>(std::floor((std::max(seg.a.y, seg.b.y) + r) / cell_));
+    if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
+      b.big.push_back(s);
+      continue;
+    }
+    for (long cx = cx0; cx <= cx1; ++cx)
+      for (long cy = cy0; cy <= cy1; ++cy) b.cells[key(cx, cy)].push_back(s);
+  }
+}
+
+void Reservations::candidates(int j, const Box& box, double t0, double t1, std::vector<std::uint32_t>& out) const {
+  out.clear();
+  const Booking& b = robots_[j];
+  auto take = [&](const std::vector<std::uint32_t>& ids) {
+    for (const auto s : ids) {
+      const Segment& seg = b.segments[s];
+      if (seg.t1 >= t0 && seg.t0 <= t1) out.push_back(s);
+    }
+  };
+  take(b.big);
+  const double grow = reach_;  // the cells already hold j's radius; this covers the viewer's and the margin
+  const long cx0 = static_cast<long>(std::floor((box.x0 - grow) / cell_));
+  const long cx1 = static_cast<long>(std::floor((box.x1 + grow) / cell_));
+  const long cy0 = static_cast<long>(std::floor((box.y0 - grow) / cell_));
+  const long cy1 = static_cast<long>(std::floor((box.y1 + grow) / cell_));
+  if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
+    for (std::uint32_t s = 0; s < b.segments.size(); ++s) {
+      const Segment& seg = b.segments[s];
+      if (seg.t1 >= t0 && seg.t0 <= t1) out.push_back(s);
+    }
+  } else {
+    for (long cx = cx0; cx <= cx1; ++cx)
+      for (long cy = cy0; cy <= cy1; ++cy)
+        if (const auto it = b.cells.find(key(cx, cy)); it != b.cells.end()) take(it->second);
+  }
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+}
+
+bool Reservations::apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const {
+  return geometry::footprints_apart(movers_[r].footprint, pr, movers_[r].radius, movers_[j].footprint, pj,
+                                    movers_[j].radius, margin(r, j));
+}
+
+std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, const geometry::Pose2& pose) const {
+  const int r = viewer.robot;
+  std::vector<Range> unsafe;
+  std::vector<std::uint32_t> ids;
+  const Box box{pose.x, pose.y, pose.x, pose.y};
+  for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
+    if (j == r) continue;
+    const bool skip_tail = viewer.ignore_tail && (*viewer.ignore_tail)[j];
+    candidates(j, box, 0.0, kInf, ids);
+    for (const auto s : ids) {
+      const Segment& seg = robots_[j].segments[s];
+      if (seg.tail && skip_tail) continue;
+      const long long k0 = first_grid(seg.t0, h_), k1 = last_grid(seg.t1, h_);
+      if (k0 > k1) continue;
+      if (seg.tail || stationary(seg.a, seg.b)) {
+        if (!apart(r, pose, j, seg.a)) unsafe.push_back({k0, k1});
+        continue;
+      }
+      for (long long k = k0; k <= k1; ++k)
+        if (!apart(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_))) unsafe.push_back({k, k});
+    }
+  }
+  std::sort(unsafe.begin(), unsafe.end(), [](const Range& a, const Range& b) { return a.k0 < b.k0; });
+  std::vector<SafeInterval> safe;
+  const double eps = 1e-6 * h_;
+  long long covered = -1;  // every grid index up to this one is unsafe or accounted for
+  for (const Range& u : unsafe) {
+    if (u.k0 > covered + 1) safe.push_back({covered < 0 ? 0.0 : covered * h_ + eps, u.k0 * h_ - eps});
+    covered = std::max(covered, u.k1);
+    if (covered == kNever) break;
+  }
+  if (covered != kNever) safe.push_back({covered < 0 ? 0.0 : covered * h_ + eps, kInf});
+  return safe;
+}
+
+std::optional<double> Reservations::earliest_departure(const Viewer& viewer, const geometry::Pose2& a,
+                                                       const geometry::Pose2& b, double duration, double lo,
+                                                       double hi) const {
+  if (lo > hi) return std::nullopt;
+  if (!(duration > 0.0)) return lo;
+  const int r = viewer.robot;
+  struct Near {
+    int j;
+    const Segment* seg;
+  };
+  std::vector<Near> near;
+  std::vector<std::uint32_t> ids;
+  const Box box{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
+  double last_finite = lo;
+  for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
+    if (j == r) continue;
+    const bool skip_tail = viewer.ignore_tail && (*viewer.ignore_tail)[j];
+    candidates(j, box, lo, hi + duration, ids);
+    for (const auto s : ids) {
+      const Segment& seg = robots_[j].segments[s];
+      if (seg.tail && skip_tail) continue;
+      near.push_back({j, &seg});
+      if (!seg.tail) last_finite = std::max(last_finite, seg.t1);
+    }
+  }
+  if (near.empty()) return lo;
+  double tau = lo;
+  for (int trial = 0; trial < kMaxDepartureTrials && tau <= hi; ++trial) {
+    // Grid times strictly inside the traversal (its ends are the poses' safe intervals' business).
+    const long long k0 = static_cast<long long>(std::floor(tau / h_)) + 1;
+    const long long k1 = static_cast<long long>(std::ceil((tau + duration) / h_)) - 1;
+    double next = tau + h_;
+    bool clear = true;
+    for (long long k = k0; k <= k1 && clear; ++k) {
+      const double t = k * h_;
+      if (t <= tau || t >= tau + duration) continue;
+      const double f = (t - tau) / duration;
+      const geometry::Pose2 p = geometry::interpolate(a, b, f);
+      for (const Near& n : near) {
+        if (t < n.seg->t0 || t > n.seg->t1) continue;
+        if (apart(r, p, n.j, pose_on(n.seg->a, n.seg->b, n.seg->t0, n.seg->t1, t))) continue;
+        clear = false;
+        // Someone standing still until t1 blocks this point of the motion until then.
+        if (!n.seg->tail && stationary(n.seg->a, n.seg->b)) next = std::max(next, n.seg->t1 - f * duration - h_);
+        break;
+      }
+    }
+    if (clear) return tau;
+    if (tau > last_finite) return std::nullopt;  // only resting robots left, and they stay
+    tau = next;
+  }
+  return std::nullopt;
+}
+
+std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajectory, bool tails_only) const {
+  std::vector<std::pair<double, int>> met;
+  std::vector<std::uint32_t> ids;
+  const auto& pts = trajectory.points();
+  std::vector<Segment> own;
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i) own.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false});
+  own.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true});
+  for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
+    if (j == robot) continue;
+    double first = kInf;
+    for (const Segment& mine : own) {
+      const Box box{std::min(mine.a.x, mine.b.x), std::min(mine.a.y, mine.b.y), std::max(mine.a.x, mine.b.x),
+                    std::max(mine.a.y, mine.b.y)};
+      candidates(j, box, mine.t0, mine.t1, ids);
+      for (const auto s : ids) {
+        const Segment& seg = robots_[j].segments[s];
+        if (tails_only && !seg.tail) continue;
+        const double t0 = std::max(mine.t0, seg.t0), t1 = std::min(mine.t1, seg.t1);
+        const long long k0 = first_grid(t0, h_), k1 = last_grid(t1, h_);
+        if (k0 > k1 || k0 * h_ >= first) continue;
+        const bool still = (mine.tail || stationary(mine.a, mine.b)) && (seg.tail || stationary(seg.a, seg.b));
+        const long long last = still ? k0 : k1;
+        for (long long k = k0; k <= last; ++k) {
+          const double t = k * h_;
+          if (!apart(robot, pose_on(mine.a, mine.b, mine.t0, mine.t1, t), j, pose_on(seg.a, seg.b, seg.t0, seg.t1, t))) {
+            first = std::min(first, t);
+            break;
+          }
+        }
+      }
+    }
+    if (first < kInf) met.push_back({first, j});
+  }
+  std::sort(met.begin(), met.end());
+  std::vector<int> out;
+  for (const auto& [t, j] : met) out.push_back(j);
+  return out;
+}
+
+}  // namespace itplan::search
