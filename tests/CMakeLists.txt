@@ -16,7 +16,10 @@ add_executable(itplan_tests
   cli/CliTest.cpp
   templates/TemplateTest.cpp
   search/PlannerTest.cpp
-  search/PlannerPropertyTest.cpp)
+  search/PlannerPropertyTest.cpp
+  search/ScheduleTest.cpp
+  search/ReservationsTest.cpp
+  geometry/FootprintDistanceTest.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)

@@ -136,9 +136,29 @@ TEST(CliPlan, RiverIsSolvedAndSummarised) {
   EXPECT_NE(r.out.find("2. boat1 (boat)"), std::string::npos);
   EXPECT_NE(r.out.find("3. truck2 (truck)"), std::string::npos);
   EXPECT_NE(r.out.find("time: templates"), std::string::npos);
+  EXPECT_NE(r.out.find("makespan "), std::string::npos) << r.out;
+  for (const char* robot : {"truck1: busy ", "truck2: busy ", "boat1: busy "})
+    EXPECT_NE(r.out.find(robot), std::string::npos) << r.out;
   EXPECT_TRUE(fs::exists(dir / "plan.json"));
   EXPECT_TRUE(fs::exists(dir / "roadmap.graphml"));
   EXPECT_FALSE(fs::exists(dir / "plan.json.partial"));
+  fs::remove_all(dir);
+}
+
+TEST(CliPlan, TimeLimitGivesTimeoutAndExitFour) {
+  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-timeout";
+  fs::remove_all(dir);
+  // A large roadmap cannot be built in a microsecond.
+  const CommandRun r = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --time-limit 0.000001");
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
+  EXPECT_NE(r.out.find("river: timeout"), std::string::npos) << r.out;
+  const std::string plan = slurp(dir / "plan.json");
+  EXPECT_NE(plan.find("\"status\": \"timeout\""), std::string::npos) << plan;
+  EXPECT_NE(r.err.find("the time limit ran out"), std::string::npos) << r.err;
+  // A generous limit changes nothing.
+  const CommandRun ok = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --time-limit 600");
+  EXPECT_EQ(ok.status, 0) << ok.err;
+  EXPECT_EQ(itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --time-limit -1").status, 2);
   fs::remove_all(dir);
 }
 
