@@ -249,4 +249,27 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
   return out;
 }
 
+bool Reservations::clear_of(int robot, const geometry::Pose2& pose, int other,
+                            const std::vector<geometry::Pose2>& poses) const {
+  const double spare = margin(robot, other) + h_ * movers_[other].point_speed;
+  for (const auto& p : poses)
+    if (!geometry::footprints_apart(movers_[robot].footprint, pose, movers_[robot].radius, movers_[other].footprint, p,
+                                    movers_[other].radius, spare))
+      return false;
+  return true;
+}
+
+std::vector<geometry::Pose2> Reservations::route_samples(const Trajectory& trajectory) const {
+  const auto& pts = trajectory.points();
+  std::vector<geometry::Pose2> out{pts.front().pose};
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (stationary(pts[i - 1].pose, pts[i].pose)) continue;
+    const double span = pts[i].t - pts[i - 1].t;
+    const long steps = std::max(1L, static_cast<long>(std::ceil(span / h_)));
+    for (long k = 1; k <= steps; ++k)
+      out.push_back(geometry::interpolate(pts[i - 1].pose, pts[i].pose, static_cast<double>(k) / steps));
+  }
+  return out;
+}
+
 }  // namespace itplan::search

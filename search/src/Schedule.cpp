@@ -99,12 +99,40 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(robot, leg);
     return leg;
   }
-  // Plan as if the robots standing about were not there, then let them give way.
+  // Plan as if the robots standing about were not there ...
   std::vector<char> soft(reservations_.size(), 1);
   soft[robot] = 0;
   if (holding >= 0) soft[holding] = 0;
-  request.viewer.ignore_tail = &soft;
+  LegRequest through = request;
+  through.viewer.ignore_tail = &soft;
+  LegResult route = plan_leg(roadmap_, reservations_, through, validator_, stop);
+  if (!route.found) {
+    why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
+          " around the motions planned before it";
+    return route;
+  }
+  Trajectory whole = reservations_.reserved(robot);
+  whole.extend(route.trajectory);
+  const std::vector<int> in_the_way = reservations_.robots_met(robot, whole, true);
+  // ... then first let those in the way move off that route and plan again
+  // around everyone; failing that, take the route and let them dodge it.
+  const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
+  for (const int other : in_the_way) {
+    if (!soft[other]) continue;
+    LegRequest aside = request_for(other);
+    aside.keep_off = samples;
+    aside.keep_off_robot = robot;
+    const LegResult moved = plan_leg(roadmap_, reservations_, aside, validator_, stop);
+    if (!moved.found) break;
+    commit(other, moved);
+    ++stats_.give_ways;
+  }
   leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  if (leg.found) {
+    commit(robot, leg);
+    return leg;
+  }
+  leg = plan_leg(roadmap_, reservations_, through, validator_, stop);
   if (!leg.found) {
     why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
           " around the motions planned before it";
@@ -114,8 +142,7 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
   for (const int other : reservations_.robots_met(robot, reservations_.reserved(robot), true)) {
     if (!soft[other]) continue;
     const geometry::Pose2 at = reservations_.reserved(other).end_pose();
-    LegRequest aside = request_for(other);
-    LegResult moved = plan_leg(roadmap_, reservations_, aside, validator_, stop);
+    LegResult moved = plan_leg(roadmap_, reservations_, request_for(other), validator_, stop);
     if (!moved.found) {
       why = "robot " + names[other] + " stands in the way of robot " + names[robot] + " at " + where(at) +
             " and finds nowhere to give way to";

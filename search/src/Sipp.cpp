@@ -93,7 +93,10 @@ class LegSearch {
 
   bool is_goal(const State& s) {
     const SafeInterval& in = intervals(vertex(s))[s.interval];
-    if (s.phase == park) return std::isinf(in.hi);
+    if (s.phase == park)
+      return std::isinf(in.hi) && (req_.keep_off_robot < 0 || reservations_.clear_of(req_.viewer.robot, pose(s.node),
+                                                                                      req_.keep_off_robot,
+                                                                                      req_.keep_off));
     if (last_carry(s) && !req_.park) return in.hi >= std::max(s.g + req_.hold, req_.hold_until);
     return false;
   }

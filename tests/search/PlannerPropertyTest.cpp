@@ -60,5 +60,67 @@ RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
   }
 }
 
+// A field of random obstacles with 2 to 6 trucks and carts at random places
+// and 2 or 3 payloads between random points: robots share the tasks and
+// cross each other's ways.
+std::string random_yard() {
+  std::ostringstream s;
+  s << "version: 1\nname: yard\nworld:\n  bounds: [0, 0, 50, 30]\n  default_terrain: land\n  obstacles:\n";
+  const int obstacles = *rc::gen::inRange(1, 5);
+  for (int i = 0; i < obstacles; ++i) {
+    const int ox = *rc::gen::inRange(8, 40), oy = *rc::gen::inRange(3, 24);
+    s << "    - polygon: [[" << ox << ", " << oy << "], [" << ox + 3 << ", " << oy << "], [" << ox + 3 << ", " << oy + 4
+      << "], [" << ox << ", " << oy + 4 << "]]\n";
+  }
+  s << "agent_types:\n  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5}\n"
+    << "  cart: {terrain: [land], footprint: {circle: 0.5}, speed: 1.0, angular_speed: 2.0}\n"
+    << "robots:\n";
+  // Starts on a lattice of 4 m cells left of the obstacles, so that they never overlap.
+  const int robots = *rc::gen::inRange(2, 7);
+  for (int i = 0; i < robots; ++i) {
+    s << "  - {name: r" << i << ", type: " << (*rc::gen::inRange(0, 3) == 0 ? "cart" : "truck") << ", start: ["
+      << 2 + 4 * (i % 2) << ", " << 3 + 4 * i << ", " << *rc::gen::inRange(-3, 4) << "]}\n";
+  }
+  s << "templates:\n  meet:\n    handoff_cost: " << *rc::gen::inRange(1, 5) << "\n    participants:\n"
+    << "      - {type: truck, start: [-6, 0, 0], goal: [-1.5, 0, 0]}\n"
+    << "      - {type: cart, start: [6, 0, 3.14159], goal: [1.5, 0, 3.14159]}\n"
+    << "placements:\n  - {template: meet, pose: [" << *rc::gen::inRange(15, 35) << ", " << *rc::gen::inRange(5, 25)
+    << ", 0]}\ntasks:\n";
+  const int tasks = *rc::gen::inRange(2, 4);
+  for (int i = 0; i < tasks; ++i) {
+    s << "  - {name: p" << i << ", start: [" << *rc::gen::inRange(12, 48) << ", " << *rc::gen::inRange(2, 28)
+      << "], goal: [" << *rc::gen::inRange(12, 48) << ", " << *rc::gen::inRange(2, 28) << "], radius: 1.5}\n";
+  }
+  s << "planner: {samples: 300}\n";
+  return s.str();
+}
+
+RC_GTEST_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
+  const std::string text = random_yard();
+  RC_LOG() << text;
+  io::LoadedScenario loaded;
+  try {
+    loaded = io::load_scenario_text(text, "yard.yaml");
+  } catch (const io::InputError&) {
+    RC_DISCARD("a payload inside an obstacle");
+  }
+  const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
+  if (!p.check.ok()) RC_FAIL(p.check.str());
+  // How often the schedule, rather than the roadmap, is what fails.
+  bool unschedulable = false;
+  for (const auto& t : p.result.tasks)
+    unschedulable = unschedulable || t.message.find("no collision-free") != std::string::npos;
+  RC_TAG(p.json["status"].get<std::string>(), unschedulable ? "unschedulable" : "");
+  // Every solved task is in the schedule, delivered by its last subtask's robot.
+  for (const auto& t : p.json["tasks"]) {
+    if (t["status"] != "solved") continue;
+    bool delivered = false;
+    for (const auto& e : p.json["schedule"]["events"])
+      delivered = delivered || (e["task"] == t["task"] && e["event"] == "dropoff" &&
+                                e["robot"] == t["subtasks"].back()["robot"]);
+    RC_ASSERT(delivered);
+  }
+}
+
 }  // namespace
 }  // namespace itplan::test

@@ -212,11 +212,21 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
       std::vector<geometry::Pose2> visited;
       for (const auto& p : tr)
         if (p.t >= held_from - eps && p.t <= t + eps && (visited.empty() || !near(visited.back(), p.pose))) visited.push_back(p.pose);
-      const auto& path = subtasks[k - 1].at("path");
+      // Consecutive equal poses (two vertices at one pose) are no motion.
+      std::vector<geometry::Pose2> path;
+      for (const auto& q : subtasks[k - 1].at("path")) {
+        const geometry::Pose2 pose{q.at(0), q.at(1), q.at(2)};
+        if (path.empty() || !near(path.back(), pose)) path.push_back(pose);
+      }
       bool same = visited.size() == path.size();
-      for (std::size_t i = 0; same && i < path.size(); ++i)
-        same = near(visited[i], geometry::Pose2{path[i].at(0), path[i].at(1), path[i].at(2)});
-      if (!same) fail(where + ": " + robot + " did not drive subtask " + std::to_string(k - 1) + "'s path while holding it");
+      for (std::size_t i = 0; same && i < path.size(); ++i) same = near(visited[i], path[i]);
+      if (!same) {
+        std::string seen;
+        for (const auto& v : visited) seen += " " + geometry::to_string(v);
+        fail(where + ": " + robot + " did not drive subtask " + std::to_string(k - 1) + "'s path (" +
+             std::to_string(path.size()) + " poses) while holding it, but" + seen + " from t = " +
+             std::to_string(held_from) + " to " + std::to_string(t));
+      }
       if (!near(pose_at(tr, t), path_pose(k - 1, true))) fail(where + ": not at the end of its subtask");
       if (k == n) break;
       const std::string to = e.at("to");

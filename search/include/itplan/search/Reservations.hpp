@@ -65,6 +65,13 @@ class Reservations {
   // with robots standing after their trajectories' ends.
   std::vector<int> robots_met(int robot, const Trajectory& trajectory, bool tails_only) const;
 
+  // Whether `robot` at `pose` is clear of robot `other` at each of `poses`
+  // (samples of a route `other` is about to take), with one grid step's
+  // travel of `other` to spare between samples.
+  bool clear_of(int robot, const geometry::Pose2& pose, int other, const std::vector<geometry::Pose2>& poses) const;
+  // Poses along a trajectory's motions, one per grid step of time.
+  std::vector<geometry::Pose2> route_samples(const Trajectory& trajectory) const;
+
  private:
   struct Segment {
     double t0, t1;  // t1 infinite for the standing tail

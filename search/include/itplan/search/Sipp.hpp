@@ -41,6 +41,10 @@ struct LegRequest {
   double hold_until = 0.0;
   // Whether the leg ends by parking (true) or at the end of `carry`.
   bool park = true;
+  // Parking: also clear of robot `keep_off_robot` at every one of these poses
+  // (the route it is about to take; a robot giving way leaves it).
+  std::vector<geometry::Pose2> keep_off;
+  int keep_off_robot = -1;
 };
 
 struct LegResult {
