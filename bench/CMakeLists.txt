@@ -15,3 +15,7 @@ target_compile_options(itplan_bench_stages PRIVATE ${ITPLAN_WARNINGS})
 add_executable(itplan_bench_knn nearest_neighbors.cpp)
 target_link_libraries(itplan_bench_knn PRIVATE itplan::graph CGAL::CGAL)
 target_compile_options(itplan_bench_knn PRIVATE ${ITPLAN_WARNINGS} -Wno-shadow)
+
+add_executable(itplan_bench_schedule schedule.cpp)
+target_link_libraries(itplan_bench_schedule PRIVATE itplan::itplan)
+target_compile_options(itplan_bench_schedule PRIVATE ${ITPLAN_WARNINGS})

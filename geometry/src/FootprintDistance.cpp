@@ -18,16 +18,34 @@ struct Corners {
 
 Corners corners_of(const Footprint& f, const Pose2& pose) {
   Corners c;
+  const double cs = std::cos(pose.theta), sn = std::sin(pose.theta);  // once, not per vertex
+  const auto place = [&](const Point2& v) { return Point2(pose.x + cs * v.x() - sn * v.y(), pose.y + sn * v.x() + cs * v.y()); };
   if (const auto* b = std::get_if<BoxFootprint>(&f)) {
     const double hl = 0.5 * b->length, hw = 0.5 * b->width;
     const Point2 local[4] = {{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}};
-    for (const auto& v : local) c.p[c.n++] = pose.transform(v);
+    for (const auto& v : local) c.p[c.n++] = place(v);
   } else if (const auto* poly = std::get_if<PolygonFootprint>(&f)) {
     const bool reversed = signed_area(poly->points) < 0.0;
     const std::size_t m = std::min(poly->points.size(), kMaxFootprintPoints);
-    for (std::size_t i = 0; i < m; ++i) c.p[c.n++] = pose.transform(poly->points[reversed ? m - 1 - i : i]);
+    for (std::size_t i = 0; i < m; ++i) c.p[c.n++] = place(poly->points[reversed ? m - 1 - i : i]);
   }
   return c;
+}
+
+// The largest gap between the polygons along the unit normals of a's edges
+// (negative when every normal sees them overlap); a lower bound on their distance.
+double widest_gap_along_edges_of(const Corners& a, const Corners& b) {
+  double widest = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < a.n; ++i) {
+    const Point2 e = a.p[(i + 1) % a.n] - a.p[i];
+    const double len = e.norm();
+    if (len == 0.0) continue;
+    const Point2 outward(e.y() / len, -e.x() / len);  // counter-clockwise polygon: right of the edge is outside
+    double nearest = std::numeric_limits<double>::infinity();
+    for (std::size_t j = 0; j < b.n; ++j) nearest = std::min(nearest, (b.p[j] - a.p[i]).dot(outward));
+    widest = std::max(widest, nearest);
+  }
+  return widest;
 }
 
 double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
@@ -99,7 +117,15 @@ bool footprints_apart(const Footprint& a, const Pose2& pa, double ra, const Foot
   const double reach = ra + rb + margin;
   const double dx = pa.x - pb.x, dy = pa.y - pb.y;
   if (dx * dx + dy * dy > reach * reach) return true;
-  return footprint_distance(a, pa, b, pb) > margin;
+  if (std::holds_alternative<CircleFootprint>(a) || std::holds_alternative<CircleFootprint>(b))
+    return footprint_distance(a, pa, b, pb) > margin;
+  // Two polygons: a separating axis with room to spare settles it without the
+  // full distance.
+  const Corners ca = corners_of(a, pa), cb = corners_of(b, pb);
+  const double gap = std::max(widest_gap_along_edges_of(ca, cb), widest_gap_along_edges_of(cb, ca));
+  if (gap > margin) return true;
+  if (gap <= 0.0) return false;  // no separating axis: they overlap
+  return polygon_distance(ca, cb) > margin;
 }
 
 }  // namespace itplan::geometry

@@ -6,14 +6,25 @@
 
 namespace itplan::geometry {
 
+// Within three half-turns, one subtraction of 2 pi gives exactly what
+// std::remainder gives (Sterbenz), at a fraction of its cost on hot paths.
 double wrap_angle(double angle) {
-  double a = std::remainder(angle, 2.0 * std::numbers::pi);  // in [-pi, pi]
-  if (a <= -std::numbers::pi) a += 2.0 * std::numbers::pi;
+  constexpr double pi = std::numbers::pi, turn = 2.0 * std::numbers::pi;
+  if (angle > -pi && angle <= pi) return angle;
+  if (angle > pi && angle < 3.0 * pi) return angle - turn;
+  if (angle <= -pi && angle > -3.0 * pi) return angle + turn;
+  double a = std::remainder(angle, turn);  // in [-pi, pi]
+  if (a <= -pi) a += turn;
   return a;
 }
 
 double angle_difference(double from, double to) {
-  return std::remainder(to - from, 2.0 * std::numbers::pi);
+  constexpr double pi = std::numbers::pi, turn = 2.0 * std::numbers::pi;
+  const double d = to - from;
+  if (d >= -pi && d <= pi) return d;
+  if (d > pi && d < 3.0 * pi) return d - turn;
+  if (d < -pi && d > -3.0 * pi) return d + turn;
+  return std::remainder(d, turn);
 }
 
 Eigen::Isometry2d Pose2::isometry() const {

@@ -51,6 +51,7 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
   }
   fleet.at = at;
   fleet.free_at = free_at;
+  outcome.finish = previous_finish;
   return outcome;
 }
 

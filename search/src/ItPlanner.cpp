@@ -208,6 +208,7 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
     if (outcome.staffed) {
       plan.status = Status::solved;
       plan.cost = path.cost;
+      plan.estimated_finish = outcome.finish;
       plan.subtasks = std::move(subtasks);
       return plan;
     }

@@ -34,6 +34,35 @@ struct Range {
   long long k0, k1;
 };
 
+// The times in [t0, t1] at which a point at p0 at time t0, moving with
+// velocity v, is within `reach` of the origin; false for none. Bounding
+// circles first: only there do footprints need a closer look.
+bool within_reach(double px, double py, double vx, double vy, double t0, double t1, double reach, double& lo,
+                  double& hi) {
+  const double a = vx * vx + vy * vy, b = 2 * (px * vx + py * vy), c = px * px + py * py - reach * reach;
+  if (a == 0.0) {
+    lo = t0, hi = t1;
+    return c <= 0.0;
+  }
+  const double disc = b * b - 4 * a * c;
+  if (disc < 0.0) return false;
+  const double root = std::sqrt(disc);
+  lo = std::max(t0, t0 + (-b - root) / (2 * a));
+  hi = std::min(t1, t0 + (-b + root) / (2 * a));
+  return lo <= hi;
+}
+
+// Velocity of the centre along a segment (zero for standing still).
+void velocity(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double& vx, double& vy) {
+  const double span = t1 - t0;
+  if (!(span > 0.0) || std::isinf(span)) {
+    vx = vy = 0.0;
+    return;
+  }
+  vx = (b.x - a.x) / span;
+  vy = (b.y - a.y) / span;
+}
+
 }  // namespace
 
 double schedule_time_step(const std::vector<Mover>& movers, double resolution) {
@@ -139,7 +168,12 @@ std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, con
         if (!apart(r, pose, j, seg.a)) unsafe.push_back({k0, k1});
         continue;
       }
-      for (long long k = k0; k <= k1; ++k)
+      double vx, vy, lo, hi;
+      velocity(seg.a, seg.b, seg.t0, seg.t1, vx, vy);
+      const double reach = movers_[r].radius + movers_[j].radius + margin(r, j);
+      if (!within_reach(seg.a.x - pose.x, seg.a.y - pose.y, vx, vy, seg.t0, seg.t1, reach, lo, hi)) continue;
+      const long long g0 = std::max(k0, first_grid(lo, h_)), g1 = std::min(k1, last_grid(hi, h_));
+      for (long long k = g0; k <= g1; ++k)
         if (!apart(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_))) unsafe.push_back({k, k});
     }
   }
@@ -169,7 +203,6 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   std::vector<Near> near;
   std::vector<std::uint32_t> ids;
   const Box box{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
-  double last_finite = lo;
   for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
     if (j == r) continue;
     const bool skip_tail = viewer.ignore_tail && (*viewer.ignore_tail)[j];
@@ -178,33 +211,45 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
       const Segment& seg = robots_[j].segments[s];
       if (seg.tail && skip_tail) continue;
       near.push_back({j, &seg});
-      if (!seg.tail) last_finite = std::max(last_finite, seg.t1);
     }
   }
   if (near.empty()) return lo;
+  double vx, vy;
+  velocity(a, b, 0.0, duration, vx, vy);
   double tau = lo;
   for (int trial = 0; trial < kMaxDepartureTrials && tau <= hi; ++trial) {
-    // Grid times strictly inside the traversal (its ends are the poses' safe intervals' business).
-    const long long k0 = static_cast<long long>(std::floor(tau / h_)) + 1;
-    const long long k1 = static_cast<long long>(std::ceil((tau + duration) / h_)) - 1;
+    // Grid times strictly inside the traversal (its ends are the poses' safe
+    // intervals' business), and only where the bounding circles meet.
     double next = tau + h_;
     bool clear = true;
-    for (long long k = k0; k <= k1 && clear; ++k) {
-      const double t = k * h_;
-      if (t <= tau || t >= tau + duration) continue;
-      const double f = (t - tau) / duration;
-      const geometry::Pose2 p = geometry::interpolate(a, b, f);
-      for (const Near& n : near) {
-        if (t < n.seg->t0 || t > n.seg->t1) continue;
-        if (apart(r, p, n.j, pose_on(n.seg->a, n.seg->b, n.seg->t0, n.seg->t1, t))) continue;
+    for (const Near& n : near) {
+      const Segment& seg = *n.seg;
+      const double t0 = std::max(tau, seg.t0), t1 = std::min(tau + duration, seg.t1);
+      if (t0 > t1) continue;
+      double ux, uy, from, to;
+      velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
+      // Relative centre position at t0: ours minus theirs.
+      const double px = a.x + vx * (t0 - tau) - (seg.a.x + ux * (t0 - seg.t0));
+      const double py = a.y + vy * (t0 - tau) - (seg.a.y + uy * (t0 - seg.t0));
+      const double reach = movers_[r].radius + movers_[n.j].radius + margin(r, n.j);
+      if (!within_reach(px, py, vx - ux, vy - uy, t0, t1, reach, from, to)) continue;
+      const long long k0 = std::max(static_cast<long long>(std::floor(tau / h_)) + 1, first_grid(from, h_));
+      const long long k1 = std::min(static_cast<long long>(std::ceil((tau + duration) / h_)) - 1, last_grid(to, h_));
+      for (long long k = k0; k <= k1; ++k) {
+        const double t = k * h_;
+        if (t <= tau || t >= tau + duration) continue;
+        const double f = (t - tau) / duration;
+        if (apart(r, geometry::interpolate(a, b, f), n.j, pose_on(seg.a, seg.b, seg.t0, seg.t1, t))) continue;
+        // Someone standing forever blocks this point of the motion for every later departure.
+        if (seg.tail) return std::nullopt;
         clear = false;
-        // Someone standing still until t1 blocks this point of the motion until then.
-        if (!n.seg->tail && stationary(n.seg->a, n.seg->b)) next = std::max(next, n.seg->t1 - f * duration - h_);
+        // Someone standing still until t1 blocks it until then.
+        if (stationary(seg.a, seg.b)) next = std::max(next, seg.t1 - f * duration - h_);
         break;
       }
+      if (!clear) break;
     }
     if (clear) return tau;
-    if (tau > last_finite) return std::nullopt;  // only resting robots left, and they stay
     tau = next;
   }
   return std::nullopt;

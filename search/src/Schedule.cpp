@@ -93,32 +93,41 @@ void Scheduler::commit(int robot, const LegResult& leg) {
 
 LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
                                 std::string& why, const geometry::StopCondition& stop) {
+  // First as if the robots standing about were not there: when the route
+  // meets none of them, it is the best one around everyone.
+  std::vector<char> soft(reservations_.size(), 1);
+  soft[robot] = 0;
+  if (holding >= 0) soft[holding] = 0;
+  LegRequest through = request;
+  through.viewer = {robot, &soft};
   request.viewer = {robot, nullptr};
+  const auto no_way = [&] {
+    why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
+          " around the motions planned before it";
+  };
+  LegResult route = plan_leg(roadmap_, reservations_, through, validator_, stop);
+  if (!route.found) {
+    no_way();
+    return route;
+  }
+  Trajectory whole = reservations_.reserved(robot);
+  whole.extend(route.trajectory);
+  std::vector<int> in_the_way;
+  for (const int other : reservations_.robots_met(robot, whole, true))
+    if (soft[other]) in_the_way.push_back(other);
+  if (in_the_way.empty()) {
+    commit(robot, route);
+    return route;
+  }
+  // Someone stands on that route: go around them or wait, if there is a way ...
   LegResult leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
   if (leg.found) {
     commit(robot, leg);
     return leg;
   }
-  // Plan as if the robots standing about were not there ...
-  std::vector<char> soft(reservations_.size(), 1);
-  soft[robot] = 0;
-  if (holding >= 0) soft[holding] = 0;
-  LegRequest through = request;
-  through.viewer.ignore_tail = &soft;
-  LegResult route = plan_leg(roadmap_, reservations_, through, validator_, stop);
-  if (!route.found) {
-    why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
-          " around the motions planned before it";
-    return route;
-  }
-  Trajectory whole = reservations_.reserved(robot);
-  whole.extend(route.trajectory);
-  const std::vector<int> in_the_way = reservations_.robots_met(robot, whole, true);
-  // ... then first let those in the way move off that route and plan again
-  // around everyone; failing that, take the route and let them dodge it.
+  // ... else let them move off the route first and plan again around everyone ...
   const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
   for (const int other : in_the_way) {
-    if (!soft[other]) continue;
     LegRequest aside = request_for(other);
     aside.keep_off = samples;
     aside.keep_off_robot = robot;
@@ -132,10 +141,10 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(robot, leg);
     return leg;
   }
+  // ... else take the route and let them dodge it as it comes.
   leg = plan_leg(roadmap_, reservations_, through, validator_, stop);
   if (!leg.found) {
-    why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
-          " around the motions planned before it";
+    no_way();
     return leg;
   }
   commit(robot, leg);

@@ -71,5 +71,17 @@ RC_GTEST_PROP(FootprintDistanceProperties, AgreesWithBoostGeometry, ()) {
   RC_ASSERT(footprint_distance(b, pb, a, pa) == ours);
 }
 
+RC_GTEST_PROP(FootprintDistanceProperties, ApartIsExactlyDistanceBeyondTheMargin, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 100.0; };
+  const Footprint a = BoxFootprint{number(20, 400), number(20, 300)};
+  const Footprint b = *rc::gen::element(0, 1) == 0 ? Footprint(BoxFootprint{number(20, 300), number(20, 300)})
+                                                   : Footprint(CircleFootprint{number(10, 200)});
+  const Pose2 pa{number(-300, 300), number(-300, 300), number(-314, 314)};
+  const Pose2 pb{number(-300, 300), number(-300, 300), number(-314, 314)};
+  const double margin = number(0, 50);
+  RC_ASSERT(footprints_apart(a, pa, bounding_radius(a), b, pb, bounding_radius(b), margin) ==
+            (footprint_distance(a, pa, b, pb) > margin));
+}
+
 }  // namespace
 }  // namespace itplan::geometry

@@ -65,5 +65,22 @@ RC_GTEST_PROP(Pose2Properties, InverseOfCompositionReversesOrder, ()) {
                  geometry::compose(geometry::inverse(b), geometry::inverse(a)), 1e-6));
 }
 
+// The fast paths of wrap_angle and angle_difference give exactly what
+// std::remainder gives, bit for bit, so plans do not depend on which ran.
+RC_GTEST_PROP(Pose2Properties, AngleArithmeticEqualsRemainderExactly, ()) {
+  const double a = *rc::gen::inRange(-200000000, 200000000) / 1e7;
+  const double b = *rc::gen::inRange(-200000000, 200000000) / 1e7;
+  double wrapped = std::remainder(a, 2 * kPi);
+  if (wrapped <= -kPi) wrapped += 2 * kPi;
+  RC_ASSERT(geometry::wrap_angle(a) == wrapped);
+  RC_ASSERT(geometry::angle_difference(a, b) == std::remainder(b - a, 2 * kPi));
+  for (const double edge : {kPi, -kPi, 3 * kPi, -3 * kPi, 2 * kPi}) {
+    double w = std::remainder(edge, 2 * kPi);
+    if (w <= -kPi) w += 2 * kPi;
+    RC_ASSERT(geometry::wrap_angle(edge) == w);
+    RC_ASSERT(geometry::angle_difference(0.0, edge) == std::remainder(edge, 2 * kPi));
+  }
+}
+
 }  // namespace
 }  // namespace itplan::test

@@ -25,6 +25,7 @@ struct Fleet {
 struct AuctionOutcome {
   bool staffed = true;
   int unstaffed = -1;  // the first subtask no robot could reach
+  double finish = 0.0;  // the winning bids' estimate of the dropoff, ignoring the other robots' motions
   long searches = 0;
 };
 

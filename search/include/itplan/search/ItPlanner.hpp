@@ -28,6 +28,7 @@ struct TaskPlan {
   int task = -1;
   Status status = Status::infeasible;
   double cost = 0.0;  // sum of the subtasks' durations and hand-off costs
+  double estimated_finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
   std::vector<Subtask> subtasks;
   std::string message;  // why it is infeasible, or that time ran out
 };

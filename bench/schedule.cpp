@@ -1,0 +1,124 @@
+// The schedule (prioritised SIPP, issue 4): its time and the makespan on the
+// examples and the large world, and how both grow with the number of robots.
+// Time is reported as a ratio to the search and auction of the same run;
+// the makespan as a ratio to the auction's estimate, which ignores that
+// robots get in each other's way (the price of avoiding collisions).
+//
+// Usage: itplan_bench_schedule EXAMPLES_DIR
+#include "LargeWorld.hpp"
+
+#include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/search/ItPlanner.hpp>
+#include <itplan/search/ScenarioCheck.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <utility>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+using namespace itplan;
+
+namespace {
+
+// 200 m x 120 m with 40 random boxes; `robots` trucks on a lattice along the
+// west and south edges; robots / 2 payloads between random points (at least 1).
+search::Scenario yard(int robots) {
+  search::Scenario s;
+  s.name = "yard" + std::to_string(robots);
+  s.world.bounds = {0, 0, 200, 120};
+  s.world.default_terrain = "land";
+  s.agent_types.push_back({"truck", {"land"}, geometry::BoxFootprint{2, 1}, 1.5, 1.0});
+  for (int i = 0; i < robots; ++i) {
+    const bool west = i % 2 == 0;
+    const double along = 6.0 + 7.0 * (i / 2);
+    s.robots.push_back({"t" + std::to_string(i), "truck", west ? geometry::Pose2{4, along, 0} : geometry::Pose2{along + 10, 4, 1.5708}});
+  }
+  geometry::Rng rng(99);
+  while (s.world.obstacles.size() < 40) {
+    const double x = rng.uniform(20, 190), y = rng.uniform(20, 110), w = rng.uniform(3, 8), h = rng.uniform(3, 8);
+    s.world.obstacles.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}});
+  }
+  const auto free_point = [&]() {
+    for (;;) {
+      const geometry::Point2 p(rng.uniform(20, 195), rng.uniform(15, 115));
+      bool clear = true;
+      for (const auto& o : s.world.obstacles) {
+        double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+        for (const auto& v : o.polygon) {
+          x0 = std::min(x0, v.x()), x1 = std::max(x1, v.x()), y0 = std::min(y0, v.y()), y1 = std::max(y1, v.y());
+        }
+        clear = clear && !(p.x() > x0 - 3 && p.x() < x1 + 3 && p.y() > y0 - 3 && p.y() < y1 + 3);
+      }
+      if (clear) return p;
+    }
+  };
+  for (int i = 0; i < std::max(1, robots / 2); ++i) s.tasks.push_back({"p" + std::to_string(i), free_point(), free_point(), 1.5});
+  s.planner.prm.samples = 3000;
+  return s;
+}
+
+struct Row {
+  std::string name;
+  int robots, tasks, solved;
+  search::PlanStats stats;
+  double makespan, estimate;
+};
+
+Row run(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
+  search::ItPlanner planner(s, spaces, s.seed.value_or(7));
+  planner.setup();
+  const search::PlanResult r = planner.solve();
+  Row row{s.name, static_cast<int>(s.robots.size()), static_cast<int>(s.tasks.size()), 0, r.stats, r.schedule.makespan, 0};
+  for (const auto& t : r.tasks) {
+    row.solved += t.status == search::Status::solved;
+    if (t.status == search::Status::solved) row.estimate = std::max(row.estimate, t.estimated_finish);
+  }
+  return row;
+}
+
+void print(const Row& r) {
+  const auto& st = r.stats;
+  const double plan = st.search_s + st.auction_s;
+  std::printf("%-8s %6d %5d/%-3d %9.4f %9.4f %8.2f %8.2f %6ld %6ld %9ld   sched/plan %6.2f  makespan/estimate %5.3f\n",
+              r.name.c_str(), r.robots, r.solved, r.tasks, st.schedule_s, plan, r.makespan, r.estimate,
+              st.schedule.legs, st.schedule.give_ways, st.schedule.expansions, plan > 0 ? st.schedule_s / plan : 0.0,
+              r.estimate > 0 ? r.makespan / r.estimate : 0.0);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string dir = argc > 1 ? argv[1] : "examples";
+  std::printf("%-8s %6s %9s %9s %9s %8s %8s %6s %6s %9s\n", "world", "robots", "solved", "sched_s", "plan_s",
+              "makespan", "estimate", "legs", "gives", "expanded");
+  for (const char* name : {"river", "field", "lake"}) {
+    const auto loaded = io::load_scenario_file(dir + "/" + name + ".yaml");
+    print(run(loaded.scenario, loaded.free_spaces));
+  }
+  std::vector<Row> rows;
+  const auto checked = [](const search::Scenario& s) {
+    auto check = search::check_scenario(s);
+    if (!check.ok()) {
+      for (const auto& p : check.problems) std::printf("%s: %s: %s\n", s.name.c_str(), p.path.c_str(), p.message.c_str());
+      std::exit(1);
+    }
+    return std::move(check.free_spaces);
+  };
+  {
+    const search::Scenario s = bench::large_world(5000);
+    print(run(s, checked(s)));
+  }
+  for (const int robots : {2, 8, 32}) {
+    const search::Scenario s = yard(robots);
+    rows.push_back(run(s, checked(s)));
+    print(rows.back());
+  }
+  for (const auto& r : rows)
+    std::printf("case yard_%d_robots: schedule time ratio to 2 robots %.2f, per leg %.2f, makespan/estimate %.3f\n",
+                r.robots, r.stats.schedule_s / rows.front().stats.schedule_s,
+                (r.stats.schedule_s / r.stats.schedule.legs) / (rows.front().stats.schedule_s / rows.front().stats.schedule.legs),
+                r.makespan / r.estimate);
+  return 0;
+}
