@@ -93,7 +93,7 @@ int main(int argc, char** argv) {
   const std::string dir = argc > 1 ? argv[1] : "examples";
   std::printf("%-8s %6s %9s %9s %9s %8s %8s %6s %6s %9s\n", "world", "robots", "solved", "sched_s", "plan_s",
               "makespan", "estimate", "legs", "gives", "expanded");
-  for (const char* name : {"river", "field", "lake"}) {
+  for (const char* name : {"river", "field", "lake", "harbour"}) {
     const auto loaded = io::load_scenario_file(dir + "/" + name + ".yaml");
     print(run(loaded.scenario, loaded.free_spaces));
   }

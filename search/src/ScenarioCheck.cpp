@@ -1,5 +1,6 @@
 #include <itplan/search/ScenarioCheck.hpp>
 
+#include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/geometry/PolygonCheck.hpp>
 
 #include <algorithm>
@@ -225,6 +226,23 @@ class Checker {
         if (!s_.find_agent_type(p.type))
           error(path + ".participants[" + std::to_string(j) + "].type",
                 "unknown agent type '" + p.type + "'; defined: " + type_names());
+      }
+      // Both robots of a hand-off stand at their interaction poses at once,
+      // kept apart by the schedule's clearance (at most the resolution).
+      const double clearance = s_.planner.prm.resolution;
+      for (std::size_t j = 0; j < t.participants.size(); ++j) {
+        for (std::size_t k = 0; k < j; ++k) {
+          const auto* a = s_.find_agent_type(t.participants[j].type);
+          const auto* b = s_.find_agent_type(t.participants[k].type);
+          if (!a || !b) continue;
+          const double d =
+              geometry::footprint_distance(a->footprint, t.participants[j].goal, b->footprint, t.participants[k].goal);
+          if (d <= clearance)
+            error(path + ".participants[" + std::to_string(j) + "].goal",
+                  "at their interaction poses participants " + std::to_string(k) + " and " + std::to_string(j) +
+                      " are " + num(d) + " m apart; robots handing over need more than the resolution (" +
+                      num(clearance) + " m) between them");
+        }
       }
     }
   }

@@ -73,6 +73,14 @@ TEST(LoaderErrors, UndefinedAgentTypeOfParticipant) {
   EXPECT_TRUE(rejects_at(text, 27, column_of(text, 27, "ship"), "unknown agent type 'ship'"));
 }
 
+TEST(LoaderErrors, ParticipantsThatOverlapAtTheirInteractionPoses) {
+  // The truck's front is at x = -0.8; the boat (radius 0.6) at -0.5 reaches -1.1.
+  const std::string text = with_line(27, "      - {type: boat, start: [8, 0, 3.14159], goal: [-0.5, 0, 3.14159]}");
+  EXPECT_TRUE(rejects_at(text, 27, column_of(text, 27, "[-0.5"),
+                         "at their interaction poses participants 0 and 1 are 0 m apart; robots handing over need "
+                         "more than the resolution (0.1 m) between them"));
+}
+
 TEST(LoaderErrors, UndefinedTemplate) {
   const std::string text = with_line(29, "  - {template: pier, pose: [45, 30, 0]}");
   EXPECT_TRUE(rejects_at(text, 29, column_of(text, 29, "pier"), "unknown template 'pier'; defined: dock"));

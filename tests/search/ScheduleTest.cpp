@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <sstream>
 
 namespace itplan::test {
@@ -33,15 +34,31 @@ std::string robot_of(const Planned& p, std::size_t task) {
 }
 
 TEST(Schedule, EveryExampleHasACheckedScheduleAndItsMakespan) {
-  for (const char* name : {"river", "field", "lake"}) {
+  for (const char* name : {"river", "field", "lake", "harbour"}) {
     const Planned p = plan_scenario(example(name));
     ASSERT_EQ(p.result.status, search::Status::solved) << name;
     EXPECT_TRUE(p.check.ok()) << name << p.check.str();
-    // The payload cannot arrive before the plan's cost allows, nor before its pickup.
-    const double makespan = p.json["schedule"]["makespan"];
-    EXPECT_GE(makespan + 1e-9, p.result.tasks[0].cost + event_time(p, "package", "pickup")) << name;
-    EXPECT_DOUBLE_EQ(makespan, event_time(p, "package", "dropoff")) << name;
+    double last_dropoff = 0.0;
+    for (std::size_t t = 0; t < p.result.tasks.size(); ++t) {
+      // A payload cannot arrive before its plan's cost allows after its pickup.
+      const std::string task = p.loaded.scenario.tasks[t].name;
+      EXPECT_GE(event_time(p, task, "dropoff") + 1e-9, p.result.tasks[t].cost + event_time(p, task, "pickup")) << name;
+      last_dropoff = std::max(last_dropoff, event_time(p, task, "dropoff"));
+    }
+    EXPECT_DOUBLE_EQ(p.json["schedule"]["makespan"].get<double>(), last_dropoff) << name;
   }
+}
+
+TEST(Schedule, TwoPayloadsAcrossTheHarbourShareRobotsAndRunAtOnce) {
+  const Planned p = plan_scenario(example("harbour"));
+  ASSERT_EQ(p.result.status, search::Status::solved);
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  // Each payload crosses by its own boat, both under way at the same time.
+  EXPECT_NE(p.json["tasks"][0]["subtasks"][1]["robot"], p.json["tasks"][1]["subtasks"][1]["robot"]);
+  EXPECT_LT(event_time(p, "westbound", "pickup"), event_time(p, "eastbound", "dropoff"));
+  // Planned together, they finish well before one after the other would.
+  const double one_after_the_other = p.result.tasks[0].cost + p.result.tasks[1].cost;
+  EXPECT_LT(p.json["schedule"]["makespan"].get<double>(), one_after_the_other);
 }
 
 TEST(Schedule, RobotsGoingOppositeWaysThroughACorridorTakeTurns) {

@@ -1,0 +1,59 @@
+# Two payloads at once across the river: one crate goes east, one goes west.
+# Three trucks and two boats share the work; the schedule runs both tasks at
+# the same time, keeps every robot clear of the others, and lets robots that
+# stand in the way give way.
+version: 1
+name: harbour
+seed: 7
+
+world:
+  bounds: [0, 0, 100, 60]
+  default_terrain: land
+  terrain:
+    - kind: water
+      polygon: [[45, 0], [55, 0], [55, 60], [45, 60]]
+  obstacles:
+    - polygon: [[20, 20], [25, 20], [25, 26], [20, 26]]
+    - polygon: [[72, 38], [80, 38], [80, 44], [72, 44]]
+
+agent_types:
+  truck:
+    terrain: [land]
+    footprint: {box: [2.0, 1.0]}
+    speed: 1.5
+    angular_speed: 1.0
+  boat:
+    terrain: [water]
+    footprint: {box: [3.0, 1.2]}
+    speed: 2.0
+
+robots:
+  - {name: truck1, type: truck, start: [10, 30, 0]}
+  - {name: truck2, type: truck, start: [90, 30, 3.14159]}
+  - {name: truck3, type: truck, start: [88, 12, 3.14159]}
+  - {name: boat1,  type: boat,  start: [50, 50, 1.5708]}
+  - {name: boat2,  type: boat,  start: [50, 5, 1.5708]}
+
+templates:
+  dock:
+    handoff_cost: 4.0
+    participants:
+      - {type: truck, start: [-8, 0, 0],      goal: [-1.8, 0, 0]}
+      - {type: boat,  start: [8, 0, 3.14159], goal: [2.0, 0, 3.14159]}
+
+placements:
+  - {template: dock, pose: [45, 30, 0]}
+  - {template: dock, pose: [55, 30, 3.14159]}
+  - {template: dock, pose: [45, 12, 0]}
+  - {template: dock, pose: [55, 12, 3.14159]}
+
+tasks:
+  - {name: eastbound, start: [5, 30], goal: [95, 30], radius: 1.0}
+  - {name: westbound, start: [95, 14], goal: [5, 14], radius: 1.0}
+
+planner:
+  samples: 500
+  k: 10
+  template_samples: 60
+  resolution: 0.1
+  search: astar
