@@ -21,6 +21,8 @@ struct State {
   double depart = 0.0;     // when it left the parent; the parent's pose until then
   bool moved = false;      // reached by a motion (else by a change of phase at one pose)
   bool closed = false;
+  bool on_roadmap = false;  // reached by the roadmap edge `via` (else along the carried path)
+  graph::Edge via{};
 };
 
 struct Open {
@@ -32,14 +34,17 @@ struct Open {
 
 class LegSearch {
  public:
-  LegSearch(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
-            EdgeValidator& validator, const geometry::StopCondition& stop)
-      : roadmap_(roadmap), reservations_(reservations), req_(request), validator_(validator), stop_(stop) {
+  LegSearch(const graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
+            const geometry::StopCondition& stop)
+      : roadmap_(roadmap), reservations_(reservations), req_(request), stop_(stop) {
     const auto& c = req_.carry;
     rest_.assign(c.size(), 0.0);
     for (std::size_t i = c.size(); i-- > 1;)
       rest_[i - 1] = rest_[i] + geometry::motion_duration(*req_.type, pose(c[i - 1]), pose(c[i]));
   }
+
+  // The roadmap edges of the leg found.
+  const std::vector<graph::Edge>& edges() const { return edges_; }
 
   LegResult run() {
     LegResult result;
@@ -101,7 +106,8 @@ class LegSearch {
     return false;
   }
 
-  void push(Phase phase, std::uint32_t node, std::uint32_t interval, double g, int parent, double depart, bool moved) {
+  void push(Phase phase, std::uint32_t node, std::uint32_t interval, double g, int parent, double depart, bool moved,
+            const graph::Edge* via = nullptr) {
     const std::uint64_t key = ((static_cast<std::uint64_t>(node) << 24 | interval) << 2) | phase;
     auto [it, inserted] = index_.emplace(key, static_cast<int>(states_.size()));
     if (inserted) {
@@ -114,12 +120,15 @@ class LegSearch {
       old.depart = depart;
       old.moved = moved;
     }
-    const State& s = states_[it->second];
+    State& s = states_[it->second];
+    s.on_roadmap = via != nullptr;
+    if (via) s.via = *via;
     open_.push({g + heuristic(s), order_++, it->second});
   }
 
   // Every safe arrival at `target` by the motion from state `id`.
-  void move(int id, Phase phase, std::uint32_t node, graph::VertexId target, double duration) {
+  void move(int id, Phase phase, std::uint32_t node, graph::VertexId target, double duration,
+            const graph::Edge* via = nullptr) {
     const State s = states_[id];
     const SafeInterval from = intervals(vertex(s))[s.interval];
     const auto& to = intervals(target);
@@ -128,7 +137,7 @@ class LegSearch {
       if (to[j].hi < s.g + duration) continue;
       const double lo = std::max(s.g, to[j].lo - duration), hi = std::min(from.hi, to[j].hi - duration);
       const auto tau = reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi);
-      if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true);
+      if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
     }
   }
 
@@ -147,12 +156,14 @@ class LegSearch {
       }
       return;
     }
+    // Unchecked edges count as valid here; the caller checks the edges of
+    // the leg found and searches again without those found invalid (Lazy PRM).
     const auto& g = roadmap_.bgl();
     for (auto [e, end] = boost::out_edges(s.node, g); e != end; ++e) {
       if (roadmap_.edge(*e).kind != graph::EdgeKind::motion || !roadmap_.usable(*e)) continue;
-      if (!validator_.validate(roadmap_, *e)) continue;
       const graph::VertexId u = roadmap_.target(*e);
-      move(id, s.phase, u, u, roadmap_.edge(*e).weight);
+      const graph::Edge edge = *e;
+      move(id, s.phase, u, u, roadmap_.edge(*e).weight, &edge);
     }
   }
 
@@ -179,16 +190,17 @@ class LegSearch {
         result.exit_hold_limit = intervals(vertex(s))[s.interval].hi;
       }
     }
+    for (const int id : chain)
+      if (states_[id].on_roadmap) edges_.push_back(states_[id].via);
     result.found = true;
     result.end = vertex(states_[goal]);
     result.trajectory = std::move(t);
     return result;
   }
 
-  graph::Roadmap& roadmap_;
+  const graph::Roadmap& roadmap_;
   const Reservations& reservations_;
   const LegRequest& req_;
-  EdgeValidator& validator_;
   const geometry::StopCondition& stop_;
   std::vector<double> rest_;  // carry time still ahead at each carry index
   std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
@@ -196,13 +208,25 @@ class LegSearch {
   std::vector<State> states_;
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   long order_ = 0;
+  std::vector<graph::Edge> edges_;
 };
 
 }  // namespace
 
 LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
                    EdgeValidator& validator, const geometry::StopCondition& stop) {
-  return LegSearch(roadmap, reservations, request, validator, stop).run();
+  long expansions = 0;
+  for (;;) {
+    LegSearch search(roadmap, reservations, request, stop);
+    LegResult result = search.run();
+    expansions += result.expansions;
+    result.expansions = expansions;
+    if (!result.found) return result;
+    // Check every edge, not only up to the first invalid one: the verdicts serve the next search.
+    bool valid = true;
+    for (const auto& e : search.edges()) valid = validator.validate(roadmap, e) && valid;
+    if (valid) return result;
+  }
 }
 
 }  // namespace itplan::search

@@ -10,6 +10,8 @@
 //             paths are what the robots drive), waiting where needed;
 //   park      drive on the roadmap to any pose where it may stay forever.
 // Between approach and carry the robot picks up or receives the payload.
+// Roadmap edges are validated lazily, as in the task search: the leg found is
+// checked, and the search repeats without the edges found invalid.
 #pragma once
 
 #include <itplan/geometry/AgentType.hpp>
