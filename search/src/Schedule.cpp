@@ -213,11 +213,12 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
     } else {
       events_.push_back({leg.handoff, task, EventKind::handoff, giver, robot, handoff_cost,
                          subtasks[k - 1].handoff->placement});
-      // The giver stands through the hand-off, then finds a place to stay.
+      // The giver stands through the hand-off, then finds a place to stay;
+      // the receiver, waiting at its next hand-off, does not give way to it.
       LegRequest after = request_for(giver);
       after.start_time = leg.handoff + handoff_cost;
       std::string why_after;
-      if (!commit_leg(giver, after, -1, names, why_after, stop).found)
+      if (!commit_leg(giver, after, last ? -1 : robot, names, why_after, stop).found)
         return Failure{"after the hand-off of subtask " + std::to_string(k - 1) + ": " + why_after};
     }
     if (last) {

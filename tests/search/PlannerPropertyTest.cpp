@@ -38,8 +38,15 @@ std::string random_river() {
     << "  boat: {terrain: [water], footprint: {circle: 0.8}, speed: " << *rc::gen::inRange(1, 5) << "}\n"
     << "robots:\n  - {name: t1, type: truck, start: [6, " << *rc::gen::inRange(5, 55) << ", 0]}\n"
     << "  - {name: t2, type: truck, start: [94, " << *rc::gen::inRange(5, 55) << ", 0]}\n"
-    << "  - {name: b1, type: boat, start: [" << x0 + width / 2.0 << ", " << *rc::gen::inRange(5, 55) << ", 1]}\n"
-    << "templates:\n  dock:\n    handoff_cost: " << *rc::gen::inRange(0, 6) << "\n    participants:\n"
+    << "  - {name: b1, type: boat, start: [" << x0 + width / 2.0 << ", " << *rc::gen::inRange(5, 55) << ", 1]}\n";
+  // Idle robots about the docks that may stand in the way, one lattice cell each.
+  const int idle = *rc::gen::inRange(0, 4);
+  for (int i = 0; i < idle; ++i) {
+    const bool west = *rc::gen::inRange(0, 2) == 0;
+    s << "  - {name: idle" << i << ", type: truck, start: [" << (west ? x0 - 3 - 3 * (i % 2) : x0 + width + 3 + 3 * (i % 2))
+      << ", " << 6 + 12 * i << ", " << *rc::gen::inRange(-3, 4) << "]}\n";
+  }
+  s << "templates:\n  dock:\n    handoff_cost: " << *rc::gen::inRange(0, 6) << "\n    participants:\n"
     << "      - {type: truck, start: [-8, 0, 0], goal: [-1.5, 0, 0]}\n"
     << "      - {type: boat, start: [6, 0, 3.14159], goal: [1.5, 0, 3.14159]}\n"
     << "placements:\n  - {template: dock, pose: [" << x0 << ", " << dock_left << ", 0]}\n"
@@ -51,9 +58,15 @@ std::string random_river() {
 
 RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
   const std::string text = random_river();
-  const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
   RC_LOG() << text;
+  try {
+    io::load_scenario_text(text, "river.yaml");
+  } catch (const io::InputError&) {
+    RC_DISCARD("an idle truck on an obstacle");
+  }
+  const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
   if (!p.check.ok()) RC_FAIL(p.check.str());
+  RC_TAG(p.json["status"].get<std::string>(), p.json["stats"]["give_ways"].get<int>() > 0 ? "gave way" : "");
   if (p.result.status == search::Status::solved) {
     RC_ASSERT(p.types().size() == 3u);  // the river is always crossed by boat
     RC_ASSERT(p.types()[1] == "boat");
@@ -98,9 +111,8 @@ std::string random_yard() {
 RC_GTEST_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
   const std::string text = random_yard();
   RC_LOG() << text;
-  io::LoadedScenario loaded;
   try {
-    loaded = io::load_scenario_text(text, "yard.yaml");
+    io::load_scenario_text(text, "yard.yaml");
   } catch (const io::InputError&) {
     RC_DISCARD("a payload inside an obstacle");
   }
