@@ -44,6 +44,15 @@ set_tests_properties(install.find_package_consumer PROPERTIES TIMEOUT 600)
 # Debian's python3, for which scripts/install-deps.sh installs python3-networkx.
 find_program(ITPLAN_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(ITPLAN_PYTHON python3)
+find_program(ITPLAN_RSVG rsvg-convert)
+if(ITPLAN_PYTHON AND ITPLAN_RSVG)
+  # The pictures read by an XML parser and rendered by librsvg.
+  foreach(example river harbour)
+    add_test(NAME io.pictures_rsvg.${example}
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_pictures.py $<TARGET_FILE:itplan> ${ITPLAN_RSVG}
+              ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-${example})
+  endforeach()
+endif()
 if(ITPLAN_PYTHON)
   foreach(example river field lake)
     add_test(NAME io.graphml_networkx.${example}

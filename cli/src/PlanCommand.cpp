@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "Pictures.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -80,6 +81,9 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
   cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
+  cmd->add_flag("--svg", options->svg, "Also write DIR/plan.svg (the map with the plan) and DIR/timeline.svg");
+  cmd->add_flag("--png", options->png, "Also write DIR/plan.png (the map as PNG)");
+  cmd->add_flag("--no-roadmap", options->no_roadmap, "Leave the roadmaps out of the pictures");
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for building and planning together; when they run out, plan.json says timeout (exit 4)")
       ->check(CLI::PositiveNumber);
@@ -128,6 +132,20 @@ int run_plan(const PlanOptions& options) {
   if (options.graphml && built == search::Status::solved) {
     io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner, seed));
     wrote += ", " + (out / "roadmap.graphml").string();
+  }
+  if (options.svg || options.png) {
+    io::PlanDrawing drawing = io::drawing_of(s, result);
+    if (!options.no_roadmap && built == search::Status::solved) io::add_roadmap(drawing, planner.roadmap());
+    const io::PictureOptions picture{.roadmaps = !options.no_roadmap};
+    if (options.svg) {
+      write_map(out / "plan.svg", s, drawing, picture);
+      io::write_file_atomically(out / "timeline.svg", io::timeline_svg(s, result.schedule));
+      wrote += ", " + (out / "plan.svg").string() + ", " + (out / "timeline.svg").string();
+    }
+    if (options.png) {
+      write_map(out / "plan.png", s, drawing, picture);
+      wrote += ", " + (out / "plan.png").string();
+    }
   }
   print_summary(std::cout, s, result, seed);
   std::cout << "wrote " << wrote << '\n';

@@ -1,4 +1,4 @@
-// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--time-limit S]`:
+// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--time-limit S]`:
 // plans and schedules every task with Interaction Templates and writes
 // DIR/plan.json (and roadmap.graphml).
 #pragma once
@@ -17,6 +17,9 @@ struct PlanOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   bool graphml = false;
+  bool svg = false;         // plan.svg and timeline.svg
+  bool png = false;         // plan.png
+  bool no_roadmap = false;  // leave the roadmaps out of the pictures
   std::optional<double> time_limit;  // seconds for building and planning together
 };
 

@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "Pictures.hpp"
 #include "Summary.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -19,8 +20,25 @@ void add_validate_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("validate", "Load and check a scenario; print a summary and every problem");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_flag("--strict", options->strict, "Treat warnings (unknown keys, ...) as errors");
+  cmd->add_option("--render", options->render,
+                  "Also draw the scenario to FILE.svg or FILE.png, each problem marked in red where it is");
   cmd->callback([options, &run] { run = [options] { return run_validate(*options); }; });
 }
+
+namespace {
+
+// The scenario with every problem that has a place marked there, and listed.
+void draw(const std::string& file, const search::Scenario& scenario, const std::vector<io::Diagnostic>& problems) {
+  io::PlanDrawing drawing;
+  for (const auto& d : problems) {
+    const std::string where = std::to_string(d.line) + ":" + std::to_string(d.column) + ": ";
+    drawing.problems.push_back({io::place_of(scenario, d.path), where + d.message});
+  }
+  write_map(file, scenario, drawing, {});
+  std::cout << "wrote " << file << '\n';
+}
+
+}  // namespace
 
 int run_validate(const ValidateOptions& options) {
   try {
@@ -30,9 +48,17 @@ int run_validate(const ValidateOptions& options) {
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
     for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
     print_summary(std::cout, options.scenario, loaded);
+    if (!options.render.empty()) draw(options.render, loaded.scenario, loaded.warnings);
     return kSolved;
   } catch (const io::InputError& e) {
-    return report_bad_input(e, options.scenario);
+    const int status = report_bad_input(e, options.scenario);
+    if (!options.render.empty()) {
+      if (e.partial() && e.partial()->world.bounds.width() > 0 && e.partial()->world.bounds.height() > 0)
+        draw(options.render, *e.partial(), e.diagnostics());
+      else
+        std::cerr << options.render << ": not drawn: the scenario's world could not be read\n";
+    }
+    return status;
   }
 }
 

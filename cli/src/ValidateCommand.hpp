@@ -1,4 +1,5 @@
-// `itplan validate SCENARIO [--strict]`: load, check, summarise, list problems.
+// `itplan validate SCENARIO [--strict] [--render FILE]`: load, check,
+// summarise, list problems; draw the scenario with its problems in red.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -11,6 +12,7 @@ namespace itplan::cli {
 struct ValidateOptions {
   std::string scenario;
   bool strict = false;
+  std::string render;  // picture to draw, problems in red; empty: none
 };
 
 // Registers the subcommand; `run` is set to what it does when chosen.

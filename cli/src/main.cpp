@@ -3,6 +3,7 @@
 #include "ExitStatus.hpp"
 #include "Logging.hpp"
 #include "PlanCommand.hpp"
+#include "RenderCommand.hpp"
 #include "ValidateCommand.hpp"
 
 #include <CLI/CLI.hpp>
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   std::function<int()> run;
   add_validate_command(app, run);
   add_plan_command(app, run);
+  add_render_command(app, run);
 
   try {
     app.parse(argc, argv);

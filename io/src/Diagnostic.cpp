@@ -37,7 +37,7 @@ Diagnostic SourceMap::error(const std::string& path, std::string message) const 
   return {search::Severity::error, file_, line, column, path, std::move(message)};
 }
 
-InputError::InputError(std::vector<Diagnostic> diagnostics)
-    : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)) {}
+InputError::InputError(std::vector<Diagnostic> diagnostics, std::shared_ptr<const search::Scenario> partial)
+    : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)), partial_(std::move(partial)) {}
 
 }  // namespace itplan::io

@@ -556,7 +556,8 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
     loaded.free_spaces = std::move(check.free_spaces);
   }
   sort_by_position(reader.diagnostics());
-  if (reader.has_errors()) throw InputError(reader.diagnostics());
+  if (reader.has_errors())
+    throw InputError(reader.diagnostics(), std::make_shared<const search::Scenario>(loaded.scenario));
   loaded.warnings = std::move(reader.diagnostics());
   loaded.source = reader.source();
   return loaded;

@@ -162,6 +162,23 @@ TEST(CliPlan, TimeLimitGivesTimeoutAndExitFour) {
   fs::remove_all(dir);
 }
 
+TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
+  const std::string plan = write_temp("itplan-broken-plan.json",
+                                      "{\"format\": \"itplan-plan\", \"tasks\": [\n  {\"task\": \"nowhere\", \"subtasks\": []}]}\n");
+  const std::string out = (fs::temp_directory_path() / "itplan-broken-plan.svg").string();
+  fs::remove(out);
+  const CommandRun r = itplan("render " + kExamples + "river.yaml --plan " + plan + " --out " + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(plan + ":2:12: error: tasks[0].task: task 'nowhere' is not in the scenario"), std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(out));
+  const std::string not_json = write_temp("itplan-not-json.json", "{\"format\": \n  [1, 2,]}");
+  const CommandRun bad = itplan("render " + kExamples + "river.yaml --plan " + not_json + " --out " + out);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find(not_json + ":2:9: error: expected plan.json (JSON)"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {
   const auto a = fs::temp_directory_path() / "itplan-cli-plan-a";
   const auto b = fs::temp_directory_path() / "itplan-cli-plan-b";

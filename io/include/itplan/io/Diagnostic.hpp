@@ -4,6 +4,7 @@
 #include <itplan/search/ScenarioCheck.hpp>
 
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -45,11 +46,16 @@ class SourceMap {
 // warnings, in file order.
 class InputError : public std::runtime_error {
  public:
-  explicit InputError(std::vector<Diagnostic> diagnostics);
+  explicit InputError(std::vector<Diagnostic> diagnostics,
+                      std::shared_ptr<const search::Scenario> partial = nullptr);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
+  // What could be read of the scenario (values that failed hold defaults),
+  // when its shape was right; null otherwise. For drawing what is wrong.
+  const std::shared_ptr<const search::Scenario>& partial() const { return partial_; }
 
  private:
   std::vector<Diagnostic> diagnostics_;
+  std::shared_ptr<const search::Scenario> partial_;
 };
 
 }  // namespace itplan::io

@@ -1,0 +1,13 @@
+#include "Pictures.hpp"
+
+#include <itplan/io/PlanWriter.hpp>
+
+namespace itplan::cli {
+
+void write_map(const std::filesystem::path& file, const search::Scenario& scenario, const io::PlanDrawing& drawing,
+               const io::PictureOptions& options) {
+  const bool png = file.extension() == ".png";
+  io::write_file_atomically(file, png ? io::map_png(scenario, drawing, options) : io::map_svg(scenario, drawing, options));
+}
+
+}  // namespace itplan::cli

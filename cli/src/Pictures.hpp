@@ -1,0 +1,16 @@
+// Writing the pictures a command was asked for: one file per format, whole
+// or not at all.
+#pragma once
+
+#include <itplan/io/Picture.hpp>
+
+#include <filesystem>
+#include <string>
+
+namespace itplan::cli {
+
+// Writes the map to `file`: PNG when its name ends in .png, else SVG.
+void write_map(const std::filesystem::path& file, const search::Scenario& scenario, const io::PlanDrawing& drawing,
+               const io::PictureOptions& options);
+
+}  // namespace itplan::cli

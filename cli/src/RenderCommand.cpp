@@ -1,0 +1,53 @@
+#include "RenderCommand.hpp"
+
+#include "BadInput.hpp"
+#include "ExitStatus.hpp"
+#include "Pictures.hpp"
+
+#include <itplan/io/ScenarioLoader.hpp>
+
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+namespace itplan::cli {
+
+void add_render_command(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Draw a scenario, with a plan if given, as SVG or PNG");
+  cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
+  cmd->add_option("--plan", options->plan, "plan.json written by 'itplan plan' for this scenario");
+  cmd->add_option("--out", options->out, "Picture to write: FILE.svg, or FILE.png")->required();
+  cmd->callback([options, &run] { run = [options] { return run_render(*options); }; });
+}
+
+int run_render(const RenderOptions& options) {
+  io::LoadedScenario loaded;
+  try {
+    loaded = io::load_scenario_file(options.scenario);
+  } catch (const io::InputError& e) {
+    return report_bad_input(e, options.scenario);
+  }
+  for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
+  io::PlanDrawing drawing;
+  if (!options.plan.empty()) {
+    std::ifstream in(options.plan, std::ios::binary);
+    if (!in) {
+      std::cerr << options.plan << ":1:1: error: cannot read the plan\n";
+      return kBadInput;
+    }
+    std::stringstream text;
+    text << in.rdbuf();
+    try {
+      drawing = io::drawing_from_plan_json(loaded.scenario, text.str(), options.plan);
+    } catch (const io::InputError& e) {
+      return report_bad_input(e, options.plan);
+    }
+  }
+  write_map(options.out, loaded.scenario, drawing, {});
+  std::cout << "wrote " << options.out << '\n';
+  return kSolved;
+}
+
+}  // namespace itplan::cli
