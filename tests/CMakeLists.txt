@@ -18,6 +18,7 @@ add_executable(itplan_tests
   search/PlannerTest.cpp
   search/PlannerPropertyTest.cpp
   search/ScheduleTest.cpp
+  search/PlannerFacadeTest.cpp
   search/ReservationsTest.cpp
   geometry/FootprintDistanceTest.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -30,7 +31,7 @@ target_compile_definitions(itplan_tests PRIVATE
 add_dependencies(itplan_tests itplan)
 gtest_discover_tests(itplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
 
-# A consumer configured and built against an installed prefix with find_package(itplan).
+# examples/embedding configured, built and run against an installed prefix with find_package(itplan).
 add_test(NAME install.find_package_consumer
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBUILD_DIR=${PROJECT_BINARY_DIR}

@@ -20,6 +20,10 @@ Edge Roadmap::add_edge(VertexId from, VertexId to, const EdgeData& data) {
   return boost::add_edge(from, to, data, graph_).first;
 }
 
+void Roadmap::adopt_verdicts(const Roadmap& later) {
+  for (std::size_t m = 0; m < verdicts_.size() && m < later.verdicts_.size(); ++m) verdicts_[m] = later.verdicts_[m];
+}
+
 Verdict Roadmap::verdict(const Edge& e) const {
   const EdgeData& d = graph_[e];
   return d.kind == EdgeKind::motion ? verdicts_[d.motion] : Verdict::valid;

@@ -63,8 +63,17 @@ Status ItPlanner::setup(const geometry::StopCondition& stop) {
   } catch (const geometry::TimeLimitReached&) {
     return Status::timeout;
   }
+  built_roadmap_ = combined_.roadmap;
   ready_ = true;
   return Status::solved;
+}
+
+void ItPlanner::forget() {
+  if (!ready_) return;
+  graph::Roadmap restored = built_roadmap_;
+  restored.adopt_verdicts(combined_.roadmap);
+  combined_.roadmap = std::move(restored);
+  task_nodes_.clear();
 }
 
 void ItPlanner::build(const geometry::StopCondition& stop) {
@@ -238,7 +247,7 @@ PlanResult ItPlanner::solve(const geometry::StopCondition& stop) {
     out_of_time(0);
     return result;
   }
-  task_nodes_.clear();
+  forget();
   Fleet fleet;
   std::vector<std::string> names;
   for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {

@@ -1,5 +1,6 @@
-# Installs the build into a fresh prefix, then configures, builds and runs a
-# small consumer that finds it with find_package(itplan).
+# Installs the build into a fresh prefix, then configures, builds and runs
+# examples/embedding, a program that finds it with find_package(itplan) and
+# plans a scenario built in C++.
 file(REMOVE_RECURSE "${WORK_DIR}")
 execute_process(COMMAND ${CMAKE_COMMAND} --install "${BUILD_DIR}" --prefix "${WORK_DIR}/prefix"
                 RESULT_VARIABLE rc OUTPUT_QUIET)
@@ -10,7 +11,7 @@ set(flags "")
 if(SANITIZE)
   set(flags "-DCMAKE_CXX_FLAGS=-fsanitize=address,undefined" "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined")
 endif()
-execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/tests/install/consumer" -B "${WORK_DIR}/build"
+execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/embedding" -B "${WORK_DIR}/build"
                         -G "${GENERATOR}" -DCMAKE_CXX_COMPILER=${COMPILER}
                         "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" ${flags}
                 RESULT_VARIABLE rc)
@@ -21,9 +22,9 @@ execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" RESULT_VARI
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "building the consumer failed: ${rc}")
 endif()
-execute_process(COMMAND "${WORK_DIR}/build/consumer" "${SOURCE_DIR}/examples/river.yaml"
-                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-message(STATUS "consumer printed: ${out}")
-if(NOT rc EQUAL 0 OR NOT out MATCHES "river: 2 agent types, boat free area 600.0")
-  message(FATAL_ERROR "the consumer failed (${rc}): ${out}")
+execute_process(COMMAND "${WORK_DIR}/build/embedding" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+message(STATUS "embedding printed: ${out}")
+if(NOT rc EQUAL 0 OR NOT out MATCHES "task crate: solved" OR NOT out MATCHES "task back: solved"
+   OR NOT out MATCHES "ferry \\(boat\\) carries it")
+  message(FATAL_ERROR "the embedding example failed (${rc}): ${out}")
 endif()

@@ -70,6 +70,10 @@ class ItPlanner {
   // tasks with different robots run at the same time. When `stop` expires,
   // the task under way and the rest are marked timeout.
   PlanResult solve(const geometry::StopCondition& stop = {});
+  // Takes the task nodes and query-specific exclusions of the last solve()
+  // out of the combined roadmap; keeps every edge verdict learnt. solve()
+  // does this first, so that each call starts from the roadmap as built.
+  void forget();
 
   const graph::Roadmap& roadmap() const { return combined_.roadmap; }
   // Task nodes of each task, valid after solve().
@@ -87,6 +91,7 @@ class ItPlanner {
   std::uint64_t seed_;
   std::vector<templates::BuiltTemplate> built_;
   templates::CombinedRoadmap combined_;
+  graph::Roadmap built_roadmap_;  // the combined roadmap as setup() left it
   std::vector<TaskNodes> task_nodes_;
   PlanStats setup_stats_;
   bool ready_ = false;  // setup finished

@@ -1,6 +1,0 @@
-cmake_minimum_required(VERSION 3.20)
-project(itplan_consumer LANGUAGES CXX)
-set(CMAKE_CXX_STANDARD 20)
-find_package(itplan 0.1 REQUIRED)
-add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE itplan::itplan)
