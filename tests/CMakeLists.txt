@@ -48,7 +48,7 @@ find_program(ITPLAN_PYTHON python3)
 find_program(ITPLAN_RSVG rsvg-convert)
 if(ITPLAN_PYTHON AND ITPLAN_RSVG)
   # The pictures read by an XML parser and rendered by librsvg.
-  foreach(example river harbour)
+  foreach(example river harbour tutorial)
     add_test(NAME io.pictures_rsvg.${example}
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_pictures.py $<TARGET_FILE:itplan> ${ITPLAN_RSVG}
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-${example})

@@ -34,7 +34,7 @@ std::string robot_of(const Planned& p, std::size_t task) {
 }
 
 TEST(Schedule, EveryExampleHasACheckedScheduleAndItsMakespan) {
-  for (const char* name : {"river", "field", "lake", "harbour"}) {
+  for (const char* name : {"river", "field", "lake", "harbour", "tutorial"}) {
     const Planned p = plan_scenario(example(name));
     ASSERT_EQ(p.result.status, search::Status::solved) << name;
     EXPECT_TRUE(p.check.ok()) << name << p.check.str();
