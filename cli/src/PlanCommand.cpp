@@ -121,7 +121,18 @@ int run_plan(const PlanOptions& options) {
     return kBadInput;
   }
   if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
+  if (built == search::Status::solved)
+    spdlog::info("built {} template(s) and the combined roadmap: {} vertices, {} edges", s.templates.size(),
+                 planner.roadmap().num_vertices(), planner.roadmap().num_edges());
+  else
+    spdlog::warn("the time limit ran out while building the roadmaps");
   const search::PlanResult result = planner.solve(stop);
+  for (const auto& t : result.tasks)
+    spdlog::info("task {}: {}{}", s.tasks[t.task].name, search::to_string(t.status),
+                 t.message.empty() ? "" : " (" + t.message + ")");
+  spdlog::debug("schedule: {} legs, {} SIPP states expanded, {} give-ways, time step {:.4f} s",
+                result.stats.schedule.legs, result.stats.schedule.expansions, result.stats.schedule.give_ways,
+                result.stats.schedule_time_step);
   if (progress) std::cerr << "                                         \r" << std::flush;
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 

@@ -6,6 +6,7 @@
 
 #include <itplan/io/ScenarioLoader.hpp>
 
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -32,6 +33,12 @@ int run_render(const RenderOptions& options) {
   for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
   io::PlanDrawing drawing;
   if (!options.plan.empty()) {
+    std::error_code ec;
+    if (std::filesystem::file_size(options.plan, ec) > io::kMaxScenarioBytes && !ec) {
+      std::cerr << options.plan << ":1:1: error: the plan is larger than " << (io::kMaxScenarioBytes >> 20)
+                << " MiB\n";
+      return kBadInput;
+    }
     std::ifstream in(options.plan, std::ios::binary);
     if (!in) {
       std::cerr << options.plan << ":1:1: error: cannot read the plan\n";

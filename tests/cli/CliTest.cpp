@@ -145,6 +145,21 @@ TEST(CliPlan, RiverIsSolvedAndSummarised) {
   fs::remove_all(dir);
 }
 
+TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {
+  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-verbose";
+  const CommandRun quiet = itplan("plan " + kExamples + "river.yaml --out " + dir.string());
+  EXPECT_EQ(quiet.status, 0);
+  EXPECT_EQ(quiet.err, "");  // not a terminal: no progress either
+  const CommandRun verbose = itplan("-v plan " + kExamples + "river.yaml --out " + dir.string());
+  EXPECT_NE(verbose.err.find("itplan: info: built 1 template(s) and the combined roadmap"), std::string::npos)
+      << verbose.err;
+  EXPECT_NE(verbose.err.find("itplan: info: task package: solved"), std::string::npos);
+  EXPECT_EQ(verbose.err.find("debug"), std::string::npos);
+  EXPECT_NE(itplan("-vv plan " + kExamples + "river.yaml --out " + dir.string()).err.find("debug: schedule: 5 legs"),
+            std::string::npos);
+  fs::remove_all(dir);
+}
+
 TEST(CliPlan, TimeLimitGivesTimeoutAndExitFour) {
   const auto dir = fs::temp_directory_path() / "itplan-cli-plan-timeout";
   fs::remove_all(dir);

@@ -1,4 +1,5 @@
 // An agent type: where its robots may stand, their shape and their speeds.
+// Paper: Section III (agent types: robots of one kind share a C-space).
 #pragma once
 
 #include <itplan/geometry/Footprint.hpp>

@@ -1,5 +1,6 @@
 // A robot's footprint in its own frame: a box centred on the pose, a circle, or
 // a convex polygon. All checks treat it as a closed convex set.
+// Paper: Section III (a robot's body in the workspace).
 #pragma once
 
 #include <itplan/geometry/Pose2.hpp>

@@ -1,5 +1,6 @@
 // How far apart two robots are: the distance between their footprints (convex
 // sets) at two poses, for keeping robots from touching each other.
+// Not in the paper: used by the schedule (execution, Section V) to keep robots apart.
 #pragma once
 
 #include <itplan/geometry/Footprint.hpp>

@@ -1,5 +1,6 @@
 // The one definition of a motion between two poses (FORMATS.md section 1):
 // a straight line in (x, y) with the heading turning the short way.
+// Paper: Section IV-C (the local planner joining roadmap vertices; edge weights are its durations).
 #pragma once
 
 #include <itplan/geometry/AgentType.hpp>

@@ -1,5 +1,6 @@
 // Checks that a polygon is one CGAL and the validity checks can take: finite,
 // at least 3 distinct points, non-zero area, simple (exact predicates).
+// Not in the paper: input checks for the scenario's polygons.
 #pragma once
 
 #include <itplan/geometry/World.hpp>

@@ -1,6 +1,7 @@
 // A seeded random number generator whose output is the same on every platform
 // and standard library (std:: distributions are implementation-defined).
 // xoshiro256** (Blackman and Vigna, 2018), seeded through splitmix64.
+// Paper: Sections IV-A and IV-C (the random samples of the PRMs), made reproducible.
 #pragma once
 
 #include <cstdint>

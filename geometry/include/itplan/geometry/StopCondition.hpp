@@ -2,6 +2,7 @@
 // stop condition"): a wall-clock deadline, checked where work is cut into
 // small steps. An operation that runs out throws TimeLimitReached, which the
 // planner turns into a `timeout` status.
+// Not in the paper: time limits for every planning call.
 #pragma once
 
 #include <chrono>

@@ -1,5 +1,6 @@
 // The world as the scenario describes it: bounds, terrain regions in painter's
 // order, and obstacles. Plain data; FreeSpace turns it into per-type geometry.
+// Paper: Section III (the environment: terrain that decides who may go where, and obstacles).
 #pragma once
 
 #include <itplan/geometry/Pose2.hpp>

@@ -6,6 +6,7 @@
 // chord 2 w sin(dtheta / 2) is within 1% of the arc w |dtheta| up to 0.5 rad.
 // A static kd-tree over that embedding; ties are broken by index, so results
 // do not depend on the build.
+// Paper: Section IV-C (connecting each PRM sample to its nearest neighbours).
 #pragma once
 
 #include <itplan/geometry/Pose2.hpp>

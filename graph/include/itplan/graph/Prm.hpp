@@ -2,6 +2,7 @@
 // agent type, built lazily as in Lazy PRM (Bohlin and Kavraki, 2000): edges
 // join k nearest neighbours without being checked; a search checks them when
 // it first needs them and keeps the verdict.
+// Paper: Section IV-C, Alg. 2 (agent-type roadmaps).
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>

@@ -3,6 +3,7 @@
 // start footprints, a legend and a scale bar) and the schedule's timeline
 // (robots against time, hand-offs and the makespan). SVG is written as text
 // with a class on every element; PNG is drawn with cairo.
+// Paper: draws what its Figs. 1 and 2 draw (templates tiled into a world, the task flow).
 #pragma once
 
 #include <itplan/graph/Roadmap.hpp>

@@ -1,4 +1,5 @@
 // plan.json (FORMATS.md section 2) and roadmap.graphml (section 3).
+// Paper: Section IV-E/F results (task flow, subtasks) and the combined roadmap of IV-D, as files.
 #pragma once
 
 #include <itplan/search/ItPlanner.hpp>

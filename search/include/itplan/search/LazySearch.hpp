@@ -4,6 +4,7 @@
 // (verdicts kept for later searches) and it runs again until its path holds
 // only valid edges. A* (Hart, Nilsson and Raphael 1968) or Dijkstra, both
 // Boost.Graph's.
+// Paper: Sections IV-B (lazy validation) and IV-E (the single graph search).
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>

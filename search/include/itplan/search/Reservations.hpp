@@ -9,6 +9,7 @@
 // speed x bounding radius). Distance changes at most (s_a + s_b) per second,
 // so between grid times the footprints never touch: the check is exact in
 // continuous time, not sampled.
+// Not in the paper: the schedule behind Section V's execution times.
 #pragma once
 
 #include <itplan/geometry/Footprint.hpp>

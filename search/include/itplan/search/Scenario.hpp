@@ -1,5 +1,6 @@
 // A whole planning problem as plain values: what a scenario file holds, and what
 // a program builds in C++ without any file.
+// Paper: Section III (the problem: environment, agent types, robots, tasks) plus templates (IV-A).
 #pragma once
 
 #include <itplan/geometry/AgentType.hpp>

@@ -2,6 +2,7 @@
 // depend on how it was written down, so a scenario built in C++ is checked as
 // strictly as one loaded from a file. Problems name the key path of what is
 // wrong (`robots[2].start`), which the loader turns into a file position.
+// Paper: Section III (what a well-posed problem is), checked.
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>

@@ -9,6 +9,7 @@
 // were not there, then the robot plans a leg of its own to a place where it
 // can stay, around the new leg. A hand-off starts when both robots stand at
 // their interaction poses and lasts the template's cost.
+// Paper: Section V (execution time: robots really moving); the method is not the paper's.
 #pragma once
 
 #include <itplan/geometry/AgentType.hpp>

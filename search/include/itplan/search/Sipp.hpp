@@ -12,6 +12,7 @@
 // Between approach and carry the robot picks up or receives the payload.
 // Roadmap edges are validated lazily, as in the task search: the leg found is
 // checked, and the search repeats without the edges found invalid.
+// Not in the paper: the schedule behind Section V's execution times.
 #pragma once
 
 #include <itplan/geometry/AgentType.hpp>

@@ -1,6 +1,7 @@
 // A robot's motion in time: timed poses joined by the one motion of
 // geometry/Motion.hpp, traversed at constant rate; equal consecutive poses
 // mean waiting. Before its first point and after its last the robot stands.
+// Not in the paper: the schedule behind Section V's execution times.
 #pragma once
 
 #include <itplan/geometry/Pose2.hpp>
