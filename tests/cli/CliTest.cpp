@@ -145,6 +145,37 @@ TEST(CliPlan, RiverIsSolvedAndSummarised) {
   fs::remove_all(dir);
 }
 
+// The README's tutorial, as a reader would type it: its YAML blocks in order
+// make a scenario that plans as the README shows.
+TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
+  const std::string readme = slurp(std::string(ITPLAN_SOURCE_DIR) + "/README.md");
+  const auto from = readme.find("## Tutorial");
+  ASSERT_NE(from, std::string::npos);
+  const auto to = readme.find("\n## ", from + 1);
+  const std::string section = readme.substr(from, to - from);
+  std::string yaml;
+  for (auto at = section.find("```yaml\n"); at != std::string::npos; at = section.find("```yaml\n", at)) {
+    const auto end = section.find("```\n", at + 8);
+    yaml += section.substr(at + 8, end - at - 8);
+    at = end;
+  }
+  const std::string file = write_temp("itplan-island.yaml", yaml);
+  EXPECT_EQ(itplan("validate " + file).status, 0);
+  const auto dir = fs::temp_directory_path() / "itplan-island";
+  const CommandRun r = itplan("plan " + file + " --out " + dir.string() + " --svg");
+  EXPECT_EQ(r.status, 0) << r.err;
+  // Every line the README shows of the output.
+  const auto shown = section.find("```\nisland: solved");
+  ASSERT_NE(shown, std::string::npos);
+  std::istringstream lines(section.substr(shown + 4, section.find("```", shown + 4) - shown - 4));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) continue;
+    EXPECT_NE(r.out.find(line), std::string::npos) << "README shows: " << line << "\ngot:\n" << r.out;
+  }
+  EXPECT_TRUE(fs::exists(dir / "plan.svg") && fs::exists(dir / "timeline.svg"));
+  fs::remove_all(dir);
+}
+
 TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {
   const auto dir = fs::temp_directory_path() / "itplan-cli-plan-verbose";
   const CommandRun quiet = itplan("plan " + kExamples + "river.yaml --out " + dir.string());
