@@ -176,6 +176,21 @@ TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
   fs::remove_all(dir);
 }
 
+TEST(CliReadme, TheQuickStartShowsWhatPlanPrints) {
+  const std::string readme = slurp(std::string(ITPLAN_SOURCE_DIR) + "/README.md");
+  const auto shown = readme.find("```\nriver: solved");
+  ASSERT_NE(shown, std::string::npos);
+  const auto dir = fs::temp_directory_path() / "itplan-quick-start";
+  const CommandRun r = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --graphml --svg --png");
+  EXPECT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(readme.substr(shown + 4, readme.find("```", shown + 4) - shown - 4));
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line.rfind("time:", 0) == 0 || line.rfind("wrote", 0) == 0) continue;  // timings, paths
+    EXPECT_NE(r.out.find(line), std::string::npos) << "README shows: " << line << "\ngot:\n" << r.out;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {
   const auto dir = fs::temp_directory_path() / "itplan-cli-plan-verbose";
   const CommandRun quiet = itplan("plan " + kExamples + "river.yaml --out " + dir.string());
