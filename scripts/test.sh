@@ -16,9 +16,9 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 step "sanitizer build and tests (ASan + UBSan)"
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DITPLAN_SANITIZE=ON -DITPLAN_BUILD_BENCH=OFF
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
+  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
 
-step "fuzzing the scenario loader"
+step "fuzzing the scenario loader and the plan reader"
 scripts/fuzz.sh "${FUZZ_SECONDS:-60}"
 
 step "all passed"

@@ -25,7 +25,8 @@ target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})
-target_compile_definitions(itplan_tests PRIVATE
+# Boost.Geometry (the checker's reference) includes a header Boost 1.74 calls deprecated.
+target_compile_definitions(itplan_tests PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS
   ITPLAN_EXE="$<TARGET_FILE:itplan>"
   ITPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(itplan_tests itplan)

@@ -238,6 +238,12 @@ TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
   EXPECT_EQ(bad.status, 2);
   EXPECT_NE(bad.err.find(not_json + ":2:9: error: expected plan.json (JSON)"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(out));
+  // A number no double holds (the fuzzer's first finding: an uncaught exception).
+  const std::string huge = write_temp("itplan-huge-number.json", "{\"format\": \"itplan-plan\", \"x\": 1e99999}");
+  const CommandRun overflow = itplan("render " + kExamples + "river.yaml --plan " + huge + " --out " + out);
+  EXPECT_EQ(overflow.status, 2) << overflow.err;
+  EXPECT_NE(overflow.err.find("number overflow"), std::string::npos) << overflow.err;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {

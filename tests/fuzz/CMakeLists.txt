@@ -1,3 +1,7 @@
 add_executable(fuzz_scenario FuzzScenario.cpp)
 target_link_libraries(fuzz_scenario PRIVATE itplan::io)
 target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_plan_picture FuzzPlanPicture.cpp)
+target_link_libraries(fuzz_plan_picture PRIVATE itplan::io)
+target_link_options(fuzz_plan_picture PRIVATE -fsanitize=fuzzer)

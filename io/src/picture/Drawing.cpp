@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cmath>
 
 namespace itplan::io {
 namespace {
@@ -55,10 +56,16 @@ PlanDrawing drawing_from_plan_json(const search::Scenario& s, const std::string&
     const auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
     throw InputError({Diagnostic{search::Severity::error, file, line, column, "",
                                  std::string("expected plan.json (JSON): ") + e.what()}});
+  } catch (const nlohmann::json::exception& e) {  // a number too large for a double, say (found by fuzzing)
+    throw InputError({Diagnostic{search::Severity::error, file, 1, 1, "",
+                                 std::string("expected plan.json (JSON): ") + e.what()}});
   }
   const auto number = [&](const nlohmann::json& v, const std::string& path) {
     if (!v.is_number()) reject(text, file, path, v, "expected a number");
-    return v.get<double>();
+    const double value = v.get<double>();
+    // The scenario's own limit on coordinates (docs/formats.md section 5).
+    if (!std::isfinite(value) || std::abs(value) > 1e6) reject(text, file, path, v, "expected a number within ±10^6");
+    return value;
   };
   if (!plan.is_object() || plan.value("format", "") != "itplan-plan")
     reject(text, file, "format", plan.is_object() && plan.contains("format") ? plan["format"] : nlohmann::json(),
