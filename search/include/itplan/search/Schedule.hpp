@@ -4,11 +4,12 @@
 // Prioritised planning (Erdmann and Lozano-Perez 1987) with SIPP legs
 // (Sipp.hpp): tasks in scenario order, each task's subtasks in flow order;
 // each leg is planned around all trajectories planned before it and around
-// every robot standing where it last stopped. A robot that stands in a leg's
-// way, and is not holding a hand-off, gives way: the leg is planned as if it
-// were not there, then the robot plans a leg of its own to a place where it
-// can stay, around the new leg. A hand-off starts when both robots stand at
-// their interaction poses and lasts the template's cost.
+// every robot standing where it last stopped. When the best route meets a
+// standing robot (one not holding a hand-off), the leg first goes around it
+// or waits; if it cannot, that robot moves off the route to a place where it
+// can stay and the leg is planned again; failing that, the leg takes the
+// route and the robot dodges it as it comes. A hand-off starts when both
+// robots stand at their interaction poses and lasts the template's cost.
 // Paper: Section V (execution time: robots really moving); the method is not the paper's.
 #pragma once
 
