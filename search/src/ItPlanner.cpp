@@ -198,6 +198,15 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
 
   TaskPlan plan;
   plan.task = index;
+  // Options taken out for this task's staffing only; later tasks may staff them.
+  std::vector<graph::Edge> taken_out;
+  struct Restore {
+    graph::Roadmap& roadmap;
+    std::vector<graph::Edge>& edges;
+    ~Restore() {
+      for (const auto& e : edges) roadmap.allow(e);
+    }
+  } restore{roadmap, taken_out};
   for (int attempt = 0; attempt <= kMaxStaffingRetries; ++attempt) {
     t0 = Clock::now();
     const Path path = lazy_shortest_path(roadmap, nodes.start, nodes.goal, validator, scenario_.planner.search,
@@ -223,6 +232,7 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
     }
     // No robot can reach that subtask: search again without that option.
     roadmap.forbid(subtasks[outcome.unstaffed].entry);
+    taken_out.push_back(subtasks[outcome.unstaffed].entry);
   }
   plan.message = "task '" + task.name + "': no robots could be found for the subtasks of " +
                  std::to_string(kMaxStaffingRetries) + " task flows in a row";

@@ -150,5 +150,26 @@ TEST(Planner, TwoTasksShareTheRobots) {
   EXPECT_EQ(p.json["tasks"][0]["subtasks"][0]["robot"], "truck2");  // the task from the right bank first
 }
 
+TEST(Planner, AuctionThatCannotStaffASubtaskSearchesAgainThenSaysWhy) {
+  // A wall splits the yard. The lazy roadmap joins both sides through unchecked
+  // edges across the wall, so the search finds a flow on the east side; only
+  // the auction, driving the west truck there, finds the wall. Each failure
+  // takes that option out and searches again; the east task ends infeasible.
+  // The west task after it is planned as usual.
+  const std::string text =
+      "version: 1\nname: wall\nworld:\n  bounds: [0, 0, 60, 30]\n  default_terrain: land\n  obstacles:\n"
+      "    - polygon: [[29, 0], [31, 0], [31, 30], [29, 30]]\n"
+      "agent_types:\n  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5}\n"
+      "robots:\n  - {name: west, type: truck, start: [10, 15, 0]}\n"
+      "tasks:\n  - {name: east, start: [40, 15], goal: [55, 15]}\n  - {name: near, start: [5, 10], goal: [20, 20]}\n"
+      "planner: {samples: 300, k: 15}\n";
+  const Planned p = plan_scenario(text);
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  ASSERT_EQ(p.result.tasks.size(), 2u);
+  EXPECT_EQ(p.result.tasks[0].status, search::Status::infeasible);
+  EXPECT_GT(p.result.stats.motion_queries, 3);  // searched again after the auction failed
+  EXPECT_EQ(p.result.tasks[1].status, search::Status::solved) << p.result.tasks[1].message;
+}
+
 }  // namespace
 }  // namespace itplan::test

@@ -61,6 +61,7 @@ class Roadmap {
   void set_verdict(std::uint32_t motion, Verdict v) { verdicts_.at(motion) = v; }
   std::size_t num_motions() const { return verdicts_.size(); }
   void forbid(const Edge& e) { graph_[e].forbidden = true; }
+  void allow(const Edge& e) { graph_[e].forbidden = false; }
   // Takes over what `later` (a copy of this roadmap that grew since) has
   // learnt about this roadmap's motions.
   void adopt_verdicts(const Roadmap& later);
