@@ -17,9 +17,6 @@ constexpr long kMaxCellsPerSegment = 4096;
 // Departure times tried per edge before giving up on waiting for it to clear.
 constexpr int kMaxDepartureTrials = 20000;
 
-bool stationary(const geometry::Pose2& a, const geometry::Pose2& b) {
-  return a.x == b.x && a.y == b.y && a.theta == b.theta;
-}
 
 geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
   if (!(t1 > t0) || std::isinf(t1)) return a;
@@ -164,7 +161,7 @@ std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, con
       if (seg.tail && skip_tail) continue;
       const long long k0 = first_grid(seg.t0, h_), k1 = last_grid(seg.t1, h_);
       if (k0 > k1) continue;
-      if (seg.tail || stationary(seg.a, seg.b)) {
+      if (seg.tail || seg.a == seg.b) {
         if (!apart(r, pose, j, seg.a)) unsafe.push_back({k0, k1});
         continue;
       }
@@ -244,7 +241,7 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
         if (seg.tail) return std::nullopt;
         clear = false;
         // Someone standing still until t1 blocks it until then.
-        if (stationary(seg.a, seg.b)) next = std::max(next, seg.t1 - f * duration - h_);
+        if (seg.a == seg.b) next = std::max(next, seg.t1 - f * duration - h_);
         break;
       }
       if (!clear) break;
@@ -275,7 +272,7 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
         const double t0 = std::max(mine.t0, seg.t0), t1 = std::min(mine.t1, seg.t1);
         const long long k0 = first_grid(t0, h_), k1 = last_grid(t1, h_);
         if (k0 > k1 || k0 * h_ >= first) continue;
-        const bool still = (mine.tail || stationary(mine.a, mine.b)) && (seg.tail || stationary(seg.a, seg.b));
+        const bool still = (mine.tail || mine.a == mine.b) && (seg.tail || seg.a == seg.b);
         const long long last = still ? k0 : k1;
         for (long long k = k0; k <= last; ++k) {
           const double t = k * h_;
@@ -308,7 +305,7 @@ std::vector<geometry::Pose2> Reservations::route_samples(const Trajectory& traje
   const auto& pts = trajectory.points();
   std::vector<geometry::Pose2> out{pts.front().pose};
   for (std::size_t i = 1; i < pts.size(); ++i) {
-    if (stationary(pts[i - 1].pose, pts[i].pose)) continue;
+    if (pts[i - 1].pose == pts[i].pose) continue;
     const double span = pts[i].t - pts[i - 1].t;
     const long steps = std::max(1L, static_cast<long>(std::ceil(span / h_)));
     for (long k = 1; k <= steps; ++k)

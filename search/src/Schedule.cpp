@@ -22,6 +22,12 @@ std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::
 
 std::string where(const geometry::Pose2& p) { return geometry::to_string(p); }
 
+// The table for a fleet standing at its starts, its time step from the same movers.
+Reservations reservations_for(std::vector<Mover> movers, std::vector<geometry::Pose2> starts, double resolution) {
+  const double step = schedule_time_step(movers, resolution);
+  return Reservations(std::move(movers), starts, step);
+}
+
 }  // namespace
 
 const char* to_string(EventKind kind) {
@@ -47,9 +53,7 @@ RobotUse robot_use(const Schedule& schedule, int robot) {
   RobotUse use;
   const auto& pts = schedule.robots[robot].points();
   for (std::size_t i = 1; i < pts.size(); ++i) {
-    const auto& a = pts[i - 1].pose;
-    const auto& b = pts[i].pose;
-    if (a.x != b.x || a.y != b.y || a.theta != b.theta) {
+    if (pts[i - 1].pose != pts[i].pose) {
       use.moving += pts[i].t - pts[i - 1].t;
       use.finished = std::max(use.finished, pts[i].t);
     }
@@ -70,8 +74,7 @@ Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentT
       robot_types_(std::move(robot_types)),
       parked_(std::move(robot_vertices)),
       validator_(validator),
-      reservations_(movers_of(types, robot_types_), poses_of(roadmap, parked_),
-                    schedule_time_step(movers_of(types, robot_types_), resolution)) {}
+      reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)) {}
 
 LegRequest Scheduler::request_for(int robot) const {
   LegRequest r;

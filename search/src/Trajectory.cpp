@@ -6,12 +6,6 @@
 #include <stdexcept>
 
 namespace itplan::search {
-namespace {
-bool same(const geometry::Pose2& a, const geometry::Pose2& b) {
-  return a.x == b.x && a.y == b.y && a.theta == b.theta;
-}
-}  // namespace
-
 void Trajectory::append(double t, const geometry::Pose2& pose) {
   if (points_.empty()) {
     points_.push_back({t, pose});
@@ -20,11 +14,11 @@ void Trajectory::append(double t, const geometry::Pose2& pose) {
   if (t < points_.back().t) throw std::logic_error("Trajectory::append: time runs backwards");
   const std::size_t n = points_.size();
   // A wait after a wait at the same pose only lengthens it.
-  if (same(pose, points_[n - 1].pose) && n >= 2 && same(pose, points_[n - 2].pose)) {
+  if (pose == points_[n - 1].pose && n >= 2 && pose == points_[n - 2].pose) {
     points_[n - 1].t = t;
     return;
   }
-  if (same(pose, points_[n - 1].pose) && t == points_[n - 1].t) return;
+  if (pose == points_[n - 1].pose && t == points_[n - 1].t) return;
   points_.push_back({t, pose});
 }
 

@@ -80,7 +80,7 @@ std::string timeline_svg(const search::Scenario& s, const search::Schedule& sche
     for (std::size_t i = 1; i < pts.size(); ++i) {
       const auto& a = pts[i - 1];
       const auto& b = pts[i];
-      const bool moving = a.pose.x != b.pose.x || a.pose.y != b.pose.y || a.pose.theta != b.pose.theta;
+      const bool moving = a.pose != b.pose;
       const Rgb colour = moving ? picture::type_colour(t) : Rgb{0.82, 0.82, 0.82};
       c.polygon({{{x(a.t), y}, {x(b.t), y}, {x(b.t), y + kBar}, {x(a.t), y + kBar}}}, {colour, std::nullopt});
     }

@@ -27,7 +27,6 @@ class Trajectory {
 
   const std::vector<TimedPose>& points() const { return points_; }
   bool empty() const { return points_.empty(); }
-  double start_time() const { return points_.front().t; }
   double end_time() const { return points_.back().t; }
   const geometry::Pose2& end_pose() const { return points_.back().pose; }
   // The pose at time t.
