@@ -16,4 +16,15 @@ int report_bad_input(const io::InputError& error, const std::string& file) {
   return kBadInput;
 }
 
+std::optional<io::LoadedScenario> load_or_report(const std::string& file) {
+  try {
+    io::LoadedScenario loaded = io::load_scenario_file(file);
+    for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
+    return loaded;
+  } catch (const io::InputError& e) {
+    report_bad_input(e, file);
+    return std::nullopt;
+  }
+}
+
 }  // namespace itplan::cli

@@ -91,13 +91,9 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
 }
 
 int run_plan(const PlanOptions& options) {
-  io::LoadedScenario loaded;
-  try {
-    loaded = io::load_scenario_file(options.scenario);
-  } catch (const io::InputError& e) {
-    return report_bad_input(e, options.scenario);
-  }
-  for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
+  std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
+  if (!maybe) return kBadInput;
+  io::LoadedScenario& loaded = *maybe;
   const search::Scenario& s = loaded.scenario;
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     if (!s.placements[i].pose) {

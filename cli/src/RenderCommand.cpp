@@ -24,13 +24,9 @@ void add_render_command(CLI::App& app, std::function<int()>& run) {
 }
 
 int run_render(const RenderOptions& options) {
-  io::LoadedScenario loaded;
-  try {
-    loaded = io::load_scenario_file(options.scenario);
-  } catch (const io::InputError& e) {
-    return report_bad_input(e, options.scenario);
-  }
-  for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
+  std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
+  if (!maybe) return kBadInput;
+  io::LoadedScenario& loaded = *maybe;
   io::PlanDrawing drawing;
   if (!options.plan.empty()) {
     std::error_code ec;
