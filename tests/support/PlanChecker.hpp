@@ -17,6 +17,11 @@
 
 namespace itplan::test {
 
+// The same pose to within a micrometre and a microradian.
+inline bool same_pose(const geometry::Pose2& a, const geometry::Pose2& b) {
+  return std::hypot(a.x - b.x, a.y - b.y) < 1e-6 && std::abs(geometry::angle_difference(a.theta, b.theta)) < 1e-6;
+}
+
 struct CheckReport;
 inline void check_schedule(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
                     const nlohmann::json& plan, CheckReport& report);
@@ -47,9 +52,6 @@ inline CheckReport check_plan(const search::Scenario& s, const std::vector<geome
     return "";
   };
   auto pose_of = [](const nlohmann::json& j) { return geometry::Pose2{j.at(0), j.at(1), j.at(2)}; };
-  auto same_pose = [&](const geometry::Pose2& a, const geometry::Pose2& b) {
-    return std::hypot(a.x - b.x, a.y - b.y) < eps && std::abs(geometry::angle_difference(a.theta, b.theta)) < eps;
-  };
 
   for (const char* key : {"format", "version", "scenario", "seed", "status", "tasks", "stats"})
     if (!plan.contains(key)) fail(std::string("missing key ") + key);

@@ -70,9 +70,6 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
   const auto& sched = plan["schedule"];
   for (const char* key : {"makespan", "robots", "events"})
     if (!sched.contains(key)) return fail(std::string("missing schedule.") + key);
-  auto near = [&](const geometry::Pose2& a, const geometry::Pose2& b) {
-    return std::hypot(a.x - b.x, a.y - b.y) < 1e-6 && std::abs(geometry::angle_difference(a.theta, b.theta)) < 1e-6;
-  };
 
   // Trajectories: start, speeds, validity.
   std::map<std::string, std::vector<TimedPoseJ>> trajectories;
@@ -97,7 +94,7 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
       fail("schedule: empty trajectory of " + name);
       continue;
     }
-    if (std::abs(tr.front().t) > eps || !near(tr.front().pose, robot->start))
+    if (std::abs(tr.front().t) > eps || !same_pose(tr.front().pose, robot->start))
       fail("schedule: " + name + " does not start at its start at t = 0");
     const auto& at = s.agent_types[type];
     for (std::size_t i = 1; i < tr.size(); ++i) {
@@ -201,7 +198,7 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
       }
       if (k == 0) {
         if (robot != subtasks[0].at("robot")) fail(where + ": picked up by the wrong robot");
-        if (!near(pose_at(trajectories[robot], t), path_pose(0, false))) fail(where + ": not at the pickup pose");
+        if (!same_pose(pose_at(trajectories[robot], t), path_pose(0, false))) fail(where + ": not at the pickup pose");
         holder = robot;
         held_from = t;
         continue;
@@ -211,15 +208,15 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
       const auto& tr = trajectories[robot];
       std::vector<geometry::Pose2> visited;
       for (const auto& p : tr)
-        if (p.t >= held_from - eps && p.t <= t + eps && (visited.empty() || !near(visited.back(), p.pose))) visited.push_back(p.pose);
+        if (p.t >= held_from - eps && p.t <= t + eps && (visited.empty() || !same_pose(visited.back(), p.pose))) visited.push_back(p.pose);
       // Consecutive equal poses (two vertices at one pose) are no motion.
       std::vector<geometry::Pose2> path;
       for (const auto& q : subtasks[k - 1].at("path")) {
         const geometry::Pose2 pose{q.at(0), q.at(1), q.at(2)};
-        if (path.empty() || !near(path.back(), pose)) path.push_back(pose);
+        if (path.empty() || !same_pose(path.back(), pose)) path.push_back(pose);
       }
       bool same = visited.size() == path.size();
-      for (std::size_t i = 0; same && i < path.size(); ++i) same = near(visited[i], path[i]);
+      for (std::size_t i = 0; same && i < path.size(); ++i) same = same_pose(visited[i], path[i]);
       if (!same) {
         std::string seen;
         for (const auto& v : visited) seen += " " + geometry::to_string(v);
@@ -227,7 +224,7 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
              std::to_string(path.size()) + " poses) while holding it, but" + seen + " from t = " +
              std::to_string(held_from) + " to " + std::to_string(t));
       }
-      if (!near(pose_at(tr, t), path_pose(k - 1, true))) fail(where + ": not at the end of its subtask");
+      if (!same_pose(pose_at(tr, t), path_pose(k - 1, true))) fail(where + ": not at the end of its subtask");
       if (k == n) break;
       const std::string to = e.at("to");
       if (to != subtasks[k].at("robot")) fail(where + ": hands over to the wrong robot");
@@ -240,8 +237,8 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
       }
       // Both stand at their interaction poses for the whole hand-off.
       for (const double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        if (!near(pose_at(tr, t + f * w), path_pose(k - 1, true))) fail(where + ": the giver moves during the hand-off");
-        if (!near(pose_at(trajectories[to], t + f * w), path_pose(k, false)))
+        if (!same_pose(pose_at(tr, t + f * w), path_pose(k - 1, true))) fail(where + ": the giver moves during the hand-off");
+        if (!same_pose(pose_at(trajectories[to], t + f * w), path_pose(k, false)))
           fail(where + ": the receiver is not at its interaction pose during the hand-off");
       }
       holder = to;
