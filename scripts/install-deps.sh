@@ -12,7 +12,7 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   libcairo2-dev librsvg2-bin
   clang libfuzzer-14-dev libclang-rt-14-dev
-  python3 python3-networkx
+  python3 python3-networkx python3-matplotlib
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libompl-dev)

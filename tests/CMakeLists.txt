@@ -20,6 +20,9 @@ add_executable(itplan_tests
   search/ScheduleTest.cpp
   search/PlannerFacadeTest.cpp
   search/ReservationsTest.cpp
+  search/FfrobPlannerTest.cpp
+  search/FfrobPropertyTest.cpp
+  search/tmp/StripsTest.cpp
   geometry/FootprintDistanceTest.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest

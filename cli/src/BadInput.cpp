@@ -27,4 +27,27 @@ std::optional<io::LoadedScenario> load_or_report(const std::string& file) {
   }
 }
 
+bool placements_resolved_or_report(const io::LoadedScenario& loaded, const std::string& file) {
+  const auto& placements = loaded.scenario.placements;
+  for (std::size_t i = 0; i < placements.size(); ++i) {
+    if (!placements[i].pose) {
+      std::cerr << file << ": error: placements[" << i
+                << "]: automatic placement is not available yet; give the placement a pose\n";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<search::Status> setup_or_report(search::ItPlanner& planner, const io::LoadedScenario& loaded,
+                                              const geometry::StopCondition& stop) {
+  try {
+    return planner.setup(stop);
+  } catch (const templates::TemplateError& e) {
+    const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
+    std::cerr << loaded.source.error(path, e.what()).str() << '\n';
+    return std::nullopt;
+  }
+}
+
 }  // namespace itplan::cli

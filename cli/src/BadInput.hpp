@@ -4,6 +4,7 @@
 
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/search/ItPlanner.hpp>
 
 #include <optional>
 #include <string>
@@ -16,5 +17,13 @@ int report_bad_input(const io::InputError& error, const std::string& file);
 // Loads a scenario for a command and prints its warnings; on bad input prints
 // the diagnostics and returns nothing (the exit status is then kBadInput).
 std::optional<io::LoadedScenario> load_or_report(const std::string& file);
+
+// Whether every placement has a pose; else says which has none (bad input).
+bool placements_resolved_or_report(const io::LoadedScenario& loaded, const std::string& file);
+
+// Builds the planner's templates and roadmaps; a template that cannot be built
+// is reported at its participant, as bad input, and gives nothing.
+std::optional<search::Status> setup_or_report(search::ItPlanner& planner, const io::LoadedScenario& loaded,
+                                              const geometry::StopCondition& stop);
 
 }  // namespace itplan::cli

@@ -21,7 +21,8 @@ namespace {
 
 void print_summary(std::ostream& out, const search::Scenario& s, const search::PlanResult& r, std::uint64_t seed) {
   char line[512];
-  out << (s.name.empty() ? "scenario" : s.name) << ": " << search::to_string(r.status) << " (seed " << seed << ")\n";
+  out << (s.name.empty() ? "scenario" : s.name) << ": " << search::to_string(r.status) << " (seed " << seed
+      << (r.method == search::Method::tmp ? ", task-and-motion baseline" : "") << ")\n";
   for (const auto& t : r.tasks) {
     const auto& task = s.tasks[t.task];
     if (t.status != search::Status::solved) {
@@ -70,13 +71,19 @@ void print_summary(std::ostream& out, const search::Scenario& s, const search::P
                 st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.schedule_s, st.roadmap_vertices,
                 st.roadmap_edges, st.edge_checks);
   out << line;
+  if (r.method == search::Method::tmp) {
+    std::snprintf(line, sizeof line, "task-and-motion search: %ld motion queries, %ld states expanded, %ld evaluated%s\n",
+                  st.motion_queries, st.ffrob.expanded, st.ffrob.evaluated,
+                  st.ffrob.hill_climbing_failures ? ", hill climbing failed and best-first search took over" : "");
+    out << line;
+  }
 }
 
 }  // namespace
 
 void add_plan_command(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan every task with Interaction Templates; write DIR/plan.json");
+  CLI::App* cmd = app.add_subcommand("plan", "Plan every task (Interaction Templates, or --method tmp); write DIR/plan.json");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
@@ -84,6 +91,11 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--svg", options->svg, "Also write DIR/plan.svg (the map with the plan) and DIR/timeline.svg");
   cmd->add_flag("--png", options->png, "Also write DIR/plan.png (the map as PNG)");
   cmd->add_flag("--no-roadmap", options->no_roadmap, "Leave the roadmaps out of the pictures");
+  cmd->add_option("--method", options->method,
+                  "it: Interaction Templates (one search of the combined roadmap and an auction); tmp: the "
+                  "FFRob-style task-and-motion planner of the report's comparison")
+      ->check(CLI::IsMember({"it", "tmp"}))
+      ->capture_default_str();
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for building and planning together; when they run out, plan.json says timeout (exit 4)")
       ->check(CLI::PositiveNumber);
@@ -95,34 +107,23 @@ int run_plan(const PlanOptions& options) {
   if (!maybe) return kBadInput;
   io::LoadedScenario& loaded = *maybe;
   const search::Scenario& s = loaded.scenario;
-  for (std::size_t i = 0; i < s.placements.size(); ++i) {
-    if (!s.placements[i].pose) {
-      std::cerr << options.scenario << ": error: placements[" << i
-                << "]: automatic placement is not available yet; give the placement a pose\n";
-      return kBadInput;
-    }
-  }
+  if (!placements_resolved_or_report(loaded, options.scenario)) return kBadInput;
   const std::uint64_t seed = options.seed.value_or(s.seed.value_or(1));
   const bool progress = ::isatty(STDERR_FILENO);
   search::ItPlanner planner(s, loaded.free_spaces, seed);
   const geometry::StopCondition stop =
       options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
-  search::Status built = search::Status::solved;
-  try {
-    if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
-    built = planner.setup(stop);
-  } catch (const templates::TemplateError& e) {
-    const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
-    std::cerr << loaded.source.error(path, e.what()).str() << '\n';
-    return kBadInput;
-  }
+  if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
+  const std::optional<search::Status> setup = setup_or_report(planner, loaded, stop);
+  if (!setup) return kBadInput;
+  const search::Status built = *setup;
   if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
   if (built == search::Status::solved)
     spdlog::info("built {} template(s) and the combined roadmap: {} vertices, {} edges", s.templates.size(),
                  planner.roadmap().num_vertices(), planner.roadmap().num_edges());
   else
     spdlog::warn("the time limit ran out while building the roadmaps");
-  const search::PlanResult result = planner.solve(stop);
+  const search::PlanResult result = planner.solve(stop, *search::method_from_string(options.method));
   for (const auto& t : result.tasks)
     spdlog::info("task {}: {}{}", s.tasks[t.task].name, search::to_string(t.status),
                  t.message.empty() ? "" : " (" + t.message + ")");

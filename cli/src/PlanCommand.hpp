@@ -1,6 +1,6 @@
-// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--time-limit S]`:
-// plans and schedules every task with Interaction Templates and writes
-// DIR/plan.json (and roadmap.graphml).
+// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--method it|tmp] [--time-limit S]`:
+// plans and schedules every task with Interaction Templates (or the FFRob
+// baseline) and writes DIR/plan.json (and roadmap.graphml).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -21,6 +21,7 @@ struct PlanOptions {
   bool png = false;         // plan.png
   bool no_roadmap = false;  // leave the roadmaps out of the pictures
   std::optional<double> time_limit;  // seconds for building and planning together
+  std::string method = "it";          // it or tmp
 };
 
 void add_plan_command(CLI::App& app, std::function<int()>& run);

@@ -120,12 +120,17 @@ std::string plan_json(const search::Scenario& s, const search::PlanResult& resul
                 {"schedule_expansions", st.schedule.expansions},
                 {"give_ways", st.schedule.give_ways},
                 {"schedule_time_step", st.schedule_time_step}};
+  if (result.method == search::Method::tmp)
+    stats["tmp"] = {{"states_expanded", st.ffrob.expanded},
+                    {"states_evaluated", st.ffrob.evaluated},
+                    {"hill_climbing_failures", st.ffrob.hill_climbing_failures}};
   json warnings = json::array();
   for (const auto& w : result.warnings) warnings.push_back(w);
   json plan = {{"format", "itplan-plan"},
                {"version", 1},
                {"scenario", s.name},
                {"seed", seed},
+               {"method", search::to_string(result.method)},
                {"status", search::to_string(result.status)},
                {"placements", placements},
                {"tasks", tasks},

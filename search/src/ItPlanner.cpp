@@ -1,10 +1,11 @@
 #include <itplan/search/ItPlanner.hpp>
 
+#include <itplan/graph/Components.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
 
@@ -23,11 +24,6 @@ std::string names(const std::vector<int>& types, const std::vector<geometry::Age
   return out.empty() ? "none" : out;
 }
 
-int find_root(std::vector<graph::VertexId>& parent, graph::VertexId v) {
-  while (parent[v] != v) v = parent[v] = parent[parent[v]];
-  return static_cast<int>(v);
-}
-
 }  // namespace
 
 const char* to_string(Status status) {
@@ -37,6 +33,14 @@ const char* to_string(Status status) {
     case Status::timeout: return "timeout";
   }
   return "unknown";
+}
+
+const char* to_string(Method method) { return method == Method::it ? "it" : "tmp"; }
+
+std::optional<Method> method_from_string(const std::string& name) {
+  if (name == "it") return Method::it;
+  if (name == "tmp") return Method::tmp;
+  return std::nullopt;
 }
 
 ItPlanner::ItPlanner(const Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed)
@@ -129,18 +133,10 @@ void ItPlanner::forbid_unreachable_components() {
   // Only where a robot can go: a layer's component without a robot of its
   // type carries no subtask, so no task or interaction edge may enter or leave it.
   graph::Roadmap& roadmap = combined_.roadmap;
-  std::vector<graph::VertexId> parent(roadmap.num_vertices());
-  std::iota(parent.begin(), parent.end(), 0);
-  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-    if (roadmap.edge(*e).kind != graph::EdgeKind::motion || !roadmap.usable(*e)) continue;
-    const int a = find_root(parent, roadmap.source(*e)), b = find_root(parent, roadmap.target(*e));
-    if (a != b) parent[std::max(a, b)] = static_cast<graph::VertexId>(std::min(a, b));
-  }
+  const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
   std::vector<char> staffed(roadmap.num_vertices(), 0);
-  for (const auto v : combined_.seed_vertices) staffed[find_root(parent, v)] = 1;
-  auto dead = [&](graph::VertexId v) {
-    return roadmap.vertex(v).layer >= 0 && !staffed[find_root(parent, v)];
-  };
+  for (const auto v : combined_.seed_vertices) staffed[component[v]] = 1;
+  auto dead = [&](graph::VertexId v) { return roadmap.vertex(v).layer >= 0 && !staffed[component[v]]; };
   std::vector<graph::Edge> doomed;
   for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
     if (roadmap.edge(*e).kind == graph::EdgeKind::motion || roadmap.edge(*e).forbidden) continue;
@@ -175,15 +171,45 @@ std::string ItPlanner::why_infeasible(const TaskNodes& nodes, const Task& task) 
   return s.str();
 }
 
+const TaskNodes& ItPlanner::add_nodes_for(int index) {
+  // The same poses for both methods: the rng depends on the seed and the task only.
+  geometry::Rng rng(geometry::derive_seed(seed_, 5000 + index));
+  task_nodes_.push_back(add_task_nodes(combined_.roadmap, index, scenario_.tasks[index], scenario_.agent_types,
+                                       spaces_, combined_.layers,
+                                       static_cast<std::size_t>(scenario_.planner.prm.k), rng));
+  return task_nodes_.back();
+}
+
+TaskPlan ItPlanner::solve_task_ffrob(int index, const Fleet& fleet, EdgeValidator& validator, PlanStats& stats,
+                                     const geometry::StopCondition& stop) {
+  const auto t0 = Clock::now();
+  const TaskNodes& nodes = add_nodes_for(index);
+  const tmp::FfrobSettings settings{.algorithm = scenario_.planner.search};
+  const long searches_before = stats.ffrob.graph_searches;
+  tmp::FfrobTaskPlan found = tmp::plan_task_ffrob(combined_.roadmap, nodes, fleet, scenario_.agent_types, validator,
+                                                  settings, stats.ffrob, stop);
+  stats.search_s += since(t0);
+  stats.motion_queries = stats.ffrob.motion_queries;
+  stats.lazy_searches += stats.ffrob.graph_searches - searches_before;
+  TaskPlan plan;
+  plan.task = index;
+  if (!found.solved) {
+    plan.message = "task '" + scenario_.tasks[index].name + "': " + found.message;
+    return plan;
+  }
+  plan.status = Status::solved;
+  plan.cost = found.cost;
+  plan.estimated_finish = found.finish;
+  plan.subtasks = std::move(found.subtasks);
+  return plan;
+}
+
 TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats,
                                const geometry::StopCondition& stop) {
   const Task& task = scenario_.tasks[index];
   graph::Roadmap& roadmap = combined_.roadmap;
   auto t0 = Clock::now();
-  geometry::Rng rng(geometry::derive_seed(seed_, 5000 + index));
-  task_nodes_.push_back(add_task_nodes(roadmap, index, task, scenario_.agent_types, spaces_, combined_.layers,
-                                       static_cast<std::size_t>(scenario_.planner.prm.k), rng));
-  const TaskNodes& nodes = task_nodes_.back();
+  const TaskNodes& nodes = add_nodes_for(index);
   forbid_unreachable_components();
 
   Heuristic heuristic;
@@ -239,8 +265,9 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
   return plan;
 }
 
-PlanResult ItPlanner::solve(const geometry::StopCondition& stop) {
+PlanResult ItPlanner::solve(const geometry::StopCondition& stop, Method method) {
   PlanResult result;
+  result.method = method;
   result.stats = setup_stats_;
   result.warnings = combined_.warnings;
   auto out_of_time = [&](std::size_t from) {
@@ -277,7 +304,9 @@ PlanResult ItPlanner::solve(const geometry::StopCondition& stop) {
       fleet.free_at.push_back(scheduler.free_at(static_cast<int>(r)));
     }
     try {
-      TaskPlan plan = solve_task(static_cast<int>(i), fleet, validator, result.stats, stop);
+      TaskPlan plan = method == Method::it
+                          ? solve_task(static_cast<int>(i), fleet, validator, result.stats, stop)
+                          : solve_task_ffrob(static_cast<int>(i), fleet, validator, result.stats, stop);
       if (plan.status == Status::solved) {
         const auto t0 = Clock::now();
         const auto failure = scheduler.add_task(static_cast<int>(i), plan.subtasks, names, stop);

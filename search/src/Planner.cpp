@@ -54,7 +54,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   scenario_->tasks = tasks;  // the planner reads the tasks from its scenario
   const auto stop =
       request.time_limit_s > 0 ? geometry::StopCondition::after(request.time_limit_s) : geometry::StopCondition();
-  return planner_->solve(stop);
+  return planner_->solve(stop, request.method);
 }
 
 void Planner::forget() { planner_->forget(); }

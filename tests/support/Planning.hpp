@@ -30,12 +30,13 @@ struct Planned {
   }
 };
 
-inline Planned plan_scenario(const std::string& yaml, std::uint64_t seed = 7) {
+inline Planned plan_scenario(const std::string& yaml, std::uint64_t seed = 7,
+                             search::Method method = search::Method::it) {
   Planned p;
   p.loaded = io::load_scenario_text(yaml, "test.yaml");
   search::ItPlanner planner(p.loaded.scenario, p.loaded.free_spaces, seed);
   planner.setup();
-  p.result = planner.solve();
+  p.result = planner.solve({}, method);
   p.text = io::plan_json(p.loaded.scenario, p.result, seed);
   p.json = nlohmann::json::parse(p.text);
   p.check = check_plan(p.loaded.scenario, p.loaded.free_spaces, p.json);

@@ -3,7 +3,8 @@
 // tiles with each agent type's PRM (Alg. 2) into the combined roadmap; per
 // task, add task nodes, search the combined roadmap once (lazily validated),
 // cut the path into subtasks, auction them to robots and schedule the robots'
-// motions in time (Schedule.hpp).
+// motions in time (Schedule.hpp). With Method::tmp the same roadmaps and
+// schedule serve the FFRob baseline of Section V instead (tmp/FfrobPlanner.hpp).
 #pragma once
 
 #include <itplan/geometry/StopCondition.hpp>
@@ -12,6 +13,7 @@
 #include <itplan/search/Schedule.hpp>
 #include <itplan/search/Subtask.hpp>
 #include <itplan/search/TaskNodes.hpp>
+#include <itplan/search/tmp/FfrobPlanner.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <cstdint>
@@ -23,6 +25,13 @@ namespace itplan::search {
 
 enum class Status { solved, infeasible, timeout };
 const char* to_string(Status status);
+
+// How each task's flow and robots are found: one search of the combined
+// roadmap and an auction (Interaction Templates), or the FFRob-style
+// task-and-motion planner the report compares with.
+enum class Method { it, tmp };
+const char* to_string(Method method);
+std::optional<Method> method_from_string(const std::string& name);
 
 struct TaskPlan {
   int task = -1;
@@ -39,17 +48,21 @@ struct PlanStats {
   double search_s = 0;     // task nodes and the combined-roadmap searches
   double auction_s = 0;
   double schedule_s = 0;
-  long motion_queries = 0;  // searches of the combined roadmap for tasks (one per task, more on auction retries)
+  // it: searches of the combined roadmap for tasks (one per task, more on
+  // auction retries); tmp: MoveRobot motion queries on type roadmaps.
+  long motion_queries = 0;
   long lazy_searches = 0;   // all graph searches, re-searches after invalid edges included
   long edge_checks = 0;     // motion edges validated
   std::size_t roadmap_vertices = 0;
   std::size_t roadmap_edges = 0;
+  tmp::FfrobStats ffrob;  // Method::tmp only
   ScheduleStats schedule;
   double schedule_time_step = 0;  // seconds between the schedule's collision checks
 };
 
 struct PlanResult {
   Status status = Status::solved;
+  Method method = Method::it;
   std::vector<TaskPlan> tasks;
   Schedule schedule;  // the solved tasks' execution
   PlanStats stats;
@@ -69,7 +82,7 @@ class ItPlanner {
   // tasks before it: robots are free once their earlier work is done, so
   // tasks with different robots run at the same time. When `stop` expires,
   // the task under way and the rest are marked timeout.
-  PlanResult solve(const geometry::StopCondition& stop = {});
+  PlanResult solve(const geometry::StopCondition& stop = {}, Method method = Method::it);
   // Takes the task nodes and query-specific exclusions of the last solve()
   // out of the combined roadmap; keeps every edge verdict learnt. solve()
   // does this first, so that each call starts from the roadmap as built.
@@ -83,6 +96,9 @@ class ItPlanner {
   void build(const geometry::StopCondition& stop);
   TaskPlan solve_task(int index, Fleet& fleet, EdgeValidator& validator, PlanStats& stats,
                       const geometry::StopCondition& stop);
+  TaskPlan solve_task_ffrob(int index, const Fleet& fleet, EdgeValidator& validator, PlanStats& stats,
+                            const geometry::StopCondition& stop);
+  const TaskNodes& add_nodes_for(int index);
   std::string why_infeasible(const TaskNodes& nodes, const Task& task) const;
   void forbid_unreachable_components();
 

@@ -34,6 +34,7 @@ class InvalidScenario : public std::invalid_argument {
 struct PlanRequest {
   std::vector<Task> tasks;    // payloads to move; empty: the scenario's own tasks
   double time_limit_s = 0.0;  // wall-clock limit for this query; 0: none
+  Method method = Method::it;  // or the FFRob baseline
 };
 
 class Planner {

@@ -1,0 +1,55 @@
+// The task-and-motion planning baseline of Section V: FFRob (Garrett,
+// Lozano-Perez and Kaelbling 2014) given the actions MoveRobot, StartTask and
+// HandoffTask (HandoffDomain.hpp), searching with FF's heuristic and enforced
+// hill climbing (ForwardSearch.hpp). It plans on the same agent-type roadmaps,
+// from the same samples, as the Interaction Templates planner; each MoveRobot
+// the search tries is a motion query on the robot's type roadmap (lazily
+// validated, the answer kept for the rest of the task). Its plan's payload
+// flow becomes subtasks with their robots, which the same schedule executes.
+// Paper: Section V (the FFRob comparison).
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/search/Auction.hpp>
+#include <itplan/search/LazySearch.hpp>
+#include <itplan/search/Subtask.hpp>
+#include <itplan/search/TaskNodes.hpp>
+
+#include <string>
+#include <vector>
+
+namespace itplan::search::tmp {
+
+struct FfrobStats {
+  long motion_queries = 0;   // MoveRobot actions checked with a motion query (each pair once per task)
+  long graph_searches = 0;   // the lazy searches those queries ran
+  long expanded = 0;         // symbolic states expanded
+  long evaluated = 0;        // heuristic evaluations
+  long hill_climbing_failures = 0;  // tasks where greedy best-first search took over
+  long impossible_moves = 0;  // MoveRobot actions no motion joins (taken out of the heuristic)
+  long restarts = 0;          // hill climbing started again after learning of impossible moves
+};
+
+struct FfrobTaskPlan {
+  bool solved = false;
+  std::vector<Subtask> subtasks;  // robots assigned
+  double cost = 0.0;              // carried durations and hand-off costs
+  double finish = 0.0;            // the dropoff if the plan's actions ran one after another
+  int actions = 0;                // the symbolic plan's length
+  std::string message;            // why not solved
+};
+
+struct FfrobSettings {
+  SearchAlgorithm algorithm = SearchAlgorithm::astar;
+  long max_states = 200000;  // symbolic states evaluated before giving up
+};
+
+// Plans one task whose task nodes are in `roadmap`, from the fleet's
+// positions and free times. Throws geometry::TimeLimitReached.
+FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, const Fleet& fleet,
+                              const std::vector<geometry::AgentType>& types, EdgeValidator& validator,
+                              const FfrobSettings& settings, FfrobStats& stats,
+                              const geometry::StopCondition& stop = {});
+
+}  // namespace itplan::search::tmp
