@@ -14,6 +14,7 @@ add_executable(itplan_tests
   io/LoaderErrorTest.cpp
   io/ScenarioCheckTest.cpp
   cli/CliTest.cpp
+  cli/CliBenchTest.cpp
   templates/TemplateTest.cpp
   search/PlannerTest.cpp
   search/PlannerPropertyTest.cpp

@@ -1,5 +1,6 @@
 // The itplan command: parses the command line and hands over to a command.
 // No planning logic lives here.
+#include "BenchCommand.hpp"
 #include "ExitStatus.hpp"
 #include "Logging.hpp"
 #include "PlanCommand.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   add_validate_command(app, run);
   add_plan_command(app, run);
   add_render_command(app, run);
+  add_bench_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -184,7 +184,8 @@ TaskPlan ItPlanner::solve_task_ffrob(int index, const Fleet& fleet, EdgeValidato
                                      const geometry::StopCondition& stop) {
   const auto t0 = Clock::now();
   const TaskNodes& nodes = add_nodes_for(index);
-  const tmp::FfrobSettings settings{.algorithm = scenario_.planner.search};
+  const tmp::FfrobSettings settings{.algorithm = scenario_.planner.search,
+                                    .resolution = scenario_.planner.prm.resolution};
   const long searches_before = stats.ffrob.graph_searches;
   tmp::FfrobTaskPlan found = tmp::plan_task_ffrob(combined_.roadmap, nodes, fleet, scenario_.agent_types, validator,
                                                   settings, stats.ffrob, stop);

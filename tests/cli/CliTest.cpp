@@ -1,4 +1,5 @@
 // The itplan command as a user runs it: output, messages and exit statuses.
+#include "support/Command.hpp"
 #include "support/ScenarioText.hpp"
 
 #include <gtest/gtest.h>
@@ -13,39 +14,6 @@
 namespace itplan::test {
 namespace {
 
-namespace fs = std::filesystem;
-
-struct CommandRun {
-  int status = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
-
-CommandRun itplan(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("itplan-cli-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  const std::string cmd = std::string(ITPLAN_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
-  const int raw = std::system(cmd.c_str());
-  CommandRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  fs::remove_all(dir);
-  return r;
-}
-
-std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / name;
-  std::ofstream(p) << text;
-  return p.string();
-}
-
-const std::string kExamples = std::string(ITPLAN_SOURCE_DIR) + "/examples/";
 
 TEST(Cli, ValidatePrintsASummaryOfEachExample) {
   for (const char* name : {"river", "field", "lake"}) {

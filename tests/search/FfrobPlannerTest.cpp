@@ -4,6 +4,9 @@
 // combined roadmap finds.
 #include "support/Planning.hpp"
 
+#include <itplan/geometry/FootprintDistance.hpp>
+#include <itplan/geometry/Motion.hpp>
+
 #include <gtest/gtest.h>
 
 namespace itplan::test {
@@ -81,6 +84,27 @@ TEST(FfrobPlanner, NobodyDrivesOntoARobotStandingAtThePickup) {
   ASSERT_EQ(p.result.status, search::Status::solved) << p.result.tasks[0].message;
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   EXPECT_EQ(p.json["tasks"][0]["subtasks"][0]["robot"], "truck2");
+}
+
+TEST(FfrobPlanner, CarriesAroundARobotStandingInTheWay) {
+  // truck2 waits halfway on the straight line: FFRob's MoveRobot treats it as an
+  // obstacle, so truck1's carried path never touches it and nobody gives way.
+  const std::string text = replaced(example("field"), "start: [92, 30, 3.14159]", "start: [50, 30, 1.5708]");
+  const Planned p = plan_scenario(text, 7, kTmp);
+  ASSERT_EQ(p.result.status, search::Status::solved) << p.result.tasks[0].message;
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  const auto& s = p.loaded.scenario;
+  const geometry::AgentType& truck = s.agent_types[0];
+  const geometry::Pose2 standing = s.robots[1].start;
+  for (const auto& sub : p.result.tasks[0].subtasks) {
+    if (sub.robot != 0) continue;
+    for (std::size_t k = 1; k < sub.path.size(); ++k)
+      for (int i = 0; i <= 20; ++i)
+        EXPECT_GT(geometry::footprint_distance(truck.footprint, geometry::interpolate(sub.path[k - 1], sub.path[k], i / 20.0),
+                                               truck.footprint, standing),
+                  0.0);
+  }
+  EXPECT_EQ(p.json["stats"]["give_ways"], 0);
 }
 
 TEST(FfrobPlanner, TimesOutLikeThePlanner) {

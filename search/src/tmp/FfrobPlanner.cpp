@@ -1,6 +1,7 @@
 #include <itplan/search/tmp/FfrobPlanner.hpp>
 
 #include <itplan/geometry/FootprintDistance.hpp>
+#include <itplan/geometry/Motion.hpp>
 #include <itplan/search/tmp/ForwardSearch.hpp>
 #include <itplan/search/tmp/HandoffDomain.hpp>
 
@@ -12,38 +13,123 @@
 namespace itplan::search::tmp {
 namespace {
 
-// MoveRobot's geometric condition: a motion query on the robot's type roadmap,
-// asked once per pair of configurations and task.
+// A robot standing still: to the robot that moves, an obstacle (FFRob's movable objects).
+struct Standing {
+  const geometry::Footprint* footprint;
+  geometry::Pose2 pose;
+  double radius;
+};
+
+// MoveRobot's geometric condition: a path on the robot's type roadmap that is
+// valid in the world (lazily validated, asked once per pair of configurations
+// and task) and clear of the robots standing elsewhere in the state (asked
+// again for each arrangement of them that blocks the first answer).
 class MotionQueries {
  public:
-  MotionQueries(graph::Roadmap& roadmap, EdgeValidator& validator, SearchAlgorithm algorithm,
+  MotionQueries(graph::Roadmap& roadmap, EdgeValidator& validator, const FfrobSettings& settings,
                 const std::vector<geometry::AgentType>& types, FfrobStats& stats, const geometry::StopCondition& stop)
-      : roadmap_(roadmap), validator_(validator), algorithm_(algorithm), types_(types), stats_(stats), stop_(stop) {}
+      : roadmap_(roadmap), validator_(validator), settings_(settings), types_(types), stats_(stats), stop_(stop) {
+    for (const auto& t : types) radius_.push_back(geometry::bounding_radius(t.footprint));
+  }
 
-  const Path& find(graph::VertexId from, graph::VertexId to) {
-    const auto key = std::make_pair(from, to);
-    if (const auto it = answers_.find(key); it != answers_.end()) return it->second;
-    const geometry::Pose2 goal = roadmap_.vertex(to).pose;
-    const double speed = types_[roadmap_.vertex(from).layer].speed;
+  double radius(int type) const { return radius_[type]; }
+
+  struct Answer {
+    Feasibility feasibility = Feasibility::impossible;
+    const Path* path = nullptr;
+  };
+
+  // `others[r]`: where robot r stands, kNone for the one that moves.
+  Answer find(graph::VertexId from, graph::VertexId to, const std::vector<graph::VertexId>& others,
+              const std::vector<int>& robot_types) {
+    const Path& free = query(world_, {from, to, {}}, {});
+    if (!free.found) return {Feasibility::impossible, nullptr};
+    std::vector<Standing> standing;
+    for (std::size_t r = 0; r < others.size(); ++r) {
+      if (others[r] == graph::kNone) continue;
+      const int t = robot_types[r];
+      standing.push_back({&types_[t].footprint, roadmap_.vertex(others[r]).pose, radius_[t]});
+    }
+    const int type = roadmap_.vertex(from).layer;
+    if (std::all_of(free.edges.begin(), free.edges.end(), [&](const graph::Edge& e) { return clear(e, type, standing); }))
+      return {Feasibility::feasible, &free};
+    const Path& around = query(among_, {from, to, others}, standing);
+    return {around.found ? Feasibility::feasible : Feasibility::blocked, &around};
+  }
+
+ private:
+  struct Key {
+    graph::VertexId from, to;
+    std::vector<graph::VertexId> others;
+    auto operator<=>(const Key&) const = default;
+  };
+
+  bool clear(const graph::Edge& e, int type, const std::vector<Standing>& standing) const {
+    const geometry::Pose2& a = roadmap_.vertex(roadmap_.source(e)).pose;
+    const geometry::Pose2& b = roadmap_.vertex(roadmap_.target(e)).pose;
+    const long steps = geometry::motion_steps(a, b, radius_[type], settings_.resolution);
+    for (const Standing& s : standing) {
+      // Far from the whole segment: nothing to check.
+      const double reach = radius_[type] + s.radius;
+      const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+      const double u = len2 > 0 ? std::clamp(((s.pose.x - a.x) * dx + (s.pose.y - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+      if (std::hypot(a.x + u * dx - s.pose.x, a.y + u * dy - s.pose.y) > reach) continue;
+      for (long k = 0; k <= steps; ++k) {
+        const geometry::Pose2 p = geometry::interpolate(a, b, static_cast<double>(k) / static_cast<double>(steps));
+        if (!geometry::footprints_apart(types_[type].footprint, p, radius_[type], *s.footprint, s.pose, s.radius, 0.0))
+          return false;
+      }
+    }
+    return true;
+  }
+
+  // A lazy search that, in addition, leaves out the edges found to touch a standing robot.
+  const Path& query(std::map<Key, Path>& cache, Key key, const std::vector<Standing>& standing) {
+    if (const auto it = cache.find(key); it != cache.end()) return it->second;
+    const geometry::Pose2 goal = roadmap_.vertex(key.to).pose;
+    const int type = roadmap_.vertex(key.from).layer;
+    const double speed = types_[type].speed;
     const Heuristic h = [this, goal, speed](graph::VertexId v) {
       const auto& p = roadmap_.vertex(v).pose;
       return std::hypot(p.x - goal.x, p.y - goal.y) / speed;
     };
-    Path path = lazy_shortest_path(roadmap_, from, to, validator_, algorithm_, h, EdgeFilter{.motion_only = true}, stop_);
     ++stats_.motion_queries;
-    stats_.graph_searches += path.searches;
-    return answers_.emplace(key, std::move(path)).first->second;
+    std::vector<graph::Edge> taken_out;
+    Path path;
+    for (;;) {
+      path = lazy_shortest_path(roadmap_, key.from, key.to, validator_, settings_.algorithm, h,
+                                EdgeFilter{.motion_only = true}, stop_);
+      stats_.graph_searches += path.searches;
+      if (!path.found) break;
+      bool blocked = false;
+      for (const graph::Edge& e : path.edges) {
+        if (clear(e, type, standing)) continue;
+        roadmap_.forbid(e);
+        taken_out.push_back(e);
+        blocked = true;
+      }
+      if (!blocked) break;
+    }
+    for (const graph::Edge& e : taken_out) roadmap_.allow(e);
+    return cache.emplace(std::move(key), std::move(path)).first->second;
   }
 
- private:
   graph::Roadmap& roadmap_;
   EdgeValidator& validator_;
-  SearchAlgorithm algorithm_;
+  const FfrobSettings& settings_;
   const std::vector<geometry::AgentType>& types_;
   FfrobStats& stats_;
   const geometry::StopCondition& stop_;
-  std::map<std::pair<graph::VertexId, graph::VertexId>, Path> answers_;
+  std::vector<double> radius_;
+  std::map<Key, Path> world_;  // the world alone
+  std::map<Key, Path> among_;  // the world and the robots standing in it
 };
+
+// Where every robot but `mover` stands.
+std::vector<graph::VertexId> others_of(std::vector<graph::VertexId> where, int mover) {
+  where[mover] = graph::kNone;
+  return where;
+}
 
 void append(Path& flow, graph::VertexId v, const graph::Edge& e, double weight) {
   flow.vertices.push_back(v);
@@ -58,25 +144,23 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, c
                               const FfrobSettings& settings, FfrobStats& stats, const geometry::StopCondition& stop) {
   const HandoffDomain domain = ground_handoff_domain(roadmap, nodes, fleet.type, fleet.at);
   RelaxedPlanHeuristic heuristic(domain.problem);
-  MotionQueries motions(roadmap, validator, settings.algorithm, types, stats, stop);
-  std::vector<double> radius;
-  for (const auto& t : types) radius.push_back(geometry::bounding_radius(t.footprint));
+  MotionQueries motions(roadmap, validator, settings, types, stats, stop);
 
   const ActionCheck check = [&](const State& state, int a) {
     const GroundAction& g = domain.actions[a];
     if (g.kind != ActionKind::move) return Feasibility::feasible;
-    // The other robots are movable obstacles: nobody drives onto one.
+    // The other robots are movable obstacles: nobody drives onto or through one.
     const std::vector<graph::VertexId> where = domain.positions(state);
     const int t = fleet.type[g.robot];
     const geometry::Pose2& to = roadmap.vertex(g.to).pose;
     for (int o = 0; o < domain.num_robots; ++o) {
       if (o == g.robot) continue;
       const int ot = fleet.type[o];
-      if (!geometry::footprints_apart(types[t].footprint, to, radius[t], types[ot].footprint,
-                                      roadmap.vertex(where[o]).pose, radius[ot], 0.0))
+      if (!geometry::footprints_apart(types[t].footprint, to, motions.radius(t), types[ot].footprint,
+                                      roadmap.vertex(where[o]).pose, motions.radius(ot), 0.0))
         return Feasibility::blocked;
     }
-    return motions.find(g.from, g.to).found ? Feasibility::feasible : Feasibility::impossible;
+    return motions.find(g.from, g.to, others_of(where, g.robot), fleet.type).feasibility;
   };
   const SearchOutcome found = ffrob_search(heuristic, domain.start, check, {settings.max_states, stop});
   stats.expanded += found.expanded;
@@ -102,11 +186,13 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, c
   std::vector<int> holders;
   int holder = -1;
   std::vector<double> clock = fleet.free_at;
+  State state = domain.start;
   for (const int a : found.plan) {
     const GroundAction& g = domain.actions[a];
+    const State before = std::exchange(state, apply_action(state, domain.problem.actions[a]));
     switch (g.kind) {
       case ActionKind::move: {
-        const Path& drive = motions.find(g.from, g.to);
+        const Path& drive = *motions.find(g.from, g.to, others_of(domain.positions(before), g.robot), fleet.type).path;
         clock[g.robot] += drive.cost;
         if (g.robot != holder) break;
         for (std::size_t i = 0; i < drive.edges.size(); ++i)

@@ -4,8 +4,9 @@
 // hill climbing (ForwardSearch.hpp). It plans on the same agent-type roadmaps,
 // from the same samples, as the Interaction Templates planner; each MoveRobot
 // the search tries is a motion query on the robot's type roadmap (lazily
-// validated, the answer kept for the rest of the task). Its plan's payload
-// flow becomes subtasks with their robots, which the same schedule executes.
+// validated, the answer kept for the rest of the task), with the other robots
+// where the state has them as obstacles. Its plan's payload flow becomes
+// subtasks with their robots, which the same schedule executes.
 // Paper: Section V (the FFRob comparison).
 #pragma once
 
@@ -22,7 +23,10 @@
 namespace itplan::search::tmp {
 
 struct FfrobStats {
-  long motion_queries = 0;   // MoveRobot actions checked with a motion query (each pair once per task)
+  // MoveRobot conditions checked with a motion query: each pair of
+  // configurations once per task, and again for each arrangement of the
+  // other robots that blocks the answer.
+  long motion_queries = 0;
   long graph_searches = 0;   // the lazy searches those queries ran
   long expanded = 0;         // symbolic states expanded
   long evaluated = 0;        // heuristic evaluations
@@ -42,6 +46,7 @@ struct FfrobTaskPlan {
 
 struct FfrobSettings {
   SearchAlgorithm algorithm = SearchAlgorithm::astar;
+  double resolution = 0.1;   // metres between the poses checked against standing robots
   long max_states = 200000;  // symbolic states evaluated before giving up
 };
 
