@@ -60,6 +60,10 @@ if(ITPLAN_PYTHON AND ITPLAN_RSVG)
   endforeach()
 endif()
 if(ITPLAN_PYTHON)
+  # The script that reproduces the paper's figures 3 to 5, run with two trials each.
+  add_test(NAME bench.paper_experiments
+    COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_paper_experiments.py $<TARGET_FILE:itplan>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper-experiments)
   foreach(example river field lake)
     add_test(NAME io.graphml_networkx.${example}
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_graphml.py $<TARGET_FILE:itplan>

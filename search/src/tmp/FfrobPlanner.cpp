@@ -2,6 +2,7 @@
 
 #include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/geometry/Motion.hpp>
+#include <itplan/graph/Components.hpp>
 #include <itplan/search/tmp/ForwardSearch.hpp>
 #include <itplan/search/tmp/HandoffDomain.hpp>
 
@@ -146,6 +147,18 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, c
   RelaxedPlanHeuristic heuristic(domain.problem);
   MotionQueries motions(roadmap, validator, settings, types, stats, stop);
 
+  // A failed query has found edges invalid until no path was left: the
+  // roadmap's components now say which other moves are impossible too.
+  auto learn_components = [&] {
+    const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
+    for (std::size_t a = 0; a < domain.actions.size(); ++a) {
+      const GroundAction& g = domain.actions[a];
+      if (g.kind != ActionKind::move || heuristic.disabled(static_cast<int>(a))) continue;
+      if (component[g.from] == component[g.to]) continue;
+      heuristic.disable(static_cast<int>(a));
+      ++stats.impossible_moves;
+    }
+  };
   const ActionCheck check = [&](const State& state, int a) {
     const GroundAction& g = domain.actions[a];
     if (g.kind != ActionKind::move) return Feasibility::feasible;
@@ -160,13 +173,14 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, c
                                       roadmap.vertex(where[o]).pose, motions.radius(ot), 0.0))
         return Feasibility::blocked;
     }
-    return motions.find(g.from, g.to, others_of(where, g.robot), fleet.type).feasibility;
+    const Feasibility answer = motions.find(g.from, g.to, others_of(where, g.robot), fleet.type).feasibility;
+    if (answer == Feasibility::impossible) learn_components();
+    return answer;
   };
   const SearchOutcome found = ffrob_search(heuristic, domain.start, check, {settings.max_states, stop});
   stats.expanded += found.expanded;
   stats.evaluated += found.evaluated;
   stats.hill_climbing_failures += found.hill_climbing_failed;
-  stats.impossible_moves += found.disabled;
   stats.restarts += found.restarts;
 
   FfrobTaskPlan plan;

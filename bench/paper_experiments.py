@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""The experiments of Section V of the Interaction Templates report, reproduced.
+
+Runs `itplan bench` with both methods (it: Interaction Templates, tmp: the
+FFRob-style task-and-motion planner) on the river, field and lake examples
+with the paper's trial counts (19, 20, 15), then draws the paper's figures 3
+to 5: planning time and execution time, mean with standard-deviation bars,
+IT beside the baseline, one pair per experiment, as SVG and PNG. Prints the
+table of means and standard deviations (Markdown) and writes it to
+OUT/table.md, with the machine it ran on.
+
+Usage: bench/paper_experiments.py [--itplan build/cli/itplan] [--out bench/results] [--trials N]
+
+Debian's python3 with python3-matplotlib (scripts/install-deps.sh installs it).
+"""
+
+import argparse
+import csv
+import os
+import platform
+import statistics
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+# (figure, example, trials in the paper, the paper's title of the experiment)
+EXPERIMENTS = [
+    (3, "river", 19, "required cooperation (river)"),
+    (4, "field", 20, "optional cooperation, homogeneous (open field)"),
+    (5, "lake", 15, "optional cooperation, heterogeneous (lake)"),
+]
+METHODS = [("it", "IT"), ("tmp", "FFRob-style TMP")]
+
+# CSV column -> (table heading, format)
+FIGURES = [
+    ("preprocessing_s", "pre-processing (s)", "{:.4f}"),
+    ("task_planning_s", "planning (s)", "{:.4f}"),
+    ("schedule_s", "schedule (s)", "{:.4f}"),
+    ("makespan", "execution (s)", "{:.2f}"),
+    ("cost", "payload cost (s)", "{:.2f}"),
+    ("motion_queries", "motion queries", "{:.1f}"),
+    ("handoffs", "hand-offs", "{:.2f}"),
+]
+
+
+def run_bench(itplan, example, trials, method, out):
+    path = os.path.join(out, f"{example}-{method}.csv")
+    scenario = os.path.join(ROOT, "examples", f"{example}.yaml")
+    subprocess.run([itplan, "bench", scenario, "--trials", str(trials), "--method", method, "--out", path],
+                   check=True, stdout=subprocess.DEVNULL)
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def mean_sd(rows, column):
+    values = [float(r[column]) for r in rows if r["solved"] == "1"]
+    if not values:
+        return float("nan"), float("nan")
+    return statistics.fmean(values), (statistics.stdev(values) if len(values) > 1 else 0.0)
+
+
+def machine():
+    model = platform.processor() or platform.machine()
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    model = line.split(":", 1)[1].strip()
+                    break
+    except OSError:
+        pass
+    return f"{model}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
+
+
+def table(results):
+    head = "| experiment | method | trials solved | " + " | ".join(h for _, h, _ in FIGURES) + " |"
+    lines = [head, "|" + "---|" * (3 + len(FIGURES))]
+    for number, example, _, _ in EXPERIMENTS:
+        for method, label in METHODS:
+            rows = results[(example, method)]
+            solved = sum(r["solved"] == "1" for r in rows)
+            cells = []
+            for column, _, fmt in FIGURES:
+                m, s = mean_sd(rows, column)
+                cells.append(f"{fmt.format(m)} ± {fmt.format(s)}")
+            lines.append(f"| Fig. {number}: {example} | {label} | {solved}/{len(rows)} | " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def draw(results, out):
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    # Same data, same file: no dates or random ids in the SVG.
+    plt.rcParams["svg.hashsalt"] = "itplan"
+    written = []
+    colours = ["#1f6f8b", "#c8553d"]
+    for number, example, _, title in EXPERIMENTS:
+        fig, axes = plt.subplots(1, 2, figsize=(7.5, 3.2))
+        panels = [("task_planning_s", "planning time", "a", 1000.0, "milliseconds"),
+                  ("makespan", "execution time", "b", 1.0, "seconds")]
+        for ax, (column, label, letter, scale, unit) in zip(axes, panels):
+            means, sds = zip(*(mean_sd(results[(example, m)], column) for m, _ in METHODS))
+            ax.bar([name for _, name in METHODS], [m * scale for m in means], yerr=[s * scale for s in sds],
+                   capsize=6, color=colours)
+            ax.set_ylabel(unit)
+            ax.set_title(f"({letter}) {label}")
+            ax.set_ylim(bottom=0)
+        fig.suptitle(f"Fig. {number}: {title}")
+        fig.tight_layout()
+        for ext in ("svg", "png"):
+            path = os.path.join(out, f"fig{number}-{example}.{ext}")
+            fig.savefig(path, dpi=110, metadata={"Date": None} if ext == "svg" else {"Software": None})
+            written.append(path)
+        plt.close(fig)
+    return written
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--itplan", default=os.path.join(ROOT, "build", "cli", "itplan"), help="the itplan command")
+    parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results"), help="folder for CSVs and figures")
+    parser.add_argument("--trials", type=int, help="trials per experiment instead of the paper's counts")
+    args = parser.parse_args()
+    if args.trials is not None and args.trials < 1:
+        parser.error("--trials must be at least 1")
+    if not os.access(args.itplan, os.X_OK):
+        parser.error(f"{args.itplan}: no itplan command there; build first (scripts/build.sh build)")
+    os.makedirs(args.out, exist_ok=True)
+
+    results = {}
+    for number, example, trials, _ in EXPERIMENTS:
+        for method, label in METHODS:
+            n = args.trials or trials
+            print(f"Fig. {number}: {example}, {label}, {n} trials...", file=sys.stderr)
+            results[(example, method)] = run_bench(args.itplan, example, n, method, args.out)
+
+    text = table(results)
+    report = f"{text}\n\nMachine: {machine()}.\n"
+    with open(os.path.join(args.out, "table.md"), "w") as f:
+        f.write(report)
+    print(report)
+    for path in draw(results, args.out):
+        print("wrote", os.path.relpath(path))
+
+
+if __name__ == "__main__":
+    main()
