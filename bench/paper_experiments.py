@@ -1,15 +1,15 @@
 #!/usr/bin/python3
 """The experiments of Section V of the Interaction Templates report, reproduced.
 
-Runs `itplan bench` with both methods (it: Interaction Templates, tmp: the
-FFRob-style task-and-motion planner) on the river, field and lake examples
+Runs `itplan bench --method both` (it: Interaction Templates, tmp: the
+FFRob-style task-and-motion planner, seed by seed) on the river, field and lake examples
 with the paper's trial counts (19, 20, 15), then draws the paper's figures 3
 to 5: planning time and execution time, mean with standard-deviation bars,
 IT beside the baseline, one pair per experiment, as SVG and PNG. Prints the
 table of means and standard deviations (Markdown) and writes it to
 OUT/table.md, with the machine it ran on.
 
-Usage: bench/paper_experiments.py [--itplan build/cli/itplan] [--out bench/results] [--trials N]
+Usage: bench/paper_experiments.py [--itplan build/cli/itplan] [--out bench/results] [--trials N] [--beyond]
 
 Debian's python3 with python3-matplotlib (scripts/install-deps.sh installs it).
 """
@@ -30,6 +30,11 @@ EXPERIMENTS = [
     (4, "field", 20, "optional cooperation, homogeneous (open field)"),
     (5, "lake", 15, "optional cooperation, heterogeneous (lake)"),
 ]
+# Beyond the paper (--beyond): two payloads at once, and an island; table rows only.
+BEYOND = [
+    (None, "harbour", 10, "two payloads at once (harbour)"),
+    (None, "tutorial", 10, "an island in a lake (tutorial)"),
+]
 METHODS = [("it", "IT"), ("tmp", "FFRob-style TMP")]
 
 # CSV column -> (table heading, format)
@@ -44,13 +49,15 @@ FIGURES = [
 ]
 
 
-def run_bench(itplan, example, trials, method, out):
-    path = os.path.join(out, f"{example}-{method}.csv")
+def run_bench(itplan, example, trials, out):
+    """Both methods seed by seed in one process, so that both see the same machine load."""
+    path = os.path.join(out, f"{example}.csv")
     scenario = os.path.join(ROOT, "examples", f"{example}.yaml")
-    subprocess.run([itplan, "bench", scenario, "--trials", str(trials), "--method", method, "--out", path],
+    subprocess.run([itplan, "bench", scenario, "--trials", str(trials), "--method", "both", "--out", path],
                    check=True, stdout=subprocess.DEVNULL)
     with open(path, newline="") as f:
-        return list(csv.DictReader(f))
+        rows = list(csv.DictReader(f))
+    return {method: [r for r in rows if r["method"] == method] for method, _ in METHODS}
 
 
 def mean_sd(rows, column):
@@ -73,10 +80,10 @@ def machine():
     return f"{model}, {os.cpu_count()} cores, {platform.system()} {platform.release()}"
 
 
-def table(results):
+def table(results, experiments):
     head = "| experiment | method | trials solved | " + " | ".join(h for _, h, _ in FIGURES) + " |"
     lines = [head, "|" + "---|" * (3 + len(FIGURES))]
-    for number, example, _, _ in EXPERIMENTS:
+    for number, example, _, _ in experiments:
         for method, label in METHODS:
             rows = results[(example, method)]
             solved = sum(r["solved"] == "1" for r in rows)
@@ -84,7 +91,8 @@ def table(results):
             for column, _, fmt in FIGURES:
                 m, s = mean_sd(rows, column)
                 cells.append(f"{fmt.format(m)} ± {fmt.format(s)}")
-            lines.append(f"| Fig. {number}: {example} | {label} | {solved}/{len(rows)} | " + " | ".join(cells) + " |")
+            name = f"Fig. {number}: {example}" if number else example
+            lines.append(f"| {name} | {label} | {solved}/{len(rows)} | " + " | ".join(cells) + " |")
     return "\n".join(lines)
 
 
@@ -124,6 +132,7 @@ def main():
     parser.add_argument("--itplan", default=os.path.join(ROOT, "build", "cli", "itplan"), help="the itplan command")
     parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results"), help="folder for CSVs and figures")
     parser.add_argument("--trials", type=int, help="trials per experiment instead of the paper's counts")
+    parser.add_argument("--beyond", action="store_true", help="also the harbour and tutorial examples (table only)")
     args = parser.parse_args()
     if args.trials is not None and args.trials < 1:
         parser.error("--trials must be at least 1")
@@ -131,14 +140,15 @@ def main():
         parser.error(f"{args.itplan}: no itplan command there; build first (scripts/build.sh build)")
     os.makedirs(args.out, exist_ok=True)
 
+    experiments = EXPERIMENTS + (BEYOND if args.beyond else [])
     results = {}
-    for number, example, trials, _ in EXPERIMENTS:
-        for method, label in METHODS:
-            n = args.trials or trials
-            print(f"Fig. {number}: {example}, {label}, {n} trials...", file=sys.stderr)
-            results[(example, method)] = run_bench(args.itplan, example, n, method, args.out)
+    for number, example, trials, _ in experiments:
+        n = args.trials or trials
+        print(f"{example}: {n} trials of each method...", file=sys.stderr)
+        for method, rows in run_bench(args.itplan, example, n, args.out).items():
+            results[(example, method)] = rows
 
-    text = table(results)
+    text = table(results, experiments)
     report = f"{text}\n\nMachine: {machine()}.\n"
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(report)

@@ -1,10 +1,15 @@
 #!/usr/bin/env bash
-# Redraws the README's pictures from the river example (after a build).
+# Redraws the README's pictures (after a build): the river example's plan and
+# timeline, and the paper's figures 3 to 5 from bench/paper_experiments.py
+# (whose table, with the harbour and tutorial rows, goes to docs/images/paper-table.md).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=$(mktemp -d)
 build/cli/itplan plan examples/river.yaml --out "$out" --svg --no-roadmap >/dev/null
 cp "$out/plan.svg" docs/images/river-plan.svg
 cp "$out/timeline.svg" docs/images/river-timeline.svg
+bench/paper_experiments.py --out "$out/paper" --beyond >/dev/null
+cp "$out"/paper/fig3-river.svg "$out"/paper/fig4-field.svg "$out"/paper/fig5-lake.svg docs/images/
+cp "$out/paper/table.md" docs/images/paper-table.md
 rm -rf "$out"
-echo "wrote docs/images/river-plan.svg, docs/images/river-timeline.svg"
+echo "wrote docs/images/river-plan.svg, river-timeline.svg, fig3-river.svg, fig4-field.svg, fig5-lake.svg, paper-table.md"

@@ -91,6 +91,21 @@ std::string mean_sd(const std::vector<Trial>& trials, F figure, const char* form
   return text;
 }
 
+void print_summary(std::ostream& out, const std::string& name, const char* method, const std::vector<Trial>& trials) {
+  int solved = 0;
+  for (const auto& t : trials) solved += t.solved();
+  out << name << ", method " << method << ": " << solved << '/' << trials.size()
+      << " trials solved (mean +- sd over the solved)\n"
+      << "  preprocessing " << mean_sd(trials, [](const Trial& t) { return t.preprocessing_s; }, "%.4f +- %.4f s")
+      << ", task planning " << mean_sd(trials, [](const Trial& t) { return t.task_planning_s; }, "%.4f +- %.4f s")
+      << ", schedule " << mean_sd(trials, [](const Trial& t) { return t.schedule_s; }, "%.4f +- %.4f s") << '\n'
+      << "  makespan " << mean_sd(trials, [](const Trial& t) { return t.makespan; }, "%.2f +- %.2f s") << ", cost "
+      << mean_sd(trials, [](const Trial& t) { return t.cost; }, "%.2f +- %.2f s") << ", motion queries "
+      << mean_sd(trials, [](const Trial& t) { return static_cast<double>(t.motion_queries); }, "%.1f +- %.1f")
+      << ", hand-offs "
+      << mean_sd(trials, [](const Trial& t) { return static_cast<double>(t.handoffs); }, "%.2f +- %.2f") << '\n';
+}
+
 void progress_bar(int done, int total) {
   constexpr int kWidth = 30;
   const int filled = total == 0 ? kWidth : done * kWidth / total;
@@ -105,8 +120,10 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("bench", "Repeated trials, each with its own seed; one CSV row per trial");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_option("--trials", options->trials, "Number of trials")->required()->check(CLI::Range(1, 100000));
-  cmd->add_option("--method", options->method, "it: Interaction Templates; tmp: the FFRob-style baseline")
-      ->check(CLI::IsMember({"it", "tmp"}))
+  cmd->add_option("--method", options->method,
+                  "it: Interaction Templates; tmp: the FFRob-style baseline; both: it then tmp for each seed "
+                  "(two rows a seed, for comparisons under the same machine load)")
+      ->check(CLI::IsMember({"it", "tmp", "both"}))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "CSV file to write")->required();
   cmd->add_option("--seed", options->seed, "Seed of the first trial; the next ones count up (default: the "
@@ -126,16 +143,20 @@ int run_bench(const BenchOptions& options) {
     search::ItPlanner probe(loaded.scenario, loaded.free_spaces, 1);
     if (!setup_or_report(probe, loaded, geometry::StopCondition())) return kBadInput;
   }
-  const search::Method method = *search::method_from_string(options.method);
+  std::vector<search::Method> methods;
+  if (options.method == "both") methods = {search::Method::it, search::Method::tmp};
+  else methods = {*search::method_from_string(options.method)};
   const std::uint64_t first = options.seed.value_or(loaded.scenario.seed.value_or(1));
   const bool progress = ::isatty(STDERR_FILENO);
 
-  std::vector<Trial> trials;
+  std::vector<std::vector<Trial>> trials(methods.size());
   std::string csv = std::string(kColumns) + "\n";
   for (int i = 0; i < options.trials; ++i) {
     if (progress) progress_bar(i, options.trials);
-    trials.push_back(run_trial(loaded, first + static_cast<std::uint64_t>(i), method, options.time_limit));
-    csv += row(trials.back(), options.method.c_str());
+    for (std::size_t m = 0; m < methods.size(); ++m) {
+      trials[m].push_back(run_trial(loaded, first + static_cast<std::uint64_t>(i), methods[m], options.time_limit));
+      csv += row(trials[m].back(), search::to_string(methods[m]));
+    }
   }
   if (progress) progress_bar(options.trials, options.trials), std::cerr << '\n';
 
@@ -143,21 +164,9 @@ int run_bench(const BenchOptions& options) {
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
   io::write_file_atomically(out, csv);
 
-  int solved = 0;
-  for (const auto& t : trials) solved += t.solved();
   const std::string name = loaded.scenario.name.empty() ? "scenario" : loaded.scenario.name;
-  std::cout << name << ", method " << options.method << ": " << solved << '/' << trials.size()
-            << " trials solved (mean +- sd over the solved)\n"
-            << "  preprocessing " << mean_sd(trials, [](const Trial& t) { return t.preprocessing_s; }, "%.4f +- %.4f s")
-            << ", task planning " << mean_sd(trials, [](const Trial& t) { return t.task_planning_s; }, "%.4f +- %.4f s")
-            << ", schedule " << mean_sd(trials, [](const Trial& t) { return t.schedule_s; }, "%.4f +- %.4f s") << '\n'
-            << "  makespan " << mean_sd(trials, [](const Trial& t) { return t.makespan; }, "%.2f +- %.2f s")
-            << ", cost " << mean_sd(trials, [](const Trial& t) { return t.cost; }, "%.2f +- %.2f s")
-            << ", motion queries "
-            << mean_sd(trials, [](const Trial& t) { return static_cast<double>(t.motion_queries); }, "%.1f +- %.1f")
-            << ", hand-offs "
-            << mean_sd(trials, [](const Trial& t) { return static_cast<double>(t.handoffs); }, "%.2f +- %.2f") << '\n'
-            << "wrote " << out.string() << '\n';
+  for (std::size_t m = 0; m < methods.size(); ++m) print_summary(std::cout, name, search::to_string(methods[m]), trials[m]);
+  std::cout << "wrote " << out.string() << '\n';
   return kSolved;
 }
 

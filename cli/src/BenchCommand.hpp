@@ -1,4 +1,4 @@
-// `itplan bench SCENARIO --trials N --method it|tmp --out FILE.csv [--seed S]
+// `itplan bench SCENARIO --trials N --method it|tmp|both --out FILE.csv [--seed S]
 // [--time-limit T]`: repeated trials, each with its own seed (S, S+1, ...):
 // build the roadmaps, plan and schedule every task, one CSV row per trial
 // (docs/formats.md section 6). The paper's experiments (Section V) are runs of it.
@@ -17,7 +17,7 @@ struct BenchOptions {
   std::string scenario;
   std::string out;
   int trials = 1;
-  std::string method = "it";
+  std::string method = "it";  // it, tmp, or both (it then tmp for each seed)
   std::optional<std::uint64_t> seed;  // of the first trial
   std::optional<double> time_limit;   // per trial, building and planning together
 };

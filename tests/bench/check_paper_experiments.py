@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Runs bench/paper_experiments.py with a few trials and checks what it wrote:
-one CSV per experiment and method with a row per trial, the table with a row
+one CSV per experiment with a row per trial and method, the table with a row
 per experiment and method, and figures 3 to 5 as SVG (read by Python's XML
 parser) and PNG (by signature and size).
 
@@ -22,16 +22,16 @@ assert run.returncode == 0, run.stderr
 
 problems = []
 for example in ("river", "field", "lake"):
-    for method in ("it", "tmp"):
-        with open(os.path.join(out, f"{example}-{method}.csv"), newline="") as f:
-            rows = list(csv.DictReader(f))
-        if len(rows) != 2:
-            problems.append(f"{example}-{method}.csv: {len(rows)} rows, expected 2")
-        for r in rows:
-            if r["method"] != method or r["solved"] != "1":
-                problems.append(f"{example}-{method}.csv: {r}")
-        if method == "tmp" and example == "river" and any(int(r["motion_queries"]) <= 1 for r in rows):
-            problems.append("river: the baseline asked a single motion query")
+    with open(os.path.join(out, f"{example}.csv"), newline="") as f:
+        rows = list(csv.DictReader(f))
+    # Seed by seed, IT then the baseline.
+    expected = [(seed, method) for seed in ("7", "8") for method in ("it", "tmp")]
+    if [(r["seed"], r["method"]) for r in rows] != expected:
+        problems.append(f"{example}.csv: rows {[(r['seed'], r['method']) for r in rows]}, expected {expected}")
+    if any(r["solved"] != "1" for r in rows):
+        problems.append(f"{example}.csv: a trial not solved")
+    if example == "river" and any(int(r["motion_queries"]) <= 1 for r in rows if r["method"] == "tmp"):
+        problems.append("river: the baseline asked a single motion query")
 
 table = open(os.path.join(out, "table.md")).read()
 rows = [l for l in table.splitlines() if l.startswith("| Fig.")]
@@ -58,4 +58,4 @@ for number, example in ((3, "river"), (4, "field"), (5, "lake")):
 if problems:
     print("\n".join(problems))
     sys.exit(1)
-print("paper experiments: 6 CSVs, the table and 3 figures as SVG and PNG")
+print("paper experiments: 3 CSVs, the table and 3 figures as SVG and PNG")

@@ -81,6 +81,21 @@ TEST(CliBench, SameSeedsSameRowsApartFromTimes) {
   EXPECT_EQ(ra[1][1], "it");
 }
 
+TEST(CliBench, BothMethodsSeedBySeed) {
+  const std::string csv = (fs::temp_directory_path() / "itplan-bench-both.csv").string();
+  const CommandRun r = itplan("bench " + kExamples + "field.yaml --trials 2 --method both --seed 3 --out " + csv);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto rows = read_csv(slurp(csv));
+  ASSERT_EQ(rows.size(), 5u);
+  const std::vector<std::pair<std::string, std::string>> expected{{"3", "it"}, {"3", "tmp"}, {"4", "it"}, {"4", "tmp"}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(rows[i + 1][0], expected[i].first);
+    EXPECT_EQ(rows[i + 1][1], expected[i].second);
+  }
+  EXPECT_NE(r.out.find("field, method it: 2/2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("field, method tmp: 2/2"), std::string::npos) << r.out;
+}
+
 TEST(CliBench, AnUnsolvedTrialLeavesMakespanAndCostEmpty) {
   std::string text = slurp(kExamples + "river.yaml");
   text.erase(text.find("  - {name: boat1"), text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);

@@ -44,6 +44,21 @@ TEST(FfrobPlanner, EveryExampleIsSolvedAndNeverCheaperThanTheCombinedRoadmapSear
   }
 }
 
+TEST(FfrobPlanner, LearnsThatTheRiverSplitsTheTrucksRoadmap) {
+  // The lazy truck layer has unchecked edges across the river, so at first the
+  // relaxed plans send truck1 straight to the goal. After the first failed
+  // query the components show every such move impossible; before they did,
+  // seed 11 wandered through 109 queries to a flow of twice the cost.
+  for (std::uint64_t seed = 7; seed < 27; ++seed) {
+    const Planned tmp = plan_scenario(example("river"), seed, kTmp);
+    const Planned it = plan_scenario(example("river"), seed);
+    ASSERT_EQ(tmp.result.status, search::Status::solved) << seed;
+    EXPECT_LE(tmp.result.tasks[0].cost, 1.02 * it.result.tasks[0].cost) << seed;
+    EXPECT_LE(tmp.result.stats.motion_queries, 20) << seed;
+    if (seed == 11) EXPECT_GT(tmp.result.stats.ffrob.impossible_moves, 0);
+  }
+}
+
 TEST(FfrobPlanner, LakeIsDrivenAroundByOneTruckAsThePaperReports) {
   // FF counts actions, not seconds: one truck's four actions beat the seven of a
   // hand-off chain, although the chain is faster (Section V-B2).
