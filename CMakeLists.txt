@@ -49,6 +49,7 @@ add_subdirectory(geometry)
 add_subdirectory(graph)
 add_subdirectory(templates)
 add_subdirectory(search)
+add_subdirectory(placement)
 add_subdirectory(io)
 add_subdirectory(cli)
 
@@ -56,7 +57,7 @@ add_subdirectory(cli)
 add_library(itplan_all INTERFACE)
 set_target_properties(itplan_all PROPERTIES EXPORT_NAME itplan)
 target_link_libraries(itplan_all INTERFACE
-  itplan_geometry itplan_graph itplan_templates itplan_search itplan_io)
+  itplan_geometry itplan_graph itplan_templates itplan_search itplan_placement itplan_io)
 add_library(itplan::itplan ALIAS itplan_all)
 install(TARGETS itplan_all EXPORT itplanTargets)
 

@@ -24,6 +24,7 @@ add_executable(itplan_tests
   search/FfrobPlannerTest.cpp
   search/FfrobPropertyTest.cpp
   search/tmp/StripsTest.cpp
+  placement/PlacementTest.cpp
   geometry/FootprintDistanceTest.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest

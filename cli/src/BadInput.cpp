@@ -27,16 +27,9 @@ std::optional<io::LoadedScenario> load_or_report(const std::string& file) {
   }
 }
 
-bool placements_resolved_or_report(const io::LoadedScenario& loaded, const std::string& file) {
-  const auto& placements = loaded.scenario.placements;
-  for (std::size_t i = 0; i < placements.size(); ++i) {
-    if (!placements[i].pose) {
-      std::cerr << file << ": error: placements[" << i
-                << "]: automatic placement is not available yet; give the placement a pose\n";
-      return false;
-    }
-  }
-  return true;
+void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e) {
+  const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
+  std::cerr << loaded.source.error(path, e.what()).str() << '\n';
 }
 
 std::optional<search::Status> setup_or_report(search::ItPlanner& planner, const io::LoadedScenario& loaded,
@@ -44,8 +37,7 @@ std::optional<search::Status> setup_or_report(search::ItPlanner& planner, const 
   try {
     return planner.setup(stop);
   } catch (const templates::TemplateError& e) {
-    const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
-    std::cerr << loaded.source.error(path, e.what()).str() << '\n';
+    report_template_error(loaded, e);
     return std::nullopt;
   }
 }

@@ -18,8 +18,8 @@ int report_bad_input(const io::InputError& error, const std::string& file);
 // the diagnostics and returns nothing (the exit status is then kBadInput).
 std::optional<io::LoadedScenario> load_or_report(const std::string& file);
 
-// Whether every placement has a pose; else says which has none (bad input).
-bool placements_resolved_or_report(const io::LoadedScenario& loaded, const std::string& file);
+// A template that cannot be built, at its participant's line and column.
+void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e);
 
 // Builds the planner's templates and roadmaps; a template that cannot be built
 // is reported at its participant, as bad input, and gives nothing.

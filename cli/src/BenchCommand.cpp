@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "Placing.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/search/ItPlanner.hpp>
@@ -31,18 +32,34 @@ struct Trial {
   bool solved() const { return status == search::Status::solved; }
 };
 
-Trial run_trial(const io::LoadedScenario& loaded, std::uint64_t seed, search::Method method,
-                const std::optional<double>& time_limit) {
+// One trial; nothing when a template cannot be built with its seed (reported as bad input).
+std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
+                               search::Method method, const std::optional<double>& time_limit) {
   const geometry::StopCondition stop =
       time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
-  search::ItPlanner planner(loaded.scenario, loaded.free_spaces, seed);
-  planner.setup(stop);
+  // Automatic placements are resolved for each trial's seed, as `plan` would; that time is pre-processing.
+  search::Scenario scenario = loaded.scenario;
+  double placing_s = 0.0;
+  if (has_automatic_placements(scenario)) {
+    const Placed placed = place_or_report(loaded, file, seed, {}, stop);
+    if (placed.status == kBadInput) return std::nullopt;
+    if (!placed.report) {
+      Trial failed;
+      failed.seed = seed;
+      failed.status = placed.status == kTimeout ? search::Status::timeout : search::Status::infeasible;
+      return failed;
+    }
+    scenario = placement::with_placements(std::move(scenario), *placed.report);
+    placing_s = placed.report->seconds;
+  }
+  search::ItPlanner planner(scenario, loaded.free_spaces, seed);
+  if (!setup_or_report(planner, loaded, stop)) return std::nullopt;
   const search::PlanResult r = planner.solve(stop, method);
   Trial t;
   t.seed = seed;
   t.status = r.status;
   const auto& st = r.stats;
-  t.preprocessing_s = st.templates_s + st.roadmaps_s;
+  t.preprocessing_s = placing_s + st.templates_s + st.roadmaps_s;
   t.task_planning_s = st.search_s + st.auction_s;
   t.schedule_s = st.schedule_s;
   t.planning_s = t.task_planning_s + t.schedule_s;
@@ -137,12 +154,6 @@ int run_bench(const BenchOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;
-  if (!placements_resolved_or_report(loaded, options.scenario)) return kBadInput;
-  {
-    // A template that cannot be built is bad input; find out before the first row.
-    search::ItPlanner probe(loaded.scenario, loaded.free_spaces, 1);
-    if (!setup_or_report(probe, loaded, geometry::StopCondition())) return kBadInput;
-  }
   std::vector<search::Method> methods;
   if (options.method == "both") methods = {search::Method::it, search::Method::tmp};
   else methods = {*search::method_from_string(options.method)};
@@ -154,7 +165,13 @@ int run_bench(const BenchOptions& options) {
   for (int i = 0; i < options.trials; ++i) {
     if (progress) progress_bar(i, options.trials);
     for (std::size_t m = 0; m < methods.size(); ++m) {
-      trials[m].push_back(run_trial(loaded, first + static_cast<std::uint64_t>(i), methods[m], options.time_limit));
+      std::optional<Trial> trial =
+          run_trial(loaded, options.scenario, first + static_cast<std::uint64_t>(i), methods[m], options.time_limit);
+      if (!trial) {
+        if (progress) std::cerr << '\n';
+        return kBadInput;  // before anything is written
+      }
+      trials[m].push_back(*trial);
       csv += row(trials[m].back(), search::to_string(methods[m]));
     }
   }

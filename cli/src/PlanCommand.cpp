@@ -3,6 +3,7 @@
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
 #include "Pictures.hpp"
+#include "Placing.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -106,13 +107,22 @@ int run_plan(const PlanOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   io::LoadedScenario& loaded = *maybe;
-  const search::Scenario& s = loaded.scenario;
-  if (!placements_resolved_or_report(loaded, options.scenario)) return kBadInput;
-  const std::uint64_t seed = options.seed.value_or(s.seed.value_or(1));
+  const std::uint64_t seed = options.seed.value_or(loaded.scenario.seed.value_or(1));
   const bool progress = ::isatty(STDERR_FILENO);
-  search::ItPlanner planner(s, loaded.free_spaces, seed);
   const geometry::StopCondition stop =
       options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
+  // Automatic placements are resolved first; plan.json lists the resolved ones.
+  search::Scenario scenario = loaded.scenario;
+  if (has_automatic_placements(scenario)) {
+    if (progress) std::cerr << "itplan: placing templates...\r" << std::flush;
+    const Placed placed = place_or_report(loaded, options.scenario, seed, {}, stop);
+    if (!placed.report) return placed.status;
+    scenario = placement::with_placements(std::move(scenario), *placed.report);
+    spdlog::info("placed templates automatically: estimated mean cost {:.2f} s, {} evaluations, {:.3f} s",
+                 placed.report->objective, placed.report->evaluations, placed.report->seconds);
+  }
+  const search::Scenario& s = scenario;
+  search::ItPlanner planner(s, loaded.free_spaces, seed);
   if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
   const std::optional<search::Status> setup = setup_or_report(planner, loaded, stop);
   if (!setup) return kBadInput;

@@ -3,6 +3,7 @@
 #include "BenchCommand.hpp"
 #include "ExitStatus.hpp"
 #include "Logging.hpp"
+#include "PlaceCommand.hpp"
 #include "PlanCommand.hpp"
 #include "RenderCommand.hpp"
 #include "ValidateCommand.hpp"
@@ -29,6 +30,7 @@ int main(int argc, char** argv) {
   add_plan_command(app, run);
   add_render_command(app, run);
   add_bench_command(app, run);
+  add_place_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -123,6 +123,17 @@ TEST(CliBench, BadInputIsExitTwoAndWritesNothing) {
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("itplan-bench-broken.yaml:2:"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(csv));
+
+  // A template that cannot be built: reported at its participant, as `plan` does.
+  std::string text = slurp(kExamples + "river.yaml");
+  const std::string from = "{type: truck, start: [-8, 0, 0],      goal: [-1.8, 0, 0]}";
+  ASSERT_NE(text.find(from), std::string::npos);
+  text.replace(text.find(from), from.size(), "{type: truck, start: [2.0, 0, 0],     goal: [-1.8, 0, 0]}");
+  const std::string blocked = write_temp("itplan-bench-template.yaml", text);
+  const CommandRun t = itplan("bench " + blocked + " --trials 2 --method both --out " + csv);
+  EXPECT_EQ(t.status, 2);
+  EXPECT_NE(t.err.find("error: templates.dock.participants[0]"), std::string::npos) << t.err;
+  EXPECT_FALSE(fs::exists(csv));
 }
 
 TEST(CliPlan, MethodTmpIsTheBaselineAndSaysSo) {

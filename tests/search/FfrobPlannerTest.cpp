@@ -55,7 +55,9 @@ TEST(FfrobPlanner, LearnsThatTheRiverSplitsTheTrucksRoadmap) {
     ASSERT_EQ(tmp.result.status, search::Status::solved) << seed;
     EXPECT_LE(tmp.result.tasks[0].cost, 1.02 * it.result.tasks[0].cost) << seed;
     EXPECT_LE(tmp.result.stats.motion_queries, 20) << seed;
-    if (seed == 11) EXPECT_GT(tmp.result.stats.ffrob.impossible_moves, 0);
+    if (seed == 11) {
+      EXPECT_GT(tmp.result.stats.ffrob.impossible_moves, 0);
+    }
   }
 }
 

@@ -64,7 +64,7 @@ HandoffDomain ground_handoff_domain(const graph::Roadmap& roadmap, const TaskNod
     for (const auto& [v, e] : drops) consider(v);
     for (const auto& e : interactions) consider(roadmap.source(e)), consider(roadmap.target(e));
     sort_unique(mine);
-    d.offsets.push_back(robots == 0 ? 0 : (r == 0 ? 0 : d.offsets[r - 1] + static_cast<int>(d.configs[r - 1].size())));
+    d.offsets.push_back(r == 0 ? 0 : d.offsets[r - 1] + static_cast<int>(d.configs[r - 1].size()));
   }
   d.problem.num_facts = d.at_base + (robots == 0 ? 0 : d.offsets.back() + static_cast<int>(d.configs.back().size()));
 

@@ -1,0 +1,25 @@
+// Resolving a scenario's automatic placements for a command (`place`, and
+// `plan` before it plans): the report, or why not (bad input or infeasible),
+// already printed.
+#pragma once
+
+#include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/placement/AutoPlacement.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+
+namespace itplan::cli {
+
+struct Placed {
+  int status = 0;  // kSolved when `report` holds the resolved placements
+  std::optional<placement::PlacementReport> report;
+};
+
+Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
+                       const placement::PlacementOptions& options, const geometry::StopCondition& stop);
+
+bool has_automatic_placements(const search::Scenario& scenario);
+
+}  // namespace itplan::cli

@@ -1,0 +1,15 @@
+// A scenario as YAML (docs/formats.md section 1) that loads back to the same
+// values: what `itplan place` writes once automatic placements have poses.
+// Numbers are the shortest text that reads back as the same double.
+#pragma once
+
+#include <itplan/search/Scenario.hpp>
+
+#include <string>
+
+namespace itplan::io {
+
+// Every placement must have a pose or an `auto` request; poses are written when set.
+std::string scenario_yaml(const search::Scenario& scenario);
+
+}  // namespace itplan::io

@@ -1,0 +1,104 @@
+#include <itplan/io/ScenarioWriter.hpp>
+
+#include <charconv>
+#include <sstream>
+#include <variant>
+
+namespace itplan::io {
+namespace {
+
+std::string num(double v) {
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
+  return {buffer, end};
+}
+
+// A YAML double-quoted string (JSON's escapes are a subset of YAML's).
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') out += '\\', out += c;
+    else if (u < 0x20) {
+      char hex[8];
+      std::snprintf(hex, sizeof hex, "\\x%02x", u);
+      out += hex;
+    } else out += c;
+  }
+  return out + "\"";
+}
+
+std::string point(const geometry::Point2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
+std::string pose(const geometry::Pose2& p) { return "[" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + "]"; }
+std::string polygon(const geometry::Polygon& poly) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < poly.size(); ++i) out += (i ? ", " : "") + point(poly[i]);
+  return out + "]";
+}
+
+std::string footprint(const geometry::Footprint& f) {
+  if (const auto* box = std::get_if<geometry::BoxFootprint>(&f))
+    return "{box: [" + num(box->length) + ", " + num(box->width) + "]}";
+  if (const auto* circle = std::get_if<geometry::CircleFootprint>(&f)) return "{circle: " + num(circle->radius) + "}";
+  return "{polygon: " + polygon(std::get<geometry::PolygonFootprint>(f).points) + "}";
+}
+
+}  // namespace
+
+std::string scenario_yaml(const search::Scenario& s) {
+  std::ostringstream y;
+  y << "version: 1\n";
+  if (!s.name.empty()) y << "name: " << quoted(s.name) << '\n';
+  if (s.seed) y << "seed: " << *s.seed << '\n';
+  const auto& b = s.world.bounds;
+  y << "\nworld:\n  bounds: [" << num(b.xmin) << ", " << num(b.ymin) << ", " << num(b.xmax) << ", " << num(b.ymax)
+    << "]\n  default_terrain: " << quoted(s.world.default_terrain) << '\n';
+  y << "  terrain:" << (s.world.terrain.empty() ? " []" : "") << '\n';
+  for (const auto& r : s.world.terrain) {
+    y << "    - kind: " << quoted(r.kind) << "\n      polygon: " << polygon(r.polygon) << '\n';
+    if (!r.holes.empty()) {
+      y << "      holes: [";
+      for (std::size_t i = 0; i < r.holes.size(); ++i) y << (i ? ", " : "") << polygon(r.holes[i]);
+      y << "]\n";
+    }
+  }
+  y << "  obstacles:" << (s.world.obstacles.empty() ? " []" : "") << '\n';
+  for (const auto& o : s.world.obstacles) y << "    - polygon: " << polygon(o.polygon) << '\n';
+
+  y << "\nagent_types:\n";
+  for (const auto& t : s.agent_types) {
+    y << "  " << quoted(t.name) << ":\n    terrain: [";
+    for (std::size_t i = 0; i < t.terrain.size(); ++i) y << (i ? ", " : "") << quoted(t.terrain[i]);
+    y << "]\n    footprint: " << footprint(t.footprint) << "\n    speed: " << num(t.speed)
+      << "\n    angular_speed: " << num(t.angular_speed) << '\n';
+  }
+  y << "\nrobots:\n";
+  for (const auto& r : s.robots)
+    y << "  - {name: " << quoted(r.name) << ", type: " << quoted(r.type) << ", start: " << pose(r.start) << "}\n";
+
+  y << "\ntemplates:" << (s.templates.empty() ? " {}" : "") << '\n';
+  for (const auto& t : s.templates) {
+    y << "  " << quoted(t.name) << ":\n    handoff_cost: " << num(t.handoff_cost) << "\n    participants:\n";
+    for (const auto& p : t.participants)
+      y << "      - {type: " << quoted(p.type) << ", start: " << pose(p.start) << ", goal: " << pose(p.goal) << "}\n";
+  }
+  y << "\nplacements:" << (s.placements.empty() ? " []" : "") << '\n';
+  for (const auto& p : s.placements) {
+    y << "  - {template: " << quoted(p.template_name) << ", ";
+    if (p.pose) y << "pose: " << pose(*p.pose) << "}\n";
+    else
+      y << "auto: {count: " << p.automatic->count << ", between: [" << quoted(p.automatic->between[0]) << ", "
+        << quoted(p.automatic->between[1]) << "]}}\n";
+  }
+  y << "\ntasks:" << (s.tasks.empty() ? " []" : "") << '\n';
+  for (const auto& t : s.tasks)
+    y << "  - {name: " << quoted(t.name) << ", start: " << point(t.start) << ", goal: " << point(t.goal)
+      << ", radius: " << num(t.radius) << "}\n";
+  const auto& p = s.planner;
+  y << "\nplanner:\n  samples: " << p.prm.samples << "\n  k: " << p.prm.k
+    << "\n  template_samples: " << p.templates.template_samples << "\n  resolution: " << num(p.prm.resolution)
+    << "\n  search: " << (p.search == search::SearchAlgorithm::astar ? "astar" : "dijkstra") << '\n';
+  return y.str();
+}
+
+}  // namespace itplan::io

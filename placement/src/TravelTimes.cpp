@@ -1,0 +1,124 @@
+#include <itplan/placement/TravelTimes.hpp>
+
+#include <itplan/geometry/Motion.hpp>
+#include <itplan/graph/Components.hpp>
+#include <itplan/search/LazySearch.hpp>
+#include <itplan/templates/CombinedRoadmap.hpp>
+
+#include <queue>
+#include <utility>
+
+namespace itplan::placement {
+
+struct TravelTimes::Impl {
+  const search::Scenario& scenario;
+  const std::vector<geometry::FreeSpace>& spaces;
+  templates::CombinedRoadmap combined;
+  std::vector<graph::VertexId> component;
+  std::vector<char> staffed;  // per component root
+  struct Point {
+    int type;
+    graph::VertexId vertex;
+    double offset;  // seconds from the pose to its vertex
+  };
+  std::vector<Point> points;
+  std::vector<std::vector<double>> table;  // [a][b]
+
+  Impl(const search::Scenario& s, const std::vector<geometry::FreeSpace>& sp) : scenario(s), spaces(sp) {}
+
+  std::vector<double> dijkstra(graph::VertexId source, const geometry::StopCondition& stop) const {
+    const auto& g = combined.roadmap.bgl();
+    std::vector<double> d(combined.roadmap.num_vertices(), kUnreachable);
+    using Entry = std::pair<double, graph::VertexId>;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    d[source] = 0.0;
+    open.emplace(0.0, source);
+    long popped = 0;
+    while (!open.empty()) {
+      const auto [dv, v] = open.top();
+      open.pop();
+      if (dv > d[v]) continue;
+      if (++popped % 4096 == 0) stop.check();
+      for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
+        const auto& data = combined.roadmap.edge(*e);
+        if (data.kind != graph::EdgeKind::motion || !combined.roadmap.usable(*e)) continue;
+        const auto w = static_cast<graph::VertexId>(boost::target(*e, g));
+        if (dv + data.weight < d[w]) d[w] = dv + data.weight, open.emplace(d[w], w);
+      }
+    }
+    return d;
+  }
+};
+
+TravelTimes::TravelTimes(const search::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
+                         std::uint64_t seed, const geometry::StopCondition& stop)
+    : impl_(std::make_unique<Impl>(scenario, spaces)) {
+  templates::CombinedRoadmapInput in;
+  in.types = &scenario.agent_types;
+  in.spaces = &spaces;
+  const std::vector<templates::BuiltTemplate> none;
+  in.templates = &none;
+  for (const auto& r : scenario.robots) {
+    const auto* type = scenario.find_agent_type(r.type);
+    in.seeds.push_back({static_cast<int>(type - scenario.agent_types.data()), r.start});
+  }
+  in.prm = scenario.planner.prm;
+  in.seed = seed;
+  in.stop = stop;
+  impl_->combined = templates::build_combined_roadmap(in);
+  graph::Roadmap& roadmap = impl_->combined.roadmap;
+  search::EdgeValidator validator(spaces, scenario.planner.prm.resolution);
+  long checked = 0;
+  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
+    if (roadmap.edge(*e).kind != graph::EdgeKind::motion) continue;
+    if (++checked % 256 == 0) stop.check();
+    validator.validate(roadmap, *e);
+  }
+  impl_->component = graph::motion_components(roadmap);
+  impl_->staffed.assign(roadmap.num_vertices(), 0);
+  for (const auto v : impl_->combined.seed_vertices) impl_->staffed[impl_->component[v]] = 1;
+}
+
+TravelTimes::~TravelTimes() = default;
+TravelTimes::TravelTimes(TravelTimes&&) noexcept = default;
+
+int TravelTimes::add_pose(int type, const geometry::Pose2& pose) {
+  Impl& m = *impl_;
+  if (!m.spaces[type].is_valid(pose)) return -1;
+  const auto& roadmap = m.combined.roadmap;
+  const auto& agent = m.scenario.agent_types[type];
+  const std::size_t k = static_cast<std::size_t>(std::max(1L, m.scenario.planner.prm.k));
+  for (const auto v : m.combined.layers[type]->nearest(pose, k)) {
+    if (!m.staffed[m.component[v]]) continue;
+    const geometry::Pose2& q = roadmap.vertex(v).pose;
+    if (!m.spaces[type].is_motion_valid(pose, q, m.scenario.planner.prm.resolution)) continue;
+    m.points.push_back({type, v, geometry::motion_duration(agent, pose, q)});
+    return static_cast<int>(m.points.size()) - 1;
+  }
+  return -1;
+}
+
+void TravelTimes::compute(const geometry::StopCondition& stop) {
+  Impl& m = *impl_;
+  const std::size_t n = m.points.size();
+  m.table.assign(n, std::vector<double>(n, kUnreachable));
+  for (std::size_t a = 0; a < n; ++a) {
+    const std::vector<double> d = m.dijkstra(m.points[a].vertex, stop);
+    for (std::size_t b = 0; b < n; ++b) {
+      if (m.points[b].type != m.points[a].type) continue;
+      const double via = d[m.points[b].vertex];
+      if (via < kUnreachable) m.table[a][b] = m.points[a].offset + via + m.points[b].offset;
+    }
+    m.table[a][a] = 0.0;
+  }
+}
+
+double TravelTimes::time(int a, int b) const {
+  if (a < 0 || b < 0) return kUnreachable;
+  return impl_->table[a][b];
+}
+
+std::size_t TravelTimes::points() const { return impl_->points.size(); }
+std::size_t TravelTimes::roadmap_vertices() const { return impl_->combined.roadmap.num_vertices(); }
+
+}  // namespace itplan::placement

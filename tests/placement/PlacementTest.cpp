@@ -1,0 +1,195 @@
+// Automatic placement: shorelines and their normals on straight, rotated and
+// curved boundaries, candidates that fit, the placements chosen for the river
+// where geometry says they must be, the same result for the same seed, and
+// the message when nothing fits.
+#include "support/Planning.hpp"
+
+#include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/placement/AutoPlacement.hpp>
+#include <itplan/placement/Shoreline.hpp>
+#include <itplan/placement/Stations.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+namespace itplan::test {
+namespace {
+
+using geometry::Point2;
+constexpr double kPi = std::numbers::pi;
+
+geometry::World river_world() {
+  geometry::World w;
+  w.bounds = {0, 0, 100, 60};
+  w.terrain.push_back({"water", {{45, 0}, {55, 0}, {55, 60}, {45, 60}}, {}});
+  return w;
+}
+
+TEST(Shorelines, TheRiverHasTwoBanksWhoseNormalsPointIntoTheWater) {
+  const auto lines = placement::extract_shorelines(river_world(), "land", "water");
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& line : lines) {
+    EXPECT_NEAR(line.length(), 60.0, 1e-9);
+    EXPECT_FALSE(line.closed());
+    for (const double s : {0.0, 17.5, 60.0}) {
+      const auto p = line.at(s);
+      const bool west = p.point.x() < 50;
+      EXPECT_NEAR(p.point.x(), west ? 45.0 : 55.0, 1e-9);
+      EXPECT_NEAR(p.normal.x(), west ? 1.0 : -1.0, 1e-12);  // from land into water
+      EXPECT_NEAR(geometry::angle_difference(p.frame().theta, west ? 0.0 : kPi), 0.0, 1e-12);
+    }
+  }
+  // The other way round, the normals turn round too.
+  const auto back = placement::extract_shorelines(river_world(), "water", "land");
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_NEAR(back[0].at(10).normal.x(), back[0].at(10).point.x() < 50 ? -1.0 : 1.0, 1e-12);
+}
+
+TEST(Shorelines, AnObstacleOnTheBankCutsItAndTheBoundsEndIt) {
+  geometry::World w = river_world();
+  w.obstacles.push_back({{{40, 20}, {50, 20}, {50, 25}, {40, 25}}});  // across the west bank
+  const auto lines = placement::extract_shorelines(w, "land", "water");
+  ASSERT_EQ(lines.size(), 3u);
+  double total = 0;
+  for (const auto& l : lines) total += l.length();
+  EXPECT_NEAR(total, 115.0, 1e-9);
+  EXPECT_NEAR(lines[0].length(), 60.0, 1e-9);  // the east bank, whole
+}
+
+TEST(Shorelines, ARotatedRiverHasRotatedNormals) {
+  const double a = 0.5;  // radians
+  const Point2 centre(50, 30), along(-std::sin(a), std::cos(a));  // the river's centre line
+  auto turn = [&](Point2 p) {
+    const Point2 d = p - centre;
+    return Point2(centre.x() + std::cos(a) * d.x() - std::sin(a) * d.y(),
+                  centre.y() + std::sin(a) * d.x() + std::cos(a) * d.y());
+  };
+  geometry::World w;
+  w.bounds = {-50, -50, 150, 110};
+  // Long enough that the bounds cut it: two banks, no ends.
+  w.terrain.push_back({"water", {turn({45, -100}), turn({55, -100}), turn({55, 160}), turn({45, 160})}, {}});
+  const auto lines = placement::extract_shorelines(w, "land", "water");
+  ASSERT_EQ(lines.size(), 2u);
+  for (const auto& line : lines) {
+    for (double s = 0; s <= line.length(); s += line.length() / 7) {
+      const auto p = line.at(s);
+      const Point2 d = p.point - centre;
+      const Point2 across = d - d.dot(along) * along;  // from the centre line to the bank
+      EXPECT_NEAR(across.norm(), 5.0, 1e-9);
+      EXPECT_NEAR(p.normal.dot(-across / across.norm()), 1.0, 1e-12);  // into the water
+      const double expected = std::atan2(-across.y(), -across.x());
+      EXPECT_NEAR(geometry::angle_difference(p.frame().theta, expected), 0.0, 1e-12);
+    }
+  }
+}
+
+TEST(Shorelines, ARoundLakeIsOneClosedLineWithNormalsTowardsItsCentre) {
+  geometry::World w;
+  w.bounds = {0, 0, 100, 100};
+  geometry::Polygon lake;
+  for (int i = 0; i < 36; ++i) lake.emplace_back(50 + 30 * std::cos(i * kPi / 18), 50 + 30 * std::sin(i * kPi / 18));
+  w.terrain.push_back({"water", lake, {}});
+  const auto lines = placement::extract_shorelines(w, "land", "water");
+  ASSERT_EQ(lines.size(), 1u);
+  EXPECT_TRUE(lines[0].closed());
+  EXPECT_NEAR(lines[0].length(), 36 * 2 * 30 * std::sin(kPi / 36), 1e-9);
+  for (double s = 0; s < lines[0].length(); s += 7.3) {
+    const auto p = lines[0].at(s);
+    EXPECT_GT(p.normal.dot((Point2(50, 50) - p.point).normalized()), 0.99);
+  }
+}
+
+TEST(Stations, TemplatesFitAlongTheBanksButNotWhereTheBoundsCutThem) {
+  const io::LoadedScenario loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
+  const auto& s = loaded.scenario;
+  geometry::Rng rng(1);
+  const auto built =
+      templates::build_template(s.templates[0], s.agent_types, s.planner.templates.template_samples, s.planner.prm, rng);
+  const placement::TemplateWays ways = placement::template_ways(built);
+  const placement::ShoreCoordinate shore(placement::extract_shorelines(s.world, "land", "water"));
+  const auto stations = placement::stations_along(shore, 1.0, ways, loaded.free_spaces, s.planner.prm.resolution);
+  ASSERT_EQ(stations.size(), 122u);  // 61 a bank
+  long valid = 0;
+  for (const auto& st : stations) {
+    valid += st.valid;
+    // Every participant's interaction pose is valid where the station is.
+    if (!st.valid) continue;
+    for (std::size_t p = 0; p < ways.ways.size(); ++p)
+      EXPECT_TRUE(loaded.free_spaces[ways.types[p]].is_valid(geometry::compose(st.frame, ways.ways[p].back())));
+  }
+  EXPECT_GT(valid, 100);
+  // At the very ends of a bank the boat (3 m long) would stick out of the world.
+  EXPECT_FALSE(stations.front().valid);
+  EXPECT_FALSE(stations.back().valid);
+}
+
+TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
+  const io::LoadedScenario loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
+  const auto report = placement::place_templates(loaded.scenario, loaded.free_spaces, 7);
+  ASSERT_EQ(report.placements.size(), 2u);
+  std::vector<geometry::Pose2> poses{*report.placements[0].pose, *report.placements[1].pose};
+  std::sort(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.x < b.x; });
+  // The payload goes from (5, 30) to (95, 30): the shortest crossing is straight across.
+  EXPECT_NEAR(poses[0].x, 45.0, 1e-9);
+  EXPECT_NEAR(poses[1].x, 55.0, 1e-9);
+  EXPECT_NEAR(poses[0].y, 30.0, 3.0);
+  EXPECT_NEAR(poses[1].y, 30.0, 3.0);
+  EXPECT_NEAR(poses[0].theta, 0.0, 1e-9);
+  EXPECT_NEAR(std::abs(poses[1].theta), kPi, 1e-9);
+  EXPECT_LE(report.objective, report.greedy_objective);
+  EXPECT_FALSE(report.fallback);
+
+  // Planned for real, as good as the hand placement of examples/river.yaml (within 2%).
+  const search::Scenario placed = placement::with_placements(loaded.scenario, report);
+  const Planned automatic = plan_scenario(io::scenario_yaml(placed));
+  const Planned by_hand = plan_scenario(example("river"));
+  ASSERT_EQ(automatic.result.status, search::Status::solved);
+  EXPECT_TRUE(automatic.check.ok()) << automatic.check.str();
+  EXPECT_LE(automatic.result.tasks[0].cost, 1.02 * by_hand.result.tasks[0].cost);
+}
+
+TEST(AutoPlacement, SameSeedSamePlacements) {
+  const io::LoadedScenario loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
+  const auto a = placement::place_templates(loaded.scenario, loaded.free_spaces, 3);
+  const auto b = placement::place_templates(loaded.scenario, loaded.free_spaces, 3);
+  ASSERT_EQ(a.placements.size(), b.placements.size());
+  for (std::size_t i = 0; i < a.placements.size(); ++i) EXPECT_EQ(*a.placements[i].pose, *b.placements[i].pose);
+  EXPECT_EQ(a.evaluations, b.evaluations);
+  EXPECT_EQ(a.objective, b.objective);
+}
+
+TEST(AutoPlacement, NothingFitsAcrossANarrowCreekAndTheMessageSaysWhere) {
+  // The boat's interaction pose 9 m into the water of a river 6 m wide.
+  std::string text = replaced(example("river-auto"), "[[45, 0], [55, 0], [55, 60], [45, 60]]", "[[45, 0], [51, 0], [51, 60], [45, 60]]");
+  text = replaced(text, "goal: [2.0, 0, 3.14159]", "goal: [9.0, 0, 3.14159]");
+  text = replaced(text, "start: [8, 0, 3.14159]", "start: [12, 0, 3.14159]");
+  const io::LoadedScenario loaded = io::load_scenario_text(text, "creek.yaml");
+  try {
+    placement::place_templates(loaded.scenario, loaded.free_spaces, 7);
+    FAIL() << "placed a template that cannot fit";
+  } catch (const placement::PlacementError& e) {
+    EXPECT_EQ(e.placement(), 0);
+    EXPECT_NE(std::string(e.what()).find("fits nowhere along the boundary from land into water"), std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(ScenarioWriter, WritesWhatLoadsBackToTheSameScenario) {
+  for (const char* name : {"river", "lake", "tutorial", "harbour", "river-auto"}) {
+    const io::LoadedScenario first = io::load_scenario_text(example(name), std::string(name) + ".yaml");
+    const std::string text = io::scenario_yaml(first.scenario);
+    const io::LoadedScenario again = io::load_scenario_text(text, "written.yaml");
+    EXPECT_EQ(io::scenario_yaml(again.scenario), text) << name;
+    EXPECT_TRUE(again.warnings.empty()) << name;
+  }
+  // The same plan from the written file as from the original.
+  const Planned original = plan_scenario(example("lake"), 5);
+  const Planned written =
+      plan_scenario(io::scenario_yaml(io::load_scenario_text(example("lake"), "lake.yaml").scenario), 5);
+  EXPECT_EQ(original.json["tasks"], written.json["tasks"]);
+}
+
+}  // namespace
+}  // namespace itplan::test
