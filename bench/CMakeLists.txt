@@ -19,3 +19,7 @@ target_compile_options(itplan_bench_knn PRIVATE ${ITPLAN_WARNINGS} -Wno-shadow)
 add_executable(itplan_bench_schedule schedule.cpp)
 target_link_libraries(itplan_bench_schedule PRIVATE itplan::itplan)
 target_compile_options(itplan_bench_schedule PRIVATE ${ITPLAN_WARNINGS})
+
+add_executable(itplan_bench_placement placement.cpp)
+target_link_libraries(itplan_bench_placement PRIVATE itplan::itplan)
+target_compile_options(itplan_bench_placement PRIVATE ${ITPLAN_WARNINGS})

@@ -4,6 +4,7 @@
 #include <itplan/placement/Objective.hpp>
 #include <itplan/placement/Stations.hpp>
 #include <itplan/placement/TravelTimes.hpp>
+#include <itplan/search/ItPlanner.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <nlopt.hpp>
@@ -18,6 +19,8 @@ namespace itplan::placement {
 namespace {
 
 constexpr int kHeadings = 8;  // poses tried at each task point, as the task nodes do
+constexpr double kCoarsePairs = 2500;  // station pairs the start tries for the first two slots
+constexpr double kDistinct = 3.0;      // metres along the shore between candidates planned for real
 
 // The stations of one template along one kind of boundary.
 struct Group {
@@ -44,13 +47,31 @@ struct Evaluations {
   long count = 0;
   double best = kInvalidPlacement * 10;
   std::vector<double> best_u;
+  // The best few distinct points seen, best first: the estimate's candidates for planning for real.
+  std::size_t keep = 1;
+  std::vector<std::pair<double, std::vector<double>>> top;
 
   double operator()(const std::vector<double>& u) {
     ++count;
     double v = objective(u);
     if (!std::isfinite(v)) v = kInvalidPlacement;  // NLopt fails opaquely on NaN
     if (v < best) best = v, best_u = u;
+    remember(v, u);
     return v;
+  }
+  void remember(double v, const std::vector<double>& u) {
+    if (v >= kNoFlow || (top.size() == keep && v >= top.back().first)) return;
+    for (auto& [tv, tu] : top) {
+      double apart = 0.0;
+      for (std::size_t i = 0; i < u.size(); ++i) apart = std::max(apart, std::abs(u[i] - tu[i]));
+      if (apart > kDistinct) continue;
+      if (v < tv) tv = v, tu = u;  // the same place, better
+      std::stable_sort(top.begin(), top.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+      return;
+    }
+    top.emplace_back(v, u);
+    std::stable_sort(top.begin(), top.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    if (top.size() > keep) top.pop_back();
   }
   static double call(const std::vector<double>& u, std::vector<double>&, void* self) {
     auto& e = *static_cast<Evaluations*>(self);
@@ -58,6 +79,117 @@ struct Evaluations {
     return e(u);
   }
 };
+
+
+std::vector<const Station*> valid_stations(const Slot& slot) {
+  std::vector<const Station*> out;
+  for (const auto& st : *slot.stations)
+    if (st.valid) out.push_back(&st);
+  return out;
+}
+
+// Greedy stations, then CRS2 (global, seeded) and Subplex (local) over the continuous positions.
+void optimise(const PlacementObjective& objective, Evaluations& eval, double spacing, std::uint64_t seed,
+              PlacementReport& report) {
+  const std::size_t dim = objective.automatic_slots();
+  if (dim == 0) {  // nothing to move: the fixed placements' worth
+    report.greedy_objective = eval({});
+    return;
+  }
+  // Start: the first two slots from a coarse grid of station pairs (alone, one
+  // dock often serves no flow at all, so greedy choices would be blind), then
+  // each further slot in turn at its best station, the later ones left out.
+  std::vector<double> u(dim, -1.0);
+  std::size_t placed = 0;
+  if (dim >= 2) {
+    const auto a = valid_stations(objective.automatic_slot(0));
+    const auto b = valid_stations(objective.automatic_slot(1));
+    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(
+                                                            static_cast<double>(a.size() * b.size()) / kCoarsePairs))));
+    double best = kInvalidPlacement * 10;
+    std::pair<double, double> best_pair{a.front()->u, b.front()->u};
+    for (std::size_t i = 0; i < a.size(); i += stride) {
+      eval.stop.check();
+      for (std::size_t j = 0; j < b.size(); j += stride) {
+        u[0] = a[i]->u;
+        u[1] = b[j]->u;
+        const double v = objective(u);
+        if (v < best) best = v, best_pair = {u[0], u[1]};
+      }
+    }
+    u[0] = best_pair.first;
+    u[1] = best_pair.second;
+    placed = 2;
+  }
+  for (std::size_t k = placed; k < dim; ++k) {
+    double best = kInvalidPlacement * 10, best_u = 0.0;
+    for (const Station* st : valid_stations(objective.automatic_slot(k))) {
+      u[k] = st->u;
+      const double v = objective(u);
+      if (v < best) best = v, best_u = st->u;
+    }
+    u[k] = best_u;
+    eval.stop.check();
+  }
+  report.greedy_objective = eval(u);
+
+  std::vector<double> lower(dim, 0.0), upper(dim);
+  for (std::size_t k = 0; k < dim; ++k) upper[k] = objective.automatic_slot(k).stations->back().u;
+  report.algorithms = "coarse station pairs and greedy stations, then NLopt GN_CRS2_LM and LN_SBPLX";
+  try {
+    nlopt::srand(seed);
+    nlopt::opt global(nlopt::GN_CRS2_LM, static_cast<unsigned>(dim));
+    global.set_lower_bounds(lower);
+    global.set_upper_bounds(upper);
+    global.set_min_objective(&Evaluations::call, &eval);
+    global.set_maxeval(static_cast<int>(eval.limit * 3 / 4));
+    std::vector<double> x = u;
+    double f = 0.0;
+    global.optimize(x, f);
+    nlopt::opt local(nlopt::LN_SBPLX, static_cast<unsigned>(dim));
+    local.set_lower_bounds(lower);
+    local.set_upper_bounds(upper);
+    local.set_min_objective(&Evaluations::call, &eval);
+    local.set_xtol_abs(spacing / 20);
+    local.set_maxeval(static_cast<int>(eval.limit / 4));
+    x = eval.best_u;
+    local.optimize(x, f);
+  } catch (const nlopt::forced_stop&) {
+    // The budget or the time limit: keep the best seen.
+  } catch (const std::exception&) {
+    report.fallback = true;  // NLopt gave up (roundoff, bad input): keep the best seen, the greedy start at worst
+  }
+}
+
+// Every station, or every pair of stations: the best the stations allow.
+void dense(const PlacementObjective& objective, Evaluations& eval, PlacementReport& report) {
+  const std::size_t dim = objective.automatic_slots();
+  if (dim == 0 || dim > 2) throw std::invalid_argument("dense placement search: one or two automatic placements only");
+  report.algorithms = "every station" + std::string(dim == 2 ? " pair" : "");
+  const auto first = valid_stations(objective.automatic_slot(0));
+  const auto second = dim == 2 ? valid_stations(objective.automatic_slot(1)) : std::vector<const Station*>{nullptr};
+  for (const Station* a : first) {
+    eval.stop.check();
+    for (const Station* b : second) {
+      if (dim == 2) eval({a->u, b->u});
+      else eval({a->u});
+    }
+  }
+  report.greedy_objective = eval.best;
+}
+
+// Valid stations drawn at random: what placing without thought gives.
+void random_stations(const PlacementObjective& objective, Evaluations& eval, std::uint64_t seed,
+                     PlacementReport& report) {
+  geometry::Rng rng(geometry::derive_seed(seed, 7100));
+  std::vector<double> u;
+  for (std::size_t k = 0; k < objective.automatic_slots(); ++k) {
+    const auto valid = valid_stations(objective.automatic_slot(k));
+    u.push_back(valid[rng.below(valid.size())]->u);
+  }
+  report.algorithms = "random valid stations";
+  report.greedy_objective = eval(u);
+}
 
 }  // namespace
 
@@ -68,6 +200,24 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
   PlacementReport report;
   const double resolution = scenario.planner.prm.resolution;
   const double spacing = options.spacing > 0 ? options.spacing : 0.5;
+
+  // Each template's ways, built as the planner builds it (same seed stream).
+  std::map<int, TemplateWays> built;
+  auto ways_of = [&](int t) -> const TemplateWays& {
+    auto [it, fresh] = built.try_emplace(t);
+    if (fresh) {
+      geometry::Rng rng(geometry::derive_seed(seed, 2000 + static_cast<std::uint64_t>(t)));
+      it->second = template_ways(templates::build_template(scenario.templates[t], scenario.agent_types,
+                                                           scenario.planner.templates.template_samples,
+                                                           scenario.planner.prm, rng));
+    }
+    return it->second;
+  };
+  auto world_way = [](const geometry::Pose2& frame, const std::vector<geometry::Pose2>& way) {
+    std::vector<geometry::Pose2> out;
+    for (const auto& p : way) out.push_back(geometry::compose(frame, p));
+    return out;
+  };
 
   // Stations for every (template, boundary) an automatic placement asks for.
   std::map<std::tuple<int, std::string, std::string>, Group> groups;
@@ -83,10 +233,7 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
     if (fresh) {
       stop.check();
       g.template_index = t;
-      geometry::Rng rng(geometry::derive_seed(seed, 2000 + static_cast<std::uint64_t>(t)));  // as the planner builds it
-      g.ways = template_ways(templates::build_template(*spec, scenario.agent_types,
-                                                       scenario.planner.templates.template_samples, scenario.planner.prm,
-                                                       rng));
+      g.ways = ways_of(t);
       g.shore = std::make_unique<ShoreCoordinate>(
           extract_shorelines(scenario.world, p.automatic->between[0], p.automatic->between[1]));
       const std::string boundary = "the boundary from " + p.automatic->between[0] + " into " + p.automatic->between[1];
@@ -114,8 +261,7 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
     for (const auto& st : g.stations) {
       std::vector<int> row;
       for (std::size_t p = 0; p < spec.participants.size(); ++p)
-        row.push_back(st.valid ? times.add_pose(g.ways.types[p], geometry::compose(st.frame, spec.participants[p].goal))
-                               : -1);
+        row.push_back(st.valid ? times.add_way(g.ways.types[p], world_way(st.frame, g.ways.ways[p])) : -1);
       pts.push_back(std::move(row));
     }
   }
@@ -128,8 +274,9 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
     for (const auto& part : spec->participants)
       slot.types.push_back(static_cast<int>(scenario.find_agent_type(part.type) - scenario.agent_types.data()));
     if (p.pose) {
+      const TemplateWays& ways = ways_of(static_cast<int>(spec - scenario.templates.data()));
       for (std::size_t k = 0; k < spec->participants.size(); ++k)
-        slot.fixed_points.push_back(times.add_pose(slot.types[k], geometry::compose(*p.pose, spec->participants[k].goal)));
+        slot.fixed_points.push_back(times.add_way(slot.types[k], world_way(*p.pose, ways.ways[k])));
       slots.push_back(slot);
       continue;
     }
@@ -163,74 +310,64 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
   times.compute(stop);
   const PlacementObjective objective(times, std::move(slots), std::move(tasks));
 
-  // Greedy start: each automatic slot in turn at its best station, the later ones left out.
-  const std::size_t dim = objective.automatic_slots();
-  Evaluations eval{objective, stop, options.max_evaluations, 0, kInvalidPlacement * 10, {}};
-  std::vector<double> u(dim, -1.0);
-  for (std::size_t k = 0; k < dim; ++k) {
-    double best = kInvalidPlacement * 10, best_u = 0.0;
-    for (const auto& st : *objective.automatic_slot(k).stations) {
-      if (!st.valid) continue;
-      u[k] = st.u;
-      const double v = objective(u);
-      if (v < best) best = v, best_u = st.u;
-    }
-    u[k] = best_u;
-    stop.check();
-  }
-  report.greedy_objective = eval(u);
-
-  std::vector<double> lower(dim, 0.0), upper(dim);
-  for (std::size_t k = 0; k < dim; ++k) upper[k] = objective.automatic_slot(k).stations->back().u;
-  report.algorithms = "greedy stations, then NLopt GN_CRS2_LM and LN_SBPLX";
-  try {
-    nlopt::srand(seed);
-    nlopt::opt global(nlopt::GN_CRS2_LM, static_cast<unsigned>(dim));
-    global.set_lower_bounds(lower);
-    global.set_upper_bounds(upper);
-    global.set_min_objective(&Evaluations::call, &eval);
-    global.set_maxeval(static_cast<int>(options.max_evaluations * 3 / 4));
-    std::vector<double> x = u;
-    double f = 0.0;
-    global.optimize(x, f);
-    nlopt::opt local(nlopt::LN_SBPLX, static_cast<unsigned>(dim));
-    local.set_lower_bounds(lower);
-    local.set_upper_bounds(upper);
-    local.set_min_objective(&Evaluations::call, &eval);
-    local.set_xtol_abs(spacing / 20);
-    local.set_maxeval(static_cast<int>(options.max_evaluations / 4));
-    x = eval.best_u;
-    local.optimize(x, f);
-  } catch (const nlopt::forced_stop&) {
-    // The budget or the time limit: keep the best seen.
-  } catch (const std::exception&) {
-    report.fallback = true;  // NLopt gave up (roundoff, bad input): keep the best seen, the greedy start at worst
+  Evaluations eval{objective, stop, options.max_evaluations, 0, kInvalidPlacement * 10, {}, 1, {}};
+  eval.keep = static_cast<std::size_t>(std::max(1L, options.confirm));
+  switch (options.search) {
+    case PlacementSearch::optimise: optimise(objective, eval, spacing, seed, report); break;
+    case PlacementSearch::dense: dense(objective, eval, report); break;
+    case PlacementSearch::random: random_stations(objective, eval, seed, report); break;
   }
   stop.check();
-  u = eval.best_u;
   report.objective = eval.best;
   report.evaluations = eval.count;
 
   // Poses; a position whose exact frame does not fit takes the nearest valid station.
-  std::size_t k = 0;
-  for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
-    const auto& p = scenario.placements[i];
-    if (!p.automatic) {
-      report.placements.push_back(p);
-      continue;
-    }
-    const Group& g = *group_of[i];
-    for (long c = 0; c < p.automatic->count; ++c, ++k) {
-      geometry::Pose2 frame = g.shore->at(u[k]).frame();
-      if (!template_fits(g.ways, frame, spaces, resolution)) {
-        double nearest = std::numeric_limits<double>::infinity();
-        for (const auto& st : g.stations)
-          if (st.valid && std::abs(st.u - u[k]) < nearest) nearest = std::abs(st.u - u[k]), frame = st.frame;
+  auto resolve = [&](const std::vector<double>& u) {
+    std::vector<templates::Placement> out;
+    std::size_t k = 0;
+    for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
+      const auto& p = scenario.placements[i];
+      if (!p.automatic) {
+        out.push_back(p);
+        continue;
       }
-      templates::Placement resolved;
-      resolved.template_name = p.template_name;
-      resolved.pose = frame;
-      report.placements.push_back(resolved);
+      const Group& g = *group_of[i];
+      for (long c = 0; c < p.automatic->count; ++c, ++k) {
+        geometry::Pose2 frame = g.shore->at(u[k]).frame();
+        if (!template_fits(g.ways, frame, spaces, resolution)) {
+          double nearest = std::numeric_limits<double>::infinity();
+          for (const auto& st : g.stations)
+            if (st.valid && std::abs(st.u - u[k]) < nearest) nearest = std::abs(st.u - u[k]), frame = st.frame;
+        }
+        templates::Placement resolved;
+        resolved.template_name = p.template_name;
+        resolved.pose = frame;
+        out.push_back(resolved);
+      }
+    }
+    return out;
+  };
+  report.placements = resolve(eval.best_u);
+
+  // Confirm by planning for real: the estimate ranks, the planner decides among the best few.
+  if (options.confirm > 1 && !scenario.tasks.empty() && options.sampled_tasks == 0 && eval.top.size() > 1) {
+    double best_planned = std::numeric_limits<double>::infinity();
+    for (const auto& [estimate, u] : eval.top) {
+      search::Scenario candidate = scenario;
+      candidate.placements = resolve(u);
+      search::ItPlanner planner(candidate, spaces, seed);
+      if (planner.setup(stop) != search::Status::solved) break;
+      const search::PlanResult r = planner.solve(stop);
+      double sum = 0.0;
+      for (const auto& t : r.tasks) sum += t.status == search::Status::solved ? t.cost : kNoFlow;
+      const double planned = sum / static_cast<double>(r.tasks.size());
+      ++report.confirmed;
+      if (planned < best_planned) {
+        best_planned = planned;
+        report.placements = candidate.placements;
+        report.objective = estimate;
+        report.planned = planned;
+      }
     }
   }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -13,6 +13,7 @@ namespace {
 using geometry::Point2;
 
 constexpr double kTolerance = 1e-7;  // metres: the regions come from one exact arrangement
+constexpr double kCornerRound = 1.0;  // metres along the shore over which the normal turns at a corner
 
 struct Segment {
   Point2 a, b;
@@ -112,8 +113,32 @@ ShorePoint Shoreline::at(double s) const {
   const Point2 a = points_[i - 1], b = points_[i];
   const double span = arc_[i] - arc_[i - 1];
   const double w = span > 0 ? std::clamp((s - arc_[i - 1]) / span, 0.0, 1.0) : 0.0;
-  const Point2 u = span > 0 ? Point2((b - a) / span) : Point2::UnitX();
-  return {a + w * (b - a), Point2(u.y(), -u.x())};  // the first kind is on the left
+  // Near a corner the normal turns from one segment's to the next, through
+  // their bisector at the corner itself, so that a template can face
+  // straight out of a headland.
+  const std::size_t segments = points_.size() - 1;
+  auto normal_of = [&](std::size_t segment) {  // 1-based, as i
+    const Point2 d = points_[segment] - points_[segment - 1];
+    const double n = d.norm();
+    return n > 0 ? Point2(d.y() / n, -d.x() / n) : Point2(0, 0);  // the first kind is on the left
+  };
+  Point2 normal = normal_of(i);
+  const double round = std::min(kCornerRound, span / 2);
+  const double from_start = s - arc_[i - 1], to_end = arc_[i] - s;
+  if (round > 0 && from_start < round && (i > 1 || closed_)) {
+    const Point2 previous = normal_of(i > 1 ? i - 1 : segments);
+    normal = (1 - 0.5 * (1 - from_start / round)) * normal + 0.5 * (1 - from_start / round) * previous;
+  } else if (round > 0 && to_end < round && (i < segments || closed_)) {
+    const Point2 next = normal_of(i < segments ? i + 1 : 1);
+    normal = (1 - 0.5 * (1 - to_end / round)) * normal + 0.5 * (1 - to_end / round) * next;
+  }
+  if (normal.norm() > 0) normal.normalize();
+  else normal = normal_of(i);  // a spike: the segment's own
+  return {a + w * (b - a), normal};
+}
+
+std::vector<double> Shoreline::corners() const {
+  return {arc_.begin() + 1, arc_.end() - 1};
 }
 
 std::vector<Shoreline> extract_shorelines(const geometry::World& world, const std::string& from,

@@ -73,9 +73,14 @@ std::vector<Station> stations_along(const ShoreCoordinate& shore, double spacing
   std::vector<Station> out;
   double start = 0.0;
   for (const auto& line : shore.lines()) {
+    // Evenly spaced, and at every corner (a headland is often the best place).
     const long n = std::max(1L, static_cast<long>(std::ceil(line.length() / spacing)));
-    for (long k = 0; k <= n; ++k) {
-      const double s = line.length() * static_cast<double>(k) / static_cast<double>(n);
+    std::vector<double> at;
+    for (long k = 0; k <= n; ++k) at.push_back(line.length() * static_cast<double>(k) / static_cast<double>(n));
+    for (const double c : line.corners()) at.push_back(c);
+    std::sort(at.begin(), at.end());
+    at.erase(std::unique(at.begin(), at.end()), at.end());
+    for (const double s : at) {
       Station st;
       st.u = start + s;
       st.frame = line.at(s).frame();

@@ -82,6 +82,25 @@ TravelTimes::TravelTimes(const search::Scenario& scenario, const std::vector<geo
 TravelTimes::~TravelTimes() = default;
 TravelTimes::TravelTimes(TravelTimes&&) noexcept = default;
 
+int TravelTimes::add_way(int type, const std::vector<geometry::Pose2>& way) {
+  Impl& m = *impl_;
+  const auto& agent = m.scenario.agent_types[type];
+  int best = -1;
+  double rest = 0.0;  // along the way from pose k to its end
+  for (std::size_t k = way.size(); k-- > 0;) {
+    if (k + 1 < way.size()) rest += geometry::motion_duration(agent, way[k], way[k + 1]);
+    const int id = add_pose(type, way[k]);
+    if (id < 0) continue;
+    m.points[id].offset += rest;
+    if (best < 0 || m.points[id].offset < m.points[best].offset) {
+      if (best >= 0) m.points[best] = m.points[id];
+      else best = id;
+    }
+    if (id != best) m.points.pop_back();  // keep one point per way
+  }
+  return best;
+}
+
 int TravelTimes::add_pose(int type, const geometry::Pose2& pose) {
   Impl& m = *impl_;
   if (!m.spaces[type].is_valid(pose)) return -1;

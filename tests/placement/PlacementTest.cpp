@@ -138,8 +138,10 @@ TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
   EXPECT_NEAR(poses[1].y, 30.0, 3.0);
   EXPECT_NEAR(poses[0].theta, 0.0, 1e-9);
   EXPECT_NEAR(std::abs(poses[1].theta), kPi, 1e-9);
-  EXPECT_LE(report.objective, report.greedy_objective);
   EXPECT_FALSE(report.fallback);
+  // The best few estimates were planned for real and the best plan kept.
+  EXPECT_GT(report.confirmed, 1);
+  EXPECT_GT(report.planned, 0.0);
 
   // Planned for real, as good as the hand placement of examples/river.yaml (within 2%).
   const search::Scenario placed = placement::with_placements(loaded.scenario, report);
@@ -148,6 +150,30 @@ TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
   ASSERT_EQ(automatic.result.status, search::Status::solved);
   EXPECT_TRUE(automatic.check.ok()) << automatic.check.str();
   EXPECT_LE(automatic.result.tasks[0].cost, 1.02 * by_hand.result.tasks[0].cost);
+  EXPECT_NEAR(automatic.result.tasks[0].cost, report.planned, 1e-9);  // the same plan as the confirmation's
+}
+
+TEST(AutoPlacement, AtTheLakesTipsTheDocksFaceAlongTheLakeAsByHand) {
+  // The lake's left and right ends are corners of its polygon; there the
+  // normal is the corners' bisector, and that is where the hand placements
+  // of examples/lake.yaml stand. Automatic placement plans as cheaply.
+  std::string text = example("lake");
+  const auto from = text.find("placements:");
+  text.replace(from, text.find("\n\n", from) - from,
+               "placements:\n  - {template: dock, auto: {count: 2, between: [land, water]}}");
+  const io::LoadedScenario loaded = io::load_scenario_text(text, "lake-auto.yaml");
+  const auto report = placement::place_templates(loaded.scenario, loaded.free_spaces, 7);
+  const Planned by_hand = plan_scenario(example("lake"));
+  EXPECT_LE(report.planned, 1.02 * by_hand.result.tasks[0].cost);
+  const auto tips = placement::extract_shorelines(loaded.scenario.world, "land", "water");
+  ASSERT_EQ(tips.size(), 1u);
+  const auto corner = tips[0].corners();
+  bool faces_along = false;
+  for (const double c : corner) {
+    const auto p = tips[0].at(c);
+    if (p.point.isApprox(geometry::Point2(30, 40))) faces_along = std::abs(p.frame().theta) < 1e-12;
+  }
+  EXPECT_TRUE(faces_along);  // the bisector at the left tip points straight along the lake
 }
 
 TEST(AutoPlacement, SameSeedSamePlacements) {

@@ -5,7 +5,8 @@
 // shorelines are checked once; travel times between them and the tasks come
 // from each type's roadmap (TravelTimes); NLopt searches the continuous
 // positions: CRS2 with local mutation (global, seeded) and then Subplex
-// (local), started from a greedy choice of stations.
+// (local), started from a coarse grid of station pairs and greedy choices;
+// the best few distinct candidates are then planned for real.
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>
@@ -29,15 +30,28 @@ class PlacementError : public std::runtime_error {
   int placement_;
 };
 
+// How positions are chosen: the optimiser, or the references it is measured against.
+enum class PlacementSearch {
+  optimise,  // greedy stations, then NLopt
+  dense,     // every station (one automatic placement) or every pair of stations (two): the limit
+  random,    // valid stations drawn at random, seeded
+};
+
 struct PlacementOptions {
+  PlacementSearch search = PlacementSearch::optimise;
   long sampled_tasks = 0;       // > 0: optimise for this many seeded random task pairs instead of the scenario's
   double spacing = 0.0;         // metres between stations; 0: a sensible default
   long max_evaluations = 4000;  // of the objective, global and local stages together
+  // Distinct best candidates of the estimate planned for real, the best plan
+  // kept (the scenario's tasks only); 1: trust the estimate.
+  long confirm = 4;
 };
 
 struct PlacementReport {
   std::vector<templates::Placement> placements;  // the scenario's, automatic ones resolved, in order
   double objective = 0.0;         // mean estimated cost of the result
+  double planned = 0.0;           // its mean planned cost, when candidates were confirmed by planning
+  long confirmed = 0;             // candidates planned for real
   double greedy_objective = 0.0;  // of the greedy start
   long evaluations = 0;
   long stations = 0, valid_stations = 0;

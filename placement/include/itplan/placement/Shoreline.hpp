@@ -28,8 +28,11 @@ class Shoreline {
   double length() const { return arc_.back(); }
   bool closed() const { return closed_; }
   const std::vector<geometry::Point2>& points() const { return points_; }
-  // The point at arc length s (clamped to [0, length]) and the normal of its segment.
+  // The point at arc length s (clamped to [0, length]) and the normal of its
+  // segment, turning through the bisector within a metre of a corner.
   ShorePoint at(double s) const;
+  // Arc lengths of the points between segments.
+  std::vector<double> corners() const;
 
  private:
   std::vector<geometry::Point2> points_;  // a closed line ends with its first point again

@@ -30,6 +30,10 @@ class TravelTimes {
   // A pose of a type, joined by a valid motion to a nearby roadmap vertex in a
   // part of the roadmap one of its robots can reach; -1 when it cannot be.
   int add_pose(int type, const geometry::Pose2& pose);
+  // An interaction pose reached along a template's way (`way.back()` is the
+  // pose): joined where along the way it is quickest, as a tiled template's
+  // roadmap lets the robot come in along it. -1 when no pose of it can be.
+  int add_way(int type, const std::vector<geometry::Pose2>& way);
   // Computes the times between every two points added (same type). Throws geometry::TimeLimitReached.
   void compute(const geometry::StopCondition& stop = {});
   // Seconds from a to b (points of the same type); kUnreachable otherwise, or for -1.
