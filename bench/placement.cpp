@@ -177,10 +177,9 @@ int main(int argc, char** argv) {
   const auto to = lake_auto.find("\n\n", from);
   lake_auto.replace(from, to - from, "placements:\n  - {template: dock, auto: {count: 2, between: [land, water]}}");
   compare("lake", lake_auto, &lake);
-  for (int docks : {1, 2}) {
-    compare("wavy lake, " + std::to_string(docks) + " dock(s)", wavy_lake(docks), nullptr);
-    compare("bend, " + std::to_string(docks) + " dock(s)", bend(docks), nullptr);
-  }
+  compare("wavy lake, 1 dock", wavy_lake(1), nullptr);
+  compare("wavy lake, 2 docks", wavy_lake(2), nullptr);
+  compare("bend, 2 docks", bend(2), nullptr);  // one dock cannot serve a river that splits the land
   compare("island, 2 docks", island(2), nullptr);
 
   std::printf("\n| docks K | auto s | evaluations | estimated mean cost |\n|---|---|---|---|\n");

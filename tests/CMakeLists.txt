@@ -15,6 +15,7 @@ add_executable(itplan_tests
   io/ScenarioCheckTest.cpp
   cli/CliTest.cpp
   cli/CliBenchTest.cpp
+  cli/CliPlaceTest.cpp
   templates/TemplateTest.cpp
   search/PlannerTest.cpp
   search/PlannerPropertyTest.cpp
