@@ -21,6 +21,7 @@ namespace {
 constexpr int kHeadings = 8;  // poses tried at each task point, as the task nodes do
 constexpr double kCoarsePairs = 2500;  // station pairs the start tries for the first two slots
 constexpr double kDistinct = 3.0;      // metres along the shore between candidates planned for real
+constexpr double kMaxStations = 800;   // per template and boundary, corners aside
 
 // The stations of one template along one kind of boundary.
 struct Group {
@@ -239,7 +240,9 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
       const std::string boundary = "the boundary from " + p.automatic->between[0] + " into " + p.automatic->between[1];
       if (g.shore->lines().empty())
         throw PlacementError(static_cast<int>(i), "placements[" + std::to_string(i) + "]: the world has no " + boundary);
-      g.stations = stations_along(*g.shore, spacing, g.ways, spaces, resolution);
+      // Long shores get sparser stations: the travel-time table grows with their square.
+      g.stations = stations_along(*g.shore, std::max(spacing, g.shore->length() / kMaxStations), g.ways, spaces,
+                                  resolution);
       report.stations += static_cast<long>(g.stations.size());
       report.shoreline_length += g.shore->length();
       for (const auto& s : g.stations) report.valid_stations += s.valid;

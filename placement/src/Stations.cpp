@@ -7,6 +7,9 @@
 #include <deque>
 
 namespace itplan::placement {
+namespace {
+constexpr double kCornerTurn = 0.15;  // radians (about 9 degrees): a corner worth a station of its own
+}
 
 TemplateWays template_ways(const templates::BuiltTemplate& built) {
   TemplateWays out;
@@ -77,7 +80,15 @@ std::vector<Station> stations_along(const ShoreCoordinate& shore, double spacing
     const long n = std::max(1L, static_cast<long>(std::ceil(line.length() / spacing)));
     std::vector<double> at;
     for (long k = 0; k <= n; ++k) at.push_back(line.length() * static_cast<double>(k) / static_cast<double>(n));
-    for (const double c : line.corners()) at.push_back(c);
+    // Corners where the shore turns by more than kCornerTurn, at most as many as the even stations.
+    long corners = 0;
+    for (const double c : line.corners()) {
+      const geometry::Point2 p = line.at(c).point;
+      const geometry::Point2 before = p - line.at(c - 0.25).point, after = line.at(c + 0.25).point - p;
+      if (before.norm() <= 0 || after.norm() <= 0) continue;
+      const double turn = std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0));
+      if (turn > kCornerTurn && corners++ < n) at.push_back(c);
+    }
     std::sort(at.begin(), at.end());
     at.erase(std::unique(at.begin(), at.end()), at.end());
     for (const double s : at) {
