@@ -26,15 +26,17 @@ add_executable(itplan_tests
   search/FfrobPropertyTest.cpp
   search/tmp/StripsTest.cpp
   placement/PlacementTest.cpp
-  geometry/FootprintDistanceTest.cpp)
+  geometry/FootprintDistanceTest.cpp
+  support/Paths.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})
 # Boost.Geometry (the checker's reference) includes a header Boost 1.74 calls deprecated.
-target_compile_definitions(itplan_tests PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS
-  ITPLAN_EXE="$<TARGET_FILE:itplan>"
-  ITPLAN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(itplan_tests PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+# Absolute paths in one file only: the other compile commands stay the same in every clone (ccache).
+set_source_files_properties(support/Paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "ITPLAN_EXE=\"$<TARGET_FILE:itplan>\";ITPLAN_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_dependencies(itplan_tests itplan)
 gtest_discover_tests(itplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
 

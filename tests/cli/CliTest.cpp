@@ -116,7 +116,7 @@ TEST(CliPlan, RiverIsSolvedAndSummarised) {
 // The README's tutorial, as a reader would type it: its YAML blocks in order
 // make a scenario that plans as the README shows.
 TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
-  const std::string readme = slurp(std::string(ITPLAN_SOURCE_DIR) + "/README.md");
+  const std::string readme = slurp(std::string(source_dir()) + "/README.md");
   const auto from = readme.find("## Tutorial");
   ASSERT_NE(from, std::string::npos);
   const auto to = readme.find("\n## ", from + 1);
@@ -145,7 +145,7 @@ TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
 }
 
 TEST(CliReadme, TheQuickStartShowsWhatPlanPrints) {
-  const std::string readme = slurp(std::string(ITPLAN_SOURCE_DIR) + "/README.md");
+  const std::string readme = slurp(std::string(source_dir()) + "/README.md");
   const auto shown = readme.find("```\nriver: solved");
   ASSERT_NE(shown, std::string::npos);
   const auto dir = fs::temp_directory_path() / "itplan-quick-start";

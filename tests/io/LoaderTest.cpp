@@ -1,4 +1,5 @@
 // What the loader reads, key by key, and the input forms it accepts.
+#include "support/Paths.hpp"
 #include "support/ScenarioText.hpp"
 
 #include <filesystem>
@@ -109,7 +110,7 @@ TEST(Loader, AcceptsByteOrderMarkAndCrlf) {
 
 TEST(Loader, ExamplesLoad) {
   for (const char* name : {"river", "field", "lake"}) {
-    const auto path = std::filesystem::path(ITPLAN_SOURCE_DIR) / "examples" / (std::string(name) + ".yaml");
+    const auto path = std::filesystem::path(test::source_dir()) / "examples" / (std::string(name) + ".yaml");
     const auto loaded = io::load_scenario_file(path, {.strict = true});
     EXPECT_EQ(loaded.scenario.name, name);
     EXPECT_FALSE(loaded.scenario.tasks.empty());

@@ -1,6 +1,8 @@
 // Runs the itplan command as a user would, capturing its output and exit status.
 #pragma once
 
+#include "support/Paths.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -26,7 +28,7 @@ inline std::string slurp(const fs::path& p) {
 inline CommandRun itplan(const std::string& args) {
   const fs::path dir = fs::temp_directory_path() / ("itplan-cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string cmd = std::string(ITPLAN_EXE) + " " + args + " >" + (dir / "out").string() + " 2>" +
+  const std::string cmd = std::string(itplan_exe()) + " " + args + " >" + (dir / "out").string() + " 2>" +
                           (dir / "err").string();
   const int raw = std::system(cmd.c_str());
   CommandRun r;
@@ -43,6 +45,6 @@ inline std::string write_temp(const std::string& name, const std::string& text) 
   return p.string();
 }
 
-inline const std::string kExamples = std::string(ITPLAN_SOURCE_DIR) + "/examples/";
+inline const std::string kExamples = std::string(source_dir()) + "/examples/";
 
 }  // namespace itplan::test

@@ -2,6 +2,7 @@
 #pragma once
 
 #include "support/PlanChecker.hpp"
+#include "support/Paths.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -51,7 +52,7 @@ inline std::string read_text(const std::filesystem::path& path) {
 }
 
 inline std::string example(const std::string& name) {
-  return read_text(std::filesystem::path(ITPLAN_SOURCE_DIR) / "examples" / (name + ".yaml"));
+  return read_text(std::filesystem::path(source_dir()) / "examples" / (name + ".yaml"));
 }
 
 // Replaces the first occurrence of `from` (which must occur).
