@@ -226,8 +226,8 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
   for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
     const auto& p = scenario.placements[i];
     if (!p.automatic) continue;
-    const auto* spec = scenario.find_template(p.template_name);
-    const int t = static_cast<int>(spec - scenario.templates.data());
+    const int t = scenario.template_index(p.template_name);
+    const auto* spec = &scenario.templates[t];
     const auto key = std::make_tuple(t, p.automatic->between[0], p.automatic->between[1]);
     auto [it, fresh] = groups.try_emplace(key);
     Group& g = it->second;
@@ -275,9 +275,9 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
     Slot slot;
     slot.handoff_cost = spec->handoff_cost;
     for (const auto& part : spec->participants)
-      slot.types.push_back(static_cast<int>(scenario.find_agent_type(part.type) - scenario.agent_types.data()));
+      slot.types.push_back(scenario.agent_type_index(part.type));
     if (p.pose) {
-      const TemplateWays& ways = ways_of(static_cast<int>(spec - scenario.templates.data()));
+      const TemplateWays& ways = ways_of(scenario.template_index(p.template_name));
       for (std::size_t k = 0; k < spec->participants.size(); ++k)
         slot.fixed_points.push_back(times.add_way(slot.types[k], world_way(*p.pose, ways.ways[k])));
       slots.push_back(slot);

@@ -58,10 +58,7 @@ TravelTimes::TravelTimes(const search::Scenario& scenario, const std::vector<geo
   in.spaces = &spaces;
   const std::vector<templates::BuiltTemplate> none;
   in.templates = &none;
-  for (const auto& r : scenario.robots) {
-    const auto* type = scenario.find_agent_type(r.type);
-    in.seeds.push_back({static_cast<int>(type - scenario.agent_types.data()), r.start});
-  }
+  for (const auto& r : scenario.robots) in.seeds.push_back({scenario.agent_type_index(r.type), r.start});
   in.prm = scenario.planner.prm;
   in.seed = seed;
   in.stop = stop;

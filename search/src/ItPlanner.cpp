@@ -97,14 +97,8 @@ void ItPlanner::build(const geometry::StopCondition& stop) {
   in.types = &scenario_.agent_types;
   in.spaces = &spaces_;
   in.templates = &built_;
-  for (const auto& p : scenario_.placements) {
-    const auto* spec = scenario_.find_template(p.template_name);
-    in.placements.push_back({static_cast<int>(spec - scenario_.templates.data()), *p.pose});
-  }
-  for (const auto& r : scenario_.robots) {
-    const auto* type = scenario_.find_agent_type(r.type);
-    in.seeds.push_back({static_cast<int>(type - scenario_.agent_types.data()), r.start});
-  }
+  for (const auto& p : scenario_.placements) in.placements.push_back({scenario_.template_index(p.template_name), *p.pose});
+  for (const auto& r : scenario_.robots) in.seeds.push_back({scenario_.agent_type_index(r.type), r.start});
   in.prm = scenario_.planner.prm;
   in.seed = seed_;
   in.stop = stop;
@@ -289,9 +283,9 @@ PlanResult ItPlanner::solve(const geometry::StopCondition& stop, Method method) 
   Fleet fleet;
   std::vector<std::string> names;
   for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
-    const auto* type = scenario_.find_agent_type(scenario_.robots[r].type);
-    fleet.type.push_back(static_cast<int>(type - scenario_.agent_types.data()));
-    fleet.speed.push_back(type->speed);
+    const int type = scenario_.agent_type_index(scenario_.robots[r].type);
+    fleet.type.push_back(type);
+    fleet.speed.push_back(scenario_.agent_types[type].speed);
     names.push_back(scenario_.robots[r].name);
   }
   EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);

@@ -16,4 +16,14 @@ const templates::TemplateSpec* Scenario::find_template(const std::string& templa
   return it == templates.end() ? nullptr : &*it;
 }
 
+int Scenario::agent_type_index(const std::string& type_name) const {
+  const auto* type = find_agent_type(type_name);
+  return type ? static_cast<int>(type - agent_types.data()) : -1;
+}
+
+int Scenario::template_index(const std::string& template_name) const {
+  const auto* spec = find_template(template_name);
+  return spec ? static_cast<int>(spec - templates.data()) : -1;
+}
+
 }  // namespace itplan::search

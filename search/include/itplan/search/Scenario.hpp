@@ -36,6 +36,9 @@ struct Scenario {
 
   const geometry::AgentType* find_agent_type(const std::string& name) const;
   const templates::TemplateSpec* find_template(const std::string& name) const;
+  // Indices into agent_types and templates; -1 for an unknown name.
+  int agent_type_index(const std::string& name) const;
+  int template_index(const std::string& name) const;
 };
 
 }  // namespace itplan::search
