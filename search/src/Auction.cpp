@@ -1,6 +1,5 @@
 #include <itplan/search/Auction.hpp>
 
-#include <cmath>
 #include <limits>
 
 namespace itplan::search {
@@ -20,12 +19,7 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     int winner = -1;
     for (std::size_t r = 0; r < fleet.type.size(); ++r) {
       if (fleet.type[r] != s.type || static_cast<int>(r) == previous) continue;
-      const geometry::Pose2 goal = roadmap.vertex(s.vertices.front()).pose;
-      const double speed = fleet.speed[r];
-      const Heuristic h = [&](graph::VertexId v) {
-        const auto& p = roadmap.vertex(v).pose;
-        return std::hypot(p.x - goal.x, p.y - goal.y) / speed;
-      };
+      const Heuristic h = drive_time_bound(roadmap, s.vertices.front(), fleet.speed[r]);
       const Path drive = lazy_shortest_path(roadmap, at[r], s.vertices.front(), validator, algorithm, h,
                                             EdgeFilter{.motion_only = true}, stop);
       outcome.searches += drive.searches;

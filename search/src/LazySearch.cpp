@@ -4,6 +4,7 @@
 #include <boost/graph/dijkstra_shortest_paths.hpp>
 #include <boost/graph/filtered_graph.hpp>
 
+#include <cmath>
 #include <limits>
 
 namespace itplan::search {
@@ -99,6 +100,14 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
 }
 
 }  // namespace
+
+Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target, double speed) {
+  const geometry::Pose2 goal = roadmap.vertex(target).pose;
+  return [&roadmap, goal, speed](VertexId v) {
+    const auto& p = roadmap.vertex(v).pose;
+    return std::hypot(p.x - goal.x, p.y - goal.y) / speed;
+  };
+}
 
 bool EdgeValidator::validate(graph::Roadmap& roadmap, const Edge& e) {
   const graph::Verdict v = roadmap.verdict(e);

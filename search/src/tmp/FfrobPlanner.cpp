@@ -87,13 +87,8 @@ class MotionQueries {
   // A lazy search that, in addition, leaves out the edges found to touch a standing robot.
   const Path& query(std::map<Key, Path>& cache, Key key, const std::vector<Standing>& standing) {
     if (const auto it = cache.find(key); it != cache.end()) return it->second;
-    const geometry::Pose2 goal = roadmap_.vertex(key.to).pose;
     const int type = roadmap_.vertex(key.from).layer;
-    const double speed = types_[type].speed;
-    const Heuristic h = [this, goal, speed](graph::VertexId v) {
-      const auto& p = roadmap_.vertex(v).pose;
-      return std::hypot(p.x - goal.x, p.y - goal.y) / speed;
-    };
+    const Heuristic h = drive_time_bound(roadmap_, key.to, types_[type].speed);
     ++stats_.motion_queries;
     std::vector<graph::Edge> taken_out;
     Path path;

@@ -48,6 +48,10 @@ struct Path {
 // A lower bound on the cost from a vertex to the target; empty for none.
 using Heuristic = std::function<double(graph::VertexId)>;
 
+// Straight-line distance to `target`'s position over `speed`: a lower bound
+// on driving there within one layer (a motion lasts at least distance / speed).
+Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target, double speed);
+
 // Throws geometry::TimeLimitReached when `stop` expires.
 Path lazy_shortest_path(graph::Roadmap& roadmap, graph::VertexId source, graph::VertexId target,
                         EdgeValidator& validator, SearchAlgorithm algorithm, const Heuristic& heuristic,
