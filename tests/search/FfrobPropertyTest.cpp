@@ -15,11 +15,6 @@ bool search_failure(const std::string& message) {
 RC_GTEST_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolvesNeverCheaper, ()) {
   const std::string text = random_river();
   RC_LOG() << text;
-  try {
-    io::load_scenario_text(text, "river.yaml");
-  } catch (const io::InputError&) {
-    RC_DISCARD("an idle truck on an obstacle");
-  }
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
   const Planned tmp = plan_scenario(text, seed, search::Method::tmp);
   const Planned it = plan_scenario(text, seed);
@@ -36,11 +31,6 @@ RC_GTEST_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolves
 RC_GTEST_PROP(FfrobProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
   const std::string text = random_yard();
   RC_LOG() << text;
-  try {
-    io::load_scenario_text(text, "yard.yaml");
-  } catch (const io::InputError&) {
-    RC_DISCARD("a payload inside an obstacle");
-  }
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
   const Planned p = plan_scenario(text, seed, search::Method::tmp);
   if (!p.check.ok()) RC_FAIL(p.check.str());

@@ -21,11 +21,6 @@ RC_GTEST_PROP(PlannerProperties, AStarAndDijkstraFindTheSameCost, ()) {
 RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
   const std::string text = random_river();
   RC_LOG() << text;
-  try {
-    io::load_scenario_text(text, "river.yaml");
-  } catch (const io::InputError&) {
-    RC_DISCARD("an idle truck on an obstacle");
-  }
   const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
   if (!p.check.ok()) RC_FAIL(p.check.str());
   RC_TAG(p.json["status"].get<std::string>(), p.json["stats"]["give_ways"].get<int>() > 0 ? "gave way" : "");
@@ -38,11 +33,6 @@ RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
 RC_GTEST_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
   const std::string text = random_yard();
   RC_LOG() << text;
-  try {
-    io::load_scenario_text(text, "yard.yaml");
-  } catch (const io::InputError&) {
-    RC_DISCARD("a payload inside an obstacle");
-  }
   const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
   if (!p.check.ok()) RC_FAIL(p.check.str());
   // How often the schedule, rather than the roadmap, is what fails.

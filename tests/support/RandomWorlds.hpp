@@ -1,6 +1,9 @@
 // Randomised scenarios for property tests, drawn with rapidcheck's generators
-// (call them inside a property).
+// (call them inside a property). Each returns a scenario that loads: a draw
+// that does not is discarded.
 #pragma once
+
+#include <itplan/io/ScenarioLoader.hpp>
 
 #include <rapidcheck.h>
 
@@ -8,6 +11,16 @@
 #include <string>
 
 namespace itplan::test {
+
+// Discards the case unless `text` loads; `why` says how a draw can fail to.
+inline std::string loadable(std::string text, const char* why) {
+  try {
+    io::load_scenario_text(text, "random.yaml");
+  } catch (const io::InputError&) {
+    RC_DISCARD(why);
+  }
+  return text;
+}
 
 // A river of random position and width, random obstacles on the banks, docks
 // at random heights, robots at random valid places.
@@ -43,7 +56,7 @@ inline std::string random_river() {
     << "  - {template: dock, pose: [" << x0 + width << ", " << dock_right << ", 3.14159]}\n"
     << "tasks:\n  - {name: p, start: [3, 30], goal: [97, 30]}\n"
     << "planner: {samples: 250}\n";
-  return s.str();
+  return loadable(s.str(), "an idle truck on an obstacle");
 }
 
 // A field of random obstacles with 2 to 6 trucks and carts at random places
@@ -78,7 +91,7 @@ inline std::string random_yard() {
       << "], goal: [" << *rc::gen::inRange(12, 48) << ", " << *rc::gen::inRange(2, 28) << "], radius: 1.5}\n";
   }
   s << "planner: {samples: 300}\n";
-  return s.str();
+  return loadable(s.str(), "a payload inside an obstacle");
 }
 
 }  // namespace itplan::test
