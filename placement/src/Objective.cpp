@@ -81,15 +81,14 @@ double PlacementObjective::task_cost(std::size_t task, const std::vector<double>
   const std::size_t n = nodes.size() + 2;
   auto type_of = [&](std::size_t v) { return slots_[nodes[v - 2].slot].types[nodes[v - 2].participant]; };
   auto blend_of = [&](std::size_t v) -> const Blend& { return where[nodes[v - 2].slot][nodes[v - 2].participant]; };
+  // One robot carrying it all the way, of whichever type is quickest; the same in every round below.
+  double direct = kUnreachable;
+  for (std::size_t t = 0; t < ends.start.size(); ++t)
+    for (const int s : ends.start[t])
+      for (const int g : ends.goal[t]) direct = std::min(direct, times_.time(s, g));
   auto edge = [&](std::size_t a, std::size_t b) {
     if (a == b || b == 0 || a == 1) return kUnreachable;  // out of the start, into the goal
-    if (a == 0 && b == 1) {
-      double direct = kUnreachable;
-      for (std::size_t t = 0; t < ends.start.size(); ++t)
-        for (const int s : ends.start[t])
-          for (const int g : ends.goal[t]) direct = std::min(direct, times_.time(s, g));
-      return direct;
-    }
+    if (a == 0 && b == 1) return direct;
     if (a == 0) return from_ends(ends.start[type_of(b)], blend_of(b));
     if (b == 1) return from_ends(ends.goal[type_of(a)], blend_of(a));
     const Node& x = nodes[a - 2];

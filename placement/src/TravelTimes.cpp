@@ -5,6 +5,7 @@
 #include <itplan/search/LazySearch.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
+#include <map>
 #include <queue>
 #include <utility>
 
@@ -118,14 +119,19 @@ void TravelTimes::compute(const geometry::StopCondition& stop) {
   Impl& m = *impl_;
   const std::size_t n = m.points.size();
   m.table.assign(n, std::vector<double>(n, kUnreachable));
-  for (std::size_t a = 0; a < n; ++a) {
-    const std::vector<double> d = m.dijkstra(m.points[a].vertex, stop);
-    for (std::size_t b = 0; b < n; ++b) {
-      if (m.points[b].type != m.points[a].type) continue;
-      const double via = d[m.points[b].vertex];
-      if (via < kUnreachable) m.table[a][b] = m.points[a].offset + via + m.points[b].offset;
+  // One search per roadmap vertex, however many points join the roadmap there.
+  std::map<graph::VertexId, std::vector<std::size_t>> at_vertex;
+  for (std::size_t a = 0; a < n; ++a) at_vertex[m.points[a].vertex].push_back(a);
+  for (const auto& [vertex, sharing] : at_vertex) {
+    const std::vector<double> d = m.dijkstra(vertex, stop);
+    for (const std::size_t a : sharing) {
+      for (std::size_t b = 0; b < n; ++b) {
+        if (m.points[b].type != m.points[a].type) continue;
+        const double via = d[m.points[b].vertex];
+        if (via < kUnreachable) m.table[a][b] = m.points[a].offset + via + m.points[b].offset;
+      }
+      m.table[a][a] = 0.0;
     }
-    m.table[a][a] = 0.0;
   }
 }
 
