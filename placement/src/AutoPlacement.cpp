@@ -136,7 +136,6 @@ void optimise(const PlacementObjective& objective, Evaluations& eval, double spa
 
   std::vector<double> lower(dim, 0.0), upper(dim);
   for (std::size_t k = 0; k < dim; ++k) upper[k] = objective.automatic_slot(k).stations->back().u;
-  report.algorithms = "coarse station pairs and greedy stations, then NLopt GN_CRS2_LM and LN_SBPLX";
   try {
     nlopt::srand(seed);
     nlopt::opt global(nlopt::GN_CRS2_LM, static_cast<unsigned>(dim));
@@ -163,10 +162,9 @@ void optimise(const PlacementObjective& objective, Evaluations& eval, double spa
 }
 
 // Every station, or every pair of stations: the best the stations allow.
-void dense(const PlacementObjective& objective, Evaluations& eval, PlacementReport& report) {
+void dense(const PlacementObjective& objective, Evaluations& eval) {
   const std::size_t dim = objective.automatic_slots();
   if (dim == 0 || dim > 2) throw std::invalid_argument("dense placement search: one or two automatic placements only");
-  report.algorithms = "every station" + std::string(dim == 2 ? " pair" : "");
   const auto first = valid_stations(objective.automatic_slot(0));
   const auto second = dim == 2 ? valid_stations(objective.automatic_slot(1)) : std::vector<const Station*>{nullptr};
   for (const Station* a : first) {
@@ -176,20 +174,17 @@ void dense(const PlacementObjective& objective, Evaluations& eval, PlacementRepo
       else eval({a->u});
     }
   }
-  report.greedy_objective = eval.best;
 }
 
 // Valid stations drawn at random: what placing without thought gives.
-void random_stations(const PlacementObjective& objective, Evaluations& eval, std::uint64_t seed,
-                     PlacementReport& report) {
+void random_stations(const PlacementObjective& objective, Evaluations& eval, std::uint64_t seed) {
   geometry::Rng rng(geometry::derive_seed(seed, 7100));
   std::vector<double> u;
   for (std::size_t k = 0; k < objective.automatic_slots(); ++k) {
     const auto valid = valid_stations(objective.automatic_slot(k));
     u.push_back(valid[rng.below(valid.size())]->u);
   }
-  report.algorithms = "random valid stations";
-  report.greedy_objective = eval(u);
+  eval(u);
 }
 
 }  // namespace
@@ -317,8 +312,8 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
   eval.keep = static_cast<std::size_t>(std::max(1L, options.confirm));
   switch (options.search) {
     case PlacementSearch::optimise: optimise(objective, eval, spacing, seed, report); break;
-    case PlacementSearch::dense: dense(objective, eval, report); break;
-    case PlacementSearch::random: random_stations(objective, eval, seed, report); break;
+    case PlacementSearch::dense: dense(objective, eval); break;
+    case PlacementSearch::random: random_stations(objective, eval, seed); break;
   }
   stop.check();
   report.objective = eval.best;

@@ -140,7 +140,4 @@ double TravelTimes::time(int a, int b) const {
   return impl_->table[a][b];
 }
 
-std::size_t TravelTimes::points() const { return impl_->points.size(); }
-std::size_t TravelTimes::roadmap_vertices() const { return impl_->combined.roadmap.num_vertices(); }
-
 }  // namespace itplan::placement

@@ -176,7 +176,6 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, c
   stats.expanded += found.expanded;
   stats.evaluated += found.evaluated;
   stats.hill_climbing_failures += found.hill_climbing_failed;
-  stats.restarts += found.restarts;
 
   FfrobTaskPlan plan;
   if (!found.found) {
@@ -230,7 +229,6 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const TaskNodes& nodes, c
   plan.subtasks = decompose(roadmap, flow);
   for (std::size_t i = 0; i < plan.subtasks.size(); ++i) plan.subtasks[i].robot = holders.at(i);
   plan.cost = flow.cost;
-  plan.actions = static_cast<int>(found.plan.size());
   plan.solved = true;
   return plan;
 }

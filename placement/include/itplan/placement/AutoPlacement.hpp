@@ -52,12 +52,11 @@ struct PlacementReport {
   double objective = 0.0;         // mean estimated cost of the result
   double planned = 0.0;           // its mean planned cost, when candidates were confirmed by planning
   long confirmed = 0;             // candidates planned for real
-  double greedy_objective = 0.0;  // of the greedy start
+  double greedy_objective = 0.0;  // of the optimiser's greedy start
   long evaluations = 0;
   long stations = 0, valid_stations = 0;
   double shoreline_length = 0.0;
   bool fallback = false;  // NLopt failed; the best point it had seen (or the greedy start) was kept
-  std::string algorithms;
   double seconds = 0.0;
 };
 

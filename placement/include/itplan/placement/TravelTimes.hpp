@@ -39,9 +39,6 @@ class TravelTimes {
   // Seconds from a to b (points of the same type); kUnreachable otherwise, or for -1.
   double time(int a, int b) const;
 
-  std::size_t points() const;
-  std::size_t roadmap_vertices() const;
-
  private:
   struct Impl;
   std::unique_ptr<Impl> impl_;

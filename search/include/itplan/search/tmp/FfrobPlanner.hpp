@@ -32,7 +32,6 @@ struct FfrobStats {
   long evaluated = 0;        // heuristic evaluations
   long hill_climbing_failures = 0;  // tasks where greedy best-first search took over
   long impossible_moves = 0;  // MoveRobot actions no motion joins (taken out of the heuristic)
-  long restarts = 0;          // hill climbing started again after learning of impossible moves
 };
 
 struct FfrobTaskPlan {
@@ -40,7 +39,6 @@ struct FfrobTaskPlan {
   std::vector<Subtask> subtasks;  // robots assigned
   double cost = 0.0;              // carried durations and hand-off costs
   double finish = 0.0;            // the dropoff if the plan's actions ran one after another
-  int actions = 0;                // the symbolic plan's length
   std::string message;            // why not solved
 };
 
