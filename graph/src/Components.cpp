@@ -16,9 +16,9 @@ VertexId find_root(std::vector<VertexId>& parent, VertexId v) {
 std::vector<VertexId> motion_components(const Roadmap& roadmap) {
   std::vector<VertexId> parent(roadmap.num_vertices());
   std::iota(parent.begin(), parent.end(), VertexId{0});
-  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-    if (roadmap.edge(*e).kind != EdgeKind::motion || !roadmap.usable(*e)) continue;
-    const VertexId a = find_root(parent, roadmap.source(*e)), b = find_root(parent, roadmap.target(*e));
+  for (const graph::Edge e : roadmap.edges()) {
+    if (roadmap.edge(e).kind != EdgeKind::motion || !roadmap.usable(e)) continue;
+    const VertexId a = find_root(parent, roadmap.source(e)), b = find_root(parent, roadmap.target(e));
     if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the smaller id stays the root
   }
   for (VertexId v = 0; v < parent.size(); ++v) parent[v] = find_root(parent, v);

@@ -14,8 +14,6 @@ std::vector<geometry::Pose2> poses_of(const Roadmap& roadmap, const std::vector<
   return out;
 }
 
-bool joined(const Roadmap& roadmap, VertexId a, VertexId b) { return boost::edge(a, b, roadmap.bgl()).second; }
-
 }  // namespace
 
 LayerIndex::LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double weight)
@@ -63,7 +61,7 @@ void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::s
                    const geometry::AgentType& type) {
   const geometry::Pose2 pose = roadmap.vertex(v).pose;
   for (const VertexId u : layer.nearest(pose, k, v)) {
-    if (u == v || joined(roadmap, v, u)) continue;
+    if (u == v || roadmap.joined(v, u)) continue;
     roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
   }
 }

@@ -1,8 +1,14 @@
 #include <itplan/graph/Roadmap.hpp>
 
+#include <algorithm>
+
 namespace itplan::graph {
 
-VertexId Roadmap::add_vertex(const VertexData& data) { return static_cast<VertexId>(boost::add_vertex(data, graph_)); }
+VertexId Roadmap::add_vertex(const VertexData& data) {
+  vertices_.push_back(data);
+  out_.emplace_back();
+  return static_cast<VertexId>(vertices_.size() - 1);
+}
 
 std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) {
   const auto id = static_cast<std::uint32_t>(verdicts_.size());
@@ -11,22 +17,70 @@ std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) {
   data.kind = EdgeKind::motion;
   data.weight = weight;
   data.motion = id;
-  boost::add_edge(a, b, data, graph_);
-  boost::add_edge(b, a, data, graph_);
+  motion_edges_.push_back(add_edge(a, b, data).id);
+  add_edge(b, a, data);
   return id;
 }
 
 Edge Roadmap::add_edge(VertexId from, VertexId to, const EdgeData& data) {
-  return boost::add_edge(from, to, data, graph_).first;
+  const Edge e{static_cast<std::uint32_t>(edges_.size())};
+  edges_.push_back(data);
+  sources_.push_back(from);
+  targets_.push_back(to);
+  blocked_.push_back(data.forbidden ? kForbidden : 0);
+  out_[from].push_back({to, e});
+  return e;
+}
+
+void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
+  vertices_.reserve(vertices);
+  out_.reserve(vertices);
+  edges_.reserve(edges);
+  sources_.reserve(edges);
+  targets_.reserve(edges);
+  blocked_.reserve(edges);
+  verdicts_.reserve(edges / 2);
+  motion_edges_.reserve(edges / 2);
+}
+
+bool Roadmap::joined(VertexId a, VertexId b) const {
+  return std::any_of(out_[a].begin(), out_[a].end(), [&](const OutEdge& o) { return o.target == b; });
+}
+
+Verdict Roadmap::verdict(Edge e) const {
+  const EdgeData& d = edges_[e.id];
+  return d.kind == EdgeKind::motion ? verdicts_[d.motion] : Verdict::valid;
+}
+
+void Roadmap::set_verdict(std::uint32_t motion, Verdict v) {
+  verdicts_.at(motion) = v;
+  for (const std::uint32_t e : {motion_edges_[motion], motion_edges_[motion] + 1}) {
+    if (v == Verdict::invalid) blocked_[e] |= kInvalid;
+    else blocked_[e] &= static_cast<std::uint8_t>(~kInvalid);
+  }
+}
+
+void Roadmap::forbid(Edge e) {
+  edges_[e.id].forbidden = true;
+  blocked_[e.id] |= kForbidden;
+}
+
+void Roadmap::allow(Edge e) {
+  edges_[e.id].forbidden = false;
+  blocked_[e.id] &= static_cast<std::uint8_t>(~kForbidden);
 }
 
 void Roadmap::adopt_verdicts(const Roadmap& later) {
-  for (std::size_t m = 0; m < verdicts_.size() && m < later.verdicts_.size(); ++m) verdicts_[m] = later.verdicts_[m];
+  for (std::uint32_t m = 0; m < verdicts_.size() && m < later.verdicts_.size(); ++m) set_verdict(m, later.verdicts_[m]);
 }
 
-Verdict Roadmap::verdict(const Edge& e) const {
-  const EdgeData& d = graph_[e];
-  return d.kind == EdgeKind::motion ? verdicts_[d.motion] : Verdict::valid;
+std::size_t Roadmap::memory_bytes() const {
+  std::size_t bytes = sizeof(*this) + vertices_.capacity() * sizeof(VertexData) +
+                      out_.capacity() * sizeof(std::vector<OutEdge>) + edges_.capacity() * sizeof(EdgeData) +
+                      (sources_.capacity() + targets_.capacity()) * sizeof(VertexId) + blocked_.capacity() +
+                      verdicts_.capacity() * sizeof(Verdict) + motion_edges_.capacity() * sizeof(std::uint32_t);
+  for (const auto& o : out_) bytes += o.capacity() * sizeof(OutEdge);
+  return bytes;
 }
 
 }  // namespace itplan::graph

@@ -82,13 +82,13 @@ std::string roadmap_graphml(const search::Scenario& s, const search::ItPlanner& 
     g[v] = {d.layer >= 0 ? s.agent_types[d.layer].name : "", role_name(d.role), d.task >= 0 ? s.tasks[d.task].name : "",
             d.pose.x, d.pose.y, d.pose.theta};
   }
-  for (auto [e, end] = boost::edges(r.bgl()); e != end; ++e) {
-    if (!r.usable(*e)) continue;  // the graph the final search ran on
-    const auto& d = r.edge(*e);
+  for (const graph::Edge e : r.edges()) {
+    if (!r.usable(e)) continue;  // the graph the final search ran on
+    const auto& d = r.edge(e);
     EdgeOut out{kind_name(d.kind), d.kind == graph::EdgeKind::interaction ? s.templates[d.template_index].name : "",
                 d.weight, d.kind == graph::EdgeKind::interaction ? d.placement : -1,
-                d.kind != graph::EdgeKind::motion || r.verdict(*e) == graph::Verdict::valid};
-    boost::add_edge(r.source(*e), r.target(*e), out, g);
+                d.kind != graph::EdgeKind::motion || r.verdict(e) == graph::Verdict::valid};
+    boost::add_edge(r.source(e), r.target(e), out, g);
   }
   boost::dynamic_properties dp;
   dp.property("agent_type", get(&NodeOut::agent_type, g));

@@ -28,7 +28,6 @@ struct TravelTimes::Impl {
   Impl(const search::Scenario& s, const std::vector<geometry::FreeSpace>& sp) : scenario(s), spaces(sp) {}
 
   std::vector<double> dijkstra(graph::VertexId source, const geometry::StopCondition& stop) const {
-    const auto& g = combined.roadmap.bgl();
     std::vector<double> d(combined.roadmap.num_vertices(), kUnreachable);
     using Entry = std::pair<double, graph::VertexId>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
@@ -40,10 +39,9 @@ struct TravelTimes::Impl {
       open.pop();
       if (dv > d[v]) continue;
       if (++popped % 4096 == 0) stop.check();
-      for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
-        const auto& data = combined.roadmap.edge(*e);
-        if (data.kind != graph::EdgeKind::motion || !combined.roadmap.usable(*e)) continue;
-        const auto w = static_cast<graph::VertexId>(boost::target(*e, g));
+      for (const auto [w, e] : combined.roadmap.out_edges(v)) {
+        const auto& data = combined.roadmap.edge(e);
+        if (data.kind != graph::EdgeKind::motion || !combined.roadmap.usable(e)) continue;
         if (dv + data.weight < d[w]) d[w] = dv + data.weight, open.emplace(d[w], w);
       }
     }
@@ -67,10 +65,10 @@ TravelTimes::TravelTimes(const search::Scenario& scenario, const std::vector<geo
   graph::Roadmap& roadmap = impl_->combined.roadmap;
   search::EdgeValidator validator(spaces, scenario.planner.prm.resolution);
   long checked = 0;
-  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-    if (roadmap.edge(*e).kind != graph::EdgeKind::motion) continue;
+  for (const graph::Edge e : roadmap.edges()) {
+    if (roadmap.edge(e).kind != graph::EdgeKind::motion) continue;
     if (++checked % 256 == 0) stop.check();
-    validator.validate(roadmap, *e);
+    validator.validate(roadmap, e);
   }
   impl_->component = graph::motion_components(roadmap);
   impl_->staffed.assign(roadmap.num_vertices(), 0);

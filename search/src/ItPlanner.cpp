@@ -112,11 +112,11 @@ void ItPlanner::build(const geometry::StopCondition& stop) {
   for (const auto& t : scenario_.agent_types) speed = std::max(speed, t.speed);
   payload_speed_ = speed;
   const graph::Roadmap& roadmap = combined_.roadmap;
-  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-    const auto& d = roadmap.edge(*e);
+  for (const graph::Edge e : roadmap.edges()) {
+    const auto& d = roadmap.edge(e);
     if (d.kind != graph::EdgeKind::interaction) continue;
-    const auto& a = roadmap.vertex(roadmap.source(*e)).pose;
-    const auto& b = roadmap.vertex(roadmap.target(*e)).pose;
+    const auto& a = roadmap.vertex(roadmap.source(e)).pose;
+    const auto& b = roadmap.vertex(roadmap.target(e)).pose;
     const double jump = std::hypot(a.x - b.x, a.y - b.y);
     if (d.weight > 0.0 && payload_speed_) payload_speed_ = std::max(*payload_speed_, jump / d.weight);
     else if (d.weight <= 0.0 && jump > 0.0) payload_speed_.reset();
@@ -132,9 +132,9 @@ void ItPlanner::forbid_unreachable_components() {
   for (const auto v : combined_.seed_vertices) staffed[component[v]] = 1;
   auto dead = [&](graph::VertexId v) { return roadmap.vertex(v).layer >= 0 && !staffed[component[v]]; };
   std::vector<graph::Edge> doomed;
-  for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-    if (roadmap.edge(*e).kind == graph::EdgeKind::motion || roadmap.edge(*e).forbidden) continue;
-    if (dead(roadmap.source(*e)) || dead(roadmap.target(*e))) doomed.push_back(*e);
+  for (const graph::Edge e : roadmap.edges()) {
+    if (roadmap.edge(e).kind == graph::EdgeKind::motion || roadmap.edge(e).forbidden) continue;
+    if (dead(roadmap.source(e)) || dead(roadmap.target(e))) doomed.push_back(e);
   }
   for (const auto& e : doomed) roadmap.forbid(e);
 }

@@ -1,11 +1,9 @@
 #include <itplan/search/LazySearch.hpp>
 
-#include <boost/graph/astar_search.hpp>
-#include <boost/graph/dijkstra_shortest_paths.hpp>
-#include <boost/graph/filtered_graph.hpp>
-
+#include <algorithm>
 #include <cmath>
-#include <limits>
+#include <cstdint>
+#include <functional>
 
 namespace itplan::search {
 namespace {
@@ -13,82 +11,91 @@ namespace {
 using graph::Edge;
 using graph::VertexId;
 
-struct Usable {
-  const graph::Roadmap* roadmap = nullptr;
-  EdgeFilter filter;
-  bool operator()(const Edge& e) const {
-    if (!roadmap->usable(e)) return false;
-    return !filter.motion_only || roadmap->edge(e).kind == graph::EdgeKind::motion;
+// Per-vertex search state, kept between searches (one per thread) and reset
+// by a generation stamp instead of refilled: a drive of a few hundred
+// vertices on a roadmap of a million then costs what it visits, not O(V).
+struct Workspace {
+  std::vector<double> g;           // cost so far
+  std::vector<double> h;           // the heuristic, computed once per vertex
+  std::vector<Edge> reached_by;
+  std::vector<std::uint32_t> stamp;  // which search the entries belong to
+  std::uint32_t generation = 0;
+
+  void start(std::size_t n) {
+    if (g.size() < n) {
+      g.resize(n);
+      h.resize(n);
+      reached_by.resize(n);
+      stamp.resize(n, 0);
+    }
+    if (++generation == 0) {  // wrapped: forget every stamp
+      std::fill(stamp.begin(), stamp.end(), 0);
+      generation = 1;
+    }
   }
+  bool seen(VertexId v) const { return stamp[v] == generation; }
 };
 
-using Filtered = boost::filtered_graph<graph::Graph, Usable>;
+Workspace& workspace() {
+  thread_local Workspace w;
+  return w;
+}
 
-struct FoundTarget {};
-
-// Records the edge each vertex was last reached by, and stops at the target.
-template <class Base>
-struct TargetVisitor : Base {
-  VertexId target = 0;
-  std::vector<Edge>* reached_by = nullptr;
-  const geometry::StopCondition* stop = nullptr;
-  long examined = 0;
-  template <class G>
-  void examine_vertex(typename boost::graph_traits<G>::vertex_descriptor v, const G&) {
-    if (v == target) throw FoundTarget{};
-    if (++examined % 1024 == 0) stop->check();
-  }
-  template <class G>
-  void edge_relaxed(const Edge& e, const G& g) {
-    (*reached_by)[boost::target(e, g)] = e;
-  }
-};
-
-struct HeuristicAdapter : boost::astar_heuristic<Filtered, double> {
-  const Heuristic* h = nullptr;
-  double operator()(std::size_t v) const { return (*h)(static_cast<VertexId>(v)); }
-};
-
-// One search on the usable edges; the path and its cost, or not found.
+// One search on the usable edges; the path and its cost, or not found. A*
+// with a binary heap and lazy deletion (stale entries skipped when popped),
+// which also reopens vertices should the heuristic be inconsistent;
+// Dijkstra is A* with h = 0. Both stop when the target is popped. Ties break
+// by vertex id, so the path does not depend on the heap's history.
 Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target, SearchAlgorithm algorithm,
                  const Heuristic& heuristic, EdgeFilter filter, const geometry::StopCondition& stop) {
-  const Filtered g(roadmap.bgl(), Usable{&roadmap, filter});
-  const std::size_t n = roadmap.num_vertices();
-  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
-  std::vector<Edge> reached_by(n);
-  const auto index = get(boost::vertex_index, roadmap.bgl());
-  const auto dist_map = boost::make_iterator_property_map(distance.begin(), index);
-  const auto weight = get(&graph::EdgeData::weight, roadmap.bgl());
-  bool found = false;
-  try {
-    if (algorithm == SearchAlgorithm::astar && heuristic) {
-      TargetVisitor<boost::default_astar_visitor> vis;
-      vis.target = target;
-      vis.reached_by = &reached_by;
-      vis.stop = &stop;
-      HeuristicAdapter h;
-      h.h = &heuristic;
-      std::vector<double> rank(n, std::numeric_limits<double>::infinity());
-      boost::astar_search(g, source, h,
-                          boost::visitor(vis).distance_map(dist_map).weight_map(weight).rank_map(
-                              boost::make_iterator_property_map(rank.begin(), index)));
-    } else {
-      TargetVisitor<boost::default_dijkstra_visitor> vis;
-      vis.target = target;
-      vis.reached_by = &reached_by;
-      vis.stop = &stop;
-      boost::dijkstra_shortest_paths(g, source, boost::visitor(vis).distance_map(dist_map).weight_map(weight));
+  Workspace& w = workspace();
+  w.start(roadmap.num_vertices());
+  const bool informed = algorithm == SearchAlgorithm::astar && heuristic;
+  auto visit = [&](VertexId v, double g, Edge via) {
+    if (!w.seen(v)) {
+      w.stamp[v] = w.generation;
+      w.h[v] = informed ? heuristic(v) : 0.0;
+    } else if (g >= w.g[v]) {
+      return false;
     }
-  } catch (const FoundTarget&) {
-    found = true;
+    w.g[v] = g;
+    w.reached_by[v] = via;
+    return true;
+  };
+  using Entry = std::pair<double, VertexId>;  // (g + h, vertex)
+  std::vector<Entry> open;
+  const auto later = std::greater<Entry>();
+  visit(source, 0.0, Edge{});
+  open.emplace_back(w.h[source], source);
+  bool found = false;
+  long examined = 0;
+  while (!open.empty()) {
+    std::pop_heap(open.begin(), open.end(), later);
+    const auto [f, v] = open.back();
+    open.pop_back();
+    if (f > w.g[v] + w.h[v]) continue;  // stale: v was reached more cheaply since
+    if (v == target) {
+      found = true;
+      break;
+    }
+    if (++examined % 1024 == 0) stop.check();
+    const double gv = w.g[v];
+    for (const auto [u, e] : roadmap.out_edges(v)) {
+      if (!roadmap.usable(e)) continue;
+      const graph::EdgeData& d = roadmap.edge(e);
+      if (filter.motion_only && d.kind != graph::EdgeKind::motion) continue;
+      if (!visit(u, gv + d.weight, e)) continue;
+      open.emplace_back(w.g[u] + w.h[u], u);
+      std::push_heap(open.begin(), open.end(), later);
+    }
   }
   Path path;
   path.searches = 1;
-  if (!found && source != target) return path;
+  if (!found) return path;
   path.found = true;
-  path.cost = source == target ? 0.0 : distance[target];
+  path.cost = w.g[target];
   for (VertexId v = target; v != source;) {
-    const Edge e = reached_by[v];
+    const Edge e = w.reached_by[v];
     path.edges.push_back(e);
     path.vertices.push_back(v);
     v = roadmap.source(e);
@@ -109,7 +116,7 @@ Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target
   };
 }
 
-bool EdgeValidator::validate(graph::Roadmap& roadmap, const Edge& e) {
+bool EdgeValidator::validate(graph::Roadmap& roadmap, Edge e) {
   const graph::Verdict v = roadmap.verdict(e);
   if (v != graph::Verdict::unchecked) return v == graph::Verdict::valid;
   const graph::VertexData& a = roadmap.vertex(roadmap.source(e));

@@ -158,12 +158,9 @@ class LegSearch {
     }
     // Unchecked edges count as valid here; the caller checks the edges of
     // the leg found and searches again without those found invalid (Lazy PRM).
-    const auto& g = roadmap_.bgl();
-    for (auto [e, end] = boost::out_edges(s.node, g); e != end; ++e) {
-      if (roadmap_.edge(*e).kind != graph::EdgeKind::motion || !roadmap_.usable(*e)) continue;
-      const graph::VertexId u = roadmap_.target(*e);
-      const graph::Edge edge = *e;
-      move(id, s.phase, u, u, roadmap_.edge(*e).weight, &edge);
+    for (const auto [u, e] : roadmap_.out_edges(s.node)) {
+      if (roadmap_.edge(e).kind != graph::EdgeKind::motion || !roadmap_.usable(e)) continue;
+      move(id, s.phase, u, u, roadmap_.edge(e).weight, &e);
     }
   }
 

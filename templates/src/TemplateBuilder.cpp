@@ -87,11 +87,11 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
     graph::join_k_nearest(roadmap, index, static_cast<std::size_t>(prm.k), type);
     std::vector<std::vector<graph::VertexId>> adjacent(roadmap.num_vertices());
     std::vector<char> decided(roadmap.num_motions(), 0);
-    for (auto [e, end] = boost::edges(roadmap.bgl()); e != end; ++e) {
-      const auto& d = roadmap.edge(*e);
+    for (const graph::Edge e : roadmap.edges()) {
+      const auto& d = roadmap.edge(e);
       if (decided[d.motion]) continue;
       decided[d.motion] = 1;
-      const auto a = roadmap.source(*e), b = roadmap.target(*e);
+      const auto a = roadmap.source(e), b = roadmap.target(e);
       if (!space.is_motion_valid(roadmap.vertex(a).pose, roadmap.vertex(b).pose, prm.resolution)) continue;
       adjacent[a].push_back(b);
       adjacent[b].push_back(a);

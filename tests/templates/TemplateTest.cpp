@@ -85,8 +85,8 @@ TEST(Tiling, CopiesAreRotatedByThePlacement) {
   }
   EXPECT_EQ(interactions, 2);
   int interaction_edges = 0;
-  for (auto [e, end] = boost::edges(combined.roadmap.bgl()); e != end; ++e) {
-    const auto& edge = combined.roadmap.edge(*e);
+  for (const graph::Edge e : combined.roadmap.edges()) {
+    const auto& edge = combined.roadmap.edge(e);
     if (edge.kind != graph::EdgeKind::interaction) continue;
     ++interaction_edges;
     EXPECT_EQ(edge.weight, 4.0);

@@ -161,11 +161,10 @@ std::optional<geometry::Point2> place_of(const search::Scenario& s, const std::s
 }
 
 void add_roadmap(PlanDrawing& d, const graph::Roadmap& roadmap) {
-  const auto& g = roadmap.bgl();
-  for (auto [e, end] = boost::edges(g); e != end; ++e) {
-    const auto& data = roadmap.edge(*e);
-    if (data.kind != graph::EdgeKind::motion || !roadmap.usable(*e)) continue;
-    const graph::VertexId a = roadmap.source(*e), b = roadmap.target(*e);
+  for (const graph::Edge e : roadmap.edges()) {
+    const auto& data = roadmap.edge(e);
+    if (data.kind != graph::EdgeKind::motion || !roadmap.usable(e)) continue;
+    const graph::VertexId a = roadmap.source(e), b = roadmap.target(e);
     if (a > b) continue;  // both directions share one line
     const int layer = roadmap.vertex(a).layer;
     if (layer < 0) continue;

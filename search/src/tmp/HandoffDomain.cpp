@@ -33,19 +33,18 @@ std::vector<graph::VertexId> HandoffDomain::positions(const State& state) const 
 HandoffDomain ground_handoff_domain(const graph::Roadmap& roadmap, const TaskNodes& nodes,
                                     const std::vector<int>& robot_types,
                                     const std::vector<graph::VertexId>& robot_at) {
-  const auto& g = roadmap.bgl();
   const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
 
   // Candidate key configurations, and the edges that make them pickups and hand-offs.
   std::vector<std::pair<graph::VertexId, graph::Edge>> pickups;
   std::vector<std::pair<graph::VertexId, graph::Edge>> drops;
   std::vector<graph::Edge> interactions;
-  for (auto [e, end] = boost::out_edges(nodes.start, g); e != end; ++e)
-    if (roadmap.usable(*e)) pickups.emplace_back(roadmap.target(*e), *e);
-  for (auto [e, end] = boost::edges(g); e != end; ++e) {
-    if (!roadmap.usable(*e)) continue;
-    if (roadmap.target(*e) == nodes.goal) drops.emplace_back(roadmap.source(*e), *e);
-    if (roadmap.edge(*e).kind == graph::EdgeKind::interaction) interactions.push_back(*e);
+  for (const auto [to, e] : roadmap.out_edges(nodes.start))
+    if (roadmap.usable(e)) pickups.emplace_back(to, e);
+  for (const graph::Edge e : roadmap.edges()) {
+    if (!roadmap.usable(e)) continue;
+    if (roadmap.target(e) == nodes.goal) drops.emplace_back(roadmap.source(e), e);
+    if (roadmap.edge(e).kind == graph::EdgeKind::interaction) interactions.push_back(e);
   }
 
   HandoffDomain d;

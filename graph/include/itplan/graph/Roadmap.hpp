@@ -1,15 +1,20 @@
 // The typed multigraph every roadmap lives in: agent-type layers, template
 // tiles, interaction edges and task nodes in one directed graph (Section IV-D
-// of the Interaction Templates report: the combined roadmap). Plain
-// VertexData and EdgeData bundled into a Boost.Graph adjacency_list.
+// of the Interaction Templates report: the combined roadmap).
+//
+// Stored compactly, because a combined roadmap reaches millions of edges:
+// vertices and edges in arrays indexed by id, each vertex's out-edges as
+// (target, edge id) pairs, and a byte per edge saying whether a search may use
+// it, so that the search's inner loop touches little memory. (Boost.Graph's
+// adjacency_list, used before, allocates every edge's properties on the heap:
+// about 70 bytes a directed edge against 40 here.)
 #pragma once
 
 #include <itplan/geometry/Pose2.hpp>
 
-#include <boost/graph/adjacency_list.hpp>
-
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 namespace itplan::graph {
@@ -32,49 +37,92 @@ struct VertexData {
 };
 
 struct EdgeData {
-  EdgeKind kind = EdgeKind::motion;
-  double weight = 0.0;       // seconds
-  int template_index = -1;   // interaction edges
-  int placement = -1;        // interaction edges
+  double weight = 0.0;           // seconds
+  int template_index = -1;       // interaction edges
+  int placement = -1;            // interaction edges
   std::uint32_t motion = kNone;  // motion edges: the verdict both directions share
-  bool forbidden = false;    // taken out of the search (e.g. an option no robot can staff)
+  EdgeKind kind = EdgeKind::motion;
+  bool forbidden = false;  // taken out of the search (e.g. an option no robot can staff)
 };
 
-using Graph = boost::adjacency_list<boost::vecS, boost::vecS, boost::directedS, VertexData, EdgeData>;
-using Edge = Graph::edge_descriptor;
+// A directed edge, by its id (the order edges were added in).
+struct Edge {
+  std::uint32_t id = kNone;
+  friend bool operator==(Edge, Edge) = default;
+};
+
+struct OutEdge {
+  VertexId target;
+  Edge edge;
+};
+
+// Every edge id in order, for range-for.
+class EdgeRange {
+ public:
+  struct iterator {
+    std::uint32_t id;
+    Edge operator*() const { return Edge{id}; }
+    iterator& operator++() {
+      ++id;
+      return *this;
+    }
+    bool operator==(const iterator&) const = default;
+  };
+  explicit EdgeRange(std::uint32_t count) : count_(count) {}
+  iterator begin() const { return {0}; }
+  iterator end() const { return {count_}; }
+
+ private:
+  std::uint32_t count_;
+};
 
 class Roadmap {
  public:
   VertexId add_vertex(const VertexData& data);
-  // Both directions, sharing one lazily computed verdict. Returns the motion id.
+  // Both directions (consecutive edge ids), sharing one lazily computed
+  // verdict. Returns the motion id.
   std::uint32_t add_motion(VertexId a, VertexId b, double weight);
   Edge add_edge(VertexId from, VertexId to, const EdgeData& data);
+  void reserve(std::size_t vertices, std::size_t edges);
 
-  std::size_t num_vertices() const { return boost::num_vertices(graph_); }
-  std::size_t num_edges() const { return boost::num_edges(graph_); }
-  const VertexData& vertex(VertexId v) const { return graph_[v]; }
-  const EdgeData& edge(const Edge& e) const { return graph_[e]; }
-  VertexId source(const Edge& e) const { return static_cast<VertexId>(boost::source(e, graph_)); }
-  VertexId target(const Edge& e) const { return static_cast<VertexId>(boost::target(e, graph_)); }
+  std::size_t num_vertices() const { return vertices_.size(); }
+  std::size_t num_edges() const { return edges_.size(); }
+  const VertexData& vertex(VertexId v) const { return vertices_[v]; }
+  const EdgeData& edge(Edge e) const { return edges_[e.id]; }
+  VertexId source(Edge e) const { return sources_[e.id]; }
+  VertexId target(Edge e) const { return targets_[e.id]; }
+  std::span<const OutEdge> out_edges(VertexId v) const { return out_[v]; }
+  EdgeRange edges() const { return EdgeRange(static_cast<std::uint32_t>(edges_.size())); }
+  // Whether an edge leads from a to b.
+  bool joined(VertexId a, VertexId b) const;
 
-  Verdict verdict(const Edge& e) const;
-  void set_verdict(std::uint32_t motion, Verdict v) { verdicts_.at(motion) = v; }
+  Verdict verdict(Edge e) const;
+  void set_verdict(std::uint32_t motion, Verdict v);
   std::size_t num_motions() const { return verdicts_.size(); }
-  void forbid(const Edge& e) { graph_[e].forbidden = true; }
-  void allow(const Edge& e) { graph_[e].forbidden = false; }
+  // The edge from the motion's first end to its second.
+  Edge motion_edge(std::uint32_t motion) const { return Edge{motion_edges_[motion]}; }
+  void forbid(Edge e);
+  void allow(Edge e);
   // Takes over what `later` (a copy of this roadmap that grew since) has
   // learnt about this roadmap's motions.
   void adopt_verdicts(const Roadmap& later);
 
   // Whether a search may use the edge: not forbidden and not found invalid.
-  bool usable(const Edge& e) const { return !graph_[e].forbidden && verdict(e) != Verdict::invalid; }
+  bool usable(Edge e) const { return blocked_[e.id] == 0; }
 
-  // For the algorithms of the search module; callers of search never see it.
-  const Graph& bgl() const { return graph_; }
+  // Bytes the roadmap holds (capacities, not sizes: what it costs).
+  std::size_t memory_bytes() const;
 
  private:
-  Graph graph_;
-  std::vector<Verdict> verdicts_;
+  static constexpr std::uint8_t kForbidden = 1, kInvalid = 2;
+
+  std::vector<VertexData> vertices_;
+  std::vector<std::vector<OutEdge>> out_;
+  std::vector<EdgeData> edges_;
+  std::vector<VertexId> sources_, targets_;
+  std::vector<std::uint8_t> blocked_;  // per edge: kForbidden | kInvalid
+  std::vector<Verdict> verdicts_;      // per motion
+  std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the second follows)
 };
 
 }  // namespace itplan::graph

@@ -2,8 +2,10 @@
 // PRM, Bohlin and Kavraki 2000): the search runs on every edge not yet found
 // invalid; the unchecked motion edges of the path it returns are then checked
 // (verdicts kept for later searches) and it runs again until its path holds
-// only valid edges. A* (Hart, Nilsson and Raphael 1968) or Dijkstra, both
-// Boost.Graph's.
+// only valid edges. A* (Hart, Nilsson and Raphael 1968) or Dijkstra, our own
+// over the roadmap's compact arrays: 2-3x faster than Boost.Graph's
+// astar_search on the same graph (bench/search.cpp), which also spent O(V)
+// filling its maps before every search, however short.
 // Paper: Sections IV-B (lazy validation) and IV-E (the single graph search).
 #pragma once
 
@@ -23,7 +25,7 @@ class EdgeValidator {
   EdgeValidator(const std::vector<geometry::FreeSpace>& spaces, double resolution)
       : spaces_(&spaces), resolution_(resolution) {}
   // Checks the edge's motion if it is unchecked; returns whether it is valid.
-  bool validate(graph::Roadmap& roadmap, const graph::Edge& e);
+  bool validate(graph::Roadmap& roadmap, graph::Edge e);
   long checks() const { return checks_; }
 
  private:
