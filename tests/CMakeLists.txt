@@ -27,6 +27,8 @@ add_executable(itplan_tests
   search/tmp/StripsTest.cpp
   placement/PlacementTest.cpp
   geometry/FootprintDistanceTest.cpp
+  graph/PrmTest.cpp
+  search/LazySearchTest.cpp
   support/Paths.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest

@@ -92,6 +92,7 @@ struct FreeSpace::Impl {
   std::vector<std::uint32_t> not_free_prefix;  // (columns + 1) x (rows + 1) summed-area table
 
   Point2 interior;
+  double reach = 0.0;  // the footprint's bounding radius
   std::vector<Point2> local_vertices;  // counter-clockwise, robot frame
   std::vector<Point2> local_axes;
   std::vector<Point2> vertex_offsets;  // per vertex: where it moves when every edge moves out by 1
@@ -156,7 +157,7 @@ struct FreeSpace::Impl {
   // between lies within D/2 of one of them: the checked poses are grown by
   // D/2. Where an end has less clearance than that, its step is refined.
   bool motion_clear(const Pose2& from, const Pose2& to, double resolution, int refinements) const {
-    const double radius = bounding_radius(type.footprint);
+    const double radius = reach;
     const long steps = motion_steps(from, to, radius, resolution);
     const double travel = std::hypot(to.x - from.x, to.y - from.y) +
                           std::abs(angle_difference(from.theta, to.theta)) * radius;
@@ -170,6 +171,21 @@ struct FreeSpace::Impl {
       if (refinements == 0 || !motion_clear(end, next, 0.5 * resolution, refinements - 1)) return false;
     }
     return true;
+  }
+
+  // Every pose of the motion lies within the bounding radius of the segment
+  // between its ends; if that box is inside the bounds and only free cells
+  // meet it, every pose is valid.
+  bool sweep_free(const Pose2& from, const Pose2& to) const {
+    if (!std::isfinite(from.x) || !std::isfinite(from.y) || !std::isfinite(to.x) || !std::isfinite(to.y) ||
+        !std::isfinite(from.theta) || !std::isfinite(to.theta))
+      return false;
+    const double r = reach + kContactTolerance;
+    const Box2 box{std::min(from.x, to.x) - r, std::min(from.y, to.y) - r, std::max(from.x, to.x) + r,
+                   std::max(from.y, to.y) + r};
+    const Bounds& b = world.bounds;
+    if (box.xmin < b.xmin || box.ymin < b.ymin || box.xmax > b.xmax || box.ymax > b.ymax) return false;
+    return all_free(terrain_grid.cells_overlapping(box.xmin, box.ymin, box.xmax, box.ymax));
   }
 
   // The footprint grown by `margin` on every side is valid (margin 0: the rule itself).
@@ -253,6 +269,7 @@ FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::mak
   m.obstacle_segments = std::move(g.obstacle_boundary);
 
   m.interior = interior_point(type.footprint);
+  m.reach = bounding_radius(type.footprint);
   m.local_vertices = world_vertices(type.footprint, Pose2{});
   for (std::size_t i = 0, n = m.local_vertices.size(); i < n; ++i) {
     const Point2 e = m.local_vertices[(i + 1) % n] - m.local_vertices[i];
@@ -313,6 +330,7 @@ const std::vector<FreeRegion>& FreeSpace::regions() const { return impl_->region
 bool FreeSpace::is_valid(const Pose2& pose) const { return impl_->valid(pose); }
 
 bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const {
+  if (impl_->sweep_free(from, to)) return true;
   if (!impl_->valid(from) || !impl_->valid(to)) return false;
   return impl_->motion_clear(from, to, resolution, kMotionRefinements);
 }
@@ -388,12 +406,17 @@ std::optional<Point2> FreeSpace::sample_point(Rng& rng) const {
   return Point2(t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]));
 }
 
+std::optional<Pose2> FreeSpace::sample_pose(Rng& rng) const {
+  const auto p = sample_point(rng);
+  if (!p) return std::nullopt;
+  return Pose2{p->x(), p->y(), rng.uniform(-std::numbers::pi, std::numbers::pi)};
+}
+
 std::optional<Pose2> FreeSpace::sample_valid_pose(Rng& rng, int max_attempts) const {
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
-    const auto p = sample_point(rng);
-    if (!p) return std::nullopt;
-    const Pose2 pose{p->x(), p->y(), rng.uniform(-std::numbers::pi, std::numbers::pi)};
-    if (impl_->valid(pose)) return pose;
+    const auto pose = sample_pose(rng);
+    if (!pose) return std::nullopt;
+    if (impl_->valid(*pose)) return pose;
   }
   return std::nullopt;
 }

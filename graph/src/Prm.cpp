@@ -3,15 +3,55 @@
 #include <itplan/geometry/Motion.hpp>
 
 #include <algorithm>
+#include <cmath>
 
 namespace itplan::graph {
 namespace {
+
+// Draws in a row that may fail before sampling gives up: a footprint that
+// fits almost nowhere (FreeSpace::sample_valid_pose's default).
+constexpr long kMaxFailedDraws = 1000;
+// Candidates drawn, then checked in parallel, per round.
+constexpr std::size_t kDrawBatch = 4096;
+// Fewer items than this a thread are not worth a thread.
+constexpr std::size_t kGrain = 512;
+// Members whose neighbour lists are held at once while joining.
+constexpr std::size_t kJoinBlock = 1 << 16;
 
 std::vector<geometry::Pose2> poses_of(const Roadmap& roadmap, const std::vector<VertexId>& ids) {
   std::vector<geometry::Pose2> out;
   out.reserve(ids.size());
   for (const VertexId v : ids) out.push_back(roadmap.vertex(v).pose);
   return out;
+}
+
+// Interleaves the bits of two 16-bit cell coordinates.
+std::uint32_t morton(std::uint32_t x, std::uint32_t y) {
+  auto spread = [](std::uint32_t v) {
+    v &= 0xffff;
+    v = (v | (v << 8)) & 0x00ff00ff;
+    v = (v | (v << 4)) & 0x0f0f0f0f;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
+
+// Sorts poses along the Z-curve over the bounds; ties keep their draw order.
+void morton_sort(std::vector<geometry::Pose2>& poses, const geometry::Bounds& b) {
+  auto cell = [](double v, double lo, double extent) {
+    const double t = extent > 0.0 ? (v - lo) / extent : 0.0;
+    return static_cast<std::uint32_t>(std::clamp(t, 0.0, 1.0) * 65535.0);
+  };
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> keys(poses.size());  // (code, draw index)
+  for (std::uint32_t i = 0; i < poses.size(); ++i)
+    keys[i] = {morton(cell(poses[i].x, b.xmin, b.width()), cell(poses[i].y, b.ymin, b.height())), i};
+  std::sort(keys.begin(), keys.end());
+  std::vector<geometry::Pose2> sorted;
+  sorted.reserve(poses.size());
+  for (const auto& [code, i] : keys) sorted.push_back(poses[i]);
+  poses = std::move(sorted);
 }
 
 }  // namespace
@@ -32,16 +72,56 @@ std::vector<VertexId> LayerIndex::nearest(const geometry::Pose2& pose, std::size
 double heading_weight(const geometry::AgentType& type) { return geometry::bounding_radius(type.footprint); }
 
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
-                                  geometry::Rng& rng, const geometry::StopCondition& stop) {
+                                  geometry::Rng& rng, const geometry::StopCondition& stop, unsigned threads) {
+  std::vector<geometry::Pose2> poses;
+  poses.reserve(count > 0 ? count : 0);
+  std::vector<std::optional<geometry::Pose2>> candidates;
+  std::vector<char> valid;
+  long failed = 0;  // draws in a row that were invalid
+  bool exhausted = false;
+  while (static_cast<long>(poses.size()) < count && !exhausted) {
+    stop.check();
+    // Enough candidates for what is left at the acceptance rate so far.
+    const std::size_t wanted = static_cast<std::size_t>(count) - poses.size();
+    const std::size_t batch = std::clamp<std::size_t>(2 * wanted, 64, kDrawBatch);
+    const geometry::Rng before = rng;
+    candidates.clear();
+    for (std::size_t i = 0; i < batch; ++i) candidates.push_back(space.sample_pose(rng));
+    valid.assign(batch, 0);
+    parallel_ranges(batch, threads, kGrain / 4, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) valid[i] = candidates[i] && space.is_valid(*candidates[i]);
+    });
+    // Take them in draw order, as one thread would, and stop where it would.
+    std::size_t used = 0;
+    for (; used < batch; ++used) {
+      if (!candidates[used]) {  // no free area at all
+        exhausted = true;
+        break;
+      }
+      if (valid[used]) {
+        poses.push_back(*candidates[used]);
+        failed = 0;
+      } else if (++failed == kMaxFailedDraws) {
+        exhausted = true;
+      }
+      if (exhausted || static_cast<long>(poses.size()) == count) {
+        ++used;
+        break;
+      }
+    }
+    // Leave the generator where one thread drawing `used` candidates would.
+    if (used < batch) {
+      rng = before;
+      for (std::size_t i = 0; i < used; ++i) space.sample_pose(rng);
+    }
+  }
+  morton_sort(poses, space.world().bounds);
   std::vector<VertexId> out;
-  out.reserve(count);
-  for (long i = 0; i < count; ++i) {
-    if (i % 256 == 255) stop.check();
-    const auto pose = space.sample_valid_pose(rng);
-    if (!pose) break;  // no free area, or a footprint that fits almost nowhere
+  out.reserve(poses.size());
+  for (const auto& pose : poses) {
     VertexData data;
     data.layer = layer;
-    data.pose = *pose;
+    data.pose = pose;
     data.role = VertexRole::roadmap;
     out.push_back(roadmap.add_vertex(data));
   }
@@ -49,11 +129,27 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
 }
 
 void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
-                    const geometry::StopCondition& stop) {
-  std::size_t joined_count = 0;
-  for (const VertexId v : layer.members()) {
-    if (++joined_count % 256 == 0) stop.check();
-    join_to_layer(roadmap, layer, v, k, type);
+                    const geometry::StopCondition& stop, unsigned threads) {
+  const std::vector<VertexId>& members = layer.members();
+  std::vector<std::vector<VertexId>> neighbours;
+  for (std::size_t block = 0; block < members.size(); block += kJoinBlock) {
+    const std::size_t n = std::min(kJoinBlock, members.size() - block);
+    neighbours.assign(n, {});
+    parallel_ranges(n, threads, kGrain, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i) {
+        if (i % 256 == 255) stop.check();
+        const VertexId v = members[block + i];
+        neighbours[i] = layer.nearest(roadmap.vertex(v).pose, k, v);
+      }
+    });
+    for (std::size_t i = 0; i < n; ++i) {
+      const VertexId v = members[block + i];
+      const geometry::Pose2 pose = roadmap.vertex(v).pose;
+      for (const VertexId u : neighbours[i]) {
+        if (u == v || roadmap.joined(v, u)) continue;
+        roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
+      }
+    }
   }
 }
 
@@ -64,6 +160,30 @@ void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::s
     if (u == v || roadmap.joined(v, u)) continue;
     roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
   }
+}
+
+std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::FreeSpace*>& spaces, double resolution,
+                          const geometry::StopCondition& stop, unsigned threads) {
+  std::vector<std::uint32_t> todo;
+  for (std::uint32_t m = 0; m < roadmap.num_motions(); ++m) {
+    const Edge e = roadmap.motion_edge(m);
+    const int layer = roadmap.vertex(roadmap.source(e)).layer;
+    if (roadmap.verdict(e) == Verdict::unchecked && layer >= 0 && static_cast<std::size_t>(layer) < spaces.size() &&
+        spaces[layer])
+      todo.push_back(m);
+  }
+  std::vector<Verdict> verdicts(todo.size());
+  parallel_ranges(todo.size(), threads, kGrain / 8, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (i % 64 == 63) stop.check();
+      const Edge e = roadmap.motion_edge(todo[i]);
+      const VertexData& a = roadmap.vertex(roadmap.source(e));
+      const VertexData& b = roadmap.vertex(roadmap.target(e));
+      verdicts[i] = spaces[a.layer]->is_motion_valid(a.pose, b.pose, resolution) ? Verdict::valid : Verdict::invalid;
+    }
+  });
+  for (std::size_t i = 0; i < todo.size(); ++i) roadmap.set_verdict(todo[i], verdicts[i]);
+  return todo.size();
 }
 
 }  // namespace itplan::graph

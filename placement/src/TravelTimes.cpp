@@ -2,7 +2,6 @@
 
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
-#include <itplan/search/LazySearch.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <map>
@@ -63,13 +62,9 @@ TravelTimes::TravelTimes(const search::Scenario& scenario, const std::vector<geo
   in.stop = stop;
   impl_->combined = templates::build_combined_roadmap(in);
   graph::Roadmap& roadmap = impl_->combined.roadmap;
-  search::EdgeValidator validator(spaces, scenario.planner.prm.resolution);
-  long checked = 0;
-  for (const graph::Edge e : roadmap.edges()) {
-    if (roadmap.edge(e).kind != graph::EdgeKind::motion) continue;
-    if (++checked % 256 == 0) stop.check();
-    validator.validate(roadmap, e);
-  }
+  std::vector<const geometry::FreeSpace*> by_layer;
+  for (const auto& space : spaces) by_layer.push_back(&space);
+  graph::check_motions(roadmap, by_layer, scenario.planner.prm.resolution, stop);
   impl_->component = graph::motion_components(roadmap);
   impl_->staffed.assign(roadmap.num_vertices(), 0);
   for (const auto v : impl_->combined.seed_vertices) impl_->staffed[impl_->component[v]] = 1;

@@ -134,7 +134,8 @@ RC_GTEST_PROP(FreeSpaceProperties, ValidMotionHasValidEnds, ()) {
   if (f.is_motion_valid(a, b, 0.1)) {
     RC_ASSERT(f.is_valid(a));
     RC_ASSERT(f.is_valid(b));
-    RC_ASSERT(f.is_valid(geometry::interpolate(a, b, 0.5)));
+    // Every pose between, whether the check stepped or took the free sweep.
+    for (int i = 1; i < 32; ++i) RC_ASSERT(f.is_valid(geometry::interpolate(a, b, i / 32.0)));
   }
 }
 

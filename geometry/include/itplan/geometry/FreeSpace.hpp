@@ -50,6 +50,9 @@ class FreeSpace {
   // `resolution` metres of footprint travel (see motion_steps), each checked
   // pose grown by half the travel between steps, so that the poses between
   // are covered too: conservative by at most `resolution` of clearance.
+  // A motion whose whole sweep (the box its ends span, grown by the
+  // footprint's bounding radius) lies in cells no boundary crosses is valid
+  // without stepping: in open parts of a world most are.
   bool is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const;
 
   // Why a pose is invalid, in words ("touches obstacle 2"); empty when valid.
@@ -58,6 +61,10 @@ class FreeSpace {
   // A point uniformly distributed over the free regions (by area).
   // Returns nothing when the type has no free area.
   std::optional<Point2> sample_point(Rng& rng) const;
+
+  // A candidate pose, not checked: a uniform point of the free regions with a
+  // uniform heading (four draws of rng). Nothing when there is no free area.
+  std::optional<Pose2> sample_pose(Rng& rng) const;
 
   // A valid pose: a uniform point of the free regions with a uniform heading,
   // redrawn until valid. Sampling inside the free regions keeps this efficient

@@ -8,6 +8,7 @@
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/NearestNeighbors.hpp>
+#include <itplan/graph/Parallel.hpp>
 #include <itplan/graph/PrmSettings.hpp>
 #include <itplan/graph/Roadmap.hpp>
 
@@ -34,14 +35,29 @@ class LayerIndex {
 double heading_weight(const geometry::AgentType& type);
 
 // Adds `count` valid poses drawn from the free space as roadmap vertices of
-// `layer`. Throws geometry::TimeLimitReached when `stop` expires.
+// `layer`, in Morton (Z-curve) order of their positions so that vertices near
+// in space are near in memory, which is what a search walks. Candidates are
+// drawn in order and checked on `threads` threads; the poses, their order
+// and the state `rng` is left in are those of one thread drawing until
+// `count` are valid (or 1,000 draws in a row fail). Throws
+// geometry::TimeLimitReached when `stop` expires.
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
-                                  geometry::Rng& rng, const geometry::StopCondition& stop = {});
+                                  geometry::Rng& rng, const geometry::StopCondition& stop = {},
+                                  unsigned threads = default_threads());
 
 // Joins every member to its k nearest members by unchecked motion edges
-// (weight: motion duration), skipping pairs already joined.
+// (weight: motion duration), skipping pairs already joined. The neighbours
+// are found on `threads` threads, the edges added in member order: the same
+// roadmap for any number of threads.
 void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
-                    const geometry::StopCondition& stop = {});
+                    const geometry::StopCondition& stop = {}, unsigned threads = default_threads());
+
+// Checks every motion of the roadmap still unchecked whose layer has a free
+// space in `spaces` (by layer index), on `threads` threads; what a PRM built
+// eagerly (Kavraki et al. 1996) does at construction. Returns how many were
+// checked.
+std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::FreeSpace*>& spaces, double resolution,
+                          const geometry::StopCondition& stop = {}, unsigned threads = default_threads());
 
 // Joins one vertex (not a member) to the k nearest members.
 void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::size_t k,

@@ -27,8 +27,8 @@ enum class EdgeKind : std::uint8_t { motion, interaction, task };
 enum class Verdict : std::uint8_t { unchecked, valid, invalid };
 
 struct VertexData {
-  int layer = -1;  // agent type index; -1 for task nodes
   geometry::Pose2 pose;
+  int layer = -1;  // agent type index; -1 for task nodes
   VertexRole role = VertexRole::roadmap;
   int template_index = -1;  // for template and interaction vertices
   int placement = -1;

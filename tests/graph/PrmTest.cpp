@@ -1,0 +1,181 @@
+// The roadmap's storage and the PRM's construction: the same roadmap for any
+// number of threads, the samples of one thread drawing in order, eager checks
+// that agree with the free space.
+#include "support/Worlds.hpp"
+
+#include <itplan/geometry/Motion.hpp>
+#include <itplan/graph/Components.hpp>
+#include <itplan/graph/Prm.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <tuple>
+
+namespace itplan::test {
+namespace {
+
+using graph::Roadmap;
+using graph::VertexId;
+
+// A world with obstacles, so that samples and motions are both accepted and refused.
+geometry::World cluttered_world() {
+  geometry::World w = river_world();
+  for (int i = 0; i < 6; ++i) {
+    const double x = 5 + 6.5 * i;
+    w.obstacles.push_back({{{x, 40}, {x + 3, 40}, {x + 3, 43}, {x, 43}}});
+  }
+  return w;
+}
+
+struct Built {
+  Roadmap roadmap;
+  std::vector<VertexId> members;
+  std::uint64_t rng_after = 0;
+};
+
+Built build(const geometry::FreeSpace& space, const geometry::AgentType& type, long samples, unsigned threads,
+            bool check) {
+  Built b;
+  geometry::Rng rng(42);
+  b.members = graph::add_samples(b.roadmap, 0, space, samples, rng, {}, threads);
+  b.rng_after = rng.next();
+  const graph::LayerIndex index(b.roadmap, b.members, graph::heading_weight(type));
+  graph::join_k_nearest(b.roadmap, index, 10, type, {}, threads);
+  if (check) graph::check_motions(b.roadmap, {&space}, 0.1, {}, threads);
+  return b;
+}
+
+auto edges_of(const Roadmap& r) {
+  std::vector<std::tuple<VertexId, VertexId, double, graph::Verdict>> out;
+  for (const graph::Edge e : r.edges()) out.emplace_back(r.source(e), r.target(e), r.edge(e).weight, r.verdict(e));
+  return out;
+}
+
+TEST(Prm, ParallelConstructionIsIdenticalToSerial) {
+  const geometry::World w = cluttered_world();
+  const geometry::FreeSpace space(w, truck());
+  const Built one = build(space, truck(), 6000, 1, true);
+  const Built two = build(space, truck(), 6000, 2, true);
+  ASSERT_EQ(one.roadmap.num_vertices(), 6000u);
+  ASSERT_EQ(two.roadmap.num_vertices(), one.roadmap.num_vertices());
+  for (VertexId v = 0; v < one.roadmap.num_vertices(); ++v) {
+    EXPECT_EQ(one.roadmap.vertex(v).pose.x, two.roadmap.vertex(v).pose.x);
+    EXPECT_EQ(one.roadmap.vertex(v).pose.theta, two.roadmap.vertex(v).pose.theta);
+  }
+  EXPECT_EQ(edges_of(one.roadmap), edges_of(two.roadmap));
+  EXPECT_EQ(one.rng_after, two.rng_after);
+  const auto verdicts = edges_of(one.roadmap);
+  const auto invalid = std::count_if(verdicts.begin(), verdicts.end(),
+                                     [](const auto& e) { return std::get<3>(e) == graph::Verdict::invalid; });
+  EXPECT_GT(invalid, 0);  // the obstacles and the river refuse some motions
+  EXPECT_LT(invalid, static_cast<long>(verdicts.size()) / 2);
+}
+
+TEST(Prm, SamplesAreThoseOfOneThreadDrawingInOrderAndLeaveTheGeneratorWhereItWould) {
+  const geometry::World w = cluttered_world();
+  const geometry::FreeSpace space(w, boat());  // water only: most draws of the bounds would fail
+  geometry::Rng serial(7);
+  std::vector<std::pair<double, double>> expected;
+  for (int i = 0; i < 3000; ++i) {
+    const auto pose = space.sample_valid_pose(serial);
+    ASSERT_TRUE(pose);
+    expected.emplace_back(pose->x, pose->theta);
+  }
+  geometry::Rng parallel(7);
+  Roadmap r;
+  const auto ids = graph::add_samples(r, 1, space, 3000, parallel, {}, 2);
+  std::vector<std::pair<double, double>> got;
+  for (const VertexId v : ids) {
+    got.emplace_back(r.vertex(v).pose.x, r.vertex(v).pose.theta);
+    EXPECT_EQ(r.vertex(v).layer, 1);
+  }
+  // The same poses, in Morton order rather than draw order.
+  EXPECT_NE(got, expected);
+  std::sort(got.begin(), got.end());
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(got, expected);
+  EXPECT_EQ(parallel.next(), serial.next());
+}
+
+TEST(Prm, MortonOrderKeepsConsecutiveVerticesClose) {
+  const geometry::World w = river_world();
+  const geometry::FreeSpace space(w, truck());
+  Roadmap r;
+  geometry::Rng rng(3);
+  const auto ids = graph::add_samples(r, 0, space, 4000, rng, {}, 1);
+  double consecutive = 0.0;
+  for (std::size_t i = 1; i < ids.size(); ++i)
+    consecutive += (r.vertex(ids[i]).pose.position() - r.vertex(ids[i - 1]).pose.position()).norm();
+  // Draw order would step about a third of the world (~40 m) each time.
+  EXPECT_LT(consecutive / static_cast<double>(ids.size() - 1), 3.0);
+}
+
+TEST(Prm, EagerChecksAgreeWithTheFreeSpace) {
+  const geometry::World w = cluttered_world();
+  const geometry::FreeSpace space(w, truck());
+  Built b = build(space, truck(), 800, 2, true);
+  for (const graph::Edge e : b.roadmap.edges()) {
+    const auto& a = b.roadmap.vertex(b.roadmap.source(e)).pose;
+    const auto& c = b.roadmap.vertex(b.roadmap.target(e)).pose;
+    EXPECT_EQ(b.roadmap.verdict(e) == graph::Verdict::valid, space.is_motion_valid(a, c, 0.1));
+    EXPECT_EQ(b.roadmap.usable(e), b.roadmap.verdict(e) == graph::Verdict::valid);
+  }
+  EXPECT_EQ(graph::check_motions(b.roadmap, {&space}, 0.1), 0u);  // nothing left unchecked
+}
+
+TEST(Prm, SamplingStopsWhereNothingFits) {
+  const geometry::World w = river_world();
+  const geometry::AgentType barge{"barge", {"water"}, geometry::BoxFootprint{12.0, 11.0}, 1.0, 1.0};
+  const geometry::FreeSpace space(w, barge);  // 12 x 11 m never fits a 10 m river
+  Roadmap r;
+  geometry::Rng rng(1);
+  EXPECT_TRUE(graph::add_samples(r, 0, space, 50, rng, {}, 2).empty());
+}
+
+TEST(Roadmap, UsableFollowsVerdictsAndForbidding) {
+  Roadmap r;
+  graph::VertexData d;
+  const VertexId a = r.add_vertex(d), b = r.add_vertex(d), c = r.add_vertex(d);
+  const auto m = r.add_motion(a, b, 1.5);
+  graph::EdgeData task;
+  task.kind = graph::EdgeKind::task;
+  const graph::Edge t = r.add_edge(b, c, task);
+  ASSERT_EQ(r.num_edges(), 3u);
+  EXPECT_TRUE(r.joined(a, b));
+  EXPECT_TRUE(r.joined(b, a));
+  EXPECT_FALSE(r.joined(a, c));
+  const graph::Edge ab = r.motion_edge(m);
+  EXPECT_EQ(r.source(ab), a);
+  EXPECT_EQ(r.target(ab), b);
+  EXPECT_EQ(r.edge(ab).weight, 1.5);
+  EXPECT_TRUE(r.usable(ab));
+  r.set_verdict(m, graph::Verdict::invalid);
+  EXPECT_FALSE(r.usable(ab));
+  EXPECT_FALSE(r.usable(graph::Edge{ab.id + 1}));  // the reverse direction shares the verdict
+  r.set_verdict(m, graph::Verdict::valid);
+  EXPECT_TRUE(r.usable(ab));
+  r.forbid(t);
+  EXPECT_FALSE(r.usable(t));
+  EXPECT_TRUE(r.edge(t).forbidden);
+  r.allow(t);
+  EXPECT_TRUE(r.usable(t));
+  EXPECT_EQ(graph::motion_components(r)[b], a);
+  EXPECT_EQ(graph::motion_components(r)[c], c);  // a task edge joins no component
+}
+
+TEST(Roadmap, MemoryIsAFewDozenBytesAnEdgeVerticesIncluded) {
+  const geometry::World w = river_world();
+  const geometry::FreeSpace space(w, truck());
+  const Built b = build(space, truck(), 20000, 2, false);
+  const double per_edge = static_cast<double>(b.roadmap.memory_bytes()) / static_cast<double>(b.roadmap.num_edges());
+  // Edge data, ends, out-entry and flag are 41 bytes; a vertex with its
+  // out-list, shared by about 13 edges, adds about 20.
+  EXPECT_GT(per_edge, 41.0);
+  EXPECT_LT(per_edge, 70.0);
+  EXPECT_EQ(sizeof(graph::EdgeData), 24u);
+  EXPECT_EQ(sizeof(graph::VertexData), 48u);
+}
+
+}  // namespace
+}  // namespace itplan::test
