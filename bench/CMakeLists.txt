@@ -23,3 +23,26 @@ target_compile_options(itplan_bench_schedule PRIVATE ${ITPLAN_WARNINGS})
 add_executable(itplan_bench_placement placement.cpp)
 target_link_libraries(itplan_bench_placement PRIVATE itplan::itplan)
 target_compile_options(itplan_bench_placement PRIVATE ${ITPLAN_WARNINGS})
+
+# OMPL (benchmarks only): Debian 12's pkg-config file for it is broken (a
+# missing link folder), so find its header and library by path.
+find_path(OMPL_INCLUDE_DIR ompl/base/SpaceInformation.h PATH_SUFFIXES ompl-1.5 ompl)
+find_library(OMPL_LIBRARY ompl)
+if(OMPL_INCLUDE_DIR AND OMPL_LIBRARY)
+  add_library(itplan_ompl INTERFACE)
+  target_include_directories(itplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
+  target_link_libraries(itplan_ompl INTERFACE ${OMPL_LIBRARY} Boost::headers Eigen3::Eigen)
+  add_executable(itplan_bench_vs_ompl vs_ompl.cpp)
+  target_link_libraries(itplan_bench_vs_ompl PRIVATE itplan::itplan itplan_ompl)
+  target_compile_options(itplan_bench_vs_ompl PRIVATE ${ITPLAN_WARNINGS} -Wno-shadow)
+else()
+  message(STATUS "OMPL not found (scripts/install-deps.sh --bench installs it): itplan_bench_vs_ompl is not built")
+endif()
+
+add_executable(itplan_bench_validity_limit validity_limit.cpp)
+target_link_libraries(itplan_bench_validity_limit PRIVATE itplan::geometry)
+target_compile_options(itplan_bench_validity_limit PRIVATE ${ITPLAN_WARNINGS} -Wno-shadow)
+
+add_executable(itplan_bench_search search.cpp)
+target_link_libraries(itplan_bench_search PRIVATE itplan::itplan)
+target_compile_options(itplan_bench_search PRIVATE ${ITPLAN_WARNINGS} -Wno-shadow)

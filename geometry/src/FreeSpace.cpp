@@ -39,6 +39,19 @@ double distance_to_segment(const Point2& p, const Segment& s) {
   return (s.a + t * d - p).norm();
 }
 
+// The distance between two segments: zero when they cross, else the least
+// of the four end-to-segment distances.
+double segment_distance(const Segment& s, const Segment& t) {
+  auto cross = [](const Point2& o, const Point2& a, const Point2& b) {
+    return (a - o).x() * (b - o).y() - (a - o).y() * (b - o).x();
+  };
+  const double d1 = cross(s.a, s.b, t.a), d2 = cross(s.a, s.b, t.b);
+  const double d3 = cross(t.a, t.b, s.a), d4 = cross(t.a, t.b, s.b);
+  if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return 0.0;
+  return std::min({distance_to_segment(s.a, t), distance_to_segment(s.b, t), distance_to_segment(t.a, s),
+                   distance_to_segment(t.b, s)});
+}
+
 enum class CellState : unsigned char { free, blocked, mixed };
 
 // The footprint placed at a pose: its vertices and separating axes (polygons)
@@ -89,6 +102,7 @@ struct FreeSpace::Impl {
   detail::SegmentGrid terrain_grid;
   detail::SegmentGrid obstacle_grid;
   std::vector<CellState> cell_state;
+  std::vector<bool> centre_in_terrain, centre_in_obstacle;  // per cell
   std::vector<std::uint32_t> not_free_prefix;  // (columns + 1) x (rows + 1) summed-area table
 
   Point2 interior;
@@ -147,9 +161,32 @@ struct FreeSpace::Impl {
 
   // Inside the allowed terrain (closed curves of its boundary) and outside
   // every obstacle, by crossing numbers over the same segments the footprint
-  // test uses, so both agree on where the boundary is.
+  // test uses, so both agree on where the boundary is. Counted from the
+  // centre of p's cell, whose side is known: a boundary between them crosses
+  // the cell, so only the cell's own segments need testing (walking p's row
+  // of cells, as a ray to the bounds would, took most of a check's time).
   bool point_free(const Point2& p) const {
-    return terrain_grid.inside(p, terrain_segments) && !obstacle_grid.inside(p, obstacle_segments);
+    const int cell = terrain_grid.cell_of(p);
+    const Point2 q = terrain_grid.cell_centre(cell);
+    const Point2 d = p - q;
+    // Crossings of the segment q -> p, each counted once where boundary
+    // segments meet: half-open on the side of the line q -> p.
+    auto crossings_odd = [&](const detail::SegmentGrid& grid, const std::vector<Segment>& segments) {
+      bool odd = false;
+      grid.for_each_in_cell(cell, [&](std::uint32_t s) {
+        const Point2 a = segments[s].a - q, b = segments[s].b - q;
+        const double va = d.x() * a.y() - d.y() * a.x(), vb = d.x() * b.y() - d.y() * b.x();
+        if ((va > 0) == (vb > 0)) return;
+        const Point2 e = b - a;
+        const double denom = d.x() * e.y() - d.y() * e.x();
+        const double t = (a.x() * e.y() - a.y() * e.x()) / denom;  // where the line q -> p meets the segment
+        if (t > 0.0 && t <= 1.0) odd = !odd;
+      });
+      return odd;
+    };
+    const bool in_terrain = centre_in_terrain[cell] != crossings_odd(terrain_grid, terrain_segments);
+    const bool in_obstacle = centre_in_obstacle[cell] != crossings_odd(obstacle_grid, obstacle_segments);
+    return in_terrain && !in_obstacle;
   }
 
   // Every pose between two valid poses is valid. Between consecutive checked
@@ -188,6 +225,48 @@ struct FreeSpace::Impl {
     return all_free(terrain_grid.cells_overlapping(box.xmin, box.ymin, box.xmax, box.ymax));
   }
 
+  // A disc's motion sweeps a capsule (turning moves no point of it): with both
+  // ends valid, the motion is valid unless the capsule reaches across a
+  // terrain boundary or touches an obstacle, tested exactly against the
+  // segments in the cells within the radius of the path.
+  bool capsule_clear(const Pose2& from, const Pose2& to, double radius) const {
+    const Segment path{from.position(), to.position()};
+    const double tol = kContactTolerance;
+    const double reach_out = radius + tol;
+    const double h = terrain_grid.cell_size();
+    const double x0 = std::min(path.a.x(), path.b.x()), x1 = std::max(path.a.x(), path.b.x());
+    const double dx = path.b.x() - path.a.x();
+    auto blocks = [&](const detail::CellRange& cells) {
+      return terrain_grid.any_in(cells, [&](std::uint32_t s) {
+               return segment_distance(path, terrain_segments[s]) < radius - tol;
+             }) ||
+             obstacle_grid.any_in(cells, [&](std::uint32_t s) {
+               return segment_distance(path, obstacle_segments[s]) <= reach_out;
+             });
+    };
+    // Column by column, the rows the capsule can reach there.
+    const detail::CellRange all = terrain_grid.cells_overlapping(x0 - reach_out, 0, x1 + reach_out, 0);
+    for (int i = all.i0; i <= all.i1; ++i) {
+      const double cl = std::max(x0, terrain_grid.column_start(i) - reach_out);
+      const double cr = std::min(x1, terrain_grid.column_start(i) + h + reach_out);
+      double ylo, yhi;
+      if (std::abs(dx) < 1e-12 || cl > cr) {
+        ylo = std::min(path.a.y(), path.b.y());
+        yhi = std::max(path.a.y(), path.b.y());
+      } else {
+        const double yl = path.a.y() + (cl - path.a.x()) / dx * (path.b.y() - path.a.y());
+        const double yr = path.a.y() + (cr - path.a.x()) / dx * (path.b.y() - path.a.y());
+        ylo = std::min(yl, yr);
+        yhi = std::max(yl, yr);
+      }
+      const detail::CellRange column =
+          terrain_grid.cells_overlapping(terrain_grid.column_start(i) + 0.5 * h, ylo - reach_out,
+                                         terrain_grid.column_start(i) + 0.5 * h, yhi + reach_out);
+      if (blocks(column)) return false;
+    }
+    return true;
+  }
+
   // The footprint grown by `margin` on every side is valid (margin 0: the rule itself).
   bool valid(const Pose2& pose, double margin = 0.0) const {
     if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return false;
@@ -203,12 +282,17 @@ struct FreeSpace::Impl {
     const PlacedFootprint f = place(pose, r, margin);
     // The footprint is convex: if no boundary of the allowed terrain enters its
     // interior, it lies wholly on one side, which the reference point decides.
+    // Segments whose bounding boxes miss the footprint's are apart from it.
+    auto near = [&](const Segment& s) {
+      return std::max(s.a.x(), s.b.x()) >= box.xmin - tol && std::min(s.a.x(), s.b.x()) <= box.xmax + tol &&
+             std::max(s.a.y(), s.b.y()) >= box.ymin - tol && std::min(s.a.y(), s.b.y()) <= box.ymax + tol;
+    };
     if (terrain_grid.any_in(range, [&](std::uint32_t s) {
-          return f.penetration(terrain_segments[s]) > tol;
+          return near(terrain_segments[s]) && f.penetration(terrain_segments[s]) > tol;
         }))
       return false;
     if (obstacle_grid.any_in(range, [&](std::uint32_t s) {
-          return f.penetration(obstacle_segments[s]) >= -tol;
+          return near(obstacle_segments[s]) && f.penetration(obstacle_segments[s]) >= -tol;
         }))
       return false;
     const Point2 reference = pose.position() + r * interior;
@@ -298,8 +382,10 @@ FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::mak
   m.obstacle_grid = detail::SegmentGrid(b, cell, m.obstacle_segments);
   // A cell no boundary crosses lies wholly on one side of every boundary, so
   // its centre speaks for all of it.
-  const std::vector<bool> in_terrain = m.terrain_grid.inside_cell_centres(m.terrain_segments);
-  const std::vector<bool> in_obstacle = m.obstacle_grid.inside_cell_centres(m.obstacle_segments);
+  m.centre_in_terrain = m.terrain_grid.inside_cell_centres(m.terrain_segments);
+  m.centre_in_obstacle = m.obstacle_grid.inside_cell_centres(m.obstacle_segments);
+  const std::vector<bool>& in_terrain = m.centre_in_terrain;
+  const std::vector<bool>& in_obstacle = m.centre_in_obstacle;
   const int cells = m.terrain_grid.columns() * m.terrain_grid.rows();
   m.cell_state.resize(cells);
   for (int c = 0; c < cells; ++c) {
@@ -332,6 +418,7 @@ bool FreeSpace::is_valid(const Pose2& pose) const { return impl_->valid(pose); }
 bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const {
   if (impl_->sweep_free(from, to)) return true;
   if (!impl_->valid(from) || !impl_->valid(to)) return false;
+  if (const auto* c = std::get_if<CircleFootprint>(&impl_->type.footprint)) return impl_->capsule_clear(from, to, c->radius);
   return impl_->motion_clear(from, to, resolution, kMotionRefinements);
 }
 

@@ -71,19 +71,6 @@ bool SegmentGrid::crossing_in_cell(const Segment& s, double y, int column, doubl
   return clamp_column(x) == column;
 }
 
-bool SegmentGrid::inside(const Point2& p, const std::vector<Segment>& segments) const {
-  const int row = clamp_row(p.y());
-  bool odd = false;
-  for (int i = clamp_column(p.x()); i < nx_; ++i) {
-    const int c = row * nx_ + i;
-    for (std::uint32_t k = start_[c]; k < start_[c + 1]; ++k) {
-      double x;
-      if (crossing_in_cell(segments[index_[k]], p.y(), i, x) && x > p.x()) odd = !odd;
-    }
-  }
-  return odd;
-}
-
 std::vector<bool> SegmentGrid::inside_cell_centres(const std::vector<Segment>& segments) const {
   std::vector<bool> out(static_cast<std::size_t>(nx_) * ny_);
   std::vector<double> crossings;

@@ -70,8 +70,29 @@ void Roadmap::allow(Edge e) {
   blocked_[e.id] &= static_cast<std::uint8_t>(~kForbidden);
 }
 
-void Roadmap::adopt_verdicts(const Roadmap& later) {
-  for (std::uint32_t m = 0; m < verdicts_.size() && m < later.verdicts_.size(); ++m) set_verdict(m, later.verdicts_[m]);
+Roadmap::Mark Roadmap::mark() const {
+  Mark m{vertices_.size(), edges_.size(), verdicts_.size(), {}};
+  for (std::uint32_t e = 0; e < edges_.size(); ++e)
+    if (edges_[e].forbidden) m.forbidden.push_back(e);
+  return m;
+}
+
+void Roadmap::rewind(const Mark& m) {
+  // Out-lists are in edge order: the edges since the mark are at their ends.
+  for (std::size_t e = m.edges; e < edges_.size(); ++e) {
+    auto& out = out_[sources_[e]];
+    while (!out.empty() && out.back().edge.id >= m.edges) out.pop_back();
+  }
+  vertices_.resize(m.vertices);
+  out_.resize(m.vertices);
+  edges_.resize(m.edges);
+  sources_.resize(m.edges);
+  targets_.resize(m.edges);
+  blocked_.resize(m.edges);
+  verdicts_.resize(m.motions);
+  motion_edges_.resize(m.motions);
+  for (std::uint32_t e = 0; e < edges_.size(); ++e) allow(Edge{e});
+  for (const std::uint32_t e : m.forbidden) forbid(Edge{e});
 }
 
 std::size_t Roadmap::memory_bytes() const {

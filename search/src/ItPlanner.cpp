@@ -67,16 +67,14 @@ Status ItPlanner::setup(const geometry::StopCondition& stop) {
   } catch (const geometry::TimeLimitReached&) {
     return Status::timeout;
   }
-  built_roadmap_ = combined_.roadmap;
+  as_built_ = combined_.roadmap.mark();
   ready_ = true;
   return Status::solved;
 }
 
 void ItPlanner::forget() {
   if (!ready_) return;
-  graph::Roadmap restored = built_roadmap_;
-  restored.adopt_verdicts(combined_.roadmap);
-  combined_.roadmap = std::move(restored);
+  combined_.roadmap.rewind(as_built_);
   task_nodes_.clear();
 }
 

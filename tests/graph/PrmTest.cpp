@@ -164,6 +164,38 @@ TEST(Roadmap, UsableFollowsVerdictsAndForbidding) {
   EXPECT_EQ(graph::motion_components(r)[c], c);  // a task edge joins no component
 }
 
+TEST(Roadmap, RewindRemovesWhatCameSinceAndKeepsWhatWasLearnt) {
+  Roadmap r;
+  graph::VertexData d;
+  const VertexId a = r.add_vertex(d), b = r.add_vertex(d);
+  const auto old_motion = r.add_motion(a, b, 1.0);
+  graph::EdgeData task;
+  task.kind = graph::EdgeKind::task;
+  const graph::Edge kept_forbidden = r.add_edge(a, b, task);
+  const graph::Edge kept_allowed = r.add_edge(b, a, task);
+  r.forbid(kept_forbidden);
+  const Roadmap::Mark mark = r.mark();
+
+  const VertexId c = r.add_vertex(d);
+  r.add_motion(a, c, 2.0);
+  r.add_edge(c, b, task);
+  r.forbid(kept_allowed);
+  r.allow(kept_forbidden);
+  r.set_verdict(old_motion, graph::Verdict::invalid);  // learnt since: kept
+  r.rewind(mark);
+
+  EXPECT_EQ(r.num_vertices(), 2u);
+  EXPECT_EQ(r.num_edges(), 4u);
+  EXPECT_EQ(r.num_motions(), 1u);
+  EXPECT_EQ(r.out_edges(a).size(), 2u);  // the motion to b and the task edge
+  EXPECT_EQ(r.out_edges(b).size(), 2u);
+  EXPECT_FALSE(r.joined(a, c));
+  EXPECT_FALSE(r.usable(kept_forbidden));
+  EXPECT_TRUE(r.usable(kept_allowed));
+  EXPECT_EQ(r.verdict(r.motion_edge(old_motion)), graph::Verdict::invalid);
+  EXPECT_EQ(r.add_vertex(d), 2u);  // ids continue from the mark
+}
+
 TEST(Roadmap, MemoryIsAFewDozenBytesAnEdgeVerticesIncluded) {
   const geometry::World w = river_world();
   const geometry::FreeSpace space(w, truck());

@@ -19,19 +19,24 @@ class SegmentGrid {
   SegmentGrid(const Bounds& bounds, double cell_size, const std::vector<Segment>& segments);
 
   int columns() const { return nx_; }
+  double cell_size() const { return h_; }
+  double column_start(int i) const { return x0_ + i * h_; }
   int rows() const { return ny_; }
   CellRange cells_overlapping(double xmin, double ymin, double xmax, double ymax) const;
   int cell_of(const Point2& p) const;
   Point2 cell_centre(int cell) const;
 
-  // Point location by crossing number: whether a ray from p towards +x crosses
-  // the bucketed segments an odd number of times, i.e. whether p lies inside
-  // the closed curves they form. Walks only p's row of cells.
-  bool inside(const Point2& p, const std::vector<Segment>& segments) const;
-
-  // inside() for the centre of every cell, one sweep per row.
+  // Point location by crossing number for the centre of every cell: whether
+  // a ray from it towards +x crosses the bucketed segments an odd number of
+  // times, i.e. whether it lies inside the closed curves they form. One
+  // sweep per row.
   std::vector<bool> inside_cell_centres(const std::vector<Segment>& segments) const;
   bool cell_empty(int cell) const { return start_[cell] == start_[cell + 1]; }
+
+  template <class F>
+  void for_each_in_cell(int cell, F&& f) const {
+    for (std::uint32_t k = start_[cell]; k < start_[cell + 1]; ++k) f(index_[k]);
+  }
 
   // Calls f(segment index) for every segment bucketed in the cells; a segment
   // crossing several cells may be reported more than once.

@@ -52,7 +52,8 @@ class FreeSpace {
   // are covered too: conservative by at most `resolution` of clearance.
   // A motion whose whole sweep (the box its ends span, grown by the
   // footprint's bounding radius) lies in cells no boundary crosses is valid
-  // without stepping: in open parts of a world most are.
+  // without stepping: in open parts of a world most are. A disc's motion is
+  // checked exactly, without steps: it sweeps a capsule.
   bool is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const;
 
   // Why a pose is invalid, in words ("touches obstacle 2"); empty when valid.

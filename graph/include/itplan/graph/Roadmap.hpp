@@ -103,9 +103,18 @@ class Roadmap {
   Edge motion_edge(std::uint32_t motion) const { return Edge{motion_edges_[motion]}; }
   void forbid(Edge e);
   void allow(Edge e);
-  // Takes over what `later` (a copy of this roadmap that grew since) has
-  // learnt about this roadmap's motions.
-  void adopt_verdicts(const Roadmap& later);
+
+  // What the roadmap holds at one moment, to return to later.
+  struct Mark {
+    std::size_t vertices = 0, edges = 0, motions = 0;
+    std::vector<std::uint32_t> forbidden;  // edges forbidden then
+  };
+  Mark mark() const;
+  // Removes every vertex, edge and motion added since the mark and forbids
+  // exactly the edges forbidden then; keeps the verdicts learnt since about
+  // the motions it had. Vertices and edges are only ever appended, so this
+  // is a truncation (instead of keeping a copy of the whole roadmap).
+  void rewind(const Mark& mark);
 
   // Whether a search may use the edge: not forbidden and not found invalid.
   bool usable(Edge e) const { return blocked_[e.id] == 0; }

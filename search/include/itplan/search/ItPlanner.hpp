@@ -107,7 +107,7 @@ class ItPlanner {
   std::uint64_t seed_;
   std::vector<templates::BuiltTemplate> built_;
   templates::CombinedRoadmap combined_;
-  graph::Roadmap built_roadmap_;  // the combined roadmap as setup() left it
+  graph::Roadmap::Mark as_built_;  // the combined roadmap as setup() left it
   std::vector<TaskNodes> task_nodes_;
   PlanStats setup_stats_;
   bool ready_ = false;  // setup finished
