@@ -70,7 +70,7 @@ graph::Roadmap renumbered(const graph::Roadmap& r, const std::vector<graph::Vert
   std::vector<graph::VertexId> inverse(order.size());
   for (graph::VertexId v = 0; v < order.size(); ++v) inverse[order[v]] = v;
   graph::Roadmap out;
-  out.reserve(r.num_vertices(), r.num_edges());
+  out.reserve(r.num_vertices(), r.num_edges(), r.num_motions());
   for (graph::VertexId v = 0; v < r.num_vertices(); ++v) out.add_vertex(r.vertex(inverse[v]));
   std::vector<std::uint32_t> motion_of(r.num_motions(), graph::kNone);
   for (const graph::Edge e : r.edges()) {
@@ -102,7 +102,7 @@ struct Bound : boost::astar_heuristic<BglGraph, double> {
   double operator()(std::size_t v) const {
     if ((*layer)[v] < 0) return 0.0;
     const auto& p = (*poses)[v];
-    return std::hypot(p.x - goal.x, p.y - goal.y) / speed;
+    return std::sqrt((p.x - goal.x) * (p.x - goal.x) + (p.y - goal.y) * (p.y - goal.y)) / speed;
   }
 };
 
@@ -133,7 +133,7 @@ search::Heuristic bound_to(const graph::Roadmap& r, graph::VertexId to, double s
   return [&r, goal, speed](graph::VertexId v) {
     const auto& d = r.vertex(v);
     if (d.layer < 0) return 0.0;
-    return std::hypot(d.pose.x - goal.x, d.pose.y - goal.y) / speed;
+    return std::sqrt((d.pose.x - goal.x) * (d.pose.x - goal.x) + (d.pose.y - goal.y) * (d.pose.y - goal.y)) / speed;
   };
 }
 

@@ -176,7 +176,7 @@ Result run_itplan(const geometry::FreeSpace& space, const geometry::AgentType& t
       d.pose = poses[2 * i + j];
       ends[j] = roadmap.add_vertex(d);
       graph::join_to_layer(roadmap, index, ends[j], k, type);
-      for (const auto [to, e] : roadmap.out_edges(ends[j])) {  // connect as OMPL's addMilestone does: checked
+      for (const auto& [to, e, weight] : roadmap.out_edges(ends[j])) {  // connect as OMPL's addMilestone does: checked
         const auto& a = roadmap.vertex(ends[j]).pose;
         const auto& b = roadmap.vertex(to).pose;
         roadmap.set_verdict(roadmap.edge(e).motion,

@@ -15,8 +15,6 @@ constexpr long kMaxFailedDraws = 1000;
 constexpr std::size_t kDrawBatch = 4096;
 // Fewer items than this a thread are not worth a thread.
 constexpr std::size_t kGrain = 512;
-// Members whose neighbour lists are held at once while joining.
-constexpr std::size_t kJoinBlock = 1 << 16;
 
 std::vector<geometry::Pose2> poses_of(const Roadmap& roadmap, const std::vector<VertexId>& ids) {
   std::vector<geometry::Pose2> out;
@@ -131,24 +129,50 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
 void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
                     const geometry::StopCondition& stop, unsigned threads) {
   const std::vector<VertexId>& members = layer.members();
-  std::vector<std::vector<VertexId>> neighbours;
-  for (std::size_t block = 0; block < members.size(); block += kJoinBlock) {
-    const std::size_t n = std::min(kJoinBlock, members.size() - block);
-    neighbours.assign(n, {});
-    parallel_ranges(n, threads, kGrain, [&](std::size_t begin, std::size_t end) {
-      for (std::size_t i = begin; i < end; ++i) {
-        if (i % 256 == 255) stop.check();
-        const VertexId v = members[block + i];
-        neighbours[i] = layer.nearest(roadmap.vertex(v).pose, k, v);
-      }
-    });
-    for (std::size_t i = 0; i < n; ++i) {
-      const VertexId v = members[block + i];
-      const geometry::Pose2 pose = roadmap.vertex(v).pose;
-      for (const VertexId u : neighbours[i]) {
-        if (u == v || roadmap.joined(v, u)) continue;
-        roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
-      }
+  const std::size_t n = members.size();
+  // Every member's neighbours first (k slots each, kNone where fewer), in parallel.
+  std::vector<VertexId> neighbours(n * k, kNone);
+  parallel_ranges(n, threads, kGrain, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t i = begin; i < end; ++i) {
+      if (i % 256 == 255) stop.check();
+      const VertexId v = members[i];
+      const auto found = layer.nearest(roadmap.vertex(v).pose, k, v);
+      std::copy(found.begin(), found.end(), neighbours.begin() + static_cast<std::ptrdiff_t>(i * k));
+    }
+  });
+  // Which pairs will be joined, as adding them in member order would decide
+  // (a pair is skipped when already joined: before, or by the other end's
+  // own list earlier), so that the arrays grow once, to their exact size.
+  std::vector<std::uint32_t> index_of(roadmap.num_vertices(), kNone);
+  for (std::uint32_t i = 0; i < n; ++i) index_of[members[i]] = i;
+  auto lists = [&](std::size_t i, VertexId v) {
+    const auto begin = neighbours.begin() + static_cast<std::ptrdiff_t>(i * k);
+    return std::find(begin, begin + static_cast<std::ptrdiff_t>(k), v) != begin + static_cast<std::ptrdiff_t>(k);
+  };
+  std::vector<char> joins(n * k, 0);
+  std::vector<std::uint32_t> degree(roadmap.num_vertices(), 0);
+  std::size_t motions = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const VertexId v = members[i];
+    for (std::size_t j = 0; j < k; ++j) {
+      const VertexId u = neighbours[i * k + j];
+      if (u == kNone || u == v || roadmap.joined(v, u)) continue;
+      const std::uint32_t ui = index_of[u];
+      if (ui != kNone && ui < i && lists(ui, v)) continue;  // u joined v already
+      joins[i * k + j] = 1;
+      ++motions, ++degree[v], ++degree[u];
+    }
+  }
+  roadmap.reserve(roadmap.num_vertices(), roadmap.num_edges() + 2 * motions, roadmap.num_motions() + motions);
+  for (VertexId v = 0; v < degree.size(); ++v)
+    if (degree[v]) roadmap.reserve_out_edges(v, degree[v]);
+  for (std::size_t i = 0; i < n; ++i) {
+    const VertexId v = members[i];
+    const geometry::Pose2 pose = roadmap.vertex(v).pose;
+    for (std::size_t j = 0; j < k; ++j) {
+      if (!joins[i * k + j]) continue;
+      const VertexId u = neighbours[i * k + j];
+      roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
     }
   }
 }

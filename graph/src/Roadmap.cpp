@@ -28,19 +28,19 @@ Edge Roadmap::add_edge(VertexId from, VertexId to, const EdgeData& data) {
   sources_.push_back(from);
   targets_.push_back(to);
   blocked_.push_back(data.forbidden ? kForbidden : 0);
-  out_[from].push_back({to, e});
+  out_[from].push_back({to, e, data.weight});
   return e;
 }
 
-void Roadmap::reserve(std::size_t vertices, std::size_t edges) {
+void Roadmap::reserve(std::size_t vertices, std::size_t edges, std::size_t motions) {
   vertices_.reserve(vertices);
   out_.reserve(vertices);
   edges_.reserve(edges);
   sources_.reserve(edges);
   targets_.reserve(edges);
   blocked_.reserve(edges);
-  verdicts_.reserve(edges / 2);
-  motion_edges_.reserve(edges / 2);
+  verdicts_.reserve(motions);
+  motion_edges_.reserve(motions);
 }
 
 bool Roadmap::joined(VertexId a, VertexId b) const {
@@ -96,11 +96,11 @@ void Roadmap::rewind(const Mark& m) {
 }
 
 std::size_t Roadmap::memory_bytes() const {
-  std::size_t bytes = sizeof(*this) + vertices_.capacity() * sizeof(VertexData) +
-                      out_.capacity() * sizeof(std::vector<OutEdge>) + edges_.capacity() * sizeof(EdgeData) +
-                      (sources_.capacity() + targets_.capacity()) * sizeof(VertexId) + blocked_.capacity() +
-                      verdicts_.capacity() * sizeof(Verdict) + motion_edges_.capacity() * sizeof(std::uint32_t);
-  for (const auto& o : out_) bytes += o.capacity() * sizeof(OutEdge);
+  std::size_t bytes = sizeof(*this) + vertices_.size() * sizeof(VertexData) +
+                      out_.size() * sizeof(std::vector<OutEdge>) + edges_.size() * sizeof(EdgeData) +
+                      (sources_.size() + targets_.size()) * sizeof(VertexId) + blocked_.size() +
+                      verdicts_.size() * sizeof(Verdict) + motion_edges_.size() * sizeof(std::uint32_t);
+  for (const auto& o : out_) bytes += o.capacity() * sizeof(OutEdge);  // each its own allocation
   return bytes;
 }
 

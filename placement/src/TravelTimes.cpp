@@ -38,10 +38,9 @@ struct TravelTimes::Impl {
       open.pop();
       if (dv > d[v]) continue;
       if (++popped % 4096 == 0) stop.check();
-      for (const auto [w, e] : combined.roadmap.out_edges(v)) {
-        const auto& data = combined.roadmap.edge(e);
-        if (data.kind != graph::EdgeKind::motion || !combined.roadmap.usable(e)) continue;
-        if (dv + data.weight < d[w]) d[w] = dv + data.weight, open.emplace(d[w], w);
+      for (const auto [w, e, weight] : combined.roadmap.out_edges(v)) {
+        if (combined.roadmap.edge(e).kind != graph::EdgeKind::motion || !combined.roadmap.usable(e)) continue;
+        if (dv + weight < d[w]) d[w] = dv + weight, open.emplace(d[w], w);
       }
     }
     return d;

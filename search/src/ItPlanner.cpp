@@ -210,7 +210,7 @@ TaskPlan ItPlanner::solve_task(int index, Fleet& fleet, EdgeValidator& validator
     heuristic = [&roadmap, &task, speed = *payload_speed_](graph::VertexId v) {
       const auto& data = roadmap.vertex(v);
       if (data.layer < 0) return 0.0;
-      const double d = std::hypot(data.pose.x - task.goal.x(), data.pose.y - task.goal.y()) - task.radius;
+      const double d = std::sqrt((data.pose.x - task.goal.x()) * (data.pose.x - task.goal.x()) + (data.pose.y - task.goal.y()) * (data.pose.y - task.goal.y())) - task.radius;
       return std::max(0.0, d) / speed;
     };
   }

@@ -15,25 +15,23 @@ using graph::VertexId;
 // by a generation stamp instead of refilled: a drive of a few hundred
 // vertices on a roadmap of a million then costs what it visits, not O(V).
 struct Workspace {
-  std::vector<double> g;           // cost so far
-  std::vector<double> h;           // the heuristic, computed once per vertex
-  std::vector<Edge> reached_by;
-  std::vector<std::uint32_t> stamp;  // which search the entries belong to
+  // One cache line's worth a vertex: what relaxing it touches, together.
+  struct Node {
+    double g;        // cost so far
+    double h;        // the heuristic, computed once per vertex
+    Edge reached_by;
+    std::uint32_t stamp;  // which search the entry belongs to
+  };
+  std::vector<Node> nodes;
   std::uint32_t generation = 0;
 
   void start(std::size_t n) {
-    if (g.size() < n) {
-      g.resize(n);
-      h.resize(n);
-      reached_by.resize(n);
-      stamp.resize(n, 0);
-    }
+    if (nodes.size() < n) nodes.resize(n, Node{0.0, 0.0, Edge{}, 0});
     if (++generation == 0) {  // wrapped: forget every stamp
-      std::fill(stamp.begin(), stamp.end(), 0);
+      for (auto& node : nodes) node.stamp = 0;
       generation = 1;
     }
   }
-  bool seen(VertexId v) const { return stamp[v] == generation; }
 };
 
 Workspace& workspace() {
@@ -50,42 +48,41 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
                  const Heuristic& heuristic, EdgeFilter filter, const geometry::StopCondition& stop) {
   Workspace& w = workspace();
   w.start(roadmap.num_vertices());
+  Workspace::Node* nodes = w.nodes.data();
+  const std::uint32_t generation = w.generation;
   const bool informed = algorithm == SearchAlgorithm::astar && heuristic;
-  auto visit = [&](VertexId v, double g, Edge via) {
-    if (!w.seen(v)) {
-      w.stamp[v] = w.generation;
-      w.h[v] = informed ? heuristic(v) : 0.0;
-    } else if (g >= w.g[v]) {
-      return false;
-    }
-    w.g[v] = g;
-    w.reached_by[v] = via;
-    return true;
-  };
   using Entry = std::pair<double, VertexId>;  // (g + h, vertex)
   std::vector<Entry> open;
   const auto later = std::greater<Entry>();
-  visit(source, 0.0, Edge{});
-  open.emplace_back(w.h[source], source);
+  nodes[source] = {0.0, informed ? heuristic(source) : 0.0, Edge{}, generation};
+  open.emplace_back(nodes[source].h, source);
   bool found = false;
   long examined = 0;
   while (!open.empty()) {
     std::pop_heap(open.begin(), open.end(), later);
     const auto [f, v] = open.back();
     open.pop_back();
-    if (f > w.g[v] + w.h[v]) continue;  // stale: v was reached more cheaply since
+    const double gv = nodes[v].g;
+    if (f > gv + nodes[v].h) continue;  // stale: v was reached more cheaply since
     if (v == target) {
       found = true;
       break;
     }
     if (++examined % 1024 == 0) stop.check();
-    const double gv = w.g[v];
-    for (const auto [u, e] : roadmap.out_edges(v)) {
+    for (const auto [u, e, weight] : roadmap.out_edges(v)) {
       if (!roadmap.usable(e)) continue;
-      const graph::EdgeData& d = roadmap.edge(e);
-      if (filter.motion_only && d.kind != graph::EdgeKind::motion) continue;
-      if (!visit(u, gv + d.weight, e)) continue;
-      open.emplace_back(w.g[u] + w.h[u], u);
+      if (filter.motion_only && roadmap.edge(e).kind != graph::EdgeKind::motion) continue;
+      Workspace::Node& node = nodes[u];
+      const double g = gv + weight;
+      if (node.stamp != generation) {
+        node = {g, informed ? heuristic(u) : 0.0, e, generation};
+      } else if (g < node.g) {
+        node.g = g;
+        node.reached_by = e;
+      } else {
+        continue;
+      }
+      open.emplace_back(node.g + node.h, u);
       std::push_heap(open.begin(), open.end(), later);
     }
   }
@@ -93,9 +90,9 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
   path.searches = 1;
   if (!found) return path;
   path.found = true;
-  path.cost = w.g[target];
+  path.cost = nodes[target].g;
   for (VertexId v = target; v != source;) {
-    const Edge e = w.reached_by[v];
+    const Edge e = nodes[v].reached_by;
     path.edges.push_back(e);
     path.vertices.push_back(v);
     v = roadmap.source(e);
@@ -112,7 +109,8 @@ Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target
   const geometry::Pose2 goal = roadmap.vertex(target).pose;
   return [&roadmap, goal, speed](VertexId v) {
     const auto& p = roadmap.vertex(v).pose;
-    return std::hypot(p.x - goal.x, p.y - goal.y) / speed;
+    // sqrt, not hypot: no overflow to guard against in a world's coordinates, and 5x cheaper.
+    return std::sqrt((p.x - goal.x) * (p.x - goal.x) + (p.y - goal.y) * (p.y - goal.y)) / speed;
   };
 }
 

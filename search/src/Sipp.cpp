@@ -158,9 +158,9 @@ class LegSearch {
     }
     // Unchecked edges count as valid here; the caller checks the edges of
     // the leg found and searches again without those found invalid (Lazy PRM).
-    for (const auto [u, e] : roadmap_.out_edges(s.node)) {
+    for (const auto [u, e, weight] : roadmap_.out_edges(s.node)) {
       if (roadmap_.edge(e).kind != graph::EdgeKind::motion || !roadmap_.usable(e)) continue;
-      move(id, s.phase, u, u, roadmap_.edge(e).weight, &e);
+      move(id, s.phase, u, u, weight, &e);
     }
   }
 

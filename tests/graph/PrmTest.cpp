@@ -72,6 +72,26 @@ TEST(Prm, ParallelConstructionIsIdenticalToSerial) {
   EXPECT_LT(invalid, static_cast<long>(verdicts.size()) / 2);
 }
 
+TEST(Prm, JoiningAllAtOnceEqualsJoiningOneMemberAfterAnother) {
+  const geometry::World w = cluttered_world();
+  const geometry::FreeSpace space(w, truck());
+  Roadmap at_once, one_by_one;
+  for (Roadmap* r : {&at_once, &one_by_one}) {
+    geometry::Rng rng(11);
+    const auto members = graph::add_samples(*r, 0, space, 3000, rng, {}, 1);
+    r->add_motion(members[0], members[1], 1.0);  // joined before, as a tile's own edges are
+    const graph::LayerIndex index(*r, members, graph::heading_weight(truck()));
+    if (r == &at_once) {
+      graph::join_k_nearest(*r, index, 10, truck(), {}, 2);
+    } else {
+      for (const VertexId v : members) graph::join_to_layer(*r, index, v, 10, truck());
+    }
+  }
+  EXPECT_EQ(edges_of(at_once), edges_of(one_by_one));
+  for (VertexId v = 0; v < at_once.num_vertices(); ++v)
+    EXPECT_EQ(at_once.out_edges(v).size(), one_by_one.out_edges(v).size());
+}
+
 TEST(Prm, SamplesAreThoseOfOneThreadDrawingInOrderAndLeaveTheGeneratorWhereItWould) {
   const geometry::World w = cluttered_world();
   const geometry::FreeSpace space(w, boat());  // water only: most draws of the bounds would fail

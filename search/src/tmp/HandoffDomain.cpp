@@ -39,8 +39,8 @@ HandoffDomain ground_handoff_domain(const graph::Roadmap& roadmap, const TaskNod
   std::vector<std::pair<graph::VertexId, graph::Edge>> pickups;
   std::vector<std::pair<graph::VertexId, graph::Edge>> drops;
   std::vector<graph::Edge> interactions;
-  for (const auto [to, e] : roadmap.out_edges(nodes.start))
-    if (roadmap.usable(e)) pickups.emplace_back(to, e);
+  for (const graph::OutEdge& o : roadmap.out_edges(nodes.start))
+    if (roadmap.usable(o.edge)) pickups.emplace_back(o.target, o.edge);
   for (const graph::Edge e : roadmap.edges()) {
     if (!roadmap.usable(e)) continue;
     if (roadmap.target(e) == nodes.goal) drops.emplace_back(roadmap.source(e), e);

@@ -51,9 +51,13 @@ struct Edge {
   friend bool operator==(Edge, Edge) = default;
 };
 
+// An out-edge as a search reads it: where it leads, which edge, and its
+// weight (kept here as well as in EdgeData, so that relaxing an edge reads
+// one contiguous entry).
 struct OutEdge {
   VertexId target;
   Edge edge;
+  double weight;
 };
 
 // Every edge id in order, for range-for.
@@ -83,7 +87,10 @@ class Roadmap {
   // verdict. Returns the motion id.
   std::uint32_t add_motion(VertexId a, VertexId b, double weight);
   Edge add_edge(VertexId from, VertexId to, const EdgeData& data);
-  void reserve(std::size_t vertices, std::size_t edges);
+  // Room for this many in all.
+  void reserve(std::size_t vertices, std::size_t edges, std::size_t motions);
+  // Room for `extra` more out-edges of v.
+  void reserve_out_edges(VertexId v, std::size_t extra) { out_[v].reserve(out_[v].size() + extra); }
 
   std::size_t num_vertices() const { return vertices_.size(); }
   std::size_t num_edges() const { return edges_.size(); }
@@ -119,7 +126,8 @@ class Roadmap {
   // Whether a search may use the edge: not forbidden and not found invalid.
   bool usable(Edge e) const { return blocked_[e.id] == 0; }
 
-  // Bytes the roadmap holds (capacities, not sizes: what it costs).
+  // Bytes the roadmap's data occupies (sizes; a vector's spare capacity,
+  // never written, costs address space rather than memory).
   std::size_t memory_bytes() const;
 
  private:
