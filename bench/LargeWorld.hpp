@@ -10,9 +10,18 @@
 
 namespace itplan::bench {
 
+// How large a generated world is, beyond its samples.
+struct LargeWorldSize {
+  int trucks_per_bank = 3;
+  int boats = 2;
+  int tasks = 1;
+  int docks_per_bank = 3;
+};
+
 // 500 m x 500 m: a river winding north, 100 rectangular obstacles on land,
-// three docks on either bank, three trucks a side and two boats.
-inline search::Scenario large_world(long samples) {
+// docks on either bank, trucks on both banks and boats on the river; the
+// tasks carry crates along the row y = 250 from the west bank to the east.
+inline search::Scenario large_world(long samples, const LargeWorldSize& size = {}) {
   search::Scenario s;
   s.name = "large";
   s.world.bounds = {0, 0, 500, 500};
@@ -26,12 +35,17 @@ inline search::Scenario large_world(long samples) {
   s.world.terrain.push_back({"water", river, {}});
   s.agent_types.push_back({"truck", {"land"}, geometry::BoxFootprint{2, 1}, 1.5, 1.0});
   s.agent_types.push_back({"boat", {"water"}, geometry::BoxFootprint{3, 1.2}, 2.0, 1.0});
-  for (int i = 0; i < 3; ++i) {
-    s.robots.push_back({"west" + std::to_string(i), "truck", {30.0, 100.0 + 150 * i, 0}});
-    s.robots.push_back({"east" + std::to_string(i), "truck", {470.0, 100.0 + 150 * i, std::numbers::pi}});
+  // Spread over the height, keeping the defaults of the first version (3 a bank at 100, 250, 400).
+  auto spread = [](int i, int n, double lo, double hi) { return n == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * i / (n - 1); };
+  for (int i = 0; i < size.trucks_per_bank; ++i) {
+    const double y = spread(i, size.trucks_per_bank, 100, 400);
+    s.robots.push_back({"west" + std::to_string(i), "truck", {30.0, y, 0}});
+    s.robots.push_back({"east" + std::to_string(i), "truck", {470.0, y, std::numbers::pi}});
   }
-  for (int i = 0; i < 2; ++i)
-    s.robots.push_back({"boat" + std::to_string(i), "boat", {centre(150.0 + 200 * i), 150.0 + 200 * i, std::numbers::pi / 2}});
+  for (int i = 0; i < size.boats; ++i) {
+    const double y = spread(i, size.boats, 150, 350);
+    s.robots.push_back({"boat" + std::to_string(i), "boat", {centre(y), y, std::numbers::pi / 2}});
+  }
   geometry::Rng rng(2024);
   while (s.world.obstacles.size() < 100) {
     const double x = rng.uniform(10, 490), y = rng.uniform(10, 490), w = rng.uniform(3, 10), h = rng.uniform(3, 10);
@@ -42,12 +56,14 @@ inline search::Scenario large_world(long samples) {
     if (clear) s.world.obstacles.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}});
   }
   s.templates.push_back({"dock", 4.0, {{"truck", {-8, 0, 0}, {-1.8, 0, 0}}, {"boat", {8, 0, std::numbers::pi}, {2.0, 0, std::numbers::pi}}}});
-  for (const double y : {100.0, 250.0, 400.0}) {
+  for (int i = 0; i < size.docks_per_bank; ++i) {
+    const double y = spread(i, size.docks_per_bank, 100, 400);
     const double heading = std::atan2(-slope(y), 1.0);
     s.placements.push_back({"dock", geometry::Pose2{centre(y) - half, y, heading}, std::nullopt});
     s.placements.push_back({"dock", geometry::Pose2{centre(y) + half, y, heading + std::numbers::pi}, std::nullopt});
   }
-  s.tasks.push_back({"crate", {20, 250}, {480, 250}, 1.0});
+  for (int i = 0; i < size.tasks; ++i)
+    s.tasks.push_back({"crate" + std::to_string(i), {20.0 + 4 * i, 250}, {480.0 - 4 * i, 250}, 1.0});
   s.planner.prm.samples = samples;
   return s;
 }

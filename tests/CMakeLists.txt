@@ -70,6 +70,13 @@ if(ITPLAN_PYTHON)
   add_test(NAME bench.paper_experiments
     COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_paper_experiments.py $<TARGET_FILE:itplan>
             ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/paper-experiments)
+  if(ITPLAN_BUILD_BENCH)
+    # The performance plots (bench/performance_plots.py) at small sizes.
+    add_test(NAME bench.performance_plots
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_performance_plots.py ${PROJECT_BINARY_DIR}
+              ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/performance-plots)
+    set_tests_properties(bench.performance_plots PROPERTIES TIMEOUT 900)
+  endif()
   foreach(example river field lake)
     add_test(NAME io.graphml_networkx.${example}
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_graphml.py $<TARGET_FILE:itplan>
