@@ -11,7 +11,7 @@
 // component. Every edge on their paths is validated first, so every search
 // timed runs once and returns a valid path.
 //
-// Usage: itplan_bench_search [--quick]   Last lines: "case NAME: ... ratio R".
+// Usage: itplan_bench_search [--quick | --samples N]   Last lines: "case NAME: ... ratio R".
 #include "LargeWorld.hpp"
 
 #include <itplan/graph/Components.hpp>
@@ -25,6 +25,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <numeric>
@@ -152,9 +153,11 @@ double best_time(int rounds, F&& f, double& cost_sum) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
+  std::vector<long> sizes{50000, 500000};  // samples per layer: two layers make 10^5 and 10^6 vertices
+  if (argc > 1 && !std::strcmp(argv[1], "--quick")) sizes = {20000};
+  else if (argc > 2 && !std::strcmp(argv[1], "--samples")) sizes = {std::atol(argv[2])};
   std::vector<std::pair<std::string, double>> cases;
-  for (const long samples : quick ? std::vector<long>{20000} : std::vector<long>{50000, 500000}) {
+  for (const long samples : sizes) {
     const double rss0 = resident_mib();
     const search::Scenario s = bench::large_world(samples);
     auto check = search::check_scenario(s);

@@ -27,7 +27,7 @@ Edge Roadmap::add_edge(VertexId from, VertexId to, const EdgeData& data) {
   edges_.push_back(data);
   sources_.push_back(from);
   targets_.push_back(to);
-  blocked_.push_back(data.forbidden ? kForbidden : 0);
+  flags_.push_back(static_cast<std::uint8_t>((data.forbidden ? kForbidden : 0) | (data.kind != EdgeKind::motion ? kNotMotion : 0)));
   out_[from].push_back({to, e, data.weight});
   return e;
 }
@@ -38,7 +38,7 @@ void Roadmap::reserve(std::size_t vertices, std::size_t edges, std::size_t motio
   edges_.reserve(edges);
   sources_.reserve(edges);
   targets_.reserve(edges);
-  blocked_.reserve(edges);
+  flags_.reserve(edges);
   verdicts_.reserve(motions);
   motion_edges_.reserve(motions);
 }
@@ -55,19 +55,19 @@ Verdict Roadmap::verdict(Edge e) const {
 void Roadmap::set_verdict(std::uint32_t motion, Verdict v) {
   verdicts_.at(motion) = v;
   for (const std::uint32_t e : {motion_edges_[motion], motion_edges_[motion] + 1}) {
-    if (v == Verdict::invalid) blocked_[e] |= kInvalid;
-    else blocked_[e] &= static_cast<std::uint8_t>(~kInvalid);
+    if (v == Verdict::invalid) flags_[e] |= kInvalid;
+    else flags_[e] &= static_cast<std::uint8_t>(~kInvalid);
   }
 }
 
 void Roadmap::forbid(Edge e) {
   edges_[e.id].forbidden = true;
-  blocked_[e.id] |= kForbidden;
+  flags_[e.id] |= kForbidden;
 }
 
 void Roadmap::allow(Edge e) {
   edges_[e.id].forbidden = false;
-  blocked_[e.id] &= static_cast<std::uint8_t>(~kForbidden);
+  flags_[e.id] &= static_cast<std::uint8_t>(~kForbidden);
 }
 
 Roadmap::Mark Roadmap::mark() const {
@@ -88,7 +88,7 @@ void Roadmap::rewind(const Mark& m) {
   edges_.resize(m.edges);
   sources_.resize(m.edges);
   targets_.resize(m.edges);
-  blocked_.resize(m.edges);
+  flags_.resize(m.edges);
   verdicts_.resize(m.motions);
   motion_edges_.resize(m.motions);
   for (std::uint32_t e = 0; e < edges_.size(); ++e) allow(Edge{e});
@@ -98,7 +98,7 @@ void Roadmap::rewind(const Mark& m) {
 std::size_t Roadmap::memory_bytes() const {
   std::size_t bytes = sizeof(*this) + vertices_.size() * sizeof(VertexData) +
                       out_.size() * sizeof(std::vector<OutEdge>) + edges_.size() * sizeof(EdgeData) +
-                      (sources_.size() + targets_.size()) * sizeof(VertexId) + blocked_.size() +
+                      (sources_.size() + targets_.size()) * sizeof(VertexId) + flags_.size() +
                       verdicts_.size() * sizeof(Verdict) + motion_edges_.size() * sizeof(std::uint32_t);
   for (const auto& o : out_) bytes += o.capacity() * sizeof(OutEdge);  // each its own allocation
   return bytes;

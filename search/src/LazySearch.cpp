@@ -11,6 +11,49 @@ namespace {
 using graph::Edge;
 using graph::VertexId;
 
+// A 4-ary min-heap of (f, vertex): shallower than a binary heap, and a
+// node's four children share a cache line, which is what popping reads.
+class OpenList {
+ public:
+  using Entry = std::pair<double, VertexId>;
+  bool empty() const { return heap_.empty(); }
+  void clear() { heap_.clear(); }
+  void push(Entry e) {
+    std::size_t i = heap_.size();
+    heap_.push_back(e);
+    while (i > 0) {
+      const std::size_t parent = (i - 1) / 4;
+      if (!(e < heap_[parent])) break;
+      heap_[i] = heap_[parent];
+      i = parent;
+    }
+    heap_[i] = e;
+  }
+  Entry pop() {
+    const Entry top = heap_.front();
+    const Entry last = heap_.back();
+    heap_.pop_back();
+    const std::size_t n = heap_.size();
+    if (n == 0) return top;
+    std::size_t i = 0;
+    for (;;) {
+      const std::size_t first = 4 * i + 1;
+      if (first >= n) break;
+      std::size_t best = first;
+      for (std::size_t c = first + 1; c < std::min(first + 4, n); ++c)
+        if (heap_[c] < heap_[best]) best = c;
+      if (!(heap_[best] < last)) break;
+      heap_[i] = heap_[best];
+      i = best;
+    }
+    heap_[i] = last;
+    return top;
+  }
+
+ private:
+  std::vector<Entry> heap_;
+};
+
 // Per-vertex search state, kept between searches (one per thread) and reset
 // by a generation stamp instead of refilled: a drive of a few hundred
 // vertices on a roadmap of a million then costs what it visits, not O(V).
@@ -24,6 +67,7 @@ struct Workspace {
   };
   std::vector<Node> nodes;
   std::uint32_t generation = 0;
+  OpenList open;  // its storage, reused
 
   void start(std::size_t n) {
     if (nodes.size() < n) nodes.resize(n, Node{0.0, 0.0, Edge{}, 0});
@@ -40,7 +84,7 @@ Workspace& workspace() {
 }
 
 // One search on the usable edges; the path and its cost, or not found. A*
-// with a binary heap and lazy deletion (stale entries skipped when popped),
+// with a 4-ary heap and lazy deletion (stale entries skipped when popped),
 // which also reopens vertices should the heuristic be inconsistent;
 // Dijkstra is A* with h = 0. Both stop when the target is popped. Ties break
 // by vertex id, so the path does not depend on the heap's history.
@@ -51,17 +95,14 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
   Workspace::Node* nodes = w.nodes.data();
   const std::uint32_t generation = w.generation;
   const bool informed = algorithm == SearchAlgorithm::astar && heuristic;
-  using Entry = std::pair<double, VertexId>;  // (g + h, vertex)
-  std::vector<Entry> open;
-  const auto later = std::greater<Entry>();
+  OpenList& open = w.open;
+  open.clear();
   nodes[source] = {0.0, informed ? heuristic(source) : 0.0, Edge{}, generation};
-  open.emplace_back(nodes[source].h, source);
+  open.push({nodes[source].h, source});
   bool found = false;
   long examined = 0;
   while (!open.empty()) {
-    std::pop_heap(open.begin(), open.end(), later);
-    const auto [f, v] = open.back();
-    open.pop_back();
+    const auto [f, v] = open.pop();
     const double gv = nodes[v].g;
     if (f > gv + nodes[v].h) continue;  // stale: v was reached more cheaply since
     if (v == target) {
@@ -70,8 +111,7 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
     }
     if (++examined % 1024 == 0) stop.check();
     for (const auto [u, e, weight] : roadmap.out_edges(v)) {
-      if (!roadmap.usable(e)) continue;
-      if (filter.motion_only && roadmap.edge(e).kind != graph::EdgeKind::motion) continue;
+      if (!roadmap.usable(e, filter.motion_only)) continue;
       Workspace::Node& node = nodes[u];
       const double g = gv + weight;
       if (node.stamp != generation) {
@@ -82,8 +122,7 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
       } else {
         continue;
       }
-      open.emplace_back(node.g + node.h, u);
-      std::push_heap(open.begin(), open.end(), later);
+      open.push({node.g + node.h, u});
     }
   }
   Path path;

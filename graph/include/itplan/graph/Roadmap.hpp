@@ -124,20 +124,24 @@ class Roadmap {
   void rewind(const Mark& mark);
 
   // Whether a search may use the edge: not forbidden and not found invalid.
-  bool usable(Edge e) const { return blocked_[e.id] == 0; }
+  bool usable(Edge e) const { return (flags_[e.id] & kBlocked) == 0; }
+  // ... and, with motion_only, a motion edge: one byte read either way.
+  bool usable(Edge e, bool motion_only) const {
+    return (flags_[e.id] & (motion_only ? kBlocked | kNotMotion : kBlocked)) == 0;
+  }
 
   // Bytes the roadmap's data occupies (sizes; a vector's spare capacity,
   // never written, costs address space rather than memory).
   std::size_t memory_bytes() const;
 
  private:
-  static constexpr std::uint8_t kForbidden = 1, kInvalid = 2;
+  static constexpr std::uint8_t kForbidden = 1, kInvalid = 2, kBlocked = 3, kNotMotion = 4;
 
   std::vector<VertexData> vertices_;
   std::vector<std::vector<OutEdge>> out_;
   std::vector<EdgeData> edges_;
   std::vector<VertexId> sources_, targets_;
-  std::vector<std::uint8_t> blocked_;  // per edge: kForbidden | kInvalid
+  std::vector<std::uint8_t> flags_;  // per edge: kForbidden | kInvalid | kNotMotion
   std::vector<Verdict> verdicts_;      // per motion
   std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the second follows)
 };
