@@ -13,8 +13,10 @@
 //
 // Usage: itplan_bench_search [--quick | --samples N]   Last lines: "case NAME: ... ratio R".
 #include "LargeWorld.hpp"
+#include "PerformanceWorlds.hpp"
 
 #include <itplan/graph/Components.hpp>
+#include <itplan/graph/Prm.hpp>
 #include <itplan/search/ItPlanner.hpp>
 #include <itplan/search/ScenarioCheck.hpp>
 
@@ -172,11 +174,12 @@ int main(int argc, char** argv) {
     const std::size_t n = built.num_vertices(), m = built.num_edges();
     std::printf("\ncombined roadmap: %zu vertices, %zu directed edges, %zu motions; setup %.2f s; task %s\n", n, m,
                 built.num_motions(), setup_s, search::to_string(plan.status));
-    std::printf("memory: roadmap %.1f MiB (%.1f bytes a vertex and %.1f an edge, all counted; VertexData %zu, "
-                "EdgeData %zu); process resident %.1f MiB for the planner (setup, solve)\n",
-                built.memory_bytes() / 1048576.0, double(built.memory_bytes()) / n,
-                double(built.memory_bytes() - n * (sizeof(graph::VertexData) + sizeof(std::vector<graph::OutEdge>))) / m,
-                sizeof(graph::VertexData), sizeof(graph::EdgeData), rss1 - rss0);
+    const double per_vertex = sizeof(graph::VertexData) + sizeof(std::vector<graph::OutEdge>);
+    std::printf("memory: roadmap %.1f MiB: %.0f bytes a vertex (its data and out-list), %.1f a directed edge (data, "
+                "ends, out-entry, flags, its share of the motion); the planner's process grew by %.1f MiB "
+                "resident (setup and solve: free spaces, templates, roadmap, k-d trees)\n",
+                built.memory_bytes() / 1048576.0, per_vertex, (double(built.memory_bytes()) - n * per_vertex) / m,
+                rss1 - rss0);
     const std::string size = samples >= 500000 ? "1e6" : "1e5";
     cases.emplace_back("memory_mib_" + size, rss1 - rss0);
 
@@ -201,6 +204,13 @@ int main(int argc, char** argv) {
       search::lazy_shortest_path(r, q.from, q.to, validator, search::SearchAlgorithm::astar, bound_to(r, q.to, q.speed),
                                  {q.motion_only});
 
+    double tightness = 0;  // the bound at the start over the path's cost, mean over the drives
+    for (std::size_t i = 1; i < queries.size(); ++i) {
+      const auto p = search::lazy_shortest_path(r, queries[i].from, queries[i].to, validator, search::SearchAlgorithm::astar,
+                                                bound_to(r, queries[i].to, queries[i].speed), {true});
+      tightness += bound_to(r, queries[i].to, queries[i].speed)(queries[i].from) / p.cost / double(queries.size() - 1);
+    }
+    std::printf("the A* bound at a drive's start is %.2f of its cost (mean)\n", tightness);
     auto run_ours = [&](graph::Roadmap& g, const std::vector<graph::VertexId>& order, bool task, search::SearchAlgorithm a) {
       double sum = 0;
       for (std::size_t i = task ? 0 : 1; i < (task ? 1 : queries.size()); ++i) {
@@ -252,6 +262,47 @@ int main(int argc, char** argv) {
                          astar / bgl_time[0]);
       cases.emplace_back("morton_" + what + "_" + size + ": Morton/shuffled time", astar / ours_shuffled);
     }
+  }
+  // A roadmap whose costs the bound nearly matches: a point robot (turning
+  // free) on the open performance world, 10^6 samples; the same 20-drive
+  // comparison. What A* gains is bounded by how tight its bound is.
+  if (sizes.size() > 1 || sizes.front() >= 500000) {
+    const geometry::World w = bench::performance_world(10);
+    const geometry::AgentType type = bench::point_robot();
+    std::vector<geometry::FreeSpace> spaces;
+    spaces.emplace_back(w, type);
+    const geometry::FreeSpace& space = spaces.front();
+    graph::Roadmap r;
+    geometry::Rng rng(1);
+    const auto members = graph::add_samples(r, 0, space, 1000000, rng);
+    const graph::LayerIndex index(r, members, graph::heading_weight(type));
+    graph::join_k_nearest(r, index, 10, type);
+    search::EdgeValidator validator(spaces, 0.1);
+    std::vector<Query> queries;
+    const auto component = graph::motion_components(r);
+    while (queries.size() < 20) {
+      const auto a = static_cast<graph::VertexId>(rng.below(r.num_vertices()));
+      const auto b = static_cast<graph::VertexId>(rng.below(r.num_vertices()));
+      if (component[a] == component[b] && a != b) queries.push_back({a, b, true, type.speed});
+    }
+    double tightness = 0;
+    for (const auto& q : queries) {
+      const auto p = search::lazy_shortest_path(r, q.from, q.to, validator, search::SearchAlgorithm::astar,
+                                                bound_to(r, q.to, q.speed), {true});
+      tightness += bound_to(r, q.to, q.speed)(q.from) / p.cost / double(queries.size());
+    }
+    auto all = [&](search::SearchAlgorithm a) {
+      double sum = 0;
+      for (const auto& q : queries)
+        sum += search::lazy_shortest_path(r, q.from, q.to, validator, a, bound_to(r, q.to, q.speed), {true}).cost;
+      return sum;
+    };
+    double ca, cd;
+    const double astar = best_time(3, [&] { return all(search::SearchAlgorithm::astar); }, ca);
+    const double dijkstra = best_time(3, [&] { return all(search::SearchAlgorithm::dijkstra); }, cd);
+    std::printf("\npoint robot, %zu vertices: bound %.2f of the cost; A* %.2f ms, Dijkstra %.2f ms; costs %.3f %.3f\n",
+                r.num_vertices(), tightness, 1e3 * astar, 1e3 * dijkstra, ca, cd);
+    cases.emplace_back("astar_vs_dijkstra_point_drives_1e6: A*/Dijkstra time", astar / dijkstra);
   }
   for (const auto& [name, value] : cases) {
     if (name.rfind("memory", 0) == 0) std::printf("case %s: resident MiB %.1f\n", name.c_str(), value);

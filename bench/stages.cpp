@@ -4,7 +4,7 @@
 // smallest size of each series measured in the same run. The machine is
 // printed first: these are absolute times on it.
 //
-// Usage: itplan_bench_stages EXAMPLES_DIR [--csv FILE] [--quick]
+// Usage: itplan_bench_stages EXAMPLES_DIR [--csv FILE] [--quick] [--series samples|robots|tasks|placements]
 #include "LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -74,8 +74,10 @@ int main(int argc, char** argv) {
   std::string dir = "examples";
   std::FILE* csv = nullptr;
   bool quick = false;
+  std::string only;  // one series
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = std::fopen(argv[++i], "w");
+    else if (!std::strcmp(argv[i], "--series") && i + 1 < argc) only = argv[++i];
     else if (!std::strcmp(argv[i], "--quick")) quick = true;
     else dir = argv[i];
   }
@@ -100,6 +102,7 @@ int main(int argc, char** argv) {
                                                                  {"tasks", {1, 2, 4, 8}},
                                                                  {"placements", {2, 4, 8, 16}}};
   for (const auto& [what, sizes] : series) {
+    if (!only.empty() && what != only) continue;
     std::vector<Row> rows;
     for (const long n : sizes) {
       long samples = 2000;
