@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Redraws the README's pictures (after a build): the river example's plan and
 # timeline, and the paper's figures 3 to 5 from bench/paper_experiments.py
-# (whose table, with the harbour and tutorial rows, goes to docs/images/paper-table.md).
+# (whose table, with the harbour and tutorial rows, goes to docs/images/paper-table.md),
+# and the performance plots of bench/performance_plots.py.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=$(mktemp -d)
@@ -11,5 +12,8 @@ cp "$out/timeline.svg" docs/images/river-timeline.svg
 bench/paper_experiments.py --out "$out/paper" --beyond >/dev/null
 cp "$out"/paper/fig3-river.svg "$out"/paper/fig4-field.svg "$out"/paper/fig5-lake.svg docs/images/
 cp "$out/paper/table.md" docs/images/paper-table.md
+# Performance plots: the OMPL comparison only where OMPL was found (install-deps.sh --bench).
+bench/performance_plots.py --build build --out "$out/performance" >/dev/null
+cp "$out"/performance/perf-*.svg docs/images/
 rm -rf "$out"
-echo "wrote docs/images/river-plan.svg, river-timeline.svg, fig3-river.svg, fig4-field.svg, fig5-lake.svg, paper-table.md"
+echo "wrote docs/images/river-plan.svg, river-timeline.svg, fig3-river.svg, fig4-field.svg, fig5-lake.svg, paper-table.md, perf-*.svg"
