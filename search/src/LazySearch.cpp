@@ -58,7 +58,7 @@ class OpenList {
 // by a generation stamp instead of refilled: a drive of a few hundred
 // vertices on a roadmap of a million then costs what it visits, not O(V).
 struct Workspace {
-  // One cache line's worth a vertex: what relaxing it touches, together.
+  // 24 bytes a vertex: what relaxing it touches, in one place.
   struct Node {
     double g;        // cost so far
     double h;        // the heuristic, computed once per vertex
