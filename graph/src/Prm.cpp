@@ -79,7 +79,7 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
   bool exhausted = false;
   while (static_cast<long>(poses.size()) < count && !exhausted) {
     stop.check();
-    // Enough candidates for what is left at the acceptance rate so far.
+    // Twice what is left (most draws inside the free regions are valid), within bounds.
     const std::size_t wanted = static_cast<std::size_t>(count) - poses.size();
     const std::size_t batch = std::clamp<std::size_t>(2 * wanted, 64, kDrawBatch);
     const geometry::Rng before = rng;
