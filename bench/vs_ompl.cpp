@@ -21,10 +21,15 @@
 // nearest and searched: itplan's lazy A*, OMPL's PRM::constructSolution (its
 // Boost.Graph A*) after its addMilestone; success rate and mean time.
 //
+// Each eager row also says what share of its accepted edges (2,000 of them,
+// spread evenly) collide somewhere between the poses its check looked at,
+// found at steps of 2 mm of footprint travel.
+//
 // Usage: itplan_bench_vs_ompl [--quick] [--csv FILE]
 #include "PerformanceWorlds.hpp"
 
 #include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
 #include <itplan/graph/Prm.hpp>
 #include <itplan/search/LazySearch.hpp>
@@ -72,7 +77,18 @@ struct Result {
   double largest = 0;       // share of vertices in the largest component
   double query_s = 0;       // mean
   double query_success = 0;
+  double invalid_edges = -1;  // share of the accepted edges with a colliding pose between the checks (eager builds)
 };
+
+// Whether some pose along the motion, at steps of 2 mm of footprint travel,
+// is invalid: far finer than either planner checks, to find motions that
+// pass between the poses a discrete check looks at.
+bool collides_between(const geometry::FreeSpace& space, const geometry::Pose2& a, const geometry::Pose2& b) {
+  const long steps = geometry::motion_steps(a, b, geometry::bounding_radius(space.agent_type().footprint), 0.002);
+  for (long i = 0; i <= steps; ++i)
+    if (!space.is_valid(geometry::interpolate(a, b, double(i) / double(steps)))) return true;
+  return false;
+}
 
 // OMPL's validity: itplan's FreeSpace, counted.
 class Validity : public ob::StateValidityChecker {
@@ -159,6 +175,17 @@ Result run_itplan(const geometry::FreeSpace& space, const geometry::AgentType& t
   if (!eager) return r;
   for (std::uint32_t m = 0; m < roadmap.num_motions(); ++m)
     r.valid_edges += roadmap.verdict(roadmap.motion_edge(m)) == graph::Verdict::valid;
+  {
+    const std::uint32_t stride = std::max<std::uint32_t>(1, static_cast<std::uint32_t>(r.valid_edges / 2000));
+    long tested = 0, bad = 0, seen = 0;
+    for (std::uint32_t m = 0; m < roadmap.num_motions(); ++m) {
+      const graph::Edge e = roadmap.motion_edge(m);
+      if (roadmap.verdict(e) != graph::Verdict::valid || seen++ % stride) continue;
+      ++tested;
+      bad += collides_between(space, roadmap.vertex(roadmap.source(e)).pose, roadmap.vertex(roadmap.target(e)).pose);
+    }
+    r.invalid_edges = tested ? double(bad) / double(tested) : 0.0;
+  }
   const auto component = graph::motion_components(roadmap);
   std::map<graph::VertexId, long> sizes;
   for (const auto c : component) ++sizes[c];
@@ -238,6 +265,20 @@ Result run_ompl(const geometry::FreeSpace& space, const geometry::AgentType& typ
     r.components = static_cast<long>(sizes.size());
     for (const auto& [c, n] : sizes) r.largest = std::max(r.largest, double(n) / double(boost::num_vertices(g)));
   }
+  {
+    // Up to 2,000 of its edges, spread evenly, checked finely.
+    const auto state = get(og::PRM::vertex_state_t(), g);
+    const long m = static_cast<long>(boost::num_edges(g));
+    const long stride = std::max(1L, m / 2000);
+    long tested = 0, bad = 0, i = 0;
+    for (auto [e, end] = boost::edges(g); e != end; ++e, ++i) {
+      if (i % stride) continue;
+      ++tested;
+      bad += collides_between(space, Validity::pose_of(state[boost::source(*e, g)], se2),
+                              Validity::pose_of(state[boost::target(*e, g)], se2));
+    }
+    r.invalid_edges = tested ? double(bad) / double(tested) : 0.0;
+  }
   const auto poses = query_poses(space);
   long solved = 0;
   ob::State* state = si->allocState();
@@ -272,10 +313,12 @@ void print_header() {
 void print(const Case& c, const std::string& who, const Result& r, std::FILE* csv) {
   const double per_sample = 1e6 * r.build_s / std::max(1L, r.vertices);
   const double edges_per_s = r.edge_check_s > 0 ? r.edge_checks / r.edge_check_s : 0;
-  std::printf("%-10s %-5s %7ld %-13s %9.4f %9.2f %10.3g %10.1f %8ld %9ld %7.3f %7.1f %9.1f %6.2f\n", c.world.c_str(),
+  std::printf("%-10s %-5s %7ld %-13s %9.4f %9.2f %10.3g %10.1f %8ld %9ld %7.3f %7.1f %9.1f %6.2f", c.world.c_str(),
               c.box ? "box" : "point", c.samples, who.c_str(), r.build_s, per_sample, edges_per_s,
               r.pose_checks > 0 ? double(r.pose_checks) / std::max(1L, r.vertices) : 0.0, r.valid_edges, r.components,
               r.largest, 100 * r.edge_check_s / std::max(1e-12, r.build_s), 1e6 * r.query_s, r.query_success);
+  if (r.invalid_edges >= 0) std::printf("  %.2f%% of edges collide", 100 * r.invalid_edges);
+  std::printf("\n");
   if (csv)
     std::fprintf(csv, "%s,%s,%ld,%s,%.6f,%ld,%ld,%ld,%ld,%.4f,%.4f,%.8f,%.3f\n", c.world.c_str(),
                  c.box ? "box" : "point", c.samples, who.c_str(), r.build_s, r.vertices, r.valid_edges, r.edge_checks,
