@@ -308,6 +308,11 @@ class Checker {
     const auto& p = s_.planner;
     check_count("planner.samples", p.prm.samples, ScenarioLimits::max_samples);
     check_count("planner.k", p.prm.k, ScenarioLimits::max_k);
+    if (p.prm.samples >= 1 && p.prm.k >= 1 && p.prm.samples <= ScenarioLimits::max_samples &&
+        p.prm.k <= ScenarioLimits::max_k && p.prm.samples * p.prm.k > ScenarioLimits::max_neighbour_slots)
+      error("planner.k", "expected planner.samples x planner.k of at most " +
+                             std::to_string(ScenarioLimits::max_neighbour_slots) + " (each agent type's roadmap holds up to that many motions), found " +
+                             std::to_string(p.prm.samples) + " x " + std::to_string(p.prm.k));
     check_count("planner.template_samples", p.templates.template_samples, ScenarioLimits::max_template_samples);
     check_positive("planner.resolution", p.prm.resolution, "resolution");
     if (bounds_ok_ && p.prm.resolution > 0.0) {

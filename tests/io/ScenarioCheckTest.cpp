@@ -48,6 +48,19 @@ TEST(ScenarioCheck, ProblemsNameTheirKeyPath) {
   EXPECT_EQ(again.problems[1].path, "planner.k");
 }
 
+TEST(ScenarioCheck, SamplesTimesNeighboursIsBounded) {
+  auto s = river_in_code();
+  s.planner.prm.samples = 1'000'000;
+  s.planner.prm.k = 10;  // 10^7 motions a layer at most: accepted
+  EXPECT_TRUE(search::check_scenario(s).ok());
+  s.planner.prm.k = 11;
+  const auto check = search::check_scenario(s);
+  ASSERT_FALSE(check.ok());
+  ASSERT_EQ(check.problems.size(), 1u);
+  EXPECT_EQ(check.problems[0].path, "planner.k");
+  EXPECT_NE(check.problems[0].message.find("1000000 x 11"), std::string::npos);
+}
+
 TEST(ScenarioCheck, NoTasksIsAWarning) {
   auto s = river_in_code();
   s.tasks.clear();
