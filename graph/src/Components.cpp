@@ -17,7 +17,7 @@ std::vector<VertexId> motion_components(const Roadmap& roadmap) {
   std::vector<VertexId> parent(roadmap.num_vertices());
   std::iota(parent.begin(), parent.end(), VertexId{0});
   for (const graph::Edge e : roadmap.edges()) {
-    if (roadmap.edge(e).kind != EdgeKind::motion || !roadmap.usable(e)) continue;
+    if (!roadmap.usable(e, true)) continue;  // usable motion edges only
     const VertexId a = find_root(parent, roadmap.source(e)), b = find_root(parent, roadmap.target(e));
     if (a != b) parent[std::max(a, b)] = std::min(a, b);  // the smaller id stays the root
   }

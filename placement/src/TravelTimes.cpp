@@ -39,7 +39,7 @@ struct TravelTimes::Impl {
       if (dv > d[v]) continue;
       if (++popped % 4096 == 0) stop.check();
       for (const auto [w, e, weight] : combined.roadmap.out_edges(v)) {
-        if (combined.roadmap.edge(e).kind != graph::EdgeKind::motion || !combined.roadmap.usable(e)) continue;
+        if (!combined.roadmap.usable(e, true)) continue;  // usable motion edges only
         if (dv + weight < d[w]) d[w] = dv + weight, open.emplace(d[w], w);
       }
     }

@@ -159,7 +159,7 @@ class LegSearch {
     // Unchecked edges count as valid here; the caller checks the edges of
     // the leg found and searches again without those found invalid (Lazy PRM).
     for (const auto [u, e, weight] : roadmap_.out_edges(s.node)) {
-      if (roadmap_.edge(e).kind != graph::EdgeKind::motion || !roadmap_.usable(e)) continue;
+      if (!roadmap_.usable(e, true)) continue;  // usable motion edges only
       move(id, s.phase, u, u, weight, &e);
     }
   }

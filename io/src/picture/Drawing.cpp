@@ -162,8 +162,7 @@ std::optional<geometry::Point2> place_of(const search::Scenario& s, const std::s
 
 void add_roadmap(PlanDrawing& d, const graph::Roadmap& roadmap) {
   for (const graph::Edge e : roadmap.edges()) {
-    const auto& data = roadmap.edge(e);
-    if (data.kind != graph::EdgeKind::motion || !roadmap.usable(e)) continue;
+    if (!roadmap.usable(e, true)) continue;  // usable motion edges only
     const graph::VertexId a = roadmap.source(e), b = roadmap.target(e);
     if (a > b) continue;  // both directions share one line
     const int layer = roadmap.vertex(a).layer;
