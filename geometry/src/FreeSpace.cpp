@@ -233,9 +233,6 @@ struct FreeSpace::Impl {
     const Segment path{from.position(), to.position()};
     const double tol = kContactTolerance;
     const double reach_out = radius + tol;
-    const double h = terrain_grid.cell_size();
-    const double x0 = std::min(path.a.x(), path.b.x()), x1 = std::max(path.a.x(), path.b.x());
-    const double dx = path.b.x() - path.a.x();
     auto blocks = [&](const detail::CellRange& cells) {
       return terrain_grid.any_in(cells, [&](std::uint32_t s) {
                return segment_distance(path, terrain_segments[s]) < radius - tol;
@@ -245,26 +242,7 @@ struct FreeSpace::Impl {
              });
     };
     // Column by column, the rows the capsule can reach there.
-    const detail::CellRange all = terrain_grid.cells_overlapping(x0 - reach_out, 0, x1 + reach_out, 0);
-    for (int i = all.i0; i <= all.i1; ++i) {
-      const double cl = std::max(x0, terrain_grid.column_start(i) - reach_out);
-      const double cr = std::min(x1, terrain_grid.column_start(i) + h + reach_out);
-      double ylo, yhi;
-      if (std::abs(dx) < 1e-12 || cl > cr) {
-        ylo = std::min(path.a.y(), path.b.y());
-        yhi = std::max(path.a.y(), path.b.y());
-      } else {
-        const double yl = path.a.y() + (cl - path.a.x()) / dx * (path.b.y() - path.a.y());
-        const double yr = path.a.y() + (cr - path.a.x()) / dx * (path.b.y() - path.a.y());
-        ylo = std::min(yl, yr);
-        yhi = std::max(yl, yr);
-      }
-      const detail::CellRange column =
-          terrain_grid.cells_overlapping(terrain_grid.column_start(i) + 0.5 * h, ylo - reach_out,
-                                         terrain_grid.column_start(i) + 0.5 * h, yhi + reach_out);
-      if (blocks(column)) return false;
-    }
-    return true;
+    return !terrain_grid.any_column_near(path, reach_out, blocks);
   }
 
   // The footprint grown by `margin` on every side is valid (margin 0: the rule itself).

@@ -16,27 +16,10 @@ SegmentGrid::SegmentGrid(const Bounds& bounds, double cell_size, const std::vect
   std::vector<std::pair<std::uint32_t, std::uint32_t>> entries;  // (cell, segment)
   const double pad = 1e-7;
   for (std::uint32_t s = 0; s < segments.size(); ++s) {
-    const Point2& a = segments[s].a;
-    const Point2& b = segments[s].b;
-    const int c0 = clamp_column(std::min(a.x(), b.x()) - pad);
-    const int c1 = clamp_column(std::max(a.x(), b.x()) + pad);
-    for (int i = c0; i <= c1; ++i) {
-      double ylo, yhi;
-      const double dx = b.x() - a.x();
-      if (std::abs(dx) < 1e-12) {
-        ylo = std::min(a.y(), b.y());
-        yhi = std::max(a.y(), b.y());
-      } else {
-        const double xl = std::max(std::min(a.x(), b.x()), x0_ + i * h_);
-        const double xr = std::min(std::max(a.x(), b.x()), x0_ + (i + 1) * h_);
-        const double yl = a.y() + (xl - a.x()) / dx * (b.y() - a.y());
-        const double yr = a.y() + (xr - a.x()) / dx * (b.y() - a.y());
-        ylo = std::min(yl, yr);
-        yhi = std::max(yl, yr);
-      }
-      for (int j = clamp_row(ylo - pad), j1 = clamp_row(yhi + pad); j <= j1; ++j)
-        entries.emplace_back(static_cast<std::uint32_t>(j * nx_ + i), s);
-    }
+    any_column_near(segments[s], pad, [&](const CellRange& c) {
+      for (int j = c.j0; j <= c.j1; ++j) entries.emplace_back(static_cast<std::uint32_t>(j * nx_ + c.i0), s);
+      return false;
+    });
   }
   std::sort(entries.begin(), entries.end());
   entries.erase(std::unique(entries.begin(), entries.end()), entries.end());
