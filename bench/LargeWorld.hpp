@@ -2,7 +2,7 @@
 #pragma once
 
 #include <itplan/geometry/Rng.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <cmath>
 #include <numbers>
@@ -21,8 +21,8 @@ struct LargeWorldSize {
 // 500 m x 500 m: a river winding north, 100 rectangular obstacles on land,
 // docks on either bank, trucks on both banks and boats on the river; the
 // tasks carry crates along the row y = 250 from the west bank to the east.
-inline search::Scenario large_world(long samples, const LargeWorldSize& size = {}) {
-  search::Scenario s;
+inline scenario::Scenario large_world(long samples, const LargeWorldSize& size = {}) {
+  scenario::Scenario s;
   s.name = "large";
   s.world.bounds = {0, 0, 500, 500};
   s.world.default_terrain = "land";

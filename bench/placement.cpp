@@ -12,7 +12,7 @@
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -119,13 +119,13 @@ struct Outcome {
   long evaluations = 0;
 };
 
-double planned_cost(const search::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed) {
-  search::ItPlanner planner(scenario, spaces, seed);
-  planner.setup();
-  const search::PlanResult r = planner.solve();
+double planned_cost(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed) {
+  planner::Planner planner(scenario, spaces, seed);
+  planner.build();
+  const planner::PlanResult r = planner.plan();
   double sum = 0.0;
   for (const auto& t : r.tasks) {
-    if (t.status != search::Status::solved) return std::numeric_limits<double>::infinity();
+    if (t.status != planner::Status::solved) return std::numeric_limits<double>::infinity();
     sum += t.cost;
   }
   return r.tasks.empty() ? 0.0 : sum / static_cast<double>(r.tasks.size());

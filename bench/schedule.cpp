@@ -8,8 +8,8 @@
 #include "LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
-#include <itplan/search/ItPlanner.hpp>
-#include <itplan/search/ScenarioCheck.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <algorithm>
 #include <cstdlib>
@@ -24,8 +24,8 @@ namespace {
 
 // 200 m x 120 m with 40 random boxes; `robots` trucks on a lattice along the
 // west and south edges; robots / 2 payloads between random points (at least 1).
-search::Scenario yard(int robots) {
-  search::Scenario s;
+scenario::Scenario yard(int robots) {
+  scenario::Scenario s;
   s.name = "yard" + std::to_string(robots);
   s.world.bounds = {0, 0, 200, 120};
   s.world.default_terrain = "land";
@@ -62,18 +62,18 @@ search::Scenario yard(int robots) {
 struct Row {
   std::string name;
   int robots, tasks, solved;
-  search::PlanStats stats;
+  planner::PlanStats stats;
   double makespan, estimate;
 };
 
-Row run(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
-  search::ItPlanner planner(s, spaces, s.seed.value_or(7));
-  planner.setup();
-  const search::PlanResult r = planner.solve();
+Row run(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
+  planner::Planner planner(s, spaces, s.seed.value_or(7));
+  planner.build();
+  const planner::PlanResult r = planner.plan();
   Row row{s.name, static_cast<int>(s.robots.size()), static_cast<int>(s.tasks.size()), 0, r.stats, r.schedule.makespan, 0};
   for (const auto& t : r.tasks) {
-    row.solved += t.status == search::Status::solved;
-    if (t.status == search::Status::solved) row.estimate = std::max(row.estimate, t.estimated_finish);
+    row.solved += t.status == planner::Status::solved;
+    if (t.status == planner::Status::solved) row.estimate = std::max(row.estimate, t.estimated_finish);
   }
   return row;
 }
@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
     print(run(loaded.scenario, loaded.free_spaces));
   }
   std::vector<Row> rows;
-  const auto checked = [](const search::Scenario& s) {
-    auto check = search::check_scenario(s);
+  const auto checked = [](const scenario::Scenario& s) {
+    auto check = scenario::check_scenario(s);
     if (!check.ok()) {
       for (const auto& p : check.problems) std::printf("%s: %s: %s\n", s.name.c_str(), p.path.c_str(), p.message.c_str());
       std::exit(1);
@@ -107,11 +107,11 @@ int main(int argc, char** argv) {
     return std::move(check.free_spaces);
   };
   {
-    const search::Scenario s = bench::large_world(5000);
+    const scenario::Scenario s = bench::large_world(5000);
     print(run(s, checked(s)));
   }
   for (const int robots : {2, 8, 32}) {
-    const search::Scenario s = yard(robots);
+    const scenario::Scenario s = yard(robots);
     rows.push_back(run(s, checked(s)));
     print(rows.back());
   }

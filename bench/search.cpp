@@ -17,8 +17,8 @@
 
 #include <itplan/graph/Components.hpp>
 #include <itplan/graph/Prm.hpp>
-#include <itplan/search/ItPlanner.hpp>
-#include <itplan/search/ScenarioCheck.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/astar_search.hpp>
@@ -131,7 +131,7 @@ double bgl_astar(const BglGraph& g, const std::vector<geometry::Pose2>& poses, c
   return -1;
 }
 
-search::Heuristic bound_to(const graph::Roadmap& r, graph::VertexId to, double speed) {
+graph::Heuristic bound_to(const graph::Roadmap& r, graph::VertexId to, double speed) {
   const geometry::Pose2 goal = r.vertex(to).pose;
   return [&r, goal, speed](graph::VertexId v) {
     const auto& d = r.vertex(v);
@@ -161,19 +161,19 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, double>> cases;
   for (const long samples : sizes) {
     const double rss0 = resident_mib();
-    const search::Scenario s = bench::large_world(samples);
-    auto check = search::check_scenario(s);
+    const scenario::Scenario s = bench::large_world(samples);
+    auto check = scenario::check_scenario(s);
     if (!check.ok()) return 1;
-    search::ItPlanner planner(s, check.free_spaces, 7);
+    planner::Planner planner(s, check.free_spaces, 7);
     const auto t0 = Clock::now();
-    planner.setup();
+    planner.build();
     const double setup_s = seconds_since(t0);
-    const auto plan = planner.solve();
+    const auto plan = planner.plan();
     const double rss1 = resident_mib();
     const graph::Roadmap& built = planner.roadmap();
     const std::size_t n = built.num_vertices(), m = built.num_edges();
     std::printf("\ncombined roadmap: %zu vertices, %zu directed edges, %zu motions; setup %.2f s; task %s\n", n, m,
-                built.num_motions(), setup_s, search::to_string(plan.status));
+                built.num_motions(), setup_s, planner::to_string(plan.status));
     const double per_vertex = sizeof(graph::VertexData) + sizeof(std::vector<graph::OutEdge>);
     std::printf("memory: roadmap %.1f MiB: %.0f bytes a vertex (its data and out-list), %.1f a directed edge (data, "
                 "ends, out-entry, flags, its share of the motion); the planner's process grew by %.1f MiB "
@@ -199,23 +199,23 @@ int main(int argc, char** argv) {
         queries.push_back({a, b, true, 1.5});
     }
     const std::vector<geometry::FreeSpace>& spaces = check.free_spaces;
-    search::EdgeValidator validator(spaces, s.planner.prm.resolution);
+    graph::EdgeValidator validator(spaces, s.planner.prm.resolution);
     for (const auto& q : queries)  // validate every path: later searches find it at once
-      search::lazy_shortest_path(r, q.from, q.to, validator, search::SearchAlgorithm::astar, bound_to(r, q.to, q.speed),
+      graph::lazy_shortest_path(r, q.from, q.to, validator, graph::SearchAlgorithm::astar, bound_to(r, q.to, q.speed),
                                  {q.motion_only});
 
     double tightness = 0;  // the bound at the start over the path's cost, mean over the drives
     for (std::size_t i = 1; i < queries.size(); ++i) {
-      const auto p = search::lazy_shortest_path(r, queries[i].from, queries[i].to, validator, search::SearchAlgorithm::astar,
+      const auto p = graph::lazy_shortest_path(r, queries[i].from, queries[i].to, validator, graph::SearchAlgorithm::astar,
                                                 bound_to(r, queries[i].to, queries[i].speed), {true});
       tightness += bound_to(r, queries[i].to, queries[i].speed)(queries[i].from) / p.cost / double(queries.size() - 1);
     }
     std::printf("the A* bound at a drive's start is %.2f of its cost (mean)\n", tightness);
-    auto run_ours = [&](graph::Roadmap& g, const std::vector<graph::VertexId>& order, bool task, search::SearchAlgorithm a) {
+    auto run_ours = [&](graph::Roadmap& g, const std::vector<graph::VertexId>& order, bool task, graph::SearchAlgorithm a) {
       double sum = 0;
       for (std::size_t i = task ? 0 : 1; i < (task ? 1 : queries.size()); ++i) {
         const auto& q = queries[i];
-        const auto p = search::lazy_shortest_path(g, order[q.from], order[q.to], validator, a,
+        const auto p = graph::lazy_shortest_path(g, order[q.from], order[q.to], validator, a,
                                                   bound_to(g, order[q.to], q.speed), {q.motion_only});
         if (p.searches != 1) std::printf("  (a search found an unchecked path)\n");
         sum += p.cost;
@@ -232,11 +232,11 @@ int main(int argc, char** argv) {
       const std::string what = task ? "task" : "drives";
       const int rounds = task ? 5 : 3;
       double c_astar, c_dijkstra, c_shuffled, c_bgl, c_bgl_shuffled;
-      const double astar = best_time(rounds, [&] { return run_ours(r, identity, task, search::SearchAlgorithm::astar); }, c_astar);
+      const double astar = best_time(rounds, [&] { return run_ours(r, identity, task, graph::SearchAlgorithm::astar); }, c_astar);
       const double dijkstra =
-          best_time(rounds, [&] { return run_ours(r, identity, task, search::SearchAlgorithm::dijkstra); }, c_dijkstra);
+          best_time(rounds, [&] { return run_ours(r, identity, task, graph::SearchAlgorithm::dijkstra); }, c_dijkstra);
       const double ours_shuffled = best_time(
-          rounds, [&] { return run_ours(shuffled_roadmap, shuffled, task, search::SearchAlgorithm::astar); }, c_shuffled);
+          rounds, [&] { return run_ours(shuffled_roadmap, shuffled, task, graph::SearchAlgorithm::astar); }, c_shuffled);
       double bgl_time[2];
       double* costs[2] = {&c_bgl, &c_bgl_shuffled};
       for (int k = 0; k < 2; ++k) {
@@ -277,7 +277,7 @@ int main(int argc, char** argv) {
     const auto members = graph::add_samples(r, 0, space, 1000000, rng);
     const graph::LayerIndex index(r, members, graph::heading_weight(type));
     graph::join_k_nearest(r, index, 10, type);
-    search::EdgeValidator validator(spaces, 0.1);
+    graph::EdgeValidator validator(spaces, 0.1);
     std::vector<Query> queries;
     const auto component = graph::motion_components(r);
     while (queries.size() < 20) {
@@ -287,19 +287,19 @@ int main(int argc, char** argv) {
     }
     double tightness = 0;
     for (const auto& q : queries) {
-      const auto p = search::lazy_shortest_path(r, q.from, q.to, validator, search::SearchAlgorithm::astar,
+      const auto p = graph::lazy_shortest_path(r, q.from, q.to, validator, graph::SearchAlgorithm::astar,
                                                 bound_to(r, q.to, q.speed), {true});
       tightness += bound_to(r, q.to, q.speed)(q.from) / p.cost / double(queries.size());
     }
-    auto all = [&](search::SearchAlgorithm a) {
+    auto all = [&](graph::SearchAlgorithm a) {
       double sum = 0;
       for (const auto& q : queries)
-        sum += search::lazy_shortest_path(r, q.from, q.to, validator, a, bound_to(r, q.to, q.speed), {true}).cost;
+        sum += graph::lazy_shortest_path(r, q.from, q.to, validator, a, bound_to(r, q.to, q.speed), {true}).cost;
       return sum;
     };
     double ca, cd;
-    const double astar = best_time(3, [&] { return all(search::SearchAlgorithm::astar); }, ca);
-    const double dijkstra = best_time(3, [&] { return all(search::SearchAlgorithm::dijkstra); }, cd);
+    const double astar = best_time(3, [&] { return all(graph::SearchAlgorithm::astar); }, ca);
+    const double dijkstra = best_time(3, [&] { return all(graph::SearchAlgorithm::dijkstra); }, cd);
     std::printf("\npoint robot, %zu vertices: bound %.2f of the cost; A* %.2f ms, Dijkstra %.2f ms; costs %.3f %.3f\n",
                 r.num_vertices(), tightness, 1e3 * astar, 1e3 * dijkstra, ca, cd);
     cases.emplace_back("astar_vs_dijkstra_point_drives_1e6: A*/Dijkstra time", astar / dijkstra);

@@ -8,8 +8,8 @@
 #include "LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
-#include <itplan/search/ItPlanner.hpp>
-#include <itplan/search/ScenarioCheck.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -28,19 +28,19 @@ struct Row {
   std::string series;
   std::string name;
   long size;
-  search::PlanResult result;
+  planner::PlanResult result;
   double total;
 };
 
-Row run(const std::string& series, const std::string& name, long size, const search::Scenario& s,
+Row run(const std::string& series, const std::string& name, long size, const scenario::Scenario& s,
         const std::vector<geometry::FreeSpace>& spaces) {
   // Best of three: the machine is shared; planning is deterministic.
   Row best{series, name, size, {}, 1e300};
   for (int round = 0; round < 3; ++round) {
     const auto t0 = std::chrono::steady_clock::now();
-    search::ItPlanner planner(s, spaces, s.seed.value_or(7));
-    planner.setup();
-    search::PlanResult result = planner.solve();
+    planner::Planner planner(s, spaces, s.seed.value_or(7));
+    planner.build();
+    planner::PlanResult result = planner.plan();
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (total < best.total) best.result = std::move(result), best.total = total;
   }
@@ -51,13 +51,13 @@ void print(const Row& r, const Row* base, std::FILE* csv) {
   const auto& st = r.result.stats;
   std::printf("%-9s %-8s %7ld %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f %9zu %9zu %8ld %-10s", r.series.c_str(),
               r.name.c_str(), r.size, st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.schedule_s, r.total,
-              st.roadmap_vertices, st.roadmap_edges, st.edge_checks, search::to_string(r.result.status));
+              st.roadmap_vertices, st.roadmap_edges, st.edge_checks, planner::to_string(r.result.status));
   if (base) std::printf("  x%.1f time for x%.1f", r.total / base->total, double(r.size) / double(base->size));
   std::printf("\n");
   if (csv)
     std::fprintf(csv, "%s,%s,%ld,%.6f,%.6f,%.6f,%.6f,%.6f,%.6f,%zu,%zu,%ld,%s\n", r.series.c_str(), r.name.c_str(),
                  r.size, st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.schedule_s, r.total,
-                 st.roadmap_vertices, st.roadmap_edges, st.edge_checks, search::to_string(r.result.status));
+                 st.roadmap_vertices, st.roadmap_edges, st.edge_checks, planner::to_string(r.result.status));
 }
 
 std::string machine() {
@@ -111,8 +111,8 @@ int main(int argc, char** argv) {
       if (what == "robots") size.trucks_per_bank = static_cast<int>(n / 2 - 1), size.boats = 2;  // n robots in all
       if (what == "tasks") size.tasks = static_cast<int>(n);
       if (what == "placements") size.docks_per_bank = static_cast<int>(n / 2);
-      const search::Scenario s = bench::large_world(samples, size);
-      auto check = search::check_scenario(s);
+      const scenario::Scenario s = bench::large_world(samples, size);
+      auto check = scenario::check_scenario(s);
       if (!check.ok()) {
         for (const auto& p : check.problems) std::printf("large world: %s: %s\n", p.path.c_str(), p.message.c_str());
         return 1;

@@ -32,7 +32,7 @@
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
 #include <itplan/graph/Prm.hpp>
-#include <itplan/search/LazySearch.hpp>
+#include <itplan/graph/LazySearch.hpp>
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -211,9 +211,9 @@ Result run_itplan(const geometry::FreeSpace& space, const geometry::AgentType& t
       }
     }
     std::vector<geometry::FreeSpace> none;
-    search::EdgeValidator validator(none, kResolution);  // every edge is checked already
-    const auto path = search::lazy_shortest_path(roadmap, ends[0], ends[1], validator, search::SearchAlgorithm::astar,
-                                                 search::drive_time_bound(roadmap, ends[1], type.speed));
+    graph::EdgeValidator validator(none, kResolution);  // every edge is checked already
+    const auto path = graph::lazy_shortest_path(roadmap, ends[0], ends[1], validator, graph::SearchAlgorithm::astar,
+                                                 graph::drive_time_bound(roadmap, ends[1], type.speed));
     solved += path.found;
   }
   r.query_s = seconds_since(q0) / kQueries;

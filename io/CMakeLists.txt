@@ -6,5 +6,5 @@ itplan_module(io
           src/PlanJson.cpp src/Graphml.cpp src/ScenarioWriter.cpp
           src/picture/SvgCanvas.cpp src/picture/PngCanvas.cpp src/picture/Palette.cpp src/picture/Map.cpp
           src/picture/Drawing.cpp src/picture/Timeline.cpp
-  PUBLIC itplan_search
+  PUBLIC itplan_scenario itplan_planner
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)

@@ -2,5 +2,5 @@
 find_package(NLopt REQUIRED)
 itplan_module(placement
   SOURCES src/Shoreline.cpp src/Stations.cpp src/TravelTimes.cpp src/Objective.cpp src/AutoPlacement.cpp
-  PUBLIC itplan_geometry itplan_graph itplan_templates itplan_search
+  PUBLIC itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_planner
   PRIVATE NLopt::nlopt)

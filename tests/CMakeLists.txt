@@ -12,23 +12,23 @@ add_executable(itplan_tests
   geometry/SamplingTest.cpp
   io/LoaderTest.cpp
   io/LoaderErrorTest.cpp
-  io/ScenarioCheckTest.cpp
+  scenario/ScenarioCheckTest.cpp
   cli/CliTest.cpp
   cli/CliBenchTest.cpp
   cli/CliPlaceTest.cpp
   templates/TemplateTest.cpp
   search/PlannerTest.cpp
   search/PlannerPropertyTest.cpp
-  search/ScheduleTest.cpp
-  search/PlannerFacadeTest.cpp
-  search/ReservationsTest.cpp
-  search/FfrobPlannerTest.cpp
-  search/FfrobPropertyTest.cpp
-  search/tmp/StripsTest.cpp
+  schedule/ScheduleTest.cpp
+  planner/PlannerFacadeTest.cpp
+  schedule/ReservationsTest.cpp
+  baseline/FfrobPlannerTest.cpp
+  baseline/FfrobPropertyTest.cpp
+  baseline/StripsTest.cpp
   placement/PlacementTest.cpp
   geometry/FootprintDistanceTest.cpp
   graph/PrmTest.cpp
-  search/LazySearchTest.cpp
+  graph/LazySearchTest.cpp
   support/Paths.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest

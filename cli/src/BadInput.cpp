@@ -10,7 +10,7 @@ int report_bad_input(const io::InputError& error, const std::string& file) {
   std::size_t errors = 0;
   for (const auto& d : error.diagnostics()) {
     std::cerr << d.str() << '\n';
-    errors += d.severity == search::Severity::error;
+    errors += d.severity == scenario::Severity::error;
   }
   std::cout << file << ": invalid, " << errors << (errors == 1 ? " error" : " errors") << '\n';
   return kBadInput;
@@ -32,10 +32,10 @@ void report_template_error(const io::LoadedScenario& loaded, const templates::Te
   std::cerr << loaded.source.error(path, e.what()).str() << '\n';
 }
 
-std::optional<search::Status> setup_or_report(search::ItPlanner& planner, const io::LoadedScenario& loaded,
+std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,
                                               const geometry::StopCondition& stop) {
   try {
-    return planner.setup(stop);
+    return planner.build(stop);
   } catch (const templates::TemplateError& e) {
     report_template_error(loaded, e);
     return std::nullopt;

@@ -4,7 +4,7 @@
 
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <optional>
 #include <string>
@@ -23,7 +23,7 @@ void report_template_error(const io::LoadedScenario& loaded, const templates::Te
 
 // Builds the planner's templates and roadmaps; a template that cannot be built
 // is reported at its participant, as bad input, and gives nothing.
-std::optional<search::Status> setup_or_report(search::ItPlanner& planner, const io::LoadedScenario& loaded,
+std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,
                                               const geometry::StopCondition& stop);
 
 }  // namespace itplan::cli

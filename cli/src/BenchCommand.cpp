@@ -3,9 +3,10 @@
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
 #include "Placing.hpp"
+#include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -25,20 +26,20 @@ constexpr const char* kColumns =
 
 struct Trial {
   std::uint64_t seed = 0;
-  search::Status status = search::Status::solved;
+  planner::Status status = planner::Status::solved;
   double preprocessing_s = 0, planning_s = 0, task_planning_s = 0, schedule_s = 0;
   double makespan = 0, cost = 0;
   long motion_queries = 0, handoffs = 0, graph_searches = 0, edge_checks = 0;
-  bool solved() const { return status == search::Status::solved; }
+  bool solved() const { return status == planner::Status::solved; }
 };
 
 // One trial; nothing when a template cannot be built with its seed (reported as bad input).
 std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
-                               search::Method method, const std::optional<double>& time_limit) {
+                               planner::Method method, const std::optional<double>& time_limit) {
   const geometry::StopCondition stop =
       time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
   // Automatic placements are resolved for each trial's seed, as `plan` would; that time is pre-processing.
-  search::Scenario scenario = loaded.scenario;
+  scenario::Scenario scenario = loaded.scenario;
   double placing_s = 0.0;
   if (has_automatic_placements(scenario)) {
     const Placed placed = place_or_report(loaded, file, seed, {}, stop);
@@ -46,15 +47,16 @@ std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::stri
     if (!placed.report) {
       Trial failed;
       failed.seed = seed;
-      failed.status = placed.status == kTimeout ? search::Status::timeout : search::Status::infeasible;
+      failed.status = placed.status == kTimeout ? planner::Status::timeout : planner::Status::infeasible;
       return failed;
     }
     scenario = placement::with_placements(std::move(scenario), *placed.report);
     placing_s = placed.report->seconds;
   }
-  search::ItPlanner planner(scenario, loaded.free_spaces, seed);
-  if (!setup_or_report(planner, loaded, stop)) return std::nullopt;
-  const search::PlanResult r = planner.solve(stop, method);
+  planner::Planner planner(std::move(scenario), loaded.free_spaces, seed);
+  const std::optional<planner::Status> built = build_or_report(planner, loaded, stop);
+  if (!built) return std::nullopt;
+  const planner::PlanResult r = plan_or_unplanned(planner, *built, {.method = method, .stop = stop});
   Trial t;
   t.seed = seed;
   t.status = r.status;
@@ -85,7 +87,7 @@ std::string row(const Trial& t, const char* method) {
   std::snprintf(line, sizeof line, "%llu,%s,%d,%.6f,%.6f,%s,%s,%ld,%ld,%.6f,%.6f,%ld,%ld,%s\n",
                 static_cast<unsigned long long>(t.seed), method, t.solved() ? 1 : 0, t.preprocessing_s, t.planning_s,
                 makespan, cost, t.motion_queries, t.handoffs, t.task_planning_s, t.schedule_s, t.graph_searches,
-                t.edge_checks, search::to_string(t.status));
+                t.edge_checks, planner::to_string(t.status));
   return line;
 }
 
@@ -154,9 +156,9 @@ int run_bench(const BenchOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;
-  std::vector<search::Method> methods;
-  if (options.method == "both") methods = {search::Method::it, search::Method::tmp};
-  else methods = {*search::method_from_string(options.method)};
+  std::vector<planner::Method> methods;
+  if (options.method == "both") methods = {planner::Method::it, planner::Method::tmp};
+  else methods = {*planner::method_from_string(options.method)};
   const std::uint64_t first = options.seed.value_or(loaded.scenario.seed.value_or(1));
   const bool progress = ::isatty(STDERR_FILENO);
 
@@ -172,7 +174,7 @@ int run_bench(const BenchOptions& options) {
         return kBadInput;  // before anything is written
       }
       trials[m].push_back(*trial);
-      csv += row(trials[m].back(), search::to_string(methods[m]));
+      csv += row(trials[m].back(), planner::to_string(methods[m]));
     }
   }
   if (progress) progress_bar(options.trials, options.trials), std::cerr << '\n';
@@ -182,7 +184,7 @@ int run_bench(const BenchOptions& options) {
   io::write_file_atomically(out, csv);
 
   const std::string name = loaded.scenario.name.empty() ? "scenario" : loaded.scenario.name;
-  for (std::size_t m = 0; m < methods.size(); ++m) print_summary(std::cout, name, search::to_string(methods[m]), trials[m]);
+  for (std::size_t m = 0; m < methods.size(); ++m) print_summary(std::cout, name, planner::to_string(methods[m]), trials[m]);
   std::cout << "wrote " << out.string() << '\n';
   return kSolved;
 }

@@ -10,7 +10,7 @@
 namespace itplan::cli {
 
 // Writes the map to `file`: PNG when its name ends in .png, else SVG.
-void write_map(const std::filesystem::path& file, const search::Scenario& scenario, const io::PlanDrawing& drawing,
+void write_map(const std::filesystem::path& file, const scenario::Scenario& scenario, const io::PlanDrawing& drawing,
                const io::PictureOptions& options);
 
 }  // namespace itplan::cli

@@ -3,10 +3,11 @@
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
 #include "Placing.hpp"
+#include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -41,7 +42,7 @@ int run_place(const PlaceOptions& options) {
   const Placed placed = place_or_report(loaded, options.scenario, seed, settings, stop);
   if (!placed.report) return placed.status;
   const placement::PlacementReport& report = *placed.report;
-  const search::Scenario resolved = placement::with_placements(loaded.scenario, report);
+  const scenario::Scenario resolved = placement::with_placements(loaded.scenario, report);
 
   const std::filesystem::path out(options.out);
   if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -68,14 +69,14 @@ int run_place(const PlaceOptions& options) {
 
   // Confirm by planning for real.
   if (!resolved.tasks.empty()) {
-    search::ItPlanner planner(resolved, loaded.free_spaces, seed);
-    const std::optional<search::Status> built = setup_or_report(planner, loaded, stop);
+    planner::Planner planner(resolved, loaded.free_spaces, seed);
+    const std::optional<planner::Status> built = build_or_report(planner, loaded, stop);
     if (!built) return kBadInput;
-    const search::PlanResult r = planner.solve(stop);
+    const planner::PlanResult r = plan_or_unplanned(planner, *built, {.stop = stop});
     double total = 0.0;
     int solved = 0;
     for (const auto& t : r.tasks)
-      if (t.status == search::Status::solved) total += t.cost, ++solved;
+      if (t.status == planner::Status::solved) total += t.cost, ++solved;
     std::snprintf(line, sizeof line, "planned: %d of %zu task(s) solved, mean cost %.2f s\n", solved, r.tasks.size(),
                   solved ? total / solved : 0.0);
     std::cout << line;

@@ -8,7 +8,7 @@
 
 namespace itplan::cli {
 
-bool has_automatic_placements(const search::Scenario& scenario) {
+bool has_automatic_placements(const scenario::Scenario& scenario) {
   return std::any_of(scenario.placements.begin(), scenario.placements.end(),
                      [](const templates::Placement& p) { return p.automatic.has_value(); });
 }
@@ -17,7 +17,13 @@ Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file
                        const placement::PlacementOptions& options, const geometry::StopCondition& stop) {
   Placed out;
   try {
-    out.report = placement::place_templates(loaded.scenario, loaded.free_spaces, seed, options, stop);
+    placement::PlacementReport report = placement::place_templates(loaded.scenario, loaded.free_spaces, seed, options, stop);
+    if (report.status != planner::Status::solved) {
+      std::cerr << file << ": the time limit ran out while placing templates\n";
+      out.status = kTimeout;
+      return out;
+    }
+    out.report = std::move(report);
     out.status = kSolved;
   } catch (const placement::PlacementError& e) {
     std::cerr << file << ": " << e.what() << '\n';
@@ -25,9 +31,6 @@ Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file
   } catch (const templates::TemplateError& e) {
     report_template_error(loaded, e);
     out.status = kBadInput;
-  } catch (const geometry::TimeLimitReached&) {
-    std::cerr << file << ": the time limit ran out while placing templates\n";
-    out.status = kTimeout;
   }
   return out;
 }

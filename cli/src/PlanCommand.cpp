@@ -4,10 +4,11 @@
 #include "ExitStatus.hpp"
 #include "Pictures.hpp"
 #include "Placing.hpp"
+#include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -20,14 +21,14 @@
 namespace itplan::cli {
 namespace {
 
-void print_summary(std::ostream& out, const search::Scenario& s, const search::PlanResult& r, std::uint64_t seed) {
+void print_summary(std::ostream& out, const scenario::Scenario& s, const planner::PlanResult& r, std::uint64_t seed) {
   char line[512];
-  out << (s.name.empty() ? "scenario" : s.name) << ": " << search::to_string(r.status) << " (seed " << seed
-      << (r.method == search::Method::tmp ? ", task-and-motion baseline" : "") << ")\n";
+  out << (s.name.empty() ? "scenario" : s.name) << ": " << planner::to_string(r.status) << " (seed " << seed
+      << (r.method == planner::Method::tmp ? ", task-and-motion baseline" : "") << ")\n";
   for (const auto& t : r.tasks) {
     const auto& task = s.tasks[t.task];
-    if (t.status != search::Status::solved) {
-      out << "task " << task.name << ": " << search::to_string(t.status) << ": " << t.message << '\n';
+    if (t.status != planner::Status::solved) {
+      out << "task " << task.name << ": " << planner::to_string(t.status) << ": " << t.message << '\n';
       continue;
     }
     std::size_t handoffs = 0;
@@ -55,7 +56,7 @@ void print_summary(std::ostream& out, const search::Scenario& s, const search::P
     std::snprintf(line, sizeof line, "makespan %.2f s (the last dropoff)\n", r.schedule.makespan);
     out << line;
     for (std::size_t i = 0; i < r.schedule.robots.size(); ++i) {
-      const search::RobotUse use = search::robot_use(r.schedule, static_cast<int>(i));
+      const schedule::RobotUse use = schedule::robot_use(r.schedule, static_cast<int>(i));
       if (use.busy() == 0.0) {
         out << "  " << s.robots[i].name << ": idle\n";
         continue;
@@ -72,7 +73,7 @@ void print_summary(std::ostream& out, const search::Scenario& s, const search::P
                 st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.schedule_s, st.roadmap_vertices,
                 st.roadmap_edges, st.edge_checks);
   out << line;
-  if (r.method == search::Method::tmp) {
+  if (r.method == planner::Method::tmp) {
     std::snprintf(line, sizeof line, "task-and-motion search: %ld motion queries, %ld states expanded, %ld evaluated%s\n",
                   st.motion_queries, st.ffrob.expanded, st.ffrob.evaluated,
                   st.ffrob.hill_climbing_failures ? ", hill climbing failed and best-first search took over" : "");
@@ -112,7 +113,7 @@ int run_plan(const PlanOptions& options) {
   const geometry::StopCondition stop =
       options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
   // Automatic placements are resolved first; plan.json lists the resolved ones.
-  search::Scenario scenario = loaded.scenario;
+  scenario::Scenario scenario = loaded.scenario;
   if (has_automatic_placements(scenario)) {
     if (progress) std::cerr << "itplan: placing templates...\r" << std::flush;
     const Placed placed = place_or_report(loaded, options.scenario, seed, {}, stop);
@@ -121,21 +122,22 @@ int run_plan(const PlanOptions& options) {
     spdlog::info("placed templates automatically: estimated mean cost {:.2f} s, {} evaluations, {:.3f} s",
                  placed.report->objective, placed.report->evaluations, placed.report->seconds);
   }
-  const search::Scenario& s = scenario;
-  search::ItPlanner planner(s, loaded.free_spaces, seed);
+  planner::Planner planner(std::move(scenario), loaded.free_spaces, seed);
+  const scenario::Scenario& s = planner.scenario();
   if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
-  const std::optional<search::Status> setup = setup_or_report(planner, loaded, stop);
+  const std::optional<planner::Status> setup = build_or_report(planner, loaded, stop);
   if (!setup) return kBadInput;
-  const search::Status built = *setup;
+  const planner::Status built = *setup;
   if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
-  if (built == search::Status::solved)
+  if (built == planner::Status::solved)
     spdlog::info("built {} template(s) and the combined roadmap: {} vertices, {} edges", s.templates.size(),
                  planner.roadmap().num_vertices(), planner.roadmap().num_edges());
   else
     spdlog::warn("the time limit ran out while building the roadmaps");
-  const search::PlanResult result = planner.solve(stop, *search::method_from_string(options.method));
+  const planner::Method method = *planner::method_from_string(options.method);
+  const planner::PlanResult result = plan_or_unplanned(planner, built, {.method = method, .stop = stop});
   for (const auto& t : result.tasks)
-    spdlog::info("task {}: {}{}", s.tasks[t.task].name, search::to_string(t.status),
+    spdlog::info("task {}: {}{}", s.tasks[t.task].name, planner::to_string(t.status),
                  t.message.empty() ? "" : " (" + t.message + ")");
   spdlog::debug("schedule: {} legs, {} SIPP states expanded, {} give-ways, time step {:.4f} s",
                 result.stats.schedule.legs, result.stats.schedule.expansions, result.stats.schedule.give_ways,
@@ -147,17 +149,17 @@ int run_plan(const PlanOptions& options) {
   std::filesystem::create_directories(out);
   io::write_file_atomically(out / "plan.json", io::plan_json(s, result, seed));
   std::string wrote = (out / "plan.json").string();
-  if (options.graphml && built == search::Status::solved) {
-    io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner, seed));
+  if (options.graphml && built == planner::Status::solved) {
+    io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner.roadmap(), result.queried, seed));
     wrote += ", " + (out / "roadmap.graphml").string();
   }
   if (options.svg || options.png) {
     io::PlanDrawing drawing = io::drawing_of(s, result);
-    if (!options.no_roadmap && built == search::Status::solved) io::add_roadmap(drawing, planner.roadmap());
+    if (!options.no_roadmap && built == planner::Status::solved) io::add_roadmap(drawing, planner.roadmap());
     const io::PictureOptions picture{.roadmaps = !options.no_roadmap};
     if (options.svg) {
       write_map(out / "plan.svg", s, drawing, picture);
-      io::write_file_atomically(out / "timeline.svg", io::timeline_svg(s, result.schedule));
+      io::write_file_atomically(out / "timeline.svg", io::timeline_svg(s, result.schedule, result.queried));
       wrote += ", " + (out / "plan.svg").string() + ", " + (out / "timeline.svg").string();
     }
     if (options.png) {
@@ -168,11 +170,12 @@ int run_plan(const PlanOptions& options) {
   print_summary(std::cout, s, result, seed);
   std::cout << "wrote " << wrote << '\n';
   for (const auto& t : result.tasks)
-    if (t.status != search::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';
+    if (t.status != planner::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';
   switch (result.status) {
-    case search::Status::solved: return kSolved;
-    case search::Status::infeasible: return kInfeasible;
-    case search::Status::timeout: return kTimeout;
+    case planner::Status::solved: return kSolved;
+    case planner::Status::infeasible: return kInfeasible;
+    case planner::Status::timeout:
+    case planner::Status::cancelled: return kTimeout;
   }
   return kInternalError;
 }

@@ -29,7 +29,7 @@ std::string joined(const std::vector<std::string>& items) {
 }  // namespace
 
 void print_summary(std::ostream& out, const std::string& file, const io::LoadedScenario& loaded) {
-  const search::Scenario& s = loaded.scenario;
+  const scenario::Scenario& s = loaded.scenario;
   const auto& b = s.world.bounds;
   out << "scenario " << (s.name.empty() ? "(unnamed)" : s.name) << " (" << file << "): valid";
   if (!loaded.warnings.empty()) out << ", " << loaded.warnings.size() << " warning(s)";
@@ -67,7 +67,7 @@ void print_summary(std::ostream& out, const std::string& file, const io::LoadedS
   const auto& p = s.planner;
   out << "planner: " << p.prm.samples << " samples, k " << p.prm.k << ", " << p.templates.template_samples
       << " template samples, resolution " << fmt(p.prm.resolution) << " m, "
-      << (p.search == search::SearchAlgorithm::astar ? "astar" : "dijkstra");
+      << (p.search == graph::SearchAlgorithm::astar ? "astar" : "dijkstra");
   if (s.seed) out << ", seed " << *s.seed;
   out << '\n';
 }

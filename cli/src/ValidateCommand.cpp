@@ -28,7 +28,7 @@ void add_validate_command(CLI::App& app, std::function<int()>& run) {
 namespace {
 
 // The scenario with every problem that has a place marked there, and listed.
-void draw(const std::string& file, const search::Scenario& scenario, const std::vector<io::Diagnostic>& problems) {
+void draw(const std::string& file, const scenario::Scenario& scenario, const std::vector<io::Diagnostic>& problems) {
   io::PlanDrawing drawing;
   for (const auto& d : problems) {
     const std::string where = std::to_string(d.line) + ":" + std::to_string(d.column) + ": ";

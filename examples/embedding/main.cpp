@@ -1,15 +1,16 @@
 // Plans with itplan from C++ alone, without any file: a canal splits a yard;
 // a truck on each side and a boat on the canal; a dock on either bank. One
 // crate crosses, then a second query moves another on the same roadmap.
-#include <itplan/search/Planner.hpp>
+#include <itplan/Error.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <cstdio>
 #include <numbers>
 
 using namespace itplan;
 
-search::Scenario canal() {
-  search::Scenario s;
+scenario::Scenario canal() {
+  scenario::Scenario s;
   s.name = "canal";
   s.world.bounds = {0, 0, 60, 30};
   s.world.default_terrain = "land";
@@ -29,10 +30,10 @@ search::Scenario canal() {
   return s;
 }
 
-void print(const search::Scenario& s, const search::PlanResult& r) {
-  std::printf("status %s\n", search::to_string(r.status));
+void print(const scenario::Scenario& s, const planner::PlanResult& r) {
+  std::printf("status %s\n", planner::to_string(r.status));
   for (const auto& t : r.tasks) {
-    std::printf("task %s: %s, cost %.2f s\n", s.tasks[t.task].name.c_str(), search::to_string(t.status), t.cost);
+    std::printf("task %s: %s, cost %.2f s\n", r.queried[t.task].name.c_str(), planner::to_string(t.status), t.cost);
     for (const auto& sub : t.subtasks)
       std::printf("  %s (%s) carries it %.2f s%s\n", s.robots[sub.robot].name.c_str(), s.agent_types[sub.type].name.c_str(),
                   sub.duration, sub.handoff ? ", then hands over" : "");
@@ -42,16 +43,16 @@ void print(const search::Scenario& s, const search::PlanResult& r) {
 
 int main() {
   try {
-    search::Planner planner(canal(), /*seed=*/7);
-    if (planner.build() != search::Status::solved) return 1;
-    const search::PlanResult first = planner.plan();  // the scenario's own task
+    planner::Planner planner(canal(), /*seed=*/7);
+    if (planner.build() != planner::Status::solved) return 1;
+    const planner::PlanResult first = planner.plan();  // the scenario's own task
     print(planner.scenario(), first);
     // Another query on the same roadmap: a crate going the other way.
-    const search::PlanResult second = planner.plan({.tasks = {{"back", {56, 10}, {4, 20}, 1.0}}});
+    const planner::PlanResult second = planner.plan({.tasks = {{"back", {56, 10}, {4, 20}, 1.0}}});
     print(planner.scenario(), second);
     planner.forget();
-    return first.status == search::Status::solved && second.status == search::Status::solved ? 0 : 1;
-  } catch (const search::InvalidScenario& e) {
+    return first.status == planner::Status::solved && second.status == planner::Status::solved ? 0 : 1;
+  } catch (const itplan::Error& e) {  // every error itplan throws: bad input, misuse, ...
     std::fprintf(stderr, "%s\n", e.what());
     return 2;
   }

@@ -1,6 +1,7 @@
 // Pose validity by separating axes against the boundary segments near the
 // footprint, plus one point-location test; see FreeSpace.hpp for the rules.
 #include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/Error.hpp>
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/geometry/PolygonCheck.hpp>
 
@@ -289,7 +290,7 @@ namespace {
 // CGAL's preconditions are unchecked in release builds: refuse what it cannot take.
 void require_well_formed(const World& world, const AgentType& type) {
   auto fail = [&](const std::string& what) {
-    throw std::invalid_argument("FreeSpace for agent type '" + type.name + "': " + what);
+    throw InputError("FreeSpace for agent type '" + type.name + "': " + what);
   };
   const Bounds& b = world.bounds;
   if (!(b.xmin < b.xmax) || !(b.ymin < b.ymax) || !std::isfinite(b.width()) || !std::isfinite(b.height()))
@@ -312,9 +313,10 @@ void require_well_formed(const World& world, const AgentType& type) {
 
 }  // namespace
 
-FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::make_unique<Impl>()) {
+FreeSpace::FreeSpace(const World& world, const AgentType& type) {
   require_well_formed(world, type);
-  Impl& m = *impl_;
+  auto built = std::make_shared<Impl>();
+  Impl& m = *built;
   m.world = world;
   m.type = type;
 
@@ -380,11 +382,8 @@ FreeSpace::FreeSpace(const World& world, const AgentType& type) : impl_(std::mak
                                                       m.not_free_prefix[j * (nx + 1) + i + 1] +
                                                       m.not_free_prefix[(j + 1) * (nx + 1) + i] -
                                                       m.not_free_prefix[j * (nx + 1) + i];
+  impl_ = std::move(built);
 }
-
-FreeSpace::~FreeSpace() = default;
-FreeSpace::FreeSpace(FreeSpace&&) noexcept = default;
-FreeSpace& FreeSpace::operator=(FreeSpace&&) noexcept = default;
 
 const AgentType& FreeSpace::agent_type() const { return impl_->type; }
 const World& FreeSpace::world() const { return impl_->world; }

@@ -39,8 +39,9 @@ std::uint64_t Rng::below(std::uint64_t n) {
   }
 }
 
-std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream) {
-  std::uint64_t x = seed ^ (0x9e3779b97f4a7c15ULL * (stream + 1));
+std::uint64_t derive_seed(std::uint64_t seed, SeedStream stream, std::uint64_t index) {
+  const std::uint64_t n = static_cast<std::uint64_t>(stream) + index;
+  std::uint64_t x = seed ^ (0x9e3779b97f4a7c15ULL * (n + 1));
   splitmix64(x);
   return splitmix64(x);
 }

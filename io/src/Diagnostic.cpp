@@ -13,7 +13,7 @@ std::string join(const std::vector<Diagnostic>& diagnostics) {
 
 std::string Diagnostic::str() const {
   std::string out = file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": " +
-                    (severity == search::Severity::error ? "error: " : "warning: ");
+                    (severity == scenario::Severity::error ? "error: " : "warning: ");
   if (!path.empty()) out += path + ": ";
   return out + message;
 }
@@ -34,10 +34,10 @@ std::pair<int, int> SourceMap::position(std::string path) const {
 
 Diagnostic SourceMap::error(const std::string& path, std::string message) const {
   const auto [line, column] = position(path);
-  return {search::Severity::error, file_, line, column, path, std::move(message)};
+  return {scenario::Severity::error, file_, line, column, path, std::move(message)};
 }
 
-InputError::InputError(std::vector<Diagnostic> diagnostics, std::shared_ptr<const search::Scenario> partial)
-    : std::runtime_error(join(diagnostics)), diagnostics_(std::move(diagnostics)), partial_(std::move(partial)) {}
+InputError::InputError(std::vector<Diagnostic> diagnostics, std::shared_ptr<const scenario::Scenario> partial)
+    : itplan::InputError(join(diagnostics)), diagnostics_(std::move(diagnostics)), partial_(std::move(partial)) {}
 
 }  // namespace itplan::io

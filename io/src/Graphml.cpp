@@ -74,12 +74,12 @@ void exact(boost::dynamic_properties& dp, const std::string& name, PropertyMap m
 
 }  // namespace
 
-std::string roadmap_graphml(const search::Scenario& s, const search::ItPlanner& planner, std::uint64_t seed) {
-  const graph::Roadmap& r = planner.roadmap();
+std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r,
+                            const std::vector<scenario::Task>& tasks, std::uint64_t seed) {
   ExportGraph g(r.num_vertices());
   for (graph::VertexId v = 0; v < r.num_vertices(); ++v) {
     const auto& d = r.vertex(v);
-    g[v] = {d.layer >= 0 ? s.agent_types[d.layer].name : "", role_name(d.role), d.task >= 0 ? s.tasks[d.task].name : "",
+    g[v] = {d.layer >= 0 ? s.agent_types[d.layer].name : "", role_name(d.role), d.task >= 0 ? tasks[d.task].name : "",
             d.pose.x, d.pose.y, d.pose.theta};
   }
   for (const graph::Edge e : r.edges()) {

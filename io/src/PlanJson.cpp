@@ -1,4 +1,5 @@
 #include <itplan/io/PlanWriter.hpp>
+#include <itplan/Error.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -14,7 +15,7 @@ using json = nlohmann::ordered_json;
 
 json pose(const geometry::Pose2& p) { return json::array({p.x, p.y, p.theta}); }
 
-json subtask_json(const search::Scenario& s, const search::Subtask& sub) {
+json subtask_json(const scenario::Scenario& s, const search::Subtask& sub) {
   json path = json::array();
   for (const auto& p : sub.path) path.push_back(pose(p));
   json handoff = nullptr;
@@ -59,13 +60,14 @@ std::string collapse_number_lists(const std::string& text) {
   return out;
 }
 
-json schedule_json(const search::Scenario& s, const search::Schedule& schedule) {
+json schedule_json(const scenario::Scenario& s, const schedule::Schedule& schedule,
+                   const std::vector<scenario::Task>& tasks) {
   json robots = json::array();
   for (std::size_t r = 0; r < schedule.robots.size(); ++r) {
     json trajectory = json::array();
     for (const auto& p : schedule.robots[r].points())
       trajectory.push_back(json::array({p.t, p.pose.x, p.pose.y, p.pose.theta}));
-    const search::RobotUse use = search::robot_use(schedule, static_cast<int>(r));
+    const schedule::RobotUse use = schedule::robot_use(schedule, static_cast<int>(r));
     robots.push_back({{"robot", s.robots[r].name},
                       {"busy_s", use.busy()},
                       {"finished_s", use.finished},
@@ -74,10 +76,10 @@ json schedule_json(const search::Scenario& s, const search::Schedule& schedule) 
   json events = json::array();
   for (const auto& e : schedule.events) {
     json event = {{"time", e.time},
-                  {"task", s.tasks[e.task].name},
-                  {"event", search::to_string(e.kind)},
+                  {"task", tasks[e.task].name},
+                  {"event", schedule::to_string(e.kind)},
                   {"robot", s.robots[e.robot].name}};
-    if (e.kind == search::EventKind::handoff) {
+    if (e.kind == schedule::EventKind::handoff) {
       event["to"] = s.robots[e.to].name;
       event["placement"] = e.placement;
       event["duration"] = e.duration;
@@ -89,14 +91,14 @@ json schedule_json(const search::Scenario& s, const search::Schedule& schedule) 
 
 }  // namespace
 
-std::string plan_json(const search::Scenario& s, const search::PlanResult& result, std::uint64_t seed) {
+std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& result, std::uint64_t seed) {
   json tasks = json::array();
   for (const auto& t : result.tasks) {
     json subtasks = json::array();
     for (const auto& sub : t.subtasks) subtasks.push_back(subtask_json(s, sub));
-    json task = {{"task", s.tasks[t.task].name},
-                 {"status", search::to_string(t.status)},
-                 {"cost", t.status == search::Status::solved ? json(t.cost) : json(nullptr)},
+    json task = {{"task", result.queried[t.task].name},
+                 {"status", planner::to_string(t.status)},
+                 {"cost", t.status == planner::Status::solved ? json(t.cost) : json(nullptr)},
                  {"subtasks", subtasks}};
     if (!t.message.empty()) task["message"] = t.message;
     tasks.push_back(task);
@@ -120,7 +122,7 @@ std::string plan_json(const search::Scenario& s, const search::PlanResult& resul
                 {"schedule_expansions", st.schedule.expansions},
                 {"give_ways", st.schedule.give_ways},
                 {"schedule_time_step", st.schedule_time_step}};
-  if (result.method == search::Method::tmp)
+  if (result.method == planner::Method::tmp)
     stats["tmp"] = {{"states_expanded", st.ffrob.expanded},
                     {"states_evaluated", st.ffrob.evaluated},
                     {"hill_climbing_failures", st.ffrob.hill_climbing_failures}};
@@ -130,11 +132,11 @@ std::string plan_json(const search::Scenario& s, const search::PlanResult& resul
                {"version", 1},
                {"scenario", s.name},
                {"seed", seed},
-               {"method", search::to_string(result.method)},
-               {"status", search::to_string(result.status)},
+               {"method", planner::to_string(result.method)},
+               {"status", planner::to_string(result.status)},
                {"placements", placements},
                {"tasks", tasks},
-               {"schedule", schedule_json(s, result.schedule)},
+               {"schedule", schedule_json(s, result.schedule, result.queried)},
                {"warnings", warnings},
                {"stats", stats}};
   return collapse_number_lists(plan.dump(2)) + "\n";
@@ -146,7 +148,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
     std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
     out << text;
     out.flush();
-    if (!out) throw std::runtime_error("cannot write " + temporary.string());
+    if (!out) throw OutputError("cannot write " + temporary.string());
   }
   std::filesystem::rename(temporary, path);
 }

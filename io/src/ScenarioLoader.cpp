@@ -1,6 +1,6 @@
 // The version-1 scenario reader. Three passes: the document's shape (nesting,
 // size, duplicate keys), typed values into the model (every problem collected,
-// not only the first), then search::check_scenario for the rules that do not
+// not only the first), then scenario::check_scenario for the rules that do not
 // depend on the file, whose key paths are mapped back to file positions.
 #include <itplan/io/ScenarioLoader.hpp>
 
@@ -23,7 +23,7 @@ namespace {
 using detail::describe;
 using geometry::Point2;
 using geometry::Pose2;
-using search::Severity;
+using scenario::Severity;
 using Keys = std::vector<std::string_view>;
 
 std::string join(const std::string& path, std::string_view key) {
@@ -61,7 +61,7 @@ class Reader {
       return f == "world" || f.starts_with("world.bounds") || f.starts_with("world.default_terrain");
     });
   }
-  bool trustworthy(const search::Problem& problem) const {
+  bool trustworthy(const scenario::Problem& problem) const {
     const bool geometry_failed = std::any_of(failed_.begin(), failed_.end(), [](const std::string& f) {
       return f.starts_with("world") || f.starts_with("agent_types");
     });
@@ -121,7 +121,7 @@ class Reader {
     return true;
   }
 
-  search::Scenario read(const YAML::Node& root);
+  scenario::Scenario read(const YAML::Node& root);
 
  private:
   // A mapping with the given keys: records where each is, warns of unknown
@@ -269,12 +269,12 @@ class Reader {
   void read_version(const YAML::Node& root);
   void read_world(const YAML::Node& node, geometry::World& world);
   void read_agent_type(const std::string& name, const YAML::Node& node, const std::string& path,
-                       search::Scenario& s);
+                       scenario::Scenario& s);
   void read_footprint(const YAML::Node& node, const std::string& path, geometry::Footprint& out);
   void read_template(const std::string& name, const YAML::Node& node, const std::string& path,
-                     search::Scenario& s);
-  void read_placement(const YAML::Node& node, const std::string& path, search::Scenario& s);
-  void read_planner(const YAML::Node& node, search::PlannerSettings& p);
+                     scenario::Scenario& s);
+  void read_placement(const YAML::Node& node, const std::string& path, scenario::Scenario& s);
+  void read_planner(const YAML::Node& node, scenario::PlannerSettings& p);
 
   std::string file_;
   bool strict_;
@@ -339,7 +339,7 @@ void Reader::read_footprint(const YAML::Node& node, const std::string& path, geo
 }
 
 void Reader::read_agent_type(const std::string& name, const YAML::Node& node, const std::string& path,
-                             search::Scenario& s) {
+                             scenario::Scenario& s) {
   geometry::AgentType type;
   type.name = name;
   if (expect_map(node, path, {"terrain", "footprint", "speed", "angular_speed"})) {
@@ -360,7 +360,7 @@ void Reader::read_agent_type(const std::string& name, const YAML::Node& node, co
 }
 
 void Reader::read_template(const std::string& name, const YAML::Node& node, const std::string& path,
-                           search::Scenario& s) {
+                           scenario::Scenario& s) {
   templates::TemplateSpec spec;
   spec.name = name;
   if (expect_map(node, path, {"handoff_cost", "participants"})) {
@@ -382,7 +382,7 @@ void Reader::read_template(const std::string& name, const YAML::Node& node, cons
   s.templates.push_back(std::move(spec));
 }
 
-void Reader::read_placement(const YAML::Node& node, const std::string& path, search::Scenario& s) {
+void Reader::read_placement(const YAML::Node& node, const std::string& path, scenario::Scenario& s) {
   templates::Placement placement;
   if (expect_map(node, path, {"template", "pose", "auto"})) {
     if (const YAML::Node t = field(node, path, "template", true, "expected a template name"); t.IsDefined())
@@ -412,7 +412,7 @@ void Reader::read_placement(const YAML::Node& node, const std::string& path, sea
   s.placements.push_back(std::move(placement));
 }
 
-void Reader::read_planner(const YAML::Node& node, search::PlannerSettings& p) {
+void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) {
   remember("planner", node);
   if (!node.IsDefined() || node.IsNull()) return;
   if (!expect_map(node, "planner", {"samples", "k", "template_samples", "resolution", "search"})) return;
@@ -424,14 +424,14 @@ void Reader::read_planner(const YAML::Node& node, search::PlannerSettings& p) {
     p.prm.resolution = number(v, "planner.resolution").value_or(p.prm.resolution);
   if (const YAML::Node v = node["search"]; v.IsDefined()) {
     const auto name = text(v, "planner.search");
-    if (name == "astar") p.search = search::SearchAlgorithm::astar;
-    else if (name == "dijkstra") p.search = search::SearchAlgorithm::dijkstra;
+    if (name == "astar") p.search = graph::SearchAlgorithm::astar;
+    else if (name == "dijkstra") p.search = graph::SearchAlgorithm::dijkstra;
     else if (name) error(v, "planner.search", "expected 'astar' or 'dijkstra', found '" + *name + "'");
   }
 }
 
-search::Scenario Reader::read(const YAML::Node& root) {
-  search::Scenario s;
+scenario::Scenario Reader::read(const YAML::Node& root) {
+  scenario::Scenario s;
   if (!expect_map(root, "", {"version", "name", "seed", "world", "agent_types", "robots", "templates",
                              "placements", "tasks", "planner"}))
     return s;
@@ -453,7 +453,7 @@ search::Scenario Reader::read(const YAML::Node& root) {
   });
   const YAML::Node robots = field(root, "", "robots", true, "expected a list of {name, type, start}");
   each_item(robots, "robots", "robots", [&](const YAML::Node& r, const std::string& path) {
-    search::Robot robot;
+    scenario::Robot robot;
     if (expect_map(r, path, {"name", "type", "start"})) {
       if (const YAML::Node n = field(r, path, "name", true, "expected a robot name"); n.IsDefined())
         robot.name = text(n, join(path, "name")).value_or("");
@@ -469,7 +469,7 @@ search::Scenario Reader::read(const YAML::Node& root) {
   each_item(root["placements"], "placements", "placements",
             [&](const YAML::Node& n, const std::string& p) { read_placement(n, p, s); });
   each_item(root["tasks"], "tasks", "tasks", [&](const YAML::Node& t, const std::string& path) {
-    search::Task task;
+    scenario::Task task;
     if (expect_map(t, path, {"name", "start", "goal", "radius"})) {
       if (const YAML::Node n = field(t, path, "name", true, "expected a task name"); n.IsDefined())
         task.name = text(n, join(path, "name")).value_or("");
@@ -544,7 +544,7 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   LoadedScenario loaded;
   loaded.scenario = reader.read(root);
   if (!reader.world_unusable()) {
-    search::ScenarioCheck check = search::check_scenario(loaded.scenario);
+    scenario::ScenarioCheck check = scenario::check_scenario(loaded.scenario);
     for (auto& p : check.problems) {
       if (!reader.trustworthy(p)) continue;
       const auto [line, column] = reader.source().position(p.path);
@@ -557,7 +557,7 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   }
   sort_by_position(reader.diagnostics());
   if (reader.has_errors())
-    throw InputError(reader.diagnostics(), std::make_shared<const search::Scenario>(loaded.scenario));
+    throw InputError(reader.diagnostics(), std::make_shared<const scenario::Scenario>(loaded.scenario));
   loaded.warnings = std::move(reader.diagnostics());
   loaded.source = reader.source();
   return loaded;

@@ -45,7 +45,7 @@ std::string footprint(const geometry::Footprint& f) {
 
 }  // namespace
 
-std::string scenario_yaml(const search::Scenario& s) {
+std::string scenario_yaml(const scenario::Scenario& s) {
   std::ostringstream y;
   y << "version: 1\n";
   if (!s.name.empty()) y << "name: " << quoted(s.name) << '\n';
@@ -97,7 +97,7 @@ std::string scenario_yaml(const search::Scenario& s) {
   const auto& p = s.planner;
   y << "\nplanner:\n  samples: " << p.prm.samples << "\n  k: " << p.prm.k
     << "\n  template_samples: " << p.templates.template_samples << "\n  resolution: " << num(p.prm.resolution)
-    << "\n  search: " << (p.search == search::SearchAlgorithm::astar ? "astar" : "dijkstra") << '\n';
+    << "\n  search: " << (p.search == graph::SearchAlgorithm::astar ? "astar" : "dijkstra") << '\n';
   return y.str();
 }
 

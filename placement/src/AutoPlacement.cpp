@@ -4,7 +4,8 @@
 #include <itplan/placement/Objective.hpp>
 #include <itplan/placement/Stations.hpp>
 #include <itplan/placement/TravelTimes.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/planner/ScenarioTemplates.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <nlopt.hpp>
@@ -164,7 +165,7 @@ void optimise(const PlacementObjective& objective, Evaluations& eval, double spa
 // Every station, or every pair of stations: the best the stations allow.
 void dense(const PlacementObjective& objective, Evaluations& eval) {
   const std::size_t dim = objective.automatic_slots();
-  if (dim == 0 || dim > 2) throw std::invalid_argument("dense placement search: one or two automatic placements only");
+  if (dim == 0 || dim > 2) throw UsageError("dense placement search: one or two automatic placements only");
   const auto first = valid_stations(objective.automatic_slot(0));
   const auto second = dim == 2 ? valid_stations(objective.automatic_slot(1)) : std::vector<const Station*>{nullptr};
   for (const Station* a : first) {
@@ -178,7 +179,7 @@ void dense(const PlacementObjective& objective, Evaluations& eval) {
 
 // Valid stations drawn at random: what placing without thought gives.
 void random_stations(const PlacementObjective& objective, Evaluations& eval, std::uint64_t seed) {
-  geometry::Rng rng(geometry::derive_seed(seed, 7100));
+  geometry::Rng rng(geometry::derive_seed(seed, geometry::SeedStream::random_stations));
   std::vector<double> u;
   for (std::size_t k = 0; k < objective.automatic_slots(); ++k) {
     const auto valid = valid_stations(objective.automatic_slot(k));
@@ -187,152 +188,166 @@ void random_stations(const PlacementObjective& objective, Evaluations& eval, std
   eval(u);
 }
 
-}  // namespace
+// One placement run: the scenario's groups of stations, the travel-time
+// table over them, and the objective the searches minimise.
+class Placing {
+ public:
+  Placing(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed,
+          const PlacementOptions& options, const geometry::StopCondition& stop)
+      : s_(scenario), spaces_(spaces), seed_(seed), options_(options), stop_(stop),
+        resolution_(scenario.planner.prm.resolution), spacing_(options.spacing > 0 ? options.spacing : 0.5) {}
 
-PlacementReport place_templates(const search::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
-                                std::uint64_t seed, const PlacementOptions& options,
-                                const geometry::StopCondition& stop) {
-  const auto t0 = std::chrono::steady_clock::now();
-  PlacementReport report;
-  const double resolution = scenario.planner.prm.resolution;
-  const double spacing = options.spacing > 0 ? options.spacing : 0.5;
-
-  // Each template's ways, built as the planner builds it (same seed stream).
-  std::map<int, TemplateWays> built;
-  auto ways_of = [&](int t) -> const TemplateWays& {
-    auto [it, fresh] = built.try_emplace(t);
-    if (fresh) {
-      geometry::Rng rng(geometry::derive_seed(seed, 2000 + static_cast<std::uint64_t>(t)));
-      it->second = template_ways(templates::build_template(scenario.templates[t], scenario.agent_types,
-                                                           scenario.planner.templates.template_samples,
-                                                           scenario.planner.prm, rng));
+  void run(PlacementReport& report) {
+    find_stations(report);
+    const PlacementObjective objective = tabulate();
+    Evaluations eval{objective, stop_, options_.max_evaluations, 0, kInvalidPlacement * 10, {}, 1, {}};
+    eval.keep = static_cast<std::size_t>(std::max(1L, options_.confirm));
+    switch (options_.search) {
+      case PlacementSearch::optimise: optimise(objective, eval, spacing_, seed_, report); break;
+      case PlacementSearch::dense: dense(objective, eval); break;
+      case PlacementSearch::random: random_stations(objective, eval, seed_); break;
     }
+    stop_.check();
+    report.objective = eval.best;
+    report.evaluations = eval.count;
+    report.placements = resolve(eval.best_u);
+    if (options_.confirm > 1 && !s_.tasks.empty() && options_.sampled_tasks == 0 && eval.top.size() > 1)
+      confirm_by_planning(eval.top, report);
+  }
+
+ private:
+  // Each template's ways, built as the planner builds it (same seed stream).
+  const TemplateWays& ways_of(int t) {
+    auto [it, fresh] = ways_.try_emplace(t);
+    if (fresh) it->second = template_ways(planner::build_scenario_template(s_, static_cast<std::size_t>(t), seed_));
     return it->second;
-  };
-  auto world_way = [](const geometry::Pose2& frame, const std::vector<geometry::Pose2>& way) {
+  }
+
+  static std::vector<geometry::Pose2> world_way(const geometry::Pose2& frame, const std::vector<geometry::Pose2>& way) {
     std::vector<geometry::Pose2> out;
     for (const auto& p : way) out.push_back(geometry::compose(frame, p));
     return out;
-  };
+  }
 
   // Stations for every (template, boundary) an automatic placement asks for.
-  std::map<std::tuple<int, std::string, std::string>, Group> groups;
-  std::vector<Group*> group_of(scenario.placements.size(), nullptr);
-  for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
-    const auto& p = scenario.placements[i];
-    if (!p.automatic) continue;
-    const int t = scenario.template_index(p.template_name);
-    const auto* spec = &scenario.templates[t];
-    const auto key = std::make_tuple(t, p.automatic->between[0], p.automatic->between[1]);
-    auto [it, fresh] = groups.try_emplace(key);
-    Group& g = it->second;
-    if (fresh) {
-      stop.check();
-      g.template_index = t;
-      g.ways = ways_of(t);
-      g.shore = std::make_unique<ShoreCoordinate>(
-          extract_shorelines(scenario.world, p.automatic->between[0], p.automatic->between[1]));
-      const std::string boundary = "the boundary from " + p.automatic->between[0] + " into " + p.automatic->between[1];
-      if (g.shore->lines().empty())
-        throw PlacementError(static_cast<int>(i), "placements[" + std::to_string(i) + "]: the world has no " + boundary);
-      // Long shores get sparser stations: the travel-time table grows with their square.
-      g.stations = stations_along(*g.shore, std::max(spacing, g.shore->length() / kMaxStations), g.ways, spaces,
-                                  resolution);
-      report.stations += static_cast<long>(g.stations.size());
-      report.shoreline_length += g.shore->length();
-      for (const auto& s : g.stations) report.valid_stations += s.valid;
-      if (std::none_of(g.stations.begin(), g.stations.end(), [](const Station& s) { return s.valid; }))
-        throw PlacementError(static_cast<int>(i), "placements[" + std::to_string(i) + "]: template '" + spec->name +
-                                                      "' fits nowhere along " + boundary + " (" +
-                                                      std::to_string(g.stations.size()) + " places tried, " +
-                                                      std::to_string(static_cast<long>(g.shore->length())) + " m)");
-    }
-    group_of[i] = &g;
-  }
-
-  // Travel times between every station's interaction poses, the fixed placements' and the tasks' ends.
-  TravelTimes times(scenario, spaces, seed, stop);
-  std::map<const Group*, std::vector<std::vector<int>>> points_of;
-  for (auto& [key, g] : groups) {
-    const auto& spec = scenario.templates[g.template_index];
-    auto& pts = points_of[&g];
-    for (const auto& st : g.stations) {
-      std::vector<int> row;
-      for (std::size_t p = 0; p < spec.participants.size(); ++p)
-        row.push_back(st.valid ? times.add_way(g.ways.types[p], world_way(st.frame, g.ways.ways[p])) : -1);
-      pts.push_back(std::move(row));
-    }
-  }
-  std::vector<Slot> slots;
-  for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
-    const auto& p = scenario.placements[i];
-    const auto* spec = scenario.find_template(p.template_name);
-    Slot slot;
-    slot.handoff_cost = spec->handoff_cost;
-    for (const auto& part : spec->participants)
-      slot.types.push_back(scenario.agent_type_index(part.type));
-    if (p.pose) {
-      const TemplateWays& ways = ways_of(scenario.template_index(p.template_name));
-      for (std::size_t k = 0; k < spec->participants.size(); ++k)
-        slot.fixed_points.push_back(times.add_way(slot.types[k], world_way(*p.pose, ways.ways[k])));
-      slots.push_back(slot);
-      continue;
-    }
-    slot.stations = &group_of[i]->stations;
-    slot.station_points = points_of[group_of[i]];
-    for (long c = 0; c < p.automatic->count; ++c) slots.push_back(slot);
-  }
-  std::vector<TaskEnds> tasks;
-  auto add_task = [&](const geometry::Point2& a, const geometry::Point2& b) {
-    TaskEnds ends;
-    for (std::size_t t = 0; t < scenario.agent_types.size(); ++t) {
-      ends.start.push_back(end_points(times, static_cast<int>(t), a));
-      ends.goal.push_back(end_points(times, static_cast<int>(t), b));
-    }
-    tasks.push_back(std::move(ends));
-  };
-  if (options.sampled_tasks > 0) {
-    geometry::Rng rng(geometry::derive_seed(seed, 7000));
-    for (long n = 0; n < options.sampled_tasks; ++n) {
-      geometry::Point2 ends[2];
-      for (auto& e : ends) {
-        const auto& space = spaces[rng.below(spaces.size())];
-        const auto pose = space.sample_valid_pose(rng);
-        e = pose ? geometry::Point2(pose->x, pose->y) : geometry::Point2(scenario.world.bounds.xmin, scenario.world.bounds.ymin);
+  void find_stations(PlacementReport& report) {
+    group_of_.assign(s_.placements.size(), nullptr);
+    for (std::size_t i = 0; i < s_.placements.size(); ++i) {
+      const auto& p = s_.placements[i];
+      if (!p.automatic) continue;
+      const int t = s_.template_index(p.template_name);
+      const auto key = std::make_tuple(t, p.automatic->between[0], p.automatic->between[1]);
+      auto [it, fresh] = groups_.try_emplace(key);
+      if (fresh) {
+        stop_.check();
+        fill_group(it->second, t, i, report);
       }
-      add_task(ends[0], ends[1]);
+      group_of_[i] = &it->second;
     }
-  } else {
-    for (const auto& task : scenario.tasks) add_task(task.start, task.goal);
   }
-  times.compute(stop);
-  const PlacementObjective objective(times, std::move(slots), std::move(tasks));
 
-  Evaluations eval{objective, stop, options.max_evaluations, 0, kInvalidPlacement * 10, {}, 1, {}};
-  eval.keep = static_cast<std::size_t>(std::max(1L, options.confirm));
-  switch (options.search) {
-    case PlacementSearch::optimise: optimise(objective, eval, spacing, seed, report); break;
-    case PlacementSearch::dense: dense(objective, eval); break;
-    case PlacementSearch::random: random_stations(objective, eval, seed); break;
+  void fill_group(Group& g, int t, std::size_t i, PlacementReport& report) {
+    const auto& p = s_.placements[i];
+    g.template_index = t;
+    g.ways = ways_of(t);
+    g.shore = std::make_unique<ShoreCoordinate>(
+        extract_shorelines(s_.world, p.automatic->between[0], p.automatic->between[1]));
+    const std::string where = "placements[" + std::to_string(i) + "]: ";
+    const std::string boundary = "the boundary from " + p.automatic->between[0] + " into " + p.automatic->between[1];
+    if (g.shore->lines().empty()) throw PlacementError(static_cast<int>(i), where + "the world has no " + boundary);
+    // Long shores get sparser stations: the travel-time table grows with their square.
+    g.stations = stations_along(*g.shore, std::max(spacing_, g.shore->length() / kMaxStations), g.ways, spaces_,
+                                resolution_);
+    report.stations += static_cast<long>(g.stations.size());
+    report.shoreline_length += g.shore->length();
+    for (const auto& st : g.stations) report.valid_stations += st.valid;
+    if (std::none_of(g.stations.begin(), g.stations.end(), [](const Station& st) { return st.valid; }))
+      throw PlacementError(static_cast<int>(i), where + "template '" + s_.templates[t].name + "' fits nowhere along " +
+                                                    boundary + " (" + std::to_string(g.stations.size()) +
+                                                    " places tried, " +
+                                                    std::to_string(static_cast<long>(g.shore->length())) + " m)");
   }
-  stop.check();
-  report.objective = eval.best;
-  report.evaluations = eval.count;
+
+  // Travel times between every station's interaction poses, the fixed
+  // placements' and the tasks' ends; the objective over them.
+  PlacementObjective tabulate() {
+    times_ = std::make_unique<TravelTimes>(s_, spaces_, seed_, stop_);
+    std::map<const Group*, std::vector<std::vector<int>>> points_of;
+    for (auto& [key, g] : groups_) {
+      const auto& spec = s_.templates[g.template_index];
+      auto& pts = points_of[&g];
+      for (const auto& st : g.stations) {
+        std::vector<int> row;
+        for (std::size_t p = 0; p < spec.participants.size(); ++p)
+          row.push_back(st.valid ? times_->add_way(g.ways.types[p], world_way(st.frame, g.ways.ways[p])) : -1);
+        pts.push_back(std::move(row));
+      }
+    }
+    std::vector<Slot> slots;
+    for (std::size_t i = 0; i < s_.placements.size(); ++i) {
+      const auto& p = s_.placements[i];
+      const auto* spec = s_.find_template(p.template_name);
+      Slot slot;
+      slot.handoff_cost = spec->handoff_cost;
+      for (const auto& part : spec->participants) slot.types.push_back(s_.agent_type_index(part.type));
+      if (p.pose) {
+        const TemplateWays& ways = ways_of(s_.template_index(p.template_name));
+        for (std::size_t k = 0; k < spec->participants.size(); ++k)
+          slot.fixed_points.push_back(times_->add_way(slot.types[k], world_way(*p.pose, ways.ways[k])));
+        slots.push_back(slot);
+        continue;
+      }
+      slot.stations = &group_of_[i]->stations;
+      slot.station_points = points_of[group_of_[i]];
+      for (long c = 0; c < p.automatic->count; ++c) slots.push_back(slot);
+    }
+    std::vector<TaskEnds> tasks = task_ends();
+    times_->compute(stop_);
+    return PlacementObjective(*times_, std::move(slots), std::move(tasks));
+  }
+
+  // The scenario's tasks, or sampled task pairs, as points on each type's roadmap.
+  std::vector<TaskEnds> task_ends() {
+    std::vector<TaskEnds> tasks;
+    auto add_task = [&](const geometry::Point2& a, const geometry::Point2& b) {
+      TaskEnds ends;
+      for (std::size_t t = 0; t < s_.agent_types.size(); ++t) {
+        ends.start.push_back(end_points(*times_, static_cast<int>(t), a));
+        ends.goal.push_back(end_points(*times_, static_cast<int>(t), b));
+      }
+      tasks.push_back(std::move(ends));
+    };
+    if (options_.sampled_tasks > 0) {
+      geometry::Rng rng(geometry::derive_seed(seed_, geometry::SeedStream::sampled_tasks));
+      for (long n = 0; n < options_.sampled_tasks; ++n) {
+        geometry::Point2 ends[2];
+        for (auto& e : ends) {
+          const auto& space = spaces_[rng.below(spaces_.size())];
+          const auto pose = space.sample_valid_pose(rng);
+          e = pose ? geometry::Point2(pose->x, pose->y) : geometry::Point2(s_.world.bounds.xmin, s_.world.bounds.ymin);
+        }
+        add_task(ends[0], ends[1]);
+      }
+    } else {
+      for (const auto& task : s_.tasks) add_task(task.start, task.goal);
+    }
+    return tasks;
+  }
 
   // Poses; a position whose exact frame does not fit takes the nearest valid station.
-  auto resolve = [&](const std::vector<double>& u) {
+  std::vector<templates::Placement> resolve(const std::vector<double>& u) const {
     std::vector<templates::Placement> out;
     std::size_t k = 0;
-    for (std::size_t i = 0; i < scenario.placements.size(); ++i) {
-      const auto& p = scenario.placements[i];
+    for (std::size_t i = 0; i < s_.placements.size(); ++i) {
+      const auto& p = s_.placements[i];
       if (!p.automatic) {
         out.push_back(p);
         continue;
       }
-      const Group& g = *group_of[i];
+      const Group& g = *group_of_[i];
       for (long c = 0; c < p.automatic->count; ++c, ++k) {
         geometry::Pose2 frame = g.shore->at(u[k]).frame();
-        if (!template_fits(g.ways, frame, spaces, resolution)) {
+        if (!template_fits(g.ways, frame, spaces_, resolution_)) {
           double nearest = std::numeric_limits<double>::infinity();
           for (const auto& st : g.stations)
             if (st.valid && std::abs(st.u - u[k]) < nearest) nearest = std::abs(st.u - u[k]), frame = st.frame;
@@ -344,20 +359,19 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
       }
     }
     return out;
-  };
-  report.placements = resolve(eval.best_u);
+  }
 
-  // Confirm by planning for real: the estimate ranks, the planner decides among the best few.
-  if (options.confirm > 1 && !scenario.tasks.empty() && options.sampled_tasks == 0 && eval.top.size() > 1) {
+  // The estimate ranks, the planner decides among the best few.
+  void confirm_by_planning(const std::vector<std::pair<double, std::vector<double>>>& top, PlacementReport& report) {
     double best_planned = std::numeric_limits<double>::infinity();
-    for (const auto& [estimate, u] : eval.top) {
-      search::Scenario candidate = scenario;
+    for (const auto& [estimate, u] : top) {
+      scenario::Scenario candidate = s_;
       candidate.placements = resolve(u);
-      search::ItPlanner planner(candidate, spaces, seed);
-      if (planner.setup(stop) != search::Status::solved) break;
-      const search::PlanResult r = planner.solve(stop);
+      planner::Planner planner(candidate, spaces_, seed_);
+      if (planner.build(stop_) != planner::Status::solved) break;
+      const planner::PlanResult r = planner.plan({.stop = stop_});
       double sum = 0.0;
-      for (const auto& t : r.tasks) sum += t.status == search::Status::solved ? t.cost : kNoFlow;
+      for (const auto& t : r.tasks) sum += t.status == planner::Status::solved ? t.cost : kNoFlow;
       const double planned = sum / static_cast<double>(r.tasks.size());
       ++report.confirmed;
       if (planned < best_planned) {
@@ -368,11 +382,37 @@ PlacementReport place_templates(const search::Scenario& scenario, const std::vec
       }
     }
   }
+
+  const scenario::Scenario& s_;
+  const std::vector<geometry::FreeSpace>& spaces_;
+  std::uint64_t seed_;
+  const PlacementOptions& options_;
+  const geometry::StopCondition& stop_;
+  double resolution_, spacing_;
+  std::map<int, TemplateWays> ways_;
+  std::map<std::tuple<int, std::string, std::string>, Group> groups_;
+  std::vector<Group*> group_of_;
+  std::unique_ptr<TravelTimes> times_;
+};
+
+}  // namespace
+
+PlacementReport place_templates(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
+                                std::uint64_t seed, const PlacementOptions& options,
+                                const geometry::StopCondition& stop) {
+  const auto t0 = std::chrono::steady_clock::now();
+  PlacementReport report;
+  try {
+    Placing(scenario, spaces, seed, options, stop).run(report);
+  } catch (const geometry::Stopped& e) {
+    report.status = planner::status_of(e.reason);
+    report.placements.clear();
+  }
   report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;
 }
 
-search::Scenario with_placements(search::Scenario scenario, const PlacementReport& report) {
+scenario::Scenario with_placements(scenario::Scenario scenario, const PlacementReport& report) {
   scenario.placements = report.placements;
   return scenario;
 }

@@ -1,4 +1,5 @@
 #include <itplan/placement/Shoreline.hpp>
+#include <itplan/Error.hpp>
 
 #include <itplan/geometry/FreeSpace.hpp>
 
@@ -98,7 +99,7 @@ geometry::Pose2 ShorePoint::frame() const {
 }
 
 Shoreline::Shoreline(std::vector<Point2> points, bool closed) : points_(std::move(points)), closed_(closed) {
-  if (points_.size() < 2) throw std::invalid_argument("Shoreline: at least two points are needed");
+  if (points_.size() < 2) throw UsageError("Shoreline: at least two points are needed");
   if (closed_) points_.push_back(points_.front());
   arc_.push_back(0.0);
   for (std::size_t i = 1; i < points_.size(); ++i) arc_.push_back(arc_.back() + (points_[i] - points_[i - 1]).norm());

@@ -11,7 +11,7 @@
 namespace itplan::placement {
 
 struct TravelTimes::Impl {
-  const search::Scenario& scenario;
+  const scenario::Scenario& scenario;
   const std::vector<geometry::FreeSpace>& spaces;
   templates::CombinedRoadmap combined;
   std::vector<graph::VertexId> component;
@@ -24,7 +24,7 @@ struct TravelTimes::Impl {
   std::vector<Point> points;
   std::vector<std::vector<double>> table;  // [a][b]
 
-  Impl(const search::Scenario& s, const std::vector<geometry::FreeSpace>& sp) : scenario(s), spaces(sp) {}
+  Impl(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& sp) : scenario(s), spaces(sp) {}
 
   std::vector<double> dijkstra(graph::VertexId source, const geometry::StopCondition& stop) const {
     std::vector<double> d(combined.roadmap.num_vertices(), kUnreachable);
@@ -47,7 +47,7 @@ struct TravelTimes::Impl {
   }
 };
 
-TravelTimes::TravelTimes(const search::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
+TravelTimes::TravelTimes(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
                          std::uint64_t seed, const geometry::StopCondition& stop)
     : impl_(std::make_unique<Impl>(scenario, spaces)) {
   templates::CombinedRoadmapInput in;

@@ -5,7 +5,7 @@
 namespace itplan::search {
 
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
-                           EdgeValidator& validator, SearchAlgorithm algorithm, const geometry::StopCondition& stop) {
+                           graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm, const geometry::StopCondition& stop) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   AuctionOutcome outcome;
   std::vector<graph::VertexId> at = fleet.at;
@@ -19,9 +19,9 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     int winner = -1;
     for (std::size_t r = 0; r < fleet.type.size(); ++r) {
       if (fleet.type[r] != s.type || static_cast<int>(r) == previous) continue;
-      const Heuristic h = drive_time_bound(roadmap, s.vertices.front(), fleet.speed[r]);
-      const Path drive = lazy_shortest_path(roadmap, at[r], s.vertices.front(), validator, algorithm, h,
-                                            EdgeFilter{.motion_only = true}, stop);
+      const graph::Heuristic h = graph::drive_time_bound(roadmap, s.vertices.front(), fleet.speed[r]);
+      const graph::Path drive = graph::lazy_shortest_path(roadmap, at[r], s.vertices.front(), validator, algorithm, h,
+                                            graph::EdgeFilter{.motion_only = true}, stop);
       outcome.searches += drive.searches;
       if (!drive.found) continue;
       const double arrive = free_at[r] + drive.cost;

@@ -2,7 +2,7 @@
 
 namespace itplan::search {
 
-std::vector<Subtask> decompose(const graph::Roadmap& roadmap, const Path& path) {
+std::vector<Subtask> decompose(const graph::Roadmap& roadmap, const graph::Path& path) {
   std::vector<Subtask> out;
   // vertices: [task start, layer vertices..., task goal]; edges between them.
   for (std::size_t i = 0; i + 1 < path.vertices.size(); ++i) {

@@ -28,7 +28,7 @@ std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const 
 
 }  // namespace
 
-TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const Task& task,
+TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
                          const std::vector<geometry::AgentType>& types,
                          const std::vector<geometry::FreeSpace>& spaces,
                          const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,

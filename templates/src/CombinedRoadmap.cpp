@@ -74,7 +74,7 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
 
   // Alg. 2: each type's PRM joins its tiles and seeds.
   for (std::size_t t = 0; t < types.size(); ++t) {
-    geometry::Rng rng(geometry::derive_seed(in.seed, 1000 + t));
+    geometry::Rng rng(geometry::derive_seed(in.seed, geometry::SeedStream::layer_samples, t));
     for (const auto v : graph::add_samples(roadmap, static_cast<int>(t), spaces[t], in.prm.samples, rng, in.stop))
       members[t].push_back(v);
     in.stop.check();

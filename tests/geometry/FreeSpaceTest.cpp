@@ -160,13 +160,13 @@ namespace {
 TEST(FreeSpace, RefusesMalformedInputInsteadOfHandingItToCgal) {
   auto w = river_world();
   w.obstacles.push_back({{{0, 0}, {2, 0}, {0, 2}, {2, 2}}});
-  EXPECT_THROW(geometry::FreeSpace(w, truck()), std::invalid_argument);
+  EXPECT_THROW(geometry::FreeSpace(w, truck()), InputError);
   auto concave = truck();
   concave.footprint = geometry::PolygonFootprint{{{0, 0}, {2, 0}, {1, 0.5}, {2, 1}, {0, 1}}};
-  EXPECT_THROW(geometry::FreeSpace(river_world(), concave), std::invalid_argument);
+  EXPECT_THROW(geometry::FreeSpace(river_world(), concave), InputError);
   auto inverted = river_world();
   inverted.bounds = {10, 0, 0, 10};
-  EXPECT_THROW(geometry::FreeSpace(inverted, truck()), std::invalid_argument);
+  EXPECT_THROW(geometry::FreeSpace(inverted, truck()), InputError);
 }
 
 }  // namespace

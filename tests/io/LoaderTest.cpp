@@ -12,7 +12,7 @@ using geometry::CircleFootprint;
 
 TEST(Loader, ReadsEveryKeyOfTheBaseScenario) {
   const auto loaded = io::load_scenario_text(kBaseScenario, "base.yaml");
-  const search::Scenario& s = loaded.scenario;
+  const scenario::Scenario& s = loaded.scenario;
   EXPECT_EQ(s.world.bounds.xmax, 100.0);
   EXPECT_EQ(s.world.bounds.ymax, 60.0);
   EXPECT_EQ(s.world.default_terrain, "land");
@@ -57,7 +57,7 @@ TEST(Loader, ReadsOptionalKeys) {
   text = with_line(33, "  - {template: dock, auto: {count: 2, between: [land, water]}}", text);
   text += "  k: 7\n  template_samples: 30\n  resolution: 0.05\n  search: dijkstra\n";
   const auto loaded = io::load_scenario_text(text, "optional.yaml");
-  const search::Scenario& s = loaded.scenario;
+  const scenario::Scenario& s = loaded.scenario;
   EXPECT_EQ(s.name, "custom");
   EXPECT_EQ(s.seed, 18446744073709551615ull);
   ASSERT_EQ(s.world.terrain[0].holes.size(), 1u);
@@ -70,7 +70,7 @@ TEST(Loader, ReadsOptionalKeys) {
   EXPECT_EQ(s.planner.prm.k, 7);
   EXPECT_EQ(s.planner.templates.template_samples, 30);
   EXPECT_EQ(s.planner.prm.resolution, 0.05);
-  EXPECT_EQ(s.planner.search, search::SearchAlgorithm::dijkstra);
+  EXPECT_EQ(s.planner.search, graph::SearchAlgorithm::dijkstra);
   // The island in the river is land again for trucks only where it is a hole.
   EXPECT_NEAR(loaded.free_spaces[1].area(), 600.0 - 60.0, 1e-9);
 }
@@ -87,7 +87,7 @@ TEST(Loader, UnknownKeyIsAnErrorWhenStrict) {
   const std::string text = with_line(31, "  - {name: package, start: [5, 30], goal: [95, 30], raduis: 1.0}");
   const auto errors = errors_of(text, {.strict = true});
   ASSERT_EQ(errors.size(), 1u);
-  EXPECT_EQ(errors[0].severity, search::Severity::error);
+  EXPECT_EQ(errors[0].severity, scenario::Severity::error);
   EXPECT_EQ(errors[0].line, 31);
   EXPECT_EQ(errors[0].column, 53);
 }

@@ -144,10 +144,10 @@ TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
   EXPECT_GT(report.planned, 0.0);
 
   // Planned for real, as good as the hand placement of examples/river.yaml (within 2%).
-  const search::Scenario placed = placement::with_placements(loaded.scenario, report);
+  const scenario::Scenario placed = placement::with_placements(loaded.scenario, report);
   const Planned automatic = plan_scenario(io::scenario_yaml(placed));
   const Planned by_hand = plan_scenario(example("river"));
-  ASSERT_EQ(automatic.result.status, search::Status::solved);
+  ASSERT_EQ(automatic.result.status, planner::Status::solved);
   EXPECT_TRUE(automatic.check.ok()) << automatic.check.str();
   EXPECT_LE(automatic.result.tasks[0].cost, 1.02 * by_hand.result.tasks[0].cost);
   EXPECT_NEAR(automatic.result.tasks[0].cost, report.planned, 1e-9);  // the same plan as the confirmation's

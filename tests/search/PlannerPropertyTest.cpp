@@ -14,7 +14,7 @@ RC_GTEST_PROP(PlannerProperties, AStarAndDijkstraFindTheSameCost, ()) {
   const Planned astar = plan_scenario(river, seed);
   const Planned dijkstra = plan_scenario(replaced(river, "search: astar", "search: dijkstra"), seed);
   RC_ASSERT(astar.result.status == dijkstra.result.status);
-  if (astar.result.status == search::Status::solved)
+  if (astar.result.status == planner::Status::solved)
     RC_ASSERT(std::abs(astar.result.tasks[0].cost - dijkstra.result.tasks[0].cost) < 1e-9);
 }
 
@@ -24,7 +24,7 @@ RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
   const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
   if (!p.check.ok()) RC_FAIL(p.check.str());
   RC_TAG(p.json["status"].get<std::string>(), p.json["stats"]["give_ways"].get<int>() > 0 ? "gave way" : "");
-  if (p.result.status == search::Status::solved) {
+  if (p.result.status == planner::Status::solved) {
     RC_ASSERT(p.types().size() == 3u);  // the river is always crossed by boat
     RC_ASSERT(p.types()[1] == "boat");
   }

@@ -11,7 +11,7 @@ using Types = std::vector<std::string>;
 
 TEST(Planner, RiverCrossesByBoatWithTwoHandoffs) {
   const Planned p = plan_scenario(example("river"));
-  ASSERT_EQ(p.result.status, search::Status::solved);
+  ASSERT_EQ(p.result.status, planner::Status::solved);
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   EXPECT_EQ(p.types(), (Types{"truck", "boat", "truck"}));
   const auto& subtasks = p.json["tasks"][0]["subtasks"];
@@ -26,7 +26,7 @@ TEST(Planner, RiverCrossesByBoatWithTwoHandoffs) {
 TEST(Planner, FieldAndLakeAreSolved) {
   for (const char* name : {"field", "lake"}) {
     const Planned p = plan_scenario(example(name));
-    EXPECT_EQ(p.result.status, search::Status::solved) << name;
+    EXPECT_EQ(p.result.status, planner::Status::solved) << name;
     EXPECT_TRUE(p.check.ok()) << name << p.check.str();
   }
 }
@@ -48,7 +48,7 @@ TEST(Planner, SameSeedSamePlanByteForByteApartFromTimes) {
 TEST(Planner, RiverWithoutBoatIsInfeasibleAndSaysWhy) {
   const std::string text = replaced(example("river"), "  - {name: boat1,  type: boat,  start: [50, 50, 1.5708]}\n", "");
   const Planned p = plan_scenario(text);
-  EXPECT_EQ(p.result.status, search::Status::infeasible);
+  EXPECT_EQ(p.result.status, planner::Status::infeasible);
   EXPECT_EQ(p.json["status"], "infeasible");
   EXPECT_TRUE(p.json["tasks"][0]["subtasks"].empty());
   EXPECT_NE(p.result.tasks[0].message.find("types without robots: boat"), std::string::npos)
@@ -62,7 +62,7 @@ TEST(Planner, BoatThatCannotReachTheDocksCarriesNothing) {
                               "    - kind: water\n      polygon: [[10, 50], [20, 50], [20, 58], [10, 58]]\n  obstacles:\n");
   text = replaced(text, "start: [50, 50, 1.5708]", "start: [15, 54, 0]");
   const Planned p = plan_scenario(text);
-  EXPECT_EQ(p.result.status, search::Status::infeasible);
+  EXPECT_EQ(p.result.status, planner::Status::infeasible);
   EXPECT_EQ(p.json["stats"]["motion_queries"], 1);
 }
 
@@ -71,12 +71,12 @@ TEST(Planner, OptionalCooperationIsUsedExactlyWhenItPays) {
   std::string cheap = replaced(example("lake"), "handoff_cost: 4.0", "handoff_cost: 0.5");
   cheap = replaced(cheap, "speed: 3.0", "speed: 6.0");
   const Planned by_boat = plan_scenario(cheap);
-  ASSERT_EQ(by_boat.result.status, search::Status::solved);
+  ASSERT_EQ(by_boat.result.status, planner::Status::solved);
   EXPECT_TRUE(by_boat.check.ok()) << by_boat.check.str();
   EXPECT_EQ(by_boat.types(), (Types{"truck", "boat", "truck"}));
   // A hand-off dearer than driving around: one truck does it all.
   const Planned around = plan_scenario(replaced(example("lake"), "handoff_cost: 4.0", "handoff_cost: 500"));
-  ASSERT_EQ(around.result.status, search::Status::solved);
+  ASSERT_EQ(around.result.status, planner::Status::solved);
   EXPECT_TRUE(around.check.ok()) << around.check.str();
   EXPECT_EQ(around.types(), (Types{"truck"}));
   EXPECT_LT(by_boat.result.tasks[0].cost, around.result.tasks[0].cost);
@@ -122,7 +122,7 @@ tasks:
 
 TEST(Planner, ThreeAgentTypesAndTwoKindsOfTemplate) {
   const Planned p = plan_scenario(kThreeTypes);
-  ASSERT_EQ(p.result.status, search::Status::solved) << p.result.tasks[0].message;
+  ASSERT_EQ(p.result.status, planner::Status::solved) << p.result.tasks[0].message;
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   EXPECT_EQ(p.types(), (Types{"forklift", "truck", "boat", "truck"}));
   EXPECT_EQ(p.json["tasks"][0]["subtasks"][0]["handoff"]["template"], "bay");
@@ -136,14 +136,14 @@ TEST(Planner, InvalidInteractionPoseIsReportedWithParticipantAndPose) {
   EXPECT_NE(p.result.warnings[0].find("placement 1 (dock): the interaction pose of participant 1 (boat) at [68, 30"),
             std::string::npos)
       << p.result.warnings[0];
-  EXPECT_EQ(p.result.status, search::Status::infeasible);
+  EXPECT_EQ(p.result.status, planner::Status::infeasible);
 }
 
 TEST(Planner, TwoTasksShareTheRobots) {
   const std::string text =
       replaced(example("river"), "tasks:\n", "tasks:\n  - {name: back, start: [95, 20], goal: [5, 20], radius: 1.0}\n");
   const Planned p = plan_scenario(text);
-  ASSERT_EQ(p.result.status, search::Status::solved);
+  ASSERT_EQ(p.result.status, planner::Status::solved);
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   EXPECT_EQ(p.types(0), (Types{"truck", "boat", "truck"}));
   EXPECT_EQ(p.types(1), (Types{"truck", "boat", "truck"}));
@@ -166,9 +166,9 @@ TEST(Planner, AuctionThatCannotStaffASubtaskSearchesAgainThenSaysWhy) {
   const Planned p = plan_scenario(text);
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   ASSERT_EQ(p.result.tasks.size(), 2u);
-  EXPECT_EQ(p.result.tasks[0].status, search::Status::infeasible);
+  EXPECT_EQ(p.result.tasks[0].status, planner::Status::infeasible);
   EXPECT_GT(p.result.stats.motion_queries, 3);  // searched again after the auction failed
-  EXPECT_EQ(p.result.tasks[1].status, search::Status::solved) << p.result.tasks[1].message;
+  EXPECT_EQ(p.result.tasks[1].status, planner::Status::solved) << p.result.tasks[1].message;
 }
 
 }  // namespace

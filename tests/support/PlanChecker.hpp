@@ -6,7 +6,7 @@
 
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -23,7 +23,7 @@ inline bool same_pose(const geometry::Pose2& a, const geometry::Pose2& b) {
 }
 
 struct CheckReport;
-inline void check_schedule(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
+inline void check_schedule(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
                     const nlohmann::json& plan, CheckReport& report);
 
 struct CheckReport {
@@ -36,7 +36,7 @@ struct CheckReport {
   }
 };
 
-inline CheckReport check_plan(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
+inline CheckReport check_plan(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
                               const nlohmann::json& plan) {
   CheckReport report;
   auto fail = [&](const std::string& what) { report.problems.push_back(what); };
@@ -64,7 +64,7 @@ inline CheckReport check_plan(const search::Scenario& s, const std::vector<geome
 
   for (const auto& t : plan["tasks"]) {
     const std::string name = t.at("task");
-    const search::Task* task = nullptr;
+    const scenario::Task* task = nullptr;
     for (const auto& candidate : s.tasks)
       if (candidate.name == name) task = &candidate;
     if (!task) {

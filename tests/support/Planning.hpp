@@ -6,7 +6,7 @@
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
-#include <itplan/search/ItPlanner.hpp>
+#include <itplan/planner/Planner.hpp>
 
 #include <gtest/gtest.h>
 
@@ -18,7 +18,7 @@ namespace itplan::test {
 
 struct Planned {
   io::LoadedScenario loaded;
-  search::PlanResult result;
+  planner::PlanResult result;
   nlohmann::json json;
   std::string text;
   CheckReport check;
@@ -32,12 +32,12 @@ struct Planned {
 };
 
 inline Planned plan_scenario(const std::string& yaml, std::uint64_t seed = 7,
-                             search::Method method = search::Method::it) {
+                             planner::Method method = planner::Method::it) {
   Planned p;
   p.loaded = io::load_scenario_text(yaml, "test.yaml");
-  search::ItPlanner planner(p.loaded.scenario, p.loaded.free_spaces, seed);
-  planner.setup();
-  p.result = planner.solve({}, method);
+  planner::Planner planner(p.loaded.scenario, p.loaded.free_spaces, seed);
+  planner.build();
+  p.result = planner.plan({.method = method});
   p.text = io::plan_json(p.loaded.scenario, p.result, seed);
   p.json = nlohmann::json::parse(p.text);
   p.check = check_plan(p.loaded.scenario, p.loaded.free_spaces, p.json);

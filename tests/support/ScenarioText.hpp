@@ -101,7 +101,7 @@ inline ::testing::AssertionResult rejects_at(const std::string& text, int line, 
   std::string seen;
   for (const auto& d : diagnostics) {
     seen += "\n  " + d.str();
-    if (d.severity == search::Severity::error && d.line == line && d.column == column &&
+    if (d.severity == scenario::Severity::error && d.line == line && d.column == column &&
         d.str().find(part) != std::string::npos)
       return ::testing::AssertionSuccess();
   }

@@ -62,7 +62,7 @@ inline BgPolygon outline(const geometry::Footprint& f, const geometry::Pose2& po
   return poly;
 }
 
-inline void check_schedule(const search::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
+inline void check_schedule(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
                            const nlohmann::json& plan, CheckReport& report) {
   auto fail = [&](const std::string& what) { report.problems.push_back(what); };
   constexpr double eps = 1e-6;
@@ -76,7 +76,7 @@ inline void check_schedule(const search::Scenario& s, const std::vector<geometry
   std::map<std::string, int> type_of;
   for (const auto& r : sched["robots"]) {
     const std::string name = r.at("robot");
-    const search::Robot* robot = nullptr;
+    const scenario::Robot* robot = nullptr;
     for (const auto& candidate : s.robots)
       if (candidate.name == name) robot = &candidate;
     if (!robot) {

@@ -29,15 +29,15 @@ std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
                          const nlohmann::json& value, const std::string& message) {
   const std::size_t at = text.find(value.dump());
   const auto [line, column] = line_column(text, at == std::string::npos ? 0 : at);
-  throw InputError({Diagnostic{search::Severity::error, file, line, column, path, message}});
+  throw InputError({Diagnostic{scenario::Severity::error, file, line, column, path, message}});
 }
 
 }  // namespace
 
-PlanDrawing drawing_of(const search::Scenario& s, const search::PlanResult& result) {
+PlanDrawing drawing_of(const scenario::Scenario& s, const planner::PlanResult& result) {
   PlanDrawing d;
   for (const auto& t : result.tasks) {
-    PlanDrawing::Task task{s.tasks[t.task].name, {}};
+    PlanDrawing::Task task{result.queried[t.task].name, {}};
     for (const auto& sub : t.subtasks) {
       PlanDrawing::Leg leg{sub.type, s.robots[sub.robot].name, sub.path, std::nullopt};
       if (sub.handoff) leg.handoff_placement = sub.handoff->placement;
@@ -48,16 +48,16 @@ PlanDrawing drawing_of(const search::Scenario& s, const search::PlanResult& resu
   return d;
 }
 
-PlanDrawing drawing_from_plan_json(const search::Scenario& s, const std::string& text, const std::string& file) {
+PlanDrawing drawing_from_plan_json(const scenario::Scenario& s, const std::string& text, const std::string& file) {
   nlohmann::json plan;
   try {
     plan = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     const auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    throw InputError({Diagnostic{search::Severity::error, file, line, column, "",
+    throw InputError({Diagnostic{scenario::Severity::error, file, line, column, "",
                                  std::string("expected plan.json (JSON): ") + e.what()}});
   } catch (const nlohmann::json::exception& e) {  // a number too large for a double, say (found by fuzzing)
-    throw InputError({Diagnostic{search::Severity::error, file, 1, 1, "",
+    throw InputError({Diagnostic{scenario::Severity::error, file, 1, 1, "",
                                  std::string("expected plan.json (JSON): ") + e.what()}});
   }
   const auto number = [&](const nlohmann::json& v, const std::string& path) {
@@ -136,7 +136,7 @@ std::optional<geometry::Point2> centroid(const geometry::Polygon& polygon) {
 
 }  // namespace
 
-std::optional<geometry::Point2> place_of(const search::Scenario& s, const std::string& path) {
+std::optional<geometry::Point2> place_of(const scenario::Scenario& s, const std::string& path) {
   if (const auto i = index_after(path, "robots"); i && *i < s.robots.size()) return s.robots[*i].start.position();
   if (const auto i = index_after(path, "tasks"); i && *i < s.tasks.size())
     return path.find(".goal") != std::string::npos ? s.tasks[*i].goal : s.tasks[*i].start;

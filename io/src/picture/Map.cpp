@@ -36,7 +36,7 @@ struct Frame {
   double map_height() const { return b.height() * scale; }
 };
 
-Frame frame_of(const search::Scenario& s, const PictureOptions& o) {
+Frame frame_of(const scenario::Scenario& s, const PictureOptions& o) {
   const auto& b = s.world.bounds;
   double scale = o.map_width_px / std::max(b.width(), 1e-9);
   // Tall worlds: keep the picture within twice its width.
@@ -58,7 +58,7 @@ void heading(Canvas& c, const Frame& f, const geometry::Pose2& pose, double leng
              {std::nullopt, colour, 1.5});
 }
 
-void world(Canvas& c, const Frame& f, const search::Scenario& s) {
+void world(Canvas& c, const Frame& f, const scenario::Scenario& s) {
   const auto kinds = s.world.kinds();
   const auto colour = [&](const std::string& kind) {
     const auto at = std::find(kinds.begin(), kinds.end(), kind) - kinds.begin();
@@ -83,7 +83,7 @@ void world(Canvas& c, const Frame& f, const search::Scenario& s) {
   }
 }
 
-void roadmaps(Canvas& c, const Frame& f, const PlanDrawing& d, const search::Scenario& s) {
+void roadmaps(Canvas& c, const Frame& f, const PlanDrawing& d, const scenario::Scenario& s) {
   for (std::size_t t = 0; t < d.roadmap.size(); ++t) {
     if (d.roadmap[t].empty()) continue;
     c.begin("roadmap", t < s.agent_types.size() ? s.agent_types[t].name : "");
@@ -93,7 +93,7 @@ void roadmaps(Canvas& c, const Frame& f, const PlanDrawing& d, const search::Sce
   }
 }
 
-void placements(Canvas& c, const Frame& f, const search::Scenario& s) {
+void placements(Canvas& c, const Frame& f, const scenario::Scenario& s) {
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     const auto& p = s.placements[i];
     if (!p.pose) continue;
@@ -120,7 +120,7 @@ void placements(Canvas& c, const Frame& f, const search::Scenario& s) {
   }
 }
 
-void tasks(Canvas& c, const Frame& f, const search::Scenario& s) {
+void tasks(Canvas& c, const Frame& f, const scenario::Scenario& s) {
   for (const auto& t : s.tasks) {
     c.begin("task", "task " + t.name);
     const double r = std::max(t.radius * f.scale, 4.0);
@@ -165,7 +165,7 @@ void flow(Canvas& c, const Frame& f, const PlanDrawing& d) {
   }
 }
 
-void robots(Canvas& c, const Frame& f, const search::Scenario& s) {
+void robots(Canvas& c, const Frame& f, const scenario::Scenario& s) {
   for (const auto& r : s.robots) {
     const auto* type = s.find_agent_type(r.type);
     if (!type) continue;
@@ -205,7 +205,7 @@ void scale_bar(Canvas& c, const Frame& f) {
   c.end();
 }
 
-void legend(Canvas& c, const Frame& f, const search::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
+void legend(Canvas& c, const Frame& f, const scenario::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
   double x = kMargin + f.map_width() + 24, y = kMargin + 8;
   const auto row = [&](const std::string& label) {
     c.text({x + 34, y + 4}, label, 12, picture::kInk);
@@ -254,7 +254,7 @@ void legend(Canvas& c, const Frame& f, const search::Scenario& s, const PlanDraw
   c.end();
 }
 
-void draw(Canvas& c, const Frame& f, const search::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
+void draw(Canvas& c, const Frame& f, const scenario::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
   world(c, f, s);
   if (o.roadmaps) roadmaps(c, f, d, s);
   placements(c, f, s);
@@ -266,7 +266,7 @@ void draw(Canvas& c, const Frame& f, const search::Scenario& s, const PlanDrawin
   legend(c, f, s, d, o);
 }
 
-Point2 size_of(const Frame& f, const search::Scenario& s, const PlanDrawing& d) {
+Point2 size_of(const Frame& f, const scenario::Scenario& s, const PlanDrawing& d) {
   const double legend_rows = static_cast<double>(s.world.kinds().size() + s.agent_types.size() + 5);
   const double legend_height = 60 + 22 * legend_rows + 60.0 * static_cast<double>(d.problems.size());
   return {2 * kMargin + f.map_width() + kLegendWidth,
@@ -275,7 +275,7 @@ Point2 size_of(const Frame& f, const search::Scenario& s, const PlanDrawing& d) 
 
 }  // namespace
 
-std::string map_svg(const search::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
+std::string map_svg(const scenario::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
   const Frame f = frame_of(s, o);
   const Point2 size = size_of(f, s, d);
   picture::SvgCanvas c(size.x(), size.y(), "itplan: " + (s.name.empty() ? std::string("scenario") : s.name));
@@ -286,7 +286,7 @@ std::string map_svg(const search::Scenario& s, const PlanDrawing& d, const Pictu
   return c.str();
 }
 
-std::string map_png(const search::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
+std::string map_png(const scenario::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
   const Frame f = frame_of(s, o);
   const Point2 size = size_of(f, s, d);
   picture::PngCanvas c(size.x(), size.y());

@@ -1,6 +1,8 @@
 // The PNG backend: cairo's image surface, written to memory.
 #include "Canvas.hpp"
 
+#include <itplan/Error.hpp>
+
 #include <cairo.h>
 
 #include <stdexcept>
@@ -20,7 +22,7 @@ PngCanvas::PngCanvas(double width, double height) : impl_(new Impl) {
     cairo_destroy(impl_->cr);
     cairo_surface_destroy(impl_->surface);
     delete impl_;
-    throw std::runtime_error("cairo cannot make a picture of that size");
+    throw OutputError("cairo cannot make a picture of that size");
   }
   cairo_set_line_join(impl_->cr, CAIRO_LINE_JOIN_ROUND);
   cairo_set_line_cap(impl_->cr, CAIRO_LINE_CAP_ROUND);
@@ -110,7 +112,7 @@ std::string PngCanvas::png() const {
         return CAIRO_STATUS_SUCCESS;
       },
       &bytes);
-  if (status != CAIRO_STATUS_SUCCESS) throw std::runtime_error("cairo could not encode the PNG");
+  if (status != CAIRO_STATUS_SUCCESS) throw OutputError("cairo could not encode the PNG");
   return bytes;
 }
 

@@ -27,7 +27,12 @@ std::string seconds(double t) {
 
 }  // namespace
 
-std::string timeline_svg(const search::Scenario& s, const search::Schedule& schedule) {
+std::string timeline_svg(const scenario::Scenario& s, const schedule::Schedule& schedule) {
+  return timeline_svg(s, schedule, s.tasks);
+}
+
+std::string timeline_svg(const scenario::Scenario& s, const schedule::Schedule& schedule,
+                         const std::vector<scenario::Task>& tasks) {
   const std::size_t n = schedule.robots.size();
   double horizon = schedule.makespan;
   for (const auto& t : schedule.robots) horizon = std::max(horizon, t.end_time());
@@ -62,11 +67,11 @@ std::string timeline_svg(const search::Scenario& s, const search::Schedule& sche
   std::map<int, std::vector<std::pair<double, double>>> carrying;
   std::map<int, std::pair<int, double>> holder;  // task -> robot, since
   for (const auto& e : schedule.events) {
-    if (e.kind == search::EventKind::pickup) holder[e.task] = {e.robot, e.time};
-    if (e.kind == search::EventKind::handoff || e.kind == search::EventKind::dropoff) {
+    if (e.kind == schedule::EventKind::pickup) holder[e.task] = {e.robot, e.time};
+    if (e.kind == schedule::EventKind::handoff || e.kind == schedule::EventKind::dropoff) {
       const auto& [robot, since] = holder[e.task];
       carrying[robot].push_back({since, e.time});
-      if (e.kind == search::EventKind::handoff) holder[e.task] = {e.to, e.time + e.duration};
+      if (e.kind == schedule::EventKind::handoff) holder[e.task] = {e.to, e.time + e.duration};
     }
   }
 
@@ -95,8 +100,8 @@ std::string timeline_svg(const search::Scenario& s, const search::Schedule& sche
 
   std::map<int, int> numbers;  // per task
   for (const auto& e : schedule.events) {
-    const std::string task = s.tasks[e.task].name;
-    if (e.kind == search::EventKind::handoff) {
+    const std::string task = tasks[e.task].name;
+    if (e.kind == schedule::EventKind::handoff) {
       const int number = ++numbers[e.task];
       const double y0 = row_y(static_cast<std::size_t>(e.robot)), y1 = row_y(static_cast<std::size_t>(e.to));
       c.begin("handoff", task + ": hand-off " + std::to_string(number) + ", " + s.robots[e.robot].name + " to " +
@@ -111,7 +116,7 @@ std::string timeline_svg(const search::Scenario& s, const search::Schedule& sche
       c.end();
     } else {
       const double y = row_y(static_cast<std::size_t>(e.robot));
-      const bool pickup = e.kind == search::EventKind::pickup;
+      const bool pickup = e.kind == schedule::EventKind::pickup;
       c.begin(pickup ? "pickup" : "dropoff", task + ": " + (pickup ? "pickup by " : "dropoff by ") +
                                                  s.robots[e.robot].name + " at " + seconds(e.time));
       c.polygon({{{x(e.time), y - 3}, {x(e.time) - 5, y - 11}, {x(e.time) + 5, y - 11}}},

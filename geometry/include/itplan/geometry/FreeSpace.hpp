@@ -4,6 +4,7 @@
 // Paper: Sections III and IV-C (C_free of each agent type, where its roadmap lives).
 #pragma once
 
+#include <itplan/Error.hpp>
 #include <itplan/geometry/AgentType.hpp>
 #include <itplan/geometry/Rng.hpp>
 #include <itplan/geometry/World.hpp>
@@ -27,12 +28,9 @@ struct FreeRegion {
 
 class FreeSpace {
  public:
-  // Throws std::invalid_argument for a world or type that search::check_scenario
+  // Throws InputError for a world or type that scenario::check_scenario
   // would reject (polygons that are not simple, empty bounds, ...).
   FreeSpace(const World& world, const AgentType& type);
-  ~FreeSpace();
-  FreeSpace(FreeSpace&&) noexcept;
-  FreeSpace& operator=(FreeSpace&&) noexcept;
 
   const AgentType& agent_type() const;
   const World& world() const;
@@ -74,7 +72,9 @@ class FreeSpace {
 
  private:
   struct Impl;
-  std::unique_ptr<Impl> impl_;
+  // Immutable once built, so copies share it: a FreeSpace is a value that
+  // costs a pointer to copy, and every thread may read it at once.
+  std::shared_ptr<const Impl> impl_;
 };
 
 }  // namespace itplan::geometry

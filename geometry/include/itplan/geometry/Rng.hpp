@@ -23,8 +23,20 @@ class Rng {
   std::uint64_t s_[4];
 };
 
-// An independent seed for one stream of a seeded computation (a layer's PRM,
-// a template, a task's samples), so that adding one does not shift the others.
-std::uint64_t derive_seed(std::uint64_t seed, std::uint64_t stream);
+// The random streams of one seeded run, named in this one place: each draws
+// from its own seed, so that adding one does not shift the others, and two
+// modules that must draw the same numbers (placement builds the templates as
+// the planner does) name the same stream. Indexed streams take an index (the
+// agent type, template or task) below the next stream's base.
+enum class SeedStream : std::uint64_t {
+  layer_samples = 1000,    // + agent type: the samples of its PRM layer
+  template_build = 2000,   // + template: Alg. 1's PRMs
+  task_poses = 5000,       // + task: the poses of its task nodes
+  sampled_tasks = 7000,    // placement: random task pairs to place for
+  random_stations = 7100,  // placement: the random-stations reference
+};
+
+// The seed of stream `stream` (+ `index`) of a run seeded with `seed`.
+std::uint64_t derive_seed(std::uint64_t seed, SeedStream stream, std::uint64_t index = 0);
 
 }  // namespace itplan::geometry

@@ -40,7 +40,7 @@ double heading_weight(const geometry::AgentType& type);
 // drawn in order and checked on `threads` threads; the poses, their order
 // and the state `rng` is left in are those of one thread drawing until
 // `count` are valid (or 1,000 draws in a row fail). Throws
-// geometry::TimeLimitReached when `stop` expires.
+// geometry::Stopped when `stop` expires.
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
                                   geometry::Rng& rng, const geometry::StopCondition& stop = {},
                                   unsigned threads = default_threads());

@@ -1,7 +1,8 @@
 // A problem in an input file, located as compilers do: FILE:LINE:COLUMN.
 #pragma once
 
-#include <itplan/search/ScenarioCheck.hpp>
+#include <itplan/Error.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <map>
 #include <memory>
@@ -13,7 +14,7 @@
 namespace itplan::io {
 
 struct Diagnostic {
-  search::Severity severity = search::Severity::error;
+  scenario::Severity severity = scenario::Severity::error;
   std::string file;
   int line = 1;    // 1-based
   int column = 1;  // 1-based
@@ -44,18 +45,18 @@ class SourceMap {
 
 // Thrown when an input is rejected; holds every problem found, errors and
 // warnings, in file order.
-class InputError : public std::runtime_error {
+class InputError : public itplan::InputError {
  public:
   explicit InputError(std::vector<Diagnostic> diagnostics,
-                      std::shared_ptr<const search::Scenario> partial = nullptr);
+                      std::shared_ptr<const scenario::Scenario> partial = nullptr);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   // What could be read of the scenario (values that failed hold defaults),
   // when its shape was right; null otherwise. For drawing what is wrong.
-  const std::shared_ptr<const search::Scenario>& partial() const { return partial_; }
+  const std::shared_ptr<const scenario::Scenario>& partial() const { return partial_; }
 
  private:
   std::vector<Diagnostic> diagnostics_;
-  std::shared_ptr<const search::Scenario> partial_;
+  std::shared_ptr<const scenario::Scenario> partial_;
 };
 
 }  // namespace itplan::io

@@ -7,8 +7,8 @@
 #pragma once
 
 #include <itplan/graph/Roadmap.hpp>
-#include <itplan/search/ItPlanner.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/planner/PlanResult.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <optional>
 #include <string>
@@ -40,10 +40,10 @@ struct PlanDrawing {
 };
 
 // The plan as planned.
-PlanDrawing drawing_of(const search::Scenario& scenario, const search::PlanResult& result);
+PlanDrawing drawing_of(const scenario::Scenario& scenario, const planner::PlanResult& result);
 // The plan as plan.json says; throws InputError naming the file, line and
 // column of what does not fit the scenario.
-PlanDrawing drawing_from_plan_json(const search::Scenario& scenario, const std::string& text,
+PlanDrawing drawing_from_plan_json(const scenario::Scenario& scenario, const std::string& text,
                                    const std::string& file);
 // Adds the motion edges of every layer (those not found invalid).
 void add_roadmap(PlanDrawing& drawing, const graph::Roadmap& roadmap);
@@ -51,18 +51,21 @@ void add_roadmap(PlanDrawing& drawing, const graph::Roadmap& roadmap);
 // Where on the map a key path of the scenario is (a robot's start, a task's
 // start or goal, a placement, an obstacle, a terrain region, a template's
 // participant at its first placement); none for paths without a place.
-std::optional<geometry::Point2> place_of(const search::Scenario& scenario, const std::string& path);
+std::optional<geometry::Point2> place_of(const scenario::Scenario& scenario, const std::string& path);
 
 struct PictureOptions {
   double map_width_px = 1000;  // the world's width on the picture
   bool roadmaps = true;        // draw the roadmap edges the drawing holds
 };
 
-std::string map_svg(const search::Scenario& scenario, const PlanDrawing& drawing, const PictureOptions& options = {});
+std::string map_svg(const scenario::Scenario& scenario, const PlanDrawing& drawing, const PictureOptions& options = {});
 // The same picture as PNG bytes.
-std::string map_png(const search::Scenario& scenario, const PlanDrawing& drawing, const PictureOptions& options = {});
+std::string map_png(const scenario::Scenario& scenario, const PlanDrawing& drawing, const PictureOptions& options = {});
 
 // The schedule as a chart of robots against time.
-std::string timeline_svg(const search::Scenario& scenario, const search::Schedule& schedule);
+// Events name the scenario's tasks, or those of `tasks` (a query's, PlanResult::queried).
+std::string timeline_svg(const scenario::Scenario& scenario, const schedule::Schedule& schedule);
+std::string timeline_svg(const scenario::Scenario& scenario, const schedule::Schedule& schedule,
+                         const std::vector<scenario::Task>& tasks);
 
 }  // namespace itplan::io

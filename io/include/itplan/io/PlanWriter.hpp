@@ -2,22 +2,27 @@
 // Paper: Section IV-E/F results (task flow, subtasks) and the combined roadmap of IV-D, as files.
 #pragma once
 
-#include <itplan/search/ItPlanner.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/graph/Roadmap.hpp>
+#include <itplan/planner/PlanResult.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace itplan::io {
 
 // The plan as JSON text. The same scenario and seed give the same text, apart
 // from the timing figures in "stats".
-std::string plan_json(const search::Scenario& scenario, const search::PlanResult& result, std::uint64_t seed);
+std::string plan_json(const scenario::Scenario& scenario, const planner::PlanResult& result, std::uint64_t seed);
 
-// The combined roadmap the final searches ran on (edges found invalid or
-// forbidden left out), as GraphML written through Boost.Graph's dynamic properties.
-std::string roadmap_graphml(const search::Scenario& scenario, const search::ItPlanner& planner, std::uint64_t seed);
+// A combined roadmap as the final searches saw it (edges found invalid or
+// forbidden left out), as GraphML written through Boost.Graph's dynamic
+// properties. Task vertices are named after `tasks` (the query's,
+// PlanResult::queried); layers, templates and the graph after the scenario.
+std::string roadmap_graphml(const scenario::Scenario& scenario, const graph::Roadmap& roadmap,
+                            const std::vector<scenario::Task>& tasks, std::uint64_t seed);
 
 // Writes through a temporary file and a rename, so that a reader never sees half a file.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);

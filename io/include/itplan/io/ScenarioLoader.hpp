@@ -4,7 +4,7 @@
 
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/io/Diagnostic.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <filesystem>
 #include <string>
@@ -23,7 +23,7 @@ inline constexpr std::size_t kMaxScenarioBytes = 64u << 20;
 inline constexpr int kMaxNesting = 64;
 
 struct LoadedScenario {
-  search::Scenario scenario;
+  scenario::Scenario scenario;
   std::vector<Diagnostic> warnings;
   std::vector<geometry::FreeSpace> free_spaces;  // one per agent type, scenario order
   SourceMap source;  // where each key path is in the file

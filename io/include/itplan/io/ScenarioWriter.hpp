@@ -3,13 +3,13 @@
 // Numbers are the shortest text that reads back as the same double.
 #pragma once
 
-#include <itplan/search/Scenario.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <string>
 
 namespace itplan::io {
 
 // Every placement must have a pose or an `auto` request; poses are written when set.
-std::string scenario_yaml(const search::Scenario& scenario);
+std::string scenario_yaml(const scenario::Scenario& scenario);
 
 }  // namespace itplan::io

@@ -9,21 +9,22 @@
 // the best few distinct candidates are then planned for real.
 #pragma once
 
+#include <itplan/Error.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/StopCondition.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/planner/Status.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <cstdint>
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace itplan::placement {
 
 // No valid candidate for an automatic placement; says which boundary.
-class PlacementError : public std::runtime_error {
+class PlacementError : public Error {
  public:
-  PlacementError(int placement, const std::string& message) : std::runtime_error(message), placement_(placement) {}
+  PlacementError(int placement, const std::string& message) : Error(message), placement_(placement) {}
   int placement() const { return placement_; }  // index in the scenario's placements
 
  private:
@@ -48,6 +49,8 @@ struct PlacementOptions {
 };
 
 struct PlacementReport {
+  // solved; timeout or cancelled when the stop condition ran out first (no placements then).
+  planner::Status status = planner::Status::solved;
   std::vector<templates::Placement> placements;  // the scenario's, automatic ones resolved, in order
   double objective = 0.0;         // mean estimated cost of the result
   double planned = 0.0;           // its mean planned cost, when candidates were confirmed by planning
@@ -60,12 +63,13 @@ struct PlacementReport {
   double seconds = 0.0;
 };
 
-// Throws PlacementError, templates::TemplateError, geometry::TimeLimitReached.
-PlacementReport place_templates(const search::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
+// Throws PlacementError when an automatic placement fits nowhere, and
+// templates::TemplateError; a stop condition that runs out is the report's status.
+PlacementReport place_templates(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
                                 std::uint64_t seed, const PlacementOptions& options = {},
                                 const geometry::StopCondition& stop = {});
 
 // The scenario with its automatic placements replaced by the report's poses.
-search::Scenario with_placements(search::Scenario scenario, const PlacementReport& report);
+scenario::Scenario with_placements(scenario::Scenario scenario, const PlacementReport& report);
 
 }  // namespace itplan::placement

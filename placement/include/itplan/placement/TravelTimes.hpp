@@ -7,7 +7,7 @@
 
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/StopCondition.hpp>
-#include <itplan/search/Scenario.hpp>
+#include <itplan/scenario/Scenario.hpp>
 
 #include <cstdint>
 #include <limits>
@@ -21,8 +21,8 @@ inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 class TravelTimes {
  public:
   // Builds each type's roadmap (the scenario's PRM settings, its robots'
-  // starts included) and checks every edge. Throws geometry::TimeLimitReached.
-  TravelTimes(const search::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed,
+  // starts included) and checks every edge. Throws geometry::Stopped.
+  TravelTimes(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed,
               const geometry::StopCondition& stop = {});
   ~TravelTimes();
   TravelTimes(TravelTimes&&) noexcept;
@@ -34,7 +34,7 @@ class TravelTimes {
   // pose): joined where along the way it is quickest, as a tiled template's
   // roadmap lets the robot come in along it. -1 when no pose of it can be.
   int add_way(int type, const std::vector<geometry::Pose2>& way);
-  // Computes the times between every two points added (same type). Throws geometry::TimeLimitReached.
+  // Computes the times between every two points added (same type). Throws geometry::Stopped.
   void compute(const geometry::StopCondition& stop = {});
   // Seconds from a to b (points of the same type); kUnreachable otherwise, or for -1.
   double time(int a, int b) const;

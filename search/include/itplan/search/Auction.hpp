@@ -8,7 +8,7 @@
 // other robots' motions; the schedule accounts for them.
 #pragma once
 
-#include <itplan/search/LazySearch.hpp>
+#include <itplan/graph/LazySearch.hpp>
 #include <itplan/search/Subtask.hpp>
 
 #include <vector>
@@ -32,7 +32,7 @@ struct AuctionOutcome {
 // Assigns a robot to every subtask and moves `fleet.at` along; leaves
 // `fleet` unchanged when some subtask cannot be staffed.
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
-                           EdgeValidator& validator, SearchAlgorithm algorithm,
+                           graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm,
                            const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::search

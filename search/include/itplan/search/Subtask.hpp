@@ -4,7 +4,7 @@
 #pragma once
 
 #include <itplan/graph/Roadmap.hpp>
-#include <itplan/search/LazySearch.hpp>
+#include <itplan/graph/LazySearch.hpp>
 
 #include <optional>
 #include <vector>
@@ -28,6 +28,6 @@ struct Subtask {
 };
 
 // Cuts a path from a task start node to a task goal node into subtasks.
-std::vector<Subtask> decompose(const graph::Roadmap& roadmap, const Path& path);
+std::vector<Subtask> decompose(const graph::Roadmap& roadmap, const graph::Path& path);
 
 }  // namespace itplan::search

@@ -6,7 +6,7 @@
 
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/graph/Prm.hpp>
-#include <itplan/search/Task.hpp>
+#include <itplan/scenario/Task.hpp>
 
 #include <memory>
 #include <vector>
@@ -23,7 +23,7 @@ struct TaskNodes {
 // Poses tried per agent type and task point.
 inline constexpr int kTaskPosesPerType = 8;
 
-TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const Task& task,
+TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
                          const std::vector<geometry::AgentType>& types,
                          const std::vector<geometry::FreeSpace>& spaces,
                          const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,

@@ -37,7 +37,7 @@ struct CombinedRoadmapInput {
   std::vector<Seed> seeds;
   graph::PrmSettings prm;
   std::uint64_t seed = 0;
-  geometry::StopCondition stop;  // building throws geometry::TimeLimitReached when it expires
+  geometry::StopCondition stop;  // building throws geometry::Stopped when it expires
 };
 
 struct CombinedRoadmap {

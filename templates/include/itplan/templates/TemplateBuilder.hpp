@@ -5,6 +5,7 @@
 // weight W (the hand-off cost), in both directions.
 #pragma once
 
+#include <itplan/Error.hpp>
 #include <itplan/geometry/AgentType.hpp>
 #include <itplan/geometry/Rng.hpp>
 #include <itplan/graph/PrmSettings.hpp>
@@ -35,10 +36,10 @@ struct BuiltTemplate {
 };
 
 // A template that cannot be built (a participant cannot reach its goal).
-class TemplateError : public std::runtime_error {
+class TemplateError : public Error {
  public:
   TemplateError(std::string template_name, int participant, const std::string& message)
-      : std::runtime_error(message), template_name_(std::move(template_name)), participant_(participant) {}
+      : Error(message), template_name_(std::move(template_name)), participant_(participant) {}
   const std::string& template_name() const { return template_name_; }
   int participant() const { return participant_; }  // index in the spec
 

@@ -1,0 +1,60 @@
+// What one query returns: each task's flow with its robots (or why not), the
+// schedule of every robot, and the figures of each stage.
+#pragma once
+
+#include <itplan/baseline/FfrobPlanner.hpp>
+#include <itplan/planner/Status.hpp>
+#include <itplan/scenario/Task.hpp>
+#include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/Subtask.hpp>
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+namespace itplan::planner {
+
+struct TaskPlan {
+  int task = -1;  // index into PlanResult::queried
+  Status status = Status::infeasible;
+  double cost = 0.0;  // sum of the subtasks' durations and hand-off costs
+  double estimated_finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
+  std::vector<search::Subtask> subtasks;
+  std::string message;  // why it is infeasible, or that time ran out
+};
+
+struct PlanStats {
+  double templates_s = 0;  // Alg. 1
+  double roadmaps_s = 0;   // tiling, layers (Alg. 2)
+  double search_s = 0;     // task nodes and the combined-roadmap searches
+  double auction_s = 0;
+  double schedule_s = 0;
+  // it: searches of the combined roadmap for tasks (one per task, more on
+  // auction retries); tmp: MoveRobot motion queries on type roadmaps.
+  long motion_queries = 0;
+  long lazy_searches = 0;   // all graph searches, re-searches after invalid edges included
+  long edge_checks = 0;     // motion edges validated
+  std::size_t roadmap_vertices = 0;
+  std::size_t roadmap_edges = 0;
+  baseline::FfrobStats ffrob;  // Method::tmp only
+  schedule::ScheduleStats schedule;
+  double schedule_time_step = 0;  // seconds between the schedule's collision checks
+};
+
+struct PlanResult {
+  Status status = Status::solved;
+  Method method = Method::it;
+  // The tasks this query planned (the scenario's own, or the request's), in order.
+  std::vector<scenario::Task> queried;
+  std::vector<TaskPlan> tasks;  // one per queried task, in the same order
+  schedule::Schedule schedule;  // the solved tasks' execution
+  PlanStats stats;
+  std::vector<std::string> warnings;  // e.g. placements whose interaction poses are invalid
+};
+
+// Marks queried tasks `from` onwards as cut short by `status` (timeout or
+// cancelled), with a message each, and the result with that status: what a
+// query, or a build that did not finish, gives for the tasks it never planned.
+void mark_unplanned(PlanResult& result, std::size_t from, Status status);
+
+}  // namespace itplan::planner

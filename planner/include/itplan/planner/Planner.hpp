@@ -1,0 +1,112 @@
+// The library's front door: one planner over one scenario, built in C++ or
+// loaded from a file. Build once (templates, tiling and roadmaps, Sections
+// IV-A to IV-D of the report), then answer many queries (payloads to move:
+// the single search of Section IV-E, the auction of IV-F and the schedule;
+// or the FFRob baseline of Section V), each from the robots' starts; forget
+// a query and keep the roadmap and every edge verdict learnt so far.
+//
+//   itplan::planner::Planner planner(std::move(scenario), /*seed=*/7);
+//   planner.build();
+//   auto result = planner.plan({.tasks = {{"crate", {5, 30}, {95, 30}, 1.0}}});
+//   if (result.status == itplan::planner::Status::solved) ... result.schedule.makespan ...
+//
+// A Planner owns what it plans with by value (the scenario, the free spaces,
+// the templates, the combined roadmap), so it may be moved freely; a
+// moved-from planner must be built again. It is not copied (the roadmap may
+// be large); queries on one planner run one at a time.
+#pragma once
+
+#include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/planner/PlanResult.hpp>
+#include <itplan/planner/Status.hpp>
+#include <itplan/scenario/Scenario.hpp>
+#include <itplan/search/TaskNodes.hpp>
+#include <itplan/templates/CombinedRoadmap.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <utility>
+#include <vector>
+
+namespace itplan::planner {
+
+struct PlanRequest {
+  std::vector<scenario::Task> tasks{};  // payloads to move; empty: the scenario's own tasks
+  double time_limit_s = 0.0;          // wall-clock limit for this query; 0: none
+  Method method = Method::it;         // or the FFRob baseline
+  geometry::StopCondition stop{};     // also stops the query (a deadline, a CancelToken)
+};
+
+class Planner {
+ public:
+  // Checks the scenario (throws scenario::InvalidScenario with every
+  // problem) and builds each agent type's free space.
+  Planner(scenario::Scenario scenario, std::uint64_t seed);
+  // With the free spaces that check_scenario or the loader built for this
+  // scenario (one per agent type, in order), which it does not build again.
+  // Throws UsageError when they do not fit or a placement has no pose.
+  Planner(scenario::Scenario scenario, std::vector<geometry::FreeSpace> free_spaces, std::uint64_t seed);
+
+  Planner(Planner&&) noexcept = default;
+  Planner& operator=(Planner&&) noexcept = default;
+  Planner(const Planner&) = delete;
+  Planner& operator=(const Planner&) = delete;
+
+  // Builds the templates and the combined roadmap: solved, or timeout /
+  // cancelled when `stop` ran out first (build() may then be called again).
+  // Throws templates::TemplateError for a template that cannot be built.
+  // Once built, returns solved at once.
+  Status build(const geometry::StopCondition& stop = {});
+  bool built() const { return built_.on; }
+
+  // Plans and schedules the request's tasks, in order, from the robots'
+  // starts: robots are free once their earlier work is done, so tasks with
+  // different robots run at the same time. When the stop condition ends the
+  // query, the task under way and the rest are marked timeout (cancelled).
+  // The scenario is never changed. Throws UsageError before build(),
+  // scenario::InvalidScenario for tasks the scenario's rules reject.
+  PlanResult plan(const PlanRequest& request = {});
+  // Drops the last query's task nodes; the roadmap and its verdicts stay.
+  // plan() does this first, so every query starts from the roadmap as built.
+  void forget();
+
+  const scenario::Scenario& scenario() const { return scenario_; }
+  const std::vector<geometry::FreeSpace>& free_spaces() const { return spaces_; }
+  std::uint64_t seed() const { return seed_; }
+  // The combined roadmap, with the last query's task nodes until forget().
+  const graph::Roadmap& roadmap() const { return combined_.roadmap; }
+  const std::vector<templates::BuiltTemplate>& built_templates() const { return templates_; }
+  // Task nodes of each task of the last query.
+  const std::vector<search::TaskNodes>& task_nodes() const { return task_nodes_; }
+
+ private:
+  // A flag that a move leaves false in the moved-from planner.
+  struct Flag {
+    bool on = false;
+    Flag() = default;
+    Flag(Flag&& other) noexcept : on(std::exchange(other.on, false)) {}
+    Flag& operator=(Flag&& other) noexcept {
+      on = std::exchange(other.on, false);
+      return *this;
+    }
+  };
+
+  void build_all(const geometry::StopCondition& stop);
+  TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
+                     graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop);
+  const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
+
+  scenario::Scenario scenario_;
+  std::vector<geometry::FreeSpace> spaces_;
+  std::uint64_t seed_ = 0;
+  std::vector<templates::BuiltTemplate> templates_;
+  templates::CombinedRoadmap combined_;
+  graph::Roadmap::Mark as_built_{};  // the combined roadmap as build() left it
+  std::vector<search::TaskNodes> task_nodes_;
+  PlanStats build_stats_;
+  std::optional<double> payload_speed_;  // the A* bound's speed; none without one
+  Flag built_;
+};
+
+}  // namespace itplan::planner

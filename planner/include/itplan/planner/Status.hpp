@@ -1,0 +1,27 @@
+// Outcomes of planning, as values (DESIGN.md: outcomes are values, misuse
+// and bad input are exceptions), and the method a query plans with.
+#pragma once
+
+#include <itplan/geometry/StopCondition.hpp>
+
+#include <optional>
+#include <string>
+
+namespace itplan::planner {
+
+// plan.json's "status": solved, infeasible (no task flow, no robots, or no
+// schedule), timeout (the time limit ran out first), cancelled (the caller's
+// CancelToken was raised; never written by the command line).
+enum class Status { solved, infeasible, timeout, cancelled };
+const char* to_string(Status status);
+// The status of work a stop condition cut short.
+Status status_of(geometry::StopReason reason);
+
+// How each task's flow and robots are found: one search of the combined
+// roadmap and an auction (Interaction Templates), or the FFRob-style
+// task-and-motion planner the report compares with.
+enum class Method { it, tmp };
+const char* to_string(Method method);
+std::optional<Method> method_from_string(const std::string& name);
+
+}  // namespace itplan::planner

@@ -1,0 +1,223 @@
+#include <itplan/planner/Planner.hpp>
+
+#include <itplan/Error.hpp>
+#include <itplan/baseline/FfrobPlanner.hpp>
+#include <itplan/geometry/Rng.hpp>
+#include <itplan/planner/ScenarioTemplates.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
+#include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/TaskFlow.hpp>
+
+#include <chrono>
+
+namespace itplan::planner {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+std::vector<geometry::FreeSpace> checked_free_spaces(const scenario::Scenario& s) {
+  scenario::ScenarioCheck check = scenario::check_scenario(s);
+  if (!check.ok()) throw scenario::InvalidScenario(std::move(check.problems));
+  return std::move(check.free_spaces);
+}
+
+void require_plannable(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
+  if (spaces.size() != s.agent_types.size())
+    throw UsageError("Planner: one free space per agent type is needed");
+  for (std::size_t t = 0; t < spaces.size(); ++t)
+    if (spaces[t].agent_type().name != s.agent_types[t].name)
+      throw UsageError("Planner: free space " + std::to_string(t) + " is not agent type '" + s.agent_types[t].name +
+                       "''s");
+  for (std::size_t i = 0; i < s.placements.size(); ++i) {
+    if (!s.placements[i].pose)
+      throw UsageError("Planner: placements[" + std::to_string(i) +
+                       "] has no pose; resolve automatic placements first (placement::place_templates)");
+    if (!s.find_template(s.placements[i].template_name))
+      throw UsageError("Planner: placements[" + std::to_string(i) + "] names an unknown template");
+  }
+  for (const auto& r : s.robots)
+    if (!s.find_agent_type(r.type))
+      throw UsageError("Planner: robot '" + r.name + "' has an unknown agent type; check_scenario first");
+}
+
+}  // namespace
+
+Planner::Planner(scenario::Scenario scenario, std::uint64_t seed)
+    : scenario_(std::move(scenario)), seed_(seed) {
+  spaces_ = checked_free_spaces(scenario_);
+  require_plannable(scenario_, spaces_);
+}
+
+Planner::Planner(scenario::Scenario scenario, std::vector<geometry::FreeSpace> free_spaces, std::uint64_t seed)
+    : scenario_(std::move(scenario)), spaces_(std::move(free_spaces)), seed_(seed) {
+  require_plannable(scenario_, spaces_);
+}
+
+Status Planner::build(const geometry::StopCondition& stop) {
+  if (built_.on) return Status::solved;
+  try {
+    build_all(stop);
+  } catch (const geometry::Stopped& e) {
+    return status_of(e.reason);
+  }
+  as_built_ = combined_.roadmap.mark();
+  built_.on = true;
+  return Status::solved;
+}
+
+void Planner::build_all(const geometry::StopCondition& stop) {
+  auto t0 = Clock::now();
+  templates_.clear();
+  for (std::size_t t = 0; t < scenario_.templates.size(); ++t) {
+    stop.check();
+    templates_.push_back(build_scenario_template(scenario_, t, seed_));
+  }
+  build_stats_.templates_s = since(t0);
+
+  t0 = Clock::now();
+  templates::CombinedRoadmapInput in;
+  in.types = &scenario_.agent_types;
+  in.spaces = &spaces_;
+  in.templates = &templates_;
+  for (const auto& p : scenario_.placements)
+    in.placements.push_back({scenario_.template_index(p.template_name), *p.pose});
+  for (const auto& r : scenario_.robots) in.seeds.push_back({scenario_.agent_type_index(r.type), r.start});
+  in.prm = scenario_.planner.prm;
+  in.seed = seed_;
+  in.stop = stop;
+  combined_ = templates::build_combined_roadmap(in);
+  build_stats_.roadmaps_s = since(t0);
+  payload_speed_ = search::payload_speed_bound(combined_.roadmap, scenario_.agent_types);
+}
+
+void Planner::forget() {
+  if (!built_.on) return;
+  combined_.roadmap.rewind(as_built_);
+  task_nodes_.clear();
+}
+
+const search::TaskNodes& Planner::add_nodes_for(const scenario::Task& task, int index) {
+  // The same poses for both methods: the rng depends on the seed and the task only.
+  geometry::Rng rng(geometry::derive_seed(seed_, geometry::SeedStream::task_poses, static_cast<std::uint64_t>(index)));
+  task_nodes_.push_back(search::add_task_nodes(combined_.roadmap, index, task, scenario_.agent_types, spaces_,
+                                               combined_.layers, static_cast<std::size_t>(scenario_.planner.prm.k),
+                                               rng));
+  return task_nodes_.back();
+}
+
+TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
+                            graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop) {
+  const scenario::Task& task = tasks[index];
+  const auto t0 = Clock::now();
+  const search::TaskNodes& nodes = add_nodes_for(task, index);
+  TaskPlan plan;
+  plan.task = index;
+  if (method == Method::it) {
+    // Only where a robot can go: a layer component without a robot of its
+    // type carries no subtask.
+    search::forbid_unstaffed_components(combined_.roadmap, combined_.seed_vertices);
+    stats.search_s += since(t0);
+    const search::TaskFlowQuery query{.task = &task,
+                                      .nodes = &nodes,
+                                      .types = &scenario_.agent_types,
+                                      .algorithm = scenario_.planner.search,
+                                      .payload_speed = payload_speed_};
+    search::TaskFlowStats flow_stats;
+    search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
+    stats.motion_queries += flow_stats.roadmap_searches;
+    stats.lazy_searches += flow_stats.graph_searches;
+    stats.search_s += flow_stats.search_s;
+    stats.auction_s += flow_stats.auction_s;
+    if (!flow.solved) {
+      plan.message = std::move(flow.message);
+      return plan;
+    }
+    plan.status = Status::solved;
+    plan.cost = flow.cost;
+    plan.estimated_finish = flow.finish;
+    plan.subtasks = std::move(flow.subtasks);
+    return plan;
+  }
+  const baseline::FfrobSettings settings{.algorithm = scenario_.planner.search,
+                                         .resolution = scenario_.planner.prm.resolution};
+  const long searches_before = stats.ffrob.graph_searches;
+  baseline::FfrobTaskPlan found = baseline::plan_task_ffrob(combined_.roadmap, nodes, fleet, scenario_.agent_types,
+                                                            validator, settings, stats.ffrob, stop);
+  stats.search_s += since(t0);
+  stats.motion_queries = stats.ffrob.motion_queries;
+  stats.lazy_searches += stats.ffrob.graph_searches - searches_before;
+  if (!found.solved) {
+    plan.message = "task '" + task.name + "': " + found.message;
+    return plan;
+  }
+  plan.status = Status::solved;
+  plan.cost = found.cost;
+  plan.estimated_finish = found.finish;
+  plan.subtasks = std::move(found.subtasks);
+  return plan;
+}
+
+PlanResult Planner::plan(const PlanRequest& request) {
+  if (!built_.on) throw UsageError("Planner::plan: build() first");
+  const std::vector<scenario::Task>& tasks = request.tasks.empty() ? scenario_.tasks : request.tasks;
+  if (!request.tasks.empty()) {
+    std::vector<scenario::Problem> problems = scenario::check_tasks(scenario_, tasks);
+    std::erase_if(problems, [](const scenario::Problem& p) { return p.severity != scenario::Severity::error; });
+    if (!problems.empty()) throw scenario::InvalidScenario(std::move(problems));
+  }
+  const geometry::StopCondition stop = request.stop.within(request.time_limit_s);
+
+  PlanResult result;
+  result.method = request.method;
+  result.queried = tasks;
+  result.stats = build_stats_;
+  result.warnings = combined_.warnings;
+  forget();
+  search::Fleet fleet;
+  std::vector<std::string> names;
+  for (const auto& robot : scenario_.robots) {
+    const int type = scenario_.agent_type_index(robot.type);
+    fleet.type.push_back(type);
+    fleet.speed.push_back(scenario_.agent_types[type].speed);
+    names.push_back(robot.name);
+  }
+  graph::EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
+  schedule::Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.seed_vertices,
+                                scenario_.planner.prm.resolution, validator);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    fleet.at.clear();
+    fleet.free_at.clear();
+    for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
+      fleet.at.push_back(scheduler.parked_at(static_cast<int>(r)));
+      fleet.free_at.push_back(scheduler.free_at(static_cast<int>(r)));
+    }
+    try {
+      TaskPlan plan = plan_task(tasks, static_cast<int>(i), request.method, fleet, validator, result.stats, stop);
+      if (plan.status == Status::solved) {
+        const auto t0 = Clock::now();
+        const auto failure = scheduler.add_task(static_cast<int>(i), plan.subtasks, names, stop);
+        result.stats.schedule_s += since(t0);
+        if (failure) {
+          plan.status = Status::infeasible;
+          plan.message = "task '" + tasks[i].name + "': " + *failure;
+          plan.subtasks.clear();
+        }
+      }
+      if (plan.status != Status::solved) result.status = Status::infeasible;
+      result.tasks.push_back(std::move(plan));
+    } catch (const geometry::Stopped& e) {
+      mark_unplanned(result, i, status_of(e.reason));
+      break;
+    }
+  }
+  result.schedule = scheduler.schedule();
+  result.stats.schedule = scheduler.stats();
+  result.stats.schedule_time_step = scheduler.time_step();
+  result.stats.edge_checks = validator.checks();
+  result.stats.roadmap_vertices = combined_.roadmap.num_vertices();
+  result.stats.roadmap_edges = combined_.roadmap.num_edges();
+  return result;
+}
+
+}  // namespace itplan::planner

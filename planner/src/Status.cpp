@@ -1,0 +1,40 @@
+#include <itplan/planner/PlanResult.hpp>
+#include <itplan/planner/Status.hpp>
+
+namespace itplan::planner {
+
+const char* to_string(Status status) {
+  switch (status) {
+    case Status::solved: return "solved";
+    case Status::infeasible: return "infeasible";
+    case Status::timeout: return "timeout";
+    case Status::cancelled: return "cancelled";
+  }
+  return "unknown";
+}
+
+Status status_of(geometry::StopReason reason) {
+  return reason == geometry::StopReason::cancelled ? Status::cancelled : Status::timeout;
+}
+
+const char* to_string(Method method) { return method == Method::it ? "it" : "tmp"; }
+
+std::optional<Method> method_from_string(const std::string& name) {
+  if (name == "it") return Method::it;
+  if (name == "tmp") return Method::tmp;
+  return std::nullopt;
+}
+
+void mark_unplanned(PlanResult& result, std::size_t from, Status status) {
+  const char* why = status == Status::cancelled ? "the query was cancelled" : "the time limit ran out";
+  for (std::size_t j = from; j < result.queried.size(); ++j) {
+    TaskPlan unplanned;
+    unplanned.task = static_cast<int>(j);
+    unplanned.status = status;
+    unplanned.message = "task '" + result.queried[j].name + "': " + why + " before it was planned";
+    result.tasks.push_back(std::move(unplanned));
+  }
+  result.status = status;
+}
+
+}  // namespace itplan::planner

@@ -1,0 +1,367 @@
+#include <itplan/scenario/ScenarioCheck.hpp>
+
+#include <itplan/geometry/FootprintDistance.hpp>
+#include <itplan/geometry/PolygonCheck.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <sstream>
+
+namespace itplan::scenario {
+namespace {
+
+using geometry::Point2;
+using geometry::Polygon;
+
+constexpr std::size_t kMaxParticipants = 16;
+
+std::string num(double v) {
+  std::ostringstream s;
+  s.precision(10);
+  s << v;
+  return s.str();
+}
+
+std::string point_text(const Point2& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ")"; }
+
+std::string pose_text(const geometry::Pose2& p) {
+  return "[" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + "]";
+}
+
+std::string list_text(const std::vector<std::string>& items) {
+  std::string out;
+  for (const auto& s : items) out += (out.empty() ? "" : ", ") + s;
+  return out;
+}
+
+class Checker {
+ public:
+  explicit Checker(const Scenario& s) : s_(s), kinds_(s.world.kinds()) {}
+
+  ScenarioCheck run() {
+    check_world();
+    check_agent_types();
+    // Free space needs the world and every type's terrain and footprint; a bad
+    // speed, say, does not stop the robots' starts from being checked.
+    if (geometry_errors_ == 0) {
+      for (const auto& type : s_.agent_types) out_.free_spaces.emplace_back(s_.world, type);
+    }
+    check_robots();
+    check_templates();
+    check_placements();
+    check_tasks(s_.tasks);
+    check_planner();
+    return std::move(out_);
+  }
+
+  // For a scenario that passed run(): only `tasks`, at key paths "tasks[i]...".
+  std::vector<Problem> run_tasks(const std::vector<Task>& tasks) {
+    check_tasks(tasks);
+    return std::move(out_.problems);
+  }
+
+ private:
+  std::size_t errors() const {
+    return std::count_if(out_.problems.begin(), out_.problems.end(),
+                         [](const Problem& p) { return p.severity == Severity::error; });
+  }
+  void error(std::string path, std::string message) {
+    if (is_geometry_path(path)) ++geometry_errors_;
+    out_.problems.push_back({Severity::error, std::move(path), std::move(message)});
+  }
+  void warning(std::string path, std::string message) {
+    out_.problems.push_back({Severity::warning, std::move(path), std::move(message)});
+  }
+
+  // Problems that leave free space unbuildable: the world's, and each agent
+  // type's existence, name, terrain and footprint.
+  static bool is_geometry_path(const std::string& path) {
+    if (path.starts_with("world")) return true;
+    if (!path.starts_with("agent_types")) return false;
+    const std::size_t field = path.find('.', std::string_view("agent_types.").size());
+    if (field == std::string::npos) return true;
+    const std::string_view rest = std::string_view(path).substr(field + 1);
+    return rest.starts_with("terrain") || rest.starts_with("footprint");
+  }
+
+  bool known_kind(const std::string& kind) const {
+    return std::find(kinds_.begin(), kinds_.end(), kind) != kinds_.end();
+  }
+
+  void check_positive(const std::string& path, double value, const char* what) {
+    if (!(value > 0.0) || !std::isfinite(value))
+      error(path, std::string("expected a positive ") + what + ", found " + num(value));
+  }
+
+  void check_polygon_in_world(const std::string& path, const Polygon& polygon) {
+    if (polygon.size() > ScenarioLimits::max_polygon_points) {
+      error(path, "a polygon may have at most " + std::to_string(ScenarioLimits::max_polygon_points) +
+                      " points, found " + std::to_string(polygon.size()));
+      return;
+    }
+    if (const auto problem = geometry::check_polygon(polygon)) {
+      error(path + "[" + std::to_string(problem->point) + "]", problem->message);
+      return;
+    }
+    const auto& b = s_.world.bounds;
+    for (std::size_t k = 0; k < polygon.size(); ++k) {
+      if (!b.contains(polygon[k])) {
+        error(path + "[" + std::to_string(k) + "]",
+              "point " + point_text(polygon[k]) + " lies outside the world bounds [" + num(b.xmin) +
+                  ", " + num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + "]");
+        return;
+      }
+    }
+  }
+
+  void check_world() {
+    const auto& b = s_.world.bounds;
+    const double m = ScenarioLimits::max_coordinate;
+    if (!(b.xmin < b.xmax) || !(b.ymin < b.ymax)) {
+      error("world.bounds", "expected xmin < xmax and ymin < ymax, found [" + num(b.xmin) + ", " +
+                                num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + "]");
+      bounds_ok_ = false;
+    } else if (std::max({std::abs(b.xmin), std::abs(b.ymin), std::abs(b.xmax), std::abs(b.ymax)}) > m) {
+      error("world.bounds", "coordinates must lie within ±" + num(m) + " m");
+      bounds_ok_ = false;
+    }
+    if (s_.world.default_terrain.empty()) error("world.default_terrain", "expected a terrain kind");
+    if (!bounds_ok_) return;
+    for (std::size_t i = 0; i < s_.world.terrain.size(); ++i) {
+      const auto& r = s_.world.terrain[i];
+      const std::string path = "world.terrain[" + std::to_string(i) + "]";
+      if (r.kind.empty()) error(path + ".kind", "expected a terrain kind");
+      check_polygon_in_world(path + ".polygon", r.polygon);
+      for (std::size_t j = 0; j < r.holes.size(); ++j)
+        check_polygon_in_world(path + ".holes[" + std::to_string(j) + "]", r.holes[j]);
+    }
+    for (std::size_t i = 0; i < s_.world.obstacles.size(); ++i)
+      check_polygon_in_world("world.obstacles[" + std::to_string(i) + "].polygon",
+                             s_.world.obstacles[i].polygon);
+  }
+
+  void check_footprint(const std::string& path, const geometry::Footprint& footprint) {
+    if (const auto* box = std::get_if<geometry::BoxFootprint>(&footprint)) {
+      if (!(box->length > 0.0) || !(box->width > 0.0))
+        error(path + ".box", "expected a positive length and width, found [" + num(box->length) + ", " +
+                                 num(box->width) + "]");
+    } else if (const auto* circle = std::get_if<geometry::CircleFootprint>(&footprint)) {
+      check_positive(path + ".circle", circle->radius, "radius");
+    } else {
+      const auto& poly = std::get<geometry::PolygonFootprint>(footprint).points;
+      if (poly.size() > geometry::kMaxFootprintPoints) {
+        error(path + ".polygon", "a footprint may have at most " + std::to_string(geometry::kMaxFootprintPoints) +
+                                     " points, found " + std::to_string(poly.size()));
+      } else if (const auto problem = geometry::check_polygon(poly)) {
+        error(path + ".polygon[" + std::to_string(problem->point) + "]", problem->message);
+      } else if (!geometry::is_convex(poly)) {
+        error(path + ".polygon", "expected a convex polygon, found a concave one");
+      }
+    }
+    if (bounds_ok_ && geometry_errors_ == 0) {
+      const auto& b = s_.world.bounds;
+      if (2.0 * geometry::bounding_radius(footprint) > std::hypot(b.width(), b.height()))
+        warning(path, "the footprint is larger than the world");
+    }
+  }
+
+  void check_agent_types() {
+    if (s_.agent_types.empty()) error("agent_types", "expected at least one agent type");
+    std::set<std::string> seen;
+    for (const auto& t : s_.agent_types) {
+      const std::string path = "agent_types." + t.name;
+      if (t.name.empty()) error("agent_types", "an agent type needs a name");
+      if (!seen.insert(t.name).second) error(path, "agent type '" + t.name + "' is defined twice");
+      if (t.terrain.empty()) error(path + ".terrain", "expected at least one terrain kind");
+      for (std::size_t j = 0; j < t.terrain.size(); ++j) {
+        if (!known_kind(t.terrain[j]))
+          error(path + ".terrain[" + std::to_string(j) + "]",
+                "unknown terrain kind '" + t.terrain[j] + "'; the world has: " + list_text(kinds_));
+      }
+      check_footprint(path + ".footprint", t.footprint);
+      check_positive(path + ".speed", t.speed, "speed");
+      check_positive(path + ".angular_speed", t.angular_speed, "angular speed");
+    }
+  }
+
+  const geometry::FreeSpace* free_space(const std::string& type_name) const {
+    for (const auto& f : out_.free_spaces)
+      if (f.agent_type().name == type_name) return &f;
+    return nullptr;
+  }
+
+  std::string type_names() const {
+    std::vector<std::string> names;
+    for (const auto& t : s_.agent_types) names.push_back(t.name);
+    return list_text(names);
+  }
+
+  void check_robots() {
+    if (s_.robots.empty()) error("robots", "expected at least one robot");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < s_.robots.size(); ++i) {
+      const auto& r = s_.robots[i];
+      const std::string path = "robots[" + std::to_string(i) + "]";
+      if (r.name.empty()) error(path + ".name", "expected a robot name");
+      else if (!seen.insert(r.name).second) error(path + ".name", "robot '" + r.name + "' is defined twice");
+      if (!s_.find_agent_type(r.type)) {
+        error(path + ".type", "unknown agent type '" + r.type + "'; defined: " + type_names());
+        continue;
+      }
+      if (const auto* space = free_space(r.type); space && !space->is_valid(r.start)) {
+        error(path + ".start", "start " + pose_text(r.start) + " is invalid for agent type '" + r.type +
+                                   "': " + space->explain(r.start));
+      }
+    }
+  }
+
+  void check_templates() {
+    std::set<std::string> seen;
+    for (const auto& t : s_.templates) {
+      const std::string path = "templates." + t.name;
+      if (!seen.insert(t.name).second) error(path, "template '" + t.name + "' is defined twice");
+      if (!(t.handoff_cost >= 0.0) || !std::isfinite(t.handoff_cost))
+        error(path + ".handoff_cost", "expected a hand-off cost of 0 or more, found " + num(t.handoff_cost));
+      if (t.participants.size() < 2 || t.participants.size() > kMaxParticipants) {
+        error(path + ".participants", "expected 2 to " + std::to_string(kMaxParticipants) +
+                                          " participants, found " + std::to_string(t.participants.size()));
+      }
+      for (std::size_t j = 0; j < t.participants.size(); ++j) {
+        const auto& p = t.participants[j];
+        if (!s_.find_agent_type(p.type))
+          error(path + ".participants[" + std::to_string(j) + "].type",
+                "unknown agent type '" + p.type + "'; defined: " + type_names());
+      }
+      // Both robots of a hand-off stand at their interaction poses at once,
+      // kept apart by the schedule's clearance (at most the resolution).
+      const double clearance = s_.planner.prm.resolution;
+      for (std::size_t j = 0; j < t.participants.size(); ++j) {
+        for (std::size_t k = 0; k < j; ++k) {
+          const auto* a = s_.find_agent_type(t.participants[j].type);
+          const auto* b = s_.find_agent_type(t.participants[k].type);
+          if (!a || !b) continue;
+          const double d =
+              geometry::footprint_distance(a->footprint, t.participants[j].goal, b->footprint, t.participants[k].goal);
+          if (d <= clearance)
+            error(path + ".participants[" + std::to_string(j) + "].goal",
+                  "at their interaction poses participants " + std::to_string(k) + " and " + std::to_string(j) +
+                      " are " + num(d) + " m apart; robots handing over need more than the resolution (" +
+                      num(clearance) + " m) between them");
+        }
+      }
+    }
+  }
+
+  void check_placements() {
+    for (std::size_t i = 0; i < s_.placements.size(); ++i) {
+      const auto& p = s_.placements[i];
+      const std::string path = "placements[" + std::to_string(i) + "]";
+      if (!s_.find_template(p.template_name)) {
+        std::vector<std::string> names;
+        for (const auto& t : s_.templates) names.push_back(t.name);
+        error(path + ".template", "unknown template '" + p.template_name + "'; defined: " +
+                                      (names.empty() ? std::string("none") : list_text(names)));
+      }
+      if (p.pose.has_value() == p.automatic.has_value()) {
+        error(path, "expected exactly one of 'pose' and 'auto'");
+        continue;
+      }
+      if (p.pose && bounds_ok_ && !s_.world.bounds.contains(p.pose->position()))
+        error(path + ".pose", "pose " + pose_text(*p.pose) + " lies outside the world bounds");
+      if (p.automatic) {
+        const auto& a = *p.automatic;
+        if (a.count < 1 || a.count > ScenarioLimits::max_auto_count)
+          error(path + ".auto.count", "expected a count from 1 to " +
+                                          std::to_string(ScenarioLimits::max_auto_count) + ", found " +
+                                          std::to_string(a.count));
+        for (std::size_t j = 0; j < 2; ++j) {
+          if (!known_kind(a.between[j]))
+            error(path + ".auto.between[" + std::to_string(j) + "]",
+                  "unknown terrain kind '" + a.between[j] + "'; the world has: " + list_text(kinds_));
+        }
+        if (a.between[0] == a.between[1])
+          error(path + ".auto.between", "expected two different terrain kinds, found '" + a.between[0] +
+                                            "' twice");
+      }
+    }
+  }
+
+  void check_tasks(const std::vector<Task>& tasks) {
+    if (tasks.empty()) warning("tasks", "the scenario has no tasks: there is nothing to plan");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const auto& t = tasks[i];
+      const std::string path = "tasks[" + std::to_string(i) + "]";
+      if (t.name.empty()) error(path + ".name", "expected a task name");
+      else if (!seen.insert(t.name).second) error(path + ".name", "task '" + t.name + "' is defined twice");
+      if (bounds_ok_) {
+        if (!s_.world.bounds.contains(t.start))
+          error(path + ".start", "point " + point_text(t.start) + " lies outside the world bounds");
+        if (!s_.world.bounds.contains(t.goal))
+          error(path + ".goal", "point " + point_text(t.goal) + " lies outside the world bounds");
+      }
+      check_positive(path + ".radius", t.radius, "radius");
+    }
+  }
+
+  void check_count(const std::string& path, long value, long limit) {
+    if (value < 1 || value > limit)
+      error(path, "expected a count from 1 to " + std::to_string(limit) + ", found " + std::to_string(value));
+  }
+
+  void check_planner() {
+    const auto& p = s_.planner;
+    check_count("planner.samples", p.prm.samples, ScenarioLimits::max_samples);
+    check_count("planner.k", p.prm.k, ScenarioLimits::max_k);
+    if (p.prm.samples >= 1 && p.prm.k >= 1 && p.prm.samples <= ScenarioLimits::max_samples &&
+        p.prm.k <= ScenarioLimits::max_k && p.prm.samples * p.prm.k > ScenarioLimits::max_neighbour_slots)
+      error("planner.k", "expected planner.samples x planner.k of at most " +
+                             std::to_string(ScenarioLimits::max_neighbour_slots) + " (each agent type's roadmap holds up to that many motions), found " +
+                             std::to_string(p.prm.samples) + " x " + std::to_string(p.prm.k));
+    check_count("planner.template_samples", p.templates.template_samples, ScenarioLimits::max_template_samples);
+    check_positive("planner.resolution", p.prm.resolution, "resolution");
+    if (bounds_ok_ && p.prm.resolution > 0.0) {
+      const auto& b = s_.world.bounds;
+      const double steps = std::hypot(b.width(), b.height()) / p.prm.resolution;
+      if (steps > ScenarioLimits::max_steps_per_edge)
+        error("planner.resolution", "resolution " + num(p.prm.resolution) +
+                                        " is too fine for the world: at most " +
+                                        num(ScenarioLimits::max_steps_per_edge) +
+                                        " steps across the bounds' diagonal are allowed");
+    }
+  }
+
+  const Scenario& s_;
+  std::vector<std::string> kinds_;
+  ScenarioCheck out_;
+  bool bounds_ok_ = true;
+  std::size_t geometry_errors_ = 0;  // problems of the world, or a type's name, terrain or footprint
+};
+
+}  // namespace
+
+bool ScenarioCheck::ok() const {
+  return std::none_of(problems.begin(), problems.end(),
+                      [](const Problem& p) { return p.severity == Severity::error; });
+}
+
+ScenarioCheck check_scenario(const Scenario& scenario) { return Checker(scenario).run(); }
+
+std::vector<Problem> check_tasks(const Scenario& scenario, const std::vector<Task>& tasks) {
+  return Checker(scenario).run_tasks(tasks);
+}
+
+namespace {
+std::string joined(const std::vector<Problem>& problems) {
+  std::string out = "invalid scenario:";
+  for (const auto& p : problems)
+    if (p.severity == Severity::error) out += "\n  " + p.path + ": " + p.message;
+  return out;
+}
+}  // namespace
+
+InvalidScenario::InvalidScenario(std::vector<Problem> problems)
+    : InputError(joined(problems)), problems_(std::move(problems)) {}
+
+}  // namespace itplan::scenario

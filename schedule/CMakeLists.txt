@@ -1,0 +1,3 @@
+itplan_module(schedule
+  SOURCES src/Trajectory.cpp src/Reservations.cpp src/Sipp.cpp src/Schedule.cpp
+  PUBLIC itplan_geometry itplan_graph itplan_search)

@@ -1,0 +1,109 @@
+// Where every robot is at every time, for planning one robot around the
+// others (the reservation table of prioritised planning; Silver 2005). A
+// robot's reservation is its trajectory and, after its end, standing at its
+// last pose forever.
+//
+// Time is checked on a global grid of step h: a plan is clear when at every
+// grid time each pair of robots is more than (s_a + s_b) h / 2 apart, where s
+// is the fastest any point of a robot's footprint can move (speed + angular
+// speed x bounding radius). Distance changes at most (s_a + s_b) per second,
+// so between grid times the footprints never touch: the check is exact in
+// continuous time, not sampled.
+// Not in the paper: the schedule behind Section V's execution times.
+#pragma once
+
+#include <itplan/geometry/Footprint.hpp>
+#include <itplan/schedule/Trajectory.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <optional>
+#include <unordered_map>
+#include <vector>
+
+namespace itplan::schedule {
+
+struct Mover {
+  geometry::Footprint footprint;
+  double radius = 0.0;       // bounding radius of the footprint
+  double point_speed = 0.0;  // speed + angular speed x radius, m/s
+};
+
+// The robot may stand at the pose at every time in [lo, hi]; hi may be infinite.
+struct SafeInterval {
+  double lo = 0.0;
+  double hi = std::numeric_limits<double>::infinity();
+};
+
+// Whose reservations a query sees: everyone's but the planning robot's own;
+// robots in `ignore_tail` are seen only until their trajectories end (they
+// are asked to give way afterwards).
+struct Viewer {
+  int robot = -1;
+  const std::vector<char>* ignore_tail = nullptr;
+};
+
+class Reservations {
+ public:
+  // Every robot stands at its start from t = 0 until it is given a trajectory.
+  Reservations(std::vector<Mover> movers, const std::vector<geometry::Pose2>& starts, double time_step);
+
+  void reserve(int robot, Trajectory trajectory);
+  const Trajectory& reserved(int robot) const { return robots_[robot].trajectory; }
+  double time_step() const { return h_; }
+  std::size_t size() const { return robots_.size(); }
+
+  // The maximal intervals in which the viewer may stand at the pose, in time order.
+  std::vector<SafeInterval> safe_intervals(const Viewer& viewer, const geometry::Pose2& pose) const;
+
+  // The earliest departure in [lo, hi] at which moving from a to b, taking
+  // `duration`, meets no one between leaving and arriving; none if there is none.
+  std::optional<double> earliest_departure(const Viewer& viewer, const geometry::Pose2& a, const geometry::Pose2& b,
+                                           double duration, double lo, double hi) const;
+
+  // The robots whose reservations the viewer's trajectory (standing at its end
+  // forever) meets, earliest meeting first; with `tails_only`, only meetings
+  // with robots standing after their trajectories' ends.
+  std::vector<int> robots_met(int robot, const Trajectory& trajectory, bool tails_only) const;
+
+  // Whether `robot` at `pose` is clear of robot `other` at each of `poses`
+  // (samples of a route `other` is about to take), with one grid step's
+  // travel of `other` to spare between samples.
+  bool clear_of(int robot, const geometry::Pose2& pose, int other, const std::vector<geometry::Pose2>& poses) const;
+  // Poses along a trajectory's motions, one per grid step of time.
+  std::vector<geometry::Pose2> route_samples(const Trajectory& trajectory) const;
+
+ private:
+  struct Segment {
+    double t0, t1;  // t1 infinite for the standing tail
+    geometry::Pose2 a, b;
+    bool tail;
+  };
+  struct Booking {
+    Trajectory trajectory;
+    std::vector<Segment> segments;
+    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells;  // spatial hash of the segments
+    std::vector<std::uint32_t> big;  // segments too large to hash, scanned by every query
+  };
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+
+  void index(int robot);
+  // Segments of robot j that may come within reach of the box in the time window.
+  void candidates(int j, const Box& box, double t0, double t1, std::vector<std::uint32_t>& out) const;
+  bool apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
+  double margin(int r, int j) const { return 0.5 * h_ * (movers_[r].point_speed + movers_[j].point_speed); }
+  std::int64_t key(long cx, long cy) const { return (static_cast<std::int64_t>(cx) << 32) ^ (cy & 0xffffffffL); }
+
+  std::vector<Mover> movers_;
+  std::vector<Booking> robots_;
+  double h_;
+  double cell_;
+  double reach_;  // the largest radius plus the largest pair margin: how far a query looks
+};
+
+// The grid step that keeps the pair margin within `resolution` metres.
+double schedule_time_step(const std::vector<Mover>& movers, double resolution);
+
+}  // namespace itplan::schedule

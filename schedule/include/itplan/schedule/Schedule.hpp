@@ -1,0 +1,115 @@
+// Execution (issue 4): every robot's timed, collision-free trajectory from
+// t = 0, the payload's pickups, hand-offs and dropoffs, and the makespan.
+//
+// Prioritised planning (Erdmann and Lozano-Perez 1987) with SIPP legs
+// (Sipp.hpp): tasks in scenario order, each task's subtasks in flow order;
+// each leg is planned around all trajectories planned before it and around
+// every robot standing where it last stopped. When the best route meets a
+// standing robot (one not holding a hand-off), the leg first goes around it
+// or waits; if it cannot, that robot moves off the route to a place where it
+// can stay and the leg is planned again; failing that, the leg takes the
+// route and the robot dodges it as it comes. A hand-off starts when both
+// robots stand at their interaction poses and lasts the template's cost.
+// Paper: Section V (execution time: robots really moving); the method is not the paper's.
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/schedule/Reservations.hpp>
+#include <itplan/schedule/Sipp.hpp>
+#include <itplan/search/Subtask.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace itplan::schedule {
+
+enum class EventKind { pickup, handoff, dropoff };
+const char* to_string(EventKind kind);
+
+struct ScheduleEvent {
+  double time = 0.0;
+  int task = -1;
+  EventKind kind = EventKind::pickup;
+  int robot = -1;
+  int to = -1;            // hand-offs: the receiving robot
+  double duration = 0.0;  // hand-offs: the template's cost
+  int placement = -1;     // hand-offs
+};
+
+struct Schedule {
+  std::vector<Trajectory> robots;     // per robot, from t = 0 at its start
+  std::vector<ScheduleEvent> events;  // in time order
+  double makespan = 0.0;              // the last dropoff
+};
+
+// How a robot spends its time in a schedule.
+struct RobotUse {
+  double moving = 0.0;    // driving
+  double handing = 0.0;   // taking part in hand-offs
+  double finished = 0.0;  // when it last moves or hands over
+  double busy() const { return moving + handing; }
+};
+RobotUse robot_use(const Schedule& schedule, int robot);
+
+struct ScheduleStats {
+  long legs = 0;
+  long expansions = 0;
+  long give_ways = 0;  // legs of robots that moved aside
+};
+
+class Scheduler {
+ public:
+  // `robot_types[r]` and `robot_vertices[r]`: robot r's agent type and start vertex.
+  Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentType>& types, std::vector<int> robot_types,
+            std::vector<graph::VertexId> robot_vertices, double resolution, graph::EdgeValidator& validator);
+
+  // Where the robot stands once everything scheduled so far is done, and from when.
+  graph::VertexId parked_at(int robot) const { return parked_[robot]; }
+  double free_at(int robot) const { return reservations_.reserved(robot).end_time(); }
+
+  // Adds one task's subtasks (robots assigned) after everything scheduled so
+  // far. On failure nothing changes and the reason is returned.
+  std::optional<std::string> add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                      const std::vector<std::string>& robot_names,
+                                      const geometry::StopCondition& stop);
+
+  Schedule schedule() const;
+  const ScheduleStats& stats() const { return stats_; }
+  double time_step() const { return reservations_.time_step(); }
+
+ private:
+  struct Saved {
+    Reservations reservations;
+    std::vector<graph::VertexId> parked;
+    std::vector<ScheduleEvent> events;
+  };
+  struct Failure {
+    std::string message;
+    int hold_index = -1;  // the giver of subtask hold_index must hold until hold_until
+    double hold_until = 0.0;
+  };
+
+  std::optional<Failure> add_chain(int task, const std::vector<search::Subtask>& subtasks, const std::vector<double>& hold_until,
+                                   const std::vector<std::string>& names, const geometry::StopCondition& stop);
+  // Plans and commits a leg for `robot`; robots in the way give way, except `holding`.
+  LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
+                       std::string& why, const geometry::StopCondition& stop);
+  LegRequest request_for(int robot) const;
+  void commit(int robot, const LegResult& leg);
+
+  graph::Roadmap& roadmap_;
+  const std::vector<geometry::AgentType>& types_;
+  std::vector<int> robot_types_;
+  std::vector<graph::VertexId> parked_;
+  graph::EdgeValidator& validator_;
+  Reservations reservations_;
+  std::vector<ScheduleEvent> events_;
+  ScheduleStats stats_;
+};
+
+// The movers of a fleet: footprints, radii and fastest point speeds.
+std::vector<Mover> movers_of(const std::vector<geometry::AgentType>& types, const std::vector<int>& robot_types);
+
+}  // namespace itplan::schedule

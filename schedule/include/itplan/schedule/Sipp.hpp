@@ -1,0 +1,67 @@
+// One robot's leg, planned around everyone else's reservations by safe
+// interval path planning (SIPP; Phillips and Likhachev, ICRA 2011): A* over
+// (vertex, safe interval) states whose cost is the earliest arrival time;
+// waiting is free within a safe interval.
+//
+// A leg has up to three phases, searched as one graph so that the first
+// phases leave time for the later ones:
+//   approach  drive on the type's roadmap to the first vertex of `carry`;
+//   carry     follow `carry` exactly (the subtask's path, so plan.json's
+//             paths are what the robots drive), waiting where needed;
+//   park      drive on the roadmap to any pose where it may stay forever.
+// Between approach and carry the robot picks up or receives the payload.
+// Roadmap edges are validated lazily, as in the task search: the leg found is
+// checked, and the search repeats without the edges found invalid.
+// Not in the paper: the schedule behind Section V's execution times.
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/graph/Roadmap.hpp>
+#include <itplan/graph/LazySearch.hpp>
+#include <itplan/schedule/Reservations.hpp>
+
+#include <limits>
+#include <vector>
+
+namespace itplan::schedule {
+
+struct LegRequest {
+  Viewer viewer;
+  const geometry::AgentType* type = nullptr;
+  graph::VertexId start = graph::kNone;
+  double start_time = 0.0;
+  // The path to carry along; empty for a leg that only parks.
+  std::vector<graph::VertexId> carry;
+  // Receiving: the payload is there from `ready`; the hand-off then lasts
+  // `dwell`; the robot must arrive no later than `latest_entry`.
+  double ready = 0.0;
+  double dwell = 0.0;
+  double latest_entry = std::numeric_limits<double>::infinity();
+  // Handing on at the end of `carry`: the robot must be able to stand there
+  // for `hold` seconds after arriving, and at least until `hold_until`.
+  double hold = 0.0;
+  double hold_until = 0.0;
+  // Whether the leg ends by parking (true) or at the end of `carry`.
+  bool park = true;
+  // Parking: also clear of robot `keep_off_robot` at every one of these poses
+  // (the route it is about to take; a robot giving way leaves it).
+  std::vector<geometry::Pose2> keep_off;
+  int keep_off_robot = -1;
+};
+
+struct LegResult {
+  bool found = false;
+  Trajectory trajectory;  // from (start, start_time)
+  double entry = 0.0;     // arrival at the first vertex of `carry`
+  double handoff = 0.0;   // when receiving starts: max(entry, ready)
+  double exit = 0.0;      // arrival at the last vertex of `carry`
+  double exit_hold_limit = 0.0;  // how long the robot may stand there (end of its safe interval)
+  graph::VertexId end = graph::kNone;  // where the leg ends
+  long expansions = 0;
+};
+
+LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
+                   graph::EdgeValidator& validator, const geometry::StopCondition& stop);
+
+}  // namespace itplan::schedule

@@ -1,0 +1,39 @@
+// A robot's motion in time: timed poses joined by the one motion of
+// geometry/Motion.hpp, traversed at constant rate; equal consecutive poses
+// mean waiting. Before its first point and after its last the robot stands.
+// Not in the paper: the schedule behind Section V's execution times.
+#pragma once
+
+#include <itplan/geometry/Pose2.hpp>
+
+#include <vector>
+
+namespace itplan::schedule {
+
+struct TimedPose {
+  double t = 0.0;
+  geometry::Pose2 pose;
+};
+
+class Trajectory {
+ public:
+  Trajectory() = default;
+  Trajectory(double t, const geometry::Pose2& pose) : points_{{t, pose}} {}
+
+  // Moves (or waits, for an unchanged pose) to `pose`, arriving at `t` (not before the end).
+  void append(double t, const geometry::Pose2& pose);
+  // Appends another trajectory that starts where and when this one ends.
+  void extend(const Trajectory& next);
+
+  const std::vector<TimedPose>& points() const { return points_; }
+  bool empty() const { return points_.empty(); }
+  double end_time() const { return points_.back().t; }
+  const geometry::Pose2& end_pose() const { return points_.back().pose; }
+  // The pose at time t.
+  geometry::Pose2 at(double t) const;
+
+ private:
+  std::vector<TimedPose> points_;
+};
+
+}  // namespace itplan::schedule

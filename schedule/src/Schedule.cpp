@@ -1,0 +1,277 @@
+#include <itplan/schedule/Schedule.hpp>
+
+#include <itplan/geometry/Motion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace itplan::schedule {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Attempts at one task's chain: the first, and one more per hand-off whose
+// giver must wait longer for its receiver.
+constexpr int kMaxChainAttempts = 4;
+
+std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::vector<graph::VertexId>& ids) {
+  std::vector<geometry::Pose2> out;
+  for (const auto v : ids) out.push_back(roadmap.vertex(v).pose);
+  return out;
+}
+
+std::string where(const geometry::Pose2& p) { return geometry::to_string(p); }
+
+// The table for a fleet standing at its starts, its time step from the same movers.
+Reservations reservations_for(std::vector<Mover> movers, std::vector<geometry::Pose2> starts, double resolution) {
+  const double step = schedule_time_step(movers, resolution);
+  return Reservations(std::move(movers), starts, step);
+}
+
+}  // namespace
+
+const char* to_string(EventKind kind) {
+  switch (kind) {
+    case EventKind::pickup: return "pickup";
+    case EventKind::handoff: return "handoff";
+    case EventKind::dropoff: return "dropoff";
+  }
+  return "unknown";
+}
+
+std::vector<Mover> movers_of(const std::vector<geometry::AgentType>& types, const std::vector<int>& robot_types) {
+  std::vector<Mover> out;
+  for (const int t : robot_types) {
+    const auto& type = types[t];
+    const double radius = geometry::bounding_radius(type.footprint);
+    out.push_back({type.footprint, radius, type.speed + type.angular_speed * radius});
+  }
+  return out;
+}
+
+RobotUse robot_use(const Schedule& schedule, int robot) {
+  RobotUse use;
+  const auto& pts = schedule.robots[robot].points();
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    if (pts[i - 1].pose != pts[i].pose) {
+      use.moving += pts[i].t - pts[i - 1].t;
+      use.finished = std::max(use.finished, pts[i].t);
+    }
+  }
+  for (const auto& e : schedule.events) {
+    if (e.robot != robot && e.to != robot) continue;
+    if (e.kind == EventKind::handoff) use.handing += e.duration;
+    use.finished = std::max(use.finished, e.time + e.duration);
+  }
+  return use;
+}
+
+Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentType>& types,
+                     std::vector<int> robot_types, std::vector<graph::VertexId> robot_vertices, double resolution,
+                     graph::EdgeValidator& validator)
+    : roadmap_(roadmap),
+      types_(types),
+      robot_types_(std::move(robot_types)),
+      parked_(std::move(robot_vertices)),
+      validator_(validator),
+      reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)) {}
+
+LegRequest Scheduler::request_for(int robot) const {
+  LegRequest r;
+  r.viewer.robot = robot;
+  r.type = &types_[robot_types_[robot]];
+  r.start = parked_[robot];
+  r.start_time = free_at(robot);
+  return r;
+}
+
+void Scheduler::commit(int robot, const LegResult& leg) {
+  Trajectory t = reservations_.reserved(robot);
+  t.extend(leg.trajectory);
+  reservations_.reserve(robot, std::move(t));
+  parked_[robot] = leg.end;
+  ++stats_.legs;
+  stats_.expansions += leg.expansions;
+}
+
+LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
+                                std::string& why, const geometry::StopCondition& stop) {
+  // First as if the robots standing about were not there: when the route
+  // meets none of them, it is the best one around everyone.
+  std::vector<char> soft(reservations_.size(), 1);
+  soft[robot] = 0;
+  if (holding >= 0) soft[holding] = 0;
+  LegRequest through = request;
+  through.viewer = {robot, &soft};
+  request.viewer = {robot, nullptr};
+  const auto no_way = [&] {
+    why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
+          " around the motions planned before it";
+  };
+  LegResult route = plan_leg(roadmap_, reservations_, through, validator_, stop);
+  if (!route.found) {
+    no_way();
+    return route;
+  }
+  Trajectory whole = reservations_.reserved(robot);
+  whole.extend(route.trajectory);
+  std::vector<int> in_the_way;
+  for (const int other : reservations_.robots_met(robot, whole, true))
+    if (soft[other]) in_the_way.push_back(other);
+  if (in_the_way.empty()) {
+    commit(robot, route);
+    return route;
+  }
+  // Someone stands on that route: go around them or wait, if there is a way ...
+  LegResult leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  if (leg.found) {
+    commit(robot, leg);
+    return leg;
+  }
+  // ... else let them move off the route first and plan again around everyone ...
+  const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
+  for (const int other : in_the_way) {
+    LegRequest aside = request_for(other);
+    aside.keep_off = samples;
+    aside.keep_off_robot = robot;
+    const LegResult moved = plan_leg(roadmap_, reservations_, aside, validator_, stop);
+    if (!moved.found) break;
+    commit(other, moved);
+    ++stats_.give_ways;
+  }
+  leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  if (leg.found) {
+    commit(robot, leg);
+    return leg;
+  }
+  // ... else take the route and let them dodge it as it comes.
+  leg = plan_leg(roadmap_, reservations_, through, validator_, stop);
+  if (!leg.found) {
+    no_way();
+    return leg;
+  }
+  commit(robot, leg);
+  for (const int other : reservations_.robots_met(robot, reservations_.reserved(robot), true)) {
+    if (!soft[other]) continue;
+    const geometry::Pose2 at = reservations_.reserved(other).end_pose();
+    LegResult moved = plan_leg(roadmap_, reservations_, request_for(other), validator_, stop);
+    if (!moved.found) {
+      why = "robot " + names[other] + " stands in the way of robot " + names[robot] + " at " + where(at) +
+            " and finds nowhere to give way to";
+      leg.found = false;
+      return leg;
+    }
+    commit(other, moved);
+    ++stats_.give_ways;
+  }
+  return leg;
+}
+
+std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vector<search::Subtask>& subtasks,
+                                                       const std::vector<double>& hold_until,
+                                                       const std::vector<std::string>& names,
+                                                       const geometry::StopCondition& stop) {
+  int giver = -1;
+  double giver_arrival = 0.0, giver_limit = kInf;
+  for (std::size_t k = 0; k < subtasks.size(); ++k) {
+    const search::Subtask& s = subtasks[k];
+    const int robot = s.robot;
+    const bool last = k + 1 == subtasks.size();
+    LegRequest req = request_for(robot);
+    req.carry = s.vertices;
+    double handoff_cost = 0.0;
+    if (k > 0) {
+      handoff_cost = subtasks[k - 1].handoff->cost;
+      req.ready = giver_arrival;
+      req.dwell = handoff_cost;
+      req.latest_entry = giver_limit - handoff_cost;
+    }
+    if (!last) {
+      req.hold = s.handoff->cost;
+      req.hold_until = hold_until[k];
+      req.park = false;
+    }
+    std::string why;
+    const LegResult leg = commit_leg(robot, req, giver, names, why, stop);
+    if (!leg.found) {
+      Failure f{"subtask " + std::to_string(k) + ": " + why};
+      if (k > 0 && std::isfinite(req.latest_entry)) {
+        // Perhaps the giver left too early: how late would this robot come?
+        LegRequest late = req;
+        late.latest_entry = kInf;
+        std::vector<char> soft(reservations_.size(), 1);
+        soft[robot] = 0;
+        soft[giver] = 0;
+        late.viewer = {robot, &soft};
+        const LegResult probe = plan_leg(roadmap_, reservations_, late, validator_, stop);
+        if (probe.found) {
+          f.hold_index = static_cast<int>(k) - 1;
+          f.hold_until = probe.handoff + handoff_cost + reservations_.time_step();
+        }
+      }
+      return f;
+    }
+    if (k == 0) {
+      events_.push_back({leg.entry, task, EventKind::pickup, robot});
+    } else {
+      events_.push_back({leg.handoff, task, EventKind::handoff, giver, robot, handoff_cost,
+                         subtasks[k - 1].handoff->placement});
+      // The giver stands through the hand-off, then finds a place to stay;
+      // the receiver, waiting at its next hand-off, does not give way to it.
+      LegRequest after = request_for(giver);
+      after.start_time = leg.handoff + handoff_cost;
+      std::string why_after;
+      if (!commit_leg(giver, after, last ? -1 : robot, names, why_after, stop).found)
+        return Failure{"after the hand-off of subtask " + std::to_string(k - 1) + ": " + why_after};
+    }
+    if (last) {
+      events_.push_back({leg.exit, task, EventKind::dropoff, robot});
+    } else {
+      giver = robot;
+      giver_arrival = leg.exit;
+      giver_limit = leg.exit_hold_limit;
+    }
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> Scheduler::add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                               const std::vector<std::string>& names,
+                                               const geometry::StopCondition& stop) {
+  std::vector<double> hold_until(subtasks.size(), 0.0);
+  std::string message;
+  for (int attempt = 0; attempt < kMaxChainAttempts; ++attempt) {
+    Saved saved{reservations_, parked_, events_};
+    auto restore = [&] {
+      reservations_ = std::move(saved.reservations);
+      parked_ = std::move(saved.parked);
+      events_ = std::move(saved.events);
+    };
+    std::optional<Failure> failure;
+    try {
+      failure = add_chain(task, subtasks, hold_until, names, stop);
+    } catch (const geometry::Stopped&) {
+      restore();  // a task is scheduled whole or not at all
+      throw;
+    }
+    if (!failure) return std::nullopt;
+    restore();
+    message = failure->message;
+    if (failure->hold_index < 0 || hold_until[failure->hold_index] >= failure->hold_until) break;
+    hold_until[failure->hold_index] = failure->hold_until;
+  }
+  return "no collision-free schedule: " + message;
+}
+
+Schedule Scheduler::schedule() const {
+  Schedule s;
+  for (std::size_t r = 0; r < reservations_.size(); ++r) s.robots.push_back(reservations_.reserved(static_cast<int>(r)));
+  s.events = events_;
+  std::stable_sort(s.events.begin(), s.events.end(),
+                   [](const ScheduleEvent& a, const ScheduleEvent& b) { return a.time < b.time; });
+  for (const auto& e : s.events)
+    if (e.kind == EventKind::dropoff) s.makespan = std::max(s.makespan, e.time);
+  return s;
+}
+
+}  // namespace itplan::schedule

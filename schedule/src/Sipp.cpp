@@ -1,0 +1,229 @@
+#include <itplan/schedule/Sipp.hpp>
+
+#include <itplan/geometry/Motion.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <unordered_map>
+
+namespace itplan::schedule {
+namespace {
+
+enum Phase : std::uint8_t { approach, carry, park };
+
+struct State {
+  Phase phase;
+  std::uint32_t node;      // roadmap vertex (approach, park) or index into carry
+  std::uint32_t interval;  // index into the node's safe intervals
+  double g;                // earliest arrival
+  int parent = -1;
+  double depart = 0.0;     // when it left the parent; the parent's pose until then
+  bool moved = false;      // reached by a motion (else by a change of phase at one pose)
+  bool closed = false;
+  bool on_roadmap = false;  // reached by the roadmap edge `via` (else along the carried path)
+  graph::Edge via{};
+};
+
+struct Open {
+  double f;
+  long order;  // first pushed first among equal f, for reproducible results
+  int state;
+  bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
+};
+
+class LegSearch {
+ public:
+  LegSearch(const graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
+            const geometry::StopCondition& stop)
+      : roadmap_(roadmap), reservations_(reservations), req_(request), stop_(stop) {
+    const auto& c = req_.carry;
+    rest_.assign(c.size(), 0.0);
+    for (std::size_t i = c.size(); i-- > 1;)
+      rest_[i - 1] = rest_[i] + geometry::motion_duration(*req_.type, pose(c[i - 1]), pose(c[i]));
+  }
+
+  // The roadmap edges of the leg found.
+  const std::vector<graph::Edge>& edges() const { return edges_; }
+
+  LegResult run() {
+    LegResult result;
+    const Phase first = req_.carry.empty() ? park : approach;
+    const auto& start_intervals = intervals(req_.start);
+    int start_interval = -1;
+    for (std::size_t i = 0; i < start_intervals.size(); ++i)
+      if (start_intervals[i].lo <= req_.start_time && req_.start_time <= start_intervals[i].hi)
+        start_interval = static_cast<int>(i);
+    if (start_interval < 0) return result;
+    push(first, req_.start, static_cast<std::uint32_t>(start_interval), req_.start_time, -1, req_.start_time, false);
+    while (!open_.empty()) {
+      const Open top = open_.top();
+      open_.pop();
+      State& s = states_[top.state];
+      if (s.closed || top.f > s.g + heuristic(s) + 1e-12) continue;
+      s.closed = true;
+      if (++result.expansions % 256 == 0) stop_.check();
+      const int id = top.state;
+      if (is_goal(s)) return finish(id, result);
+      expand(id);
+    }
+    return result;
+  }
+
+ private:
+  const geometry::Pose2& pose(graph::VertexId v) const { return roadmap_.vertex(v).pose; }
+  graph::VertexId vertex(const State& s) const { return s.phase == carry ? req_.carry[s.node] : s.node; }
+
+  const std::vector<SafeInterval>& intervals(graph::VertexId v) {
+    auto it = cache_.find(v);
+    if (it == cache_.end()) it = cache_.emplace(v, reservations_.safe_intervals(req_.viewer, pose(v))).first;
+    return it->second;
+  }
+
+  double heuristic(const State& s) const {
+    if (req_.carry.empty()) return 0.0;
+    switch (s.phase) {
+      case approach: {
+        const auto& p = pose(s.node);
+        const auto& q = pose(req_.carry.front());
+        return std::hypot(p.x - q.x, p.y - q.y) / req_.type->speed + rest_.front();
+      }
+      case carry: return rest_[s.node];
+      case park: return 0.0;
+    }
+    return 0.0;
+  }
+
+  bool last_carry(const State& s) const { return s.phase == carry && s.node + 1 == req_.carry.size(); }
+
+  bool is_goal(const State& s) {
+    const SafeInterval& in = intervals(vertex(s))[s.interval];
+    if (s.phase == park)
+      return std::isinf(in.hi) && (req_.keep_off_robot < 0 || reservations_.clear_of(req_.viewer.robot, pose(s.node),
+                                                                                      req_.keep_off_robot,
+                                                                                      req_.keep_off));
+    if (last_carry(s) && !req_.park) return in.hi >= std::max(s.g + req_.hold, req_.hold_until);
+    return false;
+  }
+
+  void push(Phase phase, std::uint32_t node, std::uint32_t interval, double g, int parent, double depart, bool moved,
+            const graph::Edge* via = nullptr) {
+    const std::uint64_t key = ((static_cast<std::uint64_t>(node) << 24 | interval) << 2) | phase;
+    auto [it, inserted] = index_.emplace(key, static_cast<int>(states_.size()));
+    if (inserted) {
+      states_.push_back({phase, node, interval, g, parent, depart, moved, false});
+    } else {
+      State& old = states_[it->second];
+      if (old.closed || old.g <= g) return;
+      old.g = g;
+      old.parent = parent;
+      old.depart = depart;
+      old.moved = moved;
+    }
+    State& s = states_[it->second];
+    s.on_roadmap = via != nullptr;
+    if (via) s.via = *via;
+    open_.push({g + heuristic(s), order_++, it->second});
+  }
+
+  // Every safe arrival at `target` by the motion from state `id`.
+  void move(int id, Phase phase, std::uint32_t node, graph::VertexId target, double duration,
+            const graph::Edge* via = nullptr) {
+    const State s = states_[id];
+    const SafeInterval from = intervals(vertex(s))[s.interval];
+    const auto& to = intervals(target);
+    for (std::size_t j = 0; j < to.size(); ++j) {
+      if (to[j].lo > from.hi + duration) break;
+      if (to[j].hi < s.g + duration) continue;
+      const double lo = std::max(s.g, to[j].lo - duration), hi = std::min(from.hi, to[j].hi - duration);
+      const auto tau = reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi);
+      if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
+    }
+  }
+
+  void expand(int id) {
+    const State s = states_[id];
+    const SafeInterval in = intervals(vertex(s))[s.interval];
+    if (s.phase == approach && s.node == req_.carry.front() && s.g <= req_.latest_entry) {
+      const double done = std::max(s.g, req_.ready) + req_.dwell;
+      if (done <= in.hi) push(carry, 0, s.interval, done, id, s.g, false);
+    }
+    if (last_carry(s) && req_.park) push(park, req_.carry.back(), s.interval, s.g, id, s.g, false);
+    if (s.phase == carry) {
+      if (s.node + 1 < req_.carry.size()) {
+        const graph::VertexId u = req_.carry[s.node + 1];
+        move(id, carry, s.node + 1, u, geometry::motion_duration(*req_.type, pose(req_.carry[s.node]), pose(u)));
+      }
+      return;
+    }
+    // Unchecked edges count as valid here; the caller checks the edges of
+    // the leg found and searches again without those found invalid (Lazy PRM).
+    for (const auto [u, e, weight] : roadmap_.out_edges(s.node)) {
+      if (!roadmap_.usable(e, true)) continue;  // usable motion edges only
+      move(id, s.phase, u, u, weight, &e);
+    }
+  }
+
+  LegResult& finish(int goal, LegResult& result) {
+    std::vector<int> chain;
+    for (int id = goal; id >= 0; id = states_[id].parent) chain.push_back(id);
+    std::reverse(chain.begin(), chain.end());
+    Trajectory t(req_.start_time, pose(req_.start));
+    for (std::size_t i = 1; i < chain.size(); ++i) {
+      const State& s = states_[chain[i]];
+      const State& p = states_[chain[i - 1]];
+      const geometry::Pose2& at = pose(vertex(s));
+      if (s.moved) t.append(s.depart, pose(vertex(p)));
+      t.append(s.g, at);
+      if (p.phase == approach && s.phase == carry) {
+        result.entry = p.g;
+        result.handoff = std::max(p.g, req_.ready);
+      }
+    }
+    for (const int id : chain) {
+      const State& s = states_[id];
+      if (last_carry(s)) {
+        result.exit = s.g;
+        result.exit_hold_limit = intervals(vertex(s))[s.interval].hi;
+      }
+    }
+    for (const int id : chain)
+      if (states_[id].on_roadmap) edges_.push_back(states_[id].via);
+    result.found = true;
+    result.end = vertex(states_[goal]);
+    result.trajectory = std::move(t);
+    return result;
+  }
+
+  const graph::Roadmap& roadmap_;
+  const Reservations& reservations_;
+  const LegRequest& req_;
+  const geometry::StopCondition& stop_;
+  std::vector<double> rest_;  // carry time still ahead at each carry index
+  std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
+  std::unordered_map<std::uint64_t, int> index_;
+  std::vector<State> states_;
+  std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
+  long order_ = 0;
+  std::vector<graph::Edge> edges_;
+};
+
+}  // namespace
+
+LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
+                   graph::EdgeValidator& validator, const geometry::StopCondition& stop) {
+  long expansions = 0;
+  for (;;) {
+    LegSearch search(roadmap, reservations, request, stop);
+    LegResult result = search.run();
+    expansions += result.expansions;
+    result.expansions = expansions;
+    if (!result.found) return result;
+    // Check every edge, not only up to the first invalid one: the verdicts serve the next search.
+    bool valid = true;
+    for (const auto& e : search.edges()) valid = validator.validate(roadmap, e) && valid;
+    if (valid) return result;
+  }
+}
+
+}  // namespace itplan::schedule

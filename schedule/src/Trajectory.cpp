@@ -1,0 +1,41 @@
+#include <itplan/schedule/Trajectory.hpp>
+#include <itplan/Error.hpp>
+
+#include <itplan/geometry/Motion.hpp>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace itplan::schedule {
+void Trajectory::append(double t, const geometry::Pose2& pose) {
+  if (points_.empty()) {
+    points_.push_back({t, pose});
+    return;
+  }
+  if (t < points_.back().t) throw UsageError("Trajectory::append: time runs backwards");
+  const std::size_t n = points_.size();
+  // A wait after a wait at the same pose only lengthens it.
+  if (pose == points_[n - 1].pose && n >= 2 && pose == points_[n - 2].pose) {
+    points_[n - 1].t = t;
+    return;
+  }
+  if (pose == points_[n - 1].pose && t == points_[n - 1].t) return;
+  points_.push_back({t, pose});
+}
+
+void Trajectory::extend(const Trajectory& next) {
+  for (const auto& p : next.points()) append(p.t, p.pose);
+}
+
+geometry::Pose2 Trajectory::at(double t) const {
+  if (t <= points_.front().t) return points_.front().pose;
+  if (t >= points_.back().t) return points_.back().pose;
+  const auto it = std::upper_bound(points_.begin(), points_.end(), t,
+                                   [](double value, const TimedPose& p) { return value < p.t; });
+  const TimedPose& b = *it;
+  const TimedPose& a = *(it - 1);
+  const double span = b.t - a.t;
+  return span > 0.0 ? geometry::interpolate(a.pose, b.pose, (t - a.t) / span) : b.pose;
+}
+
+}  // namespace itplan::schedule

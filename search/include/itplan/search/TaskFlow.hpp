@@ -1,0 +1,64 @@
+// One task's flow by Interaction Templates (Sections IV-E and IV-F): a single
+// lazily validated search of the combined roadmap from the task's start node
+// to its goal node, the path cut into subtasks at its interaction edges, and
+// an auction that gives each subtask a robot. When the auction cannot staff a
+// subtask (its layer component has no robot that reaches it), the edge into
+// that subtask is taken out for this task and the roadmap searched again.
+#pragma once
+
+#include <itplan/geometry/AgentType.hpp>
+#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/graph/LazySearch.hpp>
+#include <itplan/scenario/Task.hpp>
+#include <itplan/search/Auction.hpp>
+#include <itplan/search/Subtask.hpp>
+#include <itplan/search/TaskNodes.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace itplan::search {
+
+// A task's flow with its robots, or why there is none.
+struct TaskFlow {
+  bool solved = false;
+  double cost = 0.0;    // the path's cost: carried durations and hand-off costs
+  double finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
+  std::vector<Subtask> subtasks;  // robots assigned
+  std::string message;  // why not solved
+};
+
+struct TaskFlowStats {
+  long roadmap_searches = 0;  // searches for a task flow (one per task, more on auction retries)
+  long graph_searches = 0;    // every lazy search, re-searches after invalid edges and the auction's included
+  double search_s = 0.0;
+  double auction_s = 0.0;
+};
+
+struct TaskFlowQuery {
+  const scenario::Task* task = nullptr;
+  const TaskNodes* nodes = nullptr;  // the task's nodes, in the roadmap
+  const std::vector<geometry::AgentType>* types = nullptr;
+  graph::SearchAlgorithm algorithm = graph::SearchAlgorithm::astar;
+  // The A* bound's payload speed (payload_speed_bound); none: Dijkstra.
+  std::optional<double> payload_speed;
+};
+
+// An upper bound on how fast a payload can travel over the combined roadmap:
+// the fastest type, or the longest hand-off jump per second of hand-off cost.
+// None when a free hand-off jumps (no bound holds).
+std::optional<double> payload_speed_bound(const graph::Roadmap& roadmap, const std::vector<geometry::AgentType>& types);
+
+// Forbids every task and interaction edge that enters or leaves a layer
+// component where no robot starts (none of `robot_vertices`): no robot could
+// carry a subtask there.
+void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices);
+
+// Searches, cuts and auctions one task; moves `fleet` along when solved.
+// Edges taken out for staffing are allowed again before it returns.
+// Throws geometry::Stopped when `stop` expires.
+TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fleet& fleet,
+                        graph::EdgeValidator& validator, TaskFlowStats& stats, const geometry::StopCondition& stop = {});
+
+}  // namespace itplan::search

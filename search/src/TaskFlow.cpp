@@ -1,0 +1,142 @@
+#include <itplan/search/TaskFlow.hpp>
+
+#include <itplan/graph/Components.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace itplan::search {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+// Auction failures lead to a new search without the failed option; this many at most.
+constexpr int kMaxStaffingRetries = 64;
+
+std::string names(const std::vector<int>& types, const std::vector<geometry::AgentType>& all) {
+  std::string out;
+  for (const int t : types) out += (out.empty() ? "" : ", ") + all[t].name;
+  return out.empty() ? "none" : out;
+}
+
+std::string why_infeasible(const TaskFlowQuery& q, const Fleet& fleet) {
+  const scenario::Task& task = *q.task;
+  const TaskNodes& nodes = *q.nodes;
+  const auto& types = *q.types;
+  std::ostringstream s;
+  s << "task '" << task.name << "': ";
+  if (nodes.start_types.empty()) {
+    s << "no agent type can stand within " << task.radius << " m of its start (" << task.start.x() << ", "
+      << task.start.y() << ")";
+    return s.str();
+  }
+  if (nodes.goal_types.empty()) {
+    s << "no agent type can stand within " << task.radius << " m of its goal (" << task.goal.x() << ", "
+      << task.goal.y() << ")";
+    return s.str();
+  }
+  std::vector<int> unstaffed;
+  for (std::size_t t = 0; t < types.size(); ++t)
+    if (std::find(fleet.type.begin(), fleet.type.end(), static_cast<int>(t)) == fleet.type.end())
+      unstaffed.push_back(static_cast<int>(t));
+  s << "no chain of roadmaps and hand-offs that robots can reach joins its start to its goal (types at the start: "
+    << names(nodes.start_types, types) << "; at the goal: " << names(nodes.goal_types, types)
+    << "; types without robots: " << names(unstaffed, types) << ")";
+  return s.str();
+}
+
+}  // namespace
+
+std::optional<double> payload_speed_bound(const graph::Roadmap& roadmap,
+                                          const std::vector<geometry::AgentType>& types) {
+  // For an admissible, consistent heuristic: the payload cannot move faster
+  // than the fastest type drives, nor jump farther at a hand-off than its cost
+  // allows; a free hand-off that jumps leaves no bound.
+  double speed = 0.0;
+  for (const auto& t : types) speed = std::max(speed, t.speed);
+  std::optional<double> bound = speed;
+  for (const graph::Edge e : roadmap.edges()) {
+    const auto& d = roadmap.edge(e);
+    if (d.kind != graph::EdgeKind::interaction) continue;
+    const auto& a = roadmap.vertex(roadmap.source(e)).pose;
+    const auto& b = roadmap.vertex(roadmap.target(e)).pose;
+    const double jump = std::hypot(a.x - b.x, a.y - b.y);
+    if (d.weight > 0.0 && bound) bound = std::max(*bound, jump / d.weight);
+    else if (d.weight <= 0.0 && jump > 0.0) bound.reset();
+  }
+  return bound;
+}
+
+void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices) {
+  const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
+  std::vector<char> staffed(roadmap.num_vertices(), 0);
+  for (const auto v : robot_vertices) staffed[component[v]] = 1;
+  auto dead = [&](graph::VertexId v) { return roadmap.vertex(v).layer >= 0 && !staffed[component[v]]; };
+  std::vector<graph::Edge> doomed;
+  for (const graph::Edge e : roadmap.edges()) {
+    if (roadmap.edge(e).kind == graph::EdgeKind::motion || roadmap.edge(e).forbidden) continue;
+    if (dead(roadmap.source(e)) || dead(roadmap.target(e))) doomed.push_back(e);
+  }
+  for (const auto& e : doomed) roadmap.forbid(e);
+}
+
+TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fleet& fleet,
+                        graph::EdgeValidator& validator, TaskFlowStats& stats, const geometry::StopCondition& stop) {
+  const scenario::Task& task = *query.task;
+  const TaskNodes& nodes = *query.nodes;
+  graph::Heuristic heuristic;
+  if (query.payload_speed) {
+    heuristic = [&roadmap, &task, speed = *query.payload_speed](graph::VertexId v) {
+      const auto& data = roadmap.vertex(v);
+      if (data.layer < 0) return 0.0;
+      const double dx = data.pose.x - task.goal.x(), dy = data.pose.y - task.goal.y();
+      return std::max(0.0, std::sqrt(dx * dx + dy * dy) - task.radius) / speed;
+    };
+  }
+
+  TaskFlow flow;
+  // Options taken out for this task's staffing only; later tasks may staff them.
+  std::vector<graph::Edge> taken_out;
+  struct Restore {
+    graph::Roadmap& roadmap;
+    std::vector<graph::Edge>& edges;
+    ~Restore() {
+      for (const auto& e : edges) roadmap.allow(e);
+    }
+  } restore{roadmap, taken_out};
+  for (int attempt = 0; attempt <= kMaxStaffingRetries; ++attempt) {
+    auto t0 = Clock::now();
+    const graph::Path path =
+        graph::lazy_shortest_path(roadmap, nodes.start, nodes.goal, validator, query.algorithm, heuristic, {}, stop);
+    ++stats.roadmap_searches;
+    stats.graph_searches += path.searches;
+    stats.search_s += since(t0);
+    if (!path.found) {
+      flow.message = why_infeasible(query, fleet);
+      return flow;
+    }
+    t0 = Clock::now();
+    std::vector<Subtask> subtasks = decompose(roadmap, path);
+    const AuctionOutcome outcome = run_auction(roadmap, subtasks, fleet, validator, query.algorithm, stop);
+    stats.graph_searches += outcome.searches;
+    stats.auction_s += since(t0);
+    if (outcome.staffed) {
+      flow.solved = true;
+      flow.cost = path.cost;
+      flow.finish = outcome.finish;
+      flow.subtasks = std::move(subtasks);
+      return flow;
+    }
+    // No robot can reach that subtask: search again without that option.
+    roadmap.forbid(subtasks[outcome.unstaffed].entry);
+    taken_out.push_back(subtasks[outcome.unstaffed].entry);
+  }
+  flow.message = "task '" + task.name + "': no robots could be found for the subtasks of " +
+                 std::to_string(kMaxStaffingRetries) + " task flows in a row";
+  return flow;
+}
+
+}  // namespace itplan::search

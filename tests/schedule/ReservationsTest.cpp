@@ -1,0 +1,94 @@
+// The reservation table: when a pose is free, when a motion may start, whom a
+// trajectory meets.
+#include <itplan/geometry/FootprintDistance.hpp>
+#include <itplan/schedule/Reservations.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace itplan::schedule {
+namespace {
+
+// Two round robots of radius 0.5 driving at 1 m/s (and 1 rad/s): robot 0
+// passes along y = 0 from x = 0 to x = 10 in t = 0..10.
+struct TwoRobots {
+  std::vector<Mover> movers{{geometry::CircleFootprint{0.5}, 0.5, 1.5}, {geometry::CircleFootprint{0.5}, 0.5, 1.5}};
+  Reservations table{movers, {{0, 0, 0}, {5, -5, 0}}, schedule_time_step(movers, 0.1)};
+  TwoRobots() {
+    Trajectory pass(0.0, {0, 0, 0});
+    pass.append(10.0, {10, 0, 0});
+    table.reserve(0, pass);
+  }
+  double margin() const { return table.time_step() * 1.5; }  // (1.5 + 1.5) h / 2
+};
+
+TEST(Reservations, APoseIsUnsafeWhileSomeoneDrivesThrough) {
+  TwoRobots w;
+  const auto safe = w.table.safe_intervals({1}, {5, 0, 0});
+  ASSERT_EQ(safe.size(), 2u);
+  const double h = w.table.time_step();
+  // The centres are closer than 1 m + margin between t = 4 - margin and 6 +
+  // margin; the intervals end at the first grid time inside that.
+  EXPECT_EQ(safe[0].lo, 0.0);
+  EXPECT_NEAR(safe[0].hi, 4.0 - w.margin(), h);
+  EXPECT_NEAR(safe[1].lo, 6.0 + w.margin(), h);
+  EXPECT_TRUE(std::isinf(safe[1].hi));
+  // At their ends the robots really are apart.
+  EXPECT_GT(5.0 - safe[0].hi, 1.0);
+  EXPECT_GT(safe[1].lo - 5.0, 1.0);
+  // Far from the road the pose is always free.
+  const auto far = w.table.safe_intervals({1}, {5, 3, 0});
+  ASSERT_EQ(far.size(), 1u);
+  EXPECT_TRUE(std::isinf(far[0].hi));
+}
+
+TEST(Reservations, ARobotStandingForeverMakesItsPoseUnsafeForever) {
+  TwoRobots w;
+  const auto safe = w.table.safe_intervals({1}, {10, 0.5, 0});  // robot 0 ends at (10, 0) and stays
+  ASSERT_EQ(safe.size(), 1u);
+  // Robot 0 comes within 1 m + margin of the pose at x = 10 - sqrt(1.1^2 - 0.5^2).
+  EXPECT_NEAR(safe[0].hi, 10.0 - std::sqrt(1.1 * 1.1 - 0.25), w.table.time_step());
+  // Unless it is asked to give way: then only its drive counts.
+  const std::vector<char> ignore{1, 0};
+  const auto soft = w.table.safe_intervals({1, &ignore}, {10, 0.5, 0});
+  ASSERT_EQ(soft.size(), 2u);
+  EXPECT_TRUE(std::isinf(soft[1].hi));
+}
+
+TEST(Reservations, ACrossingWaitsUntilTheRoadIsClear) {
+  TwoRobots w;
+  // Robot 1 crosses the road at x = 5 from y = -5 to y = 5 in 10 s: leaving at
+  // 0 it would meet robot 0 at (5, 0) at t = 5.
+  const geometry::Pose2 a{5, -5, 0}, b{5, 5, 0};
+  const auto tau = w.table.earliest_departure({1}, a, b, 10.0, 0.0, 100.0);
+  ASSERT_TRUE(tau.has_value());
+  EXPECT_GT(*tau, 0.5);
+  // The found crossing keeps the robots apart at every millisecond.
+  const geometry::Footprint circle = geometry::CircleFootprint{0.5};
+  for (double t = *tau; t <= *tau + 10.0; t += 0.001) {
+    const double s = (t - *tau) / 10.0;
+    const geometry::Pose2 p{5, -5 + 10 * s, 0};
+    const geometry::Pose2 q{std::min(t, 10.0), 0, 0};
+    ASSERT_GT(geometry::footprint_distance(circle, p, circle, q), 0.0) << "t = " << t;
+  }
+  // A window that closes before the road is clear has no departure.
+  EXPECT_FALSE(w.table.earliest_departure({1}, a, b, 10.0, 0.0, 0.2).has_value());
+}
+
+TEST(Reservations, ATrajectoryMeetsTheRobotsStandingInItsWay) {
+  TwoRobots w;
+  Trajectory through(0.0, {5, -5, 0});
+  through.append(20.0, {5, 5, 0});  // reaches the road at t = 10, when robot 0 has parked at (10, 0)
+  EXPECT_TRUE(w.table.robots_met(1, through, true).empty());
+  Trajectory to_the_end(0.0, {5, -5, 0});
+  to_the_end.append(20.0, {10, 0.2, 0});  // drives into robot 0 standing at its end
+  EXPECT_EQ(w.table.robots_met(1, to_the_end, true), std::vector<int>{0});
+  Trajectory early(0.0, {0, 0.5, 0});
+  early.append(1.0, {0, 0.6, 0});  // next to robot 0 while it is still driving
+  EXPECT_TRUE(w.table.robots_met(1, early, true).empty());
+  EXPECT_EQ(w.table.robots_met(1, early, false), std::vector<int>{0});
+}
+
+}  // namespace
+}  // namespace itplan::schedule
