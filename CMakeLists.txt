@@ -33,7 +33,8 @@ if(ITPLAN_SANITIZE)
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(Boost 1.74 REQUIRED COMPONENTS graph)
+# Header-only parts: Boost.Graph (graph/BoostGraph.hpp, GraphML writing), Boost.Container.
+find_package(Boost 1.74 REQUIRED)
 find_package(CGAL REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)

@@ -4,7 +4,7 @@ itplan_module(geometry
     src/SegmentGrid.cpp src/FreeSpace.cpp src/FootprintDistance.cpp
     src/cgal/RegionGeometryCgal.cpp src/cgal/PolygonCheckCgal.cpp
   PUBLIC Eigen3::Eigen
-  PRIVATE CGAL::CGAL)
+  PRIVATE CGAL::CGAL Boost::headers)  # Boost.Container in FreeSpace.cpp
 # CGAL checks its preconditions only without NDEBUG; we validate input ourselves.
 set_source_files_properties(src/cgal/RegionGeometryCgal.cpp src/cgal/PolygonCheckCgal.cpp
   PROPERTIES COMPILE_OPTIONS "-Wno-shadow")

@@ -1,3 +1,3 @@
 itplan_module(graph
   SOURCES src/Roadmap.cpp src/NearestNeighbors.cpp src/Prm.cpp src/Components.cpp src/LazySearch.cpp
-  PUBLIC itplan_geometry Boost::headers)
+  PUBLIC itplan_geometry Boost::headers)  # BoostGraph.hpp, the roadmap as a BGL graph, is public

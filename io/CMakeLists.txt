@@ -7,4 +7,4 @@ itplan_module(io
           src/picture/SvgCanvas.cpp src/picture/PngCanvas.cpp src/picture/Palette.cpp src/picture/Map.cpp
           src/picture/Drawing.cpp src/picture/Timeline.cpp
   PUBLIC itplan_scenario itplan_planner
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
