@@ -41,6 +41,13 @@ target_compile_definitions(itplan_tests PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
 set_source_files_properties(support/Paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "ITPLAN_EXE=\"$<TARGET_FILE:itplan>\";ITPLAN_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 add_dependencies(itplan_tests itplan)
+# FCL, the independent oracle of geometry/FclOracleTest.cpp: in this test alone,
+# never in the library's link line.
+if(fcl_FOUND)
+  target_sources(itplan_tests PRIVATE geometry/FclOracleTest.cpp)
+  target_link_libraries(itplan_tests PRIVATE fcl)
+  set_source_files_properties(geometry/FclOracleTest.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow")
+endif()
 gtest_discover_tests(itplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
 
 # examples/embedding configured, built and run against an installed prefix with find_package(itplan).
