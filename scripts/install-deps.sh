@@ -9,7 +9,7 @@ packages=(
   libeigen3-dev libboost-graph-dev libfcl-dev libnlopt-cxx-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
-  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libnanoflann-dev
   libcairo2-dev librsvg2-bin
   clang libfuzzer-14-dev libclang-rt-14-dev
   python3 python3-networkx python3-matplotlib

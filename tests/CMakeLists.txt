@@ -29,6 +29,7 @@ add_executable(itplan_tests
   geometry/FootprintDistanceTest.cpp
   graph/PrmTest.cpp
   graph/BoostGraphTest.cpp
+  graph/NearestNeighborsTest.cpp
   graph/LazySearchTest.cpp
   support/Paths.cpp)
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
