@@ -104,6 +104,8 @@ class Search {
   }
 
   // Greedy best-first search on the heuristic, ties to the state generated first.
+  // Its own loop, not graph's: states are symbolic (sets of facts, hashed),
+  // ordered by FF's estimate alone, and made as they are reached.
   bool best_first(const State& start, const RelaxedPlan& h0) {
     std::vector<Node> nodes{{start, -1, -1, h0}};
     std::unordered_map<State, int, StateHash> seen{{start, 0}};

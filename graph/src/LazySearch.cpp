@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <functional>
+#include <limits>
 
 namespace itplan::graph {
 namespace {
@@ -143,6 +144,29 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
 }
 
 }  // namespace
+
+std::vector<double> distances_from(const Roadmap& roadmap, VertexId source, EdgeFilter filter,
+                                   const geometry::StopCondition& stop) {
+  std::vector<double> d(roadmap.num_vertices(), std::numeric_limits<double>::infinity());
+  OpenList& open = workspace().open;
+  open.clear();
+  d[source] = 0.0;
+  open.push({0.0, source});
+  long popped = 0;
+  while (!open.empty()) {
+    const auto [dv, v] = open.pop();
+    if (dv > d[v]) continue;  // stale: v was reached more cheaply since
+    if (++popped % 4096 == 0) stop.check();
+    for (const auto [u, e, weight] : roadmap.out_edges(v)) {
+      if (!roadmap.usable(e, filter.motion_only)) continue;
+      if (dv + weight < d[u]) {
+        d[u] = dv + weight;
+        open.push({d[u], u});
+      }
+    }
+  }
+  return d;
+}
 
 Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target, double speed) {
   const geometry::Pose2 goal = roadmap.vertex(target).pose;

@@ -5,7 +5,7 @@
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <map>
-#include <queue>
+#include <itplan/graph/LazySearch.hpp>
 #include <utility>
 
 namespace itplan::placement {
@@ -26,24 +26,9 @@ struct TravelTimes::Impl {
 
   Impl(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& sp) : scenario(s), spaces(sp) {}
 
+  // Every edge was checked up front, so usable motion edges are valid ones.
   std::vector<double> dijkstra(graph::VertexId source, const geometry::StopCondition& stop) const {
-    std::vector<double> d(combined.roadmap.num_vertices(), kUnreachable);
-    using Entry = std::pair<double, graph::VertexId>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
-    d[source] = 0.0;
-    open.emplace(0.0, source);
-    long popped = 0;
-    while (!open.empty()) {
-      const auto [dv, v] = open.top();
-      open.pop();
-      if (dv > d[v]) continue;
-      if (++popped % 4096 == 0) stop.check();
-      for (const auto [w, e, weight] : combined.roadmap.out_edges(v)) {
-        if (!combined.roadmap.usable(e, true)) continue;  // usable motion edges only
-        if (dv + weight < d[w]) d[w] = dv + weight, open.emplace(d[w], w);
-      }
-    }
-    return d;
+    return graph::distances_from(combined.roadmap, source, graph::EdgeFilter{.motion_only = true}, stop);
   }
 };
 

@@ -203,6 +203,9 @@ class LegSearch {
   std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
   std::unordered_map<std::uint64_t, int> index_;
   std::vector<State> states_;
+  // Its own best-first loop, not graph's: states are (vertex, safe interval,
+  // phase), made as the search reaches them, with costs in arrival time, so
+  // the vertex-indexed workspace and open list of graph/LazySearch do not fit.
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   long order_ = 0;
   std::vector<graph::Edge> edges_;

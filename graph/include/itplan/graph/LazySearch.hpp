@@ -54,6 +54,12 @@ using Heuristic = std::function<double(graph::VertexId)>;
 // on driving there within one layer (a motion lasts at least distance / speed).
 Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target, double speed);
 
+// Dijkstra from `source` to every vertex over the usable edges as they stand
+// (nothing is validated): seconds, infinity where it does not reach. The
+// same open list as lazy_shortest_path. Throws geometry::Stopped.
+std::vector<double> distances_from(const Roadmap& roadmap, VertexId source, EdgeFilter filter = {},
+                                   const geometry::StopCondition& stop = {});
+
 // Throws geometry::Stopped when `stop` expires.
 Path lazy_shortest_path(graph::Roadmap& roadmap, graph::VertexId source, graph::VertexId target,
                         EdgeValidator& validator, SearchAlgorithm algorithm, const Heuristic& heuristic,
