@@ -36,7 +36,9 @@ inline scenario::Scenario large_world(long samples, const LargeWorldSize& size =
   s.agent_types.push_back({"truck", {"land"}, geometry::BoxFootprint{2, 1}, 1.5, 1.0});
   s.agent_types.push_back({"boat", {"water"}, geometry::BoxFootprint{3, 1.2}, 2.0, 1.0});
   // Spread over the height, keeping the defaults of the first version (3 a bank at 100, 250, 400).
-  auto spread = [](int i, int n, double lo, double hi) { return n == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * i / (n - 1); };
+  auto spread = [](int i, int n, double lo, double hi) {
+    return n == 1 ? 0.5 * (lo + hi) : lo + (hi - lo) * i / (n - 1);
+  };
   for (int i = 0; i < size.trucks_per_bank; ++i) {
     const double y = spread(i, size.trucks_per_bank, 100, 400);
     s.robots.push_back({"west" + std::to_string(i), "truck", {30.0, y, 0}});
@@ -50,12 +52,16 @@ inline scenario::Scenario large_world(long samples, const LargeWorldSize& size =
   while (s.world.obstacles.size() < 100) {
     const double x = rng.uniform(10, 490), y = rng.uniform(10, 490), w = rng.uniform(3, 10), h = rng.uniform(3, 10);
     // Keep the river banks, the task row and the robots' starts clear.
-    bool clear = std::abs(x - centre(y)) > half + 25 && std::abs(x + w - centre(y)) > half + 25 && std::abs(y - 250) > 12;
+    bool clear =
+        std::abs(x - centre(y)) > half + 25 && std::abs(x + w - centre(y)) > half + 25 && std::abs(y - 250) > 12;
     for (const auto& r : s.robots)
       clear = clear && !(r.start.x > x - 4 && r.start.x < x + w + 4 && r.start.y > y - 4 && r.start.y < y + h + 4);
     if (clear) s.world.obstacles.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}});
   }
-  s.templates.push_back({"dock", 4.0, {{"truck", {-8, 0, 0}, {-1.8, 0, 0}}, {"boat", {8, 0, std::numbers::pi}, {2.0, 0, std::numbers::pi}}}});
+  s.templates.push_back(
+      {"dock",
+       4.0,
+       {{"truck", {-8, 0, 0}, {-1.8, 0, 0}}, {"boat", {8, 0, std::numbers::pi}, {2.0, 0, std::numbers::pi}}}});
   for (int i = 0; i < size.docks_per_bank; ++i) {
     const double y = spread(i, size.docks_per_bank, 100, 400);
     const double heading = std::atan2(-slope(y), 1.0);

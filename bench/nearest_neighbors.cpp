@@ -87,8 +87,9 @@ int main(int argc, char** argv) {
     std::vector<Pose2> poses;
     const double side = 5.0 * std::sqrt(static_cast<double>(n));  // the density of a PRM layer
     for (long i = 0; i < n; ++i)
-      poses.push_back(lattice ? Pose2{double(rng.below(40)), double(rng.below(40)), 1.5707963267948966 * double(rng.below(4))}
-                              : Pose2{rng.uniform(0, side), rng.uniform(0, side), rng.uniform(-3.14, 3.14)});
+      poses.push_back(
+          lattice ? Pose2{double(rng.below(40)), double(rng.below(40)), 1.5707963267948966 * double(rng.below(4))}
+                  : Pose2{rng.uniform(0, side), rng.uniform(0, side), rng.uniform(-3.14, 3.14)});
     std::vector<Embedded> points;
     for (const auto& p : poses) points.push_back(embed(p, w));
     const long queries = n;
@@ -121,8 +122,10 @@ int main(int argc, char** argv) {
         Search search(tree, cp[q], static_cast<unsigned>(k + 1));
         bool self = false;  // the query itself, at distance 0 (duplicates of it may be too)
         for (auto it = search.begin(); it != search.end(); ++it) {
-          if (it->second == 0 && !self) self = true;
-          else cgal[q].push_back(it->second);
+          if (it->second == 0 && !self)
+            self = true;
+          else
+            cgal[q].push_back(it->second);
         }
         cgal[q].resize(std::min(cgal[q].size(), k));
       }

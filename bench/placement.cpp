@@ -38,7 +38,8 @@ std::string read(const std::string& path) {
 std::string polygon(const std::vector<std::pair<double, double>>& points) {
   std::ostringstream s;
   s << "[";
-  for (std::size_t i = 0; i < points.size(); ++i) s << (i ? ", " : "") << "[" << points[i].first << ", " << points[i].second << "]";
+  for (std::size_t i = 0; i < points.size(); ++i)
+    s << (i ? ", " : "") << "[" << points[i].first << ", " << points[i].second << "]";
   s << "]";
   return s.str();
 }
@@ -66,7 +67,9 @@ std::string wavy_lake(int docks) {
   std::ostringstream s;
   s << "version: 1\nname: wavy-lake\nworld:\n  bounds: [0, 0, 120, 80]\n  default_terrain: land\n  terrain:\n"
     << "    - kind: water\n      polygon: " << polygon(lake) << "\n  obstacles: []\n"
-    << kTeam << "robots:\n  - {name: t1, type: truck, start: [6, 40, 0]}\n  - {name: t2, type: truck, start: [114, 40, 3.14159]}\n"
+    << kTeam
+    << "robots:\n  - {name: t1, type: truck, start: [6, 40, 0]}\n  - {name: t2, type: truck, start: [114, 40, "
+       "3.14159]}\n"
     << "  - {name: b1, type: boat, start: [60, 40, 0]}\n"
     << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n"
     << "tasks:\n  - {name: p, start: [3, 40], goal: [117, 40], radius: 1.0}\n";
@@ -88,7 +91,9 @@ std::string bend(int docks) {
   s << "version: 1\nname: bend\nworld:\n  bounds: [0, 0, 120, 80]\n  default_terrain: land\n  terrain:\n"
     << "    - kind: water\n      polygon: " << polygon(river) << "\n  obstacles:\n"
     << "    - polygon: [[25, 30], [32, 30], [32, 50], [25, 50]]\n"
-    << kTeam << "robots:\n  - {name: t1, type: truck, start: [8, 20, 0]}\n  - {name: t2, type: truck, start: [112, 60, 3.14159]}\n"
+    << kTeam
+    << "robots:\n  - {name: t1, type: truck, start: [8, 20, 0]}\n  - {name: t2, type: truck, start: [112, 60, "
+       "3.14159]}\n"
     << "  - {name: b1, type: boat, start: [60, 40, 1.5708]}\n"
     << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n"
     << "tasks:\n  - {name: p, start: [5, 20], goal: [115, 60], radius: 1.0}\n";
@@ -105,8 +110,10 @@ std::string island(int docks) {
   }
   std::ostringstream s;
   s << "version: 1\nname: island\nworld:\n  bounds: [0, 0, 120, 80]\n  default_terrain: land\n  terrain:\n"
-    << "    - kind: water\n      polygon: " << polygon(lake) << "\n      holes: [" << polygon(isle) << "]\n  obstacles: []\n"
-    << kTeam << "robots:\n  - {name: t1, type: truck, start: [6, 40, 0]}\n  - {name: t2, type: truck, start: [70, 42, 0]}\n"
+    << "    - kind: water\n      polygon: " << polygon(lake) << "\n      holes: [" << polygon(isle)
+    << "]\n  obstacles: []\n"
+    << kTeam
+    << "robots:\n  - {name: t1, type: truck, start: [6, 40, 0]}\n  - {name: t2, type: truck, start: [70, 42, 0]}\n"
     << "  - {name: b1, type: boat, start: [40, 40, 0]}\n"
     << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n"
     << "tasks:\n  - {name: p, start: [3, 40], goal: [74, 42], radius: 1.0}\n";
@@ -119,7 +126,8 @@ struct Outcome {
   long evaluations = 0;
 };
 
-double planned_cost(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed) {
+double planned_cost(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
+                    std::uint64_t seed) {
   planner::Planner planner(scenario, spaces, seed);
   planner.build();
   const planner::PlanResult r = planner.plan();
@@ -159,15 +167,17 @@ void compare(const std::string& name, const std::string& text, const std::string
   std::printf("| %s | %.2f | %.2f | %.2f (%d/%d solved) | %s | %.4f | %ld | %.3f | %ld | %.4f |\n", name.c_str(),
               automatic.planned, best.planned, solved ? random / solved : 0.0, solved, kRandom,
               hand ? (std::to_string(by_hand)).substr(0, std::to_string(by_hand).find('.') + 3).c_str() : "-",
-              automatic.seconds, automatic.evaluations, best.seconds, best.evaluations, automatic.planned / best.planned);
+              automatic.seconds, automatic.evaluations, best.seconds, best.evaluations,
+              automatic.planned / best.planned);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string examples = argc > 1 ? argv[1] : "examples";
-  std::printf("| world | auto | dense (the limit) | random valid | by hand | auto s | auto evaluations | dense s | "
-              "dense evaluations | auto/dense |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| world | auto | dense (the limit) | random valid | by hand | auto s | auto evaluations | dense s | "
+      "dense evaluations | auto/dense |\n|---|---|---|---|---|---|---|---|---|---|\n");
   const std::string river = read(examples + "/river.yaml");
   const std::string river_auto = read(examples + "/river-auto.yaml");
   compare("river", river_auto, &river);

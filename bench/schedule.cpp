@@ -12,10 +12,10 @@
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <algorithm>
-#include <cstdlib>
-#include <utility>
 #include <cstdio>
+#include <cstdlib>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace itplan;
@@ -33,7 +33,8 @@ scenario::Scenario yard(int robots) {
   for (int i = 0; i < robots; ++i) {
     const bool west = i % 2 == 0;
     const double along = 6.0 + 7.0 * (i / 2);
-    s.robots.push_back({"t" + std::to_string(i), "truck", west ? geometry::Pose2{4, along, 0} : geometry::Pose2{along + 10, 4, 1.5708}});
+    s.robots.push_back({"t" + std::to_string(i), "truck",
+                        west ? geometry::Pose2{4, along, 0} : geometry::Pose2{along + 10, 4, 1.5708}});
   }
   geometry::Rng rng(99);
   while (s.world.obstacles.size() < 40) {
@@ -54,7 +55,8 @@ scenario::Scenario yard(int robots) {
       if (clear) return p;
     }
   };
-  for (int i = 0; i < std::max(1, robots / 2); ++i) s.tasks.push_back({"p" + std::to_string(i), free_point(), free_point(), 1.5});
+  for (int i = 0; i < std::max(1, robots / 2); ++i)
+    s.tasks.push_back({"p" + std::to_string(i), free_point(), free_point(), 1.5});
   s.planner.prm.samples = 3000;
   return s;
 }
@@ -70,7 +72,8 @@ Row run(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spa
   planner::Planner planner(s, spaces, s.seed.value_or(7));
   planner.build();
   const planner::PlanResult r = planner.plan();
-  Row row{s.name, static_cast<int>(s.robots.size()), static_cast<int>(s.tasks.size()), 0, r.stats, r.schedule.makespan, 0};
+  Row row{s.name, static_cast<int>(s.robots.size()), static_cast<int>(s.tasks.size()), 0, r.stats, r.schedule.makespan,
+          0};
   for (const auto& t : r.tasks) {
     row.solved += t.status == planner::Status::solved;
     if (t.status == planner::Status::solved) row.estimate = std::max(row.estimate, t.estimated_finish);
@@ -101,7 +104,8 @@ int main(int argc, char** argv) {
   const auto checked = [](const scenario::Scenario& s) {
     auto check = scenario::check_scenario(s);
     if (!check.ok()) {
-      for (const auto& p : check.problems) std::printf("%s: %s: %s\n", s.name.c_str(), p.path.c_str(), p.message.c_str());
+      for (const auto& p : check.problems)
+        std::printf("%s: %s: %s\n", s.name.c_str(), p.path.c_str(), p.message.c_str());
       std::exit(1);
     }
     return std::move(check.free_spaces);
@@ -118,7 +122,8 @@ int main(int argc, char** argv) {
   for (const auto& r : rows)
     std::printf("case yard_%d_robots: schedule time ratio to 2 robots %.2f, per leg %.2f, makespan/estimate %.3f\n",
                 r.robots, r.stats.schedule_s / rows.front().stats.schedule_s,
-                (r.stats.schedule_s / r.stats.schedule.legs) / (rows.front().stats.schedule_s / rows.front().stats.schedule.legs),
+                (r.stats.schedule_s / r.stats.schedule.legs) /
+                    (rows.front().stats.schedule_s / rows.front().stats.schedule.legs),
                 r.makespan / r.estimate);
   return 0;
 }

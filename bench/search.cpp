@@ -23,6 +23,7 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/astar_search.hpp>
 
+#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,7 +33,6 @@
 #include <fstream>
 #include <numeric>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 using namespace itplan;
@@ -119,12 +119,12 @@ double bgl_astar(const BglGraph& g, const std::vector<geometry::Pose2>& poses, c
   Bound h;
   h.poses = &poses, h.layer = &layer, h.goal = poses[to], h.speed = speed;
   try {
-    boost::astar_search(g, from, h,
-                        boost::visitor(vis)
-                            .distance_map(boost::make_iterator_property_map(distance.begin(), get(boost::vertex_index, g)))
-                            .rank_map(boost::make_iterator_property_map(rank.begin(), get(boost::vertex_index, g)))
-                            .predecessor_map(
-                                boost::make_iterator_property_map(predecessor.begin(), get(boost::vertex_index, g))));
+    boost::astar_search(
+        g, from, h,
+        boost::visitor(vis)
+            .distance_map(boost::make_iterator_property_map(distance.begin(), get(boost::vertex_index, g)))
+            .rank_map(boost::make_iterator_property_map(rank.begin(), get(boost::vertex_index, g)))
+            .predecessor_map(boost::make_iterator_property_map(predecessor.begin(), get(boost::vertex_index, g))));
   } catch (const FoundTarget&) {
     return distance[to];
   }
@@ -156,8 +156,10 @@ double best_time(int rounds, F&& f, double& cost_sum) {
 
 int main(int argc, char** argv) {
   std::vector<long> sizes{50000, 500000};  // samples per layer: two layers make 10^5 and 10^6 vertices
-  if (argc > 1 && !std::strcmp(argv[1], "--quick")) sizes = {20000};
-  else if (argc > 2 && !std::strcmp(argv[1], "--samples")) sizes = {std::atol(argv[2])};
+  if (argc > 1 && !std::strcmp(argv[1], "--quick"))
+    sizes = {20000};
+  else if (argc > 2 && !std::strcmp(argv[1], "--samples"))
+    sizes = {std::atol(argv[2])};
   std::vector<std::pair<std::string, double>> cases;
   for (const long samples : sizes) {
     const double rss0 = resident_mib();
@@ -175,11 +177,11 @@ int main(int argc, char** argv) {
     std::printf("\ncombined roadmap: %zu vertices, %zu directed edges, %zu motions; setup %.2f s; task %s\n", n, m,
                 built.num_motions(), setup_s, planner::to_string(plan.status));
     const double per_vertex = sizeof(graph::VertexData) + sizeof(std::vector<graph::OutEdge>);
-    std::printf("memory: roadmap %.1f MiB: %.0f bytes a vertex (its data and out-list), %.1f a directed edge (data, "
-                "ends, out-entry, flags, its share of the motion); the planner's process grew by %.1f MiB "
-                "resident (setup and solve: free spaces, templates, roadmap, k-d trees)\n",
-                built.memory_bytes() / 1048576.0, per_vertex, (double(built.memory_bytes()) - n * per_vertex) / m,
-                rss1 - rss0);
+    std::printf(
+        "memory: roadmap %.1f MiB: %.0f bytes a vertex (its data and out-list), %.1f a directed edge (data, "
+        "ends, out-entry, flags, its share of the motion); the planner's process grew by %.1f MiB "
+        "resident (setup and solve: free spaces, templates, roadmap, k-d trees)\n",
+        built.memory_bytes() / 1048576.0, per_vertex, (double(built.memory_bytes()) - n * per_vertex) / m, rss1 - rss0);
     const std::string size = samples >= 500000 ? "1e6" : "1e5";
     cases.emplace_back("memory_mib_" + size, rss1 - rss0);
 
@@ -202,21 +204,23 @@ int main(int argc, char** argv) {
     graph::EdgeValidator validator(spaces, s.planner.prm.resolution);
     for (const auto& q : queries)  // validate every path: later searches find it at once
       graph::lazy_shortest_path(r, q.from, q.to, validator, graph::SearchAlgorithm::astar, bound_to(r, q.to, q.speed),
-                                 {q.motion_only});
+                                {q.motion_only});
 
     double tightness = 0;  // the bound at the start over the path's cost, mean over the drives
     for (std::size_t i = 1; i < queries.size(); ++i) {
-      const auto p = graph::lazy_shortest_path(r, queries[i].from, queries[i].to, validator, graph::SearchAlgorithm::astar,
-                                                bound_to(r, queries[i].to, queries[i].speed), {true});
+      const auto p =
+          graph::lazy_shortest_path(r, queries[i].from, queries[i].to, validator, graph::SearchAlgorithm::astar,
+                                    bound_to(r, queries[i].to, queries[i].speed), {true});
       tightness += bound_to(r, queries[i].to, queries[i].speed)(queries[i].from) / p.cost / double(queries.size() - 1);
     }
     std::printf("the A* bound at a drive's start is %.2f of its cost (mean)\n", tightness);
-    auto run_ours = [&](graph::Roadmap& g, const std::vector<graph::VertexId>& order, bool task, graph::SearchAlgorithm a) {
+    auto run_ours = [&](graph::Roadmap& g, const std::vector<graph::VertexId>& order, bool task,
+                        graph::SearchAlgorithm a) {
       double sum = 0;
       for (std::size_t i = task ? 0 : 1; i < (task ? 1 : queries.size()); ++i) {
         const auto& q = queries[i];
         const auto p = graph::lazy_shortest_path(g, order[q.from], order[q.to], validator, a,
-                                                  bound_to(g, order[q.to], q.speed), {q.motion_only});
+                                                 bound_to(g, order[q.to], q.speed), {q.motion_only});
         if (p.searches != 1) std::printf("  (a search found an unchecked path)\n");
         sum += p.cost;
       }
@@ -232,11 +236,13 @@ int main(int argc, char** argv) {
       const std::string what = task ? "task" : "drives";
       const int rounds = task ? 5 : 3;
       double c_astar, c_dijkstra, c_shuffled, c_bgl, c_bgl_shuffled;
-      const double astar = best_time(rounds, [&] { return run_ours(r, identity, task, graph::SearchAlgorithm::astar); }, c_astar);
-      const double dijkstra =
-          best_time(rounds, [&] { return run_ours(r, identity, task, graph::SearchAlgorithm::dijkstra); }, c_dijkstra);
+      const double astar = best_time(
+          rounds, [&] { return run_ours(r, identity, task, graph::SearchAlgorithm::astar); }, c_astar);
+      const double dijkstra = best_time(
+          rounds, [&] { return run_ours(r, identity, task, graph::SearchAlgorithm::dijkstra); }, c_dijkstra);
       const double ours_shuffled = best_time(
-          rounds, [&] { return run_ours(shuffled_roadmap, shuffled, task, graph::SearchAlgorithm::astar); }, c_shuffled);
+          rounds, [&] { return run_ours(shuffled_roadmap, shuffled, task, graph::SearchAlgorithm::astar); },
+          c_shuffled);
       double bgl_time[2];
       double* costs[2] = {&c_bgl, &c_bgl_shuffled};
       for (int k = 0; k < 2; ++k) {
@@ -245,17 +251,21 @@ int main(int argc, char** argv) {
         std::vector<geometry::Pose2> poses(n);
         std::vector<int> layer(n);
         for (graph::VertexId v = 0; v < n; ++v) poses[order[v]] = r.vertex(v).pose, layer[order[v]] = r.vertex(v).layer;
-        bgl_time[k] = best_time(rounds, [&] {
-          double sum = 0;
-          for (std::size_t i = task ? 0 : 1; i < (task ? 1 : queries.size()); ++i)
-            sum += bgl_astar(g, poses, layer, order[queries[i].from], order[queries[i].to], queries[i].speed);
-          return sum;
-        }, *costs[k]);
+        bgl_time[k] = best_time(
+            rounds,
+            [&] {
+              double sum = 0;
+              for (std::size_t i = task ? 0 : 1; i < (task ? 1 : queries.size()); ++i)
+                sum += bgl_astar(g, poses, layer, order[queries[i].from], order[queries[i].to], queries[i].speed);
+              return sum;
+            },
+            *costs[k]);
       }
-      std::printf("%s, %s: A* %.2f ms, Dijkstra %.2f ms, A* shuffled %.2f ms, BGL A* %.2f ms, BGL A* shuffled %.2f ms; "
-                  "costs %.3f %.3f %.3f %.3f %.3f\n",
-                  size.c_str(), what.c_str(), 1e3 * astar, 1e3 * dijkstra, 1e3 * ours_shuffled, 1e3 * bgl_time[0],
-                  1e3 * bgl_time[1], c_astar, c_dijkstra, c_shuffled, c_bgl, c_bgl_shuffled);
+      std::printf(
+          "%s, %s: A* %.2f ms, Dijkstra %.2f ms, A* shuffled %.2f ms, BGL A* %.2f ms, BGL A* shuffled %.2f ms; "
+          "costs %.3f %.3f %.3f %.3f %.3f\n",
+          size.c_str(), what.c_str(), 1e3 * astar, 1e3 * dijkstra, 1e3 * ours_shuffled, 1e3 * bgl_time[0],
+          1e3 * bgl_time[1], c_astar, c_dijkstra, c_shuffled, c_bgl, c_bgl_shuffled);
       cases.emplace_back("astar_vs_dijkstra_" + what + "_" + size + ": A*/Dijkstra time", astar / dijkstra);
       cases.emplace_back("astar_vs_bgl_" + what + "_" + size + ": itplan/BGL (draw order) time", astar / bgl_time[1]);
       cases.emplace_back("astar_vs_bgl_same_order_" + what + "_" + size + ": itplan/BGL (Morton order) time",
@@ -288,7 +298,7 @@ int main(int argc, char** argv) {
     double tightness = 0;
     for (const auto& q : queries) {
       const auto p = graph::lazy_shortest_path(r, q.from, q.to, validator, graph::SearchAlgorithm::astar,
-                                                bound_to(r, q.to, q.speed), {true});
+                                               bound_to(r, q.to, q.speed), {true});
       tightness += bound_to(r, q.to, q.speed)(q.from) / p.cost / double(queries.size());
     }
     auto all = [&](graph::SearchAlgorithm a) {
@@ -298,15 +308,19 @@ int main(int argc, char** argv) {
       return sum;
     };
     double ca, cd;
-    const double astar = best_time(3, [&] { return all(graph::SearchAlgorithm::astar); }, ca);
-    const double dijkstra = best_time(3, [&] { return all(graph::SearchAlgorithm::dijkstra); }, cd);
+    const double astar = best_time(
+        3, [&] { return all(graph::SearchAlgorithm::astar); }, ca);
+    const double dijkstra = best_time(
+        3, [&] { return all(graph::SearchAlgorithm::dijkstra); }, cd);
     std::printf("\npoint robot, %zu vertices: bound %.2f of the cost; A* %.2f ms, Dijkstra %.2f ms; costs %.3f %.3f\n",
                 r.num_vertices(), tightness, 1e3 * astar, 1e3 * dijkstra, ca, cd);
     cases.emplace_back("astar_vs_dijkstra_point_drives_1e6: A*/Dijkstra time", astar / dijkstra);
   }
   for (const auto& [name, value] : cases) {
-    if (name.rfind("memory", 0) == 0) std::printf("case %s: resident MiB %.1f\n", name.c_str(), value);
-    else std::printf("case %s ratio %.3f\n", name.c_str(), value);
+    if (name.rfind("memory", 0) == 0)
+      std::printf("case %s: resident MiB %.1f\n", name.c_str(), value);
+    else
+      std::printf("case %s ratio %.3f\n", name.c_str(), value);
   }
   return 0;
 }

@@ -76,13 +76,20 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::string only;  // one series
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = std::fopen(argv[++i], "w");
-    else if (!std::strcmp(argv[i], "--series") && i + 1 < argc) only = argv[++i];
-    else if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else dir = argv[i];
+    if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
+      csv = std::fopen(argv[++i], "w");
+    else if (!std::strcmp(argv[i], "--series") && i + 1 < argc)
+      only = argv[++i];
+    else if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else
+      dir = argv[i];
   }
   std::printf("machine: %s, %u hardware threads\n", machine().c_str(), std::thread::hardware_concurrency());
-  if (csv) std::fprintf(csv, "series,world,size,templates_s,roadmaps_s,search_s,auction_s,schedule_s,total_s,vertices,edges,edge_checks,status\n");
+  if (csv)
+    std::fprintf(csv,
+                 "series,world,size,templates_s,roadmaps_s,search_s,auction_s,schedule_s,total_s,vertices,edges,edge_"
+                 "checks,status\n");
   std::printf("%-9s %-8s %7s %9s %9s %9s %9s %9s %9s %9s %9s %8s %-10s\n", "series", "world", "size", "templ_s",
               "roads_s", "search_s", "auct_s", "sched_s", "total_s", "vertices", "edges", "checks", "status");
   std::vector<std::pair<std::string, double>> cases;
@@ -121,8 +128,9 @@ int main(int argc, char** argv) {
       print(rows.back(), rows.size() > 1 ? &rows.front() : nullptr, csv);
     }
     for (const auto& r : rows)
-      cases.emplace_back("large_" + what + "_" + std::to_string(r.size) + ": time ratio to " + std::to_string(rows.front().size),
-                         r.total / rows.front().total);
+      cases.emplace_back(
+          "large_" + what + "_" + std::to_string(r.size) + ": time ratio to " + std::to_string(rows.front().size),
+          r.total / rows.front().total);
   }
   if (csv) std::fclose(csv);
   for (const auto& [name, value] : cases) std::printf("case %s %.4f\n", name.c_str(), value);

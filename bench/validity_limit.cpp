@@ -38,7 +38,8 @@ struct Convex {
 
 class TightLoop {
  public:
-  TightLoop(const geometry::World& w, double length, double width) : bounds_(w.bounds), hl_(length / 2), hw_(width / 2) {
+  TightLoop(const geometry::World& w, double length, double width)
+      : bounds_(w.bounds), hl_(length / 2), hw_(width / 2) {
     auto add = [&](const geometry::Polygon& p, bool terrain) {
       Convex c{p, {}, 1e300, 1e300, -1e300, -1e300, terrain};
       for (std::size_t i = 0; i < p.size(); ++i) {

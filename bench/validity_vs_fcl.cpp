@@ -104,7 +104,8 @@ int main(int argc, char** argv) {
     world.bounds = {0, 0, 500, 500};
     world.default_terrain = "land";
     for (int i = 0; i < n; ++i) {
-      const Rect r{{rng.uniform(10, 490), rng.uniform(10, 490), rng.uniform(-3.14, 3.14)}, rng.uniform(2, 10),
+      const Rect r{{rng.uniform(10, 490), rng.uniform(10, 490), rng.uniform(-3.14, 3.14)},
+                   rng.uniform(2, 10),
                    rng.uniform(2, 10)};
       rects.push_back(r);
       world.obstacles.push_back({corners(r)});

@@ -31,8 +31,8 @@
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
-#include <itplan/graph/Prm.hpp>
 #include <itplan/graph/LazySearch.hpp>
+#include <itplan/graph/Prm.hpp>
 
 #include <ompl/base/DiscreteMotionValidator.h>
 #include <ompl/base/PlannerTerminationCondition.h>
@@ -70,12 +70,12 @@ struct Result {
   double build_s = 0;       // sampling, neighbours, every edge checked
   double edge_check_s = 0;  // of which checking edges
   long vertices = 0;
-  long valid_edges = 0;     // undirected
-  long edge_checks = 0;     // motions checked
-  long pose_checks = 0;     // validity calls (OMPL only: itplan's happen inside FreeSpace)
+  long valid_edges = 0;  // undirected
+  long edge_checks = 0;  // motions checked
+  long pose_checks = 0;  // validity calls (OMPL only: itplan's happen inside FreeSpace)
   long components = 0;
-  double largest = 0;       // share of vertices in the largest component
-  double query_s = 0;       // mean
+  double largest = 0;  // share of vertices in the largest component
+  double query_s = 0;  // mean
   double query_success = 0;
   double invalid_edges = -1;  // share of the accepted edges with a colliding pose between the checks (eager builds)
 };
@@ -138,9 +138,9 @@ class TimedMotions : public ob::DiscreteMotionValidator {
 // PRM with its query steps reachable: add a milestone, search between two.
 class OpenPrm : public og::PRM {
  public:
-  using og::PRM::PRM;
   using og::PRM::addMilestone;
   using og::PRM::constructSolution;
+  using og::PRM::PRM;
   using og::PRM::sameComponent;
 };
 
@@ -213,7 +213,7 @@ Result run_itplan(const geometry::FreeSpace& space, const geometry::AgentType& t
     std::vector<geometry::FreeSpace> none;
     graph::EdgeValidator validator(none, kResolution);  // every edge is checked already
     const auto path = graph::lazy_shortest_path(roadmap, ends[0], ends[1], validator, graph::SearchAlgorithm::astar,
-                                                 graph::drive_time_bound(roadmap, ends[1], type.speed));
+                                                graph::drive_time_bound(roadmap, ends[1], type.speed));
     solved += path.found;
   }
   r.query_s = seconds_since(q0) / kQueries;
@@ -249,8 +249,8 @@ Result run_ompl(const geometry::FreeSpace& space, const geometry::AgentType& typ
   prm.setProblemDefinition(pdef);
   prm.setup();
   const auto t0 = Clock::now();
-  prm.growRoadmap(ob::PlannerTerminationCondition(
-      [&] { return prm.milestoneCount() >= static_cast<unsigned long>(samples); }));
+  prm.growRoadmap(
+      ob::PlannerTerminationCondition([&] { return prm.milestoneCount() >= static_cast<unsigned long>(samples); }));
   r.build_s = seconds_since(t0);
   r.vertices = static_cast<long>(prm.milestoneCount());
   r.valid_edges = static_cast<long>(prm.edgeCount());
@@ -331,14 +331,19 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::FILE* csv = nullptr;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--quick")) quick = true;
-    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc) csv = std::fopen(argv[++i], "w");
+    if (!std::strcmp(argv[i], "--quick"))
+      quick = true;
+    else if (!std::strcmp(argv[i], "--csv") && i + 1 < argc)
+      csv = std::fopen(argv[++i], "w");
     else {
       std::fprintf(stderr, "usage: itplan_bench_vs_ompl [--quick] [--csv FILE]\n");
       return 2;
     }
   }
-  if (csv) std::fprintf(csv, "world,robot,samples,planner,build_s,vertices,valid_edges,edge_checks,components,largest,edge_check_s,query_s,query_success\n");
+  if (csv)
+    std::fprintf(csv,
+                 "world,robot,samples,planner,build_s,vertices,valid_edges,edge_checks,components,largest,edge_check_s,"
+                 "query_s,query_success\n");
   ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
   ompl::RNG::setSeed(1);
   const std::vector<long> sizes = quick ? std::vector<long>{1000, 4000} : std::vector<long>{1000, 10000, 100000};
@@ -362,12 +367,12 @@ int main(int argc, char** argv) {
         print(c, "itplan-lazy", lazy, csv);
         print(c, "ompl", ompl, csv);
         const std::string name = world + "_" + (box ? "box" : "point") + "_" + std::to_string(n);
-        std::printf("  ratios itplan/ompl: build %.3f (2k %.3f, 2 threads %.3f, lazy %.3f), per edge check %.3f, query %.3f\n",
-                    ours.build_s / ompl.build_s, doubled.build_s / ompl.build_s, ours2.build_s / ompl.build_s,
-                    lazy.build_s / ompl.build_s,
-                    (ours.edge_check_s / std::max(1L, ours.edge_checks)) /
-                        (ompl.edge_check_s / std::max(1L, ompl.edge_checks)),
-                    ours.query_s / ompl.query_s);
+        std::printf(
+            "  ratios itplan/ompl: build %.3f (2k %.3f, 2 threads %.3f, lazy %.3f), per edge check %.3f, query %.3f\n",
+            ours.build_s / ompl.build_s, doubled.build_s / ompl.build_s, ours2.build_s / ompl.build_s,
+            lazy.build_s / ompl.build_s,
+            (ours.edge_check_s / std::max(1L, ours.edge_checks)) / (ompl.edge_check_s / std::max(1L, ompl.edge_checks)),
+            ours.query_s / ompl.query_s);
         cases.emplace_back("build_" + name, ours.build_s / ompl.build_s);
         cases.emplace_back("build_2k_" + name, doubled.build_s / ompl.build_s);
         cases.emplace_back("query_" + name, ours.query_s / ompl.query_s);

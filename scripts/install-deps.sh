@@ -11,7 +11,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libnanoflann-dev
   libcairo2-dev librsvg2-bin
-  clang libfuzzer-14-dev libclang-rt-14-dev
+  clang clang-format libfuzzer-14-dev libclang-rt-14-dev
   python3 python3-networkx python3-matplotlib
 )
 if [[ "${1:-}" == "--bench" ]]; then

@@ -92,3 +92,9 @@ if(ITPLAN_PYTHON)
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/graphml-${example})
   endforeach()
 endif()
+
+# The tree is formatted by .clang-format (scripts/format.sh formats it).
+find_program(ITPLAN_CLANG_FORMAT clang-format)
+if(ITPLAN_CLANG_FORMAT)
+  add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+endif()

@@ -1,10 +1,10 @@
 #include <itplan/baseline/FfrobPlanner.hpp>
 
+#include <itplan/baseline/ForwardSearch.hpp>
+#include <itplan/baseline/HandoffDomain.hpp>
 #include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
-#include <itplan/baseline/ForwardSearch.hpp>
-#include <itplan/baseline/HandoffDomain.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -52,7 +52,8 @@ class MotionQueries {
       standing.push_back({&types_[t].footprint, roadmap_.vertex(others[r]).pose, radius_[t]});
     }
     const int type = roadmap_.vertex(from).layer;
-    if (std::all_of(free.edges.begin(), free.edges.end(), [&](const graph::Edge& e) { return clear(e, type, standing); }))
+    if (std::all_of(free.edges.begin(), free.edges.end(),
+                    [&](const graph::Edge& e) { return clear(e, type, standing); }))
       return {Feasibility::feasible, &free};
     const graph::Path& around = query(among_, {from, to, others}, standing);
     return {around.found ? Feasibility::feasible : Feasibility::blocked, &around};
@@ -94,7 +95,7 @@ class MotionQueries {
     graph::Path path;
     for (;;) {
       path = graph::lazy_shortest_path(roadmap_, key.from, key.to, validator_, settings_.algorithm, h,
-                                graph::EdgeFilter{.motion_only = true}, stop_);
+                                       graph::EdgeFilter{.motion_only = true}, stop_);
       stats_.graph_searches += path.searches;
       if (!path.found) break;
       bool blocked = false;
@@ -179,11 +180,11 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& 
 
   FfrobTaskPlan plan;
   if (!found.found) {
-    plan.message = found.unsolvable
-                       ? "the task-and-motion planner proved that no sequence of moves, pickups and hand-offs "
-                         "delivers the payload"
-                       : "the task-and-motion planner gave up after " + std::to_string(found.evaluated) +
-                             " symbolic states";
+    plan.message =
+        found.unsolvable
+            ? "the task-and-motion planner proved that no sequence of moves, pickups and hand-offs "
+              "delivers the payload"
+            : "the task-and-motion planner gave up after " + std::to_string(found.evaluated) + " symbolic states";
     return plan;
   }
 
@@ -200,7 +201,8 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& 
     const State before = std::exchange(state, apply_action(state, domain.problem.actions[a]));
     switch (g.kind) {
       case ActionKind::move: {
-        const graph::Path& drive = *motions.find(g.from, g.to, others_of(domain.positions(before), g.robot), fleet.type).path;
+        const graph::Path& drive =
+            *motions.find(g.from, g.to, others_of(domain.positions(before), g.robot), fleet.type).path;
         clock[g.robot] += drive.cost;
         if (g.robot != holder) break;
         for (std::size_t i = 0; i < drive.edges.size(); ++i)

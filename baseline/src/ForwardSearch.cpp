@@ -29,8 +29,7 @@ struct Node {
 
 class Search {
  public:
-  Search(RelaxedPlanHeuristic& heuristic, const ActionCheck& check, const SearchLimits& limits,
-         SearchOutcome& out)
+  Search(RelaxedPlanHeuristic& heuristic, const ActionCheck& check, const SearchLimits& limits, SearchOutcome& out)
       : heuristic_(heuristic), check_(check), limits_(limits), out_(out) {}
 
   RelaxedPlan evaluate(const State& s) {
@@ -47,8 +46,11 @@ class Search {
     for (const int a : candidates) {
       if (heuristic_.disabled(a)) continue;  // a helpful list from before it was found impossible
       switch (check_(s, a)) {
-        case Feasibility::feasible: out.push_back(a); break;
-        case Feasibility::blocked: break;
+        case Feasibility::feasible:
+          out.push_back(a);
+          break;
+        case Feasibility::blocked:
+          break;
         case Feasibility::impossible:
           heuristic_.disable(a);
           ++out_.disabled;

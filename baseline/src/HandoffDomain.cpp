@@ -31,8 +31,7 @@ std::vector<graph::VertexId> HandoffDomain::positions(const State& state) const 
 }
 
 HandoffDomain ground_handoff_domain(const graph::Roadmap& roadmap, const search::TaskNodes& nodes,
-                                    const std::vector<int>& robot_types,
-                                    const std::vector<graph::VertexId>& robot_at) {
+                                    const std::vector<int>& robot_types, const std::vector<graph::VertexId>& robot_at) {
   const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
 
   // Candidate key configurations, and the edges that make them pickups and hand-offs.
@@ -80,11 +79,14 @@ HandoffDomain ground_handoff_domain(const graph::Roadmap& roadmap, const search:
           add({ActionKind::move, r, -1, mine[i], mine[j]}, {{d.at(r, i)}, {d.at(r, j), d.ready(r)}, {d.at(r, i)}});
     for (const auto& [v, e] : pickups) {
       const int i = index_of(mine, v);
-      if (i >= 0) add({ActionKind::start, r, -1, v, v, e}, {{d.at(r, i), HandoffDomain::kWaiting}, {d.held(r)}, {HandoffDomain::kWaiting}});
+      if (i >= 0)
+        add({ActionKind::start, r, -1, v, v, e},
+            {{d.at(r, i), HandoffDomain::kWaiting}, {d.held(r)}, {HandoffDomain::kWaiting}});
     }
     for (const auto& [v, e] : drops) {
       const int i = index_of(mine, v);
-      if (i >= 0) add({ActionKind::drop, r, -1, v, v, e}, {{d.at(r, i), d.held(r)}, {HandoffDomain::kDelivered}, {d.held(r)}});
+      if (i >= 0)
+        add({ActionKind::drop, r, -1, v, v, e}, {{d.at(r, i), d.held(r)}, {HandoffDomain::kDelivered}, {d.held(r)}});
     }
   }
   for (const auto& e : interactions) {

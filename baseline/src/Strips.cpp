@@ -1,5 +1,5 @@
-#include <itplan/baseline/Strips.hpp>
 #include <itplan/Error.hpp>
+#include <itplan/baseline/Strips.hpp>
 
 #include <algorithm>
 #include <deque>

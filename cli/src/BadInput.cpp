@@ -33,7 +33,7 @@ void report_template_error(const io::LoadedScenario& loaded, const templates::Te
 }
 
 std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,
-                                              const geometry::StopCondition& stop) {
+                                               const geometry::StopCondition& stop) {
   try {
     return planner.build(stop);
   } catch (const templates::TemplateError& e) {

@@ -24,6 +24,6 @@ void report_template_error(const io::LoadedScenario& loaded, const templates::Te
 // Builds the planner's templates and roadmaps; a template that cannot be built
 // is reported at its participant, as bad input, and gives nothing.
 std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,
-                                              const geometry::StopCondition& stop);
+                                               const geometry::StopCondition& stop);
 
 }  // namespace itplan::cli

@@ -8,13 +8,13 @@
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/planner/Planner.hpp>
 
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <sstream>
-#include <unistd.h>
 #include <vector>
 
 namespace itplan::cli {
@@ -115,14 +115,29 @@ void print_summary(std::ostream& out, const std::string& name, const char* metho
   for (const auto& t : trials) solved += t.solved();
   out << name << ", method " << method << ": " << solved << '/' << trials.size()
       << " trials solved (mean +- sd over the solved)\n"
-      << "  preprocessing " << mean_sd(trials, [](const Trial& t) { return t.preprocessing_s; }, "%.4f +- %.4f s")
-      << ", task planning " << mean_sd(trials, [](const Trial& t) { return t.task_planning_s; }, "%.4f +- %.4f s")
-      << ", schedule " << mean_sd(trials, [](const Trial& t) { return t.schedule_s; }, "%.4f +- %.4f s") << '\n'
-      << "  makespan " << mean_sd(trials, [](const Trial& t) { return t.makespan; }, "%.2f +- %.2f s") << ", cost "
-      << mean_sd(trials, [](const Trial& t) { return t.cost; }, "%.2f +- %.2f s") << ", motion queries "
-      << mean_sd(trials, [](const Trial& t) { return static_cast<double>(t.motion_queries); }, "%.1f +- %.1f")
+      << "  preprocessing "
+      << mean_sd(
+             trials, [](const Trial& t) { return t.preprocessing_s; }, "%.4f +- %.4f s")
+      << ", task planning "
+      << mean_sd(
+             trials, [](const Trial& t) { return t.task_planning_s; }, "%.4f +- %.4f s")
+      << ", schedule "
+      << mean_sd(
+             trials, [](const Trial& t) { return t.schedule_s; }, "%.4f +- %.4f s")
+      << '\n'
+      << "  makespan "
+      << mean_sd(
+             trials, [](const Trial& t) { return t.makespan; }, "%.2f +- %.2f s")
+      << ", cost "
+      << mean_sd(
+             trials, [](const Trial& t) { return t.cost; }, "%.2f +- %.2f s")
+      << ", motion queries "
+      << mean_sd(
+             trials, [](const Trial& t) { return static_cast<double>(t.motion_queries); }, "%.1f +- %.1f")
       << ", hand-offs "
-      << mean_sd(trials, [](const Trial& t) { return static_cast<double>(t.handoffs); }, "%.2f +- %.2f") << '\n';
+      << mean_sd(
+             trials, [](const Trial& t) { return static_cast<double>(t.handoffs); }, "%.2f +- %.2f")
+      << '\n';
 }
 
 void progress_bar(int done, int total) {
@@ -145,8 +160,9 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
       ->check(CLI::IsMember({"it", "tmp", "both"}))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "CSV file to write")->required();
-  cmd->add_option("--seed", options->seed, "Seed of the first trial; the next ones count up (default: the "
-                                           "scenario's seed, else 1)");
+  cmd->add_option("--seed", options->seed,
+                  "Seed of the first trial; the next ones count up (default: the "
+                  "scenario's seed, else 1)");
   cmd->add_option("--time-limit", options->time_limit, "Seconds per trial for building and planning together")
       ->check(CLI::PositiveNumber);
   cmd->callback([options, &run] { run = [options] { return run_bench(*options); }; });
@@ -157,8 +173,10 @@ int run_bench(const BenchOptions& options) {
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;
   std::vector<planner::Method> methods;
-  if (options.method == "both") methods = {planner::Method::it, planner::Method::tmp};
-  else methods = {*planner::method_from_string(options.method)};
+  if (options.method == "both")
+    methods = {planner::Method::it, planner::Method::tmp};
+  else
+    methods = {*planner::method_from_string(options.method)};
   const std::uint64_t first = options.seed.value_or(loaded.scenario.seed.value_or(1));
   const bool progress = ::isatty(STDERR_FILENO);
 
@@ -184,7 +202,8 @@ int run_bench(const BenchOptions& options) {
   io::write_file_atomically(out, csv);
 
   const std::string name = loaded.scenario.name.empty() ? "scenario" : loaded.scenario.name;
-  for (std::size_t m = 0; m < methods.size(); ++m) print_summary(std::cout, name, planner::to_string(methods[m]), trials[m]);
+  for (std::size_t m = 0; m < methods.size(); ++m)
+    print_summary(std::cout, name, planner::to_string(methods[m]), trials[m]);
   std::cout << "wrote " << out.string() << '\n';
   return kSolved;
 }

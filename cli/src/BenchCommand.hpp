@@ -17,7 +17,7 @@ struct BenchOptions {
   std::string scenario;
   std::string out;
   int trials = 1;
-  std::string method = "it";  // it, tmp, or both (it then tmp for each seed)
+  std::string method = "it";          // it, tmp, or both (it then tmp for each seed)
   std::optional<std::uint64_t> seed;  // of the first trial
   std::optional<double> time_limit;   // per trial, building and planning together
 };

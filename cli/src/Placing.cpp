@@ -17,7 +17,8 @@ Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file
                        const placement::PlacementOptions& options, const geometry::StopCondition& stop) {
   Placed out;
   try {
-    placement::PlacementReport report = placement::place_templates(loaded.scenario, loaded.free_spaces, seed, options, stop);
+    placement::PlacementReport report =
+        placement::place_templates(loaded.scenario, loaded.free_spaces, seed, options, stop);
     if (report.status != planner::Status::solved) {
       std::cerr << file << ": the time limit ran out while placing templates\n";
       out.status = kTimeout;

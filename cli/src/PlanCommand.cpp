@@ -12,11 +12,11 @@
 
 #include <spdlog/spdlog.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <unistd.h>
 
 namespace itplan::cli {
 namespace {
@@ -33,8 +33,8 @@ void print_summary(std::ostream& out, const scenario::Scenario& s, const planner
     }
     std::size_t handoffs = 0;
     for (const auto& sub : t.subtasks) handoffs += sub.handoff.has_value();
-    std::snprintf(line, sizeof line, "task %s: cost %.2f s, %zu subtask(s), %zu hand-off(s)\n", task.name.c_str(), t.cost,
-                  t.subtasks.size(), handoffs);
+    std::snprintf(line, sizeof line, "task %s: cost %.2f s, %zu subtask(s), %zu hand-off(s)\n", task.name.c_str(),
+                  t.cost, t.subtasks.size(), handoffs);
     out << line;
     for (std::size_t i = 0; i < t.subtasks.size(); ++i) {
       const auto& sub = t.subtasks[i];
@@ -74,7 +74,8 @@ void print_summary(std::ostream& out, const scenario::Scenario& s, const planner
                 st.roadmap_edges, st.edge_checks);
   out << line;
   if (r.method == planner::Method::tmp) {
-    std::snprintf(line, sizeof line, "task-and-motion search: %ld motion queries, %ld states expanded, %ld evaluated%s\n",
+    std::snprintf(line, sizeof line,
+                  "task-and-motion search: %ld motion queries, %ld states expanded, %ld evaluated%s\n",
                   st.motion_queries, st.ffrob.expanded, st.ffrob.evaluated,
                   st.ffrob.hill_climbing_failures ? ", hill climbing failed and best-first search took over" : "");
     out << line;
@@ -85,7 +86,8 @@ void print_summary(std::ostream& out, const scenario::Scenario& s, const planner
 
 void add_plan_command(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<PlanOptions>();
-  CLI::App* cmd = app.add_subcommand("plan", "Plan every task (Interaction Templates, or --method tmp); write DIR/plan.json");
+  CLI::App* cmd =
+      app.add_subcommand("plan", "Plan every task (Interaction Templates, or --method tmp); write DIR/plan.json");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
@@ -172,10 +174,13 @@ int run_plan(const PlanOptions& options) {
   for (const auto& t : result.tasks)
     if (t.status != planner::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';
   switch (result.status) {
-    case planner::Status::solved: return kSolved;
-    case planner::Status::infeasible: return kInfeasible;
+    case planner::Status::solved:
+      return kSolved;
+    case planner::Status::infeasible:
+      return kInfeasible;
     case planner::Status::timeout:
-    case planner::Status::cancelled: return kTimeout;
+    case planner::Status::cancelled:
+      return kTimeout;
   }
   return kInternalError;
 }

@@ -17,11 +17,11 @@ struct PlanOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   bool graphml = false;
-  bool svg = false;         // plan.svg and timeline.svg
-  bool png = false;         // plan.png
-  bool no_roadmap = false;  // leave the roadmaps out of the pictures
+  bool svg = false;                  // plan.svg and timeline.svg
+  bool png = false;                  // plan.png
+  bool no_roadmap = false;           // leave the roadmaps out of the pictures
   std::optional<double> time_limit;  // seconds for building and planning together
-  std::string method = "it";          // it or tmp
+  std::string method = "it";         // it or tmp
 };
 
 void add_plan_command(CLI::App& app, std::function<int()>& run);

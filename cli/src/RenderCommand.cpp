@@ -31,8 +31,7 @@ int run_render(const RenderOptions& options) {
   if (!options.plan.empty()) {
     std::error_code ec;
     if (std::filesystem::file_size(options.plan, ec) > io::kMaxScenarioBytes && !ec) {
-      std::cerr << options.plan << ":1:1: error: the plan is larger than " << (io::kMaxScenarioBytes >> 20)
-                << " MiB\n";
+      std::cerr << options.plan << ":1:1: error: the plan is larger than " << (io::kMaxScenarioBytes >> 20) << " MiB\n";
       return kBadInput;
     }
     std::ifstream in(options.plan, std::ios::binary);

@@ -15,7 +15,8 @@ std::string fmt(double v) {
 std::string point(const geometry::Point2& p) { return "[" + fmt(p.x()) + ", " + fmt(p.y()) + "]"; }
 
 std::string footprint(const geometry::Footprint& f) {
-  if (const auto* b = std::get_if<geometry::BoxFootprint>(&f)) return "box " + fmt(b->length) + " x " + fmt(b->width) + " m";
+  if (const auto* b = std::get_if<geometry::BoxFootprint>(&f))
+    return "box " + fmt(b->length) + " x " + fmt(b->width) + " m";
   if (const auto* c = std::get_if<geometry::CircleFootprint>(&f)) return "circle r " + fmt(c->radius) + " m";
   return "polygon of " + std::to_string(std::get<geometry::PolygonFootprint>(f).points.size()) + " points";
 }
@@ -45,21 +46,24 @@ void print_summary(std::ostream& out, const std::string& file, const io::LoadedS
         << loaded.free_spaces.at(i).area() << std::defaultfloat << " m^2\n";
   }
   out << "robots: " << s.robots.size() << '\n';
-  for (const auto& r : s.robots) out << "  " << r.name << " (" << r.type << ") at " << geometry::to_string(r.start) << '\n';
+  for (const auto& r : s.robots)
+    out << "  " << r.name << " (" << r.type << ") at " << geometry::to_string(r.start) << '\n';
   out << "templates: " << s.templates.size() << '\n';
   for (const auto& t : s.templates) {
     std::vector<std::string> types;
     for (const auto& p : t.participants) types.push_back(p.type);
-    out << "  " << t.name << ": " << t.participants.size() << " participants (" << joined(types)
-        << "), hand-off cost " << fmt(t.handoff_cost) << " s\n";
+    out << "  " << t.name << ": " << t.participants.size() << " participants (" << joined(types) << "), hand-off cost "
+        << fmt(t.handoff_cost) << " s\n";
   }
   out << "placements: " << s.placements.size() << '\n';
   for (std::size_t i = 0; i < s.placements.size(); ++i) {
     const auto& p = s.placements[i];
     out << "  " << i << ": " << p.template_name;
-    if (p.pose) out << " at " << geometry::to_string(*p.pose) << '\n';
-    else out << " automatic, " << p.automatic->count << " between " << p.automatic->between[0] << " and "
-             << p.automatic->between[1] << '\n';
+    if (p.pose)
+      out << " at " << geometry::to_string(*p.pose) << '\n';
+    else
+      out << " automatic, " << p.automatic->count << " between " << p.automatic->between[0] << " and "
+          << p.automatic->between[1] << '\n';
   }
   out << "tasks: " << s.tasks.size() << '\n';
   for (const auto& t : s.tasks)

@@ -8,8 +8,8 @@
 #include "RenderCommand.hpp"
 #include "ValidateCommand.hpp"
 
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <functional>

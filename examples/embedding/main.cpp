@@ -22,7 +22,10 @@ scenario::Scenario canal() {
   s.robots.push_back({"ferry", "boat", {30, 25, std::numbers::pi / 2}});
   // A hand-off: the truck's interaction pose 1.6 m left of the template's
   // origin, the boat's 1.4 m right of it; they trade the crate in 3 s.
-  s.templates.push_back({"dock", 3.0, {{"truck", {-6, 0, 0}, {-1.6, 0, 0}}, {"boat", {4, 0, std::numbers::pi}, {1.4, 0, std::numbers::pi}}}});
+  s.templates.push_back(
+      {"dock",
+       3.0,
+       {{"truck", {-6, 0, 0}, {-1.6, 0, 0}}, {"boat", {4, 0, std::numbers::pi}, {1.4, 0, std::numbers::pi}}}});
   s.placements.push_back({"dock", geometry::Pose2{27, 15, 0}, std::nullopt});
   s.placements.push_back({"dock", geometry::Pose2{33, 15, std::numbers::pi}, std::nullopt});
   s.tasks.push_back({"crate", {3, 15}, {57, 15}, 1.0});
@@ -35,8 +38,8 @@ void print(const scenario::Scenario& s, const planner::PlanResult& r) {
   for (const auto& t : r.tasks) {
     std::printf("task %s: %s, cost %.2f s\n", r.queried[t.task].name.c_str(), planner::to_string(t.status), t.cost);
     for (const auto& sub : t.subtasks)
-      std::printf("  %s (%s) carries it %.2f s%s\n", s.robots[sub.robot].name.c_str(), s.agent_types[sub.type].name.c_str(),
-                  sub.duration, sub.handoff ? ", then hands over" : "");
+      std::printf("  %s (%s) carries it %.2f s%s\n", s.robots[sub.robot].name.c_str(),
+                  s.agent_types[sub.type].name.c_str(), sub.duration, sub.handoff ? ", then hands over" : "");
   }
   std::printf("makespan %.2f s\n", r.schedule.makespan);
 }

@@ -16,16 +16,14 @@ Overloaded(Fs...) -> Overloaded<Fs...>;  // clang 14 does not deduce aggregates 
 }  // namespace
 
 double bounding_radius(const Footprint& footprint) {
-  return std::visit(
-      Overloaded{
-          [](const BoxFootprint& b) { return 0.5 * std::hypot(b.length, b.width); },
-          [](const CircleFootprint& c) { return c.radius; },
-          [](const PolygonFootprint& p) {
-            double r = 0.0;
-            for (const auto& v : p.points) r = std::max(r, v.norm());
-            return r;
-          }},
-      footprint);
+  return std::visit(Overloaded{[](const BoxFootprint& b) { return 0.5 * std::hypot(b.length, b.width); },
+                               [](const CircleFootprint& c) { return c.radius; },
+                               [](const PolygonFootprint& p) {
+                                 double r = 0.0;
+                                 for (const auto& v : p.points) r = std::max(r, v.norm());
+                                 return r;
+                               }},
+                    footprint);
 }
 
 Point2 interior_point(const Footprint& footprint) {
@@ -51,11 +49,10 @@ std::vector<Point2> world_vertices(const Footprint& footprint, const Pose2& pose
 }
 
 double footprint_area(const Footprint& footprint) {
-  return std::visit(
-      Overloaded{[](const BoxFootprint& b) { return b.length * b.width; },
-                 [](const CircleFootprint& c) { return std::numbers::pi * c.radius * c.radius; },
-                 [](const PolygonFootprint& p) { return std::abs(signed_area(p.points)); }},
-      footprint);
+  return std::visit(Overloaded{[](const BoxFootprint& b) { return b.length * b.width; },
+                               [](const CircleFootprint& c) { return std::numbers::pi * c.radius * c.radius; },
+                               [](const PolygonFootprint& p) { return std::abs(signed_area(p.points)); }},
+                    footprint);
 }
 
 }  // namespace itplan::geometry

@@ -19,7 +19,9 @@ struct Corners {
 Corners corners_of(const Footprint& f, const Pose2& pose) {
   Corners c;
   const double cs = std::cos(pose.theta), sn = std::sin(pose.theta);  // once, not per vertex
-  const auto place = [&](const Point2& v) { return Point2(pose.x + cs * v.x() - sn * v.y(), pose.y + sn * v.x() + cs * v.y()); };
+  const auto place = [&](const Point2& v) {
+    return Point2(pose.x + cs * v.x() - sn * v.y(), pose.y + sn * v.x() + cs * v.y());
+  };
   if (const auto* b = std::get_if<BoxFootprint>(&f)) {
     const double hl = 0.5 * b->length, hw = 0.5 * b->width;
     const Point2 local[4] = {{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}};

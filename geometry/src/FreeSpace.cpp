@@ -1,7 +1,7 @@
 // Pose validity by separating axes against the boundary segments near the
 // footprint, plus one point-location test; see FreeSpace.hpp for the rules.
-#include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/Error.hpp>
+#include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/geometry/PolygonCheck.hpp>
 
@@ -104,10 +104,10 @@ struct FreeSpace::Impl {
   detail::SegmentGrid obstacle_grid;
   std::vector<CellState> cell_state;
   std::vector<bool> centre_in_terrain, centre_in_obstacle;  // per cell
-  std::vector<std::uint32_t> not_free_prefix;  // (columns + 1) x (rows + 1) summed-area table
+  std::vector<std::uint32_t> not_free_prefix;               // (columns + 1) x (rows + 1) summed-area table
 
   Point2 interior;
-  double reach = 0.0;  // the footprint's bounding radius
+  double reach = 0.0;                  // the footprint's bounding radius
   std::vector<Point2> local_vertices;  // counter-clockwise, robot frame
   std::vector<Point2> local_axes;
   std::vector<Point2> vertex_offsets;  // per vertex: where it moves when every edge moves out by 1
@@ -197,14 +197,15 @@ struct FreeSpace::Impl {
   bool motion_clear(const Pose2& from, const Pose2& to, double resolution, int refinements) const {
     const double radius = reach;
     const long steps = motion_steps(from, to, radius, resolution);
-    const double travel = std::hypot(to.x - from.x, to.y - from.y) +
-                          std::abs(angle_difference(from.theta, to.theta)) * radius;
+    const double travel =
+        std::hypot(to.x - from.x, to.y - from.y) + std::abs(angle_difference(from.theta, to.theta)) * radius;
     const double margin = 0.5 * travel / static_cast<double>(steps);
     for (long i = 1; i < steps; ++i) {
       if (!valid(interpolate(from, to, static_cast<double>(i) / static_cast<double>(steps)), margin)) return false;
     }
     const double first = 1.0 / static_cast<double>(steps);
-    for (const auto& [end, next] : {std::pair{from, interpolate(from, to, first)}, std::pair{to, interpolate(from, to, 1.0 - first)}}) {
+    for (const auto& [end, next] :
+         {std::pair{from, interpolate(from, to, first)}, std::pair{to, interpolate(from, to, 1.0 - first)}}) {
       if (valid(end, margin)) continue;
       if (refinements == 0 || !motion_clear(end, next, 0.5 * resolution, refinements - 1)) return false;
     }
@@ -235,12 +236,10 @@ struct FreeSpace::Impl {
     const double tol = kContactTolerance;
     const double reach_out = radius + tol;
     auto blocks = [&](const detail::CellRange& cells) {
-      return terrain_grid.any_in(cells, [&](std::uint32_t s) {
-               return segment_distance(path, terrain_segments[s]) < radius - tol;
-             }) ||
-             obstacle_grid.any_in(cells, [&](std::uint32_t s) {
-               return segment_distance(path, obstacle_segments[s]) <= reach_out;
-             });
+      return terrain_grid.any_in(
+                 cells, [&](std::uint32_t s) { return segment_distance(path, terrain_segments[s]) < radius - tol; }) ||
+             obstacle_grid.any_in(
+                 cells, [&](std::uint32_t s) { return segment_distance(path, obstacle_segments[s]) <= reach_out; });
     };
     // Column by column, the rows the capsule can reach there.
     return !terrain_grid.any_column_near(path, reach_out, blocks);
@@ -277,9 +276,12 @@ struct FreeSpace::Impl {
     const Point2 reference = pose.position() + r * interior;
     const int cell = terrain_grid.cell_of(reference);
     switch (cell_state[cell]) {
-      case CellState::free: return true;
-      case CellState::blocked: return false;
-      case CellState::mixed: break;
+      case CellState::free:
+        return true;
+      case CellState::blocked:
+        return false;
+      case CellState::mixed:
+        break;
     }
     return point_free(reference);
   }
@@ -302,7 +304,8 @@ void require_well_formed(const World& world, const AgentType& type) {
     check(world.terrain[i].polygon, "terrain region " + std::to_string(i));
     for (const auto& h : world.terrain[i].holes) check(h, "a hole of terrain region " + std::to_string(i));
   }
-  for (std::size_t i = 0; i < world.obstacles.size(); ++i) check(world.obstacles[i].polygon, "obstacle " + std::to_string(i));
+  for (std::size_t i = 0; i < world.obstacles.size(); ++i)
+    check(world.obstacles[i].polygon, "obstacle " + std::to_string(i));
   if (const auto* p = std::get_if<PolygonFootprint>(&type.footprint)) {
     if (p->points.size() > kMaxFootprintPoints) fail("the footprint has more than 64 points");
     if (check_polygon(p->points) || !is_convex(p->points)) fail("the footprint is not a convex polygon");
@@ -378,10 +381,9 @@ FreeSpace::FreeSpace(const World& world, const AgentType& type) {
   m.not_free_prefix.assign(static_cast<std::size_t>(nx + 1) * (ny + 1), 0);
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i)
-      m.not_free_prefix[(j + 1) * (nx + 1) + i + 1] = (m.cell_state[j * nx + i] != CellState::free) +
-                                                      m.not_free_prefix[j * (nx + 1) + i + 1] +
-                                                      m.not_free_prefix[(j + 1) * (nx + 1) + i] -
-                                                      m.not_free_prefix[j * (nx + 1) + i];
+      m.not_free_prefix[(j + 1) * (nx + 1) + i + 1] =
+          (m.cell_state[j * nx + i] != CellState::free) + m.not_free_prefix[j * (nx + 1) + i + 1] +
+          m.not_free_prefix[(j + 1) * (nx + 1) + i] - m.not_free_prefix[j * (nx + 1) + i];
   impl_ = std::move(built);
 }
 
@@ -395,22 +397,22 @@ bool FreeSpace::is_valid(const Pose2& pose) const { return impl_->valid(pose); }
 bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const {
   if (impl_->sweep_free(from, to)) return true;
   if (!impl_->valid(from) || !impl_->valid(to)) return false;
-  if (const auto* c = std::get_if<CircleFootprint>(&impl_->type.footprint)) return impl_->capsule_clear(from, to, c->radius);
+  if (const auto* c = std::get_if<CircleFootprint>(&impl_->type.footprint))
+    return impl_->capsule_clear(from, to, c->radius);
   return impl_->motion_clear(from, to, resolution, kMotionRefinements);
 }
 
 std::string FreeSpace::explain(const Pose2& pose) const {
   const Impl& m = *impl_;
-  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
-    return "the pose is not finite";
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return "the pose is not finite";
   if (m.valid(pose)) return {};
   const PlacedFootprint f = m.place(pose);
   const Bounds& b = m.world.bounds;
   const Box2 box = m.footprint_box(pose, Eigen::Rotation2Dd(pose.theta).toRotationMatrix(), 0.0);
   if (box.xmin < b.xmin || box.ymin < b.ymin || box.xmax > b.xmax || box.ymax > b.ymax) {
     // The box is tight for boxes and circles; for polygons check the vertices.
-    const bool out = f.circle || std::any_of(f.vertices.begin(), f.vertices.end(),
-                                             [&](const Point2& v) { return !b.contains(v); });
+    const bool out =
+        f.circle || std::any_of(f.vertices.begin(), f.vertices.end(), [&](const Point2& v) { return !b.contains(v); });
     if (out) return "the footprint crosses the world bounds";
   }
   const Point2 reference = pose.transform(m.interior);
@@ -452,8 +454,8 @@ std::string FreeSpace::explain(const Pose2& pose) const {
              "' may not go (allowed: " + allowed.str() + ")";
     }
   }
-  return "the footprint leaves the terrain agent type '" + m.type.name + "' may stand on (allowed: " +
-         allowed.str() + ")";
+  return "the footprint leaves the terrain agent type '" + m.type.name + "' may stand on (allowed: " + allowed.str() +
+         ")";
 }
 
 std::optional<Point2> FreeSpace::sample_point(Rng& rng) const {

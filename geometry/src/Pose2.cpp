@@ -34,9 +34,7 @@ Eigen::Isometry2d Pose2::isometry() const {
   return t;
 }
 
-Point2 Pose2::transform(const Point2& local) const {
-  return position() + rotation() * local;
-}
+Point2 Pose2::transform(const Point2& local) const { return position() + rotation() * local; }
 
 Pose2 compose(const Pose2& a, const Pose2& b) {
   const Point2 p = a.transform(b.position());

@@ -10,8 +10,7 @@ bool polygon_contains(const Polygon& polygon, const Point2& p) {
   for (std::size_t i = 0, n = polygon.size(), j = n - 1; i < n; j = i++) {
     const Point2& a = polygon[i];
     const Point2& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       inside = !inside;
     }
   }
@@ -21,8 +20,8 @@ bool polygon_contains(const Polygon& polygon, const Point2& p) {
 const std::string& World::kind_at(const Point2& p) const {
   for (auto r = terrain.rbegin(); r != terrain.rend(); ++r) {
     if (!polygon_contains(r->polygon, p)) continue;
-    const bool in_hole = std::any_of(r->holes.begin(), r->holes.end(),
-                                     [&](const Polygon& h) { return polygon_contains(h, p); });
+    const bool in_hole =
+        std::any_of(r->holes.begin(), r->holes.end(), [&](const Polygon& h) { return polygon_contains(h, p); });
     if (!in_hole) return r->kind;
   }
   return default_terrain;

@@ -61,8 +61,8 @@ class OpenList {
 struct Workspace {
   // 24 bytes a vertex: what relaxing it touches, in one place.
   struct Node {
-    double g;        // cost so far
-    double h;        // the heuristic, computed once per vertex
+    double g;  // cost so far
+    double h;  // the heuristic, computed once per vertex
     Edge reached_by;
     std::uint32_t stamp;  // which search the entry belongs to
   };

@@ -27,7 +27,8 @@ Edge Roadmap::add_edge(VertexId from, VertexId to, const EdgeData& data) {
   edges_.push_back(data);
   sources_.push_back(from);
   targets_.push_back(to);
-  flags_.push_back(static_cast<std::uint8_t>((data.forbidden ? kForbidden : 0) | (data.kind != EdgeKind::motion ? kNotMotion : 0)));
+  flags_.push_back(
+      static_cast<std::uint8_t>((data.forbidden ? kForbidden : 0) | (data.kind != EdgeKind::motion ? kNotMotion : 0)));
   out_[from].push_back({to, e, data.weight});
   return e;
 }
@@ -55,8 +56,10 @@ Verdict Roadmap::verdict(Edge e) const {
 void Roadmap::set_verdict(std::uint32_t motion, Verdict v) {
   verdicts_.at(motion) = v;
   for (const std::uint32_t e : {motion_edges_[motion], motion_edges_[motion] + 1}) {
-    if (v == Verdict::invalid) flags_[e] |= kInvalid;
-    else flags_[e] &= static_cast<std::uint8_t>(~kInvalid);
+    if (v == Verdict::invalid)
+      flags_[e] |= kInvalid;
+    else
+      flags_[e] &= static_cast<std::uint8_t>(~kInvalid);
   }
 }
 

@@ -19,8 +19,10 @@ std::string Diagnostic::str() const {
 }
 
 void SourceMap::add(const std::string& path, int line, int column, bool replace) {
-  if (replace) positions_[path] = {line, column};
-  else positions_.emplace(path, std::pair{line, column});
+  if (replace)
+    positions_[path] = {line, column};
+  else
+    positions_.emplace(path, std::pair{line, column});
 }
 
 std::pair<int, int> SourceMap::position(std::string path) const {

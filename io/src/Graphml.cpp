@@ -26,20 +26,28 @@ using ExportGraph = boost::adjacency_list<boost::vecS, boost::vecS, boost::direc
 
 const char* role_name(graph::VertexRole r) {
   switch (r) {
-    case graph::VertexRole::roadmap: return "roadmap";
-    case graph::VertexRole::template_vertex: return "template";
-    case graph::VertexRole::interaction: return "interaction";
-    case graph::VertexRole::task_start: return "task_start";
-    case graph::VertexRole::task_goal: return "task_goal";
+    case graph::VertexRole::roadmap:
+      return "roadmap";
+    case graph::VertexRole::template_vertex:
+      return "template";
+    case graph::VertexRole::interaction:
+      return "interaction";
+    case graph::VertexRole::task_start:
+      return "task_start";
+    case graph::VertexRole::task_goal:
+      return "task_goal";
   }
   return "";
 }
 
 const char* kind_name(graph::EdgeKind k) {
   switch (k) {
-    case graph::EdgeKind::motion: return "motion";
-    case graph::EdgeKind::interaction: return "interaction";
-    case graph::EdgeKind::task: return "task";
+    case graph::EdgeKind::motion:
+      return "motion";
+    case graph::EdgeKind::interaction:
+      return "interaction";
+    case graph::EdgeKind::task:
+      return "task";
   }
   return "";
 }
@@ -79,8 +87,12 @@ std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r
   ExportGraph g(r.num_vertices());
   for (graph::VertexId v = 0; v < r.num_vertices(); ++v) {
     const auto& d = r.vertex(v);
-    g[v] = {d.layer >= 0 ? s.agent_types[d.layer].name : "", role_name(d.role), d.task >= 0 ? tasks[d.task].name : "",
-            d.pose.x, d.pose.y, d.pose.theta};
+    g[v] = {d.layer >= 0 ? s.agent_types[d.layer].name : "",
+            role_name(d.role),
+            d.task >= 0 ? tasks[d.task].name : "",
+            d.pose.x,
+            d.pose.y,
+            d.pose.theta};
   }
   for (const graph::Edge e : r.edges()) {
     if (!r.usable(e)) continue;  // the graph the final search ran on

@@ -1,5 +1,5 @@
-#include <itplan/io/PlanWriter.hpp>
 #include <itplan/Error.hpp>
+#include <itplan/io/PlanWriter.hpp>
 
 #include <nlohmann/json.hpp>
 

@@ -40,14 +40,13 @@ class Reader {
 
   std::vector<Diagnostic>& diagnostics() { return out_; }
   bool has_errors() const {
-    return std::any_of(out_.begin(), out_.end(),
-                       [](const Diagnostic& d) { return d.severity == Severity::error; });
+    return std::any_of(out_.begin(), out_.end(), [](const Diagnostic& d) { return d.severity == Severity::error; });
   }
 
   void report(Severity severity, const YAML::Mark& mark, std::string path, std::string message) {
     if (strict_) severity = Severity::error;
-    out_.push_back({severity, file_, std::max(1, mark.line + 1), std::max(1, mark.column + 1),
-                    std::move(path), std::move(message)});
+    out_.push_back({severity, file_, std::max(1, mark.line + 1), std::max(1, mark.column + 1), std::move(path),
+                    std::move(message)});
   }
   void error(const YAML::Node& node, std::string path, std::string message) {
     failed_.push_back(path);
@@ -147,8 +146,7 @@ class Reader {
   YAML::Node field(const YAML::Node& map, const std::string& path, const char* key, bool required,
                    const char* expected) {
     YAML::Node value = map[key];
-    if (!value.IsDefined() && required)
-      error(map, path, std::string("missing key '") + key + "' (" + expected + ")");
+    if (!value.IsDefined() && required) error(map, path, std::string("missing key '") + key + "' (" + expected + ")");
     return value;
   }
 
@@ -195,12 +193,12 @@ class Reader {
   }
 
   // A fixed-length list of numbers: `what` names it in messages.
-  std::optional<std::vector<double>> numbers(const YAML::Node& node, const std::string& path,
-                                             std::size_t count, const char* what) {
+  std::optional<std::vector<double>> numbers(const YAML::Node& node, const std::string& path, std::size_t count,
+                                             const char* what) {
     remember(path, node);
     if (!node.IsSequence() || node.size() != count) {
-      error(node, path, std::string("expected ") + what + " (" + std::to_string(count) + " numbers), found " +
-                            describe(node));
+      error(node, path,
+            std::string("expected ") + what + " (" + std::to_string(count) + " numbers), found " + describe(node));
       return std::nullopt;
     }
     std::vector<double> out;
@@ -268,11 +266,9 @@ class Reader {
 
   void read_version(const YAML::Node& root);
   void read_world(const YAML::Node& node, geometry::World& world);
-  void read_agent_type(const std::string& name, const YAML::Node& node, const std::string& path,
-                       scenario::Scenario& s);
+  void read_agent_type(const std::string& name, const YAML::Node& node, const std::string& path, scenario::Scenario& s);
   void read_footprint(const YAML::Node& node, const std::string& path, geometry::Footprint& out);
-  void read_template(const std::string& name, const YAML::Node& node, const std::string& path,
-                     scenario::Scenario& s);
+  void read_template(const std::string& name, const YAML::Node& node, const std::string& path, scenario::Scenario& s);
   void read_placement(const YAML::Node& node, const std::string& path, scenario::Scenario& s);
   void read_planner(const YAML::Node& node, scenario::PlannerSettings& p);
 
@@ -324,8 +320,9 @@ void Reader::read_footprint(const YAML::Node& node, const std::string& path, geo
   if (!expect_map(node, path, {"box", "circle", "polygon"})) return;
   const int given = node["box"].IsDefined() + node["circle"].IsDefined() + node["polygon"].IsDefined();
   if (given != 1) {
-    error(node, path, "expected exactly one of {box: [length, width]}, {circle: radius} and {polygon: [...]}, found " +
-                          std::to_string(given));
+    error(node, path,
+          "expected exactly one of {box: [length, width]}, {circle: radius} and {polygon: [...]}, found " +
+              std::to_string(given));
     return;
   }
   if (const YAML::Node b = node["box"]; b.IsDefined()) {
@@ -348,7 +345,8 @@ void Reader::read_agent_type(const std::string& name, const YAML::Node& node, co
         if (const auto kind = text(k, kp)) type.terrain.push_back(*kind);
       });
     }
-    if (const YAML::Node f = field(node, path, "footprint", true, "expected {box: [l, w]}, {circle: r} or {polygon: [...]}");
+    if (const YAML::Node f =
+            field(node, path, "footprint", true, "expected {box: [l, w]}, {circle: r} or {polygon: [...]}");
         f.IsDefined())
       read_footprint(f, join(path, "footprint"), type.footprint);
     if (const YAML::Node v = field(node, path, "speed", true, "expected metres per second"); v.IsDefined())
@@ -387,7 +385,8 @@ void Reader::read_placement(const YAML::Node& node, const std::string& path, sce
   if (expect_map(node, path, {"template", "pose", "auto"})) {
     if (const YAML::Node t = field(node, path, "template", true, "expected a template name"); t.IsDefined())
       placement.template_name = text(t, join(path, "template")).value_or("");
-    if (const YAML::Node p = node["pose"]; p.IsDefined()) placement.pose = pose(p, join(path, "pose")).value_or(Pose2{});
+    if (const YAML::Node p = node["pose"]; p.IsDefined())
+      placement.pose = pose(p, join(path, "pose")).value_or(Pose2{});
     if (const YAML::Node a = node["auto"]; a.IsDefined()) {
       templates::AutoPlacement automatic;
       const std::string ap = join(path, "auto");
@@ -416,7 +415,8 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
   remember("planner", node);
   if (!node.IsDefined() || node.IsNull()) return;
   if (!expect_map(node, "planner", {"samples", "k", "template_samples", "resolution", "search"})) return;
-  if (const YAML::Node v = node["samples"]; v.IsDefined()) p.prm.samples = integer(v, "planner.samples").value_or(p.prm.samples);
+  if (const YAML::Node v = node["samples"]; v.IsDefined())
+    p.prm.samples = integer(v, "planner.samples").value_or(p.prm.samples);
   if (const YAML::Node v = node["k"]; v.IsDefined()) p.prm.k = integer(v, "planner.k").value_or(p.prm.k);
   if (const YAML::Node v = node["template_samples"]; v.IsDefined())
     p.templates.template_samples = integer(v, "planner.template_samples").value_or(p.templates.template_samples);
@@ -424,33 +424,39 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
     p.prm.resolution = number(v, "planner.resolution").value_or(p.prm.resolution);
   if (const YAML::Node v = node["search"]; v.IsDefined()) {
     const auto name = text(v, "planner.search");
-    if (name == "astar") p.search = graph::SearchAlgorithm::astar;
-    else if (name == "dijkstra") p.search = graph::SearchAlgorithm::dijkstra;
-    else if (name) error(v, "planner.search", "expected 'astar' or 'dijkstra', found '" + *name + "'");
+    if (name == "astar")
+      p.search = graph::SearchAlgorithm::astar;
+    else if (name == "dijkstra")
+      p.search = graph::SearchAlgorithm::dijkstra;
+    else if (name)
+      error(v, "planner.search", "expected 'astar' or 'dijkstra', found '" + *name + "'");
   }
 }
 
 scenario::Scenario Reader::read(const YAML::Node& root) {
   scenario::Scenario s;
-  if (!expect_map(root, "", {"version", "name", "seed", "world", "agent_types", "robots", "templates",
-                             "placements", "tasks", "planner"}))
+  if (!expect_map(
+          root, "",
+          {"version", "name", "seed", "world", "agent_types", "robots", "templates", "placements", "tasks", "planner"}))
     return s;
   read_version(root);
   if (const YAML::Node n = root["name"]; n.IsDefined()) s.name = text(n, "name").value_or("");
   if (const YAML::Node n = root["seed"]; n.IsDefined()) {
     remember("seed", n);
     std::uint64_t seed;
-    if (!detail::is_plain_scalar(n)) error(n, "seed", "expected a non-negative integer, found " + describe(n));
+    if (!detail::is_plain_scalar(n))
+      error(n, "seed", "expected a non-negative integer, found " + describe(n));
     else if (const auto parsed = detail::parse_uint64(n.Scalar(), seed); !parsed.ok)
       error(n, "seed", parsed.why);
-    else s.seed = seed;
+    else
+      s.seed = seed;
   }
   if (const YAML::Node w = field(root, "", "world", true, "expected {bounds, default_terrain, ...}"); w.IsDefined())
     read_world(w, s.world);
   const YAML::Node types = field(root, "", "agent_types", true, "expected a mapping of agent types by name");
-  each_entry(types, "agent_types", "agent types", [&](const std::string& name, const YAML::Node& n, const std::string& p) {
-    read_agent_type(name, n, p, s);
-  });
+  each_entry(
+      types, "agent_types", "agent types",
+      [&](const std::string& name, const YAML::Node& n, const std::string& p) { read_agent_type(name, n, p, s); });
   const YAML::Node robots = field(root, "", "robots", true, "expected a list of {name, type, start}");
   each_item(robots, "robots", "robots", [&](const YAML::Node& r, const std::string& path) {
     scenario::Robot robot;
@@ -521,8 +527,7 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
                     "invalid YAML: the parser produced more nodes than the text holds (malformed input)");
       throw InputError(reader.diagnostics());
     }
-    if (scan.documents > 1)
-      reject(file_name, 1, "expected one YAML document, found " + std::to_string(scan.documents));
+    if (scan.documents > 1) reject(file_name, 1, "expected one YAML document, found " + std::to_string(scan.documents));
     documents = YAML::LoadAll(text);
   } catch (const YAML::DeepRecursion& e) {
     reader.report(Severity::error, e.mark, "",

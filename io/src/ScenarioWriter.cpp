@@ -18,12 +18,14 @@ std::string quoted(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') out += '\\', out += c;
+    if (c == '"' || c == '\\')
+      out += '\\', out += c;
     else if (u < 0x20) {
       char hex[8];
       std::snprintf(hex, sizeof hex, "\\x%02x", u);
       out += hex;
-    } else out += c;
+    } else
+      out += c;
   }
   return out + "\"";
 }
@@ -85,7 +87,8 @@ std::string scenario_yaml(const scenario::Scenario& s) {
   y << "\nplacements:" << (s.placements.empty() ? " []" : "") << '\n';
   for (const auto& p : s.placements) {
     y << "  - {template: " << quoted(p.template_name) << ", ";
-    if (p.pose) y << "pose: " << pose(*p.pose) << "}\n";
+    if (p.pose)
+      y << "pose: " << pose(*p.pose) << "}\n";
     else
       y << "auto: {count: " << p.automatic->count << ", between: [" << quoted(p.automatic->between[0]) << ", "
         << quoted(p.automatic->between[1]) << "]}}\n";

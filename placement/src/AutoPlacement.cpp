@@ -19,7 +19,7 @@
 namespace itplan::placement {
 namespace {
 
-constexpr int kHeadings = 8;  // poses tried at each task point, as the task nodes do
+constexpr int kHeadings = 8;           // poses tried at each task point, as the task nodes do
 constexpr double kCoarsePairs = 2500;  // station pairs the start tries for the first two slots
 constexpr double kDistinct = 3.0;      // metres along the shore between candidates planned for real
 constexpr double kMaxStations = 800;   // per template and boundary, corners aside
@@ -82,7 +82,6 @@ struct Evaluations {
   }
 };
 
-
 std::vector<const Station*> valid_stations(const Slot& slot) {
   std::vector<const Station*> out;
   for (const auto& st : *slot.stations)
@@ -106,8 +105,8 @@ void optimise(const PlacementObjective& objective, Evaluations& eval, double spa
   if (dim >= 2) {
     const auto a = valid_stations(objective.automatic_slot(0));
     const auto b = valid_stations(objective.automatic_slot(1));
-    const std::size_t stride = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(std::sqrt(
-                                                            static_cast<double>(a.size() * b.size()) / kCoarsePairs))));
+    const std::size_t stride = std::max<std::size_t>(
+        1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(a.size() * b.size()) / kCoarsePairs))));
     double best = kInvalidPlacement * 10;
     std::pair<double, double> best_pair{a.front()->u, b.front()->u};
     for (std::size_t i = 0; i < a.size(); i += stride) {
@@ -171,8 +170,10 @@ void dense(const PlacementObjective& objective, Evaluations& eval) {
   for (const Station* a : first) {
     eval.stop.check();
     for (const Station* b : second) {
-      if (dim == 2) eval({a->u, b->u});
-      else eval({a->u});
+      if (dim == 2)
+        eval({a->u, b->u});
+      else
+        eval({a->u});
     }
   }
 }
@@ -194,8 +195,13 @@ class Placing {
  public:
   Placing(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed,
           const PlacementOptions& options, const geometry::StopCondition& stop)
-      : s_(scenario), spaces_(spaces), seed_(seed), options_(options), stop_(stop),
-        resolution_(scenario.planner.prm.resolution), spacing_(options.spacing > 0 ? options.spacing : 0.5) {}
+      : s_(scenario),
+        spaces_(spaces),
+        seed_(seed),
+        options_(options),
+        stop_(stop),
+        resolution_(scenario.planner.prm.resolution),
+        spacing_(options.spacing > 0 ? options.spacing : 0.5) {}
 
   void run(PlacementReport& report) {
     find_stations(report);
@@ -203,9 +209,15 @@ class Placing {
     Evaluations eval{objective, stop_, options_.max_evaluations, 0, kInvalidPlacement * 10, {}, 1, {}};
     eval.keep = static_cast<std::size_t>(std::max(1L, options_.confirm));
     switch (options_.search) {
-      case PlacementSearch::optimise: optimise(objective, eval, spacing_, seed_, report); break;
-      case PlacementSearch::dense: dense(objective, eval); break;
-      case PlacementSearch::random: random_stations(objective, eval, seed_); break;
+      case PlacementSearch::optimise:
+        optimise(objective, eval, spacing_, seed_, report);
+        break;
+      case PlacementSearch::dense:
+        dense(objective, eval);
+        break;
+      case PlacementSearch::random:
+        random_stations(objective, eval, seed_);
+        break;
     }
     stop_.check();
     report.objective = eval.best;
@@ -256,8 +268,8 @@ class Placing {
     const std::string boundary = "the boundary from " + p.automatic->between[0] + " into " + p.automatic->between[1];
     if (g.shore->lines().empty()) throw PlacementError(static_cast<int>(i), where + "the world has no " + boundary);
     // Long shores get sparser stations: the travel-time table grows with their square.
-    g.stations = stations_along(*g.shore, std::max(spacing_, g.shore->length() / kMaxStations), g.ways, spaces_,
-                                resolution_);
+    g.stations =
+        stations_along(*g.shore, std::max(spacing_, g.shore->length() / kMaxStations), g.ways, spaces_, resolution_);
     report.stations += static_cast<long>(g.stations.size());
     report.shoreline_length += g.shore->length();
     for (const auto& st : g.stations) report.valid_stations += st.valid;

@@ -1,5 +1,5 @@
-#include <itplan/placement/Shoreline.hpp>
 #include <itplan/Error.hpp>
+#include <itplan/placement/Shoreline.hpp>
 
 #include <itplan/geometry/FreeSpace.hpp>
 
@@ -13,7 +13,7 @@ namespace {
 
 using geometry::Point2;
 
-constexpr double kTolerance = 1e-7;  // metres: the regions come from one exact arrangement
+constexpr double kTolerance = 1e-7;   // metres: the regions come from one exact arrangement
 constexpr double kCornerRound = 1.0;  // metres along the shore over which the normal turns at a corner
 
 struct Segment {
@@ -50,7 +50,8 @@ class SegmentBuckets {
   void near(const Segment& s, F f) const {
     std::vector<std::size_t> found;
     visit(s, [&](long key) {
-      if (const auto it = cells_.find(key); it != cells_.end()) found.insert(found.end(), it->second.begin(), it->second.end());
+      if (const auto it = cells_.find(key); it != cells_.end())
+        found.insert(found.end(), it->second.begin(), it->second.end());
     });
     std::sort(found.begin(), found.end());
     found.erase(std::unique(found.begin(), found.end()), found.end());
@@ -78,7 +79,9 @@ bool shared_part(const Segment& s, const Segment& t, Segment& out) {
   const double length = d.norm();
   if (length <= kTolerance) return false;
   const Point2 u = d / length;
-  const auto off_line = [&](const Point2& p) { return std::abs(u.x() * (p.y() - s.a.y()) - u.y() * (p.x() - s.a.x())); };
+  const auto off_line = [&](const Point2& p) {
+    return std::abs(u.x() * (p.y() - s.a.y()) - u.y() * (p.x() - s.a.x()));
+  };
   if (off_line(t.a) > kTolerance || off_line(t.b) > kTolerance) return false;
   if (u.dot(t.b - t.a) >= 0) return false;  // same side: not a shared boundary
   const double ta = u.dot(t.a - s.a), tb = u.dot(t.b - s.a);
@@ -133,14 +136,14 @@ ShorePoint Shoreline::at(double s) const {
     const Point2 next = normal_of(i < segments ? i + 1 : 1);
     normal = (1 - 0.5 * (1 - to_end / round)) * normal + 0.5 * (1 - to_end / round) * next;
   }
-  if (normal.norm() > 0) normal.normalize();
-  else normal = normal_of(i);  // a spike: the segment's own
+  if (normal.norm() > 0)
+    normal.normalize();
+  else
+    normal = normal_of(i);  // a spike: the segment's own
   return {a + w * (b - a), normal};
 }
 
-std::vector<double> Shoreline::corners() const {
-  return {arc_.begin() + 1, arc_.end() - 1};
-}
+std::vector<double> Shoreline::corners() const { return {arc_.begin() + 1, arc_.end() - 1}; }
 
 std::vector<Shoreline> extract_shorelines(const geometry::World& world, const std::string& from,
                                           const std::string& into) {

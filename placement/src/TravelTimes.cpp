@@ -4,8 +4,8 @@
 #include <itplan/graph/Components.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
-#include <map>
 #include <itplan/graph/LazySearch.hpp>
+#include <map>
 #include <utility>
 
 namespace itplan::placement {
@@ -68,8 +68,10 @@ int TravelTimes::add_way(int type, const std::vector<geometry::Pose2>& way) {
     if (id < 0) continue;
     m.points[id].offset += rest;
     if (best < 0 || m.points[id].offset < m.points[best].offset) {
-      if (best >= 0) m.points[best] = m.points[id];
-      else best = id;
+      if (best >= 0)
+        m.points[best] = m.points[id];
+      else
+        best = id;
     }
     if (id != best) m.points.pop_back();  // keep one point per way
   }

@@ -23,8 +23,7 @@ std::vector<geometry::FreeSpace> checked_free_spaces(const scenario::Scenario& s
 }
 
 void require_plannable(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
-  if (spaces.size() != s.agent_types.size())
-    throw UsageError("Planner: one free space per agent type is needed");
+  if (spaces.size() != s.agent_types.size()) throw UsageError("Planner: one free space per agent type is needed");
   for (std::size_t t = 0; t < spaces.size(); ++t)
     if (spaces[t].agent_type().name != s.agent_types[t].name)
       throw UsageError("Planner: free space " + std::to_string(t) + " is not agent type '" + s.agent_types[t].name +
@@ -43,8 +42,7 @@ void require_plannable(const scenario::Scenario& s, const std::vector<geometry::
 
 }  // namespace
 
-Planner::Planner(scenario::Scenario scenario, std::uint64_t seed)
-    : scenario_(std::move(scenario)), seed_(seed) {
+Planner::Planner(scenario::Scenario scenario, std::uint64_t seed) : scenario_(std::move(scenario)), seed_(seed) {
   spaces_ = checked_free_spaces(scenario_);
   require_plannable(scenario_, spaces_);
 }

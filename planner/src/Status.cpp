@@ -5,10 +5,14 @@ namespace itplan::planner {
 
 const char* to_string(Status status) {
   switch (status) {
-    case Status::solved: return "solved";
-    case Status::infeasible: return "infeasible";
-    case Status::timeout: return "timeout";
-    case Status::cancelled: return "cancelled";
+    case Status::solved:
+      return "solved";
+    case Status::infeasible:
+      return "infeasible";
+    case Status::timeout:
+      return "timeout";
+    case Status::cancelled:
+      return "cancelled";
   }
   return "unknown";
 }

@@ -25,9 +25,7 @@ std::string num(double v) {
 
 std::string point_text(const Point2& p) { return "(" + num(p.x()) + ", " + num(p.y()) + ")"; }
 
-std::string pose_text(const geometry::Pose2& p) {
-  return "[" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + "]";
-}
+std::string pose_text(const geometry::Pose2& p) { return "[" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + "]"; }
 
 std::string list_text(const std::vector<std::string>& items) {
   std::string out;
@@ -107,9 +105,9 @@ class Checker {
     const auto& b = s_.world.bounds;
     for (std::size_t k = 0; k < polygon.size(); ++k) {
       if (!b.contains(polygon[k])) {
-        error(path + "[" + std::to_string(k) + "]",
-              "point " + point_text(polygon[k]) + " lies outside the world bounds [" + num(b.xmin) +
-                  ", " + num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + "]");
+        error(path + "[" + std::to_string(k) + "]", "point " + point_text(polygon[k]) +
+                                                        " lies outside the world bounds [" + num(b.xmin) + ", " +
+                                                        num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + "]");
         return;
       }
     }
@@ -119,8 +117,8 @@ class Checker {
     const auto& b = s_.world.bounds;
     const double m = ScenarioLimits::max_coordinate;
     if (!(b.xmin < b.xmax) || !(b.ymin < b.ymax)) {
-      error("world.bounds", "expected xmin < xmax and ymin < ymax, found [" + num(b.xmin) + ", " +
-                                num(b.ymin) + ", " + num(b.xmax) + ", " + num(b.ymax) + "]");
+      error("world.bounds", "expected xmin < xmax and ymin < ymax, found [" + num(b.xmin) + ", " + num(b.ymin) + ", " +
+                                num(b.xmax) + ", " + num(b.ymax) + "]");
       bounds_ok_ = false;
     } else if (std::max({std::abs(b.xmin), std::abs(b.ymin), std::abs(b.xmax), std::abs(b.ymax)}) > m) {
       error("world.bounds", "coordinates must lie within ±" + num(m) + " m");
@@ -137,15 +135,14 @@ class Checker {
         check_polygon_in_world(path + ".holes[" + std::to_string(j) + "]", r.holes[j]);
     }
     for (std::size_t i = 0; i < s_.world.obstacles.size(); ++i)
-      check_polygon_in_world("world.obstacles[" + std::to_string(i) + "].polygon",
-                             s_.world.obstacles[i].polygon);
+      check_polygon_in_world("world.obstacles[" + std::to_string(i) + "].polygon", s_.world.obstacles[i].polygon);
   }
 
   void check_footprint(const std::string& path, const geometry::Footprint& footprint) {
     if (const auto* box = std::get_if<geometry::BoxFootprint>(&footprint)) {
       if (!(box->length > 0.0) || !(box->width > 0.0))
-        error(path + ".box", "expected a positive length and width, found [" + num(box->length) + ", " +
-                                 num(box->width) + "]");
+        error(path + ".box",
+              "expected a positive length and width, found [" + num(box->length) + ", " + num(box->width) + "]");
     } else if (const auto* circle = std::get_if<geometry::CircleFootprint>(&footprint)) {
       check_positive(path + ".circle", circle->radius, "radius");
     } else {
@@ -203,8 +200,10 @@ class Checker {
     for (std::size_t i = 0; i < s_.robots.size(); ++i) {
       const auto& r = s_.robots[i];
       const std::string path = "robots[" + std::to_string(i) + "]";
-      if (r.name.empty()) error(path + ".name", "expected a robot name");
-      else if (!seen.insert(r.name).second) error(path + ".name", "robot '" + r.name + "' is defined twice");
+      if (r.name.empty())
+        error(path + ".name", "expected a robot name");
+      else if (!seen.insert(r.name).second)
+        error(path + ".name", "robot '" + r.name + "' is defined twice");
       if (!s_.find_agent_type(r.type)) {
         error(path + ".type", "unknown agent type '" + r.type + "'; defined: " + type_names());
         continue;
@@ -224,8 +223,8 @@ class Checker {
       if (!(t.handoff_cost >= 0.0) || !std::isfinite(t.handoff_cost))
         error(path + ".handoff_cost", "expected a hand-off cost of 0 or more, found " + num(t.handoff_cost));
       if (t.participants.size() < 2 || t.participants.size() > kMaxParticipants) {
-        error(path + ".participants", "expected 2 to " + std::to_string(kMaxParticipants) +
-                                          " participants, found " + std::to_string(t.participants.size()));
+        error(path + ".participants", "expected 2 to " + std::to_string(kMaxParticipants) + " participants, found " +
+                                          std::to_string(t.participants.size()));
       }
       for (std::size_t j = 0; j < t.participants.size(); ++j) {
         const auto& p = t.participants[j];
@@ -260,8 +259,8 @@ class Checker {
       if (!s_.find_template(p.template_name)) {
         std::vector<std::string> names;
         for (const auto& t : s_.templates) names.push_back(t.name);
-        error(path + ".template", "unknown template '" + p.template_name + "'; defined: " +
-                                      (names.empty() ? std::string("none") : list_text(names)));
+        error(path + ".template", "unknown template '" + p.template_name +
+                                      "'; defined: " + (names.empty() ? std::string("none") : list_text(names)));
       }
       if (p.pose.has_value() == p.automatic.has_value()) {
         error(path, "expected exactly one of 'pose' and 'auto'");
@@ -272,17 +271,15 @@ class Checker {
       if (p.automatic) {
         const auto& a = *p.automatic;
         if (a.count < 1 || a.count > ScenarioLimits::max_auto_count)
-          error(path + ".auto.count", "expected a count from 1 to " +
-                                          std::to_string(ScenarioLimits::max_auto_count) + ", found " +
-                                          std::to_string(a.count));
+          error(path + ".auto.count", "expected a count from 1 to " + std::to_string(ScenarioLimits::max_auto_count) +
+                                          ", found " + std::to_string(a.count));
         for (std::size_t j = 0; j < 2; ++j) {
           if (!known_kind(a.between[j]))
             error(path + ".auto.between[" + std::to_string(j) + "]",
                   "unknown terrain kind '" + a.between[j] + "'; the world has: " + list_text(kinds_));
         }
         if (a.between[0] == a.between[1])
-          error(path + ".auto.between", "expected two different terrain kinds, found '" + a.between[0] +
-                                            "' twice");
+          error(path + ".auto.between", "expected two different terrain kinds, found '" + a.between[0] + "' twice");
       }
     }
   }
@@ -293,8 +290,10 @@ class Checker {
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       const auto& t = tasks[i];
       const std::string path = "tasks[" + std::to_string(i) + "]";
-      if (t.name.empty()) error(path + ".name", "expected a task name");
-      else if (!seen.insert(t.name).second) error(path + ".name", "task '" + t.name + "' is defined twice");
+      if (t.name.empty())
+        error(path + ".name", "expected a task name");
+      else if (!seen.insert(t.name).second)
+        error(path + ".name", "task '" + t.name + "' is defined twice");
       if (bounds_ok_) {
         if (!s_.world.bounds.contains(t.start))
           error(path + ".start", "point " + point_text(t.start) + " lies outside the world bounds");
@@ -317,7 +316,8 @@ class Checker {
     if (p.prm.samples >= 1 && p.prm.k >= 1 && p.prm.samples <= ScenarioLimits::max_samples &&
         p.prm.k <= ScenarioLimits::max_k && p.prm.samples * p.prm.k > ScenarioLimits::max_neighbour_slots)
       error("planner.k", "expected planner.samples x planner.k of at most " +
-                             std::to_string(ScenarioLimits::max_neighbour_slots) + " (each agent type's roadmap holds up to that many motions), found " +
+                             std::to_string(ScenarioLimits::max_neighbour_slots) +
+                             " (each agent type's roadmap holds up to that many motions), found " +
                              std::to_string(p.prm.samples) + " x " + std::to_string(p.prm.k));
     check_count("planner.template_samples", p.templates.template_samples, ScenarioLimits::max_template_samples);
     check_positive("planner.resolution", p.prm.resolution, "resolution");
@@ -325,8 +325,7 @@ class Checker {
       const auto& b = s_.world.bounds;
       const double steps = std::hypot(b.width(), b.height()) / p.prm.resolution;
       if (steps > ScenarioLimits::max_steps_per_edge)
-        error("planner.resolution", "resolution " + num(p.prm.resolution) +
-                                        " is too fine for the world: at most " +
+        error("planner.resolution", "resolution " + num(p.prm.resolution) + " is too fine for the world: at most " +
                                         num(ScenarioLimits::max_steps_per_edge) +
                                         " steps across the bounds' diagonal are allowed");
     }
@@ -342,8 +341,7 @@ class Checker {
 }  // namespace
 
 bool ScenarioCheck::ok() const {
-  return std::none_of(problems.begin(), problems.end(),
-                      [](const Problem& p) { return p.severity == Severity::error; });
+  return std::none_of(problems.begin(), problems.end(), [](const Problem& p) { return p.severity == Severity::error; });
 }
 
 ScenarioCheck check_scenario(const Scenario& scenario) { return Checker(scenario).run(); }

@@ -1,5 +1,5 @@
-#include <itplan/schedule/Reservations.hpp>
 #include <itplan/Error.hpp>
+#include <itplan/schedule/Reservations.hpp>
 
 #include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/geometry/Motion.hpp>
@@ -17,7 +17,6 @@ constexpr long long kNever = std::numeric_limits<long long>::max();
 constexpr long kMaxCellsPerSegment = 4096;
 // Departure times tried per edge before giving up on waiting for it to clear.
 constexpr int kMaxDepartureTrials = 20000;
-
 
 geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
   if (!(t1 > t0) || std::isinf(t1)) return a;
@@ -258,7 +257,8 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
   std::vector<std::uint32_t> ids;
   const auto& pts = trajectory.points();
   std::vector<Segment> own;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i) own.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false});
+  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
+    own.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false});
   own.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true});
   for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
     if (j == robot) continue;
@@ -277,7 +277,8 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
         const long long last = still ? k0 : k1;
         for (long long k = k0; k <= last; ++k) {
           const double t = k * h_;
-          if (!apart(robot, pose_on(mine.a, mine.b, mine.t0, mine.t1, t), j, pose_on(seg.a, seg.b, seg.t0, seg.t1, t))) {
+          if (!apart(robot, pose_on(mine.a, mine.b, mine.t0, mine.t1, t), j,
+                     pose_on(seg.a, seg.b, seg.t0, seg.t1, t))) {
             first = std::min(first, t);
             break;
           }

@@ -32,9 +32,12 @@ Reservations reservations_for(std::vector<Mover> movers, std::vector<geometry::P
 
 const char* to_string(EventKind kind) {
   switch (kind) {
-    case EventKind::pickup: return "pickup";
-    case EventKind::handoff: return "handoff";
-    case EventKind::dropoff: return "dropoff";
+    case EventKind::pickup:
+      return "pickup";
+    case EventKind::handoff:
+      return "handoff";
+    case EventKind::dropoff:
+      return "dropoff";
   }
   return "unknown";
 }
@@ -214,8 +217,8 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
     if (k == 0) {
       events_.push_back({leg.entry, task, EventKind::pickup, robot});
     } else {
-      events_.push_back({leg.handoff, task, EventKind::handoff, giver, robot, handoff_cost,
-                         subtasks[k - 1].handoff->placement});
+      events_.push_back(
+          {leg.handoff, task, EventKind::handoff, giver, robot, handoff_cost, subtasks[k - 1].handoff->placement});
       // The giver stands through the hand-off, then finds a place to stay;
       // the receiver, waiting at its next hand-off, does not give way to it.
       LegRequest after = request_for(giver);
@@ -265,7 +268,8 @@ std::optional<std::string> Scheduler::add_task(int task, const std::vector<searc
 
 Schedule Scheduler::schedule() const {
   Schedule s;
-  for (std::size_t r = 0; r < reservations_.size(); ++r) s.robots.push_back(reservations_.reserved(static_cast<int>(r)));
+  for (std::size_t r = 0; r < reservations_.size(); ++r)
+    s.robots.push_back(reservations_.reserved(static_cast<int>(r)));
   s.events = events_;
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScheduleEvent& a, const ScheduleEvent& b) { return a.time < b.time; });

@@ -18,8 +18,8 @@ struct State {
   std::uint32_t interval;  // index into the node's safe intervals
   double g;                // earliest arrival
   int parent = -1;
-  double depart = 0.0;     // when it left the parent; the parent's pose until then
-  bool moved = false;      // reached by a motion (else by a change of phase at one pose)
+  double depart = 0.0;  // when it left the parent; the parent's pose until then
+  bool moved = false;   // reached by a motion (else by a change of phase at one pose)
   bool closed = false;
   bool on_roadmap = false;  // reached by the roadmap edge `via` (else along the carried path)
   graph::Edge via{};
@@ -88,8 +88,10 @@ class LegSearch {
         const auto& q = pose(req_.carry.front());
         return std::hypot(p.x - q.x, p.y - q.y) / req_.type->speed + rest_.front();
       }
-      case carry: return rest_[s.node];
-      case park: return 0.0;
+      case carry:
+        return rest_[s.node];
+      case park:
+        return 0.0;
     }
     return 0.0;
   }
@@ -99,9 +101,9 @@ class LegSearch {
   bool is_goal(const State& s) {
     const SafeInterval& in = intervals(vertex(s))[s.interval];
     if (s.phase == park)
-      return std::isinf(in.hi) && (req_.keep_off_robot < 0 || reservations_.clear_of(req_.viewer.robot, pose(s.node),
-                                                                                      req_.keep_off_robot,
-                                                                                      req_.keep_off));
+      return std::isinf(in.hi) &&
+             (req_.keep_off_robot < 0 ||
+              reservations_.clear_of(req_.viewer.robot, pose(s.node), req_.keep_off_robot, req_.keep_off));
     if (last_carry(s) && !req_.park) return in.hi >= std::max(s.g + req_.hold, req_.hold_until);
     return false;
   }

@@ -1,5 +1,5 @@
-#include <itplan/schedule/Trajectory.hpp>
 #include <itplan/Error.hpp>
+#include <itplan/schedule/Trajectory.hpp>
 
 #include <itplan/geometry/Motion.hpp>
 
@@ -30,8 +30,8 @@ void Trajectory::extend(const Trajectory& next) {
 geometry::Pose2 Trajectory::at(double t) const {
   if (t <= points_.front().t) return points_.front().pose;
   if (t >= points_.back().t) return points_.back().pose;
-  const auto it = std::upper_bound(points_.begin(), points_.end(), t,
-                                   [](double value, const TimedPose& p) { return value < p.t; });
+  const auto it =
+      std::upper_bound(points_.begin(), points_.end(), t, [](double value, const TimedPose& p) { return value < p.t; });
   const TimedPose& b = *it;
   const TimedPose& a = *(it - 1);
   const double span = b.t - a.t;

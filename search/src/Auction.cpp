@@ -5,7 +5,8 @@
 namespace itplan::search {
 
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
-                           graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm, const geometry::StopCondition& stop) {
+                           graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm,
+                           const geometry::StopCondition& stop) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
   AuctionOutcome outcome;
   std::vector<graph::VertexId> at = fleet.at;
@@ -21,7 +22,7 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
       if (fleet.type[r] != s.type || static_cast<int>(r) == previous) continue;
       const graph::Heuristic h = graph::drive_time_bound(roadmap, s.vertices.front(), fleet.speed[r]);
       const graph::Path drive = graph::lazy_shortest_path(roadmap, at[r], s.vertices.front(), validator, algorithm, h,
-                                            graph::EdgeFilter{.motion_only = true}, stop);
+                                                          graph::EdgeFilter{.motion_only = true}, stop);
       outcome.searches += drive.searches;
       if (!drive.found) continue;
       const double arrive = free_at[r] + drive.cost;

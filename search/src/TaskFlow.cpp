@@ -64,8 +64,10 @@ std::optional<double> payload_speed_bound(const graph::Roadmap& roadmap,
     const auto& a = roadmap.vertex(roadmap.source(e)).pose;
     const auto& b = roadmap.vertex(roadmap.target(e)).pose;
     const double jump = std::hypot(a.x - b.x, a.y - b.y);
-    if (d.weight > 0.0 && bound) bound = std::max(*bound, jump / d.weight);
-    else if (d.weight <= 0.0 && jump > 0.0) bound.reset();
+    if (d.weight > 0.0 && bound)
+      bound = std::max(*bound, jump / d.weight);
+    else if (d.weight <= 0.0 && jump > 0.0)
+      bound.reset();
   }
   return bound;
 }

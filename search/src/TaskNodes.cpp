@@ -8,8 +8,8 @@ namespace {
 
 // Valid poses of a type within `radius` of `point`: the point itself at evenly
 // spread headings first, then random points of the disc.
-std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const geometry::Point2& point,
-                                        double radius, geometry::Rng& rng) {
+std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const geometry::Point2& point, double radius,
+                                        geometry::Rng& rng) {
   std::vector<geometry::Pose2> out;
   for (int h = 0; h < kTaskPosesPerType; ++h) {
     const geometry::Pose2 p{point.x(), point.y(), geometry::wrap_angle(2 * std::numbers::pi * h / kTaskPosesPerType)};
@@ -29,8 +29,7 @@ std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const 
 }  // namespace
 
 TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
-                         const std::vector<geometry::AgentType>& types,
-                         const std::vector<geometry::FreeSpace>& spaces,
+                         const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
                          const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,
                          geometry::Rng& rng) {
   TaskNodes nodes;
@@ -56,8 +55,10 @@ TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario
         v.pose = pose;
         const auto id = roadmap.add_vertex(v);
         graph::join_to_layer(roadmap, *layers[t], id, k, types[t]);
-        if (at_start) roadmap.add_edge(nodes.start, id, task_edge);
-        else roadmap.add_edge(id, nodes.goal, task_edge);
+        if (at_start)
+          roadmap.add_edge(nodes.start, id, task_edge);
+        else
+          roadmap.add_edge(id, nodes.goal, task_edge);
       }
     }
   }

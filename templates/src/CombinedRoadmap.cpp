@@ -25,8 +25,9 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
         const geometry::Pose2 pose = tile_pose(placed.pose, part.poses[k]);
         if (!space.is_valid(pose)) {
           if (k == part.goal) {
-            out.warnings.push_back("placement " + std::to_string(p) + " (" + t.name + "): the interaction pose of participant " +
-                                   std::to_string(j) + " (" + types[part.type].name + ") at " + geometry::to_string(pose) +
+            out.warnings.push_back("placement " + std::to_string(p) + " (" + t.name +
+                                   "): the interaction pose of participant " + std::to_string(j) + " (" +
+                                   types[part.type].name + ") at " + geometry::to_string(pose) +
                                    " is invalid: " + space.explain(pose) + "; no hand-off there");
           }
           continue;
@@ -43,9 +44,9 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
       }
       for (const auto& [a, b] : part.edges) {
         if (ids[a] == graph::kNone || ids[b] == graph::kNone) continue;
-        roadmap.add_motion(ids[a], ids[b],
-                           geometry::motion_duration(types[part.type], roadmap.vertex(ids[a]).pose,
-                                                     roadmap.vertex(ids[b]).pose));
+        roadmap.add_motion(
+            ids[a], ids[b],
+            geometry::motion_duration(types[part.type], roadmap.vertex(ids[a]).pose, roadmap.vertex(ids[b]).pose));
       }
       interaction.push_back(ids[part.goal]);
     }

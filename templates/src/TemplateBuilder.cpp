@@ -33,7 +33,8 @@ int type_index(const TemplateSpec& spec, std::size_t i, const std::vector<geomet
   const Participant& p = spec.participants[i];
   const auto it = std::find_if(types.begin(), types.end(), [&](const auto& t) { return t.name == p.type; });
   if (it == types.end())
-    throw TemplateError(spec.name, static_cast<int>(i), "template '" + spec.name + "': unknown agent type '" + p.type + "'");
+    throw TemplateError(spec.name, static_cast<int>(i),
+                        "template '" + spec.name + "': unknown agent type '" + p.type + "'");
   return static_cast<int>(it - types.begin());
 }
 
@@ -90,7 +91,7 @@ graph::Roadmap participant_prm(const Participant& me, const geometry::FreeSpace&
 // The vertices `from` reaches over valid motions, in breadth-first order
 // (which numbers the participant's roadmap), and each one's place in it.
 std::pair<std::vector<graph::VertexId>, std::vector<std::uint32_t>> reachable(const graph::Roadmap& roadmap,
-                                                                               graph::VertexId from) {
+                                                                              graph::VertexId from) {
   std::vector<std::uint32_t> place(roadmap.num_vertices(), graph::kNone);
   std::vector<graph::VertexId> order{from};
   place[from] = 0;
@@ -106,8 +107,8 @@ std::pair<std::vector<graph::VertexId>, std::vector<std::uint32_t>> reachable(co
 
 }  // namespace
 
-BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types,
-                             long samples, const graph::PrmSettings& prm, geometry::Rng& rng) {
+BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types, long samples,
+                             const graph::PrmSettings& prm, geometry::Rng& rng) {
   const geometry::Bounds box = template_box(spec, types);
   BuiltTemplate built{spec.name, spec.handoff_cost, {}};
   for (std::size_t i = 0; i < spec.participants.size(); ++i) {
@@ -119,7 +120,8 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
     const geometry::FreeSpace space = participant_space(spec, i, types, box);
     if (!space.is_valid(me.start))
       fail("its start " + geometry::to_string(me.start) + " is blocked: " + space.explain(me.start));
-    if (!space.is_valid(me.goal)) fail("its goal " + geometry::to_string(me.goal) + " is blocked: " + space.explain(me.goal));
+    if (!space.is_valid(me.goal))
+      fail("its goal " + geometry::to_string(me.goal) + " is blocked: " + space.explain(me.goal));
 
     const graph::Roadmap roadmap = participant_prm(me, space, samples, prm, rng);
     constexpr graph::VertexId kStart = 0, kGoal = 1;

@@ -117,9 +117,10 @@ TEST(FfrobPlanner, CarriesAroundARobotStandingInTheWay) {
     if (sub.robot != 0) continue;
     for (std::size_t k = 1; k < sub.path.size(); ++k)
       for (int i = 0; i <= 20; ++i)
-        EXPECT_GT(geometry::footprint_distance(truck.footprint, geometry::interpolate(sub.path[k - 1], sub.path[k], i / 20.0),
-                                               truck.footprint, standing),
-                  0.0);
+        EXPECT_GT(
+            geometry::footprint_distance(truck.footprint, geometry::interpolate(sub.path[k - 1], sub.path[k], i / 20.0),
+                                         truck.footprint, standing),
+            0.0);
   }
   EXPECT_EQ(p.json["stats"]["give_ways"], 0);
 }

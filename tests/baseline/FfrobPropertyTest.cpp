@@ -8,9 +8,7 @@
 namespace itplan::test {
 namespace {
 
-bool search_failure(const std::string& message) {
-  return message.find("task-and-motion planner") != std::string::npos;
-}
+bool search_failure(const std::string& message) { return message.find("task-and-motion planner") != std::string::npos; }
 
 RC_GTEST_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolvesNeverCheaper, ()) {
   const std::string text = random_river();

@@ -38,7 +38,7 @@ TEST(RelaxedPlan, IgnoresDeletesAndSharesAnActionBetweenGoals) {
   p.goal = {1, 2};
   const RelaxedPlanHeuristic h(p);
   EXPECT_EQ(h.evaluate({0}).h, 1);
-  EXPECT_EQ(h.evaluate({0, 3}).h, 1);  // action 0 covers both goals; action 1 is not needed
+  EXPECT_EQ(h.evaluate({0, 3}).h, 1);         // action 0 covers both goals; action 1 is not needed
   EXPECT_FALSE(h.evaluate({3}).reachable());  // g2 has no achiever without fact 0
 }
 
@@ -98,8 +98,8 @@ TEST(FfrobSearch, RespectsTheGeometricCheckAndTheStateBudget) {
   const Problem p = trap();
   RelaxedPlanHeuristic h(p);
   // W blocked geometrically: no plan, and every state was tried.
-  const SearchOutcome blocked = ffrob_search(
-      h, {0}, [](const State&, int a) { return a == 3 ? Feasibility::blocked : Feasibility::feasible; });
+  const SearchOutcome blocked =
+      ffrob_search(h, {0}, [](const State&, int a) { return a == 3 ? Feasibility::blocked : Feasibility::feasible; });
   EXPECT_FALSE(blocked.found);
   EXPECT_TRUE(blocked.unsolvable);
   EXPECT_FALSE(h.disabled(3));
@@ -118,23 +118,21 @@ TEST(FfrobSearch, LearnsOfAnImpossibleActionAndClimbsAgainFromWhereItStands) {
                {{0}, {4}, {0}}, {{4}, {5}, {4}}, {{5}, {6}, {5}}, {{6}, {3}, {6}}};
   p.goal = {3};
   RelaxedPlanHeuristic h(p);
-  const SearchOutcome out = ffrob_search(h, {0}, [](const State&, int a) {
-    return a == 1 ? Feasibility::impossible : Feasibility::feasible;
-  });
+  const SearchOutcome out = ffrob_search(
+      h, {0}, [](const State&, int a) { return a == 1 ? Feasibility::impossible : Feasibility::feasible; });
   ASSERT_TRUE(out.found);
   EXPECT_TRUE(h.disabled(1));
   EXPECT_EQ(out.disabled, 1);
   EXPECT_GE(out.restarts, 1);
   EXPECT_FALSE(out.hill_climbing_failed);
   EXPECT_EQ(out.plan, (std::vector<int>{0, 3, 4, 5, 6, 7}));  // there and back, then the detour
-  EXPECT_EQ(h.evaluate({1}).helpful, std::vector<int>{3});  // back, now that the chain is cut
+  EXPECT_EQ(h.evaluate({1}).helpful, std::vector<int>{3});    // back, now that the chain is cut
 }
 
 TEST(FfrobSearch, StopsWhenTheTimeLimitHasRunOut) {
   const Problem p = line(4);
   RelaxedPlanHeuristic h(p);
-  EXPECT_THROW(ffrob_search(h, {0}, kAnything, {.stop = geometry::StopCondition::after(0)}),
-               geometry::Stopped);
+  EXPECT_THROW(ffrob_search(h, {0}, kAnything, {.stop = geometry::StopCondition::after(0)}), geometry::Stopped);
 }
 
 }  // namespace

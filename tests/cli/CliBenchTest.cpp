@@ -41,8 +41,8 @@ TEST(CliBench, OneRowPerTrialEachWithItsOwnSeed) {
   const auto rows = read_csv(slurp(csv));
   ASSERT_EQ(rows.size(), 4u);
   const Row& header = rows[0];
-  const Row first{"seed", "method", "solved", "preprocessing_s", "planning_s", "makespan", "cost", "motion_queries",
-                  "handoffs"};
+  const Row first{"seed",     "method", "solved",         "preprocessing_s", "planning_s",
+                  "makespan", "cost",   "motion_queries", "handoffs"};
   ASSERT_GE(header.size(), first.size());
   EXPECT_TRUE(std::equal(first.begin(), first.end(), header.begin()));  // the contract's columns, in its order
   for (std::size_t i = 1; i < rows.size(); ++i) {
@@ -51,8 +51,8 @@ TEST(CliBench, OneRowPerTrialEachWithItsOwnSeed) {
     EXPECT_EQ(rows[i][1], "tmp");
     EXPECT_EQ(rows[i][2], "1");
     EXPECT_GT(std::stod(rows[i][5]), std::stod(rows[i][6]) - 1e-9);  // the makespan covers the payload's way
-    EXPECT_GT(std::stoi(rows[i][7]), 1);  // the baseline asks many motion queries
-    EXPECT_EQ(rows[i][8], "2");           // the river needs both hand-offs
+    EXPECT_GT(std::stoi(rows[i][7]), 1);                             // the baseline asks many motion queries
+    EXPECT_EQ(rows[i][8], "2");                                      // the river needs both hand-offs
   }
   EXPECT_NE(r.out.find("river, method tmp: 3/3 trials solved"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("motion queries"), std::string::npos);
@@ -98,7 +98,8 @@ TEST(CliBench, BothMethodsSeedBySeed) {
 
 TEST(CliBench, AnUnsolvedTrialLeavesMakespanAndCostEmpty) {
   std::string text = slurp(kExamples + "river.yaml");
-  text.erase(text.find("  - {name: boat1"), text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
+  text.erase(text.find("  - {name: boat1"),
+             text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
   const std::string scenario = write_temp("itplan-bench-noboat.yaml", text);
   const std::string csv = (fs::temp_directory_path() / "itplan-bench-noboat.csv").string();
   const CommandRun r = itplan("bench " + scenario + " --trials 1 --out " + csv);

@@ -4,16 +4,15 @@
 
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include <sys/wait.h>
 
 namespace itplan::test {
 namespace {
-
 
 TEST(Cli, ValidatePrintsASummaryOfEachExample) {
   for (const char* name : {"river", "field", "lake"}) {
@@ -39,9 +38,11 @@ TEST(Cli, BadInputListsEveryProblemAndExitsWithTwo) {
   const CommandRun r = itplan("validate " + file);
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find(file + ":14:12: error: agent_types.truck.speed: expected a positive speed, found -1"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.err.find(file + ":21:" + std::to_string(column_of(text, 21, "[30")) + ": error: robots[1].start:"),
-            std::string::npos) << r.err;
+            std::string::npos)
+      << r.err;
   EXPECT_NE(r.out.find("invalid, 2 errors"), std::string::npos) << r.out;
   fs::remove(file);
 }
@@ -71,8 +72,8 @@ TEST(Cli, HelpAndUsageErrors) {
   const CommandRun sub = itplan("validate --help");
   EXPECT_EQ(sub.status, 0);
   EXPECT_NE(sub.out.find("--strict"), std::string::npos);
-  EXPECT_EQ(itplan("").status, 2);                       // no command
-  EXPECT_EQ(itplan("validate").status, 2);               // no scenario
+  EXPECT_EQ(itplan("").status, 2);          // no command
+  EXPECT_EQ(itplan("validate").status, 2);  // no scenario
   EXPECT_EQ(itplan("validate --bogus x.yaml").status, 2);
   EXPECT_EQ(itplan("frobnicate").status, 2);
   EXPECT_EQ(itplan("--version").out, "itplan 0.1.0\n");
@@ -192,8 +193,9 @@ TEST(CliPlan, TimeLimitGivesTimeoutAndExitFour) {
 }
 
 TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
-  const std::string plan = write_temp("itplan-broken-plan.json",
-                                      "{\"format\": \"itplan-plan\", \"tasks\": [\n  {\"task\": \"nowhere\", \"subtasks\": []}]}\n");
+  const std::string plan =
+      write_temp("itplan-broken-plan.json",
+                 "{\"format\": \"itplan-plan\", \"tasks\": [\n  {\"task\": \"nowhere\", \"subtasks\": []}]}\n");
   const std::string out = (fs::temp_directory_path() / "itplan-broken-plan.svg").string();
   fs::remove(out);
   const CommandRun r = itplan("render " + kExamples + "river.yaml --plan " + plan + " --out " + out);
@@ -239,7 +241,8 @@ TEST(CliPlan, BadInputWritesNothing) {
 
 TEST(CliPlan, RiverWithoutBoatIsInfeasible) {
   std::string text = slurp(kExamples + "river.yaml");
-  text.erase(text.find("  - {name: boat1"), text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
+  text.erase(text.find("  - {name: boat1"),
+             text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
   const std::string file = write_temp("itplan-cli-noboat.yaml", text);
   const auto dir = fs::temp_directory_path() / "itplan-cli-plan-noboat";
   const CommandRun r = itplan("plan " + file + " --out " + dir.string());

@@ -8,12 +8,12 @@
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
 
-#include <fcl/narrowphase/collision.h>
-#include <fcl/narrowphase/collision_object.h>
-#include <fcl/narrowphase/distance.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/convex.h>
 #include <fcl/geometry/shape/cylinder.h>
+#include <fcl/narrowphase/collision.h>
+#include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/distance.h>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -61,11 +61,13 @@ Polygon random_obstacle() {
 
 geometry::Footprint random_footprint() {
   switch (*rc::gen::inRange(0, 3)) {
-    case 0: return geometry::BoxFootprint{uniform(0.5, 3), uniform(0.3, 1.5)};
-    case 1: return geometry::CircleFootprint{uniform(0.2, 1.2)};
+    case 0:
+      return geometry::BoxFootprint{uniform(0.5, 3), uniform(0.3, 1.5)};
+    case 1:
+      return geometry::CircleFootprint{uniform(0.2, 1.2)};
     default: {
-      const Polygon p = convex_polygon({uniform(-0.3, 0.3), 0}, uniform(0.4, 1.5), uniform(0.3, 1.0), 0,
-                                       *rc::gen::inRange(3, 7));
+      const Polygon p =
+          convex_polygon({uniform(-0.3, 0.3), 0}, uniform(0.4, 1.5), uniform(0.3, 1.0), 0, *rc::gen::inRange(3, 7));
       return geometry::PolygonFootprint{p};
     }
   }
@@ -87,8 +89,10 @@ std::shared_ptr<fcl::CollisionGeometryd> prism(const Polygon& polygon) {
 }
 
 std::shared_ptr<fcl::CollisionGeometryd> robot_shape(const geometry::Footprint& f) {
-  if (const auto* b = std::get_if<geometry::BoxFootprint>(&f)) return std::make_shared<fcl::Boxd>(b->length, b->width, 2.0);
-  if (const auto* c = std::get_if<geometry::CircleFootprint>(&f)) return std::make_shared<fcl::Cylinderd>(c->radius, 2.0);
+  if (const auto* b = std::get_if<geometry::BoxFootprint>(&f))
+    return std::make_shared<fcl::Boxd>(b->length, b->width, 2.0);
+  if (const auto* c = std::get_if<geometry::CircleFootprint>(&f))
+    return std::make_shared<fcl::Cylinderd>(c->radius, 2.0);
   return prism(std::get<geometry::PolygonFootprint>(f).points);
 }
 
@@ -105,11 +109,13 @@ struct FclWorld {
   std::unique_ptr<fcl::CollisionObjectd> robot;
 
   FclWorld(const geometry::World& world, const geometry::Footprint& footprint) {
-    for (const auto& o : world.obstacles) obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(prism(o.polygon)));
+    for (const auto& o : world.obstacles)
+      obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(prism(o.polygon)));
     const double s = kSize, t = 10.0;
-    for (const Polygon& wall : {Polygon{{-t, -t}, {s + t, -t}, {s + t, 0}, {-t, 0}},
-                                Polygon{{-t, s}, {s + t, s}, {s + t, s + t}, {-t, s + t}},
-                                Polygon{{-t, 0}, {0, 0}, {0, s}, {-t, s}}, Polygon{{s, 0}, {s + t, 0}, {s + t, s}, {s, s}}})
+    for (const Polygon& wall :
+         {Polygon{{-t, -t}, {s + t, -t}, {s + t, 0}, {-t, 0}},
+          Polygon{{-t, s}, {s + t, s}, {s + t, s + t}, {-t, s + t}}, Polygon{{-t, 0}, {0, 0}, {0, s}, {-t, s}},
+          Polygon{{s, 0}, {s + t, 0}, {s + t, s}, {s, s}}})
       obstacles.push_back(std::make_unique<fcl::CollisionObjectd>(prism(wall)));
     robot = std::make_unique<fcl::CollisionObjectd>(robot_shape(footprint));
   }
@@ -181,8 +187,10 @@ RC_GTEST_PROP(FclOracle, MotionVerdictsAreSoundAndAtMostAResolutionConservative,
     const double turn = std::abs(std::remainder(to.theta - from.theta, 2 * std::numbers::pi));
     const double between = (reach + geometry::bounding_radius(c.type.footprint) * turn) / kSteps / 2;
     const bool valid = space.is_motion_valid(from, to, resolution);
-    if (valid) RC_ASSERT(least > 0.0);  // never through an obstacle
-    else RC_ASSERT(least < resolution + between + kContactBand);  // rejected only within the resolution of one
+    if (valid)
+      RC_ASSERT(least > 0.0);  // never through an obstacle
+    else
+      RC_ASSERT(least < resolution + between + kContactBand);  // rejected only within the resolution of one
   }
 }
 

@@ -2,11 +2,11 @@
 // Boost.Geometry as an outside reference.
 #include <itplan/geometry/FootprintDistance.hpp>
 
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
-#include <gtest/gtest.h>
-#include <rapidcheck/gtest.h>
 
 #include <cmath>
 #include <numbers>
@@ -36,8 +36,7 @@ TEST(FootprintDistance, AlignedBoxesAreAsFarApartAsTheirFaces) {
 TEST(FootprintDistance, ACornerFacingAFace) {
   const Footprint square = BoxFootprint{2.0, 2.0};
   // Turned by 45 degrees, the square's corner reaches sqrt(2) towards the other.
-  EXPECT_NEAR(footprint_distance(square, {0, 0, std::numbers::pi / 4}, square, {4, 0, 0}), 3.0 - std::sqrt(2.0),
-              1e-12);
+  EXPECT_NEAR(footprint_distance(square, {0, 0, std::numbers::pi / 4}, square, {4, 0, 0}), 3.0 - std::sqrt(2.0), 1e-12);
 }
 
 TEST(FootprintDistance, CirclesAndPolygons) {

@@ -34,7 +34,8 @@ rc::Gen<Pose2> pose_in(double lo, double hi) {
 // A rectangle of the given size around a centre, rotated: never self-intersecting.
 Polygon rectangle(const Pose2& centre, double w, double h) {
   Polygon p;
-  for (const auto& c : {Point2(-w, -h), Point2(w, -h), Point2(w, h), Point2(-w, h)}) p.push_back(centre.transform(0.5 * c));
+  for (const auto& c : {Point2(-w, -h), Point2(w, -h), Point2(w, h), Point2(-w, h)})
+    p.push_back(centre.transform(0.5 * c));
   return p;
 }
 
@@ -51,9 +52,14 @@ World random_world() {
 AgentType random_type() {
   AgentType t = truck();
   switch (*rc::gen::inRange(0, 3)) {
-    case 0: t.footprint = geometry::BoxFootprint{*coordinate(0.5, 4), *coordinate(0.5, 2)}; break;
-    case 1: t.footprint = geometry::CircleFootprint{*coordinate(0.3, 2)}; break;
-    default: t.footprint = geometry::PolygonFootprint{{{1.5, 0}, {-1, -0.8}, {-0.6, 0}, {-1, 0.8}}};
+    case 0:
+      t.footprint = geometry::BoxFootprint{*coordinate(0.5, 4), *coordinate(0.5, 2)};
+      break;
+    case 1:
+      t.footprint = geometry::CircleFootprint{*coordinate(0.3, 2)};
+      break;
+    default:
+      t.footprint = geometry::PolygonFootprint{{{1.5, 0}, {-1, -0.8}, {-0.6, 0}, {-1, 0.8}}};
   }
   // The concave arrow above is not allowed; keep polygons convex.
   if (auto* p = std::get_if<geometry::PolygonFootprint>(&t.footprint)) p->points = {{1.5, 0}, {-1, -0.8}, {-1, 0.8}};

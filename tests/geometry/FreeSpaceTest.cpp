@@ -20,11 +20,11 @@ TEST(FreeSpace, AreaFollowsPaintersOrderAndObstacles) {
 
 TEST(FreeSpace, FootprintTouchingTheShorelineIsValid) {
   const FreeSpace f(river_world(), truck());
-  EXPECT_TRUE(f.is_valid({44.0, 30, 0}));           // front edge exactly on x = 45
-  EXPECT_FALSE(f.is_valid({44.000001, 30, 0}));     // a micrometre into the water
-  EXPECT_TRUE(f.is_valid({56.0, 30, kPi}));         // the other bank, facing back
+  EXPECT_TRUE(f.is_valid({44.0, 30, 0}));        // front edge exactly on x = 45
+  EXPECT_FALSE(f.is_valid({44.000001, 30, 0}));  // a micrometre into the water
+  EXPECT_TRUE(f.is_valid({56.0, 30, kPi}));      // the other bank, facing back
   const FreeSpace b(river_world(), boat());
-  EXPECT_TRUE(b.is_valid({46.5, 30, 0}));           // boat's back edge on the shore
+  EXPECT_TRUE(b.is_valid({46.5, 30, 0}));  // boat's back edge on the shore
   EXPECT_FALSE(b.is_valid({46.4, 30, 0}));
 }
 
@@ -52,8 +52,8 @@ TEST(FreeSpace, CircleNearAnObstacleCorner) {
   const FreeSpace f(river_world(), buoy(1.0));
   // Its bounding box overlaps the obstacle, the circle does not (distance 1.06 > 1).
   EXPECT_TRUE(f.is_valid({25.75, 30.75, 0}));
-  EXPECT_FALSE(f.is_valid({25.6, 30.6, 0}));   // distance 0.85
-  EXPECT_FALSE(f.is_valid({26.0, 25.0, 0}));   // touching the side x = 25
+  EXPECT_FALSE(f.is_valid({25.6, 30.6, 0}));  // distance 0.85
+  EXPECT_FALSE(f.is_valid({26.0, 25.0, 0}));  // touching the side x = 25
   EXPECT_TRUE(f.is_valid({26.01, 25.0, 0}));
 }
 
@@ -61,7 +61,7 @@ TEST(FreeSpace, CircleTouchingTheBoundsIsValid) {
   const FreeSpace f(river_world(), buoy(1.0));
   EXPECT_TRUE(f.is_valid({1.0, 10, 0}));
   EXPECT_FALSE(f.is_valid({0.99, 10, 0}));
-  EXPECT_TRUE(f.is_valid({1.0, 1.0, 0}));    // in the corner, touching both sides
+  EXPECT_TRUE(f.is_valid({1.0, 1.0, 0}));  // in the corner, touching both sides
   EXPECT_FALSE(f.is_valid({99.5, 59.5, 0}));
 }
 
@@ -69,7 +69,7 @@ TEST(FreeSpace, FootprintCrossingTheBoundsIsInvalid) {
   const FreeSpace f(river_world(), truck());
   EXPECT_FALSE(f.is_valid({0.5, 10, 0}));
   EXPECT_TRUE(f.is_valid({1.0, 10, 0}));
-  EXPECT_FALSE(f.is_valid({0.9, 10, kPi / 3}));   // reaches 1 cos 60 + 0.5 sin 60 = 0.933 back
+  EXPECT_FALSE(f.is_valid({0.9, 10, kPi / 3}));  // reaches 1 cos 60 + 0.5 sin 60 = 0.933 back
   EXPECT_TRUE(f.is_valid({0.95, 10, kPi / 3}));
   EXPECT_FALSE(f.is_valid({-50, 10, 0}));
   EXPECT_EQ(f.explain({0.5, 10, 0}), "the footprint crosses the world bounds");
@@ -117,9 +117,9 @@ TEST(FreeSpace, BoundaryBetweenTwoAllowedKindsIsNoObstacle) {
 TEST(FreeSpace, ConvexPolygonFootprint) {
   geometry::AgentType arrow{"arrow", {"land"}, geometry::PolygonFootprint{{{1, 0}, {-1, -1}, {-1, 1}}}, 1, 1};
   const FreeSpace f(river_world(), arrow);
-  EXPECT_TRUE(f.is_valid({44, 30, 0}));       // the tip touches the water
+  EXPECT_TRUE(f.is_valid({44, 30, 0}));  // the tip touches the water
   EXPECT_FALSE(f.is_valid({44.01, 30, 0}));
-  EXPECT_TRUE(f.is_valid({44, 30, kPi}));     // turned round, the flat back touches it
+  EXPECT_TRUE(f.is_valid({44, 30, kPi}));  // turned round, the flat back touches it
   EXPECT_FALSE(f.is_valid({44.01, 30, kPi}));
   // Clockwise input is the same shape.
   arrow.footprint = geometry::PolygonFootprint{{{1, 0}, {-1, 1}, {-1, -1}}};

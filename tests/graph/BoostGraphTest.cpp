@@ -25,8 +25,8 @@ namespace {
 BOOST_CONCEPT_ASSERT((boost::VertexListGraphConcept<graph::Roadmap>));
 BOOST_CONCEPT_ASSERT((boost::IncidenceGraphConcept<graph::Roadmap>));
 BOOST_CONCEPT_ASSERT((boost::EdgeListGraphConcept<graph::Roadmap>));
-BOOST_CONCEPT_ASSERT((boost::ReadablePropertyMapConcept<boost::property_map<graph::Roadmap, boost::edge_weight_t>::type,
-                                                        graph::Edge>));
+BOOST_CONCEPT_ASSERT(
+    (boost::ReadablePropertyMapConcept<boost::property_map<graph::Roadmap, boost::edge_weight_t>::type, graph::Edge>));
 
 // What BGL's Dijkstra leaves at a vertex it does not reach (its default "infinity").
 constexpr double kUnreached = std::numeric_limits<double>::max();

@@ -56,8 +56,8 @@ void expect_cheapest(graph::SearchAlgorithm algorithm) {
   const auto target = static_cast<VertexId>(*rc::gen::inRange(0, n));
   const std::vector<geometry::FreeSpace> none;
   graph::EdgeValidator validator(none, 0.1);
-  const graph::Path p = graph::lazy_shortest_path(r, source, target, validator, algorithm,
-                                                    graph::drive_time_bound(r, target, 1.0));
+  const graph::Path p =
+      graph::lazy_shortest_path(r, source, target, validator, algorithm, graph::drive_time_bound(r, target, 1.0));
   const double best = bellman_ford(r, source)[target];
   RC_ASSERT(p.found == (best < kInf));
   if (!p.found) return;
@@ -109,10 +109,9 @@ TEST(LazySearch, AStarExaminesFewerVerticesThanDijkstraOnAGrid) {
   long astar_calls = 0, dijkstra_calls = 0;
   const auto bound = graph::drive_time_bound(r, id(10, 0), 1.0);
   const graph::Path a = graph::lazy_shortest_path(r, id(0, 0), id(10, 0), validator, graph::SearchAlgorithm::astar,
-                                                    [&](VertexId v) { return ++astar_calls, bound(v); });
-  const graph::Path d = graph::lazy_shortest_path(r, id(0, 0), id(10, 0), validator,
-                                                    graph::SearchAlgorithm::dijkstra,
-                                                    [&](VertexId v) { return ++dijkstra_calls, bound(v); });
+                                                  [&](VertexId v) { return ++astar_calls, bound(v); });
+  const graph::Path d = graph::lazy_shortest_path(r, id(0, 0), id(10, 0), validator, graph::SearchAlgorithm::dijkstra,
+                                                  [&](VertexId v) { return ++dijkstra_calls, bound(v); });
   EXPECT_EQ(a.cost, 10.0);
   EXPECT_EQ(d.cost, 10.0);
   EXPECT_EQ(dijkstra_calls, 0);  // Dijkstra asks no heuristic

@@ -4,9 +4,7 @@
 namespace itplan::test {
 namespace {
 
-TEST(LoaderErrors, BaseScenarioIsValid) {
-  EXPECT_NO_THROW(io::load_scenario_text(kBaseScenario, "base.yaml"));
-}
+TEST(LoaderErrors, BaseScenarioIsValid) { EXPECT_NO_THROW(io::load_scenario_text(kBaseScenario, "base.yaml")); }
 
 TEST(LoaderErrors, YamlSyntaxError) {
   const std::string text = "version: 1\nworld: {bounds: [0, 0, 1, 1]}}\n";
@@ -88,7 +86,8 @@ TEST(LoaderErrors, UndefinedTemplate) {
 
 TEST(LoaderErrors, UndefinedTerrainKind) {
   const std::string text = with_line(16, "    terrain: [water, lava]");
-  EXPECT_TRUE(rejects_at(text, 16, column_of(text, 16, "lava"), "unknown terrain kind 'lava'; the world has: land, water"));
+  EXPECT_TRUE(
+      rejects_at(text, 16, column_of(text, 16, "lava"), "unknown terrain kind 'lava'; the world has: land, water"));
 }
 
 TEST(LoaderErrors, UndefinedTerrainKindInAutoPlacement) {
@@ -150,7 +149,8 @@ TEST(LoaderErrors, SelfIntersectingPolygon) {
 
 TEST(LoaderErrors, SelfIntersectingHole) {
   const std::string text = insert_line(8, "      holes: [[[46, 10], [50, 10], [46, 14], [50, 14]]]");
-  EXPECT_TRUE(rejects_at(text, 8, column_of(text, 8, "[50, 14]"), "world.terrain[0].holes[0][3]: the polygon is not simple"));
+  EXPECT_TRUE(
+      rejects_at(text, 8, column_of(text, 8, "[50, 14]"), "world.terrain[0].holes[0][3]: the polygon is not simple"));
 }
 
 TEST(LoaderErrors, InvertedBounds) {
@@ -253,7 +253,8 @@ TEST(LoaderErrors, TaskPointOutsideBounds) {
 }
 
 TEST(LoaderErrors, NestingTooDeep) {
-  const std::string text = std::string(kBaseScenario) + "extra: " + std::string(100, '[') + std::string(100, ']') + "\n";
+  const std::string text =
+      std::string(kBaseScenario) + "extra: " + std::string(100, '[') + std::string(100, ']') + "\n";
   // The value of `extra` is at depth 1, so the 65th bracket is the first too deep.
   EXPECT_TRUE(rejects_at(text, 34, 8 + 64, "nesting deeper than 64 levels"));
 }
@@ -285,7 +286,8 @@ TEST(LoaderErrors, NulByte) {
 }
 
 TEST(LoaderErrors, MultipleDocuments) {
-  EXPECT_TRUE(rejects_at(std::string(kBaseScenario) + "---\nversion: 1\n", 1, 1, "expected one YAML document, found 2"));
+  EXPECT_TRUE(
+      rejects_at(std::string(kBaseScenario) + "---\nversion: 1\n", 1, 1, "expected one YAML document, found 2"));
 }
 
 TEST(LoaderErrors, MissingRequiredKeys) {
@@ -295,7 +297,8 @@ TEST(LoaderErrors, MissingRequiredKeys) {
 }
 
 TEST(LoaderErrors, ExactlyOnePoseOrAuto) {
-  const std::string both = with_line(29, "  - {template: dock, pose: [45, 30, 0], auto: {count: 1, between: [land, water]}}");
+  const std::string both =
+      with_line(29, "  - {template: dock, pose: [45, 30, 0], auto: {count: 1, between: [land, water]}}");
   EXPECT_TRUE(rejects_at(both, 29, 5, "expected exactly one of 'pose' and 'auto'"));
   const std::string neither = with_line(29, "  - {template: dock}");
   EXPECT_TRUE(rejects_at(neither, 29, 5, "missing key 'pose'"));
@@ -312,10 +315,10 @@ TEST(LoaderErrors, TooFewParticipants) {
 }
 
 TEST(LoaderErrors, EveryProblemIsReportedInOneRun) {
-  std::string text = with_line(14, "    speed: .nan");                                           // value
-  text = with_line(21, "  - {name: boat1, type: submarine, start: [50, 50, 1.5708]}", text);   // reference
+  std::string text = with_line(14, "    speed: .nan");                                             // value
+  text = with_line(21, "  - {name: boat1, type: submarine, start: [50, 50, 1.5708]}", text);       // reference
   text = with_line(31, "  - {name: package, start: [5, 30], goal: [95, 61], radius: 1.0}", text);  // geometry
-  text = with_line(33, "  samples: -3", text);                                              // count
+  text = with_line(33, "  samples: -3", text);                                                     // count
   const auto errors = errors_of(text);
   ASSERT_EQ(errors.size(), 4u);
   EXPECT_EQ(errors[0].line, 14);

@@ -123,7 +123,8 @@ TEST(Loader, MissingFile) {
     io::load_scenario_file("/nonexistent/scenario.yaml");
     FAIL() << "expected an InputError";
   } catch (const io::InputError& e) {
-    EXPECT_EQ(e.diagnostics().at(0).str(), "/nonexistent/scenario.yaml:1:1: error: cannot read the file: not a regular file");
+    EXPECT_EQ(e.diagnostics().at(0).str(),
+              "/nonexistent/scenario.yaml:1:1: error: cannot read the file: not a regular file");
   }
 }
 

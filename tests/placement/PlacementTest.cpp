@@ -59,7 +59,7 @@ TEST(Shorelines, AnObstacleOnTheBankCutsItAndTheBoundsEndIt) {
 }
 
 TEST(Shorelines, ARotatedRiverHasRotatedNormals) {
-  const double a = 0.5;  // radians
+  const double a = 0.5;                                           // radians
   const Point2 centre(50, 30), along(-std::sin(a), std::cos(a));  // the river's centre line
   auto turn = [&](Point2 p) {
     const Point2 d = p - centre;
@@ -105,8 +105,8 @@ TEST(Stations, TemplatesFitAlongTheBanksButNotWhereTheBoundsCutThem) {
   const io::LoadedScenario loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
   const auto& s = loaded.scenario;
   geometry::Rng rng(1);
-  const auto built =
-      templates::build_template(s.templates[0], s.agent_types, s.planner.templates.template_samples, s.planner.prm, rng);
+  const auto built = templates::build_template(s.templates[0], s.agent_types, s.planner.templates.template_samples,
+                                               s.planner.prm, rng);
   const placement::TemplateWays ways = placement::template_ways(built);
   const placement::ShoreCoordinate shore(placement::extract_shorelines(s.world, "land", "water"));
   const auto stations = placement::stations_along(shore, 1.0, ways, loaded.free_spaces, s.planner.prm.resolution);
@@ -188,7 +188,8 @@ TEST(AutoPlacement, SameSeedSamePlacements) {
 
 TEST(AutoPlacement, NothingFitsAcrossANarrowCreekAndTheMessageSaysWhere) {
   // The boat's interaction pose 9 m into the water of a river 6 m wide.
-  std::string text = replaced(example("river-auto"), "[[45, 0], [55, 0], [55, 60], [45, 60]]", "[[45, 0], [51, 0], [51, 60], [45, 60]]");
+  std::string text = replaced(example("river-auto"), "[[45, 0], [55, 0], [55, 60], [45, 60]]",
+                              "[[45, 0], [51, 0], [51, 60], [45, 60]]");
   text = replaced(text, "goal: [2.0, 0, 3.14159]", "goal: [9.0, 0, 3.14159]");
   text = replaced(text, "start: [8, 0, 3.14159]", "start: [12, 0, 3.14159]");
   const io::LoadedScenario loaded = io::load_scenario_text(text, "creek.yaml");

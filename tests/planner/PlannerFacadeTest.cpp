@@ -12,9 +12,7 @@
 namespace itplan::test {
 namespace {
 
-scenario::Scenario river_in_code() {
-  return io::load_scenario_text(example("river"), "river.yaml").scenario;
-}
+scenario::Scenario river_in_code() { return io::load_scenario_text(example("river"), "river.yaml").scenario; }
 
 nlohmann::json as_json(const planner::Planner& p, const planner::PlanResult& r) {
   return nlohmann::json::parse(io::plan_json(p.scenario(), r, 7));
@@ -31,7 +29,8 @@ TEST(PlannerFacade, BuildOnceAnswerManyQueriesEachChecked) {
   EXPECT_TRUE(check_plan(planner.scenario(), planner.free_spaces(), as_json(planner, own)).ok());
 
   // Two payloads the other way, then the first query again: the same plan.
-  const planner::PlanResult other = planner.plan({.tasks = {{"west", {95, 20}, {5, 20}, 1.0}, {"east", {5, 40}, {95, 40}, 1.0}}});
+  const planner::PlanResult other =
+      planner.plan({.tasks = {{"west", {95, 20}, {5, 20}, 1.0}, {"east", {5, 40}, {95, 40}, 1.0}}});
   ASSERT_EQ(other.status, planner::Status::solved);
   ASSERT_EQ(other.tasks.size(), 2u);
   // The checker reads the tasks from the scenario: give it the query's.
@@ -150,10 +149,12 @@ TEST(PlannerFacade, ACallerCancelsFromAnotherThread) {
   big.planner.prm.k = 10;
   planner::Planner slow(std::move(big), 7);
   geometry::CancelToken token;
-  auto building = std::async(std::launch::async, [&] { return slow.build(geometry::StopCondition().cancelled_by(token)); });
+  auto building =
+      std::async(std::launch::async, [&] { return slow.build(geometry::StopCondition().cancelled_by(token)); });
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   token.cancel();
-  ASSERT_EQ(building.wait_for(std::chrono::seconds(60)), std::future_status::ready) << "cancelling did not stop the build";
+  ASSERT_EQ(building.wait_for(std::chrono::seconds(60)), std::future_status::ready)
+      << "cancelling did not stop the build";
   EXPECT_EQ(building.get(), planner::Status::cancelled);
   EXPECT_FALSE(slow.built());
 }

@@ -16,7 +16,8 @@ scenario::Scenario river_in_code() {
   s.agent_types.push_back({"boat", {"water"}, geometry::BoxFootprint{3, 1.2}, 2.0, 1.0});
   s.robots.push_back({"truck1", "truck", {10, 30, 0}});
   s.robots.push_back({"boat1", "boat", {50, 50, 1.5708}});
-  s.templates.push_back({"dock", 4.0, {{"truck", {-8, 0, 0}, {-1.8, 0, 0}}, {"boat", {8, 0, 3.14159}, {2, 0, 3.14159}}}});
+  s.templates.push_back(
+      {"dock", 4.0, {{"truck", {-8, 0, 0}, {-1.8, 0, 0}}, {"boat", {8, 0, 3.14159}, {2, 0, 3.14159}}}});
   s.placements.push_back({"dock", geometry::Pose2{45, 30, 0}, std::nullopt});
   s.tasks.push_back({"package", {5, 30}, {95, 30}, 1.0});
   return s;
@@ -32,7 +33,7 @@ TEST(ScenarioCheck, ScenarioBuiltInCodeIsValid) {
 
 TEST(ScenarioCheck, ProblemsNameTheirKeyPath) {
   auto s = river_in_code();
-  s.robots[1].start = {30, 30, 0};  // a boat on land
+  s.robots[1].start = {30, 30, 0};            // a boat on land
   s.agent_types.push_back(s.agent_types[0]);  // a duplicate name
   s.planner.prm.k = 0;
   const auto check = scenario::check_scenario(s);

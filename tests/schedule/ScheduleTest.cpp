@@ -18,7 +18,9 @@ std::string corridor_world(double gap, const std::string& robots, const std::str
     << "    - polygon: [[19, 0], [21, 0], [21, " << 6 - gap / 2 << "], [19, " << 6 - gap / 2 << "]]\n"
     << "    - polygon: [[19, " << 6 + gap / 2 << "], [21, " << 6 + gap / 2 << "], [21, 12], [19, 12]]\n"
     << "agent_types:\n  cart: {terrain: [land], footprint: {circle: 0.5}, speed: 1.0}\n"
-    << "robots:\n" << robots << "tasks:\n" << tasks << "planner: {samples: " << samples << ", k: 12}\n";
+    << "robots:\n"
+    << robots << "tasks:\n"
+    << tasks << "planner: {samples: " << samples << ", k: 12}\n";
   return s.str();
 }
 
@@ -29,9 +31,7 @@ double event_time(const Planned& p, const std::string& task, const std::string& 
   return -1;
 }
 
-std::string robot_of(const Planned& p, std::size_t task) {
-  return p.json["tasks"][task]["subtasks"][0]["robot"];
-}
+std::string robot_of(const Planned& p, std::size_t task) { return p.json["tasks"][task]["subtasks"][0]["robot"]; }
 
 TEST(Schedule, EveryExampleHasACheckedScheduleAndItsMakespan) {
   for (const char* name : {"river", "field", "lake", "harbour", "tutorial"}) {
@@ -63,11 +63,11 @@ TEST(Schedule, TwoPayloadsAcrossTheHarbourShareRobotsAndRunAtOnce) {
 
 TEST(Schedule, RobotsGoingOppositeWaysThroughACorridorTakeTurns) {
   // The corridor is 1.6 m wide: one cart fits (1 m), two cannot pass (2 m).
-  const std::string text =
-      corridor_world(1.6, "  - {name: west, type: cart, start: [10, 6, 0]}\n"
-                          "  - {name: east, type: cart, start: [30, 6, 3.14159]}\n",
-                     "  - {name: eastbound, start: [11, 6], goal: [33, 6]}\n"
-                     "  - {name: westbound, start: [29, 6], goal: [7, 6]}\n");
+  const std::string text = corridor_world(1.6,
+                                          "  - {name: west, type: cart, start: [10, 6, 0]}\n"
+                                          "  - {name: east, type: cart, start: [30, 6, 3.14159]}\n",
+                                          "  - {name: eastbound, start: [11, 6], goal: [33, 6]}\n"
+                                          "  - {name: westbound, start: [29, 6], goal: [7, 6]}\n");
   const Planned p = plan_scenario(text);
   ASSERT_EQ(p.result.status, planner::Status::solved) << p.result.tasks[0].message << p.result.tasks[1].message;
   EXPECT_TRUE(p.check.ok()) << p.check.str();

@@ -45,8 +45,8 @@ RC_GTEST_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker, ())
     if (t["status"] != "solved") continue;
     bool delivered = false;
     for (const auto& e : p.json["schedule"]["events"])
-      delivered = delivered || (e["task"] == t["task"] && e["event"] == "dropoff" &&
-                                e["robot"] == t["subtasks"].back()["robot"]);
+      delivered = delivered ||
+                  (e["task"] == t["task"] && e["event"] == "dropoff" && e["robot"] == t["subtasks"].back()["robot"]);
     RC_ASSERT(delivered);
   }
 }

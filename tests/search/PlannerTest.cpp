@@ -58,8 +58,9 @@ TEST(Planner, RiverWithoutBoatIsInfeasibleAndSaysWhy) {
 TEST(Planner, BoatThatCannotReachTheDocksCarriesNothing) {
   // The only boat floats in a pond of its own: the river's layer has no robot,
   // so no task flow may use it (and the auction never sees an unreachable subtask).
-  std::string text = replaced(example("river"), "  obstacles:\n",
-                              "    - kind: water\n      polygon: [[10, 50], [20, 50], [20, 58], [10, 58]]\n  obstacles:\n");
+  std::string text =
+      replaced(example("river"), "  obstacles:\n",
+               "    - kind: water\n      polygon: [[10, 50], [20, 50], [20, 58], [10, 58]]\n  obstacles:\n");
   text = replaced(text, "start: [50, 50, 1.5708]", "start: [15, 54, 0]");
   const Planned p = plan_scenario(text);
   EXPECT_EQ(p.result.status, planner::Status::infeasible);

@@ -3,13 +3,13 @@
 
 #include "support/Paths.hpp"
 
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
-#include <sys/wait.h>
-#include <unistd.h>
 
 namespace itplan::test {
 
@@ -28,8 +28,8 @@ inline std::string slurp(const fs::path& p) {
 inline CommandRun itplan(const std::string& args) {
   const fs::path dir = fs::temp_directory_path() / ("itplan-cli-" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  const std::string cmd = std::string(itplan_exe()) + " " + args + " >" + (dir / "out").string() + " 2>" +
-                          (dir / "err").string();
+  const std::string cmd =
+      std::string(itplan_exe()) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int raw = std::system(cmd.c_str());
   CommandRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;

@@ -24,7 +24,7 @@ inline bool same_pose(const geometry::Pose2& a, const geometry::Pose2& b) {
 
 struct CheckReport;
 inline void check_schedule(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
-                    const nlohmann::json& plan, CheckReport& report);
+                           const nlohmann::json& plan, CheckReport& report);
 
 struct CheckReport {
   std::vector<std::string> problems;

@@ -1,8 +1,8 @@
 // Plans a scenario text in process and checks the result with the independent checker.
 #pragma once
 
-#include "support/PlanChecker.hpp"
 #include "support/Paths.hpp"
+#include "support/PlanChecker.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>

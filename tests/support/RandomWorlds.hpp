@@ -46,8 +46,9 @@ inline std::string random_river() {
   const int idle = *rc::gen::inRange(0, 4);
   for (int i = 0; i < idle; ++i) {
     const bool west = *rc::gen::inRange(0, 2) == 0;
-    s << "  - {name: idle" << i << ", type: truck, start: [" << (west ? x0 - 3 - 3 * (i % 2) : x0 + width + 3 + 3 * (i % 2))
-      << ", " << 6 + 12 * i << ", " << *rc::gen::inRange(-3, 4) << "]}\n";
+    s << "  - {name: idle" << i << ", type: truck, start: ["
+      << (west ? x0 - 3 - 3 * (i % 2) : x0 + width + 3 + 3 * (i % 2)) << ", " << 6 + 12 * i << ", "
+      << *rc::gen::inRange(-3, 4) << "]}\n";
   }
   s << "templates:\n  dock:\n    handoff_cost: " << *rc::gen::inRange(0, 6) << "\n    participants:\n"
     << "      - {type: truck, start: [-8, 0, 0], goal: [-1.5, 0, 0]}\n"

@@ -50,7 +50,8 @@ inline BgPolygon outline(const geometry::Footprint& f, const geometry::Pose2& po
     local = {{-hl, -hw}, {hl, -hw}, {hl, hw}, {-hl, hw}};
   } else if (const auto* c = std::get_if<geometry::CircleFootprint>(&f)) {
     const double r = c->radius / std::cos(std::numbers::pi / 48);
-    for (int i = 0; i < 48; ++i) local.push_back({r * std::cos(i * std::numbers::pi / 24), r * std::sin(i * std::numbers::pi / 24)});
+    for (int i = 0; i < 48; ++i)
+      local.push_back({r * std::cos(i * std::numbers::pi / 24), r * std::sin(i * std::numbers::pi / 24)});
   } else {
     local = std::get<geometry::PolygonFootprint>(f).points;
   }
@@ -141,7 +142,8 @@ inline void check_schedule(const scenario::Scenario& s, const std::vector<geomet
       for (std::size_t j = i + 1; j < names.size(); ++j) {
         const auto& fb = s.agent_types[type_of[names[j]]].footprint;
         const geometry::Pose2 pb = pose_at(trajectories[names[j]], t);
-        if (std::hypot(pa.x - pb.x, pa.y - pb.y) > geometry::bounding_radius(fa) * 1.05 + geometry::bounding_radius(fb) * 1.05)
+        if (std::hypot(pa.x - pb.x, pa.y - pb.y) >
+            geometry::bounding_radius(fa) * 1.05 + geometry::bounding_radius(fb) * 1.05)
           continue;
         if (bg::intersects(outline(fa, pa), outline(fb, pb))) {
           fail("schedule: " + names[i] + " and " + names[j] + " overlap at t = " + std::to_string(t));
@@ -208,7 +210,8 @@ inline void check_schedule(const scenario::Scenario& s, const std::vector<geomet
       const auto& tr = trajectories[robot];
       std::vector<geometry::Pose2> visited;
       for (const auto& p : tr)
-        if (p.t >= held_from - eps && p.t <= t + eps && (visited.empty() || !same_pose(visited.back(), p.pose))) visited.push_back(p.pose);
+        if (p.t >= held_from - eps && p.t <= t + eps && (visited.empty() || !same_pose(visited.back(), p.pose)))
+          visited.push_back(p.pose);
       // Consecutive equal poses (two vertices at one pose) are no motion.
       std::vector<geometry::Pose2> path;
       for (const auto& q : subtasks[k - 1].at("path")) {
@@ -221,8 +224,8 @@ inline void check_schedule(const scenario::Scenario& s, const std::vector<geomet
         std::string seen;
         for (const auto& v : visited) seen += " " + geometry::to_string(v);
         fail(where + ": " + robot + " did not drive subtask " + std::to_string(k - 1) + "'s path (" +
-             std::to_string(path.size()) + " poses) while holding it, but" + seen + " from t = " +
-             std::to_string(held_from) + " to " + std::to_string(t));
+             std::to_string(path.size()) + " poses) while holding it, but" + seen +
+             " from t = " + std::to_string(held_from) + " to " + std::to_string(t));
       }
       if (!same_pose(pose_at(tr, t), path_pose(k - 1, true))) fail(where + ": not at the end of its subtask");
       if (k == n) break;
@@ -237,7 +240,8 @@ inline void check_schedule(const scenario::Scenario& s, const std::vector<geomet
       }
       // Both stand at their interaction poses for the whole hand-off.
       for (const double f : {0.0, 0.25, 0.5, 0.75, 1.0}) {
-        if (!same_pose(pose_at(tr, t + f * w), path_pose(k - 1, true))) fail(where + ": the giver moves during the hand-off");
+        if (!same_pose(pose_at(tr, t + f * w), path_pose(k - 1, true)))
+          fail(where + ": the giver moves during the hand-off");
         if (!same_pose(pose_at(trajectories[to], t + f * w), path_pose(k, false)))
           fail(where + ": the receiver is not at its interaction pose during the hand-off");
       }

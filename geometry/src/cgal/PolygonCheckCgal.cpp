@@ -47,23 +47,19 @@ std::optional<PolygonProblem> check_polygon(const Polygon& polygon) {
   std::set<std::pair<double, double>> distinct;
   for (const auto& p : polygon) distinct.emplace(p.x(), p.y());
   if (distinct.size() < 3) {
-    return PolygonProblem{"a polygon needs at least 3 distinct points, found " +
-                              std::to_string(distinct.size()),
-                          0};
+    return PolygonProblem{"a polygon needs at least 3 distinct points, found " + std::to_string(distinct.size()), 0};
   }
   std::vector<CPoint> points;
   points.reserve(polygon.size());
   for (const auto& p : polygon) points.emplace_back(p.x(), p.y());
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (points[i] == points[(i + 1) % points.size()])
-      return PolygonProblem{"points " + std::to_string(i) + " and " +
-                                std::to_string((i + 1) % points.size()) +
+      return PolygonProblem{"points " + std::to_string(i) + " and " + std::to_string((i + 1) % points.size()) +
                                 " are equal (an edge of zero length)",
                             (i + 1) % points.size()};
   }
-  const bool collinear = std::all_of(points.begin() + 2, points.end(), [&](const CPoint& p) {
-    return CGAL::collinear(points[0], points[1], p);
-  });
+  const bool collinear = std::all_of(points.begin() + 2, points.end(),
+                                     [&](const CPoint& p) { return CGAL::collinear(points[0], points[1], p); });
   if (collinear) return PolygonProblem{"the polygon has zero area: all its points lie on one line", 0};
   if (CGAL::is_simple_2(points.begin(), points.end(), Kernel())) return std::nullopt;
 
@@ -81,16 +77,15 @@ std::optional<PolygonProblem> check_polygon(const Polygon& polygon) {
           const CPoint& far_j = j == i + 1 ? points[(j + 1) % n] : points[j];
           if (CGAL::collinear(far_i, shared, far_j) &&
               !CGAL::collinear_are_strictly_ordered_along_line(far_i, shared, far_j)) {
-            return PolygonProblem{"edges " + std::to_string(i) + " and " + std::to_string(j) +
-                                      " fold back on each other",
-                                  j};
+            return PolygonProblem{
+                "edges " + std::to_string(i) + " and " + std::to_string(j) + " fold back on each other", j};
           }
           continue;
         }
         if (CGAL::do_intersect(ei, ej)) {
           return PolygonProblem{"the polygon is not simple: edge " + std::to_string(i) + "-" +
-                                    std::to_string((i + 1) % n) + " meets edge " +
-                                    std::to_string(j) + "-" + std::to_string((j + 1) % n),
+                                    std::to_string((i + 1) % n) + " meets edge " + std::to_string(j) + "-" +
+                                    std::to_string((j + 1) % n),
                                 j};
         }
       }

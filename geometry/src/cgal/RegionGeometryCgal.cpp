@@ -63,8 +63,7 @@ void append_boundary(const CSet& set, std::vector<Segment>& out) {
 
 RegionGeometry compute_region_geometry(const World& world, const AgentType& type) {
   const Bounds& b = world.bounds;
-  const CPolygon bounds_polygon = to_cgal(
-      {{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}});
+  const CPolygon bounds_polygon = to_cgal({{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}});
 
   // Painter's order: each region overrides what lies beneath it.
   CSet allowed;

@@ -57,8 +57,8 @@ PlanDrawing drawing_from_plan_json(const scenario::Scenario& s, const std::strin
     throw InputError({Diagnostic{scenario::Severity::error, file, line, column, "",
                                  std::string("expected plan.json (JSON): ") + e.what()}});
   } catch (const nlohmann::json::exception& e) {  // a number too large for a double, say (found by fuzzing)
-    throw InputError({Diagnostic{scenario::Severity::error, file, 1, 1, "",
-                                 std::string("expected plan.json (JSON): ") + e.what()}});
+    throw InputError(
+        {Diagnostic{scenario::Severity::error, file, 1, 1, "", std::string("expected plan.json (JSON): ") + e.what()}});
   }
   const auto number = [&](const nlohmann::json& v, const std::string& path) {
     if (!v.is_number()) reject(text, file, path, v, "expected a number");
@@ -153,7 +153,8 @@ std::optional<geometry::Point2> place_of(const scenario::Scenario& s, const std:
     const auto j = dot == std::string::npos ? std::nullopt : index_after(path.substr(dot + 1), "participants");
     for (const auto& p : s.placements) {
       if (!spec || p.template_name != name || !p.pose) continue;
-      if (j && *j < spec->participants.size()) return geometry::compose(*p.pose, spec->participants[*j].goal).position();
+      if (j && *j < spec->participants.size())
+        return geometry::compose(*p.pose, spec->participants[*j].goal).position();
       return p.pose->position();
     }
   }

@@ -54,8 +54,9 @@ void footprint(Canvas& c, const Frame& f, const geometry::Footprint& fp, const g
 
 // A heading tick from the pose's origin, so that orientation shows.
 void heading(Canvas& c, const Frame& f, const geometry::Pose2& pose, double length, const Rgb& colour) {
-  c.polyline({f.px(pose.x, pose.y), f.px(pose.x + length * std::cos(pose.theta), pose.y + length * std::sin(pose.theta))},
-             {std::nullopt, colour, 1.5});
+  c.polyline(
+      {f.px(pose.x, pose.y), f.px(pose.x + length * std::cos(pose.theta), pose.y + length * std::sin(pose.theta))},
+      {std::nullopt, colour, 1.5});
 }
 
 void world(Canvas& c, const Frame& f, const scenario::Scenario& s) {

@@ -36,8 +36,10 @@ double nice_step(double about) {
 
 std::string length_text(double metres) {
   char buf[32];
-  if (metres >= 1000) std::snprintf(buf, sizeof buf, "%g km", metres / 1000);
-  else std::snprintf(buf, sizeof buf, "%g m", metres);
+  if (metres >= 1000)
+    std::snprintf(buf, sizeof buf, "%g km", metres / 1000);
+  else
+    std::snprintf(buf, sizeof buf, "%g m", metres);
   return buf;
 }
 

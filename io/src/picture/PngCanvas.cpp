@@ -15,8 +15,8 @@ struct PngCanvas::Impl {
 };
 
 PngCanvas::PngCanvas(double width, double height) : impl_(new Impl) {
-  impl_->surface = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width + 0.5),
-                                              static_cast<int>(height + 0.5));
+  impl_->surface =
+      cairo_image_surface_create(CAIRO_FORMAT_ARGB32, static_cast<int>(width + 0.5), static_cast<int>(height + 0.5));
   impl_->cr = cairo_create(impl_->surface);
   if (cairo_status(impl_->cr) != CAIRO_STATUS_SUCCESS) {
     cairo_destroy(impl_->cr);
@@ -42,8 +42,10 @@ void PngCanvas::paint(const Style& s) {
   cairo_t* cr = impl_->cr;
   if (s.fill) {
     cairo_set_source_rgba(cr, s.fill->r, s.fill->g, s.fill->b, s.opacity);
-    if (s.stroke) cairo_fill_preserve(cr);
-    else cairo_fill(cr);
+    if (s.stroke)
+      cairo_fill_preserve(cr);
+    else
+      cairo_fill(cr);
   }
   if (s.stroke) {
     cairo_set_source_rgba(cr, s.stroke->r, s.stroke->g, s.stroke->b, s.opacity);
@@ -60,8 +62,10 @@ void PngCanvas::polygon(const std::vector<Ring>& rings, const Style& style) {
   cairo_set_fill_rule(cr, CAIRO_FILL_RULE_EVEN_ODD);
   for (const auto& ring : rings) {
     for (std::size_t i = 0; i < ring.size(); ++i) {
-      if (i == 0) cairo_move_to(cr, ring[i].x(), ring[i].y());
-      else cairo_line_to(cr, ring[i].x(), ring[i].y());
+      if (i == 0)
+        cairo_move_to(cr, ring[i].x(), ring[i].y());
+      else
+        cairo_line_to(cr, ring[i].x(), ring[i].y());
     }
     cairo_close_path(cr);
   }
@@ -71,8 +75,10 @@ void PngCanvas::polygon(const std::vector<Ring>& rings, const Style& style) {
 void PngCanvas::polyline(const Ring& pts, const Style& style) {
   cairo_t* cr = impl_->cr;
   for (std::size_t i = 0; i < pts.size(); ++i) {
-    if (i == 0) cairo_move_to(cr, pts[i].x(), pts[i].y());
-    else cairo_line_to(cr, pts[i].x(), pts[i].y());
+    if (i == 0)
+      cairo_move_to(cr, pts[i].x(), pts[i].y());
+    else
+      cairo_line_to(cr, pts[i].x(), pts[i].y());
   }
   Style s = style;
   s.fill.reset();
@@ -85,8 +91,8 @@ void PngCanvas::circle(const geometry::Point2& c, double r, const Style& style) 
   paint(style);
 }
 
-void PngCanvas::text(const geometry::Point2& at, const std::string& text, double size, const Rgb& colour,
-                     Anchor anchor, bool bold) {
+void PngCanvas::text(const geometry::Point2& at, const std::string& text, double size, const Rgb& colour, Anchor anchor,
+                     bool bold) {
   cairo_t* cr = impl_->cr;
   cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL,
                          bold ? CAIRO_FONT_WEIGHT_BOLD : CAIRO_FONT_WEIGHT_NORMAL);

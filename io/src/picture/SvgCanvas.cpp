@@ -40,19 +40,26 @@ std::string Rgb::hex() const {
   return buf;
 }
 
-Rgb rgb(unsigned hex) {
-  return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0};
-}
+Rgb rgb(unsigned hex) { return {((hex >> 16) & 0xff) / 255.0, ((hex >> 8) & 0xff) / 255.0, (hex & 0xff) / 255.0}; }
 
 std::string xml_escape(const std::string& text) {
   std::string out;
   for (const char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -60,9 +67,8 @@ std::string xml_escape(const std::string& text) {
 
 SvgCanvas::SvgCanvas(double width, double height, const std::string& title) {
   head_ = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-          number(width) + "\" height=\"" + number(height) + "\" viewBox=\"0 0 " + number(width) + " " +
-          number(height) + "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n<title>" +
-          xml_escape(title) + "</title>\n";
+          number(width) + "\" height=\"" + number(height) + "\" viewBox=\"0 0 " + number(width) + " " + number(height) +
+          "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\">\n<title>" + xml_escape(title) + "</title>\n";
 }
 
 void SvgCanvas::begin(const std::string& cls, const std::string& title) {
@@ -91,12 +97,12 @@ void SvgCanvas::polyline(const Ring& pts, const Style& style) {
 }
 
 void SvgCanvas::circle(const geometry::Point2& c, double r, const Style& style) {
-  body_ += std::string(2 * depth_ + 2, ' ') + "<circle cx=\"" + number(c.x()) + "\" cy=\"" + number(c.y()) +
-           "\" r=\"" + number(r) + "\"" + style_attributes(style) + "/>\n";
+  body_ += std::string(2 * depth_ + 2, ' ') + "<circle cx=\"" + number(c.x()) + "\" cy=\"" + number(c.y()) + "\" r=\"" +
+           number(r) + "\"" + style_attributes(style) + "/>\n";
 }
 
-void SvgCanvas::text(const geometry::Point2& at, const std::string& text, double size, const Rgb& colour,
-                     Anchor anchor, bool bold) {
+void SvgCanvas::text(const geometry::Point2& at, const std::string& text, double size, const Rgb& colour, Anchor anchor,
+                     bool bold) {
   const char* a = anchor == Anchor::start ? "start" : anchor == Anchor::middle ? "middle" : "end";
   body_ += std::string(2 * depth_ + 2, ' ') + "<text x=\"" + number(at.x()) + "\" y=\"" + number(at.y()) +
            "\" font-size=\"" + number(size) + "\" fill=\"" + colour.hex() + "\" text-anchor=\"" + a + "\"" +

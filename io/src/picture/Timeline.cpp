@@ -107,9 +107,9 @@ std::string timeline_svg(const scenario::Scenario& s, const schedule::Schedule& 
       c.begin("handoff", task + ": hand-off " + std::to_string(number) + ", " + s.robots[e.robot].name + " to " +
                              s.robots[e.to].name + " at " + seconds(e.time));
       const double top = std::min(y0, y1) + kBar / 2, bottom = std::max(y0, y1) + kBar / 2;
-      c.polygon({{{x(e.time), top}, {x(e.time + e.duration), top}, {x(e.time + e.duration), bottom},
-                  {x(e.time), bottom}}},
-                {picture::kHandoff, picture::kInk, 1, 0.85});
+      c.polygon(
+          {{{x(e.time), top}, {x(e.time + e.duration), top}, {x(e.time + e.duration), bottom}, {x(e.time), bottom}}},
+          {picture::kHandoff, picture::kInk, 1, 0.85});
       c.circle({x(e.time + e.duration / 2), 0.5 * (top + bottom)}, 8, {Rgb{1, 1, 1}, picture::kInk, 1.2});
       c.text({x(e.time + e.duration / 2), 0.5 * (top + bottom) + 4}, std::to_string(number), 10, picture::kInk,
              Anchor::middle, true);

@@ -12,8 +12,8 @@
 
 #include <itplan/geometry/AgentType.hpp>
 #include <itplan/geometry/StopCondition.hpp>
-#include <itplan/search/Auction.hpp>
 #include <itplan/graph/LazySearch.hpp>
+#include <itplan/search/Auction.hpp>
 #include <itplan/search/Subtask.hpp>
 #include <itplan/search/TaskNodes.hpp>
 
@@ -27,19 +27,19 @@ struct FfrobStats {
   // configurations once per task, and again for each arrangement of the
   // other robots that blocks the answer.
   long motion_queries = 0;
-  long graph_searches = 0;   // the lazy searches those queries ran
-  long expanded = 0;         // symbolic states expanded
-  long evaluated = 0;        // heuristic evaluations
+  long graph_searches = 0;          // the lazy searches those queries ran
+  long expanded = 0;                // symbolic states expanded
+  long evaluated = 0;               // heuristic evaluations
   long hill_climbing_failures = 0;  // tasks where greedy best-first search took over
-  long impossible_moves = 0;  // MoveRobot actions no motion joins (taken out of the heuristic)
+  long impossible_moves = 0;        // MoveRobot actions no motion joins (taken out of the heuristic)
 };
 
 struct FfrobTaskPlan {
   bool solved = false;
   std::vector<search::Subtask> subtasks;  // robots assigned
-  double cost = 0.0;              // carried durations and hand-off costs
-  double finish = 0.0;            // the dropoff if the plan's actions ran one after another
-  std::string message;            // why not solved
+  double cost = 0.0;                      // carried durations and hand-off costs
+  double finish = 0.0;                    // the dropoff if the plan's actions ran one after another
+  std::string message;                    // why not solved
 };
 
 struct FfrobSettings {

@@ -10,8 +10,8 @@
 // Paper: Section V (the FFRob baseline).
 #pragma once
 
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/baseline/Strips.hpp>
+#include <itplan/geometry/StopCondition.hpp>
 
 #include <functional>
 #include <vector>
@@ -31,13 +31,13 @@ struct SearchLimits {
 
 struct SearchOutcome {
   bool found = false;
-  bool unsolvable = false;      // proven: the relaxed problem has no plan, or every state was tried
-  std::vector<int> plan;        // action indices from the start state
+  bool unsolvable = false;            // proven: the relaxed problem has no plan, or every state was tried
+  std::vector<int> plan;              // action indices from the start state
   bool hill_climbing_failed = false;  // the greedy best-first stage ran
-  long expanded = 0;            // states whose successors were generated
-  long evaluated = 0;           // heuristic evaluations
-  long disabled = 0;            // actions found impossible
-  long restarts = 0;            // hill climbing restarted on a changed heuristic
+  long expanded = 0;                  // states whose successors were generated
+  long evaluated = 0;                 // heuristic evaluations
+  long disabled = 0;                  // actions found impossible
+  long restarts = 0;                  // hill climbing restarted on a changed heuristic
 };
 
 // Throws geometry::Stopped when `limits.stop` expires. Disables in

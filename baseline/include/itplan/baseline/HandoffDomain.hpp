@@ -9,9 +9,9 @@
 // Paper: Section V (the FFRob baseline: 'MoveRobot', 'StartTask', 'HandoffTask').
 #pragma once
 
+#include <itplan/baseline/Strips.hpp>
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/search/TaskNodes.hpp>
-#include <itplan/baseline/Strips.hpp>
 
 #include <vector>
 
@@ -21,11 +21,11 @@ enum class ActionKind { move, start, handoff, drop };
 
 struct GroundAction {
   ActionKind kind = ActionKind::move;
-  int robot = -1;     // who moves, picks up, drops or gives
-  int receiver = -1;  // hand-offs
+  int robot = -1;                       // who moves, picks up, drops or gives
+  int receiver = -1;                    // hand-offs
   graph::VertexId from = graph::kNone;  // moves: from; others: where `robot` stands
   graph::VertexId to = graph::kNone;    // moves: to; hand-offs: where the receiver stands
-  graph::Edge edge{};  // start and drop: their task edge; hand-off: the interaction edge
+  graph::Edge edge{};                   // start and drop: their task edge; hand-off: the interaction edge
 };
 
 struct HandoffDomain {
@@ -38,7 +38,7 @@ struct HandoffDomain {
   std::vector<graph::VertexId> positions(const State& state) const;
 
   // Fact numbering.
-  static constexpr Fact kWaiting = 0;    // the payload waits at the task's start
+  static constexpr Fact kWaiting = 0;  // the payload waits at the task's start
   static constexpr Fact kDelivered = 1;
   Fact held(int robot) const { return 2 + robot; }
   // The robot may give the payload away: it has moved since it last received it.

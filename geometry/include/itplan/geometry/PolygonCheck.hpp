@@ -11,8 +11,8 @@
 namespace itplan::geometry {
 
 struct PolygonProblem {
-  std::string message;   // what is wrong, e.g. "edges 0-1 and 2-3 cross"
-  std::size_t point = 0; // index of the point the problem is nearest to
+  std::string message;    // what is wrong, e.g. "edges 0-1 and 2-3 cross"
+  std::size_t point = 0;  // index of the point the problem is nearest to
 };
 
 std::optional<PolygonProblem> check_polygon(const Polygon& polygon);

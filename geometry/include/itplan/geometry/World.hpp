@@ -20,9 +20,7 @@ struct Bounds {
 
   double width() const { return xmax - xmin; }
   double height() const { return ymax - ymin; }
-  bool contains(const Point2& p) const {
-    return p.x() >= xmin && p.x() <= xmax && p.y() >= ymin && p.y() <= ymax;
-  }
+  bool contains(const Point2& p) const { return p.x() >= xmin && p.x() <= xmax && p.y() >= ymin && p.y() <= ymax; }
 };
 
 struct TerrainRegion {

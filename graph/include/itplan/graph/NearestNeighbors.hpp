@@ -33,9 +33,9 @@ class NearestNeighbors {
   void build(std::uint32_t begin, std::uint32_t end, int depth);
 
   double w_;
-  std::vector<Point> points_;          // in tree order (after the build)
-  std::vector<std::uint32_t> order_;   // tree order: position i holds pose order_[i]; median-split ranges
-  std::vector<std::uint8_t> axis_;     // split axis of the node at each position
+  std::vector<Point> points_;         // in tree order (after the build)
+  std::vector<std::uint32_t> order_;  // tree order: position i holds pose order_[i]; median-split ranges
+  std::vector<std::uint8_t> axis_;    // split axis of the node at each position
 };
 
 }  // namespace itplan::graph

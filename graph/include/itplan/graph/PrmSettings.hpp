@@ -6,9 +6,9 @@
 namespace itplan::graph {
 
 struct PrmSettings {
-  long samples = 400;        // PRM samples per agent type
-  long k = 10;               // nearest neighbours tried per sample
-  double resolution = 0.1;   // edge validation step, metres
+  long samples = 400;       // PRM samples per agent type
+  long k = 10;              // nearest neighbours tried per sample
+  double resolution = 0.1;  // edge validation step, metres
 };
 
 }  // namespace itplan::graph

@@ -141,8 +141,8 @@ class Roadmap {
   std::vector<std::vector<OutEdge>> out_;
   std::vector<EdgeData> edges_;
   std::vector<VertexId> sources_, targets_;
-  std::vector<std::uint8_t> flags_;  // per edge: kForbidden | kInvalid | kNotMotion
-  std::vector<Verdict> verdicts_;      // per motion
+  std::vector<std::uint8_t> flags_;          // per edge: kForbidden | kInvalid | kNotMotion
+  std::vector<Verdict> verdicts_;            // per motion
   std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the second follows)
 };
 

@@ -16,9 +16,9 @@ namespace itplan::io {
 struct Diagnostic {
   scenario::Severity severity = scenario::Severity::error;
   std::string file;
-  int line = 1;    // 1-based
-  int column = 1;  // 1-based
-  std::string path;     // key path, e.g. "robots[2].start"; may be empty
+  int line = 1;      // 1-based
+  int column = 1;    // 1-based
+  std::string path;  // key path, e.g. "robots[2].start"; may be empty
   std::string message;
 
   // "FILE:LINE:COLUMN: error: PATH: MESSAGE"
@@ -47,8 +47,7 @@ class SourceMap {
 // warnings, in file order.
 class InputError : public itplan::InputError {
  public:
-  explicit InputError(std::vector<Diagnostic> diagnostics,
-                      std::shared_ptr<const scenario::Scenario> partial = nullptr);
+  explicit InputError(std::vector<Diagnostic> diagnostics, std::shared_ptr<const scenario::Scenario> partial = nullptr);
   const std::vector<Diagnostic>& diagnostics() const { return diagnostics_; }
   // What could be read of the scenario (values that failed hold defaults),
   // when its shape was right; null otherwise. For drawing what is wrong.

@@ -26,14 +26,13 @@ struct LoadedScenario {
   scenario::Scenario scenario;
   std::vector<Diagnostic> warnings;
   std::vector<geometry::FreeSpace> free_spaces;  // one per agent type, scenario order
-  SourceMap source;  // where each key path is in the file
+  SourceMap source;                              // where each key path is in the file
 };
 
 // Throws InputError when the scenario is rejected.
 LoadedScenario load_scenario_file(const std::filesystem::path& file, const LoadOptions& options = {});
 
 // `file_name` is what the messages call the text.
-LoadedScenario load_scenario_text(std::string_view text, const std::string& file_name,
-                                  const LoadOptions& options = {});
+LoadedScenario load_scenario_text(std::string_view text, const std::string& file_name, const LoadOptions& options = {});
 
 }  // namespace itplan::io

@@ -52,10 +52,10 @@ struct PlacementReport {
   // solved; timeout or cancelled when the stop condition ran out first (no placements then).
   planner::Status status = planner::Status::solved;
   std::vector<templates::Placement> placements;  // the scenario's, automatic ones resolved, in order
-  double objective = 0.0;         // mean estimated cost of the result
-  double planned = 0.0;           // its mean planned cost, when candidates were confirmed by planning
-  long confirmed = 0;             // candidates planned for real
-  double greedy_objective = 0.0;  // of the optimiser's greedy start
+  double objective = 0.0;                        // mean estimated cost of the result
+  double planned = 0.0;                          // its mean planned cost, when candidates were confirmed by planning
+  long confirmed = 0;                            // candidates planned for real
+  double greedy_objective = 0.0;                 // of the optimiser's greedy start
   long evaluations = 0;
   long stations = 0, valid_stations = 0;
   double shoreline_length = 0.0;

@@ -15,8 +15,8 @@ namespace itplan::placement {
 
 // Each participant's way from its start to its interaction pose, in the template frame.
 struct TemplateWays {
-  std::vector<int> types;                            // per participant
-  std::vector<std::vector<geometry::Pose2>> ways;    // per participant, start first, interaction pose last
+  std::vector<int> types;                          // per participant
+  std::vector<std::vector<geometry::Pose2>> ways;  // per participant, start first, interaction pose last
 };
 TemplateWays template_ways(const templates::BuiltTemplate& built);
 

@@ -17,7 +17,7 @@ namespace itplan::planner {
 struct TaskPlan {
   int task = -1;  // index into PlanResult::queried
   Status status = Status::infeasible;
-  double cost = 0.0;  // sum of the subtasks' durations and hand-off costs
+  double cost = 0.0;              // sum of the subtasks' durations and hand-off costs
   double estimated_finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
   std::vector<search::Subtask> subtasks;
   std::string message;  // why it is infeasible, or that time ran out
@@ -32,8 +32,8 @@ struct PlanStats {
   // it: searches of the combined roadmap for tasks (one per task, more on
   // auction retries); tmp: MoveRobot motion queries on type roadmaps.
   long motion_queries = 0;
-  long lazy_searches = 0;   // all graph searches, re-searches after invalid edges included
-  long edge_checks = 0;     // motion edges validated
+  long lazy_searches = 0;  // all graph searches, re-searches after invalid edges included
+  long edge_checks = 0;    // motion edges validated
   std::size_t roadmap_vertices = 0;
   std::size_t roadmap_edges = 0;
   baseline::FfrobStats ffrob;  // Method::tmp only

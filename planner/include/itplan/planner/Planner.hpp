@@ -33,9 +33,9 @@ namespace itplan::planner {
 
 struct PlanRequest {
   std::vector<scenario::Task> tasks{};  // payloads to move; empty: the scenario's own tasks
-  double time_limit_s = 0.0;          // wall-clock limit for this query; 0: none
-  Method method = Method::it;         // or the FFRob baseline
-  geometry::StopCondition stop{};     // also stops the query (a deadline, a CancelToken)
+  double time_limit_s = 0.0;            // wall-clock limit for this query; 0: none
+  Method method = Method::it;           // or the FFRob baseline
+  geometry::StopCondition stop{};       // also stops the query (a deadline, a CancelToken)
 };
 
 class Planner {

@@ -16,15 +16,15 @@ namespace itplan::scenario {
 
 // Limits that keep any accepted input from exhausting memory or time.
 struct ScenarioLimits {
-  static constexpr double max_coordinate = 1e6;          // |x|, |y| in metres
-  static constexpr long max_samples = 1'000'000;        // planner.samples
-  static constexpr long max_k = 1'000;                  // planner.k
+  static constexpr double max_coordinate = 1e6;   // |x|, |y| in metres
+  static constexpr long max_samples = 1'000'000;  // planner.samples
+  static constexpr long max_k = 1'000;            // planner.k
   // planner.samples x planner.k: a layer holds up to this many motions
   // (about 0.6 GB of roadmap), whichever of the two is large.
   static constexpr long max_neighbour_slots = 10'000'000;
-  static constexpr long max_template_samples = 100'000; // planner.template_samples
-  static constexpr long max_auto_count = 1'000;         // placements[*].auto.count
-  static constexpr double max_steps_per_edge = 1e7;     // bounds diagonal / resolution
+  static constexpr long max_template_samples = 100'000;  // planner.template_samples
+  static constexpr long max_auto_count = 1'000;          // placements[*].auto.count
+  static constexpr double max_steps_per_edge = 1e7;      // bounds diagonal / resolution
   static constexpr std::size_t max_polygon_points = 100'000;
 };
 

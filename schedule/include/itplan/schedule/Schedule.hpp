@@ -72,8 +72,7 @@ class Scheduler {
   // Adds one task's subtasks (robots assigned) after everything scheduled so
   // far. On failure nothing changes and the reason is returned.
   std::optional<std::string> add_task(int task, const std::vector<search::Subtask>& subtasks,
-                                      const std::vector<std::string>& robot_names,
-                                      const geometry::StopCondition& stop);
+                                      const std::vector<std::string>& robot_names, const geometry::StopCondition& stop);
 
   Schedule schedule() const;
   const ScheduleStats& stats() const { return stats_; }
@@ -91,8 +90,9 @@ class Scheduler {
     double hold_until = 0.0;
   };
 
-  std::optional<Failure> add_chain(int task, const std::vector<search::Subtask>& subtasks, const std::vector<double>& hold_until,
-                                   const std::vector<std::string>& names, const geometry::StopCondition& stop);
+  std::optional<Failure> add_chain(int task, const std::vector<search::Subtask>& subtasks,
+                                   const std::vector<double>& hold_until, const std::vector<std::string>& names,
+                                   const geometry::StopCondition& stop);
   // Plans and commits a leg for `robot`; robots in the way give way, except `holding`.
   LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
                        std::string& why, const geometry::StopCondition& stop);

@@ -17,8 +17,8 @@
 
 #include <itplan/geometry/AgentType.hpp>
 #include <itplan/geometry/StopCondition.hpp>
-#include <itplan/graph/Roadmap.hpp>
 #include <itplan/graph/LazySearch.hpp>
+#include <itplan/graph/Roadmap.hpp>
 #include <itplan/schedule/Reservations.hpp>
 
 #include <limits>
@@ -52,11 +52,11 @@ struct LegRequest {
 
 struct LegResult {
   bool found = false;
-  Trajectory trajectory;  // from (start, start_time)
-  double entry = 0.0;     // arrival at the first vertex of `carry`
-  double handoff = 0.0;   // when receiving starts: max(entry, ready)
-  double exit = 0.0;      // arrival at the last vertex of `carry`
-  double exit_hold_limit = 0.0;  // how long the robot may stand there (end of its safe interval)
+  Trajectory trajectory;               // from (start, start_time)
+  double entry = 0.0;                  // arrival at the first vertex of `carry`
+  double handoff = 0.0;                // when receiving starts: max(entry, ready)
+  double exit = 0.0;                   // arrival at the last vertex of `carry`
+  double exit_hold_limit = 0.0;        // how long the robot may stand there (end of its safe interval)
   graph::VertexId end = graph::kNone;  // where the leg ends
   long expansions = 0;
 };

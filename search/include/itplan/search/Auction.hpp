@@ -16,15 +16,15 @@
 namespace itplan::search {
 
 struct Fleet {
-  std::vector<int> type;                 // per robot
-  std::vector<graph::VertexId> at;       // per robot: where it will be
-  std::vector<double> free_at;           // per robot: from when
-  std::vector<double> speed;             // per robot: its type's speed, for the bidding heuristic
+  std::vector<int> type;            // per robot
+  std::vector<graph::VertexId> at;  // per robot: where it will be
+  std::vector<double> free_at;      // per robot: from when
+  std::vector<double> speed;        // per robot: its type's speed, for the bidding heuristic
 };
 
 struct AuctionOutcome {
   bool staffed = true;
-  int unstaffed = -1;  // the first subtask no robot could reach
+  int unstaffed = -1;   // the first subtask no robot could reach
   double finish = 0.0;  // the winning bids' estimate of the dropoff, ignoring the other robots' motions
   long searches = 0;
 };

@@ -3,8 +3,8 @@
 // robot's part, carried on one agent type's layer.
 #pragma once
 
-#include <itplan/graph/Roadmap.hpp>
 #include <itplan/graph/LazySearch.hpp>
+#include <itplan/graph/Roadmap.hpp>
 
 #include <optional>
 #include <vector>
@@ -22,9 +22,9 @@ struct Subtask {
   int robot = -1;  // set by the auction
   std::vector<graph::VertexId> vertices;
   std::vector<geometry::Pose2> path;
-  double duration = 0.0;          // sum of the motion edges' weights
-  std::optional<Handoff> handoff; // to the next subtask; none for the last
-  graph::Edge entry;              // the task or interaction edge that leads into it
+  double duration = 0.0;           // sum of the motion edges' weights
+  std::optional<Handoff> handoff;  // to the next subtask; none for the last
+  graph::Edge entry;               // the task or interaction edge that leads into it
 };
 
 // Cuts a path from a task start node to a task goal node into subtasks.

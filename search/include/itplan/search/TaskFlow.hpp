@@ -23,10 +23,10 @@ namespace itplan::search {
 // A task's flow with its robots, or why there is none.
 struct TaskFlow {
   bool solved = false;
-  double cost = 0.0;    // the path's cost: carried durations and hand-off costs
-  double finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
+  double cost = 0.0;              // the path's cost: carried durations and hand-off costs
+  double finish = 0.0;            // the auction's dropoff time, as if no robot were in another's way
   std::vector<Subtask> subtasks;  // robots assigned
-  std::string message;  // why not solved
+  std::string message;            // why not solved
 };
 
 struct TaskFlowStats {
@@ -59,6 +59,7 @@ void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<grap
 // Edges taken out for staffing are allowed again before it returns.
 // Throws geometry::Stopped when `stop` expires.
 TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fleet& fleet,
-                        graph::EdgeValidator& validator, TaskFlowStats& stats, const geometry::StopCondition& stop = {});
+                        graph::EdgeValidator& validator, TaskFlowStats& stats,
+                        const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::search

@@ -42,7 +42,7 @@ struct CombinedRoadmapInput {
 
 struct CombinedRoadmap {
   graph::Roadmap roadmap;
-  std::vector<graph::VertexId> seed_vertices;  // one per input seed
+  std::vector<graph::VertexId> seed_vertices;              // one per input seed
   std::vector<std::unique_ptr<graph::LayerIndex>> layers;  // one per type
   // Interaction poses that are invalid in the world, said with the participant
   // and the pose; those placements offer no hand-off to or from them.

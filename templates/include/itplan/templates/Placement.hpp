@@ -18,8 +18,8 @@ struct AutoPlacement {
 
 struct Placement {
   std::string template_name;
-  std::optional<geometry::Pose2> pose;        // set for a placement given by hand
-  std::optional<AutoPlacement> automatic;     // set for `auto:`; exactly one of the two
+  std::optional<geometry::Pose2> pose;     // set for a placement given by hand
+  std::optional<AutoPlacement> automatic;  // set for `auto:`; exactly one of the two
 };
 
 }  // namespace itplan::templates

@@ -25,8 +25,8 @@ struct ParticipantRoadmap {
   int type = -1;  // agent type index
   std::vector<geometry::Pose2> poses;
   std::vector<std::pair<std::uint32_t, std::uint32_t>> edges;  // each once
-  std::uint32_t start = 0;  // index of the start pose
-  std::uint32_t goal = 0;   // index of the final configuration (interaction pose)
+  std::uint32_t start = 0;                                     // index of the start pose
+  std::uint32_t goal = 0;                                      // index of the final configuration (interaction pose)
 };
 
 struct BuiltTemplate {
@@ -49,7 +49,7 @@ class TemplateError : public Error {
 };
 
 // `types` are the scenario's agent types; participant types are looked up by name.
-BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types,
-                             long samples, const graph::PrmSettings& prm, geometry::Rng& rng);
+BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types, long samples,
+                             const graph::PrmSettings& prm, geometry::Rng& rng);
 
 }  // namespace itplan::templates

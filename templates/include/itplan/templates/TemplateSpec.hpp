@@ -11,14 +11,14 @@
 namespace itplan::templates {
 
 struct Participant {
-  std::string type;         // agent type name
-  geometry::Pose2 start;    // template frame
-  geometry::Pose2 goal;     // template frame: its interaction pose
+  std::string type;       // agent type name
+  geometry::Pose2 start;  // template frame
+  geometry::Pose2 goal;   // template frame: its interaction pose
 };
 
 struct TemplateSpec {
   std::string name;
-  double handoff_cost = 0.0;  // W, seconds
+  double handoff_cost = 0.0;              // W, seconds
   std::vector<Participant> participants;  // two or more
 };
 
