@@ -17,8 +17,8 @@ add_executable(itplan_tests
   cli/CliBenchTest.cpp
   cli/CliPlaceTest.cpp
   templates/TemplateTest.cpp
-  search/PlannerTest.cpp
-  search/PlannerPropertyTest.cpp
+  planner/PlanningTest.cpp
+  planner/PlanningPropertyTest.cpp
   schedule/ScheduleTest.cpp
   planner/PlannerFacadeTest.cpp
   schedule/ReservationsTest.cpp

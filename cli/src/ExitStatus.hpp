@@ -1,4 +1,4 @@
-// Exit statuses of every itplan command (FORMATS.md section 4).
+// Exit statuses of every itplan command (docs/formats.md section 4).
 #pragma once
 
 namespace itplan::cli {

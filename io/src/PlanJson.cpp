@@ -10,7 +10,7 @@
 namespace itplan::io {
 namespace {
 
-// Keys in the order FORMATS.md lists them.
+// Keys in the order docs/formats.md lists them.
 using json = nlohmann::ordered_json;
 
 json pose(const geometry::Pose2& p) { return json::array({p.x, p.y, p.theta}); }

@@ -231,7 +231,8 @@ class Placing {
   // Each template's ways, built as the planner builds it (same seed stream).
   const TemplateWays& ways_of(int t) {
     auto [it, fresh] = ways_.try_emplace(t);
-    if (fresh) it->second = template_ways(planner::build_scenario_template(s_, static_cast<std::size_t>(t), seed_));
+    if (fresh)
+      it->second = template_ways(planner::build_scenario_template(s_, static_cast<std::size_t>(t), seed_, stop_));
     return it->second;
   }
 

@@ -69,7 +69,7 @@ void Planner::build_all(const geometry::StopCondition& stop) {
   templates_.clear();
   for (std::size_t t = 0; t < scenario_.templates.size(); ++t) {
     stop.check();
-    templates_.push_back(build_scenario_template(scenario_, t, seed_));
+    templates_.push_back(build_scenario_template(scenario_, t, seed_, stop));
   }
   build_stats_.templates_s = since(t0);
 

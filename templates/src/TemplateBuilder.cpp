@@ -72,7 +72,7 @@ geometry::FreeSpace participant_space(const TemplateSpec& spec, std::size_t i,
 // A small PRM from start (vertex 0) and goal (vertex 1), checked eagerly: it
 // is built once and reused at every placement.
 graph::Roadmap participant_prm(const Participant& me, const geometry::FreeSpace& space, long samples,
-                               const graph::PrmSettings& prm, geometry::Rng& rng) {
+                               const graph::PrmSettings& prm, geometry::Rng& rng, const geometry::StopCondition& stop) {
   graph::Roadmap roadmap;
   graph::VertexData data;
   data.layer = 0;
@@ -81,10 +81,10 @@ graph::Roadmap participant_prm(const Participant& me, const geometry::FreeSpace&
     data.pose = end;
     members.push_back(roadmap.add_vertex(data));
   }
-  for (const auto v : graph::add_samples(roadmap, 0, space, samples, rng)) members.push_back(v);
+  for (const auto v : graph::add_samples(roadmap, 0, space, samples, rng, stop)) members.push_back(v);
   const graph::LayerIndex index(roadmap, members, graph::heading_weight(space.agent_type()));
-  graph::join_k_nearest(roadmap, index, static_cast<std::size_t>(prm.k), space.agent_type());
-  graph::check_motions(roadmap, {&space}, prm.resolution);
+  graph::join_k_nearest(roadmap, index, static_cast<std::size_t>(prm.k), space.agent_type(), stop);
+  graph::check_motions(roadmap, {&space}, prm.resolution, stop);
   return roadmap;
 }
 
@@ -108,7 +108,7 @@ std::pair<std::vector<graph::VertexId>, std::vector<std::uint32_t>> reachable(co
 }  // namespace
 
 BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types, long samples,
-                             const graph::PrmSettings& prm, geometry::Rng& rng) {
+                             const graph::PrmSettings& prm, geometry::Rng& rng, const geometry::StopCondition& stop) {
   const geometry::Bounds box = template_box(spec, types);
   BuiltTemplate built{spec.name, spec.handoff_cost, {}};
   for (std::size_t i = 0; i < spec.participants.size(); ++i) {
@@ -123,7 +123,7 @@ BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometr
     if (!space.is_valid(me.goal))
       fail("its goal " + geometry::to_string(me.goal) + " is blocked: " + space.explain(me.goal));
 
-    const graph::Roadmap roadmap = participant_prm(me, space, samples, prm, rng);
+    const graph::Roadmap roadmap = participant_prm(me, space, samples, prm, rng, stop);
     constexpr graph::VertexId kStart = 0, kGoal = 1;
     // Keep the component of the start, which must hold the goal.
     const auto [order, place] = reachable(roadmap, kStart);

@@ -1,4 +1,4 @@
-// Every validity rule of FORMATS.md section 1, at its boundary cases.
+// Every validity rule of docs/formats.md section 1, at its boundary cases.
 #include "support/Worlds.hpp"
 
 #include <gtest/gtest.h>

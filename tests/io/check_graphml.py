@@ -2,7 +2,7 @@
 """Reads itplan's roadmap.graphml with networkx, an outside reader, and checks
 it against plan.json: for every solved task, the shortest weight path from its
 task_start node to its task_goal node equals the task's cost. Also checks the
-keys and values FORMATS.md section 3 promises.
+keys and values docs/formats.md section 3 promises.
 
 Usage: check_graphml.py ITPLAN SCENARIO WORKDIR
 """

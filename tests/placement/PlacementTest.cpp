@@ -218,5 +218,21 @@ TEST(ScenarioWriter, WritesWhatLoadsBackToTheSameScenario) {
   EXPECT_EQ(original.json["tasks"], written.json["tasks"]);
 }
 
+TEST(AutoPlacement, AStopConditionThatRunsOutIsTheReportsStatus) {
+  const auto loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
+  const placement::PlacementReport late =
+      placement::place_templates(loaded.scenario, loaded.free_spaces, 7, {}, geometry::StopCondition::after(0.0));
+  EXPECT_EQ(late.status, planner::Status::timeout);
+  EXPECT_TRUE(late.placements.empty());
+  geometry::CancelToken token;
+  token.cancel();
+  const placement::PlacementReport cancelled = placement::place_templates(
+      loaded.scenario, loaded.free_spaces, 7, {}, geometry::StopCondition().cancelled_by(token));
+  EXPECT_EQ(cancelled.status, planner::Status::cancelled);
+  const placement::PlacementReport placed = placement::place_templates(loaded.scenario, loaded.free_spaces, 7);
+  EXPECT_EQ(placed.status, planner::Status::solved);
+  EXPECT_EQ(placed.placements.size(), 2u);
+}
+
 }  // namespace
 }  // namespace itplan::test

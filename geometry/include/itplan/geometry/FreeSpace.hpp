@@ -1,6 +1,6 @@
 // One agent type's free space in one world, computed once (CGAL Boolean set
 // operations on an exact kernel), and the one definition of pose and motion
-// validity (FORMATS.md section 1) that every module and test uses.
+// validity (docs/formats.md section 1) that every module and test uses.
 // Paper: Sections III and IV-C (C_free of each agent type, where its roadmap lives).
 #pragma once
 

@@ -1,4 +1,4 @@
-// The one definition of a motion between two poses (FORMATS.md section 1):
+// The one definition of a motion between two poses (docs/formats.md section 1):
 // a straight line in (x, y) with the heading turning the short way.
 // Paper: Section IV-C (the local planner joining roadmap vertices; edge weights are its durations).
 #pragma once

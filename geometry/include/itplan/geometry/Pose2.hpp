@@ -1,6 +1,6 @@
 // SE(2) poses [x, y, theta] with composition and inverse.
 // The world pose of a template pose p under a placement pose P is compose(P, p)
-// (FORMATS.md section 1: "P ∘ p").
+// (docs/formats.md section 1: "P ∘ p").
 // Paper: Section III (configurations of planar robots, SE(2)).
 #pragma once
 

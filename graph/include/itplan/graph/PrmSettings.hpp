@@ -1,5 +1,5 @@
 // Settings of the probabilistic roadmap (Kavraki et al. 1996) each agent type's
-// layer is built with; the `planner` keys of a scenario (FORMATS.md section 1).
+// layer is built with; the `planner` keys of a scenario (docs/formats.md section 1).
 // Paper: Section IV-C (PRM parameters).
 #pragma once
 

@@ -5,9 +5,11 @@
 // Stored compactly, because a combined roadmap reaches millions of edges:
 // vertices and edges in arrays indexed by id, each vertex's out-edges as
 // (target, edge id) pairs, and a byte per edge saying whether a search may use
-// it, so that the search's inner loop touches little memory. (Boost.Graph's
-// adjacency_list, used before, allocates every edge's properties on the heap:
-// about 70 bytes a directed edge against 40 here.)
+// it, so that the search's inner loop touches little memory: 51.5 bytes a
+// directed edge (its data 24, ends 8, out-entry 16, flags 1, half a motion's
+// verdict and first edge 2.5). Boost.Graph's adjacency_list, used before,
+// allocates every edge's properties on the heap: 64 bytes a directed edge at
+// least. BGL's algorithms still run on it through graph/BoostGraph.hpp.
 #pragma once
 
 #include <itplan/geometry/Pose2.hpp>

@@ -1,4 +1,4 @@
-// plan.json (FORMATS.md section 2) and roadmap.graphml (section 3).
+// plan.json (docs/formats.md section 2) and roadmap.graphml (section 3).
 // Paper: Section IV-E/F results (task flow, subtasks) and the combined roadmap of IV-D, as files.
 #pragma once
 

@@ -1,4 +1,4 @@
-// Loads a version-1 scenario (FORMATS.md section 1) into plain model types,
+// Loads a version-1 scenario (docs/formats.md section 1) into plain model types,
 // reporting every problem with its file, line, column and key path.
 #pragma once
 

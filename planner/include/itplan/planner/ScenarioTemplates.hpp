@@ -12,8 +12,8 @@
 namespace itplan::planner {
 
 // Template `index` of the scenario, built from its own seed stream.
-// Throws templates::TemplateError.
+// Throws templates::TemplateError, and geometry::Stopped when `stop` expires.
 templates::BuiltTemplate build_scenario_template(const scenario::Scenario& scenario, std::size_t index,
-                                                 std::uint64_t seed);
+                                                 std::uint64_t seed, const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::planner

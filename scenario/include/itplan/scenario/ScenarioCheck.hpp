@@ -1,4 +1,4 @@
-// Checks a scenario against every rule of FORMATS.md section 1 that does not
+// Checks a scenario against every rule of docs/formats.md section 1 that does not
 // depend on how it was written down, so a scenario built in C++ is checked as
 // strictly as one loaded from a file. Problems name the key path of what is
 // wrong (`robots[2].start`), which the loader turns into a file position.

@@ -8,6 +8,7 @@
 #include <itplan/Error.hpp>
 #include <itplan/geometry/AgentType.hpp>
 #include <itplan/geometry/Rng.hpp>
+#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/PrmSettings.hpp>
 #include <itplan/templates/TemplateSpec.hpp>
 
@@ -49,7 +50,9 @@ class TemplateError : public Error {
 };
 
 // `types` are the scenario's agent types; participant types are looked up by name.
+// Throws geometry::Stopped when `stop` expires.
 BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types, long samples,
-                             const graph::PrmSettings& prm, geometry::Rng& rng);
+                             const graph::PrmSettings& prm, geometry::Rng& rng,
+                             const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::templates
