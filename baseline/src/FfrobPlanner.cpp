@@ -136,9 +136,10 @@ void append(graph::Path& flow, graph::VertexId v, const graph::Edge& e, double w
 
 }  // namespace
 
-FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet,
-                              const std::vector<geometry::AgentType>& types, graph::EdgeValidator& validator,
-                              const FfrobSettings& settings, FfrobStats& stats, const geometry::StopCondition& stop) {
+search::TaskFlow plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet,
+                                 const std::vector<geometry::AgentType>& types, graph::EdgeValidator& validator,
+                                 const FfrobSettings& settings, FfrobStats& stats,
+                                 const geometry::StopCondition& stop) {
   const HandoffDomain domain = ground_handoff_domain(roadmap, nodes, fleet.type, fleet.at);
   RelaxedPlanHeuristic heuristic(domain.problem);
   MotionQueries motions(roadmap, validator, settings, types, stats, stop);
@@ -178,7 +179,7 @@ FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& 
   stats.evaluated += found.evaluated;
   stats.hill_climbing_failures += found.hill_climbing_failed;
 
-  FfrobTaskPlan plan;
+  search::TaskFlow plan;
   if (!found.found) {
     plan.message =
         found.unsolvable

@@ -104,18 +104,13 @@ const search::TaskNodes& Planner::add_nodes_for(const scenario::Task& task, int 
   return task_nodes_.back();
 }
 
-TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
-                            graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop) {
-  const scenario::Task& task = tasks[index];
-  const auto t0 = Clock::now();
-  const search::TaskNodes& nodes = add_nodes_for(task, index);
-  TaskPlan plan;
-  plan.task = index;
+search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::TaskNodes& nodes, Method method,
+                                    search::Fleet& fleet, graph::EdgeValidator& validator, PlanStats& stats,
+                                    const geometry::StopCondition& stop) {
   if (method == Method::it) {
     // Only where a robot can go: a layer component without a robot of its
     // type carries no subtask.
     search::forbid_unstaffed_components(combined_.roadmap, combined_.seed_vertices);
-    stats.search_s += since(t0);
     const search::TaskFlowQuery query{.task = &task,
                                       .nodes = &nodes,
                                       .types = &scenario_.agent_types,
@@ -125,34 +120,36 @@ TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index,
     search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
     stats.motion_queries += flow_stats.roadmap_searches;
     stats.lazy_searches += flow_stats.graph_searches;
-    stats.search_s += flow_stats.search_s;
     stats.auction_s += flow_stats.auction_s;
-    if (!flow.solved) {
-      plan.message = std::move(flow.message);
-      return plan;
-    }
-    plan.status = Status::solved;
-    plan.cost = flow.cost;
-    plan.estimated_finish = flow.finish;
-    plan.subtasks = std::move(flow.subtasks);
-    return plan;
+    return flow;
   }
   const baseline::FfrobSettings settings{.algorithm = scenario_.planner.search,
                                          .resolution = scenario_.planner.prm.resolution};
   const long searches_before = stats.ffrob.graph_searches;
-  baseline::FfrobTaskPlan found = baseline::plan_task_ffrob(combined_.roadmap, nodes, fleet, scenario_.agent_types,
-                                                            validator, settings, stats.ffrob, stop);
-  stats.search_s += since(t0);
+  search::TaskFlow flow = baseline::plan_task_ffrob(combined_.roadmap, nodes, fleet, scenario_.agent_types, validator,
+                                                    settings, stats.ffrob, stop);
   stats.motion_queries = stats.ffrob.motion_queries;
   stats.lazy_searches += stats.ffrob.graph_searches - searches_before;
-  if (!found.solved) {
-    plan.message = "task '" + task.name + "': " + found.message;
-    return plan;
-  }
+  if (!flow.solved) flow.message = "task '" + task.name + "': " + flow.message;
+  return flow;
+}
+
+TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
+                            graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop) {
+  const auto t0 = Clock::now();
+  const search::TaskNodes& nodes = add_nodes_for(tasks[index], index);
+  const double auction_before = stats.auction_s;
+  search::TaskFlow flow = task_flow(tasks[index], nodes, method, fleet, validator, stats, stop);
+  // Task nodes and the search; the auction's share is counted apart.
+  stats.search_s += since(t0) - (stats.auction_s - auction_before);
+  TaskPlan plan;
+  plan.task = index;
+  plan.message = std::move(flow.message);
+  if (!flow.solved) return plan;
   plan.status = Status::solved;
-  plan.cost = found.cost;
-  plan.estimated_finish = found.finish;
-  plan.subtasks = std::move(found.subtasks);
+  plan.cost = flow.cost;
+  plan.estimated_finish = flow.finish;
+  plan.subtasks = std::move(flow.subtasks);
   return plan;
 }
 

@@ -15,6 +15,7 @@
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/search/Auction.hpp>
 #include <itplan/search/Subtask.hpp>
+#include <itplan/search/TaskFlow.hpp>
 #include <itplan/search/TaskNodes.hpp>
 
 #include <string>
@@ -34,14 +35,6 @@ struct FfrobStats {
   long impossible_moves = 0;        // MoveRobot actions no motion joins (taken out of the heuristic)
 };
 
-struct FfrobTaskPlan {
-  bool solved = false;
-  std::vector<search::Subtask> subtasks;  // robots assigned
-  double cost = 0.0;                      // carried durations and hand-off costs
-  double finish = 0.0;                    // the dropoff if the plan's actions ran one after another
-  std::string message;                    // why not solved
-};
-
 struct FfrobSettings {
   graph::SearchAlgorithm algorithm = graph::SearchAlgorithm::astar;
   double resolution = 0.1;   // metres between the poses checked against standing robots
@@ -49,10 +42,12 @@ struct FfrobSettings {
 };
 
 // Plans one task whose task nodes are in `roadmap`, from the fleet's
-// positions and free times. Throws geometry::Stopped.
-FfrobTaskPlan plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet,
-                              const std::vector<geometry::AgentType>& types, graph::EdgeValidator& validator,
-                              const FfrobSettings& settings, FfrobStats& stats,
-                              const geometry::StopCondition& stop = {});
+// positions and free times: a task flow with its robots, as the Interaction
+// Templates search gives (its `finish`: the dropoff if the plan's actions ran
+// one after another). Throws geometry::Stopped.
+search::TaskFlow plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet,
+                                 const std::vector<geometry::AgentType>& types, graph::EdgeValidator& validator,
+                                 const FfrobSettings& settings, FfrobStats& stats,
+                                 const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::baseline

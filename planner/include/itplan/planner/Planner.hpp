@@ -21,6 +21,7 @@
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
+#include <itplan/search/TaskFlow.hpp>
 #include <itplan/search/TaskNodes.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
@@ -93,6 +94,10 @@ class Planner {
   };
 
   void build_all(const geometry::StopCondition& stop);
+  // The task's flow and robots by the method asked for.
+  search::TaskFlow task_flow(const scenario::Task& task, const search::TaskNodes& nodes, Method method,
+                             search::Fleet& fleet, graph::EdgeValidator& validator, PlanStats& stats,
+                             const geometry::StopCondition& stop);
   TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
                      graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop);
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
