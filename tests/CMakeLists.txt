@@ -17,6 +17,7 @@ add_executable(itplan_tests
   cli/CliBenchTest.cpp
   cli/CliPlaceTest.cpp
   templates/TemplateTest.cpp
+  search/TaskFlowTest.cpp
   planner/PlanningTest.cpp
   planner/PlanningPropertyTest.cpp
   schedule/ScheduleTest.cpp

@@ -26,7 +26,7 @@ void print_summary(std::ostream& out, const scenario::Scenario& s, const planner
   out << (s.name.empty() ? "scenario" : s.name) << ": " << planner::to_string(r.status) << " (seed " << seed
       << (r.method == planner::Method::tmp ? ", task-and-motion baseline" : "") << ")\n";
   for (const auto& t : r.tasks) {
-    const auto& task = s.tasks[t.task];
+    const auto& task = r.queried[t.task];
     if (t.status != planner::Status::solved) {
       out << "task " << task.name << ": " << planner::to_string(t.status) << ": " << t.message << '\n';
       continue;
@@ -139,7 +139,7 @@ int run_plan(const PlanOptions& options) {
   const planner::Method method = *planner::method_from_string(options.method);
   const planner::PlanResult result = plan_or_unplanned(planner, built, {.method = method, .stop = stop});
   for (const auto& t : result.tasks)
-    spdlog::info("task {}: {}{}", s.tasks[t.task].name, planner::to_string(t.status),
+    spdlog::info("task {}: {}{}", result.queried[t.task].name, planner::to_string(t.status),
                  t.message.empty() ? "" : " (" + t.message + ")");
   spdlog::debug("schedule: {} legs, {} SIPP states expanded, {} give-ways, time step {:.4f} s",
                 result.stats.schedule.legs, result.stats.schedule.expansions, result.stats.schedule.give_ways,
