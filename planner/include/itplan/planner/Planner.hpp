@@ -12,8 +12,9 @@
 //
 // A Planner owns what it plans with by value (the scenario, the free spaces,
 // the templates, the combined roadmap), so it may be moved freely; a
-// moved-from planner must be built again. It is not copied (the roadmap may
-// be large); queries on one planner run one at a time.
+// moved-from planner holds nothing, and plan() on it throws UsageError. It is
+// not copied (the roadmap may be large); queries on one planner run one at a
+// time.
 #pragma once
 
 #include <itplan/geometry/FreeSpace.hpp>
