@@ -380,7 +380,7 @@ class Placing {
     for (const auto& [estimate, u] : top) {
       scenario::Scenario candidate = s_;
       candidate.placements = resolve(u);
-      planner::Planner planner(candidate, spaces_, seed_);
+      planner::Planner planner(std::move(candidate), spaces_, seed_);
       if (planner.build(stop_) != planner::Status::solved) break;
       const planner::PlanResult r = planner.plan({.stop = stop_});
       double sum = 0.0;
@@ -389,7 +389,7 @@ class Placing {
       ++report.confirmed;
       if (planned < best_planned) {
         best_planned = planned;
-        report.placements = candidate.placements;
+        report.placements = planner.scenario().placements;
         report.objective = estimate;
         report.planned = planned;
       }
