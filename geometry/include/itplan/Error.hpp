@@ -1,6 +1,6 @@
 // The one family of exceptions itplan throws, so that an embedding program
-// catches one type (DESIGN.md: "misuse and bad input are exceptions of one
-// family"). Outcomes of planning are values (planner::Status), never these.
+// catches one type (README, "Errors"). Outcomes of planning are values
+// (planner::Status), never these.
 //
 //   itplan::Error
 //   ├── itplan::InputError          bad input: a scenario, a task, a file

@@ -1,6 +1,6 @@
-// The stop condition long operations take (DESIGN.md: "Long operations take a
-// stop condition"): a wall-clock deadline and a flag another thread may raise,
-// checked where work is cut into small steps. An operation that must stop
+// The stop condition every long operation takes (README, "Stopping"): a
+// wall-clock deadline and a flag another thread may raise, checked where
+// work is cut into small steps. An operation that must stop
 // throws Stopped, which the planner and placement turn into a status
 // (timeout or cancelled); Stopped never leaves the library.
 // Not in the paper: time limits and cancellation for every planning call.

@@ -1,5 +1,5 @@
-// The roadmap as a Boost.Graph graph (DESIGN.md: "also a Boost.Graph graph,
-// so BGL's algorithms run on it"): graph_traits make itplan::graph::Roadmap a
+// The roadmap as a Boost.Graph graph, so that users run BGL's algorithms on
+// it (README, "Boost.Graph"): graph_traits make itplan::graph::Roadmap a
 // VertexListGraph, IncidenceGraph and EdgeListGraph with vertex ids as
 // vertices and Edge as edges; get(boost::vertex_index, g), get(boost::edge_index,
 // g) and get(boost::edge_weight, g) give the property maps BGL's algorithms ask

@@ -1,5 +1,5 @@
-// Outcomes of planning, as values (DESIGN.md: outcomes are values, misuse
-// and bad input are exceptions), and the method a query plans with.
+// Outcomes of planning, as values (misuse and bad input are exceptions,
+// itplan/Error.hpp), and the method a query plans with.
 #pragma once
 
 #include <itplan/geometry/StopCondition.hpp>
