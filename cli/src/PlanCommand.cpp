@@ -177,6 +177,7 @@ int run_plan(const PlanOptions& options) {
     case planner::Status::solved:
       return kSolved;
     case planner::Status::infeasible:
+    case planner::Status::unscheduled:
       return kInfeasible;
     case planner::Status::timeout:
     case planner::Status::cancelled:

@@ -114,20 +114,29 @@ double footprint_distance(const Footprint& a, const Pose2& pa, const Footprint& 
   return polygon_distance(corners_of(a, pa), corners_of(b, pb));
 }
 
+double footprint_separation(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb,
+                            double rb, double margin) {
+  const double reach = ra + rb + margin;
+  const double dx = pa.x - pb.x, dy = pa.y - pb.y;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 > reach * reach) return std::sqrt(d2) - ra - rb;
+  if (std::holds_alternative<CircleFootprint>(a) || std::holds_alternative<CircleFootprint>(b))
+    return footprint_distance(a, pa, b, pb);
+  // Two polygons: a separating axis with room to spare settles it without the
+  // full distance.
+  const Corners ca = corners_of(a, pa), cb = corners_of(b, pb);
+  const double gap = std::max(widest_gap_along_edges_of(ca, cb), widest_gap_along_edges_of(cb, ca));
+  if (gap > margin) return gap;
+  if (gap <= 0.0) return 0.0;  // no separating axis: they overlap
+  return polygon_distance(ca, cb);
+}
+
 bool footprints_apart(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb, double rb,
                       double margin) {
   const double reach = ra + rb + margin;
   const double dx = pa.x - pb.x, dy = pa.y - pb.y;
   if (dx * dx + dy * dy > reach * reach) return true;
-  if (std::holds_alternative<CircleFootprint>(a) || std::holds_alternative<CircleFootprint>(b))
-    return footprint_distance(a, pa, b, pb) > margin;
-  // Two polygons: a separating axis with room to spare settles it without the
-  // full distance.
-  const Corners ca = corners_of(a, pa), cb = corners_of(b, pb);
-  const double gap = std::max(widest_gap_along_edges_of(ca, cb), widest_gap_along_edges_of(cb, ca));
-  if (gap > margin) return true;
-  if (gap <= 0.0) return false;  // no separating axis: they overlap
-  return polygon_distance(ca, cb) > margin;
+  return footprint_separation(a, pa, ra, b, pb, rb, margin) > margin;
 }
 
 }  // namespace itplan::geometry

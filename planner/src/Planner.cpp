@@ -194,12 +194,13 @@ PlanResult Planner::plan(const PlanRequest& request) {
         const auto failure = scheduler.add_task(static_cast<int>(i), plan.subtasks, names, stop);
         result.stats.schedule_s += since(t0);
         if (failure) {
-          plan.status = Status::infeasible;
+          plan.status = Status::unscheduled;
           plan.message = "task '" + tasks[i].name + "': " + *failure;
           plan.subtasks.clear();
         }
       }
-      if (plan.status != Status::solved) result.status = Status::infeasible;
+      if (plan.status == Status::infeasible || (plan.status == Status::unscheduled && result.status == Status::solved))
+        result.status = plan.status;
       result.tasks.push_back(std::move(plan));
     } catch (const geometry::Stopped& e) {
       mark_unplanned(result, i, status_of(e.reason));

@@ -9,6 +9,8 @@ const char* to_string(Status status) {
       return "solved";
     case Status::infeasible:
       return "infeasible";
+    case Status::unscheduled:
+      return "unscheduled";
     case Status::timeout:
       return "timeout";
     case Status::cancelled:

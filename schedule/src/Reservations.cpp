@@ -4,6 +4,8 @@
 #include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/geometry/Motion.hpp>
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -49,6 +51,61 @@ bool within_reach(double px, double py, double vx, double vy, double t0, double 
   return lo <= hi;
 }
 
+struct Span {
+  double lo = kInf, hi = -kInf;
+  bool empty() const { return lo > hi; }
+  void add(double v) { lo = std::min(lo, v), hi = std::max(hi, v); }
+};
+
+// The s in [lo, hi] with |c + d s| <= r: an interval, as the distance is convex in s.
+Span within_on_segment(const Eigen::Vector2d& c, const Eigen::Vector2d& d, double lo, double hi, double r) {
+  const double a = d.squaredNorm(), b = c.dot(d), q = c.squaredNorm() - r * r;
+  if (a == 0.0) return q <= 0.0 ? Span{lo, hi} : Span{};
+  const double disc = b * b - a * q;
+  if (disc < 0.0) return {};
+  const double root = std::sqrt(disc);
+  const double s0 = std::max(lo, (-b - root) / a), s1 = std::min(hi, (-b + root) / a);
+  return s0 <= s1 ? Span{s0, s1} : Span{};
+}
+
+// The departures tau at which a robot whose centre goes from a to b in
+// `duration` comes within `reach` of a centre going from A at s0 with
+// velocity u until s1 (a tail: standing from s0 on). With f = (t - tau) /
+// duration, the meetings (f, t) form a convex set (an ellipse cut by a box),
+// so the departures, tau = t - duration f, are an interval: its ends lie on
+// the box's edges or at the ellipse's extremes, found in closed form.
+Span meeting_departures(const Eigen::Vector2d& a, const Eigen::Vector2d& b, double duration, const Eigen::Vector2d& A,
+                        const Eigen::Vector2d& u, double s0, double s1, double reach) {
+  const Eigen::Vector2d c = a - A, alpha = b - a;
+  Span out;
+  if (std::isinf(s1)) {  // standing from s0 on: a meeting at fraction f needs tau + duration f >= s0
+    const Span f = within_on_segment(c, alpha, 0.0, 1.0, reach);
+    if (!f.empty()) out = {s0 - duration * f.hi, kInf};
+    return out;
+  }
+  const double span = s1 - s0;  // with t' = t - s0 in [0, span]: p = c + alpha f - u t', tau = s0 + t' - duration f
+  const auto edge_t = [&](double f) {
+    const Span t = within_on_segment(c + alpha * f, -u, 0.0, span, reach);
+    if (!t.empty()) out.add(s0 + t.lo - duration * f), out.add(s0 + t.hi - duration * f);
+  };
+  const auto edge_f = [&](double t) {
+    const Span f = within_on_segment(c - u * t, alpha, 0.0, 1.0, reach);
+    if (!f.empty()) out.add(s0 + t - duration * f.lo), out.add(s0 + t - duration * f.hi);
+  };
+  edge_t(0.0), edge_t(1.0), edge_f(0.0), edge_f(span);
+  Eigen::Matrix2d m;
+  m.col(0) = alpha, m.col(1) = -u;
+  const double det = m.determinant();
+  if (std::abs(det) > 1e-12 * (alpha.squaredNorm() + u.squaredNorm())) {
+    const Eigen::Vector2d g = m.transpose().inverse() * Eigen::Vector2d(-duration, 1.0);
+    for (const double side : {-1.0, 1.0}) {
+      const Eigen::Vector2d z = m.inverse() * (side * reach * g.normalized() - c);
+      if (z.x() >= 0.0 && z.x() <= 1.0 && z.y() >= 0.0 && z.y() <= span) out.add(s0 + z.y() - duration * z.x());
+    }
+  }
+  return out;
+}
+
 // Velocity of the centre along a segment (zero for standing still).
 void velocity(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double& vx, double& vy) {
   const double span = t1 - t0;
@@ -84,62 +141,78 @@ Reservations::Reservations(std::vector<Mover> movers, const std::vector<geometry
 
 void Reservations::reserve(int robot, Trajectory trajectory) {
   if (trajectory.empty()) throw UsageError("Reservations::reserve: empty trajectory");
-  robots_[robot].trajectory = std::move(trajectory);
-  index(robot);
+  Booking& b = robots_[robot];
+  // Points both trajectories share keep their segments (and hash entries).
+  const auto& old = b.trajectory.points();
+  const auto& now = trajectory.points();
+  std::size_t same = 0;
+  while (same < old.size() && same < now.size() && old[same].t == now[same].t && old[same].pose == now[same].pose)
+    ++same;
+  b.trajectory = std::move(trajectory);
+  // Segment i joins points i and i + 1; the tail stands after the last point.
+  const std::size_t keep = same == 0 ? 0 : std::min(same - 1, b.segments.size());
+  const bool unchanged = same == old.size() && same == now.size() && !b.segments.empty();
+  if (!unchanged) index(robot, keep);
 }
 
-void Reservations::index(int robot) {
+void Reservations::index(int robot, std::size_t from) {
   Booking& b = robots_[robot];
-  b.segments.clear();
-  b.cells.clear();
-  b.big.clear();
+  b.segments.resize(from);
   const auto& pts = b.trajectory.points();
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    b.segments.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false});
-  b.segments.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true});
+  for (std::size_t i = from; i + 1 < pts.size(); ++i)
+    b.segments.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false, next_id_++});
+  b.segments.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, next_id_++});
   const double r = movers_[robot].radius;
-  for (std::uint32_t s = 0; s < b.segments.size(); ++s) {
+  for (std::size_t s = from; s < b.segments.size(); ++s) {
     const Segment& seg = b.segments[s];
+    const Entry e{static_cast<std::uint32_t>(robot), static_cast<std::uint32_t>(s), seg.id};
     const long cx0 = static_cast<long>(std::floor((std::min(seg.a.x, seg.b.x) - r) / cell_));
     const long cx1 = static_cast<long>(std::floor((std::max(seg.a.x, seg.b.x) + r) / cell_));
     const long cy0 = static_cast<long>(std::floor((std::min(seg.a.y, seg.b.y) - r) / cell_));
     const long cy1 = static_cast<long>(std::floor((std::max(seg.a.y, seg.b.y) + r) / cell_));
     if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
-      b.big.push_back(s);
+      big_.push_back(e);
       continue;
     }
     for (long cx = cx0; cx <= cx1; ++cx)
-      for (long cy = cy0; cy <= cy1; ++cy) b.cells[key(cx, cy)].push_back(s);
+      for (long cy = cy0; cy <= cy1; ++cy) cells_[key(cx, cy)].push_back(e);
   }
 }
 
-void Reservations::candidates(int j, const Box& box, double t0, double t1, std::vector<std::uint32_t>& out) const {
+bool Reservations::live(const Entry& e) const {
+  const auto& segments = robots_[e.robot].segments;
+  return e.segment < segments.size() && segments[e.segment].id == e.id;
+}
+
+void Reservations::candidates(int viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const {
   out.clear();
-  const Booking& b = robots_[j];
-  auto take = [&](const std::vector<std::uint32_t>& ids) {
-    for (const auto s : ids) {
-      const Segment& seg = b.segments[s];
-      if (seg.t1 >= t0 && seg.t0 <= t1) out.push_back(s);
-    }
+  auto take = [&](const Entry& e) {
+    if (static_cast<int>(e.robot) == viewer || !live(e)) return;
+    const Segment& seg = robots_[e.robot].segments[e.segment];
+    if (seg.t1 >= t0 && seg.t0 <= t1) out.push_back({static_cast<int>(e.robot), &seg});
   };
-  take(b.big);
-  const double grow = reach_;  // the cells already hold j's radius; this covers the viewer's and the margin
+  for (const Entry& e : big_) take(e);
+  const double grow = reach_;  // the cells already hold each robot's radius; this covers the viewer's and the margin
   const long cx0 = static_cast<long>(std::floor((box.x0 - grow) / cell_));
   const long cx1 = static_cast<long>(std::floor((box.x1 + grow) / cell_));
   const long cy0 = static_cast<long>(std::floor((box.y0 - grow) / cell_));
   const long cy1 = static_cast<long>(std::floor((box.y1 + grow) / cell_));
   if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
-    for (std::uint32_t s = 0; s < b.segments.size(); ++s) {
-      const Segment& seg = b.segments[s];
-      if (seg.t1 >= t0 && seg.t0 <= t1) out.push_back(s);
-    }
+    for (std::size_t j = 0; j < robots_.size(); ++j)
+      for (const Segment& seg : robots_[j].segments)
+        if (static_cast<int>(j) != viewer && seg.t1 >= t0 && seg.t0 <= t1) out.push_back({static_cast<int>(j), &seg});
   } else {
     for (long cx = cx0; cx <= cx1; ++cx)
       for (long cy = cy0; cy <= cy1; ++cy)
-        if (const auto it = b.cells.find(key(cx, cy)); it != b.cells.end()) take(it->second);
+        if (const auto it = cells_.find(key(cx, cy)); it != cells_.end())
+          for (const Entry& e : it->second) take(e);
   }
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  // Segments of one robot lie in its vector in time order: sort by robot, then by address.
+  std::sort(out.begin(), out.end(), [](const Near& a, const Near& b) {
+    return a.robot != b.robot ? a.robot < b.robot : a.segment < b.segment;
+  });
+  out.erase(std::unique(out.begin(), out.end(), [](const Near& a, const Near& b) { return a.segment == b.segment; }),
+            out.end());
 }
 
 bool Reservations::apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const {
@@ -147,31 +220,43 @@ bool Reservations::apart(int r, const geometry::Pose2& pr, int j, const geometry
                                     movers_[j].radius, margin(r, j));
 }
 
+double Reservations::separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const {
+  return geometry::footprint_separation(movers_[r].footprint, pr, movers_[r].radius, movers_[j].footprint, pj,
+                                        movers_[j].radius, margin(r, j));
+}
+
+long long Reservations::next_test(long long k, double separation, double margin, double closing_speed) const {
+  if (!(separation > margin) || !(closing_speed > 0.0)) return k + 1;
+  // Until then the distance, shrinking at most closing_speed, stays above the margin.
+  const double steps = std::ceil((separation - margin) / (closing_speed * h_) * (1.0 - 1e-9));
+  return k + std::max(1LL, static_cast<long long>(std::min(steps, 1e15)));
+}
+
 std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, const geometry::Pose2& pose) const {
   const int r = viewer.robot;
   std::vector<Range> unsafe;
-  std::vector<std::uint32_t> ids;
-  const Box box{pose.x, pose.y, pose.x, pose.y};
-  for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
-    if (j == r) continue;
-    const bool skip_tail = viewer.ignore_tail && (*viewer.ignore_tail)[j];
-    candidates(j, box, 0.0, kInf, ids);
-    for (const auto s : ids) {
-      const Segment& seg = robots_[j].segments[s];
-      if (seg.tail && skip_tail) continue;
-      const long long k0 = first_grid(seg.t0, h_), k1 = last_grid(seg.t1, h_);
-      if (k0 > k1) continue;
-      if (seg.tail || seg.a == seg.b) {
-        if (!apart(r, pose, j, seg.a)) unsafe.push_back({k0, k1});
-        continue;
-      }
-      double vx, vy, lo, hi;
-      velocity(seg.a, seg.b, seg.t0, seg.t1, vx, vy);
-      const double reach = movers_[r].radius + movers_[j].radius + margin(r, j);
-      if (!within_reach(seg.a.x - pose.x, seg.a.y - pose.y, vx, vy, seg.t0, seg.t1, reach, lo, hi)) continue;
-      const long long g0 = std::max(k0, first_grid(lo, h_)), g1 = std::min(k1, last_grid(hi, h_));
-      for (long long k = g0; k <= g1; ++k)
-        if (!apart(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_))) unsafe.push_back({k, k});
+  std::vector<Near> near;
+  candidates(r, Box{pose.x, pose.y, pose.x, pose.y}, 0.0, kInf, near);
+  for (const Near& n : near) {
+    const int j = n.robot;
+    const Segment& seg = *n.segment;
+    if (seg.tail && viewer.ignore_tail && (*viewer.ignore_tail)[j]) continue;
+    const long long k0 = first_grid(seg.t0, h_), k1 = last_grid(seg.t1, h_);
+    if (k0 > k1) continue;
+    if (seg.tail || seg.a == seg.b) {
+      if (!apart(r, pose, j, seg.a)) unsafe.push_back({k0, k1});
+      continue;
+    }
+    double vx, vy, lo, hi;
+    velocity(seg.a, seg.b, seg.t0, seg.t1, vx, vy);
+    const double m = margin(r, j);
+    const double reach = movers_[r].radius + movers_[j].radius + m;
+    if (!within_reach(seg.a.x - pose.x, seg.a.y - pose.y, vx, vy, seg.t0, seg.t1, reach, lo, hi)) continue;
+    const long long g0 = std::max(k0, first_grid(lo, h_)), g1 = std::min(k1, last_grid(hi, h_));
+    for (long long k = g0; k <= g1;) {
+      const double d = separation(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_));
+      if (!(d > m)) unsafe.push_back({k, k});
+      k = next_test(k, d, m, movers_[j].point_speed);
     }
   }
   std::sort(unsafe.begin(), unsafe.end(), [](const Range& a, const Range& b) { return a.k0 < b.k0; });
@@ -193,24 +278,31 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   if (lo > hi) return std::nullopt;
   if (!(duration > 0.0)) return lo;
   const int r = viewer.robot;
-  struct Near {
-    int j;
-    const Segment* seg;
-  };
   std::vector<Near> near;
-  std::vector<std::uint32_t> ids;
   const Box box{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
-  for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
-    if (j == r) continue;
-    const bool skip_tail = viewer.ignore_tail && (*viewer.ignore_tail)[j];
-    candidates(j, box, lo, hi + duration, ids);
-    for (const auto s : ids) {
-      const Segment& seg = robots_[j].segments[s];
-      if (seg.tail && skip_tail) continue;
-      near.push_back({j, &seg});
-    }
+  candidates(r, box, lo, hi + duration, near);
+  if (viewer.ignore_tail)
+    std::erase_if(near, [&](const Near& n) { return n.segment->tail && (*viewer.ignore_tail)[n.robot]; });
+  // Only the segments whose bounding circles can meet the motion for some
+  // departure in [lo, hi], each with the departures at which they can.
+  struct Window {
+    const Near* near;
+    Span departures;
+  };
+  std::vector<Window> windows;
+  for (const Near& n : near) {
+    const Segment& seg = *n.segment;
+    double ux, uy;
+    velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
+    const double reach = movers_[r].radius + movers_[n.robot].radius + margin(r, n.robot);
+    Span d = meeting_departures({a.x, a.y}, {b.x, b.y}, duration, {seg.a.x, seg.a.y}, {ux, uy}, seg.t0, seg.t1, reach);
+    if (d.empty()) continue;
+    const double pad = 1e-9 * (1.0 + std::abs(d.lo) + duration);  // rounding in the closed form
+    d.lo -= pad, d.hi += pad;
+    if (d.hi < lo || d.lo > hi) continue;
+    windows.push_back({&n, d});
   }
-  if (near.empty()) return lo;
+  if (windows.empty()) return lo;
   double vx, vy;
   velocity(a, b, 0.0, duration, vx, vy);
   double tau = lo;
@@ -219,8 +311,10 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
     // intervals' business), and only where the bounding circles meet.
     double next = tau + h_;
     bool clear = true;
-    for (const Near& n : near) {
-      const Segment& seg = *n.seg;
+    for (const Window& w : windows) {
+      if (tau < w.departures.lo || tau > w.departures.hi) continue;
+      const Near& n = *w.near;
+      const Segment& seg = *n.segment;
       const double t0 = std::max(tau, seg.t0), t1 = std::min(tau + duration, seg.t1);
       if (t0 > t1) continue;
       double ux, uy, from, to;
@@ -228,15 +322,25 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
       // Relative centre position at t0: ours minus theirs.
       const double px = a.x + vx * (t0 - tau) - (seg.a.x + ux * (t0 - seg.t0));
       const double py = a.y + vy * (t0 - tau) - (seg.a.y + uy * (t0 - seg.t0));
-      const double reach = movers_[r].radius + movers_[n.j].radius + margin(r, n.j);
+      const double m = margin(r, n.robot);
+      const double reach = movers_[r].radius + movers_[n.robot].radius + m;
       if (!within_reach(px, py, vx - ux, vy - uy, t0, t1, reach, from, to)) continue;
       const long long k0 = std::max(static_cast<long long>(std::floor(tau / h_)) + 1, first_grid(from, h_));
       const long long k1 = std::min(static_cast<long long>(std::ceil((tau + duration) / h_)) - 1, last_grid(to, h_));
-      for (long long k = k0; k <= k1; ++k) {
+      const double closing = movers_[r].point_speed + (seg.a == seg.b ? 0.0 : movers_[n.robot].point_speed);
+      for (long long k = k0; k <= k1;) {
         const double t = k * h_;
-        if (t <= tau || t >= tau + duration) continue;
+        if (t <= tau || t >= tau + duration) {
+          ++k;
+          continue;
+        }
         const double f = (t - tau) / duration;
-        if (apart(r, geometry::interpolate(a, b, f), n.j, pose_on(seg.a, seg.b, seg.t0, seg.t1, t))) continue;
+        const double d =
+            separation(r, geometry::interpolate(a, b, f), n.robot, pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
+        if (d > m) {
+          k = next_test(k, d, m, closing);
+          continue;
+        }
         // Someone standing forever blocks this point of the motion for every later departure.
         if (seg.tail) return std::nullopt;
         clear = false;
@@ -253,40 +357,45 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
 }
 
 std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajectory, bool tails_only) const {
-  std::vector<std::pair<double, int>> met;
-  std::vector<std::uint32_t> ids;
+  std::vector<double> first(robots_.size(), kInf);
+  std::vector<Near> near;
   const auto& pts = trajectory.points();
   std::vector<Segment> own;
   for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    own.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false});
-  own.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true});
-  for (int j = 0; j < static_cast<int>(robots_.size()); ++j) {
-    if (j == robot) continue;
-    double first = kInf;
-    for (const Segment& mine : own) {
-      const Box box{std::min(mine.a.x, mine.b.x), std::min(mine.a.y, mine.b.y), std::max(mine.a.x, mine.b.x),
-                    std::max(mine.a.y, mine.b.y)};
-      candidates(j, box, mine.t0, mine.t1, ids);
-      for (const auto s : ids) {
-        const Segment& seg = robots_[j].segments[s];
-        if (tails_only && !seg.tail) continue;
-        const double t0 = std::max(mine.t0, seg.t0), t1 = std::min(mine.t1, seg.t1);
-        const long long k0 = first_grid(t0, h_), k1 = last_grid(t1, h_);
-        if (k0 > k1 || k0 * h_ >= first) continue;
-        const bool still = (mine.tail || mine.a == mine.b) && (seg.tail || seg.a == seg.b);
-        const long long last = still ? k0 : k1;
-        for (long long k = k0; k <= last; ++k) {
-          const double t = k * h_;
-          if (!apart(robot, pose_on(mine.a, mine.b, mine.t0, mine.t1, t), j,
-                     pose_on(seg.a, seg.b, seg.t0, seg.t1, t))) {
-            first = std::min(first, t);
-            break;
-          }
+    own.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false, 0});
+  own.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, 0});
+  for (const Segment& mine : own) {
+    const Box box{std::min(mine.a.x, mine.b.x), std::min(mine.a.y, mine.b.y), std::max(mine.a.x, mine.b.x),
+                  std::max(mine.a.y, mine.b.y)};
+    candidates(robot, box, mine.t0, mine.t1, near);
+    for (const Near& n : near) {
+      const int j = n.robot;
+      const Segment& seg = *n.segment;
+      if (tails_only && !seg.tail) continue;
+      const double t0 = std::max(mine.t0, seg.t0), t1 = std::min(mine.t1, seg.t1);
+      const long long k0 = first_grid(t0, h_), k1 = last_grid(t1, h_);
+      if (k0 > k1 || k0 * h_ >= first[j]) continue;
+      const bool mine_still = mine.tail || mine.a == mine.b, theirs_still = seg.tail || seg.a == seg.b;
+      const long long last = mine_still && theirs_still ? k0 : k1;
+      const double closing =
+          (mine_still ? 0.0 : movers_[robot].point_speed) + (theirs_still ? 0.0 : movers_[j].point_speed);
+      const double m = margin(robot, j);
+      for (long long k = k0; k <= last;) {
+        const double t = k * h_;
+        const double d = separation(robot, pose_on(mine.a, mine.b, mine.t0, mine.t1, t), j,
+                                    pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
+        if (!(d > m)) {
+          first[j] = std::min(first[j], t);
+          break;
         }
+        if (!(closing > 0.0)) break;  // both stand: apart now, apart for good
+        k = next_test(k, d, m, closing);
       }
     }
-    if (first < kInf) met.push_back({first, j});
   }
+  std::vector<std::pair<double, int>> met;
+  for (std::size_t j = 0; j < robots_.size(); ++j)
+    if (first[j] < kInf) met.push_back({first[j], static_cast<int>(j)});
   std::sort(met.begin(), met.end());
   std::vector<int> out;
   for (const auto& [t, j] : met) out.push_back(j);

@@ -244,9 +244,12 @@ std::optional<std::string> Scheduler::add_task(int task, const std::vector<searc
   std::vector<double> hold_until(subtasks.size(), 0.0);
   std::string message;
   for (int attempt = 0; attempt < kMaxChainAttempts; ++attempt) {
-    Saved saved{reservations_, parked_, events_};
+    Saved saved{{}, parked_, events_};
+    for (std::size_t r = 0; r < reservations_.size(); ++r)
+      saved.trajectories.push_back(reservations_.reserved(static_cast<int>(r)));
     auto restore = [&] {
-      reservations_ = std::move(saved.reservations);
+      for (std::size_t r = 0; r < reservations_.size(); ++r)
+        reservations_.reserve(static_cast<int>(r), std::move(saved.trajectories[r]));
       parked_ = std::move(saved.parked);
       events_ = std::move(saved.events);
     };

@@ -10,8 +10,15 @@ namespace itplan::geometry {
 // The Euclidean distance between the two footprints; 0 when they touch or overlap.
 double footprint_distance(const Footprint& a, const Pose2& pa, const Footprint& b, const Pose2& pb);
 
-// Whether the footprints are more than `margin` apart; cheap when their
-// bounding circles (radii ra and rb about the poses) already say so.
+// A lower bound on the distance between the footprints that is their exact
+// distance whenever it is at most `margin`: the bounding circles' gap (radii
+// ra and rb about the poses) or a separating axis when either clears the
+// margin, else the distance. Cheap where robots are well apart, and tells
+// how far they are, so that a caller can skip the times they cannot meet.
+double footprint_separation(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb,
+                            double rb, double margin);
+
+// Whether the footprints are more than `margin` apart (footprint_separation > margin).
 bool footprints_apart(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb, double rb,
                       double margin);
 

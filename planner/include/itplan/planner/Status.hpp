@@ -9,10 +9,12 @@
 
 namespace itplan::planner {
 
-// plan.json's "status": solved, infeasible (no task flow, no robots, or no
-// schedule), timeout (the time limit ran out first), cancelled (the caller's
-// CancelToken was raised; never written by the command line).
-enum class Status { solved, infeasible, timeout, cancelled };
+// plan.json's "status": solved; infeasible (proven: no task flow in the
+// roadmap, or no robot of a needed type can reach it); unscheduled (a flow
+// and robots exist, but no collision-free schedule was found within the
+// coordinator's limits); timeout (the time limit ran out first); cancelled
+// (the caller's CancelToken was raised; never written by the command line).
+enum class Status { solved, infeasible, unscheduled, timeout, cancelled };
 const char* to_string(Status status);
 // The status of work a stop condition cut short.
 Status status_of(geometry::StopReason reason);

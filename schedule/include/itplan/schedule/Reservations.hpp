@@ -8,7 +8,11 @@
 // is the fastest any point of a robot's footprint can move (speed + angular
 // speed x bounding radius). Distance changes at most (s_a + s_b) per second,
 // so between grid times the footprints never touch: the check is exact in
-// continuous time, not sampled.
+// continuous time, not sampled. The same bound lets a check skip the grid
+// times at which two robots cannot yet have closed the gap between them.
+//
+// Every robot's motions are in one spatial hash of their swept boxes, so a
+// query tests only the robots that come near it, not the whole fleet.
 // Not in the paper: the schedule behind Section V's execution times.
 #pragma once
 
@@ -48,6 +52,8 @@ class Reservations {
   // Every robot stands at its start from t = 0 until it is given a trajectory.
   Reservations(std::vector<Mover> movers, const std::vector<geometry::Pose2>& starts, double time_step);
 
+  // Sets the robot's whole trajectory; what it shares with the one before is
+  // kept as indexed, so extending (or restoring a shorter one) costs only the change.
   void reserve(int robot, Trajectory trajectory);
   const Trajectory& reserved(int robot) const { return robots_[robot].trajectory; }
   double time_step() const { return h_; }
@@ -78,26 +84,42 @@ class Reservations {
     double t0, t1;  // t1 infinite for the standing tail
     geometry::Pose2 a, b;
     bool tail;
+    std::uint32_t id;  // unique over the table's life: hash entries of replaced segments go stale
   };
   struct Booking {
     Trajectory trajectory;
     std::vector<Segment> segments;
-    std::unordered_map<std::int64_t, std::vector<std::uint32_t>> cells;  // spatial hash of the segments
-    std::vector<std::uint32_t> big;  // segments too large to hash, scanned by every query
+  };
+  // A segment in the hash: valid while robots_[robot].segments[segment].id == id.
+  struct Entry {
+    std::uint32_t robot, segment, id;
   };
   struct Box {
     double x0, y0, x1, y1;
   };
+  struct Near {
+    int robot;
+    const Segment* segment;
+  };
 
-  void index(int robot);
-  // Segments of robot j that may come within reach of the box in the time window.
-  void candidates(int j, const Box& box, double t0, double t1, std::vector<std::uint32_t>& out) const;
+  void index(int robot, std::size_t from);
+  bool live(const Entry& e) const;
+  // Other robots' segments that may come within reach of the box in the time
+  // window, by robot and then segment (the order the answers depend on).
+  void candidates(int viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const;
   bool apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
+  // The next grid index after k worth testing, given a lower bound on the
+  // distance at k and how fast the distance can shrink.
+  long long next_test(long long k, double separation, double margin, double closing_speed) const;
+  double separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
   double margin(int r, int j) const { return 0.5 * h_ * (movers_[r].point_speed + movers_[j].point_speed); }
   std::int64_t key(long cx, long cy) const { return (static_cast<std::int64_t>(cx) << 32) ^ (cy & 0xffffffffL); }
 
   std::vector<Mover> movers_;
   std::vector<Booking> robots_;
+  std::unordered_map<std::int64_t, std::vector<Entry>> cells_;  // swept boxes, grown by the robot's radius
+  std::vector<Entry> big_;                                      // segments too large to hash, scanned by every query
+  std::uint32_t next_id_ = 0;
   double h_;
   double cell_;
   double reach_;  // the largest radius plus the largest pair margin: how far a query looks

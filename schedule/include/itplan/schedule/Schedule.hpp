@@ -57,6 +57,7 @@ struct ScheduleStats {
   long legs = 0;
   long expansions = 0;
   long give_ways = 0;  // legs of robots that moved aside
+  long reorders = 0;   // tasks the coordinator planned again in a new priority order
 };
 
 class Scheduler {
@@ -79,8 +80,10 @@ class Scheduler {
   double time_step() const { return reservations_.time_step(); }
 
  private:
+  // What a task's attempt may change: the trajectories (restored into the
+  // table, which re-indexes only what differs), where robots stand, the events.
   struct Saved {
-    Reservations reservations;
+    std::vector<Trajectory> trajectories;
     std::vector<graph::VertexId> parked;
     std::vector<ScheduleEvent> events;
   };

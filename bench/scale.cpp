@@ -1,0 +1,260 @@
+// Fleets (issue 15): generated archipelagos of growing fleets, planned end to
+// end (build, plan, schedule) by Interaction Templates and by the FFRob-style
+// baseline. Each run is a child process, so its peak memory is its own.
+// Prints one row per world and method, the makespan as a ratio to the
+// auction's estimate (which ignores that robots get in each other's way),
+// and the baseline's time and makespan as ratios to IT's on the same world.
+//
+// Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50] [--method it|tmp|both]
+//                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
+#include "FleetWorld.hpp"
+
+#include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/planner/Planner.hpp>
+
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace itplan;
+
+namespace {
+
+struct Row {
+  std::string world, method;
+  int robots = 0, payloads = 0, solved = 0, unscheduled = 0;
+  double build_s = 0, search_s = 0, auction_s = 0, schedule_s = 0, total_s = 0;
+  double makespan = 0, estimate = 0;
+  long legs = 0, give_ways = 0, reorders = 0;
+  double peak_mib = 0;
+};
+
+const char* kHeader =
+    "world,method,robots,payloads,solved,unscheduled,build_s,search_s,auction_s,schedule_s,total_s,makespan,estimate,"
+    "legs,give_ways,reorders,peak_mib";
+
+std::string csv_line(const Row& r) {
+  char buf[512];
+  std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%ld,%ld,%ld,%.1f",
+                r.world.c_str(), r.method.c_str(), r.robots, r.payloads, r.solved, r.unscheduled, r.build_s,
+                r.search_s, r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate, r.legs, r.give_ways,
+                r.reorders, r.peak_mib);
+  return buf;
+}
+
+Row parse(const std::string& line) {
+  Row r;
+  std::stringstream in(line);
+  std::string f;
+  std::vector<std::string> v;
+  while (std::getline(in, f, ',')) v.push_back(f);
+  if (v.size() != 17) return r;
+  r.world = v[0], r.method = v[1];
+  r.robots = std::stoi(v[2]), r.payloads = std::stoi(v[3]), r.solved = std::stoi(v[4]);
+  r.unscheduled = std::stoi(v[5]);
+  r.build_s = std::stod(v[6]), r.search_s = std::stod(v[7]), r.auction_s = std::stod(v[8]);
+  r.schedule_s = std::stod(v[9]), r.total_s = std::stod(v[10]), r.makespan = std::stod(v[11]);
+  r.estimate = std::stod(v[12]), r.legs = std::stol(v[13]), r.give_ways = std::stol(v[14]);
+  r.reorders = std::stol(v[15]), r.peak_mib = std::stod(v[16]);
+  return r;
+}
+
+Row run(const scenario::Scenario& s, planner::Method method) {
+  const auto t0 = std::chrono::steady_clock::now();
+  planner::Planner planner(s, s.seed.value_or(7));
+  planner.build();
+  const planner::PlanResult result = planner.plan({.method = method});
+  Row r;
+  r.world = s.name;
+  r.method = planner::to_string(method);
+  r.robots = static_cast<int>(s.robots.size());
+  r.payloads = static_cast<int>(s.tasks.size());
+  r.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const auto& st = result.stats;
+  r.build_s = st.templates_s + st.roadmaps_s;
+  r.search_s = st.search_s, r.auction_s = st.auction_s, r.schedule_s = st.schedule_s;
+  for (const auto& t : result.tasks) {
+    r.solved += t.status == planner::Status::solved;
+    r.unscheduled += t.status == planner::Status::unscheduled;
+    if (t.status == planner::Status::solved) r.estimate = std::max(r.estimate, t.estimated_finish);
+  }
+  r.makespan = result.schedule.makespan;
+  r.legs = st.schedule.legs, r.give_ways = st.schedule.give_ways, r.reorders = st.schedule.reorders;
+  return r;
+}
+
+// Runs in a child process; the row comes back through a pipe, the peak memory from wait4.
+Row run_apart(const scenario::Scenario& s, planner::Method method) {
+  int fd[2];
+  if (pipe(fd) != 0) std::exit(1);
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) {
+    close(fd[0]);
+    const std::string line = csv_line(run(s, method)) + "\n";
+    if (write(fd[1], line.data(), line.size()) != static_cast<ssize_t>(line.size())) _exit(1);
+    _exit(0);
+  }
+  close(fd[1]);
+  std::string text;
+  char buf[512];
+  for (ssize_t n; (n = read(fd[0], buf, sizeof buf)) > 0;) text.append(buf, static_cast<std::size_t>(n));
+  close(fd[0]);
+  int status = 0;
+  rusage use{};
+  wait4(pid, &status, 0, &use);
+  Row r = parse(text);
+  if (r.world.empty()) {
+    r.world = s.name + " (failed)";
+    r.method = planner::to_string(method);
+  }
+  r.peak_mib = static_cast<double>(use.ru_maxrss) / 1024.0;  // Linux reports KiB
+  return r;
+}
+
+void print(const Row& r, const Row* it) {
+  std::printf("%-12s %-4s %6d %4d/%-4d %5d %8.3f %8.3f %8.3f %9.3f %9.3f %9.1f %9.1f %6.3f %6ld %6ld %5ld %8.1f",
+              r.world.c_str(), r.method.c_str(), r.robots, r.solved, r.payloads, r.unscheduled, r.build_s,
+              r.search_s, r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate,
+              r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.legs, r.give_ways, r.reorders, r.peak_mib);
+  if (it && it->total_s > 0 && it->makespan > 0)
+    std::printf("   time x%.2f, makespan x%.2f of it", r.total_s / it->total_s, r.makespan / it->makespan);
+  std::printf("\n");
+}
+
+// Time per stage (stacked, IT) and end-to-end time of the baseline, against
+// fleet size; and both methods' makespans.
+std::string plot(const std::vector<Row>& rows) {
+  std::vector<const Row*> it, tmp;
+  for (const auto& r : rows) (r.method == "it" ? it : tmp).push_back(&r);
+  const double W = 900, H = 380, left = 70, top = 40, pw = 330, ph = 260, gap = 120;
+  std::ostringstream o;
+  o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
+    << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
+  const auto panel = [&](double x0, const char* title, const char* unit, auto value_it, auto value_tmp,
+                         bool stacked) {
+    double top_value = 1e-9;
+    for (const Row* r : it) top_value = std::max(top_value, value_it(*r));
+    for (const Row* r : tmp) top_value = std::max(top_value, value_tmp(*r));
+    top_value *= 1.15;
+    const std::size_t n = std::max<std::size_t>(1, std::max(it.size(), tmp.size()));
+    const double slot = pw / static_cast<double>(n);
+    const auto y = [&](double v) { return top + ph - ph * v / top_value; };
+    o << "<text x='" << x0 << "' y='" << top - 15 << "' font-weight='bold'>" << title << "</text>\n";
+    o << "<line x1='" << x0 << "' y1='" << top + ph << "' x2='" << x0 + pw << "' y2='" << top + ph
+      << "' stroke='black'/>\n<line x1='" << x0 << "' y1='" << top << "' x2='" << x0 << "' y2='" << top + ph
+      << "' stroke='black'/>\n";
+    for (int k = 0; k <= 4; ++k) {
+      const double v = top_value * k / 4;
+      o << "<text x='" << x0 - 5 << "' y='" << y(v) + 4 << "' text-anchor='end'>" << (v < 10 ? std::round(v * 10) / 10 : std::round(v))
+        << "</text>\n";
+    }
+    o << "<text x='" << x0 - 50 << "' y='" << top + ph / 2 << "' transform='rotate(-90 " << x0 - 50 << ' '
+      << top + ph / 2 << ")' text-anchor='middle'>" << unit << "</text>\n";
+    const char* colours[] = {"#4c72b0", "#55a868", "#c44e52", "#8172b2"};
+    for (std::size_t i = 0; i < it.size(); ++i) {
+      const Row& r = *it[i];
+      const double cx = x0 + slot * (i + 0.5);
+      if (stacked) {
+        const double parts[] = {r.build_s, r.search_s, r.auction_s, r.schedule_s};
+        double base = 0;
+        for (int p = 0; p < 4; ++p) {
+          o << "<rect x='" << cx - slot * 0.3 << "' y='" << y(base + parts[p]) << "' width='" << slot * 0.35
+            << "' height='" << y(base) - y(base + parts[p]) << "' fill='" << colours[p] << "'/>\n";
+          base += parts[p];
+        }
+      } else {
+        o << "<rect x='" << cx - slot * 0.3 << "' y='" << y(value_it(r)) << "' width='" << slot * 0.35
+          << "' height='" << y(0) - y(value_it(r)) << "' fill='" << colours[0] << "'/>\n";
+      }
+      o << "<text x='" << cx << "' y='" << top + ph + 16 << "' text-anchor='middle'>" << r.robots << "x" << r.payloads
+        << "</text>\n<text x='" << cx - slot * 0.12 << "' y='" << y(value_it(r)) - 4
+        << "' text-anchor='middle' font-size='10'>" << r.solved << "/" << r.payloads << "</text>\n";
+    }
+    for (std::size_t i = 0; i < tmp.size(); ++i) {
+      const Row& r = *tmp[i];
+      const double cx = x0 + slot * (i + 0.5);
+      o << "<rect x='" << cx + slot * 0.05 << "' y='" << y(value_tmp(r)) << "' width='" << slot * 0.25
+        << "' height='" << y(0) - y(value_tmp(r)) << "' fill='#dd8452'/>\n";
+    }
+    o << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 34 << "' text-anchor='middle'>robots x payloads</text>\n";
+  };
+  panel(
+      left, "planning time (it: stacked stages; tmp: orange)", "seconds",
+      [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; },
+      [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; }, true);
+  panel(
+      left + pw + gap, "makespan (it: blue; tmp: orange)", "seconds", [](const Row& r) { return r.makespan; },
+      [](const Row& r) { return r.makespan; }, false);
+  const char* names[] = {"build", "search", "auction", "schedule"};
+  const char* colours[] = {"#4c72b0", "#55a868", "#c44e52", "#8172b2"};
+  for (int p = 0; p < 4; ++p)
+    o << "<rect x='" << left + 80 * p << "' y='" << H - 22 << "' width='12' height='12' fill='" << colours[p]
+      << "'/><text x='" << left + 80 * p + 16 << "' y='" << H - 12 << "'>" << names[p] << "</text>\n";
+  o << "<rect x='" << left + 320 << "' y='" << H - 22 << "' width='12' height='12' fill='#dd8452'/><text x='"
+    << left + 336 << "' y='" << H - 12 << "'>baseline (tmp)</text>\n</svg>\n";
+  return o.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string sizes = "10x2,25x6,50x10,100x20,250x50", method = "it", out;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--method")) method = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
+    else {
+      std::fprintf(stderr, "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--out DIR]\n", argv[0]);
+      return 2;
+    }
+  }
+  std::vector<bench::FleetSize> fleets;
+  std::stringstream list(sizes);
+  for (std::string item; std::getline(list, item, ',');) {
+    bench::FleetSize f;
+    if (std::sscanf(item.c_str(), "%dx%d", &f.robots, &f.payloads) != 2 || f.robots < 4 || f.payloads < 1) {
+      std::fprintf(stderr, "--sizes: '%s' is not ROBOTSxPAYLOADS (at least 4 robots, 1 payload)\n", item.c_str());
+      return 2;
+    }
+    fleets.push_back(f);
+  }
+  if (!out.empty()) std::filesystem::create_directories(std::filesystem::path(out) / "worlds");
+  std::printf("%-12s %-4s %6s %9s %5s %8s %8s %8s %9s %9s %9s %9s %6s %6s %6s %5s %8s\n", "world", "meth", "robots",
+              "solved", "unsch", "build_s", "search_s", "auction", "sched_s", "total_s", "makespan", "estimate",
+              "ratio", "legs", "gives", "reord", "peak_MiB");
+  std::vector<Row> rows;
+  for (const auto& f : fleets) {
+    const scenario::Scenario s = bench::fleet_world(f);
+    if (!out.empty()) std::ofstream(std::filesystem::path(out) / "worlds" / (s.name + ".yaml")) << io::scenario_yaml(s);
+    std::size_t it = rows.size() + 1;  // this world's IT row, once run
+    for (const auto m : {planner::Method::it, planner::Method::tmp}) {
+      if (method != "both" && method != planner::to_string(m)) continue;
+      rows.push_back(run_apart(s, m));
+      print(rows.back(), m == planner::Method::tmp && it < rows.size() ? &rows[it] : nullptr);
+      if (m == planner::Method::it) it = rows.size() - 1;
+    }
+  }
+  for (const auto& r : rows)
+    std::printf("case %s_%s: %d/%d scheduled in %.2f s (schedule %.0f%%), makespan/estimate %.3f, %.0f MiB\n",
+                r.world.c_str(), r.method.c_str(), r.solved, r.payloads, r.total_s,
+                r.total_s > 0 ? 100 * r.schedule_s / r.total_s : 0.0, r.estimate > 0 ? r.makespan / r.estimate : 0.0,
+                r.peak_mib);
+  if (!out.empty()) {
+    std::ofstream csv(std::filesystem::path(out) / "scale.csv");
+    csv << kHeader << "\n";
+    for (const auto& r : rows) csv << csv_line(r) << "\n";
+    std::ofstream(std::filesystem::path(out) / "scale.svg") << plot(rows);
+  }
+  return 0;
+}
