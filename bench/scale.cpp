@@ -46,9 +46,9 @@ const char* kHeader =
 std::string csv_line(const Row& r) {
   char buf[512];
   std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%ld,%ld,%ld,%.1f",
-                r.world.c_str(), r.method.c_str(), r.robots, r.payloads, r.solved, r.unscheduled, r.build_s,
-                r.search_s, r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate, r.legs, r.give_ways,
-                r.reorders, r.peak_mib);
+                r.world.c_str(), r.method.c_str(), r.robots, r.payloads, r.solved, r.unscheduled, r.build_s, r.search_s,
+                r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate, r.legs, r.give_ways, r.reorders,
+                r.peak_mib);
   return buf;
 }
 
@@ -124,8 +124,8 @@ Row run_apart(const scenario::Scenario& s, planner::Method method) {
 
 void print(const Row& r, const Row* it) {
   std::printf("%-12s %-4s %6d %4d/%-4d %5d %8.3f %8.3f %8.3f %9.3f %9.3f %9.1f %9.1f %6.3f %6ld %6ld %5ld %8.1f",
-              r.world.c_str(), r.method.c_str(), r.robots, r.solved, r.payloads, r.unscheduled, r.build_s,
-              r.search_s, r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate,
+              r.world.c_str(), r.method.c_str(), r.robots, r.solved, r.payloads, r.unscheduled, r.build_s, r.search_s,
+              r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate,
               r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.legs, r.give_ways, r.reorders, r.peak_mib);
   if (it && it->total_s > 0 && it->makespan > 0)
     std::printf("   time x%.2f, makespan x%.2f of it", r.total_s / it->total_s, r.makespan / it->makespan);
@@ -141,8 +141,7 @@ std::string plot(const std::vector<Row>& rows) {
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  const auto panel = [&](double x0, const char* title, const char* unit, auto value_it, auto value_tmp,
-                         bool stacked) {
+  const auto panel = [&](double x0, const char* title, const char* unit, auto value_it, auto value_tmp, bool stacked) {
     double top_value = 1e-9;
     for (const Row* r : it) top_value = std::max(top_value, value_it(*r));
     for (const Row* r : tmp) top_value = std::max(top_value, value_tmp(*r));
@@ -156,8 +155,8 @@ std::string plot(const std::vector<Row>& rows) {
       << "' stroke='black'/>\n";
     for (int k = 0; k <= 4; ++k) {
       const double v = top_value * k / 4;
-      o << "<text x='" << x0 - 5 << "' y='" << y(v) + 4 << "' text-anchor='end'>" << (v < 10 ? std::round(v * 10) / 10 : std::round(v))
-        << "</text>\n";
+      o << "<text x='" << x0 - 5 << "' y='" << y(v) + 4 << "' text-anchor='end'>"
+        << (v < 10 ? std::round(v * 10) / 10 : std::round(v)) << "</text>\n";
     }
     o << "<text x='" << x0 - 50 << "' y='" << top + ph / 2 << "' transform='rotate(-90 " << x0 - 50 << ' '
       << top + ph / 2 << ")' text-anchor='middle'>" << unit << "</text>\n";
@@ -174,8 +173,8 @@ std::string plot(const std::vector<Row>& rows) {
           base += parts[p];
         }
       } else {
-        o << "<rect x='" << cx - slot * 0.3 << "' y='" << y(value_it(r)) << "' width='" << slot * 0.35
-          << "' height='" << y(0) - y(value_it(r)) << "' fill='" << colours[0] << "'/>\n";
+        o << "<rect x='" << cx - slot * 0.3 << "' y='" << y(value_it(r)) << "' width='" << slot * 0.35 << "' height='"
+          << y(0) - y(value_it(r)) << "' fill='" << colours[0] << "'/>\n";
       }
       o << "<text x='" << cx << "' y='" << top + ph + 16 << "' text-anchor='middle'>" << r.robots << "x" << r.payloads
         << "</text>\n<text x='" << cx - slot * 0.12 << "' y='" << y(value_it(r)) - 4
@@ -184,8 +183,8 @@ std::string plot(const std::vector<Row>& rows) {
     for (std::size_t i = 0; i < tmp.size(); ++i) {
       const Row& r = *tmp[i];
       const double cx = x0 + slot * (i + 0.5);
-      o << "<rect x='" << cx + slot * 0.05 << "' y='" << y(value_tmp(r)) << "' width='" << slot * 0.25
-        << "' height='" << y(0) - y(value_tmp(r)) << "' fill='#dd8452'/>\n";
+      o << "<rect x='" << cx + slot * 0.05 << "' y='" << y(value_tmp(r)) << "' width='" << slot * 0.25 << "' height='"
+        << y(0) - y(value_tmp(r)) << "' fill='#dd8452'/>\n";
     }
     o << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 34 << "' text-anchor='middle'>robots x payloads</text>\n";
   };
@@ -211,9 +210,12 @@ std::string plot(const std::vector<Row>& rows) {
 int main(int argc, char** argv) {
   std::string sizes = "10x2,25x6,50x10,100x20,250x50", method = "it", out;
   for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--method")) method = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--out")) out = argv[i + 1];
+    if (!std::strcmp(argv[i], "--sizes"))
+      sizes = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--method"))
+      method = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--out"))
+      out = argv[i + 1];
     else {
       std::fprintf(stderr, "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--out DIR]\n", argv[0]);
       return 2;

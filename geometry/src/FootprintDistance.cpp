@@ -120,15 +120,20 @@ double footprint_separation(const Footprint& a, const Pose2& pa, double ra, cons
   const double dx = pa.x - pb.x, dy = pa.y - pb.y;
   const double d2 = dx * dx + dy * dy;
   if (d2 > reach * reach) return std::sqrt(d2) - ra - rb;
-  if (std::holds_alternative<CircleFootprint>(a) || std::holds_alternative<CircleFootprint>(b))
-    return footprint_distance(a, pa, b, pb);
+  const auto* ca = std::get_if<CircleFootprint>(&a);
+  const auto* cb = std::get_if<CircleFootprint>(&b);
+  if (ca && cb) return std::sqrt(d2) - ca->radius - cb->radius;
+  if (ca || cb) return footprint_distance(a, pa, b, pb);
   // Two polygons: a separating axis with room to spare settles it without the
   // full distance.
-  const Corners ca = corners_of(a, pa), cb = corners_of(b, pb);
-  const double gap = std::max(widest_gap_along_edges_of(ca, cb), widest_gap_along_edges_of(cb, ca));
+  const Corners pa_corners = corners_of(a, pa), pb_corners = corners_of(b, pb);
+  const double gap =
+      std::max(widest_gap_along_edges_of(pa_corners, pb_corners), widest_gap_along_edges_of(pb_corners, pa_corners));
   if (gap > margin) return gap;
-  if (gap <= 0.0) return 0.0;  // no separating axis: they overlap
-  return polygon_distance(ca, cb);
+  // No separating axis: they overlap, and the least overlap over the edge
+  // normals is the penetration depth (the normals of the Minkowski difference).
+  if (gap <= 0.0) return gap;
+  return polygon_distance(pa_corners, pb_corners);
 }
 
 bool footprints_apart(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb, double rb,

@@ -305,53 +305,69 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   if (windows.empty()) return lo;
   double vx, vy;
   velocity(a, b, 0.0, duration, vx, vy);
+  // Whether departing at tau meets window w's robot at grid time k h (a time strictly inside the traversal).
+  // Whether departing then meets window w's robot at grid time k h (a time strictly inside the traversal).
+  const auto meets_at = [&](const Window& w, double depart, long long k) {
+    const Segment& seg = *w.near->segment;
+    const double t = k * h_;
+    if (t <= depart || t >= depart + duration || t < seg.t0 || t > seg.t1) return false;
+    return !(separation(r, geometry::interpolate(a, b, (t - depart) / duration), w.near->robot,
+                        pose_on(seg.a, seg.b, seg.t0, seg.t1, t)) > margin(r, w.near->robot));
+  };
+  // The first grid time at which departing then meets window w's robot, or -1.
+  const auto first_meeting = [&](const Window& w, double depart) -> long long {
+    const Near& n = *w.near;
+    const Segment& seg = *n.segment;
+    const double t0 = std::max(depart, seg.t0), t1 = std::min(depart + duration, seg.t1);
+    if (t0 > t1) return -1;
+    double ux, uy, from, to;
+    velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
+    // Relative centre position at t0: ours minus theirs.
+    const double px = a.x + vx * (t0 - depart) - (seg.a.x + ux * (t0 - seg.t0));
+    const double py = a.y + vy * (t0 - depart) - (seg.a.y + uy * (t0 - seg.t0));
+    const double m = margin(r, n.robot);
+    const double reach = movers_[r].radius + movers_[n.robot].radius + m;
+    if (!within_reach(px, py, vx - ux, vy - uy, t0, t1, reach, from, to)) return -1;
+    const long long k0 = std::max(static_cast<long long>(std::floor(depart / h_)) + 1, first_grid(from, h_));
+    const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration) / h_)) - 1, last_grid(to, h_));
+    const double closing = movers_[r].point_speed + (seg.a == seg.b ? 0.0 : movers_[n.robot].point_speed);
+    for (long long k = k0; k <= k1;) {
+      const double t = k * h_;
+      if (t <= depart || t >= depart + duration) {
+        ++k;
+        continue;
+      }
+      const double d = separation(r, geometry::interpolate(a, b, (t - depart) / duration), n.robot,
+                                  pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
+      if (!(d > m)) return k;
+      k = next_test(k, d, m, closing);
+    }
+    return -1;
+  };
+  // Where the last trial met someone: the next trial, a grid step later,
+  // most often meets them there again, so it looks there first.
+  const Window* met = nullptr;
+  long long met_at = -1;
   double tau = lo;
   for (int trial = 0; trial < kMaxDepartureTrials && tau <= hi; ++trial) {
-    // Grid times strictly inside the traversal (its ends are the poses' safe
-    // intervals' business), and only where the bounding circles meet.
-    double next = tau + h_;
-    bool clear = true;
-    for (const Window& w : windows) {
-      if (tau < w.departures.lo || tau > w.departures.hi) continue;
-      const Near& n = *w.near;
-      const Segment& seg = *n.segment;
-      const double t0 = std::max(tau, seg.t0), t1 = std::min(tau + duration, seg.t1);
-      if (t0 > t1) continue;
-      double ux, uy, from, to;
-      velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
-      // Relative centre position at t0: ours minus theirs.
-      const double px = a.x + vx * (t0 - tau) - (seg.a.x + ux * (t0 - seg.t0));
-      const double py = a.y + vy * (t0 - tau) - (seg.a.y + uy * (t0 - seg.t0));
-      const double m = margin(r, n.robot);
-      const double reach = movers_[r].radius + movers_[n.robot].radius + m;
-      if (!within_reach(px, py, vx - ux, vy - uy, t0, t1, reach, from, to)) continue;
-      const long long k0 = std::max(static_cast<long long>(std::floor(tau / h_)) + 1, first_grid(from, h_));
-      const long long k1 = std::min(static_cast<long long>(std::ceil((tau + duration) / h_)) - 1, last_grid(to, h_));
-      const double closing = movers_[r].point_speed + (seg.a == seg.b ? 0.0 : movers_[n.robot].point_speed);
-      for (long long k = k0; k <= k1;) {
-        const double t = k * h_;
-        if (t <= tau || t >= tau + duration) {
-          ++k;
-          continue;
+    const auto open = [&](const Window& w) { return tau >= w.departures.lo && tau <= w.departures.hi; };
+    if (!(met && open(*met) && meets_at(*met, tau, met_at))) {
+      met = nullptr;
+      for (const Window& w : windows) {
+        if (!open(w)) continue;
+        if (const long long k = first_meeting(w, tau); k >= 0) {
+          met = &w, met_at = k;
+          break;
         }
-        const double f = (t - tau) / duration;
-        const double d =
-            separation(r, geometry::interpolate(a, b, f), n.robot, pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
-        if (d > m) {
-          k = next_test(k, d, m, closing);
-          continue;
-        }
-        // Someone standing forever blocks this point of the motion for every later departure.
-        if (seg.tail) return std::nullopt;
-        clear = false;
-        // Someone standing still until t1 blocks it until then.
-        if (seg.a == seg.b) next = std::max(next, seg.t1 - f * duration - h_);
-        break;
       }
-      if (!clear) break;
     }
-    if (clear) return tau;
-    tau = next;
+    if (!met) return tau;
+    const Segment& seg = *met->near->segment;
+    // Someone standing forever blocks this point of the motion for every later departure.
+    if (seg.tail) return std::nullopt;
+    // Someone standing still until t1 blocks it until then.
+    const double f = (met_at * h_ - tau) / duration;
+    tau = seg.a == seg.b ? std::max(tau + h_, seg.t1 - f * duration - h_) : tau + h_;
   }
   return std::nullopt;
 }

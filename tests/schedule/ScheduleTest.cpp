@@ -92,7 +92,7 @@ TEST(Schedule, AnIdleRobotOnTheWayGivesWay) {
   EXPECT_GT(std::hypot(truck2.end_pose().x - start.x, truck2.end_pose().y - start.y), 1.0);
 }
 
-TEST(Schedule, AnIdleRobotThatCannotGiveWayMakesTheTaskInfeasibleAndSaysWhy) {
+TEST(Schedule, AnIdleRobotThatCannotGiveWayLeavesTheTaskUnscheduledAndSaysWhy) {
   // A strip one cart wide: the idle cart cannot get out of the way, not even
   // past the goal, which lies at the strip's end.
   std::ostringstream s;
@@ -103,7 +103,10 @@ TEST(Schedule, AnIdleRobotThatCannotGiveWayMakesTheTaskInfeasibleAndSaysWhy) {
     << "tasks:\n  - {name: crate, start: [1.2, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"
     << "planner: {samples: 400, k: 12}\n";
   const Planned p = plan_scenario(s.str());
-  ASSERT_EQ(p.result.status, planner::Status::infeasible);
+  // A flow and a robot exist: not proven infeasible, only not scheduled.
+  ASSERT_EQ(p.result.status, planner::Status::unscheduled);
+  EXPECT_EQ(p.result.tasks[0].status, planner::Status::unscheduled);
+  EXPECT_EQ(p.json["status"], "unscheduled");
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   const std::string& why = p.result.tasks[0].message;
   EXPECT_NE(why.find("no collision-free schedule"), std::string::npos) << why;

@@ -13,8 +13,11 @@ double footprint_distance(const Footprint& a, const Pose2& pa, const Footprint& 
 // A lower bound on the distance between the footprints that is their exact
 // distance whenever it is at most `margin`: the bounding circles' gap (radii
 // ra and rb about the poses) or a separating axis when either clears the
-// margin, else the distance. Cheap where robots are well apart, and tells
-// how far they are, so that a caller can skip the times they cannot meet.
+// margin, else the distance. Negative when they overlap: then minus the
+// value is a lower bound on the penetration depth (exact for two polygons or
+// two circles; 0 for a circle in a polygon). Cheap where robots are well
+// apart, and tells how far they are apart or into each other, so that a
+// caller can skip the times at which that cannot change.
 double footprint_separation(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb,
                             double rb, double margin);
 
