@@ -22,6 +22,7 @@ add_executable(itplan_tests
   planner/PlanningPropertyTest.cpp
   schedule/ScheduleTest.cpp
   planner/PlannerFacadeTest.cpp
+  planner/CoordinatorTest.cpp
   schedule/ReservationsTest.cpp
   baseline/FfrobPlannerTest.cpp
   baseline/FfrobPropertyTest.cpp
@@ -33,7 +34,8 @@ add_executable(itplan_tests
   graph/NearestNeighborsTest.cpp
   graph/LazySearchTest.cpp
   support/Paths.cpp)
-target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# bench/ for the generated worlds the benchmarks share.
+target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
   nlohmann_json::nlohmann_json)
 target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})

@@ -13,8 +13,10 @@
 #include <spdlog/spdlog.h>
 
 #include <unistd.h>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 
@@ -106,6 +108,27 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->callback([options, &run] { run = [options] { return run_plan(*options); }; });
 }
 
+namespace {
+
+// On a terminal, once planning has taken a second: the stage, tasks and
+// legs scheduled, at most ten times a second.
+std::function<void(const planner::PlanProgress&)> schedule_progress() {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  auto shown = std::make_shared<Clock::time_point>(start);
+  return [start, shown](const planner::PlanProgress& p) {
+    const auto now = Clock::now();
+    if (now - start < std::chrono::seconds(1) || now - *shown < std::chrono::milliseconds(100)) return;
+    *shown = now;
+    std::cerr << "itplan: " << p.stage << ": " << p.tasks_done << "/" << p.tasks << " tasks, " << p.legs
+              << " legs scheduled";
+    if (p.reorders > 0) std::cerr << ", " << p.reorders << " reordered";
+    std::cerr << "          \r" << std::flush;
+  };
+}
+
+}  // namespace
+
 int run_plan(const PlanOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
@@ -137,14 +160,16 @@ int run_plan(const PlanOptions& options) {
   else
     spdlog::warn("the time limit ran out while building the roadmaps");
   const planner::Method method = *planner::method_from_string(options.method);
-  const planner::PlanResult result = plan_or_unplanned(planner, built, {.method = method, .stop = stop});
+  planner::PlanRequest request{.method = method, .stop = stop};
+  if (progress) request.progress = schedule_progress();
+  const planner::PlanResult result = plan_or_unplanned(planner, built, request);
   for (const auto& t : result.tasks)
     spdlog::info("task {}: {}{}", result.queried[t.task].name, planner::to_string(t.status),
                  t.message.empty() ? "" : " (" + t.message + ")");
   spdlog::debug("schedule: {} legs, {} SIPP states expanded, {} give-ways, time step {:.4f} s",
                 result.stats.schedule.legs, result.stats.schedule.expansions, result.stats.schedule.give_ways,
                 result.stats.schedule_time_step);
-  if (progress) std::cerr << "                                         \r" << std::flush;
+  if (progress) std::cerr << std::string(72, ' ') << "\r" << std::flush;
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 
   const std::filesystem::path out(options.out);

@@ -121,6 +121,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                 {"schedule_legs", st.schedule.legs},
                 {"schedule_expansions", st.schedule.expansions},
                 {"give_ways", st.schedule.give_ways},
+                {"reorders", st.schedule.reorders},
                 {"schedule_time_step", st.schedule_time_step}};
   if (result.method == planner::Method::tmp)
     stats["tmp"] = {{"states_expanded", st.ffrob.expanded},

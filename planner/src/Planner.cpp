@@ -98,10 +98,13 @@ void Planner::forget() {
 const search::TaskNodes& Planner::add_nodes_for(const scenario::Task& task, int index) {
   // The same poses for both methods: the rng depends on the seed and the task only.
   geometry::Rng rng(geometry::derive_seed(seed_, geometry::SeedStream::task_poses, static_cast<std::uint64_t>(index)));
-  task_nodes_.push_back(search::add_task_nodes(combined_.roadmap, index, task, scenario_.agent_types, spaces_,
-                                               combined_.layers, static_cast<std::size_t>(scenario_.planner.prm.k),
-                                               rng));
-  return task_nodes_.back();
+  // A task's nodes are added when it is first planned: they join its poses
+  // to the layers, which later searches may use, so the order counts.
+  search::TaskNodes& nodes = task_nodes_[static_cast<std::size_t>(index)];
+  if (nodes.start != graph::kNone) return nodes;
+  nodes = (search::add_task_nodes(combined_.roadmap, index, task, scenario_.agent_types, spaces_, combined_.layers,
+                                  static_cast<std::size_t>(scenario_.planner.prm.k), rng));
+  return nodes;
 }
 
 search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::TaskNodes& nodes, Method method,
@@ -180,35 +183,11 @@ PlanResult Planner::plan(const PlanRequest& request) {
   graph::EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
   schedule::Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.seed_vertices,
                                 scenario_.planner.prm.resolution, validator);
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    fleet.at.clear();
-    fleet.free_at.clear();
-    for (std::size_t r = 0; r < scenario_.robots.size(); ++r) {
-      fleet.at.push_back(scheduler.parked_at(static_cast<int>(r)));
-      fleet.free_at.push_back(scheduler.free_at(static_cast<int>(r)));
-    }
-    try {
-      TaskPlan plan = plan_task(tasks, static_cast<int>(i), request.method, fleet, validator, result.stats, stop);
-      if (plan.status == Status::solved) {
-        const auto t0 = Clock::now();
-        const auto failure = scheduler.add_task(static_cast<int>(i), plan.subtasks, names, stop);
-        result.stats.schedule_s += since(t0);
-        if (failure) {
-          plan.status = Status::unscheduled;
-          plan.message = "task '" + tasks[i].name + "': " + *failure;
-          plan.subtasks.clear();
-        }
-      }
-      if (plan.status == Status::infeasible || (plan.status == Status::unscheduled && result.status == Status::solved))
-        result.status = plan.status;
-      result.tasks.push_back(std::move(plan));
-    } catch (const geometry::Stopped& e) {
-      mark_unplanned(result, i, status_of(e.reason));
-      break;
-    }
-  }
+  task_nodes_.assign(tasks.size(), {});
+  const long reorders = coordinate(tasks, request, fleet, names, validator, scheduler, result, stop);
   result.schedule = scheduler.schedule();
   result.stats.schedule = scheduler.stats();
+  result.stats.schedule.reorders = reorders;
   result.stats.schedule_time_step = scheduler.time_step();
   result.stats.edge_checks = validator.checks();
   result.stats.roadmap_vertices = combined_.roadmap.num_vertices();

@@ -31,15 +31,18 @@ std::optional<Method> method_from_string(const std::string& name) {
   return std::nullopt;
 }
 
-void mark_unplanned(PlanResult& result, std::size_t from, Status status) {
+TaskPlan unplanned_task(int task, const std::string& name, Status status) {
   const char* why = status == Status::cancelled ? "the query was cancelled" : "the time limit ran out";
-  for (std::size_t j = from; j < result.queried.size(); ++j) {
-    TaskPlan unplanned;
-    unplanned.task = static_cast<int>(j);
-    unplanned.status = status;
-    unplanned.message = "task '" + result.queried[j].name + "': " + why + " before it was planned";
-    result.tasks.push_back(std::move(unplanned));
-  }
+  TaskPlan unplanned;
+  unplanned.task = task;
+  unplanned.status = status;
+  unplanned.message = "task '" + name + "': " + why + " before it was planned";
+  return unplanned;
+}
+
+void mark_unplanned(PlanResult& result, std::size_t from, Status status) {
+  for (std::size_t j = from; j < result.queried.size(); ++j)
+    result.tasks.push_back(unplanned_task(static_cast<int>(j), result.queried[j].name, status));
   result.status = status;
 }
 

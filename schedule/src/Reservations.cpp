@@ -233,6 +233,7 @@ long long Reservations::next_test(long long k, double separation, double margin,
 }
 
 std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, const geometry::Pose2& pose) const {
+  if (viewer.alone) return {SafeInterval{}};
   const int r = viewer.robot;
   std::vector<Range> unsafe;
   std::vector<Near> near;
@@ -276,7 +277,7 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
                                                        const geometry::Pose2& b, double duration, double lo,
                                                        double hi) const {
   if (lo > hi) return std::nullopt;
-  if (!(duration > 0.0)) return lo;
+  if (!(duration > 0.0) || viewer.alone) return lo;
   const int r = viewer.robot;
   std::vector<Near> near;
   const Box box{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};

@@ -1,5 +1,6 @@
 #include <itplan/schedule/Schedule.hpp>
 
+#include <itplan/Error.hpp>
 #include <itplan/geometry/Motion.hpp>
 
 #include <algorithm>
@@ -21,6 +22,12 @@ std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::
 }
 
 std::string where(const geometry::Pose2& p) { return geometry::to_string(p); }
+
+std::string names_of(const std::vector<int>& robots, const std::vector<std::string>& names) {
+  std::string out;
+  for (const int r : robots) out += (out.empty() ? "" : ", ") + names[r];
+  return out;
+}
 
 // The table for a fleet standing at its starts, its time step from the same movers.
 Reservations reservations_for(std::vector<Mover> movers, std::vector<geometry::Pose2> starts, double resolution) {
@@ -97,8 +104,18 @@ void Scheduler::commit(int robot, const LegResult& leg) {
   stats_.expansions += leg.expansions;
 }
 
+std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop) {
+  LegRequest alone = request;
+  alone.viewer = {robot, nullptr, true};
+  const LegResult route = plan_leg(roadmap_, reservations_, alone, validator_, stop);
+  if (!route.found) return {};
+  Trajectory whole = reservations_.reserved(robot);
+  whole.extend(route.trajectory);
+  return reservations_.robots_met(robot, whole, false);
+}
+
 LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
-                                std::string& why, const geometry::StopCondition& stop) {
+                                Failure& why, const geometry::StopCondition& stop) {
   // First as if the robots standing about were not there: when the route
   // meets none of them, it is the best one around everyone.
   std::vector<char> soft(reservations_.size(), 1);
@@ -108,8 +125,11 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
   through.viewer = {robot, &soft};
   request.viewer = {robot, nullptr};
   const auto no_way = [&] {
-    why = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
-          " around the motions planned before it";
+    why.message = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
+                  " around the motions planned before it";
+    why.blockers = in_the_way_of(robot, request, stop);
+    why.robot = robot;
+    if (!why.blockers.empty()) why.message += " (in its way: " + names_of(why.blockers, names) + ")";
   };
   LegResult route = plan_leg(roadmap_, reservations_, through, validator_, stop);
   if (!route.found) {
@@ -159,8 +179,14 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     const geometry::Pose2 at = reservations_.reserved(other).end_pose();
     LegResult moved = plan_leg(roadmap_, reservations_, request_for(other), validator_, stop);
     if (!moved.found) {
-      why = "robot " + names[other] + " stands in the way of robot " + names[robot] + " at " + where(at) +
-            " and finds nowhere to give way to";
+      why.message = "robot " + names[other] + " stands in the way of robot " + names[robot] + " at " + where(at) +
+                    " and finds nowhere to give way to: " +
+                    (moved.reached <= 1 ? std::string("it cannot stay where it stands until it could leave")
+                                        : "none of the " + std::to_string(moved.reached) +
+                                              " roadmap poses it can reach in time is clear of the routes planned "
+                                              "through them for good");
+      why.blockers = {other};
+      why.robot = robot;
       leg.found = false;
       return leg;
     }
@@ -194,10 +220,10 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
       req.hold_until = hold_until[k];
       req.park = false;
     }
-    std::string why;
+    Failure why;
     const LegResult leg = commit_leg(robot, req, giver, names, why, stop);
     if (!leg.found) {
-      Failure f{"subtask " + std::to_string(k) + ": " + why};
+      Failure f{"subtask " + std::to_string(k) + ": " + why.message, why.blockers, why.robot};
       if (k > 0 && std::isfinite(req.latest_entry)) {
         // Perhaps the giver left too early: how late would this robot come?
         LegRequest late = req;
@@ -223,9 +249,10 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
       // the receiver, waiting at its next hand-off, does not give way to it.
       LegRequest after = request_for(giver);
       after.start_time = leg.handoff + handoff_cost;
-      std::string why_after;
+      Failure why_after;
       if (!commit_leg(giver, after, last ? -1 : robot, names, why_after, stop).found)
-        return Failure{"after the hand-off of subtask " + std::to_string(k - 1) + ": " + why_after};
+        return Failure{"after the hand-off of subtask " + std::to_string(k - 1) + ": " + why_after.message,
+                       why_after.blockers, why_after.robot};
     }
     if (last) {
       events_.push_back({leg.exit, task, EventKind::dropoff, robot});
@@ -238,35 +265,45 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
   return std::nullopt;
 }
 
-std::optional<std::string> Scheduler::add_task(int task, const std::vector<search::Subtask>& subtasks,
-                                               const std::vector<std::string>& names,
-                                               const geometry::StopCondition& stop) {
+Scheduler::Snapshot Scheduler::save() const {
+  Snapshot s{{}, parked_, events_};
+  for (std::size_t r = 0; r < reservations_.size(); ++r)
+    s.trajectories.push_back(reservations_.reserved(static_cast<int>(r)));
+  return s;
+}
+
+void Scheduler::restore(Snapshot snapshot) {
+  if (snapshot.trajectories.size() != reservations_.size())
+    throw UsageError("Scheduler::restore: another fleet's snapshot");
+  // The table re-indexes only what differs from the snapshot.
+  for (std::size_t r = 0; r < reservations_.size(); ++r)
+    reservations_.reserve(static_cast<int>(r), std::move(snapshot.trajectories[r]));
+  parked_ = std::move(snapshot.parked);
+  events_ = std::move(snapshot.events);
+}
+
+std::optional<ScheduleFailure> Scheduler::add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                                   const std::vector<std::string>& names,
+                                                   const geometry::StopCondition& stop) {
   std::vector<double> hold_until(subtasks.size(), 0.0);
-  std::string message;
+  ScheduleFailure failed;
   for (int attempt = 0; attempt < kMaxChainAttempts; ++attempt) {
-    Saved saved{{}, parked_, events_};
-    for (std::size_t r = 0; r < reservations_.size(); ++r)
-      saved.trajectories.push_back(reservations_.reserved(static_cast<int>(r)));
-    auto restore = [&] {
-      for (std::size_t r = 0; r < reservations_.size(); ++r)
-        reservations_.reserve(static_cast<int>(r), std::move(saved.trajectories[r]));
-      parked_ = std::move(saved.parked);
-      events_ = std::move(saved.events);
-    };
+    Snapshot before = save();
     std::optional<Failure> failure;
     try {
       failure = add_chain(task, subtasks, hold_until, names, stop);
     } catch (const geometry::Stopped&) {
-      restore();  // a task is scheduled whole or not at all
+      restore(std::move(before));  // a task is scheduled whole or not at all
       throw;
     }
     if (!failure) return std::nullopt;
-    restore();
-    message = failure->message;
+    restore(std::move(before));
+    failed = {failure->message, failure->blockers, failure->robot};
     if (failure->hold_index < 0 || hold_until[failure->hold_index] >= failure->hold_until) break;
     hold_until[failure->hold_index] = failure->hold_until;
   }
-  return "no collision-free schedule: " + message;
+  failed.message = "no collision-free schedule: " + failed.message;
+  return failed;
 }
 
 Schedule Scheduler::schedule() const {

@@ -57,6 +57,7 @@ class LegSearch {
     if (start_interval < 0) return result;
     push(first, req_.start, static_cast<std::uint32_t>(start_interval), req_.start_time, -1, req_.start_time, false);
     while (!open_.empty()) {
+      result.reached = cache_.size();
       const Open top = open_.top();
       open_.pop();
       State& s = states_[top.state];
@@ -67,6 +68,7 @@ class LegSearch {
       if (is_goal(s)) return finish(id, result);
       expand(id);
     }
+    result.reached = cache_.size();
     return result;
   }
 

@@ -20,6 +20,7 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     int winner = -1;
     for (std::size_t r = 0; r < fleet.type.size(); ++r) {
       if (fleet.type[r] != s.type || static_cast<int>(r) == previous) continue;
+      if (!fleet.excluded.empty() && fleet.excluded[r]) continue;
       const graph::Heuristic h = graph::drive_time_bound(roadmap, s.vertices.front(), fleet.speed[r]);
       const graph::Path drive = graph::lazy_shortest_path(roadmap, at[r], s.vertices.front(), validator, algorithm, h,
                                                           graph::EdgeFilter{.motion_only = true}, stop);

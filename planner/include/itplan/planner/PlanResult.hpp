@@ -56,5 +56,7 @@ struct PlanResult {
 // cancelled), with a message each, and the result with that status: what a
 // query, or a build that did not finish, gives for the tasks it never planned.
 void mark_unplanned(PlanResult& result, std::size_t from, Status status);
+// One such task: `task` of `name`, cut short by `status`.
+TaskPlan unplanned_task(int task, const std::string& name, Status status);
 
 }  // namespace itplan::planner

@@ -22,22 +22,36 @@
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
+#include <itplan/schedule/Schedule.hpp>
 #include <itplan/search/TaskFlow.hpp>
 #include <itplan/search/TaskNodes.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 namespace itplan::planner {
 
+// Where a query is, for a progress display: called from the planning thread
+// before each task is planned and after each is scheduled.
+struct PlanProgress {
+  const char* stage = "";  // "planning" (search and auction) or "scheduling"
+  int tasks_done = 0;      // scheduled (or given up) so far, in the current order
+  int tasks = 0;
+  long legs = 0;      // robot legs scheduled so far, give-ways included
+  long reorders = 0;  // times the coordinator changed the tasks' priority order
+};
+
 struct PlanRequest {
-  std::vector<scenario::Task> tasks{};  // payloads to move; empty: the scenario's own tasks
-  double time_limit_s = 0.0;            // wall-clock limit for this query; 0: none
-  Method method = Method::it;           // or the FFRob baseline
-  geometry::StopCondition stop{};       // also stops the query (a deadline, a CancelToken)
+  std::vector<scenario::Task> tasks{};                  // payloads to move; empty: the scenario's own tasks
+  double time_limit_s = 0.0;                            // wall-clock limit for this query; 0: none
+  Method method = Method::it;                           // or the FFRob baseline
+  geometry::StopCondition stop{};                       // also stops the query (a deadline, a CancelToken)
+  std::function<void(const PlanProgress&)> progress{};  // optional
 };
 
 class Planner {
@@ -62,10 +76,14 @@ class Planner {
   Status build(const geometry::StopCondition& stop = {});
   bool built() const { return built_.on; }
 
-  // Plans and schedules the request's tasks, in order, from the robots'
-  // starts: robots are free once their earlier work is done, so tasks with
-  // different robots run at the same time. When the stop condition ends the
-  // query, the task under way and the rest are marked timeout (cancelled).
+  // Plans and schedules the request's tasks from the robots' starts: robots
+  // are free once their earlier work is done, so tasks with different robots
+  // run at the same time. Tasks are taken in the request's order first
+  // (prioritised planning); when one cannot be scheduled because robots of
+  // an earlier task are in its way, it is given priority over that task and
+  // the schedule is planned again from there (planner/src/Coordinator.cpp).
+  // When the stop condition ends the query, the tasks not yet scheduled are
+  // marked timeout (cancelled).
   // The scenario is never changed. Throws UsageError before build(),
   // scenario::InvalidScenario for tasks the scenario's rules reject.
   PlanResult plan(const PlanRequest& request = {});
@@ -79,7 +97,7 @@ class Planner {
   // The combined roadmap, with the last query's task nodes until forget().
   const graph::Roadmap& roadmap() const { return combined_.roadmap; }
   const std::vector<templates::BuiltTemplate>& built_templates() const { return templates_; }
-  // Task nodes of each task of the last query.
+  // Task nodes of each task of the last query (none for a task never planned).
   const std::vector<search::TaskNodes>& task_nodes() const { return task_nodes_; }
 
  private:
@@ -102,6 +120,11 @@ class Planner {
   TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
                      graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop);
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
+  // Plans and schedules every task (the coordinator); fills result.tasks in
+  // the tasks' order and returns how often it changed their priority order.
+  long coordinate(const std::vector<scenario::Task>& tasks, const PlanRequest& request, search::Fleet& fleet,
+                  const std::vector<std::string>& names, graph::EdgeValidator& validator,
+                  schedule::Scheduler& scheduler, PlanResult& result, const geometry::StopCondition& stop);
 
   scenario::Scenario scenario_;
   std::vector<geometry::FreeSpace> spaces_;

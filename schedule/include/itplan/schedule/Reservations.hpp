@@ -41,10 +41,12 @@ struct SafeInterval {
 
 // Whose reservations a query sees: everyone's but the planning robot's own;
 // robots in `ignore_tail` are seen only until their trajectories end (they
-// are asked to give way afterwards).
+// are asked to give way afterwards); `alone` sees no one (to find who is in
+// the way of the route the robot would take by itself).
 struct Viewer {
   int robot = -1;
   const std::vector<char>* ignore_tail = nullptr;
+  bool alone = false;
 };
 
 class Reservations {

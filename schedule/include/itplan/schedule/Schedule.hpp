@@ -10,6 +10,10 @@
 // can stay and the leg is planned again; failing that, the leg takes the
 // route and the robot dodges it as it comes. A hand-off starts when both
 // robots stand at their interaction poses and lasts the template's cost.
+// A robot giving way searches its whole roadmap component, outward from
+// where it stands, for a pose it can reach in time and stay at. On failure
+// the scheduler names the robots in the way, for a coordinator
+// (planner/Coordinator.hpp) to plan the task again in another order.
 // Paper: Section V (execution time: robots really moving); the method is not the paper's.
 #pragma once
 
@@ -53,6 +57,14 @@ struct RobotUse {
 };
 RobotUse robot_use(const Schedule& schedule, int robot);
 
+// Why a task was not scheduled, and the robots whose trajectories or
+// standing poses were in its way (earliest met first).
+struct ScheduleFailure {
+  std::string message;
+  std::vector<int> blockers;
+  int robot = -1;  // whose leg could not be planned
+};
+
 struct ScheduleStats {
   long legs = 0;
   long expansions = 0;
@@ -72,23 +84,29 @@ class Scheduler {
 
   // Adds one task's subtasks (robots assigned) after everything scheduled so
   // far. On failure nothing changes and the reason is returned.
-  std::optional<std::string> add_task(int task, const std::vector<search::Subtask>& subtasks,
-                                      const std::vector<std::string>& robot_names, const geometry::StopCondition& stop);
+  std::optional<ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                          const std::vector<std::string>& robot_names,
+                                          const geometry::StopCondition& stop);
+
+  // Everything scheduled so far, to come back to (a coordinator replanning
+  // from an earlier point); the statistics keep counting.
+  struct Snapshot {
+    std::vector<Trajectory> trajectories;
+    std::vector<graph::VertexId> parked;
+    std::vector<ScheduleEvent> events;
+  };
+  Snapshot save() const;
+  void restore(Snapshot snapshot);
 
   Schedule schedule() const;
   const ScheduleStats& stats() const { return stats_; }
   double time_step() const { return reservations_.time_step(); }
 
  private:
-  // What a task's attempt may change: the trajectories (restored into the
-  // table, which re-indexes only what differs), where robots stand, the events.
-  struct Saved {
-    std::vector<Trajectory> trajectories;
-    std::vector<graph::VertexId> parked;
-    std::vector<ScheduleEvent> events;
-  };
   struct Failure {
     std::string message;
+    std::vector<int> blockers;
+    int robot = -1;
     int hold_index = -1;  // the giver of subtask hold_index must hold until hold_until
     double hold_until = 0.0;
   };
@@ -97,8 +115,10 @@ class Scheduler {
                                    const std::vector<double>& hold_until, const std::vector<std::string>& names,
                                    const geometry::StopCondition& stop);
   // Plans and commits a leg for `robot`; robots in the way give way, except `holding`.
-  LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
-                       std::string& why, const geometry::StopCondition& stop);
+  LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names, Failure& why,
+                       const geometry::StopCondition& stop);
+  // The robots in the way of the leg the robot would take if it were alone.
+  std::vector<int> in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop);
   LegRequest request_for(int robot) const;
   void commit(int robot, const LegResult& leg);
 

@@ -59,6 +59,7 @@ struct LegResult {
   double exit_hold_limit = 0.0;        // how long the robot may stand there (end of its safe interval)
   graph::VertexId end = graph::kNone;  // where the leg ends
   long expansions = 0;
+  std::size_t reached = 0;  // roadmap poses the (last) search reached, found or not
 };
 
 LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,

@@ -4,7 +4,8 @@
 // is free (after its earlier work), it drives on its type's roadmap to the
 // subtask's start, waits for the payload (and the hand-off) if it is early,
 // and carries it. The earliest finish wins, then the shortest drive, then the
-// robot listed first. A robot never hands over to itself. Bids ignore the
+// robot listed first. A robot never hands over to itself, nor bids when the
+// fleet excludes it (the coordinator's retry with other robots). Bids ignore the
 // other robots' motions; the schedule accounts for them.
 #pragma once
 
@@ -20,6 +21,7 @@ struct Fleet {
   std::vector<graph::VertexId> at;  // per robot: where it will be
   std::vector<double> free_at;      // per robot: from when
   std::vector<double> speed;        // per robot: its type's speed, for the bidding heuristic
+  std::vector<char> excluded;       // per robot, or empty: robots that may not bid
 };
 
 struct AuctionOutcome {
