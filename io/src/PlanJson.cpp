@@ -100,6 +100,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                  {"status", planner::to_string(t.status)},
                  {"cost", t.status == planner::Status::solved ? json(t.cost) : json(nullptr)},
                  {"subtasks", subtasks}};
+    if (t.status == planner::Status::solved) task["estimated_finish"] = t.estimated_finish;
     if (!t.message.empty()) task["message"] = t.message;
     tasks.push_back(task);
   }

@@ -139,8 +139,7 @@ long Planner::coordinate(const std::vector<scenario::Task>& tasks, const PlanReq
   for (int i = 0; i < n; ++i) {
     if (!plans[i]) plans[i] = unplanned_task(i, tasks[i].name, *stopped);
     const Status s = plans[i]->status;
-    if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved))
-      result.status = s;
+    if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;
     result.tasks.push_back(std::move(*plans[i]));
   }
   if (stopped) result.status = *stopped;

@@ -14,6 +14,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // Attempts at one task's chain: the first, and one more per hand-off whose
 // giver must wait longer for its receiver.
 constexpr int kMaxChainAttempts = 4;
+// How early (seconds) a receiver may come to a hand-off before the payload.
+constexpr double kJustInTimeSlack = 3.0;
+// Metres between a parked robot's bounding circle and one at a hand-off place.
+constexpr double kParkingSpare = 0.5;
 
 std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::vector<graph::VertexId>& ids) {
   std::vector<geometry::Pose2> out;
@@ -22,6 +26,15 @@ std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::
 }
 
 std::string where(const geometry::Pose2& p) { return geometry::to_string(p); }
+
+// The time a trajectory spends standing before t.
+double waiting_before(const Trajectory& trajectory, double t) {
+  double waited = 0.0;
+  const auto& pts = trajectory.points();
+  for (std::size_t i = 1; i < pts.size() && pts[i - 1].t < t; ++i)
+    if (pts[i - 1].pose == pts[i].pose) waited += std::min(pts[i].t, t) - pts[i - 1].t;
+  return waited;
+}
 
 std::string names_of(const std::vector<int>& robots, const std::vector<std::string>& names) {
   std::string out;
@@ -84,7 +97,11 @@ Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentT
       robot_types_(std::move(robot_types)),
       parked_(std::move(robot_vertices)),
       validator_(validator),
-      reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)) {}
+      reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)) {
+  for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v)
+    if (roadmap.vertex(v).role == graph::VertexRole::interaction) handoff_places_.push_back(roadmap.vertex(v).pose);
+  for (const auto& m : movers_of(types, robot_types_)) largest_radius_ = std::max(largest_radius_, m.radius);
+}
 
 LegRequest Scheduler::request_for(int robot) const {
   LegRequest r;
@@ -92,6 +109,9 @@ LegRequest Scheduler::request_for(int robot) const {
   r.type = &types_[robot_types_[robot]];
   r.start = parked_[robot];
   r.start_time = free_at(robot);
+  // Parked clear of where any robot stands to hand over, with a step to spare.
+  r.handoff_places = &handoff_places_;
+  r.clearance = geometry::bounding_radius(r.type->footprint) + largest_radius_ + kParkingSpare;
   return r;
 }
 
@@ -196,6 +216,32 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
   return leg;
 }
 
+LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, int holding,
+                                          const std::vector<std::string>& names, Failure& why,
+                                          const geometry::StopCondition& stop) {
+  // How long would it wait on the way, leaving at once? (As if the robots
+  // standing about gave way, as commit_leg first tries.)
+  std::vector<char> soft(reservations_.size(), 1);
+  soft[robot] = 0;
+  if (holding >= 0) soft[holding] = 0;
+  LegRequest probe = request;
+  probe.viewer = {robot, &soft};
+  const LegResult first = plan_leg(roadmap_, reservations_, probe, validator_, stop);
+  const double early = first.found ? waiting_before(first.trajectory, first.entry) : 0.0;
+  if (early > kJustInTimeSlack) {
+    // It stays where it stands and leaves that much later, rather than
+    // waiting at the hand-off place, which others may need before.
+    Snapshot before = save();
+    LegRequest later = request;
+    later.start_time += early - kJustInTimeSlack;
+    Failure ignored;
+    LegResult leg = commit_leg(robot, later, holding, names, ignored, stop);
+    if (leg.found) return leg;
+    restore(std::move(before));
+  }
+  return commit_leg(robot, request, holding, names, why, stop);
+}
+
 std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vector<search::Subtask>& subtasks,
                                                        const std::vector<double>& hold_until,
                                                        const std::vector<std::string>& names,
@@ -221,7 +267,8 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
       req.park = false;
     }
     Failure why;
-    const LegResult leg = commit_leg(robot, req, giver, names, why, stop);
+    const LegResult leg = k > 0 ? commit_receiving_leg(robot, req, giver, names, why, stop)
+                                : commit_leg(robot, req, giver, names, why, stop);
     if (!leg.found) {
       Failure f{"subtask " + std::to_string(k) + ": " + why.message, why.blockers, why.robot};
       if (k > 0 && std::isfinite(req.latest_entry)) {

@@ -98,12 +98,21 @@ class LegSearch {
     return 0.0;
   }
 
+  bool may_stay(graph::VertexId v) const {
+    const graph::VertexData& data = roadmap_.vertex(v);
+    if (data.role == graph::VertexRole::interaction || data.role == graph::VertexRole::template_vertex) return false;
+    if (!req_.handoff_places) return true;
+    for (const auto& p : *req_.handoff_places)
+      if (std::hypot(p.x - data.pose.x, p.y - data.pose.y) < req_.clearance) return false;
+    return true;
+  }
+
   bool last_carry(const State& s) const { return s.phase == carry && s.node + 1 == req_.carry.size(); }
 
   bool is_goal(const State& s) {
     const SafeInterval& in = intervals(vertex(s))[s.interval];
     if (s.phase == park)
-      return std::isinf(in.hi) &&
+      return std::isinf(in.hi) && may_stay(s.node) &&
              (req_.keep_off_robot < 0 ||
               reservations_.clear_of(req_.viewer.robot, pose(s.node), req_.keep_off_robot, req_.keep_off));
     if (last_carry(s) && !req_.park) return in.hi >= std::max(s.g + req_.hold, req_.hold_until);
@@ -130,16 +139,17 @@ class LegSearch {
     open_.push({g + heuristic(s), order_++, it->second});
   }
 
-  // Every safe arrival at `target` by the motion from state `id`.
+  // Every safe arrival at `target` by the motion from state `id`, none before `not_before`.
   void move(int id, Phase phase, std::uint32_t node, graph::VertexId target, double duration,
-            const graph::Edge* via = nullptr) {
+            const graph::Edge* via = nullptr, double not_before = 0.0) {
     const State s = states_[id];
     const SafeInterval from = intervals(vertex(s))[s.interval];
     const auto& to = intervals(target);
     for (std::size_t j = 0; j < to.size(); ++j) {
       if (to[j].lo > from.hi + duration) break;
       if (to[j].hi < s.g + duration) continue;
-      const double lo = std::max(s.g, to[j].lo - duration), hi = std::min(from.hi, to[j].hi - duration);
+      const double lo = std::max({s.g, to[j].lo - duration, not_before - duration});
+      const double hi = std::min(from.hi, to[j].hi - duration);
       const auto tau = reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi);
       if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
     }
@@ -164,7 +174,10 @@ class LegSearch {
     // the leg found and searches again without those found invalid (Lazy PRM).
     for (const auto [u, e, weight] : roadmap_.out_edges(s.node)) {
       if (!roadmap_.usable(e, true)) continue;  // usable motion edges only
-      move(id, s.phase, u, u, weight, &e);
+      // A receiver comes to the hand-off pose when the payload is there, not
+      // before: it waits elsewhere, leaving the shared place to others.
+      const bool to_handoff = s.phase == approach && u == req_.carry.front();
+      move(id, s.phase, u, u, weight, &e, to_handoff ? req_.ready : 0.0);
     }
   }
 

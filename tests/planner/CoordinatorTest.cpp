@@ -28,8 +28,9 @@ TEST(Coordinator, WhereTheQuerysOrderFailsAnotherOrderSchedulesEveryTask) {
   // In the query's order, b carries `west` from 20 to 5 and then stands
   // between a and `east`, with nowhere to go on the strip. Given priority,
   // `east` goes first: b fetches it from 25 to the far end, then `west`.
-  const Planned p = plan_scenario(strip("  - {name: west, start: [20, 0.75], goal: [5, 0.75], radius: 0.5}\n"
-                                        "  - {name: east, start: [25, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"));
+  const Planned p =
+      plan_scenario(strip("  - {name: west, start: [20, 0.75], goal: [5, 0.75], radius: 0.5}\n"
+                          "  - {name: east, start: [25, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"));
   ASSERT_EQ(p.result.status, planner::Status::solved) << p.result.tasks[1].message;
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   EXPECT_GE(p.result.stats.schedule.reorders, 1);
@@ -50,8 +51,9 @@ TEST(Coordinator, WhenTheAuctionsRobotCannotGetThroughAnotherCarriesThePayload) 
   // nearer, but b stands at the end with nowhere to go; b stands at its
   // start, so it is auctioned again without a, and b carries both, one after
   // the other.
-  const Planned p = plan_scenario(strip("  - {name: one, start: [10, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"
-                                        "  - {name: two, start: [12, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"));
+  const Planned p =
+      plan_scenario(strip("  - {name: one, start: [10, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"
+                          "  - {name: two, start: [12, 0.75], goal: [29.3, 0.75], radius: 0.5}\n"));
   ASSERT_EQ(p.result.status, planner::Status::solved) << p.result.tasks[0].message;
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   for (const auto& t : p.json["tasks"]) EXPECT_EQ(t["subtasks"][0]["robot"], "b");

@@ -117,6 +117,11 @@ class Scheduler {
   // Plans and commits a leg for `robot`; robots in the way give way, except `holding`.
   LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names, Failure& why,
                        const geometry::StopCondition& stop);
+  // A receiver's leg: it leaves late enough to come to the hand-off just in
+  // time (else as commit_leg does).
+  LegResult commit_receiving_leg(int robot, const LegRequest& request, int holding,
+                                 const std::vector<std::string>& names, Failure& why,
+                                 const geometry::StopCondition& stop);
   // The robots in the way of the leg the robot would take if it were alone.
   std::vector<int> in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop);
   LegRequest request_for(int robot) const;
@@ -130,6 +135,8 @@ class Scheduler {
   Reservations reservations_;
   std::vector<ScheduleEvent> events_;
   ScheduleStats stats_;
+  std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap
+  double largest_radius_ = 0.0;
 };
 
 // The movers of a fleet: footprints, radii and fastest point speeds.

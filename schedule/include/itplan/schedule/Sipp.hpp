@@ -8,7 +8,10 @@
 //   approach  drive on the type's roadmap to the first vertex of `carry`;
 //   carry     follow `carry` exactly (the subtask's path, so plan.json's
 //             paths are what the robots drive), waiting where needed;
-//   park      drive on the roadmap to any pose where it may stay forever.
+//   park      drive on the roadmap to the nearest pose where it may stay
+//             forever, off the templates' poses and clear of the hand-off
+//             places (they are shared: a robot staying there would make
+//             every later hand-off wait for it).
 // Between approach and carry the robot picks up or receives the payload.
 // Roadmap edges are validated lazily, as in the task search: the leg found is
 // checked, and the search repeats without the edges found invalid.
@@ -48,6 +51,10 @@ struct LegRequest {
   // (the route it is about to take; a robot giving way leaves it).
   std::vector<geometry::Pose2> keep_off;
   int keep_off_robot = -1;
+  // Parking: at least `clearance` from each of these poses (the hand-off
+  // places, which others will need).
+  const std::vector<geometry::Pose2>* handoff_places = nullptr;
+  double clearance = 0.0;
 };
 
 struct LegResult {
