@@ -100,6 +100,23 @@ double polygon_distance(const Corners& a, const Corners& b) {
   return d;
 }
 
+// Two boxes: the widest gap along the four edge normals in closed form (the
+// projection of a box on a unit axis n is its centre's +- l/2 |n.u| + w/2
+// |n.v|), the same value widest_gap_along_edges_of gives, without corners.
+double box_gap(const BoxFootprint& a, const Pose2& pa, const BoxFootprint& b, const Pose2& pb) {
+  const double ca = std::cos(pa.theta), sa = std::sin(pa.theta), cb = std::cos(pb.theta), sb = std::sin(pb.theta);
+  const double dx = pb.x - pa.x, dy = pb.y - pa.y;
+  const double al = 0.5 * a.length, aw = 0.5 * a.width, bl = 0.5 * b.length, bw = 0.5 * b.width;
+  // Axes: a's (ca, sa), (-sa, ca); b's (cb, sb), (-sb, cb). cos and sin of the angle between them:
+  const double c = ca * cb + sa * sb, s = ca * sb - sa * cb;
+  const double ac = std::abs(c), as = std::abs(s);
+  const double g1 = std::abs(dx * ca + dy * sa) - al - (bl * ac + bw * as);
+  const double g2 = std::abs(-dx * sa + dy * ca) - aw - (bl * as + bw * ac);
+  const double g3 = std::abs(dx * cb + dy * sb) - bl - (al * ac + aw * as);
+  const double g4 = std::abs(-dx * sb + dy * cb) - bw - (al * as + aw * ac);
+  return std::max(std::max(g1, g2), std::max(g3, g4));
+}
+
 // The centre of a circle footprint at a pose (circles are centred on the pose).
 Point2 centre(const Pose2& pose) { return {pose.x, pose.y}; }
 
@@ -126,6 +143,13 @@ double footprint_separation(const Footprint& a, const Pose2& pa, double ra, cons
   if (ca || cb) return footprint_distance(a, pa, b, pb);
   // Two polygons: a separating axis with room to spare settles it without the
   // full distance.
+  const auto* ba = std::get_if<BoxFootprint>(&a);
+  const auto* bb = std::get_if<BoxFootprint>(&b);
+  if (ba && bb) {
+    const double gap = box_gap(*ba, pa, *bb, pb);
+    if (gap > margin || gap <= 0.0) return gap;
+    return polygon_distance(corners_of(a, pa), corners_of(b, pb));
+  }
   const Corners pa_corners = corners_of(a, pa), pb_corners = corners_of(b, pb);
   const double gap =
       std::max(widest_gap_along_edges_of(pa_corners, pb_corners), widest_gap_along_edges_of(pb_corners, pa_corners));

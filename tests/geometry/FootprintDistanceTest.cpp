@@ -82,5 +82,26 @@ RC_GTEST_PROP(FootprintDistanceProperties, ApartIsExactlyDistanceBeyondTheMargin
             (footprint_distance(a, pa, b, pb) > margin));
 }
 
+RC_GTEST_PROP(FootprintDistanceProperties, SeparationBoundsTheDistanceAndIsExactWhereItDecides, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 100.0; };
+  const BoxFootprint box_a{number(20, 400), number(20, 300)}, box_b{number(20, 300), number(20, 300)};
+  const Pose2 pa{number(-300, 300), number(-300, 300), number(-314, 314)};
+  const Pose2 pb{number(-300, 300), number(-300, 300), number(-314, 314)};
+  const double margin = number(0, 50);
+  const auto as_polygon = [](const BoxFootprint& b) {
+    const double l = 0.5 * b.length, w = 0.5 * b.width;
+    return Footprint(PolygonFootprint{{{-l, -w}, {l, -w}, {l, w}, {-l, w}}});
+  };
+  const Footprint a = box_a, b = box_b;
+  const double ra = bounding_radius(a), rb = bounding_radius(b);
+  const double s = footprint_separation(a, pa, ra, b, pb, rb, margin);
+  const double d = footprint_distance(a, pa, b, pb);
+  RC_ASSERT(s <= d + 1e-9);
+  if (s >= 0.0 && s <= margin) RC_ASSERT(std::abs(s - d) < 1e-9);
+  RC_ASSERT((s <= 0.0) == (d == 0.0));
+  // The boxes' closed form is the polygons' separating-axis value.
+  RC_ASSERT(std::abs(s - footprint_separation(as_polygon(box_a), pa, ra, as_polygon(box_b), pb, rb, margin)) < 1e-9);
+}
+
 }  // namespace
 }  // namespace itplan::geometry

@@ -3,7 +3,10 @@
 #include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/schedule/Reservations.hpp>
 
+#include <itplan/geometry/Motion.hpp>
+
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <cmath>
 
@@ -88,6 +91,60 @@ TEST(Reservations, ATrajectoryMeetsTheRobotsStandingInItsWay) {
   early.append(1.0, {0, 0.6, 0});  // next to robot 0 while it is still driving
   EXPECT_TRUE(w.table.robots_met(1, early, true).empty());
   EXPECT_EQ(w.table.robots_met(1, early, false), std::vector<int>{0});
+}
+
+// The earliest departure against robots that keep moving (no waits; they end
+// far away): the spatial hash, the closed-form departure windows, the skipped
+// grid times and the look where they last met change nothing: it is the first
+// departure a grid step apart from `lo` that a plain check of every robot at
+// every grid time clears.
+RC_GTEST_PROP(ReservationsProperties, EarliestDepartureIsTheFirstClearGridTrial, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
+  const geometry::Footprint box = geometry::BoxFootprint{2.0, 1.0};
+  const double radius = geometry::bounding_radius(box);
+  std::vector<Mover> movers(4, Mover{box, radius, 1.5 + radius});
+  std::vector<geometry::Pose2> starts;
+  for (int j = 0; j < 4; ++j) starts.push_back({1000.0 + 20 * j, 1000.0, 0.0});
+  Reservations table(movers, starts, schedule_time_step(movers, 0.1));
+  std::vector<Trajectory> others;
+  for (int j = 1; j < 4; ++j) {
+    geometry::Pose2 at{number(0, 200), number(0, 200), number(-31, 31)};
+    Trajectory t(0.0, at);  // as the schedule's: from t = 0
+    for (int leg = 0; leg < 3; ++leg) {
+      // Always on the move (a robot standing still is waited out by a jump, not step by step).
+      const geometry::Pose2 next{at.x + number(10, 100) * (leg == 1 ? -1 : 1), number(0, 200), number(-31, 31)};
+      t.append(t.end_time() + number(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
+      at = next;
+    }
+    t.append(t.end_time() + 1000.0, starts[j]);  // drives off, far away
+    table.reserve(j, t);
+    others.push_back(t);
+  }
+  const geometry::Pose2 a{number(0, 200), number(0, 200), 0.0}, b{number(0, 200), number(0, 200), 0.5};
+  const double duration = std::max(0.5, std::hypot(b.x - a.x, b.y - a.y) / 1.5 + 0.5);
+  const double lo = number(0, 100), hi = lo + 40.0;
+  const double h = table.time_step();
+  const auto clear = [&](double tau) {
+    for (long long k = static_cast<long long>(std::floor(tau / h)) + 1; k * h < tau + duration; ++k) {
+      if (k * h <= tau) continue;
+      const geometry::Pose2 mine = geometry::interpolate(a, b, (k * h - tau) / duration);
+      for (int j = 1; j < 4; ++j)
+        if (!geometry::footprints_apart(box, mine, radius, box, others[j - 1].at(k * h), radius,
+                                        h * movers[0].point_speed))
+          return false;
+    }
+    return true;
+  };
+  std::optional<double> plain;
+  for (double tau = lo; tau <= hi; tau += h)
+    if (clear(tau)) {
+      plain = tau;
+      break;
+    }
+  const std::optional<double> ours = table.earliest_departure({0}, a, b, duration, lo, hi);
+  RC_ASSERT(ours.has_value() == plain.has_value());
+  if (ours) RC_ASSERT(std::abs(*ours - *plain) < 1e-9);
+  RC_TAG(ours && *ours > lo ? "waits" : "leaves at once");
 }
 
 }  // namespace
