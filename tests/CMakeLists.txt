@@ -88,6 +88,10 @@ if(ITPLAN_PYTHON)
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_performance_plots.py ${PROJECT_BINARY_DIR}
               ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/performance-plots)
     set_tests_properties(bench.performance_plots PROPERTIES TIMEOUT 900)
+    # Fleets (itplan_bench_scale) at two small sizes, and the same worlds through `itplan bench`.
+    add_test(NAME bench.scale
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_scale.py ${PROJECT_BINARY_DIR}
+              ${CMAKE_CURRENT_BINARY_DIR}/scale)
   endif()
   foreach(example river field lake)
     add_test(NAME io.graphml_networkx.${example}

@@ -109,7 +109,7 @@ LegRequest Scheduler::request_for(int robot) const {
   r.type = &types_[robot_types_[robot]];
   r.start = parked_[robot];
   r.start_time = free_at(robot);
-  // Parked clear of where any robot stands to hand over, with a step to spare.
+  // Parked clear of where any robot stands to hand over, with room to spare.
   r.handoff_places = &handoff_places_;
   r.clearance = geometry::bounding_radius(r.type->footprint) + largest_radius_ + kParkingSpare;
   return r;
@@ -122,6 +122,13 @@ void Scheduler::commit(int robot, const LegResult& leg) {
   parked_[robot] = leg.end;
   ++stats_.legs;
   stats_.expansions += leg.expansions;
+}
+
+std::vector<char> Scheduler::standing_aside(int robot, int holding) const {
+  std::vector<char> soft(reservations_.size(), 1);
+  soft[robot] = 0;
+  if (holding >= 0) soft[holding] = 0;
+  return soft;
 }
 
 std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop) {
@@ -138,9 +145,7 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
                                 Failure& why, const geometry::StopCondition& stop) {
   // First as if the robots standing about were not there: when the route
   // meets none of them, it is the best one around everyone.
-  std::vector<char> soft(reservations_.size(), 1);
-  soft[robot] = 0;
-  if (holding >= 0) soft[holding] = 0;
+  const std::vector<char> soft = standing_aside(robot, holding);
   LegRequest through = request;
   through.viewer = {robot, &soft};
   request.viewer = {robot, nullptr};
@@ -203,8 +208,8 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
                     " and finds nowhere to give way to: " +
                     (moved.reached <= 1 ? std::string("it cannot stay where it stands until it could leave")
                                         : "none of the " + std::to_string(moved.reached) +
-                                              " roadmap poses it can reach in time is clear of the routes planned "
-                                              "through them for good");
+                                              " roadmap poses it can reach in time is one to stay at for good (off "
+                                              "the routes planned through it, clear of the hand-off places)");
       why.blockers = {other};
       why.robot = robot;
       leg.found = false;
@@ -221,9 +226,7 @@ LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, 
                                           const geometry::StopCondition& stop) {
   // How long would it wait on the way, leaving at once? (As if the robots
   // standing about gave way, as commit_leg first tries.)
-  std::vector<char> soft(reservations_.size(), 1);
-  soft[robot] = 0;
-  if (holding >= 0) soft[holding] = 0;
+  const std::vector<char> soft = standing_aside(robot, holding);
   LegRequest probe = request;
   probe.viewer = {robot, &soft};
   const LegResult first = plan_leg(roadmap_, reservations_, probe, validator_, stop);
@@ -275,9 +278,7 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
         // Perhaps the giver left too early: how late would this robot come?
         LegRequest late = req;
         late.latest_entry = kInf;
-        std::vector<char> soft(reservations_.size(), 1);
-        soft[robot] = 0;
-        soft[giver] = 0;
+        const std::vector<char> soft = standing_aside(robot, giver);
         late.viewer = {robot, &soft};
         const LegResult probe = plan_leg(roadmap_, reservations_, late, validator_, stop);
         if (probe.found) {

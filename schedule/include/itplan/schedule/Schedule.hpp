@@ -122,6 +122,9 @@ class Scheduler {
   LegResult commit_receiving_leg(int robot, const LegRequest& request, int holding,
                                  const std::vector<std::string>& names, Failure& why,
                                  const geometry::StopCondition& stop);
+  // Which robots' standing a leg of `robot` may ask to give way: all but
+  // itself and the one holding a hand-off for it.
+  std::vector<char> standing_aside(int robot, int holding) const;
   // The robots in the way of the leg the robot would take if it were alone.
   std::vector<int> in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop);
   LegRequest request_for(int robot) const;
