@@ -7,6 +7,7 @@
 //
 // Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50] [--method it|tmp|both]
 //                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
+//        itplan_bench_scale --replot DIR  (DIR/scale.svg again from DIR/scale.csv)
 #include "FleetWorld.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
@@ -17,6 +18,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -132,8 +134,9 @@ void print(const Row& r, const Row* it) {
   std::printf("\n");
 }
 
-// Time per stage (stacked, IT) and end-to-end time of the baseline, against
-// fleet size; and both methods' makespans.
+// Planning time (IT end to end and its schedule alone; the baseline end to
+// end) and makespan (both methods) against fleet size, on log scales: the
+// sizes span three orders of magnitude.
 std::string plot(const std::vector<Row>& rows) {
   std::vector<const Row*> it, tmp;
   for (const auto& r : rows) (r.method == "it" ? it : tmp).push_back(&r);
@@ -141,67 +144,59 @@ std::string plot(const std::vector<Row>& rows) {
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
-  const auto panel = [&](double x0, const char* title, const char* unit, auto value_it, auto value_tmp, bool stacked) {
-    double top_value = 1e-9;
-    for (const Row* r : it) top_value = std::max(top_value, value_it(*r));
-    for (const Row* r : tmp) top_value = std::max(top_value, value_tmp(*r));
-    top_value *= 1.15;
-    const std::size_t n = std::max<std::size_t>(1, std::max(it.size(), tmp.size()));
-    const double slot = pw / static_cast<double>(n);
-    const auto y = [&](double v) { return top + ph - ph * v / top_value; };
+  struct Series {
+    const std::vector<const Row*>* rows;
+    double (*value)(const Row&);
+    const char* colour;
+  };
+  const auto panel = [&](double x0, const char* title, const std::vector<Series>& series) {
+    double lo = 1e300, hi = 0;
+    for (const auto& s : series)
+      for (const Row* r : *s.rows)
+        if (s.value(*r) > 0) lo = std::min(lo, s.value(*r)), hi = std::max(hi, s.value(*r));
+    if (hi <= 0) lo = 1, hi = 10;
+    const double d0 = std::floor(std::log10(lo)), d1 = std::max(d0 + 1, std::ceil(std::log10(hi)));
+    const auto y = [&](double v) { return top + ph - ph * (std::log10(std::max(v, 1e-300)) - d0) / (d1 - d0); };
     o << "<text x='" << x0 << "' y='" << top - 15 << "' font-weight='bold'>" << title << "</text>\n";
     o << "<line x1='" << x0 << "' y1='" << top + ph << "' x2='" << x0 + pw << "' y2='" << top + ph
       << "' stroke='black'/>\n<line x1='" << x0 << "' y1='" << top << "' x2='" << x0 << "' y2='" << top + ph
       << "' stroke='black'/>\n";
-    for (int k = 0; k <= 4; ++k) {
-      const double v = top_value * k / 4;
-      o << "<text x='" << x0 - 5 << "' y='" << y(v) + 4 << "' text-anchor='end'>"
-        << (v < 10 ? std::round(v * 10) / 10 : std::round(v)) << "</text>\n";
-    }
+    for (double d = d0; d <= d1; ++d)
+      o << "<line x1='" << x0 - 4 << "' y1='" << y(std::pow(10, d)) << "' x2='" << x0 + pw << "' y2='"
+        << y(std::pow(10, d)) << "' stroke='#ddd'/><text x='" << x0 - 6 << "' y='" << y(std::pow(10, d)) + 4
+        << "' text-anchor='end'>" << std::pow(10, d) << "</text>\n";
     o << "<text x='" << x0 - 50 << "' y='" << top + ph / 2 << "' transform='rotate(-90 " << x0 - 50 << ' '
-      << top + ph / 2 << ")' text-anchor='middle'>" << unit << "</text>\n";
-    const char* colours[] = {"#4c72b0", "#55a868", "#c44e52", "#8172b2"};
-    for (std::size_t i = 0; i < it.size(); ++i) {
-      const Row& r = *it[i];
-      const double cx = x0 + slot * (i + 0.5);
-      if (stacked) {
-        const double parts[] = {r.build_s, r.search_s, r.auction_s, r.schedule_s};
-        double base = 0;
-        for (int p = 0; p < 4; ++p) {
-          o << "<rect x='" << cx - slot * 0.3 << "' y='" << y(base + parts[p]) << "' width='" << slot * 0.35
-            << "' height='" << y(base) - y(base + parts[p]) << "' fill='" << colours[p] << "'/>\n";
-          base += parts[p];
-        }
-      } else {
-        o << "<rect x='" << cx - slot * 0.3 << "' y='" << y(value_it(r)) << "' width='" << slot * 0.35 << "' height='"
-          << y(0) - y(value_it(r)) << "' fill='" << colours[0] << "'/>\n";
+      << top + ph / 2 << ")' text-anchor='middle'>seconds (log)</text>\n";
+    const std::size_t n = std::max<std::size_t>(1, std::max(it.size(), tmp.size()));
+    const double slot = pw / static_cast<double>(n), bar = slot * 0.8 / static_cast<double>(series.size());
+    for (std::size_t k = 0; k < series.size(); ++k)
+      for (std::size_t i = 0; i < series[k].rows->size(); ++i) {
+        const Row& r = *(*series[k].rows)[i];
+        const double v = series[k].value(r);
+        if (!(v > 0)) continue;
+        const double x = x0 + slot * i + slot * 0.1 + bar * k;
+        o << "<rect x='" << x << "' y='" << y(v) << "' width='" << bar * 0.9 << "' height='" << top + ph - y(v)
+          << "' fill='" << series[k].colour << "'/>\n";
       }
-      o << "<text x='" << cx << "' y='" << top + ph + 16 << "' text-anchor='middle'>" << r.robots << "x" << r.payloads
-        << "</text>\n<text x='" << cx - slot * 0.12 << "' y='" << y(value_it(r)) - 4
-        << "' text-anchor='middle' font-size='10'>" << r.solved << "/" << r.payloads << "</text>\n";
-    }
-    for (std::size_t i = 0; i < tmp.size(); ++i) {
-      const Row& r = *tmp[i];
-      const double cx = x0 + slot * (i + 0.5);
-      o << "<rect x='" << cx + slot * 0.05 << "' y='" << y(value_tmp(r)) << "' width='" << slot * 0.25 << "' height='"
-        << y(0) - y(value_tmp(r)) << "' fill='#dd8452'/>\n";
-    }
-    o << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 34 << "' text-anchor='middle'>robots x payloads</text>\n";
+    for (std::size_t i = 0; i < it.size(); ++i)
+      o << "<text x='" << x0 + slot * (i + 0.5) << "' y='" << top + ph + 16 << "' text-anchor='middle'>"
+        << it[i]->robots << "x" << it[i]->payloads << "</text>\n<text x='" << x0 + slot * (i + 0.5) << "' y='"
+        << top + ph + 28 << "' text-anchor='middle' font-size='10'>" << it[i]->solved << "/" << it[i]->payloads
+        << "</text>\n";
+    o << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 44 << "' text-anchor='middle'>robots x payloads "
+      << "(IT's payloads scheduled)</text>\n";
   };
-  panel(
-      left, "planning time (it: stacked stages; tmp: orange)", "seconds",
-      [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; },
-      [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; }, true);
-  panel(
-      left + pw + gap, "makespan (it: blue; tmp: orange)", "seconds", [](const Row& r) { return r.makespan; },
-      [](const Row& r) { return r.makespan; }, false);
-  const char* names[] = {"build", "search", "auction", "schedule"};
-  const char* colours[] = {"#4c72b0", "#55a868", "#c44e52", "#8172b2"};
-  for (int p = 0; p < 4; ++p)
-    o << "<rect x='" << left + 80 * p << "' y='" << H - 22 << "' width='12' height='12' fill='" << colours[p]
-      << "'/><text x='" << left + 80 * p + 16 << "' y='" << H - 12 << "'>" << names[p] << "</text>\n";
-  o << "<rect x='" << left + 320 << "' y='" << H - 22 << "' width='12' height='12' fill='#dd8452'/><text x='"
-    << left + 336 << "' y='" << H - 12 << "'>baseline (tmp)</text>\n</svg>\n";
+  const auto total = [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; };
+  const auto scheduling = [](const Row& r) { return r.schedule_s; };
+  const auto makespan = [](const Row& r) { return r.makespan; };
+  panel(left, "planning time, end to end", {{&it, total, "#4c72b0"}, {&it, scheduling, "#8172b2"}, {&tmp, total, "#dd8452"}});
+  panel(left + pw + gap, "makespan", {{&it, makespan, "#4c72b0"}, {&tmp, makespan, "#dd8452"}});
+  const char* names[] = {"IT", "IT's schedule", "baseline (FFRob-style)"};
+  const char* colours[] = {"#4c72b0", "#8172b2", "#dd8452"};
+  for (int p = 0; p < 3; ++p)
+    o << "<rect x='" << left + 150 * p << "' y='" << H - 18 << "' width='12' height='12' fill='" << colours[p]
+      << "'/><text x='" << left + 150 * p + 16 << "' y='" << H - 8 << "'>" << names[p] << "</text>\n";
+  o << "</svg>\n";
   return o.str();
 }
 
@@ -210,6 +205,14 @@ std::string plot(const std::vector<Row>& rows) {
 int main(int argc, char** argv) {
   std::string sizes = "10x2,25x6,50x10,100x20,250x50", method = "it", out;
   for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--replot")) {
+      std::ifstream csv(std::filesystem::path(argv[i + 1]) / "scale.csv");
+      std::vector<Row> rows;
+      std::string line;
+      for (std::getline(csv, line); std::getline(csv, line);) rows.push_back(parse(line));
+      std::ofstream(std::filesystem::path(argv[i + 1]) / "scale.svg") << plot(rows);
+      return rows.empty() ? 1 : 0;
+    }
     if (!std::strcmp(argv[i], "--sizes"))
       sizes = argv[i + 1];
     else if (!std::strcmp(argv[i], "--method"))
@@ -217,7 +220,7 @@ int main(int argc, char** argv) {
     else if (!std::strcmp(argv[i], "--out"))
       out = argv[i + 1];
     else {
-      std::fprintf(stderr, "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--out DIR]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--out DIR] | --replot DIR\n", argv[0]);
       return 2;
     }
   }
