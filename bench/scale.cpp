@@ -18,8 +18,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <cmath>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -189,7 +189,8 @@ std::string plot(const std::vector<Row>& rows) {
   const auto total = [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; };
   const auto scheduling = [](const Row& r) { return r.schedule_s; };
   const auto makespan = [](const Row& r) { return r.makespan; };
-  panel(left, "planning time, end to end", {{&it, total, "#4c72b0"}, {&it, scheduling, "#8172b2"}, {&tmp, total, "#dd8452"}});
+  panel(left, "planning time, end to end",
+        {{&it, total, "#4c72b0"}, {&it, scheduling, "#8172b2"}, {&tmp, total, "#dd8452"}});
   panel(left + pw + gap, "makespan", {{&it, makespan, "#4c72b0"}, {&tmp, makespan, "#dd8452"}});
   const char* names[] = {"IT", "IT's schedule", "baseline (FFRob-style)"};
   const char* colours[] = {"#4c72b0", "#8172b2", "#dd8452"};
