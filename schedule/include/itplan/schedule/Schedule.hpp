@@ -13,7 +13,7 @@
 // A robot giving way searches its whole roadmap component, outward from
 // where it stands, for a pose it can reach in time and stay at. On failure
 // the scheduler names the robots in the way, for a coordinator
-// (planner/Coordinator.hpp) to plan the task again in another order.
+// (planner/src/Coordinator.cpp) to plan the task again in another order.
 // Paper: Section V (execution time: robots really moving); the method is not the paper's.
 #pragma once
 
