@@ -99,9 +99,9 @@ class LegSearch {
   }
 
   bool may_stay(graph::VertexId v) const {
+    if (!req_.handoff_places) return true;
     const graph::VertexData& data = roadmap_.vertex(v);
     if (data.role == graph::VertexRole::interaction || data.role == graph::VertexRole::template_vertex) return false;
-    if (!req_.handoff_places) return true;
     for (const auto& p : *req_.handoff_places)
       if (std::hypot(p.x - data.pose.x, p.y - data.pose.y) < req_.clearance) return false;
     return true;
@@ -238,6 +238,14 @@ LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, co
     LegResult result = search.run();
     expansions += result.expansions;
     result.expansions = expansions;
+    if (!result.found && request.park && request.handoff_places) {
+      // Nowhere clear of the hand-off places: anywhere it may stay, then.
+      LegRequest anywhere = request;
+      anywhere.handoff_places = nullptr;
+      LegResult fallback = plan_leg(roadmap, reservations, anywhere, validator, stop);
+      fallback.expansions += expansions;
+      return fallback;
+    }
     if (!result.found) return result;
     // Check every edge, not only up to the first invalid one: the verdicts serve the next search.
     bool valid = true;

@@ -51,8 +51,9 @@ struct LegRequest {
   // (the route it is about to take; a robot giving way leaves it).
   std::vector<geometry::Pose2> keep_off;
   int keep_off_robot = -1;
-  // Parking: at least `clearance` from each of these poses (the hand-off
-  // places, which others will need).
+  // Parking: off the templates' poses and at least `clearance` from each of
+  // these (the hand-off places, which others will need) where the robot can
+  // reach such a place; else anywhere it may stay.
   const std::vector<geometry::Pose2>* handoff_places = nullptr;
   double clearance = 0.0;
 };
