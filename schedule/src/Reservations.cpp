@@ -155,13 +155,18 @@ void Reservations::reserve(int robot, Trajectory trajectory) {
   if (!unchanged) index(robot, keep);
 }
 
+void Reservations::append_segments(const Trajectory& trajectory, std::size_t from, std::uint32_t& next_id,
+                                   std::vector<Segment>& out) {
+  const auto& pts = trajectory.points();
+  for (std::size_t i = from; i + 1 < pts.size(); ++i)
+    out.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false, next_id++});
+  out.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, next_id++});
+}
+
 void Reservations::index(int robot, std::size_t from) {
   Booking& b = robots_[robot];
   b.segments.resize(from);
-  const auto& pts = b.trajectory.points();
-  for (std::size_t i = from; i + 1 < pts.size(); ++i)
-    b.segments.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false, next_id_++});
-  b.segments.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, next_id_++});
+  append_segments(b.trajectory, from, next_id_, b.segments);
   const double r = movers_[robot].radius;
   for (std::size_t s = from; s < b.segments.size(); ++s) {
     const Segment& seg = b.segments[s];
@@ -286,62 +291,64 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
     std::erase_if(near, [&](const Near& n) { return n.segment->tail && (*viewer.ignore_tail)[n.robot]; });
   // Only the segments whose bounding circles can meet the motion for some
   // departure in [lo, hi], each with the departures at which they can.
+  // (Their velocity, and how near the centres come before footprints may meet, with it.)
   struct Window {
     const Near* near;
     Span departures;
+    double ux, uy, margin, reach;
   };
   std::vector<Window> windows;
   for (const Near& n : near) {
     const Segment& seg = *n.segment;
     double ux, uy;
     velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
-    const double reach = movers_[r].radius + movers_[n.robot].radius + margin(r, n.robot);
+    const double m = margin(r, n.robot);
+    const double reach = movers_[r].radius + movers_[n.robot].radius + m;
     Span d = meeting_departures({a.x, a.y}, {b.x, b.y}, duration, {seg.a.x, seg.a.y}, {ux, uy}, seg.t0, seg.t1, reach);
     if (d.empty()) continue;
     const double pad = 1e-9 * (1.0 + std::abs(d.lo) + duration);  // rounding in the closed form
     d.lo -= pad, d.hi += pad;
     if (d.hi < lo || d.lo > hi) continue;
-    windows.push_back({&n, d});
+    windows.push_back({&n, d, ux, uy, m, reach});
   }
   if (windows.empty()) return lo;
   double vx, vy;
   velocity(a, b, 0.0, duration, vx, vy);
-  // Whether departing at tau meets window w's robot at grid time k h (a time strictly inside the traversal).
+  // Departing then, how far apart from window w's robot at grid time t (inside the traversal).
+  const auto separation_at = [&](const Window& w, double depart, double t) {
+    const Segment& seg = *w.near->segment;
+    return separation(r, geometry::interpolate(a, b, (t - depart) / duration), w.near->robot,
+                      pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
+  };
   // Whether departing then meets window w's robot at grid time k h (a time strictly inside the traversal).
   const auto meets_at = [&](const Window& w, double depart, long long k) {
     const Segment& seg = *w.near->segment;
     const double t = k * h_;
     if (t <= depart || t >= depart + duration || t < seg.t0 || t > seg.t1) return false;
-    return !(separation(r, geometry::interpolate(a, b, (t - depart) / duration), w.near->robot,
-                        pose_on(seg.a, seg.b, seg.t0, seg.t1, t)) > margin(r, w.near->robot));
+    return !(separation_at(w, depart, t) > w.margin);
   };
   // The first grid time at which departing then meets window w's robot, or -1.
   const auto first_meeting = [&](const Window& w, double depart) -> long long {
-    const Near& n = *w.near;
-    const Segment& seg = *n.segment;
+    const Segment& seg = *w.near->segment;
     const double t0 = std::max(depart, seg.t0), t1 = std::min(depart + duration, seg.t1);
     if (t0 > t1) return -1;
-    double ux, uy, from, to;
-    velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
     // Relative centre position at t0: ours minus theirs.
-    const double px = a.x + vx * (t0 - depart) - (seg.a.x + ux * (t0 - seg.t0));
-    const double py = a.y + vy * (t0 - depart) - (seg.a.y + uy * (t0 - seg.t0));
-    const double m = margin(r, n.robot);
-    const double reach = movers_[r].radius + movers_[n.robot].radius + m;
-    if (!within_reach(px, py, vx - ux, vy - uy, t0, t1, reach, from, to)) return -1;
+    const double px = a.x + vx * (t0 - depart) - (seg.a.x + w.ux * (t0 - seg.t0));
+    const double py = a.y + vy * (t0 - depart) - (seg.a.y + w.uy * (t0 - seg.t0));
+    double from, to;
+    if (!within_reach(px, py, vx - w.ux, vy - w.uy, t0, t1, w.reach, from, to)) return -1;
     const long long k0 = std::max(static_cast<long long>(std::floor(depart / h_)) + 1, first_grid(from, h_));
     const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration) / h_)) - 1, last_grid(to, h_));
-    const double closing = movers_[r].point_speed + (seg.a == seg.b ? 0.0 : movers_[n.robot].point_speed);
+    const double closing = movers_[r].point_speed + (seg.a == seg.b ? 0.0 : movers_[w.near->robot].point_speed);
     for (long long k = k0; k <= k1;) {
       const double t = k * h_;
       if (t <= depart || t >= depart + duration) {
         ++k;
         continue;
       }
-      const double d = separation(r, geometry::interpolate(a, b, (t - depart) / duration), n.robot,
-                                  pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
-      if (!(d > m)) return k;
-      k = next_test(k, d, m, closing);
+      const double d = separation_at(w, depart, t);
+      if (!(d > w.margin)) return k;
+      k = next_test(k, d, w.margin, closing);
     }
     return -1;
   };
@@ -376,11 +383,9 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
 std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajectory, bool tails_only) const {
   std::vector<double> first(robots_.size(), kInf);
   std::vector<Near> near;
-  const auto& pts = trajectory.points();
   std::vector<Segment> own;
-  for (std::size_t i = 0; i + 1 < pts.size(); ++i)
-    own.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false, 0});
-  own.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, 0});
+  std::uint32_t unindexed = 0;  // ids only matter in the hash
+  append_segments(trajectory, 0, unindexed, own);
   for (const Segment& mine : own) {
     const Box box{std::min(mine.a.x, mine.b.x), std::min(mine.a.y, mine.b.y), std::max(mine.a.x, mine.b.x),
                   std::max(mine.a.y, mine.b.y)};

@@ -142,7 +142,7 @@ std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, 
 }
 
 LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
-                                Failure& why, const geometry::StopCondition& stop) {
+                                Failure& why, const geometry::StopCondition& stop, const LegResult* planned_through) {
   // First as if the robots standing about were not there: when the route
   // meets none of them, it is the best one around everyone.
   const std::vector<char> soft = standing_aside(robot, holding);
@@ -156,7 +156,7 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     why.robot = robot;
     if (!why.blockers.empty()) why.message += " (in its way: " + names_of(why.blockers, names) + ")";
   };
-  LegResult route = plan_leg(roadmap_, reservations_, through, validator_, stop);
+  LegResult route = planned_through ? *planned_through : plan_leg(roadmap_, reservations_, through, validator_, stop);
   if (!route.found) {
     no_way();
     return route;
@@ -242,7 +242,8 @@ LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, 
     if (leg.found) return leg;
     restore(std::move(before));
   }
-  return commit_leg(robot, request, holding, names, why, stop);
+  // Leaving at once: its first try is the probe.
+  return commit_leg(robot, request, holding, names, why, stop, &first);
 }
 
 std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vector<search::Subtask>& subtasks,
@@ -273,7 +274,8 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
     const LegResult leg = k > 0 ? commit_receiving_leg(robot, req, giver, names, why, stop)
                                 : commit_leg(robot, req, giver, names, why, stop);
     if (!leg.found) {
-      Failure f{"subtask " + std::to_string(k) + ": " + why.message, why.blockers, why.robot};
+      Failure f = why;
+      f.message = "subtask " + std::to_string(k) + ": " + f.message;
       if (k > 0 && std::isfinite(req.latest_entry)) {
         // Perhaps the giver left too early: how late would this robot come?
         LegRequest late = req;
@@ -298,9 +300,10 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
       LegRequest after = request_for(giver);
       after.start_time = leg.handoff + handoff_cost;
       Failure why_after;
-      if (!commit_leg(giver, after, last ? -1 : robot, names, why_after, stop).found)
-        return Failure{"after the hand-off of subtask " + std::to_string(k - 1) + ": " + why_after.message,
-                       why_after.blockers, why_after.robot};
+      if (!commit_leg(giver, after, last ? -1 : robot, names, why_after, stop).found) {
+        why_after.message = "after the hand-off of subtask " + std::to_string(k - 1) + ": " + why_after.message;
+        return why_after;
+      }
     }
     if (last) {
       events_.push_back({leg.exit, task, EventKind::dropoff, robot});
@@ -346,7 +349,7 @@ std::optional<ScheduleFailure> Scheduler::add_task(int task, const std::vector<s
     }
     if (!failure) return std::nullopt;
     restore(std::move(before));
-    failed = {failure->message, failure->blockers, failure->robot};
+    failed = *failure;
     if (failure->hold_index < 0 || hold_until[failure->hold_index] >= failure->hold_until) break;
     hold_until[failure->hold_index] = failure->hold_until;
   }

@@ -104,6 +104,9 @@ class Reservations {
     const Segment* segment;
   };
 
+  // The trajectory's segments from point `from` on, and its standing tail; ids from next_id.
+  static void append_segments(const Trajectory& trajectory, std::size_t from, std::uint32_t& next_id,
+                              std::vector<Segment>& out);
   void index(int robot, std::size_t from);
   bool live(const Entry& e) const;
   // Other robots' segments that may come within reach of the box in the time

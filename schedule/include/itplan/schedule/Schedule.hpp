@@ -103,10 +103,7 @@ class Scheduler {
   double time_step() const { return reservations_.time_step(); }
 
  private:
-  struct Failure {
-    std::string message;
-    std::vector<int> blockers;
-    int robot = -1;
+  struct Failure : ScheduleFailure {
     int hold_index = -1;  // the giver of subtask hold_index must hold until hold_until
     double hold_until = 0.0;
   };
@@ -114,9 +111,11 @@ class Scheduler {
   std::optional<Failure> add_chain(int task, const std::vector<search::Subtask>& subtasks,
                                    const std::vector<double>& hold_until, const std::vector<std::string>& names,
                                    const geometry::StopCondition& stop);
-  // Plans and commits a leg for `robot`; robots in the way give way, except `holding`.
+  // Plans and commits a leg for `robot`; robots in the way give way, except
+  // `holding`. `planned_through`: the leg as if those standing about gave way, when
+  // the caller has planned it already (its first try).
   LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names, Failure& why,
-                       const geometry::StopCondition& stop);
+                       const geometry::StopCondition& stop, const LegResult* planned_through = nullptr);
   // A receiver's leg: it leaves late enough to come to the hand-off just in
   // time (else as commit_leg does).
   LegResult commit_receiving_leg(int robot, const LegRequest& request, int holding,
