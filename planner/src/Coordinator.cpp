@@ -61,18 +61,29 @@ long Planner::coordinate(const std::vector<scenario::Task>& tasks, const PlanReq
   // Robots the task at `pos` may not use, after its schedule failed on their
   // legs, and that first failure (kept when no flow is left without them).
   std::vector<char> excluded(names.size(), 0);
-  int exclusions = 0;
   std::optional<TaskPlan> first_failure;
   const auto next_position = [&] {
     std::fill(excluded.begin(), excluded.end(), 0);
-    exclusions = 0;
     first_failure.reset();
+  };
+  // The position of the latest earlier task that last moved one of the
+  // blockers, if task i may still be put before it; else -1.
+  const auto reorder_target = [&](const schedule::ScheduleFailure& failure, int pos, int i) {
+    if (reorders >= max_reorders) return -1;
+    for (const int blocker : failure.blockers)
+      for (int q = pos - 1; q >= 0; --q) {
+        if (!moved_between(snapshots[q], snapshots[q + 1], blocker)) continue;
+        const int j = order[q];
+        if (before.count({j, i}) == 0 && before.count({i, j}) == 0) return q;
+        break;  // only the task that last moved it
+      }
+    return -1;
   };
   std::optional<Status> stopped;
   int pos = 0;
   while (pos < n) {
     const int i = order[pos];
-    fleet.excluded = exclusions > 0 ? excluded : std::vector<char>{};
+    fleet.excluded = excluded;
     fleet.at.clear();
     fleet.free_at.clear();
     for (std::size_t r = 0; r < names.size(); ++r) {
@@ -91,17 +102,7 @@ long Planner::coordinate(const std::vector<scenario::Task>& tasks, const PlanReq
         result.stats.schedule_s += since(t0);
         if (failure) {
           // Give this task priority over the latest earlier one that last moved a robot in its way.
-          int to = -1;
-          for (const int blocker : failure->blockers) {
-            for (int q = pos - 1; q >= 0 && to < 0; --q) {
-              if (!moved_between(snapshots[q], snapshots[q + 1], blocker)) continue;
-              const int j = order[q];
-              if (before.count({j, i}) == 0 && before.count({i, j}) == 0 && reorders < max_reorders) to = q;
-              break;  // only the task that last moved it
-            }
-            if (to >= 0) break;
-          }
-          if (to >= 0) {
+          if (const int to = reorder_target(*failure, pos, i); to >= 0) {
             before.insert({i, order[to]});
             std::rotate(order.begin() + to, order.begin() + pos, order.begin() + pos + 1);
             for (int p = to; p <= pos; ++p) plans[order[p]].reset();
@@ -117,9 +118,8 @@ long Planner::coordinate(const std::vector<scenario::Task>& tasks, const PlanReq
           plan.subtasks.clear();
           // Else the same task once more without the robot whose leg failed.
           const int r = failure->robot;
-          if (r >= 0 && !excluded[r] && exclusions < kMaxExclusions) {
+          if (r >= 0 && !excluded[r] && std::count(excluded.begin(), excluded.end(), 1) < kMaxExclusions) {
             excluded[r] = 1;
-            ++exclusions;
             if (!first_failure) first_failure = plan;
             continue;
           }
