@@ -12,6 +12,7 @@ add_executable(itplan_tests
   geometry/SamplingTest.cpp
   io/LoaderTest.cpp
   io/LoaderErrorTest.cpp
+  io/LoaderStandingTest.cpp
   scenario/ScenarioCheckTest.cpp
   cli/CliTest.cpp
   cli/CliBenchTest.cpp

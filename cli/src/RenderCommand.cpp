@@ -30,8 +30,8 @@ int run_render(const RenderOptions& options) {
   io::PlanDrawing drawing;
   if (!options.plan.empty()) {
     std::error_code ec;
-    if (std::filesystem::file_size(options.plan, ec) > io::kMaxScenarioBytes && !ec) {
-      std::cerr << options.plan << ":1:1: error: the plan is larger than " << (io::kMaxScenarioBytes >> 20) << " MiB\n";
+    if (std::filesystem::file_size(options.plan, ec) > io::kMaxPlanBytes && !ec) {
+      std::cerr << options.plan << ":1:1: error: the plan is larger than " << (io::kMaxPlanBytes >> 20) << " MiB\n";
       return kBadInput;
     }
     std::ifstream in(options.plan, std::ios::binary);

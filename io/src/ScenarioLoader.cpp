@@ -4,6 +4,7 @@
 // depend on the file, whose key paths are mapped back to file positions.
 #include <itplan/io/ScenarioLoader.hpp>
 
+#include "detail/Utf8.hpp"
 #include "detail/YamlPrescan.hpp"
 #include "detail/YamlValues.hpp"
 
@@ -12,9 +13,11 @@
 
 #include <algorithm>
 #include <cerrno>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <numbers>
 #include <sstream>
 
 namespace itplan::io {
@@ -213,6 +216,14 @@ class Reader {
 
   std::optional<Pose2> pose(const YAML::Node& node, const std::string& path) {
     const auto v = numbers(node, path, 3, "a pose [x, y, theta]");
+    // A heading past a full turn is almost always degrees typed for radians.
+    if (v && std::abs((*v)[2]) > 2 * std::numbers::pi) {
+      char text[160];
+      std::snprintf(text, sizeof text,
+                    "heading %g is more than a full turn: headings are in radians (%g degrees would be %.6g)", (*v)[2],
+                    (*v)[2], (*v)[2] * std::numbers::pi / 180);
+      report(Severity::warning, node[2].Mark(), path, text);
+    }
     return v ? std::optional(Pose2{(*v)[0], (*v)[1], (*v)[2]}) : std::nullopt;
   }
 
@@ -510,6 +521,16 @@ void sort_by_position(std::vector<Diagnostic>& d) {
 LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_name, const LoadOptions& options) {
   if (raw.size() > kMaxScenarioBytes)
     reject(file_name, 1, "the file is larger than " + std::to_string(kMaxScenarioBytes >> 20) + " MiB");
+  // Before the byte-order mark goes, so that columns count from the line's first byte.
+  if (const auto bad = detail::first_invalid_utf8(raw)) {
+    const std::size_t line_start = raw.rfind('\n', *bad == 0 ? 0 : *bad - 1);
+    const std::size_t column = line_start == std::string_view::npos || *bad == 0 ? *bad + 1 : *bad - line_start;
+    char found[8];
+    std::snprintf(found, sizeof found, "0x%02X", static_cast<unsigned char>(raw[*bad]));
+    throw InputError(
+        {Diagnostic{Severity::error, file_name, line_of(raw, *bad), static_cast<int>(column), "",
+                    std::string("expected UTF-8 text, found the byte ") + found + " (save the file as UTF-8)"}});
+  }
   if (raw.substr(0, 3) == "\xEF\xBB\xBF") raw.remove_prefix(3);  // UTF-8 byte-order mark
   if (const auto nul = raw.find('\0'); nul != std::string_view::npos)
     reject(file_name, line_of(raw, nul), "the file contains a NUL byte; expected YAML text");

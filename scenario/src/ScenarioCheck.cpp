@@ -5,16 +5,23 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <set>
 #include <sstream>
 
 namespace itplan::scenario {
 namespace {
 
+using geometry::AgentType;
 using geometry::Point2;
 using geometry::Polygon;
 
 constexpr std::size_t kMaxParticipants = 16;
+// Poses tried around a task's point before saying no type can stand near it:
+// the point at evenly spread headings (as the planner tries first), then
+// points of the disc on a sunflower spiral, each at those headings.
+constexpr int kTaskHeadings = 8;
+constexpr int kTaskDiscPoints = 64;
 
 std::string num(double v) {
   std::ostringstream s;
@@ -213,6 +220,67 @@ class Checker {
                                    "': " + space->explain(r.start));
       }
     }
+    check_robots_apart();
+  }
+
+  // Robots stand at their starts together at time 0, kept apart by the
+  // schedule's clearance (at most the resolution). Sorted by x, each robot is
+  // compared only with those whose bounding circles could come that close.
+  void check_robots_apart() {
+    if (out_.free_spaces.empty()) return;
+    struct Standing {
+      std::size_t robot;
+      const geometry::Footprint* footprint;
+      double radius;
+    };
+    std::vector<Standing> standing;
+    double widest = 0.0;
+    for (std::size_t i = 0; i < s_.robots.size(); ++i) {
+      const AgentType* type = s_.find_agent_type(s_.robots[i].type);
+      if (!type) continue;
+      standing.push_back({i, &type->footprint, geometry::bounding_radius(type->footprint)});
+      widest = std::max(widest, standing.back().radius);
+    }
+    const double clearance = s_.planner.prm.resolution;
+    std::sort(standing.begin(), standing.end(), [&](const Standing& a, const Standing& b) {
+      return std::tie(s_.robots[a.robot].start.x, a.robot) < std::tie(s_.robots[b.robot].start.x, b.robot);
+    });
+    struct Close {
+      std::size_t later, earlier;  // in the file
+      double distance;
+    };
+    std::vector<Close> close;
+    for (std::size_t j = 0; j < standing.size(); ++j) {
+      const Standing& b = standing[j];
+      const geometry::Pose2& pb = s_.robots[b.robot].start;
+      for (std::size_t i = j; i-- > 0;) {
+        const Standing& a = standing[i];
+        const geometry::Pose2& pa = s_.robots[a.robot].start;
+        if (pb.x - pa.x > b.radius + widest + clearance) break;
+        if (std::hypot(pb.x - pa.x, pb.y - pa.y) > a.radius + b.radius + clearance) continue;
+        const double d = geometry::footprint_distance(*a.footprint, pa, *b.footprint, pb);
+        if (d <= clearance) close.push_back({std::max(a.robot, b.robot), std::min(a.robot, b.robot), d});
+      }
+    }
+    // One problem per robot, at the later of the two, naming the first it is too close to.
+    std::sort(close.begin(), close.end(), [](const Close& x, const Close& y) {
+      return std::tie(x.later, x.earlier) < std::tie(y.later, y.earlier);
+    });
+    close.erase(
+        std::unique(close.begin(), close.end(), [](const Close& x, const Close& y) { return x.later == y.later; }),
+        close.end());
+    for (const auto& [later, earlier, d] : close) {
+      const Robot& a = s_.robots[earlier];
+      const Robot& b = s_.robots[later];
+      const std::string path = "robots[" + std::to_string(later) + "].start";
+      if (d <= 0.0)
+        error(path, "robot '" + b.name + "' at " + pose_text(b.start) + " overlaps robot '" + a.name + "' (robots[" +
+                        std::to_string(earlier) + "]) at " + pose_text(a.start) + ": robots must start apart");
+      else
+        error(path, "robot '" + b.name + "' at " + pose_text(b.start) + " starts " + num(d) + " m from robot '" +
+                        a.name + "' (robots[" + std::to_string(earlier) + "]); robots need more than the resolution (" +
+                        num(clearance) + " m) between them");
+    }
   }
 
   void check_templates() {
@@ -268,6 +336,8 @@ class Checker {
       }
       if (p.pose && bounds_ok_ && !s_.world.bounds.contains(p.pose->position()))
         error(path + ".pose", "pose " + pose_text(*p.pose) + " lies outside the world bounds");
+      else if (p.pose)
+        check_participants_stand(path + ".pose", *p.pose, p.template_name);
       if (p.automatic) {
         const auto& a = *p.automatic;
         if (a.count < 1 || a.count > ScenarioLimits::max_auto_count)
@@ -282,6 +352,46 @@ class Checker {
           error(path + ".auto.between", "expected two different terrain kinds, found '" + a.between[0] + "' twice");
       }
     }
+  }
+
+  // A hand-off happens with every participant at its interaction pose: a
+  // placement where one of them cannot stand there has no hand-off at all.
+  void check_participants_stand(const std::string& path, const geometry::Pose2& at, const std::string& name) {
+    const templates::TemplateSpec* spec = s_.find_template(name);
+    if (!spec) return;
+    for (std::size_t j = 0; j < spec->participants.size(); ++j) {
+      const auto& part = spec->participants[j];
+      const geometry::FreeSpace* space = free_space(part.type);
+      if (!space) continue;
+      const geometry::Pose2 pose = geometry::compose(at, part.goal);
+      if (space->is_valid(pose)) continue;
+      error(path, "participant " + std::to_string(j) + " (" + part.type + ") of template '" + name +
+                      "' would hand over at " + pose_text(pose) + ", where it cannot stand: " + space->explain(pose));
+      return;
+    }
+  }
+
+  // Whether some agent type can stand within `radius` of `point`; if none can,
+  // why not at the point itself, for each type.
+  std::optional<std::string> why_nobody_stands_near(const Point2& point, double radius) const {
+    if (out_.free_spaces.empty()) return std::nullopt;
+    const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
+    for (const auto& space : out_.free_spaces) {
+      for (int k = 0; k <= kTaskDiscPoints; ++k) {
+        // k = 0 is the point itself; then a sunflower spiral over the disc.
+        const double r = k == 0 ? 0.0 : radius * std::sqrt((k - 0.5) / kTaskDiscPoints);
+        const double a = golden * k;
+        for (int h = 0; h < kTaskHeadings; ++h) {
+          const geometry::Pose2 pose{point.x() + r * std::cos(a), point.y() + r * std::sin(a),
+                                     geometry::wrap_angle(2 * std::numbers::pi * h / kTaskHeadings)};
+          if (space.is_valid(pose)) return std::nullopt;
+        }
+      }
+    }
+    std::string why;
+    for (const auto& space : out_.free_spaces)
+      why += (why.empty() ? "" : "; ") + space.agent_type().name + ": " + space.explain({point.x(), point.y(), 0.0});
+    return why;
   }
 
   void check_tasks(const std::vector<Task>& tasks) {
@@ -301,6 +411,14 @@ class Checker {
           error(path + ".goal", "point " + point_text(t.goal) + " lies outside the world bounds");
       }
       check_positive(path + ".radius", t.radius, "radius");
+      if (!bounds_ok_ || !(t.radius > 0.0) || !std::isfinite(t.radius)) continue;
+      for (const bool at_start : {true, false}) {
+        const Point2& p = at_start ? t.start : t.goal;
+        if (!s_.world.bounds.contains(p)) continue;
+        if (const auto why = why_nobody_stands_near(p, t.radius))
+          error(path + (at_start ? ".start" : ".goal"),
+                "no agent type can stand within " + num(t.radius) + " m of " + point_text(p) + " (" + *why + ")");
+      }
     }
   }
 

@@ -130,14 +130,19 @@ TEST(Planner, ThreeAgentTypesAndTwoKindsOfTemplate) {
   EXPECT_EQ(p.json["tasks"][0]["subtasks"][1]["handoff"]["template"], "dock");
 }
 
-TEST(Planner, InvalidInteractionPoseIsReportedWithParticipantAndPose) {
-  // The second dock stands on dry land: its boat pose is not on water.
-  const Planned p = plan_scenario(replaced(example("river"), "pose: [55, 30, 3.14159]", "pose: [70, 30, 3.14159]"));
-  ASSERT_EQ(p.result.warnings.size(), 1u);
-  EXPECT_NE(p.result.warnings[0].find("placement 1 (dock): the interaction pose of participant 1 (boat) at [68, 30"),
+TEST(Planner, ScenarioCheckRefusesAPlacementWhoseParticipantCannotStand) {
+  // The second dock stands on dry land: its boat pose is not on water. The
+  // check that plan and validate run says so (the combined roadmap would only
+  // warn and leave the placement without a hand-off).
+  scenario::Scenario s = io::load_scenario_text(example("river"), "river.yaml").scenario;
+  s.placements[1].pose = geometry::Pose2{70, 30, 3.14159};
+  const scenario::ScenarioCheck check = scenario::check_scenario(s);
+  ASSERT_FALSE(check.ok());
+  ASSERT_EQ(check.problems.size(), 1u);
+  EXPECT_EQ(check.problems[0].path, "placements[1].pose");
+  EXPECT_NE(check.problems[0].message.find("participant 1 (boat) of template 'dock' would hand over at [68, 30"),
             std::string::npos)
-      << p.result.warnings[0];
-  EXPECT_EQ(p.result.status, planner::Status::infeasible);
+      << check.problems[0].message;
 }
 
 TEST(Planner, TwoTasksShareTheRobots) {

@@ -33,10 +33,27 @@ Polygon to_plain(const CPolygon& polygon) {
   return out;
 }
 
-CSet region_set(const TerrainRegion& region) {
-  CSet set(to_cgal(region.polygon));
-  for (const auto& hole : region.holes) set.difference(to_cgal(hole));
+// The union of many polygons in one aggregated sweep: joining them one at a
+// time costs the size of the union so far each time (quadratic in their count).
+CSet union_of(const std::vector<CPolygonWithHoles>& polygons) {
+  CSet set;
+  if (!polygons.empty()) set.join(polygons.begin(), polygons.end());
   return set;
+}
+
+std::vector<CPolygonWithHoles> pieces(const CSet& set);
+
+// A region, its holes cut out (they may split it), as polygons with holes.
+void append_region(const TerrainRegion& region, std::vector<CPolygonWithHoles>& out) {
+  if (region.holes.empty()) {
+    out.emplace_back(to_cgal(region.polygon));
+    return;
+  }
+  std::vector<CPolygonWithHoles> holes;
+  for (const auto& hole : region.holes) holes.emplace_back(to_cgal(hole));
+  CSet set(to_cgal(region.polygon));
+  set.difference(union_of(holes));
+  for (auto& piece : pieces(set)) out.push_back(std::move(piece));
 }
 
 std::vector<CPolygonWithHoles> pieces(const CSet& set) {
@@ -65,19 +82,25 @@ RegionGeometry compute_region_geometry(const World& world, const AgentType& type
   const Bounds& b = world.bounds;
   const CPolygon bounds_polygon = to_cgal({{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}});
 
-  // Painter's order: each region overrides what lies beneath it.
+  // Painter's order: each region overrides what lies beneath it. Consecutive
+  // regions that do the same (allow, or forbid) are one union, one operation.
   CSet allowed;
   if (type.allows(world.default_terrain)) allowed.insert(bounds_polygon);
-  for (const auto& region : world.terrain) {
-    if (type.allows(region.kind))
-      allowed.join(region_set(region));
+  for (std::size_t i = 0; i < world.terrain.size();) {
+    const bool allows = type.allows(world.terrain[i].kind);
+    std::vector<CPolygonWithHoles> run;
+    for (; i < world.terrain.size() && type.allows(world.terrain[i].kind) == allows; ++i)
+      append_region(world.terrain[i], run);
+    if (allows)
+      allowed.join(union_of(run));
     else
-      allowed.difference(region_set(region));
+      allowed.difference(union_of(run));
   }
   allowed.intersection(bounds_polygon);
 
-  CSet obstacles;
-  for (const auto& obstacle : world.obstacles) obstacles.join(to_cgal(obstacle.polygon));
+  std::vector<CPolygonWithHoles> obstacle_polygons;
+  for (const auto& obstacle : world.obstacles) obstacle_polygons.emplace_back(to_cgal(obstacle.polygon));
+  const CSet obstacles = union_of(obstacle_polygons);
 
   CSet free = allowed;
   free.difference(obstacles);
