@@ -27,7 +27,8 @@ Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file
     out.report = std::move(report);
     out.status = kSolved;
   } catch (const placement::PlacementError& e) {
-    std::cerr << file << ": " << e.what() << '\n';
+    std::cerr << loaded.source.error("placements[" + std::to_string(e.placement()) + "].auto", e.reason()).str()
+              << '\n';
     out.status = kInfeasible;
   } catch (const templates::TemplateError& e) {
     report_template_error(loaded, e);

@@ -265,9 +265,14 @@ class Placing {
     g.ways = ways_of(t);
     g.shore = std::make_unique<ShoreCoordinate>(
         extract_shorelines(s_.world, p.automatic->between[0], p.automatic->between[1]));
-    const std::string where = "placements[" + std::to_string(i) + "]: ";
-    const std::string boundary = "the boundary from " + p.automatic->between[0] + " into " + p.automatic->between[1];
-    if (g.shore->lines().empty()) throw PlacementError(static_cast<int>(i), where + "the world has no " + boundary);
+    const std::string& from = p.automatic->between[0];
+    const std::string& into = p.automatic->between[1];
+    const std::string boundary = "the boundary from " + from + " into " + into;
+    if (g.shore->lines().empty())
+      throw PlacementError(static_cast<int>(i), "template '" + s_.templates[t].name +
+                                                    "' has nowhere to go: the world has no boundary from " + from +
+                                                    " into " + into + " (no region of " + from +
+                                                    ", obstacles cut out, meets one of " + into + ")");
     // Long shores get sparser stations: the travel-time table grows with their square.
     g.stations =
         stations_along(*g.shore, std::max(spacing_, g.shore->length() / kMaxStations), g.ways, spaces_, resolution_);
@@ -275,7 +280,7 @@ class Placing {
     report.shoreline_length += g.shore->length();
     for (const auto& st : g.stations) report.valid_stations += st.valid;
     if (std::none_of(g.stations.begin(), g.stations.end(), [](const Station& st) { return st.valid; }))
-      throw PlacementError(static_cast<int>(i), where + "template '" + s_.templates[t].name + "' fits nowhere along " +
+      throw PlacementError(static_cast<int>(i), "template '" + s_.templates[t].name + "' fits nowhere along " +
                                                     boundary + " (" + std::to_string(g.stations.size()) +
                                                     " places tried, " +
                                                     std::to_string(static_cast<long>(g.shore->length())) + " m)");

@@ -63,13 +63,34 @@ TEST(CliPlace, SampledTasksPlaceForTrafficNotKnownYet) {
   fs::remove(placed);
 }
 
+TEST(CliPlace, NoBoundaryNamesTheTemplateAndThePlacement) {
+  // Walls along both banks: no land touches the water anywhere.
+  std::string text = slurp(kExamples + "river-auto.yaml");
+  const std::string walls =
+      "    - polygon: [[44, 0], [46, 0], [46, 60], [44, 60]]\n"
+      "    - polygon: [[54, 0], [56, 0], [56, 60], [54, 60]]\n";
+  text.insert(text.find("    - polygon: [[20, 20]"), walls);
+  const std::string scenario = write_temp("itplan-walled.yaml", text);
+  const fs::path placed = fs::temp_directory_path() / "itplan-walled-placed.yaml";
+  fs::remove(placed);
+  const CommandRun r = itplan("place " + scenario + " --out " + placed.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("itplan-walled.yaml:45:28: error: placements[0].auto: template 'dock' has nowhere to go: the "
+                       "world has no boundary from land into water (no region of land, obstacles cut out, meets one "
+                       "of water)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(fs::exists(placed));
+}
+
 TEST(CliPlace, NowhereToStandIsInfeasibleAndWritesNothing) {
   const std::string scenario = write_temp("itplan-creek.yaml", creek());
   const fs::path placed = fs::temp_directory_path() / "itplan-creek-placed.yaml";
   fs::remove(placed);
   const CommandRun r = itplan("place " + scenario + " --out " + placed.string());
   EXPECT_EQ(r.status, 1);
-  EXPECT_NE(r.err.find("placements[0]: template 'dock' fits nowhere along the boundary from land into water"),
+  EXPECT_NE(r.err.find("itplan-creek.yaml:43:28: error: placements[0].auto: template 'dock' fits nowhere along the "
+                       "boundary from land into water"),
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(placed));

@@ -213,6 +213,16 @@ TEST(LoaderErrors, NonPositiveCount) {
   EXPECT_TRUE(rejects_at(text, 33, 12, "expected a count from 1 to 1000000, found 0"));
 }
 
+TEST(LoaderErrors, FileOverTheSizeLimitIsRefusedBeforeParsing) {
+  // Comments only: parsing would be cheap, but the size alone decides.
+  std::string text = kBaseScenario;
+  while (text.size() <= io::kMaxScenarioBytes) text += "# " + std::string(1000, 'x') + "\n";
+  EXPECT_TRUE(rejects_at(text, 1, 1, "the file is larger than 8 MiB"));
+  text.resize(io::kMaxScenarioBytes);
+  text.back() = '\n';
+  EXPECT_NO_THROW(io::load_scenario_text(text, "t"));
+}
+
 TEST(LoaderErrors, CountLargeEnoughToExhaustMemory) {
   EXPECT_TRUE(rejects_at(with_line(33, "  samples: 2000000000"), 33, 12, "expected a count from 1 to 1000000"));
   EXPECT_TRUE(rejects_at(with_line(33, "  samples: 99999999999999999999999"), 33, 12, "too large"));

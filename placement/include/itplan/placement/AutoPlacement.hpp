@@ -24,11 +24,16 @@ namespace itplan::placement {
 // No valid candidate for an automatic placement; says which boundary.
 class PlacementError : public Error {
  public:
-  PlacementError(int placement, const std::string& message) : Error(message), placement_(placement) {}
-  int placement() const { return placement_; }  // index in the scenario's placements
+  PlacementError(int placement, std::string reason)
+      : Error("placements[" + std::to_string(placement) + "]: " + reason),
+        placement_(placement),
+        reason_(std::move(reason)) {}
+  int placement() const { return placement_; }           // index in the scenario's placements
+  const std::string& reason() const { return reason_; }  // what() without the placement's key path
 
  private:
   int placement_;
+  std::string reason_;
 };
 
 // How positions are chosen: the optimiser, or the references it is measured against.
