@@ -15,6 +15,7 @@ add_executable(itplan_tests
   io/LoaderStandingTest.cpp
   scenario/ScenarioCheckTest.cpp
   cli/CliTest.cpp
+  cli/CliOutputTest.cpp
   cli/CliBenchTest.cpp
   cli/CliPlaceTest.cpp
   templates/TemplateTest.cpp

@@ -27,9 +27,13 @@ std::optional<io::LoadedScenario> load_or_report(const std::string& file) {
   }
 }
 
-void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e) {
+io::Diagnostic template_diagnostic(const io::LoadedScenario& loaded, const templates::TemplateError& e) {
   const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
-  std::cerr << loaded.source.error(path, e.what()).str() << '\n';
+  return loaded.source.error(path, e.what());
+}
+
+void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e) {
+  std::cerr << template_diagnostic(loaded, e).str() << '\n';
 }
 
 std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,

@@ -2,6 +2,8 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
+#include "Outputs.hpp"
 #include "Placing.hpp"
 #include "Planning.hpp"
 
@@ -162,13 +164,16 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", options->out, "CSV file to write")->required();
   cmd->add_option("--seed", options->seed,
                   "Seed of the first trial; the next ones count up (default: the "
-                  "scenario's seed, else 1)");
+                  "scenario's seed, else 1)")
+      ->check(seed_check());
   cmd->add_option("--time-limit", options->time_limit, "Seconds per trial for building and planning together")
-      ->check(CLI::PositiveNumber);
+      ->check(seconds_check());
   cmd->callback([options, &run] { run = [options] { return run_bench(*options); }; });
 }
 
 int run_bench(const BenchOptions& options) {
+  if (const auto problem = file_problem(options.out, {})) return refuse_output("--out", *problem);
+  remove_partials_on_signal({options.out});
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;

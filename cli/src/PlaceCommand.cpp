@@ -2,6 +2,8 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
+#include "Outputs.hpp"
 #include "Placing.hpp"
 #include "Planning.hpp"
 
@@ -21,16 +23,18 @@ void add_place_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("place", "Resolve automatic placements; write the scenario with their poses");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_option("--out", options->out, "Scenario file to write")->required();
-  cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
+  cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
   cmd->add_option("--sampled-tasks", options->sampled_tasks,
                   "Place for this many seeded random task pairs instead of the scenario's tasks")
       ->check(CLI::Range(1L, 10000L));
   cmd->add_option("--time-limit", options->time_limit, "Seconds for placing and the confirming plan together")
-      ->check(CLI::PositiveNumber);
+      ->check(seconds_check());
   cmd->callback([options, &run] { run = [options] { return run_place(*options); }; });
 }
 
 int run_place(const PlaceOptions& options) {
+  if (const auto problem = file_problem(options.out, {})) return refuse_output("--out", *problem);
+  remove_partials_on_signal({options.out});
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;

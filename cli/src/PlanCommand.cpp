@@ -2,6 +2,8 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
+#include "Outputs.hpp"
 #include "Pictures.hpp"
 #include "Placing.hpp"
 #include "Planning.hpp"
@@ -92,7 +94,7 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
       app.add_subcommand("plan", "Plan every task (Interaction Templates, or --method tmp); write DIR/plan.json");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
-  cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)");
+  cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
   cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
   cmd->add_flag("--svg", options->svg, "Also write DIR/plan.svg (the map with the plan) and DIR/timeline.svg");
   cmd->add_flag("--png", options->png, "Also write DIR/plan.png (the map as PNG)");
@@ -104,7 +106,7 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
       ->capture_default_str();
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for building and planning together; when they run out, plan.json says timeout (exit 4)")
-      ->check(CLI::PositiveNumber);
+      ->check(seconds_check());
   cmd->callback([options, &run] { run = [options] { return run_plan(*options); }; });
 }
 
@@ -130,6 +132,14 @@ std::function<void(const planner::PlanProgress&)> schedule_progress() {
 }  // namespace
 
 int run_plan(const PlanOptions& options) {
+  const std::filesystem::path out(options.out);
+  if (const auto problem = folder_problem(out)) return refuse_output("--out", *problem);
+  // What the folder holds after this run is this run's alone, even if it fails.
+  remove_outputs(out, plan_output_names());
+  std::vector<std::filesystem::path> outputs;
+  for (const auto& name : plan_output_names()) outputs.push_back(out / name);
+  remove_partials_on_signal(outputs);
+
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   io::LoadedScenario& loaded = *maybe;
@@ -172,7 +182,6 @@ int run_plan(const PlanOptions& options) {
   if (progress) std::cerr << std::string(72, ' ') << "\r" << std::flush;
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 
-  const std::filesystem::path out(options.out);
   std::filesystem::create_directories(out);
   io::write_file_atomically(out / "plan.json", io::plan_json(s, result, seed));
   std::string wrote = (out / "plan.json").string();

@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "Outputs.hpp"
 #include "Pictures.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -24,6 +25,8 @@ void add_render_command(CLI::App& app, std::function<int()>& run) {
 }
 
 int run_render(const RenderOptions& options) {
+  if (const auto problem = file_problem(options.out, {".svg", ".png"})) return refuse_output("--out", *problem);
+  remove_partials_on_signal({options.out});
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   io::LoadedScenario& loaded = *maybe;

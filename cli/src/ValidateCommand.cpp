@@ -2,16 +2,20 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "Outputs.hpp"
 #include "Pictures.hpp"
 #include "Summary.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/planner/ScenarioTemplates.hpp>
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <tuple>
 
 namespace itplan::cli {
 
@@ -38,14 +42,40 @@ void draw(const std::string& file, const scenario::Scenario& scenario, const std
   std::cout << "wrote " << file << '\n';
 }
 
+// Builds every template as `plan` would with the scenario's seed (Alg. 1 in
+// an empty world): one that cannot be built is an error at its participant.
+std::vector<io::Diagnostic> template_problems(const io::LoadedScenario& loaded) {
+  std::vector<io::Diagnostic> problems;
+  const std::uint64_t seed = loaded.scenario.seed.value_or(1);
+  for (std::size_t i = 0; i < loaded.scenario.templates.size(); ++i) {
+    try {
+      planner::build_scenario_template(loaded.scenario, i, seed);
+    } catch (const templates::TemplateError& e) {
+      problems.push_back(template_diagnostic(loaded, e));
+    }
+  }
+  return problems;
+}
+
 }  // namespace
 
 int run_validate(const ValidateOptions& options) {
+  if (!options.render.empty()) {
+    if (const auto problem = file_problem(options.render, {".svg", ".png"})) return refuse_output("--render", *problem);
+    remove_partials_on_signal({options.render});
+  }
   try {
     const auto start = std::chrono::steady_clock::now();
     const io::LoadedScenario loaded = io::load_scenario_file(options.scenario, {options.strict});
     spdlog::info("loaded and checked {} in {:.1f} ms", options.scenario,
                  std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    if (std::vector<io::Diagnostic> problems = template_problems(loaded); !problems.empty()) {
+      problems.insert(problems.begin(), loaded.warnings.begin(), loaded.warnings.end());
+      std::stable_sort(problems.begin(), problems.end(), [](const io::Diagnostic& a, const io::Diagnostic& b) {
+        return std::tie(a.line, a.column) < std::tie(b.line, b.column);
+      });
+      throw io::InputError(std::move(problems), std::make_shared<const scenario::Scenario>(loaded.scenario));
+    }
     for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
     print_summary(std::cout, options.scenario, loaded);
     if (!options.render.empty()) draw(options.render, loaded.scenario, loaded.warnings);

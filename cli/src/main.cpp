@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
   CLI::App app{"itplan: multi-robot planning with hand-offs by Interaction Templates", "itplan"};
   app.set_version_flag("--version", "itplan 0.1.0");
   app.require_subcommand(1);
+  // -v and -q also after the command's name (`itplan plan x.yaml --out o -v`);
+  // subcommands made after this inherit it.
+  app.fallthrough();
   int verbose = 0;
   bool quiet = false;
   app.add_flag("-v,--verbose", verbose, "More log output on standard error (repeat for more)");

@@ -1,0 +1,36 @@
+#include "OptionChecks.hpp"
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <string>
+
+namespace itplan::cli {
+
+CLI::Validator seed_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        const bool digits = !text.empty() && text.find_first_not_of("0123456789") == std::string::npos;
+        if (!digits) return "expected a non-negative integer, found '" + text + "'";
+        if (ec == std::errc::result_out_of_range || end != text.data() + text.size())
+          return "expected an integer from 0 to " + std::to_string(UINT64_MAX) + ", found " + text;
+        return {};
+      },
+      "INTEGER in [0, 2^64)", "seed");
+}
+
+CLI::Validator seconds_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0))
+          return "expected a number of seconds above 0, found '" + text + "'";
+        return {};
+      },
+      "SECONDS > 0", "seconds");
+}
+
+}  // namespace itplan::cli

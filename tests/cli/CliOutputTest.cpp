@@ -1,0 +1,181 @@
+// What the command line refuses before it works (values the file would
+// refuse, output paths that cannot be written), and what a run leaves in its
+// output folder: its own files only, never a `*.partial`.
+#include "support/Command.hpp"
+#include "support/ScenarioText.hpp"
+
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <chrono>
+#include <thread>
+
+namespace itplan::test {
+namespace {
+
+const std::string kRiver = kExamples + "river.yaml";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / name;
+  fs::remove_all(dir);
+  return dir;
+}
+
+TEST(CliOutput, SeedsAndTimeLimitsTheFileWouldRefuseAreBadInput) {
+  const fs::path dir = fresh_dir("itplan-cli-values");
+  for (const std::string& command : {"plan " + kRiver + " --out " + dir.string(), "bench " + kRiver +
+                                         " --trials 1 --out " + (dir / "b.csv").string(),
+                                     "place " + kExamples + "river-auto.yaml --out " + (dir / "p.yaml").string()}) {
+    const CommandRun negative = itplan(command + " --seed -5");
+    EXPECT_EQ(negative.status, 2) << command;
+    EXPECT_NE(negative.err.find("--seed: expected a non-negative integer, found '-5'"), std::string::npos)
+        << negative.err;
+    const CommandRun huge = itplan(command + " --seed 99999999999999999999");
+    EXPECT_EQ(huge.status, 2);
+    EXPECT_NE(huge.err.find("--seed: expected an integer from 0 to 18446744073709551615, found 99999999999999999999"),
+              std::string::npos)
+        << huge.err;
+    for (const char* limit : {"nan", "inf", "-1", "0", "1s"}) {
+      const CommandRun r = itplan(command + " --time-limit " + limit);
+      EXPECT_EQ(r.status, 2) << command << " " << limit;
+      EXPECT_NE(r.err.find(std::string("--time-limit: expected a number of seconds above 0, found '") + limit + "'"),
+                std::string::npos)
+          << r.err;
+    }
+  }
+  EXPECT_FALSE(fs::exists(dir));
+  // The largest seed is a seed like any other.
+  EXPECT_EQ(itplan("plan " + kRiver + " --out " + dir.string() + " --seed 18446744073709551615").status, 0);
+  fs::remove_all(dir);
+}
+
+TEST(CliOutput, OutputPathsThatCannotBeWrittenAreBadInput) {
+  const fs::path dir = fresh_dir("itplan-cli-paths");
+  fs::create_directories(dir);
+  const fs::path file = dir / "a-file";
+  std::ofstream(file) << "x";
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases{
+      {"plan " + kRiver + " --out " + (file / "sub").string(),
+       "--out: '" + (file / "sub").string() + "' cannot be made: '" + file.string() + "' is a file, not a folder"},
+      {"plan " + kRiver + " --out " + file.string(), "--out: '" + file.string() + "' is a file, not a folder"},
+      {"plan " + kRiver + " --out ''", "--out: expected a folder, found an empty path"},
+      {"render " + kRiver + " --out " + (file / "r.svg").string(), "is a file, not a folder"},
+      {"render " + kRiver + " --out " + (dir / "r.pdf").string(),
+       "--out: expected a file ending in .svg or .png, found '" + (dir / "r.pdf").string() + "'"},
+      {"render " + kRiver + " --out " + dir.string() + "/", "expected a file ending in"},
+      {"render " + kRiver + " --out " + (dir / "x.svg").string() + " --plan " + dir.string(), ""},
+      {"validate " + kRiver + " --render " + (dir / "v.jpg").string(), "--render: expected a file ending in"},
+      {"place " + kExamples + "river-auto.yaml --out " + dir.string(), "is a folder, expected a file"},
+      {"bench " + kRiver + " --trials 1 --out " + (file / "b.csv").string(), "is a file, not a folder"},
+  };
+  for (const auto& c : cases) {
+    const CommandRun r = itplan(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.err;
+    EXPECT_NE(r.err.find(c.message), std::string::npos) << c.args << "\n" << r.err;
+    EXPECT_EQ(r.err.find("internal error"), std::string::npos) << r.err;
+  }
+  // Nothing but the file the test made.
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1);
+  fs::remove_all(dir);
+}
+
+TEST(CliOutput, ARunLeavesOnlyItsOwnFilesInTheFolder) {
+  const fs::path dir = fresh_dir("itplan-cli-stale");
+  ASSERT_EQ(itplan("plan " + kRiver + " --out " + dir.string() + " --graphml --svg").status, 0);
+  ASSERT_TRUE(fs::exists(dir / "roadmap.graphml"));
+  std::ofstream(dir / "notes.txt") << "mine";
+  std::ofstream(dir / "plan.json.partial") << "left by a killed run";
+  ASSERT_EQ(itplan("plan " + kRiver + " --out " + dir.string()).status, 0);
+  EXPECT_TRUE(fs::exists(dir / "plan.json"));
+  for (const char* gone : {"roadmap.graphml", "plan.svg", "timeline.svg", "plan.json.partial"})
+    EXPECT_FALSE(fs::exists(dir / gone)) << gone;
+  EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not a file itplan writes
+
+  // A failed run leaves no plan.json of an earlier one to be mistaken for its own.
+  const std::string bad = write_temp("itplan-cli-stale-bad.yaml", with_line(14, "    speed: -1"));
+  EXPECT_EQ(itplan("plan " + bad + " --out " + dir.string()).status, 2);
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+  fs::remove_all(dir);
+}
+
+TEST(CliOutput, InvalidUtf8IsBadInputAndMakesNoFolder) {
+  const fs::path dir = fresh_dir("itplan-cli-utf8");
+  const std::string file =
+      write_temp("itplan-cli-utf8.yaml", with_line(20, "  - {name: tr\xff, type: truck, start: [10, 30, 0]}"));
+  const CommandRun r = itplan("plan " + file + " --out " + dir.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find(file + ":20:14: error: expected UTF-8 text, found the byte 0xFF"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
+TEST(CliOutput, VerboseAfterTheCommandIsAccepted) {
+  const fs::path dir = fresh_dir("itplan-cli-verbose");
+  const CommandRun r = itplan("plan " + kRiver + " --out " + dir.string() + " -v");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("info: task package: solved"), std::string::npos) << r.err;
+  const CommandRun quiet = itplan("validate " + kRiver + " -q");
+  EXPECT_EQ(quiet.status, 0) << quiet.err;
+  fs::remove_all(dir);
+}
+
+TEST(CliOutput, ValidateBuildsTheTemplates) {
+  // The truck's way in starts on the boat's interaction pose: the template cannot be built.
+  std::string text = slurp(kRiver);
+  text.replace(text.find("start: [-8, 0, 0]"), 17, "start: [2.5, 0, 0]");
+  const std::string file = write_temp("itplan-cli-template.yaml", text);
+  const std::string expected = file +
+                               ":39:9: error: templates.dock.participants[0]: template 'dock': participant 0 (truck): "
+                               "its start [2.5, 0, 0] is blocked";
+  const CommandRun v = itplan("validate " + file);
+  EXPECT_EQ(v.status, 2);
+  EXPECT_NE(v.err.find(expected), std::string::npos) << v.err;
+  const fs::path dir = fresh_dir("itplan-cli-template");
+  const CommandRun p = itplan("plan " + file + " --out " + dir.string());
+  EXPECT_EQ(p.status, 2);
+  EXPECT_NE(p.err.find(expected), std::string::npos) << p.err;
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+}
+
+TEST(CliOutput, ASignalWhileWritingLeavesNoPartialFile) {
+  // plan.json.partial is a FIFO: opening it to write blocks until a reader
+  // comes, so the run is caught in the middle of writing, deterministically.
+  const fs::path dir = fresh_dir("itplan-cli-signal");
+  fs::create_directories(dir);
+  const fs::path partial = dir / "plan.json.partial";
+  ASSERT_EQ(::mkfifo(partial.c_str(), 0600), 0);
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    const std::string out = dir.string();
+    ::execl(itplan_exe(), "itplan", "plan", kRiver.c_str(), "--out", out.c_str(), "-q", static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  // Wait (at most 60 s) until the run blocks opening the FIFO: its wait
+  // channel in /proc is then the kernel's wait_for_partner.
+  int status = 0;
+  bool exited = false;
+  for (int i = 0; i < 600; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    if (::waitpid(child, &status, WNOHANG) == child) {
+      exited = true;
+      break;
+    }
+    if (slurp("/proc/" + std::to_string(child) + "/wchan").find("wait_for_partner") != std::string::npos) break;
+  }
+  ASSERT_FALSE(exited) << "the run ended before it blocked on the FIFO";
+  ::kill(child, SIGTERM);
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_FALSE(fs::exists(fs::symlink_status(partial)));
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace itplan::test
