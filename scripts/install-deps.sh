@@ -12,7 +12,8 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libnanoflann-dev
   libcairo2-dev librsvg2-bin
   clang clang-format libfuzzer-14-dev libclang-rt-14-dev
-  python3 python3-networkx python3-matplotlib
+  python3 python3-networkx python3-matplotlib python3-pil
+  chromium fonts-dejavu-core
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libompl-dev)

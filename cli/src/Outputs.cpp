@@ -23,8 +23,7 @@ std::optional<std::string> ancestor_problem(const fs::path& target) {
   fs::path at = target.parent_path();
   while (!at.empty() && !fs::exists(at, ec)) at = at.parent_path();
   if (at.empty()) at = ".";
-  if (!fs::is_directory(at, ec))
-    return quoted(target) + " cannot be made: " + quoted(at) + " is a file, not a folder";
+  if (!fs::is_directory(at, ec)) return quoted(target) + " cannot be made: " + quoted(at) + " is a file, not a folder";
   if (::access(at.c_str(), W_OK | X_OK) != 0)
     return quoted(target) + " cannot be made: no permission to write in " + quoted(at);
   return std::nullopt;
@@ -79,9 +78,8 @@ int refuse_output(std::string_view option, const std::string& problem) {
 }
 
 const std::vector<std::string>& plan_output_names() {
-  static const std::vector<std::string> names{"plan.json", "roadmap.graphml", "roadmap.graphml.gz",
-                                              "plan.svg",  "plan.png",        "timeline.svg",
-                                              "timeline.png", "plan.html"};
+  static const std::vector<std::string> names{"plan.json", "roadmap.graphml", "roadmap.graphml.gz", "plan.svg",
+                                              "plan.png",  "timeline.svg",    "timeline.png",       "plan.html"};
   return names;
 }
 
@@ -92,7 +90,8 @@ void remove_outputs(const fs::path& dir, const std::vector<std::string>& names) 
     for (const fs::path p : {dir / name, dir / (name + ".partial")}) {
       // Only regular files: a run never makes anything else under these names.
       if (!fs::is_regular_file(fs::symlink_status(p, ec))) continue;
-      if (!fs::remove(p, ec) && ec) throw OutputError("cannot remove " + p.string() + " of an earlier run: " + ec.message());
+      if (!fs::remove(p, ec) && ec)
+        throw OutputError("cannot remove " + p.string() + " of an earlier run: " + ec.message());
     }
   }
 }

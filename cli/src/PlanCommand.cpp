@@ -97,7 +97,7 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
   cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
   cmd->add_flag("--svg", options->svg, "Also write DIR/plan.svg (the map with the plan) and DIR/timeline.svg");
-  cmd->add_flag("--png", options->png, "Also write DIR/plan.png (the map as PNG)");
+  cmd->add_flag("--png", options->png, "Also write DIR/plan.png and DIR/timeline.png (the pictures as PNG)");
   cmd->add_flag("--no-roadmap", options->no_roadmap, "Leave the roadmaps out of the pictures");
   cmd->add_option("--method", options->method,
                   "it: Interaction Templates (one search of the combined roadmap and an auction); tmp: the "
@@ -200,7 +200,8 @@ int run_plan(const PlanOptions& options) {
     }
     if (options.png) {
       write_map(out / "plan.png", s, drawing, picture);
-      wrote += ", " + (out / "plan.png").string();
+      io::write_file_atomically(out / "timeline.png", io::timeline_png(s, result.schedule, result.queried));
+      wrote += ", " + (out / "plan.png").string() + ", " + (out / "timeline.png").string();
     }
   }
   print_summary(std::cout, s, result, seed);

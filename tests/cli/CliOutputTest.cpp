@@ -26,8 +26,8 @@ fs::path fresh_dir(const std::string& name) {
 
 TEST(CliOutput, SeedsAndTimeLimitsTheFileWouldRefuseAreBadInput) {
   const fs::path dir = fresh_dir("itplan-cli-values");
-  for (const std::string& command : {"plan " + kRiver + " --out " + dir.string(), "bench " + kRiver +
-                                         " --trials 1 --out " + (dir / "b.csv").string(),
+  for (const std::string& command : {"plan " + kRiver + " --out " + dir.string(),
+                                     "bench " + kRiver + " --trials 1 --out " + (dir / "b.csv").string(),
                                      "place " + kExamples + "river-auto.yaml --out " + (dir / "p.yaml").string()}) {
     const CommandRun negative = itplan(command + " --seed -5");
     EXPECT_EQ(negative.status, 2) << command;

@@ -14,6 +14,8 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+import picture_layout
+
 SVG = "{http://www.w3.org/2000/svg}"
 
 
@@ -33,6 +35,18 @@ def rendered(rsvg, svg, workdir):
 def is_png(path):
     with open(path, "rb") as f:
         return f.read(8) == b"\x89PNG\r\n\x1a\n"
+
+
+def text_with_second_task(text):
+    """The scenario with a copy of its first task 2 m to the side, or None."""
+    lines = text.splitlines()
+    for i, line in enumerate(lines):
+        if line.strip().startswith("- {name:") and "goal:" in line and i > 0 and any(
+                l.startswith("tasks:") for l in lines[:i]):
+            name = line.split("name:")[1].split(",")[0].strip()
+            copy = line.replace(f"name: {name}", f"name: {name}-again")
+            return "\n".join(lines[:i + 1] + [copy] + lines[i + 1:]) + "\n"
+    return None
 
 
 def itplan(*args):
@@ -67,6 +81,23 @@ def main():
     assert len(groups(timeline, "robot-row")) == len(plan["schedule"]["robots"])
     rendered(rsvg, timeline, workdir)
     assert is_png(f"{workdir}/plan.png"), "plan.png is a PNG"
+    assert is_png(f"{workdir}/timeline.png"), "--png also writes timeline.png"
+    problems = picture_layout.check_map(rsvg, svg, len(plan["tasks"]))
+    problems += picture_layout.check_timeline(rsvg, timeline, plan)
+    assert not problems, "\n".join(problems)
+
+    # Two payloads through the same docks: four markers at two places, all readable.
+    shared = os.path.join(workdir, "shared")
+    twice = text_with_second_task(open(scenario).read())
+    if twice:
+        shared_file = os.path.join(workdir, "shared.yaml")
+        open(shared_file, "w").write(twice)
+        run = itplan(exe, "plan", shared_file, "--out", shared, "--svg")
+        assert run.returncode == 0, run.stderr
+        shared_plan = json.load(open(f"{shared}/plan.json"))
+        problems = picture_layout.check_map(rsvg, f"{shared}/plan.svg", len(shared_plan["tasks"]))
+        problems += picture_layout.check_timeline(rsvg, f"{shared}/timeline.svg", shared_plan)
+        assert not problems, "\n".join(problems)
 
     # Without roadmaps.
     hidden = os.path.join(workdir, "hidden")

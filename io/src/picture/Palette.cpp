@@ -26,6 +26,19 @@ Rgb type_colour(std::size_t index) {
   return rgb(colours[index % 7]);
 }
 
+Rgb task_colour(std::size_t index) {
+  // Apart from the type colours, which outline the lines.
+  static const unsigned colours[] = {0x7b2cbf, 0xe7298a, 0x00a6a6, 0x9c6b00, 0x6a994e, 0xc1121f, 0x4361ee, 0x5f0f40};
+  return rgb(colours[index % 8]);
+}
+
+std::string task_letter(std::size_t index) {
+  std::string out;
+  for (std::size_t i = index + 1; i > 0; i = (i - 1) / 26)
+    out.insert(out.begin(), static_cast<char>('A' + (i - 1) % 26));
+  return out;
+}
+
 double nice_step(double about) {
   if (!(about > 0) || !std::isfinite(about)) return 1.0;
   const double power = std::pow(10.0, std::floor(std::log10(about)));

@@ -12,6 +12,11 @@ Rgb terrain_colour(const std::string& kind, std::size_t index);
 // Agent types by index: strong colours that stand out on every terrain colour.
 Rgb type_colour(std::size_t index);
 
+// Tasks by index: the payload's line on the map, its events on the timeline.
+Rgb task_colour(std::size_t index);
+// Tasks by index as letters: A to Z, then AA, AB, ... (hand-offs are A1, A2, B1, ...).
+std::string task_letter(std::size_t index);
+
 inline const Rgb kInk = rgb(0x222222);
 inline const Rgb kObstacle = rgb(0x5b5b5b);
 inline const Rgb kProblem = rgb(0xe31a1c);

@@ -67,5 +67,8 @@ std::string map_png(const scenario::Scenario& scenario, const PlanDrawing& drawi
 std::string timeline_svg(const scenario::Scenario& scenario, const schedule::Schedule& schedule);
 std::string timeline_svg(const scenario::Scenario& scenario, const schedule::Schedule& schedule,
                          const std::vector<scenario::Task>& tasks);
+// The same chart as PNG bytes.
+std::string timeline_png(const scenario::Scenario& scenario, const schedule::Schedule& schedule,
+                         const std::vector<scenario::Task>& tasks);
 
 }  // namespace itplan::io
