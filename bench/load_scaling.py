@@ -6,7 +6,7 @@ seconds and peak memory per MiB of file. Linear loading shows as per-MiB
 figures that stay flat from the smallest size to the largest (the last column:
 the largest size's cost per MiB over the smallest's).
 
-Usage: load_scaling.py ITPLAN [--sizes-kib 256,1024,4096,8000] [--out out/load-scaling.csv]
+Usage: load_scaling.py ITPLAN [--sizes-kib 256,1024,2048,4000] [--out out/load-scaling.csv]
 """
 import argparse
 import csv
@@ -35,7 +35,7 @@ def scenario(kind, target_bytes):
             lines.append(line)
             size, i = size + len(line) + 1, i + 1
     if kind == "shoreline":
-        n = max(8, target_bytes // 24)
+        n = min(100_000, max(8, target_bytes // 24))  # the loader's limit for one polygon
         points = ", ".join(f"[{5000 + 4000 * math.cos(2 * math.pi * k / n):.4f}, "
                            f"{5000 + 4000 * math.sin(2 * math.pi * k / n):.4f}]" for k in range(n))
         lines += ["  terrain:", "    - kind: water", f"      polygon: [{points}]"]
@@ -64,7 +64,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                      formatter_class=argparse.ArgumentDefaultsHelpFormatter)
     parser.add_argument("itplan", help="the itplan program")
-    parser.add_argument("--sizes-kib", default="256,1024,4096,8000", help="file sizes to write, in KiB")
+    parser.add_argument("--sizes-kib", default="256,1024,2048,4000", help="file sizes to write, in KiB")
     parser.add_argument("--kinds", default=",".join(KINDS), help="what fills the files")
     parser.add_argument("--out", default="out/load-scaling.csv", help="CSV to write")
     args = parser.parse_args()

@@ -217,7 +217,7 @@ TEST(LoaderErrors, FileOverTheSizeLimitIsRefusedBeforeParsing) {
   // Comments only: parsing would be cheap, but the size alone decides.
   std::string text = kBaseScenario;
   while (text.size() <= io::kMaxScenarioBytes) text += "# " + std::string(1000, 'x') + "\n";
-  EXPECT_TRUE(rejects_at(text, 1, 1, "the file is larger than 8 MiB"));
+  EXPECT_TRUE(rejects_at(text, 1, 1, "the file is larger than 4 MiB"));
   text.resize(io::kMaxScenarioBytes);
   text.back() = '\n';
   EXPECT_NO_THROW(io::load_scenario_text(text, "t"));

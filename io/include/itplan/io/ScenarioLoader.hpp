@@ -17,11 +17,13 @@ struct LoadOptions {
   bool strict = false;  // warnings (unknown keys, ...) become errors
 };
 
-// Scenarios larger than this are refused before parsing. Loading costs up to
-// about 3 s and 190 MB a MiB on this project's 2-core machines (many small
-// obstacles, whose union is exact; bench/load_scaling.py): 8 MiB holds
-// 100,000 obstacles or robots and stays within half a minute and 2 GB.
-inline constexpr std::size_t kMaxScenarioBytes = 8u << 20;
+// Scenarios larger than this are refused before parsing. Loading is linear
+// in the size; a MiB costs up to about 5 s and 280 MB on this project's
+// 2-core machines (many small obstacles, whose union CGAL computes exactly),
+// about 1 s and 130 MB for robots or tasks (bench/load_scaling.py). 4 MiB
+// holds 50,000 obstacles, 75,000 robots or a 100,000-point shoreline and
+// loads within about 20 s and 1.2 GB.
+inline constexpr std::size_t kMaxScenarioBytes = 4u << 20;
 // plan.json files read back (`itplan render --plan`) larger than this are refused.
 inline constexpr std::size_t kMaxPlanBytes = 256u << 20;
 // Mappings and sequences nested deeper than this are refused.
