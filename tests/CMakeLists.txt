@@ -13,6 +13,7 @@ add_executable(itplan_tests
   io/LoaderTest.cpp
   io/LoaderErrorTest.cpp
   io/LoaderStandingTest.cpp
+  io/ViewerTest.cpp
   scenario/ScenarioCheckTest.cpp
   cli/CliTest.cpp
   cli/CliOutputTest.cpp
@@ -78,6 +79,18 @@ if(ITPLAN_PYTHON AND ITPLAN_RSVG)
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_pictures.py $<TARGET_FILE:itplan> ${ITPLAN_RSVG}
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-${example})
   endforeach()
+endif()
+# The viewer opened by a real browser, offline; its screenshots' pixels checked.
+find_program(ITPLAN_CHROMIUM NAMES chromium chromium-browser)
+if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM)
+  foreach(example river harbour)
+    add_test(NAME io.viewer_chromium.${example}
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
+              ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-${example})
+    set_tests_properties(io.viewer_chromium.${example} PROPERTIES TIMEOUT 600)
+  endforeach()
+else()
+  message(WARNING "chromium not found: the viewer's browser test is left out (scripts/install-deps.sh installs it)")
 endif()
 if(ITPLAN_PYTHON)
   # The script that reproduces the paper's figures 3 to 5, run with two trials each.

@@ -98,6 +98,9 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
   cmd->add_flag("--svg", options->svg, "Also write DIR/plan.svg (the map with the plan) and DIR/timeline.svg");
   cmd->add_flag("--png", options->png, "Also write DIR/plan.png and DIR/timeline.png (the pictures as PNG)");
+  cmd->add_flag("--html", options->html,
+                "Also write DIR/plan.html: the map with the robots and payloads moving along the schedule "
+                "(one self-contained file; open plan.html#t=SECONDS at a time)");
   cmd->add_flag("--no-roadmap", options->no_roadmap, "Leave the roadmaps out of the pictures");
   cmd->add_option("--method", options->method,
                   "it: Interaction Templates (one search of the combined roadmap and an auction); tmp: the "
@@ -183,13 +186,14 @@ int run_plan(const PlanOptions& options) {
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 
   std::filesystem::create_directories(out);
-  io::write_file_atomically(out / "plan.json", io::plan_json(s, result, seed));
+  const std::string plan_text = io::plan_json(s, result, seed);
+  io::write_file_atomically(out / "plan.json", plan_text);
   std::string wrote = (out / "plan.json").string();
   if (options.graphml && built == planner::Status::solved) {
     io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner.roadmap(), result.queried, seed));
     wrote += ", " + (out / "roadmap.graphml").string();
   }
-  if (options.svg || options.png) {
+  if (options.svg || options.png || options.html) {
     io::PlanDrawing drawing = io::drawing_of(s, result);
     if (!options.no_roadmap && built == planner::Status::solved) io::add_roadmap(drawing, planner.roadmap());
     const io::PictureOptions picture{.roadmaps = !options.no_roadmap};
@@ -197,6 +201,11 @@ int run_plan(const PlanOptions& options) {
       write_map(out / "plan.svg", s, drawing, picture);
       io::write_file_atomically(out / "timeline.svg", io::timeline_svg(s, result.schedule, result.queried));
       wrote += ", " + (out / "plan.svg").string() + ", " + (out / "timeline.svg").string();
+    }
+    if (options.html) {
+      io::write_file_atomically(out / "plan.html",
+                                io::plan_html(s, drawing, plan_text, (out / "plan.json").string(), picture));
+      wrote += ", " + (out / "plan.html").string();
     }
     if (options.png) {
       write_map(out / "plan.png", s, drawing, picture);

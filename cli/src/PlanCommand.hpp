@@ -1,4 +1,4 @@
-// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--method it|tmp] [--time-limit S]`:
+// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--html] [--method it|tmp] [--time-limit S]`:
 // plans and schedules every task with Interaction Templates (or the FFRob
 // baseline) and writes DIR/plan.json (and roadmap.graphml).
 #pragma once
@@ -18,7 +18,8 @@ struct PlanOptions {
   std::optional<std::uint64_t> seed;
   bool graphml = false;
   bool svg = false;                  // plan.svg and timeline.svg
-  bool png = false;                  // plan.png
+  bool png = false;                  // plan.png and timeline.png
+  bool html = false;                 // plan.html, the animated viewer
   bool no_roadmap = false;           // leave the roadmaps out of the pictures
   std::optional<double> time_limit;  // seconds for building and planning together
   std::string method = "it";         // it or tmp

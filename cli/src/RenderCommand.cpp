@@ -5,6 +5,7 @@
 #include "Outputs.hpp"
 #include "Pictures.hpp"
 
+#include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 
 #include <filesystem>
@@ -20,12 +21,18 @@ void add_render_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand("render", "Draw a scenario, with a plan if given, as SVG or PNG");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
   cmd->add_option("--plan", options->plan, "plan.json written by 'itplan plan' for this scenario");
-  cmd->add_option("--out", options->out, "Picture to write: FILE.svg, or FILE.png")->required();
+  cmd->add_option("--out", options->out,
+                  "Picture to write: FILE.svg, FILE.png, or FILE.html (the animated viewer; needs --plan)")
+      ->required();
   cmd->callback([options, &run] { run = [options] { return run_render(*options); }; });
 }
 
 int run_render(const RenderOptions& options) {
-  if (const auto problem = file_problem(options.out, {".svg", ".png"})) return refuse_output("--out", *problem);
+  if (const auto problem = file_problem(options.out, {".svg", ".png", ".html"}))
+    return refuse_output("--out", *problem);
+  const bool html = std::filesystem::path(options.out).extension() == ".html";
+  if (html && options.plan.empty())
+    return refuse_output("--out", "the viewer (" + options.out + ") plays a schedule: give it --plan plan.json");
   remove_partials_on_signal({options.out});
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
@@ -46,6 +53,11 @@ int run_render(const RenderOptions& options) {
     text << in.rdbuf();
     try {
       drawing = io::drawing_from_plan_json(loaded.scenario, text.str(), options.plan);
+      if (html) {
+        io::write_file_atomically(options.out, io::plan_html(loaded.scenario, drawing, text.str(), options.plan));
+        std::cout << "wrote " << options.out << '\n';
+        return kSolved;
+      }
     } catch (const io::InputError& e) {
       return report_bad_input(e, options.plan);
     }

@@ -22,8 +22,7 @@ void LabelPlacer::block_circle(const geometry::Point2& c, double r) {
   taken_.push_back({c.x() - r, c.y() - r, c.x() + r, c.y() + r});
 }
 
-PlacedLabel LabelPlacer::place(const geometry::Point2& a, const std::string& text, double size, double gap,
-                               bool bold) {
+PlacedLabel LabelPlacer::place(const geometry::Point2& a, const std::string& text, double size, double gap, bool bold) {
   const double w = text_width(text, size, bold), h = size;
   struct Candidate {
     double dx, dy;  // the box's centre from the anchor, in units of (w/2 + gap, h/2 + gap)

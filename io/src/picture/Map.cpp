@@ -1,6 +1,7 @@
 // The map: world, roadmaps, placements, tasks, the task flow, robots, legend.
 #include "Canvas.hpp"
 #include "Labels.hpp"
+#include "MapFrame.hpp"
 #include "Palette.hpp"
 
 #include <itplan/geometry/Footprint.hpp>
@@ -422,6 +423,12 @@ Point2 size_of(const Frame& f, const scenario::Scenario& s, const PlanDrawing& d
 }
 
 }  // namespace
+
+picture::MapFrame picture::map_frame(const scenario::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
+  const Frame f = frame_of(s, o);
+  const Point2 size = size_of(f, s, d);
+  return {kLeft, kMargin, f.scale, f.b.xmin, f.b.ymax, size.x(), size.y()};
+}
 
 std::string map_svg(const scenario::Scenario& s, const PlanDrawing& d, const PictureOptions& o) {
   const Frame f = frame_of(s, o);

@@ -62,6 +62,13 @@ std::string map_svg(const scenario::Scenario& scenario, const PlanDrawing& drawi
 // The same picture as PNG bytes.
 std::string map_png(const scenario::Scenario& scenario, const PlanDrawing& drawing, const PictureOptions& options = {});
 
+// The animated viewer (docs/formats.md section 7): one self-contained HTML
+// file with the map, and the robots and payloads of `plan_json` (plan.json's
+// text) moving along its schedule. Throws InputError naming `file` when the
+// plan's schedule is not as plan.json writes it.
+std::string plan_html(const scenario::Scenario& scenario, const PlanDrawing& drawing, const std::string& plan_json,
+                      const std::string& file, const PictureOptions& options = {});
+
 // The schedule as a chart of robots against time.
 // Events name the scenario's tasks, or those of `tasks` (a query's, PlanResult::queried).
 std::string timeline_svg(const scenario::Scenario& scenario, const schedule::Schedule& schedule);

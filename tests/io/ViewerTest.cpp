@@ -1,0 +1,64 @@
+// plan.html as a file: self-contained, its data safe inside <script>, and a
+// plan whose schedule is not as plan.json writes it refused by name. (What it
+// shows is checked in a real browser: tests/io/check_viewer.py.)
+#include "support/Planning.hpp"
+
+#include <itplan/io/Picture.hpp>
+
+#include <gtest/gtest.h>
+
+namespace itplan::test {
+namespace {
+
+TEST(Viewer, OneFileWithTheMapTheDataAndTheScript) {
+  const Planned p = plan_scenario(example("river"));
+  const io::PlanDrawing drawing = io::drawing_of(p.loaded.scenario, p.result);
+  const std::string html = io::plan_html(p.loaded.scenario, drawing, p.text, "plan.json");
+  EXPECT_TRUE(html.starts_with("<!DOCTYPE html>"));
+  EXPECT_NE(html.find("<svg xmlns=\"http://www.w3.org/2000/svg\""), std::string::npos);  // the map, inline
+  EXPECT_EQ(html.find("<?xml"), std::string::npos);
+  EXPECT_EQ(html.find(" src="), std::string::npos);
+  EXPECT_EQ(html.find("<link"), std::string::npos);
+  // One list item per event, in the schedule's order, hand-offs named per task.
+  std::size_t items = 0;
+  for (std::size_t at = html.find("<li>"); at != std::string::npos; at = html.find("<li>", at + 1)) ++items;
+  EXPECT_EQ(items, p.json["schedule"]["events"].size());
+  EXPECT_NE(html.find("A package: hand-off A1, truck1 to boat1"), std::string::npos);
+}
+
+TEST(Viewer, NamesThatWouldCloseTheScriptAreEscaped) {
+  const Planned p = plan_scenario(replaced(example("river"), "name: package", "name: \"</script><b>x\""));
+  const std::string html = io::plan_html(p.loaded.scenario, io::drawing_of(p.loaded.scenario, p.result), p.text, "p");
+  // Exactly the three script elements end: the plan's data, the scene's and the viewer's.
+  std::size_t ends = 0;
+  for (std::size_t at = html.find("</script>"); at != std::string::npos; at = html.find("</script>", at + 1)) ++ends;
+  EXPECT_EQ(ends, 3u);
+  EXPECT_NE(html.find("<\\/script><b>x"), std::string::npos);
+  EXPECT_NE(html.find("&lt;/script&gt;&lt;b&gt;x"), std::string::npos);  // in the event list, as text
+}
+
+TEST(Viewer, ASchedulePlanJsonWouldNotWriteIsRefused) {
+  const Planned p = plan_scenario(example("river"));
+  const auto refused = [&](nlohmann::json plan, const std::string& path) {
+    try {
+      io::plan_html(p.loaded.scenario, {}, plan.dump(), "bad.json");
+    } catch (const io::InputError& e) {
+      return e.diagnostics().at(0).path == path;
+    }
+    return false;
+  };
+  nlohmann::json short_sample = p.json;
+  short_sample["schedule"]["robots"][1]["trajectory"][0] = {1.0, 2.0};
+  EXPECT_TRUE(refused(short_sample, "schedule.robots[1].trajectory[0]"));
+  nlohmann::json stranger = p.json;
+  stranger["schedule"]["robots"][0]["robot"] = "nobody";
+  EXPECT_TRUE(refused(stranger, "schedule.robots[0].robot"));
+  nlohmann::json no_receiver = p.json;
+  for (auto& e : no_receiver["schedule"]["events"])
+    if (e["event"] == "handoff") e.erase("to");
+  EXPECT_TRUE(refused(no_receiver, "schedule.events[1]"));
+  EXPECT_NO_THROW(io::plan_html(p.loaded.scenario, {}, p.text, "plan.json"));
+}
+
+}  // namespace
+}  // namespace itplan::test
