@@ -1,6 +1,7 @@
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+find_package(ZLIB REQUIRED)
 # The viewer's script and style, compiled into the library (plan.html is self-contained).
 file(READ src/viewer/viewer.js VIEWER_JS)
 file(READ src/viewer/viewer.css VIEWER_CSS)
@@ -13,5 +14,5 @@ itplan_module(io
           src/picture/Drawing.cpp src/picture/Timeline.cpp src/picture/Labels.cpp
           src/viewer/PlanHtml.cpp ${CMAKE_CURRENT_BINARY_DIR}/ViewerAssets.cpp
   PUBLIC itplan_scenario itplan_planner
-  PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO)
+  PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO ZLIB::ZLIB)
 target_include_directories(itplan_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer)

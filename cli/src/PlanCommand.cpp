@@ -96,6 +96,8 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
   cmd->add_flag("--graphml", options->graphml, "Also write DIR/roadmap.graphml, the combined roadmap");
+  cmd->add_flag("--graphml-gz", options->graphml_gz,
+                "Write the combined roadmap compressed, as DIR/roadmap.graphml.gz (for large roadmaps)");
   cmd->add_flag("--svg", options->svg, "Also write DIR/plan.svg (the map with the plan) and DIR/timeline.svg");
   cmd->add_flag("--png", options->png, "Also write DIR/plan.png and DIR/timeline.png (the pictures as PNG)");
   cmd->add_flag("--html", options->html,
@@ -189,9 +191,12 @@ int run_plan(const PlanOptions& options) {
   const std::string plan_text = io::plan_json(s, result, seed);
   io::write_file_atomically(out / "plan.json", plan_text);
   std::string wrote = (out / "plan.json").string();
-  if (options.graphml && built == planner::Status::solved) {
-    io::write_file_atomically(out / "roadmap.graphml", io::roadmap_graphml(s, planner.roadmap(), result.queried, seed));
-    wrote += ", " + (out / "roadmap.graphml").string();
+  if ((options.graphml || options.graphml_gz) && built == planner::Status::solved) {
+    const std::string graphml = io::roadmap_graphml(s, planner.roadmap(), result.queried, seed, planner.robot_starts());
+    if (options.graphml) io::write_file_atomically(out / "roadmap.graphml", graphml);
+    if (options.graphml_gz) io::write_file_atomically(out / "roadmap.graphml.gz", io::gzip(graphml));
+    if (options.graphml) wrote += ", " + (out / "roadmap.graphml").string();
+    if (options.graphml_gz) wrote += ", " + (out / "roadmap.graphml.gz").string();
   }
   if (options.svg || options.png || options.html) {
     io::PlanDrawing drawing = io::drawing_of(s, result);

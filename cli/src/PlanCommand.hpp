@@ -17,6 +17,7 @@ struct PlanOptions {
   std::string out;
   std::optional<std::uint64_t> seed;
   bool graphml = false;
+  bool graphml_gz = false;           // roadmap.graphml.gz instead
   bool svg = false;                  // plan.svg and timeline.svg
   bool png = false;                  // plan.png and timeline.png
   bool html = false;                 // plan.html, the animated viewer

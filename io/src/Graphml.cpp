@@ -1,3 +1,4 @@
+#include <itplan/Error.hpp>
 #include <itplan/io/PlanWriter.hpp>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -5,6 +6,8 @@
 #include <boost/property_map/dynamic_property_map.hpp>
 
 #include <boost/make_shared.hpp>
+
+#include <zlib.h>
 
 #include <charconv>
 #include <sstream>
@@ -15,6 +18,7 @@ namespace {
 struct NodeOut {
   std::string agent_type, role, task;
   double x = 0, y = 0, theta = 0;
+  std::string robot;  // the robot whose start this vertex is, else empty
 };
 struct EdgeOut {
   std::string kind, template_name;
@@ -83,7 +87,8 @@ void exact(boost::dynamic_properties& dp, const std::string& name, PropertyMap m
 }  // namespace
 
 std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r,
-                            const std::vector<scenario::Task>& tasks, std::uint64_t seed) {
+                            const std::vector<scenario::Task>& tasks, std::uint64_t seed,
+                            const std::vector<graph::VertexId>& robot_starts) {
   ExportGraph g(r.num_vertices());
   for (graph::VertexId v = 0; v < r.num_vertices(); ++v) {
     const auto& d = r.vertex(v);
@@ -92,8 +97,11 @@ std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r
             d.task >= 0 ? tasks[d.task].name : "",
             d.pose.x,
             d.pose.y,
-            d.pose.theta};
+            d.pose.theta,
+            ""};
   }
+  for (std::size_t i = 0; i < robot_starts.size() && i < s.robots.size(); ++i)
+    g[robot_starts[i]].robot = s.robots[i].name;
   for (const graph::Edge e : r.edges()) {
     if (!r.usable(e)) continue;  // the graph the final search ran on
     const auto& d = r.edge(e);
@@ -109,6 +117,7 @@ std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r
   exact(dp, "y", get(&NodeOut::y, g));
   exact(dp, "theta", get(&NodeOut::theta, g));
   dp.property("task", get(&NodeOut::task, g));
+  dp.property("robot", get(&NodeOut::robot, g));
   dp.property("kind", get(&EdgeOut::kind, g));
   exact(dp, "weight", get(&EdgeOut::weight, g));
   dp.property("template", get(&EdgeOut::template_name, g));
@@ -120,6 +129,23 @@ std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r
   std::ostringstream out;
   boost::write_graphml(out, g, dp, true);
   return out.str();
+}
+
+std::string gzip(const std::string& text) {
+  z_stream z{};
+  // 15 window bits + 16: a gzip header and trailer around the deflate stream.
+  if (deflateInit2(&z, Z_BEST_SPEED, Z_DEFLATED, 15 + 16, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+    throw OutputError("zlib cannot start compressing");
+  std::string out(deflateBound(&z, static_cast<uLong>(text.size())), '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(text.data()));
+  z.avail_in = static_cast<uInt>(text.size());
+  z.next_out = reinterpret_cast<Bytef*>(out.data());
+  z.avail_out = static_cast<uInt>(out.size());
+  const int status = deflate(&z, Z_FINISH);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  if (status != Z_STREAM_END) throw OutputError("zlib could not compress the roadmap");
+  return out;
 }
 
 }  // namespace itplan::io

@@ -6,6 +6,7 @@ keys and values docs/formats.md section 3 promises.
 
 Usage: check_graphml.py ITPLAN SCENARIO WORKDIR
 """
+import gzip
 import json
 import math
 import subprocess
@@ -16,7 +17,8 @@ import networkx as nx
 
 def main():
     itplan, scenario, workdir = sys.argv[1:4]
-    run = subprocess.run([itplan, "plan", scenario, "--out", workdir, "--graphml"], capture_output=True, text=True)
+    run = subprocess.run([itplan, "plan", scenario, "--out", workdir, "--graphml", "--graphml-gz"], capture_output=True,
+                         text=True)
     if run.returncode != 0:
         sys.exit(f"itplan plan failed ({run.returncode}): {run.stderr}")
     plan = json.load(open(f"{workdir}/plan.json"))
@@ -30,6 +32,7 @@ def main():
     for _, d in g.nodes(data=True):
         d.setdefault("agent_type", "")
         d.setdefault("task", "")
+        d.setdefault("robot", "")
     for _, _, d in g.edges(data=True):
         d.setdefault("template", "")
     roles = {"roadmap", "template", "interaction", "task_start", "task_goal"}
@@ -51,6 +54,20 @@ def main():
             assert d["template"] != "" and d["placement"] >= 0
         else:
             assert d["template"] == "" and d["placement"] == -1
+
+    # Each robot's start vertex: named, in its layer, at the pose its trajectory starts from.
+    starts = {d["robot"]: d for _, d in g.nodes(data=True) if d["robot"]}
+    for r in plan["schedule"]["robots"]:
+        d = starts.get(r["robot"])
+        assert d is not None, f"no start vertex for {r['robot']}"
+        t0 = r["trajectory"][0]
+        assert (d["x"], d["y"], d["theta"]) == (t0[1], t0[2], t0[3]), (d, t0)
+        assert d["role"] == "roadmap" and d["agent_type"] != ""
+    assert len(starts) == len(plan["schedule"]["robots"]), "one start vertex per robot, no more"
+
+    # The compressed file holds the same text.
+    with gzip.open(f"{workdir}/roadmap.graphml.gz", "rb") as f:
+        assert f.read() == open(f"{workdir}/roadmap.graphml", "rb").read(), "roadmap.graphml.gz differs"
 
     checked = 0
     for task in plan["tasks"]:

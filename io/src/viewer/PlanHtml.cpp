@@ -21,7 +21,8 @@ using nlohmann::json;
 
 // JSON inside <script>: "</" would end the element early; "<\/" reads the same.
 std::string script_safe(std::string text) {
-  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3)) text.insert(at + 1, "\\");
+  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
+    text.insert(at + 1, "\\");
   return text;
 }
 
@@ -66,8 +67,8 @@ void check_schedule(const scenario::Scenario& s, const json& plan, const std::st
         !e["event"].is_string() || !e.contains("robot") || !e["robot"].is_string() || !e.contains("task") ||
         !e["task"].is_string())
       reject(file, path, "expected {time, task, event, robot}");
-    if (e["event"] == "handoff" && (!e.contains("to") || !e["to"].is_string() || !e.contains("duration") ||
-                                    !e["duration"].is_number()))
+    if (e["event"] == "handoff" &&
+        (!e.contains("to") || !e["to"].is_string() || !e.contains("duration") || !e["duration"].is_number()))
       reject(file, path, "expected a hand-off's 'to' and 'duration'");
   }
 }
@@ -100,7 +101,8 @@ json scene_of(const scenario::Scenario& s, const picture::MapFrame& f, double ho
           {"speed", std::max(1.0, horizon / 30.0)}};
 }
 
-std::string event_text(const json& e, std::map<std::string, int>& handoffs, const std::map<std::string, std::size_t>& letters) {
+std::string event_text(const json& e, std::map<std::string, int>& handoffs,
+                       const std::map<std::string, std::size_t>& letters) {
   char time[32];
   std::snprintf(time, sizeof time, "%.2f s", e["time"].get<double>());
   const std::string task = e["task"].get<std::string>();
@@ -151,10 +153,11 @@ std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, c
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
          "</title>\n<style>\n" + viewer::kStyle + "</style>\n</head>\n<body>\n";
-  out += "<div id=\"controls\"><button id=\"play\" type=\"button\">Play</button>"
-         "<input id=\"slider\" type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\" aria-label=\"time\">"
-         "<span id=\"clock\">0.00 s</span><span>" +
-         html_escape(title) + "</span></div>\n";
+  out +=
+      "<div id=\"controls\"><button id=\"play\" type=\"button\">Play</button>"
+      "<input id=\"slider\" type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\" aria-label=\"time\">"
+      "<span id=\"clock\">0.00 s</span><span>" +
+      html_escape(title) + "</span></div>\n";
   char stage[96];
   std::snprintf(stage, sizeof stage, "<div id=\"stage\" style=\"width:%gpx;height:%gpx\">\n", frame.width,
                 frame.height);

@@ -20,9 +20,14 @@ std::string plan_json(const scenario::Scenario& scenario, const planner::PlanRes
 // A combined roadmap as the final searches saw it (edges found invalid or
 // forbidden left out), as GraphML written through Boost.Graph's dynamic
 // properties. Task vertices are named after `tasks` (the query's,
-// PlanResult::queried); layers, templates and the graph after the scenario.
+// PlanResult::queried); layers, templates and the graph after the scenario;
+// `robot_starts` (Planner::robot_starts, one per robot) get the robot's name.
 std::string roadmap_graphml(const scenario::Scenario& scenario, const graph::Roadmap& roadmap,
-                            const std::vector<scenario::Task>& tasks, std::uint64_t seed);
+                            const std::vector<scenario::Task>& tasks, std::uint64_t seed,
+                            const std::vector<graph::VertexId>& robot_starts = {});
+
+// `text` compressed as a gzip file (RFC 1952), for roadmap.graphml.gz.
+std::string gzip(const std::string& text);
 
 // Writes through a temporary file and a rename, so that a reader never sees half a file.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);

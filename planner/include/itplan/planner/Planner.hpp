@@ -96,6 +96,8 @@ class Planner {
   std::uint64_t seed() const { return seed_; }
   // The combined roadmap, with the last query's task nodes until forget().
   const graph::Roadmap& roadmap() const { return combined_.roadmap; }
+  // Each robot's start vertex in roadmap(), in the scenario's order (after build()).
+  const std::vector<graph::VertexId>& robot_starts() const { return combined_.seed_vertices; }
   const std::vector<templates::BuiltTemplate>& built_templates() const { return templates_; }
   // Task nodes of each task of the last query (none for a task never planned).
   const std::vector<search::TaskNodes>& task_nodes() const { return task_nodes_; }
