@@ -9,7 +9,10 @@ IT beside the baseline, one pair per experiment, as SVG and PNG. Prints the
 table of means and standard deviations (Markdown) and writes it to
 OUT/table.md, with the machine it ran on.
 
-Usage: bench/paper_experiments.py [--itplan build/cli/itplan] [--out bench/results] [--trials N] [--beyond]
+Given scenario files instead, runs the same comparison on each (10 trials
+unless --trials says otherwise): a table row pair and a figure per scenario.
+
+Usage: bench/paper_experiments.py [SCENARIO...] [--itplan build/cli/itplan] [--out out] [--trials N] [--beyond]
 
 Debian's python3 with python3-matplotlib (scripts/install-deps.sh installs it).
 """
@@ -49,10 +52,9 @@ FIGURES = [
 ]
 
 
-def run_bench(itplan, example, trials, out):
+def run_bench(itplan, example, scenario, trials, out):
     """Both methods seed by seed in one process, so that both see the same machine load."""
     path = os.path.join(out, f"{example}.csv")
-    scenario = os.path.join(ROOT, "examples", f"{example}.yaml")
     subprocess.run([itplan, "bench", scenario, "--trials", str(trials), "--method", "both", "--out", path],
                    check=True, stdout=subprocess.DEVNULL)
     with open(path, newline="") as f:
@@ -96,7 +98,7 @@ def table(results, experiments):
     return "\n".join(lines)
 
 
-def draw(results, out):
+def draw(results, experiments, out):
     import matplotlib
 
     matplotlib.use("Agg")
@@ -106,7 +108,7 @@ def draw(results, out):
     plt.rcParams["svg.hashsalt"] = "itplan"
     written = []
     colours = ["#1f6f8b", "#c8553d"]
-    for number, example, _, title in EXPERIMENTS:
+    for number, example, _, title in experiments:
         fig, axes = plt.subplots(1, 2, figsize=(7.5, 3.2))
         panels = [("task_planning_s", "planning time", "a", 1000.0, "milliseconds"),
                   ("makespan", "execution time", "b", 1.0, "seconds")]
@@ -117,10 +119,10 @@ def draw(results, out):
             ax.set_ylabel(unit)
             ax.set_title(f"({letter}) {label}")
             ax.set_ylim(bottom=0)
-        fig.suptitle(f"Fig. {number}: {title}")
+        fig.suptitle(f"Fig. {number}: {title}" if number else title)
         fig.tight_layout()
         for ext in ("svg", "png"):
-            path = os.path.join(out, f"fig{number}-{example}.{ext}")
+            path = os.path.join(out, f"fig{number}-{example}.{ext}" if number else f"{example}.{ext}")
             fig.savefig(path, dpi=110, metadata={"Date": None} if ext == "svg" else {"Software": None})
             written.append(path)
         plt.close(fig)
@@ -129,23 +131,35 @@ def draw(results, out):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--itplan", default=os.path.join(ROOT, "build", "cli", "itplan"), help="the itplan command")
-    parser.add_argument("--out", default=os.path.join(ROOT, "bench", "results"), help="folder for CSVs and figures")
-    parser.add_argument("--trials", type=int, help="trials per experiment instead of the paper's counts")
-    parser.add_argument("--beyond", action="store_true", help="also the harbour and tutorial examples (table only)")
+    parser.add_argument("scenarios", nargs="*", metavar="SCENARIO",
+                        help="scenario files to compare the methods on (default: the paper's three experiments)")
+    parser.add_argument("--itplan", default=os.path.join(ROOT, "build", "cli", "itplan"), help="the itplan command (default: %(default)s)")
+    parser.add_argument("--out", default="out", help="folder for CSVs, the table and figures (default: %(default)s)")
+    parser.add_argument("--trials", type=int,
+                        help="trials per experiment (default: the paper's counts, 19, 20 and 15; 10 for scenarios)")
+    parser.add_argument("--beyond", action="store_true",
+                        help="with the paper's experiments, also the harbour and tutorial examples (table only)")
     args = parser.parse_args()
     if args.trials is not None and args.trials < 1:
         parser.error("--trials must be at least 1")
     if not os.access(args.itplan, os.X_OK):
         parser.error(f"{args.itplan}: no itplan command there; build first (scripts/build.sh build)")
+    for scenario in args.scenarios:
+        if not os.path.isfile(scenario):
+            parser.error(f"{scenario}: no such scenario file")
     os.makedirs(args.out, exist_ok=True)
 
-    experiments = EXPERIMENTS + (BEYOND if args.beyond else [])
+    if args.scenarios:
+        experiments = [(None, os.path.splitext(os.path.basename(p))[0], 10, os.path.basename(p)) for p in args.scenarios]
+        paths = dict(zip((e[1] for e in experiments), args.scenarios))
+    else:
+        experiments = EXPERIMENTS + (BEYOND if args.beyond else [])
+        paths = {e[1]: os.path.join(ROOT, "examples", f"{e[1]}.yaml") for e in experiments}
     results = {}
     for number, example, trials, _ in experiments:
         n = args.trials or trials
         print(f"{example}: {n} trials of each method...", file=sys.stderr)
-        for method, rows in run_bench(args.itplan, example, n, args.out).items():
+        for method, rows in run_bench(args.itplan, example, paths[example], n, args.out).items():
             results[(example, method)] = rows
 
     text = table(results, experiments)
@@ -153,7 +167,8 @@ def main():
     with open(os.path.join(args.out, "table.md"), "w") as f:
         f.write(report)
     print(report)
-    for path in draw(results, args.out):
+    figured = [e for e in experiments if e[0] is not None or args.scenarios]
+    for path in draw(results, figured, args.out):
         print("wrote", os.path.relpath(path))
 
 

@@ -4,6 +4,11 @@
 #   cmake --build build-embedding && build-embedding/embedding
 cmake_minimum_required(VERSION 3.20)
 project(itplan_embedding LANGUAGES CXX)
+# A build type of its own, so that CGAL (found through itplan) does not warn
+# that none is set, and the program is optimised as itplan is.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
 set(CMAKE_CXX_STANDARD 20)
 find_package(itplan 0.1 REQUIRED)
 add_executable(embedding main.cpp)

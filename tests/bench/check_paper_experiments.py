@@ -55,6 +55,22 @@ for number, example in ((3, "river"), (4, "field"), (5, "lake")):
     if head[:8] != b"\x89PNG\r\n\x1a\n" or int.from_bytes(head[16:20], "big") < 400:
         problems.append(f"{png}: not a PNG of a figure")
 
+# Any scenario: a row pair and a figure named after the file; defaults in --help.
+other = os.path.join(out, "any")
+run = subprocess.run([sys.executable, script, os.path.join(source, "examples", "harbour.yaml"), "--itplan", itplan,
+                      "--out", other, "--trials", "1"], capture_output=True, text=True)
+if run.returncode != 0:
+    problems.append(f"paper_experiments.py on a scenario failed: {run.stderr}")
+else:
+    table = open(os.path.join(other, "table.md")).read()
+    if sum(l.startswith("| harbour |") for l in table.splitlines()) != 2:
+        problems.append(f"the scenario's table has no IT and baseline rows:\n{table}")
+    if not os.path.exists(os.path.join(other, "harbour.svg")):
+        problems.append("no figure for the scenario")
+help_text = subprocess.run([sys.executable, script, "--help"], capture_output=True, text=True).stdout
+if "(default: out)" not in help_text or "SCENARIO" not in help_text:
+    problems.append(f"--help shows no defaults or scenarios:\n{help_text}")
+
 if problems:
     print("\n".join(problems))
     sys.exit(1)

@@ -145,6 +145,31 @@ TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
   fs::remove_all(dir);
 }
 
+// After step 1 of the tutorial (the world alone), validate says what the README says it says.
+TEST(CliReadme, TheTutorialsFirstStepValidatesAsShown) {
+  const std::string readme = slurp(std::string(source_dir()) + "/README.md");
+  const auto from = readme.find("## Tutorial");
+  const auto first = readme.find("```yaml\n", from);
+  ASSERT_NE(first, std::string::npos);
+  const std::string yaml = readme.substr(first + 8, readme.find("```\n", first + 8) - first - 8);
+  const std::string file = write_temp("island.yaml", yaml);
+  const CommandRun r = itplan("validate " + file);
+  EXPECT_EQ(r.status, 2);
+  const auto shown = readme.find("```\nisland.yaml:1:1: error:", from);
+  ASSERT_NE(shown, std::string::npos);
+  std::istringstream lines(readme.substr(shown + 4, readme.find("```", shown + 4) - shown - 4));
+  int checked = 0;
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty()) continue;
+    // The README names the file as the reader wrote it; the test's lies in the temporary folder.
+    EXPECT_NE((r.err + r.out).find(line.substr(std::string("island.yaml").size())), std::string::npos)
+        << "README shows: " << line << "\ngot:\n"
+        << r.err << r.out;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 3);
+}
+
 TEST(CliReadme, TheQuickStartShowsWhatPlanPrints) {
   const std::string readme = slurp(std::string(source_dir()) + "/README.md");
   const auto shown = readme.find("```\nriver: solved");

@@ -14,9 +14,13 @@ endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${SOURCE_DIR}/examples/embedding" -B "${WORK_DIR}/build"
                         -G "${GENERATOR}" -DCMAKE_CXX_COMPILER=${COMPILER}
                         "-DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix" ${flags}
-                RESULT_VARIABLE rc)
+                RESULT_VARIABLE rc OUTPUT_VARIABLE configure_out ERROR_VARIABLE configure_err)
 if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "configuring the consumer failed: ${rc}")
+  message(FATAL_ERROR "configuring the consumer failed: ${rc}\n${configure_out}\n${configure_err}")
+endif()
+# A newcomer's first configure is quiet: the example sets a build type, so CGAL has nothing to warn about.
+if(configure_out MATCHES "performance notice" OR configure_err MATCHES "performance notice")
+  message(FATAL_ERROR "configuring the consumer printed CGAL's notice:\n${configure_out}\n${configure_err}")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} --build "${WORK_DIR}/build" RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
