@@ -9,6 +9,7 @@ out=$(mktemp -d)
 build/cli/itplan plan examples/river.yaml --out "$out" --svg --no-roadmap >/dev/null
 cp "$out/plan.svg" docs/images/river-plan.svg
 cp "$out/timeline.svg" docs/images/river-timeline.svg
+scripts/docs-viewer-images.sh
 bench/paper_experiments.py --out "$out/paper" --beyond >/dev/null
 cp "$out"/paper/fig3-river.svg "$out"/paper/fig4-field.svg "$out"/paper/fig5-lake.svg docs/images/
 cp "$out/paper/table.md" docs/images/paper-table.md
@@ -16,4 +17,4 @@ cp "$out/paper/table.md" docs/images/paper-table.md
 bench/performance_plots.py --build build --out "$out/performance" >/dev/null
 cp "$out"/performance/perf-*.svg docs/images/
 rm -rf "$out"
-echo "wrote docs/images/river-plan.svg, river-timeline.svg, fig3-river.svg, fig4-field.svg, fig5-lake.svg, paper-table.md, perf-*.svg"
+echo "wrote docs/images/river-plan.svg, river-timeline.svg, harbour-*.svg, viewer.png, fig3-river.svg, fig4-field.svg, fig5-lake.svg, paper-table.md, perf-*.svg"

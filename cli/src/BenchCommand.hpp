@@ -1,7 +1,7 @@
 // `itplan bench SCENARIO --trials N --method it|tmp|both --out FILE.csv [--seed S]
 // [--time-limit T]`: repeated trials, each with its own seed (S, S+1, ...):
 // build the roadmaps, plan and schedule every task, one CSV row per trial
-// (docs/formats.md section 6). The paper's experiments (Section V) are runs of it.
+// (docs/formats.md section 8, bench CSV). The paper's experiments (Section V) are runs of it.
 #pragma once
 
 #include <CLI/CLI.hpp>

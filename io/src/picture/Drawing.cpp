@@ -63,7 +63,7 @@ PlanDrawing drawing_from_plan_json(const scenario::Scenario& s, const std::strin
   const auto number = [&](const nlohmann::json& v, const std::string& path) {
     if (!v.is_number()) reject(text, file, path, v, "expected a number");
     const double value = v.get<double>();
-    // The scenario's own limit on coordinates (docs/formats.md section 5).
+    // The scenario's own limit on coordinates (docs/formats.md section 8).
     if (!std::isfinite(value) || std::abs(value) > 1e6) reject(text, file, path, v, "expected a number within ±10^6");
     return value;
   };

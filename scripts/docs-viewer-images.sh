@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# Redraws the README's pictures of two payloads at once (after a build): the
+# harbour example's plan and timeline, and a still of its viewer at 35 s taken
+# by headless Chromium.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=$(mktemp -d)
+build/cli/itplan plan examples/harbour.yaml --out "$out" --svg --html --no-roadmap >/dev/null
+cp "$out/plan.svg" docs/images/harbour-plan.svg
+cp "$out/timeline.svg" docs/images/harbour-timeline.svg
+chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1340,900 \
+  --virtual-time-budget=5000 --screenshot="$out/viewer.png" "file://$out/plan.html#t=35" >/dev/null 2>&1
+cp "$out/viewer.png" docs/images/viewer.png
+rm -rf "$out"
+echo "wrote docs/images/harbour-plan.svg, harbour-timeline.svg, viewer.png"
