@@ -97,8 +97,10 @@ void remove_outputs(const fs::path& dir, const std::vector<std::string>& names) 
 }
 
 void remove_partials_on_signal(const std::vector<fs::path>& files) {
-  std::signal(SIGINT, SIG_IGN);
-  std::signal(SIGTERM, SIG_IGN);  // not while the table changes
+  // Ignored while the table changes; a signal the process was started
+  // ignoring (a background job's SIGINT) stays ignored.
+  const auto was_int = std::signal(SIGINT, SIG_IGN);
+  const auto was_term = std::signal(SIGTERM, SIG_IGN);
   std::sig_atomic_t count = 0;
   for (const auto& f : files) {
     const std::string partial = f.string() + ".partial";
@@ -107,8 +109,8 @@ void remove_partials_on_signal(const std::vector<fs::path>& files) {
     ++count;
   }
   g_partial_count = count;
-  std::signal(SIGINT, remove_partials_and_reraise);
-  std::signal(SIGTERM, remove_partials_and_reraise);
+  if (was_int != SIG_IGN) std::signal(SIGINT, remove_partials_and_reraise);
+  if (was_term != SIG_IGN) std::signal(SIGTERM, remove_partials_and_reraise);
 }
 
 }  // namespace itplan::cli

@@ -22,6 +22,10 @@ constexpr std::size_t kMaxParticipants = 16;
 // points of the disc on a sunflower spiral, each at those headings.
 constexpr int kTaskHeadings = 8;
 constexpr int kTaskDiscPoints = 64;
+// A point nobody can stand near costs every try; past this many such points
+// the rest are left to the planner (which says so per task), so that a file
+// of thousands of them still loads in seconds.
+constexpr int kMaxUnreachablePoints = 100;
 
 std::string num(double v) {
   std::ostringstream s;
@@ -414,8 +418,8 @@ class Checker {
       if (!bounds_ok_ || !(t.radius > 0.0) || !std::isfinite(t.radius)) continue;
       for (const bool at_start : {true, false}) {
         const Point2& p = at_start ? t.start : t.goal;
-        if (!s_.world.bounds.contains(p)) continue;
-        if (const auto why = why_nobody_stands_near(p, t.radius))
+        if (!s_.world.bounds.contains(p) || unreachable_points_ >= kMaxUnreachablePoints) continue;
+        if (const auto why = why_nobody_stands_near(p, t.radius); why && ++unreachable_points_)
           error(path + (at_start ? ".start" : ".goal"),
                 "no agent type can stand within " + num(t.radius) + " m of " + point_text(p) + " (" + *why + ")");
       }
@@ -454,6 +458,7 @@ class Checker {
   ScenarioCheck out_;
   bool bounds_ok_ = true;
   std::size_t geometry_errors_ = 0;  // problems of the world, or a type's name, terrain or footprint
+  int unreachable_points_ = 0;       // task points no type can stand near, found so far
 };
 
 }  // namespace
