@@ -24,6 +24,10 @@ void LabelPlacer::block_circle(const geometry::Point2& c, double r) {
 
 PlacedLabel LabelPlacer::place(const geometry::Point2& a, const std::string& text, double size, double gap, bool bold) {
   const double w = text_width(text, size, bold), h = size;
+  // Each label is tested against every earlier one: past this many, labels go
+  // straight below their anchors, so that a map of thousands stays quick to draw.
+  constexpr std::size_t kMaxPlaced = 3000;
+  if (taken_.size() >= kMaxPlaced) return {{a.x(), a.y() + gap + 0.8 * h}, Anchor::middle};
   struct Candidate {
     double dx, dy;  // the box's centre from the anchor, in units of (w/2 + gap, h/2 + gap)
   };

@@ -197,8 +197,10 @@ std::vector<Marker> handoff_markers(const Frame& f, const PlanDrawing& d) {
   // takes a longer leader, so that markers at a shared dock stay apart.
   std::vector<Point2> placed;
   const double apart = 2 * kMarkerRadius + 3;
+  constexpr std::size_t kMaxSpread = 2000;  // each tests every earlier one: past this many, straight up
   for (auto& m : out) {
-    bool found = false;
+    bool found = placed.size() >= kMaxSpread;
+    if (found) m.at = m.spot + Point2(0, -26);
     for (const double leader : {26.0, 46.0, 66.0, 86.0, 106.0}) {
       const double step = 2 * std::asin(std::min(1.0, apart / (2 * leader)));
       for (int k = 0; k < 9 && !found; ++k) {
