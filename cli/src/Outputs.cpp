@@ -87,7 +87,7 @@ void remove_outputs(const fs::path& dir, const std::vector<std::string>& names) 
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return;
   for (const auto& name : names) {
-    for (const fs::path p : {dir / name, dir / (name + ".partial")}) {
+    for (const fs::path& p : {dir / name, dir / (name + ".partial")}) {
       // Only regular files: a run never makes anything else under these names.
       if (!fs::is_regular_file(fs::symlink_status(p, ec))) continue;
       if (!fs::remove(p, ec) && ec)
