@@ -57,6 +57,7 @@ add_subdirectory(planner)
 add_subdirectory(placement)
 add_subdirectory(io)
 add_subdirectory(cli)
+add_subdirectory(python)
 
 # itplan::itplan is every module at once.
 add_library(itplan_all INTERFACE)

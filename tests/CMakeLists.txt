@@ -120,3 +120,17 @@ find_program(ITPLAN_CLANG_FORMAT clang-format)
 if(ITPLAN_CLANG_FORMAT)
   add_test(NAME style.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 endif()
+
+# The Python module with pytest (Debian's python3-pytest), as a user imports it from build/python.
+if(ITPLAN_PYTHON_MODULE_PYTHON)
+  execute_process(COMMAND ${ITPLAN_PYTHON_MODULE_PYTHON} -c "import pytest, numpy" RESULT_VARIABLE no_pytest
+                  OUTPUT_QUIET ERROR_QUIET)
+  if(no_pytest EQUAL 0)
+    add_test(NAME python.pytest
+      COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${PROJECT_BINARY_DIR}/python ITPLAN_EXE=$<TARGET_FILE:itplan>
+              ${ITPLAN_PYTHON_MODULE_PYTHON} -m pytest -q -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests)
+    set_tests_properties(python.pytest PROPERTIES TIMEOUT 900)
+  else()
+    message(WARNING "pytest or numpy missing for ${ITPLAN_PYTHON_MODULE_PYTHON}: the Python tests are left out")
+  endif()
+endif()

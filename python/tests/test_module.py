@@ -1,0 +1,119 @@
+"""The itplan module as a Python user calls it: loading, bad input with its
+place, planning equal to the command line, trajectories, threads, Ctrl-C."""
+import _thread
+import json
+import os
+import subprocess
+import tempfile
+import threading
+import time
+
+import numpy
+import pytest
+
+import itplan
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+EXAMPLES = os.path.join(ROOT, "examples")
+ITPLAN = os.environ.get("ITPLAN_EXE", os.path.join(ROOT, "build", "cli", "itplan"))
+TIMINGS = {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s", "schedule_s"}
+
+
+def without_timings(plan):
+    plan = dict(plan)
+    plan["stats"] = {k: v for k, v in plan["stats"].items() if k not in TIMINGS}
+    return plan
+
+
+@pytest.mark.parametrize("example", ["river", "field", "lake", "harbour", "tutorial", "river-auto"])
+def test_plan_equals_the_command_line(example, tmp_path):
+    path = os.path.join(EXAMPLES, f"{example}.yaml")
+    for seed in (7, 42):
+        run = subprocess.run([ITPLAN, "plan", path, "--out", str(tmp_path), "--seed", str(seed)],
+                             capture_output=True, text=True, timeout=600)
+        assert run.returncode == 0, run.stderr
+        with open(tmp_path / "plan.json") as f:
+            cli = json.load(f)
+        p = itplan.plan(itplan.load(path), seed=seed)
+        assert p.status == "solved"
+        assert without_timings(json.loads(p.to_json())) == without_timings(cli)
+        assert p.to_dict() == json.loads(p.to_json())
+
+
+def test_the_baseline_too(tmp_path):
+    path = os.path.join(EXAMPLES, "river.yaml")
+    run = subprocess.run([ITPLAN, "plan", path, "--out", str(tmp_path), "--method", "tmp"], capture_output=True)
+    assert run.returncode == 0
+    with open(tmp_path / "plan.json") as f:
+        cli = json.load(f)
+    p = itplan.plan(itplan.load(path), method="tmp")
+    assert without_timings(p.to_dict()) == without_timings(cli)
+    with pytest.raises(ValueError, match="method must be 'it' or 'tmp'"):
+        itplan.plan(itplan.load(path), method="ffrob")
+
+
+def test_bad_input_has_its_place():
+    text = open(os.path.join(EXAMPLES, "river.yaml")).read().replace("speed: 1.5", "speed: -1.5", 1)
+    with pytest.raises(itplan.InputError) as caught:
+        itplan.Scenario.from_yaml(text, name="mine.yaml")
+    e = caught.value
+    assert isinstance(e, ValueError)
+    line = next(i for i, l in enumerate(text.splitlines(), 1) if "speed: -1.5" in l)
+    assert (e.file, e.line, e.path) == ("mine.yaml", line, "agent_types.truck.speed")
+    assert e.column == text.splitlines()[line - 1].index("-1.5") + 1
+    assert e.message == "expected a positive speed, found -1.5"
+    assert str(e) == f"mine.yaml:{line}:{e.column}: error: agent_types.truck.speed: expected a positive speed, found -1.5"
+    with pytest.raises(itplan.InputError) as missing:
+        itplan.load(os.path.join(EXAMPLES, "no-such.yaml"))
+    assert "cannot read the file" in missing.value.message
+
+
+def test_trajectory_is_the_schedule():
+    s = itplan.load(os.path.join(EXAMPLES, "river.yaml"))
+    p = itplan.plan(s, seed=7)
+    schedule = {r["robot"]: r["trajectory"] for r in p.to_dict()["schedule"]["robots"]}
+    assert s.robots == list(schedule)
+    for robot, samples in schedule.items():
+        t = p.trajectory(robot)
+        assert isinstance(t, numpy.ndarray) and t.shape == (len(samples), 4)
+        assert numpy.array_equal(t, numpy.array(samples))
+    with pytest.raises(KeyError):
+        p.trajectory("nobody")
+
+
+def test_two_threads_plan_at_once_and_agree():
+    scenarios = [itplan.load(os.path.join(EXAMPLES, f"{name}.yaml")) for name in ("harbour", "field")]
+    alone = [without_timings(itplan.plan(s, seed=3).to_dict()) for s in scenarios]
+    together = [None, None]
+
+    def run(i):
+        together[i] = without_timings(itplan.plan(scenarios[i], seed=3).to_dict())
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert together == alone
+
+
+def test_ctrl_c_stops_a_plan(tmp_path):
+    # A roadmap of 200,000 samples a layer takes many seconds to build.
+    text = open(os.path.join(EXAMPLES, "river.yaml")).read().replace("samples: 400", "samples: 200000")
+    s = itplan.Scenario.from_yaml(text)
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    start = time.monotonic()
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        itplan.plan(s)
+    stopped = time.monotonic() - start
+    timer.cancel()
+    print(f"interrupted after {stopped:.2f} s (0.5 s after the start)")
+    # The module still plans afterwards.
+    assert itplan.plan(itplan.load(os.path.join(EXAMPLES, "river.yaml"))).status == "solved"
+
+
+def test_help_reads_well():
+    assert "Plans every task" in itplan.plan.__doc__
+    assert "numpy array" in itplan.Plan.trajectory.__doc__
+    assert os.path.exists(os.path.join(os.path.dirname(itplan.__file__), "__init__.pyi"))
