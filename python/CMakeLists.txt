@@ -25,11 +25,15 @@ target_compile_options(_itplan PRIVATE ${ITPLAN_WARNINGS})
 # build/python/itplan is the package: the extension beside the pure-Python files.
 set(package_dir ${PROJECT_BINARY_DIR}/python/itplan)
 set_target_properties(_itplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})
-foreach(file __init__.py __init__.pyi py.typed)
+foreach(file __init__.py __init__.pyi py.typed sweep.py)
   configure_file(itplan/${file} ${package_dir}/${file} COPYONLY)
 endforeach()
 
-execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'))"
+# The interpreter's package folder under the install prefix: Debian's python3
+# reads PREFIX/lib/python3.X/dist-packages for PREFIX=/usr/local (its default
+# scheme names the folder relative to /usr as local/lib/..., hence the strip).
+execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                        "import sysconfig; p = sysconfig.get_path('platlib', vars={'platbase': '', 'base': ''}).lstrip('/'); print(p[len('local/'):] if p.startswith('local/') else p)"
                 OUTPUT_VARIABLE python_site OUTPUT_STRIP_TRAILING_WHITESPACE)
 install(TARGETS _itplan LIBRARY DESTINATION ${python_site}/itplan)
-install(FILES itplan/__init__.py itplan/__init__.pyi itplan/py.typed DESTINATION ${python_site}/itplan)
+install(FILES itplan/__init__.py itplan/__init__.pyi itplan/py.typed itplan/sweep.py DESTINATION ${python_site}/itplan)

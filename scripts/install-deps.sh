@@ -14,7 +14,7 @@ packages=(
   clang clang-format libfuzzer-14-dev libclang-rt-14-dev
   python3 python3-networkx python3-matplotlib python3-pil
   chromium fonts-dejavu-core
-  python3-dev pybind11-dev python3-numpy python3-pytest
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libompl-dev)

@@ -30,8 +30,10 @@ _itplan._set_input_error(InputError)
 
 Scenario = _itplan.Scenario
 Plan = _itplan.Plan
+Planner = _itplan.Planner
 load = _itplan.load
 plan = _itplan.plan
+place = _itplan.place
 
 
 def _to_dict(self):
@@ -41,4 +43,60 @@ def _to_dict(self):
 
 Plan.to_dict = _to_dict
 
-__all__ = ["InputError", "Scenario", "Plan", "load", "plan"]
+
+def _roadmap(self):
+    """The combined roadmap as a networkx.MultiDiGraph with the GraphML keys
+    of docs/formats.md section 3 (networkx from Debian's python3-networkx)."""
+    import networkx
+
+    return networkx.parse_graphml(self._roadmap_graphml(), force_multigraph=True)
+
+
+Planner.roadmap = _roadmap
+
+_TERRAIN = {"water": "#9ecae1", "land": "#f1e9d2"}
+_TYPES = ["#d95f02", "#1d3f8f", "#1b9e77", "#7570b3", "#e7298a", "#66a61e", "#a6761d"]
+
+
+def plot(plan, ax=None):
+    """Draws the world and the plan with matplotlib (for notebooks): terrain,
+    obstacles, each subtask's path in its agent type's colour, hand-offs as
+    circles, each robot's start; returns the axes."""
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Polygon as Patch
+
+    if ax is None:
+        _, ax = plt.subplots()
+    world = plan._world()
+    x0, y0, x1, y1 = world["bounds"]
+    ax.add_patch(Patch([(x0, y0), (x1, y0), (x1, y1), (x0, y1)], closed=True,
+                       facecolor=_TERRAIN.get(world["default_terrain"], "#e5d8f0"), edgecolor="#222222"))
+    for region in world["terrain"]:
+        ax.add_patch(Patch(region["polygon"], closed=True, facecolor=_TERRAIN.get(region["kind"], "#e5d8f0"),
+                           edgecolor="none"))
+        for hole in region["holes"]:
+            ax.add_patch(Patch(hole, closed=True, facecolor=_TERRAIN.get(world["default_terrain"], "#e5d8f0"),
+                               edgecolor="none"))
+    for obstacle in world["obstacles"]:
+        ax.add_patch(Patch(obstacle, closed=True, facecolor="#5b5b5b", edgecolor="#222222"))
+    d = plan.to_dict()
+    types = sorted({s["agent_type"] for t in d["tasks"] for s in t["subtasks"]})
+    for task in d["tasks"]:
+        for sub in task["subtasks"]:
+            xs, ys = zip(*[(q[0], q[1]) for q in sub["path"]])
+            ax.plot(xs, ys, color=_TYPES[types.index(sub["agent_type"]) % len(_TYPES)], linewidth=2.5,
+                    label=f"{task['task']}: {sub['robot']}")
+            if sub["handoff"] is not None:
+                ax.plot(xs[-1], ys[-1], "o", markersize=9, markerfacecolor="#ffb000", markeredgecolor="#222222")
+    for r in d["schedule"]["robots"]:
+        t, x, y, _ = r["trajectory"][0]
+        ax.plot(x, y, "s", color="#222222", markersize=5)
+        ax.annotate(r["robot"], (x, y), textcoords="offset points", xytext=(0, 6), ha="center", fontsize=8)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
+    ax.set_aspect("equal")
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    return ax
+
+__all__ = ["InputError", "Scenario", "Plan", "Planner", "load", "plan", "place", "plot"]

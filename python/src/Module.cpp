@@ -3,6 +3,9 @@
 #include "Planning.hpp"
 
 #include <itplan/io/Diagnostic.hpp>
+#include <itplan/io/Picture.hpp>
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 
 #include <pybind11/numpy.h>
@@ -12,6 +15,7 @@
 #include <chrono>
 #include <future>
 #include <memory>
+#include <mutex>
 
 namespace py = pybind11;
 using namespace itplan;
@@ -21,6 +25,7 @@ namespace {
 // A scenario as loaded: the model, its free spaces and where each key is in its text.
 struct PyScenario {
   std::shared_ptr<const io::LoadedScenario> loaded;
+  std::string file;  // what messages call it
 };
 
 struct PyPlan {
@@ -69,55 +74,201 @@ auto input_errors_as_python(F&& f) {
 PyScenario load(const std::string& path) {
   return input_errors_as_python([&] {
     py::gil_scoped_release unlocked;
-    return PyScenario{std::make_shared<const io::LoadedScenario>(io::load_scenario_file(path))};
+    return PyScenario{std::make_shared<const io::LoadedScenario>(io::load_scenario_file(path)), path};
   });
 }
 
 PyScenario from_yaml(const std::string& text, const std::string& name) {
   return input_errors_as_python([&] {
     py::gil_scoped_release unlocked;
-    return PyScenario{std::make_shared<const io::LoadedScenario>(io::load_scenario_text(text, name))};
+    return PyScenario{std::make_shared<const io::LoadedScenario>(io::load_scenario_text(text, name)), name};
   });
 }
 
-// Plans on a thread of its own while this one, the GIL released, looks for
-// Ctrl-C ten times a second: a KeyboardInterrupt cancels the plan within one.
-PyPlan plan(const PyScenario& s, std::optional<std::uint64_t> seed, const std::string& method_name,
-            std::optional<double> time_limit) {
-  const std::optional<planner::Method> method = planner::method_from_string(method_name);
-  if (!method) throw py::value_error("method must be 'it' or 'tmp', not '" + method_name + "'");
-  if (time_limit && !(*time_limit > 0 && std::isfinite(*time_limit)))
-    throw py::value_error("time_limit must be a number of seconds above 0");
-  const geometry::CancelToken cancel;
-  auto loaded = s.loaded;
-  std::future<python::PlannedScenario> planning =
-      std::async(std::launch::async, [=] { return python::plan_loaded(*loaded, seed, *method, time_limit, cancel); });
+// Runs `work` on a thread of its own while this one, the GIL released, looks
+// for Ctrl-C ten times a second: a KeyboardInterrupt cancels the work (through
+// `cancel`) within a second. The library's errors become Python's.
+template <class Work>
+auto run_interruptibly(const geometry::CancelToken& cancel, Work work) -> decltype(work()) {
+  auto running = std::async(std::launch::async, std::move(work));
   {
     py::gil_scoped_release unlocked;
-    while (planning.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
+    while (running.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready) {
       py::gil_scoped_acquire locked;
       if (PyErr_CheckSignals() != 0) {
         cancel.cancel();
-        py::gil_scoped_release again;
-        planning.wait();
-        py::gil_scoped_acquire back;
+        {
+          py::gil_scoped_release again;
+          running.wait();
+        }
         throw py::error_already_set();
       }
     }
   }
   try {
-    return PyPlan{std::make_shared<const python::PlannedScenario>(planning.get())};
+    return running.get();
   } catch (const io::InputError& e) {
     raise_input_error(e);
   } catch (const geometry::Stopped& e) {
     if (e.reason == geometry::StopReason::time_limit) {
-      PyErr_SetString(PyExc_TimeoutError, "the time limit ran out while placing templates");
+      PyErr_SetString(PyExc_TimeoutError, "the time limit ran out while placing templates or building");
       throw py::error_already_set();
     }
     throw;
   } catch (const placement::PlacementError& e) {
     throw py::value_error(e.what());
+  } catch (const scenario::InvalidScenario& e) {
+    throw py::value_error(e.what());
   }
+}
+
+planner::Method method_of(const std::string& name) {
+  const std::optional<planner::Method> method = planner::method_from_string(name);
+  if (!method) throw py::value_error("method must be 'it' or 'tmp', not '" + name + "'");
+  return *method;
+}
+
+void check_time_limit(const std::optional<double>& time_limit) {
+  if (time_limit && !(*time_limit > 0 && std::isfinite(*time_limit)))
+    throw py::value_error("time_limit must be a number of seconds above 0");
+}
+
+PyPlan plan(const PyScenario& s, std::optional<std::uint64_t> seed, const std::string& method_name,
+            std::optional<double> time_limit) {
+  const planner::Method method = method_of(method_name);
+  check_time_limit(time_limit);
+  const geometry::CancelToken cancel;
+  auto loaded = s.loaded;
+  return PyPlan{std::make_shared<const python::PlannedScenario>(
+      run_interruptibly(cancel, [=] { return python::plan_loaded(*loaded, seed, method, time_limit, cancel); }))};
+}
+
+// A scenario with its automatic placements resolved, loaded back from the
+// YAML `itplan place` would write (so that it has positions for messages).
+PyScenario place(const PyScenario& s, std::optional<std::uint64_t> seed) {
+  const geometry::CancelToken cancel;
+  auto loaded = s.loaded;
+  const std::uint64_t used = seed.value_or(loaded->scenario.seed.value_or(1));
+  const std::string name = s.file + " (placed)";
+  return run_interruptibly(cancel, [=] {
+    geometry::StopCondition stop;
+    stop.cancelled_by(cancel);
+    const scenario::Scenario resolved = python::resolve_placements(*loaded, used, stop);
+    return PyScenario{
+        std::make_shared<const io::LoadedScenario>(io::load_scenario_text(io::scenario_yaml(resolved), name)), name};
+  });
+}
+
+// Build once, answer many queries. One query at a time: a second thread that
+// calls in while one plans is refused (RuntimeError), never left to race.
+class PyPlanner {
+ public:
+  PyPlanner(const PyScenario& s, std::optional<std::uint64_t> seed) : loaded_(s.loaded) {
+    const geometry::CancelToken cancel;
+    const std::uint64_t used = seed.value_or(loaded_->scenario.seed.value_or(1));
+    auto loaded = loaded_;
+    planner_ = run_interruptibly(cancel, [=] {
+      geometry::StopCondition stop;
+      stop.cancelled_by(cancel);
+      auto planner = std::make_shared<planner::Planner>(python::resolve_placements(*loaded, used, stop),
+                                                        loaded->free_spaces, used);
+      if (python::build(*planner, *loaded, stop) != planner::Status::solved)
+        throw geometry::Stopped(geometry::StopReason::cancelled);
+      return planner;
+    });
+  }
+
+  PyPlan plan(std::optional<std::vector<py::dict>> tasks, std::optional<double> time_limit, const std::string& method) {
+    const planner::Method m = method_of(method);
+    check_time_limit(time_limit);
+    planner::PlanRequest request{.method = m};
+    if (tasks) {
+      for (const auto& t : *tasks) {
+        scenario::Task task;
+        task.name = py::cast<std::string>(t["name"]);
+        const auto start = py::cast<std::vector<double>>(t["start"]);
+        const auto goal = py::cast<std::vector<double>>(t["goal"]);
+        if (start.size() != 2 || goal.size() != 2) throw py::value_error("a task's start and goal are [x, y]");
+        task.start = {start[0], start[1]};
+        task.goal = {goal[0], goal[1]};
+        if (t.contains("radius")) task.radius = py::cast<double>(t["radius"]);
+        request.tasks.push_back(task);
+      }
+      if (request.tasks.empty()) throw py::value_error("tasks is empty; give None for the scenario's own tasks");
+    }
+    std::unique_lock<std::mutex> busy(lock_, std::try_to_lock);
+    if (!busy.owns_lock()) throw_busy();
+    const geometry::CancelToken cancel;
+    request.stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
+    request.stop.cancelled_by(cancel);
+    auto planner = planner_;
+    return PyPlan{std::make_shared<const python::PlannedScenario>(
+        run_interruptibly(cancel, [=] { return python::plan_query(*planner, planner::Status::solved, request); }))};
+  }
+
+  void forget() {
+    std::unique_lock<std::mutex> busy(lock_, std::try_to_lock);
+    if (!busy.owns_lock()) throw_busy();
+    planner_->forget();
+  }
+
+  // The combined roadmap as GraphML text (the module turns it into networkx).
+  std::string roadmap_graphml() {
+    std::unique_lock<std::mutex> busy(lock_, std::try_to_lock);
+    if (!busy.owns_lock()) throw_busy();
+    std::vector<scenario::Task> tasks = planner_->scenario().tasks;
+    return io::roadmap_graphml(planner_->scenario(), planner_->roadmap(), tasks, planner_->seed(),
+                               planner_->robot_starts());
+  }
+
+ private:
+  [[noreturn]] static void throw_busy() {
+    PyErr_SetString(PyExc_RuntimeError,
+                    "this Planner is answering a query in another thread; use one Planner per thread");
+    throw py::error_already_set();
+  }
+  std::shared_ptr<const io::LoadedScenario> loaded_;
+  std::shared_ptr<planner::Planner> planner_;
+  std::mutex lock_;
+};
+
+// The world as Python objects, for itplan.plot: bounds, the default terrain,
+// terrain regions (kind, polygon, holes) in painting order, obstacles.
+py::dict world_of(const PyPlan& p) {
+  const auto& w = p.planned->scenario.world;
+  const auto points = [](const geometry::Polygon& polygon) {
+    py::list out;
+    for (const auto& q : polygon) out.append(py::make_tuple(q.x(), q.y()));
+    return out;
+  };
+  py::list terrain, obstacles;
+  for (const auto& r : w.terrain) {
+    py::list holes;
+    for (const auto& h : r.holes) holes.append(points(h));
+    py::dict region;
+    region["kind"] = r.kind;
+    region["polygon"] = points(r.polygon);
+    region["holes"] = holes;
+    terrain.append(region);
+  }
+  for (const auto& o : w.obstacles) obstacles.append(points(o.polygon));
+  py::dict out;
+  out["bounds"] = py::make_tuple(w.bounds.xmin, w.bounds.ymin, w.bounds.xmax, w.bounds.ymax);
+  out["default_terrain"] = w.default_terrain;
+  out["terrain"] = terrain;
+  out["obstacles"] = obstacles;
+  return out;
+}
+
+void write_svg(const PyPlan& p, const std::string& path) {
+  const auto& planned = *p.planned;
+  io::write_file_atomically(path, io::map_svg(planned.scenario, io::drawing_of(planned.scenario, planned.result)));
+}
+
+void write_html(const PyPlan& p, const std::string& path) {
+  const auto& planned = *p.planned;
+  io::write_file_atomically(path, io::plan_html(planned.scenario, io::drawing_of(planned.scenario, planned.result),
+                                                planned.json, "plan.json"));
 }
 
 py::array_t<double> trajectory(const PyPlan& p, const std::string& robot) {
@@ -197,11 +348,28 @@ PYBIND11_MODULE(_itplan, m) {
           "timing figures in `stats`.")
       .def("trajectory", &trajectory, py::arg("robot"),
            "The robot's trajectory as a numpy array of shape (n, 4): t, x, y, theta.")
+      .def("_world", &world_of)
+      .def("write_svg", &write_svg, py::arg("path"), "Writes the map with the plan, as plan.svg.")
+      .def("write_html", &write_html, py::arg("path"), "Writes the animated viewer, as plan.html.")
       .def("__repr__", [](const PyPlan& p) {
         return "<itplan.Plan " + std::string(planner::to_string(p.planned->result.status)) + ", makespan " +
                std::to_string(p.planned->result.schedule.makespan) + " s>";
       });
 
+  py::class_<PyPlanner>(m, "Planner",
+                        "Builds the templates and roadmaps once (automatic placements resolved first) and answers "
+                        "many queries from the robots' starts. One query at a time: a call from a second thread while "
+                        "one plans raises RuntimeError.")
+      .def(py::init<const PyScenario&, std::optional<std::uint64_t>>(), py::arg("scenario"),
+           py::arg("seed") = py::none(), "Builds; releases the GIL, Ctrl-C stops it.")
+      .def("plan", &PyPlanner::plan, py::arg("tasks") = py::none(), py::arg("time_limit") = py::none(),
+           py::arg("method") = "it",
+           "Plans the tasks (a list of {name, start, goal, radius}; None: the scenario's own) and returns a Plan.")
+      .def("forget", &PyPlanner::forget, "Drops the last query's task nodes; the roadmap and its verdicts stay.")
+      .def("_roadmap_graphml", &PyPlanner::roadmap_graphml);
+
+  m.def("place", &place, py::arg("scenario"), py::arg("seed") = py::none(),
+        "The scenario with its automatic placements resolved, as `itplan place` writes it.");
   m.def("load", &load, py::arg("path"), "Loads and checks a scenario file; raises InputError at its line.");
   m.def("plan", &plan, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("method") = "it",
         py::arg("time_limit") = py::none(),

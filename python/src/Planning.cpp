@@ -7,39 +7,53 @@
 
 namespace itplan::python {
 
-PlannedScenario plan_loaded(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed, planner::Method method,
-                            std::optional<double> time_limit, const geometry::CancelToken& cancel) {
-  PlannedScenario out;
-  out.seed = seed.value_or(loaded.scenario.seed.value_or(1));
-  geometry::StopCondition stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
-  stop.cancelled_by(cancel);
-  out.scenario = loaded.scenario;
-  const bool automatic = std::any_of(out.scenario.placements.begin(), out.scenario.placements.end(),
-                                     [](const templates::Placement& p) { return p.automatic.has_value(); });
-  if (automatic) {
-    const placement::PlacementReport report =
-        placement::place_templates(loaded.scenario, loaded.free_spaces, out.seed, {}, stop);
-    if (report.status != planner::Status::solved) throw geometry::Stopped(stop.reason());
-    out.scenario = placement::with_placements(std::move(out.scenario), report);
-  }
-  planner::Planner planner(out.scenario, loaded.free_spaces, out.seed);
-  planner::Status built = planner::Status::solved;
+scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uint64_t seed,
+                                      const geometry::StopCondition& stop) {
+  const auto& placements = loaded.scenario.placements;
+  if (std::none_of(placements.begin(), placements.end(),
+                   [](const templates::Placement& p) { return p.automatic.has_value(); }))
+    return loaded.scenario;
+  const placement::PlacementReport report =
+      placement::place_templates(loaded.scenario, loaded.free_spaces, seed, {}, stop);
+  if (report.status != planner::Status::solved) throw geometry::Stopped(stop.reason());
+  return placement::with_placements(loaded.scenario, report);
+}
+
+planner::Status build(planner::Planner& planner, const io::LoadedScenario& loaded,
+                      const geometry::StopCondition& stop) {
   try {
-    built = planner.build(stop);
+    return planner.build(stop);
   } catch (const templates::TemplateError& e) {
     const std::string path =
         "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
     throw io::InputError({loaded.source.error(path, e.what())});
   }
+}
+
+PlannedScenario plan_query(planner::Planner& planner, planner::Status built, const planner::PlanRequest& request) {
+  PlannedScenario out;
+  out.scenario = planner.scenario();
+  out.seed = planner.seed();
   if (built == planner::Status::solved) {
-    out.result = planner.plan({.method = method, .stop = stop});
+    out.result = planner.plan(request);
   } else {
-    out.result.method = method;
-    out.result.queried = out.scenario.tasks;
+    out.result.method = request.method;
+    out.result.queried = request.tasks.empty() ? out.scenario.tasks : request.tasks;
     planner::mark_unplanned(out.result, 0, built);
   }
-  if (cancel.cancelled()) throw geometry::Stopped(geometry::StopReason::cancelled);
   out.json = io::plan_json(out.scenario, out.result, out.seed);
+  return out;
+}
+
+PlannedScenario plan_loaded(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed, planner::Method method,
+                            std::optional<double> time_limit, const geometry::CancelToken& cancel) {
+  const std::uint64_t used = seed.value_or(loaded.scenario.seed.value_or(1));
+  geometry::StopCondition stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
+  stop.cancelled_by(cancel);
+  planner::Planner planner(resolve_placements(loaded, used, stop), loaded.free_spaces, used);
+  const planner::Status built = build(planner, loaded, stop);
+  PlannedScenario out = plan_query(planner, built, {.method = method, .stop = stop});
+  if (cancel.cancelled()) throw geometry::Stopped(geometry::StopReason::cancelled);
   return out;
 }
 

@@ -20,6 +20,19 @@ struct PlannedScenario {
   std::uint64_t seed = 1;
 };
 
+// The scenario with its automatic placements resolved as `itplan place` and
+// `itplan plan` resolve them (unchanged when it has none). Throws
+// placement::PlacementError, and geometry::Stopped when `stop` ends it.
+scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uint64_t seed,
+                                      const geometry::StopCondition& stop);
+
+// Builds the planner's templates and roadmaps; a template that cannot be
+// built is an io::InputError at its participant.
+planner::Status build(planner::Planner& planner, const io::LoadedScenario& loaded, const geometry::StopCondition& stop);
+
+// One query of a built (or unbuilt: timeout) planner, with its plan.json.
+PlannedScenario plan_query(planner::Planner& planner, planner::Status built, const planner::PlanRequest& request);
+
 // Throws io::InputError (a template that cannot be built, at its participant),
 // placement::PlacementError, and geometry::Stopped when cancelled.
 PlannedScenario plan_loaded(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed, planner::Method method,

@@ -32,3 +32,20 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "task crate: solved" OR NOT out MATCHES "ta
    OR NOT out MATCHES "ferry \\(boat\\) carries it")
   message(FATAL_ERROR "the embedding example failed (${rc}): ${out}")
 endif()
+# The Python module, where it was built, is installed beside the libraries and imports from there.
+file(GLOB built_module "${BUILD_DIR}/python/itplan/_itplan*.so")
+if(built_module AND EXISTS /usr/bin/python3)
+  file(GLOB_RECURSE installed "${WORK_DIR}/prefix/_itplan*.so")
+  if(NOT installed)
+    message(FATAL_ERROR "cmake --install did not install the Python module")
+  endif()
+  list(GET installed 0 module)
+  get_filename_component(package "${module}" DIRECTORY)
+  get_filename_component(site "${package}" DIRECTORY)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${site} /usr/bin/python3 -c
+                          "import itplan, os; assert itplan.__file__.startswith(os.environ['PYTHONPATH']); print(itplan.plot.__doc__.split()[0])"
+                  RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0 OR NOT out MATCHES "Draws")
+    message(FATAL_ERROR "the installed Python module does not import: ${out}${err}")
+  endif()
+endif()
