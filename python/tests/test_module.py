@@ -4,7 +4,6 @@ import _thread
 import json
 import os
 import subprocess
-import tempfile
 import threading
 import time
 
@@ -13,16 +12,7 @@ import pytest
 
 import itplan
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-EXAMPLES = os.path.join(ROOT, "examples")
-ITPLAN = os.environ.get("ITPLAN_EXE", os.path.join(ROOT, "build", "cli", "itplan"))
-TIMINGS = {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s", "schedule_s"}
-
-
-def without_timings(plan):
-    plan = dict(plan)
-    plan["stats"] = {k: v for k, v in plan["stats"].items() if k not in TIMINGS}
-    return plan
+from support import EXAMPLES, ITPLAN, without_timings
 
 
 @pytest.mark.parametrize("example", ["river", "field", "lake", "harbour", "tutorial", "river-auto"])

@@ -15,9 +15,8 @@ distributed = pytest.importorskip("distributed")
 
 import itplan.sweep  # noqa: E402
 
-ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-EXAMPLES = os.path.join(ROOT, "examples")
-ITPLAN = os.environ.get("ITPLAN_EXE", os.path.join(ROOT, "build", "cli", "itplan"))
+from support import EXAMPLES, ITPLAN  # noqa: E402
+
 TIMINGS = itplan.sweep.TIMINGS
 
 
