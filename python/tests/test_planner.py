@@ -1,6 +1,5 @@
 """itplan.Planner (build once, many queries), itplan.place and the pictures
 written from Python, against the command line's files."""
-import json
 import os
 import subprocess
 import threading

@@ -2,7 +2,6 @@
 rendering by librsvg: hand-off markers labelled per task (A1, B1, ...) that
 never overlap, labels that overlap nothing and are not cut, and markers that
 show (their pixels are the hand-off colour)."""
-import os
 import subprocess
 import xml.etree.ElementTree as ET
 
