@@ -2,8 +2,6 @@
 
 #include "ExitStatus.hpp"
 
-#include <itplan/Error.hpp>
-
 #include <unistd.h>
 #include <algorithm>
 #include <csignal>
@@ -83,17 +81,20 @@ const std::vector<std::string>& plan_output_names() {
   return names;
 }
 
-void remove_outputs(const fs::path& dir, const std::vector<std::string>& names) {
+std::optional<std::string> remove_outputs(const fs::path& dir, const std::vector<std::string>& names) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) return std::nullopt;
   for (const auto& name : names) {
+    // A folder where an output goes would stop the run at its end: say so now.
+    if (fs::is_directory(fs::symlink_status(dir / name, ec)))
+      return quoted(dir / name) + " is a folder, where the run writes a file";
     for (const fs::path& p : {dir / name, dir / (name + ".partial")}) {
       // Only regular files: a run never makes anything else under these names.
       if (!fs::is_regular_file(fs::symlink_status(p, ec))) continue;
-      if (!fs::remove(p, ec) && ec)
-        throw OutputError("cannot remove " + p.string() + " of an earlier run: " + ec.message());
+      if (!fs::remove(p, ec) && ec) return "cannot remove " + quoted(p) + " of an earlier run: " + ec.message();
     }
   }
+  return std::nullopt;
 }
 
 void remove_partials_on_signal(const std::vector<fs::path>& files) {

@@ -28,9 +28,9 @@ int refuse_output(std::string_view option, const std::string& problem);
 // Every file `itplan plan` may write into its folder.
 const std::vector<std::string>& plan_output_names();
 
-// Removes `names` from `dir` and their regular `.partial` leftovers; throws
-// OutputError when one cannot be removed.
-void remove_outputs(const std::filesystem::path& dir, const std::vector<std::string>& names);
+// Removes `names` from `dir` and their regular `.partial` leftovers; says
+// why when one cannot be removed (the folder is not the user's to write, say).
+std::optional<std::string> remove_outputs(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 // From now on SIGINT and SIGTERM remove these files' `.partial` twins before
 // the process ends as the signal says.

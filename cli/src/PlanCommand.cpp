@@ -140,7 +140,7 @@ int run_plan(const PlanOptions& options) {
   const std::filesystem::path out(options.out);
   if (const auto problem = folder_problem(out)) return refuse_output("--out", *problem);
   // What the folder holds after this run is this run's alone, even if it fails.
-  remove_outputs(out, plan_output_names());
+  if (const auto problem = remove_outputs(out, plan_output_names())) return refuse_output("--out", *problem);
   std::vector<std::filesystem::path> outputs;
   for (const auto& name : plan_output_names()) outputs.push_back(out / name);
   remove_partials_on_signal(outputs);

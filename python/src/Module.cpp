@@ -183,15 +183,25 @@ class PyPlanner {
     check_time_limit(time_limit);
     planner::PlanRequest request{.method = m};
     if (tasks) {
-      for (const auto& t : *tasks) {
+      for (std::size_t i = 0; i < tasks->size(); ++i) {
+        const py::dict& t = (*tasks)[i];
+        const auto bad = [&] {
+          return py::value_error("tasks[" + std::to_string(i) +
+                                 "]: expected {'name': str, 'start': [x, y], 'goal': [x, y], 'radius': float}");
+        };
         scenario::Task task;
-        task.name = py::cast<std::string>(t["name"]);
-        const auto start = py::cast<std::vector<double>>(t["start"]);
-        const auto goal = py::cast<std::vector<double>>(t["goal"]);
-        if (start.size() != 2 || goal.size() != 2) throw py::value_error("a task's start and goal are [x, y]");
-        task.start = {start[0], start[1]};
-        task.goal = {goal[0], goal[1]};
-        if (t.contains("radius")) task.radius = py::cast<double>(t["radius"]);
+        try {
+          if (!t.contains("name") || !t.contains("start") || !t.contains("goal")) throw bad();
+          task.name = py::cast<std::string>(t["name"]);
+          const auto start = py::cast<std::vector<double>>(t["start"]);
+          const auto goal = py::cast<std::vector<double>>(t["goal"]);
+          if (start.size() != 2 || goal.size() != 2) throw bad();
+          task.start = {start[0], start[1]};
+          task.goal = {goal[0], goal[1]};
+          if (t.contains("radius")) task.radius = py::cast<double>(t["radius"]);
+        } catch (const py::cast_error&) {
+          throw bad();
+        }
         request.tasks.push_back(task);
       }
       if (request.tasks.empty()) throw py::value_error("tasks is empty; give None for the scenario's own tasks");

@@ -33,8 +33,10 @@ def test_a_planner_plans_other_tasks_and_forgets_them():
     assert not any(data.get("role") == "task_start" for _, data in planner.roadmap().nodes(data=True))
     robots = {data["robot"] for _, data in planner.roadmap().nodes(data=True) if data.get("robot")}
     assert robots == {"truck1", "truck2", "boat1"}
-    with pytest.raises(ValueError):
-        planner.plan(tasks=[{"name": "bad", "start": [95], "goal": [5, 30]}])
+    for bad in ({"name": "bad", "start": [95], "goal": [5, 30]}, {"name": "bad", "goal": [5, 30]},
+                {"name": 3, "start": [95, 30], "goal": [5, 30]}):
+        with pytest.raises(ValueError, match=r"tasks\[1\]: expected \{'name': str"):
+            planner.plan(tasks=[{"name": "fine", "start": [95, 30], "goal": [5, 30]}, bad])
 
 
 def test_one_planner_refuses_a_second_thread():

@@ -98,6 +98,14 @@ TEST(CliOutput, ARunLeavesOnlyItsOwnFilesInTheFolder) {
     EXPECT_FALSE(fs::exists(dir / gone)) << gone;
   EXPECT_TRUE(fs::exists(dir / "notes.txt"));  // not a file itplan writes
 
+  // A folder where the run writes a file is refused before any work.
+  fs::create_directories(dir / "timeline.svg");
+  const CommandRun blocked = itplan("plan " + kRiver + " --out " + dir.string() + " --svg");
+  EXPECT_EQ(blocked.status, 2);
+  EXPECT_NE(blocked.err.find("timeline.svg' is a folder, where the run writes a file"), std::string::npos)
+      << blocked.err;
+  fs::remove(dir / "timeline.svg");
+
   // A failed run leaves no plan.json of an earlier one to be mistaken for its own.
   const std::string bad = write_temp("itplan-cli-stale-bad.yaml", with_line(14, "    speed: -1"));
   EXPECT_EQ(itplan("plan " + bad + " --out " + dir.string()).status, 2);
