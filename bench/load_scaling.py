@@ -23,17 +23,23 @@ HEAD = ["version: 1", "world:", "  bounds: [0, 0, 10000, 10000]", "  default_ter
 TYPES = ["agent_types:", "  truck: {terrain: [land], footprint: {circle: 0.2}, speed: 1}"]
 
 
+def filled(make_line, target_bytes):
+    """Lines make_line(0), make_line(1), ... until they hold target_bytes."""
+    lines, size = [], 0
+    while size < target_bytes:
+        lines.append(make_line(len(lines)))
+        size += len(lines[-1]) + 1
+    return lines
+
+
 def scenario(kind, target_bytes):
     """A valid scenario of about `target_bytes` whose bulk is `kind`."""
     lines = list(HEAD)
     if kind == "obstacles":
-        lines.append("  obstacles:")
-        size, i = 0, 0
-        while size < target_bytes:
+        def obstacle(i):
             x, y = 10 + 3 * (i % 3000), 10 + 3 * (i // 3000)
-            line = f"    - polygon: [[{x}, {y}], [{x + 1}, {y}], [{x + 1}, {y + 1}]]"
-            lines.append(line)
-            size, i = size + len(line) + 1, i + 1
+            return f"    - polygon: [[{x}, {y}], [{x + 1}, {y}], [{x + 1}, {y + 1}]]"
+        lines += ["  obstacles:"] + filled(obstacle, target_bytes)
     if kind == "shoreline":
         n = min(100_000, max(8, target_bytes // 24))  # the loader's limit for one polygon
         points = ", ".join(f"[{5000 + 4000 * math.cos(2 * math.pi * k / n):.4f}, "
@@ -41,20 +47,14 @@ def scenario(kind, target_bytes):
         lines += ["  terrain:", "    - kind: water", f"      polygon: [{points}]"]
     lines += TYPES + ["robots:"]
     if kind == "robots":
-        size, i = 0, 0
-        while size < target_bytes:
-            line = f"  - {{name: r{i}, type: truck, start: [{5 + (i % 9000)}.5, {5 + (i // 9000)}, 0]}}"
-            lines.append(line)
-            size, i = size + len(line) + 1, i + 1
+        lines += filled(lambda i: f"  - {{name: r{i}, type: truck, start: [{5 + (i % 9000)}.5, {5 + (i // 9000)}, 0]}}",
+                        target_bytes)
     else:
         lines.append("  - {name: r0, type: truck, start: [9995, 9995, 0]}")
     lines.append("tasks:")
     if kind == "tasks":
-        size, i = 0, 0
-        while size < target_bytes:
-            line = f"  - {{name: t{i}, start: [{5 + (i % 9000)}.1, 20], goal: [30, {40 + i // 9000}]}}"
-            lines.append(line)
-            size, i = size + len(line) + 1, i + 1
+        lines += filled(lambda i: f"  - {{name: t{i}, start: [{5 + (i % 9000)}.1, 20], goal: [30, {40 + i // 9000}]}}",
+                        target_bytes)
     else:
         lines.append("  - {name: t0, start: [9990, 9990], goal: [9980, 9990]}")
     return "\n".join(lines) + "\n"

@@ -9,7 +9,7 @@ configure_file(src/viewer/ViewerAssets.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/Viewer
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/viewer/viewer.js src/viewer/viewer.css)
 itplan_module(io
   SOURCES src/Diagnostic.cpp src/Utf8.cpp src/YamlValues.cpp src/YamlPrescan.cpp src/ScenarioLoader.cpp
-          src/PlanJson.cpp src/Graphml.cpp src/ScenarioWriter.cpp
+          src/PlanJson.cpp src/Graphml.cpp src/ScenarioWriter.cpp src/TemplateDiagnostic.cpp
           src/picture/SvgCanvas.cpp src/picture/PngCanvas.cpp src/picture/Palette.cpp src/picture/Map.cpp
           src/picture/Drawing.cpp src/picture/Timeline.cpp src/picture/Labels.cpp
           src/viewer/PlanHtml.cpp ${CMAKE_CURRENT_BINARY_DIR}/ViewerAssets.cpp

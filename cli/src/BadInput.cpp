@@ -27,13 +27,8 @@ std::optional<io::LoadedScenario> load_or_report(const std::string& file) {
   }
 }
 
-io::Diagnostic template_diagnostic(const io::LoadedScenario& loaded, const templates::TemplateError& e) {
-  const std::string path = "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
-  return loaded.source.error(path, e.what());
-}
-
 void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e) {
-  std::cerr << template_diagnostic(loaded, e).str() << '\n';
+  std::cerr << io::template_diagnostic(loaded, e).str() << '\n';
 }
 
 std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,

@@ -4,6 +4,7 @@
 
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/io/TemplateDiagnostic.hpp>
 #include <itplan/planner/Planner.hpp>
 
 #include <optional>
@@ -19,7 +20,6 @@ int report_bad_input(const io::InputError& error, const std::string& file);
 std::optional<io::LoadedScenario> load_or_report(const std::string& file);
 
 // A template that cannot be built, at its participant's line and column.
-io::Diagnostic template_diagnostic(const io::LoadedScenario& loaded, const templates::TemplateError& e);
 void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e);
 
 // Builds the planner's templates and roadmaps; a template that cannot be built

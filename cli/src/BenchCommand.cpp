@@ -5,9 +5,9 @@
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "Placing.hpp"
-#include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
+#include <itplan/planner/PlanQuery.hpp>
 #include <itplan/planner/Planner.hpp>
 
 #include <unistd.h>
@@ -43,7 +43,7 @@ std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::stri
   // Automatic placements are resolved for each trial's seed, as `plan` would; that time is pre-processing.
   scenario::Scenario scenario = loaded.scenario;
   double placing_s = 0.0;
-  if (has_automatic_placements(scenario)) {
+  if (placement::has_automatic_placements(scenario)) {
     const Placed placed = place_or_report(loaded, file, seed, {}, stop);
     if (placed.status == kBadInput) return std::nullopt;
     if (!placed.report) {
@@ -58,7 +58,7 @@ std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::stri
   planner::Planner planner(std::move(scenario), loaded.free_spaces, seed);
   const std::optional<planner::Status> built = build_or_report(planner, loaded, stop);
   if (!built) return std::nullopt;
-  const planner::PlanResult r = plan_or_unplanned(planner, *built, {.method = method, .stop = stop});
+  const planner::PlanResult r = planner::plan_or_unplanned(planner, *built, {.method = method, .stop = stop});
   Trial t;
   t.seed = seed;
   t.status = r.status;

@@ -5,10 +5,10 @@
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "Placing.hpp"
-#include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/planner/PlanQuery.hpp>
 #include <itplan/planner/Planner.hpp>
 
 #include <cstdio>
@@ -76,7 +76,7 @@ int run_place(const PlaceOptions& options) {
     planner::Planner planner(resolved, loaded.free_spaces, seed);
     const std::optional<planner::Status> built = build_or_report(planner, loaded, stop);
     if (!built) return kBadInput;
-    const planner::PlanResult r = plan_or_unplanned(planner, *built, {.stop = stop});
+    const planner::PlanResult r = planner::plan_or_unplanned(planner, *built, {.stop = stop});
     double total = 0.0;
     int solved = 0;
     for (const auto& t : r.tasks)

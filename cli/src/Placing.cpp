@@ -8,11 +8,6 @@
 
 namespace itplan::cli {
 
-bool has_automatic_placements(const scenario::Scenario& scenario) {
-  return std::any_of(scenario.placements.begin(), scenario.placements.end(),
-                     [](const templates::Placement& p) { return p.automatic.has_value(); });
-}
-
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                        const placement::PlacementOptions& options, const geometry::StopCondition& stop) {
   Placed out;

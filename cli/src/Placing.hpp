@@ -20,6 +20,4 @@ struct Placed {
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                        const placement::PlacementOptions& options, const geometry::StopCondition& stop);
 
-bool has_automatic_placements(const scenario::Scenario& scenario);
-
 }  // namespace itplan::cli

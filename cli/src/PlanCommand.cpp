@@ -6,10 +6,10 @@
 #include "Outputs.hpp"
 #include "Pictures.hpp"
 #include "Placing.hpp"
-#include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/planner/PlanQuery.hpp>
 #include <itplan/planner/Planner.hpp>
 
 #include <spdlog/spdlog.h>
@@ -154,7 +154,7 @@ int run_plan(const PlanOptions& options) {
       options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
   // Automatic placements are resolved first; plan.json lists the resolved ones.
   scenario::Scenario scenario = loaded.scenario;
-  if (has_automatic_placements(scenario)) {
+  if (placement::has_automatic_placements(scenario)) {
     if (progress) std::cerr << "itplan: placing templates...\r" << std::flush;
     const Placed placed = place_or_report(loaded, options.scenario, seed, {}, stop);
     if (!placed.report) return placed.status;
@@ -177,7 +177,7 @@ int run_plan(const PlanOptions& options) {
   const planner::Method method = *planner::method_from_string(options.method);
   planner::PlanRequest request{.method = method, .stop = stop};
   if (progress) request.progress = schedule_progress();
-  const planner::PlanResult result = plan_or_unplanned(planner, built, request);
+  const planner::PlanResult result = planner::plan_or_unplanned(planner, built, request);
   for (const auto& t : result.tasks)
     spdlog::info("task {}: {}{}", result.queried[t.task].name, planner::to_string(t.status),
                  t.message.empty() ? "" : " (" + t.message + ")");

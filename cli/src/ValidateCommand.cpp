@@ -51,7 +51,7 @@ std::vector<io::Diagnostic> template_problems(const io::LoadedScenario& loaded) 
     try {
       planner::build_scenario_template(loaded.scenario, i, seed);
     } catch (const templates::TemplateError& e) {
-      problems.push_back(template_diagnostic(loaded, e));
+      problems.push_back(io::template_diagnostic(loaded, e));
     }
   }
   return problems;

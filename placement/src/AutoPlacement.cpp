@@ -435,4 +435,9 @@ scenario::Scenario with_placements(scenario::Scenario scenario, const PlacementR
   return scenario;
 }
 
+bool has_automatic_placements(const scenario::Scenario& scenario) {
+  return std::any_of(scenario.placements.begin(), scenario.placements.end(),
+                     [](const templates::Placement& p) { return p.automatic.has_value(); });
+}
+
 }  // namespace itplan::placement

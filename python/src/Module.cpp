@@ -32,6 +32,14 @@ struct PyPlan {
   std::shared_ptr<const python::PlannedScenario> planned;
 };
 
+// The names of robots or tasks, in order.
+template <class Named>
+std::vector<std::string> names_of(const std::vector<Named>& items) {
+  std::vector<std::string> out;
+  for (const auto& item : items) out.push_back(item.name);
+  return out;
+}
+
 PyObject* g_input_error = nullptr;  // itplan.InputError, set by __init__.py
 
 // Raises itplan.InputError with the first problem's place and every problem in its text.
@@ -314,20 +322,10 @@ PYBIND11_MODULE(_itplan, m) {
       .def_property_readonly(
           "name", [](const PyScenario& s) { return s.loaded->scenario.name; }, "The scenario's name.")
       .def_property_readonly(
-          "robots",
-          [](const PyScenario& s) {
-            std::vector<std::string> out;
-            for (const auto& r : s.loaded->scenario.robots) out.push_back(r.name);
-            return out;
-          },
+          "robots", [](const PyScenario& s) { return names_of(s.loaded->scenario.robots); },
           "The robots' names, in the scenario's order.")
       .def_property_readonly(
-          "tasks",
-          [](const PyScenario& s) {
-            std::vector<std::string> out;
-            for (const auto& t : s.loaded->scenario.tasks) out.push_back(t.name);
-            return out;
-          },
+          "tasks", [](const PyScenario& s) { return names_of(s.loaded->scenario.tasks); },
           "The tasks' names, in the scenario's order.")
       .def_property_readonly(
           "warnings",

@@ -1,18 +1,15 @@
 #include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
+#include <itplan/io/TemplateDiagnostic.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
-
-#include <algorithm>
+#include <itplan/planner/PlanQuery.hpp>
 
 namespace itplan::python {
 
 scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uint64_t seed,
                                       const geometry::StopCondition& stop) {
-  const auto& placements = loaded.scenario.placements;
-  if (std::none_of(placements.begin(), placements.end(),
-                   [](const templates::Placement& p) { return p.automatic.has_value(); }))
-    return loaded.scenario;
+  if (!placement::has_automatic_placements(loaded.scenario)) return loaded.scenario;
   const placement::PlacementReport report =
       placement::place_templates(loaded.scenario, loaded.free_spaces, seed, {}, stop);
   if (report.status != planner::Status::solved) throw geometry::Stopped(stop.reason());
@@ -24,9 +21,7 @@ planner::Status build(planner::Planner& planner, const io::LoadedScenario& loade
   try {
     return planner.build(stop);
   } catch (const templates::TemplateError& e) {
-    const std::string path =
-        "templates." + e.template_name() + ".participants[" + std::to_string(e.participant()) + "]";
-    throw io::InputError({loaded.source.error(path, e.what())});
+    throw io::InputError({io::template_diagnostic(loaded, e)});
   }
 }
 
@@ -34,13 +29,7 @@ PlannedScenario plan_query(planner::Planner& planner, planner::Status built, con
   PlannedScenario out;
   out.scenario = planner.scenario();
   out.seed = planner.seed();
-  if (built == planner::Status::solved) {
-    out.result = planner.plan(request);
-  } else {
-    out.result.method = request.method;
-    out.result.queried = request.tasks.empty() ? out.scenario.tasks : request.tasks;
-    planner::mark_unplanned(out.result, 0, built);
-  }
+  out.result = planner::plan_or_unplanned(planner, built, request);
   out.json = io::plan_json(out.scenario, out.result, out.seed);
   return out;
 }

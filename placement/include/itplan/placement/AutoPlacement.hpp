@@ -68,6 +68,9 @@ struct PlacementReport {
   double seconds = 0.0;
 };
 
+// Whether any placement of the scenario is `auto:` (resolved before planning).
+bool has_automatic_placements(const scenario::Scenario& scenario);
+
 // Throws PlacementError when an automatic placement fits nowhere, and
 // templates::TemplateError; a stop condition that runs out is the report's status.
 PlacementReport place_templates(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
