@@ -2,6 +2,7 @@ find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 find_package(ZLIB REQUIRED)
+find_package(GDAL CONFIG REQUIRED)
 # The viewer's script and style, compiled into the library (plan.html is self-contained).
 file(READ src/viewer/viewer.js VIEWER_JS)
 file(READ src/viewer/viewer.css VIEWER_CSS)
@@ -13,6 +14,7 @@ itplan_module(io
           src/picture/SvgCanvas.cpp src/picture/PngCanvas.cpp src/picture/Palette.cpp src/picture/Map.cpp
           src/picture/Drawing.cpp src/picture/Timeline.cpp src/picture/Labels.cpp
           src/viewer/PlanHtml.cpp ${CMAKE_CURRENT_BINARY_DIR}/ViewerAssets.cpp
+          src/map/MapImport.cpp src/map/VectorSource.cpp src/map/RasterSource.cpp
   PUBLIC itplan_scenario itplan_planner
-  PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO ZLIB::ZLIB)
+  PRIVATE Boost::headers yaml-cpp nlohmann_json::nlohmann_json PkgConfig::CAIRO ZLIB::ZLIB GDAL::GDAL)
 target_include_directories(itplan_io PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src/viewer)

@@ -10,11 +10,12 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libnanoflann-dev
-  libcairo2-dev librsvg2-bin
+  libcairo2-dev librsvg2-bin libgdal-dev
   clang clang-format libfuzzer-14-dev libclang-rt-14-dev
   python3 python3-networkx python3-matplotlib python3-pil
   chromium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
+  python3-geopandas
 )
 if [[ "${1:-}" == "--bench" ]]; then
   packages+=(libompl-dev)

@@ -2,6 +2,7 @@
 // No planning logic lives here.
 #include "BenchCommand.hpp"
 #include "ExitStatus.hpp"
+#include "ImportMapCommand.hpp"
 #include "Logging.hpp"
 #include "PlaceCommand.hpp"
 #include "PlanCommand.hpp"
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   add_render_command(app, run);
   add_bench_command(app, run);
   add_place_command(app, run);
+  add_import_map_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -299,13 +299,23 @@ void Reader::read_version(const YAML::Node& root) {
 }
 
 void Reader::read_world(const YAML::Node& node, geometry::World& world) {
-  if (!expect_map(node, "world", {"bounds", "default_terrain", "terrain", "obstacles"})) return;
+  if (!expect_map(node, "world", {"bounds", "default_terrain", "terrain", "obstacles", "georef"})) return;
   if (const YAML::Node b = field(node, "world", "bounds", true, "expected [xmin, ymin, xmax, ymax]"); b.IsDefined()) {
     if (const auto v = numbers(b, "world.bounds", 4, "bounds [xmin, ymin, xmax, ymax]"))
       world.bounds = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
   }
   if (const YAML::Node d = field(node, "world", "default_terrain", true, "expected a terrain kind"); d.IsDefined())
     world.default_terrain = text(d, "world.default_terrain").value_or("");
+  if (const YAML::Node g = node["georef"]; g.IsDefined() && expect_map(g, "world.georef", {"crs", "origin"})) {
+    geometry::Georef georef;
+    if (const YAML::Node c = field(g, "world.georef", "crs", true, "expected a CRS such as \"EPSG:32618\"");
+        c.IsDefined())
+      georef.crs = text(c, "world.georef.crs").value_or("");
+    if (const YAML::Node o = field(g, "world.georef", "origin", true, "expected [x, y] in the CRS"); o.IsDefined()) {
+      if (const auto v = numbers(o, "world.georef.origin", 2, "origin [x, y]")) georef.origin = {(*v)[0], (*v)[1]};
+    }
+    world.georef = georef;
+  }
   each_item(node["terrain"], "world.terrain", "terrain regions", [&](const YAML::Node& r, const std::string& path) {
     if (!expect_map(r, path, {"kind", "polygon", "holes"})) return;
     geometry::TerrainRegion region;

@@ -13,8 +13,10 @@ std::string num(double v) {
   return {buffer, end};
 }
 
-// A YAML double-quoted string (JSON's escapes are a subset of YAML's).
-std::string quoted(const std::string& s) {
+}  // namespace
+
+// JSON's escapes are a subset of YAML's.
+std::string yaml_quoted(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
@@ -29,6 +31,10 @@ std::string quoted(const std::string& s) {
   }
   return out + "\"";
 }
+
+namespace {
+
+std::string quoted(const std::string& s) { return yaml_quoted(s); }
 
 std::string point(const geometry::Point2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
 std::string pose(const geometry::Pose2& p) { return "[" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + "]"; }
@@ -47,16 +53,14 @@ std::string footprint(const geometry::Footprint& f) {
 
 }  // namespace
 
-std::string scenario_yaml(const scenario::Scenario& s) {
+std::string world_yaml(const geometry::World& w) {
   std::ostringstream y;
-  y << "version: 1\n";
-  if (!s.name.empty()) y << "name: " << quoted(s.name) << '\n';
-  if (s.seed) y << "seed: " << *s.seed << '\n';
-  const auto& b = s.world.bounds;
-  y << "\nworld:\n  bounds: [" << num(b.xmin) << ", " << num(b.ymin) << ", " << num(b.xmax) << ", " << num(b.ymax)
-    << "]\n  default_terrain: " << quoted(s.world.default_terrain) << '\n';
-  y << "  terrain:" << (s.world.terrain.empty() ? " []" : "") << '\n';
-  for (const auto& r : s.world.terrain) {
+  const auto& b = w.bounds;
+  y << "world:\n  bounds: [" << num(b.xmin) << ", " << num(b.ymin) << ", " << num(b.xmax) << ", " << num(b.ymax)
+    << "]\n  default_terrain: " << quoted(w.default_terrain) << '\n';
+  if (const auto& g = w.georef) y << "  georef: {crs: " << quoted(g->crs) << ", origin: " << point(g->origin) << "}\n";
+  y << "  terrain:" << (w.terrain.empty() ? " []" : "") << '\n';
+  for (const auto& r : w.terrain) {
     y << "    - kind: " << quoted(r.kind) << "\n      polygon: " << polygon(r.polygon) << '\n';
     if (!r.holes.empty()) {
       y << "      holes: [";
@@ -64,9 +68,18 @@ std::string scenario_yaml(const scenario::Scenario& s) {
       y << "]\n";
     }
   }
-  y << "  obstacles:" << (s.world.obstacles.empty() ? " []" : "") << '\n';
-  for (const auto& o : s.world.obstacles) y << "    - polygon: " << polygon(o.polygon) << '\n';
+  y << "  obstacles:" << (w.obstacles.empty() ? " []" : "") << '\n';
+  for (const auto& o : w.obstacles) y << "    - polygon: " << polygon(o.polygon) << '\n';
 
+  return y.str();
+}
+
+std::string scenario_yaml(const scenario::Scenario& s) {
+  std::ostringstream y;
+  y << "version: 1\n";
+  if (!s.name.empty()) y << "name: " << quoted(s.name) << '\n';
+  if (s.seed) y << "seed: " << *s.seed << '\n';
+  y << "\n" << world_yaml(s.world);
   y << "\nagent_types:\n";
   for (const auto& t : s.agent_types) {
     y << "  " << quoted(t.name) << ":\n    terrain: [";

@@ -5,6 +5,7 @@
 
 #include <itplan/geometry/Pose2.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,16 @@ struct Obstacle {
   Polygon polygon;
 };
 
+// Where a world imported from a map lies on the Earth: its coordinates are
+// `crs` ("EPSG:N", or "local" for a source without one) minus `origin`.
+struct Georef {
+  std::string crs;
+  Point2 origin{0.0, 0.0};
+};
+
 struct World {
   Bounds bounds;
+  std::optional<Georef> georef;  // maps only; planning ignores it
   std::string default_terrain = "land";
   std::vector<TerrainRegion> terrain;  // the last region containing a point sets its kind
   std::vector<Obstacle> obstacles;     // impassable for every agent type

@@ -12,4 +12,10 @@ namespace itplan::io {
 // Every placement must have a pose or an `auto` request; poses are written when set.
 std::string scenario_yaml(const scenario::Scenario& scenario);
 
+// A YAML double-quoted string.
+std::string yaml_quoted(const std::string& text);
+
+// The `world:` section alone, as scenario_yaml writes it.
+std::string world_yaml(const geometry::World& world);
+
 }  // namespace itplan::io
