@@ -14,8 +14,12 @@ run() {
   local target=$1 time=$2
   shift 2
   build-fuzz/tests/fuzz/"$target" -max_total_time="$time" -timeout=10 -rss_limit_mb=2048 \
-    -artifact_prefix=build-fuzz/findings/ -print_final_stats=1 "$@" 2>&1 |
-    grep -E 'stat::number_of_executed_units|Done|ERROR|SUMMARY|==[0-9]+==' || true
+    -artifact_prefix=build-fuzz/findings/ -print_final_stats=1 "$@" >"build-fuzz/$target.log" 2>&1 || true
+  grep -E 'stat::number_of_executed_units|Done|ERROR|SUMMARY|==[0-9]+==' "build-fuzz/$target.log" || true
+  # A finding's own report (the exception, the stack), which the summary above leaves out.
+  if grep -q -E '^==[0-9]+== ?ERROR' "build-fuzz/$target.log"; then
+    grep -v -E '^#[0-9]+|^INFO:|^\s*$' "build-fuzz/$target.log" | tail -60 >&2
+  fi
 }
 run fuzz_scenario $((seconds * 2 / 3)) -max_len=4096 -dict=tests/fuzz/scenario.dict fuzz-corpus examples tests/fuzz/seeds
 run fuzz_plan_picture $((seconds - seconds * 2 / 3)) -max_len=16384 fuzz-corpus-plan tests/fuzz/plan-seeds
@@ -23,5 +27,10 @@ run fuzz_plan_picture $((seconds - seconds * 2 / 3)) -max_len=16384 fuzz-corpus-
 if compgen -G "build-fuzz/findings/*" >/dev/null; then
   echo "fuzz: findings in build-fuzz/findings/:" >&2
   ls build-fuzz/findings >&2
+  for f in build-fuzz/findings/*; do
+    echo "--- $f, base64:" >&2
+    base64 -w 0 "$f" | head -c 12000 >&2
+    echo >&2
+  done
   exit 1
 fi

@@ -14,6 +14,7 @@ add_executable(itplan_tests
   io/LoaderErrorTest.cpp
   io/LoaderStandingTest.cpp
   io/ViewerTest.cpp
+  io/MapImportTest.cpp
   scenario/ScenarioCheckTest.cpp
   cli/CliTest.cpp
   cli/CliOutputTest.cpp

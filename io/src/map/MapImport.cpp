@@ -21,7 +21,7 @@ using map::Geometry;
 using map::SpatialRef;
 
 constexpr double kPerMetre = 1000.0;  // coordinates are written in millimetres
-constexpr double kMinArea = 1e-4;  // m²: what is left of a ring without simplification
+constexpr double kMinArea = 1e-4;     // m²: what is left of a ring without simplification
 
 SpatialRef spatial_ref(const std::string& text) {
   SpatialRef srs(new OGRSpatialReference());
@@ -37,13 +37,12 @@ struct Transform {
   }
 };
 
-Transform transform_between(const std::string& source, const OGRSpatialReference& from,
-                            const OGRSpatialReference& to) {
+Transform transform_between(const std::string& source, const OGRSpatialReference& from, const OGRSpatialReference& to) {
   Transform t;
   t.ct.reset(OGRCreateCoordinateTransformation(&from, &to));
   if (!t.ct)
-    throw MapImportError(source, "cannot transform from " + std::string(from.GetName()) + " to " + to.GetName() +
-                                     " (" + map::QuietGdal::last_message() + ")");
+    throw MapImportError(source, "cannot transform from " + std::string(from.GetName()) + " to " + to.GetName() + " (" +
+                                     map::QuietGdal::last_message() + ")");
   return t;
 }
 
@@ -65,10 +64,18 @@ Geometry box_ring(const std::array<double, 4>& b) {
     for (int i = 0; i < kSteps; ++i) {
       const double t = static_cast<double>(i) / kSteps;
       switch (side) {
-        case 0: ring->addPoint(b[0] + t * (b[2] - b[0]), b[1]); break;
-        case 1: ring->addPoint(b[2], b[1] + t * (b[3] - b[1])); break;
-        case 2: ring->addPoint(b[2] - t * (b[2] - b[0]), b[3]); break;
-        default: ring->addPoint(b[0], b[3] - t * (b[3] - b[1])); break;
+        case 0:
+          ring->addPoint(b[0] + t * (b[2] - b[0]), b[1]);
+          break;
+        case 1:
+          ring->addPoint(b[2], b[1] + t * (b[3] - b[1]));
+          break;
+        case 2:
+          ring->addPoint(b[2] - t * (b[2] - b[0]), b[3]);
+          break;
+        default:
+          ring->addPoint(b[0], b[3] - t * (b[3] - b[1]));
+          break;
       }
     }
   ring->closeRings();
@@ -292,16 +299,19 @@ ImportedMap import_map(const MapImportOptions& options) {
     throw MapImportError(options.source, "--kind and --default-terrain must name a kind");
   if (options.default_terrain == "obstacle")
     throw MapImportError(options.source, "--default-terrain: the rest of the box must be a terrain kind, not obstacle");
+  std::error_code ec;
+  if (options.source.rfind("/vsi", 0) != 0 && !std::filesystem::exists(options.source, ec))
+    throw MapImportError(options.source, "no such file");
   map::SourceData data;
   if (is_ros_map(options.source)) {
     data = map::read_ros_map(options);
   } else {
-    GDALDatasetUniquePtr dataset(GDALDataset::Open(options.source.c_str(),
-                                                   GDAL_OF_VECTOR | GDAL_OF_RASTER | GDAL_OF_READONLY, nullptr,
-                                                   nullptr, nullptr));
+    GDALDatasetUniquePtr dataset(GDALDataset::Open(
+        options.source.c_str(), GDAL_OF_VECTOR | GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr,
+        nullptr, nullptr));
     if (!dataset)
-      throw MapImportError(options.source, "GDAL cannot open it as a vector or raster map (" +
-                                               map::QuietGdal::last_message() + ")");
+      throw MapImportError(options.source,
+                           "GDAL cannot open it as a vector or raster map (" + map::QuietGdal::last_message() + ")");
     if (dataset->GetLayerCount() > 0)
       data = map::read_vector(*dataset, options);
     else if (dataset->GetRasterCount() > 0)

@@ -34,9 +34,9 @@ struct SourceFeature {
 };
 
 struct SourceData {
-  std::string what;                  // "layer 'nybb'" or "raster band 1", for messages
-  SpatialRef srs;                    // null: the source has no CRS (its coordinates are taken as metres)
-  std::array<double, 4> extent{};    // of the whole source, xmin ymin xmax ymax
+  std::string what;                     // "layer 'nybb'" or "raster band 1", for messages
+  SpatialRef srs;                       // null: the source has no CRS (its coordinates are taken as metres)
+  std::array<double, 4> extent{};       // of the whole source, xmin ymin xmax ymax
   std::vector<SourceFeature> features;  // those that meet the box
 };
 

@@ -55,8 +55,7 @@ std::vector<double> read_band(const MapImportOptions& options, GDALRasterBand& b
   if (static_cast<double>(w.columns) * w.rows > kMaxCells)
     throw MapImportError(options.source, "the raster's box holds " + std::to_string(w.columns) + " x " +
                                              std::to_string(w.rows) + " cells, more than " +
-                                             std::to_string(static_cast<long>(kMaxCells)) +
-                                             "; give a smaller --bbox");
+                                             std::to_string(static_cast<long>(kMaxCells)) + "; give a smaller --bbox");
   std::vector<double> values(static_cast<std::size_t>(w.columns) * w.rows);
   if (band.RasterIO(GF_Read, w.x, w.y, w.columns, w.rows, values.data(), w.columns, w.rows, GDT_Float64, 0, 0) !=
       CE_None)
@@ -115,7 +114,8 @@ double parse_value(const MapImportOptions& options, const std::string& text) {
     used = 0;
   }
   if (used != text.size() || !std::isfinite(v))
-    throw MapImportError(options.source, "--classes: expected a cell value (a number) before '=', found '" + text + "'");
+    throw MapImportError(options.source,
+                         "--classes: expected a cell value (a number) before '=', found '" + text + "'");
   return v;
 }
 
@@ -129,8 +129,7 @@ SourceData read_raster(GDALDataset& dataset, const MapImportOptions& options) {
   if (gt[2] != 0.0 || gt[4] != 0.0)
     throw MapImportError(options.source, "the raster is rotated (its geotransform has terms 2 and 4); warp it first");
   const Window w = window_of(options, gt, columns, rows);
-  if (w.columns == 0 || w.rows == 0)
-    throw MapImportError(options.source, "the box holds none of the raster's cells");
+  if (w.columns == 0 || w.rows == 0) throw MapImportError(options.source, "the box holds none of the raster's cells");
   const std::vector<double> values = read_band(options, *band, w);
 
   if (options.classes.empty()) {
@@ -158,8 +157,7 @@ SourceData read_raster(GDALDataset& dataset, const MapImportOptions& options) {
     grid.cells[i] = it == id_of.end() ? 0 : static_cast<GByte>(it->second);
     any = any || grid.cells[i] != 0;
   }
-  if (!any)
-    throw MapImportError(options.source, "no cell of raster band 1 has a value --classes names");
+  if (!any) throw MapImportError(options.source, "no cell of raster band 1 has a value --classes names");
   SourceData data = polygonise(options, grid, "raster band 1");
   if (const OGRSpatialReference* srs = dataset.GetSpatialRef()) data.srs.reset(srs->Clone());
   data.extent = {gt[0], gt[3] + gt[5] * rows, gt[0] + gt[1] * columns, gt[3]};

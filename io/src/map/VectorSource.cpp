@@ -118,7 +118,8 @@ SourceData read_vector(GDALDataset& dataset, const MapImportOptions& options) {
       f.kind = feature->IsFieldSetAndNotNull(kind_field) ? feature->GetFieldAsString(kind_field) : "";
       if (f.kind.empty())
         throw MapImportError(options.source, data.what + ", feature " + std::to_string(f.id) + ": attribute '" +
-                                                 options.kind_field + "' is empty; expected a terrain kind or 'obstacle'");
+                                                 options.kind_field +
+                                                 "' is empty; expected a terrain kind or 'obstacle'");
     }
     data.features.push_back(std::move(f));
   }

@@ -24,8 +24,8 @@ class MapImportError : public itplan::InputError {
 };
 
 struct MapImportOptions {
-  std::string source;  // a path GDAL opens (also /vsizip/...), or a ROS map YAML
-  std::string layer;   // vector layer; empty: the first layer that holds polygons
+  std::string source;                         // a path GDAL opens (also /vsizip/...), or a ROS map YAML
+  std::string layer;                          // vector layer; empty: the first layer that holds polygons
   std::optional<std::array<double, 4>> bbox;  // xmin ymin xmax ymax in the source's coordinates
   std::string crs;                            // "EPSG:N", metric; empty: UTM of the box's centre
   double simplify = 0.0;                      // metres; 0 keeps every vertex
@@ -39,13 +39,13 @@ struct MapImportOptions {
 };
 
 struct MapImportReport {
-  long features = 0;           // vector features (or raster polygons) read inside the box
-  long polygons = 0;           // terrain regions and obstacles written
-  long vertices = 0;           // their points, holes included
-  long repaired = 0;           // invalid geometries repaired by make-valid
-  long slivers = 0;            // polygons and holes smaller than the simplification, dropped
-  long split_obstacles = 0;    // obstacles with holes, cut into pieces without (obstacles have none)
-  std::string source_crs;      // as GDAL names it; empty when the source has none
+  long features = 0;         // vector features (or raster polygons) read inside the box
+  long polygons = 0;         // terrain regions and obstacles written
+  long vertices = 0;         // their points, holes included
+  long repaired = 0;         // invalid geometries repaired by make-valid
+  long slivers = 0;          // polygons and holes smaller than the simplification, dropped
+  long split_obstacles = 0;  // obstacles with holes, cut into pieces without (obstacles have none)
+  std::string source_crs;    // as GDAL names it; empty when the source has none
   std::vector<std::string> warnings;
 };
 
