@@ -109,6 +109,11 @@ if(ITPLAN_PYTHON)
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_scale.py ${PROJECT_BINARY_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/scale)
   endif()
+  # The East River example re-imported from the NYC zip and compared with geopandas (skipped without the zip).
+  add_test(NAME io.map_import_nyc
+    COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_nyc_map.py $<TARGET_FILE:itplan>
+            ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/map-import-nyc)
+  set_tests_properties(io.map_import_nyc PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   foreach(example river field lake)
     add_test(NAME io.graphml_networkx.${example}
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_graphml.py $<TARGET_FILE:itplan>
