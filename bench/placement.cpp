@@ -14,6 +14,7 @@
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/planner/Planner.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -120,6 +121,63 @@ std::string island(int docks) {
   return s.str();
 }
 
+// A lake with four sharp tips (a star); the payload goes from beyond the west
+// tip to beyond the east one. The best docks stand in the tips facing along
+// the lake, where no shore normal points.
+std::string tips_lake(int docks, bool by_hand) {
+  std::vector<std::pair<double, double>> lake;
+  for (int i = 0; i < 8; ++i) {
+    const double a = i * kPi / 4;
+    const double r = i % 2 == 0 ? (i % 4 == 0 ? 45.0 : 30.0) : 25.0;
+    lake.emplace_back(60 + r * std::cos(a), 40 + r * std::sin(a));
+  }
+  std::ostringstream s;
+  s << "version: 1\nname: tips-lake\nworld:\n  bounds: [0, 0, 120, 80]\n  default_terrain: land\n  terrain:\n"
+    << "    - kind: water\n      polygon: " << polygon(lake) << "\n  obstacles: []\n"
+    << kTeam
+    << "robots:\n  - {name: t1, type: truck, start: [4, 40, 0]}\n  - {name: t2, type: truck, start: [116, 40, "
+       "3.14159]}\n"
+    << "  - {name: b1, type: boat, start: [60, 40, 0]}\n";
+  if (by_hand)
+    s << "placements:\n  - {template: dock, pose: [15.7, 40, 0]}\n  - {template: dock, pose: [104.3, 40, 3.14159]}\n";
+  else
+    s << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n";
+  s << "tasks:\n  - {name: p, start: [2, 40], goal: [118, 40], radius: 1.0}\n";
+  return s.str();
+}
+
+// A river that meanders across the world from west to east; the payload
+// crosses it from south to north where a loop brings the banks close to the line.
+std::string meander(int docks, bool by_hand) {
+  std::vector<std::pair<double, double>> south, north;
+  for (int i = 0; i <= 60; ++i) {
+    const double x = i * 2.0;
+    const double y = 40 + 14 * std::sin(x / 120 * 3 * kPi);
+    const double slope = 14 * 3 * kPi / 120 * std::cos(x / 120 * 3 * kPi);
+    const double n = std::sqrt(1 + slope * slope);  // half-width 6 m across the flow
+    south.emplace_back(x + 6 * slope / n, y - 6 / n);
+    north.emplace_back(x - 6 * slope / n, y + 6 / n);
+  }
+  for (auto* bank : {&south, &north})
+    for (auto& p : *bank) p.first = std::clamp(p.first, 0.0, 120.0);
+  std::vector<std::pair<double, double>> river = south;
+  for (auto it = north.rbegin(); it != north.rend(); ++it) river.push_back(*it);
+  std::ostringstream s;
+  s << "version: 1\nname: meander\nworld:\n  bounds: [0, 0, 120, 80]\n  default_terrain: land\n  terrain:\n"
+    << "    - kind: water\n      polygon: " << polygon(river) << "\n  obstacles: []\n"
+    << kTeam
+    << "robots:\n  - {name: t1, type: truck, start: [60, 5, 1.5708]}\n  - {name: t2, type: truck, start: [60, 75, "
+       "-1.5708]}\n"
+    << "  - {name: b1, type: boat, start: [20, 54, 0]}\n";
+  if (by_hand)  // straight across at x = 60, where the river runs east-west between y = 20 and 32
+    s << "placements:\n  - {template: dock, pose: [60, 20, 1.5708]}\n  - {template: dock, pose: [60, 32, "
+         "-1.5708]}\n";
+  else
+    s << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n";
+  s << "tasks:\n  - {name: p, start: [60, 3], goal: [60, 77], radius: 1.0}\n";
+  return s.str();
+}
+
 struct Outcome {
   double planned = 0.0;  // mean planned cost; infinite when a task is not solved
   double seconds = 0.0;  // placing
@@ -191,6 +249,48 @@ int main(int argc, char** argv) {
   compare("wavy lake, 2 docks", wavy_lake(2), nullptr);
   compare("bend, 2 docks", bend(2), nullptr);  // one dock cannot serve a river that splits the land
   compare("island, 2 docks", island(2), nullptr);
+  const std::string tips_hand = tips_lake(2, true);
+  compare("lake with tips, 2 docks", tips_lake(2, false), &tips_hand);
+  const std::string meander_hand = meander(2, true);
+  compare("meander, 2 docks", meander(2, false), &meander_hand);
+
+  // Seed by seed against the hand placements: the worst case is what a user meets.
+  std::printf("\n| world | auto / by hand, seeds 1-5 | worst | auto s (mean) |\n|---|---|---|---|\n");
+  const std::pair<std::string, std::pair<std::string, std::string>> handed[] = {
+      {"river", {river_auto, river}},
+      {"lake", {lake_auto, lake}},
+      {"lake with tips", {tips_lake(2, false), tips_lake(2, true)}},
+      {"meander", {meander(2, false), meander(2, true)}},
+  };
+  for (const auto& [name, texts] : handed) {
+    const io::LoadedScenario automatic = io::load_scenario_text(texts.first, name + ".yaml");
+    const io::LoadedScenario hand = io::load_scenario_text(texts.second, name + "-hand.yaml");
+    std::string ratios;
+    double worst = 0.0, seconds = 0.0;
+    for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+      const Outcome a = place_and_plan(automatic, seed, placement::PlacementSearch::optimise);
+      const double ratio = a.planned / planned_cost(hand.scenario, hand.free_spaces, seed);
+      char cell[16];
+      std::snprintf(cell, sizeof cell, "%s%.3f", seed > 1 ? ", " : "", ratio);
+      ratios += cell;
+      worst = std::max(worst, ratio);
+      seconds += a.seconds / 5;
+    }
+    std::printf("| %s | %s | %.3f | %.3f |\n", name.c_str(), ratios.c_str(), worst, seconds);
+  }
+  // The real harbour (examples/east-river.yaml): its three piers, and two against the dense search.
+  {
+    const std::string harbour = read(examples + "/east-river.yaml");
+    const io::LoadedScenario loaded = io::load_scenario_text(harbour, "east-river.yaml");
+    const auto report = placement::place_templates(loaded.scenario, loaded.free_spaces, 1);
+    std::printf(
+        "\neast river, 3 piers: placed in %.3f s, planned mean cost %.2f s (%ld plans to judge, %ld polished)\n",
+        report.seconds, report.planned, report.confirmed, report.polished);
+    std::string two = harbour;
+    const auto at = two.find("count: 3");
+    two.replace(at, 8, "count: 2");
+    compare("east river, 2 piers", two, nullptr);
+  }
 
   std::printf("\n| docks K | auto s | evaluations | estimated mean cost |\n|---|---|---|---|\n");
   for (int docks = 1; docks <= 4; ++docks) {

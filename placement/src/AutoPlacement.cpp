@@ -19,10 +19,21 @@
 namespace itplan::placement {
 namespace {
 
-constexpr int kHeadings = 8;           // poses tried at each task point, as the task nodes do
-constexpr double kCoarsePairs = 2500;  // station pairs the start tries for the first two slots
-constexpr double kDistinct = 3.0;      // metres along the shore between candidates planned for real
-constexpr double kMaxStations = 800;   // per template and boundary, corners aside
+constexpr int kHeadings = 8;             // poses tried at each task point, as the task nodes do
+constexpr double kCoarsePairs = 2500;    // station pairs the start tries for the first two slots
+constexpr double kDistinct = 3.0;        // metres along the shore between candidates planned for real
+constexpr double kMaxStations = 800;     // per template and boundary, corners aside
+constexpr double kNearStations = 12.0;   // metres along the shore that refine_on_stations looks
+constexpr std::size_t kNearCorners = 3;  // corner stations polish tries around each placement
+constexpr double kClose = 0.03;          // planned costs this close are judged over more seeds
+constexpr int kJudgeSeeds = 3;           // roadmap seeds that judge close candidates
+constexpr int kPolishPasses = 2;
+constexpr std::size_t kJudged = 2;  // moves per placement and pass judged over every seed
+constexpr long kPolishPlans = 24;   // a bound on polishing's plans, so that big worlds stay quick (and runs repeatable)
+// (metres along the template's x axis, radians) tried around each automatic placement.
+constexpr std::pair<double, double> kNudges[] = {
+    {0.0, 0.35}, {0.0, -0.35}, {0.0, 0.7}, {0.0, -0.7}, {0.6, 0.0}, {-0.6, 0.0}, {1.2, 0.0}, {-1.2, 0.0},
+};
 
 // The stations of one template along one kind of boundary.
 struct Group {
@@ -161,6 +172,26 @@ void optimise(const PlacementObjective& objective, Evaluations& eval, double spa
   }
 }
 
+// NLopt moves positions continuously, between stations; a corner station
+// whose frame slid to fit a tip is a point of its own there. Each slot in
+// turn tries every valid station near where it stands.
+void refine_on_stations(const PlacementObjective& objective, Evaluations& eval) {
+  if (eval.best_u.empty()) return;
+  for (int pass = 0; pass < 2; ++pass) {
+    const double before = eval.best;
+    for (std::size_t k = 0; k < eval.best_u.size(); ++k) {
+      std::vector<double> u = eval.best_u;
+      for (const Station* st : valid_stations(objective.automatic_slot(k))) {
+        if (std::abs(st->u - u[k]) > kNearStations) continue;
+        std::vector<double> v = u;
+        v[k] = st->u;
+        eval(v);
+      }
+    }
+    if (eval.best >= before) break;
+  }
+}
+
 // Every station, or every pair of stations: the best the stations allow.
 void dense(const PlacementObjective& objective, Evaluations& eval) {
   const std::size_t dim = objective.automatic_slots();
@@ -211,6 +242,7 @@ class Placing {
     switch (options_.search) {
       case PlacementSearch::optimise:
         optimise(objective, eval, spacing_, seed_, report);
+        refine_on_stations(objective, eval);
         break;
       case PlacementSearch::dense:
         dense(objective, eval);
@@ -223,8 +255,9 @@ class Placing {
     report.objective = eval.best;
     report.evaluations = eval.count;
     report.placements = resolve(eval.best_u);
-    if (options_.confirm > 1 && !s_.tasks.empty() && options_.sampled_tasks == 0 && eval.top.size() > 1)
-      confirm_by_planning(eval.top, report);
+    const bool plan_for_real = options_.confirm > 1 && !s_.tasks.empty() && options_.sampled_tasks == 0;
+    if (plan_for_real && !eval.top.empty()) confirm_by_planning(eval.top, report);
+    if (plan_for_real && options_.polish && report.planned > 0.0) polish(report);
   }
 
  private:
@@ -365,7 +398,7 @@ class Placing {
       const Group& g = *group_of_[i];
       for (long c = 0; c < p.automatic->count; ++c, ++k) {
         geometry::Pose2 frame = g.shore->at(u[k]).frame();
-        if (!template_fits(g.ways, frame, spaces_, resolution_)) {
+        if (!template_fits(g.ways, frame, spaces_, resolution_, true)) {
           double nearest = std::numeric_limits<double>::infinity();
           for (const auto& st : g.stations)
             if (st.valid && std::abs(st.u - u[k]) < nearest) nearest = std::abs(st.u - u[k]), frame = st.frame;
@@ -379,26 +412,131 @@ class Placing {
     return out;
   }
 
-  // The estimate ranks, the planner decides among the best few.
-  void confirm_by_planning(const std::vector<std::pair<double, std::vector<double>>>& top, PlacementReport& report) {
-    double best_planned = std::numeric_limits<double>::infinity();
-    for (const auto& [estimate, u] : top) {
+  // The mean planned cost of the scenario's tasks with these placements, over
+  // `seeds` roadmap seeds (the run's own first); nothing when the stop condition ran out.
+  std::optional<double> planned_cost(const std::vector<templates::Placement>& placements, int seeds,
+                                     PlacementReport& report) {
+    double total = 0.0;
+    for (int k = 0; k < seeds; ++k) {
       scenario::Scenario candidate = s_;
-      candidate.placements = resolve(u);
-      planner::Planner planner(std::move(candidate), spaces_, seed_);
-      if (planner.build(stop_) != planner::Status::solved) break;
+      candidate.placements = placements;
+      const std::uint64_t seed =
+          k == 0 ? seed_ : geometry::derive_seed(seed_, geometry::SeedStream::judging, static_cast<std::uint64_t>(k));
+      planner::Planner planner(std::move(candidate), spaces_, seed);
+      if (planner.build(stop_) != planner::Status::solved) return std::nullopt;
       const planner::PlanResult r = planner.plan({.stop = stop_});
       double sum = 0.0;
       for (const auto& t : r.tasks) sum += t.status == planner::Status::solved ? t.cost : kNoFlow;
-      const double planned = sum / static_cast<double>(r.tasks.size());
+      total += sum / static_cast<double>(r.tasks.size());
       ++report.confirmed;
-      if (planned < best_planned) {
-        best_planned = planned;
-        report.placements = planner.scenario().placements;
-        report.objective = estimate;
-        report.planned = planned;
+    }
+    return total / seeds;
+  }
+
+  // The estimate ranks, the planner decides among the best few; candidates
+  // within kClose of the best on the run's seed are judged over kJudgeSeeds
+  // roadmap seeds, so that one roadmap's luck does not choose the docks.
+  void confirm_by_planning(const std::vector<std::pair<double, std::vector<double>>>& top, PlacementReport& report) {
+    struct Planned {
+      double estimate, cost;
+      std::vector<templates::Placement> placements;
+    };
+    std::vector<Planned> planned;
+    for (const auto& [estimate, u] : top) {
+      std::vector<templates::Placement> placements = resolve(u);
+      const auto cost = planned_cost(placements, 1, report);
+      if (!cost) break;
+      planned.push_back({estimate, *cost, std::move(placements)});
+    }
+    if (planned.empty()) return;
+    const double best_once = std::min_element(planned.begin(), planned.end(), [](const auto& a, const auto& b) {
+                               return a.cost < b.cost;
+                             })->cost;
+    const Planned* chosen = nullptr;
+    double chosen_cost = std::numeric_limits<double>::infinity();
+    for (const auto& c : planned) {
+      if (c.cost > best_once * (1 + kClose)) continue;
+      const auto judged = planned_cost(c.placements, kJudgeSeeds, report);
+      if (judged && *judged < chosen_cost) chosen_cost = *judged, chosen = &c;
+    }
+    if (!chosen) return;
+    report.placements = chosen->placements;
+    report.objective = chosen->estimate;
+    report.planned = chosen_cost;
+  }
+
+  // The frames polish tries around a placement: turned, moved along its axis,
+  // and the few nearest corner stations (tips the estimate ranked a little lower).
+  static std::vector<geometry::Pose2> moves_around(const geometry::Pose2& at, const Group& group) {
+    std::vector<geometry::Pose2> out;
+    for (const auto& [dx, dtheta] : kNudges) out.push_back(geometry::compose(at, geometry::Pose2{dx, 0.0, dtheta}));
+    std::vector<std::pair<double, const Station*>> corners;
+    for (const auto& st : group.stations) {
+      const double d = std::hypot(st.frame.x - at.x, st.frame.y - at.y);
+      if (st.valid && st.corner && d > 0.1 && d <= kNearStations) corners.emplace_back(d, &st);
+    }
+    std::sort(corners.begin(), corners.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (std::size_t k = 0; k < corners.size() && k < kNearCorners; ++k) out.push_back(corners[k].second->frame);
+    return out;
+  }
+
+  // Where the estimate's stations end, the planner takes over: each automatic
+  // placement is turned and moved along its own axis (into the water, onto
+  // the land) where the template still fits, and a change is kept when it
+  // plans cheaper over kJudgeSeeds seeds. Shore normals are only where the
+  // search starts: on a tip the best dock faces along the lake.
+  void polish(PlacementReport& report) {
+    std::vector<std::pair<std::size_t, const Group*>> automatic;  // index in report.placements, its stations
+    {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < s_.placements.size(); ++i) {
+        const auto& p = s_.placements[i];
+        const long n = p.automatic ? p.automatic->count : 1;
+        for (long c = 0; c < n; ++c, ++k)
+          if (p.automatic) automatic.emplace_back(k, group_of_[i]);
       }
     }
+    std::vector<int> template_of(report.placements.size());
+    for (std::size_t i = 0; i < report.placements.size(); ++i)
+      template_of[i] = s_.template_index(report.placements[i].template_name);
+    double cost = report.planned;
+    const long budget = report.confirmed + kPolishPlans;
+    for (int pass = 0; pass < kPolishPasses && report.confirmed < budget; ++pass) {
+      bool improved = false;
+      for (const auto& [i, group] : automatic) {
+        if (report.confirmed >= budget) break;
+        const TemplateWays& ways = ways_of(template_of[i]);
+        const geometry::Pose2 at = *report.placements[i].pose;
+        // Every move planned once; the best few judged over all seeds; the best of those kept.
+        std::vector<std::pair<double, geometry::Pose2>> looked;
+        for (const geometry::Pose2& moved : moves_around(at, *group)) {
+          if (!template_fits(ways, moved, spaces_, resolution_, true)) continue;
+          std::vector<templates::Placement> candidate = report.placements;
+          candidate[i].pose = moved;
+          const auto once = planned_cost(candidate, 1, report);
+          if (!once) return;
+          if (*once < cost * (1 + kClose)) looked.emplace_back(*once, moved);
+        }
+        std::stable_sort(looked.begin(), looked.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+        std::optional<geometry::Pose2> best;
+        double best_cost = cost - 1e-9;
+        for (std::size_t k = 0; k < looked.size() && k < kJudged; ++k) {
+          std::vector<templates::Placement> candidate = report.placements;
+          candidate[i].pose = looked[k].second;
+          const auto judged = planned_cost(candidate, kJudgeSeeds, report);
+          if (!judged) return;
+          if (*judged < best_cost) best_cost = *judged, best = looked[k].second;
+        }
+        if (best) {
+          cost = best_cost;
+          report.placements[i].pose = *best;
+          improved = true;
+          ++report.polished;
+        }
+      }
+      if (!improved) break;
+    }
+    report.planned = cost;
   }
 
   const scenario::Scenario& s_;

@@ -143,7 +143,10 @@ ShorePoint Shoreline::at(double s) const {
   return {a + w * (b - a), normal};
 }
 
-std::vector<double> Shoreline::corners() const { return {arc_.begin() + 1, arc_.end() - 1}; }
+std::vector<double> Shoreline::corners() const {
+  // A closed line's first point is a corner like the others (its last point is the same one).
+  return {arc_.begin() + (closed_ ? 0 : 1), arc_.end() - 1};
+}
 
 std::vector<Shoreline> extract_shorelines(const geometry::World& world, const std::string& from,
                                           const std::string& into) {

@@ -9,7 +9,13 @@
 namespace itplan::placement {
 namespace {
 constexpr double kCornerTurn = 0.15;  // radians (about 9 degrees): a corner worth a station of its own
-}
+// At a corner the frame faces along the bisector; where the template does not
+// fit there (a tip too narrow for the boat at the very point), it slides
+// along its own axis, into the second kind first, this far in steps.
+constexpr double kSlideStep = 0.25, kMaxSlide = 3.0;
+
+geometry::Pose2 slid(const geometry::Pose2& frame, double dx) { return geometry::compose(frame, {dx, 0.0, 0.0}); }
+}  // namespace
 
 TemplateWays template_ways(const templates::BuiltTemplate& built) {
   TemplateWays out;
@@ -37,22 +43,58 @@ TemplateWays template_ways(const templates::BuiltTemplate& built) {
     std::reverse(way.begin(), way.end());
     out.types.push_back(p.type);
     out.ways.push_back(std::move(way));
+    out.roadmaps.push_back(p);
   }
   return out;
 }
 
+namespace {
+
+bool way_fits(const geometry::FreeSpace& space, const geometry::Pose2& frame, const std::vector<geometry::Pose2>& way,
+              double resolution) {
+  geometry::Pose2 previous = geometry::compose(frame, way.front());
+  if (!space.is_valid(previous)) return false;
+  for (std::size_t k = 1; k < way.size(); ++k) {
+    const geometry::Pose2 p = geometry::compose(frame, way[k]);
+    if (!space.is_motion_valid(previous, p, resolution)) return false;
+    previous = p;
+  }
+  return true;
+}
+
+// Breadth first over the roadmap's edges, each checked in the world when first crossed.
+bool roadmap_fits(const geometry::FreeSpace& space, const geometry::Pose2& frame,
+                  const templates::ParticipantRoadmap& r, double resolution) {
+  std::vector<geometry::Pose2> world;
+  world.reserve(r.poses.size());
+  for (const auto& p : r.poses) world.push_back(geometry::compose(frame, p));
+  if (!space.is_valid(world[r.start]) || !space.is_valid(world[r.goal])) return false;
+  std::vector<std::vector<std::uint32_t>> next(r.poses.size());
+  for (const auto& [a, b] : r.edges) next[a].push_back(b), next[b].push_back(a);
+  std::vector<char> seen(r.poses.size(), 0);
+  std::deque<std::uint32_t> queue{r.start};
+  seen[r.start] = 1;
+  while (!queue.empty()) {
+    const auto v = queue.front();
+    queue.pop_front();
+    if (v == r.goal) return true;
+    for (const auto w : next[v]) {
+      if (seen[w] || !space.is_valid(world[w]) || !space.is_motion_valid(world[v], world[w], resolution)) continue;
+      seen[w] = 1;
+      queue.push_back(w);
+    }
+  }
+  return false;
+}
+
+}  // namespace
+
 bool template_fits(const TemplateWays& ways, const geometry::Pose2& frame,
-                   const std::vector<geometry::FreeSpace>& spaces, double resolution) {
+                   const std::vector<geometry::FreeSpace>& spaces, double resolution, bool thorough) {
   for (std::size_t i = 0; i < ways.ways.size(); ++i) {
     const auto& space = spaces[ways.types[i]];
-    const auto& way = ways.ways[i];
-    geometry::Pose2 previous = geometry::compose(frame, way.front());
-    if (!space.is_valid(previous)) return false;
-    for (std::size_t k = 1; k < way.size(); ++k) {
-      const geometry::Pose2 p = geometry::compose(frame, way[k]);
-      if (!space.is_motion_valid(previous, p, resolution)) return false;
-      previous = p;
-    }
+    if (way_fits(space, frame, ways.ways[i], resolution)) continue;
+    if (!thorough || !roadmap_fits(space, frame, ways.roadmaps[i], resolution)) return false;
   }
   return true;
 }
@@ -82,13 +124,16 @@ std::vector<Station> stations_along(const ShoreCoordinate& shore, double spacing
     for (long k = 0; k <= n; ++k) at.push_back(line.length() * static_cast<double>(k) / static_cast<double>(n));
     // Corners where the shore turns by more than kCornerTurn, at most as many as the even stations.
     long corners = 0;
+    std::vector<double> corner_at;
     for (const double c : line.corners()) {
       const geometry::Point2 p = line.at(c).point;
-      const geometry::Point2 before = p - line.at(c - 0.25).point, after = line.at(c + 0.25).point - p;
+      const double back = c - 0.25 < 0 && line.closed() ? line.length() + c - 0.25 : c - 0.25;
+      const geometry::Point2 before = p - line.at(back).point, after = line.at(c + 0.25).point - p;
       if (before.norm() <= 0 || after.norm() <= 0) continue;
       const double turn = std::acos(std::clamp(before.normalized().dot(after.normalized()), -1.0, 1.0));
-      if (turn > kCornerTurn && corners++ < n) at.push_back(c);
+      if (turn > kCornerTurn && corners++ < n) at.push_back(c), corner_at.push_back(c);
     }
+    std::sort(corner_at.begin(), corner_at.end());
     std::sort(at.begin(), at.end());
     at.erase(std::unique(at.begin(), at.end()), at.end());
     for (const double s : at) {
@@ -96,6 +141,13 @@ std::vector<Station> stations_along(const ShoreCoordinate& shore, double spacing
       st.u = start + s;
       st.frame = line.at(s).frame();
       st.valid = template_fits(ways, st.frame, spaces, resolution);
+      st.corner = std::binary_search(corner_at.begin(), corner_at.end(), s);
+      if (!st.valid && st.corner) {
+        for (double d = kSlideStep; d <= kMaxSlide + 1e-9 && !st.valid; d += kSlideStep)
+          for (const double dx : {d, -d})
+            if (!st.valid && template_fits(ways, slid(st.frame, dx), spaces, resolution, true))
+              st.frame = slid(st.frame, dx), st.valid = true;
+      }
       out.push_back(st);
     }
     start += line.length();

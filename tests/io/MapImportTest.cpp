@@ -16,8 +16,8 @@ namespace itplan::test {
 namespace {
 
 std::string feature(const std::string& coordinates, const std::string& properties = "{}") {
-  return R"({"type": "Feature", "properties": )" + properties +
-         R"(, "geometry": {"type": "Polygon", "coordinates": )" + coordinates + "}}";
+  return R"({"type": "Feature", "properties": )" + properties + R"(, "geometry": {"type": "Polygon", "coordinates": )" +
+         coordinates + "}}";
 }
 
 std::string geojson(const std::string& name, const std::vector<std::string>& features) {
@@ -74,10 +74,10 @@ std::string pgm(const std::string& name, int width, int height, Value value) {
 
 TEST(MapImport, GeoJsonIsReprojectedToTheUtmZoneOfTheBoxAndShiftedToTheOrigin) {
   // An island with a notch whose tip is at 75 W, 40 N: zone 18's central meridian.
-  const std::string file = geojson(
-      "itplan-island.geojson",
-      {feature("[[[-75.005, 39.995], [-74.995, 39.995], [-74.995, 40.005], [-75.0, 40.0], [-75.005, 40.005], "
-               "[-75.005, 39.995]]]")});
+  const std::string file =
+      geojson("itplan-island.geojson",
+              {feature("[[[-75.005, 39.995], [-74.995, 39.995], [-74.995, 40.005], [-75.0, 40.0], [-75.005, 40.005], "
+                       "[-75.005, 39.995]]]")});
   io::MapImportOptions o;
   o.source = file;
   o.bbox = std::array<double, 4>{-75.01, 39.99, -74.99, 40.01};
@@ -123,10 +123,10 @@ TEST(MapImport, KindsComeFromAnAttributeObstaclesIncluded) {
 
 TEST(MapImport, InvalidRingsAreRepairedAndSliversDropped) {
   // A bow-tie (edges cross at its centre) and a 1 m x 1 m scrap, simplified by 5 m.
-  const std::string file = geojson(
-      "itplan-repair.geojson",
-      {feature("[[[0.0, 0.0], [0.002, 0.002], [0.002, 0.0], [0.0, 0.002], [0.0, 0.0]]]"),
-       feature("[[[0.003, 0.0], [0.00301, 0.0], [0.00301, 0.00001], [0.003, 0.00001], [0.003, 0.0]]]")});
+  const std::string file =
+      geojson("itplan-repair.geojson",
+              {feature("[[[0.0, 0.0], [0.002, 0.002], [0.002, 0.0], [0.0, 0.002], [0.0, 0.0]]]"),
+               feature("[[[0.003, 0.0], [0.00301, 0.0], [0.00301, 0.00001], [0.003, 0.00001], [0.003, 0.0]]]")});
   io::MapImportOptions o;
   o.source = file;
   o.simplify = 5.0;
@@ -188,8 +188,7 @@ TEST(MapImport, RosMapWallsBecomeObstaclesWithoutHolesAroundAFreeRoom) {
 
 TEST(MapImport, TheWrittenFileLoadsOnceTypesAndRobotsAreAdded) {
   const std::string file = geojson(
-      "itplan-shore.geojson",
-      {feature("[[[0.0, 0.0], [0.0005, 0.0], [0.0005, 0.001], [0.0, 0.001], [0.0, 0.0]]]")});
+      "itplan-shore.geojson", {feature("[[[0.0, 0.0], [0.0005, 0.0], [0.0005, 0.001], [0.0, 0.001], [0.0, 0.0]]]")});
   io::MapImportOptions o;
   o.source = file;
   o.bbox = std::array<double, 4>{0.0, 0.0, 0.001, 0.001};

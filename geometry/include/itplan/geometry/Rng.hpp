@@ -34,6 +34,7 @@ enum class SeedStream : std::uint64_t {
   task_poses = 5000,       // + task: the poses of its task nodes
   sampled_tasks = 7000,    // placement: random task pairs to place for
   random_stations = 7100,  // placement: the random-stations reference
+  judging = 7200,          // + k: placement: further roadmap seeds that judge close candidates
 };
 
 // The seed of stream `stream` (+ `index`) of a run seeded with `seed`.

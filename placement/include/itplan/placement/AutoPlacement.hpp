@@ -6,7 +6,9 @@
 // from each type's roadmap (TravelTimes); NLopt searches the continuous
 // positions: CRS2 with local mutation (global, seeded) and then Subplex
 // (local), started from a coarse grid of station pairs and greedy choices;
-// the best few distinct candidates are then planned for real.
+// the best few distinct candidates are then planned for real (close ones
+// over several roadmap seeds), and the best is polished: turned and moved
+// along its own axis where the template fits and the plan gets cheaper.
 #pragma once
 
 #include <itplan/Error.hpp>
@@ -51,6 +53,9 @@ struct PlacementOptions {
   // Distinct best candidates of the estimate planned for real, the best plan
   // kept (the scenario's tasks only); 1: trust the estimate.
   long confirm = 4;
+  // Then turn and move each automatic placement where that plans cheaper (not
+  // along shore normals alone); needs confirm > 1.
+  bool polish = true;
 };
 
 struct PlacementReport {
@@ -59,7 +64,8 @@ struct PlacementReport {
   std::vector<templates::Placement> placements;  // the scenario's, automatic ones resolved, in order
   double objective = 0.0;                        // mean estimated cost of the result
   double planned = 0.0;                          // its mean planned cost, when candidates were confirmed by planning
-  long confirmed = 0;                            // candidates planned for real
+  long confirmed = 0;                            // plans made to judge candidates (one per seed)
+  long polished = 0;                             // turns and moves that planned cheaper, kept
   double greedy_objective = 0.0;                 // of the optimiser's greedy start
   long evaluations = 0;
   long stations = 0, valid_stations = 0;

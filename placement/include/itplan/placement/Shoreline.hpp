@@ -31,7 +31,7 @@ class Shoreline {
   // The point at arc length s (clamped to [0, length]) and the normal of its
   // segment, turning through the bisector within a metre of a corner.
   ShorePoint at(double s) const;
-  // Arc lengths of the points between segments.
+  // Arc lengths of the points between segments (a closed line's first point included).
   std::vector<double> corners() const;
 
  private:

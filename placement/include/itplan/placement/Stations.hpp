@@ -15,14 +15,18 @@ namespace itplan::placement {
 
 // Each participant's way from its start to its interaction pose, in the template frame.
 struct TemplateWays {
-  std::vector<int> types;                          // per participant
-  std::vector<std::vector<geometry::Pose2>> ways;  // per participant, start first, interaction pose last
+  std::vector<int> types;                               // per participant
+  std::vector<std::vector<geometry::Pose2>> ways;       // per participant, start first, interaction pose last
+  std::vector<templates::ParticipantRoadmap> roadmaps;  // per participant: what the thorough check searches
 };
 TemplateWays template_ways(const templates::BuiltTemplate& built);
 
-// Whether the template fits with its frame at `frame`.
+// Whether the template fits with its frame at `frame`: each participant's way
+// stays valid in the world. `thorough`: where that way does not, whether any
+// path of the participant's template roadmap from its start to its
+// interaction pose does (as the planner, validating a tiled copy lazily, sees it).
 bool template_fits(const TemplateWays& ways, const geometry::Pose2& frame,
-                   const std::vector<geometry::FreeSpace>& spaces, double resolution);
+                   const std::vector<geometry::FreeSpace>& spaces, double resolution, bool thorough = false);
 
 // Positions along several shorelines as one coordinate: [0, total length).
 class ShoreCoordinate {
@@ -41,6 +45,7 @@ struct Station {
   double u = 0.0;  // along the coordinate
   geometry::Pose2 frame;
   bool valid = false;
+  bool corner = false;  // where the shore turns; its frame faces along the bisector (slid along it to fit)
 };
 
 // Stations `spacing` apart along every line (each line's ends included).
