@@ -32,6 +32,7 @@ endif()
 itplan_benchmark(itplan_bench_schedule schedule.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_scale scale.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_placement placement.cpp LIBRARIES itplan::itplan)
+itplan_benchmark(itplan_bench_map_scaling map_scaling.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_validity_limit validity_limit.cpp LIBRARIES itplan::geometry)
 itplan_benchmark(itplan_bench_search search.cpp LIBRARIES itplan::itplan)
 

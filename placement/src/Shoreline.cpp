@@ -7,6 +7,7 @@
 #include <cmath>
 #include <map>
 #include <stdexcept>
+#include <unordered_map>
 
 namespace itplan::placement {
 namespace {
@@ -43,7 +44,10 @@ class SegmentBuckets {
  public:
   SegmentBuckets(const std::vector<Segment>& segments, const geometry::Bounds& bounds)
       : segments_(segments), x0_(bounds.xmin), y0_(bounds.ymin) {
-    cell_ = std::max({bounds.xmax - bounds.xmin, bounds.ymax - bounds.ymin, 1e-6}) / 64.0;
+    // About 2 sqrt(n) cells a side (64 to 4096): a detailed coast of 10^5
+    // segments then has tens, not thousands, of segments in a cell along it.
+    const double side = std::clamp(2.0 * std::sqrt(static_cast<double>(segments.size())), 64.0, 4096.0);
+    cell_ = std::max({bounds.xmax - bounds.xmin, bounds.ymax - bounds.ymin, 1e-6}) / side;
     for (std::size_t i = 0; i < segments.size(); ++i) visit(segments[i], [&](long key) { cells_[key].push_back(i); });
   }
   template <class F>
@@ -69,7 +73,7 @@ class SegmentBuckets {
   }
   const std::vector<Segment>& segments_;
   double x0_, y0_, cell_;
-  std::map<long, std::vector<std::size_t>> cells_;
+  std::unordered_map<long, std::vector<std::size_t>> cells_;
 };
 
 // The part of `s` (as a sub-segment in its direction) that `t` covers from

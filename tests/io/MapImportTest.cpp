@@ -212,6 +212,9 @@ struct BadMap {
   std::string message;  // what stderr must say
 };
 
+// Test names show the command's arguments, not the struct's bytes.
+void PrintTo(const BadMap& bad, std::ostream* os) { *os << bad.args; }
+
 class MapImportRefuses : public ::testing::TestWithParam<BadMap> {};
 
 TEST_P(MapImportRefuses, WithExitStatus2ANamedSourceAndNothingWritten) {

@@ -150,7 +150,85 @@ TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
   ASSERT_EQ(automatic.result.status, planner::Status::solved);
   EXPECT_TRUE(automatic.check.ok()) << automatic.check.str();
   EXPECT_LE(automatic.result.tasks[0].cost, 1.02 * by_hand.result.tasks[0].cost);
-  EXPECT_NEAR(automatic.result.tasks[0].cost, report.planned, 1e-9);  // the same plan as the confirmation's
+  // The report's cost is the mean over the judging seeds, the run's own among them.
+  EXPECT_NEAR(automatic.result.tasks[0].cost, report.planned, 0.03 * report.planned);
+}
+
+// A star-shaped lake whose four tips are too narrow for the boat at the very
+// point: the shore normals near a tip point across it, so a dock there had to
+// stand on an edge, facing sideways, 3 to 5% dearer than one in the tip
+// facing along the lake (as by hand).
+std::string tips_lake(const std::string& placements) {
+  return R"(version: 1
+world:
+  bounds: [0, 0, 120, 80]
+  default_terrain: land
+  terrain:
+    - kind: water
+      polygon: [[105, 40], [77.68, 57.68], [60, 70], [42.32, 57.68], [15, 40], [42.32, 22.32], [60, 10], [77.68, 22.32]]
+agent_types:
+  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5}
+  boat: {terrain: [water], footprint: {box: [3.0, 1.2]}, speed: 2.0}
+robots:
+  - {name: t1, type: truck, start: [4, 40, 0]}
+  - {name: t2, type: truck, start: [116, 40, 3.14159]}
+  - {name: b1, type: boat, start: [60, 40, 0]}
+templates:
+  dock:
+    handoff_cost: 4.0
+    participants:
+      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}
+      - {type: boat, start: [8, 0, 3.14159], goal: [2.0, 0, 3.14159]}
+placements:
+)" + placements +
+         R"(
+tasks:
+  - {name: p, start: [2, 40], goal: [118, 40], radius: 1.0}
+planner: {samples: 500, k: 10, template_samples: 60, resolution: 0.1}
+)";
+}
+
+TEST(AutoPlacement, InALakesNarrowTipsTheDocksSlideInAndFaceAlongTheLake) {
+  const io::LoadedScenario automatic =
+      io::load_scenario_text(tips_lake("  - {template: dock, auto: {count: 2, between: [land, water]}}"), "tips.yaml");
+  const std::string hand =
+      tips_lake("  - {template: dock, pose: [15.7, 40, 0]}\n  - {template: dock, pose: [104.3, 40, 3.14159]}");
+  for (const std::uint64_t seed : {1, 2, 3}) {
+    const auto report = placement::place_templates(automatic.scenario, automatic.free_spaces, seed);
+    ASSERT_EQ(report.placements.size(), 2u);
+    std::vector<geometry::Pose2> poses{*report.placements[0].pose, *report.placements[1].pose};
+    std::sort(poses.begin(), poses.end(), [](const auto& a, const auto& b) { return a.x < b.x; });
+    // In the tips, slid off the very point into the water, facing along the lake.
+    EXPECT_NEAR(poses[0].x, 15.75, 0.6) << "seed " << seed;
+    EXPECT_NEAR(poses[0].y, 40.0, 0.6) << "seed " << seed;
+    EXPECT_NEAR(geometry::wrap_angle(poses[0].theta), 0.0, 0.1) << "seed " << seed;
+    EXPECT_NEAR(poses[1].x, 104.25, 0.6) << "seed " << seed;
+    EXPECT_NEAR(std::abs(geometry::wrap_angle(poses[1].theta)), kPi, 0.1) << "seed " << seed;
+    // As cheap as the hand placement with the same seed, within 2%.
+    const scenario::Scenario placed = placement::with_placements(automatic.scenario, report);
+    const io::LoadedScenario by_hand = io::load_scenario_text(hand, "tips-hand.yaml");
+    planner::Planner a(placed, automatic.free_spaces, seed), b(by_hand.scenario, by_hand.free_spaces, seed);
+    ASSERT_EQ(a.build(), planner::Status::solved);
+    ASSERT_EQ(b.build(), planner::Status::solved);
+    const double auto_cost = a.plan().tasks[0].cost, hand_cost = b.plan().tasks[0].cost;
+    EXPECT_LE(auto_cost, 1.02 * hand_cost) << "seed " << seed;
+  }
+}
+
+TEST(AutoPlacement, PolishTurnsAndMovesOnlyWhereThePlanGetsCheaper) {
+  const io::LoadedScenario loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
+  placement::PlacementOptions rough;
+  rough.polish = false;
+  const auto unpolished = placement::place_templates(loaded.scenario, loaded.free_spaces, 2, rough);
+  const auto polished = placement::place_templates(loaded.scenario, loaded.free_spaces, 2);
+  EXPECT_EQ(unpolished.polished, 0);
+  // Polish starts from the same winner and keeps a move only if it plans cheaper over the judging seeds.
+  EXPECT_LE(polished.planned, unpolished.planned);
+  if (polished.polished == 0) {
+    for (std::size_t i = 0; i < polished.placements.size(); ++i)
+      EXPECT_EQ(*polished.placements[i].pose, *unpolished.placements[i].pose);
+  }
+  EXPECT_GT(polished.confirmed, unpolished.confirmed);
 }
 
 TEST(AutoPlacement, AtTheLakesTipsTheDocksFaceAlongTheLakeAsByHand) {
@@ -204,7 +282,7 @@ TEST(AutoPlacement, NothingFitsAcrossANarrowCreekAndTheMessageSaysWhere) {
 }
 
 TEST(ScenarioWriter, WritesWhatLoadsBackToTheSameScenario) {
-  for (const char* name : {"river", "lake", "tutorial", "harbour", "river-auto"}) {
+  for (const char* name : {"river", "lake", "tutorial", "harbour", "river-auto", "east-river"}) {
     const io::LoadedScenario first = io::load_scenario_text(example(name), std::string(name) + ".yaml");
     const std::string text = io::scenario_yaml(first.scenario);
     const io::LoadedScenario again = io::load_scenario_text(text, "written.yaml");
@@ -216,6 +294,23 @@ TEST(ScenarioWriter, WritesWhatLoadsBackToTheSameScenario) {
   const Planned written =
       plan_scenario(io::scenario_yaml(io::load_scenario_text(example("lake"), "lake.yaml").scenario), 5);
   EXPECT_EQ(original.json["tasks"], written.json["tasks"]);
+}
+
+TEST(AutoPlacement, TheEastRiverFromAMapGetsItsPiersAndAPlanTheCheckerAccepts) {
+  const io::LoadedScenario loaded = io::load_scenario_text(example("east-river"), "east-river.yaml");
+  ASSERT_TRUE(loaded.scenario.world.georef);
+  EXPECT_EQ(loaded.scenario.world.georef->crs, "EPSG:32618");
+  const auto report = placement::place_templates(loaded.scenario, loaded.free_spaces, 1);
+  ASSERT_EQ(report.placements.size(), 3u);
+  const std::string placed = io::scenario_yaml(placement::with_placements(loaded.scenario, report));
+  EXPECT_NE(placed.find("georef: {crs: \"EPSG:32618\""), std::string::npos);
+  const Planned p = plan_scenario(placed, 1);
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  // Produce and parcels cross the river by ferry; tools stay on the land between Brooklyn and Queens.
+  EXPECT_EQ(p.result.tasks[0].subtasks.size(), 3u);
+  EXPECT_EQ(p.result.tasks[1].subtasks.size(), 3u);
+  EXPECT_EQ(p.result.tasks[2].subtasks.size(), 1u);
 }
 
 TEST(AutoPlacement, AStopConditionThatRunsOutIsTheReportsStatus) {
