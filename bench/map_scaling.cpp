@@ -37,7 +37,7 @@ double seconds(const std::function<void()>& f) {
 }
 
 // Trucks on land, ferries on the water, a pier between them; one task across.
-std::string team(double width, double height) {
+std::string team() {
   std::ostringstream s;
   s << "agent_types:\n  truck: {terrain: [land], footprint: {box: [10, 4]}, speed: 10, angular_speed: 0.5}\n"
     << "  ferry: {terrain: [water], footprint: {box: [30, 10]}, speed: 8, angular_speed: 0.2}\n"
@@ -46,7 +46,6 @@ std::string team(double width, double height) {
     << "      - {type: ferry, start: [60, 0, 3.14159], goal: [16, 0, 3.14159]}\n"
     << "placements:\n  - {template: pier, auto: {count: 2, between: [land, water]}}\n"
     << "planner: {samples: 600, k: 10, template_samples: 60, resolution: 1.0}\n";
-  (void)width, (void)height;
   return s.str();
 }
 
@@ -75,8 +74,9 @@ std::string generated_coast(long n) {
     const double x = 2000.0 * static_cast<double>(i) / static_cast<double>(half - 1);
     s << ", [" << x << ", " << coast(x, 650, 1) << "]";
   }
-  s << "]\n  obstacles: []\n" << team(2000, 1000);
-  s << "robots:\n  - {name: t1, type: truck, start: [200, 100, 0]}\n  - {name: t2, type: truck, start: [1800, 900, 0]}\n"
+  s << "]\n  obstacles: []\n" << team();
+  s << "robots:\n  - {name: t1, type: truck, start: [200, 100, 0]}\n  - {name: t2, type: truck, start: [1800, 900, "
+       "0]}\n"
     << "  - {name: f1, type: ferry, start: [1000, 500, 0]}\n"
     << "tasks:\n  - {name: cargo, start: [300, 100], goal: [1700, 900], radius: 5}\n";
   return s.str();
@@ -152,7 +152,7 @@ std::string nyc_scenario(const io::ImportedMap& map) {
   const geometry::Point2 a = land.front(), z = land.back();
   std::ostringstream s;
   s.precision(10);
-  s << "version: 1\nname: " << map.name << "\n" << io::world_yaml(map.world) << team(b.width(), b.height());
+  s << "version: 1\nname: " << map.name << "\n" << io::world_yaml(map.world) << team();
   s << "robots:\n  - {name: t1, type: truck, start: [" << a.x() << ", " << a.y() << ", 0]}\n"
     << "  - {name: t2, type: truck, start: [" << z.x() << ", " << z.y() << ", 0]}\n";
   // A ferry in the first open water along the diagonal.
