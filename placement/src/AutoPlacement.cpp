@@ -413,11 +413,12 @@ class Placing {
   }
 
   // The mean planned cost of the scenario's tasks with these placements, over
-  // `seeds` roadmap seeds (the run's own first); nothing when the stop condition ran out.
+  // `seeds` roadmap seeds (the run's own first, whose cost `first` may already
+  // give); nothing when the stop condition ran out.
   std::optional<double> planned_cost(const std::vector<templates::Placement>& placements, int seeds,
-                                     PlacementReport& report) {
-    double total = 0.0;
-    for (int k = 0; k < seeds; ++k) {
+                                     PlacementReport& report, std::optional<double> first = std::nullopt) {
+    double total = first.value_or(0.0);
+    for (int k = first ? 1 : 0; k < seeds; ++k) {
       scenario::Scenario candidate = s_;
       candidate.placements = placements;
       const std::uint64_t seed =
@@ -456,7 +457,7 @@ class Placing {
     double chosen_cost = std::numeric_limits<double>::infinity();
     for (const auto& c : planned) {
       if (c.cost > best_once * (1 + kClose)) continue;
-      const auto judged = planned_cost(c.placements, kJudgeSeeds, report);
+      const auto judged = planned_cost(c.placements, kJudgeSeeds, report, c.cost);
       if (judged && *judged < chosen_cost) chosen_cost = *judged, chosen = &c;
     }
     if (!chosen) return;
@@ -523,12 +524,13 @@ class Placing {
         for (std::size_t k = 0; k < looked.size() && k < kJudged; ++k) {
           std::vector<templates::Placement> candidate = report.placements;
           candidate[i].pose = looked[k].second;
-          const auto judged = planned_cost(candidate, kJudgeSeeds, report);
+          const auto judged = planned_cost(candidate, kJudgeSeeds, report, looked[k].first);
           if (!judged) return;
           if (*judged < best_cost) best_cost = *judged, best = looked[k].second;
         }
         if (best) {
           cost = best_cost;
+          report.planned = cost;  // kept with the placements, should a later plan run out of time
           report.placements[i].pose = *best;
           improved = true;
           ++report.polished;
@@ -536,7 +538,6 @@ class Placing {
       }
       if (!improved) break;
     }
-    report.planned = cost;
   }
 
   const scenario::Scenario& s_;

@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -205,6 +206,24 @@ TEST(MapImport, TheWrittenFileLoadsOnceTypesAndRobotsAreAdded) {
   EXPECT_EQ(loaded.scenario.world.terrain.size(), 1u);
   EXPECT_EQ(loaded.scenario.world.kind_at({20, 50}), "land");
   EXPECT_EQ(loaded.scenario.world.kind_at({90, 50}), "water");
+}
+
+TEST(MapImport, AMalformedGeorefIsAnErrorAtItsKey) {
+  const std::string text =
+      "version: 1\nworld:\n  bounds: [0, 0, 10, 10]\n  default_terrain: land\n  georef: {crs: \"EPSG:32618\", "
+      "origin: [1]}\nagent_types:\n  truck: {terrain: [land], footprint: {box: [2, 1]}, speed: 1}\nrobots:\n"
+      "  - {name: t, type: truck, start: [5, 5, 0]}\n";
+  try {
+    io::load_scenario_text(text, "georef.yaml");
+    FAIL() << "a georef origin of one number loaded";
+  } catch (const io::InputError& e) {
+    const auto& all = e.diagnostics();
+    const auto d =
+        std::find_if(all.begin(), all.end(), [](const io::Diagnostic& x) { return x.path == "world.georef.origin"; });
+    ASSERT_NE(d, all.end()) << e.what();
+    EXPECT_EQ(d->line, 5);
+    EXPECT_NE(d->message.find("origin [x, y]"), std::string::npos) << d->message;
+  }
 }
 
 struct BadMap {

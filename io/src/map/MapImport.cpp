@@ -20,8 +20,9 @@ namespace {
 using map::Geometry;
 using map::SpatialRef;
 
-constexpr double kPerMetre = 1000.0;  // coordinates are written in millimetres
-constexpr double kMinArea = 1e-4;     // m²: what is left of a ring without simplification
+constexpr double kPerMetre = 1000.0;   // coordinates are written in millimetres
+constexpr double kMinArea = 1e-4;      // m²: what is left of a ring without simplification
+constexpr long kMaxVertices = 400000;  // about what the loader's 4 MiB hold; stops early on a huge map
 
 SpatialRef spatial_ref(const std::string& text) {
   SpatialRef srs(new OGRSpatialReference());
@@ -163,6 +164,7 @@ class Importer {
                                           num(data.extent[2]) + ", " + num(data.extent[3]) + "])");
     if (report.polygons == 0) throw MapImportError(o_.source, data.what + " holds no polygon");
     out.name = o_.name.empty() ? std::filesystem::path(o_.source).stem().string() : o_.name;
+    out.report.warnings = std::move(warnings_);
     return out;
   }
 
@@ -214,7 +216,7 @@ class Importer {
   }
 
   // A ring as the world's: shifted, in millimetres, the closing point and repeats gone.
-  std::optional<geometry::Polygon> ring_of(const OGRLinearRing& ring, const std::string& where, long& dropped) const {
+  std::optional<geometry::Polygon> ring_of(const OGRLinearRing& ring, const std::string& where, long& dropped) {
     geometry::Polygon out;
     const int n = ring.getNumPoints();
     for (int i = 0; i + 1 < n; ++i) {
@@ -248,6 +250,10 @@ class Importer {
     ++report.polygons;
     report.vertices += static_cast<long>(outer->size());
     for (const auto& h : holes) report.vertices += static_cast<long>(h.size());
+    if (report.vertices > kMaxVertices)
+      throw MapImportError(o_.source, "the map has more than " + std::to_string(kMaxVertices) +
+                                          " vertices inside the box, more than a scenario file may hold: give "
+                                          "--simplify METRES or a smaller --bbox");
     if (kind == "obstacle") {
       out.world.obstacles.push_back({*outer});
     } else {
@@ -280,9 +286,7 @@ class Importer {
   SpatialRef target_;
   Transform transform_;
   geometry::Point2 origin_{0.0, 0.0};
-
- public:
-  mutable std::vector<std::string> warnings_;
+  std::vector<std::string> warnings_;
 };
 
 bool is_ros_map(const std::string& source) {
@@ -319,10 +323,7 @@ ImportedMap import_map(const MapImportOptions& options) {
     else
       throw MapImportError(options.source, "it holds neither layers nor raster bands");
   }
-  Importer importer(options);
-  ImportedMap out = importer.run(std::move(data));
-  out.report.warnings = std::move(importer.warnings_);
-  return out;
+  return Importer(options).run(std::move(data));
 }
 
 std::string imported_map_yaml(const ImportedMap& map, const std::string& source) {
