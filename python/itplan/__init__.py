@@ -34,6 +34,7 @@ Planner = _itplan.Planner
 load = _itplan.load
 plan = _itplan.plan
 place = _itplan.place
+import_map = _itplan.import_map
 
 
 def _to_dict(self):
@@ -99,4 +100,4 @@ def plot(plan, ax=None):
     ax.set_ylabel("y (m)")
     return ax
 
-__all__ = ["InputError", "Scenario", "Plan", "Planner", "load", "plan", "place", "plot"]
+__all__ = ["InputError", "Scenario", "Plan", "Planner", "load", "plan", "place", "import_map", "plot"]

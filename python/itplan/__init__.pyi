@@ -1,4 +1,4 @@
-from typing import Any, Optional
+from typing import Any, Dict, Optional, Tuple
 
 import numpy
 
@@ -44,6 +44,11 @@ class Planner:
 
 def load(path: str) -> Scenario: ...
 def place(scenario: Scenario, seed: Optional[int] = None) -> Scenario: ...
+def import_map(source: str, *, layer: Optional[str] = None,
+               bbox: Optional[Tuple[float, float, float, float]] = None, crs: Optional[str] = None,
+               simplify: float = 0.0, kind: str = "land", kind_field: Optional[str] = None,
+               default_terrain: str = "water", classes: Optional[Dict[str, str]] = None,
+               name: Optional[str] = None) -> str: ...
 def plan(scenario: Scenario, seed: Optional[int] = None, method: str = "it",
          time_limit: Optional[float] = None) -> Plan: ...
 def plot(plan: Plan, ax: Any = None) -> Any: ...

@@ -3,6 +3,7 @@
 #include "Planning.hpp"
 
 #include <itplan/io/Diagnostic.hpp>
+#include <itplan/io/MapImport.hpp>
 #include <itplan/io/Picture.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
@@ -14,8 +15,10 @@
 
 #include <chrono>
 #include <future>
+#include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 
 namespace py = pybind11;
 using namespace itplan;
@@ -76,6 +79,45 @@ auto input_errors_as_python(F&& f) {
     return f();
   } catch (const io::InputError& e) {
     raise_input_error(e);
+  }
+}
+
+// `itplan import-map` from Python: the scenario text it would write. A source
+// it cannot use raises InputError with `file` the source (no line: not YAML).
+std::string import_map(const std::string& source, const std::optional<std::string>& layer,
+                       const std::optional<std::array<double, 4>>& bbox, const std::optional<std::string>& crs,
+                       double simplify, const std::string& kind, const std::optional<std::string>& kind_field,
+                       const std::string& default_terrain,
+                       const std::optional<std::map<std::string, std::string>>& classes,
+                       const std::optional<std::string>& name) {
+  io::MapImportOptions o;
+  o.source = source;
+  o.layer = layer.value_or("");
+  o.bbox = bbox;
+  o.crs = crs.value_or("");
+  o.simplify = simplify;
+  o.kind = kind;
+  o.kind_field = kind_field.value_or("");
+  o.default_terrain = default_terrain;
+  if (classes)
+    for (const auto& [value, k] : *classes) o.classes.emplace_back(value, k);
+  o.name = name.value_or("");
+  if (!(simplify >= 0.0)) throw py::value_error("simplify must be 0 or more metres");
+  if (bbox && (!((*bbox)[0] < (*bbox)[2]) || !((*bbox)[1] < (*bbox)[3])))
+    throw py::value_error("bbox: expected (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax");
+  try {
+    py::gil_scoped_release unlocked;
+    return io::imported_map_yaml(io::import_map(o), source);
+  } catch (const io::MapImportError& e) {
+    const std::string text = e.what();
+    const std::string prefix = source + ": error: ";
+    py::object cls = py::reinterpret_borrow<py::object>(g_input_error ? g_input_error : PyExc_ValueError);
+    py::object error = cls(text);
+    error.attr("file") = py::cast(source);
+    error.attr("message") = py::cast(text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text);
+    error.attr("diagnostics") = py::cast(std::vector<std::string>{text});
+    PyErr_SetObject(cls.ptr(), error.ptr());
+    throw py::error_already_set();
   }
 }
 
@@ -379,6 +421,15 @@ PYBIND11_MODULE(_itplan, m) {
   m.def("place", &place, py::arg("scenario"), py::arg("seed") = py::none(),
         "The scenario with its automatic placements resolved, as `itplan place` writes it.");
   m.def("load", &load, py::arg("path"), "Loads and checks a scenario file; raises InputError at its line.");
+  m.def("import_map", &import_map, py::arg("source"), py::kw_only(), py::arg("layer") = py::none(),
+        py::arg("bbox") = py::none(), py::arg("crs") = py::none(), py::arg("simplify") = 0.0, py::arg("kind") = "land",
+        py::arg("kind_field") = py::none(), py::arg("default_terrain") = "water", py::arg("classes") = py::none(),
+        py::arg("name") = py::none(),
+        "The scenario text `itplan import-map` writes for a GIS vector file, a raster or a ROS map "
+        "(docs/formats.md section 6): version, name and the world in metres with world.georef. "
+        "bbox is (xmin, ymin, xmax, ymax) in the source's coordinates; classes maps raster cell values "
+        "(or free/occupied/unknown) to kinds. Add agent types, robots and tasks, then Scenario.from_yaml. "
+        "Raises InputError naming the source, layer and feature.");
   m.def("plan", &plan, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("method") = "it",
         py::arg("time_limit") = py::none(),
         "Plans every task of the scenario as `itplan plan` does (automatic placements resolved first). "
