@@ -9,6 +9,8 @@
 //
 // Costs are planned, not estimated: each placement is resolved, then planned
 // with the Interaction Templates planner on the same seed.
+#include "PlacementWorlds.hpp"
+
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
@@ -27,6 +29,9 @@
 namespace {
 
 using namespace itplan;
+using bench::kTeam;
+using bench::polygon;
+using bench::tips_lake;
 constexpr double kPi = std::numbers::pi;
 
 std::string read(const std::string& path) {
@@ -35,27 +40,6 @@ std::string read(const std::string& path) {
   s << in.rdbuf();
   return s.str();
 }
-
-std::string polygon(const std::vector<std::pair<double, double>>& points) {
-  std::ostringstream s;
-  s << "[";
-  for (std::size_t i = 0; i < points.size(); ++i)
-    s << (i ? ", " : "") << "[" << points[i].first << ", " << points[i].second << "]";
-  s << "]";
-  return s.str();
-}
-
-const char* kTeam = R"(agent_types:
-  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5}
-  boat: {terrain: [water], footprint: {box: [3.0, 1.2]}, speed: 2.0}
-templates:
-  dock:
-    handoff_cost: 4.0
-    participants:
-      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}
-      - {type: boat, start: [8, 0, 3.14159], goal: [2.0, 0, 3.14159]}
-planner: {samples: 500, k: 10, template_samples: 60, resolution: 0.1}
-)";
 
 // A lake with a wavy shore between the start and the goal; land around it.
 std::string wavy_lake(int docks) {
@@ -118,31 +102,6 @@ std::string island(int docks) {
     << "  - {name: b1, type: boat, start: [40, 40, 0]}\n"
     << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n"
     << "tasks:\n  - {name: p, start: [3, 40], goal: [74, 42], radius: 1.0}\n";
-  return s.str();
-}
-
-// A lake with four sharp tips (a star); the payload goes from beyond the west
-// tip to beyond the east one. The best docks stand in the tips facing along
-// the lake, where no shore normal points.
-std::string tips_lake(int docks, bool by_hand) {
-  std::vector<std::pair<double, double>> lake;
-  for (int i = 0; i < 8; ++i) {
-    const double a = i * kPi / 4;
-    const double r = i % 2 == 0 ? (i % 4 == 0 ? 45.0 : 30.0) : 25.0;
-    lake.emplace_back(60 + r * std::cos(a), 40 + r * std::sin(a));
-  }
-  std::ostringstream s;
-  s << "version: 1\nname: tips-lake\nworld:\n  bounds: [0, 0, 120, 80]\n  default_terrain: land\n  terrain:\n"
-    << "    - kind: water\n      polygon: " << polygon(lake) << "\n  obstacles: []\n"
-    << kTeam
-    << "robots:\n  - {name: t1, type: truck, start: [4, 40, 0]}\n  - {name: t2, type: truck, start: [116, 40, "
-       "3.14159]}\n"
-    << "  - {name: b1, type: boat, start: [60, 40, 0]}\n";
-  if (by_hand)
-    s << "placements:\n  - {template: dock, pose: [15.7, 40, 0]}\n  - {template: dock, pose: [104.3, 40, 3.14159]}\n";
-  else
-    s << "placements:\n  - {template: dock, auto: {count: " << docks << ", between: [land, water]}}\n";
-  s << "tasks:\n  - {name: p, start: [2, 40], goal: [118, 40], radius: 1.0}\n";
   return s.str();
 }
 

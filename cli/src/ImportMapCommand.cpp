@@ -5,7 +5,6 @@
 
 #include <itplan/io/MapImport.hpp>
 #include <itplan/io/PlanWriter.hpp>
-#include <itplan/io/ScenarioLoader.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -37,12 +36,6 @@ int run_import_map(ImportMapOptions options) {
     if (!options.classes.empty()) options.map.classes = io::parse_classes(options.classes);
     const io::ImportedMap map = io::import_map(options.map);
     const std::string yaml = io::imported_map_yaml(map, options.map.source);
-    if (yaml.size() > io::kMaxScenarioBytes) {
-      std::cerr << options.map.source << ": error: the map has " << map.report.vertices << " vertices ("
-                << yaml.size() / (1 << 20) << " MiB), more than a scenario file may hold ("
-                << (io::kMaxScenarioBytes >> 20) << " MiB): give --simplify METRES or a smaller --bbox\n";
-      return kBadInput;
-    }
     for (const auto& w : map.report.warnings) std::cerr << options.map.source << ": warning: " << w << '\n';
     const std::filesystem::path out(options.out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());

@@ -208,6 +208,28 @@ TEST(MapImport, TheWrittenFileLoadsOnceTypesAndRobotsAreAdded) {
   EXPECT_EQ(loaded.scenario.world.kind_at({90, 50}), "water");
 }
 
+TEST(MapImport, AMapLargerThanAScenarioFileMayHoldIsRefusedByTheLibrary) {
+  // A round island of 250,000 vertices: about 5 MiB of YAML, over the loader's 4 MiB.
+  std::string ring = "[[";
+  constexpr int kPoints = 250000;
+  char point[64];
+  for (int i = 0; i <= kPoints; ++i) {
+    const double a = 2 * std::numbers::pi * (i % kPoints) / kPoints;
+    std::snprintf(point, sizeof point, "%s[%.9f, %.9f]", i ? ", " : "", 0.02 * std::cos(a), 0.02 * std::sin(a));
+    ring += point;
+  }
+  io::MapImportOptions o;
+  o.source = geojson("itplan-huge.geojson", {feature(ring + "]]")});
+  const io::ImportedMap map = io::import_map(o);
+  EXPECT_EQ(map.report.vertices, kPoints);
+  try {
+    io::imported_map_yaml(map, o.source);
+    FAIL() << "wrote a scenario larger than the loader reads";
+  } catch (const io::MapImportError& e) {
+    EXPECT_NE(std::string(e.what()).find("more than a scenario file may hold (4 MiB)"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MapImport, AMalformedGeorefIsAnErrorAtItsKey) {
   const std::string text =
       "version: 1\nworld:\n  bounds: [0, 0, 10, 10]\n  default_terrain: land\n  georef: {crs: \"EPSG:32618\", "

@@ -2,6 +2,7 @@
 // curved boundaries, candidates that fit, the placements chosen for the river
 // where geometry says they must be, the same result for the same seed, and
 // the message when nothing fits.
+#include "PlacementWorlds.hpp"
 #include "support/Planning.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
@@ -154,45 +155,13 @@ TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
   EXPECT_NEAR(automatic.result.tasks[0].cost, report.planned, 0.03 * report.planned);
 }
 
-// A star-shaped lake whose four tips are too narrow for the boat at the very
-// point: the shore normals near a tip point across it, so a dock there had to
-// stand on an edge, facing sideways, 3 to 5% dearer than one in the tip
-// facing along the lake (as by hand).
-std::string tips_lake(const std::string& placements) {
-  return R"(version: 1
-world:
-  bounds: [0, 0, 120, 80]
-  default_terrain: land
-  terrain:
-    - kind: water
-      polygon: [[105, 40], [77.68, 57.68], [60, 70], [42.32, 57.68], [15, 40], [42.32, 22.32], [60, 10], [77.68, 22.32]]
-agent_types:
-  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5}
-  boat: {terrain: [water], footprint: {box: [3.0, 1.2]}, speed: 2.0}
-robots:
-  - {name: t1, type: truck, start: [4, 40, 0]}
-  - {name: t2, type: truck, start: [116, 40, 3.14159]}
-  - {name: b1, type: boat, start: [60, 40, 0]}
-templates:
-  dock:
-    handoff_cost: 4.0
-    participants:
-      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}
-      - {type: boat, start: [8, 0, 3.14159], goal: [2.0, 0, 3.14159]}
-placements:
-)" + placements +
-         R"(
-tasks:
-  - {name: p, start: [2, 40], goal: [118, 40], radius: 1.0}
-planner: {samples: 500, k: 10, template_samples: 60, resolution: 0.1}
-)";
-}
-
+// bench::tips_lake, the benchmark's star-shaped lake: its four tips are too
+// narrow for the boat at the very point, and the shore normals near a tip
+// point across it, so a dock there had to stand on an edge, facing sideways,
+// 3 to 5% dearer than one in the tip facing along the lake (as by hand).
 TEST(AutoPlacement, InALakesNarrowTipsTheDocksSlideInAndFaceAlongTheLake) {
-  const io::LoadedScenario automatic =
-      io::load_scenario_text(tips_lake("  - {template: dock, auto: {count: 2, between: [land, water]}}"), "tips.yaml");
-  const std::string hand =
-      tips_lake("  - {template: dock, pose: [15.7, 40, 0]}\n  - {template: dock, pose: [104.3, 40, 3.14159]}");
+  const io::LoadedScenario automatic = io::load_scenario_text(bench::tips_lake(2, false), "tips.yaml");
+  const std::string hand = bench::tips_lake(2, true);
   for (const std::uint64_t seed : {1, 2, 3}) {
     const auto report = placement::place_templates(automatic.scenario, automatic.free_spaces, seed);
     ASSERT_EQ(report.placements.size(), 2u);

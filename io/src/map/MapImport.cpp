@@ -5,6 +5,7 @@
 #include "MapSources.hpp"
 
 #include <itplan/geometry/PolygonCheck.hpp>
+#include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 
 #include <ogrsf_frmts.h>
@@ -334,6 +335,11 @@ std::string imported_map_yaml(const ImportedMap& map, const std::string& source)
   if (!r.source_crs.empty()) y << "; from " << r.source_crs;
   y << ".\n# Add agent_types, robots, templates, placements and tasks (itplan validate says what is missing).\n";
   y << "version: 1\nname: " << yaml_quoted(map.name) << "\n\n" << world_yaml(map.world);
+  if (y.tellp() > static_cast<std::streamoff>(kMaxScenarioBytes))
+    throw MapImportError(
+        source, "the map has " + std::to_string(r.vertices) + " vertices (" +
+                    std::to_string(static_cast<long>(y.tellp()) >> 20) + " MiB), more than a scenario file may hold (" +
+                    std::to_string(kMaxScenarioBytes >> 20) + " MiB): give --simplify METRES or a smaller --bbox");
   return y.str();
 }
 

@@ -60,6 +60,7 @@ ImportedMap import_map(const MapImportOptions& options);
 
 // The scenario file import-map writes: version, name and the world, with a
 // comment that says where it came from and which sections remain to be written.
+// Throws MapImportError when it would exceed the loader's kMaxScenarioBytes.
 std::string imported_map_yaml(const ImportedMap& map, const std::string& source);
 
 // "VALUE=KIND,VALUE=KIND" as --classes takes it; throws itplan::InputError.
