@@ -36,14 +36,8 @@ itplan_benchmark(itplan_bench_map_scaling map_scaling.cpp LIBRARIES itplan::itpl
 itplan_benchmark(itplan_bench_validity_limit validity_limit.cpp LIBRARIES itplan::geometry)
 itplan_benchmark(itplan_bench_search search.cpp LIBRARIES itplan::itplan)
 
-# OMPL (benchmarks only): Debian 12's pkg-config file for it is broken (a
-# missing link folder), so find its header and library by path.
-find_path(OMPL_INCLUDE_DIR ompl/base/SpaceInformation.h PATH_SUFFIXES ompl-1.5 ompl)
-find_library(OMPL_LIBRARY ompl)
-if(OMPL_INCLUDE_DIR AND OMPL_LIBRARY)
-  add_library(itplan_ompl INTERFACE)
-  target_include_directories(itplan_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIR})
-  target_link_libraries(itplan_ompl INTERFACE ${OMPL_LIBRARY} Boost::headers Eigen3::Eigen)
+include(${PROJECT_SOURCE_DIR}/cmake/Ompl.cmake)
+if(TARGET itplan_ompl)
   itplan_benchmark(itplan_bench_vs_ompl vs_ompl.cpp THIRD_PARTY_SHADOWS LIBRARIES itplan::itplan itplan_ompl)
 else()
   message(STATUS "OMPL not found (scripts/install-deps.sh --bench installs it): itplan_bench_vs_ompl is not built")

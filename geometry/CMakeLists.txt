@@ -1,6 +1,6 @@
 itplan_module(geometry
   SOURCES
-    src/Pose2.cpp src/Footprint.cpp src/World.cpp src/Motion.cpp src/Rng.cpp
+    src/Pose2.cpp src/Footprint.cpp src/World.cpp src/Curves.cpp src/Motion.cpp src/Rng.cpp
     src/SegmentGrid.cpp src/FreeSpace.cpp src/FootprintDistance.cpp
     src/cgal/RegionGeometryCgal.cpp src/cgal/PolygonCheckCgal.cpp
   PUBLIC Eigen3::Eigen

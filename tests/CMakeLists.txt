@@ -9,6 +9,7 @@ add_executable(itplan_tests
   geometry/FreeSpaceTest.cpp
   geometry/FreeSpacePropertyTest.cpp
   geometry/MotionTest.cpp
+  geometry/CurvesTest.cpp
   geometry/SamplingTest.cpp
   io/LoaderTest.cpp
   io/LoaderErrorTest.cpp
@@ -55,6 +56,13 @@ if(fcl_FOUND)
   target_sources(itplan_tests PRIVATE geometry/FclOracleTest.cpp)
   target_link_libraries(itplan_tests PRIVATE fcl)
   set_source_files_properties(geometry/FclOracleTest.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow")
+endif()
+# OMPL's Dubins and Reeds-Shepp curves, the reference of geometry/CurvesOmplTest.cpp.
+include(${PROJECT_SOURCE_DIR}/cmake/Ompl.cmake)
+if(TARGET itplan_ompl)
+  target_sources(itplan_tests PRIVATE geometry/CurvesOmplTest.cpp)
+  target_link_libraries(itplan_tests PRIVATE itplan_ompl)
+  set_source_files_properties(geometry/CurvesOmplTest.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow;-Wno-conversion;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
 endif()
 gtest_discover_tests(itplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
 

@@ -212,6 +212,64 @@ struct FreeSpace::Impl {
     return true;
   }
 
+  // Every pose along an arc from `start` (driving `length` metres, signed,
+  // steering `steer` on `radius`) is valid, as motion_clear checks a straight
+  // motion: a footprint point moves at most (1 + reach / radius) metres per
+  // metre driven, so checked poses grown by half that travel cover the rest.
+  bool arc_clear(const Pose2& start, Steer steer, double length, double radius, double resolution,
+                 int refinements) const {
+    const double travel = std::abs(length) * (1.0 + reach / radius);
+    const long steps = std::max(1L, static_cast<long>(std::ceil(travel / resolution)));
+    const double margin = 0.5 * travel / static_cast<double>(steps);
+    const auto at = [&](long i) {
+      return drive(start, steer, length * static_cast<double>(i) / static_cast<double>(steps), radius);
+    };
+    for (long i = 1; i < steps; ++i)
+      if (!valid(at(i), margin)) return false;
+    const double part = length / static_cast<double>(steps);
+    if (!valid(start, margin) &&
+        (refinements == 0 || !arc_clear(start, steer, part, radius, 0.5 * resolution, refinements - 1)))
+      return false;
+    const Pose2 last = at(steps - 1);
+    if (!valid(at(steps), margin) &&
+        (refinements == 0 || !arc_clear(last, steer, part, radius, 0.5 * resolution, refinements - 1)))
+      return false;
+    return true;
+  }
+
+  // Every pose of the arc lies within the bounding radius of its circle's box.
+  bool arc_sweep_free(const Pose2& start, Steer steer, double radius) const {
+    const double side = steer == Steer::left ? 1.0 : -1.0;
+    const Pose2 centre{start.x - side * radius * std::sin(start.theta), start.y + side * radius * std::cos(start.theta),
+                       0.0};
+    return sweep_free({centre.x - radius, centre.y - radius, 0.0}, {centre.x + radius, centre.y + radius, 0.0});
+  }
+
+  // Every pose of the type's curve is valid, piece by piece; straight pieces
+  // as straight motions.
+  bool curve_clear(const Pose2& from, const Pose2& to, double resolution) const {
+    const Curve curve = motion_curve(type, from, to);
+    Pose2 start = from;
+    for (int i = 0; i < curve.size(); ++i) {
+      const CurvePiece& piece = curve.piece(i);
+      const Pose2 end = i + 1 == curve.size() ? to : drive(start, piece.steer, piece.length, curve.radius());
+      if (piece.steer == Steer::straight) {
+        if (!sweep_free(start, end)) {
+          const auto* c = std::get_if<CircleFootprint>(&type.footprint);
+          if (!valid(end)) return false;
+          if (c ? !capsule_clear(start, end, c->radius) : !motion_clear(start, end, resolution, kMotionRefinements))
+            return false;
+        }
+      } else if (!arc_sweep_free(start, piece.steer, curve.radius())) {
+        if (!valid(end) ||
+            !arc_clear(start, piece.steer, piece.length, curve.radius(), resolution, kMotionRefinements))
+          return false;
+      }
+      start = end;
+    }
+    return true;
+  }
+
   // Every pose of the motion lies within the bounding radius of the segment
   // between its ends; if that box is inside the bounds and only free cells
   // meet it, every pose is valid.
@@ -395,11 +453,19 @@ const std::vector<FreeRegion>& FreeSpace::regions() const { return impl_->region
 bool FreeSpace::is_valid(const Pose2& pose) const { return impl_->valid(pose); }
 
 bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const {
+  if (!impl_->type.holonomic()) {
+    if (!impl_->valid(from) || !impl_->valid(to)) return false;
+    return impl_->curve_clear(from, to, resolution);
+  }
   if (impl_->sweep_free(from, to)) return true;
   if (!impl_->valid(from) || !impl_->valid(to)) return false;
   if (const auto* c = std::get_if<CircleFootprint>(&impl_->type.footprint))
     return impl_->capsule_clear(from, to, c->radius);
   return impl_->motion_clear(from, to, resolution, kMotionRefinements);
+}
+
+bool FreeSpace::is_edge_valid(const Pose2& a, const Pose2& b, double resolution) const {
+  return is_motion_valid(a, b, resolution) && (impl_->type.reversible() || is_motion_valid(b, a, resolution));
 }
 
 std::string FreeSpace::explain(const Pose2& pose) const {

@@ -34,6 +34,18 @@ std::vector<std::string> World::kinds() const {
   return out;
 }
 
+const char* to_string(MotionModel model) {
+  switch (model) {
+    case MotionModel::dubins:
+      return "dubins";
+    case MotionModel::reeds_shepp:
+      return "reeds_shepp";
+    case MotionModel::holonomic:
+      break;
+  }
+  return "holonomic";
+}
+
 bool AgentType::allows(const std::string& kind) const {
   return std::find(terrain.begin(), terrain.end(), kind) != terrain.end();
 }

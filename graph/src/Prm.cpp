@@ -168,13 +168,19 @@ void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, co
     if (degree[v]) roadmap.reserve_out_edges(v, degree[v]);
   for (std::size_t i = 0; i < n; ++i) {
     const VertexId v = members[i];
-    const geometry::Pose2 pose = roadmap.vertex(v).pose;
     for (std::size_t j = 0; j < k; ++j) {
       if (!joins[i * k + j]) continue;
       const VertexId u = neighbours[i * k + j];
-      roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
+      add_type_motion(roadmap, type, v, u);
     }
   }
+}
+
+std::uint32_t add_type_motion(Roadmap& roadmap, const geometry::AgentType& type, VertexId a, VertexId b) {
+  const geometry::Pose2& p = roadmap.vertex(a).pose;
+  const geometry::Pose2& q = roadmap.vertex(b).pose;
+  const double there = geometry::motion_duration(type, p, q);
+  return roadmap.add_motion(a, b, there, type.reversible() ? there : geometry::motion_duration(type, q, p));
 }
 
 void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::size_t k,
@@ -182,7 +188,7 @@ void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::s
   const geometry::Pose2 pose = roadmap.vertex(v).pose;
   for (const VertexId u : layer.nearest(pose, k, v)) {
     if (u == v || roadmap.joined(v, u)) continue;
-    roadmap.add_motion(v, u, geometry::motion_duration(type, pose, roadmap.vertex(u).pose));
+    add_type_motion(roadmap, type, v, u);
   }
 }
 
@@ -203,7 +209,7 @@ std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::Fr
       const Edge e = roadmap.motion_edge(todo[i]);
       const VertexData& a = roadmap.vertex(roadmap.source(e));
       const VertexData& b = roadmap.vertex(roadmap.target(e));
-      verdicts[i] = spaces[a.layer]->is_motion_valid(a.pose, b.pose, resolution) ? Verdict::valid : Verdict::invalid;
+      verdicts[i] = spaces[a.layer]->is_edge_valid(a.pose, b.pose, resolution) ? Verdict::valid : Verdict::invalid;
     }
   });
   for (std::size_t i = 0; i < todo.size(); ++i) roadmap.set_verdict(todo[i], verdicts[i]);

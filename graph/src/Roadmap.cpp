@@ -10,7 +10,9 @@ VertexId Roadmap::add_vertex(const VertexData& data) {
   return static_cast<VertexId>(vertices_.size() - 1);
 }
 
-std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) {
+std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) { return add_motion(a, b, weight, weight); }
+
+std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight, double back_weight) {
   const auto id = static_cast<std::uint32_t>(verdicts_.size());
   verdicts_.push_back(Verdict::unchecked);
   EdgeData data;
@@ -18,6 +20,7 @@ std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) {
   data.weight = weight;
   data.motion = id;
   motion_edges_.push_back(add_edge(a, b, data).id);
+  data.weight = back_weight;
   add_edge(b, a, data);
   return id;
 }

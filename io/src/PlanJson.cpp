@@ -100,6 +100,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                  {"status", planner::to_string(t.status)},
                  {"cost", t.status == planner::Status::solved ? json(t.cost) : json(nullptr)},
                  {"subtasks", subtasks}};
+    if (t.status == planner::Status::solved) task["roadmap_cost"] = t.roadmap_cost;
     if (t.status == planner::Status::solved) task["estimated_finish"] = t.estimated_finish;
     if (!t.message.empty()) task["message"] = t.message;
     tasks.push_back(task);
@@ -108,12 +109,14 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
   for (const auto& p : s.placements) placements.push_back({{"template", p.template_name}, {"pose", pose(*p.pose)}});
   const auto& st = result.stats;
   json stats = {{"preprocessing_s", st.templates_s + st.roadmaps_s},
-                {"planning_s", st.search_s + st.auction_s + st.schedule_s},
+                {"planning_s", st.search_s + st.auction_s + st.smoothing_s + st.schedule_s},
                 {"templates_s", st.templates_s},
                 {"roadmaps_s", st.roadmaps_s},
                 {"search_s", st.search_s},
                 {"auction_s", st.auction_s},
+                {"smoothing_s", st.smoothing_s},
                 {"schedule_s", st.schedule_s},
+                {"smoothing_checks", st.smoothing.checks},
                 {"motion_queries", st.motion_queries},
                 {"lazy_searches", st.lazy_searches},
                 {"edge_checks", st.edge_checks},

@@ -279,6 +279,7 @@ class Reader {
   void read_world(const YAML::Node& node, geometry::World& world);
   void read_agent_type(const std::string& name, const YAML::Node& node, const std::string& path, scenario::Scenario& s);
   void read_footprint(const YAML::Node& node, const std::string& path, geometry::Footprint& out);
+  void read_kinematics(const YAML::Node& node, const std::string& path, geometry::AgentType& type);
   void read_template(const std::string& name, const YAML::Node& node, const std::string& path, scenario::Scenario& s);
   void read_placement(const YAML::Node& node, const std::string& path, scenario::Scenario& s);
   void read_planner(const YAML::Node& node, scenario::PlannerSettings& p);
@@ -356,11 +357,37 @@ void Reader::read_footprint(const YAML::Node& node, const std::string& path, geo
   }
 }
 
+void Reader::read_kinematics(const YAML::Node& node, const std::string& path, geometry::AgentType& type) {
+  if (!expect_map(node, path, {"model", "turning_radius"})) return;
+  constexpr const char* models = "holonomic, dubins or reeds_shepp";
+  const YAML::Node m = field(node, path, "model", true, "expected holonomic, dubins or reeds_shepp");
+  if (!m.IsDefined()) return;
+  const std::optional<std::string> model = text(m, join(path, "model"));
+  if (!model) return;
+  if (*model == "holonomic") {
+    type.kinematics.model = geometry::MotionModel::holonomic;
+  } else if (*model == "dubins") {
+    type.kinematics.model = geometry::MotionModel::dubins;
+  } else if (*model == "reeds_shepp") {
+    type.kinematics.model = geometry::MotionModel::reeds_shepp;
+  } else {
+    error(m, join(path, "model"), "expected " + std::string(models) + ", found '" + *model + "'");
+    return;
+  }
+  const YAML::Node r = node["turning_radius"];
+  if (type.kinematics.model == geometry::MotionModel::holonomic) {
+    if (r.IsDefined()) error(r, join(path, "turning_radius"), "a holonomic type has no turning radius");
+    return;
+  }
+  if (const YAML::Node radius = field(node, path, "turning_radius", true, "expected metres"); radius.IsDefined())
+    type.kinematics.turning_radius = number(radius, join(path, "turning_radius")).value_or(1.0);
+}
+
 void Reader::read_agent_type(const std::string& name, const YAML::Node& node, const std::string& path,
                              scenario::Scenario& s) {
   geometry::AgentType type;
   type.name = name;
-  if (expect_map(node, path, {"terrain", "footprint", "speed", "angular_speed"})) {
+  if (expect_map(node, path, {"terrain", "footprint", "speed", "angular_speed", "kinematics"})) {
     if (const YAML::Node t = field(node, path, "terrain", true, "expected a list of terrain kinds"); t.IsDefined()) {
       each_item(t, join(path, "terrain"), "terrain kinds", [&](const YAML::Node& k, const std::string& kp) {
         if (const auto kind = text(k, kp)) type.terrain.push_back(*kind);
@@ -374,6 +401,7 @@ void Reader::read_agent_type(const std::string& name, const YAML::Node& node, co
       type.speed = number(v, join(path, "speed")).value_or(1.0);
     if (const YAML::Node w = node["angular_speed"]; w.IsDefined())
       type.angular_speed = number(w, join(path, "angular_speed")).value_or(1.0);
+    if (const YAML::Node k = node["kinematics"]; k.IsDefined()) read_kinematics(k, join(path, "kinematics"), type);
   }
   s.agent_types.push_back(std::move(type));
 }
@@ -435,7 +463,7 @@ void Reader::read_placement(const YAML::Node& node, const std::string& path, sce
 void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) {
   remember("planner", node);
   if (!node.IsDefined() || node.IsNull()) return;
-  if (!expect_map(node, "planner", {"samples", "k", "template_samples", "resolution", "search"})) return;
+  if (!expect_map(node, "planner", {"samples", "k", "template_samples", "resolution", "search", "smoothing"})) return;
   if (const YAML::Node v = node["samples"]; v.IsDefined())
     p.prm.samples = integer(v, "planner.samples").value_or(p.prm.samples);
   if (const YAML::Node v = node["k"]; v.IsDefined()) p.prm.k = integer(v, "planner.k").value_or(p.prm.k);
@@ -451,6 +479,15 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
       p.search = graph::SearchAlgorithm::dijkstra;
     else if (name)
       error(v, "planner.search", "expected 'astar' or 'dijkstra', found '" + *name + "'");
+  }
+  if (const YAML::Node v = node["smoothing"]; v.IsDefined()) {
+    const auto word = text(v, "planner.smoothing");
+    if (word == "true")
+      p.smoothing = true;
+    else if (word == "false")
+      p.smoothing = false;
+    else if (word)
+      error(v, "planner.smoothing", "expected true or false, found '" + *word + "'");
   }
 }
 

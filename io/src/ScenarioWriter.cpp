@@ -86,6 +86,9 @@ std::string scenario_yaml(const scenario::Scenario& s) {
     for (std::size_t i = 0; i < t.terrain.size(); ++i) y << (i ? ", " : "") << quoted(t.terrain[i]);
     y << "]\n    footprint: " << footprint(t.footprint) << "\n    speed: " << num(t.speed)
       << "\n    angular_speed: " << num(t.angular_speed) << '\n';
+    if (!t.holonomic())
+      y << "    kinematics: {model: " << geometry::to_string(t.kinematics.model)
+        << ", turning_radius: " << num(t.kinematics.turning_radius) << "}\n";
   }
   y << "\nrobots:\n";
   for (const auto& r : s.robots)
@@ -114,6 +117,7 @@ std::string scenario_yaml(const scenario::Scenario& s) {
   y << "\nplanner:\n  samples: " << p.prm.samples << "\n  k: " << p.prm.k
     << "\n  template_samples: " << p.templates.template_samples << "\n  resolution: " << num(p.prm.resolution)
     << "\n  search: " << (p.search == graph::SearchAlgorithm::astar ? "astar" : "dijkstra") << '\n';
+  if (!p.smoothing) y << "  smoothing: false\n";
   return y.str();
 }
 

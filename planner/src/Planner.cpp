@@ -6,6 +6,7 @@
 #include <itplan/planner/ScenarioTemplates.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 #include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/PathSmoothing.hpp>
 #include <itplan/search/TaskFlow.hpp>
 
 #include <chrono>
@@ -150,7 +151,19 @@ TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index,
   plan.message = std::move(flow.message);
   if (!flow.solved) return plan;
   plan.status = Status::solved;
-  plan.cost = flow.cost;
+  const auto t1 = Clock::now();
+  search::SmoothingStats smoothing;
+  search::smooth_subtasks(combined_.roadmap, flow.subtasks, spaces_, scenario_.planner.prm.resolution,
+                          geometry::derive_seed(seed_, geometry::SeedStream::path_smoothing,
+                                                static_cast<std::uint64_t>(index)),
+                          scenario_.planner.smoothing, smoothing, stop);
+  stats.smoothing_s += since(t1);
+  stats.smoothing.paths += smoothing.paths, stats.smoothing.checks += smoothing.checks;
+  stats.smoothing.improved += smoothing.improved;
+  stats.smoothing.before += smoothing.before, stats.smoothing.after += smoothing.after;
+  plan.roadmap_cost = flow.cost;
+  plan.cost = 0.0;
+  for (const auto& sub : flow.subtasks) plan.cost += sub.duration + (sub.handoff ? sub.handoff->cost : 0.0);
   plan.estimated_finish = flow.finish;
   plan.subtasks = std::move(flow.subtasks);
   return plan;

@@ -103,6 +103,22 @@ class Checker {
       error(path, std::string("expected a positive ") + what + ", found " + num(value));
   }
 
+  // Not so small that checking an arc takes steps without end (a footprint
+  // point travels 1 + reach / radius metres per metre driven), nor larger
+  // than the world (no turn would fit).
+  void check_turning_radius(const std::string& path, const geometry::AgentType& t) {
+    const double r = t.kinematics.turning_radius;
+    const double least = 0.01 * geometry::bounding_radius(t.footprint);
+    const geometry::Bounds& b = s_.world.bounds;
+    const double most = std::hypot(b.xmax - b.xmin, b.ymax - b.ymin);
+    if (!(r >= least) || !std::isfinite(r))
+      error(path, "expected a turning radius of at least " + num(least) +
+                      " m (a hundredth of the footprint's bounding radius), found " + num(r));
+    else if (std::isfinite(most) && r > most)
+      error(path, "expected a turning radius no larger than the world's diagonal (" + num(most) + " m), found " +
+                      num(r));
+  }
+
   void check_polygon_in_world(const std::string& path, const Polygon& polygon) {
     if (polygon.size() > ScenarioLimits::max_polygon_points) {
       error(path, "a polygon may have at most " + std::to_string(ScenarioLimits::max_polygon_points) +
@@ -190,6 +206,7 @@ class Checker {
       check_footprint(path + ".footprint", t.footprint);
       check_positive(path + ".speed", t.speed, "speed");
       check_positive(path + ".angular_speed", t.angular_speed, "angular speed");
+      if (!t.holonomic()) check_turning_radius(path + ".kinematics.turning_radius", t);
     }
   }
 

@@ -380,6 +380,31 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   return std::nullopt;
 }
 
+std::optional<double> Reservations::earliest_departure_along(const Viewer& viewer,
+                                                             const std::vector<geometry::MotionSample>& steps,
+                                                             double lo, double hi) const {
+  // Each step's earliest clear departure, shifted back to the motion's start,
+  // is a lower bound on the motion's: move the start there and check again
+  // from the first step until every step is clear at its own time.
+  // (A nanosecond of rounding in the shift back is not a later start.)
+  double tau = lo;
+  int restarts = 0;
+  for (std::size_t i = 1; i < steps.size();) {
+    if (tau > hi) return std::nullopt;
+    const double offset = steps[i - 1].t, duration = steps[i].t - steps[i - 1].t;
+    const auto step = earliest_departure(viewer, steps[i - 1].pose, steps[i].pose, duration, tau + offset, hi + offset);
+    if (!step) return std::nullopt;
+    if (const double later = *step - offset; later > tau + 1e-9) {
+      if (++restarts > kMaxDepartureTrials) return std::nullopt;
+      tau = later;
+      i = 1;
+      continue;
+    }
+    ++i;
+  }
+  return tau <= hi ? std::optional<double>(tau) : std::nullopt;
+}
+
 std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajectory, bool tails_only) const {
   std::vector<double> first(robots_.size(), kInf);
   std::vector<Near> near;

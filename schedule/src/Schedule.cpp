@@ -97,7 +97,8 @@ Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentT
       robot_types_(std::move(robot_types)),
       parked_(std::move(robot_vertices)),
       validator_(validator),
-      reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)) {
+      reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)),
+      resolution_(resolution) {
   for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v)
     if (roadmap.vertex(v).role == graph::VertexRole::interaction) handoff_places_.push_back(roadmap.vertex(v).pose);
   for (const auto& m : movers_of(types, robot_types_)) largest_radius_ = std::max(largest_radius_, m.radius);
@@ -109,6 +110,7 @@ LegRequest Scheduler::request_for(int robot) const {
   r.type = &types_[robot_types_[robot]];
   r.start = parked_[robot];
   r.start_time = free_at(robot);
+  r.resolution = resolution_;
   // Parked clear of where any robot stands to hand over, with room to spare.
   r.handoff_places = &handoff_places_;
   r.clearance = geometry::bounding_radius(r.type->footprint) + largest_radius_ + kParkingSpare;

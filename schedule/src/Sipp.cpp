@@ -74,6 +74,14 @@ class LegSearch {
 
  private:
   const geometry::Pose2& pose(graph::VertexId v) const { return roadmap_.vertex(v).pose; }
+  // The type's curve from a to b as straight steps, computed once per pair.
+  const std::vector<geometry::MotionSample>& samples(graph::VertexId a, graph::VertexId b) {
+    const std::uint64_t key = static_cast<std::uint64_t>(a) << 32 | b;
+    auto it = curves_.find(key);
+    if (it == curves_.end())
+      it = curves_.emplace(key, geometry::motion_samples(*req_.type, pose(a), pose(b), req_.resolution)).first;
+    return it->second;
+  }
   graph::VertexId vertex(const State& s) const { return s.phase == carry ? req_.carry[s.node] : s.node; }
 
   const std::vector<SafeInterval>& intervals(graph::VertexId v) {
@@ -150,7 +158,10 @@ class LegSearch {
       if (to[j].hi < s.g + duration) continue;
       const double lo = std::max({s.g, to[j].lo - duration, not_before - duration});
       const double hi = std::min(from.hi, to[j].hi - duration);
-      const auto tau = reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi);
+      const auto tau =
+          req_.type->holonomic()
+              ? reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi)
+              : reservations_.earliest_departure_along(req_.viewer, samples(vertex(s), target), lo, hi);
       if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
     }
   }
@@ -191,6 +202,11 @@ class LegSearch {
       const State& p = states_[chain[i - 1]];
       const geometry::Pose2& at = pose(vertex(s));
       if (s.moved) t.append(s.depart, pose(vertex(p)));
+      if (s.moved && !req_.type->holonomic()) {
+        // The curve as the straight steps its departure was checked on.
+        const auto& steps = samples(vertex(p), vertex(s));
+        for (std::size_t k = 1; k + 1 < steps.size(); ++k) t.append(s.depart + steps[k].t, steps[k].pose);
+      }
       t.append(s.g, at);
       if (p.phase == approach && s.phase == carry) {
         result.entry = p.g;
@@ -218,6 +234,7 @@ class LegSearch {
   const geometry::StopCondition& stop_;
   std::vector<double> rest_;  // carry time still ahead at each carry index
   std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
+  std::unordered_map<std::uint64_t, std::vector<geometry::MotionSample>> curves_;
   std::unordered_map<std::uint64_t, int> index_;
   std::vector<State> states_;
   // Its own best-first loop, not graph's: states are (vertex, safe interval,

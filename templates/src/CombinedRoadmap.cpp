@@ -1,6 +1,7 @@
 #include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <itplan/geometry/Motion.hpp>
+#include <itplan/graph/Prm.hpp>
 
 namespace itplan::templates {
 
@@ -44,9 +45,7 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
       }
       for (const auto& [a, b] : part.edges) {
         if (ids[a] == graph::kNone || ids[b] == graph::kNone) continue;
-        roadmap.add_motion(
-            ids[a], ids[b],
-            geometry::motion_duration(types[part.type], roadmap.vertex(ids[a]).pose, roadmap.vertex(ids[b]).pose));
+        graph::add_type_motion(roadmap, types[part.type], ids[a], ids[b]);
       }
       interaction.push_back(ids[part.goal]);
     }

@@ -35,6 +35,7 @@ enum class SeedStream : std::uint64_t {
   sampled_tasks = 7000,    // placement: random task pairs to place for
   random_stations = 7100,  // placement: the random-stations reference
   judging = 7200,          // + k: placement: further roadmap seeds that judge close candidates
+  path_smoothing = 8000,   // + task: the random shortcuts of its subtasks' paths
 };
 
 // The seed of stream `stream` (+ `index`) of a run seeded with `seed`.

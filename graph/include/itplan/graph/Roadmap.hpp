@@ -88,6 +88,8 @@ class Roadmap {
   // Both directions (consecutive edge ids), sharing one lazily computed
   // verdict. Returns the motion id.
   std::uint32_t add_motion(VertexId a, VertexId b, double weight);
+  // The same with the way back taking `back_weight` (a car that cannot reverse).
+  std::uint32_t add_motion(VertexId a, VertexId b, double weight, double back_weight);
   Edge add_edge(VertexId from, VertexId to, const EdgeData& data);
   // Room for this many in all.
   void reserve(std::size_t vertices, std::size_t edges, std::size_t motions);

@@ -6,6 +6,7 @@
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Task.hpp>
 #include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/PathSmoothing.hpp>
 #include <itplan/search/Subtask.hpp>
 
 #include <cstddef>
@@ -18,6 +19,7 @@ struct TaskPlan {
   int task = -1;  // index into PlanResult::queried
   Status status = Status::infeasible;
   double cost = 0.0;              // sum of the subtasks' durations and hand-off costs
+  double roadmap_cost = 0.0;      // the same for the paths as the search found them, before smoothing
   double estimated_finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
   std::vector<search::Subtask> subtasks;
   std::string message;  // why it is infeasible, or that time ran out
@@ -29,6 +31,8 @@ struct PlanStats {
   double search_s = 0;     // task nodes and the combined-roadmap searches
   double auction_s = 0;
   double schedule_s = 0;
+  double smoothing_s = 0;  // shortening and smoothing the subtasks' paths
+  search::SmoothingStats smoothing;
   // it: searches of the combined roadmap for tasks (one per task, more on
   // auction retries); tmp: MoveRobot motion queries on type roadmaps.
   long motion_queries = 0;

@@ -22,6 +22,7 @@ struct PlannerSettings {
   graph::PrmSettings prm;
   templates::TemplateSettings templates;
   graph::SearchAlgorithm search = graph::SearchAlgorithm::astar;
+  bool smoothing = true;  // shorten and smooth the subtasks' paths (search/PathSmoothing.hpp)
 };
 
 struct Scenario {

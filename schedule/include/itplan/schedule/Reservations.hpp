@@ -17,6 +17,7 @@
 #pragma once
 
 #include <itplan/geometry/Footprint.hpp>
+#include <itplan/geometry/Motion.hpp>
 #include <itplan/schedule/Trajectory.hpp>
 
 #include <cstdint>
@@ -68,6 +69,13 @@ class Reservations {
   // `duration`, meets no one between leaving and arriving; none if there is none.
   std::optional<double> earliest_departure(const Viewer& viewer, const geometry::Pose2& a, const geometry::Pose2& b,
                                            double duration, double lo, double hi) const;
+
+  // The same for a motion made of straight steps (a curve's samples, times
+  // from its start), driven without stopping: the earliest departure in
+  // [lo, hi] at which no step meets anyone.
+  std::optional<double> earliest_departure_along(const Viewer& viewer,
+                                                 const std::vector<geometry::MotionSample>& steps, double lo,
+                                                 double hi) const;
 
   // The robots whose reservations the viewer's trajectory (standing at its end
   // forever) meets, earliest meeting first; with `tails_only`, only meetings

@@ -139,6 +139,7 @@ class Scheduler {
   ScheduleStats stats_;
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap
   double largest_radius_ = 0.0;
+  double resolution_ = 0.1;
 };
 
 // The movers of a fleet: footprints, radii and fastest point speeds.

@@ -32,6 +32,9 @@ namespace itplan::schedule {
 struct LegRequest {
   Viewer viewer;
   const geometry::AgentType* type = nullptr;
+  // A curve (a type with a turning radius) is driven as straight steps this
+  // long at most (geometry::motion_samples); the trajectory holds each step.
+  double resolution = 0.1;
   graph::VertexId start = graph::kNone;
   double start_time = 0.0;
   // The path to carry along; empty for a leg that only parks.
