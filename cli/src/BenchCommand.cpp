@@ -64,7 +64,7 @@ std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::stri
   t.status = r.status;
   const auto& st = r.stats;
   t.preprocessing_s = placing_s + st.templates_s + st.roadmaps_s;
-  t.task_planning_s = st.search_s + st.auction_s;
+  t.task_planning_s = st.search_s + st.auction_s + st.smoothing_s;
   t.schedule_s = st.schedule_s;
   t.planning_s = t.task_planning_s + t.schedule_s;
   t.makespan = r.schedule.makespan;

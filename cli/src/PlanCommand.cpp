@@ -71,11 +71,12 @@ void print_summary(std::ostream& out, const scenario::Scenario& s, const planner
     }
   }
   const auto& st = r.stats;
-  std::snprintf(line, sizeof line,
-                "time: templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s, schedule %.3f s; roadmap %zu "
-                "vertices, %zu edges, %ld edges checked\n",
-                st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.schedule_s, st.roadmap_vertices,
-                st.roadmap_edges, st.edge_checks);
+  std::snprintf(
+      line, sizeof line,
+      "time: templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s, smoothing %.3f s, schedule %.3f "
+      "s; roadmap %zu vertices, %zu edges, %ld edges checked\n",
+      st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.smoothing_s, st.schedule_s, st.roadmap_vertices,
+      st.roadmap_edges, st.edge_checks);
   out << line;
   if (r.method == planner::Method::tmp) {
     std::snprintf(line, sizeof line,

@@ -25,8 +25,10 @@ double mod2pi(double a) {
 // tell forward from reverse pieces.
 double wrap_pi(double a) {
   double r = std::fmod(a, kTurn);
-  if (r <= -kPi) r += kTurn;
-  else if (r > kPi) r -= kTurn;
+  if (r <= -kPi)
+    r += kTurn;
+  else if (r > kPi)
+    r -= kTurn;
   return r;
 }
 

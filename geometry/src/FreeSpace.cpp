@@ -261,8 +261,7 @@ struct FreeSpace::Impl {
             return false;
         }
       } else if (!arc_sweep_free(start, piece.steer, curve.radius())) {
-        if (!valid(end) ||
-            !arc_clear(start, piece.steer, piece.length, curve.radius(), resolution, kMotionRefinements))
+        if (!valid(end) || !arc_clear(start, piece.steer, piece.length, curve.radius(), resolution, kMotionRefinements))
           return false;
       }
       start = end;

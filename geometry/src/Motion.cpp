@@ -46,8 +46,7 @@ long motion_steps(const Pose2& from, const Pose2& to, double bounding_radius, do
   return std::max(1L, static_cast<long>(steps));
 }
 
-std::vector<MotionSample> motion_samples(const AgentType& type, const Pose2& from, const Pose2& to,
-                                         double resolution) {
+std::vector<MotionSample> motion_samples(const AgentType& type, const Pose2& from, const Pose2& to, double resolution) {
   if (type.holonomic()) return {{0.0, from}, {motion_duration(type, from, to), to}};
   const Curve curve = motion_curve(type, from, to);
   std::vector<MotionSample> out{{0.0, from}};

@@ -115,16 +115,24 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
     // Only where a robot can go: a layer component without a robot of its
     // type carries no subtask.
     search::forbid_unstaffed_components(combined_.roadmap, combined_.seed_vertices);
-    const search::TaskFlowQuery query{.task = &task,
-                                      .nodes = &nodes,
-                                      .types = &scenario_.agent_types,
-                                      .algorithm = scenario_.planner.search,
-                                      .payload_speed = payload_speed_};
+    const search::TaskFlowQuery query{
+        .task = &task,
+        .nodes = &nodes,
+        .types = &scenario_.agent_types,
+        .algorithm = scenario_.planner.search,
+        .payload_speed = payload_speed_,
+        .spaces = &spaces_,
+        .resolution = scenario_.planner.prm.resolution,
+        .smoothing_seed = geometry::derive_seed(seed_, geometry::SeedStream::path_smoothing,
+                                                static_cast<std::uint64_t>(combined_.roadmap.vertex(nodes.start).task)),
+        .smoothing = scenario_.planner.smoothing};
     search::TaskFlowStats flow_stats;
     search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
     stats.motion_queries += flow_stats.roadmap_searches;
     stats.lazy_searches += flow_stats.graph_searches;
     stats.auction_s += flow_stats.auction_s;
+    stats.smoothing_s += flow_stats.smoothing_s;
+    stats.smoothing += flow_stats.smoothing;
     return flow;
   }
   const baseline::FfrobSettings settings{.algorithm = scenario_.planner.search,
@@ -134,6 +142,12 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
                                                     settings, stats.ffrob, stop);
   stats.motion_queries = stats.ffrob.motion_queries;
   stats.lazy_searches += stats.ffrob.graph_searches - searches_before;
+  // The baseline's paths stay as it found them (they avoid the robots then
+  // standing, which the smoother does not know); only curves are written out.
+  flow.roadmap_cost = flow.cost;
+  search::SmoothingStats unsmoothed;
+  search::smooth_subtasks(combined_.roadmap, flow.subtasks, spaces_, scenario_.planner.prm.resolution, 0, false,
+                          unsmoothed, stop);
   if (!flow.solved) flow.message = "task '" + task.name + "': " + flow.message;
   return flow;
 }
@@ -151,19 +165,8 @@ TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index,
   plan.message = std::move(flow.message);
   if (!flow.solved) return plan;
   plan.status = Status::solved;
-  const auto t1 = Clock::now();
-  search::SmoothingStats smoothing;
-  search::smooth_subtasks(combined_.roadmap, flow.subtasks, spaces_, scenario_.planner.prm.resolution,
-                          geometry::derive_seed(seed_, geometry::SeedStream::path_smoothing,
-                                                static_cast<std::uint64_t>(index)),
-                          scenario_.planner.smoothing, smoothing, stop);
-  stats.smoothing_s += since(t1);
-  stats.smoothing.paths += smoothing.paths, stats.smoothing.checks += smoothing.checks;
-  stats.smoothing.improved += smoothing.improved;
-  stats.smoothing.before += smoothing.before, stats.smoothing.after += smoothing.after;
-  plan.roadmap_cost = flow.cost;
-  plan.cost = 0.0;
-  for (const auto& sub : flow.subtasks) plan.cost += sub.duration + (sub.handoff ? sub.handoff->cost : 0.0);
+  plan.cost = flow.cost;
+  plan.roadmap_cost = flow.roadmap_cost;
   plan.estimated_finish = flow.finish;
   plan.subtasks = std::move(flow.subtasks);
   return plan;

@@ -38,7 +38,7 @@ def trial(name, text, seed, method):
                     graph_searches="0", edge_checks="0", status="infeasible")
     st = plan["stats"]
     solved = plan["status"] == "solved"
-    task_planning = st["search_s"] + st["auction_s"]
+    task_planning = st["search_s"] + st["auction_s"] + st.get("smoothing_s", 0.0)
     handoffs = sum(s["handoff"] is not None for t in plan["tasks"] for s in t["subtasks"])
     cost = sum(t["cost"] or 0.0 for t in plan["tasks"])
     return dict(row, solved="1" if solved else "0",

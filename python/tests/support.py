@@ -4,7 +4,8 @@ import os
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 EXAMPLES = os.path.join(ROOT, "examples")
 ITPLAN = os.environ.get("ITPLAN_EXE", os.path.join(ROOT, "build", "cli", "itplan"))
-TIMINGS = {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s", "schedule_s"}
+TIMINGS = {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s", "smoothing_s",
+           "schedule_s"}
 
 
 def without_timings(plan):

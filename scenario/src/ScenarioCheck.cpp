@@ -115,8 +115,8 @@ class Checker {
       error(path, "expected a turning radius of at least " + num(least) +
                       " m (a hundredth of the footprint's bounding radius), found " + num(r));
     else if (std::isfinite(most) && r > most)
-      error(path, "expected a turning radius no larger than the world's diagonal (" + num(most) + " m), found " +
-                      num(r));
+      error(path,
+            "expected a turning radius no larger than the world's diagonal (" + num(most) + " m), found " + num(r));
   }
 
   void check_polygon_in_world(const std::string& path, const Polygon& polygon) {

@@ -193,8 +193,8 @@ std::vector<Pose2> smooth_path(const std::vector<Pose2>& path, std::size_t fixed
 }
 
 void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
-                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed,
-                     bool smooth, SmoothingStats& stats, const geometry::StopCondition& stop) {
+                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed, bool smooth,
+                     SmoothingStats& stats, const geometry::StopCondition& stop) {
   for (std::size_t i = 0; i < subtasks.size(); ++i) {
     Subtask& s = subtasks[i];
     const geometry::FreeSpace& space = spaces[static_cast<std::size_t>(s.type)];
@@ -225,8 +225,8 @@ void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
       }
       s.duration = 0.0;
       for (std::size_t k = 1; k < s.vertices.size(); ++k)
-        s.duration += geometry::motion_duration(type, roadmap.vertex(s.vertices[k - 1]).pose,
-                                                roadmap.vertex(s.vertices[k]).pose);
+        s.duration +=
+            geometry::motion_duration(type, roadmap.vertex(s.vertices[k - 1]).pose, roadmap.vertex(s.vertices[k]).pose);
     }
     std::vector<Pose2> poses;
     for (const auto v : s.vertices) poses.push_back(roadmap.vertex(v).pose);

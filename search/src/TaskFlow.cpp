@@ -120,14 +120,23 @@ TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fle
       flow.message = why_infeasible(query, fleet);
       return flow;
     }
-    t0 = Clock::now();
     std::vector<Subtask> subtasks = decompose(roadmap, path);
+    if (query.spaces) {
+      // Before the auction, so that it weighs the paths the robots will drive.
+      t0 = Clock::now();
+      smooth_subtasks(roadmap, subtasks, *query.spaces, query.resolution, query.smoothing_seed, query.smoothing,
+                      stats.smoothing, stop);
+      stats.smoothing_s += since(t0);
+    }
+    t0 = Clock::now();
     const AuctionOutcome outcome = run_auction(roadmap, subtasks, fleet, validator, query.algorithm, stop);
     stats.graph_searches += outcome.searches;
     stats.auction_s += since(t0);
     if (outcome.staffed) {
       flow.solved = true;
-      flow.cost = path.cost;
+      flow.roadmap_cost = path.cost;
+      flow.cost = 0.0;
+      for (const auto& sub : subtasks) flow.cost += sub.duration + (sub.handoff ? sub.handoff->cost : 0.0);
       flow.finish = outcome.finish;
       flow.subtasks = std::move(subtasks);
       return flow;

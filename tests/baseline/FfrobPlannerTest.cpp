@@ -53,7 +53,8 @@ TEST(FfrobPlanner, LearnsThatTheRiverSplitsTheTrucksRoadmap) {
     const Planned tmp = plan_scenario(example("river"), seed, kTmp);
     const Planned it = plan_scenario(example("river"), seed);
     ASSERT_EQ(tmp.result.status, planner::Status::solved) << seed;
-    EXPECT_LE(tmp.result.tasks[0].cost, 1.02 * it.result.tasks[0].cost) << seed;
+    // Both as searched: the baseline's paths are not smoothed.
+    EXPECT_LE(tmp.result.tasks[0].cost, 1.02 * it.result.tasks[0].roadmap_cost) << seed;
     EXPECT_LE(tmp.result.stats.motion_queries, 20) << seed;
     if (seed == 11) {
       EXPECT_GT(tmp.result.stats.ffrob.impossible_moves, 0);
@@ -74,8 +75,8 @@ TEST(FfrobPlanner, LakeIsDrivenAroundByOneTruckAsThePaperReports) {
 
 TEST(FfrobPlanner, SameSeedSamePlanApartFromTimes) {
   auto without_times = [](nlohmann::json j) {
-    for (const char* k :
-         {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s", "schedule_s"})
+    for (const char* k : {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s",
+                          "smoothing_s", "schedule_s"})
       j["stats"].erase(k);
     return j.dump();
   };

@@ -44,8 +44,8 @@ TEST(CurvesAgainstOmpl, SameShortestLengths) {
       const Pose2 a{coord(), coord(), heading()}, b{coord(), coord(), heading()};
       const double ours_d = geometry::dubins_curve(a, b, radius).length();
       const double theirs_d = ompl_length(dubins, a, b);
-      EXPECT_NEAR(ours_d, theirs_d, 1e-6 * (1.0 + theirs_d)) << "dubins r=" << radius << " from "
-                                                            << geometry::to_string(a) << " to " << geometry::to_string(b);
+      EXPECT_NEAR(ours_d, theirs_d, 1e-6 * (1.0 + theirs_d))
+          << "dubins r=" << radius << " from " << geometry::to_string(a) << " to " << geometry::to_string(b);
       const double ours_rs = geometry::reeds_shepp_curve(a, b, radius).length();
       const double theirs_rs = ompl_length(rs, a, b);
       EXPECT_NEAR(ours_rs, theirs_rs, 1e-6 * (1.0 + theirs_rs))

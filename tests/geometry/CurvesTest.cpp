@@ -26,8 +26,9 @@ rc::Gen<double> in_range(double lo, double hi) {
   return rc::gen::map(rc::gen::inRange(0, 1000001), [=](int i) { return lo + (hi - lo) * i / 1000000.0; });
 }
 rc::Gen<Pose2> any_pose() {
-  return rc::gen::map(rc::gen::tuple(in_range(-30, 30), in_range(-30, 30), in_range(-kPi, kPi)),
-                      [](const auto& t) { return Pose2{std::get<0>(t), std::get<1>(t), std::get<2>(t)}; });
+  return rc::gen::map(rc::gen::tuple(in_range(-30, 30), in_range(-30, 30), in_range(-kPi, kPi)), [](const auto& t) {
+    return Pose2{std::get<0>(t), std::get<1>(t), std::get<2>(t)};
+  });
 }
 
 // A pose facing the other way: a forward curve driven backwards in time.

@@ -77,11 +77,14 @@ def main():
         goal = [n for n, d in g.nodes(data=True) if d["role"] == "task_goal" and d["task"] == task["task"]]
         assert len(start) == 1 and len(goal) == 1
         length = nx.shortest_path_length(g, start[0], goal[0], weight="weight")
-        assert abs(length - task["cost"]) <= 1e-9 * max(1.0, task["cost"]), (length, task["cost"])
+        # The search's path is the shortest; smoothing only ever shortens what is written.
+        searched = task["roadmap_cost"]
+        assert abs(length - searched) <= 1e-9 * max(1.0, searched), (length, searched)
+        assert task["cost"] <= searched + 1e-9 * max(1.0, searched), (task["cost"], searched)
         checked += 1
     assert checked > 0, "no solved task to check"
     print(f"{scenario}: {g.number_of_nodes()} nodes, {g.number_of_edges()} edges; "
-          f"shortest paths match the costs of {checked} task(s)")
+          f"shortest paths match the roadmap costs of {checked} task(s)")
 
 
 if __name__ == "__main__":

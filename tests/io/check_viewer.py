@@ -83,8 +83,9 @@ def check(chromium, html, plan, workdir, tag):
         for r in robots:
             x, y, theta = pose_at(r["trajectory"], t)
             kind = types[r["robot"]]
-            # Behind the centre (the payload's diamond sits on it, the bow ahead).
-            back = 0.3 * (2 * kind["circle"] if "circle" in kind else max(p[0] for p in kind["polygon"]) * 2)
+            # Behind the centre (the payload's diamond and its outline sit on
+            # it, the bow ahead): three quarters of the way to the stern.
+            back = 0.6 * kind["circle"] if "circle" in kind else 0.75 * max(p[0] for p in kind["polygon"])
             u, v = px(x - back * math.cos(theta), y - back * math.sin(theta))
             pixel = image.getpixel((int(round(u)), int(round(v))))
             if not near(pixel, hex_rgb(kind["colour"]), 40):

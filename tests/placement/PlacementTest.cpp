@@ -135,10 +135,12 @@ TEST(AutoPlacement, TheRiversDocksFaceEachOtherOnTheStraightLine) {
   // The payload goes from (5, 30) to (95, 30): the shortest crossing is straight across.
   EXPECT_NEAR(poses[0].x, 45.0, 1e-9);
   EXPECT_NEAR(poses[1].x, 55.0, 1e-9);
-  EXPECT_NEAR(poses[0].y, 30.0, 3.0);
-  EXPECT_NEAR(poses[1].y, 30.0, 3.0);
-  EXPECT_NEAR(poses[0].theta, 0.0, 1e-9);
-  EXPECT_NEAR(std::abs(poses[1].theta), kPi, 1e-9);
+  // Near the line and facing across; polishing may turn a dock by its first
+  // step (20 degrees) or move it a station along where the smoothed plan is quicker.
+  EXPECT_NEAR(poses[0].y, 30.0, 5.0);
+  EXPECT_NEAR(poses[1].y, 30.0, 5.0);
+  EXPECT_LE(std::abs(poses[0].theta), 0.35 + 1e-9);
+  EXPECT_GE(std::abs(poses[1].theta), kPi - 0.35 - 1e-9);
   EXPECT_FALSE(report.fallback);
   // The best few estimates were planned for real and the best plan kept.
   EXPECT_GT(report.confirmed, 1);

@@ -33,8 +33,8 @@ TEST(Planner, FieldAndLakeAreSolved) {
 
 TEST(Planner, SameSeedSamePlanByteForByteApartFromTimes) {
   auto without_times = [](nlohmann::json j) {
-    for (const char* k :
-         {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s", "schedule_s"})
+    for (const char* k : {"preprocessing_s", "planning_s", "templates_s", "roadmaps_s", "search_s", "auction_s",
+                          "smoothing_s", "schedule_s"})
       j["stats"].erase(k);
     return j.dump();
   };

@@ -73,11 +73,29 @@ TEST(Schedule, RobotsGoingOppositeWaysThroughACorridorTakeTurns) {
   EXPECT_TRUE(p.check.ok()) << p.check.str();
   EXPECT_EQ(robot_of(p, 0), "west");
   EXPECT_EQ(robot_of(p, 1), "east");
-  // Both pick up at once; the second through the corridor waits for the first,
-  // so it arrives later than driving alone would take.
-  const double alone = p.result.tasks[1].cost + event_time(p, "westbound", "pickup");
-  EXPECT_GT(event_time(p, "westbound", "dropoff"), alone + 1.0);
-  EXPECT_LT(event_time(p, "westbound", "pickup"), event_time(p, "eastbound", "dropoff"));
+  // They take turns in the corridor (19 <= x <= 21): never both in it, and
+  // the second waits for the first, so it finishes later than it would alone.
+  const auto in_corridor = [&](const std::string& robot) {
+    for (const auto& r : p.json["schedule"]["robots"])
+      if (r["robot"] == robot) {
+        std::pair<double, double> span{1e300, -1e300};
+        const auto& tr = r["trajectory"];
+        for (std::size_t i = 1; i < tr.size(); ++i)
+          for (int k = 0; k <= 100; ++k) {
+            const double f = k / 100.0, x = tr[i - 1][1].get<double>() * (1 - f) + tr[i][1].get<double>() * f;
+            const double t = tr[i - 1][0].get<double>() * (1 - f) + tr[i][0].get<double>() * f;
+            if (x >= 19.0 - 0.5 && x <= 21.0 + 0.5) span = {std::min(span.first, t), std::max(span.second, t)};
+          }
+        return span;
+      }
+    return std::pair<double, double>{0, 0};
+  };
+  const auto west = in_corridor("west"), east = in_corridor("east");
+  EXPECT_TRUE(west.second < east.first || east.second < west.first)
+      << "west in it " << west.first << ".." << west.second << ", east " << east.first << ".." << east.second;
+  const double alone = p.result.tasks[0].cost + p.result.tasks[1].cost;
+  EXPECT_GT(event_time(p, "westbound", "dropoff"), p.result.tasks[1].cost + 1.0);
+  EXPECT_LT(event_time(p, "westbound", "pickup"), alone);
 }
 
 TEST(Schedule, AnIdleRobotOnTheWayGivesWay) {

@@ -39,7 +39,6 @@ struct MotionSample {
 // the curve and at every join of its pieces, so that each straight join is
 // within `resolution` of the curve and is a piece of one arc or line. The
 // first is `from` at 0, the last exactly `to` at motion_duration.
-std::vector<MotionSample> motion_samples(const AgentType& type, const Pose2& from, const Pose2& to,
-                                         double resolution);
+std::vector<MotionSample> motion_samples(const AgentType& type, const Pose2& from, const Pose2& to, double resolution);
 
 }  // namespace itplan::geometry

@@ -73,9 +73,8 @@ class Reservations {
   // The same for a motion made of straight steps (a curve's samples, times
   // from its start), driven without stopping: the earliest departure in
   // [lo, hi] at which no step meets anyone.
-  std::optional<double> earliest_departure_along(const Viewer& viewer,
-                                                 const std::vector<geometry::MotionSample>& steps, double lo,
-                                                 double hi) const;
+  std::optional<double> earliest_departure_along(const Viewer& viewer, const std::vector<geometry::MotionSample>& steps,
+                                                 double lo, double hi) const;
 
   // The robots whose reservations the viewer's trajectory (standing at its end
   // forever) meets, earliest meeting first; with `tails_only`, only meetings

@@ -29,6 +29,10 @@ struct SmoothingStats {
   long improved = 0;    // changes kept
   double before = 0.0;  // the subtasks' durations as searched
   double after = 0.0;   // ... and as smoothed
+  SmoothingStats& operator+=(const SmoothingStats& o) {
+    paths += o.paths, checks += o.checks, improved += o.improved, before += o.before, after += o.after;
+    return *this;
+  }
 };
 
 // The poses of one path with its ends (and their template runs) fixed,
@@ -45,7 +49,7 @@ std::vector<geometry::Pose2> smooth_path(const std::vector<geometry::Pose2>& pat
 // motions' durations, and its `path` the poses a plan writes (for a type
 // with a turning radius, the curves' samples: geometry::motion_samples).
 void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
-                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed,
-                     bool smooth, SmoothingStats& stats, const geometry::StopCondition& stop = {});
+                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed, bool smooth,
+                     SmoothingStats& stats, const geometry::StopCondition& stop = {});
 
 }  // namespace itplan::search

@@ -11,9 +11,11 @@
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/scenario/Task.hpp>
 #include <itplan/search/Auction.hpp>
+#include <itplan/search/PathSmoothing.hpp>
 #include <itplan/search/Subtask.hpp>
 #include <itplan/search/TaskNodes.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -23,7 +25,8 @@ namespace itplan::search {
 // A task's flow with its robots, or why there is none.
 struct TaskFlow {
   bool solved = false;
-  double cost = 0.0;              // the path's cost: carried durations and hand-off costs
+  double cost = 0.0;              // carried durations and hand-off costs of the subtasks' (smoothed) paths
+  double roadmap_cost = 0.0;      // the same for the path the search found
   double finish = 0.0;            // the auction's dropoff time, as if no robot were in another's way
   std::vector<Subtask> subtasks;  // robots assigned
   std::string message;            // why not solved
@@ -34,6 +37,8 @@ struct TaskFlowStats {
   long graph_searches = 0;    // every lazy search, re-searches after invalid edges and the auction's included
   double search_s = 0.0;
   double auction_s = 0.0;
+  double smoothing_s = 0.0;
+  SmoothingStats smoothing;
 };
 
 struct TaskFlowQuery {
@@ -43,6 +48,12 @@ struct TaskFlowQuery {
   graph::SearchAlgorithm algorithm = graph::SearchAlgorithm::astar;
   // The A* bound's payload speed (payload_speed_bound); none: Dijkstra.
   std::optional<double> payload_speed;
+  // Smoothing the subtasks' paths before the auction (PathSmoothing.hpp):
+  // each type's free space (none: the paths stay as searched), the seed.
+  const std::vector<geometry::FreeSpace>* spaces = nullptr;
+  double resolution = 0.1;
+  std::uint64_t smoothing_seed = 0;
+  bool smoothing = true;
 };
 
 // An upper bound on how fast a payload can travel over the combined roadmap:
