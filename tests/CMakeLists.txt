@@ -25,6 +25,7 @@ add_executable(itplan_tests
   search/TaskFlowTest.cpp
   planner/PlanningTest.cpp
   planner/PlanningPropertyTest.cpp
+  planner/KinematicsTest.cpp
   schedule/ScheduleTest.cpp
   planner/PlannerFacadeTest.cpp
   planner/CoordinatorTest.cpp

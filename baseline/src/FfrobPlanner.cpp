@@ -70,7 +70,19 @@ class MotionQueries {
     const geometry::Pose2& a = roadmap_.vertex(roadmap_.source(e)).pose;
     const geometry::Pose2& b = roadmap_.vertex(roadmap_.target(e)).pose;
     const long steps = geometry::motion_steps(a, b, radius_[type], settings_.resolution);
+    // A car's motion is a curve: its samples, each grown by a resolution's
+    // travel (no point of it is farther than that from a sample).
+    std::vector<geometry::MotionSample> curve;
+    if (!types_[type].holonomic()) curve = geometry::motion_samples(types_[type], a, b, settings_.resolution);
     for (const Standing& s : standing) {
+      if (!curve.empty()) {
+        for (const auto& c : curve)
+          if (!geometry::footprints_apart(types_[type].footprint, c.pose, radius_[type], *s.footprint, s.pose,
+                                          s.radius, settings_.resolution * (1.0 + radius_[type] /
+                                                                                      types_[type].kinematics.turning_radius)))
+            return false;
+        continue;
+      }
       // Far from the whole segment: nothing to check.
       const double reach = radius_[type] + s.radius;
       const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;

@@ -463,10 +463,6 @@ bool FreeSpace::is_motion_valid(const Pose2& from, const Pose2& to, double resol
   return impl_->motion_clear(from, to, resolution, kMotionRefinements);
 }
 
-bool FreeSpace::is_edge_valid(const Pose2& a, const Pose2& b, double resolution) const {
-  return is_motion_valid(a, b, resolution) && (impl_->type.reversible() || is_motion_valid(b, a, resolution));
-}
-
 std::string FreeSpace::explain(const Pose2& pose) const {
   const Impl& m = *impl_;
   if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta)) return "the pose is not finite";

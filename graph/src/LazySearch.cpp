@@ -183,7 +183,7 @@ bool EdgeValidator::validate(graph::Roadmap& roadmap, Edge e) {
   const graph::VertexData& a = roadmap.vertex(roadmap.source(e));
   const graph::VertexData& b = roadmap.vertex(roadmap.target(e));
   ++checks_;
-  const bool ok = (*spaces_)[a.layer].is_edge_valid(a.pose, b.pose, resolution_);
+  const bool ok = (*spaces_)[a.layer].is_motion_valid(a.pose, b.pose, resolution_);
   roadmap.set_verdict(roadmap.edge(e).motion, ok ? graph::Verdict::valid : graph::Verdict::invalid);
   return ok;
 }

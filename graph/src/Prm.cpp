@@ -163,7 +163,9 @@ void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, co
       ++motions, ++degree[v], ++degree[u];
     }
   }
-  roadmap.reserve(roadmap.num_vertices(), roadmap.num_edges() + 2 * motions, roadmap.num_motions() + motions);
+  // A Dubins car's pair is two one-way motions.
+  roadmap.reserve(roadmap.num_vertices(), roadmap.num_edges() + 2 * motions,
+                  roadmap.num_motions() + (type.reversible() ? 1 : 2) * motions);
   for (VertexId v = 0; v < degree.size(); ++v)
     if (degree[v]) roadmap.reserve_out_edges(v, degree[v]);
   for (std::size_t i = 0; i < n; ++i) {
@@ -179,8 +181,10 @@ void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, co
 std::uint32_t add_type_motion(Roadmap& roadmap, const geometry::AgentType& type, VertexId a, VertexId b) {
   const geometry::Pose2& p = roadmap.vertex(a).pose;
   const geometry::Pose2& q = roadmap.vertex(b).pose;
-  const double there = geometry::motion_duration(type, p, q);
-  return roadmap.add_motion(a, b, there, type.reversible() ? there : geometry::motion_duration(type, q, p));
+  if (type.reversible()) return roadmap.add_motion(a, b, geometry::motion_duration(type, p, q));
+  const std::uint32_t id = roadmap.add_one_way_motion(a, b, geometry::motion_duration(type, p, q));
+  roadmap.add_one_way_motion(b, a, geometry::motion_duration(type, q, p));
+  return id;
 }
 
 void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::size_t k,
@@ -209,7 +213,7 @@ std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::Fr
       const Edge e = roadmap.motion_edge(todo[i]);
       const VertexData& a = roadmap.vertex(roadmap.source(e));
       const VertexData& b = roadmap.vertex(roadmap.target(e));
-      verdicts[i] = spaces[a.layer]->is_edge_valid(a.pose, b.pose, resolution) ? Verdict::valid : Verdict::invalid;
+      verdicts[i] = spaces[a.layer]->is_motion_valid(a.pose, b.pose, resolution) ? Verdict::valid : Verdict::invalid;
     }
   });
   for (std::size_t i = 0; i < todo.size(); ++i) roadmap.set_verdict(todo[i], verdicts[i]);

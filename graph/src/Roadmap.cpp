@@ -10,9 +10,14 @@ VertexId Roadmap::add_vertex(const VertexData& data) {
   return static_cast<VertexId>(vertices_.size() - 1);
 }
 
-std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) { return add_motion(a, b, weight, weight); }
+std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight) {
+  const std::uint32_t id = add_one_way_motion(a, b, weight);
+  EdgeData data = edges_.back();
+  add_edge(b, a, data);
+  return id;
+}
 
-std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight, double back_weight) {
+std::uint32_t Roadmap::add_one_way_motion(VertexId a, VertexId b, double weight) {
   const auto id = static_cast<std::uint32_t>(verdicts_.size());
   verdicts_.push_back(Verdict::unchecked);
   EdgeData data;
@@ -20,8 +25,6 @@ std::uint32_t Roadmap::add_motion(VertexId a, VertexId b, double weight, double 
   data.weight = weight;
   data.motion = id;
   motion_edges_.push_back(add_edge(a, b, data).id);
-  data.weight = back_weight;
-  add_edge(b, a, data);
   return id;
 }
 
@@ -58,7 +61,10 @@ Verdict Roadmap::verdict(Edge e) const {
 
 void Roadmap::set_verdict(std::uint32_t motion, Verdict v) {
   verdicts_.at(motion) = v;
-  for (const std::uint32_t e : {motion_edges_[motion], motion_edges_[motion] + 1}) {
+  const std::uint32_t first = motion_edges_[motion];
+  // The way back, if the motion has one, is the next edge.
+  const bool two_way = first + 1 < edges_.size() && edges_[first + 1].motion == motion;
+  for (std::uint32_t e = first; e <= first + (two_way ? 1u : 0u); ++e) {
     if (v == Verdict::invalid)
       flags_[e] |= kInvalid;
     else

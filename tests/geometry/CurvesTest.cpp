@@ -159,8 +159,6 @@ TEST(Curves, ACarCannotTurnRoundInACorridorWhereAHolonomicRobotCan) {
   rs.kinematics = {geometry::MotionModel::reeds_shepp, 3.0};
   EXPECT_FALSE(geometry::FreeSpace(w, d).is_motion_valid(ahead, a, 0.05));
   EXPECT_TRUE(geometry::FreeSpace(w, rs).is_motion_valid(ahead, a, 0.05));
-  EXPECT_FALSE(geometry::FreeSpace(w, d).is_edge_valid(a, ahead, 0.05));
-  EXPECT_TRUE(geometry::FreeSpace(w, rs).is_edge_valid(a, ahead, 0.05));
 }
 
 }  // namespace

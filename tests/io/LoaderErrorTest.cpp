@@ -367,5 +367,21 @@ TEST(LoaderErrors, StrayCommaThatLoopsYamlCpp07) {
   EXPECT_NE(errors[0].message.find("invalid YAML"), std::string::npos) << errors[0].str();
 }
 
+TEST(LoaderErrors, KinematicsNamesItsModelAndRadius) {
+  // Line 15 is "    speed: 1.5" of the truck; kinematics follow it.
+  const auto with = [](const std::string& line) { return insert_line(15, line); };
+  EXPECT_TRUE(rejects_at(with("    kinematics: {model: bicycle, turning_radius: 2}"), 15, 25,
+                         "expected holonomic, dubins or reeds_shepp, found 'bicycle'"));
+  EXPECT_TRUE(rejects_at(with("    kinematics: {model: dubins}"), 15, 17, "missing key 'turning_radius'"));
+  EXPECT_TRUE(rejects_at(with("    kinematics: {model: holonomic, turning_radius: 2}"), 15, 52,
+                         "a holonomic type has no turning radius"));
+  EXPECT_TRUE(rejects_at(with("    kinematics: {turning_radius: 2}"), 15, 17, "missing key 'model'"));
+  EXPECT_TRUE(rejects_at(with("    kinematics: {model: reeds_shepp, turning_radius: 0.001}"), 15, 54,
+                         "expected a turning radius of at least"));
+  EXPECT_TRUE(rejects_at(with("    kinematics: {model: reeds_shepp, turning_radius: 500}"), 15, 54,
+                         "no larger than the world's diagonal"));
+  EXPECT_NO_THROW(io::load_scenario_text(with("    kinematics: {model: dubins, turning_radius: 4}"), "car.yaml"));
+}
+
 }  // namespace
 }  // namespace itplan::test

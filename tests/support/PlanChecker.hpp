@@ -22,6 +22,52 @@ inline bool same_pose(const geometry::Pose2& a, const geometry::Pose2& b) {
   return std::hypot(a.x - b.x, a.y - b.y) < 1e-6 && std::abs(geometry::angle_difference(a.theta, b.theta)) < 1e-6;
 }
 
+// Each type's free space for paths read as outside tools read them: poses
+// joined by straight motions (for a type with a turning radius, the
+// planner's own motion is a curve; its written steps are straight).
+inline std::vector<geometry::FreeSpace> straight_join_spaces(const scenario::Scenario& s,
+                                                             const std::vector<geometry::FreeSpace>& spaces) {
+  std::vector<geometry::FreeSpace> out;
+  for (std::size_t t = 0; t < spaces.size(); ++t) {
+    if (s.agent_types[t].holonomic()) {
+      out.push_back(spaces[t]);
+      continue;
+    }
+    geometry::AgentType straight = s.agent_types[t];
+    straight.kinematics = {};
+    out.emplace_back(s.world, straight);
+  }
+  return out;
+}
+
+// What is wrong with one step of a car's written path or trajectory, from q
+// to p: it must move along its heading (forward; or backward for
+// Reeds-Shepp), as the chord of an arc no tighter than the turning radius;
+// empty when nothing is. Holonomic types have no such rule.
+inline std::string car_step_problem(const geometry::AgentType& type, const geometry::Pose2& q,
+                                    const geometry::Pose2& p) {
+  if (type.holonomic()) return {};
+  const double chord = std::hypot(p.x - q.x, p.y - q.y);
+  const double turn = geometry::angle_difference(q.theta, p.theta);
+  if (chord < 1e-9) return std::abs(turn) < 1e-9 ? std::string() : "turns on the spot";
+  const double mean = q.theta + 0.5 * turn;
+  const double along = ((p.x - q.x) * std::cos(mean) + (p.y - q.y) * std::sin(mean)) / chord;
+  if (along < 1.0 - 1e-6 && !(type.reversible() && along < -1.0 + 1e-6)) return "does not move along its heading";
+  if (chord < 2.0 * type.kinematics.turning_radius * std::abs(std::sin(0.5 * turn)) * (1.0 - 1e-6))
+    return "turns tighter than its radius";
+  return {};
+}
+
+// A written step's duration: the arc (or line) through both poses at the type's speeds.
+inline double step_duration(const geometry::AgentType& type, const geometry::Pose2& q, const geometry::Pose2& p) {
+  if (type.holonomic()) return geometry::motion_duration(type, q, p);
+  const double chord = std::hypot(p.x - q.x, p.y - q.y);
+  const double turn = std::abs(geometry::angle_difference(q.theta, p.theta));
+  if (turn < 1e-12) return chord / type.speed;
+  const double arc = chord * (0.5 * turn) / std::sin(0.5 * turn);
+  return std::max(arc / type.speed, turn / type.angular_speed);
+}
+
 struct CheckReport;
 inline void check_schedule(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
                            const nlohmann::json& plan, CheckReport& report);
@@ -61,6 +107,7 @@ inline CheckReport check_plan(const scenario::Scenario& s, const std::vector<geo
     if (!plan["stats"].contains(key)) fail(std::string("missing stats.") + key);
   const auto& placements = s.placements;
   const double resolution = s.planner.prm.resolution / 4;
+  const std::vector<geometry::FreeSpace> joins = straight_join_spaces(s, spaces);
 
   for (const auto& t : plan["tasks"]) {
     const std::string name = t.at("task");
@@ -95,9 +142,13 @@ inline CheckReport check_plan(const scenario::Scenario& s, const std::vector<geo
         if (!spaces[type].is_valid(p)) fail(where + ": invalid pose " + std::to_string(k));
         if (k == 0) continue;
         const geometry::Pose2 q = pose_of(path[k - 1]);
-        if (!spaces[type].is_motion_valid(q, p, resolution))
-          fail(where + ": invalid motion " + std::to_string(k - 1) + "-" + std::to_string(k));
-        duration += geometry::motion_duration(s.agent_types[type], q, p);
+        const std::string step = std::to_string(k - 1) + "-" + std::to_string(k);
+        if (!joins[type].is_motion_valid(q, p, resolution)) fail(where + ": invalid motion " + step);
+        const auto& at = s.agent_types[type];
+        if (const std::string why = car_step_problem(at, q, p); !why.empty()) fail(where + ": step " + step + " " + why);
+        if (!at.holonomic() && std::hypot(p.x - q.x, p.y - q.y) > s.planner.prm.resolution + 1e-9)
+          fail(where + ": step " + step + " is longer than the resolution");
+        duration += step_duration(at, q, p);
       }
       if (std::abs(duration - sub.at("duration").get<double>()) > eps) fail(where + ": duration does not add up");
       cost += sub.at("duration").get<double>();
@@ -143,7 +194,7 @@ inline CheckReport check_plan(const scenario::Scenario& s, const std::vector<geo
     }
     if (std::abs(cost - t.at("cost").get<double>()) > 1e-6) fail(name + ": cost does not add up");
   }
-  check_schedule(s, spaces, plan, report);
+  check_schedule(s, joins, plan, report);
   return report;
 }
 

@@ -108,6 +108,7 @@ inline void check_schedule(const scenario::Scenario& s, const std::vector<geomet
       const double turn = std::abs(geometry::angle_difference(a.pose.theta, b.pose.theta));
       if (distance > at.speed * dt * (1 + 1e-6) + 1e-9) fail(where + ": faster than its speed");
       if (turn > at.angular_speed * dt * (1 + 1e-6) + 1e-9) fail(where + ": turns faster than its angular speed");
+      if (const std::string why = car_step_problem(at, a.pose, b.pose); !why.empty()) fail(where + ": " + why);
       if (distance > 0 || turn > 0) {
         if (!spaces[type].is_motion_valid(a.pose, b.pose, s.planner.prm.resolution / 4))
           fail(where + ": invalid motion");

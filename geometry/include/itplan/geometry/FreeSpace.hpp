@@ -56,9 +56,6 @@ class FreeSpace {
   // (Motion.hpp), checked piece by piece: lines as above, arcs the same way
   // with the travel a footprint point makes along them.
   bool is_motion_valid(const Pose2& from, const Pose2& to, double resolution) const;
-  // A roadmap edge between a and b, which both directions share: both
-  // motions are valid (one and the same for a reversible type).
-  bool is_edge_valid(const Pose2& a, const Pose2& b, double resolution) const;
 
   // Why a pose is invalid, in words ("touches obstacle 2"); empty when valid.
   std::string explain(const Pose2& pose) const;

@@ -60,7 +60,9 @@ std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::Fr
                           const geometry::StopCondition& stop = {}, unsigned threads = default_threads());
 
 // Joins one vertex (not a member) to the k nearest members.
-// A motion edge between a and b weighted by the type's motion each way.
+// Motion edges between a and b weighted by the type's motion: one two-way
+// motion for a reversible type, two one-way motions for a Dubins car.
+// Returns the (first) motion's id.
 std::uint32_t add_type_motion(Roadmap& roadmap, const geometry::AgentType& type, VertexId a, VertexId b);
 
 void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::size_t k,

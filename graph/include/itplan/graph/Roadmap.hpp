@@ -86,10 +86,11 @@ class Roadmap {
  public:
   VertexId add_vertex(const VertexData& data);
   // Both directions (consecutive edge ids), sharing one lazily computed
-  // verdict. Returns the motion id.
+  // verdict: a motion that is the same driven either way. Returns the motion id.
   std::uint32_t add_motion(VertexId a, VertexId b, double weight);
-  // The same with the way back taking `back_weight` (a car that cannot reverse).
-  std::uint32_t add_motion(VertexId a, VertexId b, double weight, double back_weight);
+  // One direction only, with its own verdict: a car that cannot reverse
+  // drives another curve from b to a, or none.
+  std::uint32_t add_one_way_motion(VertexId a, VertexId b, double weight);
   Edge add_edge(VertexId from, VertexId to, const EdgeData& data);
   // Room for this many in all.
   void reserve(std::size_t vertices, std::size_t edges, std::size_t motions);
@@ -147,7 +148,7 @@ class Roadmap {
   std::vector<VertexId> sources_, targets_;
   std::vector<std::uint8_t> flags_;          // per edge: kForbidden | kInvalid | kNotMotion
   std::vector<Verdict> verdicts_;            // per motion
-  std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the second follows)
+  std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the way back, if any, follows)
 };
 
 }  // namespace itplan::graph

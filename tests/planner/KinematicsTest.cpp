@@ -1,0 +1,82 @@
+// Agent types with a turning radius, planned end to end: the roadmaps,
+// templates, search, smoothing and schedule all drive the type's curves, and
+// the independent checker (support/PlanChecker.hpp) verifies every written
+// step moves along the heading no tighter than the radius.
+#include "support/Planning.hpp"
+#include "support/RandomWorlds.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+namespace itplan::test {
+namespace {
+
+// Steps of a path (or trajectory) driven backwards: the chord points against the heading.
+int reversing_steps(const nlohmann::json& path, std::size_t offset) {
+  int n = 0;
+  for (std::size_t k = 1; k < path.size(); ++k) {
+    const double x0 = path[k - 1][offset], y0 = path[k - 1][offset + 1], t0 = path[k - 1][offset + 2];
+    const double x1 = path[k][offset], y1 = path[k][offset + 1], t1 = path[k][offset + 2];
+    const double mean = t0 + 0.5 * geometry::angle_difference(t0, t1);
+    n += (x1 - x0) * std::cos(mean) + (y1 - y0) * std::sin(mean) < -1e-9;
+  }
+  return n;
+}
+
+TEST(Kinematics, TheRiversTurningBoatBacksAndFillsAndTakesLongerThanAHolonomicOne) {
+  const Planned turning = plan_scenario(example("river-turning"));
+  ASSERT_EQ(turning.result.status, planner::Status::solved);
+  EXPECT_TRUE(turning.check.ok()) << turning.check.str();
+  const auto& boat = turning.json["tasks"][0]["subtasks"][1];
+  ASSERT_EQ(boat["agent_type"], "boat");
+  // A 10 m river is narrower than its 12 m U-turn: it reverses on the way.
+  EXPECT_GT(reversing_steps(boat["path"], 0), 0);
+  // Written one pose per resolution (0.1 m) along its curves.
+  EXPECT_GT(boat["path"].size(), 60u);
+  const Planned holonomic = plan_scenario(example("river"));
+  ASSERT_EQ(holonomic.result.status, planner::Status::solved);
+  EXPECT_GT(boat["duration"].get<double>(), holonomic.json["tasks"][0]["subtasks"][1]["duration"].get<double>());
+  // The boat's trajectory in the schedule reverses too (its curve, not a turn on the spot).
+  for (const auto& r : turning.json["schedule"]["robots"])
+    if (r["robot"] == "boat1") EXPECT_GT(reversing_steps(r["trajectory"], 1), 0);
+}
+
+TEST(Kinematics, ADubinsCarDrivesForwardRoundAnObstacle) {
+  const std::string text =
+      "version: 1\nname: yard\nworld:\n  bounds: [0, 0, 60, 40]\n  default_terrain: land\n  obstacles:\n"
+      "    - polygon: [[25, 10], [35, 10], [35, 30], [25, 30]]\n"
+      "agent_types:\n  car:\n    terrain: [land]\n    footprint: {box: [2.0, 1.0]}\n    speed: 2.0\n"
+      "    kinematics: {model: dubins, turning_radius: 3.0}\n"
+      "robots:\n  - {name: car1, type: car, start: [5, 20, 3.14159]}\n"
+      "tasks:\n  - {name: parcel, start: [8, 20], goal: [52, 20]}\n"
+      "planner: {samples: 300, k: 12}\n";
+  const Planned p = plan_scenario(text);
+  ASSERT_EQ(p.result.status, planner::Status::solved) << p.result.tasks[0].message;
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  for (const auto& sub : p.json["tasks"][0]["subtasks"]) EXPECT_EQ(reversing_steps(sub["path"], 0), 0);
+  for (const auto& r : p.json["schedule"]["robots"]) EXPECT_EQ(reversing_steps(r["trajectory"], 1), 0);
+  // The car starts facing away from the goal: it must turn round first, so the
+  // plan costs more than the straight-line time even around the obstacle.
+  EXPECT_GT(p.result.tasks[0].cost, 44.0 / 2.0);
+}
+
+// Random rivers whose boat turns no tighter than a random radius (with
+// reverse) and whose trucks are Reeds-Shepp cars: every plan passes the
+// checker, curves and schedule included.
+RC_GTEST_PROP(KinematicsProperties, EveryPlanOnARandomRiverWithCarsPassesTheChecker, ()) {
+  std::string text = random_river();
+  const int boat_radius = *rc::gen::inRange(2, 8), truck_radius = *rc::gen::inRange(2, 6);
+  text = replaced(text, "footprint: {circle: 0.8}, speed: ",
+                  "kinematics: {model: reeds_shepp, turning_radius: " + std::to_string(boat_radius) +
+                      "}, footprint: {circle: 0.8}, speed: ");
+  text = replaced(text, "footprint: {box: [2.0, 1.0]}, speed: 1.5}",
+                  "footprint: {box: [2.0, 1.0]}, speed: 1.5, kinematics: {model: reeds_shepp, turning_radius: " +
+                      std::to_string(truck_radius) + "}}");
+  RC_LOG() << text;
+  const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
+  if (!p.check.ok()) RC_FAIL(p.check.str());
+  RC_TAG(p.json["status"].get<std::string>());
+}
+
+}  // namespace
+}  // namespace itplan::test
