@@ -23,6 +23,7 @@ add_executable(itplan_tests
   cli/CliPlaceTest.cpp
   templates/TemplateTest.cpp
   search/TaskFlowTest.cpp
+  search/PathSmoothingTest.cpp
   planner/PlanningTest.cpp
   planner/PlanningPropertyTest.cpp
   planner/KinematicsTest.cpp

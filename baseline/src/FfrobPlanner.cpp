@@ -77,9 +77,9 @@ class MotionQueries {
     for (const Standing& s : standing) {
       if (!curve.empty()) {
         for (const auto& c : curve)
-          if (!geometry::footprints_apart(types_[type].footprint, c.pose, radius_[type], *s.footprint, s.pose,
-                                          s.radius, settings_.resolution * (1.0 + radius_[type] /
-                                                                                      types_[type].kinematics.turning_radius)))
+          if (!geometry::footprints_apart(
+                  types_[type].footprint, c.pose, radius_[type], *s.footprint, s.pose, s.radius,
+                  settings_.resolution * (1.0 + radius_[type] / types_[type].kinematics.turning_radius)))
             return false;
         continue;
       }

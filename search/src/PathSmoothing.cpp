@@ -164,10 +164,6 @@ class Smoother {
   std::size_t front_ = 1, back_ = 1;
 };
 
-bool on_template(const graph::VertexData& v) {
-  return v.role == graph::VertexRole::template_vertex || v.role == graph::VertexRole::interaction;
-}
-
 // The poses a plan writes for the motions through `poses`.
 std::vector<Pose2> written_path(const geometry::AgentType& type, const std::vector<Pose2>& poses, double resolution) {
   if (type.holonomic() || poses.size() < 2) return poses;
@@ -204,9 +200,13 @@ void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
     const bool on_layer = std::all_of(s.vertices.begin(), s.vertices.end(),
                                       [&](graph::VertexId v) { return roadmap.vertex(v).layer == s.type; });
     if (smooth && on_layer && n >= 2) {
-      std::size_t front = 0, back = 0;
-      while (front < n && on_template(roadmap.vertex(s.vertices[front]))) ++front;
-      while (back < n && on_template(roadmap.vertex(s.vertices[n - 1 - back]))) ++back;
+      // Kept: the motion out of the interaction pose a subtask starts at, and
+      // the one into the pose it hands over at (the template's approach).
+      const auto at_handoff = [&](graph::VertexId v) {
+        return roadmap.vertex(v).role == graph::VertexRole::interaction;
+      };
+      const std::size_t front = at_handoff(s.vertices.front()) ? 2 : 1;
+      const std::size_t back = at_handoff(s.vertices.back()) ? 2 : 1;
       std::vector<Node> nodes;
       for (const auto v : s.vertices) nodes.push_back({roadmap.vertex(v).pose, v});
       Smoother(space, resolution, geometry::derive_seed(seed, geometry::SeedStream::path_smoothing, i), stats, stop)

@@ -145,7 +145,8 @@ inline CheckReport check_plan(const scenario::Scenario& s, const std::vector<geo
         const std::string step = std::to_string(k - 1) + "-" + std::to_string(k);
         if (!joins[type].is_motion_valid(q, p, resolution)) fail(where + ": invalid motion " + step);
         const auto& at = s.agent_types[type];
-        if (const std::string why = car_step_problem(at, q, p); !why.empty()) fail(where + ": step " + step + " " + why);
+        if (const std::string why = car_step_problem(at, q, p); !why.empty())
+          fail(where + ": step " + step + " " + why);
         if (!at.holonomic() && std::hypot(p.x - q.x, p.y - q.y) > s.planner.prm.resolution + 1e-9)
           fail(where + ": step " + step + " is longer than the resolution");
         duration += step_duration(at, q, p);
