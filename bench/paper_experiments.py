@@ -13,6 +13,11 @@ Given scenario files instead, runs the same comparison on each (10 trials
 unless --trials says otherwise): a table row pair and a figure per scenario.
 
 Usage: bench/paper_experiments.py [SCENARIO...] [--itplan build/cli/itplan] [--out out] [--trials N] [--beyond]
+                                  [--smoothing]
+
+IT runs as the paper describes it, without the path smoothing itplan adds
+(planner.smoothing: false in a copy of each scenario), since the baseline's
+paths are not smoothed either; --smoothing keeps it.
 
 Debian's python3 with python3-matplotlib (scripts/install-deps.sh installs it).
 """
@@ -52,8 +57,29 @@ FIGURES = [
 ]
 
 
-def run_bench(itplan, example, scenario, trials, out):
+def without_smoothing(scenario, out, example):
+    """A copy of the scenario with planner.smoothing false: IT as the paper has it (the baseline is never smoothed)."""
+    lines = open(scenario).read().splitlines()
+    for i, line in enumerate(lines):
+        if line.startswith("planner:"):
+            rest = line[len("planner:"):].strip()
+            if rest.startswith("{"):
+                lines[i] = "planner: {smoothing: false, " + rest[1:].lstrip()
+            else:
+                lines.insert(i + 1, "  smoothing: false")
+            break
+    else:
+        lines.append("planner: {smoothing: false}")
+    path = os.path.join(out, f"{example}-unsmoothed.yaml")
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path
+
+
+def run_bench(itplan, example, scenario, trials, out, smoothing=False):
     """Both methods seed by seed in one process, so that both see the same machine load."""
+    if not smoothing:
+        scenario = without_smoothing(scenario, out, example)
     path = os.path.join(out, f"{example}.csv")
     subprocess.run([itplan, "bench", scenario, "--trials", str(trials), "--method", "both", "--out", path],
                    check=True, stdout=subprocess.DEVNULL)
@@ -139,6 +165,8 @@ def main():
                         help="trials per experiment (default: the paper's counts, 19, 20 and 15; 10 for scenarios)")
     parser.add_argument("--beyond", action="store_true",
                         help="with the paper's experiments, also the harbour and tutorial examples (table only)")
+    parser.add_argument("--smoothing", action="store_true",
+                        help="smooth IT's paths (planner.smoothing); by default both methods run as the paper has them")
     args = parser.parse_args()
     if args.trials is not None and args.trials < 1:
         parser.error("--trials must be at least 1")
@@ -159,7 +187,7 @@ def main():
     for number, example, trials, _ in experiments:
         n = args.trials or trials
         print(f"{example}: {n} trials of each method...", file=sys.stderr)
-        for method, rows in run_bench(args.itplan, example, paths[example], n, args.out).items():
+        for method, rows in run_bench(args.itplan, example, paths[example], n, args.out, args.smoothing).items():
             results[(example, method)] = rows
 
     text = table(results, experiments)

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs, with apt, exactly the Debian 12 packages itplan needs that are not
 # installed yet. Idempotent; prints nothing when nothing is missing.
-# Usage: scripts/install-deps.sh [--bench]   (--bench adds OMPL for bench/)
+# Usage: scripts/install-deps.sh [--bench]   (--bench is kept for old scripts:
+# OMPL, which bench/ compares with and tests/geometry/CurvesOmplTest.cpp
+# checks our curves against, is always installed now; never linked into the library)
 set -euo pipefail
 
 packages=(
@@ -15,11 +17,8 @@ packages=(
   python3 python3-networkx python3-matplotlib python3-pil
   chromium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
-  python3-geopandas
+  python3-geopandas libompl-dev
 )
-if [[ "${1:-}" == "--bench" ]]; then
-  packages+=(libompl-dev)
-fi
 
 missing=()
 for p in "${packages[@]}"; do

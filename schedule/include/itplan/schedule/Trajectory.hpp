@@ -1,5 +1,6 @@
-// A robot's motion in time: timed poses joined by the one motion of
-// geometry/Motion.hpp, traversed at constant rate; equal consecutive poses
+// A robot's motion in time: timed poses joined by straight motions
+// (geometry::interpolate), traversed at constant rate; a car's curves are
+// held as their steps (geometry::motion_samples); equal consecutive poses
 // mean waiting. Before its first point and after its last the robot stands.
 // Not in the paper: the schedule behind Section V's execution times.
 #pragma once
