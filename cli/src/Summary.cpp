@@ -42,8 +42,12 @@ void print_summary(std::ostream& out, const std::string& file, const io::LoadedS
   for (std::size_t i = 0; i < s.agent_types.size(); ++i) {
     const auto& t = s.agent_types[i];
     out << "  " << t.name << ": on " << joined(t.terrain) << ", " << footprint(t.footprint) << ", " << fmt(t.speed)
-        << " m/s, " << fmt(t.angular_speed) << " rad/s, free area " << std::fixed << std::setprecision(1)
-        << loaded.free_spaces.at(i).area() << std::defaultfloat << " m^2\n";
+        << " m/s, " << fmt(t.angular_speed) << " rad/s, ";
+    if (!t.holonomic())
+      out << geometry::to_string(t.kinematics.model) << " turning no tighter than " << fmt(t.kinematics.turning_radius)
+          << " m, ";
+    out << "free area " << std::fixed << std::setprecision(1) << loaded.free_spaces.at(i).area() << std::defaultfloat
+        << " m^2\n";
   }
   out << "robots: " << s.robots.size() << '\n';
   for (const auto& r : s.robots)

@@ -250,9 +250,10 @@ using Base = bool (*)(double, double, double, double&, double&, double&);
 Steer mirror(Steer s) { return s == L ? R : s == R ? L : S; }
 
 // A base formula in its four symmetric forms: as given, time-flipped (every
-// piece reversed), reflected (left and right swapped) and both. `make`
-// offers the word for lengths (t, u, v), steering `word` (for the unflipped,
-// unreflected form) with `sign` applied to every length.
+// piece reversed), reflected (left and right swapped) and both. `make` is
+// called with (reflected, sign, t, u, v) for each form that applies: it
+// offers its word with left and right swapped if reflected and every length
+// times `sign`.
 template <class Make>
 void symmetric(Base base, double x, double y, double phi, Make make) {
   double t, u, v;

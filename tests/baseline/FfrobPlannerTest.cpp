@@ -32,14 +32,16 @@ TEST(FfrobPlanner, RiverIsCrossedByBoatWithTwoHandoffsAndManyMotionQueries) {
 }
 
 TEST(FfrobPlanner, EveryExampleIsSolvedAndNeverCheaperThanTheCombinedRoadmapSearch) {
-  for (const char* name : {"river", "field", "lake", "harbour", "tutorial"}) {
+  for (const char* name : {"river", "field", "lake", "harbour", "tutorial", "river-turning"}) {
     for (const std::uint64_t seed : {3u, 7u}) {
       const Planned tmp = plan_scenario(example(name), seed, kTmp);
       const Planned it = plan_scenario(example(name), seed);
       ASSERT_EQ(tmp.result.status, planner::Status::solved) << name << " seed " << seed;
       EXPECT_TRUE(tmp.check.ok()) << name << tmp.check.str();
-      // The first task sees the same roadmap in both; IT's search is optimal on it.
-      EXPECT_GE(tmp.result.tasks[0].cost, it.result.tasks[0].cost - 1e-9) << name << " seed " << seed;
+      // The first task sees the same roadmap in both; IT's search is optimal on
+      // it (and its smoothed paths quicker still).
+      EXPECT_GE(tmp.result.tasks[0].cost, it.result.tasks[0].roadmap_cost - 1e-9) << name << " seed " << seed;
+      EXPECT_LE(it.result.tasks[0].cost, it.result.tasks[0].roadmap_cost + 1e-9) << name << " seed " << seed;
     }
   }
 }

@@ -29,6 +29,11 @@ TEST(Cli, ValidatePrintsASummaryOfEachExample) {
   EXPECT_NE(river.out.find("boat: on water, box 3 x 1.2 m, 2 m/s, 1 rad/s, free area 600.0 m^2"), std::string::npos);
   EXPECT_NE(river.out.find("robots: 3"), std::string::npos);
   EXPECT_NE(river.out.find("placements: 2"), std::string::npos);
+  const CommandRun turning = itplan("validate " + kExamples + "river-turning.yaml");
+  EXPECT_NE(turning.out.find("boat: on water, box 3 x 1.2 m, 2 m/s, 1 rad/s, reeds_shepp turning no tighter than 6 m, "
+                             "free area 600.0 m^2"),
+            std::string::npos)
+      << turning.out;
 }
 
 TEST(Cli, BadInputListsEveryProblemAndExitsWithTwo) {

@@ -6,9 +6,9 @@
 // shortcuts then follow). Every change is checked by the one validity check
 // (geometry::FreeSpace) and kept only where it makes the path quicker, so the
 // result is never slower than the roadmap's path. The ends stay, and so do
-// the templates' approach motions: the run of template poses a subtask
-// starts or ends with (where it leaves or comes to a hand-off). Seeded:
-// the same inputs give the same paths.
+// the templates' approach motions: the motion out of the interaction pose a
+// subtask starts at and the one into the pose it hands over at. Seeded: the
+// same inputs give the same paths.
 // Not in the paper: what a robot would drive of the roadmap's path.
 #pragma once
 
@@ -35,9 +35,8 @@ struct SmoothingStats {
   }
 };
 
-// The poses of one path with its ends (and their template runs) fixed,
-// smoothed for the type. `fixed_front` and `fixed_back` poses at each end are
-// kept as they are.
+// One path smoothed for the space's type: its first `fixed_front` and last
+// `fixed_back` poses (at least one each) are kept as they are.
 std::vector<geometry::Pose2> smooth_path(const std::vector<geometry::Pose2>& path, std::size_t fixed_front,
                                          std::size_t fixed_back, const geometry::FreeSpace& space, double resolution,
                                          std::uint64_t seed, SmoothingStats& stats,
