@@ -37,8 +37,11 @@ TEST(Kinematics, TheRiversTurningBoatBacksAndFillsAndTakesLongerThanAHolonomicOn
   ASSERT_EQ(holonomic.result.status, planner::Status::solved);
   EXPECT_GT(boat["duration"].get<double>(), holonomic.json["tasks"][0]["subtasks"][1]["duration"].get<double>());
   // The boat's trajectory in the schedule reverses too (its curve, not a turn on the spot).
-  for (const auto& r : turning.json["schedule"]["robots"])
-    if (r["robot"] == "boat1") EXPECT_GT(reversing_steps(r["trajectory"], 1), 0);
+  for (const auto& r : turning.json["schedule"]["robots"]) {
+    if (r["robot"] == "boat1") {
+      EXPECT_GT(reversing_steps(r["trajectory"], 1), 0);
+    }
+  }
 }
 
 TEST(Kinematics, ADubinsCarDrivesForwardRoundAnObstacle) {
