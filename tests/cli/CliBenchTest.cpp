@@ -34,7 +34,7 @@ Row without_times(const Row& header, const Row& row) {
 }
 
 TEST(CliBench, OneRowPerTrialEachWithItsOwnSeed) {
-  const std::string csv = (fs::temp_directory_path() / "itplan-bench-river.csv").string();
+  const std::string csv = temp_path("itplan-bench-river.csv").string();
   fs::remove(csv);
   const CommandRun r = itplan("bench " + kExamples + "river.yaml --trials 3 --method tmp --out " + csv);
   ASSERT_EQ(r.status, 0) << r.err;
@@ -58,7 +58,7 @@ TEST(CliBench, OneRowPerTrialEachWithItsOwnSeed) {
   EXPECT_NE(r.out.find("motion queries"), std::string::npos);
 
   // Trial i of a run is the plan of `itplan plan --seed 6+i`.
-  const fs::path dir = fs::temp_directory_path() / "itplan-bench-plan";
+  const fs::path dir = temp_path("itplan-bench-plan");
   ASSERT_EQ(itplan("plan " + kExamples + "river.yaml --method tmp --seed 8 --out " + dir.string()).status, 0);
   const auto plan = nlohmann::json::parse(slurp(dir / "plan.json"));
   EXPECT_NEAR(plan["schedule"]["makespan"].get<double>(), std::stod(rows[2][5]), 1e-6);
@@ -69,8 +69,8 @@ TEST(CliBench, OneRowPerTrialEachWithItsOwnSeed) {
 }
 
 TEST(CliBench, SameSeedsSameRowsApartFromTimes) {
-  const std::string a = (fs::temp_directory_path() / "itplan-bench-a.csv").string();
-  const std::string b = (fs::temp_directory_path() / "itplan-bench-b.csv").string();
+  const std::string a = temp_path("itplan-bench-a.csv").string();
+  const std::string b = temp_path("itplan-bench-b.csv").string();
   ASSERT_EQ(itplan("bench " + kExamples + "lake.yaml --trials 2 --seed 40 --out " + a).status, 0);
   ASSERT_EQ(itplan("bench " + kExamples + "lake.yaml --trials 2 --seed 40 --method it --out " + b).status, 0);
   const auto ra = read_csv(slurp(a)), rb = read_csv(slurp(b));
@@ -82,7 +82,7 @@ TEST(CliBench, SameSeedsSameRowsApartFromTimes) {
 }
 
 TEST(CliBench, BothMethodsSeedBySeed) {
-  const std::string csv = (fs::temp_directory_path() / "itplan-bench-both.csv").string();
+  const std::string csv = temp_path("itplan-bench-both.csv").string();
   const CommandRun r = itplan("bench " + kExamples + "field.yaml --trials 2 --method both --seed 3 --out " + csv);
   ASSERT_EQ(r.status, 0) << r.err;
   const auto rows = read_csv(slurp(csv));
@@ -101,7 +101,7 @@ TEST(CliBench, AnUnsolvedTrialLeavesMakespanAndCostEmpty) {
   text.erase(text.find("  - {name: boat1"),
              text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
   const std::string scenario = write_temp("itplan-bench-noboat.yaml", text);
-  const std::string csv = (fs::temp_directory_path() / "itplan-bench-noboat.csv").string();
+  const std::string csv = temp_path("itplan-bench-noboat.csv").string();
   const CommandRun r = itplan("bench " + scenario + " --trials 1 --out " + csv);
   EXPECT_EQ(r.status, 0) << r.err;  // a trial's outcome is data, not an error
   const auto rows = read_csv(slurp(csv));
@@ -114,7 +114,7 @@ TEST(CliBench, AnUnsolvedTrialLeavesMakespanAndCostEmpty) {
 }
 
 TEST(CliBench, BadInputIsExitTwoAndWritesNothing) {
-  const std::string csv = (fs::temp_directory_path() / "itplan-bench-bad.csv").string();
+  const std::string csv = temp_path("itplan-bench-bad.csv").string();
   fs::remove(csv);
   EXPECT_EQ(itplan("bench " + kExamples + "river.yaml --trials 0 --out " + csv).status, 2);
   EXPECT_EQ(itplan("bench " + kExamples + "river.yaml --trials 2 --method ffrob --out " + csv).status, 2);
@@ -138,7 +138,7 @@ TEST(CliBench, BadInputIsExitTwoAndWritesNothing) {
 }
 
 TEST(CliPlan, MethodTmpIsTheBaselineAndSaysSo) {
-  const fs::path dir = fs::temp_directory_path() / "itplan-plan-tmp";
+  const fs::path dir = temp_path("itplan-plan-tmp");
   const CommandRun r = itplan("plan " + kExamples + "lake.yaml --method tmp --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("lake: solved (seed 7, task-and-motion baseline)"), std::string::npos) << r.out;

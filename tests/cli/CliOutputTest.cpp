@@ -19,7 +19,7 @@ namespace {
 const std::string kRiver = kExamples + "river.yaml";
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / name;
+  const fs::path dir = temp_path(name);
   fs::remove_all(dir);
   return dir;
 }

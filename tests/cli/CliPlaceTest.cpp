@@ -24,7 +24,7 @@ std::string creek() {
 }
 
 TEST(CliPlace, WritesAScenarioThatLoadsAndPlansAsItIs) {
-  const fs::path placed = fs::temp_directory_path() / "itplan-placed.yaml";
+  const fs::path placed = temp_path("itplan-placed.yaml");
   fs::remove(placed);
   const CommandRun r = itplan("place " + kExamples + "river-auto.yaml --out " + placed.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -35,8 +35,8 @@ TEST(CliPlace, WritesAScenarioThatLoadsAndPlansAsItIs) {
   EXPECT_EQ(itplan("validate " + placed.string() + " --strict").status, 0);
 
   // `plan` on the automatic scenario resolves it the same way: the same tasks as planning the written file.
-  const fs::path a = fs::temp_directory_path() / "itplan-plan-auto";
-  const fs::path b = fs::temp_directory_path() / "itplan-plan-placed";
+  const fs::path a = temp_path("itplan-plan-auto");
+  const fs::path b = temp_path("itplan-plan-placed");
   ASSERT_EQ(itplan("plan " + kExamples + "river-auto.yaml --out " + a.string()).status, 0);
   ASSERT_EQ(itplan("plan " + placed.string() + " --out " + b.string()).status, 0);
   const auto ja = nlohmann::json::parse(slurp(a / "plan.json"));
@@ -54,7 +54,7 @@ TEST(CliPlace, WritesAScenarioThatLoadsAndPlansAsItIs) {
 }
 
 TEST(CliPlace, SampledTasksPlaceForTrafficNotKnownYet) {
-  const fs::path placed = fs::temp_directory_path() / "itplan-placed-sampled.yaml";
+  const fs::path placed = temp_path("itplan-placed-sampled.yaml");
   const CommandRun r =
       itplan("place " + kExamples + "river-auto.yaml --sampled-tasks 12 --seed 3 --out " + placed.string());
   ASSERT_EQ(r.status, 0) << r.err;
@@ -71,7 +71,7 @@ TEST(CliPlace, NoBoundaryNamesTheTemplateAndThePlacement) {
       "    - polygon: [[54, 0], [56, 0], [56, 60], [54, 60]]\n";
   text.insert(text.find("    - polygon: [[20, 20]"), walls);
   const std::string scenario = write_temp("itplan-walled.yaml", text);
-  const fs::path placed = fs::temp_directory_path() / "itplan-walled-placed.yaml";
+  const fs::path placed = temp_path("itplan-walled-placed.yaml");
   fs::remove(placed);
   const CommandRun r = itplan("place " + scenario + " --out " + placed.string());
   EXPECT_EQ(r.status, 1);
@@ -85,7 +85,7 @@ TEST(CliPlace, NoBoundaryNamesTheTemplateAndThePlacement) {
 
 TEST(CliPlace, NowhereToStandIsInfeasibleAndWritesNothing) {
   const std::string scenario = write_temp("itplan-creek.yaml", creek());
-  const fs::path placed = fs::temp_directory_path() / "itplan-creek-placed.yaml";
+  const fs::path placed = temp_path("itplan-creek-placed.yaml");
   fs::remove(placed);
   const CommandRun r = itplan("place " + scenario + " --out " + placed.string());
   EXPECT_EQ(r.status, 1);
@@ -94,7 +94,7 @@ TEST(CliPlace, NowhereToStandIsInfeasibleAndWritesNothing) {
             std::string::npos)
       << r.err;
   EXPECT_FALSE(fs::exists(placed));
-  const fs::path dir = fs::temp_directory_path() / "itplan-creek-plan";
+  const fs::path dir = temp_path("itplan-creek-plan");
   fs::remove_all(dir);
   EXPECT_EQ(itplan("plan " + scenario + " --out " + dir.string()).status, 1);
   EXPECT_FALSE(fs::exists(dir / "plan.json"));

@@ -100,7 +100,7 @@ std::string without_timings(const std::string& json) {
 }
 
 TEST(CliPlan, RiverIsSolvedAndSummarised) {
-  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-river";
+  const auto dir = temp_path("itplan-cli-plan-river");
   fs::remove_all(dir);
   const CommandRun r = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --graphml");
   EXPECT_EQ(r.status, 0) << r.err;
@@ -135,7 +135,7 @@ TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
   }
   const std::string file = write_temp("itplan-island.yaml", yaml);
   EXPECT_EQ(itplan("validate " + file).status, 0);
-  const auto dir = fs::temp_directory_path() / "itplan-island";
+  const auto dir = temp_path("itplan-island");
   const CommandRun r = itplan("plan " + file + " --out " + dir.string() + " --svg");
   EXPECT_EQ(r.status, 0) << r.err;
   // Every line the README shows of the output.
@@ -179,7 +179,7 @@ TEST(CliReadme, TheQuickStartShowsWhatPlanPrints) {
   const std::string readme = slurp(std::string(source_dir()) + "/README.md");
   const auto shown = readme.find("```\nriver: solved");
   ASSERT_NE(shown, std::string::npos);
-  const auto dir = fs::temp_directory_path() / "itplan-quick-start";
+  const auto dir = temp_path("itplan-quick-start");
   const CommandRun r = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --graphml --svg --png");
   EXPECT_EQ(r.status, 0) << r.err;
   std::istringstream lines(readme.substr(shown + 4, readme.find("```", shown + 4) - shown - 4));
@@ -191,7 +191,7 @@ TEST(CliReadme, TheQuickStartShowsWhatPlanPrints) {
 }
 
 TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {
-  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-verbose";
+  const auto dir = temp_path("itplan-cli-plan-verbose");
   const CommandRun quiet = itplan("plan " + kExamples + "river.yaml --out " + dir.string());
   EXPECT_EQ(quiet.status, 0);
   EXPECT_EQ(quiet.err, "");  // not a terminal: no progress either
@@ -206,7 +206,7 @@ TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {
 }
 
 TEST(CliPlan, TimeLimitGivesTimeoutAndExitFour) {
-  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-timeout";
+  const auto dir = temp_path("itplan-cli-plan-timeout");
   fs::remove_all(dir);
   // A large roadmap cannot be built in a microsecond.
   const CommandRun r = itplan("plan " + kExamples + "river.yaml --out " + dir.string() + " --time-limit 0.000001");
@@ -226,7 +226,7 @@ TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
   const std::string plan =
       write_temp("itplan-broken-plan.json",
                  "{\"format\": \"itplan-plan\", \"tasks\": [\n  {\"task\": \"nowhere\", \"subtasks\": []}]}\n");
-  const std::string out = (fs::temp_directory_path() / "itplan-broken-plan.svg").string();
+  const std::string out = temp_path("itplan-broken-plan.svg").string();
   fs::remove(out);
   const CommandRun r = itplan("render " + kExamples + "river.yaml --plan " + plan + " --out " + out);
   EXPECT_EQ(r.status, 2);
@@ -247,8 +247,8 @@ TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
 }
 
 TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {
-  const auto a = fs::temp_directory_path() / "itplan-cli-plan-a";
-  const auto b = fs::temp_directory_path() / "itplan-cli-plan-b";
+  const auto a = temp_path("itplan-cli-plan-a");
+  const auto b = temp_path("itplan-cli-plan-b");
   ASSERT_EQ(itplan("plan " + kExamples + "lake.yaml --seed 3 --out " + a.string()).status, 0);
   ASSERT_EQ(itplan("plan " + kExamples + "lake.yaml --seed 3 --out " + b.string()).status, 0);
   const std::string ja = slurp(a / "plan.json"), jb = slurp(b / "plan.json");
@@ -259,7 +259,7 @@ TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {
 }
 
 TEST(CliPlan, BadInputWritesNothing) {
-  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-bad";
+  const auto dir = temp_path("itplan-cli-plan-bad");
   fs::remove_all(dir);
   const std::string file = write_temp("itplan-cli-plan-bad.yaml", with_line(14, "    speed: 0"));
   const CommandRun r = itplan("plan " + file + " --out " + dir.string());
@@ -274,7 +274,7 @@ TEST(CliPlan, RiverWithoutBoatIsInfeasible) {
   text.erase(text.find("  - {name: boat1"),
              text.find('\n', text.find("  - {name: boat1")) - text.find("  - {name: boat1") + 1);
   const std::string file = write_temp("itplan-cli-noboat.yaml", text);
-  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-noboat";
+  const auto dir = temp_path("itplan-cli-plan-noboat");
   const CommandRun r = itplan("plan " + file + " --out " + dir.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("task 'package': no chain of roadmaps"), std::string::npos) << r.err;
@@ -301,7 +301,7 @@ TEST(CliPlan, TemplateThatCannotBeBuiltIsReportedAtItsParticipant) {
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + at, '\n'));
   const int column = static_cast<int>(at - text.rfind('\n', at));
   const std::string file = write_temp("itplan-cli-template.yaml", text);
-  const auto dir = fs::temp_directory_path() / "itplan-cli-plan-template";
+  const auto dir = temp_path("itplan-cli-plan-template");
   fs::remove_all(dir);
   const CommandRun r = itplan("plan " + file + " --out " + dir.string());
   EXPECT_EQ(r.status, 2);

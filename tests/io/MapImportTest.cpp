@@ -68,7 +68,7 @@ std::string pgm(const std::string& name, int width, int height, Value value) {
   std::string text = "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
   for (int row = 0; row < height; ++row)
     for (int column = 0; column < width; ++column) text += static_cast<char>(value(column, row));
-  const fs::path p = fs::temp_directory_path() / name;
+  const fs::path p = temp_path(name);
   std::ofstream(p, std::ios::binary) << text;
   return p.string();
 }
@@ -253,13 +253,19 @@ struct BadMap {
   std::string message;  // what stderr must say
 };
 
-// Test names show the command's arguments, not the struct's bytes.
-void PrintTo(const BadMap& bad, std::ostream* os) { *os << bad.args; }
+// Test names show the command's arguments, not the struct's bytes, and name
+// files without this process's scratch folder so that names stay put.
+void PrintTo(const BadMap& bad, std::ostream* os) {
+  std::string args = bad.args;
+  const std::string folder = temp_dir().string() + "/";
+  for (auto at = args.find(folder); at != std::string::npos; at = args.find(folder)) args.erase(at, folder.size());
+  *os << args;
+}
 
 class MapImportRefuses : public ::testing::TestWithParam<BadMap> {};
 
 TEST_P(MapImportRefuses, WithExitStatus2ANamedSourceAndNothingWritten) {
-  const fs::path out = fs::temp_directory_path() / "itplan-refused-map.yaml";
+  const fs::path out = temp_path("itplan-refused-map.yaml");
   fs::remove(out);
   const CommandRun r = itplan("import-map " + GetParam().args + " --out " + out.string());
   EXPECT_EQ(r.status, 2) << r.err;
@@ -296,7 +302,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadMap{write_temp("itplan-ros-noimage.yaml", "resolution: 0.1\norigin: [0, 0, 0]\n"), "needs 'image'"}));
 
 TEST(MapImportCli, WritesTheFileAndSaysWhatItRead) {
-  const fs::path out = fs::temp_directory_path() / "itplan-imported-island.yaml";
+  const fs::path out = temp_path("itplan-imported-island.yaml");
   fs::remove(out);
   const CommandRun r = itplan("import-map " + island() + " --out " + out.string() + " --name isle");
   ASSERT_EQ(r.status, 0) << r.err;

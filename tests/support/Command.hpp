@@ -25,8 +25,27 @@ inline std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
+// This test process's own scratch folder, removed when the process ends. CTest
+// runs test processes side by side and each one's set-up (parameter lists
+// included) writes its files afresh: a shared name in /tmp would be rewritten
+// while another process reads it.
+inline const fs::path& temp_dir() {
+  struct Scratch {
+    fs::path dir = fs::temp_directory_path() / ("itplan-test-" + std::to_string(::getpid()));
+    Scratch() { fs::create_directories(dir); }
+    ~Scratch() {
+      std::error_code ignored;
+      fs::remove_all(dir, ignored);
+    }
+  };
+  static const Scratch scratch;
+  return scratch.dir;
+}
+
+inline fs::path temp_path(const std::string& name) { return temp_dir() / name; }
+
 inline CommandRun itplan(const std::string& args) {
-  const fs::path dir = fs::temp_directory_path() / ("itplan-cli-" + std::to_string(::getpid()));
+  const fs::path dir = temp_path("command-output");
   fs::create_directories(dir);
   const std::string cmd =
       std::string(itplan_exe()) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
@@ -40,7 +59,7 @@ inline CommandRun itplan(const std::string& args) {
 }
 
 inline std::string write_temp(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / name;
+  const fs::path p = temp_path(name);
   std::ofstream(p) << text;
   return p.string();
 }
