@@ -1,7 +1,8 @@
 // Path smoothing measured (issue 19): each subtask's time against a bound, the
 // shortest path a disc of the footprint's inscribed radius could take from
 // the subtask's first point to its last at the type's speed (turning
-// ignored), before smoothing and after, on the examples and on generated
+// ignored; also with the net turn as a second bound), before smoothing and
+// after, on the examples and on generated
 // worlds unlike them; and what smoothing adds to planning time, both plans
 // run in this process on the same seed.
 //
@@ -191,6 +192,8 @@ struct Sample {
   std::string world;
   double bound;          // seconds
   double before, after;  // subtask time over the bound
+  double turning_bound;  // the bound, or the net turn at the type's angular speed if longer
+  double after_turning;  // smoothed time over turning_bound
 };
 
 struct Run {
@@ -251,7 +254,11 @@ int main(int argc, char** argv) {
           const double length = bounds[static_cast<std::size_t>(sub.type)].length(from, to);
           if (length < 1.0) continue;  // a step off a dock: no path to compare
           const double bound = length / type.speed;
-          samples.push_back({name, bound, a.subtasks[k].duration / bound, sub.duration / bound});
+          // No motion turns faster than angular_speed, so the net turn is a bound too.
+          const double net_turn = std::abs(geometry::angle_difference(sub.path.front().theta, sub.path.back().theta));
+          const double turning_bound = std::max(bound, net_turn / type.angular_speed);
+          samples.push_back({name, bound, a.subtasks[k].duration / bound, sub.duration / bound, turning_bound,
+                             sub.duration / turning_bound});
           std::printf("%-10s %4llu  %-6s %9.2f %9.2f %9.2f %7.3f %7.3f\n", name.c_str(),
                       static_cast<unsigned long long>(seed), type.name.c_str(), bound, a.subtasks[k].duration,
                       sub.duration, samples.back().before, samples.back().after);
@@ -279,6 +286,7 @@ int main(int argc, char** argv) {
       "raw >=10s", [](const Sample& s) { return s.before; }, 10.0);
   summary(
       "smth >=10s", [](const Sample& s) { return s.after; }, 10.0);
+  summary("smth turn", [](const Sample& s) { return s.after_turning; });
   std::printf(
       "planning time (search, auction, smoothing, schedule): %.3f s smoothed against %.3f s raw, ratio %.3f; "
       "smoothing itself %.4f s (%.1f%% of the raw planning time)\n",
