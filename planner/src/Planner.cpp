@@ -145,9 +145,7 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
   // The baseline's paths stay as it found them (they avoid the robots then
   // standing, which the smoother does not know); only curves are written out.
   flow.roadmap_cost = flow.cost;
-  search::SmoothingStats unsmoothed;
-  search::smooth_subtasks(combined_.roadmap, flow.subtasks, spaces_, scenario_.planner.prm.resolution, 0, false,
-                          unsmoothed, stop);
+  search::write_subtask_paths(combined_.roadmap, flow.subtasks, spaces_, scenario_.planner.prm.resolution);
   if (!flow.solved) flow.message = "task '" + task.name + "': " + flow.message;
   return flow;
 }

@@ -228,10 +228,17 @@ void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
         s.duration +=
             geometry::motion_duration(type, roadmap.vertex(s.vertices[k - 1]).pose, roadmap.vertex(s.vertices[k]).pose);
     }
+    stats.after += s.duration;
+  }
+  write_subtask_paths(roadmap, subtasks, spaces, resolution);
+}
+
+void write_subtask_paths(const graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
+                         const std::vector<geometry::FreeSpace>& spaces, double resolution) {
+  for (Subtask& s : subtasks) {
     std::vector<Pose2> poses;
     for (const auto v : s.vertices) poses.push_back(roadmap.vertex(v).pose);
-    s.path = written_path(type, poses, resolution);
-    stats.after += s.duration;
+    s.path = written_path(spaces[static_cast<std::size_t>(s.type)].agent_type(), poses, resolution);
   }
 }
 

@@ -51,4 +51,10 @@ void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
                      const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed, bool smooth,
                      SmoothingStats& stats, const geometry::StopCondition& stop = {});
 
+// Sets each subtask's `path` to the poses a plan writes for its `vertices`
+// as they are: the vertices' poses, or for a type with a turning radius the
+// curves' samples between them.
+void write_subtask_paths(const graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
+                         const std::vector<geometry::FreeSpace>& spaces, double resolution);
+
 }  // namespace itplan::search
