@@ -2,7 +2,8 @@
 // examples and the large world, and how both grow with the number of robots.
 // Time is reported as a ratio to the search and auction of the same run;
 // the makespan as a ratio to the auction's estimate, which ignores that
-// robots get in each other's way (the price of avoiding collisions).
+// robots get in each other's way (the price of avoiding collisions); and the
+// same yards with Reeds-Shepp trucks against holonomic ones.
 //
 // Usage: itplan_bench_schedule EXAMPLES_DIR
 #include "LargeWorld.hpp"
@@ -24,12 +25,14 @@ namespace {
 
 // 200 m x 120 m with 40 random boxes; `robots` trucks on a lattice along the
 // west and south edges; robots / 2 payloads between random points (at least 1).
-scenario::Scenario yard(int robots) {
+// `kinematics` is the trucks' motion (the same yard and payloads either way).
+scenario::Scenario yard(int robots, geometry::Kinematics kinematics = {}) {
   scenario::Scenario s;
-  s.name = "yard" + std::to_string(robots);
+  s.name = (kinematics.model == geometry::MotionModel::holonomic ? "yard" : "rsyard") + std::to_string(robots);
   s.world.bounds = {0, 0, 200, 120};
   s.world.default_terrain = "land";
   s.agent_types.push_back({"truck", {"land"}, geometry::BoxFootprint{2, 1}, 1.5, 1.0});
+  s.agent_types.back().kinematics = kinematics;
   for (int i = 0; i < robots; ++i) {
     const bool west = i % 2 == 0;
     const double along = 6.0 + 7.0 * (i / 2);
@@ -125,5 +128,19 @@ int main(int argc, char** argv) {
                 (r.stats.schedule_s / r.stats.schedule.legs) /
                     (rows.front().stats.schedule_s / rows.front().stats.schedule.legs),
                 r.makespan / r.estimate);
+  // Cars: SIPP checks each step of a curve at its own time (tens a motion),
+  // a holonomic truck one straight motion.
+  for (const int robots : {8, 32}) {
+    const scenario::Scenario s = yard(robots, {geometry::MotionModel::reeds_shepp, 3.0});
+    const Row car = run(s, checked(s));
+    print(car);
+    const Row& plain = *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.robots == robots; });
+    std::printf(
+        "case yard_%d_reeds_shepp: schedule time ratio to holonomic trucks %.2f, per leg %.2f, makespan/estimate "
+        "%.3f\n",
+        robots, car.stats.schedule_s / plain.stats.schedule_s,
+        (car.stats.schedule_s / car.stats.schedule.legs) / (plain.stats.schedule_s / plain.stats.schedule.legs),
+        car.makespan / car.estimate);
+  }
   return 0;
 }

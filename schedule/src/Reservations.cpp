@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 
 namespace itplan::schedule {
@@ -19,6 +20,8 @@ constexpr long long kNever = std::numeric_limits<long long>::max();
 constexpr long kMaxCellsPerSegment = 4096;
 // Departure times tried per edge before giving up on waiting for it to clear.
 constexpr int kMaxDepartureTrials = 20000;
+// Steps of a motion a query step may stand for (its strays are checked pairwise).
+constexpr std::size_t kMaxStepsMerged = 256;
 
 geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
   if (!(t1 > t0) || std::isinf(t1)) return a;
@@ -225,9 +228,10 @@ bool Reservations::apart(int r, const geometry::Pose2& pr, int j, const geometry
                                     movers_[j].radius, margin(r, j));
 }
 
-double Reservations::separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const {
+double Reservations::separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj,
+                                double extra) const {
   return geometry::footprint_separation(movers_[r].footprint, pr, movers_[r].radius, movers_[j].footprint, pj,
-                                        movers_[j].radius, margin(r, j));
+                                        movers_[j].radius, margin(r, j) + extra);
 }
 
 long long Reservations::next_test(long long k, double separation, double margin, double closing_speed) const {
@@ -283,12 +287,21 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
                                                        double hi) const {
   if (lo > hi) return std::nullopt;
   if (!(duration > 0.0) || viewer.alone) return lo;
-  const int r = viewer.robot;
   std::vector<Near> near;
-  const Box box{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)};
-  candidates(r, box, lo, hi + duration, near);
+  seen_near(viewer, Box{std::min(a.x, b.x), std::min(a.y, b.y), std::max(a.x, b.x), std::max(a.y, b.y)}, lo,
+            hi + duration, near);
+  return departure_among(viewer.robot, a, b, duration, lo, hi, near);
+}
+
+void Reservations::seen_near(const Viewer& viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const {
+  candidates(viewer.robot, box, t0, t1, out);
   if (viewer.ignore_tail)
-    std::erase_if(near, [&](const Near& n) { return n.segment->tail && (*viewer.ignore_tail)[n.robot]; });
+    std::erase_if(out, [&](const Near& n) { return n.segment->tail && (*viewer.ignore_tail)[n.robot]; });
+}
+
+std::optional<double> Reservations::departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b,
+                                                    double duration, double lo, double hi,
+                                                    const std::vector<Near>& near, double extra) const {
   // Only the segments whose bounding circles can meet the motion for some
   // departure in [lo, hi], each with the departures at which they can.
   // (Their velocity, and how near the centres come before footprints may meet, with it.)
@@ -302,7 +315,7 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
     const Segment& seg = *n.segment;
     double ux, uy;
     velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
-    const double m = margin(r, n.robot);
+    const double m = margin(r, n.robot) + extra;
     const double reach = movers_[r].radius + movers_[n.robot].radius + m;
     Span d = meeting_departures({a.x, a.y}, {b.x, b.y}, duration, {seg.a.x, seg.a.y}, {ux, uy}, seg.t0, seg.t1, reach);
     if (d.empty()) continue;
@@ -318,7 +331,7 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   const auto separation_at = [&](const Window& w, double depart, double t) {
     const Segment& seg = *w.near->segment;
     return separation(r, geometry::interpolate(a, b, (t - depart) / duration), w.near->robot,
-                      pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
+                      pose_on(seg.a, seg.b, seg.t0, seg.t1, t), extra);
   };
   // Whether departing then meets window w's robot at grid time k h (a time strictly inside the traversal).
   const auto meets_at = [&](const Window& w, double depart, long long k) {
@@ -380,19 +393,97 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   return std::nullopt;
 }
 
-std::optional<double> Reservations::earliest_departure_along(const Viewer& viewer,
-                                                             const std::vector<geometry::MotionSample>& steps,
+std::vector<Reservations::QueryStep> Reservations::query_steps(int robot,
+                                                               const std::vector<geometry::MotionSample>& steps) const {
+  std::vector<QueryStep> out;
+  if (steps.empty()) return out;
+  const double most = 0.25 * h_ * movers_[robot].point_speed, radius = movers_[robot].radius;
+  // How far any footprint point driven along steps i..j strays from the one
+  // straight step i -> j at the same times; between samples both move
+  // linearly, so the samples' times are where it is largest.
+  const auto strays = [&](std::size_t i, std::size_t j) {
+    const double span = steps[j].t - steps[i].t;
+    const double turn = geometry::angle_difference(steps[i].pose.theta, steps[j].pose.theta);
+    if (!(span > 0.0) || std::abs(turn) > 0.5 * std::numbers::pi) return kInf;
+    double worst = 0.0;
+    for (std::size_t k = i + 1; k < j; ++k) {
+      const geometry::Pose2 on = geometry::interpolate(steps[i].pose, steps[j].pose, (steps[k].t - steps[i].t) / span);
+      const double dx = steps[k].pose.x - on.x, dy = steps[k].pose.y - on.y;
+      const double off =
+          std::sqrt(dx * dx + dy * dy) + radius * std::abs(geometry::angle_difference(on.theta, steps[k].pose.theta));
+      worst = std::max(worst, off);
+    }
+    return worst;
+  };
+  out.push_back({steps.front().t, steps.front().pose, 0.0});
+  for (std::size_t i = 0; i + 1 < steps.size();) {
+    // The longest run found by doubling, then halving the gap to the first
+    // run too long; only runs that were checked are taken.
+    const std::size_t last = std::min(steps.size() - 1, i + kMaxStepsMerged);
+    std::size_t good = i + 1, bad = last + 1;
+    double slack = 0.0;
+    for (std::size_t gap = 2; good < last && bad == last + 1; gap *= 2) {
+      const std::size_t j = std::min(last, i + gap);
+      if (const double s = strays(i, j); s <= most)
+        good = j, slack = s;
+      else
+        bad = j;
+    }
+    while (bad - good > 1) {
+      const std::size_t j = good + (bad - good) / 2;
+      if (const double s = strays(i, j); s <= most)
+        good = j, slack = s;
+      else
+        bad = j;
+    }
+    out.push_back({steps[good].t, steps[good].pose, slack});
+    i = good;
+  }
+  return out;
+}
+
+std::optional<double> Reservations::earliest_departure_along(const Viewer& viewer, const std::vector<QueryStep>& steps,
                                                              double lo, double hi) const {
   // Each step's earliest clear departure, shifted back to the motion's start,
   // is a lower bound on the motion's: move the start there and check again
   // from the first step until every step is clear at its own time.
   // (A nanosecond of rounding in the shift back is not a later start.)
+  if (lo > hi) return std::nullopt;
+  if (viewer.alone || steps.size() < 2) return lo;
+  // One look-up in the hash for the whole motion; each step then takes the
+  // segments near its own box, in the same order (the answers depend on it).
+  Box whole{kInf, kInf, -kInf, -kInf};
+  double slack = 0.0;
+  for (const auto& s : steps) {
+    whole.x0 = std::min(whole.x0, s.pose.x), whole.y0 = std::min(whole.y0, s.pose.y);
+    whole.x1 = std::max(whole.x1, s.pose.x), whole.y1 = std::max(whole.y1, s.pose.y);
+    slack = std::max(slack, s.slack);
+  }
+  whole = {whole.x0 - slack, whole.y0 - slack, whole.x1 + slack, whole.y1 + slack};
+  std::vector<Near> all, near;
+  seen_near(viewer, whole, lo, hi + steps.back().t, all);
   double tau = lo;
   int restarts = 0;
   for (std::size_t i = 1; i < steps.size();) {
     if (tau > hi) return std::nullopt;
     const double offset = steps[i - 1].t, duration = steps[i].t - steps[i - 1].t;
-    const auto step = earliest_departure(viewer, steps[i - 1].pose, steps[i].pose, duration, tau + offset, hi + offset);
+    const geometry::Pose2 &a = steps[i - 1].pose, &b = steps[i].pose;
+    const double t0 = tau + offset, t1 = hi + offset + duration;
+    const double grow = reach_ + movers_[viewer.robot].radius + steps[i].slack;
+    near.clear();
+    for (const Near& n : all) {
+      const Segment& seg = *n.segment;
+      const double reach = grow + movers_[n.robot].radius;
+      if (seg.t1 < t0 || seg.t0 > t1 || std::max(seg.a.x, seg.b.x) + reach < std::min(a.x, b.x) ||
+          std::min(seg.a.x, seg.b.x) - reach > std::max(a.x, b.x) ||
+          std::max(seg.a.y, seg.b.y) + reach < std::min(a.y, b.y) ||
+          std::min(seg.a.y, seg.b.y) - reach > std::max(a.y, b.y))
+        continue;
+      near.push_back(n);
+    }
+    const auto step = duration > 0.0
+                          ? departure_among(viewer.robot, a, b, duration, t0, hi + offset, near, steps[i].slack)
+                          : std::optional<double>(t0);
     if (!step) return std::nullopt;
     if (const double later = *step - offset; later > tau + 1e-9) {
       if (++restarts > kMaxDepartureTrials) return std::nullopt;

@@ -107,6 +107,7 @@ Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentT
 LegRequest Scheduler::request_for(int robot) const {
   LegRequest r;
   r.viewer.robot = robot;
+  r.curves = &curves_;
   r.type = &types_[robot_types_[robot]];
   r.start = parked_[robot];
   r.start_time = free_at(robot);

@@ -36,7 +36,11 @@ class LegSearch {
  public:
   LegSearch(const graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
             const geometry::StopCondition& stop)
-      : roadmap_(roadmap), reservations_(reservations), req_(request), stop_(stop) {
+      : roadmap_(roadmap),
+        reservations_(reservations),
+        req_(request),
+        stop_(stop),
+        curves_(request.curves ? request.curves : &own_curves_) {
     const auto& c = req_.carry;
     rest_.assign(c.size(), 0.0);
     for (std::size_t i = c.size(); i-- > 1;)
@@ -74,13 +78,9 @@ class LegSearch {
 
  private:
   const geometry::Pose2& pose(graph::VertexId v) const { return roadmap_.vertex(v).pose; }
-  // The type's curve from a to b as straight steps, computed once per pair.
-  const std::vector<geometry::MotionSample>& samples(graph::VertexId a, graph::VertexId b) {
-    const std::uint64_t key = static_cast<std::uint64_t>(a) << 32 | b;
-    auto it = curves_.find(key);
-    if (it == curves_.end())
-      it = curves_.emplace(key, geometry::motion_samples(*req_.type, pose(a), pose(b), req_.resolution)).first;
-    return it->second;
+  // The type's curve from a to b as reservation queries check it.
+  const std::vector<Reservations::QueryStep>& checked(graph::VertexId a, graph::VertexId b) {
+    return curves_->checked(reservations_, req_.viewer.robot, *req_.type, pose(a), pose(b), a, b, req_.resolution);
   }
   graph::VertexId vertex(const State& s) const { return s.phase == carry ? req_.carry[s.node] : s.node; }
 
@@ -161,7 +161,7 @@ class LegSearch {
       const auto tau =
           req_.type->holonomic()
               ? reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi)
-              : reservations_.earliest_departure_along(req_.viewer, samples(vertex(s), target), lo, hi);
+              : reservations_.earliest_departure_along(req_.viewer, checked(vertex(s), target), lo, hi);
       if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
     }
   }
@@ -203,8 +203,8 @@ class LegSearch {
       const geometry::Pose2& at = pose(vertex(s));
       if (s.moved) t.append(s.depart, pose(vertex(p)));
       if (s.moved && !req_.type->holonomic()) {
-        // The curve as the straight steps its departure was checked on.
-        const auto& steps = samples(vertex(p), vertex(s));
+        // Every step of the curve (its departure was checked along them).
+        const auto steps = geometry::motion_samples(*req_.type, pose(vertex(p)), pose(vertex(s)), req_.resolution);
         for (std::size_t k = 1; k + 1 < steps.size(); ++k) t.append(s.depart + steps[k].t, steps[k].pose);
       }
       t.append(s.g, at);
@@ -234,7 +234,8 @@ class LegSearch {
   const geometry::StopCondition& stop_;
   std::vector<double> rest_;  // carry time still ahead at each carry index
   std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
-  std::unordered_map<std::uint64_t, std::vector<geometry::MotionSample>> curves_;
+  CurveCache own_curves_;
+  CurveCache* curves_;
   std::unordered_map<std::uint64_t, int> index_;
   std::vector<State> states_;
   // Its own best-first loop, not graph's: states are (vertex, safe interval,
@@ -246,6 +247,23 @@ class LegSearch {
 };
 
 }  // namespace
+
+const std::vector<Reservations::QueryStep>& CurveCache::checked(const Reservations& reservations, int robot,
+                                                                const geometry::AgentType& type,
+                                                                const geometry::Pose2& from, const geometry::Pose2& to,
+                                                                graph::VertexId a, graph::VertexId b,
+                                                                double resolution) {
+  auto& of_type = curves_[&type];
+  const std::uint64_t key = static_cast<std::uint64_t>(a) << 32 | b;
+  if (const auto it = of_type.find(key); it != of_type.end()) return it->second;
+  if (size_ >= kMaxCurves) {
+    for (auto& [t, curves] : curves_) curves.clear();
+    size_ = 0;
+  }
+  ++size_;
+  return of_type.emplace(key, reservations.query_steps(robot, geometry::motion_samples(type, from, to, resolution)))
+      .first->second;
+}
 
 LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
                    graph::EdgeValidator& validator, const geometry::StopCondition& stop) {

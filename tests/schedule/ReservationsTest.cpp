@@ -4,11 +4,14 @@
 #include <itplan/schedule/Reservations.hpp>
 
 #include <itplan/geometry/Motion.hpp>
+#include <itplan/schedule/Sipp.hpp>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace itplan::schedule {
 namespace {
@@ -145,6 +148,120 @@ RC_GTEST_PROP(ReservationsProperties, EarliestDepartureIsTheFirstClearGridTrial,
   RC_ASSERT(ours.has_value() == plain.has_value());
   if (ours) RC_ASSERT(std::abs(*ours - *plain) < 1e-9);
   RC_TAG(ours && *ours > lo ? "waits" : "leaves at once");
+}
+
+// A Reeds-Shepp truck: 2 m x 1 m, 1.5 m/s, 1 rad/s, turning radius `radius`.
+geometry::AgentType car(double radius) {
+  geometry::AgentType t{"truck", {"land"}, geometry::BoxFootprint{2.0, 1.0}, 1.5, 1.0};
+  t.kinematics = {geometry::MotionModel::reeds_shepp, radius};
+  return t;
+}
+
+// Where a motion of straight steps is at time t (from its start).
+geometry::Pose2 along(const std::vector<geometry::MotionSample>& steps, double t) {
+  std::size_t k = 1;
+  while (k + 1 < steps.size() && steps[k].t < t) ++k;
+  const double span = steps[k].t - steps[k - 1].t;
+  return geometry::interpolate(steps[k - 1].pose, steps[k].pose,
+                               span > 0.0 ? std::clamp((t - steps[k - 1].t) / span, 0.0, 1.0) : 1.0);
+}
+
+TEST(ReservationsQuerySteps, ALineIsOneStepAndAnArcFewStepsThatStayNearIt) {
+  TwoRobots w;
+  const geometry::AgentType truck = car(3.0);
+  const auto line = geometry::motion_samples(truck, {0, 0, 0}, {10, 0, 0}, 0.1);
+  ASSERT_GT(line.size(), 90u);
+  const auto one = w.table.query_steps(0, line);
+  ASSERT_EQ(one.size(), 2u);
+  EXPECT_EQ(one[1].pose, line.back().pose);
+  EXPECT_NEAR(one[1].slack, 0.0, 1e-12);
+  // A U-turn on the radius: 9.4 m of arc, about 95 steps of 0.1 m.
+  const auto turn = geometry::motion_samples(truck, {0, 0, 0}, {0, 6, std::numbers::pi}, 0.1);
+  const auto few = w.table.query_steps(0, turn);
+  EXPECT_LT(few.size(), turn.size() / 4);
+  EXPECT_GT(few.size(), 2u);
+  const double most = 0.25 * w.table.time_step() * 1.5;  // a quarter of robot 0's share of the margin
+  for (const auto& s : few) EXPECT_LE(s.slack, most);
+}
+
+// Query steps stand for the motion driven: every sample of the curve is
+// within its query step's slack (any footprint point), the steps are a
+// subset of the samples in order, and a departure found along them is clear
+// when the robot drives every sample, checked at every grid time against
+// every other robot as the first property does.
+RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDriven, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
+  const geometry::AgentType truck = car(number(15, 80));
+  const double radius = geometry::bounding_radius(truck.footprint);
+  std::vector<Mover> movers(4, Mover{truck.footprint, radius, truck.speed + truck.angular_speed * radius});
+  std::vector<geometry::Pose2> starts;
+  for (int j = 0; j < 4; ++j) starts.push_back({1000.0 + 20 * j, 1000.0, 0.0});
+  Reservations table(movers, starts, schedule_time_step(movers, 0.1));
+  std::vector<Trajectory> others;
+  for (int j = 1; j < 4; ++j) {
+    geometry::Pose2 at{number(0, 300), number(0, 300), number(-31, 31)};
+    Trajectory t(0.0, at);
+    for (int leg = 0; leg < 3; ++leg) {
+      const geometry::Pose2 next{number(0, 300), number(0, 300), number(-31, 31)};
+      t.append(t.end_time() + number(2, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5, next);
+      at = next;
+    }
+    t.append(t.end_time() + 1000.0, starts[j]);
+    table.reserve(j, t);
+    others.push_back(t);
+  }
+  const geometry::Pose2 a{number(0, 300), number(0, 300), number(-31, 31)};
+  const geometry::Pose2 b{number(0, 300), number(0, 300), number(-31, 31)};
+  const auto steps = geometry::motion_samples(truck, a, b, 0.1);
+  const auto checked = table.query_steps(0, steps);
+  const double h = table.time_step();
+  RC_ASSERT(checked.front().t == 0.0 && checked.front().pose == a);
+  RC_ASSERT(checked.back().t == steps.back().t && checked.back().pose == steps.back().pose);
+  std::size_t q = 1;
+  for (const auto& s : steps) {
+    while (checked[q].t < s.t) ++q;
+    const double span = checked[q].t - checked[q - 1].t;
+    const double f = span > 0.0 ? (s.t - checked[q - 1].t) / span : 1.0;
+    const geometry::Pose2 on = geometry::interpolate(checked[q - 1].pose, checked[q].pose, f);
+    const double strays = std::hypot(s.pose.x - on.x, s.pose.y - on.y) +
+                          radius * std::abs(geometry::angle_difference(on.theta, s.pose.theta));
+    RC_ASSERT(strays <= checked[q].slack + 1e-9);
+    RC_ASSERT(checked[q].slack <= 0.25 * h * movers[0].point_speed + 1e-12);
+  }
+  const double lo = number(0, 100), hi = lo + 60.0;
+  const auto tau = table.earliest_departure_along({0}, checked, lo, hi);
+  if (!tau) {
+    RC_TAG("no departure");
+    return;
+  }
+  RC_ASSERT(*tau >= lo && *tau <= hi);
+  const double duration = steps.back().t;
+  for (long long k = static_cast<long long>(std::floor(*tau / h)) + 1; k * h < *tau + duration; ++k) {
+    if (k * h <= *tau) continue;
+    const geometry::Pose2 mine = along(steps, k * h - *tau);
+    for (int j = 1; j < 4; ++j)
+      RC_ASSERT(geometry::footprints_apart(truck.footprint, mine, radius, truck.footprint, others[j - 1].at(k * h),
+                                           radius, h * movers[0].point_speed));
+  }
+  RC_TAG(*tau > lo ? "waits" : "leaves at once");
+}
+
+TEST(CurveCache, KeepsEachCurvesQueryStepsOnceAndAnswersAsTheTableDoes) {
+  TwoRobots w;
+  const geometry::AgentType truck = car(3.0);
+  CurveCache cache;
+  const geometry::Pose2 a{0, 0, 0}, b{4, 5, 2.0};
+  const auto& first = cache.checked(w.table, 0, truck, a, b, 7, 9, 0.1);
+  const auto& again = cache.checked(w.table, 0, truck, a, b, 7, 9, 0.1);
+  EXPECT_EQ(&first, &again);
+  const auto direct = w.table.query_steps(0, geometry::motion_samples(truck, a, b, 0.1));
+  ASSERT_EQ(first.size(), direct.size());
+  for (std::size_t k = 0; k < direct.size(); ++k) {
+    EXPECT_EQ(first[k].pose, direct[k].pose);
+    EXPECT_EQ(first[k].slack, direct[k].slack);
+  }
+  // The way back is another curve.
+  EXPECT_NE(&cache.checked(w.table, 0, truck, b, a, 9, 7, 0.1), &first);
 }
 
 }  // namespace

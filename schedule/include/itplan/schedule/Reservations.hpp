@@ -70,11 +70,22 @@ class Reservations {
   std::optional<double> earliest_departure(const Viewer& viewer, const geometry::Pose2& a, const geometry::Pose2& b,
                                            double duration, double lo, double hi) const;
 
-  // The same for a motion made of straight steps (a curve's samples, times
-  // from its start), driven without stopping: the earliest departure in
-  // [lo, hi] at which no step meets anyone.
-  std::optional<double> earliest_departure_along(const Viewer& viewer, const std::vector<geometry::MotionSample>& steps,
-                                                 double lo, double hi) const;
+  // A motion of straight steps (a curve's samples, times from its start) as
+  // the next query checks it: a run of steps that no footprint point strays
+  // from by more than a quarter of the robot's share of the pair margin
+  // becomes one step, checked with that much more clearance (none on a
+  // line, where the run is the step). The robot still drives every step.
+  struct QueryStep {
+    double t;
+    geometry::Pose2 pose;
+    double slack;  // how far the motion strays from the step ending here, metres
+  };
+  std::vector<QueryStep> query_steps(int robot, const std::vector<geometry::MotionSample>& steps) const;
+
+  // The same as earliest_departure for such a motion, driven without
+  // stopping: the earliest departure in [lo, hi] at which no step meets anyone.
+  std::optional<double> earliest_departure_along(const Viewer& viewer, const std::vector<QueryStep>& steps, double lo,
+                                                 double hi) const;
 
   // The robots whose reservations the viewer's trajectory (standing at its end
   // forever) meets, earliest meeting first; with `tails_only`, only meetings
@@ -119,11 +130,18 @@ class Reservations {
   // Other robots' segments that may come within reach of the box in the time
   // window, by robot and then segment (the order the answers depend on).
   void candidates(int viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const;
+  // candidates() without the segments the viewer does not see.
+  void seen_near(const Viewer& viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const;
+  // earliest_departure() for robot r among these segments (candidates' order).
+  // With `extra` metres more clearance than the pair margin.
+  std::optional<double> departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b, double duration,
+                                        double lo, double hi, const std::vector<Near>& near, double extra = 0.0) const;
   bool apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
   // The next grid index after k worth testing, given a lower bound on the
   // distance at k and how fast the distance can shrink.
   long long next_test(long long k, double separation, double margin, double closing_speed) const;
-  double separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
+  // The lower bound of footprint_separation, exact up to the margin plus `extra`.
+  double separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj, double extra = 0.0) const;
   double margin(int r, int j) const { return 0.5 * h_ * (movers_[r].point_speed + movers_[j].point_speed); }
   std::int64_t key(long cx, long cy) const { return (static_cast<std::int64_t>(cx) << 32) ^ (cy & 0xffffffffL); }
 

@@ -135,6 +135,7 @@ class Scheduler {
   std::vector<graph::VertexId> parked_;
   graph::EdgeValidator& validator_;
   Reservations reservations_;
+  mutable CurveCache curves_;  // shared by every leg's search (request_for hands it out)
   std::vector<ScheduleEvent> events_;
   ScheduleStats stats_;
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap

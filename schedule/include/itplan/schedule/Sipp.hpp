@@ -24,13 +24,37 @@
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/schedule/Reservations.hpp>
 
+#include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <vector>
 
 namespace itplan::schedule {
 
+// The curves between roadmap vertices as reservation queries check them
+// (Reservations::query_steps), kept across the legs of a schedule: a leg's
+// search tries far more curves than it drives, and the next leg tries them
+// again. Bounded: emptied when it holds kMaxCurves.
+class CurveCache {
+ public:
+  static constexpr std::size_t kMaxCurves = 1 << 17;
+  // The steps of `type`'s curve from a to b for `robot` (one of that type).
+  const std::vector<Reservations::QueryStep>& checked(const Reservations& reservations, int robot,
+                                                      const geometry::AgentType& type, const geometry::Pose2& from,
+                                                      const geometry::Pose2& to, graph::VertexId a, graph::VertexId b,
+                                                      double resolution);
+
+ private:
+  std::unordered_map<const geometry::AgentType*,
+                     std::unordered_map<std::uint64_t, std::vector<Reservations::QueryStep>>>
+      curves_;
+  std::size_t size_ = 0;
+};
+
 struct LegRequest {
   Viewer viewer;
+  // Where the leg keeps the curves it checks; null: the leg's own.
+  CurveCache* curves = nullptr;
   const geometry::AgentType* type = nullptr;
   // A curve (a type with a turning radius) is driven as straight steps this
   // long at most (geometry::motion_samples); the trajectory holds each step.
