@@ -34,7 +34,8 @@ namespace itplan::schedule {
 // The curves between roadmap vertices as reservation queries check them
 // (Reservations::query_steps), kept across the legs of a schedule: a leg's
 // search tries far more curves than it drives, and the next leg tries them
-// again. Bounded: emptied when it holds kMaxCurves.
+// again. Keyed by type and vertex pair: for one roadmap (whose vertices keep
+// their poses) and one resolution. Bounded: emptied when it holds kMaxCurves.
 class CurveCache {
  public:
   static constexpr std::size_t kMaxCurves = 1 << 17;
