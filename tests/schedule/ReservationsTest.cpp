@@ -96,6 +96,60 @@ TEST(Reservations, ATrajectoryMeetsTheRobotsStandingInItsWay) {
   EXPECT_EQ(w.table.robots_met(1, early, false), std::vector<int>{0});
 }
 
+// Robot 0 to plan among robots 1 to 3 of the same footprint, which keep
+// moving (no waits; a robot standing still is waited out by a jump, not step
+// by step) between random points of [0, extent]^2 from t = 0, as the
+// schedule's trajectories do, and then drive off far away.
+struct Crowd {
+  geometry::Footprint footprint;
+  double radius;
+  std::vector<Mover> movers;
+  Reservations table;
+  std::vector<Trajectory> others;
+
+  Crowd(const geometry::Footprint& shape, double point_speed, double extent)
+      : footprint(shape),
+        radius(geometry::bounding_radius(shape)),
+        movers(4, Mover{shape, radius, point_speed}),
+        table(movers, starts(), schedule_time_step(movers, 0.1)) {
+    const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
+    const int most = static_cast<int>(10 * extent);
+    for (int j = 1; j < 4; ++j) {
+      geometry::Pose2 at{number(0, most), number(0, most), number(-31, 31)};
+      Trajectory t(0.0, at);
+      for (int leg = 0; leg < 3; ++leg) {
+        const geometry::Pose2 next{at.x + number(10, 100) * (leg == 1 ? -1 : 1), number(0, most), number(-31, 31)};
+        t.append(t.end_time() + number(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
+        at = next;
+      }
+      t.append(t.end_time() + 1000.0, starts()[j]);
+      table.reserve(j, t);
+      others.push_back(t);
+    }
+  }
+  static std::vector<geometry::Pose2> starts() {
+    std::vector<geometry::Pose2> out;
+    for (int j = 0; j < 4; ++j) out.push_back({1000.0 + 20 * j, 1000.0, 0.0});
+    return out;
+  }
+  // Whether robot 0, departing at tau and at `mine(t)` t seconds later, is
+  // clear of every other robot at every grid time of its motion: a plain
+  // check, footprint against footprint, with the pair margin.
+  template <class Pose>
+  bool clear(double tau, double duration, Pose mine) const {
+    const double h = table.time_step();
+    for (long long k = static_cast<long long>(std::floor(tau / h)) + 1; k * h < tau + duration; ++k) {
+      if (k * h <= tau) continue;
+      const geometry::Pose2 at = mine(k * h - tau);
+      for (int j = 1; j < 4; ++j)
+        if (!geometry::footprints_apart(footprint, at, radius, footprint, others[j - 1].at(k * h), radius,
+                                        h * movers[0].point_speed))
+          return false;
+    }
+    return true;
+  }
+};
+
 // The earliest departure against robots that keep moving (no waits; they end
 // far away): the spatial hash, the closed-form departure windows, the skipped
 // grid times and the look where they last met change nothing: it is the first
@@ -104,39 +158,14 @@ TEST(Reservations, ATrajectoryMeetsTheRobotsStandingInItsWay) {
 RC_GTEST_PROP(ReservationsProperties, EarliestDepartureIsTheFirstClearGridTrial, ()) {
   const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
   const geometry::Footprint box = geometry::BoxFootprint{2.0, 1.0};
-  const double radius = geometry::bounding_radius(box);
-  std::vector<Mover> movers(4, Mover{box, radius, 1.5 + radius});
-  std::vector<geometry::Pose2> starts;
-  for (int j = 0; j < 4; ++j) starts.push_back({1000.0 + 20 * j, 1000.0, 0.0});
-  Reservations table(movers, starts, schedule_time_step(movers, 0.1));
-  std::vector<Trajectory> others;
-  for (int j = 1; j < 4; ++j) {
-    geometry::Pose2 at{number(0, 200), number(0, 200), number(-31, 31)};
-    Trajectory t(0.0, at);  // as the schedule's: from t = 0
-    for (int leg = 0; leg < 3; ++leg) {
-      // Always on the move (a robot standing still is waited out by a jump, not step by step).
-      const geometry::Pose2 next{at.x + number(10, 100) * (leg == 1 ? -1 : 1), number(0, 200), number(-31, 31)};
-      t.append(t.end_time() + number(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
-      at = next;
-    }
-    t.append(t.end_time() + 1000.0, starts[j]);  // drives off, far away
-    table.reserve(j, t);
-    others.push_back(t);
-  }
+  const Crowd crowd(box, 1.5 + geometry::bounding_radius(box), 200.0);
+  const Reservations& table = crowd.table;
   const geometry::Pose2 a{number(0, 200), number(0, 200), 0.0}, b{number(0, 200), number(0, 200), 0.5};
   const double duration = std::max(0.5, std::hypot(b.x - a.x, b.y - a.y) / 1.5 + 0.5);
   const double lo = number(0, 100), hi = lo + 40.0;
   const double h = table.time_step();
   const auto clear = [&](double tau) {
-    for (long long k = static_cast<long long>(std::floor(tau / h)) + 1; k * h < tau + duration; ++k) {
-      if (k * h <= tau) continue;
-      const geometry::Pose2 mine = geometry::interpolate(a, b, (k * h - tau) / duration);
-      for (int j = 1; j < 4; ++j)
-        if (!geometry::footprints_apart(box, mine, radius, box, others[j - 1].at(k * h), radius,
-                                        h * movers[0].point_speed))
-          return false;
-    }
-    return true;
+    return crowd.clear(tau, duration, [&](double t) { return geometry::interpolate(a, b, t / duration); });
   };
   std::optional<double> plain;
   for (double tau = lo; tau <= hi; tau += h)
@@ -193,23 +222,8 @@ RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDr
   const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
   const geometry::AgentType truck = car(number(15, 80));
   const double radius = geometry::bounding_radius(truck.footprint);
-  std::vector<Mover> movers(4, Mover{truck.footprint, radius, truck.speed + truck.angular_speed * radius});
-  std::vector<geometry::Pose2> starts;
-  for (int j = 0; j < 4; ++j) starts.push_back({1000.0 + 20 * j, 1000.0, 0.0});
-  Reservations table(movers, starts, schedule_time_step(movers, 0.1));
-  std::vector<Trajectory> others;
-  for (int j = 1; j < 4; ++j) {
-    geometry::Pose2 at{number(0, 300), number(0, 300), number(-31, 31)};
-    Trajectory t(0.0, at);
-    for (int leg = 0; leg < 3; ++leg) {
-      const geometry::Pose2 next{number(0, 300), number(0, 300), number(-31, 31)};
-      t.append(t.end_time() + number(2, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5, next);
-      at = next;
-    }
-    t.append(t.end_time() + 1000.0, starts[j]);
-    table.reserve(j, t);
-    others.push_back(t);
-  }
+  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 300.0);
+  const Reservations& table = crowd.table;
   const geometry::Pose2 a{number(0, 300), number(0, 300), number(-31, 31)};
   const geometry::Pose2 b{number(0, 300), number(0, 300), number(-31, 31)};
   const auto steps = geometry::motion_samples(truck, a, b, 0.1);
@@ -226,7 +240,7 @@ RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDr
     const double strays = std::hypot(s.pose.x - on.x, s.pose.y - on.y) +
                           radius * std::abs(geometry::angle_difference(on.theta, s.pose.theta));
     RC_ASSERT(strays <= checked[q].slack + 1e-9);
-    RC_ASSERT(checked[q].slack <= 0.25 * h * movers[0].point_speed + 1e-12);
+    RC_ASSERT(checked[q].slack <= 0.25 * h * crowd.movers[0].point_speed + 1e-12);
   }
   const double lo = number(0, 100), hi = lo + 60.0;
   const auto tau = table.earliest_departure_along({0}, checked, lo, hi);
@@ -235,14 +249,7 @@ RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDr
     return;
   }
   RC_ASSERT(*tau >= lo && *tau <= hi);
-  const double duration = steps.back().t;
-  for (long long k = static_cast<long long>(std::floor(*tau / h)) + 1; k * h < *tau + duration; ++k) {
-    if (k * h <= *tau) continue;
-    const geometry::Pose2 mine = along(steps, k * h - *tau);
-    for (int j = 1; j < 4; ++j)
-      RC_ASSERT(geometry::footprints_apart(truck.footprint, mine, radius, truck.footprint, others[j - 1].at(k * h),
-                                           radius, h * movers[0].point_speed));
-  }
+  RC_ASSERT(crowd.clear(*tau, steps.back().t, [&](double t) { return along(steps, t); }));
   RC_TAG(*tau > lo ? "waits" : "leaves at once");
 }
 
