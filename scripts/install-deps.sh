@@ -12,7 +12,7 @@ packages=(
   libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev libnanoflann-dev
-  libcairo2-dev librsvg2-bin libgdal-dev
+  libcairo2-dev librsvg2-bin libgdal-dev libgeos-dev
   clang clang-format libfuzzer-14-dev libclang-rt-14-dev
   python3 python3-networkx python3-matplotlib python3-pil
   chromium fonts-dejavu-core

@@ -16,11 +16,13 @@ add_executable(itplan_tests
   io/LoaderStandingTest.cpp
   io/ViewerTest.cpp
   io/MapImportTest.cpp
+  io/MapImportHardeningTest.cpp
   scenario/ScenarioCheckTest.cpp
   cli/CliTest.cpp
   cli/CliOutputTest.cpp
   cli/CliBenchTest.cpp
   cli/CliPlaceTest.cpp
+  cli/CliHardeningTest.cpp
   templates/TemplateTest.cpp
   search/TaskFlowTest.cpp
   search/PathSmoothingTest.cpp
@@ -43,8 +45,10 @@ add_executable(itplan_tests
   support/Paths.cpp)
 # bench/ for the generated worlds the benchmarks share.
 target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
+# GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
+find_package(GEOS CONFIG REQUIRED)
 target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json GEOS::geos_c)
 target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})
 # Boost.Geometry (the checker's reference) includes a header Boost 1.74 calls deprecated.
 target_compile_definitions(itplan_tests PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)

@@ -1,6 +1,7 @@
 #include "ImportMapCommand.hpp"
 
 #include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
 #include "Outputs.hpp"
 
 #include <itplan/io/MapImport.hpp>
@@ -19,11 +20,23 @@ struct ImportMapOptions {
   std::string out;
   std::vector<double> bbox;
   std::string classes;
+  std::optional<double> time_limit;
 };
+
+// The output would overwrite the source (or, for a ROS map, its YAML).
+bool same_file(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ec;
+  if (std::filesystem::equivalent(a, b, ec)) return true;
+  const auto ca = std::filesystem::weakly_canonical(a, ec);
+  return !ec && ca == std::filesystem::weakly_canonical(b, ec) && !ec;
+}
 
 int run_import_map(ImportMapOptions options) {
   if (const auto problem = file_problem(options.out, {".yaml", ".yml"})) return refuse_output("--out", *problem);
+  if (same_file(options.out, options.map.source))
+    return refuse_output("--out", "'" + options.out + "' is the source itself; write the scenario to another file");
   remove_partials_on_signal({options.out});
+  if (options.time_limit) options.map.stop = geometry::StopCondition::after(*options.time_limit);
   if (!options.bbox.empty()) {
     const auto& b = options.bbox;
     if (!(b[0] < b[2]) || !(b[1] < b[3])) {
@@ -54,6 +67,13 @@ int run_import_map(ImportMapOptions options) {
   } catch (const io::MapImportError& e) {
     std::cerr << e.what() << '\n';
     return kBadInput;
+  } catch (const io::MapImportStopped& e) {
+    std::cerr << options.map.source << ": " << e.what() << " (--time-limit " << options.time_limit.value_or(0)
+              << " s); give a larger --time-limit, --simplify METRES or a smaller --bbox\n";
+    return kTimeout;
+  } catch (const itplan::OutputError& e) {
+    std::cerr << "itplan: --out: " << e.what() << '\n';
+    return kBadInput;
   } catch (const itplan::InputError& e) {
     std::cerr << "itplan: " << e.what() << '\n';
     return kBadInput;
@@ -75,7 +95,7 @@ void add_import_map_command(CLI::App& app, std::function<int()>& run) {
       ->expected(4);
   cmd->add_option("--crs", o->map.crs, "Metric CRS of the output, e.g. EPSG:32618 (default: UTM of the box's centre)");
   cmd->add_option("--simplify", o->map.simplify, "Simplify by this many metres, keeping topology")
-      ->check(CLI::NonNegativeNumber);
+      ->check(metres_check());
   auto* kind = cmd->add_option("--kind", o->map.kind, "Kind of every polygon (default land)");
   auto* field = cmd->add_option("--kind-field", o->map.kind_field, "Attribute that holds each polygon's kind");
   kind->excludes(field);
@@ -83,6 +103,9 @@ void add_import_map_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--classes", o->classes,
                   "Raster cell value to kind or obstacle, VALUE=KIND,...; a ROS map's are free, occupied, unknown");
   cmd->add_option("--name", o->map.name, "The world's name (default: the source's file name)");
+  cmd->add_option("--time-limit", o->time_limit,
+                  "Seconds for reading, repairing and clipping; when they run out, nothing is written (exit 4)")
+      ->check(seconds_check());
   cmd->callback([o, &run] { run = [o] { return run_import_map(*o); }; });
 }
 

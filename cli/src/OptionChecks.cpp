@@ -33,4 +33,16 @@ CLI::Validator seconds_check() {
       "SECONDS > 0", "seconds");
 }
 
+CLI::Validator metres_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0)
+          return "expected a number of metres, 0 or more, found '" + text + "'";
+        return {};
+      },
+      "METRES >= 0", "metres");
+}
+
 }  // namespace itplan::cli

@@ -13,4 +13,8 @@ CLI::Validator seed_check();
 // A finite number of seconds above 0 ("nan" and "inf" are refused).
 CLI::Validator seconds_check();
 
+// A finite number of metres, 0 or more ("nan" and "-1" are refused, without
+// CLI11's range message that prints the largest double in full).
+CLI::Validator metres_check();
+
 }  // namespace itplan::cli

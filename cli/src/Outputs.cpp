@@ -7,6 +7,7 @@
 #include <csignal>
 #include <cstring>
 #include <iostream>
+#include <iterator>
 
 namespace itplan::cli {
 namespace fs = std::filesystem;
@@ -100,8 +101,10 @@ std::optional<std::string> remove_outputs(const fs::path& dir, const std::vector
 void remove_partials_on_signal(const std::vector<fs::path>& files) {
   // Ignored while the table changes; a signal the process was started
   // ignoring (a background job's SIGINT) stays ignored.
-  const auto was_int = std::signal(SIGINT, SIG_IGN);
-  const auto was_term = std::signal(SIGTERM, SIG_IGN);
+  // SIGHUP: the terminal or ssh session closed; SIGQUIT: Ctrl-\.
+  constexpr int kSignals[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+  decltype(SIG_IGN) was[std::size(kSignals)];
+  for (std::size_t i = 0; i < std::size(kSignals); ++i) was[i] = std::signal(kSignals[i], SIG_IGN);
   std::sig_atomic_t count = 0;
   for (const auto& f : files) {
     const std::string partial = f.string() + ".partial";
@@ -110,8 +113,8 @@ void remove_partials_on_signal(const std::vector<fs::path>& files) {
     ++count;
   }
   g_partial_count = count;
-  if (was_int != SIG_IGN) std::signal(SIGINT, remove_partials_and_reraise);
-  if (was_term != SIG_IGN) std::signal(SIGTERM, remove_partials_and_reraise);
+  for (std::size_t i = 0; i < std::size(kSignals); ++i)
+    if (was[i] != SIG_IGN) std::signal(kSignals[i], remove_partials_and_reraise);
 }
 
 }  // namespace itplan::cli

@@ -2,8 +2,8 @@
 // under a regular file, a file where a folder must be, an empty path, an
 // unknown picture format are bad input, exit 2); a plan removes the files of
 // an earlier run into the same folder before it starts, so that what the
-// folder holds afterwards is this run's alone; and a run stopped by SIGINT or
-// SIGTERM while it writes leaves no `*.partial` file behind.
+// folder holds afterwards is this run's alone; and a run stopped by SIGINT,
+// SIGTERM, SIGHUP or SIGQUIT while it writes leaves no `*.partial` file behind.
 #pragma once
 
 #include <filesystem>
@@ -32,7 +32,7 @@ const std::vector<std::string>& plan_output_names();
 // why when one cannot be removed (the folder is not the user's to write, say).
 std::optional<std::string> remove_outputs(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
-// From now on SIGINT and SIGTERM remove these files' `.partial` twins before
+// From now on SIGINT, SIGTERM, SIGHUP and SIGQUIT remove these files' `.partial` twins before
 // the process ends as the signal says.
 void remove_partials_on_signal(const std::vector<std::filesystem::path>& files);
 

@@ -9,6 +9,8 @@
 #include "RenderCommand.hpp"
 #include "ValidateCommand.hpp"
 
+#include <itplan/Error.hpp>
+
 #include <spdlog/spdlog.h>
 #include <CLI/CLI.hpp>
 
@@ -46,6 +48,9 @@ int main(int argc, char** argv) {
   setup_logging(quiet ? -1 : verbose);
   try {
     return run();
+  } catch (const itplan::OutputError& e) {  // an output that cannot be written is the user's to fix
+    std::cerr << "itplan: " << e.what() << '\n';
+    return kBadInput;
   } catch (const std::exception& e) {
     spdlog::critical("internal error: {}", e.what());
     return kInternalError;

@@ -4,6 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <stdexcept>
 
@@ -148,14 +151,28 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  const std::filesystem::path temporary = path.string() + ".partial";
-  {
-    std::ofstream out(temporary, std::ios::binary | std::ios::trunc);
-    out << text;
-    out.flush();
-    if (!out) throw OutputError("cannot write " + temporary.string());
+  namespace fs = std::filesystem;
+  if (path.empty()) throw OutputError("expected a file name, found an empty path");
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) throw OutputError("cannot write '" + path.string() + "': it is a folder");
+  const fs::path temporary = path.string() + ".partial";
+  const auto fail = [&](const std::string& why) {
+    fs::remove(temporary, ec);  // never leave it behind
+    throw OutputError("cannot write '" + path.string() + "': " + why);
+  };
+  std::FILE* out = std::fopen(temporary.c_str(), "wb");
+  if (!out) {
+    const int error = errno;  // fopen made nothing to remove, unless it is not ours
+    throw OutputError("cannot write '" + path.string() + "': " + std::strerror(error));
   }
-  std::filesystem::rename(temporary, path);
+  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size() && std::fflush(out) == 0;
+  const int write_error = errno;
+  const bool closed = std::fclose(out) == 0;
+  const int close_error = errno;
+  if (!written) fail(std::strerror(write_error));
+  if (!closed) fail(std::strerror(close_error));
+  fs::rename(temporary, path, ec);
+  if (ec) fail(ec.message());
 }
 
 }  // namespace itplan::io

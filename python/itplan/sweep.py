@@ -58,21 +58,58 @@ def _methods(method):
     return [method]
 
 
-def run(scenarios, trials, seed=1, method="it", client=None, progress=None):
-    """Every trial of every scenario (paths) on Dask: rows as dicts, in the
-    order `itplan bench` writes them (scenario by scenario, seed by seed, it
-    before tmp). `client` is a distributed.Client; None: a local cluster."""
+SEED_MAX = 2**64 - 1
+
+
+class SweepError(Exception):
+    """A sweep that cannot start or go on (a scenario that is not UTF-8, a
+    seed range beyond 64 bits, a scheduler that does not answer): str() is
+    the sentence the command line prints."""
+
+
+def _read_scenario(path):
+    try:
+        with open(path, "rb") as f:
+            data = f.read()
+    except OSError as e:
+        raise SweepError(f"{path}: cannot read it ({e.strerror})") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        raise SweepError(f"{path}: not UTF-8 text (byte 0x{data[e.start]:02x} at offset {e.start}); "
+                         "scenario files are UTF-8") from None
+
+
+def _check_seeds(seed, trials):
+    if not 0 <= seed <= SEED_MAX:
+        raise SweepError(f"seed {seed} is outside 0 to 2^64 - 1")
+    if seed + trials - 1 > SEED_MAX:
+        raise SweepError(f"seeds {seed} to {seed + trials - 1} go beyond 2^64 - 1: give a smaller --seed or fewer "
+                         "--trials")
+
+
+def _jobs(texts, trials, seed, method):
+    """The trials in bench's order, made one at a time (a sweep of 10^8
+    trials never holds them all)."""
+    methods = _methods(method)
+    for path, text in texts:
+        for i in range(trials):
+            for m in methods:
+                yield path, text, seed + i, m
+
+
+def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None, window=None):
+    """The rows of `run`, yielded in order as they come in; at most `window`
+    trials (default: four per worker thread, at least 16) are submitted
+    ahead of the first row not yet yielded."""
     import distributed
 
     if trials < 1:
         raise ValueError("trials must be at least 1")
-    jobs = []
-    for path in scenarios:
-        with open(path, encoding="utf-8") as f:
-            text = f.read()
-        for i in range(trials):
-            for m in _methods(method):
-                jobs.append((path, text, seed + i, m))
+    _methods(method)
+    _check_seeds(seed, trials)
+    texts = [(path, _read_scenario(path)) for path in scenarios]
+    total = len(texts) * trials * len(_methods(method))
     own = client is None
     cluster = None
     if own:
@@ -80,32 +117,121 @@ def run(scenarios, trials, seed=1, method="it", client=None, progress=None):
                                            dashboard_address=None)
         client = distributed.Client(cluster)
     try:
-        # Not pure: two equal trials are two runs (their timings differ); a
-        # task whose worker dies is run again, up to three times.
-        futures = [client.submit(trial, *job, pure=False, retries=3) for job in jobs]
-        done = 0
-        for _ in distributed.as_completed(futures):
-            done += 1
+        if window is None:
+            threads = sum(client.nthreads().values()) or 1
+            window = max(16, 4 * threads)
+        jobs = _jobs(texts, trials, seed, method)
+        pending = {}  # index -> future
+        done = {}  # index -> row, waiting for the rows before it
+        queue = distributed.as_completed()
+        submitted = next_row = finished = 0
+
+        def submit_more():
+            nonlocal submitted
+            while submitted < total and submitted - next_row < window:
+                # Not pure: two equal trials are two runs (their timings
+                # differ); a task whose worker dies is run again, up to three times.
+                future = client.submit(trial, *next(jobs), pure=False, retries=3)
+                future.index = submitted
+                pending[submitted] = future
+                queue.add(future)
+                submitted += 1
+
+        submit_more()
+        while next_row < total:
+            future = next(queue)
+            done[future.index] = future.result()
+            del pending[future.index]
+            finished += 1
             if progress:
-                progress(done, len(futures))
-        return client.gather(futures)
+                progress(finished, total)
+            while next_row in done:
+                yield done.pop(next_row)
+                next_row += 1
+            submit_more()
     finally:
         if own:
             client.close()
             cluster.close()
 
 
+def run(scenarios, trials, seed=1, method="it", client=None, progress=None):
+    """Every trial of every scenario (paths) on Dask: rows as dicts, in the
+    order `itplan bench` writes them (scenario by scenario, seed by seed, it
+    before tmp). `client` is a distributed.Client; None: a local cluster."""
+    return list(iter_rows(scenarios, trials, seed, method, client, progress))
+
+
+def _output_problem(path):
+    """Why `path` cannot be the CSV written, or None (checked before any trial)."""
+    if not path:
+        return "expected a file name, found an empty path"
+    if os.path.isdir(path):
+        return f"'{path}' is a folder, expected a file"
+    folder = os.path.dirname(os.path.abspath(path))
+    at = folder
+    while not os.path.exists(at):
+        at = os.path.dirname(at)
+    if not os.path.isdir(at):
+        return f"'{path}' cannot be made: '{at}' is a file, not a folder"
+    if not os.access(at, os.W_OK | os.X_OK):
+        return f"'{path}' cannot be made: no permission to write in '{at}'"
+    return None
+
+
 def write_csv(rows, path):
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    """Writes the rows (any iterable: each is written as it comes) through
+    PATH.partial and a rename; on any failure or interruption the partial
+    file is removed. A file that cannot be written raises SweepError with
+    the reason; the rows' own errors pass through."""
     partial = path + ".partial"
-    with open(partial, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
-        w.writeheader()
-        w.writerows(rows)
-    os.replace(partial, path)
+
+    def cannot(e):
+        return SweepError(f"--out: cannot write '{path}': {e.strerror or e}")
+
+    try:
+        os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+        f = open(partial, "w", newline="", encoding="utf-8")
+    except OSError as e:
+        raise cannot(e) from None
+    count = 0
+    try:
+        with f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+            try:
+                w.writeheader()
+            except OSError as e:
+                raise cannot(e) from None
+            for row in rows:
+                try:
+                    w.writerow(row)
+                except OSError as e:
+                    raise cannot(e) from None
+                count += 1
+            try:
+                f.flush()
+            except OSError as e:
+                raise cannot(e) from None
+        try:
+            os.replace(partial, path)
+        except OSError as e:
+            raise cannot(e) from None
+    except BaseException:
+        try:
+            os.remove(partial)
+        except OSError:
+            pass
+        raise
+    return count
 
 
-def main(argv=None):
+def _exit_on_signal(signum, frame):
+    raise SystemExit(128 + signum)  # unwinds through write_csv, which removes its partial file
+
+
+def main(argv=None, connect_timeout="30s"):
+    import signal
+
     parser = argparse.ArgumentParser(prog="python3 -m itplan.sweep", description=__doc__.split("\n\n")[0])
     parser.add_argument("scenarios", nargs="+", metavar="SCENARIO")
     parser.add_argument("--trials", type=int, required=True, help="trials per scenario and method")
@@ -118,27 +244,49 @@ def main(argv=None):
         parser.error("--trials must be at least 1")
     if args.seed < 0:
         parser.error("--seed must be 0 or more")
+    problem = _output_problem(args.out)
+    if problem:
+        parser.error(f"--out: {problem}")
     for path in args.scenarios:
         if not os.path.isfile(path):
             parser.error(f"{path}: no such scenario file")
+    for signum in (signal.SIGTERM, signal.SIGHUP, signal.SIGQUIT):
+        if signal.getsignal(signum) != signal.SIG_IGN:
+            signal.signal(signum, _exit_on_signal)
+    import itplan
+
     progress = None
     if sys.stderr.isatty():
         def progress(done, total):
             print(f"\ritplan sweep: {done}/{total} trials", end="", file=sys.stderr, flush=True)
     client = None
-    if args.scheduler:
-        import distributed
-
-        client = distributed.Client(args.scheduler, timeout="30s")
     try:
-        rows = run(args.scenarios, args.trials, args.seed, args.method, client, progress)
-    finally:
-        if client is not None:
-            client.close()
+        try:
+            _check_seeds(args.seed, args.trials)
+            for path in args.scenarios:
+                _read_scenario(path)
+            if args.scheduler:
+                import distributed
+
+                try:
+                    client = distributed.Client(args.scheduler, timeout=connect_timeout)
+                except (OSError, TimeoutError) as e:
+                    raise SweepError(f"--scheduler: no Dask scheduler answered at {args.scheduler} within "
+                                     f"{connect_timeout} ({type(e).__name__})") from None
+            count = write_csv(iter_rows(args.scenarios, args.trials, args.seed, args.method, client, progress),
+                              args.out)
+        finally:
+            if client is not None:
+                client.close()
+    except SweepError as e:
+        print(f"itplan sweep: {e}", file=sys.stderr)
+        return 2
+    except itplan.InputError as e:
+        print(str(e), file=sys.stderr)
+        return 2
     if progress:
         print(file=sys.stderr)
-    write_csv(rows, args.out)
-    print(f"wrote {args.out}: {len(rows)} rows")
+    print(f"wrote {args.out}: {count} rows")
     return 0
 
 

@@ -12,8 +12,10 @@
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <chrono>
+#include <cstring>
 #include <future>
 #include <map>
 #include <memory>
@@ -44,6 +46,34 @@ std::vector<std::string> names_of(const std::vector<Named>& items) {
 }
 
 PyObject* g_input_error = nullptr;  // itplan.InputError, set by __init__.py
+
+// Plans and scenarios come only from the module's functions. Python's own
+// `Plan.__new__(Plan)` would make an instance whose C++ value pybind11
+// allocates lazily and never constructs: refused instead.
+PyObject* refuse_new(PyTypeObject* type, PyObject*, PyObject*) {
+  const char* name = std::strrchr(type->tp_name, '.');  // "itplan._itplan.Plan"
+  PyErr_Format(PyExc_TypeError, "itplan.%s objects cannot be made directly; they come from itplan's functions",
+               name ? name + 1 : type->tp_name);
+  return nullptr;
+}
+
+py::custom_type_setup made_by_the_module_only() {
+  return py::custom_type_setup([](PyHeapTypeObject* heap) { heap->ht_type.tp_new = &refuse_new; });
+}
+
+// `self` as T, when its __init__ ran (`Planner.__new__(Planner)` makes one
+// whose value was never constructed): TypeError otherwise.
+template <class T>
+T& constructed(py::handle self) {
+  auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
+  const auto v_h = instance->get_value_and_holder(py::detail::get_type_info(typeid(T)));
+  if (!v_h.holder_constructed()) {
+    PyErr_SetString(PyExc_TypeError,
+                    "this itplan.Planner was never initialised; make one with itplan.Planner(scenario)");
+    throw py::error_already_set();
+  }
+  return py::cast<T&>(self);
+}
 
 // Raises itplan.InputError with the first problem's place and every problem in its text.
 [[noreturn]] void raise_input_error(const io::InputError& e) {
@@ -82,49 +112,10 @@ auto input_errors_as_python(F&& f) {
   }
 }
 
-// `itplan import-map` from Python: the scenario text it would write. A source
-// it cannot use raises InputError with `file` the source (no line: not YAML).
-std::string import_map(const std::string& source, const std::optional<std::string>& layer,
-                       const std::optional<std::array<double, 4>>& bbox, const std::optional<std::string>& crs,
-                       double simplify, const std::string& kind, const std::optional<std::string>& kind_field,
-                       const std::string& default_terrain,
-                       const std::optional<std::map<std::string, std::string>>& classes,
-                       const std::optional<std::string>& name) {
-  io::MapImportOptions o;
-  o.source = source;
-  o.layer = layer.value_or("");
-  o.bbox = bbox;
-  o.crs = crs.value_or("");
-  o.simplify = simplify;
-  o.kind = kind;
-  o.kind_field = kind_field.value_or("");
-  o.default_terrain = default_terrain;
-  if (classes)
-    for (const auto& [value, k] : *classes) o.classes.emplace_back(value, k);
-  o.name = name.value_or("");
-  if (!(simplify >= 0.0)) throw py::value_error("simplify must be 0 or more metres");
-  if (bbox && (!((*bbox)[0] < (*bbox)[2]) || !((*bbox)[1] < (*bbox)[3])))
-    throw py::value_error("bbox: expected (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax");
-  try {
-    py::gil_scoped_release unlocked;
-    return io::imported_map_yaml(io::import_map(o), source);
-  } catch (const io::MapImportError& e) {
-    const std::string text = e.what();
-    const std::string prefix = source + ": error: ";
-    py::object cls = py::reinterpret_borrow<py::object>(g_input_error ? g_input_error : PyExc_ValueError);
-    py::object error = cls(text);
-    error.attr("file") = py::cast(source);
-    error.attr("message") = py::cast(text.rfind(prefix, 0) == 0 ? text.substr(prefix.size()) : text);
-    error.attr("diagnostics") = py::cast(std::vector<std::string>{text});
-    PyErr_SetObject(cls.ptr(), error.ptr());
-    throw py::error_already_set();
-  }
-}
-
-PyScenario load(const std::string& path) {
+PyScenario load(const std::filesystem::path& path) {
   return input_errors_as_python([&] {
     py::gil_scoped_release unlocked;
-    return PyScenario{std::make_shared<const io::LoadedScenario>(io::load_scenario_file(path)), path};
+    return PyScenario{std::make_shared<const io::LoadedScenario>(io::load_scenario_file(path.string())), path.string()};
   });
 }
 
@@ -191,6 +182,52 @@ PyPlan plan(const PyScenario& s, std::optional<std::uint64_t> seed, const std::s
   auto loaded = s.loaded;
   return PyPlan{std::make_shared<const python::PlannedScenario>(
       run_interruptibly(cancel, [=] { return python::plan_loaded(*loaded, seed, method, time_limit, cancel); }))};
+}
+
+// `itplan import-map` from Python: the scenario text it would write. A source
+// it cannot use raises InputError with `file` the source (and `line`,
+// `column` in a ROS map YAML); the time limit, TimeoutError; Ctrl-C stops it.
+std::string import_map(const std::filesystem::path& source, const std::optional<std::string>& layer,
+                       const std::optional<std::array<double, 4>>& bbox, const std::optional<std::string>& crs,
+                       double simplify, const std::string& kind, const std::optional<std::string>& kind_field,
+                       const std::string& default_terrain,
+                       const std::optional<std::map<std::string, std::string>>& classes,
+                       const std::optional<std::string>& name, std::optional<double> time_limit) {
+  check_time_limit(time_limit);
+  io::MapImportOptions o;
+  o.source = source.string();
+  o.layer = layer.value_or("");
+  o.bbox = bbox;
+  o.crs = crs.value_or("");
+  o.simplify = simplify;
+  o.kind = kind;
+  o.kind_field = kind_field.value_or("");
+  o.default_terrain = default_terrain;
+  if (classes)
+    for (const auto& [value, k] : *classes) o.classes.emplace_back(value, k);
+  o.name = name.value_or("");
+  if (!(simplify >= 0.0) || !std::isfinite(simplify)) throw py::value_error("simplify must be 0 or more metres");
+  if (bbox && (!((*bbox)[0] < (*bbox)[2]) || !((*bbox)[1] < (*bbox)[3])))
+    throw py::value_error("bbox: expected (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax");
+  const geometry::CancelToken cancel;
+  o.stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
+  o.stop.cancelled_by(cancel);
+  try {
+    return run_interruptibly(cancel, [o] { return io::imported_map_yaml(io::import_map(o), o.source); });
+  } catch (const io::MapImportStopped& e) {
+    PyErr_SetString(PyExc_TimeoutError, (o.source + ": " + e.what()).c_str());
+    throw py::error_already_set();
+  } catch (const io::MapImportError& e) {
+    py::object cls = py::reinterpret_borrow<py::object>(g_input_error ? g_input_error : PyExc_ValueError);
+    py::object error = cls(std::string(e.what()));
+    error.attr("file") = py::cast(o.source);
+    error.attr("line") = e.line() > 0 ? py::cast(e.line()) : py::none();
+    error.attr("column") = e.column() > 0 ? py::cast(e.column()) : py::none();
+    error.attr("message") = py::cast(e.message());
+    error.attr("diagnostics") = py::cast(std::vector<std::string>{e.what()});
+    PyErr_SetObject(cls.ptr(), error.ptr());
+    throw py::error_already_set();
+  }
 }
 
 // A scenario with its automatic placements resolved, loaded back from the
@@ -320,12 +357,12 @@ py::dict world_of(const PyPlan& p) {
   return out;
 }
 
-void write_svg(const PyPlan& p, const std::string& path) {
+void write_svg(const PyPlan& p, const std::filesystem::path& path) {
   const auto& planned = *p.planned;
   io::write_file_atomically(path, io::map_svg(planned.scenario, io::drawing_of(planned.scenario, planned.result)));
 }
 
-void write_html(const PyPlan& p, const std::string& path) {
+void write_html(const PyPlan& p, const std::filesystem::path& path) {
   const auto& planned = *p.planned;
   io::write_file_atomically(path, io::plan_html(planned.scenario, io::drawing_of(planned.scenario, planned.result),
                                                 planned.json, "plan.json"));
@@ -353,12 +390,21 @@ py::array_t<double> trajectory(const PyPlan& p, const std::string& robot) {
 
 PYBIND11_MODULE(_itplan, m) {
   m.doc() = "The compiled part of itplan; use the itplan package.";
+  // A file that cannot be written is the operating system's kind of error.
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const itplan::OutputError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    }
+  });
   m.def("_set_input_error", [](py::object cls) {
     Py_XINCREF(cls.ptr());
     g_input_error = cls.ptr();
   });
 
-  py::class_<PyScenario>(m, "Scenario", "A scenario, loaded and checked (docs/formats.md section 1).")
+  py::class_<PyScenario>(m, "Scenario", "A scenario, loaded and checked (docs/formats.md section 1).",
+                         made_by_the_module_only())
       .def_static("from_yaml", &from_yaml, py::arg("text"), py::arg("name") = "<string>",
                   "The scenario in YAML text; `name` stands for the file in messages.")
       .def_property_readonly(
@@ -383,7 +429,8 @@ PYBIND11_MODULE(_itplan, m) {
                std::to_string(s.loaded->scenario.tasks.size()) + " tasks>";
       });
 
-  py::class_<PyPlan>(m, "Plan", "A plan: task flows, subtasks and the schedule (docs/formats.md section 2).")
+  py::class_<PyPlan>(m, "Plan", "A plan: task flows, subtasks and the schedule (docs/formats.md section 2).",
+                     made_by_the_module_only())
       .def_property_readonly(
           "status", [](const PyPlan& p) { return std::string(planner::to_string(p.planned->result.status)); },
           "'solved', 'infeasible', 'unscheduled' or 'timeout'.")
@@ -412,11 +459,18 @@ PYBIND11_MODULE(_itplan, m) {
                         "one plans raises RuntimeError.")
       .def(py::init<const PyScenario&, std::optional<std::uint64_t>>(), py::arg("scenario"),
            py::arg("seed") = py::none(), "Builds; releases the GIL, Ctrl-C stops it.")
-      .def("plan", &PyPlanner::plan, py::arg("tasks") = py::none(), py::arg("time_limit") = py::none(),
-           py::arg("method") = "it",
-           "Plans the tasks (a list of {name, start, goal, radius}; None: the scenario's own) and returns a Plan.")
-      .def("forget", &PyPlanner::forget, "Drops the last query's task nodes; the roadmap and its verdicts stay.")
-      .def("_roadmap_graphml", &PyPlanner::roadmap_graphml);
+      .def(
+          "plan",
+          [](py::handle self, std::optional<std::vector<py::dict>> tasks, std::optional<double> time_limit,
+             const std::string& method) {
+            return constructed<PyPlanner>(self).plan(std::move(tasks), time_limit, method);
+          },
+          py::arg("tasks") = py::none(), py::arg("time_limit") = py::none(), py::arg("method") = "it",
+          "Plans the tasks (a list of {name, start, goal, radius}; None: the scenario's own) and returns a Plan.")
+      .def(
+          "forget", [](py::handle self) { constructed<PyPlanner>(self).forget(); },
+          "Drops the last query's task nodes; the roadmap and its verdicts stay.")
+      .def("_roadmap_graphml", [](py::handle self) { return constructed<PyPlanner>(self).roadmap_graphml(); });
 
   m.def("place", &place, py::arg("scenario"), py::arg("seed") = py::none(),
         "The scenario with its automatic placements resolved, as `itplan place` writes it.");
@@ -424,12 +478,13 @@ PYBIND11_MODULE(_itplan, m) {
   m.def("import_map", &import_map, py::arg("source"), py::kw_only(), py::arg("layer") = py::none(),
         py::arg("bbox") = py::none(), py::arg("crs") = py::none(), py::arg("simplify") = 0.0, py::arg("kind") = "land",
         py::arg("kind_field") = py::none(), py::arg("default_terrain") = "water", py::arg("classes") = py::none(),
-        py::arg("name") = py::none(),
+        py::arg("name") = py::none(), py::arg("time_limit") = py::none(),
         "The scenario text `itplan import-map` writes for a GIS vector file, a raster or a ROS map "
         "(docs/formats.md section 6): version, name and the world in metres with world.georef. "
         "bbox is (xmin, ymin, xmax, ymax) in the source's coordinates; classes maps raster cell values "
         "(or free/occupied/unknown) to kinds. Add agent types, robots and tasks, then Scenario.from_yaml. "
-        "Raises InputError naming the source, layer and feature.");
+        "Raises InputError naming the source, layer and feature (and line and column in a ROS map YAML), "
+        "TimeoutError when time_limit seconds run out; releases the GIL, Ctrl-C stops it within a second.");
   m.def("plan", &plan, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("method") = "it",
         py::arg("time_limit") = py::none(),
         "Plans every task of the scenario as `itplan plan` does (automatic placements resolved first). "

@@ -102,3 +102,66 @@ def test_a_worker_that_dies_loses_no_row(cluster, tmp_path):
     workers[0] = subprocess.Popen([os.path.join(os.path.dirname(sys.executable), "dask-worker"), address, "--nthreads",
                                    "1", "--no-dashboard"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                   env=dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path)))
+
+
+def sweep(*args, **kwargs):
+    return subprocess.run([sys.executable, "-m", "itplan.sweep", *args], capture_output=True, text=True, timeout=600,
+                          **kwargs)
+
+
+def test_the_output_is_checked_before_any_trial(tmp_path):
+    river = os.path.join(EXAMPLES, "river.yaml")
+    run = sweep(river, "--trials", "1", "--out", str(tmp_path))
+    assert run.returncode == 2
+    assert "--out: '" in run.stderr and "is a folder, expected a file" in run.stderr
+    (tmp_path / "file").write_text("x")
+    run = sweep(river, "--trials", "1", "--out", str(tmp_path / "file" / "rows.csv"))
+    assert run.returncode == 2
+    assert "is a file, not a folder" in run.stderr
+
+
+def test_bad_scenarios_and_seeds_are_sentences_not_tracebacks(tmp_path):
+    latin1 = tmp_path / "latin1.yaml"
+    latin1.write_bytes(open(os.path.join(EXAMPLES, "river.yaml"), "rb").read().replace(b"name: river", b"name: r\xe9"))
+    out = str(tmp_path / "rows.csv")
+    for args, message in (([str(latin1), "--trials", "1"], "not UTF-8 text (byte 0xe9 at offset"),
+                          ([os.path.join(EXAMPLES, "river.yaml"), "--trials", "2", "--seed", str(2**64 - 1)],
+                           "go beyond 2^64 - 1")):
+        run = sweep(*args, "--out", out)
+        assert run.returncode == 2, run.stderr
+        assert message in run.stderr
+        assert "Traceback" not in run.stderr
+    assert not os.path.exists(out)
+
+
+def test_an_unreachable_scheduler_is_a_sentence(tmp_path, capsys):
+    port = free_port()  # nobody listens on it
+    status = itplan.sweep.main([os.path.join(EXAMPLES, "river.yaml"), "--trials", "1", "--scheduler",
+                                f"tcp://127.0.0.1:{port}", "--out", str(tmp_path / "rows.csv")], connect_timeout="2s")
+    assert status == 2
+    assert f"no Dask scheduler answered at tcp://127.0.0.1:{port} within 2s" in capsys.readouterr().err
+    assert not os.path.exists(tmp_path / "rows.csv")
+
+
+def test_a_sweep_of_a_hundred_million_trials_makes_them_as_it_goes(cluster):
+    _, client, _ = cluster
+    rows = itplan.sweep.iter_rows([os.path.join(EXAMPLES, "river.yaml")], 10**8, seed=5, client=client)
+    first = [next(rows) for _ in range(3)]
+    rows.close()
+    assert [r["seed"] for r in first] == ["5", "6", "7"]
+
+
+def test_a_full_disk_is_a_sentence_and_leaves_no_partial_file(cluster, tmp_path):
+    address, _, _ = cluster
+    out = tmp_path / "rows.csv"
+
+    def small_disk():
+        import resource
+        signal.signal(signal.SIGXFSZ, signal.SIG_IGN)  # EFBIG, as a full disk's ENOSPC, instead of a kill
+        resource.setrlimit(resource.RLIMIT_FSIZE, (1024, 1024))
+
+    run = sweep(os.path.join(EXAMPLES, "river.yaml"), "--trials", "20", "--scheduler", address, "--out", str(out),
+                preexec_fn=small_disk)
+    assert run.returncode == 2, run.stderr
+    assert f"--out: cannot write '{out}': File too large" in run.stderr
+    assert os.listdir(tmp_path) == []

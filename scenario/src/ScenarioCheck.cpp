@@ -463,10 +463,20 @@ class Checker {
     if (bounds_ok_ && p.prm.resolution > 0.0) {
       const auto& b = s_.world.bounds;
       const double steps = std::hypot(b.width(), b.height()) / p.prm.resolution;
+      const AgentType* car = nullptr;
+      for (const auto& t : s_.agent_types)
+        if (!car && !t.holonomic()) car = &t;
       if (steps > ScenarioLimits::max_steps_per_edge)
         error("planner.resolution", "resolution " + num(p.prm.resolution) + " is too fine for the world: at most " +
                                         num(ScenarioLimits::max_steps_per_edge) +
                                         " steps across the bounds' diagonal are allowed");
+      else if (car && steps > ScenarioLimits::max_car_steps_per_edge)
+        error("planner.resolution",
+              "resolution " + num(p.prm.resolution) + " is too fine for agent type '" + car->name + "' (" +
+                  geometry::to_string(car->kinematics.model) +
+                  "), whose paths are written one pose per resolution along its curves: at most " +
+                  num(ScenarioLimits::max_car_steps_per_edge) + " steps across the bounds' diagonal, a resolution of " +
+                  num(std::hypot(b.width(), b.height()) / ScenarioLimits::max_car_steps_per_edge) + " m or more");
     }
   }
 

@@ -67,7 +67,9 @@ class LegSearch {
       State& s = states_[top.state];
       if (s.closed || top.f > s.g + heuristic(s) + 1e-12) continue;
       s.closed = true;
-      if (++result.expansions % 256 == 0) stop_.check();
+      // Every expansion: a car's expansion computes its neighbours' dense curves.
+      ++result.expansions;
+      stop_.check();
       const int id = top.state;
       if (is_goal(s)) return finish(id, result);
       expand(id);

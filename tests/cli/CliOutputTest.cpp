@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -151,7 +152,12 @@ TEST(CliOutput, ValidateBuildsTheTemplates) {
   EXPECT_FALSE(fs::exists(dir / "plan.json"));
 }
 
-TEST(CliOutput, ASignalWhileWritingLeavesNoPartialFile) {
+// A signal that ends the run while it writes: Ctrl-C, kill, a closed
+// terminal or ssh session, Ctrl-\\.
+class CliSignal : public ::testing::TestWithParam<int> {};
+
+TEST_P(CliSignal, WhileWritingLeavesNoPartialFile) {
+  const int signal = GetParam();
   // plan.json.partial is a FIFO: opening it to write blocks until a reader
   // comes, so the run is caught in the middle of writing, deterministically.
   const fs::path dir = fresh_dir("itplan-cli-signal");
@@ -161,6 +167,8 @@ TEST(CliOutput, ASignalWhileWritingLeavesNoPartialFile) {
   const pid_t child = ::fork();
   ASSERT_GE(child, 0);
   if (child == 0) {
+    const rlimit no_core{0, 0};  // SIGQUIT would dump one
+    ::setrlimit(RLIMIT_CORE, &no_core);
     const std::string out = dir.string();
     ::execl(itplan_exe(), "itplan", "plan", kRiver.c_str(), "--out", out.c_str(), "-q", static_cast<char*>(nullptr));
     ::_exit(127);
@@ -178,13 +186,15 @@ TEST(CliOutput, ASignalWhileWritingLeavesNoPartialFile) {
     if (slurp("/proc/" + std::to_string(child) + "/wchan").find("wait_for_partner") != std::string::npos) break;
   }
   ASSERT_FALSE(exited) << "the run ended before it blocked on the FIFO";
-  ::kill(child, SIGTERM);
+  ::kill(child, signal);
   ASSERT_EQ(::waitpid(child, &status, 0), child);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal);
   EXPECT_FALSE(fs::exists(fs::symlink_status(partial)));
   EXPECT_FALSE(fs::exists(dir / "plan.json"));
   fs::remove_all(dir);
 }
+
+INSTANTIATE_TEST_SUITE_P(Signals, CliSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT));
 
 }  // namespace
 }  // namespace itplan::test

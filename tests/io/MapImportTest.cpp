@@ -209,19 +209,25 @@ TEST(MapImport, TheWrittenFileLoadsOnceTypesAndRobotsAreAdded) {
 }
 
 TEST(MapImport, AMapLargerThanAScenarioFileMayHoldIsRefusedByTheLibrary) {
-  // A round island of 250,000 vertices: about 5 MiB of YAML, over the loader's 4 MiB.
-  std::string ring = "[[";
-  constexpr int kPoints = 250000;
+  // Five round islands of 50,000 vertices each (a polygon holds at most
+  // 100,000): about 5 MiB of YAML, over the loader's 4 MiB.
+  constexpr int kPoints = 50000, kIslands = 5;
+  std::vector<std::string> islands;
   char point[64];
-  for (int i = 0; i <= kPoints; ++i) {
-    const double a = 2 * std::numbers::pi * (i % kPoints) / kPoints;
-    std::snprintf(point, sizeof point, "%s[%.9f, %.9f]", i ? ", " : "", 0.02 * std::cos(a), 0.02 * std::sin(a));
-    ring += point;
+  for (int k = 0; k < kIslands; ++k) {
+    std::string ring = "[[";
+    for (int i = 0; i <= kPoints; ++i) {
+      const double a = 2 * std::numbers::pi * (i % kPoints) / kPoints;
+      std::snprintf(point, sizeof point, "%s[%.9f, %.9f]", i ? ", " : "", 0.05 * k + 0.02 * std::cos(a),
+                    0.02 * std::sin(a));
+      ring += point;
+    }
+    islands.push_back(feature(ring + "]]"));
   }
   io::MapImportOptions o;
-  o.source = geojson("itplan-huge.geojson", {feature(ring + "]]")});
+  o.source = geojson("itplan-huge.geojson", islands);
   const io::ImportedMap map = io::import_map(o);
-  EXPECT_EQ(map.report.vertices, kPoints);
+  EXPECT_EQ(map.report.vertices, kPoints * kIslands);
   try {
     io::imported_map_yaml(map, o.source);
     FAIL() << "wrote a scenario larger than the loader reads";

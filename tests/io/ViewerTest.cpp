@@ -33,8 +33,33 @@ TEST(Viewer, NamesThatWouldCloseTheScriptAreEscaped) {
   std::size_t ends = 0;
   for (std::size_t at = html.find("</script>"); at != std::string::npos; at = html.find("</script>", at + 1)) ++ends;
   EXPECT_EQ(ends, 3u);
-  EXPECT_NE(html.find("<\\/script><b>x"), std::string::npos);
+  EXPECT_NE(html.find("\\u003c/script\\u003e\\u003cb\\u003ex"), std::string::npos);
   EXPECT_NE(html.find("&lt;/script&gt;&lt;b&gt;x"), std::string::npos);  // in the event list, as text
+}
+
+// "<!--<script>" inside a script element puts the HTML tokenizer in its
+// double-escaped state, where the real end tag no longer ends the element:
+// the viewer's own script would become JSON text. No '<' is left in the data.
+TEST(Viewer, NoNameCanPutTheDataScriptInTheDoubleEscapedState) {
+  std::string text = replaced(example("river"), "\nname: river", "\nname: \"river<!--<script>\"");
+  text =
+      replaced(replaced(text, "name: package", "name: \"p<!--<script>\""), "name: truck1", "name: \"t<!--<script>1\"");
+  const Planned p = plan_scenario(text);
+  const std::string html = io::plan_html(p.loaded.scenario, io::drawing_of(p.loaded.scenario, p.result), p.text, "p");
+  for (const std::string id : {"plan", "scene"}) {
+    const std::string open = "<script id=\"" + id + "\" type=\"application/json\">";
+    const std::size_t start = html.find(open);
+    ASSERT_NE(start, std::string::npos) << id;
+    const std::size_t end = html.find("</script>", start);
+    const std::string data = html.substr(start + open.size(), end - start - open.size());
+    EXPECT_EQ(data.find('<'), std::string::npos) << id;
+    EXPECT_EQ(data.find('>'), std::string::npos) << id;
+    // Still the same names once read, as the browser's JSON.parse reads them.
+    const auto parsed = nlohmann::json::parse(data);
+    EXPECT_EQ(id == "plan" ? parsed["scenario"] : parsed["robots"][0]["name"],
+              id == "plan" ? "river<!--<script>" : "t<!--<script>1");
+  }
+  EXPECT_NE(html.find("t\\u003c!--\\u003cscript\\u003e1"), std::string::npos);
 }
 
 TEST(Viewer, ASchedulePlanJsonWouldNotWriteIsRefused) {

@@ -2,11 +2,13 @@
 // a metric CRS, clip to the box's rectangle there, repair, simplify keeping
 // topology, shift to (0, 0), round to millimetres, and check every ring as
 // the loader will.
+#include "GeosInterrupt.hpp"
 #include "MapSources.hpp"
 
 #include <itplan/geometry/PolygonCheck.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <ogrsf_frmts.h>
 
@@ -21,9 +23,10 @@ namespace {
 using map::Geometry;
 using map::SpatialRef;
 
-constexpr double kPerMetre = 1000.0;   // coordinates are written in millimetres
-constexpr double kMinArea = 1e-4;      // m²: what is left of a ring without simplification
-constexpr long kMaxVertices = 400000;  // about what the loader's 4 MiB hold; stops early on a huge map
+constexpr double kPerMetre = 1000.0;  // coordinates are written in millimetres
+constexpr double kMinArea = 1e-4;     // m²: what is left of a ring without simplification
+// UTM zones are defined from 80°S to 84°N; beyond, a projection bends the box out of shape.
+constexpr double kUtmSouth = -80.0, kUtmNorth = 84.0;
 
 SpatialRef spatial_ref(const std::string& text) {
   SpatialRef srs(new OGRSpatialReference());
@@ -48,12 +51,31 @@ Transform transform_between(const std::string& source, const OGRSpatialReference
   return t;
 }
 
-// The UTM zone of a point given in the source's CRS.
-std::string utm_of(const std::string& source, const OGRSpatialReference& srs, double x, double y) {
+std::string degrees(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f°%s", std::abs(v), v >= 0 ? "N" : "S");
+  return text;
+}
+
+Geometry box_ring(const std::array<double, 4>& b);
+
+// The UTM zone of the box's centre, the box given in the source's CRS; a
+// box that reaches beyond the zones' latitudes is refused.
+std::string utm_of(const std::string& source, const OGRSpatialReference& srs, const std::array<double, 4>& box) {
   SpatialRef wgs84 = spatial_ref("EPSG:4326");
   const Transform to_degrees = transform_between(source, srs, *wgs84);
-  if (!to_degrees.ct->Transform(1, &x, &y))
+  double x = (box[0] + box[2]) / 2, y = (box[1] + box[3]) / 2;
+  if (!to_degrees.ct->Transform(1, &x, &y) || !std::isfinite(x) || !std::isfinite(y))
     throw MapImportError(source, "the box's centre has no longitude and latitude in " + std::string(srs.GetName()));
+  Geometry outline = box_ring(box);
+  if (outline->transform(to_degrees.ct.get()) == OGRERR_NONE) {
+    OGREnvelope e;
+    outline->getEnvelope(&e);
+    if (e.MinY < kUtmSouth || e.MaxY > kUtmNorth)
+      throw MapImportError(source, "the box reaches " + degrees(e.MinY < kUtmSouth ? e.MinY : e.MaxY) +
+                                       ", beyond the UTM zones (80.00°S to 84.00°N) that import-map projects to by "
+                                       "default: give --crs, e.g. EPSG:3413 (Arctic) or EPSG:3031 (Antarctic)");
+  }
   const int zone = std::clamp(static_cast<int>(std::floor((x + 180.0) / 6.0)) + 1, 1, 60);
   return "EPSG:" + std::to_string((y >= 0 ? 32600 : 32700) + zone);
 }
@@ -98,10 +120,12 @@ Geometry rectangle(const OGREnvelope& e) {
   return Geometry(polygon);
 }
 
+// The non-empty polygons of a geometry (an empty one has no exterior ring).
 void collect_polygons(const OGRGeometry& g, std::vector<const OGRPolygon*>& out) {
+  if (g.IsEmpty()) return;
   const auto type = wkbFlatten(g.getGeometryType());
   if (type == wkbPolygon) {
-    out.push_back(g.toPolygon());
+    if (g.toPolygon()->getExteriorRing()) out.push_back(g.toPolygon());
   } else if (type == wkbMultiPolygon || type == wkbGeometryCollection) {
     const auto& c = *g.toGeometryCollection();
     for (int i = 0; i < c.getNumGeometries(); ++i) collect_polygons(*c.getGeometryRef(i), out);
@@ -110,7 +134,8 @@ void collect_polygons(const OGRGeometry& g, std::vector<const OGRPolygon*>& out)
 
 class Importer {
  public:
-  explicit Importer(const MapImportOptions& options) : o_(options) {}
+  // `step` is kept up to date with what the import does, for a stop's message.
+  Importer(const MapImportOptions& options, std::string& step) : o_(options), step_(step) {}
 
   ImportedMap run(map::SourceData data) {
     ImportedMap out;
@@ -126,44 +151,64 @@ class Importer {
     out.world.georef->origin = {origin_.x(), origin_.y()};
     report.source_crs = data.srs ? data.srs->GetName() : "";
 
+    OGREnvelope source_box;  // in the source's coordinates
+    source_box.MinX = box[0], source_box.MinY = box[1], source_box.MaxX = box[2], source_box.MaxY = box[3];
+    long inside_vertices = 0;  // of features wholly inside the box, before repair
     for (auto& f : data.features) {
+      o_.stop.check();
       ++report.features;
       const std::string where = data.what + ", feature " + std::to_string(f.id);
       Geometry g = std::move(f.geometry);
-      if (!g->IsValid()) {
+      // Repair and clipping never drop vertices of a feature inside the box:
+      // without simplification, a map too large is refused before repairing it.
+      if (o_.simplify <= 0.0) {
+        OGREnvelope e;
+        g->getEnvelope(&e);
+        if (source_box.Contains(e)) inside_vertices += point_count(*g);
+        if (inside_vertices > map::kMaxVertices) throw too_many_vertices();
+      }
+      step_ = "checking " + where;
+      const bool valid = g->IsValid();
+      o_.stop.check();  // an interrupted check answers "valid"
+      if (!valid) {
+        step_ = "repairing " + where;
         Geometry fixed(g->MakeValid());
+        o_.stop.check();
         if (!fixed || fixed->IsEmpty() || !fixed->IsValid())
           throw MapImportError(o_.source, where + ": its rings are invalid and cannot be repaired (" +
                                               map::QuietGdal::last_message() + ")");
         g = std::move(fixed);
         ++report.repaired;
       }
+      step_ = "reprojecting " + where;
       try {
         transform_.apply(*g);
-      } catch (const std::runtime_error& e) {
-        throw MapImportError(o_.source, where + ": cannot be reprojected (" + std::string(e.what()) + ")");
+      } catch (const std::runtime_error&) {
+        throw MapImportError(o_.source, where + ": cannot be reprojected to " + out.world.georef->crs +
+                                            " (its coordinates lie where the projection is not defined)");
       }
       OGREnvelope e;
       g->getEnvelope(&e);
       if (!rect.Contains(e)) {
         if (!rect.Intersects(e)) continue;
+        step_ = "clipping " + where;
         g.reset(g->Intersection(clip.get()));
+        o_.stop.check();
         if (!g || g->IsEmpty()) continue;
       }
       if (o_.simplify > 0.0) {
+        step_ = "simplifying " + where;
         Geometry simple(g->SimplifyPreserveTopology(o_.simplify));
+        o_.stop.check();
         if (simple) g = std::move(simple);
       }
+      step_ = "reading " + where;
       std::vector<const OGRPolygon*> parts;
       collect_polygons(*g, parts);
       for (const OGRPolygon* p : parts) add_polygon(*p, f.kind, where, out);
     }
-    if (report.polygons == 0 && o_.bbox)
-      throw MapImportError(o_.source, "the box [" + num(box[0]) + ", " + num(box[1]) + ", " + num(box[2]) + ", " +
-                                          num(box[3]) + "] holds no polygon of " + data.what + " (its extent is [" +
-                                          num(data.extent[0]) + ", " + num(data.extent[1]) + ", " +
-                                          num(data.extent[2]) + ", " + num(data.extent[3]) + "])");
-    if (report.polygons == 0) throw MapImportError(o_.source, data.what + " holds no polygon");
+    o_.stop.check();
+    if (report.polygons == 0) throw MapImportError(o_.source, no_polygon_message(data, box, report));
     out.name = o_.name.empty() ? std::filesystem::path(o_.source).stem().string() : o_.name;
     out.report.warnings = std::move(warnings_);
     return out;
@@ -178,6 +223,54 @@ class Importer {
   }
   static double round(double v) { return std::round(v * kPerMetre) / kPerMetre; }  // the double nearest the mm
 
+  static long point_count(const OGRGeometry& g) {
+    const auto type = wkbFlatten(g.getGeometryType());
+    if (type == wkbPolygon) {
+      long n = 0;
+      for (const auto* ring : *g.toPolygon()) n += ring->getNumPoints();
+      return n;
+    }
+    if (type == wkbMultiPolygon || type == wkbGeometryCollection) {
+      long n = 0;
+      for (const auto* part : *g.toGeometryCollection()) n += point_count(*part);
+      return n;
+    }
+    return 0;
+  }
+
+  MapImportError too_many_vertices() const {
+    return MapImportError(o_.source, "the map has more than " + std::to_string(map::kMaxVertices) +
+                                         " vertices inside the box, more than a scenario file may hold: give "
+                                         "--simplify METRES or a smaller --bbox");
+  }
+
+  // Why nothing is left, as precisely as the counts tell.
+  std::string no_polygon_message(const map::SourceData& data, const std::array<double, 4>& box,
+                                 const MapImportReport& report) const {
+    std::string why;
+    if (report.features == 0 && o_.bbox)
+      why = "the box [" + num(box[0]) + ", " + num(box[1]) + ", " + num(box[2]) + ", " + num(box[3]) +
+            "] holds no polygon of " + data.what + " (its extent is [" + num(data.extent[0]) + ", " +
+            num(data.extent[1]) + ", " + num(data.extent[2]) + ", " + num(data.extent[3]) + "])";
+    else if (report.features == 0)
+      why = data.what + " holds no polygon";
+    else
+      why = "no polygon is left of the " + std::to_string(report.features) + " feature(s) read";
+    std::vector<std::string> causes;
+    if (report.slivers > 0)
+      causes.push_back(std::to_string(report.slivers) +
+                       " ring(s) dropped as slivers (fewer than 3 points, or an area " +
+                       (o_.simplify > 0.0 ? "below --simplify squared, " + num(o_.simplify * o_.simplify) + " m²"
+                                          : std::string("below 1 cm²")) +
+                       (o_.simplify > 0.0 ? "; give a smaller --simplify)" : ")"));
+    if (!warnings_.empty())
+      causes.push_back(std::to_string(warnings_.size()) +
+                       " ring(s) dropped once rounded to millimetres (first: " + warnings_.front() + ")");
+    if (report.features > 0 && causes.empty()) causes.push_back("every feature lies outside the box once clipped");
+    for (std::size_t i = 0; i < causes.size(); ++i) why += (i == 0 ? ": " : "; ") + causes[i];
+    return why;
+  }
+
   void choose_crs(const map::SourceData& data, const std::array<double, 4>& box, ImportedMap& out) {
     out.world.georef.emplace();
     if (!data.srs) {
@@ -188,8 +281,7 @@ class Importer {
       return;
     }
     data.srs->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
-    const std::string crs =
-        o_.crs.empty() ? utm_of(o_.source, *data.srs, (box[0] + box[2]) / 2, (box[1] + box[3]) / 2) : o_.crs;
+    const std::string crs = o_.crs.empty() ? utm_of(o_.source, *data.srs, box) : o_.crs;
     target_ = spatial_ref(crs);
     if (!target_) throw MapImportError(o_.source, "--crs: unknown coordinate reference system '" + crs + "'");
     if (!target_->IsProjected() || std::abs(target_->GetLinearUnits() - 1.0) > 1e-9)
@@ -201,20 +293,39 @@ class Importer {
 
   // The box's image in the metric CRS, as the smallest rectangle that holds it.
   OGREnvelope metric_rectangle(const map::SourceData& data, const std::array<double, 4>& box) {
+    for (const double v : box)
+      if (!std::isfinite(v))
+        throw MapImportError(o_.source, "the box [" + num(box[0]) + ", " + num(box[1]) + ", " + num(box[2]) + ", " +
+                                            num(box[3]) + "] is not made of finite numbers (" + data.what +
+                                            "'s extent or geotransform holds NaN or infinity)");
     if (!(box[0] < box[2]) || !(box[1] < box[3]))
       throw MapImportError(o_.source, "the box is empty (" + data.what + " covers no area)");
     Geometry ring = box_ring(box);
     try {
       transform_.apply(*ring);
-    } catch (const std::runtime_error& e) {
-      throw MapImportError(o_.source, "the box cannot be reprojected (" + std::string(e.what()) + ")");
+    } catch (const std::runtime_error&) {
+      throw MapImportError(o_.source, "the box cannot be reprojected to " + target_name() +
+                                          " (it lies where the projection is not defined): give --crs or --bbox");
     }
     OGREnvelope e;
     ring->getEnvelope(&e);
-    if (!std::isfinite(e.MinX) || !std::isfinite(e.MaxY) || !(e.MinX < e.MaxX) || !(e.MinY < e.MaxY))
-      throw MapImportError(o_.source, "the box has no area once reprojected");
+    if (!std::isfinite(e.MinX) || !std::isfinite(e.MaxX) || !std::isfinite(e.MinY) || !std::isfinite(e.MaxY) ||
+        !(e.MinX < e.MaxX) || !(e.MinY < e.MaxY))
+      throw MapImportError(o_.source, "the box has no area once reprojected to " + target_name());
+    // The loader's coordinates are within ±10^6 m; the world starts at (0, 0).
+    const double most = scenario::ScenarioLimits::max_coordinate;
+    if (e.MaxX - e.MinX > most || e.MaxY - e.MinY > most)
+      throw MapImportError(o_.source, "the box is " + num((e.MaxX - e.MinX) / 1000) + " x " +
+                                          num((e.MaxY - e.MinY) / 1000) + " km" +
+                                          (target_ ? " in " + target_name() : std::string()) +
+                                          ", more than the 1000 km (10^6 m) a world may span: give a smaller --bbox" +
+                                          (target_ ? ""
+                                                   : " (the source has no CRS: its coordinates are taken as "
+                                                     "metres)"));
     return e;
   }
+
+  std::string target_name() const { return target_ ? std::string(target_->GetName()) : std::string("metres"); }
 
   // A ring as the world's: shifted, in millimetres, the closing point and repeats gone.
   std::optional<geometry::Polygon> ring_of(const OGRLinearRing& ring, const std::string& where, long& dropped) {
@@ -230,6 +341,11 @@ class Importer {
       ++dropped;
       return std::nullopt;
     }
+    if (out.size() > scenario::ScenarioLimits::max_polygon_points)
+      throw MapImportError(o_.source, where + ": a ring of " + std::to_string(out.size()) +
+                                          " vertices, more than the " +
+                                          std::to_string(scenario::ScenarioLimits::max_polygon_points) +
+                                          " a scenario's polygon may have: give --simplify METRES");
     if (const auto problem = geometry::check_polygon(out)) {
       warnings_.push_back(where + ": a ring dropped, " + problem->message + " once rounded to millimetres");
       return std::nullopt;
@@ -251,10 +367,7 @@ class Importer {
     ++report.polygons;
     report.vertices += static_cast<long>(outer->size());
     for (const auto& h : holes) report.vertices += static_cast<long>(h.size());
-    if (report.vertices > kMaxVertices)
-      throw MapImportError(o_.source, "the map has more than " + std::to_string(kMaxVertices) +
-                                          " vertices inside the box, more than a scenario file may hold: give "
-                                          "--simplify METRES or a smaller --bbox");
+    if (report.vertices > map::kMaxVertices) throw too_many_vertices();
     if (kind == "obstacle") {
       out.world.obstacles.push_back({*outer});
     } else {
@@ -276,6 +389,7 @@ class Importer {
     for (const OGREnvelope& side : {left, right}) {
       const Geometry half = rectangle(side);
       Geometry piece(p.Intersection(half.get()));
+      o_.stop.check();
       if (!piece) continue;
       std::vector<const OGRPolygon*> parts;
       collect_polygons(*piece, parts);
@@ -288,6 +402,7 @@ class Importer {
   Transform transform_;
   geometry::Point2 origin_{0.0, 0.0};
   std::vector<std::string> warnings_;
+  std::string& step_;
 };
 
 bool is_ros_map(const std::string& source) {
@@ -297,41 +412,83 @@ bool is_ros_map(const std::string& source) {
 
 }  // namespace
 
-ImportedMap import_map(const MapImportOptions& options) {
-  map::register_gdal();
-  const map::QuietGdal quiet;
+namespace {
+
+void check_options(const MapImportOptions& options) {
   if (options.kind.empty() || options.default_terrain.empty())
     throw MapImportError(options.source, "--kind and --default-terrain must name a kind");
   if (options.default_terrain == "obstacle")
     throw MapImportError(options.source, "--default-terrain: the rest of the box must be a terrain kind, not obstacle");
-  std::error_code ec;
-  if (options.source.rfind("/vsi", 0) != 0 && !std::filesystem::exists(options.source, ec))
-    throw MapImportError(options.source, "no such file");
+  for (const auto& [option, kind] : {std::pair<const char*, const std::string&>{"--kind", options.kind},
+                                     {"--default-terrain", options.default_terrain}})
+    if (const auto problem = kind_problem(kind)) throw MapImportError(options.source, option + (": " + *problem));
+  for (const auto& [value, kind] : options.classes) {
+    if (value.empty()) throw MapImportError(options.source, "--classes: expected VALUE=KIND, found an empty value");
+    if (const auto problem = kind_problem(kind))
+      throw MapImportError(options.source, "--classes: " + value + ": " + *problem);
+  }
+  if (!(options.simplify >= 0.0) || !std::isfinite(options.simplify))
+    throw MapImportError(options.source, "--simplify: expected a finite number of metres, 0 or more");
+  if (options.bbox)
+    for (const double v : *options.bbox)
+      if (!std::isfinite(v)) throw MapImportError(options.source, "--bbox: expected four finite numbers");
+}
+
+ImportedMap import_source(const MapImportOptions& options, std::string& step) {
+  const std::string polygonising = "reading and polygonising the raster";
+  step = "reading the source";
   map::SourceData data;
   if (is_ros_map(options.source)) {
+    step = polygonising;
     data = map::read_ros_map(options);
   } else {
     GDALDatasetUniquePtr dataset(GDALDataset::Open(
-        options.source.c_str(), GDAL_OF_VECTOR | GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR, nullptr,
-        nullptr, nullptr));
+        options.source.c_str(), GDAL_OF_VECTOR | GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
+        map::local_drivers(false), nullptr, nullptr));
     if (!dataset)
       throw MapImportError(options.source,
                            "GDAL cannot open it as a vector or raster map (" + map::QuietGdal::last_message() + ")");
-    if (dataset->GetLayerCount() > 0)
+    if (dataset->GetLayerCount() > 0) {
       data = map::read_vector(*dataset, options);
-    else if (dataset->GetRasterCount() > 0)
+    } else if (dataset->GetRasterCount() > 0) {
+      step = polygonising;
       data = map::read_raster(*dataset, options);
-    else
+    } else {
       throw MapImportError(options.source, "it holds neither layers nor raster bands");
+    }
   }
-  return Importer(options).run(std::move(data));
+  return Importer(options, step).run(std::move(data));
+}
+
+}  // namespace
+
+ImportedMap import_map(const MapImportOptions& options) {
+  map::register_gdal();
+  const map::QuietGdal quiet;
+  check_options(options);
+  if (const auto problem = map::local_file_problem(options.source, true))
+    throw MapImportError(options.source, *problem);
+  const map::GeosStopWatch watch(options.stop);
+  std::string step;
+  try {
+    return import_source(options, step);
+  } catch (const geometry::Stopped& e) {
+    throw MapImportStopped(e.reason,
+                           std::string(e.reason == geometry::StopReason::cancelled ? "cancelled while "
+                                                                                   : "the time limit ran out while ") +
+                               step);
+  }
 }
 
 std::string imported_map_yaml(const ImportedMap& map, const std::string& source) {
   const auto& r = map.report;
   std::ostringstream y;
-  y << "# Imported by itplan import-map from " << std::filesystem::path(source).filename().string() << ": "
-    << r.features << " feature(s), " << r.polygons << " polygon(s), " << r.vertices << " vertices";
+  // A file name may hold any byte but '/': a newline would end the comment.
+  std::string file = std::filesystem::path(source).filename().string();
+  for (char& c : file)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  y << "# Imported by itplan import-map from " << file << ": " << r.features << " feature(s), " << r.polygons
+    << " polygon(s), " << r.vertices << " vertices";
   if (!r.source_crs.empty()) y << "; from " << r.source_crs;
   y << ".\n# Add agent_types, robots, templates, placements and tasks (itplan validate says what is missing).\n";
   y << "version: 1\nname: " << yaml_quoted(map.name) << "\n\n" << world_yaml(map.world);
@@ -349,12 +506,26 @@ std::vector<std::pair<std::string, std::string>> parse_classes(const std::string
   std::string item;
   while (std::getline(items, item, ',')) {
     const auto eq = item.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size())
+    if (eq == std::string::npos || eq == 0 || eq + 1 == item.size() || item.find('=', eq + 1) != std::string::npos)
       throw itplan::InputError("--classes: expected VALUE=KIND, found '" + item + "'");
-    out.emplace_back(item.substr(0, eq), item.substr(eq + 1));
+    const std::string value = item.substr(0, eq);
+    for (const auto& [seen, kind] : out)
+      if (seen == value)
+        throw itplan::InputError("--classes: " + value + " is given twice ('" + kind + "' and '" + item.substr(eq + 1) +
+                                 "')");
+    out.emplace_back(value, item.substr(eq + 1));
   }
   if (out.empty()) throw itplan::InputError("--classes: expected VALUE=KIND,...");
   return out;
+}
+
+std::optional<std::string> kind_problem(const std::string& kind) {
+  if (kind.empty()) return std::string("expected a terrain kind or 'obstacle', found an empty name");
+  for (const char c : kind)
+    if (c == '=' || c == ',' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f)
+      return "expected a terrain kind or 'obstacle' (a name without '=', ',' or control characters), found '" + kind +
+             "'";
+  return std::nullopt;
 }
 
 }  // namespace itplan::io

@@ -12,10 +12,17 @@
 
 #include <array>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace itplan::io::map {
+
+// About what the loader's 4 MiB hold: an import stops early on a larger map.
+constexpr long kMaxVertices = 400000;
+// What polygonising a raster may make before simplification (GDAL's
+// features cost about 180 bytes a vertex: some 400 MB).
+constexpr long long kMaxPolygonisedVertices = 2'000'000;
 
 struct GeometryDeleter {
   void operator()(OGRGeometry* g) const { OGRGeometryFactory::destroyGeometry(g); }
@@ -51,6 +58,17 @@ class QuietGdal {
 };
 
 void register_gdal();
+
+// The drivers import-map opens sources with: local vector and raster
+// formats only (no VRT, WMS, WFS or other driver that reads URLs or other
+// files a source names). A null-terminated list for GDALDataset::Open.
+const char* const* local_drivers(bool rasters_only);
+
+// Why `path` cannot be read as a local file (a GDAL virtual file such as
+// /vsicurl/ or /vsistdin/, a URL, a device, no such file), or nothing.
+// Archives (/vsizip/, /vsitar/, /vsigzip/) of a local file are allowed when
+// `archives` says so (a source the user names, not a path inside data).
+std::optional<std::string> local_file_problem(const std::string& path, bool archives);
 
 SourceData read_vector(GDALDataset& dataset, const MapImportOptions& options);
 SourceData read_raster(GDALDataset& dataset, const MapImportOptions& options);

@@ -3,6 +3,7 @@
 #include <cpl_error.h>
 #include <ogrsf_frmts.h>
 
+#include <cmath>
 #include <mutex>
 
 namespace itplan::io::map {
@@ -90,9 +91,16 @@ SourceData read_vector(GDALDataset& dataset, const MapImportOptions& options) {
   data.what = "layer '" + std::string(layer.GetName()) + "'";
   if (const OGRSpatialReference* srs = layer.GetSpatialRef()) data.srs.reset(srs->Clone());
   OGREnvelope extent;
-  if (layer.GetExtent(&extent, TRUE) != OGRERR_NONE)
+  CPLErrorReset();
+  if (layer.GetExtent(&extent, TRUE) != OGRERR_NONE) {
+    if (CPLGetLastErrorType() == CE_None)
+      throw MapImportError(options.source, data.what + " has no extent: every geometry in it is empty");
     throw MapImportError(options.source, data.what + ": its extent cannot be read (" + QuietGdal::last_message() + ")");
+  }
   data.extent = {extent.MinX, extent.MinY, extent.MaxX, extent.MaxY};
+  for (const double v : data.extent)
+    if (!std::isfinite(v))
+      throw MapImportError(options.source, data.what + ": its extent holds a coordinate that is not a finite number");
 
   int kind_field = -1;
   if (!options.kind_field.empty()) {
@@ -106,7 +114,9 @@ SourceData read_vector(GDALDataset& dataset, const MapImportOptions& options) {
     layer.SetSpatialFilterRect(b[0], b[1], b[2], b[3]);
   }
   layer.ResetReading();
+  CPLErrorReset();
   for (auto& feature : layer) {
+    options.stop.check();
     const OGRGeometry* g = feature->GetGeometryRef();
     if (!g || g->IsEmpty() || !polygonal(*g)) continue;
     SourceFeature f;
@@ -123,6 +133,10 @@ SourceData read_vector(GDALDataset& dataset, const MapImportOptions& options) {
     }
     data.features.push_back(std::move(f));
   }
+  // A truncated or damaged file ends the features early, with an error.
+  if (CPLGetLastErrorType() >= CE_Failure)
+    throw MapImportError(options.source, data.what + ": its features cannot all be read (" + QuietGdal::last_message() +
+                                             "); is the file complete?");
   layer.SetSpatialFilter(nullptr);
   return data;
 }

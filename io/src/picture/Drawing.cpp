@@ -1,4 +1,6 @@
 // What a map draws of a plan: from the planner's result, or read from plan.json.
+#include "../detail/PlanText.hpp"
+
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/Picture.hpp>
 
@@ -10,26 +12,10 @@
 namespace itplan::io {
 namespace {
 
-std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
-  int line = 1, column = 1;
-  for (std::size_t i = 0; i < offset && i < text.size(); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
-
-// plan.json keeps no positions once parsed: a value that does not fit is
-// found again by its text, the first place it occurs.
+// The value at `path` is wrong: located by the path in the text.
 [[noreturn]] void reject(const std::string& text, const std::string& file, const std::string& path,
-                         const nlohmann::json& value, const std::string& message) {
-  const std::size_t at = text.find(value.dump());
-  const auto [line, column] = line_column(text, at == std::string::npos ? 0 : at);
-  throw InputError({Diagnostic{scenario::Severity::error, file, line, column, path, message}});
+                         const nlohmann::json&, const std::string& message) {
+  detail::reject_at_path(text, file, path, message);
 }
 
 }  // namespace
@@ -49,17 +35,7 @@ PlanDrawing drawing_of(const scenario::Scenario& s, const planner::PlanResult& r
 }
 
 PlanDrawing drawing_from_plan_json(const scenario::Scenario& s, const std::string& text, const std::string& file) {
-  nlohmann::json plan;
-  try {
-    plan = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
-    const auto [line, column] = line_column(text, e.byte > 0 ? e.byte - 1 : 0);
-    throw InputError({Diagnostic{scenario::Severity::error, file, line, column, "",
-                                 std::string("expected plan.json (JSON): ") + e.what()}});
-  } catch (const nlohmann::json::exception& e) {  // a number too large for a double, say (found by fuzzing)
-    throw InputError(
-        {Diagnostic{scenario::Severity::error, file, 1, 1, "", std::string("expected plan.json (JSON): ") + e.what()}});
-  }
+  const nlohmann::json plan = detail::parse_plan_text(text, file);
   const auto number = [&](const nlohmann::json& v, const std::string& path) {
     if (!v.is_number()) reject(text, file, path, v, "expected a number");
     const double value = v.get<double>();

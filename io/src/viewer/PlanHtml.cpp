@@ -1,5 +1,6 @@
 // plan.html: the map as plan.svg draws it, with the schedule played over it
 // by a small script. One file: script, style and data inline, no network.
+#include "../detail/PlanText.hpp"
 #include "../picture/MapFrame.hpp"
 #include "../picture/Palette.hpp"
 #include "ViewerAssets.hpp"
@@ -19,17 +20,30 @@ namespace {
 
 using nlohmann::json;
 
-// JSON inside <script>: "</" would end the element early; "<\/" reads the same.
-std::string script_safe(std::string text) {
-  for (std::size_t at = text.find("</"); at != std::string::npos; at = text.find("</", at + 3))
-    text.insert(at + 1, "\\");
-  return text;
+// JSON inside <script>: "</script" would end the element early and "<!--"
+// would put the HTML tokenizer in its double-escaped state, where the real
+// end tag no longer ends it. Outside strings JSON has no '<' or '>', and
+// inside them "\u003c" reads the same.
+std::string script_safe(const std::string& text) {
+  std::string out;
+  out.reserve(text.size());
+  for (const char c : text) {
+    if (c == '<')
+      out += "\\u003c";
+    else if (c == '>')
+      out += "\\u003e";
+    else
+      out += c;
+  }
+  return out;
 }
 
 std::string html_escape(const std::string& text) { return picture::xml_escape(text); }
 
-[[noreturn]] void reject(const std::string& file, const std::string& path, const std::string& message) {
-  throw InputError({Diagnostic{scenario::Severity::error, file, 1, 1, path, message}});
+bool known_robot(const scenario::Scenario& s, const std::string& name) {
+  for (const auto& robot : s.robots)
+    if (robot.name == name) return true;
+  return false;
 }
 
 bool finite_numbers(const json& v, std::size_t n) {
@@ -41,21 +55,25 @@ bool finite_numbers(const json& v, std::size_t n) {
 
 // What the script reads of plan.json, checked so that it never meets a
 // shape it does not expect (render takes plan.json from anywhere).
-void check_schedule(const scenario::Scenario& s, const json& plan, const std::string& file) {
+void check_schedule(const scenario::Scenario& s, const json& plan, const std::string& text, const std::string& file) {
+  const auto reject = [&](const std::string&, const std::string& path, const std::string& message) {
+    detail::reject_at_path(text, file, path, message);
+  };
   if (!plan.contains("schedule")) return;
   const json& sc = plan["schedule"];
   if (!sc.is_object() || !sc.contains("robots") || !sc["robots"].is_array() || !sc.contains("events") ||
       !sc["events"].is_array())
     reject(file, "schedule", "expected {makespan, robots, events}");
+  if (sc.contains("makespan") && !(sc["makespan"].is_number() && std::isfinite(sc["makespan"].get<double>())))
+    reject(file, "schedule.makespan", "expected a number of seconds");
   for (std::size_t i = 0; i < sc["robots"].size(); ++i) {
     const json& r = sc["robots"][i];
     const std::string path = "schedule.robots[" + std::to_string(i) + "]";
     if (!r.is_object() || !r.contains("robot") || !r["robot"].is_string() || !r.contains("trajectory") ||
         !r["trajectory"].is_array())
       reject(file, path, "expected {robot, trajectory}");
-    bool known = false;
-    for (const auto& robot : s.robots) known = known || robot.name == r["robot"].get<std::string>();
-    if (!known) reject(file, path + ".robot", "unknown robot '" + r["robot"].get<std::string>() + "'");
+    if (!known_robot(s, r["robot"].get<std::string>()))
+      reject(file, path + ".robot", "unknown robot '" + r["robot"].get<std::string>() + "'");
     for (std::size_t k = 0; k < r["trajectory"].size(); ++k)
       if (!finite_numbers(r["trajectory"][k], 4))
         reject(file, path + ".trajectory[" + std::to_string(k) + "]", "expected [t, x, y, theta]");
@@ -67,9 +85,15 @@ void check_schedule(const scenario::Scenario& s, const json& plan, const std::st
         !e["event"].is_string() || !e.contains("robot") || !e["robot"].is_string() || !e.contains("task") ||
         !e["task"].is_string())
       reject(file, path, "expected {time, task, event, robot}");
-    if (e["event"] == "handoff" &&
-        (!e.contains("to") || !e["to"].is_string() || !e.contains("duration") || !e["duration"].is_number()))
+    if (!std::isfinite(e["time"].get<double>())) reject(file, path + ".time", "expected a number of seconds");
+    if (e.contains("duration") && !(e["duration"].is_number() && std::isfinite(e["duration"].get<double>())))
+      reject(file, path + ".duration", "expected a number of seconds");
+    if (!known_robot(s, e["robot"].get<std::string>()))
+      reject(file, path + ".robot", "unknown robot '" + e["robot"].get<std::string>() + "'");
+    if (e["event"] == "handoff" && (!e.contains("to") || !e["to"].is_string() || !e.contains("duration")))
       reject(file, path, "expected a hand-off's 'to' and 'duration'");
+    if (e.contains("to") && (!e["to"].is_string() || !known_robot(s, e["to"].get<std::string>())))
+      reject(file, path + ".to", "expected the name of a robot of the scenario");
   }
 }
 
@@ -120,13 +144,8 @@ std::string event_text(const json& e, std::map<std::string, int>& handoffs,
 
 std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, const std::string& plan_text,
                       const std::string& file, const PictureOptions& options) {
-  json plan;
-  try {
-    plan = json::parse(plan_text);
-  } catch (const json::exception& e) {
-    reject(file, "", std::string("expected plan.json (JSON): ") + e.what());
-  }
-  check_schedule(s, plan, file);
+  const json plan = detail::parse_plan_text(plan_text, file);
+  check_schedule(s, plan, plan_text, file);
   const picture::MapFrame frame = picture::map_frame(s, drawing, options);
   std::string svg = map_svg(s, drawing, options);
   if (svg.starts_with("<?xml")) svg = svg.substr(svg.find('\n') + 1);

@@ -42,16 +42,23 @@ class StopCondition {
 
   // Never stops.
   StopCondition() = default;
-  // Stops `seconds` from now; a limit of 0 or less stops at once.
+  // A limit this long or longer (about 32 years) never stops: the clock's
+  // nanoseconds would overflow near 9.2e9 s.
+  static constexpr double kNoLimit = 1e9;
+
+  // Stops `seconds` from now; a limit of 0 or less (or NaN) stops at once,
+  // one of kNoLimit or more never.
   static StopCondition after(double seconds) {
     StopCondition s;
+    if (seconds >= kNoLimit) return s;
     s.limited_ = true;
-    s.deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(seconds));
+    const double bounded = seconds > 0 ? seconds : 0.0;
+    s.deadline_ = Clock::now() + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(bounded));
     return s;
   }
   // The same, stopping `seconds` from now at the latest (no change for 0 or less).
   StopCondition within(double seconds) const {
-    if (!(seconds > 0)) return *this;
+    if (!(seconds > 0) || seconds >= kNoLimit) return *this;
     StopCondition s = *this;
     const StopCondition limit = after(seconds);
     if (!s.limited_ || limit.deadline_ < s.deadline_) s.limited_ = true, s.deadline_ = limit.deadline_;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <itplan/Error.hpp>
+#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/geometry/World.hpp>
 
 #include <array>
@@ -16,11 +17,32 @@
 namespace itplan::io {
 
 // A source that cannot be imported: names the file, and the layer and
-// feature where there is one. what() is "SOURCE: error: MESSAGE".
+// feature where there is one. what() is "SOURCE: error: MESSAGE", or
+// "SOURCE:LINE:COLUMN: error: MESSAGE" for a place in a text file (a ROS map YAML).
 class MapImportError : public itplan::InputError {
  public:
   MapImportError(const std::string& source, const std::string& message)
-      : itplan::InputError(source + ": error: " + message) {}
+      : itplan::InputError(source + ": error: " + message), message_(message) {}
+  MapImportError(const std::string& source, int line, int column, const std::string& message)
+      : itplan::InputError(source + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message),
+        message_(message),
+        line_(line),
+        column_(column) {}
+  const std::string& message() const { return message_; }
+  int line() const { return line_; }      // 0: no place in a text
+  int column() const { return column_; }  // 0: no place in a text
+
+ private:
+  std::string message_;
+  int line_ = 0, column_ = 0;
+};
+
+// The import's stop condition ended it (its time limit, or a cancel from
+// another thread): what() says during which step.
+class MapImportStopped : public itplan::Error {
+ public:
+  MapImportStopped(geometry::StopReason why, const std::string& message) : itplan::Error(message), reason(why) {}
+  geometry::StopReason reason;
 };
 
 struct MapImportOptions {
@@ -36,6 +58,9 @@ struct MapImportOptions {
   // A ROS map's classes are named free, occupied and unknown.
   std::vector<std::pair<std::string, std::string>> classes;
   std::string name;  // the world's name; empty: the source's file stem
+  // Checked between features and inside GEOS's repair, clipping and
+  // simplification and GDAL's polygonising: MapImportStopped when it fires.
+  geometry::StopCondition stop;
 };
 
 struct MapImportReport {
@@ -55,7 +80,11 @@ struct ImportedMap {
   MapImportReport report;
 };
 
-// Throws MapImportError for a source, layer, box, CRS or class table it cannot use.
+// Throws MapImportError for a source, layer, box, CRS or class table it
+// cannot use, and for a world the scenario loader would refuse (larger than
+// 10^6 m, a polygon of more points than it takes); MapImportStopped when
+// options.stop fires. Reads only local files: data never names a URL or a
+// GDAL virtual file (a ROS map's image is a plain file beside its YAML).
 ImportedMap import_map(const MapImportOptions& options);
 
 // The scenario file import-map writes: version, name and the world, with a
@@ -65,5 +94,9 @@ std::string imported_map_yaml(const ImportedMap& map, const std::string& source)
 
 // "VALUE=KIND,VALUE=KIND" as --classes takes it; throws itplan::InputError.
 std::vector<std::pair<std::string, std::string>> parse_classes(const std::string& text);
+
+// Why `kind` cannot name a terrain kind (or obstacle) of an imported map,
+// or nothing: empty, or holding '=', ',' or a control character.
+std::optional<std::string> kind_problem(const std::string& kind);
 
 }  // namespace itplan::io

@@ -25,6 +25,9 @@ struct ScenarioLimits {
   static constexpr long max_template_samples = 100'000;  // planner.template_samples
   static constexpr long max_auto_count = 1'000;          // placements[*].auto.count
   static constexpr double max_steps_per_edge = 1e7;      // bounds diagonal / resolution
+  // The same for a scenario with a car type (dubins, reeds_shepp), whose
+  // paths are written one pose per resolution along their curves.
+  static constexpr double max_car_steps_per_edge = 1e5;
   static constexpr std::size_t max_polygon_points = 100'000;
 };
 
