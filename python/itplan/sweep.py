@@ -195,33 +195,35 @@ def write_csv(rows, path):
     except OSError as e:
         raise cannot(e) from None
     count = 0
+    done = False
     try:
-        with f:
-            w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
-            try:
-                w.writeheader()
-            except OSError as e:
-                raise cannot(e) from None
-            for row in rows:
-                try:
-                    w.writerow(row)
-                except OSError as e:
-                    raise cannot(e) from None
-                count += 1
-            try:
-                f.flush()
-            except OSError as e:
-                raise cannot(e) from None
+        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
         try:
+            w.writeheader()
+        except OSError as e:
+            raise cannot(e) from None
+        for row in rows:
+            try:
+                w.writerow(row)
+            except OSError as e:
+                raise cannot(e) from None
+            count += 1
+        try:
+            f.close()
             os.replace(partial, path)
         except OSError as e:
             raise cannot(e) from None
-    except BaseException:
-        try:
-            os.remove(partial)
-        except OSError:
-            pass
-        raise
+        done = True
+    finally:
+        if not done:
+            try:
+                f.close()  # a full disk fails this flush too: the file goes anyway
+            except OSError:
+                pass
+            try:
+                os.remove(partial)
+            except OSError:
+                pass
     return count
 
 

@@ -105,7 +105,7 @@ def test_classes_are_checked_as_the_command_line_checks_them(tmp_path):
         with pytest.raises(itplan.InputError, match=message):
             itplan.import_map(ros, classes=classes)
     text = itplan.import_map(ros, classes={"free": "water"}, default_terrain="land")
-    assert "kind: water" in text
+    assert "kind: \"water\"" in text
 
 
 def _wound_ring(tmp_path, n):

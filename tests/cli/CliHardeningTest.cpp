@@ -85,7 +85,7 @@ TEST(CliHardening, ATimeLimitBeyondTheClocksRangeIsNoLimit) {
   fs::remove_all(dir);
 }
 
-class CliRender : public ::testing::Test {
+class RenderTampered : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fresh_dir("itplan-render-tampered");
@@ -105,7 +105,7 @@ class CliRender : public ::testing::Test {
   nlohmann::json plan_;
 };
 
-TEST_F(CliRender, APlanNestedWithoutEndIsRefusedWhereItGoesTooDeep) {
+TEST_F(RenderTampered, APlanNestedWithoutEndIsRefusedWhereItGoesTooDeep) {
   const std::string deep = std::string(100000, '[') + std::string(100000, ']');
   std::string text = plan_.dump(1);
   text.insert(text.rfind('}'), ",\n\"extra\": " + deep + "\n");
@@ -118,7 +118,7 @@ TEST_F(CliRender, APlanNestedWithoutEndIsRefusedWhereItGoesTooDeep) {
   }
 }
 
-TEST_F(CliRender, TamperedScheduleValuesAreBadInputAtTheirLine) {
+TEST_F(RenderTampered, TamperedScheduleValuesAreBadInputAtTheirLine) {
   struct Case {
     std::function<void(nlohmann::json&)> tamper;
     std::string path, message;
