@@ -104,6 +104,10 @@ if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM)
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-${example})
     set_tests_properties(io.viewer_chromium.${example} PROPERTIES TIMEOUT 600)
   endforeach()
+  add_test(NAME io.viewer_chromium.hostile_names
+    COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
+            ${PROJECT_SOURCE_DIR}/examples/river.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-hostile --hostile-names)
+  set_tests_properties(io.viewer_chromium.hostile_names PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "chromium not found: the viewer's browser test is left out (scripts/install-deps.sh installs it)")
 endif()

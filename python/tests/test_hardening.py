@@ -136,3 +136,49 @@ def test_ctrl_c_stops_a_repair(tmp_path):
         timer.cancel()
     # The module imports again afterwards.
     assert "version: 1" in itplan.import_map(_ros_map(tmp_path, "room.pgm"))
+
+
+def _geotiff(path, pixel_size):
+    """A 4 x 4 GeoTIFF of 0 and 255 whose cells are `pixel_size` wide (no CRS),
+    written by hand: the tags of TIFF 6.0 and GeoTIFF's pixel scale and tie point."""
+    import struct
+
+    pixels = bytes([0, 255, 0, 255] * 4)
+    doubles = struct.pack("<3d", pixel_size, pixel_size, 0.0) + struct.pack("<6d", 0, 0, 0, 0, 0, 0)
+    scale_at, tie_at = 8 + len(pixels), 8 + len(pixels) + 24
+    ifd_at = 8 + len(pixels) + len(doubles)
+    short = [(256, 4), (257, 4), (258, 8), (259, 1), (262, 1), (277, 1), (278, 4)]
+    entries = [struct.pack("<HHIHH", tag, 3, 1, value, 0) for tag, value in short]
+    entries += [struct.pack("<HHII", 273, 4, 1, 8), struct.pack("<HHII", 279, 4, 1, len(pixels)),
+                struct.pack("<HHII", 33550, 12, 3, scale_at), struct.pack("<HHII", 33922, 12, 6, tie_at)]
+    entries.sort(key=lambda e: struct.unpack("<H", e[:2])[0])
+    path.write_bytes(b"II*\x00" + struct.pack("<I", ifd_at) + pixels + doubles + struct.pack("<H", len(entries)) +
+                     b"".join(entries) + struct.pack("<I", 0))
+    return path
+
+
+def test_worlds_the_loader_would_refuse_are_refused_saying_how_large(tmp_path):
+    fine = itplan.import_map(_geotiff(tmp_path / "fine.tif", 2.0), classes={"0": "land"})
+    assert "bounds: [0, 0, 8, 8]" in fine
+    with pytest.raises(itplan.InputError, match=r"the box is 4e\+297 x 4e\+297 km, more than the 1000 km"):
+        itplan.import_map(_geotiff(tmp_path / "huge.tif", 1e300), classes={"0": "land"})
+    far = tmp_path / "far.geojson"
+    far.write_text(json.dumps({"type": "FeatureCollection", "features": [{"type": "Feature", "properties": {},
+                   "geometry": {"type": "Polygon", "coordinates": [[[0, 0], [1e300, 0], [1e300, 1e300], [0, 0]]]}}]}))
+    with pytest.raises(itplan.InputError, match="outside the earth's longitudes and latitudes") as e:
+        itplan.import_map(far)
+    assert "OGR_ENABLE_PARTIAL_REPROJECTION" not in str(e.value)
+
+
+def test_why_no_polygon_is_left_is_said(tmp_path):
+    with pytest.raises(itplan.InputError, match="dropped as slivers .* smaller than a square of --simplify, 1e\\+300"):
+        itplan.import_map(_wound_ring(tmp_path, 200), simplify=1e300)
+    geopandas = pytest.importorskip("geopandas")
+    shapely = pytest.importorskip("shapely.geometry")
+    boxes = geopandas.GeoDataFrame({"id": [1, 2, 3]}, geometry=[shapely.box(20 * i, 0, 20 * i + 10, 10)
+                                                               for i in range(3)])
+    boxes.to_file(tmp_path / "boxes.shp")
+    shp = (tmp_path / "boxes.shp").read_bytes()
+    (tmp_path / "boxes.shp").write_bytes(shp[:len(shp) - 100])  # the last box cut off
+    with pytest.raises(itplan.InputError, match="its features cannot all be read .*; is the file complete?"):
+        itplan.import_map(tmp_path / "boxes.shp")

@@ -5,7 +5,12 @@ from the screenshots' pixels that every robot stands where plan.json's
 schedule has it at that time, in its type's colour, and that the map lies
 where the scenario's world does. Also: the file needs no network.
 
-Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR
+With --hostile-names, the scenario and its robots are renamed first to
+names holding "<!--<script>", which would put the HTML tokenizer in its
+double-escaped state inside the embedded JSON and keep the viewer from ever
+starting: the robots must still be drawn where the schedule has them.
+
+Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR [--hostile-names]
 """
 import json
 import math
@@ -94,9 +99,23 @@ def check(chromium, html, plan, workdir, tag):
     return problems
 
 
+def hostile_copy(scenario, workdir):
+    """The scenario with its name and its robots' names ending in "<!--<script>"."""
+    text = open(scenario).read()
+    text = re.sub(r"^name: (.+)$", r'name: "\1<!--<script>"', text, count=1, flags=re.M)
+    text = re.sub(r"^(\s*- \{name: )([A-Za-z0-9_]+),", r'\1"\2<!--<script>",', text, flags=re.M)
+    assert text.count("<!--<script>") >= 2, "the scenario has no name or robots to rename"
+    path = os.path.join(workdir, "hostile.yaml")
+    with open(path, "w") as f:
+        f.write(text)
+    return path
+
+
 def main():
     exe, chromium, scenario, workdir = sys.argv[1:5]
     os.makedirs(workdir, exist_ok=True)
+    if "--hostile-names" in sys.argv[5:]:
+        scenario = hostile_copy(scenario, workdir)
     run = subprocess.run([exe, "plan", scenario, "--out", workdir, "--html", "--no-roadmap"], capture_output=True,
                          text=True, timeout=600)
     assert run.returncode == 0, run.stderr

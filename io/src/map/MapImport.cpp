@@ -71,6 +71,10 @@ std::string utm_of(const std::string& source, const OGRSpatialReference& srs, co
   if (outline->transform(to_degrees.ct.get()) == OGRERR_NONE) {
     OGREnvelope e;
     outline->getEnvelope(&e);
+    if (!(e.MinY >= -90.0 && e.MaxY <= 90.0 && e.MinX >= -360.0 && e.MaxX <= 360.0))
+      throw MapImportError(source, "the box lies outside the earth's longitudes and latitudes in " +
+                                       std::string(srs.GetName()) +
+                                       ": are the source's coordinates in that CRS? Give --crs, or fix its CRS");
     if (e.MinY < kUtmSouth || e.MaxY > kUtmNorth)
       throw MapImportError(source, "the box reaches " + degrees(e.MinY < kUtmSouth ? e.MinY : e.MaxY) +
                                        ", beyond the UTM zones (80.00°S to 84.00°N) that import-map projects to by "
@@ -258,11 +262,10 @@ class Importer {
       why = "no polygon is left of the " + std::to_string(report.features) + " feature(s) read";
     std::vector<std::string> causes;
     if (report.slivers > 0)
-      causes.push_back(std::to_string(report.slivers) +
-                       " ring(s) dropped as slivers (fewer than 3 points, or an area " +
-                       (o_.simplify > 0.0 ? "below --simplify squared, " + num(o_.simplify * o_.simplify) + " m²"
-                                          : std::string("below 1 cm²")) +
-                       (o_.simplify > 0.0 ? "; give a smaller --simplify)" : ")"));
+      causes.push_back(std::to_string(report.slivers) + " ring(s) dropped as slivers (fewer than 3 points, or " +
+                       (o_.simplify > 0.0 ? "smaller than a square of --simplify, " + num(o_.simplify) +
+                                                " m, a side; give a smaller --simplify)"
+                                          : std::string("an area below 1 cm²)")));
     if (!warnings_.empty())
       causes.push_back(std::to_string(warnings_.size()) +
                        " ring(s) dropped once rounded to millimetres (first: " + warnings_.front() + ")");
