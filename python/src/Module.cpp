@@ -61,20 +61,6 @@ py::custom_type_setup made_by_the_module_only() {
   return py::custom_type_setup([](PyHeapTypeObject* heap) { heap->ht_type.tp_new = &refuse_new; });
 }
 
-// `self` as T, when its __init__ ran (`Planner.__new__(Planner)` makes one
-// whose value was never constructed): TypeError otherwise.
-template <class T>
-T& constructed(py::handle self) {
-  auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
-  const auto v_h = instance->get_value_and_holder(py::detail::get_type_info(typeid(T)));
-  if (!v_h.holder_constructed()) {
-    PyErr_SetString(PyExc_TypeError,
-                    "this itplan.Planner was never initialised; make one with itplan.Planner(scenario)");
-    throw py::error_already_set();
-  }
-  return py::cast<T&>(self);
-}
-
 // Raises itplan.InputError with the first problem's place and every problem in its text.
 [[noreturn]] void raise_input_error(const io::InputError& e) {
   const auto& all = e.diagnostics();
@@ -329,6 +315,18 @@ class PyPlanner {
   std::mutex lock_;
 };
 
+// `self` as a Planner, when its __init__ ran (`Planner.__new__(Planner)`
+// makes one whose value was never constructed): TypeError otherwise.
+PyPlanner& planner_of(py::handle self) {
+  auto* instance = reinterpret_cast<py::detail::instance*>(self.ptr());
+  if (!instance->get_value_and_holder(py::detail::get_type_info(typeid(PyPlanner))).holder_constructed()) {
+    PyErr_SetString(PyExc_TypeError,
+                    "this itplan.Planner was never initialised; make one with itplan.Planner(scenario)");
+    throw py::error_already_set();
+  }
+  return py::cast<PyPlanner&>(self);
+}
+
 // The world as Python objects, for itplan.plot: bounds, the default terrain,
 // terrain regions (kind, polygon, holes) in painting order, obstacles.
 py::dict world_of(const PyPlan& p) {
@@ -462,15 +460,13 @@ PYBIND11_MODULE(_itplan, m) {
       .def(
           "plan",
           [](py::handle self, std::optional<std::vector<py::dict>> tasks, std::optional<double> time_limit,
-             const std::string& method) {
-            return constructed<PyPlanner>(self).plan(std::move(tasks), time_limit, method);
-          },
+             const std::string& method) { return planner_of(self).plan(std::move(tasks), time_limit, method); },
           py::arg("tasks") = py::none(), py::arg("time_limit") = py::none(), py::arg("method") = "it",
           "Plans the tasks (a list of {name, start, goal, radius}; None: the scenario's own) and returns a Plan.")
       .def(
-          "forget", [](py::handle self) { constructed<PyPlanner>(self).forget(); },
+          "forget", [](py::handle self) { planner_of(self).forget(); },
           "Drops the last query's task nodes; the roadmap and its verdicts stay.")
-      .def("_roadmap_graphml", [](py::handle self) { return constructed<PyPlanner>(self).roadmap_graphml(); });
+      .def("_roadmap_graphml", [](py::handle self) { return planner_of(self).roadmap_graphml(); });
 
   m.def("place", &place, py::arg("scenario"), py::arg("seed") = py::none(),
         "The scenario with its automatic placements resolved, as `itplan place` writes it.");

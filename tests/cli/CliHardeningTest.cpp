@@ -18,8 +18,7 @@ namespace {
 const std::string kRiver = kExamples + "river.yaml";
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = temp_path(name);
-  fs::remove_all(dir);
+  const fs::path dir = fresh_temp_dir(name);
   fs::create_directories(dir);
   return dir;
 }
@@ -33,17 +32,8 @@ bool has_partial(const fs::path& dir) {
 // itplan with files limited to `kib` KiB: a write beyond fails with EFBIG as
 // on a full disk (SIGXFSZ ignored, as a shell's trap leaves it for the program).
 CommandRun itplan_on_a_small_disk(const std::string& args, int kib) {
-  const fs::path dir = temp_path("small-disk-output");
-  fs::create_directories(dir);
-  const std::string cmd = "bash -c \"trap '' XFSZ; ulimit -f " + std::to_string(kib) + "; exec " + itplan_exe() + " " +
-                          args + "\" >" + (dir / "out").string() + " 2>" + (dir / "err").string();
-  const int raw = std::system(cmd.c_str());
-  CommandRun r;
-  r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  fs::remove_all(dir);
-  return r;
+  return run_command("bash -c \"trap '' XFSZ; ulimit -f " + std::to_string(kib) + "; exec " + itplan_exe() + " " +
+                     args + "\"");
 }
 
 TEST(CliHardening, AFullDiskIsBadOutputWithItsReasonAndLeavesNoPartialFile) {

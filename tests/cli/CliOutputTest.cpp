@@ -19,14 +19,8 @@ namespace {
 
 const std::string kRiver = kExamples + "river.yaml";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = temp_path(name);
-  fs::remove_all(dir);
-  return dir;
-}
-
 TEST(CliOutput, SeedsAndTimeLimitsTheFileWouldRefuseAreBadInput) {
-  const fs::path dir = fresh_dir("itplan-cli-values");
+  const fs::path dir = fresh_temp_dir("itplan-cli-values");
   for (const std::string& command : {"plan " + kRiver + " --out " + dir.string(),
                                      "bench " + kRiver + " --trials 1 --out " + (dir / "b.csv").string(),
                                      "place " + kExamples + "river-auto.yaml --out " + (dir / "p.yaml").string()}) {
@@ -54,7 +48,7 @@ TEST(CliOutput, SeedsAndTimeLimitsTheFileWouldRefuseAreBadInput) {
 }
 
 TEST(CliOutput, OutputPathsThatCannotBeWrittenAreBadInput) {
-  const fs::path dir = fresh_dir("itplan-cli-paths");
+  const fs::path dir = fresh_temp_dir("itplan-cli-paths");
   fs::create_directories(dir);
   const fs::path file = dir / "a-file";
   std::ofstream(file) << "x";
@@ -88,7 +82,7 @@ TEST(CliOutput, OutputPathsThatCannotBeWrittenAreBadInput) {
 }
 
 TEST(CliOutput, ARunLeavesOnlyItsOwnFilesInTheFolder) {
-  const fs::path dir = fresh_dir("itplan-cli-stale");
+  const fs::path dir = fresh_temp_dir("itplan-cli-stale");
   ASSERT_EQ(itplan("plan " + kRiver + " --out " + dir.string() + " --graphml --svg").status, 0);
   ASSERT_TRUE(fs::exists(dir / "roadmap.graphml"));
   std::ofstream(dir / "notes.txt") << "mine";
@@ -115,7 +109,7 @@ TEST(CliOutput, ARunLeavesOnlyItsOwnFilesInTheFolder) {
 }
 
 TEST(CliOutput, InvalidUtf8IsBadInputAndMakesNoFolder) {
-  const fs::path dir = fresh_dir("itplan-cli-utf8");
+  const fs::path dir = fresh_temp_dir("itplan-cli-utf8");
   const std::string file =
       write_temp("itplan-cli-utf8.yaml", with_line(20, "  - {name: tr\xff, type: truck, start: [10, 30, 0]}"));
   const CommandRun r = itplan("plan " + file + " --out " + dir.string());
@@ -125,7 +119,7 @@ TEST(CliOutput, InvalidUtf8IsBadInputAndMakesNoFolder) {
 }
 
 TEST(CliOutput, VerboseAfterTheCommandIsAccepted) {
-  const fs::path dir = fresh_dir("itplan-cli-verbose");
+  const fs::path dir = fresh_temp_dir("itplan-cli-verbose");
   const CommandRun r = itplan("plan " + kRiver + " --out " + dir.string() + " -v");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("info: task package: solved"), std::string::npos) << r.err;
@@ -145,7 +139,7 @@ TEST(CliOutput, ValidateBuildsTheTemplates) {
   const CommandRun v = itplan("validate " + file);
   EXPECT_EQ(v.status, 2);
   EXPECT_NE(v.err.find(expected), std::string::npos) << v.err;
-  const fs::path dir = fresh_dir("itplan-cli-template");
+  const fs::path dir = fresh_temp_dir("itplan-cli-template");
   const CommandRun p = itplan("plan " + file + " --out " + dir.string());
   EXPECT_EQ(p.status, 2);
   EXPECT_NE(p.err.find(expected), std::string::npos) << p.err;
@@ -160,7 +154,7 @@ TEST_P(CliSignal, WhileWritingLeavesNoPartialFile) {
   const int signal = GetParam();
   // plan.json.partial is a FIFO: opening it to write blocks until a reader
   // comes, so the run is caught in the middle of writing, deterministically.
-  const fs::path dir = fresh_dir("itplan-cli-signal");
+  const fs::path dir = fresh_temp_dir("itplan-cli-signal");
   fs::create_directories(dir);
   const fs::path partial = dir / "plan.json.partial";
   ASSERT_EQ(::mkfifo(partial.c_str(), 0600), 0);

@@ -44,11 +44,11 @@ inline const fs::path& temp_dir() {
 
 inline fs::path temp_path(const std::string& name) { return temp_dir() / name; }
 
-inline CommandRun itplan(const std::string& args) {
+// A shell command line's exit status, standard output and standard error.
+inline CommandRun run_command(const std::string& command) {
   const fs::path dir = temp_path("command-output");
   fs::create_directories(dir);
-  const std::string cmd =
-      std::string(itplan_exe()) + " " + args + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
+  const std::string cmd = command + " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int raw = std::system(cmd.c_str());
   CommandRun r;
   r.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
@@ -56,6 +56,15 @@ inline CommandRun itplan(const std::string& args) {
   r.err = slurp(dir / "err");
   fs::remove_all(dir);
   return r;
+}
+
+inline CommandRun itplan(const std::string& args) { return run_command(std::string(itplan_exe()) + " " + args); }
+
+// A folder in the scratch folder, removed if it was there (not made).
+inline fs::path fresh_temp_dir(const std::string& name) {
+  const fs::path dir = temp_path(name);
+  fs::remove_all(dir);
+  return dir;
 }
 
 inline std::string write_temp(const std::string& name, const std::string& text) {
