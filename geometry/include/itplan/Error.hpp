@@ -5,7 +5,9 @@
 //   itplan::Error
 //   ├── itplan::InputError          bad input: a scenario, a task, a file
 //   │   ├── io::InputError          ... located in a file (line, column)
+//   │   ├── io::MapImportError      ... a map import-map cannot use
 //   │   └── scenario::InvalidScenario  ... located by key path
+//   ├── io::MapImportStopped        an import ended by its time limit or a cancel
 //   ├── templates::TemplateError    a template that cannot be built
 //   ├── placement::PlacementError   an automatic placement that fits nowhere
 //   ├── itplan::UsageError          a call the API's contract forbids
