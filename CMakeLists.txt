@@ -56,6 +56,7 @@ add_subdirectory(baseline)
 add_subdirectory(planner)
 add_subdirectory(placement)
 add_subdirectory(io)
+add_subdirectory(run)
 add_subdirectory(cli)
 add_subdirectory(python)
 
@@ -64,7 +65,7 @@ add_library(itplan_all INTERFACE)
 set_target_properties(itplan_all PROPERTIES EXPORT_NAME itplan)
 target_link_libraries(itplan_all INTERFACE
   itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline
-  itplan_planner itplan_placement itplan_io)
+  itplan_planner itplan_placement itplan_io itplan_run)
 add_library(itplan::itplan ALIAS itplan_all)
 install(TARGETS itplan_all EXPORT itplanTargets)
 

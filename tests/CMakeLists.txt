@@ -37,6 +37,7 @@ add_executable(itplan_tests
   baseline/FfrobPropertyTest.cpp
   baseline/StripsTest.cpp
   placement/PlacementTest.cpp
+  run/RunTest.cpp
   geometry/FootprintDistanceTest.cpp
   graph/PrmTest.cpp
   graph/BoostGraphTest.cpp

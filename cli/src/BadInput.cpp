@@ -31,14 +31,4 @@ void report_template_error(const io::LoadedScenario& loaded, const templates::Te
   std::cerr << io::template_diagnostic(loaded, e).str() << '\n';
 }
 
-std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,
-                                               const geometry::StopCondition& stop) {
-  try {
-    return planner.build(stop);
-  } catch (const templates::TemplateError& e) {
-    report_template_error(loaded, e);
-    return std::nullopt;
-  }
-}
-
 }  // namespace itplan::cli

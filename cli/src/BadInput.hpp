@@ -22,9 +22,4 @@ std::optional<io::LoadedScenario> load_or_report(const std::string& file);
 // A template that cannot be built, at its participant's line and column.
 void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e);
 
-// Builds the planner's templates and roadmaps; a template that cannot be built
-// is reported at its participant, as bad input, and gives nothing.
-std::optional<planner::Status> build_or_report(planner::Planner& planner, const io::LoadedScenario& loaded,
-                                               const geometry::StopCondition& stop);
-
 }  // namespace itplan::cli

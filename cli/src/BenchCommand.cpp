@@ -7,8 +7,7 @@
 #include "Placing.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
-#include <itplan/planner/PlanQuery.hpp>
-#include <itplan/planner/Planner.hpp>
+#include <itplan/run/BenchRow.hpp>
 
 #include <unistd.h>
 #include <cmath>
@@ -22,75 +21,30 @@
 namespace itplan::cli {
 namespace {
 
-constexpr const char* kColumns =
-    "seed,method,solved,preprocessing_s,planning_s,makespan,cost,motion_queries,handoffs,"
-    "task_planning_s,schedule_s,graph_searches,edge_checks,status";
-
-struct Trial {
-  std::uint64_t seed = 0;
-  planner::Status status = planner::Status::solved;
-  double preprocessing_s = 0, planning_s = 0, task_planning_s = 0, schedule_s = 0;
-  double makespan = 0, cost = 0;
-  long motion_queries = 0, handoffs = 0, graph_searches = 0, edge_checks = 0;
-  bool solved() const { return status == planner::Status::solved; }
-};
+using Trial = run::BenchRow;
 
 // One trial; nothing when a template cannot be built with its seed (reported as bad input).
 std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                                planner::Method method, const std::optional<double>& time_limit) {
-  const geometry::StopCondition stop =
-      time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
-  // Automatic placements are resolved for each trial's seed, as `plan` would; that time is pre-processing.
-  scenario::Scenario scenario = loaded.scenario;
-  double placing_s = 0.0;
-  if (placement::has_automatic_placements(scenario)) {
-    const Placed placed = place_or_report(loaded, file, seed, {}, stop);
-    if (placed.status == kBadInput) return std::nullopt;
-    if (!placed.report) {
-      Trial failed;
-      failed.seed = seed;
-      failed.status = placed.status == kTimeout ? planner::Status::timeout : planner::Status::infeasible;
-      return failed;
-    }
-    scenario = placement::with_placements(std::move(scenario), *placed.report);
-    placing_s = placed.report->seconds;
+  run::RunOptions options{.seed = seed, .method = method};
+  if (time_limit) options.stop = geometry::StopCondition::after(*time_limit);
+  try {
+    const run::RunResult r = run::run_scenario(loaded, options);
+    if (!r.planner) std::cerr << file << ": the time limit ran out while placing templates\n";
+    return run::bench_row(r, method);
+  } catch (const placement::PlacementError& e) {
+    report_placement_error(loaded, e);
+    return run::unplaceable_row(seed, method);
+  } catch (const io::InputError& e) {  // a template that cannot be built with this seed
+    for (const auto& d : e.diagnostics()) std::cerr << d.str() << '\n';
+    return std::nullopt;
   }
-  planner::Planner planner(std::move(scenario), loaded.free_spaces, seed);
-  const std::optional<planner::Status> built = build_or_report(planner, loaded, stop);
-  if (!built) return std::nullopt;
-  const planner::PlanResult r = planner::plan_or_unplanned(planner, *built, {.method = method, .stop = stop});
-  Trial t;
-  t.seed = seed;
-  t.status = r.status;
-  const auto& st = r.stats;
-  t.preprocessing_s = placing_s + st.templates_s + st.roadmaps_s;
-  t.task_planning_s = st.search_s + st.auction_s + st.smoothing_s;
-  t.schedule_s = st.schedule_s;
-  t.planning_s = t.task_planning_s + t.schedule_s;
-  t.makespan = r.schedule.makespan;
-  for (const auto& task : r.tasks) {
-    t.cost += task.cost;
-    for (const auto& s : task.subtasks) t.handoffs += s.handoff.has_value();
-  }
-  t.motion_queries = st.motion_queries;
-  t.graph_searches = st.lazy_searches;
-  t.edge_checks = st.edge_checks;
-  return t;
 }
 
-std::string row(const Trial& t, const char* method) {
-  char line[512];
-  // Makespan and cost describe a plan: empty when some task was not planned.
-  char makespan[32] = "", cost[32] = "";
-  if (t.solved()) {
-    std::snprintf(makespan, sizeof makespan, "%.6f", t.makespan);
-    std::snprintf(cost, sizeof cost, "%.6f", t.cost);
-  }
-  std::snprintf(line, sizeof line, "%llu,%s,%d,%.6f,%.6f,%s,%s,%ld,%ld,%.6f,%.6f,%ld,%ld,%s\n",
-                static_cast<unsigned long long>(t.seed), method, t.solved() ? 1 : 0, t.preprocessing_s, t.planning_s,
-                makespan, cost, t.motion_queries, t.handoffs, t.task_planning_s, t.schedule_s, t.graph_searches,
-                t.edge_checks, planner::to_string(t.status));
-  return line;
+std::string row(const Trial& t) {
+  std::string line;
+  for (const auto& field : run::bench_csv_fields(t)) line += (line.empty() ? "" : ",") + field;
+  return line + "\n";
 }
 
 // Mean and sample standard deviation of one figure over the solved trials.
@@ -182,11 +136,11 @@ int run_bench(const BenchOptions& options) {
     methods = {planner::Method::it, planner::Method::tmp};
   else
     methods = {*planner::method_from_string(options.method)};
-  const std::uint64_t first = options.seed.value_or(loaded.scenario.seed.value_or(1));
+  const std::uint64_t first = run::seed_for(loaded.scenario, options.seed);
   const bool progress = ::isatty(STDERR_FILENO);
 
   std::vector<std::vector<Trial>> trials(methods.size());
-  std::string csv = std::string(kColumns) + "\n";
+  std::string csv = std::string(run::bench_csv_header()) + "\n";
   for (int i = 0; i < options.trials; ++i) {
     if (progress) progress_bar(i, options.trials);
     for (std::size_t m = 0; m < methods.size(); ++m) {
@@ -197,7 +151,7 @@ int run_bench(const BenchOptions& options) {
         return kBadInput;  // before anything is written
       }
       trials[m].push_back(*trial);
-      csv += row(trials[m].back(), planner::to_string(methods[m]));
+      csv += row(trials[m].back());
     }
   }
   if (progress) progress_bar(options.trials, options.trials), std::cerr << '\n';

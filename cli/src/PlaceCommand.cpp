@@ -8,8 +8,7 @@
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
-#include <itplan/planner/PlanQuery.hpp>
-#include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 
 #include <cstdio>
 #include <filesystem>
@@ -38,7 +37,7 @@ int run_place(const PlaceOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;
-  const std::uint64_t seed = options.seed.value_or(loaded.scenario.seed.value_or(1));
+  const std::uint64_t seed = run::seed_for(loaded.scenario, options.seed);
   const geometry::StopCondition stop =
       options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
   placement::PlacementOptions settings;
@@ -71,12 +70,17 @@ int run_place(const PlaceOptions& options) {
                 report.fallback ? " (NLopt failed: kept the best point seen)" : "");
   std::cout << line;
 
-  // Confirm by planning for real.
+  // Confirm by planning for real, as `plan` would plan the file written.
   if (!resolved.tasks.empty()) {
-    planner::Planner planner(resolved, loaded.free_spaces, seed);
-    const std::optional<planner::Status> built = build_or_report(planner, loaded, stop);
-    if (!built) return kBadInput;
-    const planner::PlanResult r = planner::plan_or_unplanned(planner, *built, {.stop = stop});
+    io::LoadedScenario placed_scenario = loaded;  // the same text, so errors keep their lines
+    placed_scenario.scenario = resolved;
+    planner::PlanResult r;
+    try {
+      r = run::run_scenario(placed_scenario, {.seed = seed, .stop = stop}).result;
+    } catch (const io::InputError& e) {  // a template that cannot be built
+      for (const auto& d : e.diagnostics()) std::cerr << d.str() << '\n';
+      return kBadInput;
+    }
     double total = 0.0;
     int solved = 0;
     for (const auto& t : r.tasks)

@@ -8,6 +8,10 @@
 
 namespace itplan::cli {
 
+void report_placement_error(const io::LoadedScenario& loaded, const placement::PlacementError& e) {
+  std::cerr << loaded.source.error("placements[" + std::to_string(e.placement()) + "].auto", e.reason()).str() << '\n';
+}
+
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                        const placement::PlacementOptions& options, const geometry::StopCondition& stop) {
   Placed out;
@@ -22,8 +26,7 @@ Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file
     out.report = std::move(report);
     out.status = kSolved;
   } catch (const placement::PlacementError& e) {
-    std::cerr << loaded.source.error("placements[" + std::to_string(e.placement()) + "].auto", e.reason()).str()
-              << '\n';
+    report_placement_error(loaded, e);
     out.status = kInfeasible;
   } catch (const templates::TemplateError& e) {
     report_template_error(loaded, e);

@@ -17,6 +17,9 @@ struct Placed {
   std::optional<placement::PlacementReport> report;
 };
 
+// An automatic placement that fits nowhere, at its `auto` key's line and column.
+void report_placement_error(const io::LoadedScenario& loaded, const placement::PlacementError& e);
+
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                        const placement::PlacementOptions& options, const geometry::StopCondition& stop);
 

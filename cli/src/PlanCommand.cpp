@@ -9,8 +9,7 @@
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
-#include <itplan/planner/PlanQuery.hpp>
-#include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -148,37 +147,54 @@ int run_plan(const PlanOptions& options) {
 
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
-  io::LoadedScenario& loaded = *maybe;
-  const std::uint64_t seed = options.seed.value_or(loaded.scenario.seed.value_or(1));
+  const io::LoadedScenario& loaded = *maybe;
   const bool progress = ::isatty(STDERR_FILENO);
-  const geometry::StopCondition stop =
-      options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
-  // Automatic placements are resolved first; plan.json lists the resolved ones.
-  scenario::Scenario scenario = loaded.scenario;
-  if (placement::has_automatic_placements(scenario)) {
-    if (progress) std::cerr << "itplan: placing templates...\r" << std::flush;
-    const Placed placed = place_or_report(loaded, options.scenario, seed, {}, stop);
-    if (!placed.report) return placed.status;
-    scenario = placement::with_placements(std::move(scenario), *placed.report);
-    spdlog::info("placed templates automatically: estimated mean cost {:.2f} s, {} evaluations, {:.3f} s",
-                 placed.report->objective, placed.report->evaluations, placed.report->seconds);
+  run::RunOptions run_options;
+  run_options.seed = options.seed;
+  run_options.method = *planner::method_from_string(options.method);
+  if (options.time_limit) run_options.stop = geometry::StopCondition::after(*options.time_limit);
+  run_options.stage = [progress](run::Stage stage, const run::RunResult& so_far) {
+    switch (stage) {
+      case run::Stage::placing:
+        if (progress) std::cerr << "itplan: placing templates...\r" << std::flush;
+        break;
+      case run::Stage::building:
+        if (so_far.placement)
+          spdlog::info("placed templates automatically: estimated mean cost {:.2f} s, {} evaluations, {:.3f} s",
+                       so_far.placement->objective, so_far.placement->evaluations, so_far.placement->seconds);
+        if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
+        break;
+      case run::Stage::planning:
+        if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
+        if (so_far.built == planner::Status::solved)
+          spdlog::info("built {} template(s) and the combined roadmap: {} vertices, {} edges",
+                       so_far.planner->scenario().templates.size(), so_far.planner->roadmap().num_vertices(),
+                       so_far.planner->roadmap().num_edges());
+        else
+          spdlog::warn("the time limit ran out while building the roadmaps");
+        break;
+    }
+  };
+  if (progress) run_options.progress = schedule_progress();
+  run::RunResult run;
+  try {
+    run = run::run_scenario(loaded, run_options);
+  } catch (const placement::PlacementError& e) {
+    report_placement_error(loaded, e);
+    return kInfeasible;
+  } catch (const io::InputError& e) {  // a template that cannot be built
+    for (const auto& d : e.diagnostics()) std::cerr << d.str() << '\n';
+    return kBadInput;
   }
-  planner::Planner planner(std::move(scenario), loaded.free_spaces, seed);
+  if (!run.planner) {
+    std::cerr << options.scenario << ": the time limit ran out while placing templates\n";
+    return kTimeout;
+  }
+  planner::Planner& planner = *run.planner;
   const scenario::Scenario& s = planner.scenario();
-  if (progress) std::cerr << "itplan: building templates and roadmaps...\r" << std::flush;
-  const std::optional<planner::Status> setup = build_or_report(planner, loaded, stop);
-  if (!setup) return kBadInput;
-  const planner::Status built = *setup;
-  if (progress) std::cerr << "itplan: planning...                      \r" << std::flush;
-  if (built == planner::Status::solved)
-    spdlog::info("built {} template(s) and the combined roadmap: {} vertices, {} edges", s.templates.size(),
-                 planner.roadmap().num_vertices(), planner.roadmap().num_edges());
-  else
-    spdlog::warn("the time limit ran out while building the roadmaps");
-  const planner::Method method = *planner::method_from_string(options.method);
-  planner::PlanRequest request{.method = method, .stop = stop};
-  if (progress) request.progress = schedule_progress();
-  const planner::PlanResult result = planner::plan_or_unplanned(planner, built, request);
+  const planner::Status built = run.built;
+  const std::uint64_t seed = run.seed;
+  const planner::PlanResult& result = run.result;
   for (const auto& t : result.tasks)
     spdlog::info("task {}: {}{}", result.queried[t.task].name, planner::to_string(t.status),
                  t.message.empty() ? "" : " (" + t.message + ")");

@@ -8,6 +8,7 @@
 
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/ScenarioTemplates.hpp>
+#include <itplan/run/Run.hpp>
 
 #include <spdlog/spdlog.h>
 
@@ -46,7 +47,7 @@ void draw(const std::string& file, const scenario::Scenario& scenario, const std
 // an empty world): one that cannot be built is an error at its participant.
 std::vector<io::Diagnostic> template_problems(const io::LoadedScenario& loaded) {
   std::vector<io::Diagnostic> problems;
-  const std::uint64_t seed = loaded.scenario.seed.value_or(1);
+  const std::uint64_t seed = run::seed_for(loaded.scenario, std::nullopt);
   for (std::size_t i = 0; i < loaded.scenario.templates.size(); ++i) {
     try {
       planner::build_scenario_template(loaded.scenario, i, seed);

@@ -35,6 +35,7 @@ load = _itplan.load
 plan = _itplan.plan
 place = _itplan.place
 import_map = _itplan.import_map
+DEFAULT_SEED = _itplan.DEFAULT_SEED  # the seed of a plan whose scenario and caller name none
 
 
 def _to_dict(self):
@@ -100,4 +101,4 @@ def plot(plan, ax=None):
     ax.set_ylabel("y (m)")
     return ax
 
-__all__ = ["InputError", "Scenario", "Plan", "Planner", "load", "plan", "place", "import_map", "plot"]
+__all__ = ["InputError", "Scenario", "Plan", "Planner", "load", "plan", "place", "import_map", "plot", "DEFAULT_SEED"]

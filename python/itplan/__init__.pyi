@@ -5,6 +5,8 @@ import numpy
 
 _Path = Union[str, "os.PathLike[str]"]
 
+DEFAULT_SEED: int
+
 class InputError(ValueError):
     file: Optional[str]
     line: Optional[int]
@@ -18,6 +20,8 @@ class Scenario:
     def from_yaml(text: str, name: str = "<string>") -> "Scenario": ...
     @property
     def name(self) -> str: ...
+    @property
+    def seed(self) -> Optional[int]: ...
     @property
     def robots(self) -> list[str]: ...
     @property

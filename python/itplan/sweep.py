@@ -22,32 +22,12 @@ TIMINGS = {"preprocessing_s", "planning_s", "task_planning_s", "schedule_s"}
 
 
 def trial(name, text, seed, method):
-    """One trial, as `itplan bench` runs it: the row for `seed` and `method`.
+    """One trial, as `itplan bench` runs it: the row for `seed` and `method`,
+    computed by the library's own bench row (the same code as the CSV's).
     Takes the scenario's text, so that workers on other machines need no file."""
-    import itplan
+    from . import _itplan
 
-    scenario = itplan.Scenario.from_yaml(text, name=name)
-    row = {"scenario": name, "seed": str(seed), "method": method}
-    try:
-        plan = itplan.plan(scenario, seed=seed, method=method).to_dict()
-    except ValueError as e:  # an automatic placement that fits nowhere
-        if isinstance(e, itplan.InputError):
-            raise
-        return dict(row, solved="0", preprocessing_s="0.000000", planning_s="0.000000", makespan="", cost="",
-                    motion_queries="0", handoffs="0", task_planning_s="0.000000", schedule_s="0.000000",
-                    graph_searches="0", edge_checks="0", status="infeasible")
-    st = plan["stats"]
-    solved = plan["status"] == "solved"
-    task_planning = st["search_s"] + st["auction_s"] + st.get("smoothing_s", 0.0)
-    handoffs = sum(s["handoff"] is not None for t in plan["tasks"] for s in t["subtasks"])
-    cost = sum(t["cost"] or 0.0 for t in plan["tasks"])
-    return dict(row, solved="1" if solved else "0",
-                preprocessing_s=f"{st['templates_s'] + st['roadmaps_s']:.6f}",
-                planning_s=f"{task_planning + st['schedule_s']:.6f}",
-                makespan=f"{plan['schedule']['makespan']:.6f}" if solved else "",
-                cost=f"{cost:.6f}" if solved else "", motion_queries=str(st["motion_queries"]),
-                handoffs=str(handoffs), task_planning_s=f"{task_planning:.6f}", schedule_s=f"{st['schedule_s']:.6f}",
-                graph_searches=str(st["lazy_searches"]), edge_checks=str(st["edge_checks"]), status=plan["status"])
+    return dict(zip(COLUMNS, [name] + _itplan._bench_fields(text, name, seed, method)))
 
 
 def _methods(method):
@@ -80,6 +60,16 @@ def _read_scenario(path):
                          "scenario files are UTF-8") from None
 
 
+def _first_seed(name, text, seed):
+    """`seed`, or, as `itplan bench` takes it, the scenario's own, else itplan.DEFAULT_SEED."""
+    if seed is not None:
+        return seed
+    import itplan
+
+    own = itplan.Scenario.from_yaml(text, name=name).seed
+    return itplan.DEFAULT_SEED if own is None else own
+
+
 def _check_seeds(seed, trials):
     if not 0 <= seed <= SEED_MAX:
         raise SweepError(f"seed {seed} is outside 0 to 2^64 - 1")
@@ -88,14 +78,14 @@ def _check_seeds(seed, trials):
                          "--trials")
 
 
-def _jobs(texts, trials, seed, method):
+def _jobs(texts, trials, method):
     """The trials in bench's order, made one at a time (a sweep of 10^8
-    trials never holds them all)."""
+    trials never holds them all); `texts` holds (path, text, first seed)."""
     methods = _methods(method)
-    for path, text in texts:
+    for path, text, first in texts:
         for i in range(trials):
             for m in methods:
-                yield path, text, seed + i, m
+                yield path, text, first + i, m
 
 
 def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None, window=None):
@@ -107,8 +97,12 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
     if trials < 1:
         raise ValueError("trials must be at least 1")
     _methods(method)
-    _check_seeds(seed, trials)
-    texts = [(path, _read_scenario(path)) for path in scenarios]
+    texts = []
+    for path in scenarios:
+        text = _read_scenario(path)
+        first = _first_seed(path, text, seed)
+        _check_seeds(first, trials)
+        texts.append((path, text, first))
     total = len(texts) * trials * len(_methods(method))
     own = client is None
     cluster = None
@@ -120,7 +114,7 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
         if window is None:
             threads = sum(client.nthreads().values()) or 1
             window = max(16, 4 * threads)
-        jobs = _jobs(texts, trials, seed, method)
+        jobs = _jobs(texts, trials, method)
         pending = {}  # index -> future
         done = {}  # index -> row, waiting for the rows before it
         queue = distributed.as_completed()
@@ -158,7 +152,10 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
 def run(scenarios, trials, seed=1, method="it", client=None, progress=None):
     """Every trial of every scenario (paths) on Dask: rows as dicts, in the
     order `itplan bench` writes them (scenario by scenario, seed by seed, it
-    before tmp). `client` is a distributed.Client; None: a local cluster."""
+    before tmp). `seed` is the first trial's (1 by default, as
+    docs/formats.md section 5 gives it; None: each scenario's own, else
+    itplan.DEFAULT_SEED, as `itplan bench` and `python3 -m itplan.sweep`
+    take it). `client` is a distributed.Client; None: a local cluster."""
     return list(iter_rows(scenarios, trials, seed, method, client, progress))
 
 
@@ -237,14 +234,15 @@ def main(argv=None, connect_timeout="30s"):
     parser = argparse.ArgumentParser(prog="python3 -m itplan.sweep", description=__doc__.split("\n\n")[0])
     parser.add_argument("scenarios", nargs="+", metavar="SCENARIO")
     parser.add_argument("--trials", type=int, required=True, help="trials per scenario and method")
-    parser.add_argument("--seed", type=int, default=1, help="the first trial's seed; the next count up (default: 1)")
+    parser.add_argument("--seed", type=int, default=None,
+                        help="the first trial's seed; the next count up (default: the scenario's, else 1)")
     parser.add_argument("--method", default="it", choices=["it", "tmp", "both"], help="(default: it)")
     parser.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:8786 (default: a local cluster)")
     parser.add_argument("--out", required=True, help="the CSV to write")
     args = parser.parse_args(argv)
     if args.trials < 1:
         parser.error("--trials must be at least 1")
-    if args.seed < 0:
+    if args.seed is not None and args.seed < 0:
         parser.error("--seed must be 0 or more")
     problem = _output_problem(args.out)
     if problem:
@@ -264,9 +262,8 @@ def main(argv=None, connect_timeout="30s"):
     client = None
     try:
         try:
-            _check_seeds(args.seed, args.trials)
             for path in args.scenarios:
-                _read_scenario(path)
+                _check_seeds(_first_seed(path, _read_scenario(path), args.seed), args.trials)
             if args.scheduler:
                 import distributed
 

@@ -221,7 +221,7 @@ std::string import_map(const std::filesystem::path& source, const std::optional<
 PyScenario place(const PyScenario& s, std::optional<std::uint64_t> seed) {
   const geometry::CancelToken cancel;
   auto loaded = s.loaded;
-  const std::uint64_t used = seed.value_or(loaded->scenario.seed.value_or(1));
+  const std::uint64_t used = run::seed_for(loaded->scenario, seed);
   const std::string name = s.file + " (placed)";
   return run_interruptibly(cancel, [=] {
     geometry::StopCondition stop;
@@ -238,16 +238,11 @@ class PyPlanner {
  public:
   PyPlanner(const PyScenario& s, std::optional<std::uint64_t> seed) : loaded_(s.loaded) {
     const geometry::CancelToken cancel;
-    const std::uint64_t used = seed.value_or(loaded_->scenario.seed.value_or(1));
     auto loaded = loaded_;
     planner_ = run_interruptibly(cancel, [=] {
       geometry::StopCondition stop;
       stop.cancelled_by(cancel);
-      auto planner = std::make_shared<planner::Planner>(python::resolve_placements(*loaded, used, stop),
-                                                        loaded->free_spaces, used);
-      if (python::build(*planner, *loaded, stop) != planner::Status::solved)
-        throw geometry::Stopped(geometry::StopReason::cancelled);
-      return planner;
+      return python::built_planner(*loaded, seed, stop);
     });
   }
 
@@ -408,6 +403,9 @@ PYBIND11_MODULE(_itplan, m) {
       .def_property_readonly(
           "name", [](const PyScenario& s) { return s.loaded->scenario.name; }, "The scenario's name.")
       .def_property_readonly(
+          "seed", [](const PyScenario& s) { return s.loaded->scenario.seed; },
+          "The scenario's own seed, or None (plans then use itplan.DEFAULT_SEED).")
+      .def_property_readonly(
           "robots", [](const PyScenario& s) { return names_of(s.loaded->scenario.robots); },
           "The robots' names, in the scenario's order.")
       .def_property_readonly(
@@ -468,6 +466,18 @@ PYBIND11_MODULE(_itplan, m) {
           "Drops the last query's task nodes; the roadmap and its verdicts stay.")
       .def("_roadmap_graphml", [](py::handle self) { return planner_of(self).roadmap_graphml(); });
 
+  m.attr("DEFAULT_SEED") = run::kDefaultSeed;
+  m.def(
+      "_bench_fields",
+      [](const std::string& text, const std::string& name, std::uint64_t seed, const std::string& method) {
+        const planner::Method chosen = method_of(method);
+        return input_errors_as_python([&] {
+          py::gil_scoped_release unlocked;
+          return python::bench_fields(text, name, seed, chosen);
+        });
+      },
+      py::arg("text"), py::arg("name"), py::arg("seed"), py::arg("method"),
+      "One sweep trial: the fields of `itplan bench`'s CSV row (after `scenario`).");
   m.def("place", &place, py::arg("scenario"), py::arg("seed") = py::none(),
         "The scenario with its automatic placements resolved, as `itplan place` writes it.");
   m.def("load", &load, py::arg("path"), "Loads and checks a scenario file; raises InputError at its line.");

@@ -1,9 +1,9 @@
 #include "Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
-#include <itplan/io/TemplateDiagnostic.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/planner/PlanQuery.hpp>
+#include <itplan/run/BenchRow.hpp>
 
 namespace itplan::python {
 
@@ -16,13 +16,11 @@ scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uin
   return placement::with_placements(loaded.scenario, report);
 }
 
-planner::Status build(planner::Planner& planner, const io::LoadedScenario& loaded,
-                      const geometry::StopCondition& stop) {
-  try {
-    return planner.build(stop);
-  } catch (const templates::TemplateError& e) {
-    throw io::InputError({io::template_diagnostic(loaded, e)});
-  }
+std::shared_ptr<planner::Planner> built_planner(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed,
+                                                const geometry::StopCondition& stop) {
+  const run::RunResult r = run::build_scenario(loaded, {.seed = seed, .stop = stop});
+  if (!r.planner || r.built != planner::Status::solved) throw geometry::Stopped(geometry::StopReason::cancelled);
+  return r.planner;
 }
 
 PlannedScenario plan_query(planner::Planner& planner, planner::Status built, const planner::PlanRequest& request) {
@@ -36,14 +34,27 @@ PlannedScenario plan_query(planner::Planner& planner, planner::Status built, con
 
 PlannedScenario plan_loaded(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed, planner::Method method,
                             std::optional<double> time_limit, const geometry::CancelToken& cancel) {
-  const std::uint64_t used = seed.value_or(loaded.scenario.seed.value_or(1));
   geometry::StopCondition stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
   stop.cancelled_by(cancel);
-  planner::Planner planner(resolve_placements(loaded, used, stop), loaded.free_spaces, used);
-  const planner::Status built = build(planner, loaded, stop);
-  PlannedScenario out = plan_query(planner, built, {.method = method, .stop = stop});
+  run::RunResult r = run::run_scenario(loaded, {.seed = seed, .method = method, .stop = stop});
+  if (!r.planner) throw geometry::Stopped(stop.reason());
   if (cancel.cancelled()) throw geometry::Stopped(geometry::StopReason::cancelled);
+  PlannedScenario out;
+  out.scenario = r.planner->scenario();
+  out.seed = r.seed;
+  out.json = io::plan_json(out.scenario, r.result, out.seed);
+  out.result = std::move(r.result);
   return out;
+}
+
+std::vector<std::string> bench_fields(const std::string& text, const std::string& name, std::uint64_t seed,
+                                      planner::Method method) {
+  const io::LoadedScenario loaded = io::load_scenario_text(text, name);
+  try {
+    return run::bench_csv_fields(run::bench_row(run::run_scenario(loaded, {.seed = seed, .method = method}), method));
+  } catch (const placement::PlacementError&) {
+    return run::bench_csv_fields(run::unplaceable_row(seed, method));
+  }
 }
 
 }  // namespace itplan::python

@@ -165,3 +165,19 @@ def test_a_full_disk_is_a_sentence_and_leaves_no_partial_file(cluster, tmp_path)
     assert run.returncode == 2, run.stderr
     assert f"--out: cannot write '{out}': File too large" in run.stderr
     assert os.listdir(tmp_path) == []
+
+
+def test_without_a_seed_a_sweep_starts_where_bench_does(cluster, tmp_path):
+    _, client, _ = cluster
+    river = os.path.join(EXAMPLES, "river.yaml")
+    assert itplan.load(river).seed == 7
+    assert itplan.Scenario.from_yaml(open(river).read().replace("seed: 7\n", "")).seed is None
+    assert itplan.DEFAULT_SEED == 1
+    rows = itplan.sweep.run([river], 2, seed=None, client=client)
+    assert [r["seed"] for r in rows] == ["7", "8"]
+    assert [r["seed"] for r in itplan.sweep.run([river], 1, client=client)] == ["1"]  # the documented default
+    out = tmp_path / "b.csv"
+    subprocess.run([ITPLAN, "bench", river, "--trials", "2", "--out", str(out)], check=True, capture_output=True,
+                   timeout=600)
+    with open(out, newline="") as f:
+        assert untimed(rows) == untimed([dict(r, scenario=river) for r in csv.DictReader(f)])

@@ -1,0 +1,33 @@
+// One trial's row, as `itplan bench` writes it in its CSV and the Python
+// sweep returns it (docs/formats.md section 8, "bench CSV"): computed here
+// once for both.
+#pragma once
+
+#include <itplan/run/Run.hpp>
+
+#include <cstdint>
+#include <string>
+
+namespace itplan::run {
+
+struct BenchRow {
+  std::uint64_t seed = kDefaultSeed;
+  planner::Method method = planner::Method::it;
+  planner::Status status = planner::Status::solved;
+  double preprocessing_s = 0, planning_s = 0, task_planning_s = 0, schedule_s = 0;
+  double makespan = 0, cost = 0;  // of a solved trial
+  long motion_queries = 0, handoffs = 0, graph_searches = 0, edge_checks = 0;
+  bool solved() const { return status == planner::Status::solved; }
+};
+
+BenchRow bench_row(const RunResult& run, planner::Method method);
+
+// The row of a trial whose automatic placement fits nowhere: infeasible, no figures.
+BenchRow unplaceable_row(std::uint64_t seed, planner::Method method);
+
+// The CSV's header line (without the newline) and a row's fields in its
+// order; makespan and cost are empty unless the trial was solved.
+const char* bench_csv_header();
+std::vector<std::string> bench_csv_fields(const BenchRow& row);
+
+}  // namespace itplan::run
