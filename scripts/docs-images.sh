@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Redraws the README's pictures (after a build): the river example's plan and
+# Redraws the pictures of the README and docs/ (after a build): the river example's plan and
 # timeline, the turning boat's plan, the East River's plan, and the paper's figures 3 to 5 from bench/paper_experiments.py
 # (whose table, with the harbour and tutorial rows, goes to docs/images/paper-table.md),
 # and the performance plots of bench/performance_plots.py.

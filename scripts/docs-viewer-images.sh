@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Redraws the README's pictures of two payloads at once (after a build): the
+# Redraws the pictures of the README and docs/ of two payloads at once (after a build): the
 # harbour example's plan and timeline, and a still of its viewer at 35 s taken
 # by headless Chromium.
 set -euo pipefail

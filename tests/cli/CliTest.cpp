@@ -119,14 +119,11 @@ TEST(CliPlan, RiverIsSolvedAndSummarised) {
   fs::remove_all(dir);
 }
 
-// The README's tutorial, as a reader would type it: its YAML blocks in order
-// make a scenario that plans as the README shows.
+// docs/tutorial.md, as a reader would type it: its YAML blocks in order
+// make a scenario that plans as the page shows.
 TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
-  const std::string readme = slurp(std::string(source_dir()) + "/README.md");
-  const auto from = readme.find("## Tutorial");
-  ASSERT_NE(from, std::string::npos);
-  const auto to = readme.find("\n## ", from + 1);
-  const std::string section = readme.substr(from, to - from);
+  const std::string section = slurp(std::string(source_dir()) + "/docs/tutorial.md");
+  ASSERT_EQ(section.rfind("# Tutorial", 0), 0u);
   std::string yaml;
   for (auto at = section.find("```yaml\n"); at != std::string::npos; at = section.find("```yaml\n", at)) {
     const auto end = section.find("```\n", at + 8);
@@ -138,22 +135,22 @@ TEST(CliReadme, TheTutorialsScenarioPlansAsShown) {
   const auto dir = temp_path("itplan-island");
   const CommandRun r = itplan("plan " + file + " --out " + dir.string() + " --svg");
   EXPECT_EQ(r.status, 0) << r.err;
-  // Every line the README shows of the output.
+  // Every line the page shows of the output.
   const auto shown = section.find("```\nisland: solved");
   ASSERT_NE(shown, std::string::npos);
   std::istringstream lines(section.substr(shown + 4, section.find("```", shown + 4) - shown - 4));
   for (std::string line; std::getline(lines, line);) {
     if (line.empty()) continue;
-    EXPECT_NE(r.out.find(line), std::string::npos) << "README shows: " << line << "\ngot:\n" << r.out;
+    EXPECT_NE(r.out.find(line), std::string::npos) << "docs/tutorial.md shows: " << line << "\ngot:\n" << r.out;
   }
   EXPECT_TRUE(fs::exists(dir / "plan.svg") && fs::exists(dir / "timeline.svg"));
   fs::remove_all(dir);
 }
 
-// After step 1 of the tutorial (the world alone), validate says what the README says it says.
+// After step 1 of the tutorial (the world alone), validate says what the page says it says.
 TEST(CliReadme, TheTutorialsFirstStepValidatesAsShown) {
-  const std::string readme = slurp(std::string(source_dir()) + "/README.md");
-  const auto from = readme.find("## Tutorial");
+  const std::string readme = slurp(std::string(source_dir()) + "/docs/tutorial.md");
+  const auto from = readme.find("# Tutorial");
   const auto first = readme.find("```yaml\n", from);
   ASSERT_NE(first, std::string::npos);
   const std::string yaml = readme.substr(first + 8, readme.find("```\n", first + 8) - first - 8);
@@ -166,9 +163,9 @@ TEST(CliReadme, TheTutorialsFirstStepValidatesAsShown) {
   int checked = 0;
   for (std::string line; std::getline(lines, line);) {
     if (line.empty()) continue;
-    // The README names the file as the reader wrote it; the test's lies in the temporary folder.
+    // The page names the file as the reader wrote it; the test's lies in the temporary folder.
     EXPECT_NE((r.err + r.out).find(line.substr(std::string("island.yaml").size())), std::string::npos)
-        << "README shows: " << line << "\ngot:\n"
+        << "docs/tutorial.md shows: " << line << "\ngot:\n"
         << r.err << r.out;
     ++checked;
   }
@@ -187,6 +184,26 @@ TEST(CliReadme, TheQuickStartShowsWhatPlanPrints) {
     if (line.empty() || line.rfind("time:", 0) == 0 || line.rfind("wrote", 0) == 0) continue;  // timings, paths
     EXPECT_NE(r.out.find(line), std::string::npos) << "README shows: " << line << "\ngot:\n" << r.out;
   }
+  fs::remove_all(dir);
+}
+
+// The README's scenario in 16 lines plans as its text says: truck, boat, truck, two hand-offs.
+TEST(CliReadme, TheShortScenarioPlansAsSaid) {
+  const std::string readme = slurp(std::string(source_dir()) + "/README.md");
+  const auto from = readme.find("## A scenario in 16 lines");
+  ASSERT_NE(from, std::string::npos);
+  const auto at = readme.find("```yaml\n", from);
+  const std::string yaml = readme.substr(at + 8, readme.find("```\n", at + 8) - at - 8);
+  EXPECT_EQ(std::count(yaml.begin(), yaml.end(), '\n'), 16);
+  const std::string file = write_temp("mini.yaml", yaml);
+  const auto dir = temp_path("itplan-mini");
+  const CommandRun r = itplan("plan " + file + " --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("task crate: cost"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3 subtask(s), 2 hand-off(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1. t1 (truck)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("2. b1 (boat)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("3. t2 (truck)"), std::string::npos) << r.out;
   fs::remove_all(dir);
 }
 
