@@ -18,9 +18,9 @@ scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uin
 
 std::shared_ptr<planner::Planner> built_planner(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed,
                                                 const geometry::StopCondition& stop) {
-  const run::RunResult r = run::build_scenario(loaded, {.seed = seed, .stop = stop});
+  run::RunResult r = run::build_scenario(loaded, {.seed = seed, .stop = stop});
   if (!r.planner || r.built != planner::Status::solved) throw geometry::Stopped(geometry::StopReason::cancelled);
-  return r.planner;
+  return std::make_shared<planner::Planner>(std::move(*r.planner));
 }
 
 PlannedScenario plan_query(planner::Planner& planner, planner::Status built, const planner::PlanRequest& request) {

@@ -26,7 +26,7 @@ RunResult build_scenario(const io::LoadedScenario& loaded, const RunOptions& opt
       if (out.placement->status != planner::Status::solved) return out;
       scenario = placement::with_placements(std::move(scenario), *out.placement);
     }
-    out.planner = std::make_shared<planner::Planner>(std::move(scenario), loaded.free_spaces, out.seed);
+    out.planner.emplace(std::move(scenario), loaded.free_spaces, out.seed);
     tell(Stage::building);
     out.built = out.planner->build(options.stop);
   } catch (const templates::TemplateError& e) {

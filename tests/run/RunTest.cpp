@@ -34,7 +34,7 @@ TEST(Run, AutomaticPlacementsAreResolvedThenBuiltAndPlannedAsPlanDoes) {
       EXPECT_TRUE(so_far.placement.has_value());
     }
     if (s == run::Stage::planning) {
-      EXPECT_TRUE(so_far.planner != nullptr);
+      EXPECT_TRUE(so_far.planner.has_value());
     }
   };
   const run::RunResult r = run::run_scenario(loaded, options);

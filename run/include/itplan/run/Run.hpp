@@ -13,7 +13,6 @@
 
 #include <cstdint>
 #include <functional>
-#include <memory>
 #include <optional>
 
 namespace itplan::run {
@@ -43,8 +42,8 @@ struct RunResult {
   std::uint64_t seed = kDefaultSeed;
   // The resolved placements, when the scenario had `auto:` ones.
   std::optional<placement::PlacementReport> placement;
-  // Null when placing ran out of time (status() is then the placement's).
-  std::shared_ptr<planner::Planner> planner;
+  // Empty when placing ran out of time (status() is then the placement's).
+  std::optional<planner::Planner> planner;
   planner::Status built = planner::Status::solved;  // timeout: the tasks are marked unplanned
   planner::PlanResult result;
 
