@@ -244,10 +244,10 @@ int main(int argc, char** argv) {
     const scenario::Scenario s = bench::fleet_world(f);
     if (!out.empty()) std::ofstream(std::filesystem::path(out) / "worlds" / (s.name + ".yaml")) << io::scenario_yaml(s);
     std::size_t it = rows.size() + 1;  // this world's IT row, once run
-    for (const auto m : {planner::Method::it, planner::Method::tmp}) {
+    for (const auto m : {planner::Method::it, planner::Method::ffrob}) {
       if (method != "both" && method != planner::to_string(m)) continue;
       rows.push_back(run_apart(s, m));
-      print(rows.back(), m == planner::Method::tmp && it < rows.size() ? &rows[it] : nullptr);
+      print(rows.back(), m == planner::Method::ffrob && it < rows.size() ? &rows[it] : nullptr);
       if (m == planner::Method::it) it = rows.size() - 1;
     }
   }

@@ -113,7 +113,7 @@ void add_bench_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--method", options->method,
                   "it: Interaction Templates; tmp: the FFRob-style baseline; both: it then tmp for each seed "
                   "(two rows a seed, for comparisons under the same machine load)")
-      ->check(CLI::IsMember({"it", "tmp", "both"}))
+      ->check(CLI::IsMember({"it", "tmp", "ffrob", "both"}))
       ->capture_default_str();
   cmd->add_option("--out", options->out, "CSV file to write")->required();
   cmd->add_option("--seed", options->seed,
@@ -133,7 +133,7 @@ int run_bench(const BenchOptions& options) {
   const io::LoadedScenario& loaded = *maybe;
   std::vector<planner::Method> methods;
   if (options.method == "both")
-    methods = {planner::Method::it, planner::Method::tmp};
+    methods = {planner::Method::it, planner::Method::ffrob};
   else
     methods = {*planner::method_from_string(options.method)};
   const std::uint64_t first = run::seed_for(loaded.scenario, options.seed);

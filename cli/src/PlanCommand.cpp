@@ -27,7 +27,7 @@ namespace {
 void print_summary(std::ostream& out, const scenario::Scenario& s, const planner::PlanResult& r, std::uint64_t seed) {
   char line[512];
   out << (s.name.empty() ? "scenario" : s.name) << ": " << planner::to_string(r.status) << " (seed " << seed
-      << (r.method == planner::Method::tmp ? ", task-and-motion baseline" : "") << ")\n";
+      << (r.method == planner::Method::ffrob ? ", task-and-motion baseline" : "") << ")\n";
   for (const auto& t : r.tasks) {
     const auto& task = r.queried[t.task];
     if (t.status != planner::Status::solved) {
@@ -77,7 +77,7 @@ void print_summary(std::ostream& out, const scenario::Scenario& s, const planner
       st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.smoothing_s, st.schedule_s, st.roadmap_vertices,
       st.roadmap_edges, st.edge_checks);
   out << line;
-  if (r.method == planner::Method::tmp) {
+  if (r.method == planner::Method::ffrob) {
     std::snprintf(line, sizeof line,
                   "task-and-motion search: %ld motion queries, %ld states expanded, %ld evaluated%s\n",
                   st.motion_queries, st.ffrob.expanded, st.ffrob.evaluated,
@@ -107,7 +107,7 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--method", options->method,
                   "it: Interaction Templates (one search of the combined roadmap and an auction); tmp: the "
                   "FFRob-style task-and-motion planner of the report's comparison")
-      ->check(CLI::IsMember({"it", "tmp"}))
+      ->check(CLI::IsMember({"it", "tmp", "ffrob"}))
       ->capture_default_str();
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for building and planning together; when they run out, plan.json says timeout (exit 4)")

@@ -130,7 +130,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                 {"give_ways", st.schedule.give_ways},
                 {"reorders", st.schedule.reorders},
                 {"schedule_time_step", st.schedule_time_step}};
-  if (result.method == planner::Method::tmp)
+  if (result.method == planner::Method::ffrob)
     stats["tmp"] = {{"states_expanded", st.ffrob.expanded},
                     {"states_evaluated", st.ffrob.evaluated},
                     {"hill_climbing_failures", st.ffrob.hill_climbing_failures}};

@@ -27,7 +27,7 @@ const char* to_string(Method method) { return method == Method::it ? "it" : "tmp
 
 std::optional<Method> method_from_string(const std::string& name) {
   if (name == "it") return Method::it;
-  if (name == "tmp") return Method::tmp;
+  if (name == "tmp" || name == "ffrob") return Method::ffrob;  // "tmp", as the paper says TMP
   return std::nullopt;
 }
 

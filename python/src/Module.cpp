@@ -151,7 +151,7 @@ auto run_interruptibly(const geometry::CancelToken& cancel, Work work) -> declty
 
 planner::Method method_of(const std::string& name) {
   const std::optional<planner::Method> method = planner::method_from_string(name);
-  if (!method) throw py::value_error("method must be 'it' or 'tmp', not '" + name + "'");
+  if (!method) throw py::value_error("method must be 'it' or 'tmp' (also 'ffrob'), not '" + name + "'");
   return *method;
 }
 

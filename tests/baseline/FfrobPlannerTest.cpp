@@ -13,7 +13,7 @@ namespace itplan::test {
 namespace {
 
 using Types = std::vector<std::string>;
-constexpr auto kTmp = planner::Method::tmp;
+constexpr auto kTmp = planner::Method::ffrob;
 
 TEST(FfrobPlanner, RiverIsCrossedByBoatWithTwoHandoffsAndManyMotionQueries) {
   const Planned p = plan_scenario(example("river"), 7, kTmp);

@@ -14,7 +14,7 @@ RC_GTEST_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolves
   const std::string text = random_river();
   RC_LOG() << text;
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
-  const Planned tmp = plan_scenario(text, seed, planner::Method::tmp);
+  const Planned tmp = plan_scenario(text, seed, planner::Method::ffrob);
   const Planned it = plan_scenario(text, seed);
   if (!tmp.check.ok()) RC_FAIL(tmp.check.str());
   RC_TAG(tmp.json["status"].get<std::string>(), tmp.result.stats.ffrob.hill_climbing_failures ? "best-first" : "");
@@ -30,7 +30,7 @@ RC_GTEST_PROP(FfrobProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
   const std::string text = random_yard();
   RC_LOG() << text;
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
-  const Planned p = plan_scenario(text, seed, planner::Method::tmp);
+  const Planned p = plan_scenario(text, seed, planner::Method::ffrob);
   if (!p.check.ok()) RC_FAIL(p.check.str());
   // Tasks after the first start from where the earlier ones left the robots,
   // which differs between the methods; only the first is comparable.

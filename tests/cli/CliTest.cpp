@@ -3,6 +3,7 @@
 #include "support/ScenarioText.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <sys/wait.h>
 #include <algorithm>
@@ -205,6 +206,23 @@ TEST(CliReadme, TheShortScenarioPlansAsSaid) {
   EXPECT_NE(r.out.find("2. b1 (boat)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("3. t2 (truck)"), std::string::npos) << r.out;
   fs::remove_all(dir);
+}
+
+// The baseline is Method::ffrob in the library and `tmp` in files; `--method ffrob` is the same run.
+TEST(CliPlan, FfrobIsAnotherNameOfTheBaseline) {
+  const auto a = temp_path("itplan-method-tmp"), b = temp_path("itplan-method-ffrob");
+  ASSERT_EQ(itplan("plan " + kExamples + "river.yaml --method tmp --out " + a.string()).status, 0);
+  ASSERT_EQ(itplan("plan " + kExamples + "river.yaml --method ffrob --out " + b.string()).status, 0);
+  auto untimed = [](nlohmann::json j) {
+    for (auto it = j["stats"].begin(); it != j["stats"].end();)
+      it = it.key().ends_with("_s") ? j["stats"].erase(it) : std::next(it);
+    return j;
+  };
+  const auto plan = untimed(nlohmann::json::parse(slurp(a / "plan.json")));
+  EXPECT_EQ(plan["method"], "tmp");
+  EXPECT_EQ(plan, untimed(nlohmann::json::parse(slurp(b / "plan.json"))));
+  fs::remove_all(a);
+  fs::remove_all(b);
 }
 
 TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {

@@ -104,7 +104,7 @@ TEST(Run, TheBenchRowIsTheOneTheBenchCsvHolds) {
   std::getline(csv, line);
   EXPECT_EQ(line, run::bench_csv_header());
   for (const std::uint64_t seed : {11u, 12u})
-    for (const auto method : {planner::Method::it, planner::Method::tmp}) {
+    for (const auto method : {planner::Method::it, planner::Method::ffrob}) {
       ASSERT_TRUE(std::getline(csv, line));
       const auto row = run::bench_row(run::run_scenario(loaded, {.seed = seed, .method = method}), method);
       std::vector<std::string> theirs;

@@ -40,7 +40,7 @@ struct PlanStats {
   long edge_checks = 0;    // motion edges validated
   std::size_t roadmap_vertices = 0;
   std::size_t roadmap_edges = 0;
-  baseline::FfrobStats ffrob;  // Method::tmp only
+  baseline::FfrobStats ffrob;  // Method::ffrob only
   schedule::ScheduleStats schedule;
   double schedule_time_step = 0;  // seconds between the schedule's collision checks
 };

@@ -22,8 +22,10 @@ Status status_of(geometry::StopReason reason);
 // How each task's flow and robots are found: one search of the combined
 // roadmap and an auction (Interaction Templates), or the FFRob-style
 // task-and-motion planner the report compares with.
-enum class Method { it, tmp };
+// `ffrob`: the FFRob-style task-and-motion baseline, named "tmp" in files and on the command line.
+enum class Method { it, ffrob };
 const char* to_string(Method method);
+// "it", and "tmp" or its alias "ffrob"; nothing for another name.
 std::optional<Method> method_from_string(const std::string& name);
 
 }  // namespace itplan::planner
