@@ -39,7 +39,7 @@ def test_the_baseline_too(tmp_path):
     p = itplan.plan(itplan.load(path), method="tmp")
     assert without_timings(p.to_dict()) == without_timings(cli)
     with pytest.raises(ValueError, match="method must be 'it' or 'tmp'"):
-        itplan.plan(itplan.load(path), method="ffrob")
+        itplan.plan(itplan.load(path), method="fast")
 
 
 def test_bad_input_has_its_place():

@@ -117,7 +117,7 @@ TEST(CliBench, BadInputIsExitTwoAndWritesNothing) {
   const std::string csv = temp_path("itplan-bench-bad.csv").string();
   fs::remove(csv);
   EXPECT_EQ(itplan("bench " + kExamples + "river.yaml --trials 0 --out " + csv).status, 2);
-  EXPECT_EQ(itplan("bench " + kExamples + "river.yaml --trials 2 --method ffrob --out " + csv).status, 2);
+  EXPECT_EQ(itplan("bench " + kExamples + "river.yaml --trials 2 --method fast --out " + csv).status, 2);
   EXPECT_EQ(itplan("bench " + kExamples + "river.yaml --out " + csv).status, 2);  // --trials is required
   const std::string broken = write_temp("itplan-bench-broken.yaml", "version: 1\nworld: {bounds: [0, 0]}\n");
   const CommandRun r = itplan("bench " + broken + " --trials 2 --out " + csv);
@@ -146,7 +146,7 @@ TEST(CliPlan, MethodTmpIsTheBaselineAndSaysSo) {
   const auto plan = nlohmann::json::parse(slurp(dir / "plan.json"));
   EXPECT_EQ(plan["method"], "tmp");
   EXPECT_GT(plan["stats"]["tmp"]["states_expanded"].get<int>(), 0);
-  EXPECT_EQ(itplan("plan " + kExamples + "lake.yaml --method ffrob --out " + dir.string()).status, 2);
+  EXPECT_EQ(itplan("plan " + kExamples + "lake.yaml --method fast --out " + dir.string()).status, 2);
   fs::remove_all(dir);
 }
 
