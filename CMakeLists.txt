@@ -46,6 +46,7 @@ find_package(fcl QUIET)
 set(ITPLAN_WARNINGS -Wall -Wextra -Wpedantic -Wshadow $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict -Wno-maybe-uninitialized>)
 include(cmake/ItplanModule.cmake)
 
+add_subdirectory(core)
 add_subdirectory(geometry)
 add_subdirectory(graph)
 add_subdirectory(templates)
@@ -56,18 +57,19 @@ add_subdirectory(baseline)
 add_subdirectory(planner)
 add_subdirectory(placement)
 add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(maps)
 add_subdirectory(run)
 add_subdirectory(cli)
 add_subdirectory(python)
 
-# itplan::itplan is every module at once.
+# itplan::itplan is every module at once in this build; an installed
+# itplan's config defines it as the core and the components found.
 add_library(itplan_all INTERFACE)
-set_target_properties(itplan_all PROPERTIES EXPORT_NAME itplan)
 target_link_libraries(itplan_all INTERFACE
-  itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline
-  itplan_planner itplan_placement itplan_io itplan_run)
+  itplan_core itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline
+  itplan_planner itplan_placement itplan_io itplan_render itplan_maps itplan_run)
 add_library(itplan::itplan ALIAS itplan_all)
-install(TARGETS itplan_all EXPORT itplanTargets)
 
 if(ITPLAN_BUILD_TESTS)
   enable_testing()
@@ -83,6 +85,12 @@ endif()
 include(CMakePackageConfigHelpers)
 set(ITPLAN_CMAKE_DIR lib/cmake/itplan)
 install(EXPORT itplanTargets NAMESPACE itplan:: DESTINATION ${ITPLAN_CMAKE_DIR})
+foreach(component IN LISTS ITPLAN_COMPONENTS)
+  string(SUBSTRING ${component} 0 1 first)
+  string(TOUPPER ${first} first)
+  string(SUBSTRING ${component} 1 -1 rest)
+  install(EXPORT itplan${first}${rest}Targets NAMESPACE itplan:: DESTINATION ${ITPLAN_CMAKE_DIR})
+endforeach()
 configure_package_config_file(cmake/itplanConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/itplanConfig.cmake INSTALL_DESTINATION ${ITPLAN_CMAKE_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/itplanConfigVersion.cmake

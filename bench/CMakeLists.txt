@@ -9,6 +9,8 @@ function(itplan_benchmark name source)
   add_executable(${name} ${source})
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES})
   target_compile_options(${name} PRIVATE ${ITPLAN_WARNINGS})
+  # The generated worlds the tests share (tests/support/*World*.hpp).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   if(arg_THIRD_PARTY_SHADOWS)
     target_compile_options(${name} PRIVATE -Wno-shadow)
   endif()

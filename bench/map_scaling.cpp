@@ -1,4 +1,4 @@
-// Real sizes (issue 18): worlds whose shoreline has 10^3 to 10^5 vertices,
+// Real sizes (docs/performance.md): worlds whose shoreline has 10^3 to 10^5 vertices,
 // generated (a detailed coast, always) and imported from the NYC borough
 // boundaries (when python3-geopandas ships them). For each: import, loading
 // (YAML and checks), free-space construction per agent type, pose validity,
@@ -7,11 +7,11 @@
 // stages read about 1.
 //
 //   build/bench/itplan_bench_map_scaling [examples]
+#include <itplan/core/Rng.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/Rng.hpp>
-#include <itplan/io/MapImport.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/maps/MapImport.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/placement/Shoreline.hpp>
 
@@ -52,7 +52,7 @@ std::string team() {
 // A bay 2 km wide: land in the north and south, water between, each coast a
 // polyline of n/2 points with detail down to a few metres.
 std::string generated_coast(long n) {
-  geometry::Rng rng(42);
+  core::Rng rng(42);
   double phase[6];
   for (double& p : phase) p = rng.uniform(0.0, 2 * std::numbers::pi);
   auto coast = [&](double x, double base, int side) {
@@ -112,7 +112,7 @@ Row measure(const std::string& name, const std::string& text, double import_s) {
   row.free_space_s = seconds([&] {
     for (const auto& type : s.agent_types) spaces.emplace_back(s.world, type);
   });
-  geometry::Rng rng(7);
+  core::Rng rng(7);
   constexpr int kPoses = 200000;
   std::vector<geometry::Pose2> poses;
   for (int i = 0; i < kPoses; ++i)
@@ -137,7 +137,7 @@ Row measure(const std::string& name, const std::string& text, double import_s) {
 }
 
 // The imported NYC world with the team, a truck on each side and a task across.
-std::string nyc_scenario(const io::ImportedMap& map) {
+std::string nyc_scenario(const maps::ImportedMap& map) {
   const auto& b = map.world.bounds;
   // Starts and task ends on land, found along the diagonal.
   std::vector<geometry::Point2> land;
@@ -185,12 +185,12 @@ int main() {
     };
     for (const Cut& cut : {Cut{"NYC, East River box", true, 0.0}, Cut{"NYC, all, simplified 5 m", false, 5.0},
                            Cut{"NYC, all", false, 0.0}}) {
-      io::MapImportOptions o;
+      maps::MapImportOptions o;
       o.source = "/vsizip/" + zip;
       if (cut.box) o.bbox = std::array<double, 4>{985000, 195000, 1000000, 210000};
       o.simplify = cut.simplify;
-      io::ImportedMap map;
-      const double t = seconds([&] { map = io::import_map(o); });
+      maps::ImportedMap map;
+      const double t = seconds([&] { map = maps::import_map(o); });
       rows.push_back(measure(cut.name, nyc_scenario(map), t));
     }
   } else {

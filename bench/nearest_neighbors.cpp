@@ -10,7 +10,7 @@
 // Usage: itplan_bench_knn [--quick]   (--quick: up to 10^5 poses)
 // Last lines: "case knn_N_poses: itplan/nanoflann time ratio R" and
 // ".../cgal ..." (R < 1: itplan is faster).
-#include <itplan/geometry/Rng.hpp>
+#include <itplan/core/Rng.hpp>
 #include <itplan/graph/NearestNeighbors.hpp>
 
 #include <CGAL/Epick_d.h>
@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   for (const long size : sizes) {
     const bool lattice = size < 0;
     const long n = lattice ? -size : size;
-    itplan::geometry::Rng rng(static_cast<std::uint64_t>(n));
+    itplan::core::Rng rng(static_cast<std::uint64_t>(n));
     std::vector<Pose2> poses;
     const double side = 5.0 * std::sqrt(static_cast<double>(n));  // the density of a PRM layer
     for (long i = 0; i < n; ++i)

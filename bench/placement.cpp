@@ -1,4 +1,4 @@
-// Automatic placement measured (issue 7): for the river and lake examples and
+// Automatic placement measured (docs/design.md, placement): for the river and lake examples and
 // generated worlds with irregular shorelines (a lake, a bend, an island), the
 // planned cost of the automatic placements against (a) the examples' hand
 // placements, (b) the best of a dense search over the stations (every
@@ -9,7 +9,7 @@
 //
 // Costs are planned, not estimated: each placement is resolved, then planned
 // with the Interaction Templates planner on the same seed.
-#include "PlacementWorlds.hpp"
+#include "support/PlacementWorlds.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>

@@ -1,4 +1,4 @@
-// Fleets (issue 15): generated archipelagos of growing fleets, planned end to
+// Fleets (docs/performance.md, "Fleets"): generated archipelagos of growing fleets, planned end to
 // end (build, plan, schedule) by Interaction Templates and by the FFRob-style
 // baseline. Each run is a child process, so its peak memory is its own.
 // Prints one row per world and method, the makespan as a ratio to the
@@ -8,7 +8,7 @@
 // Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50] [--method it|tmp|both]
 //                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
 //        itplan_bench_scale --replot DIR  (DIR/scale.svg again from DIR/scale.csv)
-#include "FleetWorld.hpp"
+#include "support/FleetWorld.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/planner/Planner.hpp>

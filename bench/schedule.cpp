@@ -1,4 +1,4 @@
-// The schedule (prioritised SIPP, issue 4): its time and the makespan on the
+// The schedule (prioritised SIPP; docs/performance.md, "The schedule"): its time and the makespan on the
 // examples and the large world, and how both grow with the number of robots.
 // Time is reported as a ratio to the search and auction of the same run;
 // the makespan as a ratio to the auction's estimate, which ignores that
@@ -6,7 +6,7 @@
 // same yards with Reeds-Shepp trucks against holonomic ones.
 //
 // Usage: itplan_bench_schedule EXAMPLES_DIR
-#include "LargeWorld.hpp"
+#include "support/LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>
@@ -39,7 +39,7 @@ scenario::Scenario yard(int robots, geometry::Kinematics kinematics = {}) {
     s.robots.push_back({"t" + std::to_string(i), "truck",
                         west ? geometry::Pose2{4, along, 0} : geometry::Pose2{along + 10, 4, 1.5708}});
   }
-  geometry::Rng rng(99);
+  core::Rng rng(99);
   while (s.world.obstacles.size() < 40) {
     const double x = rng.uniform(20, 190), y = rng.uniform(20, 110), w = rng.uniform(3, 8), h = rng.uniform(3, 8);
     s.world.obstacles.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}});

@@ -12,8 +12,8 @@
 // timed runs once and returns a valid path.
 //
 // Usage: itplan_bench_search [--quick | --samples N]   Last lines: "case NAME: ... ratio R".
-#include "LargeWorld.hpp"
-#include "PerformanceWorlds.hpp"
+#include "support/LargeWorld.hpp"
+#include "support/PerformanceWorlds.hpp"
 
 #include <itplan/graph/Components.hpp>
 #include <itplan/graph/Prm.hpp>
@@ -194,7 +194,7 @@ int main(int argc, char** argv) {
     }
     queries.push_back({start, goal, false, 2.0});
     const auto component = graph::motion_components(r);
-    geometry::Rng rng(3);
+    core::Rng rng(3);
     while (queries.size() < 21) {
       const auto a = static_cast<graph::VertexId>(rng.below(n)), b = static_cast<graph::VertexId>(rng.below(n));
       if (r.vertex(a).layer == 0 && r.vertex(b).layer == 0 && component[a] == component[b] && a != b)
@@ -283,7 +283,7 @@ int main(int argc, char** argv) {
     spaces.emplace_back(w, type);
     const geometry::FreeSpace& space = spaces.front();
     graph::Roadmap r;
-    geometry::Rng rng(1);
+    core::Rng rng(1);
     const auto members = graph::add_samples(r, 0, space, 1000000, rng);
     const graph::LayerIndex index(r, members, graph::heading_weight(type));
     graph::join_k_nearest(r, index, 10, type);

@@ -1,4 +1,4 @@
-// Path smoothing measured (issue 19): each subtask's time against a bound, the
+// Path smoothing measured (docs/performance.md, "Path smoothing"): each subtask's time against a bound, the
 // shortest path a disc of the footprint's inscribed radius could take from
 // the subtask's first point to its last at the type's speed (turning
 // ignored; also with the net turn as a second bound), before smoothing and
@@ -16,9 +16,9 @@
 // at most a little longer than the true shortest path (taut any-angle paths
 // on such a grid are within about 1% of it): the ratios below err, by that
 // little, in smoothing's favour.
-#include "PlacementWorlds.hpp"
+#include "support/PlacementWorlds.hpp"
 
-#include <itplan/geometry/Rng.hpp>
+#include <itplan/core/Rng.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>
 
@@ -136,7 +136,7 @@ class DiscPaths {
 
 // A yard of random boxes; one truck carries a payload corner to corner.
 std::string yard(std::uint64_t seed) {
-  geometry::Rng rng(seed);
+  core::Rng rng(seed);
   std::ostringstream s;
   s << "version: 1\nname: yard" << seed
     << "\nworld:\n  bounds: [0, 0, 80, 60]\n  default_terrain: land\n  obstacles:\n";
@@ -153,7 +153,7 @@ std::string yard(std::uint64_t seed) {
 
 // Walls across a hall, each with a gap at a random height: a zig-zag.
 std::string walls(std::uint64_t seed) {
-  geometry::Rng rng(seed);
+  core::Rng rng(seed);
   std::ostringstream s;
   s << "version: 1\nname: walls" << seed
     << "\nworld:\n  bounds: [0, 0, 90, 40]\n  default_terrain: land\n  obstacles:\n";
@@ -171,7 +171,7 @@ std::string walls(std::uint64_t seed) {
 
 // A river with a bend and islands of rock; docks on both banks.
 std::string bend(std::uint64_t seed) {
-  geometry::Rng rng(seed);
+  core::Rng rng(seed);
   const double y0 = rng.uniform(22, 38);
   std::ostringstream s;
   s << "version: 1\nname: bend" << seed << "\nworld:\n  bounds: [0, 0, 100, 60]\n  default_terrain: land\n  terrain:\n"

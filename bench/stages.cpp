@@ -5,7 +5,7 @@
 // printed first: these are absolute times on it.
 //
 // Usage: itplan_bench_stages EXAMPLES_DIR [--csv FILE] [--quick] [--series samples|robots|tasks|placements]
-#include "LargeWorld.hpp"
+#include "support/LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>

@@ -9,7 +9,7 @@
 //
 // Usage: itplan_bench_validity_limit [poses]   (default 400000)
 // Last lines: "case NAME: itplan/loop time ratio R".
-#include "PerformanceWorlds.hpp"
+#include "support/PerformanceWorlds.hpp"
 
 #include <itplan/geometry/FreeSpace.hpp>
 
@@ -143,7 +143,7 @@ int main(int argc, char** argv) {
     for (const bool sampled : {false, true}) {
       // Uniform poses over the bounds, and the poses a PRM asks about: its
       // candidates drawn from the free regions.
-      geometry::Rng rng(5);
+      core::Rng rng(5);
       std::vector<Pose2> poses;
       for (long i = 0; i < n; ++i)
         poses.push_back(sampled ? *space.sample_pose(rng)

@@ -22,6 +22,7 @@
 #include <vector>
 
 using namespace itplan::geometry;
+using itplan::core::Rng;
 
 namespace {
 

@@ -26,7 +26,7 @@
 // found at steps of 2 mm of footprint travel.
 //
 // Usage: itplan_bench_vs_ompl [--quick] [--csv FILE]
-#include "PerformanceWorlds.hpp"
+#include "support/PerformanceWorlds.hpp"
 
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
@@ -152,7 +152,7 @@ struct Case {
 };
 
 std::vector<geometry::Pose2> query_poses(const geometry::FreeSpace& space) {
-  geometry::Rng rng(99);
+  core::Rng rng(99);
   std::vector<geometry::Pose2> out;
   for (int i = 0; i < 2 * kQueries; ++i) out.push_back(*space.sample_valid_pose(rng));
   return out;
@@ -163,7 +163,7 @@ Result run_itplan(const geometry::FreeSpace& space, const geometry::AgentType& t
   Result r;
   graph::Roadmap roadmap;
   const auto t0 = Clock::now();
-  geometry::Rng rng(1);
+  core::Rng rng(1);
   std::vector<graph::VertexId> members = graph::add_samples(roadmap, 0, space, samples, rng, {}, threads);
   const graph::LayerIndex index(roadmap, members, graph::heading_weight(type));
   graph::join_k_nearest(roadmap, index, k, type, {}, threads);

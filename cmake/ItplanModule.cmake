@@ -1,8 +1,24 @@
-# itplan_module(NAME SOURCES ... PUBLIC ... PRIVATE ...)
+# itplan_module(NAME [COMPONENT C] SOURCES ... PUBLIC ... PRIVATE ...)
 # One folder, one target: itplan_NAME, aliased itplan::NAME, exported as itplan::NAME.
-# A module without sources is a header-only INTERFACE target.
+# A module without sources is a header-only INTERFACE target. COMPONENT names
+# the find_package(itplan COMPONENTS ...) component whose export set holds it
+# (none: the core, found always), so that a consumer finds a component's
+# dependencies only when it asks for that component.
+set(ITPLAN_COMPONENTS "" CACHE INTERNAL "")
 function(itplan_module name)
-  cmake_parse_arguments(M "" "" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  cmake_parse_arguments(M "" "COMPONENT" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
+  if(M_COMPONENT)
+    string(SUBSTRING ${M_COMPONENT} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${M_COMPONENT} 1 -1 rest)
+    set(export_set itplan${first}${rest}Targets)
+    set(components ${ITPLAN_COMPONENTS})
+    list(APPEND components ${M_COMPONENT})
+    list(REMOVE_DUPLICATES components)
+    set(ITPLAN_COMPONENTS "${components}" CACHE INTERNAL "")
+  else()
+    set(export_set itplanTargets)
+  endif()
   set(target itplan_${name})
   if(M_SOURCES)
     add_library(${target} STATIC ${M_SOURCES})
@@ -18,7 +34,7 @@ function(itplan_module name)
   endif()
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
   add_library(itplan::${name} ALIAS ${target})
-  install(TARGETS ${target} EXPORT itplanTargets
+  install(TARGETS ${target} EXPORT ${export_set}
           ARCHIVE DESTINATION lib LIBRARY DESTINATION lib RUNTIME DESTINATION bin)
   install(DIRECTORY include/ DESTINATION include)
 endfunction()

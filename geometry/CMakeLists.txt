@@ -1,9 +1,9 @@
 itplan_module(geometry
   SOURCES
-    src/Pose2.cpp src/Footprint.cpp src/World.cpp src/Curves.cpp src/Motion.cpp src/Rng.cpp
+    src/Pose2.cpp src/Footprint.cpp src/World.cpp src/Curves.cpp src/Motion.cpp
     src/SegmentGrid.cpp src/FreeSpace.cpp src/FootprintDistance.cpp
     src/cgal/RegionGeometryCgal.cpp src/cgal/PolygonCheckCgal.cpp
-  PUBLIC Eigen3::Eigen
+  PUBLIC itplan_core Eigen3::Eigen
   PRIVATE CGAL::CGAL Boost::headers)  # Boost.Container in FreeSpace.cpp
 # CGAL checks its preconditions only without NDEBUG; we validate input ourselves.
 set_source_files_properties(src/cgal/RegionGeometryCgal.cpp src/cgal/PolygonCheckCgal.cpp

@@ -1,3 +1,3 @@
-itplan_module(run
+itplan_module(run COMPONENT run
   SOURCES src/Run.cpp src/BenchRow.cpp
   PUBLIC itplan_io itplan_placement itplan_planner)

@@ -17,15 +17,29 @@ packages=(
   python3 python3-networkx python3-matplotlib python3-pil
   chromium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
-  python3-geopandas libompl-dev
+  python3-geopandas libompl-dev locales
 )
+
+# A locale whose decimal mark is a comma, for the test that numbers in text
+# do not follow the process's locale (tests/core/NumbersTest.cpp).
+ensure_comma_locale() {
+  locale -a 2>/dev/null | grep -qi '^de_DE\.utf-\?8$' && return 0
+  local sudo=""
+  if [[ $(id -u) -ne 0 ]]; then sudo="sudo"; fi
+  $sudo sed -i 's/^# *de_DE.UTF-8 UTF-8/de_DE.UTF-8 UTF-8/' /etc/locale.gen
+  grep -q '^de_DE.UTF-8 UTF-8' /etc/locale.gen || echo 'de_DE.UTF-8 UTF-8' | $sudo tee -a /etc/locale.gen >/dev/null
+  $sudo locale-gen >/dev/null 2>&1 || echo "install-deps: locale-gen failed; NumbersTest skips its locale case" >&2
+}
 
 missing=()
 for p in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null || true)
   [[ "$status" == "install ok installed" ]] || missing+=("$p")
 done
-((${#missing[@]} == 0)) && exit 0
+if ((${#missing[@]} == 0)); then
+  ensure_comma_locale
+  exit 0
+fi
 
 echo "install-deps: installing ${missing[*]}" >&2
 sudo=""
@@ -36,3 +50,4 @@ if ! $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/
   $sudo apt-get update -qq >/dev/null
   $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
+ensure_comma_locale

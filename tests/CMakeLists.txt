@@ -3,75 +3,85 @@ find_package(rapidcheck REQUIRED)
 find_package(nlohmann_json REQUIRED)
 include(GoogleTest)
 
-add_executable(itplan_tests
-  geometry/Pose2Test.cpp
-  geometry/PolygonCheckTest.cpp
-  geometry/FreeSpaceTest.cpp
-  geometry/FreeSpacePropertyTest.cpp
-  geometry/MotionTest.cpp
-  geometry/CurvesTest.cpp
-  geometry/SamplingTest.cpp
-  io/LoaderTest.cpp
-  io/LoaderErrorTest.cpp
-  io/LoaderStandingTest.cpp
-  io/ViewerTest.cpp
-  io/MapImportTest.cpp
-  io/MapImportHardeningTest.cpp
-  scenario/ScenarioCheckTest.cpp
-  cli/CliTest.cpp
-  cli/CliOutputTest.cpp
-  cli/CliBenchTest.cpp
-  cli/CliPlaceTest.cpp
-  cli/CliHardeningTest.cpp
-  templates/TemplateTest.cpp
-  search/TaskFlowTest.cpp
-  search/PathSmoothingTest.cpp
-  planner/PlanningTest.cpp
-  planner/PlanningPropertyTest.cpp
-  planner/KinematicsTest.cpp
-  schedule/ScheduleTest.cpp
-  planner/PlannerFacadeTest.cpp
-  planner/CoordinatorTest.cpp
-  schedule/ReservationsTest.cpp
-  baseline/FfrobPlannerTest.cpp
-  baseline/FfrobPropertyTest.cpp
-  baseline/StripsTest.cpp
-  placement/PlacementTest.cpp
-  run/RunTest.cpp
-  geometry/FootprintDistanceTest.cpp
-  graph/PrmTest.cpp
-  graph/BoostGraphTest.cpp
-  graph/NearestNeighborsTest.cpp
-  graph/LazySearchTest.cpp
-  support/Paths.cpp)
-# bench/ for the generated worlds the benchmarks share.
-target_include_directories(itplan_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
-# GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
-find_package(GEOS CONFIG REQUIRED)
-target_link_libraries(itplan_tests PRIVATE itplan::itplan GTest::gtest_main rapidcheck rapidcheck_gtest
-  nlohmann_json::nlohmann_json GEOS::geos_c)
-target_compile_options(itplan_tests PRIVATE ${ITPLAN_WARNINGS})
-# Boost.Geometry (the checker's reference) includes a header Boost 1.74 calls deprecated.
-target_compile_definitions(itplan_tests PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
-# Absolute paths in one file only: the other compile commands stay the same in every clone (ccache).
+# One test binary per module (itplan_<module>_tests), linking that module and
+# the floors below it. Tests whose worlds are scenario YAML (support/Planning.hpp,
+# ScenarioText.hpp, RandomWorlds.hpp) also link io, where the text is read:
+# planner's and placement's, and render's. Tests of the command (cli, run,
+# maps) start the built `itplan` as a user does.
+
+# Paths of the built command and the source tree, in one file only: the other
+# compile commands stay the same in every clone (ccache).
+add_library(itplan_test_paths STATIC support/Paths.cpp)
+target_include_directories(itplan_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_source_files_properties(support/Paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "ITPLAN_EXE=\"$<TARGET_FILE:itplan>\";ITPLAN_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
-add_dependencies(itplan_tests itplan)
+
+# itplan_tests(MODULE SOURCES ... [LIBRARIES ...] [COMMAND]): COMMAND for
+# tests that run the built `itplan`.
+function(itplan_tests module)
+  cmake_parse_arguments(T "COMMAND" "" "SOURCES;LIBRARIES" ${ARGN})
+  set(target itplan_${module}_tests)
+  add_executable(${target} ${T_SOURCES})
+  target_link_libraries(${target} PRIVATE ${T_LIBRARIES} itplan_test_paths
+    GTest::gtest_main rapidcheck rapidcheck_gtest nlohmann_json::nlohmann_json)
+  target_compile_options(${target} PRIVATE ${ITPLAN_WARNINGS})
+  # Boost.Geometry (the checker's reference) includes a header Boost 1.74 calls deprecated.
+  target_compile_definitions(${target} PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+  if(T_COMMAND)
+    add_dependencies(${target} itplan)
+  endif()
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
+endfunction()
+
+itplan_tests(core SOURCES core/RngTest.cpp core/StopConditionTest.cpp core/NumbersTest.cpp LIBRARIES itplan::core)
+itplan_tests(geometry
+  SOURCES geometry/Pose2Test.cpp geometry/PolygonCheckTest.cpp geometry/FreeSpaceTest.cpp
+          geometry/FreeSpacePropertyTest.cpp geometry/MotionTest.cpp geometry/CurvesTest.cpp
+          geometry/SamplingTest.cpp geometry/FootprintDistanceTest.cpp
+  LIBRARIES itplan::geometry)
 # FCL, the independent oracle of geometry/FclOracleTest.cpp: in this test alone,
 # never in the library's link line.
 if(fcl_FOUND)
-  target_sources(itplan_tests PRIVATE geometry/FclOracleTest.cpp)
-  target_link_libraries(itplan_tests PRIVATE fcl)
+  target_sources(itplan_geometry_tests PRIVATE geometry/FclOracleTest.cpp)
+  target_link_libraries(itplan_geometry_tests PRIVATE fcl)
   set_source_files_properties(geometry/FclOracleTest.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow")
 endif()
 # OMPL's Dubins and Reeds-Shepp curves, the reference of geometry/CurvesOmplTest.cpp.
 include(${PROJECT_SOURCE_DIR}/cmake/Ompl.cmake)
 if(TARGET itplan_ompl)
-  target_sources(itplan_tests PRIVATE geometry/CurvesOmplTest.cpp)
-  target_link_libraries(itplan_tests PRIVATE itplan_ompl)
+  target_sources(itplan_geometry_tests PRIVATE geometry/CurvesOmplTest.cpp)
+  target_link_libraries(itplan_geometry_tests PRIVATE itplan_ompl)
   set_source_files_properties(geometry/CurvesOmplTest.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow;-Wno-conversion;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
 endif()
-gtest_discover_tests(itplan_tests DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "RC_PARAMS=seed=20261214")
+itplan_tests(graph SOURCES graph/PrmTest.cpp graph/NearestNeighborsTest.cpp graph/LazySearchTest.cpp
+  LIBRARIES itplan::graph)
+itplan_tests(templates SOURCES templates/TemplateTest.cpp LIBRARIES itplan::templates)
+itplan_tests(scenario SOURCES scenario/ScenarioCheckTest.cpp LIBRARIES itplan::scenario)
+itplan_tests(search SOURCES search/TaskFlowTest.cpp search/PathSmoothingTest.cpp LIBRARIES itplan::search)
+itplan_tests(schedule SOURCES schedule/ReservationsTest.cpp LIBRARIES itplan::schedule)
+itplan_tests(baseline SOURCES baseline/StripsTest.cpp LIBRARIES itplan::baseline)
+itplan_tests(planner
+  SOURCES planner/PlanningTest.cpp planner/PlanningPropertyTest.cpp planner/KinematicsTest.cpp
+          planner/PlannerFacadeTest.cpp planner/CoordinatorTest.cpp planner/PlannedScheduleTest.cpp
+          planner/FfrobPlannerTest.cpp planner/FfrobPropertyTest.cpp planner/CombinedRoadmapBglTest.cpp
+          planner/SmoothedPlanPropertyTest.cpp planner/CoordinatorPolicyTest.cpp
+  LIBRARIES itplan::planner itplan::io)
+itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io)
+itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp LIBRARIES itplan::io)
+itplan_tests(render SOURCES render/ViewerTest.cpp LIBRARIES itplan::render)
+# GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
+find_package(GEOS CONFIG REQUIRED)
+itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp
+  LIBRARIES itplan::maps GEOS::geos_c COMMAND)
+itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run COMMAND)
+itplan_tests(cli
+  SOURCES cli/CliTest.cpp cli/CliOutputTest.cpp cli/CliBenchTest.cpp cli/CliPlaceTest.cpp cli/CliHardeningTest.cpp
+  LIBRARIES itplan::io COMMAND)
+
+# No module includes a floor above its own (the layer rule, CONTRIBUTING.md).
+find_program(ITPLAN_LAYER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+add_test(NAME style.layers COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
+add_test(NAME style.layers_self_test COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 
 # examples/embedding configured, built and run against an installed prefix with find_package(itplan).
 add_test(NAME install.find_package_consumer

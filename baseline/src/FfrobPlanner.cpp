@@ -28,7 +28,7 @@ struct Standing {
 class MotionQueries {
  public:
   MotionQueries(graph::Roadmap& roadmap, graph::EdgeValidator& validator, const FfrobSettings& settings,
-                const std::vector<geometry::AgentType>& types, FfrobStats& stats, const geometry::StopCondition& stop)
+                const std::vector<geometry::AgentType>& types, FfrobStats& stats, const core::StopCondition& stop)
       : roadmap_(roadmap), validator_(validator), settings_(settings), types_(types), stats_(stats), stop_(stop) {
     for (const auto& t : types) radius_.push_back(geometry::bounding_radius(t.footprint));
   }
@@ -128,7 +128,7 @@ class MotionQueries {
   const FfrobSettings& settings_;
   const std::vector<geometry::AgentType>& types_;
   FfrobStats& stats_;
-  const geometry::StopCondition& stop_;
+  const core::StopCondition& stop_;
   std::vector<double> radius_;
   std::map<Key, graph::Path> world_;  // the world alone
   std::map<Key, graph::Path> among_;  // the world and the robots standing in it
@@ -146,12 +146,61 @@ void append(graph::Path& flow, graph::VertexId v, const graph::Edge& e, double w
   flow.cost += weight;
 }
 
+// The payload's way through the combined roadmap for the symbolic plan's
+// actions, as the IT search would return it, each piece with its holder.
+search::TaskFlow flow_of(const std::vector<int>& actions, const HandoffDomain& domain, MotionQueries& motions,
+                         graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet) {
+  search::TaskFlow plan;
+  graph::Path flow;
+  flow.found = true;
+  flow.vertices = {nodes.start};
+  std::vector<int> holders;
+  int holder = -1;
+  std::vector<double> clock = fleet.free_at;
+  State state = domain.start;
+  for (const int a : actions) {
+    const GroundAction& g = domain.actions[a];
+    const State before = std::exchange(state, apply_action(state, domain.problem.actions[a]));
+    switch (g.kind) {
+      case ActionKind::move: {
+        const graph::Path& drive =
+            *motions.find(g.from, g.to, others_of(domain.positions(before), g.robot), fleet.type).path;
+        clock[g.robot] += drive.cost;
+        if (g.robot != holder) break;
+        for (std::size_t i = 0; i < drive.edges.size(); ++i)
+          append(flow, drive.vertices[i + 1], drive.edges[i], roadmap.edge(drive.edges[i]).weight);
+        break;
+      }
+      case ActionKind::start:
+        append(flow, g.from, g.edge, 0.0);
+        holder = g.robot;
+        holders.push_back(holder);
+        break;
+      case ActionKind::handoff: {
+        const double w = roadmap.edge(g.edge).weight;
+        clock[g.robot] = clock[g.receiver] = std::max(clock[g.robot], clock[g.receiver]) + w;
+        append(flow, g.to, g.edge, w);
+        holder = g.receiver;
+        holders.push_back(holder);
+        break;
+      }
+      case ActionKind::drop:
+        append(flow, nodes.goal, g.edge, 0.0);
+        plan.finish = clock[g.robot];
+        break;
+    }
+  }
+  plan.subtasks = search::decompose(roadmap, flow);
+  for (std::size_t i = 0; i < plan.subtasks.size(); ++i) plan.subtasks[i].robot = holders.at(i);
+  plan.cost = flow.cost;
+  return plan;
+}
+
 }  // namespace
 
 search::TaskFlow plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet,
                                  const std::vector<geometry::AgentType>& types, graph::EdgeValidator& validator,
-                                 const FfrobSettings& settings, FfrobStats& stats,
-                                 const geometry::StopCondition& stop) {
+                                 const FfrobSettings& settings, FfrobStats& stats, const core::StopCondition& stop) {
   const HandoffDomain domain = ground_handoff_domain(roadmap, nodes, fleet.type, fleet.at);
   RelaxedPlanHeuristic heuristic(domain.problem);
   MotionQueries motions(roadmap, validator, settings, types, stats, stop);
@@ -191,59 +240,16 @@ search::TaskFlow plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNode
   stats.evaluated += found.evaluated;
   stats.hill_climbing_failures += found.hill_climbing_failed;
 
-  search::TaskFlow plan;
   if (!found.found) {
-    plan.message =
+    search::TaskFlow failed;
+    failed.message =
         found.unsolvable
             ? "the task-and-motion planner proved that no sequence of moves, pickups and hand-offs "
               "delivers the payload"
             : "the task-and-motion planner gave up after " + std::to_string(found.evaluated) + " symbolic states";
-    return plan;
+    return failed;
   }
-
-  // The payload's way through the combined roadmap, as the IT search would return it.
-  graph::Path flow;
-  flow.found = true;
-  flow.vertices = {nodes.start};
-  std::vector<int> holders;
-  int holder = -1;
-  std::vector<double> clock = fleet.free_at;
-  State state = domain.start;
-  for (const int a : found.plan) {
-    const GroundAction& g = domain.actions[a];
-    const State before = std::exchange(state, apply_action(state, domain.problem.actions[a]));
-    switch (g.kind) {
-      case ActionKind::move: {
-        const graph::Path& drive =
-            *motions.find(g.from, g.to, others_of(domain.positions(before), g.robot), fleet.type).path;
-        clock[g.robot] += drive.cost;
-        if (g.robot != holder) break;
-        for (std::size_t i = 0; i < drive.edges.size(); ++i)
-          append(flow, drive.vertices[i + 1], drive.edges[i], roadmap.edge(drive.edges[i]).weight);
-        break;
-      }
-      case ActionKind::start:
-        append(flow, g.from, g.edge, 0.0);
-        holder = g.robot;
-        holders.push_back(holder);
-        break;
-      case ActionKind::handoff: {
-        const double w = roadmap.edge(g.edge).weight;
-        clock[g.robot] = clock[g.receiver] = std::max(clock[g.robot], clock[g.receiver]) + w;
-        append(flow, g.to, g.edge, w);
-        holder = g.receiver;
-        holders.push_back(holder);
-        break;
-      }
-      case ActionKind::drop:
-        append(flow, nodes.goal, g.edge, 0.0);
-        plan.finish = clock[g.robot];
-        break;
-    }
-  }
-  plan.subtasks = search::decompose(roadmap, flow);
-  for (std::size_t i = 0; i < plan.subtasks.size(); ++i) plan.subtasks[i].robot = holders.at(i);
-  plan.cost = flow.cost;
+  search::TaskFlow plan = flow_of(found.plan, domain, motions, roadmap, nodes, fleet);
   plan.solved = true;
   return plan;
 }

@@ -6,6 +6,14 @@
 
 namespace itplan::cli {
 
+void print_diagnostics(const io::InputError& error) {
+  for (const auto& d : error.diagnostics()) std::cerr << d.str() << '\n';
+}
+
+void report_placement_timeout(const std::string& file) {
+  std::cerr << file << ": the time limit ran out while placing templates\n";
+}
+
 int report_bad_input(const io::InputError& error, const std::string& file) {
   std::size_t errors = 0;
   for (const auto& d : error.diagnostics()) {

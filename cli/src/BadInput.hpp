@@ -12,8 +12,14 @@
 
 namespace itplan::cli {
 
-// Prints the diagnostics and returns the bad-input exit status.
+// Each diagnostic on standard error.
+void print_diagnostics(const io::InputError& error);
+
+// Prints the diagnostics, a verdict, and returns the bad-input exit status.
 int report_bad_input(const io::InputError& error, const std::string& file);
+
+// That placing `auto:` placements ran out of time, for `file`.
+void report_placement_timeout(const std::string& file);
 
 // Loads a scenario for a command and prints its warnings; on bad input prints
 // the diagnostics and returns nothing (the exit status is then kBadInput).

@@ -27,16 +27,16 @@ using Trial = run::BenchRow;
 std::optional<Trial> run_trial(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                                planner::Method method, const std::optional<double>& time_limit) {
   run::RunOptions options{.seed = seed, .method = method};
-  if (time_limit) options.stop = geometry::StopCondition::after(*time_limit);
+  if (time_limit) options.stop = core::StopCondition::after(*time_limit);
   try {
     const run::RunResult r = run::run_scenario(loaded, options);
-    if (!r.planner) std::cerr << file << ": the time limit ran out while placing templates\n";
+    if (!r.planner) report_placement_timeout(file);
     return run::bench_row(r, method);
   } catch (const placement::PlacementError& e) {
     report_placement_error(loaded, e);
     return run::unplaceable_row(seed, method);
   } catch (const io::InputError& e) {  // a template that cannot be built with this seed
-    for (const auto& d : e.diagnostics()) std::cerr << d.str() << '\n';
+    print_diagnostics(e);
     return std::nullopt;
   }
 }
@@ -66,7 +66,8 @@ std::string mean_sd(const std::vector<Trial>& trials, F figure, const char* form
   return text;
 }
 
-void print_summary(std::ostream& out, const std::string& name, const char* method, const std::vector<Trial>& trials) {
+void print_trials_summary(std::ostream& out, const std::string& name, const char* method,
+                          const std::vector<Trial>& trials) {
   int solved = 0;
   for (const auto& t : trials) solved += t.solved();
   out << name << ", method " << method << ": " << solved << '/' << trials.size()
@@ -162,7 +163,7 @@ int run_bench(const BenchOptions& options) {
 
   const std::string name = loaded.scenario.name.empty() ? "scenario" : loaded.scenario.name;
   for (std::size_t m = 0; m < methods.size(); ++m)
-    print_summary(std::cout, name, planner::to_string(methods[m]), trials[m]);
+    print_trials_summary(std::cout, name, planner::to_string(methods[m]), trials[m]);
   std::cout << "wrote " << out.string() << '\n';
   return kSolved;
 }

@@ -4,8 +4,8 @@
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 
-#include <itplan/io/MapImport.hpp>
 #include <itplan/io/PlanWriter.hpp>
+#include <itplan/maps/MapImport.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -16,7 +16,7 @@ namespace itplan::cli {
 namespace {
 
 struct ImportMapOptions {
-  io::MapImportOptions map;
+  maps::MapImportOptions map;
   std::string out;
   std::vector<double> bbox;
   std::string classes;
@@ -36,7 +36,7 @@ int run_import_map(ImportMapOptions options) {
   if (same_file(options.out, options.map.source))
     return refuse_output("--out", "'" + options.out + "' is the source itself; write the scenario to another file");
   remove_partials_on_signal({options.out});
-  if (options.time_limit) options.map.stop = geometry::StopCondition::after(*options.time_limit);
+  if (options.time_limit) options.map.stop = core::StopCondition::after(*options.time_limit);
   if (!options.bbox.empty()) {
     const auto& b = options.bbox;
     if (!(b[0] < b[2]) || !(b[1] < b[3])) {
@@ -46,9 +46,9 @@ int run_import_map(ImportMapOptions options) {
     options.map.bbox = std::array<double, 4>{b[0], b[1], b[2], b[3]};
   }
   try {
-    if (!options.classes.empty()) options.map.classes = io::parse_classes(options.classes);
-    const io::ImportedMap map = io::import_map(options.map);
-    const std::string yaml = io::imported_map_yaml(map, options.map.source);
+    if (!options.classes.empty()) options.map.classes = maps::parse_classes(options.classes);
+    const maps::ImportedMap map = maps::import_map(options.map);
+    const std::string yaml = maps::imported_map_yaml(map, options.map.source);
     for (const auto& w : map.report.warnings) std::cerr << options.map.source << ": warning: " << w << '\n';
     const std::filesystem::path out(options.out);
     if (out.has_parent_path()) std::filesystem::create_directories(out.parent_path());
@@ -64,10 +64,10 @@ int run_import_map(ImportMapOptions options) {
                   r.split_obstacles);
     std::cout << line << "wrote " << out.string() << '\n';
     return kSolved;
-  } catch (const io::MapImportError& e) {
+  } catch (const maps::MapImportError& e) {
     std::cerr << e.what() << '\n';
     return kBadInput;
-  } catch (const io::MapImportStopped& e) {
+  } catch (const maps::MapImportStopped& e) {
     std::cerr << options.map.source << ": " << e.what() << " (--time-limit " << options.time_limit.value_or(0)
               << " s); give a larger --time-limit, --simplify METRES or a smaller --bbox\n";
     return kTimeout;

@@ -1,5 +1,7 @@
 #include "OptionChecks.hpp"
 
+#include <itplan/core/Numbers.hpp>
+
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -24,10 +26,8 @@ CLI::Validator seed_check() {
 CLI::Validator seconds_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        double value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || !(value > 0))
-          return "expected a number of seconds above 0, found '" + text + "'";
+        const auto value = core::parse_number(text);
+        if (!value || !(*value > 0)) return "expected a number of seconds above 0, found '" + text + "'";
         return {};
       },
       "SECONDS > 0", "seconds");
@@ -36,10 +36,8 @@ CLI::Validator seconds_check() {
 CLI::Validator metres_check() {
   return CLI::Validator(
       [](std::string& text) -> std::string {
-        double value = 0;
-        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
-        if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value) || value < 0)
-          return "expected a number of metres, 0 or more, found '" + text + "'";
+        const auto value = core::parse_number(text);
+        if (!value || *value < 0) return "expected a number of metres, 0 or more, found '" + text + "'";
         return {};
       },
       "METRES >= 0", "metres");

@@ -2,7 +2,7 @@
 // or not at all.
 #pragma once
 
-#include <itplan/io/Picture.hpp>
+#include <itplan/render/Picture.hpp>
 
 #include <filesystem>
 #include <string>
@@ -10,7 +10,7 @@
 namespace itplan::cli {
 
 // Writes the map to `file`: PNG when its name ends in .png, else SVG.
-void write_map(const std::filesystem::path& file, const scenario::Scenario& scenario, const io::PlanDrawing& drawing,
-               const io::PictureOptions& options);
+void write_map(const std::filesystem::path& file, const scenario::Scenario& scenario,
+               const render::PlanDrawing& drawing, const render::PictureOptions& options);
 
 }  // namespace itplan::cli

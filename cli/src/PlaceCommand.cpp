@@ -38,8 +38,8 @@ int run_place(const PlaceOptions& options) {
   if (!maybe) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;
   const std::uint64_t seed = run::seed_for(loaded.scenario, options.seed);
-  const geometry::StopCondition stop =
-      options.time_limit ? geometry::StopCondition::after(*options.time_limit) : geometry::StopCondition();
+  const core::StopCondition stop =
+      options.time_limit ? core::StopCondition::after(*options.time_limit) : core::StopCondition();
   placement::PlacementOptions settings;
   settings.sampled_tasks = options.sampled_tasks;
   const Placed placed = place_or_report(loaded, options.scenario, seed, settings, stop);
@@ -78,7 +78,7 @@ int run_place(const PlaceOptions& options) {
     try {
       r = run::run_scenario(placed_scenario, {.seed = seed, .stop = stop}).result;
     } catch (const io::InputError& e) {  // a template that cannot be built
-      for (const auto& d : e.diagnostics()) std::cerr << d.str() << '\n';
+      print_diagnostics(e);
       return kBadInput;
     }
     double total = 0.0;

@@ -13,13 +13,13 @@ void report_placement_error(const io::LoadedScenario& loaded, const placement::P
 }
 
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
-                       const placement::PlacementOptions& options, const geometry::StopCondition& stop) {
+                       const placement::PlacementOptions& options, const core::StopCondition& stop) {
   Placed out;
   try {
     placement::PlacementReport report =
         placement::place_templates(loaded.scenario, loaded.free_spaces, seed, options, stop);
     if (report.status != planner::Status::solved) {
-      std::cerr << file << ": the time limit ran out while placing templates\n";
+      report_placement_timeout(file);
       out.status = kTimeout;
       return out;
     }

@@ -21,6 +21,6 @@ struct Placed {
 void report_placement_error(const io::LoadedScenario& loaded, const placement::PlacementError& e);
 
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
-                       const placement::PlacementOptions& options, const geometry::StopCondition& stop);
+                       const placement::PlacementOptions& options, const core::StopCondition& stop);
 
 }  // namespace itplan::cli

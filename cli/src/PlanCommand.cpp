@@ -24,7 +24,8 @@
 namespace itplan::cli {
 namespace {
 
-void print_summary(std::ostream& out, const scenario::Scenario& s, const planner::PlanResult& r, std::uint64_t seed) {
+void print_plan_summary(std::ostream& out, const scenario::Scenario& s, const planner::PlanResult& r,
+                        std::uint64_t seed) {
   char line[512];
   out << (s.name.empty() ? "scenario" : s.name) << ": " << planner::to_string(r.status) << " (seed " << seed
       << (r.method == planner::Method::ffrob ? ", task-and-motion baseline" : "") << ")\n";
@@ -152,7 +153,7 @@ int run_plan(const PlanOptions& options) {
   run::RunOptions run_options;
   run_options.seed = options.seed;
   run_options.method = *planner::method_from_string(options.method);
-  if (options.time_limit) run_options.stop = geometry::StopCondition::after(*options.time_limit);
+  if (options.time_limit) run_options.stop = core::StopCondition::after(*options.time_limit);
   run_options.stage = [progress](run::Stage stage, const run::RunResult& so_far) {
     switch (stage) {
       case run::Stage::placing:
@@ -183,11 +184,11 @@ int run_plan(const PlanOptions& options) {
     report_placement_error(loaded, e);
     return kInfeasible;
   } catch (const io::InputError& e) {  // a template that cannot be built
-    for (const auto& d : e.diagnostics()) std::cerr << d.str() << '\n';
+    print_diagnostics(e);
     return kBadInput;
   }
   if (!run.planner) {
-    std::cerr << options.scenario << ": the time limit ran out while placing templates\n";
+    report_placement_timeout(options.scenario);
     return kTimeout;
   }
   planner::Planner& planner = *run.planner;
@@ -216,26 +217,26 @@ int run_plan(const PlanOptions& options) {
     if (options.graphml_gz) wrote += ", " + (out / "roadmap.graphml.gz").string();
   }
   if (options.svg || options.png || options.html) {
-    io::PlanDrawing drawing = io::drawing_of(s, result);
-    if (!options.no_roadmap && built == planner::Status::solved) io::add_roadmap(drawing, planner.roadmap());
-    const io::PictureOptions picture{.roadmaps = !options.no_roadmap};
+    render::PlanDrawing drawing = render::drawing_of(s, result);
+    if (!options.no_roadmap && built == planner::Status::solved) render::add_roadmap(drawing, planner.roadmap());
+    const render::PictureOptions picture{.roadmaps = !options.no_roadmap};
     if (options.svg) {
       write_map(out / "plan.svg", s, drawing, picture);
-      io::write_file_atomically(out / "timeline.svg", io::timeline_svg(s, result.schedule, result.queried));
+      io::write_file_atomically(out / "timeline.svg", render::timeline_svg(s, result.schedule, result.queried));
       wrote += ", " + (out / "plan.svg").string() + ", " + (out / "timeline.svg").string();
     }
     if (options.html) {
       io::write_file_atomically(out / "plan.html",
-                                io::plan_html(s, drawing, plan_text, (out / "plan.json").string(), picture));
+                                render::plan_html(s, drawing, plan_text, (out / "plan.json").string(), picture));
       wrote += ", " + (out / "plan.html").string();
     }
     if (options.png) {
       write_map(out / "plan.png", s, drawing, picture);
-      io::write_file_atomically(out / "timeline.png", io::timeline_png(s, result.schedule, result.queried));
+      io::write_file_atomically(out / "timeline.png", render::timeline_png(s, result.schedule, result.queried));
       wrote += ", " + (out / "plan.png").string() + ", " + (out / "timeline.png").string();
     }
   }
-  print_summary(std::cout, s, result, seed);
+  print_plan_summary(std::cout, s, result, seed);
   std::cout << "wrote " << wrote << '\n';
   for (const auto& t : result.tasks)
     if (t.status != planner::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';

@@ -37,7 +37,7 @@ int run_render(const RenderOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   io::LoadedScenario& loaded = *maybe;
-  io::PlanDrawing drawing;
+  render::PlanDrawing drawing;
   if (!options.plan.empty()) {
     std::error_code ec;
     if (std::filesystem::file_size(options.plan, ec) > io::kMaxPlanBytes && !ec) {
@@ -52,9 +52,9 @@ int run_render(const RenderOptions& options) {
     std::stringstream text;
     text << in.rdbuf();
     try {
-      drawing = io::drawing_from_plan_json(loaded.scenario, text.str(), options.plan);
+      drawing = render::drawing_from_plan_json(loaded.scenario, text.str(), options.plan);
       if (html) {
-        io::write_file_atomically(options.out, io::plan_html(loaded.scenario, drawing, text.str(), options.plan));
+        io::write_file_atomically(options.out, render::plan_html(loaded.scenario, drawing, text.str(), options.plan));
         std::cout << "wrote " << options.out << '\n';
         return kSolved;
       }

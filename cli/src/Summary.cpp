@@ -29,7 +29,7 @@ std::string joined(const std::vector<std::string>& items) {
 
 }  // namespace
 
-void print_summary(std::ostream& out, const std::string& file, const io::LoadedScenario& loaded) {
+void print_scenario_summary(std::ostream& out, const std::string& file, const io::LoadedScenario& loaded) {
   const scenario::Scenario& s = loaded.scenario;
   const auto& b = s.world.bounds;
   out << "scenario " << (s.name.empty() ? "(unnamed)" : s.name) << " (" << file << "): valid";

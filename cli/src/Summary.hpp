@@ -8,6 +8,6 @@
 
 namespace itplan::cli {
 
-void print_summary(std::ostream& out, const std::string& file, const io::LoadedScenario& loaded);
+void print_scenario_summary(std::ostream& out, const std::string& file, const io::LoadedScenario& loaded);
 
 }  // namespace itplan::cli

@@ -34,10 +34,10 @@ namespace {
 
 // The scenario with every problem that has a place marked there, and listed.
 void draw(const std::string& file, const scenario::Scenario& scenario, const std::vector<io::Diagnostic>& problems) {
-  io::PlanDrawing drawing;
+  render::PlanDrawing drawing;
   for (const auto& d : problems) {
     const std::string where = std::to_string(d.line) + ":" + std::to_string(d.column) + ": ";
-    drawing.problems.push_back({io::place_of(scenario, d.path), where + d.message});
+    drawing.problems.push_back({render::place_of(scenario, d.path), where + d.message});
   }
   write_map(file, scenario, drawing, {});
   std::cout << "wrote " << file << '\n';
@@ -78,7 +78,7 @@ int run_validate(const ValidateOptions& options) {
       throw io::InputError(std::move(problems), std::make_shared<const scenario::Scenario>(loaded.scenario));
     }
     for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
-    print_summary(std::cout, options.scenario, loaded);
+    print_scenario_summary(std::cout, options.scenario, loaded);
     if (!options.render.empty()) draw(options.render, loaded.scenario, loaded.warnings);
     return kSolved;
   } catch (const io::InputError& e) {

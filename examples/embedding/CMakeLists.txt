@@ -12,4 +12,6 @@ endif()
 set(CMAKE_CXX_STANDARD 20)
 find_package(itplan 0.1 REQUIRED)
 add_executable(embedding main.cpp)
+# The core alone: no GDAL, cairo or NLopt needed (find_package(itplan COMPONENTS
+# render maps run) adds pictures, map import and the pipeline with placement).
 target_link_libraries(embedding PRIVATE itplan::itplan)

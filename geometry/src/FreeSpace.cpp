@@ -519,7 +519,7 @@ std::string FreeSpace::explain(const Pose2& pose) const {
          ")";
 }
 
-std::optional<Point2> FreeSpace::sample_point(Rng& rng) const {
+std::optional<Point2> FreeSpace::sample_point(core::Rng& rng) const {
   const Impl& m = *impl_;
   if (m.cumulative_area.empty() || m.cumulative_area.back() <= 0.0) return std::nullopt;
   const double pick = rng.uniform01() * m.cumulative_area.back();
@@ -533,13 +533,13 @@ std::optional<Point2> FreeSpace::sample_point(Rng& rng) const {
   return Point2(t[0] + u * (t[1] - t[0]) + v * (t[2] - t[0]));
 }
 
-std::optional<Pose2> FreeSpace::sample_pose(Rng& rng) const {
+std::optional<Pose2> FreeSpace::sample_pose(core::Rng& rng) const {
   const auto p = sample_point(rng);
   if (!p) return std::nullopt;
   return Pose2{p->x(), p->y(), rng.uniform(-std::numbers::pi, std::numbers::pi)};
 }
 
-std::optional<Pose2> FreeSpace::sample_valid_pose(Rng& rng, int max_attempts) const {
+std::optional<Pose2> FreeSpace::sample_valid_pose(core::Rng& rng, int max_attempts) const {
   for (int attempt = 0; attempt < max_attempts; ++attempt) {
     const auto pose = sample_pose(rng);
     if (!pose) return std::nullopt;

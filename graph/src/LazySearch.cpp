@@ -90,7 +90,7 @@ Workspace& workspace() {
 // Dijkstra is A* with h = 0. Both stop when the target is popped. Ties break
 // by vertex id, so the path does not depend on the heap's history.
 Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target, SearchAlgorithm algorithm,
-                 const Heuristic& heuristic, EdgeFilter filter, const geometry::StopCondition& stop) {
+                 const Heuristic& heuristic, EdgeFilter filter, const core::StopCondition& stop) {
   Workspace& w = workspace();
   w.start(roadmap.num_vertices());
   Workspace::Node* nodes = w.nodes.data();
@@ -146,7 +146,7 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
 }  // namespace
 
 std::vector<double> distances_from(const Roadmap& roadmap, VertexId source, EdgeFilter filter,
-                                   const geometry::StopCondition& stop) {
+                                   const core::StopCondition& stop) {
   std::vector<double> d(roadmap.num_vertices(), std::numeric_limits<double>::infinity());
   OpenList& open = workspace().open;
   open.clear();
@@ -190,7 +190,7 @@ bool EdgeValidator::validate(graph::Roadmap& roadmap, Edge e) {
 
 Path lazy_shortest_path(graph::Roadmap& roadmap, VertexId source, VertexId target, EdgeValidator& validator,
                         SearchAlgorithm algorithm, const Heuristic& heuristic, EdgeFilter filter,
-                        const geometry::StopCondition& stop) {
+                        const core::StopCondition& stop) {
   int searches = 0;
   for (;;) {
     stop.check();

@@ -70,7 +70,7 @@ std::vector<VertexId> LayerIndex::nearest(const geometry::Pose2& pose, std::size
 double heading_weight(const geometry::AgentType& type) { return geometry::bounding_radius(type.footprint); }
 
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
-                                  geometry::Rng& rng, const geometry::StopCondition& stop, unsigned threads) {
+                                  core::Rng& rng, const core::StopCondition& stop, unsigned threads) {
   std::vector<geometry::Pose2> poses;
   poses.reserve(count > 0 ? count : 0);
   std::vector<std::optional<geometry::Pose2>> candidates;
@@ -82,7 +82,7 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
     // Twice what is left (most draws inside the free regions are valid), within bounds.
     const std::size_t wanted = static_cast<std::size_t>(count) - poses.size();
     const std::size_t batch = std::clamp<std::size_t>(2 * wanted, 64, kDrawBatch);
-    const geometry::Rng before = rng;
+    const core::Rng before = rng;
     candidates.clear();
     for (std::size_t i = 0; i < batch; ++i) candidates.push_back(space.sample_pose(rng));
     valid.assign(batch, 0);
@@ -127,7 +127,7 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
 }
 
 void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
-                    const geometry::StopCondition& stop, unsigned threads) {
+                    const core::StopCondition& stop, unsigned threads) {
   const std::vector<VertexId>& members = layer.members();
   const std::size_t n = members.size();
   // Every member's neighbours first (k slots each, kNone where fewer), in parallel.
@@ -197,7 +197,7 @@ void join_to_layer(Roadmap& roadmap, const LayerIndex& layer, VertexId v, std::s
 }
 
 std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::FreeSpace*>& spaces, double resolution,
-                          const geometry::StopCondition& stop, unsigned threads) {
+                          const core::StopCondition& stop, unsigned threads) {
   std::vector<std::uint32_t> todo;
   for (std::uint32_t m = 0; m < roadmap.num_motions(); ++m) {
     const Edge e = roadmap.motion_edge(m);

@@ -121,7 +121,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                 {"schedule_s", st.schedule_s},
                 {"smoothing_checks", st.smoothing.checks},
                 {"motion_queries", st.motion_queries},
-                {"lazy_searches", st.lazy_searches},
+                {"lazy_searches", st.graph_searches},
                 {"edge_checks", st.edge_checks},
                 {"roadmap_vertices", st.roadmap_vertices},
                 {"roadmap_edges", st.roadmap_edges},

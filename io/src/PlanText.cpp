@@ -1,10 +1,10 @@
-#include "detail/PlanText.hpp"
+#include <itplan/io/PlanText.hpp>
 
 #include <itplan/io/Diagnostic.hpp>
 
 #include <cstdlib>
 
-namespace itplan::io::detail {
+namespace itplan::io {
 namespace {
 
 [[noreturn]] void reject_at(const std::string& text, const std::string& file, std::size_t offset,
@@ -132,13 +132,13 @@ class Locator {
 
 }  // namespace
 
-std::pair<int, int> locate(const std::string& text, const std::string& path) {
+std::pair<int, int> locate_key_path(const std::string& text, const std::string& path) {
   return line_column(text, Locator(text).find(path));
 }
 
 void reject_at_path(const std::string& text, const std::string& file, const std::string& path,
                     const std::string& message) {
-  const auto [line, column] = locate(text, path);
+  const auto [line, column] = locate_key_path(text, path);
   throw InputError({Diagnostic{scenario::Severity::error, file, line, column, path, message}});
 }
 
@@ -168,4 +168,4 @@ nlohmann::json parse_plan_text(const std::string& text, const std::string& file)
   }
 }
 
-}  // namespace itplan::io::detail
+}  // namespace itplan::io

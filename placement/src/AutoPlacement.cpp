@@ -1,6 +1,6 @@
 #include <itplan/placement/AutoPlacement.hpp>
 
-#include <itplan/geometry/Rng.hpp>
+#include <itplan/core/Rng.hpp>
 #include <itplan/placement/Objective.hpp>
 #include <itplan/placement/Stations.hpp>
 #include <itplan/placement/TravelTimes.hpp>
@@ -55,7 +55,7 @@ std::vector<int> end_points(TravelTimes& times, int type, const geometry::Point2
 // Counts evaluations, keeps the best point seen, and stops NLopt at the budget or the time limit.
 struct Evaluations {
   const PlacementObjective& objective;
-  const geometry::StopCondition& stop;
+  const core::StopCondition& stop;
   long limit = 0;
   long count = 0;
   double best = kInvalidPlacement * 10;
@@ -211,7 +211,7 @@ void dense(const PlacementObjective& objective, Evaluations& eval) {
 
 // Valid stations drawn at random: what placing without thought gives.
 void random_stations(const PlacementObjective& objective, Evaluations& eval, std::uint64_t seed) {
-  geometry::Rng rng(geometry::derive_seed(seed, geometry::SeedStream::random_stations));
+  core::Rng rng(core::derive_seed(seed, core::SeedStream::random_stations));
   std::vector<double> u;
   for (std::size_t k = 0; k < objective.automatic_slots(); ++k) {
     const auto valid = valid_stations(objective.automatic_slot(k));
@@ -225,7 +225,7 @@ void random_stations(const PlacementObjective& objective, Evaluations& eval, std
 class Placing {
  public:
   Placing(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed,
-          const PlacementOptions& options, const geometry::StopCondition& stop)
+          const PlacementOptions& options, const core::StopCondition& stop)
       : s_(scenario),
         spaces_(spaces),
         seed_(seed),
@@ -369,7 +369,7 @@ class Placing {
       tasks.push_back(std::move(ends));
     };
     if (options_.sampled_tasks > 0) {
-      geometry::Rng rng(geometry::derive_seed(seed_, geometry::SeedStream::sampled_tasks));
+      core::Rng rng(core::derive_seed(seed_, core::SeedStream::sampled_tasks));
       for (long n = 0; n < options_.sampled_tasks; ++n) {
         geometry::Point2 ends[2];
         for (auto& e : ends) {
@@ -422,7 +422,7 @@ class Placing {
       scenario::Scenario candidate = s_;
       candidate.placements = placements;
       const std::uint64_t seed =
-          k == 0 ? seed_ : geometry::derive_seed(seed_, geometry::SeedStream::judging, static_cast<std::uint64_t>(k));
+          k == 0 ? seed_ : core::derive_seed(seed_, core::SeedStream::judging, static_cast<std::uint64_t>(k));
       planner::Planner planner(std::move(candidate), spaces_, seed);
       if (planner.build(stop_) != planner::Status::solved) return std::nullopt;
       const planner::PlanResult r = planner.plan({.stop = stop_});
@@ -544,7 +544,7 @@ class Placing {
   const std::vector<geometry::FreeSpace>& spaces_;
   std::uint64_t seed_;
   const PlacementOptions& options_;
-  const geometry::StopCondition& stop_;
+  const core::StopCondition& stop_;
   double resolution_, spacing_;
   std::map<int, TemplateWays> ways_;
   std::map<std::tuple<int, std::string, std::string>, Group> groups_;
@@ -555,13 +555,12 @@ class Placing {
 }  // namespace
 
 PlacementReport place_templates(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
-                                std::uint64_t seed, const PlacementOptions& options,
-                                const geometry::StopCondition& stop) {
+                                std::uint64_t seed, const PlacementOptions& options, const core::StopCondition& stop) {
   const auto t0 = std::chrono::steady_clock::now();
   PlacementReport report;
   try {
     Placing(scenario, spaces, seed, options, stop).run(report);
-  } catch (const geometry::Stopped& e) {
+  } catch (const core::Stopped& e) {
     report.status = planner::status_of(e.reason);
     report.placements.clear();
   }

@@ -27,20 +27,20 @@ struct TravelTimes::Impl {
   Impl(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& sp) : scenario(s), spaces(sp) {}
 
   // Every edge was checked up front, so usable motion edges are valid ones.
-  std::vector<double> dijkstra(graph::VertexId source, const geometry::StopCondition& stop) const {
+  std::vector<double> dijkstra(graph::VertexId source, const core::StopCondition& stop) const {
     return graph::distances_from(combined.roadmap, source, graph::EdgeFilter{.motion_only = true}, stop);
   }
 };
 
 TravelTimes::TravelTimes(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
-                         std::uint64_t seed, const geometry::StopCondition& stop)
+                         std::uint64_t seed, const core::StopCondition& stop)
     : impl_(std::make_unique<Impl>(scenario, spaces)) {
   templates::CombinedRoadmapInput in;
   in.types = &scenario.agent_types;
   in.spaces = &spaces;
   const std::vector<templates::BuiltTemplate> none;
   in.templates = &none;
-  for (const auto& r : scenario.robots) in.seeds.push_back({scenario.agent_type_index(r.type), r.start});
+  for (const auto& r : scenario.robots) in.anchors.push_back({scenario.agent_type_index(r.type), r.start});
   in.prm = scenario.planner.prm;
   in.seed = seed;
   in.stop = stop;
@@ -51,7 +51,7 @@ TravelTimes::TravelTimes(const scenario::Scenario& scenario, const std::vector<g
   graph::check_motions(roadmap, by_layer, scenario.planner.prm.resolution, stop);
   impl_->component = graph::motion_components(roadmap);
   impl_->staffed.assign(roadmap.num_vertices(), 0);
-  for (const auto v : impl_->combined.seed_vertices) impl_->staffed[impl_->component[v]] = 1;
+  for (const auto v : impl_->combined.anchor_vertices) impl_->staffed[impl_->component[v]] = 1;
 }
 
 TravelTimes::~TravelTimes() = default;
@@ -94,7 +94,7 @@ int TravelTimes::add_pose(int type, const geometry::Pose2& pose) {
   return -1;
 }
 
-void TravelTimes::compute(const geometry::StopCondition& stop) {
+void TravelTimes::compute(const core::StopCondition& stop) {
   Impl& m = *impl_;
   const std::size_t n = m.points.size();
   m.table.assign(n, std::vector<double>(n, kUnreachable));

@@ -15,135 +15,143 @@
 // is greedy (depth first without backtracking), so it is not complete
 // either, and a task it gives up on is reported `unscheduled` with the robots
 // in its way.
-#include <itplan/planner/Planner.hpp>
+#include <itplan/planner/Coordinator.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <set>
 #include <utility>
 
 namespace itplan::planner {
-namespace {
 
-using Clock = std::chrono::steady_clock;
-// Robots a task is tried without, one after another, where no other order helps.
-constexpr int kMaxExclusions = 2;
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+SchedulerCheckpoints::SchedulerCheckpoints(schedule::Scheduler& scheduler, std::vector<std::string> robot_names)
+    : scheduler_(scheduler), names_(std::move(robot_names)), snapshots_{scheduler.save()} {}
 
-// Whether the robot's trajectory is not the same in the two snapshots.
-bool moved_between(const schedule::Scheduler::Snapshot& before, const schedule::Scheduler::Snapshot& after, int robot) {
-  const auto& a = before.trajectories[robot].points();
-  const auto& b = after.trajectories[robot].points();
+std::optional<schedule::ScheduleFailure> SchedulerCheckpoints::add_task(int task,
+                                                                        const std::vector<search::Subtask>& subtasks,
+                                                                        const core::StopCondition& stop) {
+  return scheduler_.add_task(task, subtasks, names_, stop);
+}
+
+void SchedulerCheckpoints::rewind(int k) {
+  scheduler_.restore(snapshots_[k]);
+  snapshots_.resize(k + 1);
+}
+
+bool SchedulerCheckpoints::moved_after(int k, int robot) const {
+  const auto& a = snapshots_[k].trajectories[robot].points();
+  const auto& b = snapshots_[k + 1].trajectories[robot].points();
   return a.size() != b.size() || a.back().t != b.back().t;
 }
 
-}  // namespace
+Coordinator::Coordinator(std::vector<std::string> task_names, int robots, CoordinatedSchedule& schedule,
+                         std::function<void(const PlanProgress&)> progress)
+    : task_names_(std::move(task_names)),
+      schedule_(schedule),
+      progress_(std::move(progress)),
+      plans_(task_names_.size()),
+      max_reorders_(2L * static_cast<long>(task_names_.size()) + 8),
+      excluded_(robots, 0) {
+  for (int i = 0; i < static_cast<int>(task_names_.size()); ++i) order_.push_back(i);
+}
 
-long Planner::coordinate(const std::vector<scenario::Task>& tasks, const PlanRequest& request, search::Fleet& fleet,
-                         const std::vector<std::string>& names, graph::EdgeValidator& validator,
-                         schedule::Scheduler& scheduler, PlanResult& result, const geometry::StopCondition& stop) {
-  const int n = static_cast<int>(tasks.size());
-  std::vector<int> order(n);
-  for (int i = 0; i < n; ++i) order[i] = i;
-  std::vector<std::optional<TaskPlan>> plans(n);
-  // snapshots[p]: the schedule before the task at position p.
-  std::vector<schedule::Scheduler::Snapshot> snapshots{scheduler.save()};
-  std::set<std::pair<int, int>> before;  // (a, b): task a keeps priority over task b
-  long reorders = 0;
-  const long max_reorders = 2L * n + 8;
-  PlanProgress progress{"planning", 0, n, 0, 0};
-  const auto report = [&](const char* stage, int done) {
-    if (!request.progress) return;
-    progress.stage = stage, progress.tasks_done = done;
-    progress.legs = scheduler.stats().legs, progress.reorders = reorders;
-    request.progress(progress);
-  };
-  // Robots the task at `pos` may not use, after its schedule failed on their
-  // legs, and that first failure (kept when no flow is left without them).
-  std::vector<char> excluded(names.size(), 0);
-  std::optional<TaskPlan> first_failure;
-  const auto next_position = [&] {
-    std::fill(excluded.begin(), excluded.end(), 0);
-    first_failure.reset();
-  };
-  // The position of the latest earlier task that last moved one of the
-  // blockers, if task i may still be put before it; else -1.
-  const auto reorder_target = [&](const schedule::ScheduleFailure& failure, int pos, int i) {
-    if (reorders >= max_reorders) return -1;
-    for (const int blocker : failure.blockers)
-      for (int q = pos - 1; q >= 0; --q) {
-        if (!moved_between(snapshots[q], snapshots[q + 1], blocker)) continue;
-        const int j = order[q];
-        if (before.count({j, i}) == 0 && before.count({i, j}) == 0) return q;
-        break;  // only the task that last moved it
-      }
-    return -1;
-  };
-  std::optional<Status> stopped;
-  int pos = 0;
-  while (pos < n) {
-    const int i = order[pos];
-    fleet.excluded = excluded;
-    fleet.at.clear();
-    fleet.free_at.clear();
-    for (std::size_t r = 0; r < names.size(); ++r) {
-      fleet.at.push_back(scheduler.parked_at(static_cast<int>(r)));
-      fleet.free_at.push_back(scheduler.free_at(static_cast<int>(r)));
+void Coordinator::report(const char* stage, int done) const {
+  if (!progress_) return;
+  progress_({stage, done, static_cast<int>(order_.size()), schedule_.legs(), reorders_});
+}
+
+void Coordinator::next_position() {
+  std::fill(excluded_.begin(), excluded_.end(), 0);
+  first_failure_.reset();
+}
+
+void Coordinator::load_fleet(search::Fleet& fleet) const {
+  fleet.excluded = excluded_;
+  fleet.at.clear();
+  fleet.free_at.clear();
+  for (int r = 0; r < static_cast<int>(excluded_.size()); ++r) {
+    fleet.at.push_back(schedule_.parked_at(r));
+    fleet.free_at.push_back(schedule_.free_at(r));
+  }
+}
+
+std::optional<int> Coordinator::reorder_target(const schedule::ScheduleFailure& failure, int task) const {
+  if (reorders_ >= max_reorders_) return std::nullopt;
+  for (const int blocker : failure.blockers)
+    for (int q = pos_ - 1; q >= 0; --q) {
+      if (!schedule_.moved_after(q, blocker)) continue;
+      const int j = order_[q];
+      if (before_.count({j, task}) == 0 && before_.count({task, j}) == 0) return q;
+      break;  // only the task that last moved it
     }
+  return std::nullopt;
+}
+
+void Coordinator::give_priority(int to) {
+  before_.insert({order_[pos_], order_[to]});
+  std::rotate(order_.begin() + to, order_.begin() + pos_, order_.begin() + pos_ + 1);
+  for (int p = to; p <= pos_; ++p) plans_[order_[p]].reset();
+  schedule_.rewind(to);
+  pos_ = to;
+  ++reorders_;
+  next_position();
+}
+
+bool Coordinator::try_without(int robot, const TaskPlan& failed) {
+  if (robot < 0 || excluded_[robot] || std::count(excluded_.begin(), excluded_.end(), 1) >= kMaxExclusions)
+    return false;
+  excluded_[robot] = 1;
+  if (!first_failure_) first_failure_ = failed;
+  return true;
+}
+
+bool Coordinator::schedule(TaskPlan& plan, int task, const core::StopCondition& stop) {
+  report("scheduling", pos_);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto failure = schedule_.add_task(task, plan.subtasks, stop);
+  scheduling_s_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!failure) return true;
+  // Give this task priority over the latest earlier one that last moved a robot in its way.
+  if (const auto to = reorder_target(*failure, task)) {
+    give_priority(*to);
+    return false;
+  }
+  plan.status = Status::unscheduled;
+  plan.message = "task '" + task_names_[task] + "': " + failure->message;
+  plan.subtasks.clear();
+  // Else the same task once more without the robot whose leg failed.
+  if (try_without(failure->robot, plan)) return false;
+  if (first_failure_) plan = std::move(*first_failure_);
+  return true;
+}
+
+std::vector<TaskPlan> Coordinator::run(const PlanTask& plan_task, search::Fleet& fleet,
+                                       const core::StopCondition& stop) {
+  const int n = static_cast<int>(order_.size());
+  while (pos_ < n) {
+    const int i = order_[pos_];
+    load_fleet(fleet);
     try {
-      report("planning", pos);
-      TaskPlan plan = plan_task(tasks, i, request.method, fleet, validator, result.stats, stop);
-      if (plan.status != Status::solved && first_failure) {
-        plan = std::move(*first_failure);  // without those robots there is no flow: the schedule's reason stands
-      } else if (plan.status == Status::solved) {
-        report("scheduling", pos);
-        const auto t0 = Clock::now();
-        const auto failure = scheduler.add_task(i, plan.subtasks, names, stop);
-        result.stats.schedule_s += since(t0);
-        if (failure) {
-          // Give this task priority over the latest earlier one that last moved a robot in its way.
-          if (const int to = reorder_target(*failure, pos, i); to >= 0) {
-            before.insert({i, order[to]});
-            std::rotate(order.begin() + to, order.begin() + pos, order.begin() + pos + 1);
-            for (int p = to; p <= pos; ++p) plans[order[p]].reset();
-            scheduler.restore(snapshots[to]);
-            snapshots.resize(to + 1);
-            pos = to;
-            ++reorders;
-            next_position();
-            continue;
-          }
-          plan.status = Status::unscheduled;
-          plan.message = "task '" + tasks[i].name + "': " + failure->message;
-          plan.subtasks.clear();
-          // Else the same task once more without the robot whose leg failed.
-          const int r = failure->robot;
-          if (r >= 0 && !excluded[r] && std::count(excluded.begin(), excluded.end(), 1) < kMaxExclusions) {
-            excluded[r] = 1;
-            if (!first_failure) first_failure = plan;
-            continue;
-          }
-          if (first_failure) plan = std::move(*first_failure);
-        }
+      report("planning", pos_);
+      TaskPlan plan = plan_task(i, fleet);
+      if (plan.status != Status::solved && first_failure_) {
+        plan = std::move(*first_failure_);  // without those robots there is no flow: the schedule's reason stands
+      } else if (plan.status == Status::solved && !schedule(plan, i, stop)) {
+        continue;
       }
-      plans[i] = std::move(plan);
-    } catch (const geometry::Stopped& e) {
-      stopped = status_of(e.reason);
+      plans_[i] = std::move(plan);
+    } catch (const core::Stopped& e) {
+      stopped_ = status_of(e.reason);
       break;
     }
-    ++pos;
+    ++pos_;
     next_position();
-    snapshots.push_back(scheduler.save());
-    report("scheduling", pos);
+    schedule_.checkpoint();
+    report("scheduling", pos_);
   }
-  for (int i = 0; i < n; ++i) {
-    if (!plans[i]) plans[i] = unplanned_task(i, tasks[i].name, *stopped);
-    const Status s = plans[i]->status;
-    if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;
-    result.tasks.push_back(std::move(*plans[i]));
-  }
-  if (stopped) result.status = *stopped;
-  return reorders;
+  std::vector<TaskPlan> plans;
+  for (int i = 0; i < n; ++i)
+    plans.push_back(plans_[i] ? std::move(*plans_[i]) : unplanned_task(i, task_names_[i], *stopped_));
+  return plans;
 }
 
 }  // namespace itplan::planner

@@ -1,8 +1,9 @@
+#include <itplan/planner/Coordinator.hpp>
 #include <itplan/planner/Planner.hpp>
 
 #include <itplan/Error.hpp>
 #include <itplan/baseline/FfrobPlanner.hpp>
-#include <itplan/geometry/Rng.hpp>
+#include <itplan/core/Rng.hpp>
 #include <itplan/planner/ScenarioTemplates.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 #include <itplan/schedule/Schedule.hpp>
@@ -53,11 +54,11 @@ Planner::Planner(scenario::Scenario scenario, std::vector<geometry::FreeSpace> f
   require_plannable(scenario_, spaces_);
 }
 
-Status Planner::build(const geometry::StopCondition& stop) {
+Status Planner::build(const core::StopCondition& stop) {
   if (built_.on) return Status::solved;
   try {
     build_all(stop);
-  } catch (const geometry::Stopped& e) {
+  } catch (const core::Stopped& e) {
     return status_of(e.reason);
   }
   as_built_ = combined_.roadmap.mark();
@@ -65,7 +66,7 @@ Status Planner::build(const geometry::StopCondition& stop) {
   return Status::solved;
 }
 
-void Planner::build_all(const geometry::StopCondition& stop) {
+void Planner::build_all(const core::StopCondition& stop) {
   auto t0 = Clock::now();
   templates_.clear();
   for (std::size_t t = 0; t < scenario_.templates.size(); ++t) {
@@ -81,7 +82,7 @@ void Planner::build_all(const geometry::StopCondition& stop) {
   in.templates = &templates_;
   for (const auto& p : scenario_.placements)
     in.placements.push_back({scenario_.template_index(p.template_name), *p.pose});
-  for (const auto& r : scenario_.robots) in.seeds.push_back({scenario_.agent_type_index(r.type), r.start});
+  for (const auto& r : scenario_.robots) in.anchors.push_back({scenario_.agent_type_index(r.type), r.start});
   in.prm = scenario_.planner.prm;
   in.seed = seed_;
   in.stop = stop;
@@ -98,7 +99,7 @@ void Planner::forget() {
 
 const search::TaskNodes& Planner::add_nodes_for(const scenario::Task& task, int index) {
   // The same poses for both methods: the rng depends on the seed and the task only.
-  geometry::Rng rng(geometry::derive_seed(seed_, geometry::SeedStream::task_poses, static_cast<std::uint64_t>(index)));
+  core::Rng rng(core::derive_seed(seed_, core::SeedStream::task_poses, static_cast<std::uint64_t>(index)));
   // A task's nodes are added when it is first planned: they join its poses
   // to the layers, which later searches may use, so the order counts.
   search::TaskNodes& nodes = task_nodes_[static_cast<std::size_t>(index)];
@@ -110,11 +111,11 @@ const search::TaskNodes& Planner::add_nodes_for(const scenario::Task& task, int 
 
 search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::TaskNodes& nodes, Method method,
                                     search::Fleet& fleet, graph::EdgeValidator& validator, PlanStats& stats,
-                                    const geometry::StopCondition& stop) {
+                                    const core::StopCondition& stop) {
   if (method == Method::it) {
     // Only where a robot can go: a layer component without a robot of its
     // type carries no subtask.
-    search::forbid_unstaffed_components(combined_.roadmap, combined_.seed_vertices);
+    search::forbid_unstaffed_components(combined_.roadmap, combined_.anchor_vertices);
     const search::TaskFlowQuery query{
         .task = &task,
         .nodes = &nodes,
@@ -123,13 +124,13 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
         .payload_speed = payload_speed_,
         .spaces = &spaces_,
         .resolution = scenario_.planner.prm.resolution,
-        .smoothing_seed = geometry::derive_seed(seed_, geometry::SeedStream::path_smoothing,
-                                                static_cast<std::uint64_t>(combined_.roadmap.vertex(nodes.start).task)),
+        .smoothing_seed = core::derive_seed(seed_, core::SeedStream::path_smoothing,
+                                            static_cast<std::uint64_t>(combined_.roadmap.vertex(nodes.start).task)),
         .smoothing = scenario_.planner.smoothing};
     search::TaskFlowStats flow_stats;
     search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
     stats.motion_queries += flow_stats.roadmap_searches;
-    stats.lazy_searches += flow_stats.graph_searches;
+    stats.graph_searches += flow_stats.graph_searches;
     stats.auction_s += flow_stats.auction_s;
     stats.smoothing_s += flow_stats.smoothing_s;
     stats.smoothing += flow_stats.smoothing;
@@ -141,7 +142,7 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
   search::TaskFlow flow = baseline::plan_task_ffrob(combined_.roadmap, nodes, fleet, scenario_.agent_types, validator,
                                                     settings, stats.ffrob, stop);
   stats.motion_queries = stats.ffrob.motion_queries;
-  stats.lazy_searches += stats.ffrob.graph_searches - searches_before;
+  stats.graph_searches += stats.ffrob.graph_searches - searches_before;
   // The baseline's paths stay as it found them (they avoid the robots then
   // standing, which the smoother does not know); only curves are written out.
   flow.roadmap_cost = flow.cost;
@@ -151,7 +152,7 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
 }
 
 TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
-                            graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop) {
+                            graph::EdgeValidator& validator, PlanStats& stats, const core::StopCondition& stop) {
   const auto t0 = Clock::now();
   const search::TaskNodes& nodes = add_nodes_for(tasks[index], index);
   const double auction_before = stats.auction_s;
@@ -178,7 +179,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
     std::erase_if(problems, [](const scenario::Problem& p) { return p.severity != scenario::Severity::error; });
     if (!problems.empty()) throw scenario::InvalidScenario(std::move(problems));
   }
-  const geometry::StopCondition stop = request.stop.within(request.time_limit_s);
+  const core::StopCondition stop = request.stop.within(request.time_limit_s);
 
   PlanResult result;
   result.method = request.method;
@@ -195,13 +196,26 @@ PlanResult Planner::plan(const PlanRequest& request) {
     names.push_back(robot.name);
   }
   graph::EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
-  schedule::Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.seed_vertices,
+  schedule::Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.anchor_vertices,
                                 scenario_.planner.prm.resolution, validator);
   task_nodes_.assign(tasks.size(), {});
-  const long reorders = coordinate(tasks, request, fleet, names, validator, scheduler, result, stop);
+  std::vector<std::string> task_names;
+  for (const auto& task : tasks) task_names.push_back(task.name);
+  SchedulerCheckpoints checkpoints(scheduler, names);
+  Coordinator coordinator(std::move(task_names), static_cast<int>(names.size()), checkpoints, request.progress);
+  const auto plan_one = [&](int i, search::Fleet& f) {
+    return plan_task(tasks, i, request.method, f, validator, result.stats, stop);
+  };
+  for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop)) {
+    const Status s = plan.status;
+    if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;
+    result.tasks.push_back(std::move(plan));
+  }
+  if (coordinator.stopped()) result.status = *coordinator.stopped();
+  result.stats.schedule_s += coordinator.scheduling_s();
   result.schedule = scheduler.schedule();
   result.stats.schedule = scheduler.stats();
-  result.stats.schedule.reorders = reorders;
+  result.stats.schedule.reorders = coordinator.reorders();
   result.stats.schedule_time_step = scheduler.time_step();
   result.stats.edge_checks = validator.checks();
   result.stats.roadmap_vertices = combined_.roadmap.num_vertices();

@@ -19,8 +19,8 @@ const char* to_string(Status status) {
   return "unknown";
 }
 
-Status status_of(geometry::StopReason reason) {
-  return reason == geometry::StopReason::cancelled ? Status::cancelled : Status::timeout;
+Status status_of(core::StopReason reason) {
+  return reason == core::StopReason::cancelled ? Status::cancelled : Status::timeout;
 }
 
 const char* to_string(Method method) { return method == Method::it ? "it" : "tmp"; }

@@ -3,11 +3,11 @@
 #include "Planning.hpp"
 
 #include <itplan/io/Diagnostic.hpp>
-#include <itplan/io/MapImport.hpp>
-#include <itplan/io/Picture.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/maps/MapImport.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
+#include <itplan/render/Picture.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -116,7 +116,7 @@ PyScenario from_yaml(const std::string& text, const std::string& name) {
 // for Ctrl-C ten times a second: a KeyboardInterrupt cancels the work (through
 // `cancel`) within a second. The library's errors become Python's.
 template <class Work>
-auto run_interruptibly(const geometry::CancelToken& cancel, Work work) -> decltype(work()) {
+auto run_interruptibly(const core::CancelToken& cancel, Work work) -> decltype(work()) {
   auto running = std::async(std::launch::async, std::move(work));
   {
     py::gil_scoped_release unlocked;
@@ -136,8 +136,8 @@ auto run_interruptibly(const geometry::CancelToken& cancel, Work work) -> declty
     return running.get();
   } catch (const io::InputError& e) {
     raise_input_error(e);
-  } catch (const geometry::Stopped& e) {
-    if (e.reason == geometry::StopReason::time_limit) {
+  } catch (const core::Stopped& e) {
+    if (e.reason == core::StopReason::time_limit) {
       PyErr_SetString(PyExc_TimeoutError, "the time limit ran out while placing templates or building");
       throw py::error_already_set();
     }
@@ -164,7 +164,7 @@ PyPlan plan(const PyScenario& s, std::optional<std::uint64_t> seed, const std::s
             std::optional<double> time_limit) {
   const planner::Method method = method_of(method_name);
   check_time_limit(time_limit);
-  const geometry::CancelToken cancel;
+  const core::CancelToken cancel;
   auto loaded = s.loaded;
   return PyPlan{std::make_shared<const python::PlannedScenario>(
       run_interruptibly(cancel, [=] { return python::plan_loaded(*loaded, seed, method, time_limit, cancel); }))};
@@ -180,7 +180,7 @@ std::string import_map(const std::filesystem::path& source, const std::optional<
                        const std::optional<std::map<std::string, std::string>>& classes,
                        const std::optional<std::string>& name, std::optional<double> time_limit) {
   check_time_limit(time_limit);
-  io::MapImportOptions o;
+  maps::MapImportOptions o;
   o.source = source.string();
   o.layer = layer.value_or("");
   o.bbox = bbox;
@@ -195,15 +195,15 @@ std::string import_map(const std::filesystem::path& source, const std::optional<
   if (!(simplify >= 0.0) || !std::isfinite(simplify)) throw py::value_error("simplify must be 0 or more metres");
   if (bbox && (!((*bbox)[0] < (*bbox)[2]) || !((*bbox)[1] < (*bbox)[3])))
     throw py::value_error("bbox: expected (xmin, ymin, xmax, ymax) with xmin < xmax and ymin < ymax");
-  const geometry::CancelToken cancel;
-  o.stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
+  const core::CancelToken cancel;
+  o.stop = time_limit ? core::StopCondition::after(*time_limit) : core::StopCondition();
   o.stop.cancelled_by(cancel);
   try {
-    return run_interruptibly(cancel, [o] { return io::imported_map_yaml(io::import_map(o), o.source); });
-  } catch (const io::MapImportStopped& e) {
+    return run_interruptibly(cancel, [o] { return maps::imported_map_yaml(maps::import_map(o), o.source); });
+  } catch (const maps::MapImportStopped& e) {
     PyErr_SetString(PyExc_TimeoutError, (o.source + ": " + e.what()).c_str());
     throw py::error_already_set();
-  } catch (const io::MapImportError& e) {
+  } catch (const maps::MapImportError& e) {
     py::object cls = py::reinterpret_borrow<py::object>(g_input_error ? g_input_error : PyExc_ValueError);
     py::object error = cls(std::string(e.what()));
     error.attr("file") = py::cast(o.source);
@@ -219,12 +219,12 @@ std::string import_map(const std::filesystem::path& source, const std::optional<
 // A scenario with its automatic placements resolved, loaded back from the
 // YAML `itplan place` would write (so that it has positions for messages).
 PyScenario place(const PyScenario& s, std::optional<std::uint64_t> seed) {
-  const geometry::CancelToken cancel;
+  const core::CancelToken cancel;
   auto loaded = s.loaded;
   const std::uint64_t used = run::seed_for(loaded->scenario, seed);
   const std::string name = s.file + " (placed)";
   return run_interruptibly(cancel, [=] {
-    geometry::StopCondition stop;
+    core::StopCondition stop;
     stop.cancelled_by(cancel);
     const scenario::Scenario resolved = python::resolve_placements(*loaded, used, stop);
     return PyScenario{
@@ -237,10 +237,10 @@ PyScenario place(const PyScenario& s, std::optional<std::uint64_t> seed) {
 class PyPlanner {
  public:
   PyPlanner(const PyScenario& s, std::optional<std::uint64_t> seed) : loaded_(s.loaded) {
-    const geometry::CancelToken cancel;
+    const core::CancelToken cancel;
     auto loaded = loaded_;
     planner_ = run_interruptibly(cancel, [=] {
-      geometry::StopCondition stop;
+      core::StopCondition stop;
       stop.cancelled_by(cancel);
       return python::built_planner(*loaded, seed, stop);
     });
@@ -276,8 +276,8 @@ class PyPlanner {
     }
     std::unique_lock<std::mutex> busy(lock_, std::try_to_lock);
     if (!busy.owns_lock()) throw_busy();
-    const geometry::CancelToken cancel;
-    request.stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
+    const core::CancelToken cancel;
+    request.stop = time_limit ? core::StopCondition::after(*time_limit) : core::StopCondition();
     request.stop.cancelled_by(cancel);
     auto planner = planner_;
     return PyPlan{std::make_shared<const python::PlannedScenario>(
@@ -352,13 +352,15 @@ py::dict world_of(const PyPlan& p) {
 
 void write_svg(const PyPlan& p, const std::filesystem::path& path) {
   const auto& planned = *p.planned;
-  io::write_file_atomically(path, io::map_svg(planned.scenario, io::drawing_of(planned.scenario, planned.result)));
+  io::write_file_atomically(path,
+                            render::map_svg(planned.scenario, render::drawing_of(planned.scenario, planned.result)));
 }
 
 void write_html(const PyPlan& p, const std::filesystem::path& path) {
   const auto& planned = *p.planned;
-  io::write_file_atomically(path, io::plan_html(planned.scenario, io::drawing_of(planned.scenario, planned.result),
-                                                planned.json, "plan.json"));
+  io::write_file_atomically(
+      path, render::plan_html(planned.scenario, render::drawing_of(planned.scenario, planned.result), planned.json,
+                              "plan.json"));
 }
 
 py::array_t<double> trajectory(const PyPlan& p, const std::string& robot) {

@@ -8,18 +8,18 @@
 namespace itplan::python {
 
 scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uint64_t seed,
-                                      const geometry::StopCondition& stop) {
+                                      const core::StopCondition& stop) {
   if (!placement::has_automatic_placements(loaded.scenario)) return loaded.scenario;
   const placement::PlacementReport report =
       placement::place_templates(loaded.scenario, loaded.free_spaces, seed, {}, stop);
-  if (report.status != planner::Status::solved) throw geometry::Stopped(stop.reason());
+  if (report.status != planner::Status::solved) throw core::Stopped(stop.reason());
   return placement::with_placements(loaded.scenario, report);
 }
 
 std::shared_ptr<planner::Planner> built_planner(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed,
-                                                const geometry::StopCondition& stop) {
+                                                const core::StopCondition& stop) {
   run::RunResult r = run::build_scenario(loaded, {.seed = seed, .stop = stop});
-  if (!r.planner || r.built != planner::Status::solved) throw geometry::Stopped(geometry::StopReason::cancelled);
+  if (!r.planner || r.built != planner::Status::solved) throw core::Stopped(core::StopReason::cancelled);
   return std::make_shared<planner::Planner>(std::move(*r.planner));
 }
 
@@ -33,12 +33,12 @@ PlannedScenario plan_query(planner::Planner& planner, planner::Status built, con
 }
 
 PlannedScenario plan_loaded(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed, planner::Method method,
-                            std::optional<double> time_limit, const geometry::CancelToken& cancel) {
-  geometry::StopCondition stop = time_limit ? geometry::StopCondition::after(*time_limit) : geometry::StopCondition();
+                            std::optional<double> time_limit, const core::CancelToken& cancel) {
+  core::StopCondition stop = time_limit ? core::StopCondition::after(*time_limit) : core::StopCondition();
   stop.cancelled_by(cancel);
   run::RunResult r = run::run_scenario(loaded, {.seed = seed, .method = method, .stop = stop});
-  if (!r.planner) throw geometry::Stopped(stop.reason());
-  if (cancel.cancelled()) throw geometry::Stopped(geometry::StopReason::cancelled);
+  if (!r.planner) throw core::Stopped(stop.reason());
+  if (cancel.cancelled()) throw core::Stopped(core::StopReason::cancelled);
   PlannedScenario out;
   out.scenario = r.planner->scenario();
   out.seed = r.seed;

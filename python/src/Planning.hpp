@@ -4,7 +4,7 @@
 // Interruptible: `stop` carries the caller's cancel token.
 #pragma once
 
-#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>
 #include <itplan/run/Run.hpp>
@@ -26,23 +26,23 @@ struct PlannedScenario {
 
 // The scenario with its automatic placements resolved as `itplan place` and
 // `itplan plan` resolve them (unchanged when it has none). Throws
-// placement::PlacementError, and geometry::Stopped when `stop` ends it.
+// placement::PlacementError, and core::Stopped when `stop` ends it.
 scenario::Scenario resolve_placements(const io::LoadedScenario& loaded, std::uint64_t seed,
-                                      const geometry::StopCondition& stop);
+                                      const core::StopCondition& stop);
 
 // Placed and built, for a Planner that answers many queries. Throws as
-// run::build_scenario does, and geometry::Stopped when `stop` ends it first.
+// run::build_scenario does, and core::Stopped when `stop` ends it first.
 std::shared_ptr<planner::Planner> built_planner(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed,
-                                                const geometry::StopCondition& stop);
+                                                const core::StopCondition& stop);
 
 // One query of a built (or unbuilt: timeout) planner, with its plan.json.
 PlannedScenario plan_query(planner::Planner& planner, planner::Status built, const planner::PlanRequest& request);
 
 // Throws io::InputError (a template that cannot be built, at its participant),
-// placement::PlacementError, and geometry::Stopped when cancelled or when
+// placement::PlacementError, and core::Stopped when cancelled or when
 // the time limit ends placing.
 PlannedScenario plan_loaded(const io::LoadedScenario& loaded, std::optional<std::uint64_t> seed, planner::Method method,
-                            std::optional<double> time_limit, const geometry::CancelToken& cancel);
+                            std::optional<double> time_limit, const core::CancelToken& cancel);
 
 // One trial of a sweep: the fields of `itplan bench`'s CSV row for `seed`
 // and `method` (run::bench_csv_fields). Throws io::InputError.

@@ -1,4 +1,4 @@
-"""What the Python module does with hostile calls (issue 31): half-made
+"""What the Python module does with hostile calls: half-made
 objects, unwritable paths, paths as pathlib.Path, a map that names a URL or
 standard input, a repair without end stopped by a time limit or Ctrl-C."""
 import _thread

@@ -31,7 +31,7 @@ BenchRow bench_row(const RunResult& run, planner::Method method) {
     for (const auto& s : task.subtasks) row.handoffs += s.handoff.has_value();
   }
   row.motion_queries = st.motion_queries;
-  row.graph_searches = st.lazy_searches;
+  row.graph_searches = st.graph_searches;
   row.edge_checks = st.edge_checks;
   return row;
 }

@@ -241,7 +241,8 @@ long long Reservations::next_test(long long k, double separation, double margin,
   return k + std::max(1LL, static_cast<long long>(std::min(steps, 1e15)));
 }
 
-std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, const geometry::Pose2& pose) const {
+std::vector<SafeInterval> Reservations::safe_intervals(const ReservationView& viewer,
+                                                       const geometry::Pose2& pose) const {
   if (viewer.alone) return {SafeInterval{}};
   const int r = viewer.robot;
   std::vector<Range> unsafe;
@@ -282,7 +283,7 @@ std::vector<SafeInterval> Reservations::safe_intervals(const Viewer& viewer, con
   return safe;
 }
 
-std::optional<double> Reservations::earliest_departure(const Viewer& viewer, const geometry::Pose2& a,
+std::optional<double> Reservations::earliest_departure(const ReservationView& viewer, const geometry::Pose2& a,
                                                        const geometry::Pose2& b, double duration, double lo,
                                                        double hi) const {
   if (lo > hi) return std::nullopt;
@@ -293,90 +294,125 @@ std::optional<double> Reservations::earliest_departure(const Viewer& viewer, con
   return departure_among(viewer.robot, a, b, duration, lo, hi, near);
 }
 
-void Reservations::seen_near(const Viewer& viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const {
+void Reservations::seen_near(const ReservationView& viewer, const Box& box, double t0, double t1,
+                             std::vector<Near>& out) const {
   candidates(viewer.robot, box, t0, t1, out);
   if (viewer.ignore_tail)
     std::erase_if(out, [&](const Near& n) { return n.segment->tail && (*viewer.ignore_tail)[n.robot]; });
 }
 
-std::optional<double> Reservations::departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b,
-                                                    double duration, double lo, double hi,
-                                                    const std::vector<Near>& near, double extra) const {
-  // Only the segments whose bounding circles can meet the motion for some
-  // departure in [lo, hi], each with the departures at which they can.
-  // (Their velocity, and how near the centres come before footprints may meet, with it.)
+// departure_among's parts for one motion of robot r: which segments can
+// meet it (the windows), and for one departure, the first grid time it
+// meets a window's robot.
+class Reservations::DepartureTrials {
+ public:
+  // A segment whose bounding circle can meet the motion, with the departures
+  // at which it can, its velocity, and how near the centres come before
+  // footprints may meet.
   struct Window {
     const Near* near;
     Span departures;
     double ux, uy, margin, reach;
   };
-  std::vector<Window> windows;
-  for (const Near& n : near) {
-    const Segment& seg = *n.segment;
-    double ux, uy;
-    velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
-    const double m = margin(r, n.robot) + extra;
-    const double reach = movers_[r].radius + movers_[n.robot].radius + m;
-    Span d = meeting_departures({a.x, a.y}, {b.x, b.y}, duration, {seg.a.x, seg.a.y}, {ux, uy}, seg.t0, seg.t1, reach);
-    if (d.empty()) continue;
-    const double pad = 1e-9 * (1.0 + std::abs(d.lo) + duration);  // rounding in the closed form
-    d.lo -= pad, d.hi += pad;
-    if (d.hi < lo || d.lo > hi) continue;
-    windows.push_back({&n, d, ux, uy, m, reach});
+
+  DepartureTrials(const Reservations& table, int r, const geometry::Pose2& a, const geometry::Pose2& b, double duration,
+                  double extra)
+      : t_(table), r_(r), a_(a), b_(b), duration_(duration), extra_(extra) {
+    velocity(a, b, 0.0, duration, vx_, vy_);
   }
-  if (windows.empty()) return lo;
-  double vx, vy;
-  velocity(a, b, 0.0, duration, vx, vy);
-  // Departing then, how far apart from window w's robot at grid time t (inside the traversal).
-  const auto separation_at = [&](const Window& w, double depart, double t) {
-    const Segment& seg = *w.near->segment;
-    return separation(r, geometry::interpolate(a, b, (t - depart) / duration), w.near->robot,
-                      pose_on(seg.a, seg.b, seg.t0, seg.t1, t), extra);
-  };
+
+  // Only the segments whose bounding circles can meet the motion for some
+  // departure in [lo, hi].
+  std::vector<Window> windows(const std::vector<Near>& near, double lo, double hi) const {
+    std::vector<Window> out;
+    for (const Near& n : near) {
+      const Segment& seg = *n.segment;
+      double ux, uy;
+      velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
+      const double m = t_.margin(r_, n.robot) + extra_;
+      const double reach = t_.movers_[r_].radius + t_.movers_[n.robot].radius + m;
+      Span d = meeting_departures({a_.x, a_.y}, {b_.x, b_.y}, duration_, {seg.a.x, seg.a.y}, {ux, uy}, seg.t0, seg.t1,
+                                  reach);
+      if (d.empty()) continue;
+      const double pad = 1e-9 * (1.0 + std::abs(d.lo) + duration_);  // rounding in the closed form
+      d.lo -= pad, d.hi += pad;
+      if (d.hi < lo || d.lo > hi) continue;
+      out.push_back({&n, d, ux, uy, m, reach});
+    }
+    return out;
+  }
+
   // Whether departing then meets window w's robot at grid time k h (a time strictly inside the traversal).
-  const auto meets_at = [&](const Window& w, double depart, long long k) {
+  bool meets_at(const Window& w, double depart, long long k) const {
     const Segment& seg = *w.near->segment;
-    const double t = k * h_;
-    if (t <= depart || t >= depart + duration || t < seg.t0 || t > seg.t1) return false;
+    const double t = k * t_.h_;
+    if (t <= depart || t >= depart + duration_ || t < seg.t0 || t > seg.t1) return false;
     return !(separation_at(w, depart, t) > w.margin);
-  };
+  }
+
   // The first grid time at which departing then meets window w's robot, or -1.
-  const auto first_meeting = [&](const Window& w, double depart) -> long long {
+  long long first_meeting(const Window& w, double depart) const {
     const Segment& seg = *w.near->segment;
-    const double t0 = std::max(depart, seg.t0), t1 = std::min(depart + duration, seg.t1);
+    const double h = t_.h_;
+    const double t0 = std::max(depart, seg.t0), t1 = std::min(depart + duration_, seg.t1);
     if (t0 > t1) return -1;
     // Relative centre position at t0: ours minus theirs.
-    const double px = a.x + vx * (t0 - depart) - (seg.a.x + w.ux * (t0 - seg.t0));
-    const double py = a.y + vy * (t0 - depart) - (seg.a.y + w.uy * (t0 - seg.t0));
+    const double px = a_.x + vx_ * (t0 - depart) - (seg.a.x + w.ux * (t0 - seg.t0));
+    const double py = a_.y + vy_ * (t0 - depart) - (seg.a.y + w.uy * (t0 - seg.t0));
     double from, to;
-    if (!within_reach(px, py, vx - w.ux, vy - w.uy, t0, t1, w.reach, from, to)) return -1;
-    const long long k0 = std::max(static_cast<long long>(std::floor(depart / h_)) + 1, first_grid(from, h_));
-    const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration) / h_)) - 1, last_grid(to, h_));
-    const double closing = movers_[r].point_speed + (seg.a == seg.b ? 0.0 : movers_[w.near->robot].point_speed);
+    if (!within_reach(px, py, vx_ - w.ux, vy_ - w.uy, t0, t1, w.reach, from, to)) return -1;
+    const long long k0 = std::max(static_cast<long long>(std::floor(depart / h)) + 1, first_grid(from, h));
+    const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration_) / h)) - 1, last_grid(to, h));
+    const double closing = t_.movers_[r_].point_speed + (seg.a == seg.b ? 0.0 : t_.movers_[w.near->robot].point_speed);
     for (long long k = k0; k <= k1;) {
-      const double t = k * h_;
-      if (t <= depart || t >= depart + duration) {
+      const double t = k * h;
+      if (t <= depart || t >= depart + duration_) {
         ++k;
         continue;
       }
       const double d = separation_at(w, depart, t);
       if (!(d > w.margin)) return k;
-      k = next_test(k, d, w.margin, closing);
+      k = t_.next_test(k, d, w.margin, closing);
     }
     return -1;
-  };
+  }
+
+ private:
+  // Departing then, how far apart from window w's robot at grid time t (inside the traversal).
+  double separation_at(const Window& w, double depart, double t) const {
+    const Segment& seg = *w.near->segment;
+    return t_.separation(r_, geometry::interpolate(a_, b_, (t - depart) / duration_), w.near->robot,
+                         pose_on(seg.a, seg.b, seg.t0, seg.t1, t), extra_);
+  }
+
+  const Reservations& t_;
+  int r_;
+  const geometry::Pose2& a_;
+  const geometry::Pose2& b_;
+  double duration_, extra_;
+  double vx_ = 0.0, vy_ = 0.0;
+};
+
+std::optional<double> Reservations::departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b,
+                                                    double duration, double lo, double hi,
+                                                    const std::vector<Near>& near, double extra) const {
+  const DepartureTrials motion(*this, r, a, b, duration, extra);
+  const std::vector<DepartureTrials::Window> windows = motion.windows(near, lo, hi);
+  if (windows.empty()) return lo;
   // Where the last trial met someone: the next trial, a grid step later,
   // most often meets them there again, so it looks there first.
-  const Window* met = nullptr;
+  const DepartureTrials::Window* met = nullptr;
   long long met_at = -1;
   double tau = lo;
   for (int trial = 0; trial < kMaxDepartureTrials && tau <= hi; ++trial) {
-    const auto open = [&](const Window& w) { return tau >= w.departures.lo && tau <= w.departures.hi; };
-    if (!(met && open(*met) && meets_at(*met, tau, met_at))) {
+    const auto open = [&](const DepartureTrials::Window& w) {
+      return tau >= w.departures.lo && tau <= w.departures.hi;
+    };
+    if (!(met && open(*met) && motion.meets_at(*met, tau, met_at))) {
       met = nullptr;
-      for (const Window& w : windows) {
+      for (const auto& w : windows) {
         if (!open(w)) continue;
-        if (const long long k = first_meeting(w, tau); k >= 0) {
+        if (const long long k = motion.first_meeting(w, tau); k >= 0) {
           met = &w, met_at = k;
           break;
         }
@@ -442,8 +478,9 @@ std::vector<Reservations::QueryStep> Reservations::query_steps(int robot,
   return out;
 }
 
-std::optional<double> Reservations::earliest_departure_along(const Viewer& viewer, const std::vector<QueryStep>& steps,
-                                                             double lo, double hi) const {
+std::optional<double> Reservations::earliest_departure_along(const ReservationView& viewer,
+                                                             const std::vector<QueryStep>& steps, double lo,
+                                                             double hi) const {
   // Each step's earliest clear departure, shifted back to the motion's start,
   // is a lower bound on the motion's: move the start there and check again
   // from the first step until every step is clear at its own time.

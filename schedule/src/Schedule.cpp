@@ -106,7 +106,7 @@ Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentT
 
 LegRequest Scheduler::request_for(int robot) const {
   LegRequest r;
-  r.viewer.robot = robot;
+  r.view.robot = robot;
   r.curves = &curves_;
   r.type = &types_[robot_types_[robot]];
   r.start = parked_[robot];
@@ -134,9 +134,9 @@ std::vector<char> Scheduler::standing_aside(int robot, int holding) const {
   return soft;
 }
 
-std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop) {
+std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, const core::StopCondition& stop) {
   LegRequest alone = request;
-  alone.viewer = {robot, nullptr, true};
+  alone.view = {robot, nullptr, true};
   const LegResult route = plan_leg(roadmap_, reservations_, alone, validator_, stop);
   if (!route.found) return {};
   Trajectory whole = reservations_.reserved(robot);
@@ -145,13 +145,13 @@ std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, 
 }
 
 LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
-                                Failure& why, const geometry::StopCondition& stop, const LegResult* planned_through) {
+                                Failure& why, const core::StopCondition& stop, const LegResult* planned_through) {
   // First as if the robots standing about were not there: when the route
   // meets none of them, it is the best one around everyone.
   const std::vector<char> soft = standing_aside(robot, holding);
   LegRequest through = request;
-  through.viewer = {robot, &soft};
-  request.viewer = {robot, nullptr};
+  through.view = {robot, &soft};
+  request.view = {robot, nullptr};
   const auto no_way = [&] {
     why.message = "robot " + names[robot] + " finds no way from " + where(roadmap_.vertex(request.start).pose) +
                   " around the motions planned before it";
@@ -226,12 +226,12 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
 
 LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, int holding,
                                           const std::vector<std::string>& names, Failure& why,
-                                          const geometry::StopCondition& stop) {
+                                          const core::StopCondition& stop) {
   // How long would it wait on the way, leaving at once? (As if the robots
   // standing about gave way, as commit_leg first tries.)
   const std::vector<char> soft = standing_aside(robot, holding);
   LegRequest probe = request;
-  probe.viewer = {robot, &soft};
+  probe.view = {robot, &soft};
   const LegResult first = plan_leg(roadmap_, reservations_, probe, validator_, stop);
   const double early = first.found ? waiting_before(first.trajectory, first.entry) : 0.0;
   if (early > kJustInTimeSlack) {
@@ -252,7 +252,7 @@ LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, 
 std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vector<search::Subtask>& subtasks,
                                                        const std::vector<double>& hold_until,
                                                        const std::vector<std::string>& names,
-                                                       const geometry::StopCondition& stop) {
+                                                       const core::StopCondition& stop) {
   int giver = -1;
   double giver_arrival = 0.0, giver_limit = kInf;
   for (std::size_t k = 0; k < subtasks.size(); ++k) {
@@ -284,7 +284,7 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
         LegRequest late = req;
         late.latest_entry = kInf;
         const std::vector<char> soft = standing_aside(robot, giver);
-        late.viewer = {robot, &soft};
+        late.view = {robot, &soft};
         const LegResult probe = plan_leg(roadmap_, reservations_, late, validator_, stop);
         if (probe.found) {
           f.hold_index = static_cast<int>(k) - 1;
@@ -338,7 +338,7 @@ void Scheduler::restore(Snapshot snapshot) {
 
 std::optional<ScheduleFailure> Scheduler::add_task(int task, const std::vector<search::Subtask>& subtasks,
                                                    const std::vector<std::string>& names,
-                                                   const geometry::StopCondition& stop) {
+                                                   const core::StopCondition& stop) {
   std::vector<double> hold_until(subtasks.size(), 0.0);
   ScheduleFailure failed;
   for (int attempt = 0; attempt < kMaxChainAttempts; ++attempt) {
@@ -346,7 +346,7 @@ std::optional<ScheduleFailure> Scheduler::add_task(int task, const std::vector<s
     std::optional<Failure> failure;
     try {
       failure = add_chain(task, subtasks, hold_until, names, stop);
-    } catch (const geometry::Stopped&) {
+    } catch (const core::Stopped&) {
       restore(std::move(before));  // a task is scheduled whole or not at all
       throw;
     }

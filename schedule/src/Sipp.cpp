@@ -35,7 +35,7 @@ struct Open {
 class LegSearch {
  public:
   LegSearch(const graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
-            const geometry::StopCondition& stop)
+            const core::StopCondition& stop)
       : roadmap_(roadmap),
         reservations_(reservations),
         req_(request),
@@ -82,13 +82,13 @@ class LegSearch {
   const geometry::Pose2& pose(graph::VertexId v) const { return roadmap_.vertex(v).pose; }
   // The type's curve from a to b as reservation queries check it.
   const std::vector<Reservations::QueryStep>& checked(graph::VertexId a, graph::VertexId b) {
-    return curves_->checked(reservations_, req_.viewer.robot, *req_.type, pose(a), pose(b), a, b, req_.resolution);
+    return curves_->checked(reservations_, req_.view.robot, *req_.type, pose(a), pose(b), a, b, req_.resolution);
   }
   graph::VertexId vertex(const State& s) const { return s.phase == carry ? req_.carry[s.node] : s.node; }
 
   const std::vector<SafeInterval>& intervals(graph::VertexId v) {
     auto it = cache_.find(v);
-    if (it == cache_.end()) it = cache_.emplace(v, reservations_.safe_intervals(req_.viewer, pose(v))).first;
+    if (it == cache_.end()) it = cache_.emplace(v, reservations_.safe_intervals(req_.view, pose(v))).first;
     return it->second;
   }
 
@@ -124,7 +124,7 @@ class LegSearch {
     if (s.phase == park)
       return std::isinf(in.hi) && may_stay(s.node) &&
              (req_.keep_off_robot < 0 ||
-              reservations_.clear_of(req_.viewer.robot, pose(s.node), req_.keep_off_robot, req_.keep_off));
+              reservations_.clear_of(req_.view.robot, pose(s.node), req_.keep_off_robot, req_.keep_off));
     if (last_carry(s) && !req_.park) return in.hi >= std::max(s.g + req_.hold, req_.hold_until);
     return false;
   }
@@ -162,8 +162,8 @@ class LegSearch {
       const double hi = std::min(from.hi, to[j].hi - duration);
       const auto tau =
           req_.type->holonomic()
-              ? reservations_.earliest_departure(req_.viewer, pose(vertex(s)), pose(target), duration, lo, hi)
-              : reservations_.earliest_departure_along(req_.viewer, checked(vertex(s), target), lo, hi);
+              ? reservations_.earliest_departure(req_.view, pose(vertex(s)), pose(target), duration, lo, hi)
+              : reservations_.earliest_departure_along(req_.view, checked(vertex(s), target), lo, hi);
       if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
     }
   }
@@ -233,7 +233,7 @@ class LegSearch {
   const graph::Roadmap& roadmap_;
   const Reservations& reservations_;
   const LegRequest& req_;
-  const geometry::StopCondition& stop_;
+  const core::StopCondition& stop_;
   std::vector<double> rest_;  // carry time still ahead at each carry index
   std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
   CurveCache own_curves_;
@@ -268,7 +268,7 @@ const std::vector<Reservations::QueryStep>& CurveCache::checked(const Reservatio
 }
 
 LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
-                   graph::EdgeValidator& validator, const geometry::StopCondition& stop) {
+                   graph::EdgeValidator& validator, const core::StopCondition& stop) {
   long expansions = 0;
   for (;;) {
     LegSearch search(roadmap, reservations, request, stop);

@@ -23,7 +23,7 @@ bool better(const Bid& a, int ra, const Bid& b, int rb) {
 
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
                            graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm,
-                           const geometry::StopCondition& stop) {
+                           const core::StopCondition& stop) {
   AuctionOutcome outcome;
   std::vector<graph::VertexId> at = fleet.at;
   std::vector<double> free_at = fleet.free_at;

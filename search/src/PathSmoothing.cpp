@@ -1,7 +1,7 @@
 #include <itplan/search/PathSmoothing.hpp>
 
+#include <itplan/core/Rng.hpp>
 #include <itplan/geometry/Motion.hpp>
-#include <itplan/geometry/Rng.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +26,7 @@ struct Node {
 class Smoother {
  public:
   Smoother(const geometry::FreeSpace& space, double resolution, std::uint64_t seed, SmoothingStats& stats,
-           const geometry::StopCondition& stop)
+           const core::StopCondition& stop)
       : space_(space), type_(space.agent_type()), resolution_(resolution), rng_(seed), stats_(stats), stop_(stop) {}
 
   // Smooths p between its first `front` and last `back` nodes (kept as they are).
@@ -158,9 +158,9 @@ class Smoother {
   const geometry::FreeSpace& space_;
   const geometry::AgentType& type_;
   double resolution_;
-  geometry::Rng rng_;
+  core::Rng rng_;
   SmoothingStats& stats_;
-  const geometry::StopCondition& stop_;
+  const core::StopCondition& stop_;
   std::size_t front_ = 1, back_ = 1;
 };
 
@@ -179,7 +179,7 @@ std::vector<Pose2> written_path(const geometry::AgentType& type, const std::vect
 
 std::vector<Pose2> smooth_path(const std::vector<Pose2>& path, std::size_t fixed_front, std::size_t fixed_back,
                                const geometry::FreeSpace& space, double resolution, std::uint64_t seed,
-                               SmoothingStats& stats, const geometry::StopCondition& stop) {
+                               SmoothingStats& stats, const core::StopCondition& stop) {
   std::vector<Node> nodes;
   for (const auto& p : path) nodes.push_back({p});
   Smoother(space, resolution, seed, stats, stop).run(nodes, fixed_front, fixed_back);
@@ -189,8 +189,8 @@ std::vector<Pose2> smooth_path(const std::vector<Pose2>& path, std::size_t fixed
 }
 
 void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
-                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed, bool smooth,
-                     SmoothingStats& stats, const geometry::StopCondition& stop) {
+                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed,
+                     SmoothingStats& stats, const core::StopCondition& stop) {
   for (std::size_t i = 0; i < subtasks.size(); ++i) {
     Subtask& s = subtasks[i];
     const geometry::FreeSpace& space = spaces[static_cast<std::size_t>(s.type)];
@@ -199,7 +199,7 @@ void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
     const std::size_t n = s.vertices.size();
     const bool on_layer = std::all_of(s.vertices.begin(), s.vertices.end(),
                                       [&](graph::VertexId v) { return roadmap.vertex(v).layer == s.type; });
-    if (smooth && on_layer && n >= 2) {
+    if (on_layer && n >= 2) {
       // Kept: the motion out of the interaction pose a subtask starts at, and
       // the one into the pose it hands over at (the template's approach).
       const auto at_handoff = [&](graph::VertexId v) {
@@ -209,7 +209,7 @@ void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
       const std::size_t back = at_handoff(s.vertices.back()) ? 2 : 1;
       std::vector<Node> nodes;
       for (const auto v : s.vertices) nodes.push_back({roadmap.vertex(v).pose, v});
-      Smoother(space, resolution, geometry::derive_seed(seed, geometry::SeedStream::path_smoothing, i), stats, stop)
+      Smoother(space, resolution, core::derive_seed(seed, core::SeedStream::path_smoothing, i), stats, stop)
           .run(nodes, front, back);
       ++stats.paths;
       s.vertices.clear();

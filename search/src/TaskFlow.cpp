@@ -86,7 +86,7 @@ void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<grap
 }
 
 TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fleet& fleet,
-                        graph::EdgeValidator& validator, TaskFlowStats& stats, const geometry::StopCondition& stop) {
+                        graph::EdgeValidator& validator, TaskFlowStats& stats, const core::StopCondition& stop) {
   const scenario::Task& task = *query.task;
   const TaskNodes& nodes = *query.nodes;
   graph::Heuristic heuristic;
@@ -124,8 +124,11 @@ TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fle
     if (query.spaces) {
       // Before the auction, so that it weighs the paths the robots will drive.
       t0 = Clock::now();
-      smooth_subtasks(roadmap, subtasks, *query.spaces, query.resolution, query.smoothing_seed, query.smoothing,
-                      stats.smoothing, stop);
+      if (query.smoothing)
+        smooth_subtasks(roadmap, subtasks, *query.spaces, query.resolution, query.smoothing_seed, stats.smoothing,
+                        stop);
+      else
+        write_subtask_paths(roadmap, subtasks, *query.spaces, query.resolution);
       stats.smoothing_s += since(t0);
     }
     t0 = Clock::now();

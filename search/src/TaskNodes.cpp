@@ -9,7 +9,7 @@ namespace {
 // Valid poses of a type within `radius` of `point`: the point itself at evenly
 // spread headings first, then random points of the disc.
 std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const geometry::Point2& point, double radius,
-                                        geometry::Rng& rng) {
+                                        core::Rng& rng) {
   std::vector<geometry::Pose2> out;
   for (int h = 0; h < kTaskPosesPerType; ++h) {
     const geometry::Pose2 p{point.x(), point.y(), geometry::wrap_angle(2 * std::numbers::pi * h / kTaskPosesPerType)};
@@ -30,8 +30,7 @@ std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const 
 
 TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
                          const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
-                         const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,
-                         geometry::Rng& rng) {
+                         const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k, core::Rng& rng) {
   TaskNodes nodes;
   graph::VertexData data;
   data.task = task_index;

@@ -62,19 +62,19 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
     }
   }
 
-  // Seeds (robots' starts) must be valid; the caller has checked them.
-  for (const Seed& s : in.seeds) {
+  // Anchors (robots' starts) must be valid; the caller has checked them.
+  for (const AnchorPose& s : in.anchors) {
     graph::VertexData data;
     data.layer = s.type;
     data.pose = s.pose;
     const auto v = roadmap.add_vertex(data);
-    out.seed_vertices.push_back(v);
+    out.anchor_vertices.push_back(v);
     members[s.type].push_back(v);
   }
 
-  // Alg. 2: each type's PRM joins its tiles and seeds.
+  // Alg. 2: each type's PRM joins its tiles and anchors.
   for (std::size_t t = 0; t < types.size(); ++t) {
-    geometry::Rng rng(geometry::derive_seed(in.seed, geometry::SeedStream::layer_samples, t));
+    core::Rng rng(core::derive_seed(in.seed, core::SeedStream::layer_samples, t));
     for (const auto v : graph::add_samples(roadmap, static_cast<int>(t), spaces[t], in.prm.samples, rng, in.stop))
       members[t].push_back(v);
     in.stop.check();

@@ -72,7 +72,7 @@ geometry::FreeSpace participant_space(const TemplateSpec& spec, std::size_t i,
 // A small PRM from start (vertex 0) and goal (vertex 1), checked eagerly: it
 // is built once and reused at every placement.
 graph::Roadmap participant_prm(const Participant& me, const geometry::FreeSpace& space, long samples,
-                               const graph::PrmSettings& prm, geometry::Rng& rng, const geometry::StopCondition& stop) {
+                               const graph::PrmSettings& prm, core::Rng& rng, const core::StopCondition& stop) {
   graph::Roadmap roadmap;
   graph::VertexData data;
   data.layer = 0;
@@ -111,7 +111,7 @@ std::pair<std::vector<graph::VertexId>, std::vector<std::uint32_t>> reachable(co
 }  // namespace
 
 BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types, long samples,
-                             const graph::PrmSettings& prm, geometry::Rng& rng, const geometry::StopCondition& stop) {
+                             const graph::PrmSettings& prm, core::Rng& rng, const core::StopCondition& stop) {
   const geometry::Bounds box = template_box(spec, types);
   BuiltTemplate built{spec.name, spec.handoff_cost, {}};
   for (std::size_t i = 0; i < spec.participants.size(); ++i) {

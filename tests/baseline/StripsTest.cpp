@@ -132,7 +132,7 @@ TEST(FfrobSearch, LearnsOfAnImpossibleActionAndClimbsAgainFromWhereItStands) {
 TEST(FfrobSearch, StopsWhenTheTimeLimitHasRunOut) {
   const Problem p = line(4);
   RelaxedPlanHeuristic h(p);
-  EXPECT_THROW(ffrob_search(h, {0}, kAnything, {.stop = geometry::StopCondition::after(0)}), geometry::Stopped);
+  EXPECT_THROW(ffrob_search(h, {0}, kAnything, {.stop = core::StopCondition::after(0)}), core::Stopped);
 }
 
 }  // namespace

@@ -1,5 +1,5 @@
 // What the command line does with hostile input and a hostile machine
-// (issue 31): a full disk, time limits beyond the clock's range, plan.json
+// (the adversarial campaign): a full disk, time limits beyond the clock's range, plan.json
 // tampered with or nested without end, a car's resolution that would write
 // gigabytes. Each failed (exit 3, a crash, a timeout at once, a 339 MB
 // plan) before its fix.

@@ -1,5 +1,6 @@
 // The itplan command as a user runs it: output, messages and exit statuses.
 #include "support/Command.hpp"
+#include "support/PlanJson.hpp"
 #include "support/ScenarioText.hpp"
 
 #include <gtest/gtest.h>
@@ -213,11 +214,6 @@ TEST(CliPlan, FfrobIsAnotherNameOfTheBaseline) {
   const auto a = temp_path("itplan-method-tmp"), b = temp_path("itplan-method-ffrob");
   ASSERT_EQ(itplan("plan " + kExamples + "river.yaml --method tmp --out " + a.string()).status, 0);
   ASSERT_EQ(itplan("plan " + kExamples + "river.yaml --method ffrob --out " + b.string()).status, 0);
-  auto untimed = [](nlohmann::json j) {
-    for (auto it = j["stats"].begin(); it != j["stats"].end();)
-      it = it.key().ends_with("_s") ? j["stats"].erase(it) : std::next(it);
-    return j;
-  };
   const auto plan = untimed(nlohmann::json::parse(slurp(a / "plan.json")));
   EXPECT_EQ(plan["method"], "tmp");
   EXPECT_EQ(plan, untimed(nlohmann::json::parse(slurp(b / "plan.json"))));

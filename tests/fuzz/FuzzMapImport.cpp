@@ -4,8 +4,8 @@
 // accepts, or refused with a message (MapImportError), or stopped by the
 // time limit; anything else (a crash, a sanitizer report, another
 // exception, a hang, a world the loader refuses) is a finding.
-#include <itplan/io/MapImport.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/maps/MapImport.hpp>
 
 #include <unistd.h>
 #include <cstdint>
@@ -43,18 +43,18 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::filesystem::path file = scratch() / (ros ? "map.yaml" : "map.geojson");
   std::ofstream(file, std::ios::binary | std::ios::trunc)
       .write(reinterpret_cast<const char*>(data + 1), static_cast<std::streamsize>(size - 1));
-  itplan::io::MapImportOptions o;
+  itplan::maps::MapImportOptions o;
   o.source = file.string();
-  o.stop = itplan::geometry::StopCondition::after(2.0);
+  o.stop = itplan::core::StopCondition::after(2.0);
   if (data[0] & 2) o.simplify = 0.5;
   if (data[0] & 4) o.kind = "obstacle", o.default_terrain = "land";
   std::string yaml;
   try {
-    yaml = itplan::io::imported_map_yaml(itplan::io::import_map(o), o.source);
-  } catch (const itplan::io::MapImportError& e) {
+    yaml = itplan::maps::imported_map_yaml(itplan::maps::import_map(o), o.source);
+  } catch (const itplan::maps::MapImportError& e) {
     if (e.message().empty()) fail("a refusal without a message");
     return 0;
-  } catch (const itplan::io::MapImportStopped&) {
+  } catch (const itplan::maps::MapImportStopped&) {
     return 0;
   } catch (const std::exception& e) {
     fail(std::string("an exception other than MapImportError: ") + e.what());

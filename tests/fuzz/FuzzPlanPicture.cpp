@@ -1,8 +1,8 @@
 // libFuzzer target over reading plan.json for a picture (itplan render
 // --plan): any input must either be drawn or be rejected with a located
 // diagnostic; anything else is a finding.
-#include <itplan/io/Picture.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/render/Picture.hpp>
 
 #include <cstdint>
 #include <cstdlib>
@@ -44,8 +44,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const itplan::io::LoadedScenario loaded = itplan::io::load_scenario_text(kScenario, "river.yaml");
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto drawing = itplan::io::drawing_from_plan_json(loaded.scenario, text, "fuzz.json");
-    if (itplan::io::map_svg(loaded.scenario, drawing).find("</svg>") == std::string::npos) std::abort();
+    const auto drawing = itplan::render::drawing_from_plan_json(loaded.scenario, text, "fuzz.json");
+    if (itplan::render::map_svg(loaded.scenario, drawing).find("</svg>") == std::string::npos) std::abort();
   } catch (const itplan::io::InputError& e) {
     for (const auto& d : e.diagnostics())
       if (d.line < 1 || d.column < 1 || d.message.empty()) std::abort();

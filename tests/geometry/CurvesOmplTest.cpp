@@ -1,8 +1,8 @@
 // Our Dubins and Reeds-Shepp curves against OMPL's (built where OMPL is
 // installed): the same shortest length for every pose pair of a fixed
 // random sample, near and far, with turning radii from tight to wide.
+#include <itplan/core/Rng.hpp>
 #include <itplan/geometry/Curves.hpp>
-#include <itplan/geometry/Rng.hpp>
 
 #include <ompl/base/ScopedState.h>
 #include <ompl/base/spaces/DubinsStateSpace.h>

@@ -146,7 +146,7 @@ TEST(FreeSpace, TypeWithoutFreeAreaHasNoValidPose) {
   const FreeSpace f(w, boat());
   EXPECT_EQ(f.area(), 0.0);
   EXPECT_FALSE(f.is_valid({50, 30, 0}));
-  geometry::Rng rng(1);
+  core::Rng rng(1);
   EXPECT_FALSE(f.sample_point(rng));
   EXPECT_FALSE(f.sample_valid_pose(rng));
 }

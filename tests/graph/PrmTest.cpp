@@ -37,7 +37,7 @@ struct Built {
 Built build(const geometry::FreeSpace& space, const geometry::AgentType& type, long samples, unsigned threads,
             bool check) {
   Built b;
-  geometry::Rng rng(42);
+  core::Rng rng(42);
   b.members = graph::add_samples(b.roadmap, 0, space, samples, rng, {}, threads);
   b.rng_after = rng.next();
   const graph::LayerIndex index(b.roadmap, b.members, graph::heading_weight(type));
@@ -77,7 +77,7 @@ TEST(Prm, JoiningAllAtOnceEqualsJoiningOneMemberAfterAnother) {
   const geometry::FreeSpace space(w, truck());
   Roadmap at_once, one_by_one;
   for (Roadmap* r : {&at_once, &one_by_one}) {
-    geometry::Rng rng(11);
+    core::Rng rng(11);
     const auto members = graph::add_samples(*r, 0, space, 3000, rng, {}, 1);
     r->add_motion(members[0], members[1], 1.0);  // joined before, as a tile's own edges are
     const graph::LayerIndex index(*r, members, graph::heading_weight(truck()));
@@ -95,14 +95,14 @@ TEST(Prm, JoiningAllAtOnceEqualsJoiningOneMemberAfterAnother) {
 TEST(Prm, SamplesAreThoseOfOneThreadDrawingInOrderAndLeaveTheGeneratorWhereItWould) {
   const geometry::World w = cluttered_world();
   const geometry::FreeSpace space(w, boat());  // water only: most draws of the bounds would fail
-  geometry::Rng serial(7);
+  core::Rng serial(7);
   std::vector<std::pair<double, double>> expected;
   for (int i = 0; i < 3000; ++i) {
     const auto pose = space.sample_valid_pose(serial);
     ASSERT_TRUE(pose);
     expected.emplace_back(pose->x, pose->theta);
   }
-  geometry::Rng parallel(7);
+  core::Rng parallel(7);
   Roadmap r;
   const auto ids = graph::add_samples(r, 1, space, 3000, parallel, {}, 2);
   std::vector<std::pair<double, double>> got;
@@ -122,7 +122,7 @@ TEST(Prm, MortonOrderKeepsConsecutiveVerticesClose) {
   const geometry::World w = river_world();
   const geometry::FreeSpace space(w, truck());
   Roadmap r;
-  geometry::Rng rng(3);
+  core::Rng rng(3);
   const auto ids = graph::add_samples(r, 0, space, 4000, rng, {}, 1);
   double consecutive = 0.0;
   for (std::size_t i = 1; i < ids.size(); ++i)
@@ -149,7 +149,7 @@ TEST(Prm, SamplingStopsWhereNothingFits) {
   const geometry::AgentType barge{"barge", {"water"}, geometry::BoxFootprint{12.0, 11.0}, 1.0, 1.0};
   const geometry::FreeSpace space(w, barge);  // 12 x 11 m never fits a 10 m river
   Roadmap r;
-  geometry::Rng rng(1);
+  core::Rng rng(1);
   EXPECT_TRUE(graph::add_samples(r, 0, space, 50, rng, {}, 2).empty());
 }
 

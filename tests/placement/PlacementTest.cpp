@@ -2,7 +2,7 @@
 // curved boundaries, candidates that fit, the placements chosen for the river
 // where geometry says they must be, the same result for the same seed, and
 // the message when nothing fits.
-#include "PlacementWorlds.hpp"
+#include "support/PlacementWorlds.hpp"
 #include "support/Planning.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
@@ -105,7 +105,7 @@ TEST(Shorelines, ARoundLakeIsOneClosedLineWithNormalsTowardsItsCentre) {
 TEST(Stations, TemplatesFitAlongTheBanksButNotWhereTheBoundsCutThem) {
   const io::LoadedScenario loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
   const auto& s = loaded.scenario;
-  geometry::Rng rng(1);
+  core::Rng rng(1);
   const auto built = templates::build_template(s.templates[0], s.agent_types, s.planner.templates.template_samples,
                                                s.planner.prm, rng);
   const placement::TemplateWays ways = placement::template_ways(built);
@@ -287,13 +287,13 @@ TEST(AutoPlacement, TheEastRiverFromAMapGetsItsPiersAndAPlanTheCheckerAccepts) {
 TEST(AutoPlacement, AStopConditionThatRunsOutIsTheReportsStatus) {
   const auto loaded = io::load_scenario_text(example("river-auto"), "river-auto.yaml");
   const placement::PlacementReport late =
-      placement::place_templates(loaded.scenario, loaded.free_spaces, 7, {}, geometry::StopCondition::after(0.0));
+      placement::place_templates(loaded.scenario, loaded.free_spaces, 7, {}, core::StopCondition::after(0.0));
   EXPECT_EQ(late.status, planner::Status::timeout);
   EXPECT_TRUE(late.placements.empty());
-  geometry::CancelToken token;
+  core::CancelToken token;
   token.cancel();
-  const placement::PlacementReport cancelled = placement::place_templates(
-      loaded.scenario, loaded.free_spaces, 7, {}, geometry::StopCondition().cancelled_by(token));
+  const placement::PlacementReport cancelled =
+      placement::place_templates(loaded.scenario, loaded.free_spaces, 7, {}, core::StopCondition().cancelled_by(token));
   EXPECT_EQ(cancelled.status, planner::Status::cancelled);
   const placement::PlacementReport placed = placement::place_templates(loaded.scenario, loaded.free_spaces, 7);
   EXPECT_EQ(placed.status, planner::Status::solved);

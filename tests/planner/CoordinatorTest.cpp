@@ -1,9 +1,9 @@
-// The coordinator (planner/src/Coordinator.cpp): where the query's order of
+// The coordinator (planner/Coordinator.hpp) through the planner: where the query's order of
 // tasks fails, another order is tried, and where no order helps, another
 // robot; fleets of fifty and more robots are scheduled and pass the
 // independent checker; robots in a crowded channel give way. (A blocked task
 // is unscheduled: tests/schedule/ScheduleTest.cpp.)
-#include "FleetWorld.hpp"
+#include "support/FleetWorld.hpp"
 #include "support/Planning.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>

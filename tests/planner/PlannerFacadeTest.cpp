@@ -132,12 +132,12 @@ TEST(PlannerFacade, AQueryLeavesTheScenarioAsItWas) {
 
 TEST(PlannerFacade, ACallerCancelsFromAnotherThread) {
   // Cancelled before it starts: nothing is built, and the status says why.
-  geometry::CancelToken early;
+  core::CancelToken early;
   early.cancel();
   planner::Planner planner(river_in_code(), 7);
-  EXPECT_EQ(planner.build(geometry::StopCondition().cancelled_by(early)), planner::Status::cancelled);
+  EXPECT_EQ(planner.build(core::StopCondition().cancelled_by(early)), planner::Status::cancelled);
   ASSERT_EQ(planner.build(), planner::Status::solved);
-  const planner::PlanResult r = planner.plan({.stop = geometry::StopCondition().cancelled_by(early)});
+  const planner::PlanResult r = planner.plan({.stop = core::StopCondition().cancelled_by(early)});
   EXPECT_EQ(r.status, planner::Status::cancelled);
   ASSERT_EQ(r.tasks.size(), 1u);
   EXPECT_EQ(r.tasks[0].status, planner::Status::cancelled);
@@ -148,9 +148,8 @@ TEST(PlannerFacade, ACallerCancelsFromAnotherThread) {
   big.planner.prm.samples = 1'000'000;
   big.planner.prm.k = 10;
   planner::Planner slow(std::move(big), 7);
-  geometry::CancelToken token;
-  auto building =
-      std::async(std::launch::async, [&] { return slow.build(geometry::StopCondition().cancelled_by(token)); });
+  core::CancelToken token;
+  auto building = std::async(std::launch::async, [&] { return slow.build(core::StopCondition().cancelled_by(token)); });
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
   token.cancel();
   ASSERT_EQ(building.wait_for(std::chrono::seconds(60)), std::future_status::ready)

@@ -3,6 +3,7 @@
 // sweep: the seed rule, placement before building, a stop while placing,
 // a template that cannot be built, and the row against `itplan bench`'s.
 #include "support/Command.hpp"
+#include "support/PlanJson.hpp"
 #include "support/Planning.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
@@ -49,11 +50,6 @@ TEST(Run, AutomaticPlacementsAreResolvedThenBuiltAndPlannedAsPlanDoes) {
   // plan.json as `itplan plan --seed 7` writes it, apart from the timings.
   const fs::path dir = fresh_temp_dir("itplan-run-plan");
   ASSERT_EQ(itplan("plan " + kExamples + "river-auto.yaml --seed 7 -q --out " + dir.string()).status, 0);
-  auto untimed = [](nlohmann::json j) {
-    for (auto it = j["stats"].begin(); it != j["stats"].end();)
-      it = it.key().ends_with("_s") ? j["stats"].erase(it) : std::next(it);
-    return j;
-  };
   EXPECT_EQ(untimed(nlohmann::json::parse(io::plan_json(r.planner->scenario(), r.result, r.seed))),
             untimed(nlohmann::json::parse(slurp(dir / "plan.json"))));
   fs::remove_all(dir);
@@ -61,7 +57,7 @@ TEST(Run, AutomaticPlacementsAreResolvedThenBuiltAndPlannedAsPlanDoes) {
 
 TEST(Run, AStopWhilePlacingEndsTheRunWithoutAPlanner) {
   const io::LoadedScenario loaded = io::load_scenario_file(kExamples + "river-auto.yaml");
-  const geometry::CancelToken cancel;
+  const core::CancelToken cancel;
   cancel.cancel();
   run::RunOptions options;
   options.stop.cancelled_by(cancel);

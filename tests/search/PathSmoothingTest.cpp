@@ -1,15 +1,12 @@
 // Path smoothing (search/PathSmoothing.hpp): shorter, never slower, valid,
-// ends and kept runs untouched, the same for the same seed; and over random
-// rivers, a plan's cost is never above the searched path's.
+// ends and kept runs untouched, the same for the same seed (over random
+// rivers through the planner: planner/SmoothedPlanPropertyTest.cpp).
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/search/PathSmoothing.hpp>
 
-#include "support/Planning.hpp"
-#include "support/RandomWorlds.hpp"
 #include "support/Worlds.hpp"
 
 #include <gtest/gtest.h>
-#include <rapidcheck/gtest.h>
 
 namespace itplan::test {
 namespace {
@@ -74,23 +71,6 @@ TEST(PathSmoothing, ACarsPathFollowsItsCurvesAndIsNoSlower) {
   for (std::size_t i = 1; i < smooth.size(); ++i) EXPECT_TRUE(space.is_motion_valid(smooth[i - 1], smooth[i], 0.1));
   EXPECT_LE(duration(car, smooth), duration(car, raw) + 1e-9);
   EXPECT_NEAR(duration(car, smooth), 30.0 / 1.5, 1e-9);  // straight ahead, as it starts and ends
-}
-
-RC_GTEST_PROP(PathSmoothingProperties, APlansCostIsNeverAboveItsSearchedPath, ()) {
-  const std::string text = random_river();
-  const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
-  const Planned smooth = plan_scenario(text, seed);
-  const Planned raw =
-      plan_scenario(replaced(text, "planner: {samples: 250}", "planner: {samples: 250, smoothing: false}"), seed);
-  RC_ASSERT(smooth.result.status == raw.result.status);
-  if (smooth.result.status != planner::Status::solved) return;
-  const auto& a = smooth.result.tasks[0];
-  const auto& b = raw.result.tasks[0];
-  // The same search either way; smoothing only shortens what is written.
-  RC_ASSERT(std::abs(a.roadmap_cost - b.roadmap_cost) < 1e-9);
-  RC_ASSERT(std::abs(b.cost - b.roadmap_cost) < 1e-6);
-  RC_ASSERT(a.cost <= a.roadmap_cost + 1e-9);
-  if (!smooth.check.ok()) RC_FAIL(smooth.check.str());
 }
 
 }  // namespace

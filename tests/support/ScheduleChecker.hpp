@@ -1,4 +1,4 @@
-// The independent checker's half for `schedule` (issue 4): it re-derives from
+// The independent checker's half for `schedule`: it re-derives from
 // the scenario and plan.json alone that every robot starts at its start at
 // t = 0, drives no faster than its speeds on valid poses, never overlaps
 // another robot (Boost.Geometry polygons at fine time steps, not the

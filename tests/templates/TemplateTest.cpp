@@ -16,7 +16,7 @@ templates::TemplateSpec dock() {
 
 TEST(TemplateBuilder, EachParticipantReachesItsGoalAroundTheOthers) {
   const std::vector<geometry::AgentType> types{truck(), boat()};
-  geometry::Rng rng(3);
+  core::Rng rng(3);
   const auto built = templates::build_template(dock(), types, 60, {}, rng);
   ASSERT_EQ(built.participants.size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) {
@@ -41,7 +41,7 @@ TEST(TemplateBuilder, EachParticipantReachesItsGoalAroundTheOthers) {
 TEST(TemplateBuilder, BlockedGoalIsAnError) {
   auto spec = dock();
   spec.participants[1].goal = {-1.5, 0, 0};  // on top of the truck's goal
-  geometry::Rng rng(1);
+  core::Rng rng(1);
   EXPECT_THROW(templates::build_template(spec, {truck(), boat()}, 60, {}, rng), templates::TemplateError);
 }
 
@@ -61,7 +61,7 @@ TEST(Tiling, CopiesAreRotatedByThePlacement) {
     for (const auto& t : types) s.emplace_back(w, t);
     return s;
   }();
-  geometry::Rng rng(2);
+  core::Rng rng(2);
   const std::vector<templates::BuiltTemplate> built{templates::build_template(dock(), types, 60, {}, rng)};
   templates::CombinedRoadmapInput in;
   in.types = &types;

@@ -10,8 +10,8 @@
 // Paper: Section V (the FFRob comparison).
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/search/Auction.hpp>
 #include <itplan/search/Subtask.hpp>
@@ -44,10 +44,10 @@ struct FfrobSettings {
 // Plans one task whose task nodes are in `roadmap`, from the fleet's
 // positions and free times: a task flow with its robots, as the Interaction
 // Templates search gives (its `finish`: the dropoff if the plan's actions ran
-// one after another). Throws geometry::Stopped.
+// one after another). Throws core::Stopped.
 search::TaskFlow plan_task_ffrob(graph::Roadmap& roadmap, const search::TaskNodes& nodes, const search::Fleet& fleet,
                                  const std::vector<geometry::AgentType>& types, graph::EdgeValidator& validator,
                                  const FfrobSettings& settings, FfrobStats& stats,
-                                 const geometry::StopCondition& stop = {});
+                                 const core::StopCondition& stop = {});
 
 }  // namespace itplan::baseline

@@ -11,7 +11,7 @@
 #pragma once
 
 #include <itplan/baseline/Strips.hpp>
-#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/core/StopCondition.hpp>
 
 #include <functional>
 #include <vector>
@@ -26,7 +26,7 @@ using ActionCheck = std::function<Feasibility(const State& state, int action)>;
 
 struct SearchLimits {
   long max_states = 200000;  // states evaluated, over both stages
-  geometry::StopCondition stop;
+  core::StopCondition stop;
 };
 
 struct SearchOutcome {
@@ -40,7 +40,7 @@ struct SearchOutcome {
   long restarts = 0;                  // hill climbing restarted on a changed heuristic
 };
 
-// Throws geometry::Stopped when `limits.stop` expires. Disables in
+// Throws core::Stopped when `limits.stop` expires. Disables in
 // `heuristic` the actions found impossible.
 SearchOutcome ffrob_search(RelaxedPlanHeuristic& heuristic, const State& start, const ActionCheck& check,
                            const SearchLimits& limits = {});

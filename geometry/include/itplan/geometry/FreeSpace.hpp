@@ -5,8 +5,8 @@
 #pragma once
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Rng.hpp>
 #include <itplan/geometry/AgentType.hpp>
-#include <itplan/geometry/Rng.hpp>
 #include <itplan/geometry/World.hpp>
 
 #include <memory>
@@ -62,16 +62,16 @@ class FreeSpace {
 
   // A point uniformly distributed over the free regions (by area).
   // Returns nothing when the type has no free area.
-  std::optional<Point2> sample_point(Rng& rng) const;
+  std::optional<Point2> sample_point(core::Rng& rng) const;
 
   // A candidate pose, not checked: a uniform point of the free regions with a
   // uniform heading (four draws of rng). Nothing when there is no free area.
-  std::optional<Pose2> sample_pose(Rng& rng) const;
+  std::optional<Pose2> sample_pose(core::Rng& rng) const;
 
   // A valid pose: a uniform point of the free regions with a uniform heading,
   // redrawn until valid. Sampling inside the free regions keeps this efficient
   // when they are a small part of the bounds. Nothing after `max_attempts`.
-  std::optional<Pose2> sample_valid_pose(Rng& rng, int max_attempts = 1000) const;
+  std::optional<Pose2> sample_valid_pose(core::Rng& rng, int max_attempts = 1000) const;
 
  private:
   struct Impl;

@@ -9,8 +9,8 @@
 // Paper: Sections IV-B (lazy validation) and IV-E (the single graph search).
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/graph/SearchAlgorithm.hpp>
 
@@ -56,13 +56,13 @@ Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target
 
 // Dijkstra from `source` to every vertex over the usable edges as they stand
 // (nothing is validated): seconds, infinity where it does not reach. The
-// same open list as lazy_shortest_path. Throws geometry::Stopped.
+// same open list as lazy_shortest_path. Throws core::Stopped.
 std::vector<double> distances_from(const Roadmap& roadmap, VertexId source, EdgeFilter filter = {},
-                                   const geometry::StopCondition& stop = {});
+                                   const core::StopCondition& stop = {});
 
-// Throws geometry::Stopped when `stop` expires.
+// Throws core::Stopped when `stop` expires.
 Path lazy_shortest_path(graph::Roadmap& roadmap, graph::VertexId source, graph::VertexId target,
                         EdgeValidator& validator, SearchAlgorithm algorithm, const Heuristic& heuristic,
-                        EdgeFilter filter = {}, const geometry::StopCondition& stop = {});
+                        EdgeFilter filter = {}, const core::StopCondition& stop = {});
 
 }  // namespace itplan::graph

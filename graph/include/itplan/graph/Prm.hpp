@@ -5,8 +5,8 @@
 // Paper: Section IV-C, Alg. 2 (agent-type roadmaps).
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/NearestNeighbors.hpp>
 #include <itplan/graph/Parallel.hpp>
 #include <itplan/graph/PrmSettings.hpp>
@@ -40,9 +40,9 @@ double heading_weight(const geometry::AgentType& type);
 // drawn in order and checked on `threads` threads; the poses, their order
 // and the state `rng` is left in are those of one thread drawing until
 // `count` are valid (or 1,000 draws in a row fail). Throws
-// geometry::Stopped when `stop` expires.
+// core::Stopped when `stop` expires.
 std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::FreeSpace& space, long count,
-                                  geometry::Rng& rng, const geometry::StopCondition& stop = {},
+                                  core::Rng& rng, const core::StopCondition& stop = {},
                                   unsigned threads = default_threads());
 
 // Joins every member to its k nearest members by unchecked motion edges
@@ -50,14 +50,14 @@ std::vector<VertexId> add_samples(Roadmap& roadmap, int layer, const geometry::F
 // are found on `threads` threads, the edges added in member order: the same
 // roadmap for any number of threads.
 void join_k_nearest(Roadmap& roadmap, const LayerIndex& layer, std::size_t k, const geometry::AgentType& type,
-                    const geometry::StopCondition& stop = {}, unsigned threads = default_threads());
+                    const core::StopCondition& stop = {}, unsigned threads = default_threads());
 
 // Checks every motion of the roadmap still unchecked whose layer has a free
 // space in `spaces` (by layer index), on `threads` threads; what a PRM built
 // eagerly (Kavraki et al. 1996) does at construction. Returns how many were
 // checked.
 std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::FreeSpace*>& spaces, double resolution,
-                          const geometry::StopCondition& stop = {}, unsigned threads = default_threads());
+                          const core::StopCondition& stop = {}, unsigned threads = default_threads());
 
 // Joins one vertex (not a member) to the k nearest members.
 // Motion edges between a and b weighted by the type's motion: one two-way

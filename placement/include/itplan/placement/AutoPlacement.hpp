@@ -12,8 +12,8 @@
 #pragma once
 
 #include <itplan/Error.hpp>
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
 
@@ -81,7 +81,7 @@ bool has_automatic_placements(const scenario::Scenario& scenario);
 // templates::TemplateError; a stop condition that runs out is the report's status.
 PlacementReport place_templates(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces,
                                 std::uint64_t seed, const PlacementOptions& options = {},
-                                const geometry::StopCondition& stop = {});
+                                const core::StopCondition& stop = {});
 
 // The scenario with its automatic placements replaced by the report's poses.
 scenario::Scenario with_placements(scenario::Scenario scenario, const PlacementReport& report);

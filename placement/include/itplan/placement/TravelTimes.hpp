@@ -5,8 +5,8 @@
 // Not in the paper (automatic placement is its future work).
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/scenario/Scenario.hpp>
 
 #include <cstdint>
@@ -21,9 +21,9 @@ inline constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 class TravelTimes {
  public:
   // Builds each type's roadmap (the scenario's PRM settings, its robots'
-  // starts included) and checks every edge. Throws geometry::Stopped.
+  // starts included) and checks every edge. Throws core::Stopped.
   TravelTimes(const scenario::Scenario& scenario, const std::vector<geometry::FreeSpace>& spaces, std::uint64_t seed,
-              const geometry::StopCondition& stop = {});
+              const core::StopCondition& stop = {});
   ~TravelTimes();
   TravelTimes(TravelTimes&&) noexcept;
 
@@ -34,8 +34,8 @@ class TravelTimes {
   // pose): joined where along the way it is quickest, as a tiled template's
   // roadmap lets the robot come in along it. -1 when no pose of it can be.
   int add_way(int type, const std::vector<geometry::Pose2>& way);
-  // Computes the times between every two points added (same type). Throws geometry::Stopped.
-  void compute(const geometry::StopCondition& stop = {});
+  // Computes the times between every two points added (same type). Throws core::Stopped.
+  void compute(const core::StopCondition& stop = {});
   // Seconds from a to b (points of the same type); kUnreachable otherwise, or for -1.
   double time(int a, int b) const;
 

@@ -36,8 +36,8 @@ struct PlanStats {
   // it: searches of the combined roadmap for tasks (one per task, more on
   // auction retries); tmp: MoveRobot motion queries on type roadmaps.
   long motion_queries = 0;
-  long lazy_searches = 0;  // all graph searches, re-searches after invalid edges included
-  long edge_checks = 0;    // motion edges validated
+  long graph_searches = 0;  // all graph searches, re-searches after invalid edges included (plan.json: lazy_searches)
+  long edge_checks = 0;     // motion edges validated
   std::size_t roadmap_vertices = 0;
   std::size_t roadmap_edges = 0;
   baseline::FfrobStats ffrob;  // Method::ffrob only

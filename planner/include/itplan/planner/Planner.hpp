@@ -17,8 +17,8 @@
 // time.
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
@@ -50,7 +50,7 @@ struct PlanRequest {
   std::vector<scenario::Task> tasks{};                  // payloads to move; empty: the scenario's own tasks
   double time_limit_s = 0.0;                            // wall-clock limit for this query; 0: none
   Method method = Method::it;                           // or the FFRob baseline
-  geometry::StopCondition stop{};                       // also stops the query (a deadline, a CancelToken)
+  core::StopCondition stop{};                           // also stops the query (a deadline, a CancelToken)
   std::function<void(const PlanProgress&)> progress{};  // optional
 };
 
@@ -73,7 +73,7 @@ class Planner {
   // cancelled when `stop` ran out first (build() may then be called again).
   // Throws templates::TemplateError for a template that cannot be built.
   // Once built, returns solved at once.
-  Status build(const geometry::StopCondition& stop = {});
+  Status build(const core::StopCondition& stop = {});
   bool built() const { return built_.on; }
 
   // Plans and schedules the request's tasks from the robots' starts: robots
@@ -81,7 +81,7 @@ class Planner {
   // run at the same time. Tasks are taken in the request's order first
   // (prioritised planning); when one cannot be scheduled because robots of
   // an earlier task are in its way, it is given priority over that task and
-  // the schedule is planned again from there (planner/src/Coordinator.cpp).
+  // the schedule is planned again from there (planner/Coordinator.hpp).
   // When the stop condition ends the query, the tasks not yet scheduled are
   // marked timeout (cancelled).
   // The scenario is never changed. Throws UsageError before build(),
@@ -97,7 +97,7 @@ class Planner {
   // The combined roadmap, with the last query's task nodes until forget().
   const graph::Roadmap& roadmap() const { return combined_.roadmap; }
   // Each robot's start vertex in roadmap(), in the scenario's order (after build()).
-  const std::vector<graph::VertexId>& robot_starts() const { return combined_.seed_vertices; }
+  const std::vector<graph::VertexId>& robot_starts() const { return combined_.anchor_vertices; }
   const std::vector<templates::BuiltTemplate>& built_templates() const { return templates_; }
   // Task nodes of each task of the last query (none for a task never planned).
   const std::vector<search::TaskNodes>& task_nodes() const { return task_nodes_; }
@@ -114,20 +114,14 @@ class Planner {
     }
   };
 
-  void build_all(const geometry::StopCondition& stop);
+  void build_all(const core::StopCondition& stop);
   // The task's flow and robots by the method asked for.
   search::TaskFlow task_flow(const scenario::Task& task, const search::TaskNodes& nodes, Method method,
                              search::Fleet& fleet, graph::EdgeValidator& validator, PlanStats& stats,
-                             const geometry::StopCondition& stop);
+                             const core::StopCondition& stop);
   TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
-                     graph::EdgeValidator& validator, PlanStats& stats, const geometry::StopCondition& stop);
+                     graph::EdgeValidator& validator, PlanStats& stats, const core::StopCondition& stop);
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
-  // Plans and schedules every task (the coordinator); fills result.tasks in
-  // the tasks' order and returns how often it changed their priority order.
-  long coordinate(const std::vector<scenario::Task>& tasks, const PlanRequest& request, search::Fleet& fleet,
-                  const std::vector<std::string>& names, graph::EdgeValidator& validator,
-                  schedule::Scheduler& scheduler, PlanResult& result, const geometry::StopCondition& stop);
-
   scenario::Scenario scenario_;
   std::vector<geometry::FreeSpace> spaces_;
   std::uint64_t seed_ = 0;

@@ -12,8 +12,8 @@
 namespace itplan::planner {
 
 // Template `index` of the scenario, built from its own seed stream.
-// Throws templates::TemplateError, and geometry::Stopped when `stop` expires.
+// Throws templates::TemplateError, and core::Stopped when `stop` expires.
 templates::BuiltTemplate build_scenario_template(const scenario::Scenario& scenario, std::size_t index,
-                                                 std::uint64_t seed, const geometry::StopCondition& stop = {});
+                                                 std::uint64_t seed, const core::StopCondition& stop = {});
 
 }  // namespace itplan::planner

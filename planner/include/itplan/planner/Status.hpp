@@ -2,7 +2,7 @@
 // itplan/Error.hpp), and the method a query plans with.
 #pragma once
 
-#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/core/StopCondition.hpp>
 
 #include <optional>
 #include <string>
@@ -17,7 +17,7 @@ namespace itplan::planner {
 enum class Status { solved, infeasible, unscheduled, timeout, cancelled };
 const char* to_string(Status status);
 // The status of work a stop condition cut short.
-Status status_of(geometry::StopReason reason);
+Status status_of(core::StopReason reason);
 
 // How each task's flow and robots are found: one search of the combined
 // roadmap and an auction (Interaction Templates), or the FFRob-style

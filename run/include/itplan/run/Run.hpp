@@ -6,7 +6,7 @@
 // objects, CSV rows (BenchRow.hpp).
 #pragma once
 
-#include <itplan/geometry/StopCondition.hpp>
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/planner/Planner.hpp>
@@ -30,7 +30,7 @@ struct RunResult;
 struct RunOptions {
   std::optional<std::uint64_t> seed{};  // seed_for(scenario, seed) is used
   planner::Method method = planner::Method::it;
-  geometry::StopCondition stop{};         // placing, building and planning together
+  core::StopCondition stop{};             // placing, building and planning together
   placement::PlacementOptions placing{};  // for `auto:` placements
   // Told as each stage starts (placing only when there is one), with what
   // the run holds so far (the placement before building, the built planner before planning).

@@ -44,7 +44,7 @@ struct SafeInterval {
 // robots in `ignore_tail` are seen only until their trajectories end (they
 // are asked to give way afterwards); `alone` sees no one (to find who is in
 // the way of the route the robot would take by itself).
-struct Viewer {
+struct ReservationView {
   int robot = -1;
   const std::vector<char>* ignore_tail = nullptr;
   bool alone = false;
@@ -63,12 +63,12 @@ class Reservations {
   std::size_t size() const { return robots_.size(); }
 
   // The maximal intervals in which the viewer may stand at the pose, in time order.
-  std::vector<SafeInterval> safe_intervals(const Viewer& viewer, const geometry::Pose2& pose) const;
+  std::vector<SafeInterval> safe_intervals(const ReservationView& viewer, const geometry::Pose2& pose) const;
 
   // The earliest departure in [lo, hi] at which moving from a to b, taking
   // `duration`, meets no one between leaving and arriving; none if there is none.
-  std::optional<double> earliest_departure(const Viewer& viewer, const geometry::Pose2& a, const geometry::Pose2& b,
-                                           double duration, double lo, double hi) const;
+  std::optional<double> earliest_departure(const ReservationView& viewer, const geometry::Pose2& a,
+                                           const geometry::Pose2& b, double duration, double lo, double hi) const;
 
   // A motion of straight steps (a curve's samples, times from its start) as
   // the next query checks it: a run of steps that no footprint point strays
@@ -84,8 +84,8 @@ class Reservations {
 
   // The same as earliest_departure for such a motion, driven without
   // stopping: the earliest departure in [lo, hi] at which no step meets anyone.
-  std::optional<double> earliest_departure_along(const Viewer& viewer, const std::vector<QueryStep>& steps, double lo,
-                                                 double hi) const;
+  std::optional<double> earliest_departure_along(const ReservationView& viewer, const std::vector<QueryStep>& steps,
+                                                 double lo, double hi) const;
 
   // The robots whose reservations the viewer's trajectory (standing at its end
   // forever) meets, earliest meeting first; with `tails_only`, only meetings
@@ -131,11 +131,12 @@ class Reservations {
   // window, by robot and then segment (the order the answers depend on).
   void candidates(int viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const;
   // candidates() without the segments the viewer does not see.
-  void seen_near(const Viewer& viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const;
+  void seen_near(const ReservationView& viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const;
   // earliest_departure() for robot r among these segments (candidates' order).
   // With `extra` metres more clearance than the pair margin.
   std::optional<double> departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b, double duration,
                                         double lo, double hi, const std::vector<Near>& near, double extra = 0.0) const;
+  class DepartureTrials;  // departure_among's parts (Reservations.cpp)
   bool apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
   // The next grid index after k worth testing, given a lower bound on the
   // distance at k and how fast the distance can shrink.

@@ -1,8 +1,9 @@
-// Execution (issue 4): every robot's timed, collision-free trajectory from
+// Execution: every robot's timed, collision-free trajectory from
 // t = 0, the payload's pickups, hand-offs and dropoffs, and the makespan.
 //
 // Prioritised planning (Erdmann and Lozano-Perez 1987) with SIPP legs
-// (Sipp.hpp): tasks in scenario order, each task's subtasks in flow order;
+// (Sipp.hpp): tasks in the coordinator's order (planner/Coordinator.hpp), each
+// task's subtasks in flow order;
 // each leg is planned around all trajectories planned before it and around
 // every robot standing where it last stopped. When the best route meets a
 // standing robot (one not holding a hand-off), the leg first goes around it
@@ -13,12 +14,12 @@
 // A robot giving way searches its whole roadmap component, outward from
 // where it stands, for a pose it can reach in time and stay at. On failure
 // the scheduler names the robots in the way, for a coordinator
-// (planner/src/Coordinator.cpp) to plan the task again in another order.
+// (planner/Coordinator.hpp) to plan the task again in another order.
 // Paper: Section V (execution time: robots really moving); the method is not the paper's.
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/schedule/Reservations.hpp>
 #include <itplan/schedule/Sipp.hpp>
 #include <itplan/search/Subtask.hpp>
@@ -85,8 +86,7 @@ class Scheduler {
   // Adds one task's subtasks (robots assigned) after everything scheduled so
   // far. On failure nothing changes and the reason is returned.
   std::optional<ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
-                                          const std::vector<std::string>& robot_names,
-                                          const geometry::StopCondition& stop);
+                                          const std::vector<std::string>& robot_names, const core::StopCondition& stop);
 
   // Everything scheduled so far, to come back to (a coordinator replanning
   // from an earlier point); the statistics keep counting.
@@ -110,22 +110,21 @@ class Scheduler {
 
   std::optional<Failure> add_chain(int task, const std::vector<search::Subtask>& subtasks,
                                    const std::vector<double>& hold_until, const std::vector<std::string>& names,
-                                   const geometry::StopCondition& stop);
+                                   const core::StopCondition& stop);
   // Plans and commits a leg for `robot`; robots in the way give way, except
   // `holding`. `planned_through`: the leg as if those standing about gave way, when
   // the caller has planned it already (its first try).
   LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names, Failure& why,
-                       const geometry::StopCondition& stop, const LegResult* planned_through = nullptr);
+                       const core::StopCondition& stop, const LegResult* planned_through = nullptr);
   // A receiver's leg: it leaves late enough to come to the hand-off just in
   // time (else as commit_leg does).
   LegResult commit_receiving_leg(int robot, const LegRequest& request, int holding,
-                                 const std::vector<std::string>& names, Failure& why,
-                                 const geometry::StopCondition& stop);
+                                 const std::vector<std::string>& names, Failure& why, const core::StopCondition& stop);
   // Which robots' standing a leg of `robot` may ask to give way: all but
   // itself and the one holding a hand-off for it.
   std::vector<char> standing_aside(int robot, int holding) const;
   // The robots in the way of the leg the robot would take if it were alone.
-  std::vector<int> in_the_way_of(int robot, const LegRequest& request, const geometry::StopCondition& stop);
+  std::vector<int> in_the_way_of(int robot, const LegRequest& request, const core::StopCondition& stop);
   LegRequest request_for(int robot) const;
   void commit(int robot, const LegResult& leg);
 

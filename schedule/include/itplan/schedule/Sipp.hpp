@@ -18,8 +18,8 @@
 // Not in the paper: the schedule behind Section V's execution times.
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/schedule/Reservations.hpp>
@@ -53,7 +53,7 @@ class CurveCache {
 };
 
 struct LegRequest {
-  Viewer viewer;
+  ReservationView view;
   // Where the leg keeps the curves it checks; null: the leg's own.
   CurveCache* curves = nullptr;
   const geometry::AgentType* type = nullptr;
@@ -99,6 +99,6 @@ struct LegResult {
 };
 
 LegResult plan_leg(graph::Roadmap& roadmap, const Reservations& reservations, const LegRequest& request,
-                   graph::EdgeValidator& validator, const geometry::StopCondition& stop);
+                   graph::EdgeValidator& validator, const core::StopCondition& stop);
 
 }  // namespace itplan::schedule

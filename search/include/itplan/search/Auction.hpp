@@ -36,6 +36,6 @@ struct AuctionOutcome {
 // `fleet` unchanged when some subtask cannot be staffed.
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
                            graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm,
-                           const geometry::StopCondition& stop = {});
+                           const core::StopCondition& stop = {});
 
 }  // namespace itplan::search

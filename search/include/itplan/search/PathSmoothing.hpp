@@ -1,4 +1,4 @@
-// Shorter, smoother subtask paths after the search (issue 19), in the spirit
+// Shorter, smoother subtask paths after the search, in the spirit
 // of OMPL's PathSimplifier (Sucan, Moll and Kavraki 2012): a greedy pass
 // that drops every vertex it can, random shortcuts between points along the
 // path, and a pass over the headings of the poses between (turns spread over
@@ -12,9 +12,9 @@
 // Not in the paper: what a robot would drive of the roadmap's path.
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/search/Subtask.hpp>
 
@@ -40,16 +40,17 @@ struct SmoothingStats {
 std::vector<geometry::Pose2> smooth_path(const std::vector<geometry::Pose2>& path, std::size_t fixed_front,
                                          std::size_t fixed_back, const geometry::FreeSpace& space, double resolution,
                                          std::uint64_t seed, SmoothingStats& stats,
-                                         const geometry::StopCondition& stop = {});
+                                         const core::StopCondition& stop = {});
 
 // Smooths each subtask's path: its `vertices` become the smoothed path's
 // poses (new ones added to the roadmap as vertices of the layer, without
 // edges: only the schedule's carry follows them), its `duration` their
 // motions' durations, and its `path` the poses a plan writes (for a type
 // with a turning radius, the curves' samples: geometry::motion_samples).
+// Not smoothing is write_subtask_paths alone.
 void smooth_subtasks(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks,
-                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed, bool smooth,
-                     SmoothingStats& stats, const geometry::StopCondition& stop = {});
+                     const std::vector<geometry::FreeSpace>& spaces, double resolution, std::uint64_t seed,
+                     SmoothingStats& stats, const core::StopCondition& stop = {});
 
 // Sets each subtask's `path` to the poses a plan writes for its `vertices`
 // as they are: the vertices' poses, or for a type with a turning radius the

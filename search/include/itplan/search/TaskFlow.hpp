@@ -6,8 +6,8 @@
 // that subtask is taken out for this task and the roadmap searched again.
 #pragma once
 
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/scenario/Task.hpp>
 #include <itplan/search/Auction.hpp>
@@ -48,8 +48,9 @@ struct TaskFlowQuery {
   graph::SearchAlgorithm algorithm = graph::SearchAlgorithm::astar;
   // The A* bound's payload speed (payload_speed_bound); none: Dijkstra.
   std::optional<double> payload_speed;
-  // Smoothing the subtasks' paths before the auction (PathSmoothing.hpp):
-  // each type's free space (none: the paths stay as searched), the seed.
+  // The subtasks' paths before the auction (PathSmoothing.hpp), written for
+  // each type's free space (none: left as the search's vertices), smoothed
+  // with the seed unless `smoothing` is false (the scenario's planner.smoothing).
   const std::vector<geometry::FreeSpace>* spaces = nullptr;
   double resolution = 0.1;
   std::uint64_t smoothing_seed = 0;
@@ -68,9 +69,8 @@ void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<grap
 
 // Searches, cuts and auctions one task; moves `fleet` along when solved.
 // Edges taken out for staffing are allowed again before it returns.
-// Throws geometry::Stopped when `stop` expires.
+// Throws core::Stopped when `stop` expires.
 TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fleet& fleet,
-                        graph::EdgeValidator& validator, TaskFlowStats& stats,
-                        const geometry::StopCondition& stop = {});
+                        graph::EdgeValidator& validator, TaskFlowStats& stats, const core::StopCondition& stop = {});
 
 }  // namespace itplan::search

@@ -25,7 +25,6 @@ inline constexpr int kTaskPosesPerType = 8;
 
 TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
                          const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
-                         const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,
-                         geometry::Rng& rng);
+                         const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k, core::Rng& rng);
 
 }  // namespace itplan::search

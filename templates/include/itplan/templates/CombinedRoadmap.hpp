@@ -24,7 +24,7 @@ struct PlacedTemplate {
 };
 
 // A pose that must be in a layer, such as a robot's start.
-struct Seed {
+struct AnchorPose {
   int type = -1;
   geometry::Pose2 pose;
 };
@@ -34,15 +34,15 @@ struct CombinedRoadmapInput {
   const std::vector<geometry::FreeSpace>* spaces = nullptr;  // one per type
   const std::vector<BuiltTemplate>* templates = nullptr;
   std::vector<PlacedTemplate> placements;
-  std::vector<Seed> seeds;
+  std::vector<AnchorPose> anchors;  // poses that must be in their layers (robots' starts)
   graph::PrmSettings prm;
   std::uint64_t seed = 0;
-  geometry::StopCondition stop;  // building throws geometry::Stopped when it expires
+  core::StopCondition stop;  // building throws core::Stopped when it expires
 };
 
 struct CombinedRoadmap {
   graph::Roadmap roadmap;
-  std::vector<graph::VertexId> seed_vertices;              // one per input seed
+  std::vector<graph::VertexId> anchor_vertices;            // one per anchor, in order
   std::vector<std::unique_ptr<graph::LayerIndex>> layers;  // one per type
   // Interaction poses that are invalid in the world, said with the participant
   // and the pose; those placements offer no hand-off to or from them.

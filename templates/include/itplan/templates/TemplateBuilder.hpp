@@ -6,9 +6,9 @@
 #pragma once
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Rng.hpp>
+#include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
-#include <itplan/geometry/Rng.hpp>
-#include <itplan/geometry/StopCondition.hpp>
 #include <itplan/graph/PrmSettings.hpp>
 #include <itplan/templates/TemplateSpec.hpp>
 
@@ -50,9 +50,8 @@ class TemplateError : public Error {
 };
 
 // `types` are the scenario's agent types; participant types are looked up by name.
-// Throws geometry::Stopped when `stop` expires.
+// Throws core::Stopped when `stop` expires.
 BuiltTemplate build_template(const TemplateSpec& spec, const std::vector<geometry::AgentType>& types, long samples,
-                             const graph::PrmSettings& prm, geometry::Rng& rng,
-                             const geometry::StopCondition& stop = {});
+                             const graph::PrmSettings& prm, core::Rng& rng, const core::StopCondition& stop = {});
 
 }  // namespace itplan::templates

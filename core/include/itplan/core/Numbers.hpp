@@ -1,0 +1,19 @@
+// Numbers read from and written into text (options, map files, messages)
+// the same whatever the process's locale (std::stod and printf follow
+// LC_NUMERIC; a host program may have set "de_DE", where "0.05" is not a number).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace itplan::core {
+
+// The finite number that is the whole of `text` (an optional '+' or '-',
+// digits, a point, an exponent); none for anything else, "inf" and "nan" included.
+std::optional<double> parse_number(std::string_view text);
+
+// `v` with `significant` digits, as printf's "%.*g" in the C locale.
+std::string number_text(double v, int significant = 6);
+
+}  // namespace itplan::core

@@ -1,0 +1,121 @@
+// The coordinator: which task's robots yield to which (Planner::plan calls
+// it; planner/src/Coordinator.cpp says how and why). It holds the order the
+// tasks are tried in, the schedule's checkpoint before each position, the
+// priorities added so far and the robots the current task is tried without.
+// It plans through a callable and schedules through a CoordinatedSchedule,
+// so that its policy can be tested with a schedule scripted to fail.
+// Not in the paper: the paper plans one task; the coordination is in the
+// spirit of Priority-Based Search (Ma et al., AAAI 2019).
+#pragma once
+
+#include <itplan/core/StopCondition.hpp>
+#include <itplan/planner/PlanResult.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/Auction.hpp>
+
+#include <functional>
+#include <optional>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace itplan::planner {
+
+// The schedule as the coordinator drives it: tasks added one after another,
+// a checkpoint after each, rewinds to one. Checkpoint 0 is the start.
+class CoordinatedSchedule {
+ public:
+  virtual ~CoordinatedSchedule() = default;
+  // Where the robot stands once everything scheduled so far is done, and from when.
+  virtual graph::VertexId parked_at(int robot) const = 0;
+  virtual double free_at(int robot) const = 0;
+  virtual long legs() const = 0;  // planned so far, for progress
+  // Adds the task after everything so far; on failure nothing changes.
+  virtual std::optional<schedule::ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                                            const core::StopCondition& stop) = 0;
+  // Appends a checkpoint of the schedule as it is now.
+  virtual void checkpoint() = 0;
+  // Back to checkpoint `k`; later checkpoints are dropped.
+  virtual void rewind(int k) = 0;
+  // Whether the robot's trajectory changed between checkpoints k and k + 1.
+  virtual bool moved_after(int k, int robot) const = 0;
+};
+
+// schedule::Scheduler as the coordinator drives it.
+class SchedulerCheckpoints final : public CoordinatedSchedule {
+ public:
+  SchedulerCheckpoints(schedule::Scheduler& scheduler, std::vector<std::string> robot_names);
+  graph::VertexId parked_at(int robot) const override { return scheduler_.parked_at(robot); }
+  double free_at(int robot) const override { return scheduler_.free_at(robot); }
+  long legs() const override { return scheduler_.stats().legs; }
+  std::optional<schedule::ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                                    const core::StopCondition& stop) override;
+  void checkpoint() override { snapshots_.push_back(scheduler_.save()); }
+  void rewind(int k) override;
+  bool moved_after(int k, int robot) const override;
+
+ private:
+  schedule::Scheduler& scheduler_;
+  std::vector<std::string> names_;
+  std::vector<schedule::Scheduler::Snapshot> snapshots_;
+};
+
+class Coordinator {
+ public:
+  // Plans task `task`'s flow and robots with the fleet as it stands (its
+  // robots parked where the schedule leaves them, some excluded).
+  using PlanTask = std::function<TaskPlan(int task, search::Fleet& fleet)>;
+  // Robots one task is tried without, one after another, where no other order helps.
+  static constexpr int kMaxExclusions = 2;
+
+  Coordinator(std::vector<std::string> task_names, int robots, CoordinatedSchedule& schedule,
+              std::function<void(const PlanProgress&)> progress = {});
+
+  // Plans and schedules every task: their plans in task order. When `stop`
+  // fires, the tasks not yet done are unplanned with its status (stopped()).
+  std::vector<TaskPlan> run(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop);
+
+  // The order the tasks were last tried in (task indices).
+  const std::vector<int>& order() const { return order_; }
+  // How often a task was given priority over an earlier one.
+  long reorders() const { return reorders_; }
+  // Whether task `a` was given priority over task `b`.
+  bool gave_priority(int a, int b) const { return before_.count({a, b}) > 0; }
+  std::optional<Status> stopped() const { return stopped_; }
+  double scheduling_s() const { return scheduling_s_; }
+
+ private:
+  void load_fleet(search::Fleet& fleet) const;
+  // Schedules a solved plan: true when the task is done at this position
+  // (scheduled, or given up on), false when the search goes on from pos_.
+  bool schedule(TaskPlan& plan, int task, const core::StopCondition& stop);
+  // The position of the latest earlier task that last moved one of the
+  // blockers, if `task` may still be put before it; else none.
+  std::optional<int> reorder_target(const schedule::ScheduleFailure& failure, int task) const;
+  // Puts the task at pos_ before the one at `to`, and rewinds to there.
+  void give_priority(int to);
+  // The task at pos_ once more without the robot whose leg failed, if allowed.
+  bool try_without(int robot, const TaskPlan& failed);
+  void next_position();
+  void report(const char* stage, int done) const;
+
+  std::vector<std::string> task_names_;
+  CoordinatedSchedule& schedule_;
+  std::function<void(const PlanProgress&)> progress_;
+  std::vector<int> order_;
+  std::vector<std::optional<TaskPlan>> plans_;
+  std::set<std::pair<int, int>> before_;  // (a, b): task a keeps priority over task b
+  long reorders_ = 0;
+  long max_reorders_ = 0;
+  int pos_ = 0;
+  // Robots the task at pos_ may not use, after its schedule failed on their
+  // legs, and that first failure (kept when no flow is left without them).
+  std::vector<char> excluded_;
+  std::optional<TaskPlan> first_failure_;
+  std::optional<Status> stopped_;
+  double scheduling_s_ = 0.0;
+};
+
+}  // namespace itplan::planner

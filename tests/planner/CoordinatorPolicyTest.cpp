@@ -1,0 +1,191 @@
+// The coordinator's policy (planner/Coordinator.hpp) against a schedule
+// scripted to fail: the query's order first, priority to a blocked task over
+// the earlier one that moved the robot in its way (each pair once), robots
+// excluded one after another where no order helps, and a stop that leaves
+// the rest unplanned. Whole scenarios through the planner: CoordinatorTest.cpp.
+#include <itplan/planner/Coordinator.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace itplan::test {
+namespace {
+
+using planner::Coordinator;
+using planner::Status;
+using planner::TaskPlan;
+
+// Tasks are scheduled in a list; task t moves the robots of moves[t], and
+// fails while a task in blocked_by[t] is scheduled, blocked by what it moved;
+// a subtask's robot in failing_robots fails its leg.
+class ScriptedSchedule final : public planner::CoordinatedSchedule {
+ public:
+  std::map<int, std::set<int>> moves, blocked_by;
+  std::set<int> failing_robots;
+  std::vector<int> scheduled;
+  std::vector<std::vector<int>> checkpoints{{}};
+  int added = 0;
+
+  graph::VertexId parked_at(int robot) const override { return static_cast<graph::VertexId>(100 + robot); }
+  double free_at(int) const override { return 0.0; }
+  long legs() const override { return added; }
+  std::optional<schedule::ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
+                                                    const core::StopCondition&) override {
+    for (const int other : blocked_by[task])
+      if (std::count(scheduled.begin(), scheduled.end(), other))
+        return schedule::ScheduleFailure{"blocked", {*moves[other].begin()}, -1};
+    for (const auto& s : subtasks)
+      if (failing_robots.count(s.robot))
+        return schedule::ScheduleFailure{"robot " + std::to_string(s.robot), {}, s.robot};
+    scheduled.push_back(task);
+    ++added;
+    return std::nullopt;
+  }
+  void checkpoint() override { checkpoints.push_back(scheduled); }
+  void rewind(int k) override {
+    checkpoints.resize(k + 1);
+    scheduled = checkpoints[k];
+  }
+  bool moved_after(int k, int robot) const override {
+    for (const int t : checkpoints[k + 1])
+      if (!std::count(checkpoints[k].begin(), checkpoints[k].end(), t) && moves.count(t) && moves.at(t).count(robot))
+        return true;
+    return false;
+  }
+};
+
+// A solved plan whose one subtask takes the first robot not excluded.
+struct Planning {
+  std::vector<int> calls;
+  std::vector<std::vector<char>> exclusions;
+  int stop_at = -1;  // the call that finds time ran out
+  TaskPlan operator()(int task, search::Fleet& fleet) {
+    if (static_cast<int>(calls.size()) == stop_at) throw core::Stopped(core::StopReason::time_limit);
+    calls.push_back(task);
+    exclusions.push_back(fleet.excluded);
+    TaskPlan plan;
+    plan.task = task;
+    plan.status = Status::solved;
+    search::Subtask s;
+    for (int r = 0; r < static_cast<int>(fleet.excluded.size()); ++r)
+      if (!fleet.excluded[r]) {
+        s.robot = r;
+        break;
+      }
+    plan.subtasks.push_back(s);
+    return plan;
+  }
+};
+
+std::vector<TaskPlan> run(Coordinator& coordinator, Planning& planning) {
+  search::Fleet fleet;
+  return coordinator.run(std::ref(planning), fleet, {});
+}
+
+TEST(CoordinatorPolicy, WithoutConflictsTheQuerysOrderStandsAndEachTaskIsPlannedOnce) {
+  ScriptedSchedule schedule;
+  Coordinator coordinator({"a", "b", "c"}, 3, schedule);
+  Planning planning;
+  const auto plans = run(coordinator, planning);
+  ASSERT_EQ(plans.size(), 3u);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(plans[i].status, Status::solved);
+  EXPECT_EQ(coordinator.order(), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(planning.calls, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(coordinator.reorders(), 0);
+  EXPECT_EQ(schedule.scheduled, (std::vector<int>{0, 1, 2}));
+  // Where each robot is parked reaches the planning step.
+  search::Fleet given, seen;
+  Coordinator again({"a"}, 2, schedule);
+  again.run(
+      [&](int, search::Fleet& f) {
+        seen = f;
+        return TaskPlan{};
+      },
+      given, {});
+  EXPECT_EQ(seen.at, (std::vector<graph::VertexId>{100, 101}));
+}
+
+TEST(CoordinatorPolicy, ABlockedTaskGoesBeforeTheTaskThatMovedTheRobotInItsWay) {
+  ScriptedSchedule schedule;
+  schedule.moves = {{0, {5}}, {1, {6}}, {2, {7}}};
+  schedule.blocked_by[2] = {1};  // task 1 parks robot 6 where task 2 must pass
+  Coordinator coordinator({"a", "b", "c"}, 8, schedule);
+  Planning planning;
+  const auto plans = run(coordinator, planning);
+  for (const auto& p : plans) EXPECT_EQ(p.status, Status::solved) << p.message;
+  EXPECT_EQ(coordinator.order(), (std::vector<int>{0, 2, 1}));
+  EXPECT_TRUE(coordinator.gave_priority(2, 1));
+  EXPECT_FALSE(coordinator.gave_priority(2, 0));
+  EXPECT_EQ(coordinator.reorders(), 1);
+  // Rewound to before task 1, the tasks before it kept: 0, 1, 2 (fails), then 2, 1.
+  EXPECT_EQ(planning.calls, (std::vector<int>{0, 1, 2, 2, 1}));
+  EXPECT_EQ(schedule.scheduled, (std::vector<int>{0, 2, 1}));
+}
+
+TEST(CoordinatorPolicy, EachPairIsReorderedOnceSoMutualBlockersEnd) {
+  ScriptedSchedule schedule;
+  schedule.moves = {{0, {0}}, {1, {1}}};
+  schedule.blocked_by = {{0, {1}}, {1, {0}}};  // neither order works
+  Coordinator coordinator({"a", "b"}, 2, schedule);
+  Planning planning;
+  const auto plans = run(coordinator, planning);
+  EXPECT_EQ(coordinator.reorders(), 1);
+  EXPECT_EQ(coordinator.order(), (std::vector<int>{1, 0}));
+  EXPECT_EQ(plans[1].status, Status::solved);
+  EXPECT_EQ(plans[0].status, Status::unscheduled);
+  EXPECT_EQ(plans[0].message, "task 'a': blocked");
+  EXPECT_TRUE(plans[0].subtasks.empty());
+}
+
+TEST(CoordinatorPolicy, WhereNoOrderHelpsTheTaskIsTriedWithoutTheRobotsWhoseLegsFailed) {
+  ScriptedSchedule schedule;
+  schedule.failing_robots = {0, 1};
+  Coordinator coordinator({"a"}, 3, schedule);
+  Planning planning;
+  const auto plans = run(coordinator, planning);
+  EXPECT_EQ(plans[0].status, Status::solved);
+  EXPECT_EQ(plans[0].subtasks.at(0).robot, 2);
+  ASSERT_EQ(planning.exclusions.size(), 3u);
+  EXPECT_EQ(planning.exclusions[1], (std::vector<char>{1, 0, 0}));
+  EXPECT_EQ(planning.exclusions[2], (std::vector<char>{1, 1, 0}));
+}
+
+TEST(CoordinatorPolicy, AfterTwoExclusionsTheFirstFailureIsReportedAndTheNextTaskStartsAfresh) {
+  ScriptedSchedule schedule;
+  schedule.failing_robots = {0, 1, 2};
+  Coordinator coordinator({"a", "b"}, 4, schedule);
+  Planning planning;
+  const auto plans = run(coordinator, planning);
+  static_assert(Coordinator::kMaxExclusions == 2);
+  EXPECT_EQ(plans[0].status, Status::unscheduled);
+  EXPECT_EQ(plans[0].message, "task 'a': robot 0");  // the first failure, not the last
+  EXPECT_TRUE(plans[0].subtasks.empty());
+  // Robot 3 is never tried for a; task b starts with every robot again.
+  EXPECT_EQ(planning.calls, (std::vector<int>{0, 0, 0, 1, 1, 1}));
+  EXPECT_EQ(planning.exclusions[3], (std::vector<char>{0, 0, 0, 0}));
+  EXPECT_EQ(plans[1].message, "task 'b': robot 0");
+}
+
+TEST(CoordinatorPolicy, AStopLeavesTheTasksNotDoneUnplannedWithItsStatus) {
+  ScriptedSchedule schedule;
+  std::vector<std::pair<std::string, int>> progress;
+  Coordinator coordinator({"a", "b", "c"}, 1, schedule,
+                          [&](const planner::PlanProgress& p) { progress.emplace_back(p.stage, p.tasks_done); });
+  Planning planning;
+  planning.stop_at = 1;
+  const auto plans = run(coordinator, planning);
+  EXPECT_EQ(coordinator.stopped(), Status::timeout);
+  EXPECT_EQ(plans[0].status, Status::solved);
+  EXPECT_EQ(plans[1].status, Status::timeout);
+  EXPECT_EQ(plans[2].status, Status::timeout);
+  EXPECT_EQ(plans[2].task, 2);
+  const std::vector<std::pair<std::string, int>> expected{
+      {"planning", 0}, {"scheduling", 0}, {"scheduling", 1}, {"planning", 1}};
+  EXPECT_EQ(progress, expected);
+}
+
+}  // namespace
+}  // namespace itplan::test
