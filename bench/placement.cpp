@@ -15,6 +15,7 @@
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -166,20 +167,20 @@ Outcome place_and_plan(const io::LoadedScenario& loaded, std::uint64_t seed, pla
 
 void compare(const std::string& name, const std::string& text, const std::string* hand) {
   const io::LoadedScenario loaded = io::load_scenario_text(text, name + ".yaml");
-  constexpr std::uint64_t kSeed = 7;
-  const Outcome automatic = place_and_plan(loaded, kSeed, placement::PlacementSearch::optimise);
-  const Outcome best = place_and_plan(loaded, kSeed, placement::PlacementSearch::dense);
+  const std::uint64_t seed = run::seed_for(loaded.scenario, std::nullopt);
+  const Outcome automatic = place_and_plan(loaded, seed, placement::PlacementSearch::optimise);
+  const Outcome best = place_and_plan(loaded, seed, placement::PlacementSearch::dense);
   double random = 0.0;
   constexpr int kRandom = 10;
   int solved = 0;
   for (int i = 0; i < kRandom; ++i) {
-    const Outcome r = place_and_plan(loaded, kSeed + 100 + i, placement::PlacementSearch::random);
+    const Outcome r = place_and_plan(loaded, seed + 100 + i, placement::PlacementSearch::random);
     if (std::isfinite(r.planned)) random += r.planned, ++solved;
   }
   double by_hand = std::numeric_limits<double>::quiet_NaN();
   if (hand) {
     const io::LoadedScenario h = io::load_scenario_text(*hand, name + "-hand.yaml");
-    by_hand = planned_cost(h.scenario, h.free_spaces, kSeed);
+    by_hand = planned_cost(h.scenario, h.free_spaces, seed);
   }
   std::printf("| %s | %.2f | %.2f | %.2f (%d/%d solved) | %s | %.4f | %ld | %.3f | %ld | %.4f |\n", name.c_str(),
               automatic.planned, best.planned, solved ? random / solved : 0.0, solved, kRandom,
@@ -254,7 +255,8 @@ int main(int argc, char** argv) {
   std::printf("\n| docks K | auto s | evaluations | estimated mean cost |\n|---|---|---|---|\n");
   for (int docks = 1; docks <= 4; ++docks) {
     const io::LoadedScenario loaded = io::load_scenario_text(wavy_lake(docks), "wavy.yaml");
-    const auto report = placement::place_templates(loaded.scenario, loaded.free_spaces, 7);
+    const auto report =
+        placement::place_templates(loaded.scenario, loaded.free_spaces, run::seed_for(loaded.scenario, std::nullopt));
     std::printf("| %d | %.4f | %ld | %.2f |\n", docks, report.seconds, report.evaluations, report.objective);
   }
   return 0;

@@ -12,6 +12,7 @@
 
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -73,7 +74,7 @@ Row parse(const std::string& line) {
 
 Row run(const scenario::Scenario& s, planner::Method method) {
   const auto t0 = std::chrono::steady_clock::now();
-  planner::Planner planner(s, s.seed.value_or(7));
+  planner::Planner planner(s, run::seed_for(s, std::nullopt));
   planner.build();
   const planner::PlanResult result = planner.plan({.method = method});
   Row r;

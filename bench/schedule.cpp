@@ -10,6 +10,7 @@
 
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <algorithm>
@@ -71,8 +72,8 @@ struct Row {
   double makespan, estimate;
 };
 
-Row run(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
-  planner::Planner planner(s, spaces, s.seed.value_or(7));
+Row measure(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
+  planner::Planner planner(s, spaces, run::seed_for(s, std::nullopt));
   planner.build();
   const planner::PlanResult r = planner.plan();
   Row row{s.name, static_cast<int>(s.robots.size()), static_cast<int>(s.tasks.size()), 0, r.stats, r.schedule.makespan,
@@ -101,7 +102,7 @@ int main(int argc, char** argv) {
               "makespan", "estimate", "legs", "gives", "expanded");
   for (const char* name : {"river", "field", "lake", "harbour"}) {
     const auto loaded = io::load_scenario_file(dir + "/" + name + ".yaml");
-    print(run(loaded.scenario, loaded.free_spaces));
+    print(measure(loaded.scenario, loaded.free_spaces));
   }
   std::vector<Row> rows;
   const auto checked = [](const scenario::Scenario& s) {
@@ -115,11 +116,11 @@ int main(int argc, char** argv) {
   };
   {
     const scenario::Scenario s = bench::large_world(5000);
-    print(run(s, checked(s)));
+    print(measure(s, checked(s)));
   }
   for (const int robots : {2, 8, 32}) {
     const scenario::Scenario s = yard(robots);
-    rows.push_back(run(s, checked(s)));
+    rows.push_back(measure(s, checked(s)));
     print(rows.back());
   }
   for (const auto& r : rows)
@@ -132,7 +133,7 @@ int main(int argc, char** argv) {
   // a holonomic truck one straight motion.
   for (const int robots : {8, 32}) {
     const scenario::Scenario s = yard(robots, {geometry::MotionModel::reeds_shepp, 3.0});
-    const Row car = run(s, checked(s));
+    const Row car = measure(s, checked(s));
     print(car);
     const Row& plain = *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.robots == robots; });
     std::printf(

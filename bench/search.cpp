@@ -18,6 +18,7 @@
 #include <itplan/graph/Components.hpp>
 #include <itplan/graph/Prm.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -166,7 +167,7 @@ int main(int argc, char** argv) {
     const scenario::Scenario s = bench::large_world(samples);
     auto check = scenario::check_scenario(s);
     if (!check.ok()) return 1;
-    planner::Planner planner(s, check.free_spaces, 7);
+    planner::Planner planner(s, check.free_spaces, run::seed_for(s, std::nullopt));
     const auto t0 = Clock::now();
     planner.build();
     const double setup_s = seconds_since(t0);

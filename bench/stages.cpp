@@ -9,6 +9,7 @@
 
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/run/Run.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <chrono>
@@ -32,13 +33,13 @@ struct Row {
   double total;
 };
 
-Row run(const std::string& series, const std::string& name, long size, const scenario::Scenario& s,
-        const std::vector<geometry::FreeSpace>& spaces) {
+Row measure(const std::string& series, const std::string& name, long size, const scenario::Scenario& s,
+            const std::vector<geometry::FreeSpace>& spaces) {
   // Best of three: the machine is shared; planning is deterministic.
   Row best{series, name, size, {}, 1e300};
   for (int round = 0; round < 3; ++round) {
     const auto t0 = std::chrono::steady_clock::now();
-    planner::Planner planner(s, spaces, s.seed.value_or(7));
+    planner::Planner planner(s, spaces, run::seed_for(s, std::nullopt));
     planner.build();
     planner::PlanResult result = planner.plan();
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -95,7 +96,7 @@ int main(int argc, char** argv) {
   std::vector<std::pair<std::string, double>> cases;
   for (const char* name : {"river", "field", "lake"}) {
     const auto loaded = io::load_scenario_file(dir + "/" + name + ".yaml");
-    const Row row = run("example", name, loaded.scenario.planner.prm.samples, loaded.scenario, loaded.free_spaces);
+    const Row row = measure("example", name, loaded.scenario.planner.prm.samples, loaded.scenario, loaded.free_spaces);
     print(row, nullptr, csv);
     cases.emplace_back(std::string(name) + "_end_to_end: seconds (paper: 0.33 s pre-processing alone)", row.total);
   }
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
         for (const auto& p : check.problems) std::printf("large world: %s: %s\n", p.path.c_str(), p.message.c_str());
         return 1;
       }
-      rows.push_back(run(what, "large", n, s, check.free_spaces));
+      rows.push_back(measure(what, "large", n, s, check.free_spaces));
       print(rows.back(), rows.size() > 1 ? &rows.front() : nullptr, csv);
     }
     for (const auto& r : rows)
