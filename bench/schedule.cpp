@@ -72,10 +72,12 @@ struct Row {
   double makespan, estimate;
 };
 
-Row measure(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces) {
+// `time_limit_s` > 0: planned under a time limit that never runs out, so
+// that every stop check reads the clock (SIPP checks at every expansion).
+Row measure(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces, double time_limit_s = 0.0) {
   planner::Planner planner(s, spaces, run::seed_for(s, std::nullopt));
   planner.build();
-  const planner::PlanResult r = planner.plan();
+  const planner::PlanResult r = planner.plan({.time_limit_s = time_limit_s});
   Row row{s.name, static_cast<int>(s.robots.size()), static_cast<int>(s.tasks.size()), 0, r.stats, r.schedule.makespan,
           0};
   for (const auto& t : r.tasks) {
@@ -129,6 +131,24 @@ int main(int argc, char** argv) {
                 (r.stats.schedule_s / r.stats.schedule.legs) /
                     (rows.front().stats.schedule_s / rows.front().stats.schedule.legs),
                 r.makespan / r.estimate);
+  // The clock read at every SIPP expansion under a time limit: the 32-robot
+  // yard with a limit that never runs out against none, best of three each, alternating.
+  {
+    const scenario::Scenario s = yard(32);
+    const auto spaces = checked(s);
+    double free_s = 1e300, limited_s = 1e300;
+    long expansions = 0;
+    for (int round = 0; round < 3; ++round) {
+      free_s = std::min(free_s, measure(s, spaces).stats.schedule_s);
+      const Row limited = measure(s, spaces, 1e5);
+      limited_s = std::min(limited_s, limited.stats.schedule_s);
+      expansions = limited.stats.schedule.expansions;
+    }
+    std::printf(
+        "case yard_32_time_limit: schedule time with a 1e5 s limit / without %.3f (%ld expansions, %.0f ns "
+        "each)\n",
+        limited_s / free_s, expansions, 1e9 * limited_s / static_cast<double>(expansions));
+  }
   // Cars: SIPP checks each step of a curve at its own time (tens a motion),
   // a holonomic truck one straight motion.
   for (const int robots : {8, 32}) {

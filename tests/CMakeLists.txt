@@ -82,6 +82,8 @@ itplan_tests(cli
 find_program(ITPLAN_LAYER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
 add_test(NAME style.layers COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py ${PROJECT_SOURCE_DIR})
 add_test(NAME style.layers_self_test COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
+# Every relative link of the README, CONTRIBUTING and docs/ reaches its file and heading.
+add_test(NAME style.doc_links COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_links.py ${PROJECT_SOURCE_DIR})
 
 # examples/embedding configured, built and run against an installed prefix with find_package(itplan).
 add_test(NAME install.find_package_consumer
