@@ -68,7 +68,7 @@ itplan_tests(planner
   LIBRARIES itplan::planner itplan::io)
 itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io)
 itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp LIBRARIES itplan::io)
-itplan_tests(render SOURCES render/ViewerTest.cpp LIBRARIES itplan::render)
+itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp LIBRARIES itplan::render)
 # GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
 find_package(GEOS CONFIG REQUIRED)
 itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp

@@ -20,4 +20,10 @@ std::string number_text(double v, int significant) {
   return ec == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
+std::string fixed_text(double v, int decimals) {
+  char buffer[400];  // DBL_MAX in fixed notation has 309 digits
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
 }  // namespace itplan::core

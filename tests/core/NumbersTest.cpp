@@ -30,6 +30,12 @@ TEST(Numbers, TextIsPrintfsGInTheCLocale) {
       EXPECT_EQ(number_text(v, digits), expected) << v << " " << digits;
     }
   EXPECT_EQ(number_text(0.65), "0.65");
+  for (const double v : {0.0, -0.0, 0.005, 0.015, 2.675, -12.5, 1e15, 123.456})
+    for (const int decimals : {0, 2, 6}) {
+      std::snprintf(expected, sizeof expected, "%.*f", decimals, v);
+      EXPECT_EQ(core::fixed_text(v, decimals), expected) << v << " " << decimals;
+    }
+  EXPECT_EQ(core::fixed_text(1.7976931348623157e308, 2).size(), 312u);
 }
 
 TEST(Numbers, TheProcesssLocaleChangesNothing) {
@@ -43,9 +49,11 @@ TEST(Numbers, TheProcesssLocaleChangesNothing) {
   if (!chosen) GTEST_SKIP() << "no locale with a decimal comma is installed";
   const auto v = parse_number("0.05");
   const std::string text = number_text(0.196);
+  const std::string fixed = core::fixed_text(12.5, 2);
   std::setlocale(LC_NUMERIC, "C");
   EXPECT_EQ(v, 0.05) << chosen;
   EXPECT_EQ(text, "0.196") << chosen;
+  EXPECT_EQ(fixed, "12.50") << chosen;
 }
 
 }  // namespace

@@ -44,7 +44,8 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "task crate: solved" OR NOT out MATCHES "ta
    OR NOT out MATCHES "ferry \\(boat\\) carries it")
   message(FATAL_ERROR "the embedding example failed (${rc}): ${out}")
 endif()
-# Every component: a program that draws an imported-map scenario's picture.
+# Every component: a program that plans the river through run::run_scenario,
+# draws it with render and calls into maps.
 set(all_dir "${WORK_DIR}/components")
 file(MAKE_DIRECTORY "${all_dir}")
 file(WRITE "${all_dir}/CMakeLists.txt" "cmake_minimum_required(VERSION 3.20)

@@ -4,6 +4,7 @@
 #include "MapFrame.hpp"
 #include "Palette.hpp"
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Footprint.hpp>
 #include <itplan/render/Picture.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
@@ -283,11 +284,7 @@ void scale_bar(Canvas& c, const Frame& f) {
   c.end();
 }
 
-std::string coordinate_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", std::abs(v) < 1e-9 ? 0.0 : v);
-  return buf;
-}
+std::string coordinate_text(double v) { return core::number_text(std::abs(v) < 1e-9 ? 0.0 : v); }
 
 // Ticks along the bottom and the left of the map, in metres of the world.
 void axes(Canvas& c, const Frame& f) {

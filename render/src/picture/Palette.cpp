@@ -1,5 +1,7 @@
 #include "Palette.hpp"
 
+#include <itplan/core/Numbers.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -48,12 +50,7 @@ double nice_step(double about) {
 }
 
 std::string length_text(double metres) {
-  char buf[32];
-  if (metres >= 1000)
-    std::snprintf(buf, sizeof buf, "%g km", metres / 1000);
-  else
-    std::snprintf(buf, sizeof buf, "%g m", metres);
-  return buf;
+  return metres >= 1000 ? core::number_text(metres / 1000) + " km" : core::number_text(metres) + " m";
 }
 
 }  // namespace itplan::render::picture

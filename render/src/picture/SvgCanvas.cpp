@@ -1,14 +1,14 @@
 #include "Canvas.hpp"
 
+#include <itplan/core/Numbers.hpp>
+
 #include <cstdio>
 
 namespace itplan::render::picture {
 namespace {
 
 std::string number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
+  std::string s = core::fixed_text(v, 2);
   while (!s.empty() && s.back() == '0') s.pop_back();  // 12.50 -> 12.5, 3.00 -> 3
   if (!s.empty() && s.back() == '.') s.pop_back();
   return s == "-0" ? "0" : s;

@@ -6,6 +6,7 @@
 #include "Canvas.hpp"
 #include "Palette.hpp"
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/render/Picture.hpp>
 
 #include <algorithm>
@@ -24,11 +25,7 @@ using picture::Rgb;
 constexpr double kLeft = 130, kTop = 50, kRow = 30, kBar = 16, kPlotWidth = 900, kRight = 40;
 constexpr double kLegendRow = 20;
 
-std::string seconds(double t) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g s", t);
-  return buf;
-}
+std::string seconds(double t) { return core::number_text(t) + " s"; }
 
 struct Size {
   double width, height;
@@ -214,9 +211,7 @@ class Chart {
     if (!(m > 0)) return;
     c_.begin("makespan", "makespan " + seconds(m));
     c_.polyline({{x(m), kTop - 8}, {x(m), axis_y_}}, {std::nullopt, picture::kProblem, 2, 1.0, true});
-    char label[48];
-    std::snprintf(label, sizeof label, "makespan %.2f s", m);
-    c_.text({x(m), kTop - 12}, label, 12, picture::kProblem, Anchor::end, true);
+    c_.text({x(m), kTop - 12}, "makespan " + core::fixed_text(m, 2) + " s", 12, picture::kProblem, Anchor::end, true);
     c_.end();
   }
 

@@ -1,5 +1,6 @@
 // plan.html: the map as plan.svg draws it, with the schedule played over it
 // by a small script. One file: script, style and data inline, no network.
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/PlanText.hpp>
 #include "../picture/MapFrame.hpp"
 #include "../picture/Palette.hpp"
@@ -127,8 +128,7 @@ json scene_of(const scenario::Scenario& s, const picture::MapFrame& f, double ho
 
 std::string event_text(const json& e, std::map<std::string, int>& handoffs,
                        const std::map<std::string, std::size_t>& letters) {
-  char time[32];
-  std::snprintf(time, sizeof time, "%.2f s", e["time"].get<double>());
+  const std::string time = core::fixed_text(e["time"].get<double>(), 2) + " s";
   const std::string task = e["task"].get<std::string>();
   const auto letter = letters.find(task);
   const std::string tag = letter == letters.end() ? "" : picture::task_letter(letter->second);
@@ -166,9 +166,9 @@ std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, c
     }
   }
   const std::string title = "itplan: " + (s.name.empty() ? std::string("scenario") : s.name);
-  char size[96];
-  std::snprintf(size, sizeof size, "width=\"%g\" height=\"%g\" viewBox=\"0 0 %g %g\"", frame.width, frame.height,
-                frame.width, frame.height);
+  const std::string width = core::number_text(frame.width), height = core::number_text(frame.height);
+  const std::string size =
+      "width=\"" + width + "\" height=\"" + height + "\" viewBox=\"0 0 " + width + " " + height + "\"";
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
          "</title>\n<style>\n" + viewer::kStyle + "</style>\n</head>\n<body>\n";
@@ -177,10 +177,7 @@ std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, c
       "<input id=\"slider\" type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\" aria-label=\"time\">"
       "<span id=\"clock\">0.00 s</span><span>" +
       html_escape(title) + "</span></div>\n";
-  char stage[96];
-  std::snprintf(stage, sizeof stage, "<div id=\"stage\" style=\"width:%gpx;height:%gpx\">\n", frame.width,
-                frame.height);
-  out += stage;
+  out += "<div id=\"stage\" style=\"width:" + width + "px;height:" + height + "px\">\n";
   out += "<div id=\"base\">" + svg + "</div>\n<svg id=\"live\" xmlns=\"http://www.w3.org/2000/svg\" " + size +
          "></svg>\n</div>\n";
   out += "<ol id=\"events\">\n" + events + "</ol>\n";
