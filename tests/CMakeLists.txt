@@ -16,6 +16,15 @@ target_include_directories(itplan_test_paths PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set_source_files_properties(support/Paths.cpp PROPERTIES COMPILE_DEFINITIONS
   "ITPLAN_EXE=\"$<TARGET_FILE:itplan>\";ITPLAN_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 
+# The independent plan checker (support/PlanChecker.hpp), compiled once: its
+# Boost.Geometry half is the heaviest code the tests compile.
+add_library(itplan_test_checker STATIC support/PlanChecker.cpp support/ScheduleChecker.cpp)
+target_include_directories(itplan_test_checker PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(itplan_test_checker PUBLIC itplan::scenario nlohmann_json::nlohmann_json PRIVATE Boost::headers)
+target_compile_options(itplan_test_checker PRIVATE ${ITPLAN_WARNINGS})
+# Boost.Geometry includes a header Boost 1.74 calls deprecated.
+target_compile_definitions(itplan_test_checker PRIVATE BOOST_ALLOW_DEPRECATED_HEADERS)
+
 # itplan_tests(MODULE SOURCES ... [LIBRARIES ...] [COMMAND]): COMMAND for
 # tests that run the built `itplan`.
 function(itplan_tests module)
@@ -65,18 +74,18 @@ itplan_tests(planner
           planner/PlannerFacadeTest.cpp planner/CoordinatorTest.cpp planner/PlannedScheduleTest.cpp
           planner/FfrobPlannerTest.cpp planner/FfrobPropertyTest.cpp planner/CombinedRoadmapBglTest.cpp
           planner/SmoothedPlanPropertyTest.cpp planner/CoordinatorPolicyTest.cpp
-  LIBRARIES itplan::planner itplan::io)
-itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io)
+  LIBRARIES itplan::planner itplan::io itplan_test_checker)
+itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io itplan_test_checker)
 itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp LIBRARIES itplan::io)
-itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp LIBRARIES itplan::render)
+itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp LIBRARIES itplan::render itplan_test_checker)
 # GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
 find_package(GEOS CONFIG REQUIRED)
 itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp
   LIBRARIES itplan::maps GEOS::geos_c COMMAND)
-itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run COMMAND)
+itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run itplan_test_checker COMMAND)
 itplan_tests(cli
   SOURCES cli/CliTest.cpp cli/CliOutputTest.cpp cli/CliBenchTest.cpp cli/CliPlaceTest.cpp cli/CliHardeningTest.cpp
-  LIBRARIES itplan::io COMMAND)
+  LIBRARIES itplan::io itplan_test_checker COMMAND)
 
 # No module includes a floor above its own (the layer rule, CONTRIBUTING.md).
 find_program(ITPLAN_LAYER_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)

@@ -4,9 +4,8 @@
 // another robot (Boost.Geometry polygons at fine time steps, not the
 // planner's distance code), and that the events carry each payload from
 // pickup to dropoff with exactly one robot at a time, along the subtasks.
-#pragma once
-
-#include "PlanChecker.hpp"
+#include "support/CheckerSteps.hpp"
+#include "support/PlanChecker.hpp"
 
 #include <itplan/geometry/Footprint.hpp>
 
@@ -20,6 +19,7 @@
 #include <numbers>
 
 namespace itplan::test {
+namespace {
 
 namespace bg = boost::geometry;
 using BgPoint = bg::model::d2::point_xy<double>;
@@ -30,7 +30,7 @@ struct TimedPoseJ {
   geometry::Pose2 pose;
 };
 
-inline geometry::Pose2 pose_at(const std::vector<TimedPoseJ>& tr, double t) {
+geometry::Pose2 pose_at(const std::vector<TimedPoseJ>& tr, double t) {
   if (t <= tr.front().t) return tr.front().pose;
   if (t >= tr.back().t) return tr.back().pose;
   std::size_t i = 1;
@@ -43,7 +43,7 @@ inline geometry::Pose2 pose_at(const std::vector<TimedPoseJ>& tr, double t) {
 }
 
 // The footprint as a Boost.Geometry polygon; circles as a circumscribed 48-gon.
-inline BgPolygon outline(const geometry::Footprint& f, const geometry::Pose2& pose) {
+BgPolygon outline(const geometry::Footprint& f, const geometry::Pose2& pose) {
   std::vector<geometry::Point2> local;
   if (const auto* b = std::get_if<geometry::BoxFootprint>(&f)) {
     const double hl = b->length / 2, hw = b->width / 2;
@@ -63,8 +63,10 @@ inline BgPolygon outline(const geometry::Footprint& f, const geometry::Pose2& po
   return poly;
 }
 
-inline void check_schedule(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
-                           const nlohmann::json& plan, CheckReport& report) {
+}  // namespace
+
+void check_schedule(const scenario::Scenario& s, const std::vector<geometry::FreeSpace>& spaces,
+                    const nlohmann::json& plan, CheckReport& report) {
   auto fail = [&](const std::string& what) { report.problems.push_back(what); };
   constexpr double eps = 1e-6;
   if (!plan.contains("schedule")) return fail("missing key schedule");
