@@ -3,7 +3,6 @@
 #include <itplan/core/Numbers.hpp>
 
 #include <charconv>
-#include <cmath>
 #include <cstdint>
 #include <string>
 

@@ -20,6 +20,12 @@ std::string number_text(double v, int significant) {
   return ec == std::errc() ? std::string(buffer, end) : std::string("?");
 }
 
+std::string exact_text(double v) {
+  char buffer[32];  // the longest shortest form of a double has 24 characters
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v);
+  return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
 std::string fixed_text(double v, int decimals) {
   char buffer[400];  // DBL_MAX in fixed notation has 309 digits
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);

@@ -1,4 +1,5 @@
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/PlanWriter.hpp>
 
 #include <boost/graph/adjacency_list.hpp>
@@ -9,7 +10,6 @@
 
 #include <zlib.h>
 
-#include <charconv>
 #include <sstream>
 
 namespace itplan::io {
@@ -66,10 +66,7 @@ class ExactDoubleMap : public boost::dynamic_property_map {
   explicit ExactDoubleMap(PropertyMap map) : map_(map) {}
   boost::any get(const boost::any& key) override { return boost::get(map_, boost::any_cast<Key>(key)); }
   std::string get_string(const boost::any& key) override {
-    char buffer[32];
-    const double v = boost::get(map_, boost::any_cast<Key>(key));
-    const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
-    return std::string(buffer, end);
+    return core::exact_text(boost::get(map_, boost::any_cast<Key>(key)));
   }
   void put(const boost::any&, const boost::any&) override { throw boost::dynamic_const_put_error(); }
   const std::type_info& key() const override { return typeid(Key); }

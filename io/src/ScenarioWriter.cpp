@@ -1,20 +1,10 @@
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 
-#include <charconv>
 #include <sstream>
 #include <variant>
 
 namespace itplan::io {
-namespace {
-
-std::string num(double v) {
-  char buffer[32];
-  const auto end = std::to_chars(buffer, buffer + sizeof buffer, v).ptr;
-  return {buffer, end};
-}
-
-}  // namespace
-
 // JSON's escapes are a subset of YAML's.
 std::string yaml_quoted(const std::string& s) {
   std::string out = "\"";
@@ -36,8 +26,12 @@ namespace {
 
 std::string quoted(const std::string& s) { return yaml_quoted(s); }
 
-std::string point(const geometry::Point2& p) { return "[" + num(p.x()) + ", " + num(p.y()) + "]"; }
-std::string pose(const geometry::Pose2& p) { return "[" + num(p.x) + ", " + num(p.y) + ", " + num(p.theta) + "]"; }
+std::string point(const geometry::Point2& p) {
+  return "[" + core::exact_text(p.x()) + ", " + core::exact_text(p.y()) + "]";
+}
+std::string pose(const geometry::Pose2& p) {
+  return "[" + core::exact_text(p.x) + ", " + core::exact_text(p.y) + ", " + core::exact_text(p.theta) + "]";
+}
 std::string polygon(const geometry::Polygon& poly) {
   std::string out = "[";
   for (std::size_t i = 0; i < poly.size(); ++i) out += (i ? ", " : "") + point(poly[i]);
@@ -46,8 +40,9 @@ std::string polygon(const geometry::Polygon& poly) {
 
 std::string footprint(const geometry::Footprint& f) {
   if (const auto* box = std::get_if<geometry::BoxFootprint>(&f))
-    return "{box: [" + num(box->length) + ", " + num(box->width) + "]}";
-  if (const auto* circle = std::get_if<geometry::CircleFootprint>(&f)) return "{circle: " + num(circle->radius) + "}";
+    return "{box: [" + core::exact_text(box->length) + ", " + core::exact_text(box->width) + "]}";
+  if (const auto* circle = std::get_if<geometry::CircleFootprint>(&f))
+    return "{circle: " + core::exact_text(circle->radius) + "}";
   return "{polygon: " + polygon(std::get<geometry::PolygonFootprint>(f).points) + "}";
 }
 
@@ -56,7 +51,8 @@ std::string footprint(const geometry::Footprint& f) {
 std::string world_yaml(const geometry::World& w) {
   std::ostringstream y;
   const auto& b = w.bounds;
-  y << "world:\n  bounds: [" << num(b.xmin) << ", " << num(b.ymin) << ", " << num(b.xmax) << ", " << num(b.ymax)
+  y << "world:\n  bounds: [" << core::exact_text(b.xmin) << ", " << core::exact_text(b.ymin) << ", "
+    << core::exact_text(b.xmax) << ", " << core::exact_text(b.ymax)
     << "]\n  default_terrain: " << quoted(w.default_terrain) << '\n';
   if (const auto& g = w.georef) y << "  georef: {crs: " << quoted(g->crs) << ", origin: " << point(g->origin) << "}\n";
   y << "  terrain:" << (w.terrain.empty() ? " []" : "") << '\n';
@@ -84,11 +80,11 @@ std::string scenario_yaml(const scenario::Scenario& s) {
   for (const auto& t : s.agent_types) {
     y << "  " << quoted(t.name) << ":\n    terrain: [";
     for (std::size_t i = 0; i < t.terrain.size(); ++i) y << (i ? ", " : "") << quoted(t.terrain[i]);
-    y << "]\n    footprint: " << footprint(t.footprint) << "\n    speed: " << num(t.speed)
-      << "\n    angular_speed: " << num(t.angular_speed) << '\n';
+    y << "]\n    footprint: " << footprint(t.footprint) << "\n    speed: " << core::exact_text(t.speed)
+      << "\n    angular_speed: " << core::exact_text(t.angular_speed) << '\n';
     if (!t.holonomic())
       y << "    kinematics: {model: " << geometry::to_string(t.kinematics.model)
-        << ", turning_radius: " << num(t.kinematics.turning_radius) << "}\n";
+        << ", turning_radius: " << core::exact_text(t.kinematics.turning_radius) << "}\n";
   }
   y << "\nrobots:\n";
   for (const auto& r : s.robots)
@@ -96,7 +92,8 @@ std::string scenario_yaml(const scenario::Scenario& s) {
 
   y << "\ntemplates:" << (s.templates.empty() ? " {}" : "") << '\n';
   for (const auto& t : s.templates) {
-    y << "  " << quoted(t.name) << ":\n    handoff_cost: " << num(t.handoff_cost) << "\n    participants:\n";
+    y << "  " << quoted(t.name) << ":\n    handoff_cost: " << core::exact_text(t.handoff_cost)
+      << "\n    participants:\n";
     for (const auto& p : t.participants)
       y << "      - {type: " << quoted(p.type) << ", start: " << pose(p.start) << ", goal: " << pose(p.goal) << "}\n";
   }
@@ -112,10 +109,11 @@ std::string scenario_yaml(const scenario::Scenario& s) {
   y << "\ntasks:" << (s.tasks.empty() ? " []" : "") << '\n';
   for (const auto& t : s.tasks)
     y << "  - {name: " << quoted(t.name) << ", start: " << point(t.start) << ", goal: " << point(t.goal)
-      << ", radius: " << num(t.radius) << "}\n";
+      << ", radius: " << core::exact_text(t.radius) << "}\n";
   const auto& p = s.planner;
   y << "\nplanner:\n  samples: " << p.prm.samples << "\n  k: " << p.prm.k
-    << "\n  template_samples: " << p.templates.template_samples << "\n  resolution: " << num(p.prm.resolution)
+    << "\n  template_samples: " << p.templates.template_samples
+    << "\n  resolution: " << core::exact_text(p.prm.resolution)
     << "\n  search: " << (p.search == graph::SearchAlgorithm::astar ? "astar" : "dijkstra") << '\n';
   if (!p.smoothing) y << "  smoothing: false\n";
   return y.str();

@@ -52,11 +52,7 @@ Transform transform_between(const std::string& source, const OGRSpatialReference
   return t;
 }
 
-std::string degrees(double v) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.2f°%s", std::abs(v), v >= 0 ? "N" : "S");
-  return text;
-}
+std::string degrees(double v) { return core::fixed_text(std::abs(v), 2) + "°" + (v >= 0 ? "N" : "S"); }
 
 Geometry box_ring(const std::array<double, 4>& b);
 

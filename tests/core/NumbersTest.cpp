@@ -38,6 +38,14 @@ TEST(Numbers, TextIsPrintfsGInTheCLocale) {
   EXPECT_EQ(core::fixed_text(1.7976931348623157e308, 2).size(), 312u);
 }
 
+TEST(Numbers, ExactTextReadsBackAsTheSameDouble) {
+  EXPECT_EQ(core::exact_text(0.1), "0.1");
+  EXPECT_EQ(core::exact_text(-2.5), "-2.5");
+  EXPECT_EQ(core::exact_text(1e300), "1e+300");
+  for (const double v : {0.1 + 0.2, 1.0 / 3.0, 6.02214076e23, -4.9e-324, 1.7976931348623157e308})
+    EXPECT_EQ(parse_number(core::exact_text(v)), v) << core::exact_text(v);
+}
+
 TEST(Numbers, TheProcesssLocaleChangesNothing) {
   // A locale whose decimal mark is a comma, where one is installed.
   const char* chosen = nullptr;

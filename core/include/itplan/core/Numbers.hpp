@@ -15,6 +15,8 @@ std::optional<double> parse_number(std::string_view text);
 
 // `v` with `significant` digits, as printf's "%.*g" in the C locale.
 std::string number_text(double v, int significant = 6);
+// The shortest text that reads back as exactly `v` (files read by programs).
+std::string exact_text(double v);
 // `v` with `decimals` digits after the point, as printf's "%.*f" in the C locale.
 std::string fixed_text(double v, int decimals);
 
