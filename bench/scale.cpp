@@ -1,8 +1,8 @@
 // Fleets (docs/performance.md, "Fleets"): generated archipelagos of growing fleets, planned end to
 // end (build, plan, schedule) by Interaction Templates and by the FFRob-style
 // baseline. Each run is a child process, so its peak memory is its own.
-// Prints one row per world and method, the makespan as a ratio to the
-// auction's estimate (which ignores that robots get in each other's way),
+// Prints one row per world and method, the makespan as a ratio to its proven
+// lower bound and to the auction's estimate (which ignores that robots get in each other's way),
 // and the baseline's time and makespan as ratios to IT's on the same world.
 //
 // Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50] [--method it|tmp|both]
@@ -37,21 +37,21 @@ struct Row {
   std::string world, method;
   int robots = 0, payloads = 0, solved = 0, unscheduled = 0;
   double build_s = 0, search_s = 0, auction_s = 0, schedule_s = 0, total_s = 0;
-  double makespan = 0, estimate = 0;
+  double makespan = 0, estimate = 0, bound = 0;
   long legs = 0, give_ways = 0, reorders = 0;
   double peak_mib = 0;
 };
 
 const char* kHeader =
     "world,method,robots,payloads,solved,unscheduled,build_s,search_s,auction_s,schedule_s,total_s,makespan,estimate,"
-    "legs,give_ways,reorders,peak_mib";
+    "legs,give_ways,reorders,peak_mib,bound";
 
 std::string csv_line(const Row& r) {
   char buf[512];
-  std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%ld,%ld,%ld,%.1f",
+  std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%ld,%ld,%ld,%.1f,%.2f",
                 r.world.c_str(), r.method.c_str(), r.robots, r.payloads, r.solved, r.unscheduled, r.build_s, r.search_s,
                 r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate, r.legs, r.give_ways, r.reorders,
-                r.peak_mib);
+                r.peak_mib, r.bound);
   return buf;
 }
 
@@ -61,7 +61,7 @@ Row parse(const std::string& line) {
   std::string f;
   std::vector<std::string> v;
   while (std::getline(in, f, ',')) v.push_back(f);
-  if (v.size() != 17) return r;
+  if (v.size() != 18) return r;
   r.world = v[0], r.method = v[1];
   r.robots = std::stoi(v[2]), r.payloads = std::stoi(v[3]), r.solved = std::stoi(v[4]);
   r.unscheduled = std::stoi(v[5]);
@@ -69,6 +69,7 @@ Row parse(const std::string& line) {
   r.schedule_s = std::stod(v[9]), r.total_s = std::stod(v[10]), r.makespan = std::stod(v[11]);
   r.estimate = std::stod(v[12]), r.legs = std::stol(v[13]), r.give_ways = std::stol(v[14]);
   r.reorders = std::stol(v[15]), r.peak_mib = std::stod(v[16]);
+  r.bound = std::stod(v[17]);
   return r;
 }
 
@@ -92,6 +93,7 @@ Row run(const scenario::Scenario& s, planner::Method method) {
     if (t.status == planner::Status::solved) r.estimate = std::max(r.estimate, t.estimated_finish);
   }
   r.makespan = result.schedule.makespan;
+  r.bound = st.makespan_bound.value;
   r.legs = st.schedule.legs, r.give_ways = st.schedule.give_ways, r.reorders = st.schedule.reorders;
   return r;
 }
@@ -126,9 +128,9 @@ Row run_apart(const scenario::Scenario& s, planner::Method method) {
 }
 
 void print(const Row& r, const Row* it) {
-  std::printf("%-12s %-4s %6d %4d/%-4d %5d %8.3f %8.3f %8.3f %9.3f %9.3f %9.1f %9.1f %6.3f %6ld %6ld %5ld %8.1f",
+  std::printf("%-12s %-4s %6d %4d/%-4d %5d %8.3f %8.3f %8.3f %9.3f %9.3f %9.1f %9.1f %6.3f %6.3f %6ld %6ld %5ld %8.1f",
               r.world.c_str(), r.method.c_str(), r.robots, r.solved, r.payloads, r.unscheduled, r.build_s, r.search_s,
-              r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate,
+              r.auction_s, r.schedule_s, r.total_s, r.makespan, r.bound, r.bound > 0 ? r.makespan / r.bound : 0.0,
               r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.legs, r.give_ways, r.reorders, r.peak_mib);
   if (it && it->total_s > 0 && it->makespan > 0)
     std::printf("   time x%.2f, makespan x%.2f of it", r.total_s / it->total_s, r.makespan / it->makespan);
@@ -237,9 +239,9 @@ int main(int argc, char** argv) {
     fleets.push_back(f);
   }
   if (!out.empty()) std::filesystem::create_directories(std::filesystem::path(out) / "worlds");
-  std::printf("%-12s %-4s %6s %9s %5s %8s %8s %8s %9s %9s %9s %9s %6s %6s %6s %5s %8s\n", "world", "meth", "robots",
-              "solved", "unsch", "build_s", "search_s", "auction", "sched_s", "total_s", "makespan", "estimate",
-              "ratio", "legs", "gives", "reord", "peak_MiB");
+  std::printf("%-12s %-4s %6s %9s %5s %8s %8s %8s %9s %9s %9s %9s %6s %6s %6s %6s %5s %8s\n", "world", "meth", "robots",
+              "solved", "unsch", "build_s", "search_s", "auction", "sched_s", "total_s", "makespan", "bound", "m/bnd",
+              "m/est", "legs", "gives", "reord", "peak_MiB");
   std::vector<Row> rows;
   for (const auto& f : fleets) {
     const scenario::Scenario s = bench::fleet_world(f);
@@ -253,10 +255,12 @@ int main(int argc, char** argv) {
     }
   }
   for (const auto& r : rows)
-    std::printf("case %s_%s: %d/%d scheduled in %.2f s (schedule %.0f%%), makespan/estimate %.3f, %.0f MiB\n",
-                r.world.c_str(), r.method.c_str(), r.solved, r.payloads, r.total_s,
-                r.total_s > 0 ? 100 * r.schedule_s / r.total_s : 0.0, r.estimate > 0 ? r.makespan / r.estimate : 0.0,
-                r.peak_mib);
+    std::printf(
+        "case %s_%s: %d/%d scheduled in %.2f s (schedule %.0f%%), makespan/bound %.3f, makespan/estimate %.3f, "
+        "%.0f MiB\n",
+        r.world.c_str(), r.method.c_str(), r.solved, r.payloads, r.total_s,
+        r.total_s > 0 ? 100 * r.schedule_s / r.total_s : 0.0, r.bound > 0 ? r.makespan / r.bound : 0.0,
+        r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.peak_mib);
   if (!out.empty()) {
     std::ofstream csv(std::filesystem::path(out) / "scale.csv");
     csv << kHeader << "\n";

@@ -44,6 +44,19 @@ void require_plannable(const scenario::Scenario& s, const std::vector<geometry::
 
 }  // namespace
 
+schedule::MakespanBound Planner::bound_for(const PlanResult& result) const {
+  schedule::BoundFleet fleet;
+  for (const auto& robot : scenario_.robots) {
+    fleet.type.push_back(scenario_.agent_type_index(robot.type));
+    fleet.start.push_back(robot.start);
+  }
+  // Over the tasks the makespan covers: those scheduled.
+  std::vector<scenario::Task> scheduled;
+  for (const TaskPlan& plan : result.tasks)
+    if (plan.status == Status::solved) scheduled.push_back(result.queried[plan.task]);
+  return schedule::makespan_lower_bound(combined_.roadmap, scenario_.agent_types, spaces_, fleet, scheduled);
+}
+
 Planner::Planner(scenario::Scenario scenario, std::uint64_t seed) : scenario_(std::move(scenario)), seed_(seed) {
   spaces_ = checked_free_spaces(scenario_);
   require_plannable(scenario_, spaces_);
@@ -220,6 +233,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   result.stats.edge_checks = validator.checks();
   result.stats.roadmap_vertices = combined_.roadmap.num_vertices();
   result.stats.roadmap_edges = combined_.roadmap.num_edges();
+  result.stats.makespan_bound = bound_for(result);
   return result;
 }
 

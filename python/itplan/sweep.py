@@ -17,7 +17,8 @@ import os
 import sys
 
 COLUMNS = ["scenario", "seed", "method", "solved", "preprocessing_s", "planning_s", "makespan", "cost",
-           "motion_queries", "handoffs", "task_planning_s", "schedule_s", "graph_searches", "edge_checks", "status"]
+           "motion_queries", "handoffs", "task_planning_s", "schedule_s", "graph_searches", "edge_checks", "status",
+           "makespan_lower_bound"]
 TIMINGS = {"preprocessing_s", "planning_s", "task_planning_s", "schedule_s"}
 
 

@@ -437,6 +437,9 @@ PYBIND11_MODULE(_itplan, m) {
       .def_property_readonly(
           "makespan", [](const PyPlan& p) { return p.planned->result.schedule.makespan; },
           "The schedule's last dropoff, in seconds.")
+      .def_property_readonly(
+          "makespan_lower_bound", [](const PyPlan& p) { return p.planned->result.stats.makespan_bound.value; },
+          "Seconds no schedule of the scheduled tasks can end before (plan.json's stats.makespan_lower_bound).")
       .def(
           "to_json", [](const PyPlan& p) { return p.planned->json; },
           "The text of plan.json: equal to `itplan plan`'s for the same scenario and seed, apart from the "

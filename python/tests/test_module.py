@@ -71,6 +71,14 @@ def test_trajectory_is_the_schedule():
         p.trajectory("nobody")
 
 
+def test_the_makespan_has_its_lower_bound():
+    p = itplan.plan(itplan.load(os.path.join(EXAMPLES, "harbour.yaml")), seed=7)
+    stats = p.to_dict()["stats"]
+    assert p.makespan_lower_bound == stats["makespan_lower_bound"]
+    assert stats["makespan_bound"]["delivery"] <= p.makespan_lower_bound <= p.makespan
+    assert p.makespan_lower_bound == max(stats["makespan_bound"]["delivery"], stats["makespan_bound"]["workload"])
+
+
 def test_two_threads_plan_at_once_and_agree():
     scenarios = [itplan.load(os.path.join(EXAMPLES, f"{name}.yaml")) for name in ("harbour", "field")]
     alone = [without_timings(itplan.plan(s, seed=3).to_dict()) for s in scenarios]

@@ -1,15 +1,12 @@
 #include <itplan/run/BenchRow.hpp>
 
-#include <cstdio>
+#include <itplan/core/Numbers.hpp>
 
 namespace itplan::run {
 namespace {
 
-std::string fixed(double v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "%.6f", v);
-  return text;
-}
+// Six decimals whatever the locale (a decimal comma would split the field).
+std::string fixed(double v) { return core::fixed_text(v, 6); }
 
 }  // namespace
 
@@ -26,6 +23,7 @@ BenchRow bench_row(const RunResult& run, planner::Method method) {
   row.schedule_s = st.schedule_s;
   row.planning_s = row.task_planning_s + row.schedule_s;
   row.makespan = r.schedule.makespan;
+  row.makespan_lower_bound = st.makespan_bound.value;
   for (const auto& task : r.tasks) {
     row.cost += task.cost;
     for (const auto& s : task.subtasks) row.handoffs += s.handoff.has_value();
@@ -46,7 +44,7 @@ BenchRow unplaceable_row(std::uint64_t seed, planner::Method method) {
 
 const char* bench_csv_header() {
   return "seed,method,solved,preprocessing_s,planning_s,makespan,cost,motion_queries,handoffs,"
-         "task_planning_s,schedule_s,graph_searches,edge_checks,status";
+         "task_planning_s,schedule_s,graph_searches,edge_checks,status,makespan_lower_bound";
 }
 
 std::vector<std::string> bench_csv_fields(const BenchRow& r) {
@@ -63,7 +61,8 @@ std::vector<std::string> bench_csv_fields(const BenchRow& r) {
           fixed(r.schedule_s),
           std::to_string(r.graph_searches),
           std::to_string(r.edge_checks),
-          planner::to_string(r.status)};
+          planner::to_string(r.status),
+          r.solved() ? fixed(r.makespan_lower_bound) : ""};
 }
 
 }  // namespace itplan::run

@@ -68,7 +68,8 @@ TEST(Run, AStopWhilePlacingEndsTheRunWithoutAPlanner) {
   EXPECT_FALSE(row.solved());
   const auto fields = run::bench_csv_fields(row);
   EXPECT_EQ(fields[5], "");  // makespan
-  EXPECT_EQ(fields.back(), "cancelled");
+  EXPECT_EQ(fields[13], "cancelled");
+  EXPECT_EQ(fields.back(), "");  // makespan_lower_bound
 }
 
 TEST(Run, ATemplateThatCannotBeBuiltIsBadInputAtItsParticipant) {
@@ -113,6 +114,11 @@ TEST(Run, TheBenchRowIsTheOneTheBenchCsvHolds) {
         if (i != 3 && i != 4 && i != 9 && i != 10) {  // the timings
           EXPECT_EQ(theirs[i], ours[i]) << "column " << i << " of " << line;
         }
+      // The bound column is the plan's bound, at most its makespan.
+      if (row.solved()) {
+        EXPECT_GT(std::stod(theirs.back()), 0.0);
+        EXPECT_LE(std::stod(theirs.back()), std::stod(theirs[5]));
+      }
     }
   fs::remove_all(dir);
 }

@@ -5,6 +5,7 @@
 #include <itplan/baseline/FfrobPlanner.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Task.hpp>
+#include <itplan/schedule/MakespanBound.hpp>
 #include <itplan/schedule/Schedule.hpp>
 #include <itplan/search/PathSmoothing.hpp>
 #include <itplan/search/Subtask.hpp>
@@ -43,6 +44,8 @@ struct PlanStats {
   baseline::FfrobStats ffrob;  // Method::ffrob only
   schedule::ScheduleStats schedule;
   double schedule_time_step = 0;  // seconds between the schedule's collision checks
+  // No schedule of the scheduled tasks ends earlier (schedule/MakespanBound.hpp).
+  schedule::MakespanBound makespan_bound;
 };
 
 struct PlanResult {

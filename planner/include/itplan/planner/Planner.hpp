@@ -122,6 +122,8 @@ class Planner {
   TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
                      graph::EdgeValidator& validator, PlanStats& stats, const core::StopCondition& stop);
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
+  // The makespan's lower bound for the tasks the result scheduled.
+  schedule::MakespanBound bound_for(const PlanResult& result) const;
   scenario::Scenario scenario_;
   std::vector<geometry::FreeSpace> spaces_;
   std::uint64_t seed_ = 0;

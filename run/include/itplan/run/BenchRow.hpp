@@ -15,7 +15,8 @@ struct BenchRow {
   planner::Method method = planner::Method::it;
   planner::Status status = planner::Status::solved;
   double preprocessing_s = 0, planning_s = 0, task_planning_s = 0, schedule_s = 0;
-  double makespan = 0, cost = 0;  // of a solved trial
+  double makespan = 0, cost = 0;    // of a solved trial
+  double makespan_lower_bound = 0;  // of a solved trial: no schedule ends earlier
   long motion_queries = 0, handoffs = 0, graph_searches = 0, edge_checks = 0;
   bool solved() const { return status == planner::Status::solved; }
 };
@@ -26,7 +27,7 @@ BenchRow bench_row(const RunResult& run, planner::Method method);
 BenchRow unplaceable_row(std::uint64_t seed, planner::Method method);
 
 // The CSV's header line (without the newline) and a row's fields in its
-// order; makespan and cost are empty unless the trial was solved.
+// order; makespan, cost and the bound are empty unless the trial was solved.
 const char* bench_csv_header();
 std::vector<std::string> bench_csv_fields(const BenchRow& row);
 
