@@ -132,7 +132,11 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
       {"reorders", st.schedule.reorders},
       {"schedule_time_step", st.schedule_time_step},
       {"makespan_lower_bound", st.makespan_bound.value},
-      {"makespan_bound", {{"delivery", st.makespan_bound.delivery}, {"workload", st.makespan_bound.workload}}}};
+      {"makespan_bound", {{"delivery", st.makespan_bound.delivery}, {"workload", st.makespan_bound.workload}}},
+      {"improvement",
+       {{"iterations", st.improvement.iterations},
+        {"accepted", st.improvement.accepted},
+        {"makespan_before", st.improvement.makespan_before}}}};
   if (result.method == planner::Method::ffrob)
     stats["tmp"] = {{"states_expanded", st.ffrob.expanded},
                     {"states_evaluated", st.ffrob.evaluated},

@@ -463,7 +463,9 @@ void Reader::read_placement(const YAML::Node& node, const std::string& path, sce
 void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) {
   remember("planner", node);
   if (!node.IsDefined() || node.IsNull()) return;
-  if (!expect_map(node, "planner", {"samples", "k", "template_samples", "resolution", "search", "smoothing"})) return;
+  if (!expect_map(node, "planner",
+                  {"samples", "k", "template_samples", "resolution", "search", "smoothing", "improvement"}))
+    return;
   if (const YAML::Node v = node["samples"]; v.IsDefined())
     p.prm.samples = integer(v, "planner.samples").value_or(p.prm.samples);
   if (const YAML::Node v = node["k"]; v.IsDefined()) p.prm.k = integer(v, "planner.k").value_or(p.prm.k);
@@ -489,6 +491,9 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
     else if (word)
       error(v, "planner.smoothing", "expected true or false, found '" + *word + "'");
   }
+  if (const YAML::Node v = node["improvement"]; v.IsDefined() && expect_map(v, "planner.improvement", {"iterations"}))
+    if (const YAML::Node n = v["iterations"]; n.IsDefined())
+      p.improvement_iterations = integer(n, "planner.improvement.iterations").value_or(p.improvement_iterations);
 }
 
 scenario::Scenario Reader::read(const YAML::Node& root) {

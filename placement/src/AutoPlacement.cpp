@@ -421,6 +421,7 @@ class Placing {
     for (int k = first ? 1 : 0; k < seeds; ++k) {
       scenario::Scenario candidate = s_;
       candidate.placements = placements;
+      candidate.planner.improvement_iterations = 0;  // judged by the flows' costs, which it does not lower
       const std::uint64_t seed =
           k == 0 ? seed_ : core::derive_seed(seed_, core::SeedStream::judging, static_cast<std::uint64_t>(k));
       planner::Planner planner(std::move(candidate), spaces_, seed);

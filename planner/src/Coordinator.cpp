@@ -37,6 +37,15 @@ void SchedulerCheckpoints::rewind(int k) {
   snapshots_.resize(k + 1);
 }
 
+void SchedulerCheckpoints::stash(int k) { stash_ = {k, {snapshots_.begin() + k, snapshots_.end()}, scheduler_.save()}; }
+
+void SchedulerCheckpoints::unstash() {
+  snapshots_.resize(stash_.from);
+  for (auto& c : stash_.checkpoints) snapshots_.push_back(std::move(c));
+  scheduler_.restore(std::move(stash_.now));
+  stash_ = {};
+}
+
 bool SchedulerCheckpoints::moved_after(int k, int robot) const {
   const auto& a = snapshots_[k].trajectories[robot].points();
   const auto& b = snapshots_[k + 1].trajectories[robot].points();
@@ -77,7 +86,7 @@ void Coordinator::load_fleet(search::Fleet& fleet) const {
 std::optional<int> Coordinator::reorder_target(const schedule::ScheduleFailure& failure, int task) const {
   if (reorders_ >= max_reorders_) return std::nullopt;
   for (const int blocker : failure.blockers)
-    for (int q = pos_ - 1; q >= 0; --q) {
+    for (int q = pos_ - 1; q >= floor_; --q) {
       if (!schedule_.moved_after(q, blocker)) continue;
       const int j = order_[q];
       if (before_.count({j, task}) == 0 && before_.count({task, j}) == 0) return q;
@@ -124,30 +133,36 @@ bool Coordinator::schedule(TaskPlan& plan, int task, const core::StopCondition& 
   return true;
 }
 
-std::vector<TaskPlan> Coordinator::run(const PlanTask& plan_task, search::Fleet& fleet,
-                                       const core::StopCondition& stop) {
+void Coordinator::advance(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop) {
   const int n = static_cast<int>(order_.size());
   while (pos_ < n) {
     const int i = order_[pos_];
     load_fleet(fleet);
-    try {
-      report("planning", pos_);
-      TaskPlan plan = plan_task(i, fleet);
-      if (plan.status != Status::solved && first_failure_) {
-        plan = std::move(*first_failure_);  // without those robots there is no flow: the schedule's reason stands
-      } else if (plan.status == Status::solved && !schedule(plan, i, stop)) {
-        continue;
-      }
-      plans_[i] = std::move(plan);
-    } catch (const core::Stopped& e) {
-      stopped_ = status_of(e.reason);
-      break;
+    report("planning", pos_);
+    TaskPlan plan = plan_task(i, fleet);
+    if (plan.status != Status::solved && first_failure_) {
+      plan = std::move(*first_failure_);  // without those robots there is no flow: the schedule's reason stands
+    } else if (plan.status == Status::solved && !schedule(plan, i, stop)) {
+      continue;
     }
+    plans_[i] = std::move(plan);
     ++pos_;
     next_position();
     schedule_.checkpoint();
     report("scheduling", pos_);
   }
+}
+
+std::vector<TaskPlan> Coordinator::run(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop,
+                                       long improvement_iterations) {
+  const int n = static_cast<int>(order_.size());
+  try {
+    advance(plan_task, fleet, stop);
+  } catch (const core::Stopped& e) {
+    stopped_ = status_of(e.reason);
+  }
+  improvement_.makespan_before = std::get<1>(score());
+  if (!stopped_ && improvement_iterations > 0) improve(plan_task, fleet, stop, improvement_iterations);
   std::vector<TaskPlan> plans;
   for (int i = 0; i < n; ++i)
     plans.push_back(plans_[i] ? std::move(*plans_[i]) : unplanned_task(i, task_names_[i], *stopped_));

@@ -219,7 +219,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   const auto plan_one = [&](int i, search::Fleet& f) {
     return plan_task(tasks, i, request.method, f, validator, result.stats, stop);
   };
-  for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop)) {
+  for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop, scenario_.planner.improvement_iterations)) {
     const Status s = plan.status;
     if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;
     result.tasks.push_back(std::move(plan));
@@ -229,6 +229,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   result.schedule = scheduler.schedule();
   result.stats.schedule = scheduler.stats();
   result.stats.schedule.reorders = coordinator.reorders();
+  result.stats.improvement = coordinator.improvement();
   result.stats.schedule_time_step = scheduler.time_step();
   result.stats.edge_checks = validator.checks();
   result.stats.roadmap_vertices = combined_.roadmap.num_vertices();

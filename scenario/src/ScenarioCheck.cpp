@@ -459,6 +459,10 @@ class Checker {
                              " (each agent type's roadmap holds up to that many motions), found " +
                              std::to_string(p.prm.samples) + " x " + std::to_string(p.prm.k));
     check_count("planner.template_samples", p.templates.template_samples, ScenarioLimits::max_template_samples);
+    if (p.improvement_iterations < 0 || p.improvement_iterations > ScenarioLimits::max_improvement_iterations)
+      error("planner.improvement.iterations", "expected a count from 0 to " +
+                                                  std::to_string(ScenarioLimits::max_improvement_iterations) +
+                                                  ", found " + std::to_string(p.improvement_iterations));
     check_positive("planner.resolution", p.prm.resolution, "resolution");
     if (bounds_ok_ && p.prm.resolution > 0.0) {
       const auto& b = s_.world.bounds;

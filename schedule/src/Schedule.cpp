@@ -319,6 +319,12 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
   return std::nullopt;
 }
 
+double Scheduler::dropoff_of(int task) const {
+  for (const auto& e : events_)
+    if (e.task == task && e.kind == EventKind::dropoff) return e.time;
+  return -1.0;
+}
+
 Scheduler::Snapshot Scheduler::save() const {
   Snapshot s{{}, parked_, events_};
   for (std::size_t r = 0; r < reservations_.size(); ++r)

@@ -109,7 +109,8 @@ TEST(CliBench, AnUnsolvedTrialLeavesMakespanAndCostEmpty) {
   EXPECT_EQ(rows[1][2], "0");
   EXPECT_EQ(rows[1][5], "");
   EXPECT_EQ(rows[1][6], "");
-  EXPECT_EQ(rows[1].back(), "infeasible");
+  EXPECT_EQ(rows[1][13], "infeasible");
+  EXPECT_EQ(rows[1].back(), "");  // makespan_lower_bound
   EXPECT_NE(r.out.find("0/1 trials solved"), std::string::npos) << r.out;
 }
 

@@ -41,9 +41,32 @@ class ScriptedSchedule final : public planner::CoordinatedSchedule {
       if (failing_robots.count(s.robot))
         return schedule::ScheduleFailure{"robot " + std::to_string(s.robot), {}, s.robot};
     scheduled.push_back(task);
+    robot_of[task] = subtasks.front().robot;
     ++added;
     return std::nullopt;
   }
+  // Each task takes 10 s of its robot's time, in the order scheduled.
+  double dropoff_of(int task) const override {
+    double t = 0.0;
+    for (const int other : scheduled) {
+      if (robot_of.at(other) == robot_of.at(task)) t += 10.0;
+      if (other == task) return t;
+    }
+    return -1.0;
+  }
+  void stash(int k) override { stashed = {k, checkpoints, scheduled, robot_of}; }
+  void unstash() override {
+    checkpoints = stashed.checkpoints;
+    scheduled = stashed.scheduled;
+    robot_of = stashed.robot_of;
+  }
+  std::map<int, int> robot_of;
+  struct {
+    int from = 0;
+    std::vector<std::vector<int>> checkpoints;
+    std::vector<int> scheduled;
+    std::map<int, int> robot_of;
+  } stashed;
   void checkpoint() override { checkpoints.push_back(scheduled); }
   void rewind(int k) override {
     checkpoints.resize(k + 1);
@@ -185,6 +208,52 @@ TEST(CoordinatorPolicy, AStopLeavesTheTasksNotDoneUnplannedWithItsStatus) {
   const std::vector<std::pair<std::string, int>> expected{
       {"planning", 0}, {"scheduling", 0}, {"scheduling", 1}, {"planning", 1}};
   EXPECT_EQ(progress, expected);
+}
+
+TEST(CoordinatorPolicy, TheImprovementGivesTheLastTaskToAnIdleRobot) {
+  // The greedy pass gives both tasks robot 0 (the first one free): b is
+  // dropped off at 20 s while robot 1 stands idle.
+  ScriptedSchedule schedule;
+  Coordinator coordinator({"a", "b"}, 2, schedule);
+  Planning planning;
+  search::Fleet fleet;
+  const auto plans = coordinator.run(std::ref(planning), fleet, {}, 8);
+  EXPECT_EQ(plans[0].subtasks[0].robot, 0);
+  EXPECT_EQ(plans[1].subtasks[0].robot, 1);
+  EXPECT_EQ(schedule.dropoff_of(1), 10.0);
+  EXPECT_EQ(coordinator.improvement().makespan_before, 20.0);
+  // The kept candidate, then one more (b without robot 1: back on robot 0,
+  // 20 s) that is put back; then no robot of the last task is left to try.
+  EXPECT_EQ(coordinator.improvement().iterations, 2);
+  EXPECT_EQ(coordinator.improvement().accepted, 1);
+  EXPECT_EQ(schedule.scheduled, (std::vector<int>{0, 1}));
+  EXPECT_EQ(planning.calls, (std::vector<int>{0, 1, 1, 1}));
+}
+
+TEST(CoordinatorPolicy, TheImprovementStopsAtItsBudgetAndWithoutItNothingChanges) {
+  for (const long budget : {0L, 1L}) {
+    ScriptedSchedule schedule;
+    Coordinator coordinator({"a", "b"}, 2, schedule);
+    Planning planning;
+    search::Fleet fleet;
+    const auto plans = coordinator.run(std::ref(planning), fleet, {}, budget);
+    EXPECT_EQ(coordinator.improvement().iterations, budget);
+    EXPECT_EQ(plans[1].subtasks[0].robot, budget == 0 ? 0 : 1);
+  }
+}
+
+TEST(CoordinatorPolicy, AStopWhileImprovingKeepsTheBestScheduleSoFar) {
+  ScriptedSchedule schedule;
+  Coordinator coordinator({"a", "b"}, 2, schedule);
+  Planning planning;
+  planning.stop_at = 2;  // the first candidate's planning
+  search::Fleet fleet;
+  const auto plans = coordinator.run(std::ref(planning), fleet, {}, 8);
+  EXPECT_FALSE(coordinator.stopped());  // the tasks were all planned before
+  EXPECT_EQ(plans[1].status, Status::solved);
+  EXPECT_EQ(plans[1].subtasks[0].robot, 0);
+  EXPECT_EQ(schedule.scheduled, (std::vector<int>{0, 1}));
+  EXPECT_EQ(schedule.dropoff_of(1), 20.0);
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // independent checker; robots in a crowded channel give way. (A blocked task
 // is unscheduled: tests/schedule/ScheduleTest.cpp.)
 #include "support/FleetWorld.hpp"
+#include "support/PlanJson.hpp"
 #include "support/Planning.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
@@ -80,6 +81,7 @@ TEST(Coordinator, IdleRobotsInACrowdedChannelGiveWay) {
 }
 
 TEST(Coordinator, FleetsOfFiftyRobotsAndMoreAreScheduledAndChecked) {
+  int candidates = 0;
   for (const std::uint64_t layout : {3u, 11u}) {
     bench::FleetSize size{.robots = 52, .payloads = 8, .samples_per_island = 250, .layout_seed = layout};
     const scenario::Scenario world = bench::fleet_world(size);
@@ -88,7 +90,29 @@ TEST(Coordinator, FleetsOfFiftyRobotsAndMoreAreScheduledAndChecked) {
     EXPECT_TRUE(p.check.ok()) << "layout " << layout << ": " << p.check.str();
     for (const auto& t : p.result.tasks) EXPECT_EQ(t.status, planner::Status::solved) << t.message;
     EXPECT_EQ(p.json["schedule"]["robots"].size() <= 52, true);
+    candidates += p.json["stats"]["improvement"]["iterations"].get<int>();
+    EXPECT_GE(p.result.schedule.makespan, p.result.stats.makespan_bound.value);
   }
+  EXPECT_GT(candidates, 0);  // the default improvement loop ran, and its plans were checked
+}
+
+// The archipelago of 25 robots and 6 payloads: the first pass gives a boat
+// that is busy a payload another boat could have taken; the loop finds it.
+TEST(Coordinator, TheImprovementLowersAFleetsMakespanTheSameWayEveryTime) {
+  scenario::Scenario world = bench::fleet_world({.robots = 25, .payloads = 6});
+  world.planner.improvement_iterations = 0;
+  const Planned greedy = plan_scenario(io::scenario_yaml(world));
+  world.planner.improvement_iterations = 8;
+  const Planned improved = plan_scenario(io::scenario_yaml(world));
+  const Planned again = plan_scenario(io::scenario_yaml(world));
+  ASSERT_EQ(improved.result.status, planner::Status::solved);
+  EXPECT_TRUE(improved.check.ok()) << improved.check.str();
+  EXPECT_EQ(greedy.json["stats"]["improvement"]["iterations"], 0);
+  EXPECT_GE(improved.json["stats"]["improvement"]["accepted"].get<int>(), 1);
+  EXPECT_EQ(improved.json["stats"]["improvement"]["makespan_before"].get<double>(), greedy.result.schedule.makespan);
+  EXPECT_LT(improved.result.schedule.makespan, 0.9 * greedy.result.schedule.makespan);
+  EXPECT_GE(improved.result.schedule.makespan, improved.result.stats.makespan_bound.value);
+  EXPECT_EQ(untimed(improved.json), untimed(again.json));
 }
 
 }  // namespace

@@ -18,6 +18,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -41,6 +42,12 @@ class CoordinatedSchedule {
   virtual void rewind(int k) = 0;
   // Whether the robot's trajectory changed between checkpoints k and k + 1.
   virtual bool moved_after(int k, int robot) const = 0;
+  // When the task's payload is dropped off; negative when it is not scheduled.
+  virtual double dropoff_of(int task) const = 0;
+  // Keeps checkpoints k on and the schedule as it is now, to put back
+  // (unstash) after trying something else from checkpoint k.
+  virtual void stash(int k) = 0;
+  virtual void unstash() = 0;
 };
 
 // schedule::Scheduler as the coordinator drives it.
@@ -55,11 +62,19 @@ class SchedulerCheckpoints final : public CoordinatedSchedule {
   void checkpoint() override { snapshots_.push_back(scheduler_.save()); }
   void rewind(int k) override;
   bool moved_after(int k, int robot) const override;
+  double dropoff_of(int task) const override { return scheduler_.dropoff_of(task); }
+  void stash(int k) override;
+  void unstash() override;
 
  private:
   schedule::Scheduler& scheduler_;
   std::vector<std::string> names_;
   std::vector<schedule::Scheduler::Snapshot> snapshots_;
+  struct Stash {
+    int from = 0;
+    std::vector<schedule::Scheduler::Snapshot> checkpoints;
+    schedule::Scheduler::Snapshot now;
+  } stash_;
 };
 
 class Coordinator {
@@ -75,7 +90,9 @@ class Coordinator {
 
   // Plans and schedules every task: their plans in task order. When `stop`
   // fires, the tasks not yet done are unplanned with its status (stopped()).
-  std::vector<TaskPlan> run(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop);
+  // Then up to `improvement_iterations` candidate schedules (improve()).
+  std::vector<TaskPlan> run(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop,
+                            long improvement_iterations = 0);
 
   // The order the tasks were last tried in (task indices).
   const std::vector<int>& order() const { return order_; }
@@ -85,8 +102,19 @@ class Coordinator {
   bool gave_priority(int a, int b) const { return before_.count({a, b}) > 0; }
   std::optional<Status> stopped() const { return stopped_; }
   double scheduling_s() const { return scheduling_s_; }
+  const ImprovementStats& improvement() const { return improvement_; }
 
  private:
+  // Plans and schedules from pos_ on; throws core::Stopped.
+  void advance(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop);
+  // Large neighbourhood search (planner/src/Improvement.cpp): the task
+  // dropped off last is planned again without one of its robots, and the
+  // tasks after it again; kept when fewer tasks are left unscheduled, or the
+  // makespan, then the sum of dropoff times, falls. A stop ends it, keeping
+  // the best so far.
+  void improve(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop, long iterations);
+  // (unscheduled tasks, makespan, sum of dropoffs): less is better.
+  std::tuple<int, double, double> score() const;
   void load_fleet(search::Fleet& fleet) const;
   // Schedules a solved plan: true when the task is done at this position
   // (scheduled, or given up on), false when the search goes on from pos_.
@@ -116,6 +144,8 @@ class Coordinator {
   std::optional<TaskPlan> first_failure_;
   std::optional<Status> stopped_;
   double scheduling_s_ = 0.0;
+  int floor_ = 0;  // no reordering before this position (the improvement's tail)
+  ImprovementStats improvement_;
 };
 
 }  // namespace itplan::planner

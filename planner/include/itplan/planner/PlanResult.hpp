@@ -26,6 +26,13 @@ struct TaskPlan {
   std::string message;  // why it is infeasible, or that time ran out
 };
 
+// What the improvement loop did.
+struct ImprovementStats {
+  long iterations = 0;         // candidate schedules made
+  long accepted = 0;           // of them kept
+  double makespan_before = 0;  // the makespan before the loop
+};
+
 struct PlanStats {
   double templates_s = 0;  // Alg. 1
   double roadmaps_s = 0;   // tiling, layers (Alg. 2)
@@ -46,6 +53,7 @@ struct PlanStats {
   double schedule_time_step = 0;  // seconds between the schedule's collision checks
   // No schedule of the scheduled tasks ends earlier (schedule/MakespanBound.hpp).
   schedule::MakespanBound makespan_bound;
+  ImprovementStats improvement;  // the improvement loop's candidates (planner/Coordinator.hpp)
 };
 
 struct PlanResult {

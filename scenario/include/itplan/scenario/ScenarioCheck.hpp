@@ -22,9 +22,10 @@ struct ScenarioLimits {
   // planner.samples x planner.k: a layer holds up to this many motions
   // (about 0.6 GB of roadmap), whichever of the two is large.
   static constexpr long max_neighbour_slots = 10'000'000;
-  static constexpr long max_template_samples = 100'000;  // planner.template_samples
-  static constexpr long max_auto_count = 1'000;          // placements[*].auto.count
-  static constexpr double max_steps_per_edge = 1e7;      // bounds diagonal / resolution
+  static constexpr long max_template_samples = 100'000;       // planner.template_samples
+  static constexpr long max_improvement_iterations = 10'000;  // planner.improvement.iterations
+  static constexpr long max_auto_count = 1'000;               // placements[*].auto.count
+  static constexpr double max_steps_per_edge = 1e7;           // bounds diagonal / resolution
   // The same for a scenario with a car type (dubins, reeds_shepp), whose
   // paths are written one pose per resolution along their curves.
   static constexpr double max_car_steps_per_edge = 1e5;

@@ -82,6 +82,8 @@ class Scheduler {
   // Where the robot stands once everything scheduled so far is done, and from when.
   graph::VertexId parked_at(int robot) const { return parked_[robot]; }
   double free_at(int robot) const { return reservations_.reserved(robot).end_time(); }
+  // When the task's payload is dropped off; -1 when it is not scheduled.
+  double dropoff_of(int task) const;
 
   // Adds one task's subtasks (robots assigned) after everything scheduled so
   // far. On failure nothing changes and the reason is returned.
