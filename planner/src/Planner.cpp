@@ -44,6 +44,11 @@ void require_plannable(const scenario::Scenario& s, const std::vector<geometry::
 
 }  // namespace
 
+long Planner::improvement_budget(Method method, std::size_t tasks) const {
+  // One payload has nobody to share robots with; the baseline is the paper's, as it plans.
+  return method == Method::it && tasks >= 2 ? scenario_.planner.improvement_iterations : 0;
+}
+
 schedule::MakespanBound Planner::bound_for(const PlanResult& result) const {
   schedule::BoundFleet fleet;
   for (const auto& robot : scenario_.robots) {
@@ -219,7 +224,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   const auto plan_one = [&](int i, search::Fleet& f) {
     return plan_task(tasks, i, request.method, f, validator, result.stats, stop);
   };
-  for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop, scenario_.planner.improvement_iterations)) {
+  for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop, improvement_budget(request.method, tasks.size()))) {
     const Status s = plan.status;
     if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;
     result.tasks.push_back(std::move(plan));

@@ -122,6 +122,8 @@ class Planner {
   TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
                      graph::EdgeValidator& validator, PlanStats& stats, const core::StopCondition& stop);
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
+  // Candidates the improvement loop may make for this query.
+  long improvement_budget(Method method, std::size_t tasks) const;
   // The makespan's lower bound for the tasks the result scheduled.
   schedule::MakespanBound bound_for(const PlanResult& result) const;
   scenario::Scenario scenario_;
