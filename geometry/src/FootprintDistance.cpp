@@ -50,13 +50,6 @@ double widest_gap_along_edges_of(const Corners& a, const Corners& b) {
   return widest;
 }
 
-double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
-  const Point2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + s * ab)).norm();
-}
-
 // Whether p lies in the closed convex polygon.
 bool contains(const Corners& c, const Point2& p) {
   for (std::size_t i = 0; i < c.n; ++i) {

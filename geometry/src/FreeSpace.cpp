@@ -33,12 +33,7 @@ struct Box2 {
   double xmin, ymin, xmax, ymax;
 };
 
-double distance_to_segment(const Point2& p, const Segment& s) {
-  const Point2 d = s.b - s.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - s.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (s.a + t * d - p).norm();
-}
+double distance_to_segment(const Point2& p, const Segment& s) { return point_segment_distance(p, s.a, s.b); }
 
 // The distance between two segments: zero when they cross, else the least
 // of the four end-to-segment distances.

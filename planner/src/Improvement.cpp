@@ -57,13 +57,12 @@ void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const
     // earlier task that kept it busy before (latest first).
     std::vector<std::pair<int, int>> candidates;  // (position, robot)
     for (const auto& s : plans_[order_[last]]->subtasks)
-      for (int p = last; p >= 0; --p) {
+      for (int p = last; p >= std::max(0, n - kMaxTail); --p) {
         const auto& plan = plans_[order_[p]];
         if (!plan || plan->status != Status::solved) continue;
         const bool uses = std::any_of(plan->subtasks.begin(), plan->subtasks.end(),
                                       [&](const search::Subtask& x) { return x.robot == s.robot; });
         const std::pair<int, int> c{p, s.robot};
-        if (n - p > kMaxTail) break;
         if (uses && std::find(candidates.begin(), candidates.end(), c) == candidates.end()) candidates.push_back(c);
       }
     const auto best = score();

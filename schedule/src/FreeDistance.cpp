@@ -24,14 +24,27 @@ bool cross_properly(const geometry::Point2& a, const geometry::Point2& b, const 
   return s1 * s2 < 0 && s3 * s4 < 0;
 }
 
-double distance_to_segment(const geometry::Point2& p, const geometry::Point2& a, const geometry::Point2& b) {
-  const geometry::Point2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + s * ab - p).norm();
+double distance_to_ring(const geometry::Polygon& ring, const geometry::Point2& p) {
+  double best = kInf;
+  for (std::size_t i = 0, n = ring.size(), j = n - 1; i < n; j = i++)
+    best = std::min(best, geometry::point_segment_distance(p, ring[j], ring[i]));
+  return best;
 }
 
 }  // namespace
+
+double distance_to_boundary(const geometry::FreeRegion& region, const geometry::Point2& p) {
+  double d = distance_to_ring(region.outer, p);
+  for (const auto& hole : region.holes) d = std::min(d, distance_to_ring(hole, p));
+  return d;
+}
+
+double distance_to_region(const geometry::FreeRegion& region, const geometry::Point2& p) {
+  if (!geometry::polygon_contains(region.outer, p)) return distance_to_boundary(region, p);
+  for (const auto& hole : region.holes)
+    if (geometry::polygon_contains(hole, p)) return distance_to_boundary(region, p);
+  return 0.0;
+}
 
 RegionDistances::RegionDistances(const geometry::FreeRegion& region) : region_(&region) {
   const auto add_ring = [&](const geometry::Polygon& ring) {
@@ -117,16 +130,6 @@ std::vector<int> RegionDistances::cells_along(const geometry::Point2& a, const g
   return cells;
 }
 
-bool RegionDistances::inside(const geometry::Point2& p) const {
-  // On the boundary counts as inside: erring towards clear only shortens.
-  for (const auto& [a, b] : edges_)
-    if (distance_to_segment(p, a, b) <= kNear) return true;
-  if (!geometry::polygon_contains(region_->outer, p)) return false;
-  for (const auto& hole : region_->holes)
-    if (geometry::polygon_contains(hole, p)) return false;
-  return true;
-}
-
 bool RegionDistances::clear(const geometry::Point2& a, const geometry::Point2& b) const {
   if (!indexed_) return true;
   ++stamp_;
@@ -136,8 +139,9 @@ bool RegionDistances::clear(const geometry::Point2& a, const geometry::Point2& b
       seen_[e] = stamp_;
       if (cross_properly(a, b, edges_[e].first, edges_[e].second)) return false;
     }
-  // Between two corners of one hole a segment may run through the hole without crossing it.
-  return inside(0.5 * (a + b));
+  // Between two corners of one hole a segment may run through the hole without
+  // crossing it. On the boundary counts as inside: erring towards clear only shortens.
+  return distance_to_region(*region_, 0.5 * (a + b)) <= kNear;
 }
 
 RegionDistances::From RegionDistances::from(const geometry::Point2& p) const {

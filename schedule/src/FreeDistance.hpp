@@ -11,6 +11,11 @@
 
 namespace itplan::schedule {
 
+// The distance from p to the region's boundary (its outer ring and holes).
+double distance_to_boundary(const geometry::FreeRegion& region, const geometry::Point2& p);
+// The distance from p to the closed region: 0 inside it.
+double distance_to_region(const geometry::FreeRegion& region, const geometry::Point2& p);
+
 class RegionDistances {
  public:
   // Regions with more corners than this are not indexed (Euclidean distance then).
@@ -36,7 +41,6 @@ class RegionDistances {
 
  private:
   std::vector<int> cells_along(const geometry::Point2& a, const geometry::Point2& b) const;
-  bool inside(const geometry::Point2& p) const;
 
   const geometry::FreeRegion* region_;
   bool indexed_ = false;

@@ -17,19 +17,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kOnBoundary = 1e-6;
 constexpr int kAnyRegion = -1;
 
-double distance(const geometry::Point2& a, const geometry::Point2& b) { return (a - b).norm(); }
 geometry::Point2 point_of(const geometry::Pose2& p) { return {p.x, p.y}; }
-
-double distance_to_ring(const geometry::Polygon& ring, const geometry::Point2& p) {
-  double best = kInf;
-  for (std::size_t i = 0, n = ring.size(), j = n - 1; i < n; j = i++) {
-    const geometry::Point2 a = ring[j], ab = ring[i] - a;
-    const double len2 = ab.squaredNorm();
-    const double s = len2 > 0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-    best = std::min(best, distance(a + s * ab, p));
-  }
-  return best;
-}
 
 // Whether the footprint holds the pose's origin: then a valid pose's origin
 // lies in the free regions, and a robot's origin stays in one of them.
@@ -54,38 +42,12 @@ int region_of(const geometry::FreeSpace& space, bool regions_hold_origin, const 
   if (!regions_hold_origin) return kAnyRegion;
   int found = kAnyRegion, candidates = 0;
   const auto& regions = space.regions();
-  for (std::size_t k = 0; k < regions.size(); ++k) {
-    const auto& r = regions[k];
-    bool near = distance_to_ring(r.outer, p) <= kOnBoundary;
-    bool inside = geometry::polygon_contains(r.outer, p);
-    for (const auto& hole : r.holes) {
-      if (distance_to_ring(hole, p) <= kOnBoundary)
-        near = true;
-      else if (geometry::polygon_contains(hole, p))
-        inside = false;
-    }
-    if (near || inside) {
+  for (std::size_t k = 0; k < regions.size(); ++k)
+    if (distance_to_region(regions[k], p) <= kOnBoundary) {
       found = static_cast<int>(k);
       ++candidates;
     }
-  }
   return candidates == 1 ? found : kAnyRegion;
-}
-
-double distance_to_region(const geometry::FreeRegion& r, const geometry::Point2& p) {
-  double d = distance_to_ring(r.outer, p);
-  bool inside = geometry::polygon_contains(r.outer, p);
-  for (const auto& hole : r.holes) {
-    d = std::min(d, distance_to_ring(hole, p));
-    if (geometry::polygon_contains(hole, p)) inside = false;
-  }
-  return inside ? 0.0 : d;
-}
-
-double distance_to_boundary(const geometry::FreeRegion& r, const geometry::Point2& p) {
-  double d = distance_to_ring(r.outer, p);
-  for (const auto& hole : r.holes) d = std::min(d, distance_to_ring(hole, p));
-  return d;
 }
 
 bool same_part(int a, int b) { return a == kAnyRegion || b == kAnyRegion || a == b; }
@@ -163,11 +125,67 @@ class Flows {
       }
   }
 
+  // A task's start or goal as seen from each part of each type's free space.
+  class Ends {
+   public:
+    struct Part {
+      bool reaches = false;  // a pose of the part lies within the radius
+      bool clear = false;    // the whole disc of the radius lies in the part: ways from its centre count
+      RegionDistances::From from;
+      double pickup = kInf;  // the nearest robot's drive to within the radius
+    };
+    const Part& part(int type, int region) const { return parts_[type][region + 1]; }
+    bool reaches(int type, int region) const { return part(type, region).reaches; }
+    bool clear(int type, int region) const { return part(type, region).clear; }
+    const RegionDistances::From& from(int type, int region) const { return part(type, region).from; }
+    double pickup(int type, int region) const { return part(type, region).pickup; }
+    // Seconds from the disc to the site (or back) for the site's type.
+    double seconds_to(const Flows& flows, const Site& s, double rho) const {
+      const double metres = clear(s.type, s.region) ? flows.way(s.type, s.region, from(s.type, s.region), s.from)
+                                                    : (s.from.at - at_).norm();
+      return (metres - rho) / flows.types_[s.type].speed;
+    }
+
+    geometry::Point2 at_;
+    std::vector<std::vector<Part>> parts_;  // per type: any region, then each region
+  };
+
+  Ends ends(const geometry::Point2& p, double rho) const {
+    Ends e;
+    e.at_ = p;
+    e.parts_.resize(types_.size());
+    for (std::size_t t = 0; t < types_.size(); ++t) {
+      const auto& regions = spaces_[t].regions();
+      auto& parts = e.parts_[t];
+      parts.resize(regions.size() + 1);
+      for (std::size_t k = 0; k < regions.size(); ++k) {
+        Ends::Part& part = parts[k + 1];
+        const double d = distance_to_region(regions[k], p);
+        part.reaches = !hold_[t] || d <= rho + kOnBoundary;
+        part.clear = hold_[t] && d == 0.0 && distance_to_boundary(regions[k], p) >= rho;
+        if (part.clear) part.from = from(static_cast<int>(t), static_cast<int>(k), p);
+        parts[0].reaches = parts[0].reaches || part.reaches;
+      }
+      if (!hold_[t]) parts[0].reaches = true;
+    }
+    for (const Robot& r : robots_) {
+      auto& parts = e.parts_[r.type];
+      for (std::size_t k = 0; k < parts.size(); ++k) {
+        const int region = static_cast<int>(k) - 1;
+        if (!parts[k].reaches || !same_part(r.region, region)) continue;
+        const bool geodesic = region != kAnyRegion && parts[k].clear;
+        const double metres = geodesic ? way(r.type, region, r.from, parts[k].from) : (r.at - p).norm();
+        parts[k].pickup = std::min(parts[k].pickup, std::max(0.0, metres - rho) / types_[r.type].speed);
+      }
+    }
+    return e;
+  }
+
   // The earliest dropoff, or (workload_type >= 0) the least time robots of
   // that type spend carrying and handing over, of any flow of the task.
-  double search(const scenario::Task& task, int workload_type) const {
+  // `start` and `goal`: ends() of the task's start and goal.
+  double search(const scenario::Task& task, const Ends& start, const Ends& goal, int workload_type) const {
     const bool timed = workload_type < 0;
-    const Ends start = ends(task.start, task.radius), goal = ends(task.goal, task.radius);
     const double rho = task.radius;
     const auto counted = [&](int type, double seconds) {
       return timed || type == workload_type ? std::max(0.0, seconds) : 0.0;
@@ -227,62 +245,6 @@ class Flows {
   }
 
  private:
-  // A task's start or goal as seen from each part of each type's free space.
-  class Ends {
-   public:
-    struct Part {
-      bool reaches = false;  // a pose of the part lies within the radius
-      bool clear = false;    // the whole disc of the radius lies in the part: ways from its centre count
-      RegionDistances::From from;
-      double pickup = kInf;  // the nearest robot's drive to within the radius
-    };
-    const Part& part(int type, int region) const { return parts_[type][region + 1]; }
-    bool reaches(int type, int region) const { return part(type, region).reaches; }
-    bool clear(int type, int region) const { return part(type, region).clear; }
-    const RegionDistances::From& from(int type, int region) const { return part(type, region).from; }
-    double pickup(int type, int region) const { return part(type, region).pickup; }
-    // Seconds from the disc to the site (or back) for the site's type.
-    double seconds_to(const Flows& flows, const Site& s, double rho) const {
-      const double metres = clear(s.type, s.region) ? flows.way(s.type, s.region, from(s.type, s.region), s.from)
-                                                    : (s.from.at - at_).norm();
-      return (metres - rho) / flows.types_[s.type].speed;
-    }
-
-    geometry::Point2 at_;
-    std::vector<std::vector<Part>> parts_;  // per type: any region, then each region
-  };
-
-  Ends ends(const geometry::Point2& p, double rho) const {
-    Ends e;
-    e.at_ = p;
-    e.parts_.resize(types_.size());
-    for (std::size_t t = 0; t < types_.size(); ++t) {
-      const auto& regions = spaces_[t].regions();
-      auto& parts = e.parts_[t];
-      parts.resize(regions.size() + 1);
-      for (std::size_t k = 0; k < regions.size(); ++k) {
-        Ends::Part& part = parts[k + 1];
-        const double d = distance_to_region(regions[k], p);
-        part.reaches = !hold_[t] || d <= rho + kOnBoundary;
-        part.clear = hold_[t] && d == 0.0 && distance_to_boundary(regions[k], p) >= rho;
-        if (part.clear) part.from = from(static_cast<int>(t), static_cast<int>(k), p);
-        parts[0].reaches = parts[0].reaches || part.reaches;
-      }
-      if (!hold_[t]) parts[0].reaches = true;
-    }
-    for (const Robot& r : robots_) {
-      auto& parts = e.parts_[r.type];
-      for (std::size_t k = 0; k < parts.size(); ++k) {
-        const int region = static_cast<int>(k) - 1;
-        if (!parts[k].reaches || !same_part(r.region, region)) continue;
-        const bool geodesic = region != kAnyRegion && parts[k].clear;
-        const double metres = geodesic ? way(r.type, region, r.from, parts[k].from) : (r.at - p).norm();
-        parts[k].pickup = std::min(parts[k].pickup, std::max(0.0, metres - rho) / types_[r.type].speed);
-      }
-    }
-    return e;
-  }
-
   // The ways inside region k of type t's free space (built when first asked for).
   const RegionDistances* ways_in(int type, int region) const {
     if (region == kAnyRegion || !hold_[type]) return nullptr;
@@ -317,8 +279,10 @@ MakespanBound makespan_lower_bound(const graph::Roadmap& roadmap, const std::vec
                                    const std::vector<scenario::Task>& tasks) {
   const Flows flows(roadmap, types, spaces, fleet);
   MakespanBound bound;
+  std::vector<std::pair<Flows::Ends, Flows::Ends>> ends;  // each task's, for every search of it
   for (const auto& task : tasks) {
-    const double t = flows.search(task, -1);
+    ends.emplace_back(flows.ends(task.start, task.radius), flows.ends(task.goal, task.radius));
+    const double t = flows.search(task, ends.back().first, ends.back().second, -1);
     bound.task_delivery.push_back(t);
     if (t < kInf) bound.delivery = std::max(bound.delivery, t);
   }
@@ -327,7 +291,8 @@ MakespanBound makespan_lower_bound(const graph::Roadmap& roadmap, const std::vec
     if (robots == 0) continue;
     double work = 0.0;
     for (std::size_t k = 0; k < tasks.size(); ++k)
-      if (bound.task_delivery[k] < kInf) work += flows.search(tasks[k], static_cast<int>(type));
+      if (bound.task_delivery[k] < kInf)
+        work += flows.search(tasks[k], ends[k].first, ends[k].second, static_cast<int>(type));
     bound.workload = std::max(bound.workload, work / static_cast<double>(robots));
   }
   bound.value = std::max(bound.delivery, bound.workload);

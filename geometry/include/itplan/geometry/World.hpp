@@ -5,6 +5,7 @@
 
 #include <itplan/geometry/Pose2.hpp>
 
+#include <algorithm>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,5 +58,14 @@ struct World {
 
 // Point-in-polygon by crossing number; points on an edge may go either way.
 bool polygon_contains(const Polygon& polygon, const Point2& p);
+
+// The distance from p to the segment from a to b. Inline: validity checks
+// call it in their innermost loops.
+inline double point_segment_distance(const Point2& p, const Point2& a, const Point2& b) {
+  const Point2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double s = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + s * ab)).norm();
+}
 
 }  // namespace itplan::geometry
