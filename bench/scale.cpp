@@ -6,6 +6,7 @@
 // and the baseline's time and makespan as ratios to IT's on the same world.
 //
 // Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50] [--method it|tmp|both]
+//                           [--layout SEED]  (other islands' robots and payloads; default 15)
 //                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
 //        itplan_bench_scale --replot DIR  (DIR/scale.svg again from DIR/scale.csv)
 #include "support/FleetWorld.hpp"
@@ -208,6 +209,8 @@ std::string plot(const std::vector<Row>& rows) {
 
 int main(int argc, char** argv) {
   std::string sizes = "10x2,25x6,50x10,100x20,250x50", method = "it", out;
+  const std::uint64_t default_layout = bench::FleetSize{}.layout_seed;
+  std::uint64_t layout = default_layout;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--replot")) {
       std::ifstream csv(std::filesystem::path(argv[i + 1]) / "scale.csv");
@@ -223,8 +226,12 @@ int main(int argc, char** argv) {
       method = argv[i + 1];
     else if (!std::strcmp(argv[i], "--out"))
       out = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--layout") && std::sscanf(argv[i + 1], "%lu", &layout) == 1)
+      continue;
     else {
-      std::fprintf(stderr, "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--out DIR] | --replot DIR\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--layout SEED] [--out DIR] | --replot DIR\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -232,6 +239,7 @@ int main(int argc, char** argv) {
   std::stringstream list(sizes);
   for (std::string item; std::getline(list, item, ',');) {
     bench::FleetSize f;
+    f.layout_seed = layout;
     if (std::sscanf(item.c_str(), "%dx%d", &f.robots, &f.payloads) != 2 || f.robots < 4 || f.payloads < 1) {
       std::fprintf(stderr, "--sizes: '%s' is not ROBOTSxPAYLOADS (at least 4 robots, 1 payload)\n", item.c_str());
       return 2;
@@ -244,7 +252,8 @@ int main(int argc, char** argv) {
               "m/est", "legs", "gives", "reord", "peak_MiB");
   std::vector<Row> rows;
   for (const auto& f : fleets) {
-    const scenario::Scenario s = bench::fleet_world(f);
+    scenario::Scenario s = bench::fleet_world(f);
+    if (layout != default_layout) s.name += "L" + std::to_string(layout);  // the worlds' files apart
     if (!out.empty()) std::ofstream(std::filesystem::path(out) / "worlds" / (s.name + ".yaml")) << io::scenario_yaml(s);
     std::size_t it = rows.size() + 1;  // this world's IT row, once run
     for (const auto m : {planner::Method::it, planner::Method::ffrob}) {
