@@ -342,25 +342,36 @@ class Reservations::DepartureTrials {
     return out;
   }
 
-  // Whether departing then meets window w's robot at grid time k h (a time strictly inside the traversal).
-  bool meets_at(const Window& w, double depart, long long k) const {
+  // A meeting found by a trial: at grid time k h, and how many trials a grid
+  // step apart, from this one, are sure to meet the same robot (at least 1).
+  struct Meeting {
+    long long k = -1;
+    long long skip = 1;
+  };
+
+  // Whether departing then meets window w's robot at grid time k h (a time
+  // strictly inside the traversal).
+  std::optional<Meeting> meets_at(const Window& w, double depart, long long k) const {
     const Segment& seg = *w.near->segment;
     const double t = k * t_.h_;
-    if (t <= depart || t >= depart + duration_ || t < seg.t0 || t > seg.t1) return false;
-    return !(separation_at(w, depart, t) > w.margin);
+    if (t <= depart || t >= depart + duration_ || t < seg.t0 || t > seg.t1) return std::nullopt;
+    const double d = separation_at(w, depart, t);
+    if (d > w.margin) return std::nullopt;
+    return Meeting{k, trials_still_meeting(w, depart, k, d)};
   }
 
-  // The first grid time at which departing then meets window w's robot, or -1.
-  long long first_meeting(const Window& w, double depart) const {
+  // The first grid time at which departing then meets window w's robot.
+  std::optional<Meeting> first_meeting(const Window& w, double depart) const {
     const Segment& seg = *w.near->segment;
     const double h = t_.h_;
     const double t0 = std::max(depart, seg.t0), t1 = std::min(depart + duration_, seg.t1);
-    if (t0 > t1) return -1;
+    if (t0 > t1) return std::nullopt;
     // Relative centre position at t0: ours minus theirs.
     const double px = a_.x + vx_ * (t0 - depart) - (seg.a.x + w.ux * (t0 - seg.t0));
     const double py = a_.y + vy_ * (t0 - depart) - (seg.a.y + w.uy * (t0 - seg.t0));
+    const double rx = vx_ - w.ux, ry = vy_ - w.uy;
     double from, to;
-    if (!within_reach(px, py, vx_ - w.ux, vy_ - w.uy, t0, t1, w.reach, from, to)) return -1;
+    if (!within_reach(px, py, rx, ry, t0, t1, w.reach, from, to)) return std::nullopt;
     const long long k0 = std::max(static_cast<long long>(std::floor(depart / h)) + 1, first_grid(from, h));
     const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration_) / h)) - 1, last_grid(to, h));
     const double closing = t_.movers_[r_].point_speed + (seg.a == seg.b ? 0.0 : t_.movers_[w.near->robot].point_speed);
@@ -371,13 +382,43 @@ class Reservations::DepartureTrials {
         continue;
       }
       const double d = separation_at(w, depart, t);
-      if (!(d > w.margin)) return k;
+      if (!(d > w.margin)) {
+        Meeting met{k, trials_still_meeting(w, depart, k, d)};
+        // They first meet where they just touch, which a later departure soon
+        // clears; where the centres come closest they are deepest into each
+        // other, and that meeting lasts for more trials.
+        const double speed2 = rx * rx + ry * ry;
+        const double closest = speed2 > 0.0 ? std::clamp(t0 - (px * rx + py * ry) / speed2, t, to) : t;
+        const long long kc = std::clamp(static_cast<long long>(std::llround(closest / h)), k, k1);
+        if (kc != k) {
+          const double tc = kc * h;
+          if (tc > depart && tc < depart + duration_)
+            if (const double dc = separation_at(w, depart, tc); !(dc > w.margin))
+              met.skip = std::max(met.skip, trials_still_meeting(w, depart, kc, dc));
+        }
+        return met;
+      }
       k = t_.next_test(k, d, w.margin, closing);
     }
-    return -1;
+    return std::nullopt;
   }
 
  private:
+  // Departing i grid steps later moves every point of the robot at a given
+  // time by at most i h times its point speed, so its distance to the robot
+  // met at grid time k (at `separation`) changes by no more than that: the
+  // trials before the returned i meet it there again, while k stays inside
+  // the traversal. `separation` is the distance or, when they overlap, at
+  // least the signed distance (footprint_separation), so no clear departure is skipped.
+  long long trials_still_meeting(const Window& w, double depart, long long k, double separation) const {
+    const double h = t_.h_, speed = t_.movers_[r_].point_speed;
+    if (!(speed > 0.0)) return 1;
+    const double clears = (w.margin - separation) / (speed * h);  // trials until it may clear there
+    const double inside = (k * h - depart) / h;                   // trials until time k is its start
+    const double steps = std::min(clears, inside) * (1.0 - 1e-9);
+    return std::max(1LL, static_cast<long long>(std::ceil(std::min(steps, 1e15))));
+  }
+
   // Departing then, how far apart from window w's robot at grid time t (inside the traversal).
   double separation_at(const Window& w, double depart, double t) const {
     const Segment& seg = *w.near->segment;
@@ -402,18 +443,22 @@ std::optional<double> Reservations::departure_among(int r, const geometry::Pose2
   // Where the last trial met someone: the next trial, a grid step later,
   // most often meets them there again, so it looks there first.
   const DepartureTrials::Window* met = nullptr;
-  long long met_at = -1;
+  DepartureTrials::Meeting meeting;
   double tau = lo;
   for (int trial = 0; trial < kMaxDepartureTrials && tau <= hi; ++trial) {
     const auto open = [&](const DepartureTrials::Window& w) {
       return tau >= w.departures.lo && tau <= w.departures.hi;
     };
-    if (!(met && open(*met) && motion.meets_at(*met, tau, met_at))) {
+    std::optional<DepartureTrials::Meeting> again;
+    if (met && open(*met)) again = motion.meets_at(*met, tau, meeting.k);
+    if (again) {
+      meeting = *again;
+    } else {
       met = nullptr;
       for (const auto& w : windows) {
         if (!open(w)) continue;
-        if (const long long k = motion.first_meeting(w, tau); k >= 0) {
-          met = &w, met_at = k;
+        if (const auto m = motion.first_meeting(w, tau)) {
+          met = &w, meeting = *m;
           break;
         }
       }
@@ -422,9 +467,14 @@ std::optional<double> Reservations::departure_among(int r, const geometry::Pose2
     const Segment& seg = *met->near->segment;
     // Someone standing forever blocks this point of the motion for every later departure.
     if (seg.tail) return std::nullopt;
-    // Someone standing still until t1 blocks it until then.
-    const double f = (met_at * h_ - tau) / duration;
-    tau = seg.a == seg.b ? std::max(tau + h_, seg.t1 - f * duration - h_) : tau + h_;
+    if (seg.a == seg.b) {
+      // Someone standing still until t1 blocks it until then.
+      const double f = (meeting.k * h_ - tau) / duration;
+      tau = std::max(tau + h_, seg.t1 - f * duration - h_);
+      continue;
+    }
+    // Skipped trials are added a step at a time, as stepping through them would.
+    for (long long i = meeting.skip; i > 0 && tau <= hi; --i) tau += h_;
   }
   return std::nullopt;
 }

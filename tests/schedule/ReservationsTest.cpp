@@ -152,15 +152,23 @@ struct Crowd {
 
 // The earliest departure against robots that keep moving (no waits; they end
 // far away): the spatial hash, the closed-form departure windows, the skipped
-// grid times and the look where they last met change nothing: it is the first
-// departure a grid step apart from `lo` that a plain check of every robot at
-// every grid time clears.
+// grid times, the trials skipped after a meeting (by how deep they meet) and
+// the look where they last met change nothing: it is the first departure a
+// grid step apart from `lo` that a plain check of every robot at every grid
+// time clears. For boxes, circles and a polygon (each footprint kind's
+// separation has its own lower bound when they overlap).
 RC_GTEST_PROP(ReservationsProperties, EarliestDepartureIsTheFirstClearGridTrial, ()) {
   const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
-  const geometry::Footprint box = geometry::BoxFootprint{2.0, 1.0};
-  const Crowd crowd(box, 1.5 + geometry::bounding_radius(box), 200.0);
+  const std::vector<geometry::Footprint> shapes{
+      geometry::BoxFootprint{2.0, 1.0}, geometry::CircleFootprint{0.8},
+      geometry::PolygonFootprint{{{-1.0, -0.6}, {1.2, -0.4}, {1.4, 0.3}, {-0.8, 0.7}}}};
+  const geometry::Footprint shape = *rc::gen::elementOf(shapes);
+  // A crowded square as well, where most departures meet someone and wait.
+  const int extent = *rc::gen::element(200, 30);
+  const Crowd crowd(shape, 1.5 + geometry::bounding_radius(shape), extent);
   const Reservations& table = crowd.table;
-  const geometry::Pose2 a{number(0, 200), number(0, 200), 0.0}, b{number(0, 200), number(0, 200), 0.5};
+  const geometry::Pose2 a{number(0, 10 * extent), number(0, 10 * extent), 0.0},
+      b{number(0, 10 * extent), number(0, 10 * extent), 0.5};
   const double duration = std::max(0.5, std::hypot(b.x - a.x, b.y - a.y) / 1.5 + 0.5);
   const double lo = number(0, 100), hi = lo + 40.0;
   const double h = table.time_step();
