@@ -120,6 +120,24 @@ void velocity(const geometry::Pose2& a, const geometry::Pose2& b, double t0, dou
   vy = (b.y - a.y) / span;
 }
 
+// How fast a robot moving linearly along a segment (or standing) turns, rad/s.
+double turn_rate(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1) {
+  const double span = t1 - t0;
+  if (!(span > 0.0) || std::isinf(span)) return 0.0;
+  return std::abs(geometry::angle_difference(a.theta, b.theta)) / span;
+}
+
+// How fast the distance between two footprints can shrink while each robot
+// moves linearly (centre velocity v, turn rate w, bounding radius r): moving
+// both by one vector keeps their distance, so only the centres' relative
+// velocity counts, plus how fast footprint points turn about their centres.
+// Often far below the sum of the point speeds (two boats in file, a robot
+// passing one that turns on the spot).
+double closing_speed(double vx, double vy, double wa, double ra, double ux, double uy, double wb, double rb) {
+  const double dx = vx - ux, dy = vy - uy;
+  return (std::sqrt(dx * dx + dy * dy) + wa * ra + wb * rb) * (1.0 + 1e-9);
+}
+
 }  // namespace
 
 double schedule_time_step(const std::vector<Mover>& movers, double resolution) {
@@ -264,10 +282,12 @@ std::vector<SafeInterval> Reservations::safe_intervals(const ReservationView& vi
     const double reach = movers_[r].radius + movers_[j].radius + m;
     if (!within_reach(seg.a.x - pose.x, seg.a.y - pose.y, vx, vy, seg.t0, seg.t1, reach, lo, hi)) continue;
     const long long g0 = std::max(k0, first_grid(lo, h_)), g1 = std::min(k1, last_grid(hi, h_));
+    const double closing =
+        closing_speed(0.0, 0.0, 0.0, 0.0, vx, vy, turn_rate(seg.a, seg.b, seg.t0, seg.t1), movers_[j].radius);
     for (long long k = g0; k <= g1;) {
       const double d = separation(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_));
       if (!(d > m)) unsafe.push_back({k, k});
-      k = next_test(k, d, m, movers_[j].point_speed);
+      k = next_test(k, d, m, closing);
     }
   }
   std::sort(unsafe.begin(), unsafe.end(), [](const Range& a, const Range& b) { return a.k0 < b.k0; });
@@ -313,12 +333,14 @@ class Reservations::DepartureTrials {
     const Near* near;
     Span departures;
     double ux, uy, margin, reach;
+    double closing;  // how fast the footprints can come closer
   };
 
   DepartureTrials(const Reservations& table, int r, const geometry::Pose2& a, const geometry::Pose2& b, double duration,
                   double extra)
       : t_(table), r_(r), a_(a), b_(b), duration_(duration), extra_(extra) {
     velocity(a, b, 0.0, duration, vx_, vy_);
+    turn_ = turn_rate(a, b, 0.0, duration);
   }
 
   // Only the segments whose bounding circles can meet the motion for some
@@ -337,7 +359,9 @@ class Reservations::DepartureTrials {
       const double pad = 1e-9 * (1.0 + std::abs(d.lo) + duration_);  // rounding in the closed form
       d.lo -= pad, d.hi += pad;
       if (d.hi < lo || d.lo > hi) continue;
-      out.push_back({&n, d, ux, uy, m, reach});
+      const double closing = closing_speed(vx_, vy_, turn_, t_.movers_[r_].radius, ux, uy,
+                                           turn_rate(seg.a, seg.b, seg.t0, seg.t1), t_.movers_[n.robot].radius);
+      out.push_back({&n, d, ux, uy, m, reach, closing});
     }
     return out;
   }
@@ -374,7 +398,7 @@ class Reservations::DepartureTrials {
     if (!within_reach(px, py, rx, ry, t0, t1, w.reach, from, to)) return std::nullopt;
     const long long k0 = std::max(static_cast<long long>(std::floor(depart / h)) + 1, first_grid(from, h));
     const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration_) / h)) - 1, last_grid(to, h));
-    const double closing = t_.movers_[r_].point_speed + (seg.a == seg.b ? 0.0 : t_.movers_[w.near->robot].point_speed);
+    const double closing = w.closing;
     for (long long k = k0; k <= k1;) {
       const double t = k * h;
       if (t <= depart || t >= depart + duration_) {
@@ -405,13 +429,14 @@ class Reservations::DepartureTrials {
 
  private:
   // Departing i grid steps later moves every point of the robot at a given
-  // time by at most i h times its point speed, so its distance to the robot
+  // time by at most i h times the motion's point speed (centre speed plus
+  // turn rate times radius), so its distance to the robot
   // met at grid time k (at `separation`) changes by no more than that: the
   // trials before the returned i meet it there again, while k stays inside
   // the traversal. `separation` is the distance or, when they overlap, at
   // least the signed distance (footprint_separation), so no clear departure is skipped.
   long long trials_still_meeting(const Window& w, double depart, long long k, double separation) const {
-    const double h = t_.h_, speed = t_.movers_[r_].point_speed;
+    const double h = t_.h_, speed = closing_speed(vx_, vy_, turn_, t_.movers_[r_].radius, 0.0, 0.0, 0.0, 0.0);
     if (!(speed > 0.0)) return 1;
     const double clears = (w.margin - separation) / (speed * h);  // trials until it may clear there
     const double inside = (k * h - depart) / h;                   // trials until time k is its start
@@ -431,7 +456,7 @@ class Reservations::DepartureTrials {
   const geometry::Pose2& a_;
   const geometry::Pose2& b_;
   double duration_, extra_;
-  double vx_ = 0.0, vy_ = 0.0;
+  double vx_ = 0.0, vy_ = 0.0, turn_ = 0.0;  // the motion's centre velocity and turn rate
 };
 
 std::optional<double> Reservations::departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b,
@@ -602,8 +627,11 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
       if (k0 > k1 || k0 * h_ >= first[j]) continue;
       const bool mine_still = mine.tail || mine.a == mine.b, theirs_still = seg.tail || seg.a == seg.b;
       const long long last = mine_still && theirs_still ? k0 : k1;
-      const double closing =
-          (mine_still ? 0.0 : movers_[robot].point_speed) + (theirs_still ? 0.0 : movers_[j].point_speed);
+      double vx, vy, ux, uy;
+      velocity(mine.a, mine.b, mine.t0, mine.t1, vx, vy);
+      velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
+      const double closing = closing_speed(vx, vy, turn_rate(mine.a, mine.b, mine.t0, mine.t1), movers_[robot].radius,
+                                           ux, uy, turn_rate(seg.a, seg.b, seg.t0, seg.t1), movers_[j].radius);
       const double m = margin(robot, j);
       for (long long k = k0; k <= last;) {
         const double t = k * h_;
