@@ -27,11 +27,13 @@ json subtask_json(const scenario::Scenario& s, const search::Subtask& sub) {
                {"placement", sub.handoff->placement},
                {"cost", sub.handoff->cost}};
   }
-  return {{"agent_type", s.agent_types[sub.type].name},
-          {"robot", s.robots[sub.robot].name},
-          {"path", path},
-          {"duration", sub.duration},
-          {"handoff", handoff}};
+  json out = {{"agent_type", s.agent_types[sub.type].name},
+              {"robot", s.robots[sub.robot].name},
+              {"path", path},
+              {"duration", sub.duration},
+              {"handoff", handoff}};
+  if (sub.planned_duration) out["planned_duration"] = *sub.planned_duration;
+  return out;
 }
 
 // Puts each list of numbers (a pose, a point) on one line: "[5.0, 30.0, 0.0]".

@@ -186,6 +186,14 @@ class Reader {
     return static_cast<long>(value);
   }
 
+  std::optional<bool> boolean(const YAML::Node& node, const std::string& path) {
+    const auto word = text(node, path);
+    if (word == "true") return true;
+    if (word == "false") return false;
+    if (word) error(node, path, "expected true or false, found '" + *word + "'");
+    return std::nullopt;
+  }
+
   std::optional<std::string> text(const YAML::Node& node, const std::string& path) {
     remember(path, node);
     if (!node.IsScalar() || node.IsNull()) {
@@ -464,7 +472,7 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
   remember("planner", node);
   if (!node.IsDefined() || node.IsNull()) return;
   if (!expect_map(node, "planner",
-                  {"samples", "k", "template_samples", "resolution", "search", "smoothing", "improvement"}))
+                  {"samples", "k", "template_samples", "resolution", "search", "smoothing", "improvement", "detours"}))
     return;
   if (const YAML::Node v = node["samples"]; v.IsDefined())
     p.prm.samples = integer(v, "planner.samples").value_or(p.prm.samples);
@@ -482,15 +490,10 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
     else if (name)
       error(v, "planner.search", "expected 'astar' or 'dijkstra', found '" + *name + "'");
   }
-  if (const YAML::Node v = node["smoothing"]; v.IsDefined()) {
-    const auto word = text(v, "planner.smoothing");
-    if (word == "true")
-      p.smoothing = true;
-    else if (word == "false")
-      p.smoothing = false;
-    else if (word)
-      error(v, "planner.smoothing", "expected true or false, found '" + *word + "'");
-  }
+  if (const YAML::Node v = node["smoothing"]; v.IsDefined())
+    p.smoothing = boolean(v, "planner.smoothing").value_or(p.smoothing);
+  if (const YAML::Node v = node["detours"]; v.IsDefined())
+    p.detours = boolean(v, "planner.detours").value_or(p.detours);
   if (const YAML::Node v = node["improvement"]; v.IsDefined() && expect_map(v, "planner.improvement", {"iterations"}))
     if (const YAML::Node n = v["iterations"]; n.IsDefined())
       p.improvement_iterations = integer(n, "planner.improvement.iterations").value_or(p.improvement_iterations);

@@ -4,6 +4,7 @@
 #include <itplan/Error.hpp>
 #include <itplan/baseline/FfrobPlanner.hpp>
 #include <itplan/core/Rng.hpp>
+#include <itplan/geometry/Motion.hpp>
 #include <itplan/planner/ScenarioTemplates.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 #include <itplan/schedule/Schedule.hpp>
@@ -189,6 +190,29 @@ TaskPlan Planner::plan_task(const std::vector<scenario::Task>& tasks, int index,
   return plan;
 }
 
+void Planner::write_carried_paths(TaskPlan& plan, const std::vector<std::vector<graph::VertexId>>& carried) const {
+  if (carried.size() != plan.subtasks.size()) return;
+  bool changed = false;
+  for (std::size_t k = 0; k < carried.size(); ++k) {
+    search::Subtask& s = plan.subtasks[k];
+    if (carried[k] == s.vertices) continue;
+    changed = true;
+    const geometry::AgentType& type = scenario_.agent_types[s.type];
+    s.planned_duration = s.duration;
+    s.vertices = carried[k];
+    s.duration = 0.0;
+    for (std::size_t i = 1; i < s.vertices.size(); ++i)
+      s.duration += geometry::motion_duration(type, combined_.roadmap.vertex(s.vertices[i - 1]).pose,
+                                              combined_.roadmap.vertex(s.vertices[i]).pose);
+    std::vector<search::Subtask> one{s};
+    search::write_subtask_paths(combined_.roadmap, one, spaces_, scenario_.planner.prm.resolution);
+    s.path = std::move(one.front().path);
+  }
+  if (!changed) return;
+  plan.cost = 0.0;
+  for (const auto& s : plan.subtasks) plan.cost += s.duration + (s.handoff ? s.handoff->cost : 0.0);
+}
+
 PlanResult Planner::plan(const PlanRequest& request) {
   if (!built_.on) throw UsageError("Planner::plan: build() first");
   const std::vector<scenario::Task>& tasks = request.tasks.empty() ? scenario_.tasks : request.tasks;
@@ -219,6 +243,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
   task_nodes_.assign(tasks.size(), {});
   std::vector<std::string> task_names;
   for (const auto& task : tasks) task_names.push_back(task.name);
+  // The baseline drives its paths as the paper's does.
+  scheduler.set_detours(scenario_.planner.detours && request.method == Method::it);
   SchedulerCheckpoints checkpoints(scheduler, names);
   Coordinator coordinator(std::move(task_names), static_cast<int>(names.size()), checkpoints, request.progress);
   const auto plan_one = [&](int i, search::Fleet& f) {
@@ -230,6 +256,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
     result.tasks.push_back(std::move(plan));
   }
   if (coordinator.stopped()) result.status = *coordinator.stopped();
+  for (TaskPlan& plan : result.tasks)
+    if (plan.status == Status::solved) write_carried_paths(plan, scheduler.carried_of(plan.task));
   result.stats.schedule_s += coordinator.scheduling_s();
   result.schedule = scheduler.schedule();
   result.stats.schedule = scheduler.stats();

@@ -18,6 +18,8 @@ constexpr int kMaxChainAttempts = 4;
 constexpr double kJustInTimeSlack = 3.0;
 // Metres between a parked robot's bounding circle and one at a hand-off place.
 constexpr double kParkingSpare = 0.5;
+// Distances kept for detours, in vertices (8 bytes each): 256 MiB.
+constexpr std::size_t kMaxDistanceEntries = std::size_t{1} << 25;
 
 std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::vector<graph::VertexId>& ids) {
   std::vector<geometry::Pose2> out;
@@ -35,6 +37,9 @@ double waiting_before(const Trajectory& trajectory, double t) {
     if (pts[i - 1].pose == pts[i].pose) waited += std::min(pts[i].t, t) - pts[i - 1].t;
   return waited;
 }
+
+// When a leg has done what it is for: its carry's end, or where it parks.
+double arrival(const LegResult& leg) { return leg.carried.empty() ? leg.trajectory.end_time() : leg.exit; }
 
 std::string names_of(const std::vector<int>& robots, const std::vector<std::string>& names) {
   std::string out;
@@ -118,6 +123,21 @@ LegRequest Scheduler::request_for(int robot) const {
   return r;
 }
 
+const std::vector<double>* Scheduler::carry_distances(int robot, graph::VertexId target,
+                                                      const core::StopCondition& stop) {
+  // Holonomic motions take as long either way, so distances from the target are distances to it.
+  if (!detours_ || !types_[robot_types_[robot]].holonomic()) return nullptr;
+  if (const auto it = distances_to_.find(target); it != distances_to_.end()) return &it->second;
+  if (distance_entries_ + roadmap_.num_vertices() > kMaxDistanceEntries) {
+    distances_to_.clear();
+    distance_entries_ = 0;
+  }
+  distance_entries_ += roadmap_.num_vertices();
+  return &distances_to_
+              .emplace(target, graph::distances_from(roadmap_, target, graph::EdgeFilter{.motion_only = true}, stop))
+              .first->second;
+}
+
 void Scheduler::commit(int robot, const LegResult& leg) {
   Trajectory t = reservations_.reserved(robot);
   t.extend(leg.trajectory);
@@ -173,13 +193,18 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(robot, route);
     return route;
   }
-  // Someone stands on that route: go around them or wait, if there is a way ...
-  LegResult leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
-  if (leg.found) {
-    commit(robot, leg);
-    return leg;
+  // Someone stands on that route: go around them or wait, if there is a way
+  // that is as quick ...
+  const LegResult around = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  if (around.found && arrival(around) <= arrival(route)) {
+    commit(robot, around);
+    return around;
   }
-  // ... else let them move off the route first and plan again around everyone ...
+  // ... else let them move off the route first and plan again around everyone,
+  // if that is quicker than going round ...
+  std::optional<Snapshot> before;
+  if (around.found) before = save();
+  const long give_ways = stats_.give_ways;
   const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
   for (const int other : in_the_way) {
     LegRequest aside = request_for(other);
@@ -190,10 +215,16 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(other, moved);
     ++stats_.give_ways;
   }
-  leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
-  if (leg.found) {
+  LegResult leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  if (leg.found && (!around.found || arrival(leg) < arrival(around))) {
     commit(robot, leg);
     return leg;
+  }
+  if (around.found) {
+    restore(std::move(*before));
+    stats_.give_ways = give_ways;
+    commit(robot, around);
+    return around;
   }
   // ... else take the route and let them dodge it as it comes.
   leg = plan_leg(roadmap_, reservations_, through, validator_, stop);
@@ -255,12 +286,14 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
                                                        const core::StopCondition& stop) {
   int giver = -1;
   double giver_arrival = 0.0, giver_limit = kInf;
+  std::vector<std::vector<graph::VertexId>> carried;
   for (std::size_t k = 0; k < subtasks.size(); ++k) {
     const search::Subtask& s = subtasks[k];
     const int robot = s.robot;
     const bool last = k + 1 == subtasks.size();
     LegRequest req = request_for(robot);
     req.carry = s.vertices;
+    req.carry_distances = carry_distances(robot, s.vertices.back(), stop);
     double handoff_cost = 0.0;
     if (k > 0) {
       handoff_cost = subtasks[k - 1].handoff->cost;
@@ -308,8 +341,10 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
         return why_after;
       }
     }
+    carried.push_back(leg.carried);
     if (last) {
       events_.push_back({leg.exit, task, EventKind::dropoff, robot});
+      carried_.emplace_back(task, std::move(carried));
     } else {
       giver = robot;
       giver_arrival = leg.exit;
@@ -325,8 +360,14 @@ double Scheduler::dropoff_of(int task) const {
   return -1.0;
 }
 
+std::vector<std::vector<graph::VertexId>> Scheduler::carried_of(int task) const {
+  for (const auto& [t, paths] : carried_)
+    if (t == task) return paths;
+  return {};
+}
+
 Scheduler::Snapshot Scheduler::save() const {
-  Snapshot s{{}, parked_, events_};
+  Snapshot s{{}, parked_, events_, carried_};
   for (std::size_t r = 0; r < reservations_.size(); ++r)
     s.trajectories.push_back(reservations_.reserved(static_cast<int>(r)));
   return s;
@@ -340,6 +381,7 @@ void Scheduler::restore(Snapshot snapshot) {
     reservations_.reserve(static_cast<int>(r), std::move(snapshot.trajectories[r]));
   parked_ = std::move(snapshot.parked);
   events_ = std::move(snapshot.events);
+  carried_ = std::move(snapshot.carried);
 }
 
 std::optional<ScheduleFailure> Scheduler::add_task(int task, const std::vector<search::Subtask>& subtasks,

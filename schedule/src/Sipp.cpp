@@ -10,11 +10,12 @@
 namespace itplan::schedule {
 namespace {
 
-enum Phase : std::uint8_t { approach, carry, park };
+// detour: carrying off the path, on the layer's roadmap (LegRequest::carry_distances).
+enum Phase : std::uint8_t { approach, carry, park, detour };
 
 struct State {
   Phase phase;
-  std::uint32_t node;      // roadmap vertex (approach, park) or index into carry
+  std::uint32_t node;      // roadmap vertex (approach, park, detour) or index into carry
   std::uint32_t interval;  // index into the node's safe intervals
   double g;                // earliest arrival
   int parent = -1;
@@ -45,6 +46,11 @@ class LegSearch {
     rest_.assign(c.size(), 0.0);
     for (std::size_t i = c.size(); i-- > 1;)
       rest_[i - 1] = rest_[i] + geometry::motion_duration(*req_.type, pose(c[i - 1]), pose(c[i]));
+    if (req_.carry_distances) {
+      // A detour that comes back to the path goes on along it from there.
+      for (std::size_t i = 0; i < c.size(); ++i) on_path_[c[i]] = static_cast<std::uint32_t>(i);
+      for (std::size_t i = 0; i < c.size(); ++i) rest_[i] = std::min(rest_[i], to_end(c[i]));
+    }
   }
 
   // The roadmap edges of the leg found.
@@ -85,6 +91,12 @@ class LegSearch {
     return curves_->checked(reservations_, req_.view.robot, *req_.type, pose(a), pose(b), a, b, req_.resolution);
   }
   graph::VertexId vertex(const State& s) const { return s.phase == carry ? req_.carry[s.node] : s.node; }
+  // Carrying from v to the end of the path over the layer's roadmap, at least; infinite off it
+  // (and for vertices added to the roadmap since the distances were found).
+  double to_end(graph::VertexId v) const {
+    const auto& d = *req_.carry_distances;
+    return v < d.size() ? d[v] : std::numeric_limits<double>::infinity();
+  }
 
   const std::vector<SafeInterval>& intervals(graph::VertexId v) {
     auto it = cache_.find(v);
@@ -102,6 +114,8 @@ class LegSearch {
       }
       case carry:
         return rest_[s.node];
+      case detour:
+        return to_end(s.node);
       case park:
         return 0.0;
     }
@@ -176,10 +190,19 @@ class LegSearch {
       if (done <= in.hi) push(carry, 0, s.interval, done, id, s.g, false);
     }
     if (last_carry(s) && req_.park) push(park, req_.carry.back(), s.interval, s.g, id, s.g, false);
-    if (s.phase == carry) {
-      if (s.node + 1 < req_.carry.size()) {
-        const graph::VertexId u = req_.carry[s.node + 1];
-        move(id, carry, s.node + 1, u, geometry::motion_duration(*req_.type, pose(req_.carry[s.node]), pose(u)));
+    if (s.phase == carry && s.node + 1 < req_.carry.size()) {
+      const graph::VertexId u = req_.carry[s.node + 1];
+      move(id, carry, s.node + 1, u, geometry::motion_duration(*req_.type, pose(req_.carry[s.node]), pose(u)));
+    }
+    if (s.phase == carry || s.phase == detour) {
+      if (!req_.carry_distances || last_carry(s)) return;
+      // Off the path and round whoever is on it, back onto it where the roadmap meets it.
+      for (const auto [u, e, weight] : roadmap_.out_edges(vertex(s))) {
+        if (!roadmap_.usable(e, true) || !std::isfinite(to_end(u))) continue;
+        if (const auto on = on_path_.find(u); on != on_path_.end())
+          move(id, carry, on->second, u, weight, &e);
+        else
+          move(id, detour, u, u, weight, &e);
       }
       return;
     }
@@ -217,6 +240,9 @@ class LegSearch {
     }
     for (const int id : chain) {
       const State& s = states_[id];
+      const bool carrying = s.phase == carry || s.phase == detour;
+      if (carrying && (result.carried.empty() || result.carried.back() != vertex(s)))
+        result.carried.push_back(vertex(s));
       if (last_carry(s)) {
         result.exit = s.g;
         result.exit_hold_limit = intervals(vertex(s))[s.interval].hi;
@@ -234,7 +260,8 @@ class LegSearch {
   const Reservations& reservations_;
   const LegRequest& req_;
   const core::StopCondition& stop_;
-  std::vector<double> rest_;  // carry time still ahead at each carry index
+  std::vector<double> rest_;  // carry time still ahead at each carry index (at most, with detours)
+  std::unordered_map<graph::VertexId, std::uint32_t> on_path_;  // carry vertex -> its (last) index
   std::unordered_map<graph::VertexId, std::vector<SafeInterval>> cache_;
   CurveCache own_curves_;
   CurveCache* curves_;

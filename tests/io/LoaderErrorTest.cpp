@@ -1,6 +1,8 @@
 // Every kind of bad input the loader must reject, each at its line and column.
 #include "support/ScenarioText.hpp"
 
+#include <algorithm>
+
 namespace itplan::test {
 namespace {
 
@@ -93,6 +95,12 @@ TEST(LoaderErrors, UndefinedTerrainKind) {
 TEST(LoaderErrors, UndefinedTerrainKindInAutoPlacement) {
   const std::string text = with_line(29, "  - {template: dock, auto: {count: 1, between: [land, sea]}}");
   EXPECT_TRUE(rejects_at(text, 29, column_of(text, 29, "sea"), "unknown terrain kind 'sea'"));
+}
+
+TEST(LoaderErrors, DetoursThatAreNotTrueOrFalseAreRejected) {
+  const std::string text = kBaseScenario + std::string("  detours: often\n");
+  const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  EXPECT_TRUE(rejects_at(text, line, column_of(text, line, "often"), "expected true or false, found 'often'"));
 }
 
 TEST(LoaderErrors, NotANumberIsRejected) {

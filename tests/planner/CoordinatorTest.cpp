@@ -96,10 +96,11 @@ TEST(Coordinator, FleetsOfFiftyRobotsAndMoreAreScheduledAndChecked) {
   EXPECT_GT(candidates, 0);  // the default improvement loop ran, and its plans were checked
 }
 
-// The archipelago of 25 robots and 6 payloads: the first pass gives a boat
-// that is busy a payload another boat could have taken; the loop finds it.
+// An archipelago of 36 robots and 8 payloads (the benchmark's layout 5):
+// the first pass gives the last payload a robot that was busy with an
+// earlier one another robot could have taken; the loop finds it.
 TEST(Coordinator, TheImprovementLowersAFleetsMakespanTheSameWayEveryTime) {
-  scenario::Scenario world = bench::fleet_world({.robots = 25, .payloads = 6});
+  scenario::Scenario world = bench::fleet_world({.robots = 36, .payloads = 8, .layout_seed = 5});
   world.planner.improvement_iterations = 0;
   const Planned greedy = plan_scenario(io::scenario_yaml(world));
   world.planner.improvement_iterations = 8;

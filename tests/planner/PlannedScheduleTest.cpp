@@ -98,6 +98,51 @@ TEST(Schedule, RobotsGoingOppositeWaysThroughACorridorTakeTurns) {
   EXPECT_LT(event_time(p, "westbound", "pickup"), alone);
 }
 
+// A channel 14 m wide and two boats 4 m long carrying payloads past each
+// other, head on along its middle, where both planned paths run.
+std::string head_on_channel(bool detours) {
+  std::ostringstream s;
+  s << "version: 1\nname: channel\nworld:\n  bounds: [0, 0, 80, 14]\n  default_terrain: water\n"
+    << "agent_types:\n  boat: {terrain: [water], footprint: {box: [4.0, 1.6]}, speed: 2.0}\n"
+    << "robots:\n  - {name: westboat, type: boat, start: [4, 7, 0]}\n"
+    << "  - {name: eastboat, type: boat, start: [76, 7, 3.14159]}\n"
+    << "tasks:\n  - {name: eastward, start: [8, 7], goal: [60, 7]}\n"
+    << "  - {name: westward, start: [72, 7], goal: [20, 7]}\n"
+    << "planner: {samples: 800, k: 12, detours: " << (detours ? "true" : "false") << "}\n";
+  return s.str();
+}
+
+TEST(Schedule, BoatsMeetingHeadOnInAChannelPassEachOther) {
+  const Planned kept = plan_scenario(head_on_channel(false));
+  const Planned passing = plan_scenario(head_on_channel(true));
+  ASSERT_EQ(kept.result.status, planner::Status::solved);
+  ASSERT_EQ(passing.result.status, planner::Status::solved);
+  EXPECT_TRUE(kept.check.ok()) << kept.check.str();
+  EXPECT_TRUE(passing.check.ok()) << passing.check.str();
+  // Kept to their paths, one boat waits until the other is through; planned
+  // in time, one goes round the other and both are under way at once.
+  const double bound = passing.result.stats.makespan_bound.value;
+  EXPECT_GT(kept.result.schedule.makespan, 1.6 * bound);
+  EXPECT_LT(passing.result.schedule.makespan, 1.25 * bound);
+  EXPECT_LT(passing.result.schedule.makespan, 0.7 * kept.result.schedule.makespan);
+  // The detour is what plan.json says was carried: its path, its duration
+  // (the driven motions) and the planned one beside it, the task's cost their sum.
+  int rerouted = 0;
+  for (const auto& task : passing.json["tasks"]) {
+    double cost = 0.0;
+    for (const auto& sub : task["subtasks"]) {
+      cost += sub["duration"].get<double>();
+      if (!sub.contains("planned_duration")) continue;
+      ++rerouted;
+      EXPECT_GT(sub["duration"].get<double>(), sub["planned_duration"].get<double>());
+    }
+    EXPECT_NEAR(task["cost"].get<double>(), cost, 1e-9);
+  }
+  EXPECT_GE(rerouted, 1);
+  for (const auto& task : kept.json["tasks"])
+    for (const auto& sub : task["subtasks"]) EXPECT_FALSE(sub.contains("planned_duration"));
+}
+
 TEST(Schedule, AnIdleRobotOnTheWayGivesWay) {
   // The paper's open field: the idle truck stands on the task's shortest path.
   const Planned p = plan_scenario(example("field"));

@@ -124,6 +124,9 @@ class Planner {
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
   // Candidates the improvement loop may make for this query.
   long improvement_budget(Method method, std::size_t tasks) const;
+  // The subtasks' paths, durations and the task's cost as the schedule drove
+  // them (`carried`: Scheduler::carried_of), where a carrier went round someone.
+  void write_carried_paths(TaskPlan& plan, const std::vector<std::vector<graph::VertexId>>& carried) const;
   // The makespan's lower bound for the tasks the result scheduled.
   schedule::MakespanBound bound_for(const PlanResult& result) const;
   scenario::Scenario scenario_;

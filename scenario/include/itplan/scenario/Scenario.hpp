@@ -23,6 +23,8 @@ struct PlannerSettings {
   templates::TemplateSettings templates;
   graph::SearchAlgorithm search = graph::SearchAlgorithm::astar;
   bool smoothing = true;  // shorten and smooth the subtasks' paths (search/PathSmoothing.hpp)
+  // Carriers may leave their planned paths to go round or pass others (schedule/Sipp.hpp).
+  bool detours = true;
   // Candidate schedules the improvement loop may make (planner/src/Improvement.cpp); 0: none.
   long improvement_iterations = 8;
 };

@@ -26,6 +26,8 @@
 
 #include <optional>
 #include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace itplan::schedule {
@@ -84,6 +86,14 @@ class Scheduler {
   double free_at(int robot) const { return reservations_.reserved(robot).end_time(); }
   // When the task's payload is dropped off; -1 when it is not scheduled.
   double dropoff_of(int task) const;
+  // Whether carry legs may leave their subtask's path for the layer's
+  // roadmap, to go round or pass robots in the way (holonomic types; on by
+  // default). Off, each carrier drives its subtask's path, waiting where needed.
+  void set_detours(bool on) { detours_ = on; }
+  // The roadmap vertices each subtask of a scheduled task was driven
+  // through while carrying (its path, unless it went round someone); empty
+  // when the task is not scheduled.
+  std::vector<std::vector<graph::VertexId>> carried_of(int task) const;
 
   // Adds one task's subtasks (robots assigned) after everything scheduled so
   // far. On failure nothing changes and the reason is returned.
@@ -96,6 +106,7 @@ class Scheduler {
     std::vector<Trajectory> trajectories;
     std::vector<graph::VertexId> parked;
     std::vector<ScheduleEvent> events;
+    std::vector<std::pair<int, std::vector<std::vector<graph::VertexId>>>> carried;
   };
   Snapshot save() const;
   void restore(Snapshot snapshot);
@@ -128,6 +139,9 @@ class Scheduler {
   // The robots in the way of the leg the robot would take if it were alone.
   std::vector<int> in_the_way_of(int robot, const LegRequest& request, const core::StopCondition& stop);
   LegRequest request_for(int robot) const;
+  // Seconds from every vertex to `target` over its layer, for a detour's
+  // search; null when the robot's carries keep to their paths.
+  const std::vector<double>* carry_distances(int robot, graph::VertexId target, const core::StopCondition& stop);
   void commit(int robot, const LegResult& leg);
 
   graph::Roadmap& roadmap_;
@@ -138,6 +152,13 @@ class Scheduler {
   Reservations reservations_;
   mutable CurveCache curves_;  // shared by every leg's search (request_for hands it out)
   std::vector<ScheduleEvent> events_;
+  // (task, the vertices carried through per subtask), in the order scheduled.
+  std::vector<std::pair<int, std::vector<std::vector<graph::VertexId>>>> carried_;
+  bool detours_ = true;
+  // carry_distances by target vertex, each the whole roadmap's size; dropped
+  // when they hold more than kMaxDistanceEntries.
+  std::unordered_map<graph::VertexId, std::vector<double>> distances_to_;
+  std::size_t distance_entries_ = 0;
   ScheduleStats stats_;
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap
   double largest_radius_ = 0.0;

@@ -6,8 +6,11 @@
 // A leg has up to three phases, searched as one graph so that the first
 // phases leave time for the later ones:
 //   approach  drive on the type's roadmap to the first vertex of `carry`;
-//   carry     follow `carry` exactly (the subtask's path, so plan.json's
-//             paths are what the robots drive), waiting where needed;
+//   carry     follow `carry` (the subtask's path), waiting where needed,
+//             or, with `carry_distances`, leave it for the layer's roadmap
+//             and come back to it, to go round or pass robots in the way
+//             (the leg's `carried` says what it drove: the caller writes
+//             that as the subtask's path);
 //   park      drive on the roadmap to the nearest pose where it may stay
 //             forever, off the templates' poses and clear of the hand-off
 //             places (they are shared: a robot staying there would make
@@ -64,6 +67,11 @@ struct LegRequest {
   double start_time = 0.0;
   // The path to carry along; empty for a leg that only parks.
   std::vector<graph::VertexId> carry;
+  // Seconds from each roadmap vertex to carry's last over the robot's layer
+  // (infinite where it does not reach): the carry may then leave the path
+  // on the roadmap and come back to it, and these guide that search. Null:
+  // the carry follows the path.
+  const std::vector<double>* carry_distances = nullptr;
   // Receiving: the payload is there from `ready`; the hand-off then lasts
   // `dwell`; the robot must arrive no later than `latest_entry`.
   double ready = 0.0;
@@ -94,6 +102,9 @@ struct LegResult {
   double exit = 0.0;                   // arrival at the last vertex of `carry`
   double exit_hold_limit = 0.0;        // how long the robot may stand there (end of its safe interval)
   graph::VertexId end = graph::kNone;  // where the leg ends
+  // The vertices driven while carrying, first to last, without repeats:
+  // `carry` unless the search left it.
+  std::vector<graph::VertexId> carried;
   long expansions = 0;
   std::size_t reached = 0;  // roadmap poses the (last) search reached, found or not
 };

@@ -22,7 +22,10 @@ struct Subtask {
   int robot = -1;  // set by the auction
   std::vector<graph::VertexId> vertices;
   std::vector<geometry::Pose2> path;
-  double duration = 0.0;           // sum of the motion edges' weights
+  double duration = 0.0;  // sum of the motion edges' weights
+  // Set when the schedule carried along another path than the one planned
+  // (round a robot in the way): the planned path's duration.
+  std::optional<double> planned_duration;
   std::optional<Handoff> handoff;  // to the next subtask; none for the last
   graph::Edge entry;               // the task or interaction edge that leads into it
 };
