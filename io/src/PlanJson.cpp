@@ -106,6 +106,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                  {"cost", t.status == planner::Status::solved ? json(t.cost) : json(nullptr)},
                  {"subtasks", subtasks}};
     if (t.status == planner::Status::solved) task["roadmap_cost"] = t.roadmap_cost;
+    if (t.planned_cost) task["planned_cost"] = *t.planned_cost;
     if (t.status == planner::Status::solved) task["estimated_finish"] = t.estimated_finish;
     if (!t.message.empty()) task["message"] = t.message;
     tasks.push_back(task);

@@ -209,6 +209,7 @@ void Planner::write_carried_paths(TaskPlan& plan, const std::vector<std::vector<
     s.path = std::move(one.front().path);
   }
   if (!changed) return;
+  plan.planned_cost = plan.cost;
   plan.cost = 0.0;
   for (const auto& s : plan.subtasks) plan.cost += s.duration + (s.handoff ? s.handoff->cost : 0.0);
 }

@@ -123,19 +123,19 @@ LegRequest Scheduler::request_for(int robot) const {
   return r;
 }
 
-const std::vector<double>* Scheduler::carry_distances(int robot, graph::VertexId target,
-                                                      const core::StopCondition& stop) {
+Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId target, const core::StopCondition& stop) {
   // Holonomic motions take as long either way, so distances from the target are distances to it.
   if (!detours_ || !types_[robot_types_[robot]].holonomic()) return nullptr;
-  if (const auto it = distances_to_.find(target); it != distances_to_.end()) return &it->second;
+  if (const auto it = distances_to_.find(target); it != distances_to_.end()) return it->second;
   if (distance_entries_ + roadmap_.num_vertices() > kMaxDistanceEntries) {
     distances_to_.clear();
     distance_entries_ = 0;
   }
   distance_entries_ += roadmap_.num_vertices();
-  return &distances_to_
-              .emplace(target, graph::distances_from(roadmap_, target, graph::EdgeFilter{.motion_only = true}, stop))
-              .first->second;
+  auto d = std::make_shared<const std::vector<double>>(
+      graph::distances_from(roadmap_, target, graph::EdgeFilter{.motion_only = true}, stop));
+  distances_to_.emplace(target, d);
+  return d;
 }
 
 void Scheduler::commit(int robot, const LegResult& leg) {
@@ -293,7 +293,10 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
     const bool last = k + 1 == subtasks.size();
     LegRequest req = request_for(robot);
     req.carry = s.vertices;
-    req.carry_distances = carry_distances(robot, s.vertices.back(), stop);
+    const Distances to_end = carry_distances(robot, s.vertices.back(), stop);
+    const Distances to_start = carry_distances(robot, s.vertices.front(), stop);
+    req.carry_distances = to_end.get();
+    req.approach_distances = to_start.get();
     double handoff_cost = 0.0;
     if (k > 0) {
       handoff_cost = subtasks[k - 1].handoff->cost;

@@ -28,9 +28,14 @@ struct State {
 
 struct Open {
   double f;
-  long order;  // first pushed first among equal f, for reproducible results
+  double ahead;  // among equal f the one with the least driving still ahead
+  long order;    // then first pushed first, for reproducible results
   int state;
-  bool operator>(const Open& o) const { return f != o.f ? f > o.f : order > o.order; }
+  bool operator>(const Open& o) const {
+    if (f != o.f) return f > o.f;
+    if (ahead != o.ahead) return ahead > o.ahead;
+    return order > o.order;
+  }
 };
 
 class LegSearch {
@@ -71,7 +76,7 @@ class LegSearch {
       const Open top = open_.top();
       open_.pop();
       State& s = states_[top.state];
-      if (s.closed || top.f > s.g + heuristic(s) + 1e-12) continue;
+      if (s.closed || top.f > priority(s) + 1e-12) continue;
       s.closed = true;
       // Every expansion: a car's expansion computes its neighbours' dense curves.
       ++result.expansions;
@@ -104,14 +109,22 @@ class LegSearch {
     return it->second;
   }
 
-  double heuristic(const State& s) const {
+  // A lower bound on the time from v to carry's first vertex.
+  double drive_to_carry(graph::VertexId v) const {
+    const auto& p = pose(v);
+    const auto& q = pose(req_.carry.front());
+    double drive = std::hypot(p.x - q.x, p.y - q.y) / req_.type->speed;
+    // Over the roadmap the approach drives, where its distances are known.
+    if (const auto* d = req_.approach_distances; d && v < d->size()) drive = std::max(drive, (*d)[v]);
+    return drive;
+  }
+
+  // A lower bound on the driving from the state to its goal.
+  double ahead(const State& s) const {
     if (req_.carry.empty()) return 0.0;
     switch (s.phase) {
-      case approach: {
-        const auto& p = pose(s.node);
-        const auto& q = pose(req_.carry.front());
-        return std::hypot(p.x - q.x, p.y - q.y) / req_.type->speed + rest_.front();
-      }
+      case approach:
+        return drive_to_carry(s.node) + rest_.front();
       case carry:
         return rest_[s.node];
       case detour:
@@ -120,6 +133,17 @@ class LegSearch {
         return 0.0;
     }
     return 0.0;
+  }
+
+  // A lower bound on when the state's leg can reach its goal (A*'s f). A
+  // receiver enters no earlier than the payload is there (move's
+  // not_before), so every approach state that could wait for it is as good:
+  // among them the one with the least driving ahead goes first, and the
+  // search goes straight there and waits, rather than everywhere it could be in time.
+  double priority(const State& s) const {
+    if (s.phase == approach && !req_.carry.empty())
+      return std::max(s.g + drive_to_carry(s.node), req_.ready) + req_.dwell + rest_.front();
+    return s.g + ahead(s);
   }
 
   bool may_stay(graph::VertexId v) const {
@@ -143,10 +167,16 @@ class LegSearch {
     return false;
   }
 
+  static std::uint64_t key_of(Phase phase, std::uint32_t node, std::uint32_t interval) {
+    return ((static_cast<std::uint64_t>(node) << 24 | interval) << 2) | phase;
+  }
+
   void push(Phase phase, std::uint32_t node, std::uint32_t interval, double g, int parent, double depart, bool moved,
             const graph::Edge* via = nullptr) {
-    const std::uint64_t key = ((static_cast<std::uint64_t>(node) << 24 | interval) << 2) | phase;
-    auto [it, inserted] = index_.emplace(key, static_cast<int>(states_.size()));
+    // An approach that cannot enter by latest_entry leads nowhere: a search
+    // that must fail (a receiver too far to come in time) stops early.
+    if (phase == approach && !req_.carry.empty() && g + drive_to_carry(node) > req_.latest_entry) return;
+    auto [it, inserted] = index_.emplace(key_of(phase, node, interval), static_cast<int>(states_.size()));
     if (inserted) {
       states_.push_back({phase, node, interval, g, parent, depart, moved, false});
     } else {
@@ -160,7 +190,7 @@ class LegSearch {
     State& s = states_[it->second];
     s.on_roadmap = via != nullptr;
     if (via) s.via = *via;
-    open_.push({g + heuristic(s), order_++, it->second});
+    open_.push({priority(s), ahead(s), order_++, it->second});
   }
 
   // Every safe arrival at `target` by the motion from state `id`, none before `not_before`.
@@ -174,6 +204,9 @@ class LegSearch {
       if (to[j].hi < s.g + duration) continue;
       const double lo = std::max({s.g, to[j].lo - duration, not_before - duration});
       const double hi = std::min(from.hi, to[j].hi - duration);
+      // A state already closed, or reached as early as this motion could, gains nothing from it.
+      if (const auto known = index_.find(key_of(phase, node, static_cast<std::uint32_t>(j))); known != index_.end())
+        if (const State& old = states_[known->second]; old.closed || old.g <= lo + duration) continue;
       const auto tau =
           req_.type->holonomic()
               ? reservations_.earliest_departure(req_.view, pose(vertex(s)), pose(target), duration, lo, hi)

@@ -77,10 +77,12 @@ def main():
         goal = [n for n, d in g.nodes(data=True) if d["role"] == "task_goal" and d["task"] == task["task"]]
         assert len(start) == 1 and len(goal) == 1
         length = nx.shortest_path_length(g, start[0], goal[0], weight="weight")
-        # The search's path is the shortest; smoothing only ever shortens what is written.
+        # The search's path is the shortest; smoothing only ever shortens what is
+        # planned (a detour in the schedule may make what is driven, `cost`, longer).
         searched = task["roadmap_cost"]
         assert abs(length - searched) <= 1e-9 * max(1.0, searched), (length, searched)
-        assert task["cost"] <= searched + 1e-9 * max(1.0, searched), (task["cost"], searched)
+        planned = task.get("planned_cost", task["cost"])
+        assert planned <= searched + 1e-9 * max(1.0, searched), (planned, searched)
         checked += 1
     assert checked > 0, "no solved task to check"
     print(f"{scenario}: {g.number_of_nodes()} nodes, {g.number_of_edges()} edges; "

@@ -41,7 +41,7 @@ TEST(FfrobPlanner, EveryExampleIsSolvedAndNeverCheaperThanTheCombinedRoadmapSear
       // The first task sees the same roadmap in both; IT's search is optimal on
       // it (and its smoothed paths quicker still).
       EXPECT_GE(tmp.result.tasks[0].cost, it.result.tasks[0].roadmap_cost - 1e-9) << name << " seed " << seed;
-      EXPECT_LE(it.result.tasks[0].cost, it.result.tasks[0].roadmap_cost + 1e-9) << name << " seed " << seed;
+      EXPECT_LE(planned_cost(it.result.tasks[0]), it.result.tasks[0].roadmap_cost + 1e-9) << name << " seed " << seed;
     }
   }
 }

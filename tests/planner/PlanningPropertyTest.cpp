@@ -15,7 +15,8 @@ RC_GTEST_PROP(PlannerProperties, AStarAndDijkstraFindTheSameCost, ()) {
   const Planned dijkstra = plan_scenario(replaced(river, "search: astar", "search: dijkstra"), seed);
   RC_ASSERT(astar.result.status == dijkstra.result.status);
   if (astar.result.status == planner::Status::solved)
-    RC_ASSERT(std::abs(astar.result.tasks[0].cost - dijkstra.result.tasks[0].cost) < 1e-9);
+    // The searches' cost: smoothing may then shorten two equally short paths differently.
+    RC_ASSERT(std::abs(astar.result.tasks[0].roadmap_cost - dijkstra.result.tasks[0].roadmap_cost) < 1e-9);
 }
 
 RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {

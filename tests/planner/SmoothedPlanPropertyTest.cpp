@@ -22,8 +22,8 @@ RC_GTEST_PROP(PathSmoothingProperties, APlansCostIsNeverAboveItsSearchedPath, ()
   const auto& b = raw.result.tasks[0];
   // The same search either way; smoothing only shortens what is written.
   RC_ASSERT(std::abs(a.roadmap_cost - b.roadmap_cost) < 1e-9);
-  RC_ASSERT(std::abs(b.cost - b.roadmap_cost) < 1e-6);
-  RC_ASSERT(a.cost <= a.roadmap_cost + 1e-9);
+  RC_ASSERT(std::abs(planned_cost(b) - b.roadmap_cost) < 1e-6);
+  RC_ASSERT(planned_cost(a) <= a.roadmap_cost + 1e-9);
   if (!smooth.check.ok()) RC_FAIL(smooth.check.str());
 }
 

@@ -31,6 +31,9 @@ struct Planned {
   }
 };
 
+// A task's cost as planned (before any detour in the schedule).
+inline double planned_cost(const planner::TaskPlan& t) { return t.planned_cost.value_or(t.cost); }
+
 inline Planned plan_scenario(const std::string& yaml, std::uint64_t seed = 7,
                              planner::Method method = planner::Method::it) {
   Planned p;

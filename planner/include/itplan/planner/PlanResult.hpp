@@ -19,8 +19,11 @@ namespace itplan::planner {
 struct TaskPlan {
   int task = -1;  // index into PlanResult::queried
   Status status = Status::infeasible;
-  double cost = 0.0;              // sum of the subtasks' durations and hand-off costs
-  double roadmap_cost = 0.0;      // the same for the paths as the search found them, before smoothing
+  double cost = 0.0;          // sum of the subtasks' durations and hand-off costs
+  double roadmap_cost = 0.0;  // the same for the paths as the search found them, before smoothing
+  // The same for the paths planned (smoothed): `cost` unless a carrier detoured
+  // round someone in the schedule, when `cost` is what was driven. Never above roadmap_cost.
+  std::optional<double> planned_cost;
   double estimated_finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
   std::vector<search::Subtask> subtasks;
   std::string message;  // why it is infeasible, or that time ran out

@@ -24,6 +24,7 @@
 #include <itplan/schedule/Sipp.hpp>
 #include <itplan/search/Subtask.hpp>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <unordered_map>
@@ -139,9 +140,11 @@ class Scheduler {
   // The robots in the way of the leg the robot would take if it were alone.
   std::vector<int> in_the_way_of(int robot, const LegRequest& request, const core::StopCondition& stop);
   LegRequest request_for(int robot) const;
-  // Seconds from every vertex to `target` over its layer, for a detour's
-  // search; null when the robot's carries keep to their paths.
-  const std::vector<double>* carry_distances(int robot, graph::VertexId target, const core::StopCondition& stop);
+  // Seconds from every vertex to `target` over its layer, for a leg's
+  // search; null when the robot's carries keep to their paths. Shared: the
+  // cache may drop it while a leg still uses it.
+  using Distances = std::shared_ptr<const std::vector<double>>;
+  Distances carry_distances(int robot, graph::VertexId target, const core::StopCondition& stop);
   void commit(int robot, const LegResult& leg);
 
   graph::Roadmap& roadmap_;
@@ -157,7 +160,7 @@ class Scheduler {
   bool detours_ = true;
   // carry_distances by target vertex, each the whole roadmap's size; dropped
   // when they hold more than kMaxDistanceEntries.
-  std::unordered_map<graph::VertexId, std::vector<double>> distances_to_;
+  std::unordered_map<graph::VertexId, Distances> distances_to_;
   std::size_t distance_entries_ = 0;
   ScheduleStats stats_;
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap

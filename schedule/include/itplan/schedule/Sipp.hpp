@@ -72,6 +72,8 @@ struct LegRequest {
   // on the roadmap and come back to it, and these guide that search. Null:
   // the carry follows the path.
   const std::vector<double>* carry_distances = nullptr;
+  // The same to carry's first vertex, for the approach's search; null: straight-line times only.
+  const std::vector<double>* approach_distances = nullptr;
   // Receiving: the payload is there from `ready`; the hand-off then lasts
   // `dwell`; the robot must arrive no later than `latest_entry`.
   double ready = 0.0;
