@@ -3,9 +3,11 @@
 // baseline. Each run is a child process, so its peak memory is its own.
 // Prints one row per world and method, the makespan as a ratio to its proven
 // lower bound and to the auction's estimate (which ignores that robots get in each other's way),
-// and the baseline's time and makespan as ratios to IT's on the same world.
+// the improvement loop's candidates and its gain (the first pass's makespan,
+// which is the plan with the loop off, over the final one), and the
+// baseline's time and makespan as ratios to IT's on the same world.
 //
-// Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50] [--method it|tmp|both]
+// Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50,500x100,1000x200] [--method it|tmp|both]
 //                           [--layout SEED]  (other islands' robots and payloads; default 15)
 //                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
 //        itplan_bench_scale --replot DIR  (DIR/scale.svg again from DIR/scale.csv)
@@ -41,18 +43,22 @@ struct Row {
   double makespan = 0, estimate = 0, bound = 0;
   long legs = 0, give_ways = 0, reorders = 0;
   double peak_mib = 0;
+  long iterations = 0, accepted = 0;  // the improvement loop's candidates, and those kept
+  double first_pass = 0;              // the makespan before the loop: with it off
+  double gain() const { return makespan > 0 && first_pass > 0 ? first_pass / makespan : 0.0; }
 };
 
 const char* kHeader =
     "world,method,robots,payloads,solved,unscheduled,build_s,search_s,auction_s,schedule_s,total_s,makespan,estimate,"
-    "legs,give_ways,reorders,peak_mib,bound";
+    "legs,give_ways,reorders,peak_mib,bound,iterations,accepted,makespan_first_pass";
 
 std::string csv_line(const Row& r) {
-  char buf[512];
-  std::snprintf(buf, sizeof buf, "%s,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%ld,%ld,%ld,%.1f,%.2f",
+  char buf[640];
+  std::snprintf(buf, sizeof buf,
+                "%s,%s,%d,%d,%d,%d,%.4f,%.4f,%.4f,%.4f,%.4f,%.2f,%.2f,%ld,%ld,%ld,%.1f,%.2f,%ld,%ld,%.2f",
                 r.world.c_str(), r.method.c_str(), r.robots, r.payloads, r.solved, r.unscheduled, r.build_s, r.search_s,
                 r.auction_s, r.schedule_s, r.total_s, r.makespan, r.estimate, r.legs, r.give_ways, r.reorders,
-                r.peak_mib, r.bound);
+                r.peak_mib, r.bound, r.iterations, r.accepted, r.first_pass);
   return buf;
 }
 
@@ -62,7 +68,7 @@ Row parse(const std::string& line) {
   std::string f;
   std::vector<std::string> v;
   while (std::getline(in, f, ',')) v.push_back(f);
-  if (v.size() != 18) return r;
+  if (v.size() != 18 && v.size() != 21) return r;  // 18: written before the improvement's columns
   r.world = v[0], r.method = v[1];
   r.robots = std::stoi(v[2]), r.payloads = std::stoi(v[3]), r.solved = std::stoi(v[4]);
   r.unscheduled = std::stoi(v[5]);
@@ -71,6 +77,7 @@ Row parse(const std::string& line) {
   r.estimate = std::stod(v[12]), r.legs = std::stol(v[13]), r.give_ways = std::stol(v[14]);
   r.reorders = std::stol(v[15]), r.peak_mib = std::stod(v[16]);
   r.bound = std::stod(v[17]);
+  if (v.size() == 21) r.iterations = std::stol(v[18]), r.accepted = std::stol(v[19]), r.first_pass = std::stod(v[20]);
   return r;
 }
 
@@ -96,6 +103,8 @@ Row run(const scenario::Scenario& s, planner::Method method) {
   r.makespan = result.schedule.makespan;
   r.bound = st.makespan_bound.value;
   r.legs = st.schedule.legs, r.give_ways = st.schedule.give_ways, r.reorders = st.schedule.reorders;
+  r.iterations = st.improvement.iterations, r.accepted = st.improvement.accepted;
+  r.first_pass = st.improvement.makespan_before;
   return r;
 }
 
@@ -129,10 +138,13 @@ Row run_apart(const scenario::Scenario& s, planner::Method method) {
 }
 
 void print(const Row& r, const Row* it) {
-  std::printf("%-12s %-4s %6d %4d/%-4d %5d %8.3f %8.3f %8.3f %9.3f %9.3f %9.1f %9.1f %6.3f %6.3f %6ld %6ld %5ld %8.1f",
-              r.world.c_str(), r.method.c_str(), r.robots, r.solved, r.payloads, r.unscheduled, r.build_s, r.search_s,
-              r.auction_s, r.schedule_s, r.total_s, r.makespan, r.bound, r.bound > 0 ? r.makespan / r.bound : 0.0,
-              r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.legs, r.give_ways, r.reorders, r.peak_mib);
+  std::printf(
+      "%-12s %-4s %6d %4d/%-4d %5d %8.3f %8.3f %8.3f %9.3f %9.3f %9.1f %9.1f %6.3f %6.3f %6ld %6ld %5ld %8.1f %5ld "
+      "%6.3f",
+      r.world.c_str(), r.method.c_str(), r.robots, r.solved, r.payloads, r.unscheduled, r.build_s, r.search_s,
+      r.auction_s, r.schedule_s, r.total_s, r.makespan, r.bound, r.bound > 0 ? r.makespan / r.bound : 0.0,
+      r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.legs, r.give_ways, r.reorders, r.peak_mib, r.iterations,
+      r.gain());
   if (it && it->total_s > 0 && it->makespan > 0)
     std::printf("   time x%.2f, makespan x%.2f of it", r.total_s / it->total_s, r.makespan / it->makespan);
   std::printf("\n");
@@ -140,11 +152,12 @@ void print(const Row& r, const Row* it) {
 
 // Planning time (IT end to end and its schedule alone; the baseline end to
 // end) and makespan (both methods) against fleet size, on log scales: the
-// sizes span three orders of magnitude.
+// sizes span three orders of magnitude. Then IT's makespan over its proven
+// lower bound, with the improvement loop and before it, on a linear scale from 1.
 std::string plot(const std::vector<Row>& rows) {
   std::vector<const Row*> it, tmp;
   for (const auto& r : rows) (r.method == "it" ? it : tmp).push_back(&r);
-  const double W = 900, H = 380, left = 70, top = 40, pw = 330, ph = 260, gap = 120;
+  const double W = 1330, H = 380, left = 70, top = 40, pw = 330, ph = 260, gap = 120;
   std::ostringstream o;
   o << "<svg xmlns='http://www.w3.org/2000/svg' width='" << W << "' height='" << H
     << "' font-family='sans-serif' font-size='12'>\n<rect width='100%' height='100%' fill='white'/>\n";
@@ -183,7 +196,7 @@ std::string plot(const std::vector<Row>& rows) {
           << "' fill='" << series[k].colour << "'/>\n";
       }
     for (std::size_t i = 0; i < it.size(); ++i)
-      o << "<text x='" << x0 + slot * (i + 0.5) << "' y='" << top + ph + 16 << "' text-anchor='middle'>"
+      o << "<text x='" << x0 + slot * (i + 0.5) << "' y='" << top + ph + 16 << "' text-anchor='middle' font-size='10'>"
         << it[i]->robots << "x" << it[i]->payloads << "</text>\n<text x='" << x0 + slot * (i + 0.5) << "' y='"
         << top + ph + 28 << "' text-anchor='middle' font-size='10'>" << it[i]->solved << "/" << it[i]->payloads
         << "</text>\n";
@@ -196,6 +209,43 @@ std::string plot(const std::vector<Row>& rows) {
   panel(left, "planning time, end to end",
         {{&it, total, "#4c72b0"}, {&it, scheduling, "#8172b2"}, {&tmp, total, "#dd8452"}});
   panel(left + pw + gap, "makespan", {{&it, makespan, "#4c72b0"}, {&tmp, makespan, "#dd8452"}});
+  // Makespan / bound: 1 is as good as the bound allows.
+  {
+    const double x0 = left + 2 * (pw + gap);
+    double hi = 1.5;
+    for (const Row* r : it)
+      if (r->bound > 0) hi = std::max({hi, r->makespan / r->bound, r->first_pass / r->bound});
+    hi = std::ceil(hi * 4) / 4;
+    const auto y = [&](double v) { return top + ph - ph * (v - 1.0) / (hi - 1.0); };
+    o << "<text x='" << x0 << "' y='" << top - 15 << "' font-weight='bold'>IT's makespan / proven lower bound</text>\n";
+    o << "<line x1='" << x0 << "' y1='" << top + ph << "' x2='" << x0 + pw << "' y2='" << top + ph
+      << "' stroke='black'/>\n<line x1='" << x0 << "' y1='" << top << "' x2='" << x0 << "' y2='" << top + ph
+      << "' stroke='black'/>\n";
+    for (double v = 1.0; v <= hi + 1e-9; v += 0.25)
+      o << "<line x1='" << x0 - 4 << "' y1='" << y(v) << "' x2='" << x0 + pw << "' y2='" << y(v)
+        << "' stroke='#ddd'/><text x='" << x0 - 6 << "' y='" << y(v) + 4 << "' text-anchor='end'>" << v << "</text>\n";
+    const double slot = pw / static_cast<double>(std::max<std::size_t>(1, it.size())), bar = slot * 0.4;
+    for (std::size_t i = 0; i < it.size(); ++i) {
+      const Row& r = *it[i];
+      if (!(r.bound > 0)) continue;
+      const double values[] = {r.first_pass / r.bound, r.makespan / r.bound};
+      const char* fills[] = {"#c6d4e8", "#4c72b0"};
+      for (int k = 0; k < 2; ++k) {
+        if (!(values[k] > 0)) continue;
+        const double x = x0 + slot * i + slot * 0.1 + bar * k, v = std::min(values[k], hi);
+        o << "<rect x='" << x << "' y='" << y(v) << "' width='" << bar * 0.9 << "' height='" << top + ph - y(v)
+          << "' fill='" << fills[k] << "'/>\n";
+      }
+      o << "<text x='" << x0 + slot * (i + 0.5) << "' y='" << top + ph + 16 << "' text-anchor='middle' font-size='10'>"
+        << r.robots << "x" << r.payloads << "</text>\n";
+    }
+    o << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 44
+      << "' text-anchor='middle'>robots x payloads</text>\n<rect x='" << x0 << "' y='" << H - 18
+      << "' width='12' height='12' fill='#c6d4e8'/><text x='" << x0 + 16 << "' y='" << H - 8
+      << "'>first pass (loop off)</text>\n<rect x='" << x0 + 160 << "' y='" << H - 18
+      << "' width='12' height='12' fill='#4c72b0'/><text x='" << x0 + 176 << "' y='" << H - 8
+      << "'>with the improvement loop</text>\n";
+  }
   const char* names[] = {"IT", "IT's schedule", "baseline (FFRob-style)"};
   const char* colours[] = {"#4c72b0", "#8172b2", "#dd8452"};
   for (int p = 0; p < 3; ++p)
@@ -208,7 +258,7 @@ std::string plot(const std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sizes = "10x2,25x6,50x10,100x20,250x50", method = "it", out;
+  std::string sizes = "10x2,25x6,50x10,100x20,250x50,500x100,1000x200", method = "it", out;
   const std::uint64_t default_layout = bench::FleetSize{}.layout_seed;
   std::uint64_t layout = default_layout;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -247,9 +297,9 @@ int main(int argc, char** argv) {
     fleets.push_back(f);
   }
   if (!out.empty()) std::filesystem::create_directories(std::filesystem::path(out) / "worlds");
-  std::printf("%-12s %-4s %6s %9s %5s %8s %8s %8s %9s %9s %9s %9s %6s %6s %6s %6s %5s %8s\n", "world", "meth", "robots",
-              "solved", "unsch", "build_s", "search_s", "auction", "sched_s", "total_s", "makespan", "bound", "m/bnd",
-              "m/est", "legs", "gives", "reord", "peak_MiB");
+  std::printf("%-12s %-4s %6s %9s %5s %8s %8s %8s %9s %9s %9s %9s %6s %6s %6s %6s %5s %8s %5s %6s\n", "world", "meth",
+              "robots", "solved", "unsch", "build_s", "search_s", "auction", "sched_s", "total_s", "makespan", "bound",
+              "m/bnd", "m/est", "legs", "gives", "reord", "peak_MiB", "iters", "gain");
   std::vector<Row> rows;
   for (const auto& f : fleets) {
     scenario::Scenario s = bench::fleet_world(f);
@@ -266,10 +316,10 @@ int main(int argc, char** argv) {
   for (const auto& r : rows)
     std::printf(
         "case %s_%s: %d/%d scheduled in %.2f s (schedule %.0f%%), makespan/bound %.3f, makespan/estimate %.3f, "
-        "%.0f MiB\n",
+        "%.0f MiB, improvement x%.3f in %ld candidates\n",
         r.world.c_str(), r.method.c_str(), r.solved, r.payloads, r.total_s,
         r.total_s > 0 ? 100 * r.schedule_s / r.total_s : 0.0, r.bound > 0 ? r.makespan / r.bound : 0.0,
-        r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.peak_mib);
+        r.estimate > 0 ? r.makespan / r.estimate : 0.0, r.peak_mib, r.gain(), r.iterations);
   if (!out.empty()) {
     std::ofstream csv(std::filesystem::path(out) / "scale.csv");
     csv << kHeader << "\n";
