@@ -109,17 +109,22 @@ class LegSearch {
     return it->second;
   }
 
-  // A lower bound on the time from v to carry's first vertex.
-  double drive_to_carry(graph::VertexId v) const {
+  // A lower bound on the time from v to carry's first vertex: the straight line's.
+  double straight_to_carry(graph::VertexId v) const {
     const auto& p = pose(v);
     const auto& q = pose(req_.carry.front());
-    double drive = std::hypot(p.x - q.x, p.y - q.y) / req_.type->speed;
-    // Over the roadmap the approach drives, where its distances are known.
+    return std::hypot(p.x - q.x, p.y - q.y) / req_.type->speed;
+  }
+  // The time from v to carry's first vertex over the roadmap, where its
+  // distances are known: a guide, not a bound (vertices and edges added for
+  // later tasks may make a way quicker than when the distances were found).
+  double drive_to_carry(graph::VertexId v) const {
+    double drive = straight_to_carry(v);
     if (const auto* d = req_.approach_distances; d && v < d->size()) drive = std::max(drive, (*d)[v]);
     return drive;
   }
 
-  // A lower bound on the driving from the state to its goal.
+  // The driving still ahead of the state, at least (up to drive_to_carry's and to_end's distances).
   double ahead(const State& s) const {
     if (req_.carry.empty()) return 0.0;
     switch (s.phase) {
@@ -135,7 +140,7 @@ class LegSearch {
     return 0.0;
   }
 
-  // A lower bound on when the state's leg can reach its goal (A*'s f). A
+  // When the state's leg can reach its goal at the earliest (A*'s f). A
   // receiver enters no earlier than the payload is there (move's
   // not_before), so every approach state that could wait for it is as good:
   // among them the one with the least driving ahead goes first, and the
@@ -175,7 +180,7 @@ class LegSearch {
             const graph::Edge* via = nullptr) {
     // An approach that cannot enter by latest_entry leads nowhere: a search
     // that must fail (a receiver too far to come in time) stops early.
-    if (phase == approach && !req_.carry.empty() && g + drive_to_carry(node) > req_.latest_entry) return;
+    if (phase == approach && !req_.carry.empty() && g + straight_to_carry(node) > req_.latest_entry) return;
     auto [it, inserted] = index_.emplace(key_of(phase, node, interval), static_cast<int>(states_.size()));
     if (inserted) {
       states_.push_back({phase, node, interval, g, parent, depart, moved, false});

@@ -39,6 +39,10 @@ for r in rows:
         problems.append(f"no peak memory: {r}")
     if r["method"] == "it" and float(r["makespan"]) < float(r["estimate"]) - 0.01:
         problems.append(f"makespan under the auction's estimate: {r}")
+    if not float(r["bound"]) - 0.01 <= float(r["makespan"]) <= float(r["makespan_first_pass"]) + 0.01:
+        problems.append(f"makespan not between its bound and the first pass's (the loop never makes it worse): {r}")
+    if r["method"] == "tmp" and r["iterations"] != "0":
+        problems.append(f"the baseline ran the improvement loop: {r}")
 
 svg = ET.parse(os.path.join(out, "scale.svg")).getroot()
 bars = [e for e in svg.iter() if e.tag.endswith("rect")]
