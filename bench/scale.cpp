@@ -166,24 +166,34 @@ std::string plot(const std::vector<Row>& rows) {
     double (*value)(const Row&);
     const char* colour;
   };
-  const auto panel = [&](double x0, const char* title, const std::vector<Series>& series) {
+  // Grouped bars per fleet size; seconds on a log axis of whole decades, or
+  // ratios on a linear axis from 1 in quarters.
+  const auto panel = [&](double x0, const char* title, const std::vector<Series>& series, bool log, const char* unit) {
     double lo = 1e300, hi = 0;
     for (const auto& s : series)
       for (const Row* r : *s.rows)
         if (s.value(*r) > 0) lo = std::min(lo, s.value(*r)), hi = std::max(hi, s.value(*r));
     if (hi <= 0) lo = 1, hi = 10;
     const double d0 = std::floor(std::log10(lo)), d1 = std::max(d0 + 1, std::ceil(std::log10(hi)));
-    const auto y = [&](double v) { return top + ph - ph * (std::log10(std::max(v, 1e-300)) - d0) / (d1 - d0); };
+    const double top_ratio = std::ceil(std::max(hi, 1.5) * 4) / 4;
+    const auto y = [&](double v) {
+      const double f = log ? (std::log10(std::max(v, 1e-300)) - d0) / (d1 - d0) : (v - 1.0) / (top_ratio - 1.0);
+      return top + ph - ph * f;
+    };
+    std::vector<double> ticks;
+    if (log)
+      for (double d = d0; d <= d1; ++d) ticks.push_back(std::pow(10, d));
+    else
+      for (double v = 1.0; v <= top_ratio + 1e-9; v += 0.25) ticks.push_back(v);
     o << "<text x='" << x0 << "' y='" << top - 15 << "' font-weight='bold'>" << title << "</text>\n";
     o << "<line x1='" << x0 << "' y1='" << top + ph << "' x2='" << x0 + pw << "' y2='" << top + ph
       << "' stroke='black'/>\n<line x1='" << x0 << "' y1='" << top << "' x2='" << x0 << "' y2='" << top + ph
       << "' stroke='black'/>\n";
-    for (double d = d0; d <= d1; ++d)
-      o << "<line x1='" << x0 - 4 << "' y1='" << y(std::pow(10, d)) << "' x2='" << x0 + pw << "' y2='"
-        << y(std::pow(10, d)) << "' stroke='#ddd'/><text x='" << x0 - 6 << "' y='" << y(std::pow(10, d)) + 4
-        << "' text-anchor='end'>" << std::pow(10, d) << "</text>\n";
+    for (const double v : ticks)
+      o << "<line x1='" << x0 - 4 << "' y1='" << y(v) << "' x2='" << x0 + pw << "' y2='" << y(v)
+        << "' stroke='#ddd'/><text x='" << x0 - 6 << "' y='" << y(v) + 4 << "' text-anchor='end'>" << v << "</text>\n";
     o << "<text x='" << x0 - 50 << "' y='" << top + ph / 2 << "' transform='rotate(-90 " << x0 - 50 << ' '
-      << top + ph / 2 << ")' text-anchor='middle'>seconds (log)</text>\n";
+      << top + ph / 2 << ")' text-anchor='middle'>" << unit << "</text>\n";
     const std::size_t n = std::max<std::size_t>(1, std::max(it.size(), tmp.size()));
     const double slot = pw / static_cast<double>(n), bar = slot * 0.8 / static_cast<double>(series.size());
     for (std::size_t k = 0; k < series.size(); ++k)
@@ -206,46 +216,19 @@ std::string plot(const std::vector<Row>& rows) {
   const auto total = [](const Row& r) { return r.build_s + r.search_s + r.auction_s + r.schedule_s; };
   const auto scheduling = [](const Row& r) { return r.schedule_s; };
   const auto makespan = [](const Row& r) { return r.makespan; };
+  // 1 is as good as the bound allows; 0 (no bar) where there is no bound.
+  const auto over_bound = [](const Row& r) { return r.bound > 0 ? r.makespan / r.bound : 0.0; };
+  const auto first_over_bound = [](const Row& r) { return r.bound > 0 ? r.first_pass / r.bound : 0.0; };
   panel(left, "planning time, end to end",
-        {{&it, total, "#4c72b0"}, {&it, scheduling, "#8172b2"}, {&tmp, total, "#dd8452"}});
-  panel(left + pw + gap, "makespan", {{&it, makespan, "#4c72b0"}, {&tmp, makespan, "#dd8452"}});
-  // Makespan / bound: 1 is as good as the bound allows.
-  {
-    const double x0 = left + 2 * (pw + gap);
-    double hi = 1.5;
-    for (const Row* r : it)
-      if (r->bound > 0) hi = std::max({hi, r->makespan / r->bound, r->first_pass / r->bound});
-    hi = std::ceil(hi * 4) / 4;
-    const auto y = [&](double v) { return top + ph - ph * (v - 1.0) / (hi - 1.0); };
-    o << "<text x='" << x0 << "' y='" << top - 15 << "' font-weight='bold'>IT's makespan / proven lower bound</text>\n";
-    o << "<line x1='" << x0 << "' y1='" << top + ph << "' x2='" << x0 + pw << "' y2='" << top + ph
-      << "' stroke='black'/>\n<line x1='" << x0 << "' y1='" << top << "' x2='" << x0 << "' y2='" << top + ph
-      << "' stroke='black'/>\n";
-    for (double v = 1.0; v <= hi + 1e-9; v += 0.25)
-      o << "<line x1='" << x0 - 4 << "' y1='" << y(v) << "' x2='" << x0 + pw << "' y2='" << y(v)
-        << "' stroke='#ddd'/><text x='" << x0 - 6 << "' y='" << y(v) + 4 << "' text-anchor='end'>" << v << "</text>\n";
-    const double slot = pw / static_cast<double>(std::max<std::size_t>(1, it.size())), bar = slot * 0.4;
-    for (std::size_t i = 0; i < it.size(); ++i) {
-      const Row& r = *it[i];
-      if (!(r.bound > 0)) continue;
-      const double values[] = {r.first_pass / r.bound, r.makespan / r.bound};
-      const char* fills[] = {"#c6d4e8", "#4c72b0"};
-      for (int k = 0; k < 2; ++k) {
-        if (!(values[k] > 0)) continue;
-        const double x = x0 + slot * i + slot * 0.1 + bar * k, v = std::min(values[k], hi);
-        o << "<rect x='" << x << "' y='" << y(v) << "' width='" << bar * 0.9 << "' height='" << top + ph - y(v)
-          << "' fill='" << fills[k] << "'/>\n";
-      }
-      o << "<text x='" << x0 + slot * (i + 0.5) << "' y='" << top + ph + 16 << "' text-anchor='middle' font-size='10'>"
-        << r.robots << "x" << r.payloads << "</text>\n";
-    }
-    o << "<text x='" << x0 + pw / 2 << "' y='" << top + ph + 44
-      << "' text-anchor='middle'>robots x payloads</text>\n<rect x='" << x0 << "' y='" << H - 18
-      << "' width='12' height='12' fill='#c6d4e8'/><text x='" << x0 + 16 << "' y='" << H - 8
-      << "'>first pass (loop off)</text>\n<rect x='" << x0 + 160 << "' y='" << H - 18
-      << "' width='12' height='12' fill='#4c72b0'/><text x='" << x0 + 176 << "' y='" << H - 8
-      << "'>with the improvement loop</text>\n";
-  }
+        {{&it, total, "#4c72b0"}, {&it, scheduling, "#8172b2"}, {&tmp, total, "#dd8452"}}, true, "seconds (log)");
+  panel(left + pw + gap, "makespan", {{&it, makespan, "#4c72b0"}, {&tmp, makespan, "#dd8452"}}, true, "seconds (log)");
+  const double x2 = left + 2 * (pw + gap);
+  panel(x2, "IT's makespan / proven lower bound", {{&it, first_over_bound, "#c6d4e8"}, {&it, over_bound, "#4c72b0"}},
+        false, "makespan / bound");
+  o << "<rect x='" << x2 << "' y='" << H - 18 << "' width='12' height='12' fill='#c6d4e8'/><text x='" << x2 + 16
+    << "' y='" << H - 8 << "'>first pass (loop off)</text>\n<rect x='" << x2 + 160 << "' y='" << H - 18
+    << "' width='12' height='12' fill='#4c72b0'/><text x='" << x2 + 176 << "' y='" << H - 8
+    << "'>with the improvement loop</text>\n";
   const char* names[] = {"IT", "IT's schedule", "baseline (FFRob-style)"};
   const char* colours[] = {"#4c72b0", "#8172b2", "#dd8452"};
   for (int p = 0; p < 3; ++p)

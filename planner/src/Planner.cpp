@@ -204,11 +204,10 @@ void Planner::write_carried_paths(TaskPlan& plan, const std::vector<std::vector<
     for (std::size_t i = 1; i < s.vertices.size(); ++i)
       s.duration += geometry::motion_duration(type, combined_.roadmap.vertex(s.vertices[i - 1]).pose,
                                               combined_.roadmap.vertex(s.vertices[i]).pose);
-    std::vector<search::Subtask> one{s};
-    search::write_subtask_paths(combined_.roadmap, one, spaces_, scenario_.planner.prm.resolution);
-    s.path = std::move(one.front().path);
   }
   if (!changed) return;
+  // The same paths again for the subtasks kept: they are their vertices' poses (or curves).
+  search::write_subtask_paths(combined_.roadmap, plan.subtasks, spaces_, scenario_.planner.prm.resolution);
   plan.planned_cost = plan.cost;
   plan.cost = 0.0;
   for (const auto& s : plan.subtasks) plan.cost += s.duration + (s.handoff ? s.handoff->cost : 0.0);

@@ -341,6 +341,7 @@ class Reservations::DepartureTrials {
       : t_(table), r_(r), a_(a), b_(b), duration_(duration), extra_(extra) {
     velocity(a, b, 0.0, duration, vx_, vy_);
     turn_ = turn_rate(a, b, 0.0, duration);
+    speed_ = closing_speed(vx_, vy_, turn_, t_.movers_[r_].radius, 0.0, 0.0, 0.0, 0.0);
   }
 
   // Only the segments whose bounding circles can meet the motion for some
@@ -398,7 +399,6 @@ class Reservations::DepartureTrials {
     if (!within_reach(px, py, rx, ry, t0, t1, w.reach, from, to)) return std::nullopt;
     const long long k0 = std::max(static_cast<long long>(std::floor(depart / h)) + 1, first_grid(from, h));
     const long long k1 = std::min(static_cast<long long>(std::ceil((depart + duration_) / h)) - 1, last_grid(to, h));
-    const double closing = w.closing;
     for (long long k = k0; k <= k1;) {
       const double t = k * h;
       if (t <= depart || t >= depart + duration_) {
@@ -422,7 +422,7 @@ class Reservations::DepartureTrials {
         }
         return met;
       }
-      k = t_.next_test(k, d, w.margin, closing);
+      k = t_.next_test(k, d, w.margin, w.closing);
     }
     return std::nullopt;
   }
@@ -436,10 +436,10 @@ class Reservations::DepartureTrials {
   // the traversal. `separation` is the distance or, when they overlap, at
   // least the signed distance (footprint_separation), so no clear departure is skipped.
   long long trials_still_meeting(const Window& w, double depart, long long k, double separation) const {
-    const double h = t_.h_, speed = closing_speed(vx_, vy_, turn_, t_.movers_[r_].radius, 0.0, 0.0, 0.0, 0.0);
-    if (!(speed > 0.0)) return 1;
-    const double clears = (w.margin - separation) / (speed * h);  // trials until it may clear there
-    const double inside = (k * h - depart) / h;                   // trials until time k is its start
+    const double h = t_.h_;
+    if (!(speed_ > 0.0)) return 1;
+    const double clears = (w.margin - separation) / (speed_ * h);  // trials until it may clear there
+    const double inside = (k * h - depart) / h;                    // trials until time k is its start
     const double steps = std::min(clears, inside) * (1.0 - 1e-9);
     return std::max(1LL, static_cast<long long>(std::ceil(std::min(steps, 1e15))));
   }
@@ -457,6 +457,7 @@ class Reservations::DepartureTrials {
   const geometry::Pose2& b_;
   double duration_, extra_;
   double vx_ = 0.0, vy_ = 0.0, turn_ = 0.0;  // the motion's centre velocity and turn rate
+  double speed_ = 0.0;                       // and the fastest any point of the robot moves along it
 };
 
 std::optional<double> Reservations::departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b,
@@ -618,6 +619,9 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
     const Box box{std::min(mine.a.x, mine.b.x), std::min(mine.a.y, mine.b.y), std::max(mine.a.x, mine.b.x),
                   std::max(mine.a.y, mine.b.y)};
     candidates(robot, box, mine.t0, mine.t1, near);
+    double vx, vy;
+    velocity(mine.a, mine.b, mine.t0, mine.t1, vx, vy);
+    const double turn = turn_rate(mine.a, mine.b, mine.t0, mine.t1);
     for (const Near& n : near) {
       const int j = n.robot;
       const Segment& seg = *n.segment;
@@ -627,11 +631,10 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
       if (k0 > k1 || k0 * h_ >= first[j]) continue;
       const bool mine_still = mine.tail || mine.a == mine.b, theirs_still = seg.tail || seg.a == seg.b;
       const long long last = mine_still && theirs_still ? k0 : k1;
-      double vx, vy, ux, uy;
-      velocity(mine.a, mine.b, mine.t0, mine.t1, vx, vy);
+      double ux, uy;
       velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
-      const double closing = closing_speed(vx, vy, turn_rate(mine.a, mine.b, mine.t0, mine.t1), movers_[robot].radius,
-                                           ux, uy, turn_rate(seg.a, seg.b, seg.t0, seg.t1), movers_[j].radius);
+      const double closing = closing_speed(vx, vy, turn, movers_[robot].radius, ux, uy,
+                                           turn_rate(seg.a, seg.b, seg.t0, seg.t1), movers_[j].radius);
       const double m = margin(robot, j);
       for (long long k = k0; k <= last;) {
         const double t = k * h_;

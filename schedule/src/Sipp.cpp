@@ -76,7 +76,7 @@ class LegSearch {
       const Open top = open_.top();
       open_.pop();
       State& s = states_[top.state];
-      if (s.closed || top.f > priority(s) + 1e-12) continue;
+      if (s.closed || top.f > estimate(s).f + 1e-12) continue;
       s.closed = true;
       // Every expansion: a car's expansion computes its neighbours' dense curves.
       ++result.expansions;
@@ -124,31 +124,31 @@ class LegSearch {
     return drive;
   }
 
-  // The driving still ahead of the state, at least (up to drive_to_carry's and to_end's distances).
-  double ahead(const State& s) const {
-    if (req_.carry.empty()) return 0.0;
+  // When the state's leg can reach its goal at the earliest (A*'s f), and
+  // the driving still ahead of it, at least (up to drive_to_carry's and
+  // to_end's distances). A receiver enters no earlier than the payload is
+  // there (move's not_before), so every approach state that could wait for
+  // it is as good: among them the one with the least driving ahead goes
+  // first, and the search goes straight there and waits, rather than
+  // everywhere it could be in time.
+  struct Estimate {
+    double f, ahead;
+  };
+  Estimate estimate(const State& s) const {
+    if (req_.carry.empty()) return {s.g, 0.0};
     switch (s.phase) {
-      case approach:
-        return drive_to_carry(s.node) + rest_.front();
+      case approach: {
+        const double drive = drive_to_carry(s.node);
+        return {std::max(s.g + drive, req_.ready) + req_.dwell + rest_.front(), drive + rest_.front()};
+      }
       case carry:
-        return rest_[s.node];
+        return {s.g + rest_[s.node], rest_[s.node]};
       case detour:
-        return to_end(s.node);
+        return {s.g + to_end(s.node), to_end(s.node)};
       case park:
-        return 0.0;
+        return {s.g, 0.0};
     }
-    return 0.0;
-  }
-
-  // When the state's leg can reach its goal at the earliest (A*'s f). A
-  // receiver enters no earlier than the payload is there (move's
-  // not_before), so every approach state that could wait for it is as good:
-  // among them the one with the least driving ahead goes first, and the
-  // search goes straight there and waits, rather than everywhere it could be in time.
-  double priority(const State& s) const {
-    if (s.phase == approach && !req_.carry.empty())
-      return std::max(s.g + drive_to_carry(s.node), req_.ready) + req_.dwell + rest_.front();
-    return s.g + ahead(s);
+    return {s.g, 0.0};
   }
 
   bool may_stay(graph::VertexId v) const {
@@ -195,7 +195,8 @@ class LegSearch {
     State& s = states_[it->second];
     s.on_roadmap = via != nullptr;
     if (via) s.via = *via;
-    open_.push({priority(s), ahead(s), order_++, it->second});
+    const Estimate e = estimate(s);
+    open_.push({e.f, e.ahead, order_++, it->second});
   }
 
   // Every safe arrival at `target` by the motion from state `id`, none before `not_before`.
