@@ -1,5 +1,9 @@
 #include <itplan/graph/LazySearch.hpp>
 
+#include <itplan/graph/DistanceFront.hpp>
+
+#include "OpenList.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -11,49 +15,6 @@ namespace {
 
 using graph::Edge;
 using graph::VertexId;
-
-// A 4-ary min-heap of (f, vertex): shallower than a binary heap, and a
-// node's four children share a cache line, which is what popping reads.
-class OpenList {
- public:
-  using Entry = std::pair<double, VertexId>;
-  bool empty() const { return heap_.empty(); }
-  void clear() { heap_.clear(); }
-  void push(Entry e) {
-    std::size_t i = heap_.size();
-    heap_.push_back(e);
-    while (i > 0) {
-      const std::size_t parent = (i - 1) / 4;
-      if (!(e < heap_[parent])) break;
-      heap_[i] = heap_[parent];
-      i = parent;
-    }
-    heap_[i] = e;
-  }
-  Entry pop() {
-    const Entry top = heap_.front();
-    const Entry last = heap_.back();
-    heap_.pop_back();
-    const std::size_t n = heap_.size();
-    if (n == 0) return top;
-    std::size_t i = 0;
-    for (;;) {
-      const std::size_t first = 4 * i + 1;
-      if (first >= n) break;
-      std::size_t best = first;
-      for (std::size_t c = first + 1; c < std::min(first + 4, n); ++c)
-        if (heap_[c] < heap_[best]) best = c;
-      if (!(heap_[best] < last)) break;
-      heap_[i] = heap_[best];
-      i = best;
-    }
-    heap_[i] = last;
-    return top;
-  }
-
- private:
-  std::vector<Entry> heap_;
-};
 
 // Per-vertex search state, kept between searches (one per thread) and reset
 // by a generation stamp instead of refilled: a drive of a few hundred
@@ -147,25 +108,9 @@ Path search_once(const graph::Roadmap& roadmap, VertexId source, VertexId target
 
 std::vector<double> distances_from(const Roadmap& roadmap, VertexId source, EdgeFilter filter,
                                    const core::StopCondition& stop) {
-  std::vector<double> d(roadmap.num_vertices(), std::numeric_limits<double>::infinity());
-  OpenList& open = workspace().open;
-  open.clear();
-  d[source] = 0.0;
-  open.push({0.0, source});
-  long popped = 0;
-  while (!open.empty()) {
-    const auto [dv, v] = open.pop();
-    if (dv > d[v]) continue;  // stale: v was reached more cheaply since
-    if (++popped % 4096 == 0) stop.check();
-    for (const auto [u, e, weight] : roadmap.out_edges(v)) {
-      if (!roadmap.usable(e, filter.motion_only)) continue;
-      if (dv + weight < d[u]) {
-        d[u] = dv + weight;
-        open.push({d[u], u});
-      }
-    }
-  }
-  return d;
+  DistanceFront front(roadmap, source, filter);
+  front.grow_to(std::numeric_limits<double>::infinity(), stop);
+  return std::move(front).take_distances();
 }
 
 Heuristic drive_time_bound(const graph::Roadmap& roadmap, graph::VertexId target, double speed) {

@@ -18,8 +18,13 @@ constexpr int kMaxChainAttempts = 4;
 constexpr double kJustInTimeSlack = 3.0;
 // Metres between a parked robot's bounding circle and one at a hand-off place.
 constexpr double kParkingSpare = 0.5;
-// Distances kept for detours, in vertices (8 bytes each): 256 MiB.
+// Distance fronts kept for detours, in vertices (9 bytes each): 288 MiB.
 constexpr std::size_t kMaxDistanceEntries = std::size_t{1} << 25;
+// How far a carry's detours are guided exactly: a detour that delivers no
+// later than the route seldom strays farther from the end than twice the
+// route's time; beyond, the front's radius is the (weaker) bound.
+constexpr double kDetourReach = 2.0;
+constexpr double kDetourReachSpare = 20.0;  // seconds
 
 std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::vector<graph::VertexId>& ids) {
   std::vector<geometry::Pose2> out;
@@ -123,19 +128,29 @@ LegRequest Scheduler::request_for(int robot) const {
   return r;
 }
 
-Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId target, const core::StopCondition& stop) {
+Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId target, graph::VertexId from, double reach,
+                                                const core::StopCondition& stop) {
   // Holonomic motions take as long either way, so distances from the target are distances to it.
   if (!detours_ || !types_[robot_types_[robot]].holonomic()) return nullptr;
-  if (const auto it = distances_to_.find(target); it != distances_to_.end()) return it->second;
-  if (distance_entries_ + roadmap_.num_vertices() > kMaxDistanceEntries) {
-    distances_to_.clear();
-    distance_entries_ = 0;
+  auto it = distances_to_.find(target);
+  if (it == distances_to_.end()) {
+    if (distance_entries_ + roadmap_.num_vertices() > kMaxDistanceEntries) {
+      distances_to_.clear();
+      distance_entries_ = 0;
+    }
+    distance_entries_ += roadmap_.num_vertices();
+    it = distances_to_
+             .emplace(target,
+                      std::make_shared<graph::DistanceFront>(roadmap_, target, graph::EdgeFilter{.motion_only = true}))
+             .first;
   }
-  distance_entries_ += roadmap_.num_vertices();
-  auto d = std::make_shared<const std::vector<double>>(
-      graph::distances_from(roadmap_, target, graph::EdgeFilter{.motion_only = true}, stop));
-  distances_to_.emplace(target, d);
-  return d;
+  graph::DistanceFront& front = *it->second;
+  if (from != graph::kNone && front.covers(from)) {
+    front.settle(from, stop);
+    reach = std::max(reach, front.bound(from));
+  }
+  front.grow_to(kDetourReach * reach + kDetourReachSpare, stop);
+  return it->second;
 }
 
 void Scheduler::commit(int robot, const LegResult& leg) {
@@ -293,8 +308,9 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
     const bool last = k + 1 == subtasks.size();
     LegRequest req = request_for(robot);
     req.carry = s.vertices;
-    const Distances to_end = carry_distances(robot, s.vertices.back(), stop);
-    const Distances to_start = carry_distances(robot, s.vertices.front(), stop);
+    // Guided over twice the carry's time from its end, and twice the drive to its start.
+    const Distances to_end = carry_distances(robot, s.vertices.back(), graph::kNone, s.duration, stop);
+    const Distances to_start = carry_distances(robot, s.vertices.front(), parked_[robot], 0.0, stop);
     req.carry_distances = to_end.get();
     req.approach_distances = to_start.get();
     double handoff_cost = 0.0;

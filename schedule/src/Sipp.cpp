@@ -99,8 +99,8 @@ class LegSearch {
   // Carrying from v to the end of the path over the layer's roadmap, at least; infinite off it
   // (and for vertices added to the roadmap since the distances were found).
   double to_end(graph::VertexId v) const {
-    const auto& d = *req_.carry_distances;
-    return v < d.size() ? d[v] : std::numeric_limits<double>::infinity();
+    const graph::DistanceFront& d = *req_.carry_distances;
+    return d.covers(v) ? d.bound(v) : std::numeric_limits<double>::infinity();
   }
 
   const std::vector<SafeInterval>& intervals(graph::VertexId v) {
@@ -120,7 +120,7 @@ class LegSearch {
   // later tasks may make a way quicker than when the distances were found).
   double drive_to_carry(graph::VertexId v) const {
     double drive = straight_to_carry(v);
-    if (const auto* d = req_.approach_distances; d && v < d->size()) drive = std::max(drive, (*d)[v]);
+    if (const auto* d = req_.approach_distances; d && d->covers(v)) drive = std::max(drive, d->bound(v));
     return drive;
   }
 

@@ -1,6 +1,10 @@
 #include <itplan/search/Auction.hpp>
 
+#include <itplan/graph/DistanceFront.hpp>
+
+#include <algorithm>
 #include <limits>
+#include <unordered_map>
 
 namespace itplan::search {
 namespace {
@@ -38,31 +42,64 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     };
     // Every robot's drive at once: one Dijkstra from the subtask's start over
     // the motions as they stand (motions are symmetric), a lower bound on each
-    // drive, since edges not yet checked count as valid. The best bid is then
-    // validated (lazy A*); a drive that grows is bid again, until the best
-    // bid is exact: the other bids only grow when checked, so it stays best.
-    const std::vector<double> bound =
-        graph::distances_from(roadmap, s.vertices.front(), graph::EdgeFilter{.motion_only = true}, stop);
+    // drive, since edges not yet checked count as valid. It grows only until
+    // no robot farther out could win (every unsettled robot's drive is at
+    // least its radius). The best bid is then validated (lazy A*); a drive
+    // that grows is bid again, until the best bid is exact: the other bids
+    // only grow when checked, so it stays best.
+    graph::DistanceFront front(roadmap, s.vertices.front(), graph::EdgeFilter{.motion_only = true});
     ++outcome.searches;
-    std::vector<Bid> bids(fleet.type.size());
+    std::vector<int> waiting;  // robots that may bid, not yet reached by the front, soonest free first
+    std::unordered_map<graph::VertexId, std::vector<int>> at_vertex;
     for (std::size_t r = 0; r < fleet.type.size(); ++r) {
       if (fleet.type[r] != s.type || static_cast<int>(r) == previous) continue;
       if (!fleet.excluded.empty() && fleet.excluded[r]) continue;
-      const double drive = bound[at[r]];
-      if (drive < kInf) bids[r] = {finish_after(static_cast<int>(r), drive), drive, false};
+      waiting.push_back(static_cast<int>(r));
+      at_vertex[at[r]].push_back(static_cast<int>(r));
     }
+    std::stable_sort(waiting.begin(), waiting.end(), [&](int a, int b) { return free_at[a] < free_at[b]; });
+    std::vector<char> reached(fleet.type.size(), 0);
+    std::size_t soonest = 0;  // waiting[soonest] is the soonest free robot not reached
+    // Whether bid b beats every robot not yet reached: each drives
+    // at least the front's radius, and finishes no sooner than the soonest
+    // free of them would at that drive.
+    const auto beats_the_rest = [&](const Bid& b) {
+      while (soonest < waiting.size() && reached[waiting[soonest]]) ++soonest;
+      if (soonest == waiting.size()) return true;
+      const double rest = finish_after(waiting[soonest], front.radius());
+      return b.finish < rest || (b.finish == rest && b.drive < front.radius());
+    };
+    std::vector<Bid> bids(fleet.type.size());
+    std::vector<int> bidders;  // the robots reached
     int winner = -1;
+    const auto consider = [&](int r) {
+      if (bids[r].finish < kInf && (winner < 0 || better(bids[r], r, bids[winner], winner))) winner = r;
+    };
     for (;;) {
-      winner = -1;
-      for (std::size_t r = 0; r < bids.size(); ++r)
-        if (bids[r].finish < kInf && (winner < 0 || better(bids[r], static_cast<int>(r), bids[winner], winner)))
-          winner = static_cast<int>(r);
-      if (winner < 0 || bids[winner].exact) break;
+      if (winner < 0 || !beats_the_rest(bids[winner])) {
+        // A robot farther out may still win: the front grows.
+        const graph::VertexId v = front.settle_next(stop);
+        if (v == graph::kNone) {
+          if (winner < 0) break;
+          soonest = waiting.size();  // the robots not reached cannot reach the subtask
+        } else if (const auto here = at_vertex.find(v); here != at_vertex.end()) {
+          for (const int r : here->second) {
+            reached[r] = 1;
+            bidders.push_back(r);
+            bids[r] = {finish_after(r, front.bound(v)), front.bound(v), false};
+            consider(r);
+          }
+        }
+        continue;
+      }
+      if (bids[winner].exact) break;
       const graph::Heuristic h = graph::drive_time_bound(roadmap, s.vertices.front(), fleet.speed[winner]);
       const graph::Path drive = graph::lazy_shortest_path(roadmap, at[winner], s.vertices.front(), validator, algorithm,
                                                           h, graph::EdgeFilter{.motion_only = true}, stop);
       outcome.searches += drive.searches;
       bids[winner] = drive.found ? Bid{finish_after(winner, drive.cost), drive.cost, true} : Bid{};
+      winner = -1;
+      for (const int r : bidders) consider(r);
     }
     if (winner < 0) {
       outcome.staffed = false;

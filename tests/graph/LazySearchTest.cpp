@@ -3,6 +3,8 @@
 // they return adds up to the cost they report.
 #include <itplan/graph/LazySearch.hpp>
 
+#include "RandomGraph.hpp"
+
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
@@ -13,41 +15,6 @@ namespace itplan::test {
 namespace {
 
 using graph::VertexId;
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::vector<double> bellman_ford(const graph::Roadmap& r, VertexId source) {
-  std::vector<double> d(r.num_vertices(), kInf);
-  d[source] = 0.0;
-  for (std::size_t round = 0; round < r.num_vertices(); ++round)
-    for (const graph::Edge e : r.edges())
-      if (r.usable(e) && d[r.source(e)] + r.edge(e).weight < d[r.target(e)])
-        d[r.target(e)] = d[r.source(e)] + r.edge(e).weight;
-  return d;
-}
-
-// Points in a 100 m square, edges at least as long in seconds as in metres
-// (so that distance at 1 m/s bounds what is left), some of them forbidden.
-graph::Roadmap random_graph() {
-  graph::Roadmap r;
-  const int n = *rc::gen::inRange(2, 60);
-  for (int i = 0; i < n; ++i) {
-    graph::VertexData d;
-    d.layer = 0;
-    d.pose = {*rc::gen::inRange(0, 1000) / 10.0, *rc::gen::inRange(0, 1000) / 10.0, 0.0};
-    r.add_vertex(d);
-  }
-  const int m = *rc::gen::inRange(0, 4 * n);
-  for (int i = 0; i < m; ++i) {
-    const auto a = static_cast<VertexId>(*rc::gen::inRange(0, n)), b = static_cast<VertexId>(*rc::gen::inRange(0, n));
-    graph::EdgeData e;
-    e.kind = graph::EdgeKind::task;
-    const double length = (r.vertex(a).pose.position() - r.vertex(b).pose.position()).norm();
-    e.weight = length * (1.0 + *rc::gen::inRange(0, 30) / 10.0);
-    e.forbidden = *rc::gen::inRange(0, 5) == 0;
-    r.add_edge(a, b, e);
-  }
-  return r;
-}
 
 void expect_cheapest(graph::SearchAlgorithm algorithm) {
   graph::Roadmap r = random_graph();

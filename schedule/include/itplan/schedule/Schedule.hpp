@@ -140,11 +140,14 @@ class Scheduler {
   // The robots in the way of the leg the robot would take if it were alone.
   std::vector<int> in_the_way_of(int robot, const LegRequest& request, const core::StopCondition& stop);
   LegRequest request_for(int robot) const;
-  // Seconds from every vertex to `target` over its layer, for a leg's
-  // search; null when the robot's carries keep to their paths. Shared: the
-  // cache may drop it while a leg still uses it.
-  using Distances = std::shared_ptr<const std::vector<double>>;
-  Distances carry_distances(int robot, graph::VertexId target, const core::StopCondition& stop);
+  // Seconds from vertices to `target` over its layer, for a leg's search:
+  // exact within kDetourReach times `reach` (or the distance from `from`,
+  // when that is farther) plus a spare, a lower bound beyond; null when the
+  // robot's carries keep to their paths. Shared: the cache may drop it
+  // while a leg still uses it.
+  using Distances = std::shared_ptr<graph::DistanceFront>;
+  Distances carry_distances(int robot, graph::VertexId target, graph::VertexId from, double reach,
+                            const core::StopCondition& stop);
   void commit(int robot, const LegResult& leg);
 
   graph::Roadmap& roadmap_;
@@ -158,7 +161,7 @@ class Scheduler {
   // (task, the vertices carried through per subtask), in the order scheduled.
   std::vector<std::pair<int, std::vector<std::vector<graph::VertexId>>>> carried_;
   bool detours_ = true;
-  // carry_distances by target vertex, each the whole roadmap's size; dropped
+  // carry_distances by target vertex, each grown as far as asked; dropped
   // when they hold more than kMaxDistanceEntries.
   std::unordered_map<graph::VertexId, Distances> distances_to_;
   std::size_t distance_entries_ = 0;

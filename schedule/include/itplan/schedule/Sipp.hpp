@@ -23,6 +23,7 @@
 
 #include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
+#include <itplan/graph/DistanceFront.hpp>
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/graph/Roadmap.hpp>
 #include <itplan/schedule/Reservations.hpp>
@@ -67,13 +68,13 @@ struct LegRequest {
   double start_time = 0.0;
   // The path to carry along; empty for a leg that only parks.
   std::vector<graph::VertexId> carry;
-  // Seconds from each roadmap vertex to carry's last over the robot's layer
-  // (infinite where it does not reach): the carry may then leave the path
-  // on the roadmap and come back to it, and these guide that search. Null:
-  // the carry follows the path.
-  const std::vector<double>* carry_distances = nullptr;
+  // Seconds from roadmap vertices to carry's last over the robot's layer,
+  // at least (graph::DistanceFront::bound; infinite where it does not
+  // reach): the carry may then leave the path on the roadmap and come back
+  // to it, and these guide that search. Null: the carry follows the path.
+  const graph::DistanceFront* carry_distances = nullptr;
   // The same to carry's first vertex, for the approach's search; null: straight-line times only.
-  const std::vector<double>* approach_distances = nullptr;
+  const graph::DistanceFront* approach_distances = nullptr;
   // Receiving: the payload is there from `ready`; the hand-off then lasts
   // `dwell`; the robot must arrive no later than `latest_entry`.
   double ready = 0.0;

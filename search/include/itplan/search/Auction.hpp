@@ -7,7 +7,8 @@
 // robot listed first. A robot never hands over to itself, nor bids when the
 // fleet excludes it (the coordinator's retry with other robots). Bids ignore the
 // other robots' motions; the schedule accounts for them. One Dijkstra per
-// subtask bounds every robot's drive; only the best bids are validated.
+// subtask, grown only as far as a robot could still win, bounds every
+// robot's drive; only the best bids are validated.
 #pragma once
 
 #include <itplan/graph/LazySearch.hpp>

@@ -1,0 +1,63 @@
+#include <itplan/graph/DistanceFront.hpp>
+
+#include "OpenList.hpp"
+
+#include <limits>
+
+namespace itplan::graph {
+
+struct DistanceFront::Heap {
+  OpenList list;
+};
+
+DistanceFront::DistanceFront(const Roadmap& roadmap, VertexId source, EdgeFilter filter)
+    : roadmap_(&roadmap),
+      filter_(filter),
+      d_(roadmap.num_vertices(), std::numeric_limits<double>::infinity()),
+      done_(roadmap.num_vertices(), 0),
+      open_(std::make_unique<Heap>()) {
+  d_[source] = 0.0;
+  open_->list.push({0.0, source});
+  update_radius();
+}
+
+DistanceFront::DistanceFront(DistanceFront&&) noexcept = default;
+DistanceFront& DistanceFront::operator=(DistanceFront&&) noexcept = default;
+DistanceFront::~DistanceFront() = default;
+
+void DistanceFront::update_radius() {
+  OpenList& open = open_->list;
+  // Stale entries (reached more cheaply since) say nothing about the front.
+  while (!open.empty() && open.top().first > d_[open.top().second]) open.pop();
+  radius_ = open.empty() ? std::numeric_limits<double>::infinity() : open.top().first;
+}
+
+VertexId DistanceFront::settle_next(const core::StopCondition& stop) {
+  OpenList& open = open_->list;
+  if (open.empty()) return kNone;
+  if (++popped_ % 4096 == 0) stop.check();
+  const auto [dv, v] = open.pop();
+  done_[v] = 1;
+  ++settled_count_;
+  for (const auto [u, e, weight] : roadmap_->out_edges(v)) {
+    // Vertices added since the front was made are not its to settle.
+    if (u >= d_.size() || !roadmap_->usable(e, filter_.motion_only)) continue;
+    if (dv + weight < d_[u]) {
+      d_[u] = dv + weight;
+      open.push({d_[u], u});
+    }
+  }
+  update_radius();
+  return v;
+}
+
+void DistanceFront::grow_to(double r, const core::StopCondition& stop) {
+  while (radius_ < r) settle_next(stop);
+}
+
+void DistanceFront::settle(VertexId v, const core::StopCondition& stop) {
+  if (v < done_.size() && done_[v]) return;
+  for (VertexId u = settle_next(stop); u != kNone && u != v;) u = settle_next(stop);
+}
+
+}  // namespace itplan::graph

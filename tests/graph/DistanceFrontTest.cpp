@@ -1,0 +1,82 @@
+// The distance front against Bellman-Ford: grown to any radius, every
+// distance below it is exact and every bound is a lower bound; grown all the
+// way it is the full Dijkstra; settling a vertex makes its distance exact.
+#include <itplan/graph/DistanceFront.hpp>
+
+#include "RandomGraph.hpp"
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <cmath>
+
+namespace itplan::test {
+namespace {
+
+using graph::VertexId;
+
+bool near(double a, double b) { return a == b || std::abs(a - b) <= 1e-9 * (1.0 + std::abs(b)); }
+
+RC_GTEST_PROP(DistanceFrontProperties, BoundsAreLowerBoundsAndExactInsideTheRadius, ()) {
+  const graph::Roadmap r = random_graph();
+  const auto n = static_cast<int>(r.num_vertices());
+  const auto source = static_cast<VertexId>(*rc::gen::inRange(0, n));
+  const std::vector<double> exact = bellman_ford(r, source);
+  graph::DistanceFront front(r, source);
+  // Grown in a few steps, as a caller asking for more and more would.
+  for (int step = 0; step < 3; ++step) {
+    front.grow_to(*rc::gen::inRange(0, 3000) / 10.0);
+    for (VertexId v = 0; v < r.num_vertices(); ++v) {
+      RC_ASSERT(front.bound(v) <= exact[v] + 1e-9 * (1.0 + exact[v]));
+      if (exact[v] < front.radius() || front.settled(v)) RC_ASSERT(near(front.bound(v), exact[v]));
+      if (!front.settled(v)) RC_ASSERT(exact[v] == kInf || exact[v] >= front.radius() - 1e-9 * (1.0 + front.radius()));
+    }
+  }
+  const auto v = static_cast<VertexId>(*rc::gen::inRange(0, n));
+  front.settle(v);
+  RC_ASSERT(front.settled(v) == (exact[v] < kInf));
+  if (exact[v] < kInf) RC_ASSERT(near(front.bound(v), exact[v]));
+}
+
+RC_GTEST_PROP(DistanceFrontProperties, GrownAllTheWayItIsDijkstra, ()) {
+  const graph::Roadmap r = random_graph();
+  const auto source = static_cast<VertexId>(*rc::gen::inRange(0, static_cast<int>(r.num_vertices())));
+  const std::vector<double> exact = bellman_ford(r, source);
+  graph::DistanceFront front(r, source);
+  front.grow_to(kInf);
+  RC_ASSERT(front.radius() == kInf);
+  const std::vector<double> all = graph::distances_from(r, source);
+  for (VertexId v = 0; v < r.num_vertices(); ++v) {
+    RC_ASSERT(near(front.bound(v), exact[v]));
+    RC_ASSERT(all[v] == front.bound(v));
+  }
+}
+
+TEST(DistanceFront, SettlesOnlyWhatIsAskedAlongAChain) {
+  // A chain 0 - 1 - ... - 9 with edges of 1 s: grown to 3.5 it settles 0..3.
+  graph::Roadmap r;
+  for (int i = 0; i < 10; ++i) {
+    graph::VertexData d;
+    d.layer = 0;
+    d.pose = {static_cast<double>(i), 0.0, 0.0};
+    r.add_vertex(d);
+  }
+  graph::EdgeData e;
+  e.kind = graph::EdgeKind::task;
+  e.weight = 1.0;
+  for (VertexId i = 0; i + 1 < 10; ++i) r.add_edge(i, i + 1, e);
+  graph::DistanceFront front(r, 0);
+  EXPECT_EQ(front.radius(), 0.0);
+  front.grow_to(3.5);
+  EXPECT_EQ(front.settled_count(), 4);
+  EXPECT_EQ(front.radius(), 4.0);
+  EXPECT_EQ(front.bound(2), 2.0);
+  EXPECT_EQ(front.bound(8), 4.0);  // not reached: the radius
+  front.settle(6);
+  EXPECT_EQ(front.settled_count(), 7);
+  EXPECT_EQ(front.bound(6), 6.0);
+  EXPECT_EQ(front.settle_next(), 7u);
+}
+
+}  // namespace
+}  // namespace itplan::test
