@@ -9,6 +9,7 @@
 //
 // Usage: itplan_bench_scale [--sizes 10x2,25x6,50x10,100x20,250x50,500x100,1000x200] [--method it|tmp|both]
 //                           [--layout SEED]  (other islands' robots and payloads; default 15)
+//                           [--insertion regret|order]  (the task tried next; default regret)
 //                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
 //        itplan_bench_scale --replot DIR  (DIR/scale.svg again from DIR/scale.csv)
 #include "support/FleetWorld.hpp"
@@ -241,7 +242,7 @@ std::string plot(const std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string sizes = "10x2,25x6,50x10,100x20,250x50,500x100,1000x200", method = "it", out;
+  std::string sizes = "10x2,25x6,50x10,100x20,250x50,500x100,1000x200", method = "it", out, insertion = "regret";
   const std::uint64_t default_layout = bench::FleetSize{}.layout_seed;
   std::uint64_t layout = default_layout;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -259,11 +260,15 @@ int main(int argc, char** argv) {
       method = argv[i + 1];
     else if (!std::strcmp(argv[i], "--out"))
       out = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--insertion") &&
+             (!std::strcmp(argv[i + 1], "regret") || !std::strcmp(argv[i + 1], "order")))
+      insertion = argv[i + 1];
     else if (!std::strcmp(argv[i], "--layout") && std::sscanf(argv[i + 1], "%lu", &layout) == 1)
       continue;
     else {
       std::fprintf(stderr,
-                   "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--layout SEED] [--out DIR] | --replot DIR\n",
+                   "usage: %s [--sizes RxP,...] [--method it|tmp|both] [--layout SEED] [--insertion regret|order]\n"
+                   "          [--out DIR] | --replot DIR\n",
                    argv[0]);
       return 2;
     }
@@ -287,6 +292,10 @@ int main(int argc, char** argv) {
   for (const auto& f : fleets) {
     scenario::Scenario s = bench::fleet_world(f);
     if (layout != default_layout) s.name += "L" + std::to_string(layout);  // the worlds' files apart
+    if (insertion == "order") {
+      s.planner.insertion = scenario::Insertion::order;
+      s.name += "-order";
+    }
     if (!out.empty()) std::ofstream(std::filesystem::path(out) / "worlds" / (s.name + ".yaml")) << io::scenario_yaml(s);
     std::size_t it = rows.size() + 1;  // this world's IT row, once run
     for (const auto m : {planner::Method::it, planner::Method::ffrob}) {

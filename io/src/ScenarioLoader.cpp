@@ -472,7 +472,8 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
   remember("planner", node);
   if (!node.IsDefined() || node.IsNull()) return;
   if (!expect_map(node, "planner",
-                  {"samples", "k", "template_samples", "resolution", "search", "smoothing", "improvement", "detours"}))
+                  {"samples", "k", "template_samples", "resolution", "search", "smoothing", "improvement", "detours",
+                   "insertion"}))
     return;
   if (const YAML::Node v = node["samples"]; v.IsDefined())
     p.prm.samples = integer(v, "planner.samples").value_or(p.prm.samples);
@@ -494,6 +495,15 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
     p.smoothing = boolean(v, "planner.smoothing").value_or(p.smoothing);
   if (const YAML::Node v = node["detours"]; v.IsDefined())
     p.detours = boolean(v, "planner.detours").value_or(p.detours);
+  if (const YAML::Node v = node["insertion"]; v.IsDefined()) {
+    const auto name = text(v, "planner.insertion");
+    if (name == "regret")
+      p.insertion = scenario::Insertion::regret;
+    else if (name == "order")
+      p.insertion = scenario::Insertion::order;
+    else if (name)
+      error(v, "planner.insertion", "expected 'regret' or 'order', found '" + *name + "'");
+  }
   if (const YAML::Node v = node["improvement"]; v.IsDefined() && expect_map(v, "planner.improvement", {"iterations"}))
     if (const YAML::Node n = v["iterations"]; n.IsDefined())
       p.improvement_iterations = integer(n, "planner.improvement.iterations").value_or(p.improvement_iterations);

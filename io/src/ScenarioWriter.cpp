@@ -117,6 +117,7 @@ std::string scenario_yaml(const scenario::Scenario& s) {
     << "\n  search: " << (p.search == graph::SearchAlgorithm::astar ? "astar" : "dijkstra") << '\n';
   if (!p.smoothing) y << "  smoothing: false\n";
   if (!p.detours) y << "  detours: false\n";
+  if (p.insertion == scenario::Insertion::order) y << "  insertion: order\n";
   if (p.improvement_iterations != scenario::PlannerSettings{}.improvement_iterations)
     y << "  improvement: {iterations: " << p.improvement_iterations << "}\n";
   return y.str();

@@ -58,6 +58,8 @@ Coordinator::Coordinator(std::vector<std::string> task_names, int robots, Coordi
       schedule_(schedule),
       progress_(std::move(progress)),
       plans_(task_names_.size()),
+      flows_(task_names_.size()),
+      bids_(task_names_.size()),
       max_reorders_(2L * static_cast<long>(task_names_.size()) + 8),
       excluded_(robots, 0) {
   for (int i = 0; i < static_cast<int>(task_names_.size()); ++i) order_.push_back(i);
@@ -71,6 +73,7 @@ void Coordinator::report(const char* stage, int done) const {
 void Coordinator::next_position() {
   std::fill(excluded_.begin(), excluded_.end(), 0);
   first_failure_.reset();
+  pinned_ = false;
 }
 
 void Coordinator::load_fleet(search::Fleet& fleet) const {
@@ -103,6 +106,7 @@ void Coordinator::give_priority(int to) {
   pos_ = to;
   ++reorders_;
   next_position();
+  pinned_ = true;
 }
 
 bool Coordinator::try_without(int robot, const TaskPlan& failed) {
@@ -136,10 +140,13 @@ bool Coordinator::schedule(TaskPlan& plan, int task, const core::StopCondition& 
 void Coordinator::advance(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop) {
   const int n = static_cast<int>(order_.size());
   while (pos_ < n) {
+    // Chosen by regret where nothing holds the task at pos_ there (a priority, robots excluded).
+    const bool choose = rebid_ && !pinned_ && std::count(excluded_.begin(), excluded_.end(), 1) == 0;
+    if (choose) choose_next(plan_task, fleet);
     const int i = order_[pos_];
     load_fleet(fleet);
     report("planning", pos_);
-    TaskPlan plan = plan_task(i, fleet);
+    TaskPlan plan = choose ? rebid_flow(i, plan_task, fleet) : plan_task(i, fleet);
     if (plan.status != Status::solved && first_failure_) {
       plan = std::move(*first_failure_);  // without those robots there is no flow: the schedule's reason stands
     } else if (plan.status == Status::solved && !schedule(plan, i, stop)) {

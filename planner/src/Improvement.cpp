@@ -5,8 +5,9 @@
 // it took was busy before, while another stood idle. So: the task dropped
 // off last, or an earlier task that used one of its robots, is auctioned
 // again without that robot (the last task's robots in turn, each from the
-// latest task that used it back, among the last kMaxTail of the order), and
-// the tasks after it in the order are planned and scheduled again around it. A candidate is kept when it leaves fewer
+// latest task that used it back, among the last kMaxTail of the order), or
+// the last task is put before that earlier one, and the tasks after it in
+// the order are planned and scheduled again around it. A candidate is kept when it leaves fewer
 // tasks unscheduled, or the makespan, then the sum of the dropoff times, is lower; else the schedule is put back as it
 // was. The loop ends when no candidate helps, after `iterations` candidates, or when the stop condition fires (the best
 // schedule so far is kept). Deterministic: the same inputs give the same candidates in the same order.
@@ -54,20 +55,32 @@ void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const
     }
     if (last < 0) return;
     // Candidates: each robot of that task taken out of it, or out of an
-    // earlier task that kept it busy before (latest first).
-    std::vector<std::pair<int, int>> candidates;  // (position, robot)
+    // earlier task that kept it busy before (latest first); and the task
+    // itself put before that earlier task (which then waits for the robot).
+    struct Candidate {
+      int from, robot;
+      bool move;  // the task at `last` tried at `from` instead, with every robot
+      bool operator==(const Candidate&) const = default;
+    };
+    std::vector<Candidate> candidates;
     for (const auto& s : plans_[order_[last]]->subtasks)
       for (int p = last; p >= std::max(0, n - kMaxTail); --p) {
         const auto& plan = plans_[order_[p]];
         if (!plan || plan->status != Status::solved) continue;
         const bool uses = std::any_of(plan->subtasks.begin(), plan->subtasks.end(),
                                       [&](const search::Subtask& x) { return x.robot == s.robot; });
-        const std::pair<int, int> c{p, s.robot};
-        if (uses && std::find(candidates.begin(), candidates.end(), c) == candidates.end()) candidates.push_back(c);
+        if (!uses) continue;
+        // The last task may move before p unless a task from p on must precede it.
+        bool may_move = p < last;
+        for (int q = p; q < last && may_move; ++q) may_move = before_.count({order_[q], order_[last]}) == 0;
+        for (const Candidate c : {Candidate{p, s.robot, false}, Candidate{p, -1, true}}) {
+          if (c.move && !may_move) continue;
+          if (std::find(candidates.begin(), candidates.end(), c) == candidates.end()) candidates.push_back(c);
+        }
       }
     const auto best = score();
     bool kept = false;
-    for (const auto& [from, robot] : candidates) {
+    for (const auto& [from, robot, move] : candidates) {
       if (improvement_.iterations >= iterations) return;
       ++improvement_.iterations;
       // What to put back: the schedule from `from` on and the coordinator's own state.
@@ -88,7 +101,12 @@ void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const
       pos_ = from;
       floor_ = from;
       next_position();
-      excluded_[robot] = 1;
+      if (move) {
+        std::rotate(order_.begin() + from, order_.begin() + last, order_.begin() + last + 1);
+        pinned_ = true;
+      } else {
+        excluded_[robot] = 1;
+      }
       try {
         advance(plan_task, fleet, stop);
       } catch (const core::Stopped&) {

@@ -240,6 +240,10 @@ PlanResult Planner::plan(const PlanRequest& request) {
   graph::EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
   schedule::Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.anchor_vertices,
                                 scenario_.planner.prm.resolution, validator);
+  if (request.method == Method::it)
+    fleet.free_to_stand = [&scheduler](graph::VertexId v, int robot, double from, double stay) {
+      return scheduler.free_to_stand(robot, v, from, stay);
+    };
   task_nodes_.assign(tasks.size(), {});
   std::vector<std::string> task_names;
   for (const auto& task : tasks) task_names.push_back(task.name);
@@ -250,6 +254,17 @@ PlanResult Planner::plan(const PlanRequest& request) {
   const auto plan_one = [&](int i, search::Fleet& f) {
     return plan_task(tasks, i, request.method, f, validator, result.stats, stop);
   };
+  // The baseline assigns in task order, as the paper's does.
+  if (request.method == Method::it && scenario_.planner.insertion == scenario::Insertion::regret)
+    coordinator.set_rebid([&](TaskPlan& plan, search::Fleet& f) {
+      const auto t0 = Clock::now();
+      const search::AuctionOutcome outcome =
+          search::run_auction(combined_.roadmap, plan.subtasks, f, validator, scenario_.planner.search, stop);
+      result.stats.auction_s += since(t0);
+      result.stats.graph_searches += outcome.searches;
+      if (outcome.staffed) plan.estimated_finish = outcome.finish;
+      return outcome.staffed;
+    });
   for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop, improvement_budget(request.method, tasks.size()))) {
     const Status s = plan.status;
     if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;

@@ -162,6 +162,15 @@ void Scheduler::commit(int robot, const LegResult& leg) {
   stats_.expansions += leg.expansions;
 }
 
+double Scheduler::free_to_stand(int robot, graph::VertexId v, double from, double stay) const {
+  const std::vector<char> soft = standing_aside(robot, -1);
+  for (const SafeInterval& in : reservations_.safe_intervals({robot, &soft}, roadmap_.vertex(v).pose)) {
+    const double t = std::max(from, in.lo);
+    if (t + stay <= in.hi) return t;
+  }
+  return kInf;
+}
+
 std::vector<char> Scheduler::standing_aside(int robot, int holding) const {
   std::vector<char> soft(reservations_.size(), 1);
   soft[robot] = 0;

@@ -98,6 +98,12 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
                                                           h, graph::EdgeFilter{.motion_only = true}, stop);
       outcome.searches += drive.searches;
       bids[winner] = drive.found ? Bid{finish_after(winner, drive.cost), drive.cost, true} : Bid{};
+      if (drive.found && i > 0 && fleet.free_to_stand) {
+        // The hand-off waits until its place is free for the receiver (which only adds to the bound).
+        const double ready = std::max(free_at[winner] + drive.cost, previous_finish);
+        const double start = fleet.free_to_stand(s.vertices.front(), winner, ready, handoff);
+        bids[winner].finish = start < kInf ? start + handoff + s.duration : kInf;
+      }
       winner = -1;
       for (const int r : bidders) consider(r);
     }

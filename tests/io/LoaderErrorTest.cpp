@@ -103,6 +103,12 @@ TEST(LoaderErrors, DetoursThatAreNotTrueOrFalseAreRejected) {
   EXPECT_TRUE(rejects_at(text, line, column_of(text, line, "often"), "expected true or false, found 'often'"));
 }
 
+TEST(LoaderErrors, AnUnknownInsertionIsRejectedNamingTheChoices) {
+  const std::string text = kBaseScenario + std::string("  insertion: fifo\n");
+  const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  EXPECT_TRUE(rejects_at(text, line, column_of(text, line, "fifo"), "expected 'regret' or 'order', found 'fifo'"));
+}
+
 TEST(LoaderErrors, NotANumberIsRejected) {
   const std::string text = with_line(14, "    speed: .nan");
   EXPECT_TRUE(rejects_at(text, 14, 12, "expected a finite number, found '.nan'"));

@@ -57,7 +57,8 @@ TEST(Loader, ReadsOptionalKeys) {
   text = with_line(20, "    footprint: {polygon: [[-1, -0.5], [1, -0.5], [1.2, 0], [1, 0.5], [-1, 0.5]]}", text);
   text = insert_line(22, "    angular_speed: 0.5", text);
   text = with_line(33, "  - {template: dock, auto: {count: 2, between: [land, water]}}", text);
-  text += "  k: 7\n  template_samples: 30\n  resolution: 0.05\n  search: dijkstra\n  detours: false\n";
+  text +=
+      "  k: 7\n  template_samples: 30\n  resolution: 0.05\n  search: dijkstra\n  detours: false\n  insertion: order\n";
   const auto loaded = io::load_scenario_text(text, "optional.yaml");
   const scenario::Scenario& s = loaded.scenario;
   EXPECT_EQ(s.name, "custom");
@@ -75,6 +76,9 @@ TEST(Loader, ReadsOptionalKeys) {
   EXPECT_EQ(s.planner.search, graph::SearchAlgorithm::dijkstra);
   EXPECT_FALSE(s.planner.detours);
   EXPECT_TRUE(io::load_scenario_text(io::scenario_yaml(s), "again.yaml").scenario.planner.detours == false);
+  EXPECT_EQ(s.planner.insertion, scenario::Insertion::order);
+  EXPECT_EQ(io::load_scenario_text(io::scenario_yaml(s), "again.yaml").scenario.planner.insertion,
+            scenario::Insertion::order);
   // The island in the river is land again for trucks only where it is a hole.
   EXPECT_NEAR(loaded.free_spaces[1].area(), 600.0 - 60.0, 1e-9);
 }

@@ -1,8 +1,8 @@
 // The coordinator's policy (planner/Coordinator.hpp) against a schedule
 // scripted to fail: the query's order first, priority to a blocked task over
 // the earlier one that moved the robot in its way (each pair once), robots
-// excluded one after another where no order helps, and a stop that leaves
-// the rest unplanned. Whole scenarios through the planner: CoordinatorTest.cpp.
+// excluded one after another where no order helps, a stop that leaves
+// the rest unplanned, and regret insertion. Whole scenarios through the planner: CoordinatorTest.cpp.
 #include <itplan/planner/Coordinator.hpp>
 
 #include <gtest/gtest.h>
@@ -30,7 +30,13 @@ class ScriptedSchedule final : public planner::CoordinatedSchedule {
   int added = 0;
 
   graph::VertexId parked_at(int robot) const override { return static_cast<graph::VertexId>(100 + robot); }
-  double free_at(int) const override { return 0.0; }
+  // 10 s of the robot's time per task it has done.
+  double free_at(int robot) const override {
+    double t = 0.0;
+    for (const int task : scheduled)
+      if (robot_of.at(task) == robot) t += 10.0;
+    return t;
+  }
   long legs() const override { return added; }
   std::optional<schedule::ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
                                                     const core::StopCondition&) override {
@@ -254,6 +260,69 @@ TEST(CoordinatorPolicy, AStopWhileImprovingKeepsTheBestScheduleSoFar) {
   EXPECT_EQ(plans[1].subtasks[0].robot, 0);
   EXPECT_EQ(schedule.scheduled, (std::vector<int>{0, 1}));
   EXPECT_EQ(schedule.dropoff_of(1), 20.0);
+}
+
+// A rebid that gives the subtask the robot finishing soonest by a table of
+// each task's time per robot, after the robot is free; counts its calls.
+struct TableRebid {
+  std::map<int, std::map<int, double>> time;  // task -> robot -> seconds
+  int calls = 0;
+  bool operator()(TaskPlan& plan, search::Fleet& fleet) {
+    ++calls;
+    int best = -1;
+    double finish = 0.0;
+    for (const auto& [robot, t] : time.at(plan.task)) {
+      if (!fleet.excluded.empty() && fleet.excluded[robot]) continue;
+      const double f = fleet.free_at[robot] + t;
+      if (best < 0 || f < finish) best = robot, finish = f;
+    }
+    if (best < 0) return false;
+    plan.subtasks[0].robot = best;
+    plan.estimated_finish = finish;
+    return true;
+  }
+};
+
+TEST(CoordinatorPolicy, RegretInsertionTriesFirstTheTaskWhoseSecondBestIsWorst) {
+  // Without robot 0, b would end at 50 s and a at 12 s; c without robot 2 at 30 s.
+  ScriptedSchedule schedule;
+  Coordinator coordinator({"a", "b", "c"}, 3, schedule);
+  Planning planning;
+  TableRebid table;
+  table.time = {{0, {{0, 10.0}, {1, 12.0}}}, {1, {{0, 10.0}, {1, 50.0}}}, {2, {{2, 5.0}, {1, 30.0}}}};
+  coordinator.set_rebid(std::ref(table));
+  const auto plans = run(coordinator, planning);
+  EXPECT_EQ(coordinator.order(), (std::vector<int>{1, 2, 0}));
+  EXPECT_EQ(schedule.scheduled, (std::vector<int>{1, 2, 0}));
+  // Each flow searched once, in task order; the rest is auctions.
+  EXPECT_EQ(planning.calls, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(plans[1].subtasks[0].robot, 0);
+  EXPECT_EQ(plans[2].subtasks[0].robot, 2);
+  EXPECT_EQ(plans[0].subtasks[0].robot, 1);  // robot 0 is busy until 10 s: robot 1 ends a at 12 s
+  // Bids: 2 per task at first; after b, a's again (robot 0 moved), c's kept;
+  // after c, a's kept (robot 2 is not one a looked at); one per task scheduled.
+  EXPECT_EQ(table.calls, 6 + 1 + 2 + 1 + 1);
+}
+
+TEST(CoordinatorPolicy, RegretInsertionKeepsAPriorityGiven) {
+  // By regret a goes first (without robot 0 it would end at 60 s, b at 20 s);
+  // then b is blocked by the robot a moved, so b is given priority over a,
+  // and stays first although a's regret is larger.
+  ScriptedSchedule schedule;
+  schedule.moves = {{0, {5}}};
+  schedule.blocked_by = {{1, {0}}};
+  Coordinator coordinator({"a", "b"}, 3, schedule);
+  Planning planning;
+  TableRebid table;
+  table.time = {{0, {{0, 10.0}, {1, 60.0}}}, {1, {{0, 10.0}, {1, 20.0}}}};
+  coordinator.set_rebid(std::ref(table));
+  const auto plans = run(coordinator, planning);
+  EXPECT_EQ(coordinator.reorders(), 1);
+  EXPECT_TRUE(coordinator.gave_priority(1, 0));
+  EXPECT_EQ(coordinator.order(), (std::vector<int>{1, 0}));
+  EXPECT_EQ(schedule.scheduled, (std::vector<int>{1, 0}));
+  EXPECT_EQ(plans[0].status, Status::solved);
+  EXPECT_EQ(plans[1].status, Status::solved);
 }
 
 }  // namespace

@@ -82,25 +82,28 @@ TEST(Coordinator, IdleRobotsInACrowdedChannelGiveWay) {
 
 TEST(Coordinator, FleetsOfFiftyRobotsAndMoreAreScheduledAndChecked) {
   int candidates = 0;
-  for (const std::uint64_t layout : {3u, 11u}) {
-    bench::FleetSize size{.robots = 52, .payloads = 8, .samples_per_island = 250, .layout_seed = layout};
-    const scenario::Scenario world = bench::fleet_world(size);
-    const Planned p = plan_scenario(io::scenario_yaml(world));
-    EXPECT_EQ(p.result.status, planner::Status::solved) << "layout " << layout;
-    EXPECT_TRUE(p.check.ok()) << "layout " << layout << ": " << p.check.str();
-    for (const auto& t : p.result.tasks) EXPECT_EQ(t.status, planner::Status::solved) << t.message;
-    EXPECT_EQ(p.json["schedule"]["robots"].size() <= 52, true);
-    candidates += p.json["stats"]["improvement"]["iterations"].get<int>();
-    EXPECT_GE(p.result.schedule.makespan, p.result.stats.makespan_bound.value);
-  }
+  for (const std::uint64_t layout : {3u, 11u})
+    for (const auto insertion : {scenario::Insertion::regret, scenario::Insertion::order}) {
+      bench::FleetSize size{.robots = 52, .payloads = 8, .samples_per_island = 250, .layout_seed = layout};
+      scenario::Scenario world = bench::fleet_world(size);
+      world.planner.insertion = insertion;
+      const Planned p = plan_scenario(io::scenario_yaml(world));
+      EXPECT_EQ(p.result.status, planner::Status::solved) << "layout " << layout;
+      EXPECT_TRUE(p.check.ok()) << "layout " << layout << ": " << p.check.str();
+      for (const auto& t : p.result.tasks) EXPECT_EQ(t.status, planner::Status::solved) << t.message;
+      EXPECT_EQ(p.json["schedule"]["robots"].size() <= 52, true);
+      candidates += p.json["stats"]["improvement"]["iterations"].get<int>();
+      EXPECT_GE(p.result.schedule.makespan, p.result.stats.makespan_bound.value);
+    }
   EXPECT_GT(candidates, 0);  // the default improvement loop ran, and its plans were checked
 }
 
-// An archipelago of 36 robots and 8 payloads (the benchmark's layout 5):
-// the first pass gives the last payload a robot that was busy with an
-// earlier one another robot could have taken; the loop finds it.
+// An archipelago of 36 robots and 8 payloads (the benchmark's layout 5).
+// In task order, the first pass gives the last payload a robot that was
+// busy with an earlier one another robot could have taken; the loop finds it.
 TEST(Coordinator, TheImprovementLowersAFleetsMakespanTheSameWayEveryTime) {
   scenario::Scenario world = bench::fleet_world({.robots = 36, .payloads = 8, .layout_seed = 5});
+  world.planner.insertion = scenario::Insertion::order;
   world.planner.improvement_iterations = 0;
   const Planned greedy = plan_scenario(io::scenario_yaml(world));
   world.planner.improvement_iterations = 8;
@@ -114,6 +117,40 @@ TEST(Coordinator, TheImprovementLowersAFleetsMakespanTheSameWayEveryTime) {
   EXPECT_LT(improved.result.schedule.makespan, 0.9 * greedy.result.schedule.makespan);
   EXPECT_GE(improved.result.schedule.makespan, improved.result.stats.makespan_bound.value);
   EXPECT_EQ(untimed(improved.json), untimed(again.json));
+}
+
+// The same archipelago: tried by regret, the payloads that would lose most
+// without their best robots get them first, and the first pass alone ends
+// well before the first pass in task order, and before its improvement.
+TEST(Coordinator, RegretInsertionServesFirstThePayloadsThatWouldLoseMost) {
+  scenario::Scenario world = bench::fleet_world({.robots = 36, .payloads = 8, .layout_seed = 5});
+  world.planner.improvement_iterations = 0;
+  world.planner.insertion = scenario::Insertion::order;
+  const Planned in_order = plan_scenario(io::scenario_yaml(world));
+  world.planner.insertion = scenario::Insertion::regret;
+  const Planned by_regret = plan_scenario(io::scenario_yaml(world));
+  const Planned again = plan_scenario(io::scenario_yaml(world));
+  ASSERT_EQ(by_regret.result.status, planner::Status::solved);
+  EXPECT_TRUE(by_regret.check.ok()) << by_regret.check.str();
+  EXPECT_LT(by_regret.result.schedule.makespan, 0.8 * in_order.result.schedule.makespan);
+  EXPECT_GE(by_regret.result.schedule.makespan, by_regret.result.stats.makespan_bound.value);
+  EXPECT_EQ(untimed(by_regret.json), untimed(again.json));
+}
+
+// The harbour's two payloads both need the one truck on the west quay, one
+// to start and one to end. Tried by regret, westbound goes first and the
+// truck brings it home before it can fetch eastbound; the improvement puts
+// eastbound first, and both cross at once.
+TEST(Coordinator, TheImprovementPutsTheLastTaskBeforeTheOneThatKeptItsRobot) {
+  scenario::Scenario world = io::load_scenario_text(example("harbour"), "harbour.yaml").scenario;
+  world.planner.improvement_iterations = 0;
+  const Planned first_pass = plan_scenario(io::scenario_yaml(world));
+  world.planner.improvement_iterations = 8;
+  const Planned improved = plan_scenario(io::scenario_yaml(world));
+  ASSERT_EQ(improved.result.status, planner::Status::solved);
+  EXPECT_TRUE(improved.check.ok()) << improved.check.str();
+  EXPECT_LT(improved.result.schedule.makespan, 0.7 * first_pass.result.schedule.makespan);
+  EXPECT_GE(improved.json["stats"]["improvement"]["accepted"].get<int>(), 1);
 }
 
 }  // namespace

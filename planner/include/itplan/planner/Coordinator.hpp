@@ -82,6 +82,9 @@ class Coordinator {
   // Plans task `task`'s flow and robots with the fleet as it stands (its
   // robots parked where the schedule leaves them, some excluded).
   using PlanTask = std::function<TaskPlan(int task, search::Fleet& fleet)>;
+  // Gives a planned flow's subtasks robots again (the auction alone) with the
+  // fleet as it stands; false when some subtask finds none.
+  using Rebid = std::function<bool(TaskPlan& plan, search::Fleet& fleet)>;
   // Robots one task is tried without, one after another, where no other order helps.
   static constexpr int kMaxExclusions = 2;
 
@@ -93,6 +96,11 @@ class Coordinator {
   // Then up to `improvement_iterations` candidate schedules (improve()).
   std::vector<TaskPlan> run(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop,
                             long improvement_iterations = 0);
+  // Regret insertion (planner/src/Insertion.cpp): with a rebid, the task
+  // tried next is not the next in order but the one that loses most when it
+  // does not get its best robots; each task's flow is searched once and
+  // auctioned again as the fleet moves.
+  void set_rebid(Rebid rebid) { rebid_ = std::move(rebid); }
 
   // The order the tasks were last tried in (task indices).
   const std::vector<int>& order() const { return order_; }
@@ -128,6 +136,12 @@ class Coordinator {
   bool try_without(int robot, const TaskPlan& failed);
   void next_position();
   void report(const char* stage, int done) const;
+  // Regret insertion: moves the task to try next to pos_.
+  void choose_next(const PlanTask& plan_task, search::Fleet& fleet);
+  // The task's flow as first searched, given robots for the fleet as it stands.
+  TaskPlan rebid_flow(int task, const PlanTask& plan_task, search::Fleet& fleet);
+  // Whether task t may be tried at pos_: no task it must follow is still to come.
+  bool may_go_next(int t) const;
 
   std::vector<std::string> task_names_;
   CoordinatedSchedule& schedule_;
@@ -146,6 +160,18 @@ class Coordinator {
   double scheduling_s_ = 0.0;
   int floor_ = 0;  // no reordering before this position (the improvement's tail)
   ImprovementStats improvement_;
+  // Regret insertion: the rebid, each task's flow as first searched, and its
+  // last bid with the robots it looked at as they were then (still good while
+  // none of them has moved).
+  Rebid rebid_;
+  std::vector<std::optional<TaskPlan>> flows_;
+  struct Bid {
+    double best = 0.0;                                             // the auction's dropoff with every robot
+    double second = 0.0;                                           // the least without one of the best's robots
+    std::vector<std::tuple<int, graph::VertexId, double>> robots;  // (robot, parked at, free at)
+  };
+  std::vector<std::optional<Bid>> bids_;
+  bool pinned_ = false;  // the task at pos_ was given priority: it stays there
 };
 
 }  // namespace itplan::planner

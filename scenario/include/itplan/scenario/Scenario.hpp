@@ -18,6 +18,12 @@
 
 namespace itplan::scenario {
 
+// Which task the coordinator tries next (planner/src/Insertion.cpp).
+enum class Insertion {
+  regret,  // the one that loses most without its best robots
+  order,   // the next in the scenario's (or query's) order
+};
+
 struct PlannerSettings {
   graph::PrmSettings prm;
   templates::TemplateSettings templates;
@@ -27,6 +33,7 @@ struct PlannerSettings {
   bool detours = true;
   // Candidate schedules the improvement loop may make (planner/src/Improvement.cpp); 0: none.
   long improvement_iterations = 8;
+  Insertion insertion = Insertion::regret;
 };
 
 struct Scenario {

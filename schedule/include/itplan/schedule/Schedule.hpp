@@ -85,6 +85,10 @@ class Scheduler {
   // Where the robot stands once everything scheduled so far is done, and from when.
   graph::VertexId parked_at(int robot) const { return parked_[robot]; }
   double free_at(int robot) const { return reservations_.reserved(robot).end_time(); }
+  // The earliest time from `from` on at which the robot could stand at the
+  // vertex's pose for `stay` seconds, as the schedule stands (robots parked
+  // for good would give way); infinity if never.
+  double free_to_stand(int robot, graph::VertexId v, double from, double stay) const;
   // When the task's payload is dropped off; -1 when it is not scheduled.
   double dropoff_of(int task) const;
   // Whether carry legs may leave their subtask's path for the layer's

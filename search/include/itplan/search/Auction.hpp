@@ -5,8 +5,10 @@
 // subtask's start, waits for the payload (and the hand-off) if it is early,
 // and carries it. The earliest finish wins, then the shortest drive, then the
 // robot listed first. A robot never hands over to itself, nor bids when the
-// fleet excludes it (the coordinator's retry with other robots). Bids ignore the
-// other robots' motions; the schedule accounts for them. One Dijkstra per
+// fleet excludes it (the coordinator's retry with other robots). A receiver's
+// bid waits until the hand-off place is free of the motions already
+// scheduled (Fleet::free_to_stand); otherwise bids ignore the other robots'
+// motions, and the schedule accounts for them. One Dijkstra per
 // subtask, grown only as far as a robot could still win, bounds every
 // robot's drive; only the best bids are validated.
 #pragma once
@@ -14,6 +16,7 @@
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/search/Subtask.hpp>
 
+#include <functional>
 #include <vector>
 
 namespace itplan::search {
@@ -24,6 +27,10 @@ struct Fleet {
   std::vector<double> free_at;      // per robot: from when
   std::vector<double> speed;        // per robot: its type's speed, for the bidding heuristic
   std::vector<char> excluded;       // per robot, or empty: robots that may not bid
+  // The earliest time from `from` on at which the robot could stand at the
+  // vertex for `stay` seconds among the motions already scheduled (a hand-off
+  // place another robot holds then); empty: at once.
+  std::function<double(graph::VertexId v, int robot, double from, double stay)> free_to_stand;
 };
 
 struct AuctionOutcome {

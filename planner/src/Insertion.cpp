@@ -1,0 +1,98 @@
+// Regret insertion (in the spirit of regret-based auctions, Heap and
+// Pagnucco 2012, and regret insertion heuristics for routing): the greedy
+// pass in task order gives each task the robots that finish it soonest at
+// its turn, so an early task may take the one robot a later task cannot do
+// without. Instead, at each position every task still to come bids twice:
+// with every robot (best), and without each of the best bid's robots in
+// turn (second, the least of those). The task with the largest regret
+// (second - best) goes next: what it stands to lose is largest. A task
+// with no second option (only one robot could serve it) has an infinite
+// regret; ties go to the earlier task in the order. Each task's flow is
+// searched once (it does not depend on where the robots are) and only
+// auctioned again; a bid is kept while none of the robots it looked at has
+// moved, so a position costs the bids its last task disturbed. Priorities
+// the coordinator gave (a task put before another) are kept.
+#include <itplan/planner/Coordinator.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace itplan::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+}  // namespace
+
+bool Coordinator::may_go_next(int t) const {
+  for (const auto& [a, b] : before_) {
+    if (b != t || a == t) continue;
+    if (std::find(order_.begin() + pos_, order_.end(), a) != order_.end()) return false;
+  }
+  return true;
+}
+
+TaskPlan Coordinator::rebid_flow(int task, const PlanTask& plan_task, search::Fleet& fleet) {
+  if (!flows_[task]) return plan_task(task, fleet);
+  TaskPlan plan = *flows_[task];
+  if (plan.status != Status::solved || rebid_(plan, fleet)) return plan;
+  return plan_task(task, fleet);  // no robots for it now: the search says why
+}
+
+void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
+  const int n = static_cast<int>(order_.size());
+  const auto still_good = [&](const Bid& bid) {
+    return std::all_of(bid.robots.begin(), bid.robots.end(), [&](const auto& r) {
+      return schedule_.parked_at(std::get<0>(r)) == std::get<1>(r) &&
+             schedule_.free_at(std::get<0>(r)) == std::get<2>(r);
+    });
+  };
+  const auto noted = [&](Bid& bid, const TaskPlan& plan) {
+    for (const auto& s : plan.subtasks)
+      if (std::none_of(bid.robots.begin(), bid.robots.end(), [&](const auto& r) { return std::get<0>(r) == s.robot; }))
+        bid.robots.emplace_back(s.robot, schedule_.parked_at(s.robot), schedule_.free_at(s.robot));
+  };
+  int best = -1;
+  double most = -kInf;
+  for (int p = pos_; p < n; ++p) {
+    const int t = order_[p];
+    if (!may_go_next(t)) continue;
+    if (!flows_[t]) {
+      load_fleet(fleet);
+      flows_[t] = plan_task(t, fleet);
+    }
+    if (flows_[t]->status != Status::solved) {  // nothing to bid for: settled at once
+      best = p;
+      break;
+    }
+    if (!bids_[t] || !still_good(*bids_[t])) {
+      bids_[t].reset();
+      load_fleet(fleet);
+      TaskPlan with_all = *flows_[t];
+      if (!rebid_(with_all, fleet)) {  // no robots for it now: let its search say why
+        best = p;
+        break;
+      }
+      Bid bid{with_all.estimated_finish, kInf, {}};
+      noted(bid, with_all);
+      std::vector<int> tried;
+      for (const auto& s : with_all.subtasks) {
+        if (std::find(tried.begin(), tried.end(), s.robot) != tried.end()) continue;  // serves two of its subtasks
+        tried.push_back(s.robot);
+        load_fleet(fleet);
+        fleet.excluded[s.robot] = 1;
+        TaskPlan without = *flows_[t];
+        if (rebid_(without, fleet)) {
+          bid.second = std::min(bid.second, without.estimated_finish);
+          noted(bid, without);
+        }
+      }
+      bids_[t] = std::move(bid);
+    }
+    const double regret = bids_[t]->second;
+    if (best < 0 || regret > most) best = p, most = regret;
+  }
+  if (best > pos_) std::rotate(order_.begin() + pos_, order_.begin() + best, order_.begin() + best + 1);
+}
+
+}  // namespace itplan::planner
