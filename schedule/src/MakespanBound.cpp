@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
 #include <queue>
+#include <tuple>
+#include <unordered_map>
 #include <variant>
 
 namespace itplan::schedule {
@@ -101,9 +104,12 @@ class Flows {
       s.type = data.layer;
       s.region = region_of(spaces[s.type], hold_[s.type], s.at);
       s.from = from(s.type, s.region, s.at);
-      for (const Robot& r : robots_)
-        if (r.type == s.type && same_part(r.region, s.region))
-          s.receiver = std::min(s.receiver, way(s.type, s.region, r.from, s.from) / types[s.type].speed);
+      // The nearest robot: ways are no shorter than straight lines, so nearest first.
+      for (const auto& [straight, r] : nearest_first(s.at, s.type)) {
+        if (straight / types[s.type].speed >= s.receiver) break;
+        if (same_part(robots_[r].region, s.region))
+          s.receiver = std::min(s.receiver, way(s.type, s.region, robots_[r].from, s.from) / types[s.type].speed);
+      }
       site_of[v] = static_cast<int>(sites_.size());
       sites_.push_back(std::move(s));
     }
@@ -114,15 +120,33 @@ class Flows {
       const int a = site_of[roadmap.source(e)], b = site_of[roadmap.target(e)];
       if (a >= 0 && b >= 0) out_[a].push_back({b, d.weight});
     }
-    // Sites a carrier can go between: same type, same part of its free space.
+    // Sites a carrier can go between: same type, same part of its free space,
+    // with the straight line's time; the way's is found when a search needs it.
     peers_.resize(sites_.size());
     for (std::size_t i = 0; i < sites_.size(); ++i)
       for (std::size_t j = 0; j < sites_.size(); ++j) {
         const Site &a = sites_[i], &b = sites_[j];
         if (a.type != b.type || !same_part(a.region, b.region)) continue;
-        const int region = a.region == kAnyRegion ? b.region : a.region;
-        peers_[i].push_back({static_cast<int>(j), way(a.type, region, a.from, b.from) / types[a.type].speed});
+        peers_[i].push_back({static_cast<int>(j), (a.at - b.at).norm() / types[a.type].speed});
       }
+  }
+
+  // Seconds carrying from site i to its peer j: the way in their part of the free space.
+  double carrying(int i, int j) const {
+    const auto key = static_cast<std::uint64_t>(i) << 32 | static_cast<std::uint32_t>(j);
+    if (const auto it = carrying_.find(key); it != carrying_.end()) return it->second;
+    const Site &a = sites_[i], &b = sites_[j];
+    const int region = a.region == kAnyRegion ? b.region : a.region;
+    return carrying_[key] = way(a.type, region, a.from, b.from) / types_[a.type].speed;
+  }
+
+  // The robots of a type by straight-line distance from p, nearest first: (metres, robot).
+  std::vector<std::pair<double, int>> nearest_first(const geometry::Point2& p, int type) const {
+    std::vector<std::pair<double, int>> out;
+    for (std::size_t r = 0; r < robots_.size(); ++r)
+      if (type < 0 || robots_[r].type == type) out.emplace_back((robots_[r].at - p).norm(), static_cast<int>(r));
+    std::sort(out.begin(), out.end());
+    return out;
   }
 
   // A task's start or goal as seen from each part of each type's free space.
@@ -168,13 +192,17 @@ class Flows {
       }
       if (!hold_[t]) parts[0].reaches = true;
     }
-    for (const Robot& r : robots_) {
+    // Nearest robots first: once a robot's straight line is no sooner than a
+    // part's pickup, no robot farther out can make that pickup sooner.
+    for (const auto& [straight, index] : nearest_first(p, -1)) {
+      const Robot& r = robots_[index];
       auto& parts = e.parts_[r.type];
+      const double soonest = std::max(0.0, straight - rho) / types_[r.type].speed;
       for (std::size_t k = 0; k < parts.size(); ++k) {
         const int region = static_cast<int>(k) - 1;
-        if (!parts[k].reaches || !same_part(r.region, region)) continue;
+        if (!parts[k].reaches || !same_part(r.region, region) || soonest >= parts[k].pickup) continue;
         const bool geodesic = region != kAnyRegion && parts[k].clear;
-        const double metres = geodesic ? way(r.type, region, r.from, parts[k].from) : (r.at - p).norm();
+        const double metres = geodesic ? way(r.type, region, r.from, parts[k].from) : straight;
         parts[k].pickup = std::min(parts[k].pickup, std::max(0.0, metres - rho) / types_[r.type].speed);
       }
     }
@@ -197,12 +225,16 @@ class Flows {
     };
     const std::size_t n = sites_.size();
     std::vector<double> label(2 * n + 1, kInf);  // arrived: i, received: n + i, dropped off: 2n
-    using Item = std::pair<double, int>;
+    std::vector<double> promised(n, kInf);       // the least key of a carry to site i not yet looked at
+    // (key, node, from, base): from < 0, the node reached at `key`; else the
+    // carry from received site `from` (reached at `base`), keyed by its
+    // straight line's time, its way's time found when it comes first.
+    using Item = std::tuple<double, int, int, double>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     const auto relax = [&](int node, double value) {
       if (value < label[node]) {
         label[node] = value;
-        open.push({value, node});
+        open.push({value, node, -1, 0.0});
       }
     };
     // Straight to the goal by one robot, which stays in its part of the free space.
@@ -220,8 +252,12 @@ class Flows {
       if (p < kInf) relax(static_cast<int>(i), p + counted(s.type, start.seconds_to(*this, s, rho)));
     }
     while (!open.empty()) {
-      const auto [value, node] = open.top();
+      const auto [value, node, from, base] = open.top();
       open.pop();
+      if (from >= 0) {  // the way is no shorter than the straight line
+        if (value < label[node]) relax(node, base + counted(sites_[from].type, carrying(from, node)));
+        continue;
+      }
       if (value > label[node]) continue;
       if (node == static_cast<int>(2 * n)) return value;
       if (node < static_cast<int>(n)) {
@@ -239,7 +275,15 @@ class Flows {
       const Site& held = sites_[i];
       if (goal.reaches(held.type, held.region))
         relax(static_cast<int>(2 * n), value + counted(held.type, goal.seconds_to(*this, held, rho)));
-      for (const auto& [j, seconds] : peers_[i]) relax(j, value + counted(held.type, seconds));
+      const bool carrying_counts = timed || held.type == workload_type;
+      for (const auto& [j, straight] : peers_[i]) {
+        if (!carrying_counts)
+          relax(j, value);
+        else if (const double key = value + std::max(0.0, straight); key < label[j] && key < promised[j]) {
+          promised[j] = key;
+          open.push({key, j, i, value});
+        }
+      }
     }
     return kInf;
   }
@@ -269,7 +313,8 @@ class Flows {
   std::vector<Robot> robots_;
   std::vector<Site> sites_;
   std::vector<std::vector<Exchange>> out_;
-  std::vector<std::vector<std::pair<int, double>>> peers_;  // (site, carrying seconds)
+  std::vector<std::vector<std::pair<int, double>>> peers_;      // (site, straight-line seconds)
+  mutable std::unordered_map<std::uint64_t, double> carrying_;  // (i, j) -> seconds, as found
 };
 
 }  // namespace
