@@ -103,6 +103,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
     for (const auto& sub : t.subtasks) subtasks.push_back(subtask_json(s, sub));
     json task = {{"task", result.queried[t.task].name},
                  {"status", planner::to_string(t.status)},
+                 {"release", result.queried[t.task].release},
                  {"cost", t.status == planner::Status::solved ? json(t.cost) : json(nullptr)},
                  {"subtasks", subtasks}};
     if (t.status == planner::Status::solved) task["roadmap_cost"] = t.roadmap_cost;

@@ -552,7 +552,7 @@ scenario::Scenario Reader::read(const YAML::Node& root) {
             [&](const YAML::Node& n, const std::string& p) { read_placement(n, p, s); });
   each_item(root["tasks"], "tasks", "tasks", [&](const YAML::Node& t, const std::string& path) {
     scenario::Task task;
-    if (expect_map(t, path, {"name", "start", "goal", "radius"})) {
+    if (expect_map(t, path, {"name", "start", "goal", "radius", "release"})) {
       if (const YAML::Node n = field(t, path, "name", true, "expected a task name"); n.IsDefined())
         task.name = text(n, join(path, "name")).value_or("");
       if (const YAML::Node a = field(t, path, "start", true, "expected a point [x, y]"); a.IsDefined())
@@ -560,6 +560,8 @@ scenario::Scenario Reader::read(const YAML::Node& root) {
       if (const YAML::Node g = field(t, path, "goal", true, "expected a point [x, y]"); g.IsDefined())
         task.goal = point(g, join(path, "goal")).value_or(Point2::Zero());
       if (const YAML::Node r = t["radius"]; r.IsDefined()) task.radius = number(r, join(path, "radius")).value_or(1.0);
+      if (const YAML::Node r = t["release"]; r.IsDefined())
+        task.release = number(r, join(path, "release")).value_or(0.0);
     }
     s.tasks.push_back(std::move(task));
   });

@@ -109,7 +109,8 @@ std::string scenario_yaml(const scenario::Scenario& s) {
   y << "\ntasks:" << (s.tasks.empty() ? " []" : "") << '\n';
   for (const auto& t : s.tasks)
     y << "  - {name: " << quoted(t.name) << ", start: " << point(t.start) << ", goal: " << point(t.goal)
-      << ", radius: " << core::exact_text(t.radius) << "}\n";
+      << ", radius: " << core::exact_text(t.radius)
+      << (t.release != 0.0 ? ", release: " + core::exact_text(t.release) : std::string()) << "}\n";
   const auto& p = s.planner;
   y << "\nplanner:\n  samples: " << p.prm.samples << "\n  k: " << p.prm.k
     << "\n  template_samples: " << p.templates.template_samples

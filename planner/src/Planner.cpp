@@ -249,6 +249,9 @@ PlanResult Planner::plan(const PlanRequest& request) {
   for (const auto& task : tasks) task_names.push_back(task.name);
   // The baseline drives its paths as the paper's does.
   scheduler.set_detours(scenario_.planner.detours && request.method == Method::it);
+  std::vector<double> releases;
+  for (const auto& task : tasks) releases.push_back(task.release);
+  scheduler.set_releases(std::move(releases));
   SchedulerCheckpoints checkpoints(scheduler, names);
   Coordinator coordinator(std::move(task_names), static_cast<int>(names.size()), checkpoints, request.progress);
   const auto plan_one = [&](int i, search::Fleet& f) {
@@ -258,8 +261,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
   if (request.method == Method::it && scenario_.planner.insertion == scenario::Insertion::regret)
     coordinator.set_rebid([&](TaskPlan& plan, search::Fleet& f) {
       const auto t0 = Clock::now();
-      const search::AuctionOutcome outcome =
-          search::run_auction(combined_.roadmap, plan.subtasks, f, validator, scenario_.planner.search, stop);
+      const search::AuctionOutcome outcome = search::run_auction(
+          combined_.roadmap, plan.subtasks, f, validator, scenario_.planner.search, stop, tasks[plan.task].release);
       result.stats.auction_s += since(t0);
       result.stats.graph_searches += outcome.searches;
       if (outcome.staffed) plan.estimated_finish = outcome.finish;

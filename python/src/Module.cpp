@@ -254,8 +254,9 @@ class PyPlanner {
       for (std::size_t i = 0; i < tasks->size(); ++i) {
         const py::dict& t = (*tasks)[i];
         const auto bad = [&] {
-          return py::value_error("tasks[" + std::to_string(i) +
-                                 "]: expected {'name': str, 'start': [x, y], 'goal': [x, y], 'radius': float}");
+          return py::value_error(
+              "tasks[" + std::to_string(i) +
+              "]: expected {'name': str, 'start': [x, y], 'goal': [x, y], 'radius': float, 'release': float}");
         };
         scenario::Task task;
         try {
@@ -267,6 +268,7 @@ class PyPlanner {
           task.start = {start[0], start[1]};
           task.goal = {goal[0], goal[1]};
           if (t.contains("radius")) task.radius = py::cast<double>(t["radius"]);
+          if (t.contains("release")) task.release = py::cast<double>(t["release"]);
         } catch (const py::cast_error&) {
           throw bad();
         }

@@ -39,6 +39,14 @@ def test_a_planner_plans_other_tasks_and_forgets_them():
             planner.plan(tasks=[{"name": "fine", "start": [95, 30], "goal": [5, 30]}, bad])
 
 
+def test_a_task_released_later_is_picked_up_no_sooner():
+    planner = itplan.Planner(itplan.load(os.path.join(EXAMPLES, "river.yaml")), seed=7)
+    d = planner.plan(tasks=[{"name": "late", "start": [5, 30], "goal": [95, 30], "release": 40.0}]).to_dict()
+    assert d["tasks"][0]["release"] == 40.0
+    pickup = [e["time"] for e in d["schedule"]["events"] if e["event"] == "pickup"]
+    assert len(pickup) == 1 and pickup[0] >= 40.0
+
+
 def test_one_planner_refuses_a_second_thread():
     text = open(os.path.join(EXAMPLES, "river.yaml")).read().replace("samples: 400", "samples: 20000")
     planner = itplan.Planner(itplan.Scenario.from_yaml(text), seed=1)

@@ -432,6 +432,8 @@ class Checker {
           error(path + ".goal", "point " + point_text(t.goal) + " lies outside the world bounds");
       }
       check_positive(path + ".radius", t.radius, "radius");
+      if (!(t.release >= 0.0) || !std::isfinite(t.release))
+        error(path + ".release", "expected a release time of at least 0 seconds, found " + num(t.release));
       if (!bounds_ok_ || !(t.radius > 0.0) || !std::isfinite(t.radius)) continue;
       for (const bool at_start : {true, false}) {
         const Point2& p = at_start ? t.start : t.goal;

@@ -218,10 +218,11 @@ class Flows {
     const auto counted = [&](int type, double seconds) {
       return timed || type == workload_type ? std::max(0.0, seconds) : 0.0;
     };
-    // Pickup: the nearest robot of the type in the part of its free space the carrier goes on in.
+    // Pickup: the nearest robot of the type in the part of its free space
+    // the carrier goes on in, and not before the payload is released.
     const auto pickup = [&](int type, int region) {
       const double p = start.pickup(type, region);
-      return timed ? p : (p < kInf ? 0.0 : kInf);
+      return timed ? std::max(p, task.release) : (p < kInf ? 0.0 : kInf);
     };
     const std::size_t n = sites_.size();
     std::vector<double> label(2 * n + 1, kInf);  // arrived: i, received: n + i, dropped off: 2n

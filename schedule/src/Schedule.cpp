@@ -323,6 +323,8 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
     req.carry_distances = to_end.get();
     req.approach_distances = to_start.get();
     double handoff_cost = 0.0;
+    // No pickup before the payload is released (the robot comes no sooner).
+    if (k == 0 && task >= 0 && static_cast<std::size_t>(task) < releases_.size()) req.ready = releases_[task];
     if (k > 0) {
       handoff_cost = subtasks[k - 1].handoff->cost;
       req.ready = giver_arrival;

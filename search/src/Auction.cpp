@@ -27,7 +27,7 @@ bool better(const Bid& a, int ra, const Bid& b, int rb) {
 
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
                            graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm,
-                           const core::StopCondition& stop) {
+                           const core::StopCondition& stop, double release) {
   AuctionOutcome outcome;
   std::vector<graph::VertexId> at = fleet.at;
   std::vector<double> free_at = fleet.free_at;
@@ -38,7 +38,7 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     const double handoff = i == 0 ? 0.0 : subtasks[i - 1].handoff->cost;
     const auto finish_after = [&](int r, double drive) {
       const double arrive = free_at[r] + drive;
-      return (i == 0 ? arrive : std::max(arrive, previous_finish) + handoff) + s.duration;
+      return (i == 0 ? std::max(arrive, release) : std::max(arrive, previous_finish) + handoff) + s.duration;
     };
     // Every robot's drive at once: one Dijkstra from the subtask's start over
     // the motions as they stand (motions are symmetric), a lower bound on each

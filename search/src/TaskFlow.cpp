@@ -132,7 +132,8 @@ TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fle
       stats.smoothing_s += since(t0);
     }
     t0 = Clock::now();
-    const AuctionOutcome outcome = run_auction(roadmap, subtasks, fleet, validator, query.algorithm, stop);
+    const AuctionOutcome outcome =
+        run_auction(roadmap, subtasks, fleet, validator, query.algorithm, stop, task.release);
     stats.graph_searches += outcome.searches;
     stats.auction_s += since(t0);
     if (outcome.staffed) {

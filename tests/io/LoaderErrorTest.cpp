@@ -103,6 +103,12 @@ TEST(LoaderErrors, DetoursThatAreNotTrueOrFalseAreRejected) {
   EXPECT_TRUE(rejects_at(text, line, column_of(text, line, "often"), "expected true or false, found 'often'"));
 }
 
+TEST(LoaderErrors, ANegativeReleaseIsRejectedWhereItStands) {
+  const std::string text = with_line(31, "  - {name: package, start: [5, 30], goal: [95, 30], release: -5}");
+  EXPECT_TRUE(
+      rejects_at(text, 31, column_of(text, 31, "-5"), "expected a release time of at least 0 seconds, found -5"));
+}
+
 TEST(LoaderErrors, AnUnknownInsertionIsRejectedNamingTheChoices) {
   const std::string text = kBaseScenario + std::string("  insertion: fifo\n");
   const int line = static_cast<int>(std::count(text.begin(), text.end(), '\n'));

@@ -77,6 +77,13 @@ TEST(Loader, ReadsOptionalKeys) {
   EXPECT_FALSE(s.planner.detours);
   EXPECT_TRUE(io::load_scenario_text(io::scenario_yaml(s), "again.yaml").scenario.planner.detours == false);
   EXPECT_EQ(s.planner.insertion, scenario::Insertion::order);
+  EXPECT_EQ(s.tasks[0].release, 0.0);  // the default
+  // A release time, read and written back.
+  std::string released = text;
+  released.replace(released.find("radius: 1.0}"), 12, "radius: 1.0, release: 12.5}");
+  const scenario::Scenario later = io::load_scenario_text(released, "release.yaml").scenario;
+  EXPECT_EQ(later.tasks[0].release, 12.5);
+  EXPECT_EQ(io::load_scenario_text(io::scenario_yaml(later), "again.yaml").scenario.tasks[0].release, 12.5);
   EXPECT_EQ(io::load_scenario_text(io::scenario_yaml(s), "again.yaml").scenario.planner.insertion,
             scenario::Insertion::order);
   // The island in the river is land again for trucks only where it is a hole.

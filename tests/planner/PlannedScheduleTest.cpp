@@ -61,6 +61,27 @@ TEST(Schedule, TwoPayloadsAcrossTheHarbourShareRobotsAndRunAtOnce) {
   EXPECT_LT(p.json["schedule"]["makespan"].get<double>(), one_after_the_other);
 }
 
+TEST(Schedule, NoPayloadIsPickedUpBeforeItsRelease) {
+  // The river's package, released at 40 s: the truck is there long before.
+  const Planned now = plan_scenario(example("river"));
+  const Planned later = plan_scenario(replaced(example("river"), "radius: 1.0}", "radius: 1.0, release: 40}"));
+  ASSERT_EQ(later.result.status, planner::Status::solved);
+  EXPECT_TRUE(later.check.ok()) << later.check.str();
+  EXPECT_LT(event_time(now, "package", "pickup"), 40.0);
+  EXPECT_GE(event_time(later, "package", "pickup"), 40.0);
+  EXPECT_EQ(later.json["tasks"][0]["release"], 40.0);
+  EXPECT_EQ(now.json["tasks"][0]["release"], 0.0);
+  // The auction's estimate and the bound count from the release.
+  EXPECT_GE(later.result.tasks[0].estimated_finish, 40.0 + later.result.tasks[0].cost);
+  EXPECT_GE(later.result.stats.makespan_bound.value, 40.0);
+  EXPECT_GE(later.result.schedule.makespan, later.result.stats.makespan_bound.value);
+  // The checker refuses a pickup moved before the release.
+  nlohmann::json early = later.json;
+  for (auto& e : early["schedule"]["events"])
+    if (e["event"] == "pickup") e["time"] = 10.0;
+  EXPECT_FALSE(check_plan(later.loaded.scenario, later.loaded.free_spaces, early).ok());
+}
+
 TEST(Schedule, RobotsGoingOppositeWaysThroughACorridorTakeTurns) {
   // The corridor is 1.6 m wide: one cart fits (1 m), two cannot pass (2 m).
   const std::string text = corridor_world(1.6,

@@ -99,5 +99,21 @@ TEST(Auction, AReceiverWaitsUntilTheHandoffPlaceIsFree) {
   EXPECT_TRUE(asked.empty());
 }
 
+TEST(Auction, NoPickupBeforeTheRelease) {
+  graph::Roadmap r = two_lines();
+  const std::vector<geometry::FreeSpace> none;
+  graph::EdgeValidator validator(none, 0.1);
+  // The truck is at the pickup at once; released at 30 s, the payload leaves then.
+  std::vector<search::Subtask> subtasks = flow();
+  search::Fleet at_once = fleet_of({0, 5, 9}, {0.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(search::run_auction(r, subtasks, at_once, validator, graph::SearchAlgorithm::astar, {}, 30.0).finish,
+                   30.0 + 40.0 + 5.0 + 40.0);
+  // A truck free only at 50 s counts from then.
+  subtasks = flow();
+  search::Fleet busy = fleet_of({0, 5, 9}, {50.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(search::run_auction(r, subtasks, busy, validator, graph::SearchAlgorithm::astar, {}, 30.0).finish,
+                   50.0 + 85.0);
+}
+
 }  // namespace
 }  // namespace itplan::test

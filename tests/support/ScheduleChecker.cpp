@@ -3,7 +3,8 @@
 // t = 0, drives no faster than its speeds on valid poses, never overlaps
 // another robot (Boost.Geometry polygons at fine time steps, not the
 // planner's distance code), and that the events carry each payload from
-// pickup to dropoff with exactly one robot at a time, along the subtasks.
+// pickup (not before its release) to dropoff with exactly one robot at a
+// time, along the subtasks.
 #include "support/CheckerSteps.hpp"
 #include "support/PlanChecker.hpp"
 
@@ -203,6 +204,11 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
       }
       if (k == 0) {
         if (robot != subtasks[0].at("robot")) fail(where + ": picked up by the wrong robot");
+        // Not before the payload is released.
+        for (const auto& scenario_task : s.tasks)
+          if (scenario_task.name == name && t < scenario_task.release - eps)
+            fail(where + ": picked up at " + std::to_string(t) + " s, before its release at " +
+                 std::to_string(scenario_task.release) + " s");
         if (!same_pose(pose_at(trajectories[robot], t), path_pose(0, false))) fail(where + ": not at the pickup pose");
         holder = robot;
         held_from = t;

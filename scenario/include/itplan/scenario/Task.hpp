@@ -11,7 +11,8 @@ struct Task {
   std::string name;
   geometry::Point2 start = geometry::Point2::Zero();
   geometry::Point2 goal = geometry::Point2::Zero();
-  double radius = 1.0;  // how close (x, y) of the carrying robot must come
+  double radius = 1.0;   // how close (x, y) of the carrying robot must come
+  double release = 0.0;  // seconds: the payload exists from then on; no pickup before
 };
 
 struct Robot {

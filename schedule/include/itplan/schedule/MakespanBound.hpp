@@ -5,7 +5,8 @@
 // (its terrain minus the obstacles, footprint not taken off, when the
 // footprint holds the pose's origin), a payload changes robot only at a
 // placed template's interaction poses after both robots are there, taking
-// the template's cost, and a robot carries one payload at a time.
+// the template's cost, a robot carries one payload at a time, and no payload
+// is picked up before its release.
 //
 // Two bounds, the larger holds:
 //   delivery  the latest over tasks of the task's earliest possible dropoff

@@ -95,6 +95,8 @@ class Scheduler {
   // roadmap, to go round or pass robots in the way (holonomic types; on by
   // default). Off, each carrier drives its subtask's path, waiting where needed.
   void set_detours(bool on) { detours_ = on; }
+  // Each task's release time (scenario::Task::release), by task index: no pickup earlier.
+  void set_releases(std::vector<double> releases) { releases_ = std::move(releases); }
   // The roadmap vertices each subtask of a scheduled task was driven
   // through while carrying (its path, unless it went round someone); empty
   // when the task is not scheduled.
@@ -165,6 +167,7 @@ class Scheduler {
   // (task, the vertices carried through per subtask), in the order scheduled.
   std::vector<std::pair<int, std::vector<std::vector<graph::VertexId>>>> carried_;
   bool detours_ = true;
+  std::vector<double> releases_;
   // carry_distances by target vertex, each grown as far as asked; dropped
   // when they hold more than kMaxDistanceEntries.
   std::unordered_map<graph::VertexId, Distances> distances_to_;

@@ -41,9 +41,10 @@ struct AuctionOutcome {
 };
 
 // Assigns a robot to every subtask and moves `fleet.at` along; leaves
-// `fleet` unchanged when some subtask cannot be staffed.
+// `fleet` unchanged when some subtask cannot be staffed. The payload is
+// picked up no earlier than `release`.
 AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtasks, Fleet& fleet,
                            graph::EdgeValidator& validator, graph::SearchAlgorithm algorithm,
-                           const core::StopCondition& stop = {});
+                           const core::StopCondition& stop = {}, double release = 0.0);
 
 }  // namespace itplan::search
