@@ -58,10 +58,10 @@ Coordinator::Coordinator(std::vector<std::string> task_names, int robots, Coordi
       schedule_(schedule),
       progress_(std::move(progress)),
       plans_(task_names_.size()),
-      flows_(task_names_.size()),
-      bids_(task_names_.size()),
       max_reorders_(2L * static_cast<long>(task_names_.size()) + 8),
-      excluded_(robots, 0) {
+      excluded_(robots, 0),
+      flows_(task_names_.size()),
+      bids_(task_names_.size()) {
   for (int i = 0; i < static_cast<int>(task_names_.size()); ++i) order_.push_back(i);
 }
 

@@ -4,14 +4,16 @@
 // its turn, so an early task may take the one robot a later task cannot do
 // without. Instead, at each position every task still to come bids twice:
 // with every robot (best), and without each of the best bid's robots in
-// turn (second, the least of those). The task with the largest regret
-// (second - best) goes next: what it stands to lose is largest. A task
-// with no second option (only one robot could serve it) has an infinite
-// regret; ties go to the earlier task in the order. Each task's flow is
+// turn (second, the least of those). The task whose second-best dropoff is
+// latest goes next: for the makespan, what it stands to lose by waiting is
+// largest (ranking by second - best instead gained nothing on the fleets).
+// A task with no second option (only one robot could serve it) goes first;
+// ties go to the earlier task in the order. Each task's flow is
 // searched once (it does not depend on where the robots are) and only
 // auctioned again; a bid is kept while none of the robots it looked at has
-// moved, so a position costs the bids its last task disturbed. Priorities
-// the coordinator gave (a task put before another) are kept.
+// moved, so a position costs the bids its last task disturbed (a bid does
+// not notice a hand-off place taken meanwhile). Priorities the coordinator
+// gave (a task put before another) are kept.
 #include <itplan/planner/Coordinator.hpp>
 
 #include <algorithm>
@@ -53,7 +55,7 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
         bid.robots.emplace_back(s.robot, schedule_.parked_at(s.robot), schedule_.free_at(s.robot));
   };
   int best = -1;
-  double most = -kInf;
+  double latest = -kInf;  // the chosen task's second-best dropoff
   for (int p = pos_; p < n; ++p) {
     const int t = order_[p];
     if (!may_go_next(t)) continue;
@@ -89,8 +91,7 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
       }
       bids_[t] = std::move(bid);
     }
-    const double regret = bids_[t]->second;
-    if (best < 0 || regret > most) best = p, most = regret;
+    if (best < 0 || bids_[t]->second > latest) best = p, latest = bids_[t]->second;
   }
   if (best > pos_) std::rotate(order_.begin() + pos_, order_.begin() + best, order_.begin() + best + 1);
 }

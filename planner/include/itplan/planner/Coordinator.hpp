@@ -97,9 +97,9 @@ class Coordinator {
   std::vector<TaskPlan> run(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop,
                             long improvement_iterations = 0);
   // Regret insertion (planner/src/Insertion.cpp): with a rebid, the task
-  // tried next is not the next in order but the one that loses most when it
-  // does not get its best robots; each task's flow is searched once and
-  // auctioned again as the fleet moves.
+  // tried next is not the next in order but the one whose dropoff without
+  // one of its best robots would be latest; each task's flow is searched
+  // once and auctioned again as the fleet moves.
   void set_rebid(Rebid rebid) { rebid_ = std::move(rebid); }
 
   // The order the tasks were last tried in (task indices).
