@@ -8,7 +8,6 @@
 #include <limits>
 #include <memory>
 #include <queue>
-#include <tuple>
 #include <unordered_map>
 #include <variant>
 
@@ -226,16 +225,12 @@ class Flows {
     };
     const std::size_t n = sites_.size();
     std::vector<double> label(2 * n + 1, kInf);  // arrived: i, received: n + i, dropped off: 2n
-    std::vector<double> promised(n, kInf);       // the least key of a carry to site i not yet looked at
-    // (key, node, from, base): from < 0, the node reached at `key`; else the
-    // carry from received site `from` (reached at `base`), keyed by its
-    // straight line's time, its way's time found when it comes first.
-    using Item = std::tuple<double, int, int, double>;
+    using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
     const auto relax = [&](int node, double value) {
       if (value < label[node]) {
         label[node] = value;
-        open.push({value, node, -1, 0.0});
+        open.push({value, node});
       }
     };
     // Straight to the goal by one robot, which stays in its part of the free space.
@@ -253,12 +248,8 @@ class Flows {
       if (p < kInf) relax(static_cast<int>(i), p + counted(s.type, start.seconds_to(*this, s, rho)));
     }
     while (!open.empty()) {
-      const auto [value, node, from, base] = open.top();
+      const auto [value, node] = open.top();
       open.pop();
-      if (from >= 0) {  // the way is no shorter than the straight line
-        if (value < label[node]) relax(node, base + counted(sites_[from].type, carrying(from, node)));
-        continue;
-      }
       if (value > label[node]) continue;
       if (node == static_cast<int>(2 * n)) return value;
       if (node < static_cast<int>(n)) {
@@ -276,15 +267,13 @@ class Flows {
       const Site& held = sites_[i];
       if (goal.reaches(held.type, held.region))
         relax(static_cast<int>(2 * n), value + counted(held.type, goal.seconds_to(*this, held, rho)));
+      // A carry's way is no shorter than its straight line: found only where that could improve.
       const bool carrying_counts = timed || held.type == workload_type;
-      for (const auto& [j, straight] : peers_[i]) {
+      for (const auto& [j, straight] : peers_[i])
         if (!carrying_counts)
           relax(j, value);
-        else if (const double key = value + std::max(0.0, straight); key < label[j] && key < promised[j]) {
-          promised[j] = key;
-          open.push({key, j, i, value});
-        }
-      }
+        else if (value + std::max(0.0, straight) < label[j])
+          relax(j, value + std::max(0.0, carrying(i, j)));
     }
     return kInf;
   }
