@@ -194,6 +194,17 @@ class Reader {
     return std::nullopt;
   }
 
+  // One of two words, each naming a value.
+  template <class T>
+  std::optional<T> either(const YAML::Node& node, const std::string& path, std::pair<const char*, T> a,
+                          std::pair<const char*, T> b) {
+    const auto word = text(node, path);
+    if (word == a.first) return a.second;
+    if (word == b.first) return b.second;
+    if (word) error(node, path, std::string("expected '") + a.first + "' or '" + b.first + "', found '" + *word + "'");
+    return std::nullopt;
+  }
+
   std::optional<std::string> text(const YAML::Node& node, const std::string& path) {
     remember(path, node);
     if (!node.IsScalar() || node.IsNull()) {
@@ -482,28 +493,18 @@ void Reader::read_planner(const YAML::Node& node, scenario::PlannerSettings& p) 
     p.templates.template_samples = integer(v, "planner.template_samples").value_or(p.templates.template_samples);
   if (const YAML::Node v = node["resolution"]; v.IsDefined())
     p.prm.resolution = number(v, "planner.resolution").value_or(p.prm.resolution);
-  if (const YAML::Node v = node["search"]; v.IsDefined()) {
-    const auto name = text(v, "planner.search");
-    if (name == "astar")
-      p.search = graph::SearchAlgorithm::astar;
-    else if (name == "dijkstra")
-      p.search = graph::SearchAlgorithm::dijkstra;
-    else if (name)
-      error(v, "planner.search", "expected 'astar' or 'dijkstra', found '" + *name + "'");
-  }
+  if (const YAML::Node v = node["search"]; v.IsDefined())
+    p.search = either<graph::SearchAlgorithm>(v, "planner.search", {"astar", graph::SearchAlgorithm::astar},
+                                              {"dijkstra", graph::SearchAlgorithm::dijkstra})
+                   .value_or(p.search);
   if (const YAML::Node v = node["smoothing"]; v.IsDefined())
     p.smoothing = boolean(v, "planner.smoothing").value_or(p.smoothing);
   if (const YAML::Node v = node["detours"]; v.IsDefined())
     p.detours = boolean(v, "planner.detours").value_or(p.detours);
-  if (const YAML::Node v = node["insertion"]; v.IsDefined()) {
-    const auto name = text(v, "planner.insertion");
-    if (name == "regret")
-      p.insertion = scenario::Insertion::regret;
-    else if (name == "order")
-      p.insertion = scenario::Insertion::order;
-    else if (name)
-      error(v, "planner.insertion", "expected 'regret' or 'order', found '" + *name + "'");
-  }
+  if (const YAML::Node v = node["insertion"]; v.IsDefined())
+    p.insertion = either<scenario::Insertion>(v, "planner.insertion", {"regret", scenario::Insertion::regret},
+                                              {"order", scenario::Insertion::order})
+                      .value_or(p.insertion);
   if (const YAML::Node v = node["improvement"]; v.IsDefined() && expect_map(v, "planner.improvement", {"iterations"}))
     if (const YAML::Node n = v["iterations"]; n.IsDefined())
       p.improvement_iterations = integer(n, "planner.improvement.iterations").value_or(p.improvement_iterations);

@@ -36,10 +36,11 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     Subtask& s = subtasks[i];
     const int previous = i == 0 ? -1 : subtasks[i - 1].robot;
     const double handoff = i == 0 ? 0.0 : subtasks[i - 1].handoff->cost;
-    const auto finish_after = [&](int r, double drive) {
-      const double arrive = free_at[r] + drive;
-      return (i == 0 ? std::max(arrive, release) : std::max(arrive, previous_finish) + handoff) + s.duration;
+    // When robot r, driving `drive`, could take the payload over (or pick it up), and finish.
+    const auto takes_over = [&](int r, double drive) {
+      return std::max(free_at[r] + drive, i == 0 ? release : previous_finish);
     };
+    const auto finish_after = [&](int r, double drive) { return takes_over(r, drive) + handoff + s.duration; };
     // Every robot's drive at once: one Dijkstra from the subtask's start over
     // the motions as they stand (motions are symmetric), a lower bound on each
     // drive, since edges not yet checked count as valid. It grows only until
@@ -100,8 +101,7 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
       bids[winner] = drive.found ? Bid{finish_after(winner, drive.cost), drive.cost, true} : Bid{};
       if (drive.found && i > 0 && fleet.free_to_stand) {
         // The hand-off waits until its place is free for the receiver (which only adds to the bound).
-        const double ready = std::max(free_at[winner] + drive.cost, previous_finish);
-        const double start = fleet.free_to_stand(s.vertices.front(), winner, ready, handoff);
+        const double start = fleet.free_to_stand(s.vertices.front(), winner, takes_over(winner, drive.cost), handoff);
         bids[winner].finish = start < kInf ? start + handoff + s.duration : kInf;
       }
       winner = -1;
