@@ -109,6 +109,12 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
     if (t.status == planner::Status::solved) task["roadmap_cost"] = t.roadmap_cost;
     if (t.planned_cost) task["planned_cost"] = *t.planned_cost;
     if (t.status == planner::Status::solved) task["estimated_finish"] = t.estimated_finish;
+    // When the payload arrived, and how long it waited and travelled from its release.
+    for (const auto& e : result.schedule.events)
+      if (e.task == t.task && e.kind == schedule::EventKind::dropoff) {
+        task["delivered"] = e.time;
+        task["service_time"] = e.time - result.queried[t.task].release;
+      }
     if (!t.message.empty()) task["message"] = t.message;
     tasks.push_back(task);
   }

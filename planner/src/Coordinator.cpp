@@ -23,13 +23,14 @@
 
 namespace itplan::planner {
 
-SchedulerCheckpoints::SchedulerCheckpoints(schedule::Scheduler& scheduler, std::vector<std::string> robot_names)
-    : scheduler_(scheduler), names_(std::move(robot_names)), snapshots_{scheduler.save()} {}
+SchedulerCheckpoints::SchedulerCheckpoints(schedule::Scheduler& scheduler, std::vector<std::string> robot_names,
+                                           std::vector<int> task_ids)
+    : scheduler_(scheduler), names_(std::move(robot_names)), ids_(std::move(task_ids)), snapshots_{scheduler.save()} {}
 
 std::optional<schedule::ScheduleFailure> SchedulerCheckpoints::add_task(int task,
                                                                         const std::vector<search::Subtask>& subtasks,
                                                                         const core::StopCondition& stop) {
-  return scheduler_.add_task(task, subtasks, names_, stop);
+  return scheduler_.add_task(id(task), subtasks, names_, stop);
 }
 
 void SchedulerCheckpoints::rewind(int k) {

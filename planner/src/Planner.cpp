@@ -213,6 +213,35 @@ void Planner::write_carried_paths(TaskPlan& plan, const std::vector<std::vector<
   for (const auto& s : plan.subtasks) plan.cost += s.duration + (s.handoff ? s.handoff->cost : 0.0);
 }
 
+search::Fleet Planner::fleet_of(std::vector<std::string>& names) const {
+  search::Fleet fleet;
+  names.clear();
+  for (const auto& robot : scenario_.robots) {
+    const int type = scenario_.agent_type_index(robot.type);
+    fleet.type.push_back(type);
+    fleet.speed.push_back(scenario_.agent_types[type].speed);
+    names.push_back(robot.name);
+  }
+  return fleet;
+}
+
+std::function<bool(TaskPlan&, search::Fleet&)> Planner::rebid_for(Method method,
+                                                                  const std::vector<scenario::Task>& tasks,
+                                                                  graph::EdgeValidator& validator, PlanStats& stats,
+                                                                  const core::StopCondition& stop) {
+  // The baseline assigns in task order, as the paper's does.
+  if (method != Method::it || scenario_.planner.insertion != scenario::Insertion::regret) return {};
+  return [this, &tasks, &validator, &stats, stop](TaskPlan& plan, search::Fleet& fleet) {
+    const auto t0 = Clock::now();
+    const search::AuctionOutcome outcome = search::run_auction(
+        combined_.roadmap, plan.subtasks, fleet, validator, scenario_.planner.search, stop, tasks[plan.task].release);
+    stats.auction_s += since(t0);
+    stats.graph_searches += outcome.searches;
+    if (outcome.staffed) plan.estimated_finish = outcome.finish;
+    return outcome.staffed;
+  };
+}
+
 PlanResult Planner::plan(const PlanRequest& request) {
   if (!built_.on) throw UsageError("Planner::plan: build() first");
   const std::vector<scenario::Task>& tasks = request.tasks.empty() ? scenario_.tasks : request.tasks;
@@ -229,14 +258,8 @@ PlanResult Planner::plan(const PlanRequest& request) {
   result.stats = build_stats_;
   result.warnings = combined_.warnings;
   forget();
-  search::Fleet fleet;
   std::vector<std::string> names;
-  for (const auto& robot : scenario_.robots) {
-    const int type = scenario_.agent_type_index(robot.type);
-    fleet.type.push_back(type);
-    fleet.speed.push_back(scenario_.agent_types[type].speed);
-    names.push_back(robot.name);
-  }
+  search::Fleet fleet = fleet_of(names);
   graph::EdgeValidator validator(spaces_, scenario_.planner.prm.resolution);
   schedule::Scheduler scheduler(combined_.roadmap, scenario_.agent_types, fleet.type, combined_.anchor_vertices,
                                 scenario_.planner.prm.resolution, validator);
@@ -257,17 +280,7 @@ PlanResult Planner::plan(const PlanRequest& request) {
   const auto plan_one = [&](int i, search::Fleet& f) {
     return plan_task(tasks, i, request.method, f, validator, result.stats, stop);
   };
-  // The baseline assigns in task order, as the paper's does.
-  if (request.method == Method::it && scenario_.planner.insertion == scenario::Insertion::regret)
-    coordinator.set_rebid([&](TaskPlan& plan, search::Fleet& f) {
-      const auto t0 = Clock::now();
-      const search::AuctionOutcome outcome = search::run_auction(
-          combined_.roadmap, plan.subtasks, f, validator, scenario_.planner.search, stop, tasks[plan.task].release);
-      result.stats.auction_s += since(t0);
-      result.stats.graph_searches += outcome.searches;
-      if (outcome.staffed) plan.estimated_finish = outcome.finish;
-      return outcome.staffed;
-    });
+  coordinator.set_rebid(rebid_for(request.method, tasks, validator, result.stats, stop));
   for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop, improvement_budget(request.method, tasks.size()))) {
     const Status s = plan.status;
     if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;

@@ -337,8 +337,11 @@ std::optional<Scheduler::Failure> Scheduler::add_chain(int task, const std::vect
       req.park = false;
     }
     Failure why;
-    const LegResult leg = k > 0 ? commit_receiving_leg(robot, req, giver, names, why, stop)
-                                : commit_leg(robot, req, giver, names, why, stop);
+    // A receiver, or a pickup not yet released, leaves just in time: an
+    // online session may still give a task whose robot has not left another.
+    const bool just_in_time = k > 0 || req.ready > req.start_time;
+    const LegResult leg = just_in_time ? commit_receiving_leg(robot, req, giver, names, why, stop)
+                                       : commit_leg(robot, req, giver, names, why, stop);
     if (!leg.found) {
       Failure f = why;
       f.message = "subtask " + std::to_string(k) + ": " + f.message;
@@ -438,16 +441,22 @@ std::optional<ScheduleFailure> Scheduler::add_task(int task, const std::vector<s
   return failed;
 }
 
-Schedule Scheduler::schedule() const {
+Schedule Scheduler::schedule_of(Snapshot snapshot) {
   Schedule s;
-  for (std::size_t r = 0; r < reservations_.size(); ++r)
-    s.robots.push_back(reservations_.reserved(static_cast<int>(r)));
-  s.events = events_;
+  s.robots = std::move(snapshot.trajectories);
+  s.events = std::move(snapshot.events);
   std::stable_sort(s.events.begin(), s.events.end(),
                    [](const ScheduleEvent& a, const ScheduleEvent& b) { return a.time < b.time; });
   for (const auto& e : s.events)
     if (e.kind == EventKind::dropoff) s.makespan = std::max(s.makespan, e.time);
   return s;
+}
+
+Schedule Scheduler::schedule() const {
+  Schedule s;
+  for (std::size_t r = 0; r < reservations_.size(); ++r)
+    s.robots.push_back(reservations_.reserved(static_cast<int>(r)));
+  return schedule_of({std::move(s.robots), {}, events_, {}});
 }
 
 }  // namespace itplan::schedule

@@ -53,22 +53,30 @@ class CoordinatedSchedule {
 // schedule::Scheduler as the coordinator drives it.
 class SchedulerCheckpoints final : public CoordinatedSchedule {
  public:
-  SchedulerCheckpoints(schedule::Scheduler& scheduler, std::vector<std::string> robot_names);
+  // `task_ids[i]`: the scheduler's index of the coordinator's task i (an
+  // online session plans some of its tasks at a time); empty: the same.
+  SchedulerCheckpoints(schedule::Scheduler& scheduler, std::vector<std::string> robot_names,
+                       std::vector<int> task_ids = {});
   graph::VertexId parked_at(int robot) const override { return scheduler_.parked_at(robot); }
   double free_at(int robot) const override { return scheduler_.free_at(robot); }
   long legs() const override { return scheduler_.stats().legs; }
   std::optional<schedule::ScheduleFailure> add_task(int task, const std::vector<search::Subtask>& subtasks,
                                                     const core::StopCondition& stop) override;
+  // Checkpoint 0 (the schedule as it was given) and one after each position tried so far.
+  const std::vector<schedule::Scheduler::Snapshot>& checkpoints() const { return snapshots_; }
   void checkpoint() override { snapshots_.push_back(scheduler_.save()); }
   void rewind(int k) override;
   bool moved_after(int k, int robot) const override;
-  double dropoff_of(int task) const override { return scheduler_.dropoff_of(task); }
+  double dropoff_of(int task) const override { return scheduler_.dropoff_of(id(task)); }
   void stash(int k) override;
   void unstash() override;
 
  private:
+  int id(int task) const { return ids_.empty() ? task : ids_[task]; }
+
   schedule::Scheduler& scheduler_;
   std::vector<std::string> names_;
+  std::vector<int> ids_;
   std::vector<schedule::Scheduler::Snapshot> snapshots_;
   struct Stash {
     int from = 0;
@@ -101,6 +109,11 @@ class Coordinator {
   // one of its best robots would be latest; each task's flow is searched
   // once and auctioned again as the fleet moves.
   void set_rebid(Rebid rebid) { rebid_ = std::move(rebid); }
+  // Flows searched before (by an online session's earlier replanning), by
+  // task: regret insertion only auctions them again.
+  void set_flows(std::vector<std::optional<TaskPlan>> flows) { flows_ = std::move(flows); }
+  // Each task's flow as first searched (regret insertion), where it was.
+  const std::vector<std::optional<TaskPlan>>& flows() const { return flows_; }
 
   // The order the tasks were last tried in (task indices).
   const std::vector<int>& order() const { return order_; }

@@ -54,6 +54,8 @@ struct PlanRequest {
   std::function<void(const PlanProgress&)> progress{};  // optional
 };
 
+class Session;
+
 class Planner {
  public:
   // Checks the scenario (throws scenario::InvalidScenario with every
@@ -103,6 +105,9 @@ class Planner {
   const std::vector<search::TaskNodes>& task_nodes() const { return task_nodes_; }
 
  private:
+  // The online session (Session.hpp) plans its tasks with the same steps.
+  friend class Session;
+
   // A flag that a move leaves false in the moved-from planner.
   struct Flag {
     bool on = false;
@@ -122,6 +127,14 @@ class Planner {
   TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
                      graph::EdgeValidator& validator, PlanStats& stats, const core::StopCondition& stop);
   const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
+  // The robots as a fleet (types, speeds) and their names, in the scenario's order.
+  search::Fleet fleet_of(std::vector<std::string>& names) const;
+  // Regret insertion's rebid for this query's `tasks`: the auction alone, its
+  // time and searches counted in `stats`; empty where the query assigns in
+  // task order (the baseline, or `planner.insertion: order`).
+  std::function<bool(TaskPlan&, search::Fleet&)> rebid_for(Method method, const std::vector<scenario::Task>& tasks,
+                                                           graph::EdgeValidator& validator, PlanStats& stats,
+                                                           const core::StopCondition& stop);
   // Candidates the improvement loop may make for this query.
   long improvement_budget(Method method, std::size_t tasks) const;
   // The subtasks' paths, durations and the task's cost as the schedule drove

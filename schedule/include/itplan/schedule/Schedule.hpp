@@ -117,6 +117,8 @@ class Scheduler {
   };
   Snapshot save() const;
   void restore(Snapshot snapshot);
+  // A snapshot as a schedule: its trajectories, its events in time order, its makespan.
+  static Schedule schedule_of(Snapshot snapshot);
 
   Schedule schedule() const;
   const ScheduleStats& stats() const { return stats_; }

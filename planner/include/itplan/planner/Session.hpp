@@ -1,0 +1,122 @@
+// Online operation: payloads that arrive while the fleet works. A session
+// over a built Planner keeps one schedule that grows as tasks are added at
+// a clock that only moves forward. What has happened by the clock is fixed;
+// a robot in motion finishes its motion; everything later may be replanned:
+// tasks not yet begun are assigned and scheduled again, with the new ones,
+// around what is committed.
+//
+//   itplan::planner::Session session(planner);
+//   session.add({{"crate", {5, 30}, {95, 30}, 1.0, 0.0}}, 0.0);
+//   session.add({{"drum", {40, 10}, {60, 50}, 1.0, 35.0}}, 35.0);  // while the crate is on its way
+//   session.finish();
+//   const auto& executed = session.history();  // a plan like Planner::plan's
+//
+// A task is begun once any motion scheduled for it (the approach to its
+// pickup included, or a give-way its legs caused) starts before the clock,
+// or one of its events is passed; a begun task keeps its plan, robots and
+// legs. So a robot driving when a task arrives keeps that whole leg, and
+// the task it drives for keeps its robots. The tasks not begun are planned
+// again, with the new ones, around the committed schedule. (The schedule is
+// built task after task, each around those before it; where a task not
+// begun came before a begun one, the begun ones are scheduled again without
+// it, and if that would change anyone's past, it stays committed too.) A
+// pickup not yet released is approached just in time, so its robot stays
+// free to be given other work until it must leave. Each task's flow is
+// searched once, when it is first planned, and auctioned again at each
+// replanning (regret insertion, Coordinator.hpp).
+// Not in the paper (which plans one batch); in the spirit of lifelong
+// pickup and delivery (Ma, Li, Kumar and Koenig, AAMAS 2017).
+#pragma once
+
+#include <itplan/core/StopCondition.hpp>
+#include <itplan/graph/LazySearch.hpp>
+#include <itplan/planner/PlanResult.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/Auction.hpp>
+
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace itplan::planner {
+
+// One replanning, as add() timed it.
+struct Replanning {
+  double now = 0.0;      // the clock it planned at
+  int added = 0;         // tasks it added
+  int replanned = 0;     // tasks it planned (the added ones and those not yet begun)
+  double seconds = 0.0;  // wall time
+};
+
+class Session {
+ public:
+  // Over a built planner (UsageError otherwise), which it borrows: the
+  // planner must outlive the session and answer no other query meanwhile
+  // (the session's task nodes live in its roadmap).
+  explicit Session(Planner& planner, Method method = Method::it);
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+  ~Session();
+
+  double clock() const { return clock_; }
+  // Moves the clock to `now` (never back) and commits what has begun by then.
+  void advance(double now);
+  // advance(now), then plans the new tasks with every task not yet begun
+  // around what is committed; no robot moves before `now` for them. A task
+  // keeps its own release (its service time counts from it), but none is
+  // picked up before it. Throws scenario::InvalidScenario, changing
+  // nothing, for tasks the scenario's rules reject or a name the session
+  // has (paths "tasks[i]", indices into `tasks`). Returns plan().
+  const PlanResult& add(std::vector<scenario::Task> tasks, double now, const core::StopCondition& stop = {});
+  // Commits everything planned: no more tasks will come, or the plan is to be
+  // run as it stands. history() is then plan().
+  void finish();
+
+  // Every task added so far (in the order added) and the schedule as it
+  // stands: what is committed and what is planned after it.
+  const PlanResult& plan() const { return plan_; }
+  // The committed part: every committed task with its plan, the others
+  // unscheduled ("not begun"), and the trajectories as far as they are
+  // committed; with the makespan's lower bound over the committed tasks.
+  PlanResult history() const;
+  bool committed(int task) const;
+  // Each add()'s figures, in order.
+  const std::vector<Replanning>& replannings() const { return replannings_; }
+
+ private:
+  // Per task after the committed ones, in order: whether it has begun by `now`.
+  std::vector<char> begun(double now) const;
+  // Commits the tasks up to `end` (of those after the committed ones) that
+  // have begun, and plans the others among them (from `from` on) again with
+  // the rest; false (nothing changed) when that would change the past.
+  // Moves the clock and commits what has begun; true when the tasks after
+  // the committed ones must be scheduled again (commit_without_idle).
+  bool commit(double now);
+  bool commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end);
+  void check_new(const std::vector<scenario::Task>& tasks) const;
+  void replan(const core::StopCondition& stop);
+  void rebuild_plan();
+
+  Planner& planner_;
+  Method method_;
+  std::vector<std::string> robot_names_;
+  search::Fleet fleet_;
+  std::unique_ptr<graph::EdgeValidator> validator_;
+  std::unique_ptr<schedule::Scheduler> scheduler_;
+  double clock_ = 0.0;
+  std::vector<scenario::Task> tasks_;
+  std::vector<TaskPlan> plans_;                          // by task, as last planned
+  std::vector<std::optional<TaskPlan>> flows_;           // by task, as first searched
+  std::vector<std::vector<search::Subtask>> scheduled_;  // by task, as last given to the scheduler
+  std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
+  std::size_t committed_ = 0;
+  // checkpoints_[k]: the schedule after the committed tasks and the first k
+  // tasks after them (0: the committed schedule).
+  std::vector<schedule::Scheduler::Snapshot> checkpoints_;
+  PlanStats stats_;
+  PlanResult plan_;
+  std::vector<Replanning> replannings_;
+};
+
+}  // namespace itplan::planner

@@ -1,0 +1,264 @@
+#include <itplan/planner/Session.hpp>
+
+#include <itplan/Error.hpp>
+#include <itplan/planner/Coordinator.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <limits>
+#include <set>
+
+namespace itplan::planner {
+namespace {
+
+constexpr double kEps = 1e-9;
+
+// When `after` (which extends `before`) first moves beyond `before`'s end;
+// infinity when it only waits there.
+double first_motion_after(const schedule::Trajectory& before, const schedule::Trajectory& after) {
+  const auto& p = after.points();
+  for (std::size_t j = 1; j < p.size(); ++j)
+    if (p[j].t > before.end_time() + kEps && !(p[j].pose == p[j - 1].pose)) return p[j - 1].t;
+  return std::numeric_limits<double>::infinity();
+}
+
+// When the motion under way at `t` ends (t itself when the robot stands then).
+double motion_end(const schedule::Trajectory& trajectory, double t) {
+  const auto& p = trajectory.points();
+  const auto moves = [&](std::size_t j) { return !(p[j].pose == p[j - 1].pose); };
+  std::size_t j = 1;
+  while (j < p.size() && !(p[j - 1].t < t && t < p[j].t)) ++j;
+  if (j >= p.size() || !moves(j)) return t;
+  while (j + 1 < p.size() && moves(j + 1)) ++j;
+  return p[j].t;
+}
+
+// Whether both trajectories hold the same poses up to `until`: equal at
+// every point of either, they are equal in between.
+bool same_until(const schedule::Trajectory& a, const schedule::Trajectory& b, double until) {
+  for (const auto* trajectory : {&a, &b})
+    for (const auto& point : trajectory->points()) {
+      const double t = std::min(point.t, until);
+      if (!(a.at(t) == b.at(t))) return false;
+      if (point.t >= until) break;
+    }
+  return true;
+}
+
+// A task the session has but has not (or not yet) committed to.
+TaskPlan not_begun(int task, const std::string& name, double clock) {
+  TaskPlan plan;
+  plan.task = task;
+  plan.status = Status::unscheduled;
+  plan.message = "task '" + name + "': not begun by t = " + std::to_string(clock) + " s";
+  return plan;
+}
+
+// The result's status from its tasks', as Planner::plan gives it.
+Status status_of_tasks(const std::vector<TaskPlan>& plans) {
+  Status status = Status::solved;
+  for (const TaskPlan& p : plans)
+    if (p.status == Status::infeasible || (p.status != Status::solved && status == Status::solved)) status = p.status;
+  return status;
+}
+
+}  // namespace
+
+Session::Session(Planner& planner, Method method) : planner_(planner), method_(method) {
+  if (!planner.built()) throw UsageError("Session: build() the planner first");
+  planner_.forget();
+  fleet_ = planner_.fleet_of(robot_names_);
+  const scenario::Scenario& s = planner_.scenario_;
+  validator_ = std::make_unique<graph::EdgeValidator>(planner_.spaces_, s.planner.prm.resolution);
+  scheduler_ =
+      std::make_unique<schedule::Scheduler>(planner_.combined_.roadmap, s.agent_types, fleet_.type,
+                                            planner_.combined_.anchor_vertices, s.planner.prm.resolution, *validator_);
+  if (method_ == Method::it)
+    fleet_.free_to_stand = [this](graph::VertexId v, int robot, double from, double stay) {
+      return scheduler_->free_to_stand(robot, v, from, stay);
+    };
+  // The baseline drives its paths as the paper's does.
+  scheduler_->set_detours(s.planner.detours && method_ == Method::it);
+  checkpoints_.push_back(scheduler_->save());
+  stats_ = planner_.build_stats_;
+  rebuild_plan();
+}
+
+// The task nodes the session added go with it.
+Session::~Session() { planner_.forget(); }
+
+bool Session::committed(int task) const {
+  const auto end = order_.begin() + static_cast<std::ptrdiff_t>(committed_);
+  return std::find(order_.begin(), end, task) != end;
+}
+
+std::vector<char> Session::begun(double now) const {
+  std::vector<char> begun(checkpoints_.size() - 1, 0);
+  for (std::size_t k = 0; k < begun.size(); ++k) {
+    const auto& before = checkpoints_[k];
+    const auto& after = checkpoints_[k + 1];
+    const int task = order_[committed_ + k];
+    begun[k] = std::any_of(after.events.begin(), after.events.end(),
+                           [&](const schedule::ScheduleEvent& e) { return e.task == task && e.time <= now; });
+    for (std::size_t r = 0; r < after.trajectories.size() && !begun[k]; ++r)
+      begun[k] = first_motion_after(before.trajectories[r], after.trajectories[r]) < now;
+  }
+  return begun;
+}
+
+void Session::advance(double now) {
+  if (commit(now)) replan({});
+}
+
+bool Session::commit(double now) {
+  clock_ = std::max(clock_, now);
+  const std::vector<char> begun = this->begun(clock_);
+  const auto last = std::find(begun.rbegin(), begun.rend(), 1);
+  if (last == begun.rend()) return false;
+  const std::size_t end = begun.size() - static_cast<std::size_t>(last - begun.rbegin());  // after the last begun
+  const auto first_idle = std::find(begun.begin(), begun.begin() + static_cast<std::ptrdiff_t>(end), 0);
+  if (first_idle != begun.begin() + static_cast<std::ptrdiff_t>(end) &&
+      commit_without_idle(begun, static_cast<std::size_t>(first_idle - begun.begin()), end))
+    return true;
+  committed_ += end;
+  checkpoints_.erase(checkpoints_.begin(), checkpoints_.begin() + static_cast<std::ptrdiff_t>(end));
+  return false;
+}
+
+bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end) {
+  // The begun tasks after `from` scheduled again as they were, without the
+  // idle ones among them: kept when no robot's past (to the end of the
+  // motion it is on) changes; else the idle ones stay committed too.
+  const schedule::Scheduler::Snapshot& was = checkpoints_[end];
+  scheduler_->restore(checkpoints_[from]);
+  std::vector<int> idle, kept;
+  for (std::size_t k = from; k < end; ++k) (begun[k] ? kept : idle).push_back(order_[committed_ + k]);
+  bool same = true;
+  for (const int task : kept)
+    same = same && !scheduler_->add_task(task, scheduled_[task], robot_names_, {}).has_value();
+  const schedule::Scheduler::Snapshot now = scheduler_->save();
+  for (std::size_t r = 0; r < now.trajectories.size() && same; ++r)
+    same = same_until(was.trajectories[r], now.trajectories[r], motion_end(was.trajectories[r], clock_));
+  for (const auto& e : was.events)
+    same = same && (e.time > clock_ || std::find_if(now.events.begin(), now.events.end(), [&](const auto& f) {
+                                         return f.task == e.task && f.kind == e.kind && f.time == e.time;
+                                       }) != now.events.end());
+  scheduler_->restore(checkpoints_.back());
+  if (!same) return false;
+  // Committed: everything before `from` and the begun ones; the idle ones
+  // come first among the tasks to plan, which replan() schedules again.
+  std::vector<int> rest(idle);
+  rest.insert(rest.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_ + end), order_.end());
+  std::copy(kept.begin(), kept.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_ + from));
+  committed_ += from + kept.size();
+  std::copy(rest.begin(), rest.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_));
+  checkpoints_ = {now};
+  return true;
+}
+
+void Session::finish() {
+  committed_ = order_.size();
+  checkpoints_.erase(checkpoints_.begin(), checkpoints_.end() - 1);
+}
+
+void Session::check_new(const std::vector<scenario::Task>& tasks) const {
+  std::vector<scenario::Problem> problems = scenario::check_tasks(planner_.scenario_, tasks);
+  std::erase_if(problems, [](const scenario::Problem& p) { return p.severity != scenario::Severity::error; });
+  std::set<std::string> names;
+  for (const auto& t : tasks_) names.insert(t.name);
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    if (names.count(tasks[i].name))
+      problems.push_back({scenario::Severity::error, "tasks[" + std::to_string(i) + "].name",
+                          "expected a name no task of the session has, found '" + tasks[i].name + "'"});
+  if (!problems.empty()) throw scenario::InvalidScenario(std::move(problems));
+}
+
+const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, const core::StopCondition& stop) {
+  check_new(tasks);
+  const auto t0 = std::chrono::steady_clock::now();
+  commit(now);
+  for (auto& t : tasks) {
+    order_.push_back(static_cast<int>(tasks_.size()));
+    plans_.push_back(not_begun(static_cast<int>(tasks_.size()), t.name, clock_));
+    tasks_.push_back(std::move(t));
+  }
+  flows_.resize(tasks_.size());
+  scheduled_.resize(tasks_.size());
+  planner_.task_nodes_.resize(tasks_.size());
+  const int replanned = static_cast<int>(order_.size() - committed_);
+  replan(stop);
+  replannings_.push_back({clock_, static_cast<int>(tasks.size()), replanned,
+                          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+  return plan_;
+}
+
+void Session::replan(const core::StopCondition& stop) {
+  // The committed schedule, every robot standing at least until the clock:
+  // nothing planned now moves anyone earlier.
+  schedule::Scheduler::Snapshot base = checkpoints_.front();
+  for (auto& trajectory : base.trajectories)
+    if (trajectory.end_time() < clock_) trajectory.append(clock_, trajectory.end_pose());
+  scheduler_->restore(std::move(base));
+  std::vector<double> releases;
+  for (const auto& t : tasks_) releases.push_back(t.release);
+  scheduler_->set_releases(std::move(releases));
+
+  const std::vector<int> ids(order_.begin() + static_cast<std::ptrdiff_t>(committed_), order_.end());
+  std::vector<std::string> names;
+  std::vector<std::optional<TaskPlan>> flows;
+  for (const int id : ids) {
+    names.push_back(tasks_[id].name);
+    flows.push_back(flows_[id]);
+  }
+  SchedulerCheckpoints checkpoints(*scheduler_, robot_names_, ids);
+  Coordinator coordinator(names, static_cast<int>(robot_names_.size()), checkpoints);
+  coordinator.set_rebid(planner_.rebid_for(method_, tasks_, *validator_, stats_, stop));
+  coordinator.set_flows(std::move(flows));
+  const auto plan_one = [&](int i, search::Fleet& fleet) {
+    return planner_.plan_task(tasks_, ids[i], method_, fleet, *validator_, stats_, stop);
+  };
+  std::vector<TaskPlan> planned =
+      coordinator.run(plan_one, fleet_, stop, planner_.improvement_budget(method_, ids.size()));
+  stats_.schedule_s += coordinator.scheduling_s();
+  for (std::size_t i = 0; i < ids.size(); ++i) {
+    TaskPlan& plan = planned[i];
+    plan.task = ids[i];
+    if (coordinator.flows()[i]) flows_[ids[i]] = coordinator.flows()[i];
+    scheduled_[ids[i]] = plan.subtasks;  // as the scheduler drove them, to schedule again (advance)
+    if (plan.status == Status::solved) planner_.write_carried_paths(plan, scheduler_->carried_of(ids[i]));
+    plans_[ids[i]] = std::move(plan);
+  }
+  for (std::size_t k = 0; k < ids.size(); ++k) order_[committed_ + k] = ids[coordinator.order()[k]];
+  checkpoints_ = checkpoints.checkpoints();
+  // A stop leaves the tasks not reached unplanned: no legs of theirs.
+  while (checkpoints_.size() < ids.size() + 1) checkpoints_.push_back(checkpoints_.back());
+  rebuild_plan();
+}
+
+void Session::rebuild_plan() {
+  plan_.method = method_;
+  plan_.queried = tasks_;
+  plan_.tasks = plans_;
+  plan_.status = status_of_tasks(plans_);
+  plan_.schedule = scheduler_->schedule();
+  plan_.stats = stats_;
+  plan_.stats.schedule = scheduler_->stats();
+  plan_.stats.schedule_time_step = scheduler_->time_step();
+  plan_.stats.edge_checks = validator_->checks();
+  plan_.stats.roadmap_vertices = planner_.combined_.roadmap.num_vertices();
+  plan_.stats.roadmap_edges = planner_.combined_.roadmap.num_edges();
+  plan_.warnings = planner_.combined_.warnings;
+}
+
+PlanResult Session::history() const {
+  PlanResult h = plan_;
+  for (TaskPlan& p : h.tasks)
+    if (!committed(p.task)) p = not_begun(p.task, tasks_[p.task].name, clock_);
+  h.status = status_of_tasks(h.tasks);
+  h.schedule = schedule::Scheduler::schedule_of(checkpoints_.front());
+  h.stats.makespan_bound = planner_.bound_for(h);
+  return h;
+}
+
+}  // namespace itplan::planner

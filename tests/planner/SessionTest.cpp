@@ -1,0 +1,251 @@
+// The online session: tasks added while the fleet works, the past kept,
+// tasks not yet begun replanned, the history accepted by the checker.
+#include "support/Planning.hpp"
+
+#include <itplan/planner/Session.hpp>
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace itplan::test {
+namespace {
+
+// An open yard of carts: one type, no hand-offs, so who serves what is the
+// session's choice alone.
+std::string yard(const std::string& robots) {
+  return "version: 1\nname: yard\nseed: 3\n"
+         "world:\n  bounds: [0, 0, 100, 60]\n  default_terrain: land\n"
+         "  obstacles:\n    - polygon: [[30, 10], [34, 10], [34, 20], [30, 20]]\n"
+         "agent_types:\n  cart:\n    terrain: [land]\n    footprint: {box: [2.0, 1.0]}\n    speed: 1.5\n"
+         "    angular_speed: 1.0\n"
+         "robots:\n" +
+         robots +
+         "tasks: []\n"
+         "planner: {samples: 300, k: 10, resolution: 0.1}\n";
+}
+
+const std::string kTwoCarts =
+    "  - {name: west, type: cart, start: [10, 30, 0]}\n"
+    "  - {name: east, type: cart, start: [90, 30, 3.14159]}\n";
+
+scenario::Task task(const std::string& name, double sx, double sy, double gx, double gy, double release) {
+  return {name, {sx, sy}, {gx, gy}, 1.0, release};
+}
+
+struct Online {
+  io::LoadedScenario loaded;
+  std::unique_ptr<planner::Planner> planner;
+  std::unique_ptr<planner::Session> session;
+
+  explicit Online(const std::string& text, std::uint64_t seed = 7) {
+    loaded = io::load_scenario_text(text, "online.yaml");
+    planner = std::make_unique<planner::Planner>(loaded.scenario, loaded.free_spaces, seed);
+    planner->build();
+    session = std::make_unique<planner::Session>(*planner);
+  }
+  // The plan as plan.json, and what the independent checker says of it
+  // (the session's tasks are the scenario's, for the checker).
+  nlohmann::json json(const planner::PlanResult& result) const {
+    scenario::Scenario s = loaded.scenario;
+    s.tasks = result.queried;
+    return nlohmann::json::parse(io::plan_json(s, result, 7));
+  }
+  CheckReport check(const planner::PlanResult& result) const {
+    scenario::Scenario s = loaded.scenario;
+    s.tasks = result.queried;
+    return check_plan(s, loaded.free_spaces, json(result));
+  }
+};
+
+double event_time(const planner::PlanResult& r, int task, schedule::EventKind kind) {
+  for (const auto& e : r.schedule.events)
+    if (e.task == task && e.kind == kind) return e.time;
+  return -1.0;
+}
+
+int robot_of(const planner::PlanResult& r, int task) { return r.tasks.at(task).subtasks.front().robot; }
+
+// Whether two schedules put robot r at the same pose at every time up to `until`.
+bool same_until(const schedule::Schedule& a, const schedule::Schedule& b, std::size_t r, double until) {
+  for (double t = 0.0; t <= until; t += 0.25) {
+    const geometry::Pose2 p = a.robots[r].at(t), q = b.robots[r].at(t);
+    if (std::hypot(p.x - q.x, p.y - q.y) > 1e-9 || std::abs(p.theta - q.theta) > 1e-9) return false;
+  }
+  return true;
+}
+
+bool same_until(const schedule::Schedule& a, const schedule::Schedule& b, double until) {
+  for (std::size_t r = 0; r < a.robots.size(); ++r)
+    if (!same_until(a, b, r, until)) return false;
+  return true;
+}
+
+// When the robot's motion under way at `t` ends (t itself when it stands then).
+double motion_end(const schedule::Trajectory& trajectory, double t) {
+  const auto& p = trajectory.points();
+  const auto moves = [&](std::size_t j) { return !(p[j].pose == p[j - 1].pose); };
+  std::size_t j = 1;
+  while (j < p.size() && !(p[j - 1].t < t && t < p[j].t)) ++j;
+  if (j == p.size() || !moves(j)) return t;
+  while (j + 1 < p.size() && moves(j + 1)) ++j;
+  return p[j].t;
+}
+
+TEST(Session, APayloadReleasedAt100IsNotPickedUpBefore) {
+  Online online(yard(kTwoCarts));
+  const auto& plan = online.session->add({task("late", 12, 30, 50, 50, 100.0)}, 0.0);
+  ASSERT_EQ(plan.tasks[0].status, planner::Status::solved) << plan.tasks[0].message;
+  EXPECT_GE(event_time(plan, 0, schedule::EventKind::pickup), 100.0);
+  online.session->finish();
+  EXPECT_TRUE(online.check(online.session->history()).ok()) << online.check(online.session->history()).str();
+}
+
+TEST(Session, APayloadAddedWhileRobotsMoveIsDeliveredAndThePastIsKept) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  ASSERT_EQ(first.status, planner::Status::solved) << first.tasks[0].message;
+  // At 12 s the crate's robot is on its way; a drum arrives.
+  const int carrier = robot_of(first, 0);
+  const double now = 12.0;
+  ASSERT_GT(motion_end(first.schedule.robots[carrier], now), now) << "the carrier should be moving at 12 s";
+  const planner::PlanResult second = session.add({task("drum", 60, 10, 20, 50, now)}, now);
+  ASSERT_EQ(second.status, planner::Status::solved) << second.tasks[1].message;
+  EXPECT_TRUE(session.committed(0));
+  EXPECT_GE(event_time(second, 1, schedule::EventKind::pickup), now);
+  // The past stands, and the motion under way at 12 s is finished as it was planned.
+  for (std::size_t r = 0; r < first.schedule.robots.size(); ++r)
+    EXPECT_TRUE(same_until(first.schedule, second.schedule, r, motion_end(first.schedule.robots[r], now))) << r;
+  session.finish();
+  const planner::PlanResult history = session.history();
+  ASSERT_EQ(history.status, planner::Status::solved);
+  EXPECT_GT(event_time(history, 1, schedule::EventKind::dropoff), now);
+  const CheckReport report = online.check(history);
+  EXPECT_TRUE(report.ok()) << report.str();
+  // plan.json says when each payload arrived and how long it took from its release.
+  const nlohmann::json j = online.json(history);
+  EXPECT_NEAR(j["tasks"][1]["service_time"].get<double>(), j["tasks"][1]["delivered"].get<double>() - now, 1e-9);
+  EXPECT_EQ(j["tasks"][1]["release"], now);
+}
+
+TEST(Session, ReplanningRevisesAnAssignmentNotYetBegun) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  // West carries a crate east to the middle; a parcel there, released at 60 s,
+  // waits for it: west is nearest then.
+  const planner::PlanResult first =
+      session.add({task("crate", 12, 30, 50, 30, 0.0), task("parcel", 52, 32, 56, 52, 60.0)}, 0.0);
+  ASSERT_EQ(first.status, planner::Status::solved);
+  ASSERT_EQ(online.loaded.scenario.robots[robot_of(first, 0)].name, "west");
+  ASSERT_EQ(online.loaded.scenario.robots[robot_of(first, 1)].name, "west");
+  // At 10 s a sack arrives where west will be: west takes the sack, and
+  // east, idle all along, the parcel (not begun, so revised).
+  const planner::PlanResult second = session.add({task("sack", 50, 28, 12, 28, 10.0)}, 10.0);
+  ASSERT_EQ(second.status, planner::Status::solved) << second.tasks[2].message;
+  EXPECT_TRUE(session.committed(0));
+  EXPECT_FALSE(session.committed(1));
+  EXPECT_EQ(online.loaded.scenario.robots[robot_of(second, 2)].name, "west");
+  EXPECT_EQ(online.loaded.scenario.robots[robot_of(second, 1)].name, "east");
+  EXPECT_GE(event_time(second, 1, schedule::EventKind::pickup), 60.0);
+  session.finish();
+  const CheckReport report = online.check(session.history());
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
+TEST(Session, PayloadsArrivingAcrossTheRiverAreHandedOverAndTheHistoryChecks) {
+  Online online(example("river"));
+  planner::Session& session = *online.session;
+  session.add({task("east", 5, 30, 95, 30, 0.0)}, 0.0);
+  // The boat is on its way to the first package when the second arrives.
+  const planner::PlanResult& plan = session.add({task("west", 95, 20, 5, 20, 20.0)}, 20.0);
+  ASSERT_EQ(plan.status, planner::Status::solved) << plan.tasks[1].message;
+  EXPECT_EQ(plan.tasks[1].subtasks.size(), 3u);  // truck, boat, truck
+  session.finish();
+  const planner::PlanResult h = session.history();
+  EXPECT_GE(event_time(h, 1, schedule::EventKind::pickup), 20.0);
+  const CheckReport report = online.check(h);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
+TEST(Session, HistoryBeforeTheEndHoldsWhatIsCommitted) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  session.add({task("crate", 14, 30, 80, 50, 0.0), task("later", 88, 20, 60, 10, 200.0)}, 0.0);
+  session.advance(5.0);
+  EXPECT_TRUE(session.committed(0));
+  EXPECT_FALSE(session.committed(1));
+  const planner::PlanResult h = session.history();
+  EXPECT_EQ(h.tasks[0].status, planner::Status::solved);
+  EXPECT_EQ(h.tasks[1].status, planner::Status::unscheduled);
+  EXPECT_NE(h.tasks[1].message.find("not begun"), std::string::npos);
+  EXPECT_LT(event_time(h, 1, schedule::EventKind::pickup), 0.0);
+  const CheckReport report = online.check(h);
+  EXPECT_TRUE(report.ok()) << report.str();
+  // The clock never goes back.
+  session.advance(1.0);
+  EXPECT_EQ(session.clock(), 5.0);
+}
+
+TEST(Session, BadTasksChangeNothing) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  const std::string before = online.json(session.plan()).dump();
+  try {
+    session.add({task("crate", 20, 20, 40, 40, 5.0)}, 5.0);
+    FAIL() << "a second crate was accepted";
+  } catch (const scenario::InvalidScenario& e) {
+    ASSERT_EQ(e.problems().size(), 1u);
+    EXPECT_EQ(e.problems()[0].path, "tasks[0].name");
+  }
+  EXPECT_THROW(session.add({task("far", 500, 20, 40, 40, 5.0)}, 5.0), scenario::InvalidScenario);
+  EXPECT_EQ(online.json(session.plan()).dump(), before);
+  EXPECT_EQ(session.clock(), 0.0);
+  EXPECT_EQ(session.replannings().size(), 1u);
+}
+
+TEST(Session, TheSameArrivalsGiveTheSameHistory) {
+  const auto run = [] {
+    Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+    online.session->add({task("a", 14, 30, 80, 50, 0.0), task("b", 70, 10, 20, 45, 0.0)}, 0.0);
+    online.session->add({task("c", 40, 40, 85, 15, 7.0)}, 7.0);
+    online.session->add({task("d", 88, 50, 12, 12, 21.0)}, 21.0);
+    online.session->finish();
+    nlohmann::json j = online.json(online.session->history());
+    j.erase("stats");
+    return j.dump();
+  };
+  EXPECT_EQ(run(), run());
+}
+
+// Random streams: every replanning keeps the past (poses up to the clock)
+// and the finished history passes the checker with every payload delivered.
+RC_GTEST_PROP(SessionProperty, ReplanningKeepsThePastAndTheHistoryChecks, ()) {
+  // One built planner; a session per case.
+  static const Online shared(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+  planner::Session session(*shared.planner);
+  const int n = *rc::gen::inRange(1, 5);
+  double now = 0.0;
+  planner::PlanResult previous = session.plan();
+  for (int i = 0; i < n; ++i) {
+    now += *rc::gen::inRange(0, 30);
+    const auto x = [](int lo, int hi) { return static_cast<double>(*rc::gen::inRange(lo, hi)); };
+    // Points clear of the obstacle (x 30..34, y 10..20).
+    const double sx = x(36, 95), sy = x(25, 55), gx = x(5, 28), gy = x(5, 55);
+    const planner::PlanResult& plan = session.add({task("t" + std::to_string(i), sx, sy, gx, gy, now)}, now);
+    RC_ASSERT(same_until(previous.schedule, plan.schedule, now));
+    previous = plan;
+  }
+  session.finish();
+  const planner::PlanResult h = session.history();
+  RC_ASSERT(h.status == planner::Status::solved);
+  for (int i = 0; i < n; ++i) RC_ASSERT(event_time(h, i, schedule::EventKind::pickup) >= h.queried[i].release - 1e-9);
+  const CheckReport report = shared.check(h);
+  RC_ASSERT(report.ok());
+}
+
+}  // namespace
+}  // namespace itplan::test
