@@ -1,6 +1,7 @@
 add_executable(itplan src/main.cpp src/ValidateCommand.cpp src/Summary.cpp src/Logging.cpp
   src/BadInput.cpp src/PlanCommand.cpp src/RenderCommand.cpp src/Pictures.cpp src/BenchCommand.cpp
-  src/Placing.cpp src/PlaceCommand.cpp src/OptionChecks.cpp src/Outputs.cpp src/ImportMapCommand.cpp)
+  src/Placing.cpp src/PlaceCommand.cpp src/OptionChecks.cpp src/Outputs.cpp src/ImportMapCommand.cpp
+  src/SimulateCommand.cpp)
 target_link_libraries(itplan PRIVATE itplan::run itplan::render itplan::maps CLI11::CLI11 spdlog::spdlog)
 target_compile_options(itplan PRIVATE ${ITPLAN_WARNINGS})
 install(TARGETS itplan RUNTIME DESTINATION bin)

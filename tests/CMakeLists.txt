@@ -88,6 +88,7 @@ itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp
 itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run itplan_test_checker COMMAND)
 itplan_tests(cli
   SOURCES cli/CliTest.cpp cli/CliOutputTest.cpp cli/CliBenchTest.cpp cli/CliPlaceTest.cpp cli/CliHardeningTest.cpp
+          cli/CliSimulateTest.cpp
   LIBRARIES itplan::io itplan_test_checker COMMAND)
 
 # No module includes a floor above its own (the layer rule, CONTRIBUTING.md).

@@ -17,6 +17,7 @@
 #include <itplan/planner/Coordinator.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace itplan::planner {
@@ -32,6 +33,16 @@ bool Coordinator::may_go_next(int t) const {
     if (std::find(order_.begin() + pos_, order_.end(), a) != order_.end()) return false;
   }
   return true;
+}
+
+double Coordinator::service_regret(const Bid& bid, int t) const {
+  if (!timed_) return bid.second;
+  const double release = releases_[t];
+  // With releases, a task with no other option is not put first for that
+  // alone: put first, its robots would wait for its release, holding up
+  // every task after it. It counts as if it waited one service more.
+  const double second = std::isfinite(bid.second) ? bid.second : bid.best + (bid.best - release);
+  return second - release;
 }
 
 TaskPlan Coordinator::rebid_flow(int task, const PlanTask& plan_task, search::Fleet& fleet) {
@@ -55,7 +66,8 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
         bid.robots.emplace_back(s.robot, schedule_.parked_at(s.robot), schedule_.free_at(s.robot));
   };
   int best = -1;
-  double latest = -kInf;  // the chosen task's second-best dropoff
+  double latest = -kInf;     // the chosen task's second-best service time
+  std::vector<int> bidders;  // positions of the tasks that bid
   for (int p = pos_; p < n; ++p) {
     const int t = order_[p];
     if (!may_go_next(t)) continue;
@@ -91,7 +103,27 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
       }
       bids_[t] = std::move(bid);
     }
-    if (best < 0 || bids_[t]->second > latest) best = p, latest = bids_[t]->second;
+    bidders.push_back(p);
+  }
+  // With releases, only the tasks released soonest compete: within the
+  // shortest service any of them could get of the earliest release (put
+  // first, a task released later would hold its robots until then).
+  const bool settled = best >= 0;
+  double horizon = kInf;
+  if (timed_ && !settled) {
+    double first = kInf, shortest = kInf;
+    for (const int p : bidders) {
+      const int t = order_[p];
+      first = std::min(first, releases_[t]);
+      shortest = std::min(shortest, bids_[t]->best - releases_[t]);
+    }
+    horizon = first + shortest;
+  }
+  for (const int p : settled ? std::vector<int>{} : bidders) {
+    const int t = order_[p];
+    if (timed_ && releases_[t] > horizon) continue;
+    const double second = service_regret(*bids_[t], t);
+    if (best < 0 || second > latest) best = p, latest = second;
   }
   if (best > pos_) std::rotate(order_.begin() + pos_, order_.begin() + best, order_.begin() + best + 1);
 }

@@ -274,13 +274,14 @@ PlanResult Planner::plan(const PlanRequest& request) {
   scheduler.set_detours(scenario_.planner.detours && request.method == Method::it);
   std::vector<double> releases;
   for (const auto& task : tasks) releases.push_back(task.release);
-  scheduler.set_releases(std::move(releases));
+  scheduler.set_releases(releases);
   SchedulerCheckpoints checkpoints(scheduler, names);
   Coordinator coordinator(std::move(task_names), static_cast<int>(names.size()), checkpoints, request.progress);
   const auto plan_one = [&](int i, search::Fleet& f) {
     return plan_task(tasks, i, request.method, f, validator, result.stats, stop);
   };
   coordinator.set_rebid(rebid_for(request.method, tasks, validator, result.stats, stop));
+  coordinator.set_releases(std::move(releases));
   for (TaskPlan& plan : coordinator.run(plan_one, fleet, stop, improvement_budget(request.method, tasks.size()))) {
     const Status s = plan.status;
     if (s == Status::infeasible || (s == Status::unscheduled && result.status == Status::solved)) result.status = s;

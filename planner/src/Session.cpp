@@ -215,6 +215,9 @@ void Session::replan(const core::StopCondition& stop) {
   Coordinator coordinator(names, static_cast<int>(robot_names_.size()), checkpoints);
   coordinator.set_rebid(planner_.rebid_for(method_, tasks_, *validator_, stats_, stop));
   coordinator.set_flows(std::move(flows));
+  std::vector<double> suffix_releases;
+  for (const int id : ids) suffix_releases.push_back(tasks_[id].release);
+  coordinator.set_releases(std::move(suffix_releases));
   const auto plan_one = [&](int i, search::Fleet& fleet) {
     return planner_.plan_task(tasks_, ids[i], method_, fleet, *validator_, stats_, stop);
   };

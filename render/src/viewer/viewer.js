@@ -71,7 +71,8 @@
     const d = element("path", { d: "M0,-5 L5,0 L0,5 L-5,0 Z", fill: scene.task_colours[k % scene.task_colours.length],
       stroke: "#fff", "stroke-width": 1.5, class: "live-payload", "data-task": t.task });
     const first = t.subtasks && t.subtasks.length ? t.subtasks[0].path[0] : null;
-    return { events, d, first };
+    // A payload that arrives later (online operation) is not there before its release.
+    return { events, d, first, release: t.release || 0 };
   });
 
   function payload_at(p, t) {
@@ -102,6 +103,7 @@
     }
     for (const p of payloads) {
       const w = payload_at(p, t);
+      p.d.setAttribute("visibility", w && t >= p.release ? "visible" : "hidden");
       if (!w) continue;
       const [x, y] = px(w[0], w[1]);
       p.d.setAttribute("transform", `translate(${x},${y})`);

@@ -36,6 +36,7 @@ enum class SeedStream : std::uint64_t {
   random_stations = 7100,  // placement: the random-stations reference
   judging = 7200,          // + k: placement: further roadmap seeds that judge close candidates
   path_smoothing = 8000,   // + task: the random shortcuts of its subtasks' paths
+  arrivals = 9000,         // a simulated stream of payloads (itplan simulate --rate)
 };
 
 // The seed of stream `stream` (+ `index`) of a run seeded with `seed`.

@@ -14,6 +14,7 @@
 #include <itplan/schedule/Schedule.hpp>
 #include <itplan/search/Auction.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <set>
@@ -109,6 +110,13 @@ class Coordinator {
   // one of its best robots would be latest; each task's flow is searched
   // once and auctioned again as the fleet moves.
   void set_rebid(Rebid rebid) { rebid_ = std::move(rebid); }
+  // Each task's release time (none: all 0): regret insertion ranks by the
+  // second-best service time (dropoff - release), so a task released late
+  // does not go first only for its late dropoffs.
+  void set_releases(std::vector<double> releases) {
+    releases_ = std::move(releases);
+    timed_ = std::any_of(releases_.begin(), releases_.end(), [](double r) { return r > 0.0; });
+  }
   // Flows searched before (by an online session's earlier replanning), by
   // task: regret insertion only auctions them again.
   void set_flows(std::vector<std::optional<TaskPlan>> flows) { flows_ = std::move(flows); }
@@ -184,7 +192,13 @@ class Coordinator {
     std::vector<std::tuple<int, graph::VertexId, double>> robots;  // (robot, parked at, free at)
   };
   std::vector<std::optional<Bid>> bids_;
+  // What regret insertion ranks task t by: its second-best dropoff, or with
+  // releases its second-best service time.
+  double service_regret(const Bid& bid, int t) const;
+
   bool pinned_ = false;  // the task at pos_ was given priority: it stays there
+  std::vector<double> releases_;
+  bool timed_ = false;  // some task is released after 0
 };
 
 }  // namespace itplan::planner

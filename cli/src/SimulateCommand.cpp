@@ -1,0 +1,143 @@
+#include "SimulateCommand.hpp"
+
+#include "BadInput.hpp"
+#include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
+#include "Outputs.hpp"
+#include "Pictures.hpp"
+
+#include <itplan/io/Arrivals.hpp>
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/run/Run.hpp>
+#include <itplan/run/Simulation.hpp>
+
+#include <spdlog/spdlog.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace itplan::cli {
+namespace {
+
+const std::vector<std::string>& simulate_output_names() {
+  static const std::vector<std::string> names{"plan.json", "tasks.jsonl", "arrivals.csv", "summary.json", "plan.html"};
+  return names;
+}
+
+void print_summary(const run::SimulationSummary& s) {
+  char line[256];
+  std::snprintf(line, sizeof line, "delivered %d of %d payloads in %.2f s: %.1f an hour\n", s.delivered, s.payloads,
+                s.span_s, s.throughput_per_hour);
+  std::cout << line;
+  std::snprintf(line, sizeof line,
+                "service time: mean %.2f s, p95 %.2f s (offline, all known at 0: mean %.2f s; "
+                "online/offline %.3f)\n",
+                s.mean_service_s, s.p95_service_s, s.offline_mean_service_s, s.service_ratio);
+  std::cout << line;
+  std::snprintf(line, sizeof line, "replanning: %d times, p50 %.1f ms, p99 %.1f ms\n", s.replannings,
+                s.p50_replan_s * 1e3, s.p99_replan_s * 1e3);
+  std::cout << line;
+}
+
+}  // namespace
+
+void add_simulate_command(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<SimulateOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "simulate",
+      "Reveal payloads at their release times to the planner while the fleet works; write DIR/plan.json "
+      "(the executed history), tasks.jsonl, arrivals.csv and summary.json");
+  cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
+  cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
+  auto* arrivals = cmd->add_option("--arrivals", options->arrivals,
+                                   "Tasks from FILE.jsonl, one JSON object a line, releases in order "
+                                   "(default: the scenario's tasks, each at its release)");
+  auto* rate = cmd->add_option("--rate", options->rate, "A seeded Poisson stream: payloads per minute")
+                   ->check(seconds_check().description("a positive number"))
+                   ->excludes(arrivals);
+  auto* payloads = cmd->add_option("--payloads", options->payloads, "How many payloads the --rate stream brings")
+                       ->check(CLI::Range(1, 1000000));
+  rate->needs(payloads);
+  payloads->needs(rate);
+  cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
+  cmd->add_option("--window", options->window,
+                  "Replan once per this many seconds, gathering the releases in it (default: at each release)")
+      ->check(seconds_check());
+  cmd->add_option("--time-limit", options->time_limit,
+                  "Seconds for the whole run; what it cuts short is not delivered (exit 1)")
+      ->check(seconds_check());
+  cmd->add_flag("--html", options->html, "Also write DIR/plan.html, the viewer of the history");
+  cmd->callback([options, &run] { run = [options] { return run_simulate(*options); }; });
+}
+
+int run_simulate(const SimulateOptions& options) {
+  const std::filesystem::path out(options.out);
+  if (const auto problem = folder_problem(out)) return refuse_output("--out", *problem);
+  std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
+  if (!maybe) return kBadInput;
+  const io::LoadedScenario& loaded = *maybe;
+  std::vector<scenario::Task> tasks = loaded.scenario.tasks;
+  if (!options.arrivals.empty()) {
+    try {
+      tasks = io::read_arrivals_file(options.arrivals, loaded.scenario);
+    } catch (const io::InputError& e) {
+      return report_bad_input(e, options.arrivals);
+    }
+  }
+  if (const auto problem = remove_outputs(out, simulate_output_names())) return refuse_output("--out", *problem);
+  std::vector<std::filesystem::path> outputs;
+  for (const auto& name : simulate_output_names()) outputs.push_back(out / name);
+  remove_partials_on_signal(outputs);
+
+  run::RunOptions run_options;
+  run_options.seed = options.seed;
+  if (options.time_limit) run_options.stop = core::StopCondition::after(*options.time_limit);
+  run::RunResult built;
+  try {
+    built = run::build_scenario(loaded, run_options);
+  } catch (const placement::PlacementError& e) {
+    std::cerr << options.scenario << ": " << e.what() << '\n';
+    return kInfeasible;
+  } catch (const io::InputError& e) {
+    print_diagnostics(e);
+    return kBadInput;
+  }
+  if (!built.planner || built.built != planner::Status::solved) {
+    std::cerr << options.scenario << ": the time limit ran out before the roadmaps were built\n";
+    return kTimeout;
+  }
+  planner::Planner& planner = *built.planner;
+  if (options.rate) tasks = run::poisson_stream(planner, *options.rate, *options.payloads, built.seed);
+  if (tasks.empty()) {
+    std::cerr << options.scenario << ": no payloads to simulate (give the scenario tasks, --arrivals or --rate)\n";
+    return kBadInput;
+  }
+  const run::Simulation sim = run::simulate(planner, tasks, {.window = options.window, .stop = run_options.stop});
+  for (const auto& w : sim.history.warnings) spdlog::warn("{}", w);
+
+  // The history's tasks are the stream's: files and pictures name them.
+  scenario::Scenario s = planner.scenario();
+  s.tasks = sim.tasks;
+  std::filesystem::create_directories(out);
+  const std::string plan_text = io::plan_json(s, sim.history, built.seed);
+  io::write_file_atomically(out / "plan.json", plan_text);
+  io::write_file_atomically(out / "tasks.jsonl", io::arrivals_jsonl(sim.tasks));
+  io::write_file_atomically(out / "arrivals.csv", run::arrivals_csv(sim.rows));
+  io::write_file_atomically(out / "summary.json", run::summary_json(sim.summary));
+  std::string wrote = (out / "plan.json").string() + ", tasks.jsonl, arrivals.csv, summary.json";
+  if (options.html) {
+    const render::PlanDrawing drawing = render::drawing_of(s, sim.history);
+    io::write_file_atomically(out / "plan.html",
+                              render::plan_html(s, drawing, plan_text, (out / "plan.json").string(), {}));
+    wrote += ", plan.html";
+  }
+  print_summary(sim.summary);
+  std::cout << "wrote " << wrote << '\n';
+  for (const auto& row : sim.rows)
+    if (row.delivered < 0) std::cerr << options.scenario << ": payload " << row.task << " was not delivered\n";
+  return sim.summary.delivered == sim.summary.payloads ? kSolved : kInfeasible;
+}
+
+}  // namespace itplan::cli

@@ -1,0 +1,186 @@
+#include <itplan/run/Simulation.hpp>
+
+#include <itplan/core/Rng.hpp>
+#include <itplan/geometry/World.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+#include <set>
+
+namespace itplan::run {
+namespace {
+
+// Draws until a point some type with a robot can stand at; bounded, so a
+// world where nobody can stand anywhere gives up.
+std::optional<geometry::Point2> standing_point(const planner::Planner& planner, const std::set<int>& types,
+                                               core::Rng& rng) {
+  const geometry::Bounds& b = planner.scenario().world.bounds;
+  for (int attempt = 0; attempt < 10000; ++attempt) {
+    const geometry::Point2 p{rng.uniform(b.xmin, b.xmax), rng.uniform(b.ymin, b.ymax)};
+    for (const int type : types)
+      for (int h = 0; h < 8; ++h)
+        if (planner.free_spaces()[type].is_valid({p.x(), p.y(), h * std::numbers::pi / 4})) return p;
+  }
+  return std::nullopt;
+}
+
+const planner::TaskPlan* plan_of(const planner::PlanResult& result, int task) {
+  for (const auto& p : result.tasks)
+    if (p.task == task) return &p;
+  return nullptr;
+}
+
+double event_time(const planner::PlanResult& result, int task, schedule::EventKind kind) {
+  for (const auto& e : result.schedule.events)
+    if (e.task == task && e.kind == kind) return e.time;
+  return -1.0;
+}
+
+}  // namespace
+
+std::vector<scenario::Task> poisson_stream(const planner::Planner& planner, double per_minute, int count,
+                                           std::uint64_t seed) {
+  core::Rng rng(core::derive_seed(seed, core::SeedStream::arrivals));
+  std::set<int> types;
+  for (const auto& robot : planner.scenario().robots) types.insert(planner.scenario().agent_type_index(robot.type));
+  std::vector<scenario::Task> tasks;
+  double t = 0.0;
+  for (int i = 0; i < count; ++i) {
+    t += -std::log(1.0 - rng.uniform01()) * 60.0 / per_minute;  // exponential gaps
+    scenario::Task task;
+    task.name = "p" + std::to_string(i + 1);
+    task.release = t;
+    const auto start = standing_point(planner, types, rng);
+    auto goal = standing_point(planner, types, rng);
+    for (int k = 0; k < 100 && start && goal && (*goal - *start).norm() < 2 * task.radius; ++k)
+      goal = standing_point(planner, types, rng);
+    if (!start || !goal) break;  // nowhere to stand: no stream
+    task.start = *start;
+    task.goal = *goal;
+    tasks.push_back(std::move(task));
+  }
+  return tasks;
+}
+
+Simulation simulate(planner::Planner& planner, std::vector<scenario::Task> tasks, const SimulationOptions& options) {
+  std::stable_sort(tasks.begin(), tasks.end(),
+                   [](const scenario::Task& a, const scenario::Task& b) { return a.release < b.release; });
+  Simulation sim;
+  sim.tasks = tasks;
+  std::vector<double> replan_of(tasks.size(), 0.0);
+  {
+    planner::Session session(planner);
+    // Releases together (equal, or in one window) are planned at once: at
+    // the release, or when the window closes.
+    std::size_t i = 0;
+    while (i < tasks.size()) {
+      const double at = options.window && *options.window > 0
+                            ? (std::floor(tasks[i].release / *options.window) + 1.0) * *options.window
+                            : tasks[i].release;
+      std::size_t j = i;
+      while (j < tasks.size() && (options.window ? tasks[j].release < at : tasks[j].release == at)) ++j;
+      session.add({tasks.begin() + static_cast<std::ptrdiff_t>(i), tasks.begin() + static_cast<std::ptrdiff_t>(j)}, at,
+                  options.stop);
+      for (std::size_t k = i; k < j; ++k) replan_of[k] = session.replannings().back().seconds;
+      i = j;
+    }
+    session.finish();
+    sim.history = session.history();
+    sim.replannings = session.replannings();
+  }
+  sim.offline = planner.plan({.tasks = tasks, .stop = options.stop});
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const int t = static_cast<int>(i);
+    ArrivalRow row{tasks[i].name, tasks[i].release};
+    row.pickup = event_time(sim.history, t, schedule::EventKind::pickup);
+    row.delivered = event_time(sim.history, t, schedule::EventKind::dropoff);
+    if (row.delivered >= 0) row.service_time = row.delivered - row.release;
+    row.replan_s = replan_of[i];
+    const planner::TaskPlan* plan = plan_of(sim.history, t);
+    row.status = plan ? planner::to_string(plan->status) : "unscheduled";
+    sim.rows.push_back(std::move(row));
+  }
+  sim.summary = summarise(sim.rows, sim.offline, static_cast<int>(sim.replannings.size()));
+  return sim;
+}
+
+double quantile(std::vector<double> values, double q) {
+  if (values.empty()) return 0.0;
+  std::sort(values.begin(), values.end());
+  const double at = q * static_cast<double>(values.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(at));
+  const std::size_t hi = std::min(lo + 1, values.size() - 1);
+  return values[lo] + (values[hi] - values[lo]) * (at - static_cast<double>(lo));
+}
+
+SimulationSummary summarise(const std::vector<ArrivalRow>& rows, const planner::PlanResult& offline, int replannings) {
+  SimulationSummary s;
+  s.payloads = static_cast<int>(rows.size());
+  s.replannings = replannings;
+  std::vector<double> service, replan;
+  for (const auto& row : rows) {
+    replan.push_back(row.replan_s);
+    if (row.delivered < 0) continue;
+    ++s.delivered;
+    service.push_back(row.service_time);
+    s.span_s = std::max(s.span_s, row.delivered);
+  }
+  if (s.span_s > 0) s.throughput_per_hour = s.delivered * 3600.0 / s.span_s;
+  for (const double v : service) s.mean_service_s += v / static_cast<double>(service.size());
+  s.p95_service_s = quantile(service, 0.95);
+  s.p50_replan_s = quantile(replan, 0.50);
+  s.p99_replan_s = quantile(replan, 0.99);
+  std::vector<double> offline_service;
+  for (std::size_t i = 0; i < offline.queried.size(); ++i) {
+    const double d = event_time(offline, static_cast<int>(i), schedule::EventKind::dropoff);
+    if (d >= 0) offline_service.push_back(d - offline.queried[i].release);
+  }
+  s.offline_delivered = static_cast<int>(offline_service.size());
+  for (const double v : offline_service) s.offline_mean_service_s += v / static_cast<double>(offline_service.size());
+  if (s.offline_mean_service_s > 0) s.service_ratio = s.mean_service_s / s.offline_mean_service_s;
+  return s;
+}
+
+std::string arrivals_csv(const std::vector<ArrivalRow>& rows) {
+  std::string out = "task,release,pickup,delivered,service_time,replan_s,status\n";
+  const auto cell = [](double v) {
+    if (v < 0) return std::string();
+    char text[64];
+    std::snprintf(text, sizeof text, "%.6f", v);
+    return std::string(text);
+  };
+  for (const auto& r : rows) {
+    // Names are the user's: quoted as RFC 4180 says when they need it.
+    std::string name = r.task;
+    if (name.find_first_of(",\"\n\r") != std::string::npos) {
+      std::string quoted = "\"";
+      for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+      name = quoted + "\"";
+    }
+    out += name + "," + cell(r.release) + "," + cell(r.pickup) + "," + cell(r.delivered) + "," + cell(r.service_time) +
+           "," + cell(r.replan_s) + "," + r.status + "\n";
+  }
+  return out;
+}
+
+std::string summary_json(const SimulationSummary& s) {
+  const nlohmann::json j = {
+      {"payloads", s.payloads},
+      {"delivered", s.delivered},
+      {"span_s", s.span_s},
+      {"throughput_per_hour", s.throughput_per_hour},
+      {"mean_service_s", s.mean_service_s},
+      {"p95_service_s", s.p95_service_s},
+      {"p50_replan_s", s.p50_replan_s},
+      {"p99_replan_s", s.p99_replan_s},
+      {"replannings", s.replannings},
+      {"offline", {{"delivered", s.offline_delivered}, {"mean_service_s", s.offline_mean_service_s}}},
+      {"service_ratio", s.service_ratio}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace itplan::run

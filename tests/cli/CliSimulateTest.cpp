@@ -1,0 +1,115 @@
+// `itplan simulate` as a user runs it: a stream of payloads, the executed
+// history checked by the independent checker, arrivals files' errors located.
+#include "support/Command.hpp"
+#include "support/PlanChecker.hpp"
+#include "support/PlanJson.hpp"
+
+#include <itplan/io/Arrivals.hpp>
+#include <itplan/io/ScenarioLoader.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace itplan::test {
+namespace {
+
+// Checks DIR/plan.json against the scenario with the run's tasks (DIR/tasks.jsonl).
+CheckReport check_history(const std::string& scenario_file, const fs::path& dir) {
+  io::LoadedScenario loaded = io::load_scenario_file(scenario_file);
+  loaded.scenario.tasks = io::read_arrivals_file((dir / "tasks.jsonl").string(), loaded.scenario);
+  return check_plan(loaded.scenario, loaded.free_spaces, nlohmann::json::parse(slurp(dir / "plan.json")));
+}
+
+TEST(CliSimulate, APoissonStreamIsDeliveredAndTheHistoryChecks) {
+  const fs::path dir = fresh_temp_dir("simulate-rate");
+  const std::string river = kExamples + "river.yaml";
+  const CommandRun r = itplan("simulate " + river + " --out " + dir.string() + " --rate 3 --payloads 5 --seed 4");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("delivered 5 of 5 payloads"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("online/offline"), std::string::npos) << r.out;
+  const CheckReport report = check_history(river, dir);
+  EXPECT_TRUE(report.ok()) << report.str();
+  const nlohmann::json plan = nlohmann::json::parse(slurp(dir / "plan.json"));
+  ASSERT_EQ(plan["tasks"].size(), 5u);
+  double last_release = 0.0;
+  for (const auto& t : plan["tasks"]) {
+    EXPECT_EQ(t["status"], "solved");
+    EXPECT_GE(t["release"].get<double>(), last_release);  // in release order
+    last_release = t["release"].get<double>();
+    EXPECT_NEAR(t["service_time"].get<double>(), t["delivered"].get<double>() - t["release"].get<double>(), 1e-9);
+  }
+  EXPECT_GT(last_release, 0.0);
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["delivered"], 5);
+  EXPECT_EQ(summary["offline"]["delivered"], 5);
+  EXPECT_GT(summary["service_ratio"].get<double>(), 0.0);
+
+  // The stream replayed from tasks.jsonl gives the same history.
+  const fs::path again = fresh_temp_dir("simulate-replay");
+  const CommandRun replay = itplan("simulate " + river + " --out " + again.string() + " --arrivals " +
+                                   (dir / "tasks.jsonl").string() + " --seed 4");
+  ASSERT_EQ(replay.status, 0) << replay.err;
+  EXPECT_EQ(untimed(nlohmann::json::parse(slurp(again / "plan.json"))), untimed(plan));
+  EXPECT_EQ(slurp(again / "tasks.jsonl"), slurp(dir / "tasks.jsonl"));
+}
+
+TEST(CliSimulate, AnArrivalsFileErrorIsLocatedAndNothingIsWritten) {
+  const fs::path dir = fresh_temp_dir("simulate-bad");
+  fs::create_directories(dir);
+  std::ofstream(dir / "summary.json") << "{}";  // an earlier run's: kept when this one is refused
+  const std::string file = write_temp("arrivals-bad.jsonl",
+                                      "{\"name\": \"a\", \"start\": [5, 30], \"goal\": [95, 30], \"release\": 5}\n"
+                                      "\n"
+                                      "{\"name\": \"b\", \"start\": [5, 30], \"goal\": [95], \"release\": 3}\n"
+                                      "{\"name\": \"c\", \"start\": [5, 30], \"goal\": [95, 30], \"release\": 1}\n"
+                                      "{\"name\": \"d\", \"start\": [5, 30], \"goal\": [95, 30] \"release\": 9}\n");
+  const CommandRun r = itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --arrivals " + file);
+  EXPECT_EQ(r.status, 2) << r.out << r.err;
+  EXPECT_NE(r.err.find(file + ":3:33: error: goal: expected [x, y] (two numbers), found [95]"), std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(file + ":4:51: error: release: expected releases in order: 1 s comes after 5 s"),
+            std::string::npos)
+      << r.err;
+  EXPECT_NE(r.err.find(file + ":5:"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+  EXPECT_EQ(slurp(dir / "summary.json"), "{}");
+
+  // A point off the map is the scenario's rule, located at its line and key.
+  const std::string off =
+      write_temp("arrivals-off.jsonl", "{\"name\": \"a\", \"start\": [5, 30], \"goal\": [500, 30], \"release\": 0}\n");
+  const CommandRun o = itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --arrivals " + off);
+  EXPECT_EQ(o.status, 2);
+  EXPECT_NE(o.err.find(off + ":1:33: error: goal: point (500, 30) lies outside the world bounds"), std::string::npos)
+      << o.err;
+  const CommandRun missing =
+      itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --arrivals /nonexistent.jsonl");
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.err.find("/nonexistent.jsonl:1:1: error: cannot read the arrivals: no such file"),
+            std::string::npos)
+      << missing.err;
+  // --rate needs --payloads.
+  EXPECT_EQ(itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --rate 2").status, 2);
+}
+
+TEST(CliSimulate, TheScenarioTasksArriveAtTheirReleasesAndAWindowGathersThem) {
+  const fs::path dir = fresh_temp_dir("simulate-window");
+  const std::string file = write_temp("arrivals-window.jsonl",
+                                      "{\"name\": \"a\", \"start\": [5, 30], \"goal\": [95, 30], \"release\": 0}\n"
+                                      "{\"name\": \"b\", \"start\": [95, 20], \"goal\": [5, 20], \"release\": 4}\n"
+                                      "{\"name\": \"c\", \"start\": [10, 50], \"goal\": [90, 10], \"release\": 25}\n");
+  const CommandRun r =
+      itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --arrivals " + file + " --window 10");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["replannings"], 2);  // [0, 10) and [20, 30)
+  const nlohmann::json plan = nlohmann::json::parse(slurp(dir / "plan.json"));
+  for (const auto& e : plan["schedule"]["events"])
+    if (e["event"] == "pickup") EXPECT_GE(e["time"].get<double>(), e["task"] == "c" ? 30.0 : 10.0) << e;
+  const CheckReport report = check_history(kExamples + "river.yaml", dir);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
+}  // namespace
+}  // namespace itplan::test
