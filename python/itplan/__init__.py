@@ -31,6 +31,7 @@ _itplan._set_input_error(InputError)
 Scenario = _itplan.Scenario
 Plan = _itplan.Plan
 Planner = _itplan.Planner
+Session = _itplan.Session
 load = _itplan.load
 plan = _itplan.plan
 place = _itplan.place
@@ -101,4 +102,4 @@ def plot(plan, ax=None):
     ax.set_ylabel("y (m)")
     return ax
 
-__all__ = ["InputError", "Scenario", "Plan", "Planner", "load", "plan", "place", "import_map", "plot", "DEFAULT_SEED"]
+__all__ = ["InputError", "Scenario", "Plan", "Planner", "Session", "load", "plan", "place", "import_map", "plot", "DEFAULT_SEED"]

@@ -7,6 +7,7 @@
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/maps/MapImport.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
+#include <itplan/planner/Session.hpp>
 #include <itplan/render/Picture.hpp>
 
 #include <pybind11/numpy.h>
@@ -232,6 +233,43 @@ PyScenario place(const PyScenario& s, std::optional<std::uint64_t> seed) {
   });
 }
 
+// tasks[i] of a Python list: {'name', 'start', 'goal'} and optionally
+// 'radius' and 'release' (else `release`).
+scenario::Task task_of(const py::dict& t, std::size_t i, double release) {
+  const auto bad = [&] {
+    return py::value_error(
+        "tasks[" + std::to_string(i) +
+        "]: expected {'name': str, 'start': [x, y], 'goal': [x, y], 'radius': float, 'release': float}");
+  };
+  scenario::Task task;
+  task.release = release;
+  try {
+    if (!t.contains("name") || !t.contains("start") || !t.contains("goal")) throw bad();
+    task.name = py::cast<std::string>(t["name"]);
+    const auto start = py::cast<std::vector<double>>(t["start"]);
+    const auto goal = py::cast<std::vector<double>>(t["goal"]);
+    if (start.size() != 2 || goal.size() != 2) throw bad();
+    task.start = {start[0], start[1]};
+    task.goal = {goal[0], goal[1]};
+    if (t.contains("radius")) task.radius = py::cast<double>(t["radius"]);
+    if (t.contains("release")) task.release = py::cast<double>(t["release"]);
+  } catch (const py::cast_error&) {
+    throw bad();
+  }
+  return task;
+}
+
+// A session's plan as a Plan: its tasks are the session's.
+PyPlan plan_of(const planner::Planner& planner, planner::PlanResult result) {
+  auto out = std::make_shared<python::PlannedScenario>();
+  out->scenario = planner.scenario();
+  out->scenario.tasks = result.queried;
+  out->seed = planner.seed();
+  out->json = io::plan_json(out->scenario, result, out->seed);
+  out->result = std::move(result);
+  return PyPlan{std::move(out)};
+}
+
 // Build once, answer many queries. One query at a time: a second thread that
 // calls in while one plans is refused (RuntimeError), never left to race.
 class PyPlanner {
@@ -251,33 +289,12 @@ class PyPlanner {
     check_time_limit(time_limit);
     planner::PlanRequest request{.method = m};
     if (tasks) {
-      for (std::size_t i = 0; i < tasks->size(); ++i) {
-        const py::dict& t = (*tasks)[i];
-        const auto bad = [&] {
-          return py::value_error(
-              "tasks[" + std::to_string(i) +
-              "]: expected {'name': str, 'start': [x, y], 'goal': [x, y], 'radius': float, 'release': float}");
-        };
-        scenario::Task task;
-        try {
-          if (!t.contains("name") || !t.contains("start") || !t.contains("goal")) throw bad();
-          task.name = py::cast<std::string>(t["name"]);
-          const auto start = py::cast<std::vector<double>>(t["start"]);
-          const auto goal = py::cast<std::vector<double>>(t["goal"]);
-          if (start.size() != 2 || goal.size() != 2) throw bad();
-          task.start = {start[0], start[1]};
-          task.goal = {goal[0], goal[1]};
-          if (t.contains("radius")) task.radius = py::cast<double>(t["radius"]);
-          if (t.contains("release")) task.release = py::cast<double>(t["release"]);
-        } catch (const py::cast_error&) {
-          throw bad();
-        }
-        request.tasks.push_back(task);
-      }
+      for (std::size_t i = 0; i < tasks->size(); ++i) request.tasks.push_back(task_of((*tasks)[i], i, 0.0));
       if (request.tasks.empty()) throw py::value_error("tasks is empty; give None for the scenario's own tasks");
     }
     std::unique_lock<std::mutex> busy(lock_, std::try_to_lock);
     if (!busy.owns_lock()) throw_busy();
+    refuse_in_session();
     const core::CancelToken cancel;
     request.stop = time_limit ? core::StopCondition::after(*time_limit) : core::StopCondition();
     request.stop.cancelled_by(cancel);
@@ -289,6 +306,7 @@ class PyPlanner {
   void forget() {
     std::unique_lock<std::mutex> busy(lock_, std::try_to_lock);
     if (!busy.owns_lock()) throw_busy();
+    refuse_in_session();
     planner_->forget();
   }
 
@@ -301,7 +319,22 @@ class PyPlanner {
                                planner_->robot_starts());
   }
 
+  // An online session borrows the planner: no other query while it is open.
+  std::mutex& lock() { return lock_; }
+  planner::Planner& planner() { return *planner_; }
+  void open_session() {
+    refuse_in_session();
+    in_session_ = true;
+  }
+  void close_session() { in_session_ = false; }
+
  private:
+  void refuse_in_session() const {
+    if (!in_session_) return;
+    PyErr_SetString(PyExc_RuntimeError,
+                    "an itplan.Session is open on this Planner; close it (session.close()) before planning again");
+    throw py::error_already_set();
+  }
   [[noreturn]] static void throw_busy() {
     PyErr_SetString(PyExc_RuntimeError,
                     "this Planner is answering a query in another thread; use one Planner per thread");
@@ -310,6 +343,7 @@ class PyPlanner {
   std::shared_ptr<const io::LoadedScenario> loaded_;
   std::shared_ptr<planner::Planner> planner_;
   std::mutex lock_;
+  bool in_session_ = false;
 };
 
 // `self` as a Planner, when its __init__ ran (`Planner.__new__(Planner)`
@@ -323,6 +357,85 @@ PyPlanner& planner_of(py::handle self) {
   }
   return py::cast<PyPlanner&>(self);
 }
+
+// An online session over a Planner (planner/Session.hpp): tasks added while
+// the fleet works. It holds the Planner, which plans nothing else while the
+// session is open; close() (or the end of a `with` block) gives it back.
+class PySession {
+ public:
+  explicit PySession(py::object planner) : owner_(std::move(planner)), planner_(planner_of(owner_)) {
+    const auto guard = locked();
+    planner_.open_session();
+    session_ = std::make_unique<planner::Session>(planner_.planner());
+  }
+  ~PySession() {
+    session_.reset();
+    planner_.close_session();
+  }
+  void close() {
+    const auto guard = locked();
+    session_.reset();
+    planner_.close_session();
+  }
+
+  PyPlan add(const std::vector<py::dict>& tasks, double now, std::optional<double> time_limit) {
+    check_time_limit(time_limit);
+    check_now(now);
+    std::vector<scenario::Task> added;
+    for (std::size_t i = 0; i < tasks.size(); ++i) added.push_back(task_of(tasks[i], i, now));
+    const auto guard = locked();
+    planner::Session& session = open();
+    const core::CancelToken cancel;
+    core::StopCondition stop = time_limit ? core::StopCondition::after(*time_limit) : core::StopCondition();
+    stop.cancelled_by(cancel);
+    run_interruptibly(cancel, [&] { return session.add(added, now, stop).tasks.size(); });
+    return plan_of(planner_.planner(), session.plan());
+  }
+  void advance(double now) {
+    check_now(now);
+    const auto guard = locked();
+    open().advance(now);
+  }
+  void finish() {
+    const auto guard = locked();
+    open().finish();
+  }
+  PyPlan plan() {
+    const auto guard = locked();
+    return plan_of(planner_.planner(), open().plan());
+  }
+  PyPlan history() {
+    const auto guard = locked();
+    return plan_of(planner_.planner(), open().history());
+  }
+  double clock() {
+    const auto guard = locked();
+    return open().clock();
+  }
+
+ private:
+  static void check_now(double now) {
+    if (!(now >= 0 && std::isfinite(now))) throw py::value_error("now must be a number of seconds, at least 0");
+  }
+  std::unique_lock<std::mutex> locked() {
+    std::unique_lock<std::mutex> busy(planner_.lock(), std::try_to_lock);
+    if (!busy.owns_lock()) {
+      PyErr_SetString(PyExc_RuntimeError, "this Session's Planner is busy in another thread; one call at a time");
+      throw py::error_already_set();
+    }
+    return busy;
+  }
+  planner::Session& open() {
+    if (!session_) {
+      PyErr_SetString(PyExc_RuntimeError, "this itplan.Session is closed");
+      throw py::error_already_set();
+    }
+    return *session_;
+  }
+  py::object owner_;  // keeps the Planner alive
+  PyPlanner& planner_;
+  std::unique_ptr<planner::Session> session_;
+};
 
 // The world as Python objects, for itplan.plot: bounds, the default terrain,
 // terrain regions (kind, polygon, holes) in painting order, obstacles.
@@ -472,6 +585,25 @@ PYBIND11_MODULE(_itplan, m) {
           "forget", [](py::handle self) { planner_of(self).forget(); },
           "Drops the last query's task nodes; the roadmap and its verdicts stay.")
       .def("_roadmap_graphml", [](py::handle self) { return planner_of(self).roadmap_graphml(); });
+
+  py::class_<PySession>(m, "Session",
+                        "Online operation (docs/formats.md section 9): tasks added while the fleet works, at a clock "
+                        "that only moves forward. What has begun stays; the rest is replanned with each addition. "
+                        "The Planner plans nothing else while the session is open (close() or a with block).")
+      .def(py::init<py::object>(), py::arg("planner"))
+      .def("add", &PySession::add, py::arg("tasks"), py::arg("now"), py::arg("time_limit") = py::none(),
+           "Adds tasks ({name, start, goal, radius, release}; release defaults to now) at time now and returns "
+           "the plan as it stands (committed and planned). Raises ValueError for tasks the scenario rejects or a "
+           "name the session has; nothing changes then. Releases the GIL; Ctrl-C stops it.")
+      .def("advance", &PySession::advance, py::arg("now"), "Moves the clock and commits what has begun by then.")
+      .def("finish", &PySession::finish, "Commits everything planned: the history is then the whole plan.")
+      .def("plan", &PySession::plan, "The plan as it stands: what is committed and what is planned.")
+      .def("history", &PySession::history,
+           "The committed part as a Plan: committed tasks solved, the others unscheduled (not begun).")
+      .def_property_readonly("clock", &PySession::clock, "The session's clock, in seconds.")
+      .def("close", &PySession::close, "Ends the session; the Planner plans again.")
+      .def("__enter__", [](py::object self) { return self; })
+      .def("__exit__", [](PySession& s, py::args) { s.close(); });
 
   m.attr("DEFAULT_SEED") = run::kDefaultSeed;
   m.def(

@@ -1,0 +1,98 @@
+"""Online operation from Python and the command line: itplan.Session, and
+`itplan simulate`'s figures recomputed by pandas from its arrivals.csv."""
+import json
+import os
+import subprocess
+
+import numpy
+import pandas
+import pytest
+
+import itplan
+from support import EXAMPLES, ITPLAN, without_timings
+
+RIVER = os.path.join(EXAMPLES, "river.yaml")
+
+
+def events_of(plan, task):
+    return {e["event"]: e["time"] for e in json.loads(plan.to_json())["schedule"]["events"] if e["task"] == task
+            and e["event"] != "handoff"}
+
+
+def test_a_payload_added_while_the_boat_is_under_way_is_delivered_after_its_release():
+    planner = itplan.Planner(itplan.load(RIVER), seed=7)
+    with itplan.Session(planner) as session:
+        first = session.add([{"name": "east", "start": [5, 30], "goal": [95, 30]}], now=0.0)
+        assert first.status == "solved"
+        plan = session.add([{"name": "west", "start": [95, 20], "goal": [5, 20]}], now=20.0)
+        assert session.clock == 20.0
+        assert events_of(plan, "west")["pickup"] >= 20.0  # released when added
+        session.finish()
+        history = session.history()
+        document = json.loads(history.to_json())
+        assert [t["task"] for t in document["tasks"]] == ["east", "west"]
+        assert all(t["status"] == "solved" for t in document["tasks"])
+        west = document["tasks"][1]
+        assert west["release"] == 20.0
+        assert west["service_time"] == pytest.approx(west["delivered"] - 20.0)
+        # The past stands: the first plan's trajectories up to 20 s are the history's.
+        for robot in ["truck1", "truck2", "boat1"]:
+            a, b = first.trajectory(robot), history.trajectory(robot)
+            for t in numpy.linspace(0.0, 20.0, 41):
+                assert numpy.allclose([numpy.interp(t, a[:, 0], a[:, k]) for k in (1, 2)],
+                                      [numpy.interp(t, b[:, 0], b[:, k]) for k in (1, 2)], atol=1e-9)
+    # Closed: the planner plans again.
+    assert planner.plan().status == "solved"
+
+
+def test_a_session_borrows_its_planner_and_refuses_bad_tasks_unchanged():
+    planner = itplan.Planner(itplan.load(RIVER), seed=7)
+    session = itplan.Session(planner)
+    session.add([{"name": "east", "start": [5, 30], "goal": [95, 30]}], now=0.0)
+    with pytest.raises(RuntimeError, match="Session is open"):
+        planner.plan()
+    with pytest.raises(RuntimeError, match="Session is open"):
+        itplan.Session(planner)
+    before = without_timings(json.loads(session.plan().to_json()))
+    with pytest.raises(ValueError, match="name"):
+        session.add([{"name": "east", "start": [5, 20], "goal": [95, 20]}], now=5.0)
+    with pytest.raises(ValueError, match="bounds"):
+        session.add([{"name": "far", "start": [500, 20], "goal": [95, 20]}], now=5.0)
+    with pytest.raises(ValueError, match="now"):
+        session.add([{"name": "x", "start": [5, 20], "goal": [95, 20]}], now=float("nan"))
+    assert without_timings(json.loads(session.plan().to_json())) == before
+    assert session.clock == 0.0
+    session.close()
+    with pytest.raises(RuntimeError, match="closed"):
+        session.plan()
+    assert planner.plan().status == "solved"
+
+
+def test_simulate_summary_is_what_its_arrivals_csv_says(tmp_path):
+    out = tmp_path / "sim"
+    run = subprocess.run([ITPLAN, "simulate", os.path.join(EXAMPLES, "harbour.yaml"), "--out", str(out), "--rate", "2",
+                          "--payloads", "8", "--seed", "3"], capture_output=True, text=True, timeout=600)
+    assert run.returncode == 0, run.stderr
+    rows = pandas.read_csv(out / "arrivals.csv")
+    summary = json.loads((out / "summary.json").read_text())
+    assert list(rows.columns) == ["task", "release", "pickup", "delivered", "service_time", "replan_s", "status"]
+    assert len(rows) == summary["payloads"] == 8
+    assert (rows["status"] == "solved").all()
+    assert (rows["pickup"] >= rows["release"] - 1e-9).all()
+    assert numpy.allclose(rows["service_time"], rows["delivered"] - rows["release"], atol=1e-5)
+    assert summary["delivered"] == rows["delivered"].notna().sum()
+    assert summary["mean_service_s"] == pytest.approx(rows["service_time"].mean(), abs=1e-5)
+    assert summary["p95_service_s"] == pytest.approx(numpy.percentile(rows["service_time"], 95), abs=1e-5)
+    assert summary["p50_replan_s"] == pytest.approx(numpy.percentile(rows["replan_s"], 50), abs=1e-5)
+    assert summary["p99_replan_s"] == pytest.approx(numpy.percentile(rows["replan_s"], 99), abs=1e-5)
+    assert summary["span_s"] == pytest.approx(rows["delivered"].max(), abs=1e-5)
+    assert summary["throughput_per_hour"] == pytest.approx(8 * 3600 / rows["delivered"].max(), rel=1e-6)
+    assert summary["service_ratio"] == pytest.approx(summary["mean_service_s"] / summary["offline"]["mean_service_s"])
+    assert "online/offline" in run.stdout
+    # The same seed draws the same stream and gives the same history.
+    again = tmp_path / "again"
+    subprocess.run([ITPLAN, "simulate", os.path.join(EXAMPLES, "harbour.yaml"), "--out", str(again), "--rate", "2",
+                    "--payloads", "8", "--seed", "3"], check=True, capture_output=True, timeout=600)
+    assert (again / "tasks.jsonl").read_text() == (out / "tasks.jsonl").read_text()
+    assert without_timings(json.loads((again / "plan.json").read_text())) == \
+        without_timings(json.loads((out / "plan.json").read_text()))
