@@ -7,7 +7,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build ccache pkg-config git
+  build-essential cmake ninja-build ccache pkg-config git curl
   libeigen3-dev libboost-graph-dev libfcl-dev libnlopt-cxx-dev
   libcgal-dev libgmp-dev libmpfr-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev
@@ -17,7 +17,7 @@ packages=(
   python3 python3-networkx python3-matplotlib python3-pil
   chromium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
-  python3-geopandas libompl-dev locales
+  python3-geopandas python3-pandas libompl-dev locales libcpp-httplib-dev
 )
 
 # A locale whose decimal mark is a comma, for the test that numbers in text

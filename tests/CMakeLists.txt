@@ -88,7 +88,7 @@ itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp
 itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run itplan_test_checker COMMAND)
 itplan_tests(cli
   SOURCES cli/CliTest.cpp cli/CliOutputTest.cpp cli/CliBenchTest.cpp cli/CliPlaceTest.cpp cli/CliHardeningTest.cpp
-          cli/CliSimulateTest.cpp
+          cli/CliSimulateTest.cpp cli/CliServeTest.cpp
   LIBRARIES itplan::io itplan_test_checker COMMAND)
 
 # No module includes a floor above its own (the layer rule, CONTRIBUTING.md).
@@ -134,6 +134,11 @@ if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM)
     COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
             ${PROJECT_SOURCE_DIR}/examples/river.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-hostile --hostile-names)
   set_tests_properties(io.viewer_chromium.hostile_names PROPERTIES TIMEOUT 600)
+  # itplan serve's live viewer, from the running service.
+  add_test(NAME io.serve_viewer_chromium
+    COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_serve_viewer.py $<TARGET_FILE:itplan>
+            ${ITPLAN_CHROMIUM} ${PROJECT_SOURCE_DIR}/examples/river.yaml ${CMAKE_CURRENT_BINARY_DIR}/serve-viewer)
+  set_tests_properties(io.serve_viewer_chromium PROPERTIES TIMEOUT 600)
 else()
   message(WARNING "chromium not found: the viewer's browser test is left out (scripts/install-deps.sh installs it)")
 endif()

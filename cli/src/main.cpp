@@ -7,6 +7,7 @@
 #include "PlaceCommand.hpp"
 #include "PlanCommand.hpp"
 #include "RenderCommand.hpp"
+#include "ServeCommand.hpp"
 #include "SimulateCommand.hpp"
 #include "ValidateCommand.hpp"
 
@@ -40,6 +41,7 @@ int main(int argc, char** argv) {
   add_place_command(app, run);
   add_import_map_command(app, run);
   add_simulate_command(app, run);
+  add_serve_command(app, run);
 
   try {
     app.parse(argc, argv);

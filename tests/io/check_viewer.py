@@ -61,23 +61,7 @@ def check(chromium, html, plan, workdir, tag):
     urls = set(re.findall(r"https?://[^\s\"'<>)]+", text)) - {"http://www.w3.org/2000/svg"}
     assert not urls, f"{html} refers to {urls}"
     assert not re.search(r"<(script|link|img)[^>]+(src|href)=", text), f"{html} loads a file"
-    scene = json.loads(re.search(r'<script id="scene" type="application/json">(.*?)</script>', text, re.S).group(1))
-    base = re.search(r'<div id="base">(.*?)</div>', text, re.S).group(1)
-    svg = ET.fromstring(base)
-    width, height = float(svg.get("width")), float(svg.get("height"))
-    # The map's frame, from the SVG itself: the default terrain is the world's bounds.
-    terrain = next(g for g in svg.iter(SVG + "g") if g.get("class") == "terrain")
-    corners = [tuple(map(float, p.split(","))) for p in terrain.find(SVG + "path").get("d").strip("MZ").split("L")]
-    x0, x1 = min(c[0] for c in corners), max(c[0] for c in corners)
-    y0, y1 = min(c[1] for c in corners), max(c[1] for c in corners)
-    bounds = plan["world_bounds"]
-    sx, sy = (x1 - x0) / (bounds[2] - bounds[0]), (y1 - y0) / (bounds[3] - bounds[1])
-    assert abs(sx - sy) < 1e-6 * sx, f"the map is not drawn to scale: {sx} against {sy}"
-
-    def px(x, y):
-        return x0 + (x - bounds[0]) * sx, CONTROLS + y0 + (bounds[3] - y) * sy
-
-    size = (int(width) + 20, int(CONTROLS + height + 220))
+    scene, px, size = frame_of(text, plan["world_bounds"])
     robots = plan["schedule"]["robots"]
     types = {r["name"]: scene["types"][r["type"]] for r in scene["robots"]}
     makespan = plan["schedule"]["makespan"]
@@ -87,16 +71,42 @@ def check(chromium, html, plan, workdir, tag):
         image = screenshot(chromium, html, t, size, os.path.join(workdir, f"{tag}-t{t}.png"))
         for r in robots:
             x, y, theta = pose_at(r["trajectory"], t)
-            kind = types[r["robot"]]
-            # Behind the centre (the payload's diamond and its outline sit on
-            # it, the bow ahead): three quarters of the way to the stern.
-            back = 0.6 * kind["circle"] if "circle" in kind else 0.75 * max(p[0] for p in kind["polygon"])
-            u, v = px(x - back * math.cos(theta), y - back * math.sin(theta))
-            pixel = image.getpixel((int(round(u)), int(round(v))))
-            if not near(pixel, hex_rgb(kind["colour"]), 40):
-                problems.append(f"{tag} t={t}: {r['robot']} should stand at ({x:.2f}, {y:.2f}) "
-                                f"[pixel ({u:.0f}, {v:.0f})] in {kind['colour']}, found {pixel}")
+            problems += robot_problems(image, px, types[r["robot"]], r["robot"], (x, y, theta), f"{tag} t={t}")
     return problems
+
+
+def robot_problems(image, px, kind, name, pose, where):
+    """Whether the robot is drawn at the pose in its type's colour: a problem, or none."""
+    x, y, theta = pose
+    # Behind the centre (the payload's diamond and its outline sit on
+    # it, the bow ahead): three quarters of the way to the stern.
+    back = 0.6 * kind["circle"] if "circle" in kind else 0.75 * max(p[0] for p in kind["polygon"])
+    u, v = px(x - back * math.cos(theta), y - back * math.sin(theta))
+    pixel = image.getpixel((int(round(u)), int(round(v))))
+    if near(pixel, hex_rgb(kind["colour"]), 40):
+        return []
+    return [f"{where}: {name} should stand at ({x:.2f}, {y:.2f}) [pixel ({u:.0f}, {v:.0f})] in {kind['colour']}, "
+            f"found {pixel}"]
+
+
+def frame_of(text, bounds):
+    """The viewer's scene, the world-to-pixel map of its screenshots, and the window size that shows it all."""
+    scene = json.loads(re.search(r'<script id="scene" type="application/json">(.*?)</script>', text, re.S).group(1))
+    base = re.search(r'<div id="base">(.*?)</div>', text, re.S).group(1)
+    svg = ET.fromstring(base)
+    width, height = float(svg.get("width")), float(svg.get("height"))
+    # The map's frame, from the SVG itself: the default terrain is the world's bounds.
+    terrain = next(g for g in svg.iter(SVG + "g") if g.get("class") == "terrain")
+    corners = [tuple(map(float, p.split(","))) for p in terrain.find(SVG + "path").get("d").strip("MZ").split("L")]
+    x0, x1 = min(c[0] for c in corners), max(c[0] for c in corners)
+    y0, y1 = min(c[1] for c in corners), max(c[1] for c in corners)
+    sx, sy = (x1 - x0) / (bounds[2] - bounds[0]), (y1 - y0) / (bounds[3] - bounds[1])
+    assert abs(sx - sy) < 1e-6 * sx, f"the map is not drawn to scale: {sx} against {sy}"
+
+    def px(x, y):
+        return x0 + (x - bounds[0]) * sx, CONTROLS + y0 + (bounds[3] - y) * sy
+
+    return scene, px, (int(width) + 20, int(CONTROLS + height + 220))
 
 
 def hostile_copy(scenario, workdir):

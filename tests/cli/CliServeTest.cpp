@@ -1,0 +1,216 @@
+// `itplan serve` as a client meets it: started on 127.0.0.1 by the test,
+// spoken to with curl, stopped by SIGTERM, all bounded in time. The plan it
+// serves is read back and checked by the independent checker.
+#include "support/Command.hpp"
+#include "support/PlanChecker.hpp"
+#include "support/PlanJson.hpp"
+
+#include <itplan/io/ScenarioLoader.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <poll.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+#include <regex>
+#include <thread>
+
+namespace itplan::test {
+namespace {
+
+// The service on a free port of 127.0.0.1; stopped (SIGTERM) when it goes.
+class Service {
+ public:
+  explicit Service(const std::string& scenario, const std::vector<std::string>& extra = {}) {
+    int out[2];
+    if (pipe(out) != 0) return;
+    pid_ = fork();
+    if (pid_ == 0) {
+      prctl(PR_SET_PDEATHSIG, SIGTERM);  // never outlives a test that crashed
+      dup2(out[1], STDOUT_FILENO);
+      close(out[0]);
+      std::vector<std::string> args{itplan_exe(), "serve", scenario, "--port", "0", "-q"};
+      args.insert(args.end(), extra.begin(), extra.end());
+      std::vector<char*> argv;
+      for (auto& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      execv(argv[0], argv.data());
+      _exit(127);
+    }
+    close(out[1]);
+    // The line saying where it listens, within two minutes (it builds first).
+    std::string text;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::minutes(2);
+    std::smatch m;
+    static const std::regex where("http://127\\.0\\.0\\.1:([0-9]+)/");
+    while (!std::regex_search(text, m, where) && std::chrono::steady_clock::now() < deadline) {
+      pollfd p{out[0], POLLIN, 0};
+      if (poll(&p, 1, 1000) <= 0) continue;
+      char buffer[256];
+      const ssize_t n = read(out[0], buffer, sizeof buffer);
+      if (n <= 0) break;
+      text.append(buffer, static_cast<std::size_t>(n));
+    }
+    close(out[0]);
+    if (std::regex_search(text, m, where)) port_ = std::stoi(m[1]);
+  }
+  ~Service() { stop(); }
+  // SIGTERM, then its exit status within ten seconds (-1: it had to be killed).
+  int stop() {
+    if (pid_ <= 0) return status_;
+    kill(pid_, SIGTERM);
+    for (int i = 0; i < 200; ++i) {
+      int raw = 0;
+      if (waitpid(pid_, &raw, WNOHANG) == pid_) {
+        pid_ = 0;
+        return status_ = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+      }
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+    kill(pid_, SIGKILL);
+    waitpid(pid_, nullptr, 0);
+    pid_ = 0;
+    return status_ = -1;
+  }
+  int port() const { return port_; }
+  std::string url(const std::string& path) const { return "http://127.0.0.1:" + std::to_string(port_) + path; }
+
+ private:
+  pid_t pid_ = -1;
+  int port_ = -1;
+  int status_ = -1;
+};
+
+struct Reply {
+  int status = 0;
+  std::string body;
+};
+
+// An HTTP status as curl writes it; -1 for anything else.
+int status_of(const std::string& text) {
+  return text.size() == 3 && std::all_of(text.begin(), text.end(), ::isdigit) ? std::stoi(text) : -1;
+}
+
+// curl's answer: the body and the HTTP status.
+Reply curl(const std::string& args) {
+  const CommandRun r = run_command("curl -s -S --max-time 60 -w '\\n%{http_code}' " + args);
+  const auto cut = r.out.rfind('\n');
+  if (r.status != 0 || cut == std::string::npos) return {-1, r.out + r.err};
+  return {status_of(r.out.substr(cut + 1)), r.out.substr(0, cut)};
+}
+
+Reply post(const Service& s, const std::string& path, const std::string& body) {
+  return curl("-X POST -H 'Content-Type: application/json' --data-binary @" + write_temp("body.json", body) + " " +
+              s.url(path));
+}
+
+TEST(CliServe, TasksPostedAreDeliveredAndTheServedPlanChecks) {
+  const std::string river = kExamples + "river.yaml";
+  Service service(river);
+  ASSERT_GT(service.port(), 0) << "the service did not say where it listens";
+  const Reply first = post(service, "/tasks", R"({"name": "east", "start": [5, 30], "goal": [95, 30]})");
+  ASSERT_EQ(first.status, 200) << first.body;
+  const nlohmann::json answer = nlohmann::json::parse(first.body);
+  ASSERT_EQ(answer["tasks"].size(), 1u);
+  EXPECT_EQ(answer["tasks"][0]["status"], "solved");
+  EXPECT_GT(answer["tasks"][0]["delivered"].get<double>(), answer["tasks"][0]["pickup"].get<double>());
+
+  // The clock moves; a payload posted now is picked up no earlier.
+  const Reply advanced = post(service, "/advance", R"({"now": 20})");
+  ASSERT_EQ(advanced.status, 200) << advanced.body;
+  EXPECT_EQ(nlohmann::json::parse(advanced.body)["clock"], 20.0);
+  const Reply second = post(service, "/tasks", R"([{"name": "west", "start": [95, 20], "goal": [5, 20]}])");
+  ASSERT_EQ(second.status, 200) << second.body;
+  EXPECT_GE(nlohmann::json::parse(second.body)["tasks"][0]["pickup"].get<double>(), 20.0);
+
+  // Bad requests: 400 naming the field, and nothing changed.
+  const Reply plan_before = curl(service.url("/plan"));
+  ASSERT_EQ(plan_before.status, 200);
+  const struct {
+    std::string path, body, field;
+  } bad[] = {{"/tasks", R"({"name": "far", "start": [5, 30], "goal": [500, 30]})", "goal"},
+             {"/tasks", R"({"name": "east", "start": [5, 30], "goal": [95, 30]})", "name"},
+             {"/tasks",
+              R"([{"name": "ok", "start": [5, 30], "goal": [95, 30]}, {"name": "no", "start": [5], "goal": [9, 9]}])",
+              "[1].start"},
+             {"/tasks", R"({"name": "x", "start": [5, 30], "goal": [95, 30], "colour": "red"})", "colour"},
+             {"/tasks", "not json", ""},
+             {"/advance", R"({"now": 5})", "now"},
+             {"/advance", R"({"later": 5})", "now"}};
+  for (const auto& b : bad) {
+    const Reply r = post(service, b.path, b.body);
+    EXPECT_EQ(r.status, 400) << b.body << " -> " << r.body;
+    const nlohmann::json error = nlohmann::json::parse(r.body, nullptr, false);
+    ASSERT_TRUE(error.is_object()) << r.body;
+    EXPECT_EQ(error["field"], b.field) << r.body;
+    EXPECT_FALSE(error["error"].get<std::string>().empty());
+  }
+  const Reply robots_bad = curl("'" + service.url("/robots?t=soon") + "'");
+  EXPECT_EQ(robots_bad.status, 400);
+  const Reply plan_after = curl(service.url("/plan"));
+  EXPECT_EQ(untimed(nlohmann::json::parse(plan_after.body)), untimed(nlohmann::json::parse(plan_before.body)));
+
+  // GET /robots says where the plan has them.
+  const nlohmann::json plan = nlohmann::json::parse(plan_after.body);
+  const nlohmann::json robots = nlohmann::json::parse(curl("'" + service.url("/robots?t=12.5") + "'").body);
+  ASSERT_EQ(robots["robots"].size(), plan["schedule"]["robots"].size());
+  EXPECT_EQ(robots["t"], 12.5);
+
+  // Concurrent clients are served one at a time: every task lands.
+  std::vector<std::thread> clients;
+  std::vector<int> statuses(4, 0);
+  for (int i = 0; i < 4; ++i)
+    clients.emplace_back([&, i] {
+      const std::string name = "c" + std::to_string(i);
+      // Each client its own process and pipe (run_command's files are shared).
+      const std::string command =
+          "curl -s -o /dev/null -w '%{http_code}' --max-time 120 -X POST --data '{\"name\": \"" + name +
+          "\", \"start\": [" + std::to_string(8 + 2 * i) + ", 40], \"goal\": [92, 45]}' " + service.url("/tasks");
+      FILE* pipe = popen(command.c_str(), "r");
+      if (!pipe) return;
+      char code[8] = {};
+      const std::size_t n = fread(code, 1, 3, pipe);
+      pclose(pipe);
+      statuses[i] = status_of(std::string(code, n));
+    });
+  for (auto& c : clients) c.join();
+  for (const int s : statuses) EXPECT_EQ(s, 200);
+
+  // The plan served, checked: every payload delivered, no collision.
+  const nlohmann::json final_plan = nlohmann::json::parse(curl(service.url("/plan")).body);
+  io::LoadedScenario loaded = io::load_scenario_file(river);
+  loaded.scenario.tasks.clear();
+  for (const auto& t : final_plan["tasks"]) {
+    // The tasks' points, from the requests above.
+    const std::string name = t["task"];
+    scenario::Task task{name, {5, 30}, {95, 30}, 1.0, t["release"].get<double>()};
+    if (name == "west") task.start = {95, 20}, task.goal = {5, 20};
+    if (name[0] == 'c') task.start = {8.0 + 2 * (name[1] - '0'), 40}, task.goal = {92, 45};
+    loaded.scenario.tasks.push_back(task);
+  }
+  ASSERT_EQ(loaded.scenario.tasks.size(), 6u);
+  for (const auto& t : final_plan["tasks"]) EXPECT_EQ(t["status"], "solved") << t.dump();
+  const CheckReport report = check_plan(loaded.scenario, loaded.free_spaces, final_plan);
+  EXPECT_TRUE(report.ok()) << report.str();
+
+  EXPECT_EQ(service.stop(), 0) << "SIGTERM should stop it cleanly";
+}
+
+TEST(CliServe, ItListensOn127001ByDefaultAndRefusesABusyPort) {
+  Service first(kExamples + "river.yaml");
+  ASSERT_GT(first.port(), 0);
+  const CommandRun busy = itplan("serve " + kExamples + "river.yaml --port " + std::to_string(first.port()));
+  EXPECT_EQ(busy.status, 2);
+  EXPECT_NE(busy.err.find("cannot listen on 127.0.0.1:" + std::to_string(first.port())), std::string::npos) << busy.err;
+  EXPECT_EQ(first.stop(), 0);
+}
+
+}  // namespace
+}  // namespace itplan::test
