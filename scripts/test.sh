@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds and runs the whole test suite: a release
 # build, the same suite under AddressSanitizer and UndefinedBehaviorSanitizer,
-# and the fuzzers (scenarios, plan.json, maps) for about a minute (FUZZ_SECONDS to change it).
+# and the fuzzers (scenarios, arrivals, plan.json, maps) for about a minute (FUZZ_SECONDS to change it).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
@@ -18,7 +18,7 @@ scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DITPLAN_SANITIZE=
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp ctest --test-dir build-asan --output-on-failure -j"$(nproc)"
 
-step "fuzzing the scenario loader, the plan reader and the map importer"
+step "fuzzing the scenario loader, the arrivals reader, the plan reader and the map importer"
 scripts/fuzz.sh "${FUZZ_SECONDS:-60}"
 
 step "all passed"

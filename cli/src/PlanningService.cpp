@@ -58,7 +58,7 @@ ServiceResponse PlanningService::post_tasks(const std::string& body) {
   json parsed;
   try {
     parsed = json::parse(body);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // not JSON, or a number out of range
     return bad_request("", std::string("expected a task object or a list of them as JSON: ") + e.what());
   }
   const bool list = parsed.is_array();
@@ -129,7 +129,7 @@ ServiceResponse PlanningService::post_advance(const std::string& body) {
   json parsed;
   try {
     parsed = json::parse(body);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     return bad_request("", std::string("expected {\"now\": SECONDS}: ") + e.what());
   }
   if (!parsed.is_object() || !parsed.contains("now")) return bad_request("now", "missing; expected {\"now\": SECONDS}");

@@ -89,8 +89,11 @@ std::vector<scenario::Task> read_arrivals_text(const std::string& text, const st
     try {
       object = nlohmann::json::parse(line);
     } catch (const nlohmann::json::parse_error& e) {
-      fail(number, static_cast<int>(std::min<std::size_t>(e.byte, line.size() + 1)), "",
+      fail(number, static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(e.byte, 1), line.size() + 1)), "",
            "expected one JSON object a line: " + std::string(e.what()));
+      continue;
+    } catch (const nlohmann::json::exception& e) {  // a number too large for a double, say
+      fail(number, 1, "", "expected one JSON object a line: " + std::string(e.what()));
       continue;
     }
     try {

@@ -142,6 +142,7 @@ TEST(CliServe, TasksPostedAreDeliveredAndTheServedPlanChecks) {
               "[1].start"},
              {"/tasks", R"({"name": "x", "start": [5, 30], "goal": [95, 30], "colour": "red"})", "colour"},
              {"/tasks", "not json", ""},
+             {"/tasks", R"({"name": "big", "start": [1e999, 30], "goal": [95, 30]})", ""},
              {"/advance", R"({"now": 5})", "now"},
              {"/advance", R"({"later": 5})", "now"}};
   for (const auto& b : bad) {

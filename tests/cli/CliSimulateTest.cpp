@@ -89,6 +89,11 @@ TEST(CliSimulate, AnArrivalsFileErrorIsLocatedAndNothingIsWritten) {
   EXPECT_NE(missing.err.find("/nonexistent.jsonl:1:1: error: cannot read the arrivals: no such file"),
             std::string::npos)
       << missing.err;
+  // A number too large for a double is an error at its line, not a crash (found by fuzzing).
+  const std::string huge = write_temp("arrivals-huge.jsonl", "{\"name\": \"a\", \"start\": [1e999, 30]}\n");
+  const CommandRun h = itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --arrivals " + huge);
+  EXPECT_EQ(h.status, 2) << h.err;
+  EXPECT_NE(h.err.find(huge + ":1:1: error: expected one JSON object a line:"), std::string::npos) << h.err;
   // --rate needs --payloads.
   EXPECT_EQ(itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --rate 2").status, 2);
 }

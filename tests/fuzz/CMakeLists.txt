@@ -9,3 +9,7 @@ target_link_options(fuzz_plan_picture PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_map_import FuzzMapImport.cpp)
 target_link_libraries(fuzz_map_import PRIVATE itplan::maps)
 target_link_options(fuzz_map_import PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_arrivals FuzzArrivals.cpp)
+target_link_libraries(fuzz_arrivals PRIVATE itplan::io)
+target_link_options(fuzz_arrivals PRIVATE -fsanitize=fuzzer)
