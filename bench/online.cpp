@@ -6,7 +6,8 @@
 // same process. One planner is built per fleet and serves every rate.
 //
 // Usage: itplan_bench_online [--sizes 100,250] [--rates 2,5,10,20,40] [--payloads N (default 60)]
-//                            [--window SECONDS] [--seed S] [--out DIR]   (DIR/online.csv, DIR/online.svg)
+//                            [--window SECONDS] [--seed S] [--improve N (candidates per replanning)]
+//                            [--out DIR]   (DIR/online.csv, DIR/online.svg)
 #include "support/FleetWorld.hpp"
 
 #include <itplan/core/Rng.hpp>
@@ -141,6 +142,7 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::optional<double> window;
   std::string out;
+  long improve = -1;  // the improvement loop's candidates per replanning; -1: the scenario's
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--sizes"))
       sizes = numbers(argv[i + 1]);
@@ -166,6 +168,7 @@ int main(int argc, char** argv) {
   for (const double size : sizes) {
     const int robots = static_cast<int>(size);
     scenario::Scenario world = bench::fleet_world({.robots = robots, .payloads = payloads});
+    if (improve >= 0) world.planner.improvement_iterations = improve;
     planner::Planner planner(world, 7);
     planner.build();
     for (const double rate : rates) {

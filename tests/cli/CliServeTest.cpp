@@ -213,5 +213,19 @@ TEST(CliServe, ItListensOn127001ByDefaultAndRefusesABusyPort) {
   EXPECT_EQ(first.stop(), 0);
 }
 
+TEST(CliServe, WithRealtimeTheClockFollowsTheWallClock) {
+  Service service(kExamples + "river.yaml", {"--realtime"});
+  ASSERT_GT(service.port(), 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(1500));
+  const Reply posted = post(service, "/tasks", R"({"name": "east", "start": [5, 30], "goal": [95, 30]})");
+  ASSERT_EQ(posted.status, 200) << posted.body;
+  const nlohmann::json answer = nlohmann::json::parse(posted.body);
+  EXPECT_GE(answer["clock"].get<double>(), 1.5);
+  // Released at the clock it arrived at, and picked up no earlier.
+  EXPECT_EQ(answer["tasks"][0]["release"], answer["clock"]);
+  EXPECT_GE(answer["tasks"][0]["pickup"].get<double>(), answer["clock"].get<double>());
+  EXPECT_EQ(service.stop(), 0);
+}
+
 }  // namespace
 }  // namespace itplan::test
