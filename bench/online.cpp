@@ -156,10 +156,12 @@ int main(int argc, char** argv) {
       window = std::stod(argv[i + 1]);
     else if (!std::strcmp(argv[i], "--out"))
       out = argv[i + 1];
+    else if (!std::strcmp(argv[i], "--improve"))
+      improve = std::stol(argv[i + 1]);
     else {
       std::fprintf(stderr,
                    "usage: itplan_bench_online [--sizes 100,250] [--rates 2,5,10,20,40] [--payloads N] "
-                   "[--window S] [--seed S] [--out DIR]\n");
+                   "[--window S] [--seed S] [--improve N] [--out DIR]\n");
       return 2;
     }
   }

@@ -13,6 +13,9 @@ namespace itplan::planner {
 namespace {
 
 constexpr double kEps = 1e-9;
+// Tasks not yet begun that a replanning plans again, at most (the latest
+// scheduled), besides the new ones.
+constexpr std::size_t kReplanWindow = 8;
 
 // When `after` (which extends `before`) first moves beyond `before`'s end;
 // infinity when it only waits there.
@@ -186,17 +189,21 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   flows_.resize(tasks_.size());
   scheduled_.resize(tasks_.size());
   planner_.task_nodes_.resize(tasks_.size());
-  const int replanned = static_cast<int>(order_.size() - committed_);
-  replan(stop);
+  const int replanned = replan(stop);
   replannings_.push_back({clock_, static_cast<int>(tasks.size()), replanned,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
   return plan_;
 }
 
-void Session::replan(const core::StopCondition& stop) {
-  // The committed schedule, every robot standing at least until the clock:
+int Session::replan(const core::StopCondition& stop) {
+  // The tasks scheduled before all but the last kReplanWindow of those
+  // still to begin stay as they are: a backlog is not planned again in
+  // full at each arrival (regret's rebids grow with its square).
+  const std::size_t scheduled = checkpoints_.size() - 1;
+  const std::size_t keep = scheduled > kReplanWindow ? scheduled - kReplanWindow : 0;
+  // The schedule so far, every robot standing at least until the clock:
   // nothing planned now moves anyone earlier.
-  schedule::Scheduler::Snapshot base = checkpoints_.front();
+  schedule::Scheduler::Snapshot base = checkpoints_[keep];
   for (auto& trajectory : base.trajectories)
     if (trajectory.end_time() < clock_) trajectory.append(clock_, trajectory.end_pose());
   scheduler_->restore(std::move(base));
@@ -204,7 +211,8 @@ void Session::replan(const core::StopCondition& stop) {
   for (const auto& t : tasks_) releases.push_back(t.release);
   scheduler_->set_releases(std::move(releases));
 
-  const std::vector<int> ids(order_.begin() + static_cast<std::ptrdiff_t>(committed_), order_.end());
+  const std::size_t first = committed_ + keep;
+  const std::vector<int> ids(order_.begin() + static_cast<std::ptrdiff_t>(first), order_.end());
   std::vector<std::string> names;
   std::vector<std::optional<TaskPlan>> flows;
   for (const int id : ids) {
@@ -221,8 +229,10 @@ void Session::replan(const core::StopCondition& stop) {
   const auto plan_one = [&](int i, search::Fleet& fleet) {
     return planner_.plan_task(tasks_, ids[i], method_, fleet, *validator_, stats_, stop);
   };
-  std::vector<TaskPlan> planned =
-      coordinator.run(plan_one, fleet_, stop, planner_.improvement_budget(method_, ids.size()));
+  // No improvement loop: each arrival plans the tasks not begun again
+  // anyway, and on the fleets the loop's candidates cost up to five times
+  // the replanning for under 2% of service time (docs/performance.md, Online).
+  std::vector<TaskPlan> planned = coordinator.run(plan_one, fleet_, stop, 0);
   stats_.schedule_s += coordinator.scheduling_s();
   for (std::size_t i = 0; i < ids.size(); ++i) {
     TaskPlan& plan = planned[i];
@@ -232,11 +242,13 @@ void Session::replan(const core::StopCondition& stop) {
     if (plan.status == Status::solved) planner_.write_carried_paths(plan, scheduler_->carried_of(ids[i]));
     plans_[ids[i]] = std::move(plan);
   }
-  for (std::size_t k = 0; k < ids.size(); ++k) order_[committed_ + k] = ids[coordinator.order()[k]];
-  checkpoints_ = checkpoints.checkpoints();
+  for (std::size_t k = 0; k < ids.size(); ++k) order_[first + k] = ids[coordinator.order()[k]];
+  checkpoints_.resize(keep);
+  for (const auto& c : checkpoints.checkpoints()) checkpoints_.push_back(c);
   // A stop leaves the tasks not reached unplanned: no legs of theirs.
-  while (checkpoints_.size() < ids.size() + 1) checkpoints_.push_back(checkpoints_.back());
+  while (checkpoints_.size() < keep + ids.size() + 1) checkpoints_.push_back(checkpoints_.back());
   rebuild_plan();
+  return static_cast<int>(ids.size());
 }
 
 void Session::rebuild_plan() {

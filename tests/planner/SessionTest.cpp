@@ -170,6 +170,31 @@ TEST(Session, PayloadsArrivingAcrossTheRiverAreHandedOverAndTheHistoryChecks) {
   EXPECT_TRUE(report.ok()) << report.str();
 }
 
+TEST(Session, ALongBacklogIsReplannedOnlyInItsLatestPart) {
+  Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+  planner::Session& session = *online.session;
+  // Twelve payloads released late: none begun at 1 s, so all but the
+  // latest eight scheduled keep their plans when a thirteenth arrives.
+  std::vector<scenario::Task> backlog;
+  for (int i = 0; i < 12; ++i)
+    backlog.push_back(
+        task("b" + std::to_string(i), 40 + 4 * i, 25 + (i % 3) * 10, 10 + 2 * i, 50 - (i % 4) * 10, 300.0 + 20 * i));
+  const planner::PlanResult first = session.add(backlog, 0.0);
+  ASSERT_EQ(first.status, planner::Status::solved);
+  const planner::PlanResult second = session.add({task("late", 60, 10, 20, 40, 1.0)}, 1.0);
+  ASSERT_EQ(second.status, planner::Status::solved) << second.tasks[12].message;
+  int same = 0;
+  for (int t = 0; t < 12; ++t)
+    same += event_time(first, t, schedule::EventKind::dropoff) == event_time(second, t, schedule::EventKind::dropoff);
+  EXPECT_GE(same, 4);                                    // the four scheduled first are kept as they were
+  EXPECT_EQ(session.replannings().back().replanned, 9);  // the latest eight and the new one
+  session.finish();
+  const planner::PlanResult h = session.history();
+  for (int t = 0; t < 13; ++t) EXPECT_GE(event_time(h, t, schedule::EventKind::dropoff), 0.0) << t;
+  const CheckReport report = online.check(h);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
 TEST(Session, HistoryBeforeTheEndHoldsWhatIsCommitted) {
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;

@@ -16,7 +16,9 @@
 // or one of its events is passed; a begun task keeps its plan, robots and
 // legs. So a robot driving when a task arrives keeps that whole leg, and
 // the task it drives for keeps its robots. The tasks not begun are planned
-// again, with the new ones, around the committed schedule. (The schedule is
+// again, with the new ones, around the committed schedule: at most the
+// latest 8 scheduled of them, the earlier ones keeping their plans until
+// they begin, and without the improvement loop. (The schedule is
 // built task after task, each around those before it; where a task not
 // begun came before a begun one, the begun ones are scheduled again without
 // it, and if that would change anyone's past, it stays committed too.) A
@@ -45,7 +47,7 @@ namespace itplan::planner {
 struct Replanning {
   double now = 0.0;      // the clock it planned at
   int added = 0;         // tasks it added
-  int replanned = 0;     // tasks it planned (the added ones and those not yet begun)
+  int replanned = 0;     // tasks it planned: the added ones and those not begun (the latest 8 scheduled)
   double seconds = 0.0;  // wall time
 };
 
@@ -95,7 +97,9 @@ class Session {
   bool commit(double now);
   bool commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end);
   void check_new(const std::vector<scenario::Task>& tasks) const;
-  void replan(const core::StopCondition& stop);
+  // Plans the tasks not begun (the latest kReplanWindow scheduled of them)
+  // and the new ones again; returns how many.
+  int replan(const core::StopCondition& stop);
   void rebuild_plan();
 
   Planner& planner_;
