@@ -12,6 +12,20 @@ void report_placement_error(const io::LoadedScenario& loaded, const placement::P
   std::cerr << loaded.source.error("placements[" + std::to_string(e.placement()) + "].auto", e.reason()).str() << '\n';
 }
 
+std::optional<run::RunResult> build_or_report(const io::LoadedScenario& loaded, const run::RunOptions& options,
+                                              int& status) {
+  try {
+    return run::build_scenario(loaded, options);
+  } catch (const placement::PlacementError& e) {
+    report_placement_error(loaded, e);
+    status = kInfeasible;
+  } catch (const io::InputError& e) {  // a template that cannot be built
+    print_diagnostics(e);
+    status = kBadInput;
+  }
+  return std::nullopt;
+}
+
 Placed place_or_report(const io::LoadedScenario& loaded, const std::string& file, std::uint64_t seed,
                        const placement::PlacementOptions& options, const core::StopCondition& stop) {
   Placed out;

@@ -9,6 +9,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <variant>
 
 namespace itplan::cli {
 namespace {
@@ -25,6 +26,15 @@ double event_time(const planner::PlanResult& r, int task, schedule::EventKind ki
   for (const auto& e : r.schedule.events)
     if (e.task == task && e.kind == kind) return e.time;
   return -1.0;
+}
+
+// The request's body as JSON, or why not (`expected` says what it should be).
+std::variant<json, ServiceResponse> parse_body(const std::string& body, const std::string& expected) {
+  try {
+    return json::parse(body);
+  } catch (const json::exception& e) {  // not JSON, or a number out of range
+    return bad_request("", "expected " + expected + ": " + e.what());
+  }
 }
 
 json time_or_null(double t) { return t >= 0 ? json(t) : json(nullptr); }
@@ -46,21 +56,20 @@ void PlanningService::catch_up() {
   if (wall_ && wall_() > session_.clock()) session_.advance(wall_());
 }
 
-std::string PlanningService::plan_text() const {
+scenario::Scenario PlanningService::scenario_of_plan() const {
   scenario::Scenario s = planner_.scenario();
-  s.tasks = session_.plan().queried;
-  return io::plan_json(s, session_.plan(), seed_);
+  s.tasks = session_.plan().queried;  // files and pictures name the session's tasks
+  return s;
 }
+
+std::string PlanningService::plan_text() const { return io::plan_json(scenario_of_plan(), session_.plan(), seed_); }
 
 ServiceResponse PlanningService::post_tasks(const std::string& body) {
   const std::lock_guard<std::mutex> guard(lock_);
   catch_up();
-  json parsed;
-  try {
-    parsed = json::parse(body);
-  } catch (const json::exception& e) {  // not JSON, or a number out of range
-    return bad_request("", std::string("expected a task object or a list of them as JSON: ") + e.what());
-  }
+  auto body_json = parse_body(body, "a task object or a list of them as JSON");
+  if (auto* bad = std::get_if<ServiceResponse>(&body_json)) return *bad;
+  const json& parsed = std::get<json>(body_json);
   const bool list = parsed.is_array();
   if (list && parsed.empty()) return bad_request("", "expected at least one task");
   std::vector<scenario::Task> tasks;
@@ -126,12 +135,9 @@ ServiceResponse PlanningService::get_robots(const std::optional<std::string>& t)
 ServiceResponse PlanningService::post_advance(const std::string& body) {
   const std::lock_guard<std::mutex> guard(lock_);
   catch_up();
-  json parsed;
-  try {
-    parsed = json::parse(body);
-  } catch (const json::exception& e) {
-    return bad_request("", std::string("expected {\"now\": SECONDS}: ") + e.what());
-  }
+  auto body_json = parse_body(body, "{\"now\": SECONDS}");
+  if (auto* bad = std::get_if<ServiceResponse>(&body_json)) return *bad;
+  const json& parsed = std::get<json>(body_json);
   if (!parsed.is_object() || !parsed.contains("now")) return bad_request("now", "missing; expected {\"now\": SECONDS}");
   for (const auto& [key, value] : parsed.items())
     if (key != "now") return bad_request(key, "unknown key; expected only now");
@@ -155,9 +161,9 @@ ServiceResponse PlanningService::get_version() {
 ServiceResponse PlanningService::get_viewer() {
   const std::lock_guard<std::mutex> guard(lock_);
   catch_up();
-  scenario::Scenario s = planner_.scenario();
-  s.tasks = session_.plan().queried;
-  std::string html = render::plan_html(s, render::drawing_of(s, session_.plan()), plan_text(), "/plan");
+  const scenario::Scenario s = scenario_of_plan();
+  std::string html =
+      render::plan_html(s, render::drawing_of(s, session_.plan()), io::plan_json(s, session_.plan(), seed_), "/plan");
   // Live: opens at the clock, follows it, and reloads when the plan changes.
   const std::string clock = std::to_string(session_.clock());
   const std::string live = "<script>\n(function () {\n  const version = " + std::to_string(version_) +

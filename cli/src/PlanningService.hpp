@@ -43,6 +43,8 @@ class PlanningService {
  private:
   // The clock of a request: the session's, or the wall clock's when later.
   void catch_up();
+  // The scenario with the session's tasks, and the plan.json of the plan as it stands.
+  scenario::Scenario scenario_of_plan() const;
   std::string plan_text() const;
 
   planner::Planner& planner_;

@@ -3,6 +3,7 @@
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
 #include "OptionChecks.hpp"
+#include "Placing.hpp"
 #include "PlanningService.hpp"
 
 #include <itplan/run/Run.hpp>
@@ -97,16 +98,10 @@ int run_serve(const ServeOptions& options) {
   run::RunOptions run_options;
   run_options.seed = options.seed;
   run_options.stop.cancelled_by(cancel);
-  run::RunResult built;
-  try {
-    built = run::build_scenario(*maybe, run_options);
-  } catch (const placement::PlacementError& e) {
-    std::cerr << options.scenario << ": " << e.what() << '\n';
-    return kInfeasible;
-  } catch (const io::InputError& e) {
-    print_diagnostics(e);
-    return kBadInput;
-  }
+  int status = kSolved;
+  std::optional<run::RunResult> maybe_built = build_or_report(*maybe, run_options, status);
+  if (!maybe_built) return status;
+  run::RunResult& built = *maybe_built;
   if (!built.planner || built.built != planner::Status::solved) return signals.signalled() ? kSolved : kTimeout;
   PlanningService service(*built.planner, built.seed);
   if (options.realtime) {

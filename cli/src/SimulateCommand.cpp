@@ -5,6 +5,7 @@
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "Pictures.hpp"
+#include "Placing.hpp"
 
 #include <itplan/io/Arrivals.hpp>
 #include <itplan/io/PlanWriter.hpp>
@@ -94,16 +95,10 @@ int run_simulate(const SimulateOptions& options) {
   run::RunOptions run_options;
   run_options.seed = options.seed;
   if (options.time_limit) run_options.stop = core::StopCondition::after(*options.time_limit);
-  run::RunResult built;
-  try {
-    built = run::build_scenario(loaded, run_options);
-  } catch (const placement::PlacementError& e) {
-    std::cerr << options.scenario << ": " << e.what() << '\n';
-    return kInfeasible;
-  } catch (const io::InputError& e) {
-    print_diagnostics(e);
-    return kBadInput;
-  }
+  int status = kSolved;
+  std::optional<run::RunResult> maybe_built = build_or_report(loaded, run_options, status);
+  if (!maybe_built) return status;
+  run::RunResult& built = *maybe_built;
   if (!built.planner || built.built != planner::Status::solved) {
     std::cerr << options.scenario << ": the time limit ran out before the roadmaps were built\n";
     return kTimeout;

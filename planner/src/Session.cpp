@@ -215,16 +215,16 @@ int Session::replan(const core::StopCondition& stop) {
   const std::vector<int> ids(order_.begin() + static_cast<std::ptrdiff_t>(first), order_.end());
   std::vector<std::string> names;
   std::vector<std::optional<TaskPlan>> flows;
+  std::vector<double> suffix_releases;
   for (const int id : ids) {
     names.push_back(tasks_[id].name);
     flows.push_back(flows_[id]);
+    suffix_releases.push_back(tasks_[id].release);
   }
   SchedulerCheckpoints checkpoints(*scheduler_, robot_names_, ids);
   Coordinator coordinator(names, static_cast<int>(robot_names_.size()), checkpoints);
   coordinator.set_rebid(planner_.rebid_for(method_, tasks_, *validator_, stats_, stop));
   coordinator.set_flows(std::move(flows));
-  std::vector<double> suffix_releases;
-  for (const int id : ids) suffix_releases.push_back(tasks_[id].release);
   coordinator.set_releases(std::move(suffix_releases));
   const auto plan_one = [&](int i, search::Fleet& fleet) {
     return planner_.plan_task(tasks_, ids[i], method_, fleet, *validator_, stats_, stop);

@@ -89,12 +89,13 @@ class Session {
  private:
   // Per task after the committed ones, in order: whether it has begun by `now`.
   std::vector<char> begun(double now) const;
-  // Commits the tasks up to `end` (of those after the committed ones) that
-  // have begun, and plans the others among them (from `from` on) again with
-  // the rest; false (nothing changed) when that would change the past.
   // Moves the clock and commits what has begun; true when the tasks after
   // the committed ones must be scheduled again (commit_without_idle).
   bool commit(double now);
+  // Commits the tasks up to `end` (of those after the committed ones) that
+  // have begun, leaving the others among them (from `from` on) to be
+  // planned again with the rest; false (nothing changed) when that would
+  // change the past.
   bool commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end);
   void check_new(const std::vector<scenario::Task>& tasks) const;
   // Plans the tasks not begun (the latest kReplanWindow scheduled of them)
