@@ -169,7 +169,7 @@ void Session::check_new(const std::vector<scenario::Task>& tasks) const {
   std::vector<scenario::Problem> problems = scenario::check_tasks(planner_.scenario_, tasks);
   std::erase_if(problems, [](const scenario::Problem& p) { return p.severity != scenario::Severity::error; });
   std::set<std::string> names;
-  for (const auto& t : tasks_) names.insert(t.name);
+  for (const auto& t : plan_.queried) names.insert(t.name);
   for (std::size_t i = 0; i < tasks.size(); ++i)
     if (names.count(tasks[i].name))
       problems.push_back({scenario::Severity::error, "tasks[" + std::to_string(i) + "].name",
@@ -182,13 +182,13 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   const auto t0 = std::chrono::steady_clock::now();
   commit(now);
   for (auto& t : tasks) {
-    order_.push_back(static_cast<int>(tasks_.size()));
-    plans_.push_back(not_begun(static_cast<int>(tasks_.size()), t.name, clock_));
-    tasks_.push_back(std::move(t));
+    order_.push_back(static_cast<int>(plan_.queried.size()));
+    plan_.tasks.push_back(not_begun(static_cast<int>(plan_.queried.size()), t.name, clock_));
+    plan_.queried.push_back(std::move(t));
   }
-  flows_.resize(tasks_.size());
-  scheduled_.resize(tasks_.size());
-  planner_.task_nodes_.resize(tasks_.size());
+  flows_.resize(plan_.queried.size());
+  scheduled_.resize(plan_.queried.size());
+  planner_.task_nodes_.resize(plan_.queried.size());
   const int replanned = replan(stop);
   replannings_.push_back({clock_, static_cast<int>(tasks.size()), replanned,
                           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
@@ -208,7 +208,7 @@ int Session::replan(const core::StopCondition& stop) {
     if (trajectory.end_time() < clock_) trajectory.append(clock_, trajectory.end_pose());
   scheduler_->restore(std::move(base));
   std::vector<double> releases;
-  for (const auto& t : tasks_) releases.push_back(t.release);
+  for (const auto& t : plan_.queried) releases.push_back(t.release);
   scheduler_->set_releases(std::move(releases));
 
   const std::size_t first = committed_ + keep;
@@ -217,17 +217,17 @@ int Session::replan(const core::StopCondition& stop) {
   std::vector<std::optional<TaskPlan>> flows;
   std::vector<double> suffix_releases;
   for (const int id : ids) {
-    names.push_back(tasks_[id].name);
+    names.push_back(plan_.queried[id].name);
     flows.push_back(flows_[id]);
-    suffix_releases.push_back(tasks_[id].release);
+    suffix_releases.push_back(plan_.queried[id].release);
   }
   SchedulerCheckpoints checkpoints(*scheduler_, robot_names_, ids);
   Coordinator coordinator(names, static_cast<int>(robot_names_.size()), checkpoints);
-  coordinator.set_rebid(planner_.rebid_for(method_, tasks_, *validator_, stats_, stop));
+  coordinator.set_rebid(planner_.rebid_for(method_, plan_.queried, *validator_, stats_, stop));
   coordinator.set_flows(std::move(flows));
   coordinator.set_releases(std::move(suffix_releases));
   const auto plan_one = [&](int i, search::Fleet& fleet) {
-    return planner_.plan_task(tasks_, ids[i], method_, fleet, *validator_, stats_, stop);
+    return planner_.plan_task(plan_.queried, ids[i], method_, fleet, *validator_, stats_, stop);
   };
   // No improvement loop: each arrival plans the tasks not begun again
   // anyway, and on the fleets the loop's candidates cost up to five times
@@ -240,7 +240,7 @@ int Session::replan(const core::StopCondition& stop) {
     if (coordinator.flows()[i]) flows_[ids[i]] = coordinator.flows()[i];
     scheduled_[ids[i]] = plan.subtasks;  // as the scheduler drove them, to schedule again (advance)
     if (plan.status == Status::solved) planner_.write_carried_paths(plan, scheduler_->carried_of(ids[i]));
-    plans_[ids[i]] = std::move(plan);
+    plan_.tasks[ids[i]] = std::move(plan);
   }
   for (std::size_t k = 0; k < ids.size(); ++k) order_[first + k] = ids[coordinator.order()[k]];
   checkpoints_.resize(keep);
@@ -253,9 +253,7 @@ int Session::replan(const core::StopCondition& stop) {
 
 void Session::rebuild_plan() {
   plan_.method = method_;
-  plan_.queried = tasks_;
-  plan_.tasks = plans_;
-  plan_.status = status_of_tasks(plans_);
+  plan_.status = status_of_tasks(plan_.tasks);
   plan_.schedule = scheduler_->schedule();
   plan_.stats = stats_;
   plan_.stats.schedule = scheduler_->stats();
@@ -269,7 +267,7 @@ void Session::rebuild_plan() {
 PlanResult Session::history() const {
   PlanResult h = plan_;
   for (TaskPlan& p : h.tasks)
-    if (!committed(p.task)) p = not_begun(p.task, tasks_[p.task].name, clock_);
+    if (!committed(p.task)) p = not_begun(p.task, plan_.queried[p.task].name, clock_);
   h.status = status_of_tasks(h.tasks);
   h.schedule = schedule::Scheduler::schedule_of(checkpoints_.front());
   h.stats.makespan_bound = planner_.bound_for(h);

@@ -110,8 +110,6 @@ class Session {
   std::unique_ptr<graph::EdgeValidator> validator_;
   std::unique_ptr<schedule::Scheduler> scheduler_;
   double clock_ = 0.0;
-  std::vector<scenario::Task> tasks_;
-  std::vector<TaskPlan> plans_;                          // by task, as last planned
   std::vector<std::optional<TaskPlan>> flows_;           // by task, as first searched
   std::vector<std::vector<search::Subtask>> scheduled_;  // by task, as last given to the scheduler
   std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
@@ -120,6 +118,8 @@ class Session {
   // tasks after them (0: the committed schedule).
   std::vector<schedule::Scheduler::Snapshot> checkpoints_;
   PlanStats stats_;
+  // The plan as it stands; its `queried` and `tasks` (by task, as last
+  // planned) are the session's own, updated in place.
   PlanResult plan_;
   std::vector<Replanning> replannings_;
 };
