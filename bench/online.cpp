@@ -6,7 +6,8 @@
 // same process. One planner is built per fleet and serves every rate.
 //
 // Usage: itplan_bench_online [--sizes 100,250] [--rates 2,5,10,20,40] [--payloads N (default 60)]
-//                            [--window SECONDS] [--seed S] [--improve N (candidates per replanning)]
+//                            [--window SECONDS] [--seed S] [--layout SEED (default 15)]
+//                            [--improve N (candidates per replanning)]
 //                            [--out DIR]   (DIR/online.csv, DIR/online.svg)
 #include "support/FleetWorld.hpp"
 
@@ -142,7 +143,8 @@ int main(int argc, char** argv) {
   std::uint64_t seed = 1;
   std::optional<double> window;
   std::string out;
-  long improve = -1;  // the improvement loop's candidates per replanning; -1: the scenario's
+  std::uint64_t layout = 15;  // where the fleet world puts trucks, boats and payloads (FleetWorld.hpp)
+  long improve = -1;          // the improvement loop's candidates per replanning; -1: the scenario's
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--sizes"))
       sizes = numbers(argv[i + 1]);
@@ -158,10 +160,12 @@ int main(int argc, char** argv) {
       out = argv[i + 1];
     else if (!std::strcmp(argv[i], "--improve"))
       improve = std::stol(argv[i + 1]);
+    else if (!std::strcmp(argv[i], "--layout"))
+      layout = std::stoull(argv[i + 1]);
     else {
       std::fprintf(stderr,
                    "usage: itplan_bench_online [--sizes 100,250] [--rates 2,5,10,20,40] [--payloads N] "
-                   "[--window S] [--seed S] [--improve N] [--out DIR]\n");
+                   "[--window S] [--seed S] [--layout SEED] [--improve N] [--out DIR]\n");
       return 2;
     }
   }
@@ -169,7 +173,7 @@ int main(int argc, char** argv) {
   std::vector<Row> rows;
   for (const double size : sizes) {
     const int robots = static_cast<int>(size);
-    scenario::Scenario world = bench::fleet_world({.robots = robots, .payloads = payloads});
+    scenario::Scenario world = bench::fleet_world({.robots = robots, .payloads = payloads, .layout_seed = layout});
     if (improve >= 0) world.planner.improvement_iterations = improve;
     planner::Planner planner(world, 7);
     planner.build();
