@@ -8,6 +8,7 @@
 // Usage: itplan_bench_online [--sizes 100,250] [--rates 2,5,10,20,40] [--payloads N (default 60)]
 //                            [--window SECONDS] [--seed S] [--layout SEED (default 15)]
 //                            [--improve N (candidates per replanning)]
+//                            [--trace]     (each replanning to stderr)
 //                            [--out DIR]   (DIR/online.csv, DIR/online.svg)
 #include "support/FleetWorld.hpp"
 
@@ -145,27 +146,34 @@ int main(int argc, char** argv) {
   std::string out;
   std::uint64_t layout = 15;  // where the fleet world puts trucks, boats and payloads (FleetWorld.hpp)
   long improve = -1;          // the improvement loop's candidates per replanning; -1: the scenario's
-  for (int i = 1; i + 1 < argc; i += 2) {
-    if (!std::strcmp(argv[i], "--sizes"))
-      sizes = numbers(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--rates"))
-      rates = numbers(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--payloads"))
-      payloads = std::stoi(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--seed"))
-      seed = std::stoull(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--window"))
-      window = std::stod(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--out"))
-      out = argv[i + 1];
-    else if (!std::strcmp(argv[i], "--improve"))
-      improve = std::stol(argv[i + 1]);
-    else if (!std::strcmp(argv[i], "--layout"))
-      layout = std::stoull(argv[i + 1]);
+  bool trace = false;         // each replanning to stderr: clock, tasks added and planned, milliseconds
+  for (int i = 1; i < argc; ++i) {
+    const std::string option = argv[i];
+    if (option == "--trace") {
+      trace = true;
+      continue;
+    }
+    const char* value = i + 1 < argc ? argv[++i] : nullptr;
+    if (value && option == "--sizes")
+      sizes = numbers(value);
+    else if (value && option == "--rates")
+      rates = numbers(value);
+    else if (value && option == "--payloads")
+      payloads = std::stoi(value);
+    else if (value && option == "--seed")
+      seed = std::stoull(value);
+    else if (value && option == "--window")
+      window = std::stod(value);
+    else if (value && option == "--out")
+      out = value;
+    else if (value && option == "--improve")
+      improve = std::stol(value);
+    else if (value && option == "--layout")
+      layout = std::stoull(value);
     else {
       std::fprintf(stderr,
                    "usage: itplan_bench_online [--sizes 100,250] [--rates 2,5,10,20,40] [--payloads N] "
-                   "[--window S] [--seed S] [--layout SEED] [--improve N] [--out DIR]\n");
+                   "[--window S] [--seed S] [--layout SEED] [--improve N] [--trace] [--out DIR]\n");
       return 2;
     }
   }
@@ -180,6 +188,10 @@ int main(int argc, char** argv) {
     for (const double rate : rates) {
       const auto t0 = std::chrono::steady_clock::now();
       const run::Simulation sim = run::simulate(planner, stream(world, rate, seed), {.window = window});
+      if (trace)
+        for (const auto& p : sim.replannings)
+          std::fprintf(stderr, "%d robots, %.0f/min: t %.2f added %d planned %d %.2f ms\n", robots, rate, p.now,
+                       p.added, p.replanned, p.seconds * 1e3);
       Row r;
       r.robots = robots, r.payloads = payloads, r.rate = rate;
       const auto& s = sim.summary;

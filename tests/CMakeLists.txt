@@ -67,9 +67,10 @@ itplan_tests(graph SOURCES graph/PrmTest.cpp graph/NearestNeighborsTest.cpp grap
   LIBRARIES itplan::graph)
 itplan_tests(templates SOURCES templates/TemplateTest.cpp LIBRARIES itplan::templates)
 itplan_tests(scenario SOURCES scenario/ScenarioCheckTest.cpp LIBRARIES itplan::scenario)
-itplan_tests(search SOURCES search/TaskFlowTest.cpp search/PathSmoothingTest.cpp search/AuctionTest.cpp
+itplan_tests(search SOURCES search/TaskFlowTest.cpp search/StaffedComponentsTest.cpp search/PathSmoothingTest.cpp
+  search/AuctionTest.cpp
   LIBRARIES itplan::search)
-itplan_tests(schedule SOURCES schedule/ReservationsTest.cpp LIBRARIES itplan::schedule)
+itplan_tests(schedule SOURCES schedule/ReservationsTest.cpp schedule/SippTest.cpp LIBRARIES itplan::schedule)
 itplan_tests(baseline SOURCES baseline/StripsTest.cpp LIBRARIES itplan::baseline)
 itplan_tests(planner
   SOURCES planner/PlanningTest.cpp planner/PlanningPropertyTest.cpp planner/KinematicsTest.cpp

@@ -65,20 +65,24 @@ void Roadmap::set_verdict(std::uint32_t motion, Verdict v) {
   // The way back, if the motion has one, is the next edge.
   const bool two_way = first + 1 < edges_.size() && edges_[first + 1].motion == motion;
   for (std::uint32_t e = first; e <= first + (two_way ? 1u : 0u); ++e) {
+    const std::uint8_t was = flags_[e];
     if (v == Verdict::invalid)
       flags_[e] |= kInvalid;
     else
       flags_[e] &= static_cast<std::uint8_t>(~kInvalid);
+    if (flags_[e] != was) ++revision_;
   }
 }
 
 void Roadmap::forbid(Edge e) {
   edges_[e.id].forbidden = true;
+  if (edges_[e.id].kind == EdgeKind::motion && !(flags_[e.id] & kForbidden)) ++revision_;
   flags_[e.id] |= kForbidden;
 }
 
 void Roadmap::allow(Edge e) {
   edges_[e.id].forbidden = false;
+  if (flags_[e.id] & kForbidden) ++revision_;
   flags_[e.id] &= static_cast<std::uint8_t>(~kForbidden);
 }
 
@@ -105,6 +109,7 @@ void Roadmap::rewind(const Mark& m) {
   motion_edges_.resize(m.motions);
   for (std::uint32_t e = 0; e < edges_.size(); ++e) allow(Edge{e});
   for (const std::uint32_t e : m.forbidden) forbid(Edge{e});
+  ++revision_;
 }
 
 std::size_t Roadmap::memory_bytes() const {

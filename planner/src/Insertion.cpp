@@ -66,9 +66,21 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
         bid.robots.emplace_back(s.robot, schedule_.parked_at(s.robot), schedule_.free_at(s.robot));
   };
   int best = -1;
-  double latest = -kInf;     // the chosen task's second-best service time
+  double latest = -kInf;  // the chosen task's second-best service time
+  // One task that may go next goes without bidding (an online arrival
+  // alone, the last task of a pass): its bids could only rank it first.
+  std::vector<int> open;
+  for (int p = pos_; p < n; ++p)
+    if (may_go_next(order_[p])) open.push_back(p);
+  if (open.size() == 1) {
+    best = open.front();
+    if (const int t = order_[best]; !flows_[t]) {  // searched here, as a bidder's is, and auctioned by rebid_flow
+      load_fleet(fleet);
+      flows_[t] = plan_task(t, fleet);
+    }
+  }
   std::vector<int> bidders;  // positions of the tasks that bid
-  for (int p = pos_; p < n; ++p) {
+  for (int p = best < 0 ? pos_ : n; p < n; ++p) {
     const int t = order_[p];
     if (!may_go_next(t)) continue;
     if (!flows_[t]) {

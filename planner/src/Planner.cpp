@@ -134,7 +134,7 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
   if (method == Method::it) {
     // Only where a robot can go: a layer component without a robot of its
     // type carries no subtask.
-    search::forbid_unstaffed_components(combined_.roadmap, combined_.anchor_vertices);
+    staffed_.forbid_unstaffed(combined_.roadmap, combined_.anchor_vertices);
     const search::TaskFlowQuery query{
         .task = &task,
         .nodes = &nodes,

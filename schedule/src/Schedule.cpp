@@ -218,16 +218,18 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     return route;
   }
   // Someone stands on that route: go around them or wait, if there is a way
-  // that is as quick ...
-  const LegResult around = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  // that is as quick (searched only that far: where none is, an unbounded
+  // search would visit every state the robot can reach) ...
+  LegRequest as_quick = request;
+  as_quick.arrive_by = arrival(route);
+  LegResult around = plan_leg(roadmap_, reservations_, as_quick, validator_, stop);
   if (around.found && arrival(around) <= arrival(route)) {
     commit(robot, around);
     return around;
   }
   // ... else let them move off the route first and plan again around everyone,
   // if that is quicker than going round ...
-  std::optional<Snapshot> before;
-  if (around.found) before = save();
+  Snapshot before = save();
   const long give_ways = stats_.give_ways;
   const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
   for (const int other : in_the_way) {
@@ -239,13 +241,22 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(other, moved);
     ++stats_.give_ways;
   }
-  LegResult leg = plan_leg(roadmap_, reservations_, request, validator_, stop);
+  LegRequest quicker = request;
+  if (around.found) quicker.arrive_by = arrival(around);
+  LegResult leg = plan_leg(roadmap_, reservations_, quicker, validator_, stop);
   if (leg.found && (!around.found || arrival(leg) < arrival(around))) {
     commit(robot, leg);
     return leg;
   }
+  // ... else the way round however slow, searched in full only now ...
+  if (!around.found && !leg.found) {
+    Snapshot given_way = save();
+    restore(before);
+    around = plan_leg(roadmap_, reservations_, request, validator_, stop);
+    if (!around.found) restore(std::move(given_way));
+  }
   if (around.found) {
-    restore(std::move(*before));
+    restore(std::move(before));
     stats_.give_ways = give_ways;
     commit(robot, around);
     return around;

@@ -196,6 +196,9 @@ class LegSearch {
     s.on_roadmap = via != nullptr;
     if (via) s.via = *via;
     const Estimate e = estimate(s);
+    // Past the end of carry (parking) its arrival is already known.
+    const bool arrived = phase == park && !req_.carry.empty();
+    if (!arrived && e.f > req_.arrive_by + 1e-9) return;
     open_.push({e.f, e.ahead, order_++, it->second});
   }
 

@@ -1,7 +1,5 @@
 #include <itplan/search/TaskFlow.hpp>
 
-#include <itplan/graph/Components.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -70,19 +68,6 @@ std::optional<double> payload_speed_bound(const graph::Roadmap& roadmap,
       bound.reset();
   }
   return bound;
-}
-
-void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices) {
-  const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
-  std::vector<char> staffed(roadmap.num_vertices(), 0);
-  for (const auto v : robot_vertices) staffed[component[v]] = 1;
-  auto dead = [&](graph::VertexId v) { return roadmap.vertex(v).layer >= 0 && !staffed[component[v]]; };
-  std::vector<graph::Edge> doomed;
-  for (const graph::Edge e : roadmap.edges()) {
-    if (roadmap.edge(e).kind == graph::EdgeKind::motion || roadmap.edge(e).forbidden) continue;
-    if (dead(roadmap.source(e)) || dead(roadmap.target(e))) doomed.push_back(e);
-  }
-  for (const auto& e : doomed) roadmap.forbid(e);
 }
 
 TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fleet& fleet,

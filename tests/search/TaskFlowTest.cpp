@@ -1,6 +1,7 @@
 // The task-flow search's parts on small hand-built roadmaps: the A* bound's
 // payload speed, and the task and interaction edges taken out where no robot
 // can come.
+#include <itplan/search/StaffedComponents.hpp>
 #include <itplan/search/TaskFlow.hpp>
 
 #include <gtest/gtest.h>

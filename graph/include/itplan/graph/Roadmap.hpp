@@ -135,6 +135,14 @@ class Roadmap {
     return (flags_[e.id] & (motion_only ? kBlocked | kNotMotion : kBlocked)) == 0;
   }
 
+  // Changes whenever the usable motion edges may have lost a join, or a
+  // blocked edge was opened again: a motion's verdict turned to or from
+  // invalid, a motion edge forbidden, any edge allowed, a rewind. Appending
+  // leaves it (num_vertices and num_edges tell that), as does forbidding
+  // other edges: what is derived from connectivity can then be brought up
+  // to date from the new edges alone.
+  std::uint64_t revision() const { return revision_; }
+
   // Bytes the roadmap's data occupies (sizes; a vector's spare capacity,
   // never written, costs address space rather than memory).
   std::size_t memory_bytes() const;
@@ -149,6 +157,7 @@ class Roadmap {
   std::vector<std::uint8_t> flags_;          // per edge: kForbidden | kInvalid | kNotMotion
   std::vector<Verdict> verdicts_;            // per motion
   std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the way back, if any, follows)
+  std::uint64_t revision_ = 0;
 };
 
 }  // namespace itplan::graph

@@ -23,6 +23,7 @@
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
 #include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/StaffedComponents.hpp>
 #include <itplan/search/TaskFlow.hpp>
 #include <itplan/search/TaskNodes.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
@@ -151,6 +152,7 @@ class Planner {
   std::vector<search::TaskNodes> task_nodes_;
   PlanStats build_stats_;
   std::optional<double> payload_speed_;  // the A* bound's speed; none without one
+  search::StaffedComponents staffed_;    // which layer components task flows may enter
   Flag built_;
 };
 

@@ -86,6 +86,11 @@ struct LegRequest {
   double hold_until = 0.0;
   // Whether the leg ends by parking (true) or at the end of `carry`.
   bool park = true;
+  // Wanted only if it arrives by then (at the end of `carry`, or parked
+  // when it carries nothing): the search gives up on states that cannot,
+  // so a leg tried against a better one fails fast instead of searching
+  // every state it can reach.
+  double arrive_by = std::numeric_limits<double>::infinity();
   // Parking: also clear of robot `keep_off_robot` at every one of these poses
   // (the route it is about to take; a robot giving way leaves it).
   std::vector<geometry::Pose2> keep_off;

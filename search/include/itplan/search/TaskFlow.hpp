@@ -62,11 +62,6 @@ struct TaskFlowQuery {
 // None when a free hand-off jumps (no bound holds).
 std::optional<double> payload_speed_bound(const graph::Roadmap& roadmap, const std::vector<geometry::AgentType>& types);
 
-// Forbids every task and interaction edge that enters or leaves a layer
-// component where no robot starts (none of `robot_vertices`): no robot could
-// carry a subtask there.
-void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices);
-
 // Searches, cuts and auctions one task; moves `fleet` along when solved.
 // Edges taken out for staffing are allowed again before it returns.
 // Throws core::Stopped when `stop` expires.
