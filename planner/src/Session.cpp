@@ -124,6 +124,7 @@ bool Session::commit(double now) {
   if (first_idle != begun.begin() + static_cast<std::ptrdiff_t>(end) &&
       commit_without_idle(begun, static_cast<std::size_t>(first_idle - begun.begin()), end))
     return true;
+  forget_guides(committed_, committed_ + end);
   committed_ += end;
   checkpoints_.erase(checkpoints_.begin(), checkpoints_.begin() + static_cast<std::ptrdiff_t>(end));
   return false;
@@ -154,10 +155,15 @@ bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t fr
   std::vector<int> rest(idle);
   rest.insert(rest.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_ + end), order_.end());
   std::copy(kept.begin(), kept.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_ + from));
+  forget_guides(committed_, committed_ + from + kept.size());
   committed_ += from + kept.size();
   std::copy(rest.begin(), rest.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_));
   checkpoints_ = {now};
   return true;
+}
+
+void Session::forget_guides(std::size_t from, std::size_t to) {
+  for (std::size_t k = from; k < to; ++k) scheduler_->forget_distances_of(scheduled_[order_[k]]);
 }
 
 void Session::finish() {

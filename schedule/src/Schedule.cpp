@@ -139,18 +139,29 @@ Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId targe
       distance_entries_ = 0;
     }
     distance_entries_ += roadmap_.num_vertices();
-    it = distances_to_
-             .emplace(target,
-                      std::make_shared<graph::DistanceFront>(roadmap_, target, graph::EdgeFilter{.motion_only = true}))
-             .first;
+    Guide guide{std::make_shared<graph::DistanceFront>(roadmap_, target, graph::EdgeFilter{.motion_only = true}),
+                roadmap_.num_vertices()};
+    it = distances_to_.emplace(target, std::move(guide)).first;
   }
-  graph::DistanceFront& front = *it->second;
+  graph::DistanceFront& front = *it->second.front;
   if (from != graph::kNone && front.covers(from)) {
     front.settle(from, stop);
     reach = std::max(reach, front.bound(from));
   }
   front.grow_to(kDetourReach * reach + kDetourReachSpare, stop);
-  return it->second;
+  return it->second.front;
+}
+
+void Scheduler::forget_distances_of(const std::vector<search::Subtask>& subtasks) {
+  for (const search::Subtask& s : subtasks) {
+    if (s.vertices.empty()) continue;
+    for (const graph::VertexId v : {s.vertices.front(), s.vertices.back()}) {
+      const auto it = distances_to_.find(v);
+      if (it == distances_to_.end() || roadmap_.vertex(v).role == graph::VertexRole::interaction) continue;
+      distance_entries_ -= it->second.entries;
+      distances_to_.erase(it);
+    }
+  }
 }
 
 void Scheduler::commit(int robot, const LegResult& leg) {

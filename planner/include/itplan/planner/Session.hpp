@@ -98,6 +98,9 @@ class Session {
   // change the past.
   bool commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end);
   void check_new(const std::vector<scenario::Task>& tasks) const;
+  // The scheduler's detour guides for the tasks at order_[from, to), just
+  // committed: they are never scheduled again.
+  void forget_guides(std::size_t from, std::size_t to);
   // Plans the tasks not begun (the latest kReplanWindow scheduled of them)
   // and the new ones again; returns how many.
   int replan(const core::StopCondition& stop);

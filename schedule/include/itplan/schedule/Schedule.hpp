@@ -97,6 +97,13 @@ class Scheduler {
   void set_detours(bool on) { detours_ = on; }
   // Each task's release time (scenario::Task::release), by task index: no pickup earlier.
   void set_releases(std::vector<double> releases) { releases_ = std::move(releases); }
+  // Drops the detour guides kept for legs that end at these subtasks'
+  // ends, but those to hand-off places (interaction vertices), which serve
+  // every task: for a task that will not be scheduled again (an online
+  // session's committed ones), so that the memory serves the next guides.
+  void forget_distances_of(const std::vector<search::Subtask>& subtasks);
+  // Detour guides kept now.
+  std::size_t guides() const { return distances_to_.size(); }
   // The roadmap vertices each subtask of a scheduled task was driven
   // through while carrying (its path, unless it went round someone); empty
   // when the task is not scheduled.
@@ -172,7 +179,11 @@ class Scheduler {
   std::vector<double> releases_;
   // carry_distances by target vertex, each grown as far as asked; dropped
   // when they hold more than kMaxDistanceEntries.
-  std::unordered_map<graph::VertexId, Distances> distances_to_;
+  struct Guide {
+    Distances front;
+    std::size_t entries = 0;  // the roadmap's vertices when it was made
+  };
+  std::unordered_map<graph::VertexId, Guide> distances_to_;
   std::size_t distance_entries_ = 0;
   ScheduleStats stats_;
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap
