@@ -304,6 +304,26 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
 LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, int holding,
                                           const std::vector<std::string>& names, Failure& why,
                                           const core::StopCondition& stop) {
+  // Long before the payload is there, it first tries leaving in time for
+  // its drive (straight, or over the roadmap where the approach's distances
+  // know it): kept when it is there by then, as leaving at once would be. (A
+  // probe leaving at once would search every place it could wait at on the
+  // way: with a backlog, most of the layer.)
+  const geometry::Pose2& at = roadmap_.vertex(request.start).pose;
+  const geometry::Pose2& to = roadmap_.vertex(request.carry.front()).pose;
+  double drive = std::hypot(at.x - to.x, at.y - to.y) / request.type->speed;
+  if (const auto* d = request.approach_distances; d && d->covers(request.start))
+    drive = std::max(drive, d->bound(request.start));  // over the roadmap, where known
+  const double late_start = request.ready - drive - kJustInTimeSlack;
+  if (late_start > request.start_time + kJustInTimeSlack) {
+    Snapshot before = save();
+    LegRequest later = request;
+    later.start_time = late_start;
+    Failure ignored;
+    LegResult leg = commit_leg(robot, later, holding, names, ignored, stop);
+    if (leg.found && leg.entry <= request.ready + reservations_.time_step()) return leg;
+    restore(std::move(before));
+  }
   // How long would it wait on the way, leaving at once? (As if the robots
   // standing about gave way, as commit_leg first tries.)
   const std::vector<char> soft = standing_aside(robot, holding);

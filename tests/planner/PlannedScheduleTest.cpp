@@ -61,6 +61,33 @@ TEST(Schedule, TwoPayloadsAcrossTheHarbourShareRobotsAndRunAtOnce) {
   EXPECT_LT(p.json["schedule"]["makespan"].get<double>(), one_after_the_other);
 }
 
+// A receiver with time to spare stays where it stands, leaving in time for
+// its drive, rather than waiting at the dock (which others may need):
+// boat1 is 20 m (at 2 m/s) from its dock, truck1 about 29 s from the other side.
+TEST(Schedule, AReceiverWithTimeToSpareLeavesJustInTime) {
+  const Planned p = plan_scenario(example("river"));
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto& handoff = p.json["schedule"]["events"][1];
+  ASSERT_EQ(handoff["to"], "boat1");
+  const auto trajectory_of = [&](const std::string& robot) {
+    for (const auto& r : p.json["schedule"]["robots"])
+      if (r["robot"] == robot) return r["trajectory"];
+    ADD_FAILURE() << "no trajectory for " << robot;
+    return nlohmann::json::array();
+  };
+  const nlohmann::json boat = trajectory_of("boat1"), truck = trajectory_of("truck1");
+  // [t, x, y, theta]: when the boat first moves, when the truck reaches the dock.
+  double leaves = -1.0, arrives = -1.0;
+  for (std::size_t k = 1; k < boat.size() && leaves < 0; ++k)
+    if (boat[k][1] != boat[k - 1][1] || boat[k][2] != boat[k - 1][2]) leaves = boat[k - 1][0];
+  for (std::size_t k = 0; k < truck.size() && arrives < 0; ++k)
+    if (truck[k][1].get<double>() >= 43.2 - 1e-9) arrives = truck[k][0];
+  // Leaving at once it would wait some 19 s at the dock; it waits where it stands.
+  EXPECT_GT(leaves, 10.0);
+  // And the payload does not wait for it: the hand-off starts as truck1 arrives.
+  EXPECT_NEAR(handoff["time"].get<double>(), arrives, 1e-6);
+}
+
 TEST(Schedule, NoPayloadIsPickedUpBeforeItsRelease) {
   // The river's package, released at 40 s: the truck is there long before.
   const Planned now = plan_scenario(example("river"));
