@@ -54,16 +54,34 @@ void morton_sort(std::vector<geometry::Pose2>& poses, const geometry::Bounds& b)
 
 }  // namespace
 
-LayerIndex::LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double weight)
-    : members_(std::move(members)), index_(poses_of(roadmap, members_), weight) {
+LayerIndex::LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double weight,
+                       const geometry::AgentType* by_motion)
+    : members_(std::move(members)), poses_(poses_of(roadmap, members_)), index_(poses_, weight) {
   position_.assign(roadmap.num_vertices(), kNone);
   for (std::uint32_t i = 0; i < members_.size(); ++i) position_[members_[i]] = i;
+  if (by_motion && !by_motion->holonomic()) {
+    by_motion_ = *by_motion;
+    positions_.emplace(poses_, 0.0);
+  }
 }
 
 std::vector<VertexId> LayerIndex::nearest(const geometry::Pose2& pose, std::size_t k, VertexId exclude) const {
   const long skip = exclude < position_.size() && position_[exclude] != kNone ? position_[exclude] : -1;
+  if (by_motion_) return nearest_by_motion(pose, k, skip);
   std::vector<VertexId> out;
   for (const std::uint32_t i : index_.nearest(pose, k, skip)) out.push_back(members_[i]);
+  return out;
+}
+
+std::vector<VertexId> LayerIndex::nearest_by_motion(const geometry::Pose2& pose, std::size_t k, long skip) const {
+  // Ties by member index, so that the result does not depend on the tree.
+  std::vector<std::pair<double, std::uint32_t>> by_time;
+  for (const std::uint32_t i : positions_->nearest(pose, kMotionCandidates * k, skip))
+    by_time.emplace_back(geometry::motion_duration(*by_motion_, pose, poses_[i]), i);
+  const std::size_t keep = std::min(k, by_time.size());
+  std::partial_sort(by_time.begin(), by_time.begin() + static_cast<std::ptrdiff_t>(keep), by_time.end());
+  std::vector<VertexId> out;
+  for (std::size_t j = 0; j < keep; ++j) out.push_back(members_[by_time[j].second]);
   return out;
 }
 

@@ -8,6 +8,7 @@
 #include <itplan/graph/Prm.hpp>
 
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <algorithm>
 #include <tuple>
@@ -90,6 +91,37 @@ TEST(Prm, JoiningAllAtOnceEqualsJoiningOneMemberAfterAnother) {
   EXPECT_EQ(edges_of(at_once), edges_of(one_by_one));
   for (VertexId v = 0; v < at_once.num_vertices(); ++v)
     EXPECT_EQ(at_once.out_edges(v).size(), one_by_one.out_edges(v).size());
+}
+
+// A car's neighbours are those its curves reach soonest: with no more
+// members than it looks at, exactly the k least motion durations (ties by
+// member order), whatever their distance in SE(2).
+RC_GTEST_PROP(LayerIndexByMotion, AreTheMembersTheCarReachesSoonest, ()) {
+  geometry::AgentType car = truck();
+  car.kinematics = {*rc::gen::element(geometry::MotionModel::dubins, geometry::MotionModel::reeds_shepp),
+                    *rc::gen::inRange(1, 8) * 1.0};
+  const std::size_t k = static_cast<std::size_t>(*rc::gen::inRange(1, 6));
+  const int n = *rc::gen::inRange(1, static_cast<int>(graph::LayerIndex::kMotionCandidates * k) + 1);
+  Roadmap r;
+  std::vector<VertexId> members;
+  const auto pose = [] {
+    return geometry::Pose2{*rc::gen::inRange(0, 400) / 10.0, *rc::gen::inRange(0, 400) / 10.0,
+                           *rc::gen::inRange(-314, 315) / 100.0};
+  };
+  for (int i = 0; i < n; ++i) {
+    graph::VertexData d;
+    d.layer = 0;
+    d.pose = pose();
+    members.push_back(r.add_vertex(d));
+  }
+  const graph::LayerIndex index(r, members, graph::heading_weight(car), &car);
+  const geometry::Pose2 from = pose();
+  std::vector<std::pair<double, VertexId>> all;
+  for (const VertexId v : members) all.emplace_back(geometry::motion_duration(car, from, r.vertex(v).pose), v);
+  std::sort(all.begin(), all.end());
+  std::vector<VertexId> expected;
+  for (std::size_t j = 0; j < std::min(k, all.size()); ++j) expected.push_back(all[j].second);
+  RC_ASSERT(index.nearest(from, k) == expected);
 }
 
 TEST(Prm, SamplesAreThoseOfOneThreadDrawingInOrderAndLeaveTheGeneratorWhereItWould) {

@@ -44,6 +44,39 @@ TEST(Kinematics, TheRiversTurningBoatBacksAndFillsAndTakesLongerThanAHolonomicOn
   }
 }
 
+// A river 16 m wide, a Dubins boat turning no tighter than 4 m (a U-turn
+// takes 8 of the 16) that comes alongside its docks, heading along the
+// bank, and a Reeds-Shepp truck on each bank. Joined by SE(2) distance,
+// 1,500 samples planned 4 of these 10 seeds; joined by the cars' curves, all.
+std::string narrow_river() {
+  return "version: 1\nname: river16\nworld:\n  bounds: [0, 0, 100, 80]\n  default_terrain: land\n  terrain:\n"
+         "    - kind: water\n      polygon: [[42, 0], [58, 0], [58, 80], [42, 80]]\n"
+         "agent_types:\n"
+         "  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5,\n"
+         "          kinematics: {model: reeds_shepp, turning_radius: 3.0}}\n"
+         "  boat: {terrain: [water], footprint: {box: [3.0, 1.2]}, speed: 2.0,\n"
+         "         kinematics: {model: dubins, turning_radius: 4.0}}\n"
+         "robots:\n  - {name: truck1, type: truck, start: [10, 30, 0]}\n"
+         "  - {name: truck2, type: truck, start: [90, 50, 3.14159]}\n"
+         "  - {name: boat1, type: boat, start: [50, 70, -1.5708]}\n"
+         "templates:\n  dock:\n    handoff_cost: 4.0\n    participants:\n"
+         "      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}\n"
+         "      - {type: boat, start: [2.5, -8, 1.5708], goal: [2.5, 0, 1.5708]}\n"
+         "placements:\n  - {template: dock, pose: [42, 30, 0]}\n  - {template: dock, pose: [58, 50, 3.14159]}\n"
+         "tasks:\n  - {name: package, start: [5, 30], goal: [95, 50], radius: 1.0}\n"
+         "planner: {samples: 1500, k: 10, template_samples: 60, resolution: 0.1}\n";
+}
+
+TEST(Kinematics, ADubinsBoatInANarrowRiverIsFoundForEverySeed) {
+  const std::string river = narrow_river();
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Planned p = plan_scenario(river, seed);
+    ASSERT_EQ(p.result.status, planner::Status::solved) << "seed " << seed << ": " << p.result.tasks[0].message;
+    EXPECT_TRUE(p.check.ok()) << "seed " << seed << p.check.str();
+    EXPECT_EQ(p.types(), (std::vector<std::string>{"truck", "boat", "truck"})) << "seed " << seed;
+  }
+}
+
 TEST(Kinematics, ADubinsCarDrivesForwardRoundAnObstacle) {
   const std::string text =
       "version: 1\nname: yard\nworld:\n  bounds: [0, 0, 60, 40]\n  default_terrain: land\n  obstacles:\n"

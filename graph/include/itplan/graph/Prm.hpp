@@ -12,23 +12,43 @@
 #include <itplan/graph/PrmSettings.hpp>
 #include <itplan/graph/Roadmap.hpp>
 
+#include <optional>
 #include <vector>
 
 namespace itplan::graph {
 
 // The vertices of one layer and a nearest-neighbour index over them.
+// For a type with a turning radius, "nearest" is by the type's own motion
+// (as OMPL's Dubins and Reeds-Shepp spaces measure distance by the curve):
+// the members it reaches soonest along its curves, so that a sample is
+// joined to poses it can reach by a short curve, not to poses near in
+// SE(2) that it reaches only by a loop a narrow passage has no room for.
 class LayerIndex {
  public:
-  LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double heading_weight);
+  // `by_motion`: rank by that type's motion durations when it has a
+  // turning radius (the index keeps its own copy).
+  LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double heading_weight,
+             const geometry::AgentType* by_motion = nullptr);
 
   const std::vector<VertexId>& members() const { return members_; }
-  // The up to k members nearest to `pose`, nearest first, without `exclude`.
+  // The up to k members nearest to `pose`, nearest first, without
+  // `exclude`. By motion: the k reached soonest from `pose` among the
+  // kMotionCandidates x k nearest in position (exact whenever the k-th is
+  // reached no later than the farthest of those at full speed in a
+  // straight line, a lower bound on any curve's duration).
   std::vector<VertexId> nearest(const geometry::Pose2& pose, std::size_t k, VertexId exclude = kNone) const;
 
+  static constexpr std::size_t kMotionCandidates = 4;
+
  private:
+  std::vector<VertexId> nearest_by_motion(const geometry::Pose2& pose, std::size_t k, long skip) const;
+
   std::vector<VertexId> members_;
+  std::vector<geometry::Pose2> poses_;   // the members' poses, by member index
   std::vector<std::uint32_t> position_;  // member index of a vertex id, kNone if not a member
   NearestNeighbors index_;
+  std::optional<geometry::AgentType> by_motion_;
+  std::optional<NearestNeighbors> positions_;  // by (x, y) alone, for by_motion_
 };
 
 // The heading weight the SE(2) distance uses for a type: its footprint's bounding radius.
