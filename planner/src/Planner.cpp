@@ -145,7 +145,8 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
         .resolution = scenario_.planner.prm.resolution,
         .smoothing_seed = core::derive_seed(seed_, core::SeedStream::path_smoothing,
                                             static_cast<std::uint64_t>(combined_.roadmap.vertex(nodes.start).task)),
-        .smoothing = scenario_.planner.smoothing};
+        .smoothing = scenario_.planner.smoothing,
+        .samples = scenario_.planner.prm.samples};
     search::TaskFlowStats flow_stats;
     search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
     stats.motion_queries += flow_stats.roadmap_searches;

@@ -1,5 +1,7 @@
 #include <itplan/search/TaskFlow.hpp>
 
+#include <itplan/graph/Components.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,7 +22,43 @@ std::string names(const std::vector<int>& types, const std::vector<geometry::Age
   return out.empty() ? "none" : out;
 }
 
-std::string why_infeasible(const TaskFlowQuery& q, const Fleet& fleet) {
+// For each type with a turning radius: the placements whose hand-off poses
+// of that type its layer does not join to any of its robots. A sampled
+// roadmap of a car may miss a way that exists (joins that need room to
+// turn), so the message says which poses were left unjoined and with how
+// many samples, rather than only that no chain was found.
+std::string unjoined_car_poses(const graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
+  const auto& types = *q.types;
+  std::vector<graph::VertexId> component;
+  std::ostringstream s;
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    if (types[t].holonomic()) continue;
+    if (component.empty()) component = graph::motion_components(roadmap);
+    std::vector<char> staffed(roadmap.num_vertices(), 0);
+    bool any = false;
+    for (std::size_t r = 0; r < fleet.type.size(); ++r)
+      if (fleet.type[r] == static_cast<int>(t)) staffed[component[fleet.at[r]]] = 1, any = true;
+    if (!any) continue;  // said as a type without robots
+    std::vector<int> placements;
+    for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v) {
+      const graph::VertexData& d = roadmap.vertex(v);
+      if (d.role == graph::VertexRole::interaction && d.layer == static_cast<int>(t) && !staffed[component[v]] &&
+          std::find(placements.begin(), placements.end(), d.placement) == placements.end())
+        placements.push_back(d.placement);
+    }
+    if (placements.empty()) continue;
+    std::sort(placements.begin(), placements.end());
+    s << "; the layer of " << types[t].name << " (turning no tighter than " << types[t].kinematics.turning_radius
+      << " m, " << q.samples << " samples) joins none of its robots to its hand-off poses at placement"
+      << (placements.size() > 1 ? "s " : " ");
+    for (std::size_t i = 0; i < placements.size(); ++i) s << (i ? ", " : "") << placements[i];
+    s << ": the water or land between may not join them, or this sampled roadmap missed a way that needs room to "
+         "turn (more samples may find it)";
+  }
+  return s.str();
+}
+
+std::string why_infeasible(const graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
   const scenario::Task& task = *q.task;
   const TaskNodes& nodes = *q.nodes;
   const auto& types = *q.types;
@@ -42,7 +80,7 @@ std::string why_infeasible(const TaskFlowQuery& q, const Fleet& fleet) {
       unstaffed.push_back(static_cast<int>(t));
   s << "no chain of roadmaps and hand-offs that robots can reach joins its start to its goal (types at the start: "
     << names(nodes.start_types, types) << "; at the goal: " << names(nodes.goal_types, types)
-    << "; types without robots: " << names(unstaffed, types) << ")";
+    << "; types without robots: " << names(unstaffed, types) << ")" << unjoined_car_poses(roadmap, q, fleet);
   return s.str();
 }
 
@@ -102,7 +140,7 @@ TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fle
     stats.graph_searches += path.searches;
     stats.search_s += since(t0);
     if (!path.found) {
-      flow.message = why_infeasible(query, fleet);
+      flow.message = why_infeasible(roadmap, query, fleet);
       return flow;
     }
     std::vector<Subtask> subtasks = decompose(roadmap, path);

@@ -77,6 +77,27 @@ TEST(Kinematics, ADubinsBoatInANarrowRiverIsFoundForEverySeed) {
   }
 }
 
+// The same river with the second dock on a pond of its own: no chain, and
+// the message says which hand-off poses the boat's sampled layer left
+// unjoined, with how many samples, rather than only that none was found.
+TEST(Kinematics, AnInfeasibleTaskNamesTheHandoffPosesACarsLayerLeftUnjoined) {
+  std::string pond = replaced(narrow_river(), "polygon: [[42, 0], [58, 0], [58, 80], [42, 80]]\n",
+                              "polygon: [[42, 0], [58, 0], [58, 80], [42, 80]]\n"
+                              "    - kind: water\n      polygon: [[72, 30], [82, 30], [82, 70], [72, 70]]\n");
+  pond = replaced(pond, "{template: dock, pose: [58, 50, 3.14159]}", "{template: dock, pose: [72, 50, 0]}");
+  pond = replaced(pond, "start: [90, 50, 3.14159]", "start: [90, 20, 3.14159]");
+  const Planned p = plan_scenario(pond);
+  ASSERT_EQ(p.result.status, planner::Status::infeasible);
+  const std::string& message = p.result.tasks[0].message;
+  EXPECT_NE(message.find("no chain of roadmaps"), std::string::npos) << message;
+  EXPECT_NE(message.find("the layer of boat (turning no tighter than 4 m, 1500 samples) joins none of its robots to "
+                         "its hand-off poses at placement 1:"),
+            std::string::npos)
+      << message;
+  // The trucks, cars too, reach both their docks: nothing is said of their layer.
+  EXPECT_EQ(message.find("the layer of truck"), std::string::npos) << message;
+}
+
 TEST(Kinematics, ADubinsCarDrivesForwardRoundAnObstacle) {
   const std::string text =
       "version: 1\nname: yard\nworld:\n  bounds: [0, 0, 60, 40]\n  default_terrain: land\n  obstacles:\n"

@@ -55,6 +55,9 @@ struct TaskFlowQuery {
   double resolution = 0.1;
   std::uint64_t smoothing_seed = 0;
   bool smoothing = true;
+  // Samples per type's layer (the scenario's planner.samples), for what an
+  // infeasible task's message says of a car's sampled layer.
+  long samples = 0;
 };
 
 // An upper bound on how fast a payload can travel over the combined roadmap:
