@@ -16,12 +16,7 @@ TEST(DetourGuides, ForgettingATasksGuidesChangesNoLaterLeg) {
   planner.build();
   const planner::PlanResult result = planner.plan();
   const auto& s = planner.scenario();
-  std::vector<int> robot_types;
-  std::vector<std::string> names;
-  for (const auto& r : s.robots) {
-    robot_types.push_back(s.agent_type_index(r.type));
-    names.push_back(r.name);
-  }
+  const auto [robot_types, names] = robots_of(s);
   const auto schedule = [&](bool forget, std::size_t* guides_before, std::size_t* guides_after) {
     graph::Roadmap copy = planner.roadmap();
     graph::EdgeValidator validator(planner.free_spaces(), s.planner.prm.resolution);

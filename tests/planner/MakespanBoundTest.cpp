@@ -74,12 +74,7 @@ double least_makespan_over_assignments(const Planned& p, std::uint64_t seed, int
   const planner::PlanResult result = planner.plan();
   graph::Roadmap roadmap = planner.roadmap();  // with this query's task nodes
   const auto& s = planner.scenario();
-  std::vector<int> robot_types;
-  std::vector<std::string> names;
-  for (const auto& r : s.robots) {
-    robot_types.push_back(s.agent_type_index(r.type));
-    names.push_back(r.name);
-  }
+  const auto [robot_types, names] = robots_of(s);
   const std::vector<graph::VertexId> component = graph::motion_components(roadmap);
   std::vector<int> order(result.tasks.size());
   std::iota(order.begin(), order.end(), 0);

@@ -32,6 +32,20 @@ struct Planned {
 };
 
 // A task's cost as planned (before any detour in the schedule).
+// Each robot's agent type index and name, in the scenario's order, as the scheduler takes them.
+struct RobotsOf {
+  std::vector<int> types;
+  std::vector<std::string> names;
+};
+inline RobotsOf robots_of(const scenario::Scenario& s) {
+  RobotsOf out;
+  for (const auto& r : s.robots) {
+    out.types.push_back(s.agent_type_index(r.type));
+    out.names.push_back(r.name);
+  }
+  return out;
+}
+
 inline double planned_cost(const planner::TaskPlan& t) { return t.planned_cost.value_or(t.cost); }
 
 inline Planned plan_scenario(const std::string& yaml, std::uint64_t seed = 7,
