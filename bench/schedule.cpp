@@ -29,7 +29,11 @@ namespace {
 // `kinematics` is the trucks' motion (the same yard and payloads either way).
 scenario::Scenario yard(int robots, geometry::Kinematics kinematics = {}) {
   scenario::Scenario s;
-  s.name = (kinematics.model == geometry::MotionModel::holonomic ? "yard" : "rsyard") + std::to_string(robots);
+  const auto model = kinematics.model;
+  s.name = (model == geometry::MotionModel::holonomic     ? "yard"
+            : model == geometry::MotionModel::reeds_shepp ? "rsyard"
+                                                          : "dbyard") +
+           std::to_string(robots);
   s.world.bounds = {0, 0, 200, 120};
   s.world.default_terrain = "land";
   s.agent_types.push_back({"truck", {"land"}, geometry::BoxFootprint{2, 1}, 1.5, 1.0});
@@ -150,18 +154,21 @@ int main(int argc, char** argv) {
         limited_s / free_s, expansions, 1e9 * limited_s / static_cast<double>(expansions));
   }
   // Cars: SIPP checks each step of a curve at its own time (tens a motion),
-  // a holonomic truck one straight motion.
-  for (const int robots : {8, 32}) {
-    const scenario::Scenario s = yard(robots, {geometry::MotionModel::reeds_shepp, 3.0});
-    const Row car = measure(s, checked(s));
-    print(car);
-    const Row& plain = *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.robots == robots; });
-    std::printf(
-        "case yard_%d_reeds_shepp: schedule time ratio to holonomic trucks %.2f, per leg %.2f, makespan/estimate "
-        "%.3f\n",
-        robots, car.stats.schedule_s / plain.stats.schedule_s,
-        (car.stats.schedule_s / car.stats.schedule.legs) / (plain.stats.schedule_s / plain.stats.schedule.legs),
-        car.makespan / car.estimate);
-  }
+  // a holonomic truck one straight motion. Reeds-Shepp, and Dubins (forward
+  // only, so the schedule has no roadmap distances to guide it).
+  for (const auto model : {geometry::MotionModel::reeds_shepp, geometry::MotionModel::dubins})
+    for (const int robots : {8, 32}) {
+      const scenario::Scenario s = yard(robots, {model, 3.0});
+      const Row car = measure(s, checked(s));
+      print(car);
+      const Row& plain = *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.robots == robots; });
+      std::printf(
+          "case yard_%d_%s: schedule time ratio to holonomic trucks %.2f, per leg %.2f, makespan/estimate "
+          "%.3f\n",
+          robots, model == geometry::MotionModel::dubins ? "dubins" : "reeds_shepp",
+          car.stats.schedule_s / plain.stats.schedule_s,
+          (car.stats.schedule_s / car.stats.schedule.legs) / (plain.stats.schedule_s / plain.stats.schedule.legs),
+          car.makespan / car.estimate);
+    }
   return 0;
 }

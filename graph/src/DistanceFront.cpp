@@ -10,9 +10,10 @@ struct DistanceFront::Heap {
   OpenList list;
 };
 
-DistanceFront::DistanceFront(const Roadmap& roadmap, VertexId source, EdgeFilter filter)
+DistanceFront::DistanceFront(const Roadmap& roadmap, VertexId source, EdgeFilter filter, Toward toward)
     : roadmap_(&roadmap),
       filter_(filter),
+      toward_(toward),
       d_(roadmap.num_vertices(), std::numeric_limits<double>::infinity()),
       done_(roadmap.num_vertices(), 0),
       open_(std::make_unique<Heap>()) {
@@ -39,13 +40,34 @@ VertexId DistanceFront::settle_next(const core::StopCondition& stop) {
   const auto [dv, v] = open.pop();
   done_[v] = 1;
   ++settled_count_;
-  for (const auto [u, e, weight] : roadmap_->out_edges(v)) {
-    // Vertices added since the front was made are not its to settle.
-    if (u >= d_.size() || !roadmap_->usable(e, filter_.motion_only)) continue;
+  const auto relax = [&](VertexId u, double weight) {
     if (dv + weight < d_[u]) {
       d_[u] = dv + weight;
       open.push({d_[u], u});
     }
+  };
+  for (const auto [u, e, weight] : roadmap_->out_edges(v)) {
+    // Vertices added since the front was made are not its to settle.
+    if (u >= d_.size()) continue;
+    if (toward_ == Toward::away) {
+      if (roadmap_->usable(e, filter_.motion_only)) relax(u, weight);
+      continue;
+    }
+    // The edge into v from this neighbour (motions are added both ways, so
+    // each in-neighbour is also an out-neighbour; a layer joins two vertices
+    // by one motion): most often added just after or before the edge out,
+    // else looked for among u's.
+    bool paired = false;
+    for (const std::uint32_t id : {e.id + 1, e.id - 1}) {
+      const Edge back{id};
+      if (id >= roadmap_->num_edges() || roadmap_->source(back) != u || roadmap_->target(back) != v) continue;
+      if (roadmap_->usable(back, filter_.motion_only)) relax(u, roadmap_->edge(back).weight);
+      paired = true;
+      break;
+    }
+    if (paired) continue;
+    for (const auto [w, back, back_weight] : roadmap_->out_edges(u))
+      if (w == v && roadmap_->usable(back, filter_.motion_only)) relax(u, back_weight);
   }
   update_radius();
   return v;

@@ -22,6 +22,9 @@ constexpr long kMaxCellsPerSegment = 4096;
 constexpr int kMaxDepartureTrials = 20000;
 // Steps of a motion a query step may stand for (its strays are checked pairwise).
 constexpr std::size_t kMaxStepsMerged = 256;
+// Points of a reserved trajectory a segment may stand for: fewer, as a
+// trajectory extended is merged again this far back.
+constexpr std::size_t kMaxPointsMerged = 64;
 
 geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
   if (!(t1 > t0) || std::isinf(t1)) return a;
@@ -138,6 +141,57 @@ double closing_speed(double vx, double vy, double wa, double ra, double ux, doub
   return (std::sqrt(dx * dx + dy * dy) + wa * ra + wb * rb) * (1.0 + 1e-9);
 }
 
+// How far any point within `radius` of the centre, driven through the timed
+// poses pts[i..j] (straight between them), strays from the one straight
+// motion pts[i] -> pts[j] at the same times; between the poses both move
+// linearly, so their times are where it is largest. Infinite for a turn of
+// more than a quarter, which the bound does not cover.
+template <class Timed>
+double strays(const std::vector<Timed>& pts, std::size_t i, std::size_t j, double radius) {
+  const double span = pts[j].t - pts[i].t;
+  const double turn = geometry::angle_difference(pts[i].pose.theta, pts[j].pose.theta);
+  if (!(span > 0.0) || std::abs(turn) > 0.5 * std::numbers::pi) return kInf;
+  double worst = 0.0;
+  for (std::size_t k = i + 1; k < j; ++k) {
+    const geometry::Pose2 on = geometry::interpolate(pts[i].pose, pts[j].pose, (pts[k].t - pts[i].t) / span);
+    const double dx = pts[k].pose.x - on.x, dy = pts[k].pose.y - on.y;
+    const double off =
+        std::sqrt(dx * dx + dy * dy) + radius * std::abs(geometry::angle_difference(on.theta, pts[k].pose.theta));
+    worst = std::max(worst, off);
+  }
+  return worst;
+}
+
+struct Run {
+  std::size_t end;
+  double slack;
+};
+
+// The longest run from pts[i] (at most `most_points` on) that strays no more
+// than `most`, found by doubling, then halving the gap to the first run too
+// long; only runs that were checked are taken. At least to pts[i + 1].
+template <class Timed>
+Run longest_run(const std::vector<Timed>& pts, std::size_t i, std::size_t most_points, double most, double radius) {
+  const std::size_t last = std::min(pts.size() - 1, i + most_points);
+  std::size_t good = i + 1, bad = last + 1;
+  double slack = 0.0;
+  for (std::size_t gap = 2; good < last && bad == last + 1; gap *= 2) {
+    const std::size_t j = std::min(last, i + gap);
+    if (const double s = strays(pts, i, j, radius); s <= most)
+      good = j, slack = s;
+    else
+      bad = j;
+  }
+  while (bad - good > 1) {
+    const std::size_t j = good + (bad - good) / 2;
+    if (const double s = strays(pts, i, j, radius); s <= most)
+      good = j, slack = s;
+    else
+      bad = j;
+  }
+  return {good, slack};
+}
+
 }  // namespace
 
 double schedule_time_step(const std::vector<Mover>& movers, double resolution) {
@@ -170,27 +224,39 @@ void Reservations::reserve(int robot, Trajectory trajectory) {
   while (same < old.size() && same < now.size() && old[same].t == now[same].t && old[same].pose == now[same].pose)
     ++same;
   b.trajectory = std::move(trajectory);
-  // Segment i joins points i and i + 1; the tail stands after the last point.
-  const std::size_t keep = same == 0 ? 0 : std::min(same - 1, b.segments.size());
   const bool unchanged = same == old.size() && same == now.size() && !b.segments.empty();
-  if (!unchanged) index(robot, keep);
+  if (unchanged) return;
+  // A segment is kept when every point its run was chosen from is shared,
+  // so the segments are those indexing the whole trajectory would give.
+  std::size_t keep = 0;
+  while (keep < b.segments.size() && !b.segments[keep].tail && b.segments[keep].from + kMaxPointsMerged < same) ++keep;
+  index(robot, keep);
 }
 
-void Reservations::append_segments(const Trajectory& trajectory, std::size_t from, std::uint32_t& next_id,
-                                   std::vector<Segment>& out) {
+void Reservations::append_segments(int robot, const Trajectory& trajectory, std::size_t from, std::uint32_t& next_id,
+                                   std::vector<Segment>& out) const {
   const auto& pts = trajectory.points();
-  for (std::size_t i = from; i + 1 < pts.size(); ++i)
-    out.push_back({pts[i].t, pts[i + 1].t, pts[i].pose, pts[i + 1].pose, false, next_id++});
-  out.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, next_id++});
+  // A run of points the robot strays from by at most a quarter of its share
+  // of the pair margin is one segment, checked with that much more clearance.
+  const double most = 0.25 * h_ * movers_[robot].point_speed, radius = movers_[robot].radius;
+  for (std::size_t i = from; i + 1 < pts.size();) {
+    const Run run = longest_run(pts, i, kMaxPointsMerged, most, radius);
+    out.push_back({pts[i].t, pts[run.end].t, pts[i].pose, pts[run.end].pose, false, next_id++, run.slack,
+                   static_cast<std::uint32_t>(i)});
+    i = run.end;
+  }
+  out.push_back({pts.back().t, kInf, pts.back().pose, pts.back().pose, true, next_id++, 0.0,
+                 static_cast<std::uint32_t>(pts.size() - 1)});
 }
 
-void Reservations::index(int robot, std::size_t from) {
+void Reservations::index(int robot, std::size_t keep) {
   Booking& b = robots_[robot];
-  b.segments.resize(from);
-  append_segments(b.trajectory, from, next_id_, b.segments);
-  const double r = movers_[robot].radius;
-  for (std::size_t s = from; s < b.segments.size(); ++s) {
+  const std::size_t from = keep < b.segments.size() ? b.segments[keep].from : 0;
+  b.segments.resize(keep);
+  append_segments(robot, b.trajectory, from, next_id_, b.segments);
+  for (std::size_t s = keep; s < b.segments.size(); ++s) {
     const Segment& seg = b.segments[s];
+    const double r = movers_[robot].radius + seg.slack;
     const Entry e{static_cast<std::uint32_t>(robot), static_cast<std::uint32_t>(s), seg.id};
     const long cx0 = static_cast<long>(std::floor((std::min(seg.a.x, seg.b.x) - r) / cell_));
     const long cx1 = static_cast<long>(std::floor((std::max(seg.a.x, seg.b.x) + r) / cell_));
@@ -241,9 +307,9 @@ void Reservations::candidates(int viewer, const Box& box, double t0, double t1, 
             out.end());
 }
 
-bool Reservations::apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const {
+bool Reservations::apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj, double extra) const {
   return geometry::footprints_apart(movers_[r].footprint, pr, movers_[r].radius, movers_[j].footprint, pj,
-                                    movers_[j].radius, margin(r, j));
+                                    movers_[j].radius, margin(r, j) + extra);
 }
 
 double Reservations::separation(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj,
@@ -273,19 +339,19 @@ std::vector<SafeInterval> Reservations::safe_intervals(const ReservationView& vi
     const long long k0 = first_grid(seg.t0, h_), k1 = last_grid(seg.t1, h_);
     if (k0 > k1) continue;
     if (seg.tail || seg.a == seg.b) {
-      if (!apart(r, pose, j, seg.a)) unsafe.push_back({k0, k1});
+      if (!apart(r, pose, j, seg.a, seg.slack)) unsafe.push_back({k0, k1});
       continue;
     }
     double vx, vy, lo, hi;
     velocity(seg.a, seg.b, seg.t0, seg.t1, vx, vy);
-    const double m = margin(r, j);
+    const double m = margin(r, j) + seg.slack;
     const double reach = movers_[r].radius + movers_[j].radius + m;
     if (!within_reach(seg.a.x - pose.x, seg.a.y - pose.y, vx, vy, seg.t0, seg.t1, reach, lo, hi)) continue;
     const long long g0 = std::max(k0, first_grid(lo, h_)), g1 = std::min(k1, last_grid(hi, h_));
     const double closing =
         closing_speed(0.0, 0.0, 0.0, 0.0, vx, vy, turn_rate(seg.a, seg.b, seg.t0, seg.t1), movers_[j].radius);
     for (long long k = g0; k <= g1;) {
-      const double d = separation(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_));
+      const double d = separation(r, pose, j, pose_on(seg.a, seg.b, seg.t0, seg.t1, k * h_), seg.slack);
       if (!(d > m)) unsafe.push_back({k, k});
       k = next_test(k, d, m, closing);
     }
@@ -333,6 +399,7 @@ class Reservations::DepartureTrials {
     const Near* near;
     Span departures;
     double ux, uy, margin, reach;
+    double extra;    // clearance over the pair margin: the motion's and the segment's slack
     double closing;  // how fast the footprints can come closer
   };
 
@@ -352,7 +419,8 @@ class Reservations::DepartureTrials {
       const Segment& seg = *n.segment;
       double ux, uy;
       velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
-      const double m = t_.margin(r_, n.robot) + extra_;
+      const double extra = extra_ + seg.slack;
+      const double m = t_.margin(r_, n.robot) + extra;
       const double reach = t_.movers_[r_].radius + t_.movers_[n.robot].radius + m;
       Span d = meeting_departures({a_.x, a_.y}, {b_.x, b_.y}, duration_, {seg.a.x, seg.a.y}, {ux, uy}, seg.t0, seg.t1,
                                   reach);
@@ -362,7 +430,7 @@ class Reservations::DepartureTrials {
       if (d.hi < lo || d.lo > hi) continue;
       const double closing = closing_speed(vx_, vy_, turn_, t_.movers_[r_].radius, ux, uy,
                                            turn_rate(seg.a, seg.b, seg.t0, seg.t1), t_.movers_[n.robot].radius);
-      out.push_back({&n, d, ux, uy, m, reach, closing});
+      out.push_back({&n, d, ux, uy, m, reach, extra, closing});
     }
     return out;
   }
@@ -448,7 +516,7 @@ class Reservations::DepartureTrials {
   double separation_at(const Window& w, double depart, double t) const {
     const Segment& seg = *w.near->segment;
     return t_.separation(r_, geometry::interpolate(a_, b_, (t - depart) / duration_), w.near->robot,
-                         pose_on(seg.a, seg.b, seg.t0, seg.t1, t), extra_);
+                         pose_on(seg.a, seg.b, seg.t0, seg.t1, t), w.extra);
   }
 
   const Reservations& t_;
@@ -510,48 +578,34 @@ std::vector<Reservations::QueryStep> Reservations::query_steps(int robot,
   std::vector<QueryStep> out;
   if (steps.empty()) return out;
   const double most = 0.25 * h_ * movers_[robot].point_speed, radius = movers_[robot].radius;
-  // How far any footprint point driven along steps i..j strays from the one
-  // straight step i -> j at the same times; between samples both move
-  // linearly, so the samples' times are where it is largest.
-  const auto strays = [&](std::size_t i, std::size_t j) {
-    const double span = steps[j].t - steps[i].t;
-    const double turn = geometry::angle_difference(steps[i].pose.theta, steps[j].pose.theta);
-    if (!(span > 0.0) || std::abs(turn) > 0.5 * std::numbers::pi) return kInf;
-    double worst = 0.0;
-    for (std::size_t k = i + 1; k < j; ++k) {
-      const geometry::Pose2 on = geometry::interpolate(steps[i].pose, steps[j].pose, (steps[k].t - steps[i].t) / span);
-      const double dx = steps[k].pose.x - on.x, dy = steps[k].pose.y - on.y;
-      const double off =
-          std::sqrt(dx * dx + dy * dy) + radius * std::abs(geometry::angle_difference(on.theta, steps[k].pose.theta));
-      worst = std::max(worst, off);
-    }
-    return worst;
-  };
   out.push_back({steps.front().t, steps.front().pose, 0.0});
   for (std::size_t i = 0; i + 1 < steps.size();) {
-    // The longest run found by doubling, then halving the gap to the first
-    // run too long; only runs that were checked are taken.
-    const std::size_t last = std::min(steps.size() - 1, i + kMaxStepsMerged);
-    std::size_t good = i + 1, bad = last + 1;
-    double slack = 0.0;
-    for (std::size_t gap = 2; good < last && bad == last + 1; gap *= 2) {
-      const std::size_t j = std::min(last, i + gap);
-      if (const double s = strays(i, j); s <= most)
-        good = j, slack = s;
-      else
-        bad = j;
-    }
-    while (bad - good > 1) {
-      const std::size_t j = good + (bad - good) / 2;
-      if (const double s = strays(i, j); s <= most)
-        good = j, slack = s;
-      else
-        bad = j;
-    }
-    out.push_back({steps[good].t, steps[good].pose, slack});
-    i = good;
+    const Run run = longest_run(steps, i, kMaxStepsMerged, most, radius);
+    out.push_back({steps[run.end].t, steps[run.end].pose, run.slack});
+    i = run.end;
   }
   return out;
+}
+
+bool Reservations::none_near(const ReservationView& viewer, const geometry::Pose2& a, const geometry::Pose2& b,
+                             double length, double t0, double t1) const {
+  if (viewer.alone) return true;
+  // Covers the box earliest_departure_along looks in: the steps' poses, grown by their slack (at most this).
+  const double r = 0.5 * length * (1.0 + 1e-9) + 1e-9 + 0.25 * h_ * movers_[viewer.robot].point_speed;
+  const double cx = 0.5 * (a.x + b.x), cy = 0.5 * (a.y + b.y);
+  std::vector<Near> near;
+  seen_near(viewer, Box{cx - r, cy - r, cx + r, cy + r}, t0, t1, near);
+  // The hash's cells are coarse: no one near whose centre keeps out of the
+  // disc's reach (then no departure window opens, nor does any step's).
+  const Eigen::Vector2d c(cx, cy);
+  return std::all_of(near.begin(), near.end(), [&](const Near& n) {
+    const Segment& seg = *n.segment;
+    const Eigen::Vector2d p(seg.a.x, seg.a.y), d(seg.b.x - seg.a.x, seg.b.y - seg.a.y);
+    const double along = d.squaredNorm() > 0.0 ? std::clamp((c - p).dot(d) / d.squaredNorm(), 0.0, 1.0) : 0.0;
+    const double reach =
+        r + movers_[viewer.robot].radius + movers_[n.robot].radius + margin(viewer.robot, n.robot) + seg.slack;
+    return (p + along * d - c).norm() > reach * (1.0 + 1e-9);
+  });
 }
 
 std::optional<double> Reservations::earliest_departure_along(const ReservationView& viewer,
@@ -586,7 +640,7 @@ std::optional<double> Reservations::earliest_departure_along(const ReservationVi
     near.clear();
     for (const Near& n : all) {
       const Segment& seg = *n.segment;
-      const double reach = grow + movers_[n.robot].radius;
+      const double reach = grow + movers_[n.robot].radius + seg.slack;
       if (seg.t1 < t0 || seg.t0 > t1 || std::max(seg.a.x, seg.b.x) + reach < std::min(a.x, b.x) ||
           std::min(seg.a.x, seg.b.x) - reach > std::max(a.x, b.x) ||
           std::max(seg.a.y, seg.b.y) + reach < std::min(a.y, b.y) ||
@@ -614,7 +668,7 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
   std::vector<Near> near;
   std::vector<Segment> own;
   std::uint32_t unindexed = 0;  // ids only matter in the hash
-  append_segments(trajectory, 0, unindexed, own);
+  append_segments(robot, trajectory, 0, unindexed, own);
   for (const Segment& mine : own) {
     const Box box{std::min(mine.a.x, mine.b.x), std::min(mine.a.y, mine.b.y), std::max(mine.a.x, mine.b.x),
                   std::max(mine.a.y, mine.b.y)};
@@ -635,11 +689,12 @@ std::vector<int> Reservations::robots_met(int robot, const Trajectory& trajector
       velocity(seg.a, seg.b, seg.t0, seg.t1, ux, uy);
       const double closing = closing_speed(vx, vy, turn, movers_[robot].radius, ux, uy,
                                            turn_rate(seg.a, seg.b, seg.t0, seg.t1), movers_[j].radius);
-      const double m = margin(robot, j);
+      const double extra = mine.slack + seg.slack;
+      const double m = margin(robot, j) + extra;
       for (long long k = k0; k <= last;) {
         const double t = k * h_;
         const double d = separation(robot, pose_on(mine.a, mine.b, mine.t0, mine.t1, t), j,
-                                    pose_on(seg.a, seg.b, seg.t0, seg.t1, t));
+                                    pose_on(seg.a, seg.b, seg.t0, seg.t1, t), extra);
         if (!(d > m)) {
           first[j] = std::min(first[j], t);
           break;

@@ -130,8 +130,7 @@ LegRequest Scheduler::request_for(int robot) const {
 
 Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId target, graph::VertexId from, double reach,
                                                 const core::StopCondition& stop) {
-  // Holonomic motions take as long either way, so distances from the target are distances to it.
-  if (!detours_ || !types_[robot_types_[robot]].holonomic()) return nullptr;
+  if (!detours_) return nullptr;
   auto it = distances_to_.find(target);
   if (it == distances_to_.end()) {
     if (distance_entries_ + roadmap_.num_vertices() > kMaxDistanceEntries) {
@@ -139,8 +138,13 @@ Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId targe
       distance_entries_ = 0;
     }
     distance_entries_ += roadmap_.num_vertices();
-    Guide guide{std::make_shared<graph::DistanceFront>(roadmap_, target, graph::EdgeFilter{.motion_only = true}),
-                roadmap_.num_vertices()};
+    // Reversible motions (holonomic, Reeds-Shepp) take as long either way,
+    // so distances from the target are distances to it; a Dubins car's way
+    // back is another curve, so its distances are found toward the target.
+    const graph::Toward toward = types_[robot_types_[robot]].reversible() ? graph::Toward::away : graph::Toward::source;
+    Guide guide{
+        std::make_shared<graph::DistanceFront>(roadmap_, target, graph::EdgeFilter{.motion_only = true}, toward),
+        roadmap_.num_vertices()};
     it = distances_to_.emplace(target, std::move(guide)).first;
   }
   graph::DistanceFront& front = *it->second.front;

@@ -95,6 +95,17 @@ class LegSearch {
   const std::vector<Reservations::QueryStep>& checked(graph::VertexId a, graph::VertexId b) {
     return curves_->checked(reservations_, req_.view.robot, *req_.type, pose(a), pose(b), a, b, req_.resolution);
   }
+  // A car's earliest departure from a to b in [lo, hi]; its curve's steps
+  // only when someone may come near it (a curve is no longer than its
+  // duration at full speed).
+  std::optional<double> departure_along(graph::VertexId a, graph::VertexId b, double duration, double lo, double hi) {
+    if (lo > hi) return std::nullopt;
+    // Past the curve's end by a nanosecond of rounding in its duration.
+    if (reservations_.none_near(req_.view, pose(a), pose(b), duration * req_.type->speed, lo,
+                                hi + duration * (1.0 + 1e-9) + 1e-9))
+      return lo;
+    return reservations_.earliest_departure_along(req_.view, checked(a, b), lo, hi);
+  }
   graph::VertexId vertex(const State& s) const { return s.phase == carry ? req_.carry[s.node] : s.node; }
   // Carrying from v to the end of the path over the layer's roadmap, at least; infinite off it
   // (and for vertices added to the roadmap since the distances were found).
@@ -216,10 +227,9 @@ class LegSearch {
       // A state already closed, or reached as early as this motion could, gains nothing from it.
       if (const auto known = index_.find(key_of(phase, node, static_cast<std::uint32_t>(j))); known != index_.end())
         if (const State& old = states_[known->second]; old.closed || old.g <= lo + duration) continue;
-      const auto tau =
-          req_.type->holonomic()
-              ? reservations_.earliest_departure(req_.view, pose(vertex(s)), pose(target), duration, lo, hi)
-              : reservations_.earliest_departure_along(req_.view, checked(vertex(s), target), lo, hi);
+      const auto tau = req_.type->holonomic() ? reservations_.earliest_departure(req_.view, pose(vertex(s)),
+                                                                                 pose(target), duration, lo, hi)
+                                              : departure_along(vertex(s), target, duration, lo, hi);
       if (tau) push(phase, node, static_cast<std::uint32_t>(j), *tau + duration, id, *tau, true, via);
     }
   }

@@ -52,6 +52,56 @@ RC_GTEST_PROP(DistanceFrontProperties, GrownAllTheWayItIsDijkstra, ()) {
   }
 }
 
+// A roadmap of a car that cannot reverse: every motion a -> b has its own
+// way back b -> a, with another weight and verdict, added just after it or
+// (sometimes) later, among other motions.
+graph::Roadmap random_one_way_roadmap() {
+  graph::Roadmap r;
+  const int n = *rc::gen::inRange(2, 40);
+  for (int i = 0; i < n; ++i) {
+    graph::VertexData d;
+    d.layer = 0;
+    d.pose = {*rc::gen::inRange(0, 1000) / 10.0, *rc::gen::inRange(0, 1000) / 10.0, 0.0};
+    r.add_vertex(d);
+  }
+  std::vector<std::pair<VertexId, VertexId>> later;
+  const int m = *rc::gen::inRange(0, 3 * n);
+  for (int i = 0; i < m; ++i) {
+    const auto a = static_cast<VertexId>(*rc::gen::inRange(0, n)), b = static_cast<VertexId>(*rc::gen::inRange(0, n));
+    if (a == b || r.joined(a, b) || r.joined(b, a)) continue;  // one motion a pair, as in a layer
+    const auto weight = [&] { return *rc::gen::inRange(1, 500) / 10.0; };
+    const std::uint32_t there = r.add_one_way_motion(a, b, weight());
+    if (*rc::gen::inRange(0, 4) == 0) r.set_verdict(there, graph::Verdict::invalid);
+    if (*rc::gen::inRange(0, 3) == 0)
+      later.emplace_back(b, a);
+    else
+      r.add_one_way_motion(b, a, weight());
+  }
+  for (const auto& [a, b] : later) r.add_one_way_motion(a, b, *rc::gen::inRange(1, 500) / 10.0);
+  return r;
+}
+
+// Toward the source: the distances to it, Bellman-Ford over the edges
+// turned round; bounds below them, exact inside the radius.
+RC_GTEST_PROP(DistanceFrontProperties, TowardTheSourceItIsTheDistancesToIt, ()) {
+  const graph::Roadmap r = random_one_way_roadmap();
+  const auto source = static_cast<VertexId>(*rc::gen::inRange(0, static_cast<int>(r.num_vertices())));
+  std::vector<double> exact(r.num_vertices(), kInf);
+  exact[source] = 0.0;
+  for (std::size_t round = 0; round < r.num_vertices(); ++round)
+    for (const graph::Edge e : r.edges())
+      if (r.usable(e) && exact[r.target(e)] + r.edge(e).weight < exact[r.source(e)])
+        exact[r.source(e)] = exact[r.target(e)] + r.edge(e).weight;
+  graph::DistanceFront front(r, source, {}, graph::Toward::source);
+  front.grow_to(*rc::gen::inRange(0, 1500) / 10.0);
+  for (VertexId v = 0; v < r.num_vertices(); ++v) {
+    RC_ASSERT(front.bound(v) <= exact[v] + 1e-9 * (1.0 + exact[v]));
+    if (exact[v] < front.radius()) RC_ASSERT(near(front.bound(v), exact[v]));
+  }
+  front.grow_to(kInf);
+  for (VertexId v = 0; v < r.num_vertices(); ++v) RC_ASSERT(near(front.bound(v), exact[v]));
+}
+
 TEST(DistanceFront, SettlesOnlyWhatIsAskedAlongAChain) {
   // A chain 0 - 1 - ... - 9 with edges of 1 s: grown to 3.5 it settles 0..3.
   graph::Roadmap r;

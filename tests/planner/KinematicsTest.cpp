@@ -2,8 +2,12 @@
 // templates, search, smoothing and schedule all drive the type's curves, and
 // the independent checker (support/PlanChecker.hpp) verifies every written
 // step moves along the heading no tighter than the radius.
+#include "support/FleetWorld.hpp"
+#include "support/PlanJson.hpp"
 #include "support/Planning.hpp"
 #include "support/RandomWorlds.hpp"
+
+#include <itplan/io/ScenarioWriter.hpp>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -115,6 +119,25 @@ TEST(Kinematics, ADubinsCarDrivesForwardRoundAnObstacle) {
   // The car starts facing away from the goal: it must turn round first, so the
   // plan costs more than the straight-line time even around the obstacle.
   EXPECT_GT(p.result.tasks[0].cost, 44.0 / 2.0);
+}
+
+// A fleet of cars: the archipelago's 18 trucks turn no tighter than 3 m and
+// its 6 boats no tighter than 4 m (Reeds-Shepp: a boat comes to the dock
+// bow first and backs off; forward only, it could never leave). Every
+// payload is delivered, the schedule passes the checker with every step's
+// curvature, and it is the same plan again.
+TEST(Kinematics, AFleetOfTwentyFourCarsIsScheduledAndChecked) {
+  scenario::Scenario world = bench::fleet_world({.robots = 24, .payloads = 6, .layout_seed = 3});
+  for (auto& type : world.agent_types)
+    type.kinematics = {geometry::MotionModel::reeds_shepp, type.name == "truck" ? 3.0 : 4.0};
+  const std::string yaml = io::scenario_yaml(world);
+  const Planned p = plan_scenario(yaml);
+  for (const auto& t : p.result.tasks) EXPECT_EQ(t.status, planner::Status::solved) << t.message;
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  EXPECT_TRUE(p.check.ok()) << p.check.str();
+  EXPECT_EQ(p.json["schedule"]["robots"].size(), 24u);
+  EXPECT_GE(p.result.schedule.makespan, p.result.stats.makespan_bound.value);
+  EXPECT_EQ(untimed(p.json), untimed(plan_scenario(yaml).json));
 }
 
 // Random rivers whose boat turns no tighter than a random radius (with

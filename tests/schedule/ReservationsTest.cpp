@@ -107,7 +107,9 @@ struct Crowd {
   Reservations table;
   std::vector<Trajectory> others;
 
-  Crowd(const geometry::Footprint& shape, double point_speed, double extent)
+  // With `cars`, robots 1 to 3 wait a while before each leg and drive its
+  // curve, a pose every 0.1 m, as a car's reserved trajectory is.
+  Crowd(const geometry::Footprint& shape, double point_speed, double extent, const geometry::AgentType* cars = nullptr)
       : footprint(shape),
         radius(geometry::bounding_radius(shape)),
         movers(4, Mover{shape, radius, point_speed}),
@@ -119,7 +121,14 @@ struct Crowd {
       Trajectory t(0.0, at);
       for (int leg = 0; leg < 3; ++leg) {
         const geometry::Pose2 next{at.x + number(10, 100) * (leg == 1 ? -1 : 1), number(0, most), number(-31, 31)};
-        t.append(t.end_time() + number(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
+        if (cars) {
+          t.append(t.end_time() + number(0, 50), at);
+          const double start = t.end_time();
+          const auto steps = geometry::motion_samples(*cars, at, next, 0.1);
+          for (std::size_t k = 1; k < steps.size(); ++k) t.append(start + steps[k].t, steps[k].pose);
+        } else {
+          t.append(t.end_time() + number(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
+        }
         at = next;
       }
       t.append(t.end_time() + 1000.0, starts()[j]);
@@ -259,6 +268,109 @@ RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDr
   RC_ASSERT(*tau >= lo && *tau <= hi);
   RC_ASSERT(crowd.clear(*tau, steps.back().t, [&](double t) { return along(steps, t); }));
   RC_TAG(*tau > lo ? "waits" : "leaves at once");
+}
+
+// A car's reserved curve is checked as a few segments, each a run of its
+// poses no footprint point strays from by more than a quarter of the
+// robot's share of the pair margin (a line as one).
+TEST(Reservations, ACarsReservedCurveIsCheckedAsFewSegments) {
+  TwoRobots w;
+  const geometry::AgentType truck = car(3.0);
+  const auto as_trajectory = [](const std::vector<geometry::MotionSample>& steps) {
+    Trajectory t(0.0, steps.front().pose);
+    for (std::size_t k = 1; k < steps.size(); ++k) t.append(steps[k].t, steps[k].pose);
+    return t;
+  };
+  const auto line = geometry::motion_samples(truck, {0, 0, 0}, {10, 0, 0}, 0.1);
+  w.table.reserve(0, as_trajectory(line));
+  // 100 steps of the line, in runs of at most 64, and the standing tail.
+  EXPECT_EQ(w.table.segment_count(0), 3u);
+  const auto turn = geometry::motion_samples(truck, {0, 0, 0}, {0, 6, std::numbers::pi}, 0.1);
+  w.table.reserve(0, as_trajectory(turn));
+  EXPECT_GT(w.table.segment_count(0), 3u);
+  EXPECT_LT(w.table.segment_count(0), turn.size() / 4);
+  // Still unsafe where the arc passes, and safe where it does not.
+  const geometry::Pose2 on_arc = turn[turn.size() / 2].pose;
+  const auto unsafe = w.table.safe_intervals({1}, {on_arc.x, on_arc.y, 0.0});
+  ASSERT_EQ(unsafe.size(), 2u);
+  EXPECT_LT(unsafe[0].hi, turn[turn.size() / 2].t);
+  EXPECT_GT(unsafe[1].lo, turn[turn.size() / 2].t);
+  EXPECT_EQ(w.table.safe_intervals({1}, {-8.0, 3.0, 0.0}).size(), 1u);
+}
+
+// Among cars whose reservations are checked as merged segments, a departure
+// found is clear of the curves they drive (every pose, every grid time), and
+// so is standing at a pose in each safe interval found.
+RC_GTEST_PROP(ReservationsProperties, DeparturesAmongCarsAreClearOfTheCurvesTheyDrive, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
+  const geometry::AgentType truck = car(number(15, 60));
+  const double radius = geometry::bounding_radius(truck.footprint);
+  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 30.0, &truck);
+  const Reservations& table = crowd.table;
+  const geometry::Pose2 a{number(0, 300), number(0, 300), 0.0}, b{number(0, 300), number(0, 300), 0.5};
+  const double duration = std::max(0.5, std::hypot(b.x - a.x, b.y - a.y) / 1.5 + 0.5);
+  const double lo = number(0, 300), hi = lo + 80.0;
+  const auto ours = table.earliest_departure({0}, a, b, duration, lo, hi);
+  if (ours)
+    RC_ASSERT(crowd.clear(*ours, duration, [&](double t) { return geometry::interpolate(a, b, t / duration); }));
+  const double h = table.time_step();
+  for (const SafeInterval& in : table.safe_intervals({0}, a))
+    for (double t = std::ceil(in.lo / h) * h; t <= std::min(in.hi, 300.0); t += h)
+      RC_ASSERT(crowd.clear(t - 0.5 * h, h, [&](double) { return a; }));
+  RC_TAG(!ours ? "no departure" : *ours > lo ? "waits" : "leaves at once");
+}
+
+// A reservation extended (or cut back, as a restored snapshot is) is checked
+// as the same segments as one reserved whole: its answers do not depend on
+// the order the schedule built it in.
+RC_GTEST_PROP(ReservationsProperties, AReservationExtendedIsCheckedAsIfReservedWhole, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
+  const geometry::AgentType truck = car(number(15, 60));
+  const double radius = geometry::bounding_radius(truck.footprint);
+  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 30.0, &truck);
+  Reservations grown = crowd.table, whole = crowd.table;
+  const Trajectory& full = crowd.others[0];  // robot 1's
+  const auto& pts = full.points();
+  const auto prefix = [&](std::size_t n) {
+    Trajectory t(pts[0].t, pts[0].pose);
+    for (std::size_t k = 1; k < n; ++k) t.append(pts[k].t, pts[k].pose);
+    return t;
+  };
+  grown.reserve(1, prefix(pts.size()));
+  for (int cut = 0; cut < 3; ++cut) grown.reserve(1, prefix(*rc::gen::inRange<std::size_t>(1, pts.size() + 1)));
+  grown.reserve(1, full);
+  whole.reserve(1, prefix(1));
+  whole.reserve(1, full);
+  RC_ASSERT(grown.segment_count(1) == whole.segment_count(1));
+  for (int probe = 0; probe < 5; ++probe) {
+    const geometry::Pose2 p{number(0, 300), number(0, 300), number(-31, 31)};
+    const auto x = grown.safe_intervals({0}, p), y = whole.safe_intervals({0}, p);
+    RC_ASSERT(x.size() == y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) RC_ASSERT(x[i].lo == y[i].lo && x[i].hi == y[i].hi);
+  }
+}
+
+// No one near a car's motion (by the disc its curve keeps to) means the
+// search over its steps would leave at once: the shortcut gives its answer.
+RC_GTEST_PROP(ReservationsProperties, NoOneNearACurveMeansItLeavesAtOnce, ()) {
+  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
+  const geometry::AgentType truck = car(number(15, 60));
+  const double radius = geometry::bounding_radius(truck.footprint);
+  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 60.0, &truck);
+  const Reservations& table = crowd.table;
+  const geometry::Pose2 a{number(0, 600), number(0, 600), number(-31, 31)};
+  const geometry::Pose2 b{a.x + number(-80, 80), a.y + number(-80, 80), number(-31, 31)};
+  const auto steps = geometry::motion_samples(truck, a, b, 0.1);
+  const double duration = geometry::motion_duration(truck, a, b);
+  const double lo = number(0, 1500), hi = lo + number(0, 300);
+  if (!table.none_near({0}, a, b, duration * truck.speed, lo, hi + duration * (1.0 + 1e-9) + 1e-9)) {
+    RC_TAG("someone near");
+    return;
+  }
+  const auto tau = table.earliest_departure_along({0}, table.query_steps(0, steps), lo, hi);
+  RC_ASSERT(tau.has_value());
+  RC_ASSERT(*tau == lo);
+  RC_TAG("no one near");
 }
 
 TEST(CurveCache, KeepsEachCurvesQueryStepsOnceAndAnswersAsTheTableDoes) {

@@ -3,7 +3,9 @@
 // once the leg could not use a vertex farther out. Every vertex nearer than
 // radius() has its exact distance; every other one is at least radius()
 // away, so bound() is a lower bound everywhere (admissible and consistent
-// as an A* heuristic). Grown all the way it is distances_from.
+// as an A* heuristic). Grown all the way it is distances_from. Toward the
+// source, it is the distances to it, over the edges that lead to it (a car
+// that cannot reverse drives another curve back).
 #pragma once
 
 #include <itplan/core/StopCondition.hpp>
@@ -16,9 +18,11 @@
 
 namespace itplan::graph {
 
+enum class Toward : std::uint8_t { away, source };
+
 class DistanceFront {
  public:
-  DistanceFront(const Roadmap& roadmap, VertexId source, EdgeFilter filter = {});
+  DistanceFront(const Roadmap& roadmap, VertexId source, EdgeFilter filter = {}, Toward toward = Toward::away);
   DistanceFront(DistanceFront&&) noexcept;
   DistanceFront& operator=(DistanceFront&&) noexcept;
   ~DistanceFront();
@@ -48,6 +52,7 @@ class DistanceFront {
   struct Heap;
   const Roadmap* roadmap_;
   EdgeFilter filter_;
+  Toward toward_;
   std::vector<double> d_;  // tentative; exact below radius_ and where done_
   std::vector<char> done_;
   std::unique_ptr<Heap> open_;

@@ -60,6 +60,8 @@ class Reservations {
   void reserve(int robot, Trajectory trajectory);
   const Trajectory& reserved(int robot) const { return robots_[robot].trajectory; }
   double time_step() const { return h_; }
+  // How many segments queries check the robot's reservation as (its standing tail included).
+  std::size_t segment_count(int robot) const { return robots_[robot].segments.size(); }
   std::size_t size() const { return robots_.size(); }
 
   // The maximal intervals in which the viewer may stand at the pose, in time order.
@@ -81,6 +83,13 @@ class Reservations {
     double slack;  // how far the motion strays from the step ending here, metres
   };
   std::vector<QueryStep> query_steps(int robot, const std::vector<geometry::MotionSample>& steps) const;
+
+  // Whether no one the viewer sees can come near, between t0 and t1, any
+  // motion from a to b no longer than `length` (it stays within length / 2
+  // of their midpoint): then every departure is clear, the same answer
+  // earliest_departure_along gives, without the motion's steps.
+  bool none_near(const ReservationView& viewer, const geometry::Pose2& a, const geometry::Pose2& b, double length,
+                 double t0, double t1) const;
 
   // The same as earliest_departure for such a motion, driven without
   // stopping: the earliest departure in [lo, hi] at which no step meets anyone.
@@ -105,6 +114,11 @@ class Reservations {
     geometry::Pose2 a, b;
     bool tail;
     std::uint32_t id;  // unique over the table's life: hash entries of replaced segments go stale
+    // How far the robot, driven through the trajectory's points from `from`
+    // to the segment's end, strays from the straight motion a -> b: every
+    // check keeps this much more clearance. (A car's curve is tens of points.)
+    double slack;
+    std::uint32_t from;  // the trajectory point the segment starts at
   };
   struct Booking {
     Trajectory trajectory;
@@ -122,10 +136,11 @@ class Reservations {
     const Segment* segment;
   };
 
-  // The trajectory's segments from point `from` on, and its standing tail; ids from next_id.
-  static void append_segments(const Trajectory& trajectory, std::size_t from, std::uint32_t& next_id,
-                              std::vector<Segment>& out);
-  void index(int robot, std::size_t from);
+  // The robot's trajectory's segments from point `from` on, and its standing tail; ids from next_id.
+  void append_segments(int robot, const Trajectory& trajectory, std::size_t from, std::uint32_t& next_id,
+                       std::vector<Segment>& out) const;
+  // Keeps the robot's first `keep` segments and indexes the rest of its trajectory.
+  void index(int robot, std::size_t keep);
   bool live(const Entry& e) const;
   // Other robots' segments that may come within reach of the box in the time
   // window, by robot and then segment (the order the answers depend on).
@@ -137,7 +152,7 @@ class Reservations {
   std::optional<double> departure_among(int r, const geometry::Pose2& a, const geometry::Pose2& b, double duration,
                                         double lo, double hi, const std::vector<Near>& near, double extra = 0.0) const;
   class DepartureTrials;  // departure_among's parts (Reservations.cpp)
-  bool apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj) const;
+  bool apart(int r, const geometry::Pose2& pr, int j, const geometry::Pose2& pj, double extra = 0.0) const;
   // The next grid index after k worth testing, given a lower bound on the
   // distance at k and how fast the distance can shrink.
   long long next_test(long long k, double separation, double margin, double closing_speed) const;

@@ -92,8 +92,9 @@ class Scheduler {
   // When the task's payload is dropped off; -1 when it is not scheduled.
   double dropoff_of(int task) const;
   // Whether carry legs may leave their subtask's path for the layer's
-  // roadmap, to go round or pass robots in the way (holonomic types; on by
-  // default). Off, each carrier drives its subtask's path, waiting where needed.
+  // roadmap, to go round or pass robots in the way (on by default; cars
+  // along their curves). Off, each carrier drives its subtask's path,
+  // waiting where needed.
   void set_detours(bool on) { detours_ = on; }
   // Each task's release time (scenario::Task::release), by task index: no pickup earlier.
   void set_releases(std::vector<double> releases) { releases_ = std::move(releases); }
