@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 namespace itplan::graph {
 namespace {
@@ -55,13 +56,18 @@ void morton_sort(std::vector<geometry::Pose2>& poses, const geometry::Bounds& b)
 }  // namespace
 
 LayerIndex::LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double weight,
-                       const geometry::AgentType* by_motion)
+                       const geometry::AgentType* by_motion, double free_area)
     : members_(std::move(members)), poses_(poses_of(roadmap, members_)), index_(poses_, weight) {
   position_.assign(roadmap.num_vertices(), kNone);
   for (std::uint32_t i = 0; i < members_.size(); ++i) position_[members_[i]] = i;
   if (by_motion && !by_motion->holonomic()) {
     by_motion_ = *by_motion;
     positions_.emplace(poses_, 0.0);
+    if (!by_motion->reversible() && free_area > 0.0) {
+      const double reach = 2.0 * by_motion->kinematics.turning_radius;
+      within_two_radii_ = static_cast<std::size_t>(
+          std::ceil(static_cast<double>(members_.size()) / free_area * std::numbers::pi * reach * reach));
+    }
   }
 }
 
@@ -76,8 +82,14 @@ std::vector<VertexId> LayerIndex::nearest(const geometry::Pose2& pose, std::size
 std::vector<VertexId> LayerIndex::nearest_by_motion(const geometry::Pose2& pose, std::size_t k, long skip) const {
   // Ties by member index, so that the result does not depend on the tree.
   std::vector<std::pair<double, std::uint32_t>> by_time;
-  for (const std::uint32_t i : positions_->nearest(pose, kMotionCandidates * k, skip))
+  const std::size_t least = kMotionCandidates * k;
+  const std::size_t candidates = std::max(least, std::min(within_two_radii_, kMaxMotionCandidates * k));
+  // Beyond the least, only those within two radii (nearest first).
+  const double reach = 2.0 * by_motion_->kinematics.turning_radius;
+  for (const std::uint32_t i : positions_->nearest(pose, candidates, skip)) {
+    if (by_time.size() >= least && std::hypot(poses_[i].x - pose.x, poses_[i].y - pose.y) > reach) break;
     by_time.emplace_back(geometry::motion_duration(*by_motion_, pose, poses_[i]), i);
+  }
   const std::size_t keep = std::min(k, by_time.size());
   std::partial_sort(by_time.begin(), by_time.begin() + static_cast<std::ptrdiff_t>(keep), by_time.end());
   std::vector<VertexId> out;

@@ -15,7 +15,8 @@ import itplan
 from support import EXAMPLES, ITPLAN, without_timings
 
 
-@pytest.mark.parametrize("example", ["river", "field", "lake", "harbour", "tutorial", "river-auto", "east-river", "river-turning"])
+@pytest.mark.parametrize("example", ["river", "field", "lake", "harbour", "tutorial", "river-auto", "east-river", "river-turning",
+                                     "ferry-channel"])
 def test_plan_equals_the_command_line(example, tmp_path):
     path = os.path.join(EXAMPLES, f"{example}.yaml")
     for seed in (7, 42):

@@ -78,8 +78,8 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
     for (const auto v : graph::add_samples(roadmap, static_cast<int>(t), spaces[t], in.prm.samples, rng, in.stop))
       members[t].push_back(v);
     in.stop.check();
-    out.layers.push_back(
-        std::make_unique<graph::LayerIndex>(roadmap, members[t], graph::heading_weight(types[t]), &types[t]));
+    out.layers.push_back(std::make_unique<graph::LayerIndex>(roadmap, members[t], graph::heading_weight(types[t]),
+                                                             &types[t], spaces[t].area()));
     graph::join_k_nearest(roadmap, *out.layers.back(), static_cast<std::size_t>(in.prm.k), types[t], in.stop);
   }
   return out;

@@ -82,7 +82,8 @@ graph::Roadmap participant_prm(const Participant& me, const geometry::FreeSpace&
     members.push_back(roadmap.add_vertex(data));
   }
   for (const auto v : graph::add_samples(roadmap, 0, space, samples, rng, stop)) members.push_back(v);
-  const graph::LayerIndex index(roadmap, members, graph::heading_weight(space.agent_type()), &space.agent_type());
+  const graph::LayerIndex index(roadmap, members, graph::heading_weight(space.agent_type()), &space.agent_type(),
+                                space.area());
   graph::join_k_nearest(roadmap, index, static_cast<std::size_t>(prm.k), space.agent_type(), stop);
   // The start to the goal directly, too: an approach is most often one
   // motion, which random samples with random headings rarely give a car.

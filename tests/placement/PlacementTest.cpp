@@ -253,7 +253,8 @@ TEST(AutoPlacement, NothingFitsAcrossANarrowCreekAndTheMessageSaysWhere) {
 }
 
 TEST(ScenarioWriter, WritesWhatLoadsBackToTheSameScenario) {
-  for (const char* name : {"river", "lake", "tutorial", "harbour", "river-auto", "east-river", "river-turning"}) {
+  for (const char* name :
+       {"river", "lake", "tutorial", "harbour", "river-auto", "east-river", "river-turning", "ferry-channel"}) {
     const io::LoadedScenario first = io::load_scenario_text(example(name), std::string(name) + ".yaml");
     const std::string text = io::scenario_yaml(first.scenario);
     const io::LoadedScenario again = io::load_scenario_text(text, "written.yaml");

@@ -81,6 +81,31 @@ TEST(Kinematics, ADubinsBoatInANarrowRiverIsFoundForEverySeed) {
   }
 }
 
+// examples/ferry-channel.yaml: a ferry that goes forward only, in a
+// channel narrower than its U-turn, lies alongside both quays heading
+// north. From its mooring north of them it runs south past the first quay
+// into the turning basin (south of y = 30), turns there and comes back,
+// for every seed; never astern, and the checker accepts every curve.
+TEST(Kinematics, AFerryTurnsAtTheBasinOfAChannelTooNarrowToTurnIn) {
+  const std::string ferry = example("ferry-channel");
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Planned p = plan_scenario(ferry, seed);
+    ASSERT_EQ(p.result.status, planner::Status::solved) << "seed " << seed << ": " << p.result.tasks[0].message;
+    EXPECT_TRUE(p.check.ok()) << "seed " << seed << p.check.str();
+    EXPECT_EQ(p.types(), (std::vector<std::string>{"truck", "ferry", "truck"})) << "seed " << seed;
+    int ferries = 0;
+    for (const auto& r : p.json["schedule"]["robots"]) {
+      if (r["robot"] != "ferry1") continue;
+      ++ferries;
+      EXPECT_EQ(reversing_steps(r["trajectory"], 1), 0) << "seed " << seed;
+      double south = 1e9;
+      for (const auto& point : r["trajectory"]) south = std::min(south, point[2].get<double>());
+      EXPECT_LT(south, 30.0) << "seed " << seed;
+    }
+    EXPECT_EQ(ferries, 1);
+  }
+}
+
 // The same river with the second dock on a pond of its own: no chain, and
 // the message says which hand-off poses the boat's sampled layer left
 // unjoined, with how many samples, rather than only that none was found.

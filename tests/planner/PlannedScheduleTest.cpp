@@ -34,7 +34,7 @@ double event_time(const Planned& p, const std::string& task, const std::string& 
 std::string robot_of(const Planned& p, std::size_t task) { return p.json["tasks"][task]["subtasks"][0]["robot"]; }
 
 TEST(Schedule, EveryExampleHasACheckedScheduleAndItsMakespan) {
-  for (const char* name : {"river", "field", "lake", "harbour", "tutorial", "river-turning"}) {
+  for (const char* name : {"river", "field", "lake", "harbour", "tutorial", "river-turning", "ferry-channel"}) {
     const Planned p = plan_scenario(example(name));
     ASSERT_EQ(p.result.status, planner::Status::solved) << name;
     EXPECT_TRUE(p.check.ok()) << name << p.check.str();

@@ -26,19 +26,24 @@ namespace itplan::graph {
 class LayerIndex {
  public:
   // `by_motion`: rank by that type's motion durations when it has a
-  // turning radius (the index keeps its own copy).
+  // turning radius (the index keeps its own copy). `free_area`: the layer's
+  // free area in m², for a car that cannot reverse (below).
   LayerIndex(const Roadmap& roadmap, std::vector<VertexId> members, double heading_weight,
-             const geometry::AgentType* by_motion = nullptr);
+             const geometry::AgentType* by_motion = nullptr, double free_area = 0.0);
 
   const std::vector<VertexId>& members() const { return members_; }
   // The up to k members nearest to `pose`, nearest first, without
   // `exclude`. By motion: the k reached soonest from `pose` among the
   // kMotionCandidates x k nearest in position (exact whenever the k-th is
   // reached no later than the farthest of those at full speed in a
-  // straight line, a lower bound on any curve's duration).
+  // straight line, a lower bound on any curve's duration). A car that
+  // cannot reverse reaches a pose nearer than its turning radius mostly by
+  // a loop, so its candidates are also those within two radii (up to as
+  // many as the layer's density expects there, at most kMaxMotionCandidates x k).
   std::vector<VertexId> nearest(const geometry::Pose2& pose, std::size_t k, VertexId exclude = kNone) const;
 
   static constexpr std::size_t kMotionCandidates = 4;
+  static constexpr std::size_t kMaxMotionCandidates = 32;
 
  private:
   std::vector<VertexId> nearest_by_motion(const geometry::Pose2& pose, std::size_t k, long skip) const;
@@ -49,6 +54,7 @@ class LayerIndex {
   NearestNeighbors index_;
   std::optional<geometry::AgentType> by_motion_;
   std::optional<NearestNeighbors> positions_;  // by (x, y) alone, for by_motion_
+  std::size_t within_two_radii_ = 0;           // members expected there, for a car that cannot reverse
 };
 
 // The heading weight the SE(2) distance uses for a type: its footprint's bounding radius.
