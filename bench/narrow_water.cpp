@@ -59,7 +59,8 @@ std::string scenario_text(const River& r, bool dubins, long samples) {
   s << "}\n"
     << "robots:\n  - {name: truck1, type: truck, start: [10, " << r.dock_west << ", 0]}\n"
     << "  - {name: truck2, type: truck, start: [90, " << r.dock_east << ", 3.14159]}\n"
-    << "  - {name: boat1, type: boat, start: [50, " << r.boat_y << ", 1.5708]}\n"
+    << "  - {name: boat1, type: boat, start: [50, " << r.boat_y
+    << ", 1.5708]}\n"
     // Docks on the west bank (placement heading east, into the water): the
     // boat 2.5 m off the bank heading north or south; the east bank mirrored.
     << "templates:\n"
@@ -70,8 +71,8 @@ std::string scenario_text(const River& r, bool dubins, long samples) {
     << "      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}\n"
     << "      - {type: boat, start: [2.5, 8, -1.5708], goal: [2.5, 0, -1.5708]}\n"
     // A placement turned half round faces west: its "north" boat heads south.
-    << "placements:\n  - {template: " << (r.west_north ? "north" : "south") << ", pose: [" << x0 << ", "
-    << r.dock_west << ", 0]}\n"
+    << "placements:\n  - {template: " << (r.west_north ? "north" : "south") << ", pose: [" << x0 << ", " << r.dock_west
+    << ", 0]}\n"
     << "  - {template: " << (r.east_north ? "south" : "north") << ", pose: [" << x1 << ", " << r.dock_east
     << ", 3.14159]}\n"
     << "tasks:\n  - {name: package, start: [5, " << r.dock_west << "], goal: [95, " << r.dock_east
