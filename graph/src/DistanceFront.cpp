@@ -37,7 +37,10 @@ VertexId DistanceFront::settle_next(const core::StopCondition& stop) {
   OpenList& open = open_->list;
   if (open.empty()) return kNone;
   if (++popped_ % 4096 == 0) stop.check();
-  const auto [dv, v] = open.pop();
+  // Not a structured binding: clang 14 cannot capture one in a lambda.
+  const auto popped = open.pop();
+  const double dv = popped.first;
+  const VertexId v = popped.second;
   done_[v] = 1;
   ++settled_count_;
   const auto relax = [&](VertexId u, double weight) {
