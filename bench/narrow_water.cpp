@@ -85,6 +85,8 @@ struct Outcome {
   bool solved;
   double seconds;
   long samples;
+  bool lattice;  // the boat's lattice was searched
+  std::string message;
 };
 
 Outcome plan(const std::string& text, std::uint64_t seed) {
@@ -94,7 +96,10 @@ Outcome plan(const std::string& text, std::uint64_t seed) {
   planner.build();
   const planner::PlanResult r = planner.plan();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  return {r.status == planner::Status::solved, seconds, loaded.scenario.planner.prm.samples};
+  std::string message;
+  for (const auto& t : r.tasks) message += t.message;
+  return {r.status == planner::Status::solved, seconds, loaded.scenario.planner.prm.samples, r.stats.lattice_states > 0,
+          message};
 }
 
 }  // namespace
@@ -103,37 +108,39 @@ int main(int argc, char** argv) {
   const int worlds = argc > 1 ? std::atoi(argv[1]) : 20;
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 10;
   const long samples_asked = argc > 3 ? std::atol(argv[3]) : 0;
-  std::printf("%-5s %6s %6s %9s %9s %7s %9s %9s %7s\n", "world", "width", "radius", "headings", "dubins", "holo",
-              "dubins_s", "holo_s", "ratio");
-  int solved = 0, solved_holonomic = 0, runs = 0;
+  std::printf("%-5s %6s %6s %9s %9s %7s %7s %9s %9s %7s\n", "world", "width", "radius", "headings", "dubins", "lattice",
+              "holo", "dubins_s", "holo_s", "ratio");
+  int solved = 0, solved_holonomic = 0, runs = 0, latticed = 0;
   double total = 0.0, total_holonomic = 0.0, worst_ratio = 0.0;
   int worst_world = -1, worst_solved = seeds + 1;
   long samples = 0;
   for (int w = 0; w < worlds; ++w) {
     const River r = river_of(static_cast<std::uint64_t>(w));
     const std::string car = scenario_text(r, true, samples_asked), holonomic = scenario_text(r, false, samples_asked);
-    int ok = 0, ok_holonomic = 0;
+    int ok = 0, ok_holonomic = 0, lattice = 0;
     double t = 0.0, t_holonomic = 0.0;
     for (int seed = 1; seed <= seeds; ++seed) {
       const Outcome a = plan(car, static_cast<std::uint64_t>(seed));
       const Outcome b = plan(holonomic, static_cast<std::uint64_t>(seed));
-      ok += a.solved, ok_holonomic += b.solved;
+      ok += a.solved, ok_holonomic += b.solved, lattice += a.lattice;
+      if (!a.solved) std::fprintf(stderr, "world %d seed %d: %s\n", w, seed, a.message.c_str());
       t += a.seconds, t_holonomic += b.seconds;
       samples = a.samples;
     }
     const double ratio = t / t_holonomic;
-    std::printf("%-5d %6.1f %6.2f %4s/%-4s %6d/%-2d %4d/%-2d %9.3f %9.3f %7.2f\n", w, r.width, r.radius,
-                r.west_north ? "N" : "S", r.east_north ? "N" : "S", ok, seeds, ok_holonomic, seeds, t, t_holonomic,
-                ratio);
-    solved += ok, solved_holonomic += ok_holonomic, runs += seeds;
+    std::printf("%-5d %6.1f %6.2f %4s/%-4s %6d/%-2d %7d %4d/%-2d %9.3f %9.3f %7.2f\n", w, r.width, r.radius,
+                r.west_north ? "N" : "S", r.east_north ? "N" : "S", ok, seeds, lattice, ok_holonomic, seeds, t,
+                t_holonomic, ratio);
+    solved += ok, solved_holonomic += ok_holonomic, runs += seeds, latticed += lattice;
     total += t, total_holonomic += t_holonomic;
     worst_ratio = std::max(worst_ratio, ratio);
     if (ok < worst_solved) worst_solved = ok, worst_world = w;
   }
   std::printf(
-      "case narrow_water: %d/%d planned with a Dubins boat, %d/%d holonomic, at %ld samples; fewest in one world %d/%d "
-      "(world %d); planning time ratio to the holonomic boat %.2f overall, worst world %.2f\n",
-      solved, runs, solved_holonomic, runs, samples, worst_solved, seeds, worst_world, total / total_holonomic,
-      worst_ratio);
+      "case narrow_water: %d/%d planned with a Dubins boat (%d searched its lattice), %d/%d holonomic, at %ld "
+      "samples; fewest in one world %d/%d (world %d); planning time ratio to the holonomic boat %.2f overall, worst "
+      "world %.2f\n",
+      solved, runs, latticed, solved_holonomic, runs, samples, worst_solved, seeds, worst_world,
+      total / total_holonomic, worst_ratio);
   return 0;
 }

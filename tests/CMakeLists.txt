@@ -63,7 +63,7 @@ if(TARGET itplan_ompl)
   set_source_files_properties(geometry/CurvesOmplTest.cpp PROPERTIES COMPILE_OPTIONS "-Wno-shadow;-Wno-conversion;-Wno-sign-conversion;-Wno-old-style-cast;-Wno-useless-cast")
 endif()
 itplan_tests(graph SOURCES graph/PrmTest.cpp graph/NearestNeighborsTest.cpp graph/LazySearchTest.cpp
-  graph/DistanceFrontTest.cpp
+  graph/DistanceFrontTest.cpp graph/LatticeTest.cpp
   LIBRARIES itplan::graph)
 itplan_tests(templates SOURCES templates/TemplateTest.cpp LIBRARIES itplan::templates)
 itplan_tests(scenario SOURCES scenario/ScenarioCheckTest.cpp LIBRARIES itplan::scenario)

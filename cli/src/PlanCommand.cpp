@@ -78,6 +78,11 @@ void print_plan_summary(std::ostream& out, const scenario::Scenario& s, const pl
       st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.smoothing_s, st.schedule_s, st.roadmap_vertices,
       st.roadmap_edges, st.edge_checks);
   out << line;
+  if (st.lattice_states > 0) {
+    std::snprintf(line, sizeof line, "car lattices searched: %ld states expanded in %.3f s (of the search's time)\n",
+                  st.lattice_states, st.lattice_s);
+    out << line;
+  }
   if (r.method == planner::Method::ffrob) {
     std::snprintf(line, sizeof line,
                   "task-and-motion search: %ld motion queries, %ld states expanded, %ld evaluated%s\n",

@@ -134,6 +134,8 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
       {"motion_queries", st.motion_queries},
       {"lazy_searches", st.graph_searches},
       {"edge_checks", st.edge_checks},
+      {"lattice_states", st.lattice_states},
+      {"lattice_s", st.lattice_s},
       {"roadmap_vertices", st.roadmap_vertices},
       {"roadmap_edges", st.roadmap_edges},
       {"schedule_legs", st.schedule.legs},

@@ -114,6 +114,7 @@ void Planner::forget() {
   if (!built_.on) return;
   combined_.roadmap.rewind(as_built_);
   task_nodes_.clear();
+  lattice_joins_.clear();
 }
 
 const search::TaskNodes& Planner::add_nodes_for(const scenario::Task& task, int index) {
@@ -146,14 +147,33 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
         .smoothing_seed = core::derive_seed(seed_, core::SeedStream::path_smoothing,
                                             static_cast<std::uint64_t>(combined_.roadmap.vertex(nodes.start).task)),
         .smoothing = scenario_.planner.smoothing,
-        .samples = scenario_.planner.prm.samples};
-    search::TaskFlowStats flow_stats;
-    search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
-    stats.motion_queries += flow_stats.roadmap_searches;
-    stats.graph_searches += flow_stats.graph_searches;
-    stats.auction_s += flow_stats.auction_s;
-    stats.smoothing_s += flow_stats.smoothing_s;
-    stats.smoothing += flow_stats.smoothing;
+        .samples = scenario_.planner.prm.samples,
+        .lattice = &lattice_joins_};
+    const auto search = [&] {
+      search::TaskFlowStats flow_stats;
+      search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);
+      stats.motion_queries += flow_stats.roadmap_searches;
+      stats.graph_searches += flow_stats.graph_searches;
+      stats.auction_s += flow_stats.auction_s;
+      stats.smoothing_s += flow_stats.smoothing_s;
+      stats.smoothing += flow_stats.smoothing;
+      return flow;
+    };
+    search::TaskFlow flow = search();
+    if (flow.solved) return flow;
+    // A car's sampled layer may have left hand-off poses unjoined that its
+    // lattice joins; searched again, the flow finds the ways it added, or
+    // its message says what the lattice proved.
+    const auto t0 = Clock::now();
+    const search::LatticeJoins::Outcome joins =
+        lattice_joins_.join(combined_.roadmap, spaces_, validator, scenario_.planner.prm.resolution, fleet, stop);
+    stats.lattice_s += since(t0);
+    stats.lattice_states += joins.states;
+    if (joins.added) {
+      staffed_.reopen(combined_.roadmap);
+      staffed_.forbid_unstaffed(combined_.roadmap, combined_.anchor_vertices);
+    }
+    if (joins.searched) flow = search();
     return flow;
   }
   const baseline::FfrobSettings settings{.algorithm = scenario_.planner.search,

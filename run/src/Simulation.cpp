@@ -95,7 +95,9 @@ Simulation simulate(planner::Planner& planner, std::vector<scenario::Task> tasks
   sim.offline = planner.plan({.tasks = tasks, .stop = options.stop});
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const int t = static_cast<int>(i);
-    ArrivalRow row{tasks[i].name, tasks[i].release};
+    ArrivalRow row;
+    row.task = tasks[i].name;
+    row.release = tasks[i].release;
     row.pickup = event_time(sim.history, t, schedule::EventKind::pickup);
     row.delivered = event_time(sim.history, t, schedule::EventKind::dropoff);
     if (row.delivered >= 0) row.service_time = row.delivered - row.release;

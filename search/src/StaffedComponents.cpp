@@ -25,6 +25,8 @@ void StaffedComponents::join_new_edges(const graph::Roadmap& roadmap) {
 void StaffedComponents::forbid_unstaffed(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices) {
   // Appends only merge components, so an edge left open before has no
   // endpoint in a component without robots now: only the new edges are checked.
+  // Rewound: the edges forbidden then are as they were at its mark.
+  if (roadmap.num_vertices() < parent_.size() || roadmap.num_edges() < edges_seen_) forbidden_.clear();
   if (revision_ != roadmap.revision() || roadmap.num_vertices() < parent_.size() || roadmap.num_edges() < edges_seen_) {
     parent_.clear();
     edges_seen_ = 0;
@@ -40,8 +42,18 @@ void StaffedComponents::forbid_unstaffed(graph::Roadmap& roadmap, const std::vec
     if (dead(roadmap.source(e)) || dead(roadmap.target(e))) doomed.push_back(e);
   }
   for (const auto& e : doomed) roadmap.forbid(e);
+  forbidden_.insert(forbidden_.end(), doomed.begin(), doomed.end());
   edges_seen_ = roadmap.num_edges();
   revision_ = roadmap.revision();
+}
+
+void StaffedComponents::reopen(graph::Roadmap& roadmap) {
+  for (const graph::Edge e : forbidden_)
+    if (e.id < roadmap.num_edges() && roadmap.edge(e).forbidden) roadmap.allow(e);
+  forbidden_.clear();
+  parent_.clear();
+  edges_seen_ = 0;
+  revision_.reset();
 }
 
 void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices) {

@@ -1,6 +1,6 @@
 #include <itplan/search/TaskFlow.hpp>
 
-#include <itplan/graph/Components.hpp>
+#include <itplan/search/LatticeJoins.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -26,39 +26,73 @@ std::string names(const std::vector<int>& types, const std::vector<geometry::Age
 // of that type its layer does not join to any of its robots. A sampled
 // roadmap of a car may miss a way that exists (joins that need room to
 // turn), so the message says which poses were left unjoined and with how
-// many samples, rather than only that no chain was found.
-std::string unjoined_car_poses(const graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
-  const auto& types = *q.types;
-  std::vector<graph::VertexId> component;
+// many samples, and what the search of the type's lattice proved, rather
+// than only that no chain was found.
+// What a clause says of the placements whose hand-off poses a lattice search
+// was asked for: proven unjoined, unproven, or not searched.
+std::string lattice_verdict(const std::vector<int>& placements, const LatticeReport* report,
+                            const LatticeVerdicts* verdicts) {
+  const auto all_in = [&](const std::set<int>& set) {
+    return std::all_of(placements.begin(), placements.end(), [&](int p) { return set.count(p) > 0; });
+  };
   std::ostringstream s;
-  for (std::size_t t = 0; t < types.size(); ++t) {
-    if (types[t].holonomic()) continue;
-    if (component.empty()) component = graph::motion_components(roadmap);
-    std::vector<char> staffed(roadmap.num_vertices(), 0);
-    bool any = false;
-    for (std::size_t r = 0; r < fleet.type.size(); ++r)
-      if (fleet.type[r] == static_cast<int>(t)) staffed[component[fleet.at[r]]] = 1, any = true;
-    if (!any) continue;  // said as a type without robots
-    std::vector<int> placements;
-    for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v) {
-      const graph::VertexData& d = roadmap.vertex(v);
-      if (d.role == graph::VertexRole::interaction && d.layer == static_cast<int>(t) && !staffed[component[v]] &&
-          std::find(placements.begin(), placements.end(), d.placement) == placements.end())
-        placements.push_back(d.placement);
-    }
-    if (placements.empty()) continue;
-    std::sort(placements.begin(), placements.end());
-    s << "; the layer of " << types[t].name << " (turning no tighter than " << types[t].kinematics.turning_radius
-      << " m, " << q.samples << " samples) joins none of its robots to its hand-off poses at placement"
-      << (placements.size() > 1 ? "s " : " ");
-    for (std::size_t i = 0; i < placements.size(); ++i) s << (i ? ", " : "") << placements[i];
+  if (verdicts && all_in(verdicts->none)) {
+    s << ": a search of its state lattice (" << report->spacing << " m spacing, " << report->headings << " headings, "
+      << report->states << " states expanded) found no way between them and its robots, so none exists whose poses "
+      << "lie on that lattice";
+  } else if (verdicts && !verdicts->exhausted.empty()) {
+    s << ": a search of its state lattice (" << report->spacing << " m spacing, " << report->headings
+      << " headings) gave up after " << report->states << " states without a way, which proves nothing";
+  } else {
     s << ": the water or land between may not join them, or this sampled roadmap missed a way that needs room to "
          "turn (more samples may find it)";
   }
   return s.str();
 }
 
-std::string why_infeasible(const graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
+std::string placement_list(const graph::Roadmap& roadmap, const std::vector<graph::VertexId>& vertices,
+                           std::vector<int>& placements) {
+  for (const graph::VertexId v : vertices) placements.push_back(roadmap.vertex(v).placement);
+  std::sort(placements.begin(), placements.end());
+  placements.erase(std::unique(placements.begin(), placements.end()), placements.end());
+  std::ostringstream s;
+  s << "placement" << (placements.size() > 1 ? "s " : " ");
+  for (std::size_t i = 0; i < placements.size(); ++i) s << (i ? ", " : "") << placements[i];
+  return s.str();
+}
+
+// For each type with a turning radius: the placements whose hand-off poses
+// of that type its robots cannot drive to (or, forward only, on from). A
+// sampled roadmap of a car may miss a way that exists (joins that need
+// room to turn), so the message says which poses were left unjoined, with
+// how many samples, and what a search of the type's lattice proved, rather
+// than only that no chain was found.
+std::string unjoined_car_poses(graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
+  const auto& types = *q.types;
+  if (std::all_of(types.begin(), types.end(), [](const auto& t) { return t.holonomic(); })) return {};
+  const std::vector<UnjoinedPoses> unjoined = unjoined_interaction_vertices(roadmap, types, fleet);
+  std::ostringstream s;
+  for (std::size_t t = 0; t < types.size(); ++t) {
+    const LatticeReport* report = q.lattice ? q.lattice->report(static_cast<int>(t)) : nullptr;
+    std::ostringstream layer_text;
+    layer_text << "; the layer of " << types[t].name << " (turning no tighter than "
+               << types[t].kinematics.turning_radius << " m, " << q.samples << " samples) takes none of its robots ";
+    const std::string layer = layer_text.str();
+    if (!unjoined[t].to.empty()) {
+      std::vector<int> placements;
+      s << layer << "to its hand-off poses at " << placement_list(roadmap, unjoined[t].to, placements)
+        << lattice_verdict(placements, report, report ? &report->to : nullptr);
+    }
+    if (!unjoined[t].from.empty()) {
+      std::vector<int> placements;
+      s << layer << "from its hand-off poses at " << placement_list(roadmap, unjoined[t].from, placements)
+        << " to another's" << lattice_verdict(placements, report, report ? &report->from : nullptr);
+    }
+  }
+  return s.str();
+}
+
+std::string why_infeasible(graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
   const scenario::Task& task = *q.task;
   const TaskNodes& nodes = *q.nodes;
   const auto& types = *q.types;

@@ -106,6 +106,22 @@ TEST(Kinematics, AFerryTurnsAtTheBasinOfAChannelTooNarrowToTurnIn) {
   }
 }
 
+// The same channel with 30 samples in all: too few for the sampled layer
+// to join the quays for some seeds. The ferry's lattice joins them, and
+// every seed plans, checked.
+TEST(Kinematics, AFerryLayerTooSparseToJoinTheQuaysIsJoinedByItsLattice) {
+  const std::string sparse = replaced(example("ferry-channel"), "  samples: 1500\n", "  samples: 30\n");
+  int latticed = 0;
+  for (std::uint64_t seed = 1; seed <= 10; ++seed) {
+    const Planned p = plan_scenario(sparse, seed);
+    ASSERT_EQ(p.result.status, planner::Status::solved) << "seed " << seed << ": " << p.result.tasks[0].message;
+    EXPECT_TRUE(p.check.ok()) << "seed " << seed << p.check.str();
+    EXPECT_EQ(p.types(), (std::vector<std::string>{"truck", "ferry", "truck"})) << "seed " << seed;
+    latticed += p.result.stats.lattice_states > 0;
+  }
+  EXPECT_GE(latticed, 3);
+}
+
 // The same river with the second dock on a pond of its own: no chain, and
 // the message says which hand-off poses the boat's sampled layer left
 // unjoined, with how many samples, rather than only that none was found.
@@ -119,12 +135,63 @@ TEST(Kinematics, AnInfeasibleTaskNamesTheHandoffPosesACarsLayerLeftUnjoined) {
   ASSERT_EQ(p.result.status, planner::Status::infeasible);
   const std::string& message = p.result.tasks[0].message;
   EXPECT_NE(message.find("no chain of roadmaps"), std::string::npos) << message;
-  EXPECT_NE(message.find("the layer of boat (turning no tighter than 4 m, 1500 samples) joins none of its robots to "
+  EXPECT_NE(message.find("the layer of boat (turning no tighter than 4 m, 1500 samples) takes none of its robots to "
                          "its hand-off poses at placement 1:"),
+            std::string::npos)
+      << message;
+  // Searched on its lattice from the pond's dock, which only the pond reaches.
+  EXPECT_NE(message.find("found no way between them and its robots, so none exists whose poses lie on that lattice"),
             std::string::npos)
       << message;
   // The trucks, cars too, reach both their docks: nothing is said of their layer.
   EXPECT_EQ(message.find("the layer of truck"), std::string::npos) << message;
+}
+
+// A basin with a channel 6 m wide north of it that ends at the world's
+// edge: narrower than the U-turn of a boat turning no tighter than 4 m.
+// Docks on the basin's west and east banks, a truck on each side.
+std::string dead_end_channel(const std::string& boat_heading) {
+  return "version: 1\nname: dead-end\nworld:\n  bounds: [0, 0, 100, 80]\n  default_terrain: land\n  terrain:\n"
+         "    - kind: water\n"
+         "      polygon: [[30, 0], [70, 0], [70, 40], [53, 40], [53, 80], [47, 80], [47, 40], [30, 40]]\n"
+         "agent_types:\n"
+         "  truck: {terrain: [land], footprint: {box: [2.0, 1.0]}, speed: 1.5,\n"
+         "          kinematics: {model: reeds_shepp, turning_radius: 3.0}}\n"
+         "  boat: {terrain: [water], footprint: {box: [3.0, 1.2]}, speed: 2.0,\n"
+         "         kinematics: {model: dubins, turning_radius: 4.0}}\n"
+         "robots:\n  - {name: truck1, type: truck, start: [10, 20, 0]}\n"
+         "  - {name: truck2, type: truck, start: [90, 20, 3.14159]}\n"
+         "  - {name: boat1, type: boat, start: [50, 70, " +
+         boat_heading +
+         "]}\n"
+         "templates:\n  dock:\n    handoff_cost: 4.0\n    participants:\n"
+         "      - {type: truck, start: [-8, 0, 0], goal: [-1.8, 0, 0]}\n"
+         "      - {type: boat, start: [2.5, -8, 1.5708], goal: [2.5, 0, 1.5708]}\n"
+         "placements:\n  - {template: dock, pose: [30, 20, 0]}\n  - {template: dock, pose: [70, 20, 3.14159]}\n"
+         "tasks:\n  - {name: package, start: [5, 20], goal: [95, 20], radius: 1.0}\n"
+         "planner: {samples: 800, k: 10, template_samples: 60, resolution: 0.1}\n";
+}
+
+// Facing the dead end, the boat can never turn: the lattice, searched
+// backward from each dock, expands everything that reaches it without
+// meeting the boat, which proves there is no way on it. Facing the basin,
+// the same world plans.
+TEST(Kinematics, ABoatFacingTheDeadEndOfAChannelNarrowerThanItsUTurnIsProvenUnableToLeave) {
+  const Planned stuck = plan_scenario(dead_end_channel("1.5708"));
+  ASSERT_EQ(stuck.result.status, planner::Status::infeasible);
+  const std::string& message = stuck.result.tasks[0].message;
+  EXPECT_NE(message.find("the layer of boat (turning no tighter than 4 m, 800 samples) takes none of its robots to "
+                         "its hand-off poses at placements 0, 1: a search of its state lattice (2 m spacing, 16 "
+                         "headings, "),
+            std::string::npos)
+      << message;
+  EXPECT_NE(message.find("so none exists whose poses lie on that lattice"), std::string::npos) << message;
+  EXPECT_GT(stuck.result.stats.lattice_states, 0);
+  EXPECT_EQ(stuck.json["stats"]["lattice_states"], stuck.result.stats.lattice_states);
+
+  const Planned free = plan_scenario(dead_end_channel("-1.5708"));
+  ASSERT_EQ(free.result.status, planner::Status::solved) << free.result.tasks[0].message;
+  EXPECT_TRUE(free.check.ok()) << free.check.str();
 }
 
 TEST(Kinematics, ADubinsCarDrivesForwardRoundAnObstacle) {

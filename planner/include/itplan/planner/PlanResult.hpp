@@ -49,6 +49,10 @@ struct PlanStats {
   long motion_queries = 0;
   long graph_searches = 0;  // all graph searches, re-searches after invalid edges included (plan.json: lazy_searches)
   long edge_checks = 0;     // motion edges validated
+  // Car types' lattices searched where their sampled layers left hand-off
+  // poses unjoined (search/LatticeJoins.hpp): states expanded, seconds.
+  long lattice_states = 0;
+  double lattice_s = 0;
   std::size_t roadmap_vertices = 0;
   std::size_t roadmap_edges = 0;
   baseline::FfrobStats ffrob;  // Method::ffrob only

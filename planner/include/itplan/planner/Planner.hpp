@@ -23,6 +23,7 @@
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
 #include <itplan/schedule/Schedule.hpp>
+#include <itplan/search/LatticeJoins.hpp>
 #include <itplan/search/StaffedComponents.hpp>
 #include <itplan/search/TaskFlow.hpp>
 #include <itplan/search/TaskNodes.hpp>
@@ -153,6 +154,7 @@ class Planner {
   PlanStats build_stats_;
   std::optional<double> payload_speed_;  // the A* bound's speed; none without one
   search::StaffedComponents staffed_;    // which layer components task flows may enter
+  search::LatticeJoins lattice_joins_;   // car layers' unjoined hand-off poses, searched on their lattices
   Flag built_;
 };
 

@@ -19,6 +19,10 @@ class StaffedComponents {
   // component where none of `robot_vertices` is: no robot could carry a
   // subtask there. The same robots at every call.
   void forbid_unstaffed(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices);
+  // Allows again every edge it forbade, for motions added that may join a
+  // component to a robot (appends are otherwise taken to change nothing
+  // about the edges forbidden before); the next call finds them afresh.
+  void reopen(graph::Roadmap& roadmap);
 
  private:
   graph::VertexId root(graph::VertexId v);
@@ -27,6 +31,7 @@ class StaffedComponents {
   std::vector<graph::VertexId> parent_;  // union-find over the usable motion edges
   std::size_t edges_seen_ = 0;           // edges [0, edges_seen_) are joined and checked
   std::optional<std::uint64_t> revision_;
+  std::vector<graph::Edge> forbidden_;  // by this, since the roadmap was last rewound
 };
 
 // The same, found from scratch.

@@ -22,6 +22,8 @@
 
 namespace itplan::search {
 
+class LatticeJoins;
+
 // A task's flow with its robots, or why there is none.
 struct TaskFlow {
   bool solved = false;
@@ -58,6 +60,8 @@ struct TaskFlowQuery {
   // Samples per type's layer (the scenario's planner.samples), for what an
   // infeasible task's message says of a car's sampled layer.
   long samples = 0;
+  // What the searches of the car types' lattices found, for the same message; may be null.
+  const LatticeJoins* lattice = nullptr;
 };
 
 // An upper bound on how fast a payload can travel over the combined roadmap:
