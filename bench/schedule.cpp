@@ -5,7 +5,8 @@
 // robots get in each other's way (the price of avoiding collisions); and the
 // same yards with Reeds-Shepp trucks against holonomic ones.
 //
-// Usage: itplan_bench_schedule EXAMPLES_DIR
+// Usage: itplan_bench_schedule EXAMPLES_DIR [LAYOUTS]: the cars' ratios
+// also over LAYOUTS yards of other boxes and payloads (1: the one yard).
 #include "support/LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -14,6 +15,7 @@
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -27,7 +29,7 @@ namespace {
 // 200 m x 120 m with 40 random boxes; `robots` trucks on a lattice along the
 // west and south edges; robots / 2 payloads between random points (at least 1).
 // `kinematics` is the trucks' motion (the same yard and payloads either way).
-scenario::Scenario yard(int robots, geometry::Kinematics kinematics = {}) {
+scenario::Scenario yard(int robots, geometry::Kinematics kinematics = {}, std::uint64_t layout = 99) {
   scenario::Scenario s;
   const auto model = kinematics.model;
   s.name = (model == geometry::MotionModel::holonomic     ? "yard"
@@ -44,7 +46,7 @@ scenario::Scenario yard(int robots, geometry::Kinematics kinematics = {}) {
     s.robots.push_back({"t" + std::to_string(i), "truck",
                         west ? geometry::Pose2{4, along, 0} : geometry::Pose2{along + 10, 4, 1.5708}});
   }
-  core::Rng rng(99);
+  core::Rng rng(layout);
   while (s.world.obstacles.size() < 40) {
     const double x = rng.uniform(20, 190), y = rng.uniform(20, 110), w = rng.uniform(3, 8), h = rng.uniform(3, 8);
     s.world.obstacles.push_back({{{x, y}, {x + w, y}, {x + w, y + h}, {x, y + h}}});
@@ -156,19 +158,38 @@ int main(int argc, char** argv) {
   // Cars: SIPP checks each step of a curve at its own time (tens a motion),
   // a holonomic truck one straight motion. Reeds-Shepp, and Dubins (forward
   // only, so the schedule has no roadmap distances to guide it).
+  const int layouts = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
   for (const auto model : {geometry::MotionModel::reeds_shepp, geometry::MotionModel::dubins})
     for (const int robots : {8, 32}) {
-      const scenario::Scenario s = yard(robots, {model, 3.0});
-      const Row car = measure(s, checked(s));
-      print(car);
-      const Row& plain = *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.robots == robots; });
-      std::printf(
-          "case yard_%d_%s: schedule time ratio to holonomic trucks %.2f, per leg %.2f, makespan/estimate "
-          "%.3f\n",
-          robots, model == geometry::MotionModel::dubins ? "dubins" : "reeds_shepp",
-          car.stats.schedule_s / plain.stats.schedule_s,
-          (car.stats.schedule_s / car.stats.schedule.legs) / (plain.stats.schedule_s / plain.stats.schedule.legs),
-          car.makespan / car.estimate);
+      const char* name = model == geometry::MotionModel::dubins ? "dubins" : "reeds_shepp";
+      double sum = 0.0, worst = 0.0;
+      for (int l = 0; l < layouts; ++l) {
+        const std::uint64_t layout = 99 + static_cast<std::uint64_t>(l);
+        const scenario::Scenario s = yard(robots, {model, 3.0}, layout);
+        const Row car = measure(s, checked(s));
+        Row plain;
+        if (l == 0) {
+          plain = *std::find_if(rows.begin(), rows.end(), [&](const Row& r) { return r.robots == robots; });
+        } else {
+          const scenario::Scenario h = yard(robots, {}, layout);
+          plain = measure(h, checked(h));
+        }
+        const double ratio = car.stats.schedule_s / plain.stats.schedule_s;
+        sum += ratio, worst = std::max(worst, ratio);
+        if (l > 0) continue;
+        print(car);
+        std::printf(
+            "case yard_%d_%s: schedule time ratio to holonomic trucks %.2f, per leg %.2f, makespan/estimate "
+            "%.3f\n",
+            robots, name, ratio,
+            (car.stats.schedule_s / car.stats.schedule.legs) / (plain.stats.schedule_s / plain.stats.schedule.legs),
+            car.makespan / car.estimate);
+      }
+      if (layouts > 1)
+        std::printf(
+            "case yard_%d_%s_layouts: schedule time ratio to holonomic trucks over %d layouts: mean %.2f, "
+            "worst %.2f\n",
+            robots, name, layouts, sum / layouts, worst);
     }
   return 0;
 }

@@ -58,12 +58,7 @@ RC_GTEST_PROP(DistanceFrontProperties, GrownAllTheWayItIsDijkstra, ()) {
 graph::Roadmap random_one_way_roadmap() {
   graph::Roadmap r;
   const int n = *rc::gen::inRange(2, 40);
-  for (int i = 0; i < n; ++i) {
-    graph::VertexData d;
-    d.layer = 0;
-    d.pose = {*rc::gen::inRange(0, 1000) / 10.0, *rc::gen::inRange(0, 1000) / 10.0, 0.0};
-    r.add_vertex(d);
-  }
+  add_random_vertices(r, n);
   std::vector<std::pair<VertexId, VertexId>> later;
   const int m = *rc::gen::inRange(0, 3 * n);
   for (int i = 0; i < m; ++i) {

@@ -23,17 +23,22 @@ inline std::vector<double> bellman_ford(const graph::Roadmap& r, graph::VertexId
   return d;
 }
 
-// Points in a 100 m square, edges at least as long in seconds as in metres
-// (so that distance at 1 m/s bounds what is left), some of them forbidden.
-inline graph::Roadmap random_graph() {
-  graph::Roadmap r;
-  const int n = *rc::gen::inRange(2, 60);
+// `n` vertices of layer 0 at points in a 100 m square, on 0.1 m steps.
+inline void add_random_vertices(graph::Roadmap& r, int n) {
   for (int i = 0; i < n; ++i) {
     graph::VertexData d;
     d.layer = 0;
     d.pose = {*rc::gen::inRange(0, 1000) / 10.0, *rc::gen::inRange(0, 1000) / 10.0, 0.0};
     r.add_vertex(d);
   }
+}
+
+// Points in a 100 m square, edges at least as long in seconds as in metres
+// (so that distance at 1 m/s bounds what is left), some of them forbidden.
+inline graph::Roadmap random_graph() {
+  graph::Roadmap r;
+  const int n = *rc::gen::inRange(2, 60);
+  add_random_vertices(r, n);
   const int m = *rc::gen::inRange(0, 4 * n);
   for (int i = 0; i < m; ++i) {
     const auto a = static_cast<graph::VertexId>(*rc::gen::inRange(0, n)),

@@ -16,6 +16,9 @@
 namespace itplan::schedule {
 namespace {
 
+// A generated number in tenths: lo / 10 to (hi - 1) / 10.
+double tenths(int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; }
+
 // Two round robots of radius 0.5 driving at 1 m/s (and 1 rad/s): robot 0
 // passes along y = 0 from x = 0 to x = 10 in t = 0..10.
 struct TwoRobots {
@@ -114,20 +117,19 @@ struct Crowd {
         radius(geometry::bounding_radius(shape)),
         movers(4, Mover{shape, radius, point_speed}),
         table(movers, starts(), schedule_time_step(movers, 0.1)) {
-    const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
     const int most = static_cast<int>(10 * extent);
     for (int j = 1; j < 4; ++j) {
-      geometry::Pose2 at{number(0, most), number(0, most), number(-31, 31)};
+      geometry::Pose2 at{tenths(0, most), tenths(0, most), tenths(-31, 31)};
       Trajectory t(0.0, at);
       for (int leg = 0; leg < 3; ++leg) {
-        const geometry::Pose2 next{at.x + number(10, 100) * (leg == 1 ? -1 : 1), number(0, most), number(-31, 31)};
+        const geometry::Pose2 next{at.x + tenths(10, 100) * (leg == 1 ? -1 : 1), tenths(0, most), tenths(-31, 31)};
         if (cars) {
-          t.append(t.end_time() + number(0, 50), at);
+          t.append(t.end_time() + tenths(0, 50), at);
           const double start = t.end_time();
           const auto steps = geometry::motion_samples(*cars, at, next, 0.1);
           for (std::size_t k = 1; k < steps.size(); ++k) t.append(start + steps[k].t, steps[k].pose);
         } else {
-          t.append(t.end_time() + number(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
+          t.append(t.end_time() + tenths(5, 20) + std::hypot(next.x - at.x, next.y - at.y) / 1.5 + 3.2, next);
         }
         at = next;
       }
@@ -167,7 +169,6 @@ struct Crowd {
 // time clears. For boxes, circles and a polygon (each footprint kind's
 // separation has its own lower bound when they overlap).
 RC_GTEST_PROP(ReservationsProperties, EarliestDepartureIsTheFirstClearGridTrial, ()) {
-  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
   const std::vector<geometry::Footprint> shapes{
       geometry::BoxFootprint{2.0, 1.0}, geometry::CircleFootprint{0.8},
       geometry::PolygonFootprint{{{-1.0, -0.6}, {1.2, -0.4}, {1.4, 0.3}, {-0.8, 0.7}}}};
@@ -176,10 +177,10 @@ RC_GTEST_PROP(ReservationsProperties, EarliestDepartureIsTheFirstClearGridTrial,
   const int extent = *rc::gen::element(200, 30);
   const Crowd crowd(shape, 1.5 + geometry::bounding_radius(shape), extent);
   const Reservations& table = crowd.table;
-  const geometry::Pose2 a{number(0, 10 * extent), number(0, 10 * extent), 0.0},
-      b{number(0, 10 * extent), number(0, 10 * extent), 0.5};
+  const geometry::Pose2 a{tenths(0, 10 * extent), tenths(0, 10 * extent), 0.0},
+      b{tenths(0, 10 * extent), tenths(0, 10 * extent), 0.5};
   const double duration = std::max(0.5, std::hypot(b.x - a.x, b.y - a.y) / 1.5 + 0.5);
-  const double lo = number(0, 100), hi = lo + 40.0;
+  const double lo = tenths(0, 100), hi = lo + 40.0;
   const double h = table.time_step();
   const auto clear = [&](double tau) {
     return crowd.clear(tau, duration, [&](double t) { return geometry::interpolate(a, b, t / duration); });
@@ -202,6 +203,19 @@ geometry::AgentType car(double radius) {
   t.kinematics = {geometry::MotionModel::reeds_shepp, radius};
   return t;
 }
+
+// A car turning no tighter than 1.5 to 6 m among three others of its kind
+// over `extent` metres (Crowd, driving their curves). Not copied: the crowd
+// refers to the car.
+struct CarCrowd {
+  geometry::AgentType truck = car(tenths(15, 60));
+  Crowd crowd;
+  explicit CarCrowd(double extent)
+      : crowd(truck.footprint, truck.speed + truck.angular_speed * geometry::bounding_radius(truck.footprint), extent,
+              &truck) {}
+  CarCrowd(const CarCrowd&) = delete;
+  CarCrowd& operator=(const CarCrowd&) = delete;
+};
 
 // Where a motion of straight steps is at time t (from its start).
 geometry::Pose2 along(const std::vector<geometry::MotionSample>& steps, double t) {
@@ -236,13 +250,12 @@ TEST(ReservationsQuerySteps, ALineIsOneStepAndAnArcFewStepsThatStayNearIt) {
 // when the robot drives every sample, checked at every grid time against
 // every other robot as the first property does.
 RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDriven, ()) {
-  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
-  const geometry::AgentType truck = car(number(15, 80));
+  const geometry::AgentType truck = car(tenths(15, 80));
   const double radius = geometry::bounding_radius(truck.footprint);
   const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 300.0);
   const Reservations& table = crowd.table;
-  const geometry::Pose2 a{number(0, 300), number(0, 300), number(-31, 31)};
-  const geometry::Pose2 b{number(0, 300), number(0, 300), number(-31, 31)};
+  const geometry::Pose2 a{tenths(0, 300), tenths(0, 300), tenths(-31, 31)};
+  const geometry::Pose2 b{tenths(0, 300), tenths(0, 300), tenths(-31, 31)};
   const auto steps = geometry::motion_samples(truck, a, b, 0.1);
   const auto checked = table.query_steps(0, steps);
   const double h = table.time_step();
@@ -259,7 +272,7 @@ RC_GTEST_PROP(ReservationsProperties, DeparturesAlongACurveAreClearForTheCurveDr
     RC_ASSERT(strays <= checked[q].slack + 1e-9);
     RC_ASSERT(checked[q].slack <= 0.25 * h * crowd.movers[0].point_speed + 1e-12);
   }
-  const double lo = number(0, 100), hi = lo + 60.0;
+  const double lo = tenths(0, 100), hi = lo + 60.0;
   const auto tau = table.earliest_departure_along({0}, checked, lo, hi);
   if (!tau) {
     RC_TAG("no departure");
@@ -302,14 +315,12 @@ TEST(Reservations, ACarsReservedCurveIsCheckedAsFewSegments) {
 // found is clear of the curves they drive (every pose, every grid time), and
 // so is standing at a pose in each safe interval found.
 RC_GTEST_PROP(ReservationsProperties, DeparturesAmongCarsAreClearOfTheCurvesTheyDrive, ()) {
-  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
-  const geometry::AgentType truck = car(number(15, 60));
-  const double radius = geometry::bounding_radius(truck.footprint);
-  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 30.0, &truck);
+  const CarCrowd cars(30.0);
+  const Crowd& crowd = cars.crowd;
   const Reservations& table = crowd.table;
-  const geometry::Pose2 a{number(0, 300), number(0, 300), 0.0}, b{number(0, 300), number(0, 300), 0.5};
+  const geometry::Pose2 a{tenths(0, 300), tenths(0, 300), 0.0}, b{tenths(0, 300), tenths(0, 300), 0.5};
   const double duration = std::max(0.5, std::hypot(b.x - a.x, b.y - a.y) / 1.5 + 0.5);
-  const double lo = number(0, 300), hi = lo + 80.0;
+  const double lo = tenths(0, 300), hi = lo + 80.0;
   const auto ours = table.earliest_departure({0}, a, b, duration, lo, hi);
   if (ours)
     RC_ASSERT(crowd.clear(*ours, duration, [&](double t) { return geometry::interpolate(a, b, t / duration); }));
@@ -324,10 +335,8 @@ RC_GTEST_PROP(ReservationsProperties, DeparturesAmongCarsAreClearOfTheCurvesThey
 // as the same segments as one reserved whole: its answers do not depend on
 // the order the schedule built it in.
 RC_GTEST_PROP(ReservationsProperties, AReservationExtendedIsCheckedAsIfReservedWhole, ()) {
-  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
-  const geometry::AgentType truck = car(number(15, 60));
-  const double radius = geometry::bounding_radius(truck.footprint);
-  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 30.0, &truck);
+  const CarCrowd cars(30.0);
+  const Crowd& crowd = cars.crowd;
   Reservations grown = crowd.table, whole = crowd.table;
   const Trajectory& full = crowd.others[0];  // robot 1's
   const auto& pts = full.points();
@@ -343,7 +352,7 @@ RC_GTEST_PROP(ReservationsProperties, AReservationExtendedIsCheckedAsIfReservedW
   whole.reserve(1, full);
   RC_ASSERT(grown.segment_count(1) == whole.segment_count(1));
   for (int probe = 0; probe < 5; ++probe) {
-    const geometry::Pose2 p{number(0, 300), number(0, 300), number(-31, 31)};
+    const geometry::Pose2 p{tenths(0, 300), tenths(0, 300), tenths(-31, 31)};
     const auto x = grown.safe_intervals({0}, p), y = whole.safe_intervals({0}, p);
     RC_ASSERT(x.size() == y.size());
     for (std::size_t i = 0; i < x.size(); ++i) RC_ASSERT(x[i].lo == y[i].lo && x[i].hi == y[i].hi);
@@ -353,16 +362,15 @@ RC_GTEST_PROP(ReservationsProperties, AReservationExtendedIsCheckedAsIfReservedW
 // No one near a car's motion (by the disc its curve keeps to) means the
 // search over its steps would leave at once: the shortcut gives its answer.
 RC_GTEST_PROP(ReservationsProperties, NoOneNearACurveMeansItLeavesAtOnce, ()) {
-  const auto number = [](int lo, int hi) { return *rc::gen::inRange(lo, hi) / 10.0; };
-  const geometry::AgentType truck = car(number(15, 60));
-  const double radius = geometry::bounding_radius(truck.footprint);
-  const Crowd crowd(truck.footprint, truck.speed + truck.angular_speed * radius, 60.0, &truck);
+  const CarCrowd cars(60.0);
+  const geometry::AgentType& truck = cars.truck;
+  const Crowd& crowd = cars.crowd;
   const Reservations& table = crowd.table;
-  const geometry::Pose2 a{number(0, 600), number(0, 600), number(-31, 31)};
-  const geometry::Pose2 b{a.x + number(-80, 80), a.y + number(-80, 80), number(-31, 31)};
+  const geometry::Pose2 a{tenths(0, 600), tenths(0, 600), tenths(-31, 31)};
+  const geometry::Pose2 b{a.x + tenths(-80, 80), a.y + tenths(-80, 80), tenths(-31, 31)};
   const auto steps = geometry::motion_samples(truck, a, b, 0.1);
   const double duration = geometry::motion_duration(truck, a, b);
-  const double lo = number(0, 1500), hi = lo + number(0, 300);
+  const double lo = tenths(0, 1500), hi = lo + tenths(0, 300);
   if (!table.none_near({0}, a, b, duration * truck.speed, lo, hi + duration * (1.0 + 1e-9) + 1e-9)) {
     RC_TAG("someone near");
     return;
