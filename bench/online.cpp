@@ -190,8 +190,11 @@ int main(int argc, char** argv) {
       const run::Simulation sim = run::simulate(planner, stream(world, rate, seed), {.window = window});
       if (trace)
         for (const auto& p : sim.replannings)
-          std::fprintf(stderr, "%d robots, %.0f/min: t %.2f added %d planned %d %.2f ms\n", robots, rate, p.now,
-                       p.added, p.replanned, p.seconds * 1e3);
+          std::fprintf(stderr,
+                       "%d robots, %.0f/min: t %.2f added %d planned %d %.2f ms (search %.2f, auction %.2f, schedule "
+                       "%.2f ms, %ld expansions, %ld reorders)\n",
+                       robots, rate, p.now, p.added, p.replanned, p.seconds * 1e3, p.search_s * 1e3, p.auction_s * 1e3,
+                       p.schedule_s * 1e3, p.schedule_expansions, p.reorders);
       Row r;
       r.robots = robots, r.payloads = payloads, r.rate = rate;
       const auto& s = sim.summary;

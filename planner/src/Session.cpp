@@ -195,9 +195,18 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   flows_.resize(plan_.queried.size());
   scheduled_.resize(plan_.queried.size());
   planner_.task_nodes_.resize(plan_.queried.size());
+  const PlanStats before = plan_.stats;
   const int replanned = replan(stop);
-  replannings_.push_back({clock_, static_cast<int>(tasks.size()), replanned,
-                          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count()});
+  const PlanStats& after = plan_.stats;
+  replannings_.push_back({.now = clock_,
+                          .added = static_cast<int>(tasks.size()),
+                          .replanned = replanned,
+                          .seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                          .search_s = after.search_s - before.search_s,
+                          .auction_s = after.auction_s - before.auction_s,
+                          .schedule_s = after.schedule_s - before.schedule_s,
+                          .schedule_expansions = after.schedule.expansions - before.schedule.expansions,
+                          .reorders = after.schedule.reorders - before.schedule.reorders});
   return plan_;
 }
 
@@ -240,6 +249,7 @@ int Session::replan(const core::StopCondition& stop) {
   // the replanning for under 2% of service time (docs/performance.md, Online).
   std::vector<TaskPlan> planned = coordinator.run(plan_one, fleet_, stop, 0);
   stats_.schedule_s += coordinator.scheduling_s();
+  reorders_ += coordinator.reorders();
   for (std::size_t i = 0; i < ids.size(); ++i) {
     TaskPlan& plan = planned[i];
     plan.task = ids[i];
@@ -263,6 +273,7 @@ void Session::rebuild_plan() {
   plan_.schedule = scheduler_->schedule();
   plan_.stats = stats_;
   plan_.stats.schedule = scheduler_->stats();
+  plan_.stats.schedule.reorders = reorders_;
   plan_.stats.schedule_time_step = scheduler_->time_step();
   plan_.stats.edge_checks = validator_->checks();
   plan_.stats.roadmap_vertices = planner_.combined_.roadmap.num_vertices();

@@ -12,6 +12,7 @@ one machine, `dask-worker tcp://HOST:8786` on the others). A worker that dies
 loses no row: Dask runs its tasks again elsewhere.
 """
 import argparse
+import contextlib
 import csv
 import os
 import sys
@@ -89,12 +90,50 @@ def _jobs(texts, trials, method):
                 yield path, text, first + i, m
 
 
+_GUARD = 'if __name__ == "__main__":'
+
+
+def _run_as_mp_main():
+    """Whether a caller is a script that multiprocessing runs again in a
+    process it spawns (as __mp_main__)."""
+    frame = sys._getframe(1)
+    while frame is not None:
+        if frame.f_globals.get("__name__") == "__mp_main__":
+            return True
+        frame = frame.f_back
+    return False
+
+
+@contextlib.contextmanager
+def _workers_without_the_main_script():
+    """Dask starts its worker processes with multiprocessing's spawn, which
+    runs the main script again in each unless the script guards its work
+    with `if __name__ == "__main__":`; an unguarded script calling run()
+    would start clusters in its workers without end. The workers need
+    nothing of the script (trials are this module's own functions), so while
+    they start the main module does not say where it came from."""
+    main = sys.modules.get("__main__")
+    saved = {k: vars(main)[k] for k in ("__file__", "__spec__") if main is not None and k in vars(main)}
+    try:
+        if "__file__" in saved:
+            del main.__file__
+        if "__spec__" in saved:
+            main.__spec__ = None
+        yield
+    finally:
+        for k, v in saved.items():
+            setattr(main, k, v)
+
+
 def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None, window=None):
     """The rows of `run`, yielded in order as they come in; at most `window`
     trials (default: four per worker thread, at least 16) are submitted
     ahead of the first row not yet yielded."""
     import distributed
 
+    if _run_as_mp_main():
+        raise RuntimeError("itplan.sweep was called while a process multiprocessing started ran the main script "
+                           "again; call it under " + _GUARD + " (docs/python.md, \"Sweeps on a cluster\")")
     if trials < 1:
         raise ValueError("trials must be at least 1")
     _methods(method)
@@ -108,8 +147,9 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
     own = client is None
     cluster = None
     if own:
-        cluster = distributed.LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                                           dashboard_address=None)
+        with _workers_without_the_main_script():
+            cluster = distributed.LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                                               dashboard_address=None)
         client = distributed.Client(cluster)
     try:
         if window is None:

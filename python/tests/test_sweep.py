@@ -181,3 +181,39 @@ def test_without_a_seed_a_sweep_starts_where_bench_does(cluster, tmp_path):
                    timeout=600)
     with open(out, newline="") as f:
         assert untimed(rows) == untimed([dict(r, scenario=river) for r in csv.DictReader(f)])
+
+
+def test_a_plain_script_without_a_main_guard_runs_a_sweep(tmp_path):
+    """The README's one line in a script of its own, unguarded: Dask's
+    spawned workers must not run the script again (before, each did, and
+    started clusters of its own without end)."""
+    script = tmp_path / "sweep_script.py"
+    script.write_text("import itplan.sweep\n"
+                      f"rows = itplan.sweep.run([{os.path.join(EXAMPLES, 'river.yaml')!r}], trials=2)\n"
+                      "print('ROWS', len(rows), rows[0]['solved'], rows[1]['seed'])\n"
+                      "print('FILE', __file__)\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    run = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=env, capture_output=True, text=True,
+                         timeout=240)
+    assert run.returncode == 0, run.stderr[-3000:]
+    assert "ROWS 2 1 2" in run.stdout, run.stdout
+    # The script ran once, in the main process only, its __file__ intact.
+    assert run.stdout.count("ROWS") == 1
+    assert f"FILE {script}" in run.stdout
+    assert "Traceback" not in run.stderr, run.stderr[-3000:]
+
+
+def test_a_sweep_started_from_a_worker_process_is_refused(tmp_path):
+    """Where a spawned process runs a script again (as __mp_main__), run()
+    says what to do rather than starting a cluster inside a worker."""
+    script = tmp_path / "again.py"
+    script.write_text("import itplan.sweep\n"
+                      "try:\n"
+                      "    itplan.sweep.run(['x.yaml'], trials=1)\n"
+                      "except RuntimeError as e:\n"
+                      "    print('REFUSED', e)\n")
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    code = f"import runpy; runpy.run_path({str(script)!r}, run_name='__mp_main__')"
+    run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
+                         timeout=60)
+    assert "REFUSED" in run.stdout and 'if __name__ == "__main__":' in run.stdout, run.stdout + run.stderr

@@ -186,8 +186,16 @@ TEST(Session, ALongBacklogIsReplannedOnlyInItsLatestPart) {
   int same = 0;
   for (int t = 0; t < 12; ++t)
     same += event_time(first, t, schedule::EventKind::dropoff) == event_time(second, t, schedule::EventKind::dropoff);
-  EXPECT_GE(same, 4);                                    // the four scheduled first are kept as they were
-  EXPECT_EQ(session.replannings().back().replanned, 9);  // the latest eight and the new one
+  EXPECT_GE(same, 4);  // the four scheduled first are kept as they were
+  const planner::Replanning& last = session.replannings().back();
+  EXPECT_EQ(last.replanned, 9);  // the latest eight and the new one
+  // Its parts, each measured within it: nine tasks searched and scheduled.
+  EXPECT_GT(last.search_s, 0.0);
+  EXPECT_GT(last.schedule_s, 0.0);
+  EXPECT_LE(last.search_s + last.auction_s + last.schedule_s, last.seconds);
+  EXPECT_GE(last.schedule_expansions, 9);
+  EXPECT_EQ(second.stats.schedule.reorders,
+            session.replannings().front().reorders + last.reorders);  // the session's own, summed
   session.finish();
   const planner::PlanResult h = session.history();
   for (int t = 0; t < 13; ++t) EXPECT_GE(event_time(h, t, schedule::EventKind::dropoff), 0.0) << t;

@@ -49,6 +49,10 @@ struct Replanning {
   int added = 0;         // tasks it added
   int replanned = 0;     // tasks it planned: the added ones and those not begun (the latest 8 scheduled)
   double seconds = 0.0;  // wall time
+  // Of which: task searches, the auction's bids and the schedule (as PlanStats).
+  double search_s = 0.0, auction_s = 0.0, schedule_s = 0.0;
+  long schedule_expansions = 0;  // SIPP states
+  long reorders = 0;             // times the coordinator planned the schedule again from an earlier task
 };
 
 class Session {
@@ -125,6 +129,7 @@ class Session {
   // planned) are the session's own, updated in place.
   PlanResult plan_;
   std::vector<Replanning> replannings_;
+  long reorders_ = 0;  // over every replanning
 };
 
 }  // namespace itplan::planner
