@@ -52,6 +52,9 @@ int run_render(const RenderOptions& options) {
     std::stringstream text;
     text << in.rdbuf();
     try {
+      std::string note;
+      loaded.scenario = render::with_plan_placements(loaded.scenario, text.str(), options.plan, note);
+      if (!note.empty()) std::cout << options.plan << ": " << note << '\n';
       drawing = render::drawing_from_plan_json(loaded.scenario, text.str(), options.plan);
       if (html) {
         io::write_file_atomically(options.out, render::plan_html(loaded.scenario, drawing, text.str(), options.plan));

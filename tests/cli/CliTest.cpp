@@ -277,6 +277,38 @@ TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
   EXPECT_FALSE(fs::exists(out));
 }
 
+// A plan of a scenario with `auto:` placements is drawn with the placements
+// it was planned with: the same picture as `plan --svg` made, byte for byte.
+TEST(CliRender, APlanOfAutomaticPlacementsIsDrawnWithThePlacementsItWasPlannedWith) {
+  const auto dir = temp_path("itplan-render-auto");
+  fs::remove_all(dir);
+  ASSERT_EQ(itplan("plan " + kExamples + "river-auto.yaml --svg --no-roadmap --out " + dir.string()).status, 0);
+  const std::string plan = (dir / "plan.json").string(), out = (dir / "again.svg").string();
+  const CommandRun r = itplan("render " + kExamples + "river-auto.yaml --plan " + plan + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find(plan + ": drawn with the plan's 2 placements (the scenario's automatic ones as resolved for "
+                              "the plan)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(slurp(out), slurp(dir / "plan.svg"));
+  const std::string viewer = (dir / "again.html").string();
+  EXPECT_EQ(itplan("render " + kExamples + "river-auto.yaml --plan " + plan + " --out " + viewer).status, 0);
+  EXPECT_TRUE(fs::exists(viewer));
+  // A placement the scenario cannot have is bad input at its place.
+  std::string text = slurp(plan);
+  const auto at = text.find("\"template\": \"");
+  ASSERT_NE(at, std::string::npos);
+  text.insert(at + 13, "no-such-");
+  const std::string wrong = (dir / "wrong.json").string();
+  std::ofstream(wrong) << text;
+  const std::string refused = (dir / "refused.svg").string();
+  const CommandRun bad = itplan("render " + kExamples + "river-auto.yaml --plan " + wrong + " --out " + refused);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find("placements[0].template: no such template in the scenario"), std::string::npos) << bad.err;
+  EXPECT_FALSE(fs::exists(refused));
+  fs::remove_all(dir);
+}
+
 TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {
   const auto a = temp_path("itplan-cli-plan-a");
   const auto b = temp_path("itplan-cli-plan-b");

@@ -44,8 +44,12 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const itplan::io::LoadedScenario loaded = itplan::io::load_scenario_text(kScenario, "river.yaml");
   const std::string text(reinterpret_cast<const char*>(data), size);
   try {
-    const auto drawing = itplan::render::drawing_from_plan_json(loaded.scenario, text, "fuzz.json");
-    if (itplan::render::map_svg(loaded.scenario, drawing).find("</svg>") == std::string::npos) std::abort();
+    // As `render` reads it: the plan's placements first, then its legs.
+    std::string note;
+    const itplan::scenario::Scenario scenario =
+        itplan::render::with_plan_placements(loaded.scenario, text, "fuzz.json", note);
+    const auto drawing = itplan::render::drawing_from_plan_json(scenario, text, "fuzz.json");
+    if (itplan::render::map_svg(scenario, drawing).find("</svg>") == std::string::npos) std::abort();
   } catch (const itplan::io::InputError& e) {
     for (const auto& d : e.diagnostics())
       if (d.line < 1 || d.column < 1 || d.message.empty()) std::abort();

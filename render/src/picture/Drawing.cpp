@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 
@@ -89,6 +90,50 @@ PlanDrawing drawing_from_plan_json(const scenario::Scenario& s, const std::strin
     d.tasks.push_back(std::move(task));
   }
   return d;
+}
+
+scenario::Scenario with_plan_placements(const scenario::Scenario& s, const std::string& text, const std::string& file,
+                                        std::string& note) {
+  note.clear();
+  const nlohmann::json plan = io::parse_plan_text(text, file);
+  if (!plan.is_object() || !plan.contains("placements")) return s;
+  const auto& list = plan["placements"];
+  if (!list.is_array()) reject(text, file, "placements", list, "expected a list of placements");
+  std::vector<templates::Placement> placements;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const auto& p = list[i];
+    const std::string path = "placements[" + std::to_string(i) + "]";
+    if (!p.is_object() || !p.contains("template") || !p["template"].is_string() || !p.contains("pose"))
+      reject(text, file, path, p, "expected a placement with 'template' and 'pose'");
+    const std::string name = p["template"].get<std::string>();
+    if (!s.find_template(name))
+      reject(text, file, path + ".template", p["template"], "no such template in the scenario");
+    const auto& pose = p["pose"];
+    if (!pose.is_array() || pose.size() != 3) reject(text, file, path + ".pose", pose, "expected [x, y, theta]");
+    double v[3];
+    for (std::size_t k = 0; k < 3; ++k) {
+      if (!pose[k].is_number() || !std::isfinite(pose[k].get<double>()) || std::abs(pose[k].get<double>()) > 1e6)
+        reject(text, file, path + ".pose", pose, "expected [x, y, theta], numbers within ±10^6");
+      v[k] = pose[k].get<double>();
+    }
+    placements.push_back({name, geometry::Pose2{v[0], v[1], v[2]}, std::nullopt});
+  }
+  bool same = placements.size() == s.placements.size();
+  for (std::size_t i = 0; same && i < placements.size(); ++i) {
+    const auto& ours = s.placements[i];
+    same = ours.pose && ours.template_name == placements[i].template_name &&
+           std::abs(ours.pose->x - placements[i].pose->x) < 1e-6 &&
+           std::abs(ours.pose->y - placements[i].pose->y) < 1e-6 &&
+           std::abs(geometry::angle_difference(ours.pose->theta, placements[i].pose->theta)) < 1e-6;
+  }
+  if (same) return s;
+  const bool automatic = std::any_of(s.placements.begin(), s.placements.end(), [](const auto& p) { return !p.pose; });
+  note = "drawn with the plan's " + std::to_string(placements.size()) + " placements (" +
+         (automatic ? "the scenario's automatic ones as resolved for the plan" : "they differ from the scenario's") +
+         ")";
+  scenario::Scenario out = s;
+  out.placements = std::move(placements);
+  return out;
 }
 
 namespace {

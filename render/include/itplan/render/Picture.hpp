@@ -45,6 +45,13 @@ PlanDrawing drawing_of(const scenario::Scenario& scenario, const planner::PlanRe
 // column of what does not fit the scenario.
 PlanDrawing drawing_from_plan_json(const scenario::Scenario& scenario, const std::string& text,
                                    const std::string& file);
+// The scenario with the placements plan.json says it was planned with
+// (its `placements`: automatic ones resolved), where they differ from the
+// scenario's own, so that hand-offs and docks are drawn where they were
+// planned; `note` then says so. Throws InputError at a placement that does
+// not fit the scenario (an unknown template, a pose that is not [x, y, theta]).
+scenario::Scenario with_plan_placements(const scenario::Scenario& scenario, const std::string& text,
+                                        const std::string& file, std::string& note);
 // Adds the motion edges of every layer (those not found invalid).
 void add_roadmap(PlanDrawing& drawing, const graph::Roadmap& roadmap);
 
