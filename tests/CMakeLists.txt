@@ -128,9 +128,15 @@ if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM)
   foreach(example river harbour)
     add_test(NAME io.viewer_chromium.${example}
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
-              ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-${example})
+              ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-${example}
+              --min-pixels 40)  # at their true size, a payload's diamond on the one carrying it
     set_tests_properties(io.viewer_chromium.${example} PROPERTIES TIMEOUT 600)
   endforeach()
+  # A world of 100 km, where robots at their true size would be under a pixel.
+  add_test(NAME io.viewer_chromium.strait_100km
+    COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
+            ${CMAKE_CURRENT_SOURCE_DIR}/io/strait-100km.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-strait --min-pixels 100)
+  set_tests_properties(io.viewer_chromium.strait_100km PROPERTIES TIMEOUT 600)
   add_test(NAME io.viewer_chromium.hostile_names
     COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
             ${PROJECT_SOURCE_DIR}/examples/river.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-hostile --hostile-names)

@@ -61,7 +61,8 @@ def check_at_clock(chromium, base, bounds, workdir, tag):
     image = screenshot(chromium, base + "/", size, os.path.join(workdir, f"{tag}.png"), 3000)
     problems = []
     for r in robots:
-        problems += robot_problems(image, px, types[r["robot"]], r["robot"], r["pose"], f"{tag} (clock {clock} s)")
+        problems += robot_problems(image, px, types[r["robot"]], r["robot"], r["pose"], f"{tag} (clock {clock} s)",
+                                   scene["frame"]["scale"])
     return problems, robots
 
 

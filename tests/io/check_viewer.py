@@ -5,12 +5,16 @@ from the screenshots' pixels that every robot stands where plan.json's
 schedule has it at that time, in its type's colour, and that the map lies
 where the scenario's world does. Also: the file needs no network.
 
+With --min-pixels N, each robot must also cover at least N pixels of its
+type's colour around where it stands: on a map of kilometres the viewer
+draws robots larger than their footprints, or nobody would see them.
+
 With --hostile-names, the scenario and its robots are renamed first to
 names holding "<!--<script>", which would put the HTML tokenizer in its
 double-escaped state inside the embedded JSON and keep the viewer from ever
 starting: the robots must still be drawn where the schedule has them.
 
-Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR [--hostile-names]
+Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR [--hostile-names] [--min-pixels N]
 """
 import json
 import math
@@ -55,7 +59,17 @@ def screenshot(chromium, html, t, size, out):
     return Image.open(out).convert("RGB")
 
 
-def check(chromium, html, plan, workdir, tag):
+def coloured_pixels(image, centre, colour, half):
+    """Pixels of `colour` (within 40 a channel) in the square of side 2 * half around `centre`."""
+    u0, v0 = int(round(centre[0])), int(round(centre[1]))
+    count = 0
+    for u in range(max(0, u0 - half), min(image.width, u0 + half + 1)):
+        for v in range(max(0, v0 - half), min(image.height, v0 + half + 1)):
+            count += near(image.getpixel((u, v)), colour, 40)
+    return count
+
+
+def check(chromium, html, plan, workdir, tag, min_pixels=0):
     text = open(html).read()
     # Self-contained: nothing fetched (the only URL is the SVG namespace).
     urls = set(re.findall(r"https?://[^\s\"'<>)]+", text)) - {"http://www.w3.org/2000/svg"}
@@ -71,16 +85,33 @@ def check(chromium, html, plan, workdir, tag):
         image = screenshot(chromium, html, t, size, os.path.join(workdir, f"{tag}-t{t}.png"))
         for r in robots:
             x, y, theta = pose_at(r["trajectory"], t)
-            problems += robot_problems(image, px, types[r["robot"]], r["robot"], (x, y, theta), f"{tag} t={t}")
+            kind, scale = types[r["robot"]], scene["frame"]["scale"]
+            problems += robot_problems(image, px, kind, r["robot"], (x, y, theta), f"{tag} t={t}", scale)
+            if min_pixels:
+                # A square that holds the robot as drawn.
+                half = int(math.ceil(kind["radius"] * drawn_scale(kind, scale))) + 2
+                n = coloured_pixels(image, px(x, y), hex_rgb(types[r["robot"]]["colour"]), half)
+                if n < min_pixels:
+                    problems.append(f"{tag} t={t}: {r['robot']} covers {n} pixels of its colour, fewer than "
+                                    f"{min_pixels}")
     return problems
 
 
-def robot_problems(image, px, kind, name, pose, where):
+def drawn_scale(kind, scale):
+    """Pixels a metre of a robot of this type is drawn at: the map's scale, or more
+    where the robot would be under 10 px in bounding radius or 8 px wide (docs/formats.md)."""
+    width = 2 * kind["circle"] if "circle" in kind else (max(p[1] for p in kind["polygon"]) -
+                                                         min(p[1] for p in kind["polygon"]))
+    return max(scale, 10 / kind["radius"], 8 / width)
+
+
+def robot_problems(image, px, kind, name, pose, where, scale):
     """Whether the robot is drawn at the pose in its type's colour: a problem, or none."""
     x, y, theta = pose
     # Behind the centre (the payload's diamond and its outline sit on
-    # it, the bow ahead): three quarters of the way to the stern.
+    # it, the bow ahead): three quarters of the way to the stern, as drawn.
     back = 0.6 * kind["circle"] if "circle" in kind else 0.75 * max(p[0] for p in kind["polygon"])
+    back *= drawn_scale(kind, scale) / scale
     u, v = px(x - back * math.cos(theta), y - back * math.sin(theta))
     pixel = image.getpixel((int(round(u)), int(round(v))))
     if near(pixel, hex_rgb(kind["colour"]), 40):
@@ -123,6 +154,8 @@ def hostile_copy(scenario, workdir):
 
 def main():
     exe, chromium, scenario, workdir = sys.argv[1:5]
+    options = sys.argv[5:]
+    min_pixels = int(options[options.index("--min-pixels") + 1]) if "--min-pixels" in options else 0
     os.makedirs(workdir, exist_ok=True)
     if "--hostile-names" in sys.argv[5:]:
         scenario = hostile_copy(scenario, workdir)
@@ -134,14 +167,14 @@ def main():
     bounds = re.search(r"world: ([0-9.]+) m x ([0-9.]+) m from \(([-0-9.]+), ([-0-9.]+)\)", validate.stdout)
     w, h, bx, by = map(float, bounds.groups())
     plan["world_bounds"] = [bx, by, bx + w, by + h]
-    problems = check(chromium, os.path.abspath(os.path.join(workdir, "plan.html")), plan, workdir, "plan")
+    problems = check(chromium, os.path.abspath(os.path.join(workdir, "plan.html")), plan, workdir, "plan", min_pixels)
 
     # render --plan ... --out FILE.html: the same viewer from plan.json.
     rendered = os.path.abspath(os.path.join(workdir, "rendered.html"))
     run = subprocess.run([exe, "render", scenario, "--plan", os.path.join(workdir, "plan.json"), "--out", rendered],
                          capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
-    problems += check(chromium, rendered, plan, workdir, "render")
+    problems += check(chromium, rendered, plan, workdir, "render", min_pixels)
     assert not problems, "\n".join(problems)
     print("viewer ok:", len(plan["schedule"]["robots"]), "robots at 3 times, twice")
 

@@ -45,22 +45,34 @@
     return e;
   }
 
+  // A robot smaller than this on screen (its bounding radius, and its width
+  // across its heading, in pixels) is drawn this large, its shape kept: on a
+  // map of kilometres a truck at its true size is a pixel or two, and nobody
+  // could see which ferry carries what.
+  const MIN_RADIUS_PX = 10, MIN_WIDTH_PX = 8;
+  function pixels_a_metre(type) {
+    const width = type.circle ? 2 * type.circle
+      : Math.max(...type.polygon.map((p) => p[1])) - Math.min(...type.polygon.map((p) => p[1]));
+    return Math.max(f.scale, MIN_RADIUS_PX / (type.radius || 1), MIN_WIDTH_PX / (width || 1));
+  }
+
   // One group per robot, drawn in its own frame (x ahead) and moved as a whole.
   const robots = scene.robots.map((r) => {
     const type = scene.types[r.type];
+    const k = pixels_a_metre(type);
     const g = element("g", { class: "live-robot", "data-robot": r.name });
     const style = { fill: type.colour, stroke: "#222", "stroke-width": 1.5 };
     let bow;
     if (type.circle) {
-      element("circle", Object.assign({ cx: 0, cy: 0, r: type.circle * f.scale }, style), g);
-      bow = type.circle * f.scale;
+      element("circle", Object.assign({ cx: 0, cy: 0, r: type.circle * k }, style), g);
+      bow = type.circle * k;
     } else {
-      element("polygon", Object.assign({ points: type.polygon.map((p) => `${p[0] * f.scale},${-p[1] * f.scale}`).join(" ") }, style), g);
-      bow = Math.max(...type.polygon.map((p) => p[0])) * f.scale;
+      element("polygon", Object.assign({ points: type.polygon.map((p) => `${p[0] * k},${-p[1] * k}`).join(" ") }, style), g);
+      bow = Math.max(...type.polygon.map((p) => p[0])) * k;
     }
     // The bow: a white notch at the front, away from the centre.
     element("polygon", { points: `${bow},0 ${bow - 5},-3 ${bow - 5},3`, fill: "#fff" }, g);
-    const ring = element("circle", { cx: 0, cy: 0, r: type.radius * f.scale + 6, fill: "none",
+    const ring = element("circle", { cx: 0, cy: 0, r: type.radius * k + 6, fill: "none",
       stroke: "#ffb000", "stroke-width": 3, visibility: "hidden" }, g);
     return { name: r.name, g, ring };
   });
