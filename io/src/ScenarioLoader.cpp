@@ -660,7 +660,10 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
 LoadedScenario load_scenario_file(const std::filesystem::path& file, const LoadOptions& options) {
   const std::string name = file.string();
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) reject(name, 1, "cannot read the file: not a regular file");
+  const auto status = std::filesystem::status(file, ec);
+  if (!std::filesystem::exists(status)) reject(name, 1, kNoSuchFile);
+  if (std::filesystem::is_directory(status)) reject(name, 1, "cannot read the file: it is a directory");
+  if (!std::filesystem::is_regular_file(status)) reject(name, 1, "cannot read the file: not a regular file");
   const auto size = std::filesystem::file_size(file, ec);
   if (ec) reject(name, 1, "cannot read the file: " + ec.message());
   if (size > kMaxScenarioBytes)

@@ -26,7 +26,12 @@ class InputError(ValueError):
     diagnostics = ()
 
 
-_itplan._set_input_error(InputError)
+class MissingFileError(FileNotFoundError, InputError):
+    """A scenario file that is not there: a FileNotFoundError (errno ENOENT,
+    `filename`), and an InputError with its `diagnostics`."""
+
+
+_itplan._set_input_error(InputError, MissingFileError)
 
 Scenario = _itplan.Scenario
 Plan = _itplan.Plan

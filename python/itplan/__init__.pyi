@@ -15,6 +15,8 @@ class InputError(ValueError):
     message: Optional[str]
     diagnostics: list[str]
 
+class MissingFileError(FileNotFoundError, InputError): ...
+
 class Scenario:
     @staticmethod
     def from_yaml(text: str, name: str = "<string>") -> "Scenario": ...

@@ -4,6 +4,7 @@
 
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/PlanWriter.hpp>
+#include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/maps/MapImport.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
@@ -15,6 +16,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstring>
 #include <future>
@@ -46,7 +48,8 @@ std::vector<std::string> names_of(const std::vector<Named>& items) {
   return out;
 }
 
-PyObject* g_input_error = nullptr;  // itplan.InputError, set by __init__.py
+PyObject* g_input_error = nullptr;         // itplan.InputError, set by __init__.py
+PyObject* g_missing_file_error = nullptr;  // itplan.MissingFileError (FileNotFoundError and InputError)
 
 // Plans and scenarios come only from the module's functions. Python's own
 // `Plan.__new__(Plan)` would make an instance whose C++ value pybind11
@@ -74,8 +77,12 @@ py::custom_type_setup made_by_the_module_only() {
   if (!first && !all.empty()) first = &all.front();
   std::string text;
   for (const auto& d : all) text += (text.empty() ? "" : "\n") + d.str();
-  py::object cls = py::reinterpret_borrow<py::object>(g_input_error ? g_input_error : PyExc_ValueError);
-  py::object error = cls(text);
+  // A file that is not there is also FileNotFoundError, as open() would say.
+  const bool missing = first && first->message == io::kNoSuchFile && g_missing_file_error;
+  py::object cls = py::reinterpret_borrow<py::object>(missing         ? g_missing_file_error
+                                                      : g_input_error ? g_input_error
+                                                                      : PyExc_ValueError);
+  py::object error = missing ? cls(ENOENT, "No such file or directory", first->file) : cls(text);
   error.attr("file") = first ? py::cast(first->file) : py::none();
   error.attr("line") = first ? py::cast(first->line) : py::none();
   error.attr("column") = first ? py::cast(first->column) : py::none();
@@ -508,9 +515,11 @@ PYBIND11_MODULE(_itplan, m) {
       PyErr_SetString(PyExc_OSError, e.what());
     }
   });
-  m.def("_set_input_error", [](py::object cls) {
+  m.def("_set_input_error", [](py::object cls, py::object missing) {
     Py_XINCREF(cls.ptr());
     g_input_error = cls.ptr();
+    Py_XINCREF(missing.ptr());
+    g_missing_file_error = missing.ptr();
   });
 
   py::class_<PyScenario>(m, "Scenario", "A scenario, loaded and checked (docs/formats.md section 1).",

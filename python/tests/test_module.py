@@ -1,6 +1,7 @@
 """The itplan module as a Python user calls it: loading, bad input with its
 place, planning equal to the command line, trajectories, threads, Ctrl-C."""
 import _thread
+import errno
 import json
 import os
 import subprocess
@@ -54,9 +55,19 @@ def test_bad_input_has_its_place():
     assert e.column == text.splitlines()[line - 1].index("-1.5") + 1
     assert e.message == "expected a positive speed, found -1.5"
     assert str(e) == f"mine.yaml:{line}:{e.column}: error: agent_types.truck.speed: expected a positive speed, found -1.5"
-    with pytest.raises(itplan.InputError) as missing:
-        itplan.load(os.path.join(EXAMPLES, "no-such.yaml"))
-    assert "cannot read the file" in missing.value.message
+    # A missing file is what open() would raise, and an InputError too.
+    path = os.path.join(EXAMPLES, "no-such.yaml")
+    with pytest.raises(FileNotFoundError) as missing:
+        itplan.load(path)
+    e = missing.value
+    assert isinstance(e, itplan.InputError) and isinstance(e, itplan.MissingFileError)
+    assert (e.errno, e.filename) == (errno.ENOENT, path)
+    assert e.message == "cannot read the file: no such file"
+    assert e.diagnostics == [f"{path}:1:1: error: cannot read the file: no such file"]
+    with pytest.raises(itplan.InputError) as folder:
+        itplan.load(EXAMPLES)
+    assert not isinstance(folder.value, FileNotFoundError)
+    assert folder.value.message == "cannot read the file: it is a directory"
 
 
 def test_trajectory_is_the_schedule():

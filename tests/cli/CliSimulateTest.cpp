@@ -110,8 +110,11 @@ TEST(CliSimulate, TheScenarioTasksArriveAtTheirReleasesAndAWindowGathersThem) {
   const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
   EXPECT_EQ(summary["replannings"], 2);  // [0, 10) and [20, 30)
   const nlohmann::json plan = nlohmann::json::parse(slurp(dir / "plan.json"));
-  for (const auto& e : plan["schedule"]["events"])
-    if (e["event"] == "pickup") EXPECT_GE(e["time"].get<double>(), e["task"] == "c" ? 30.0 : 10.0) << e;
+  for (const auto& e : plan["schedule"]["events"]) {
+    if (e["event"] == "pickup") {
+      EXPECT_GE(e["time"].get<double>(), e["task"] == "c" ? 30.0 : 10.0) << e;
+    }
+  }
   const CheckReport report = check_history(kExamples + "river.yaml", dir);
   EXPECT_TRUE(report.ok()) << report.str();
 }

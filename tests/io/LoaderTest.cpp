@@ -138,8 +138,13 @@ TEST(Loader, MissingFile) {
     io::load_scenario_file("/nonexistent/scenario.yaml");
     FAIL() << "expected an InputError";
   } catch (const io::InputError& e) {
-    EXPECT_EQ(e.diagnostics().at(0).str(),
-              "/nonexistent/scenario.yaml:1:1: error: cannot read the file: not a regular file");
+    EXPECT_EQ(e.diagnostics().at(0).str(), "/nonexistent/scenario.yaml:1:1: error: cannot read the file: no such file");
+  }
+  try {
+    io::load_scenario_file(std::filesystem::temp_directory_path());
+    FAIL() << "expected an InputError";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(e.diagnostics().at(0).str().find("cannot read the file: it is a directory"), std::string::npos);
   }
 }
 

@@ -24,6 +24,9 @@ struct LoadOptions {
 // holds 50,000 obstacles, 75,000 robots or a 100,000-point shoreline and
 // loads within about 20 s and 1.2 GB.
 inline constexpr std::size_t kMaxScenarioBytes = 4u << 20;
+// What a scenario file that does not exist is reported as (Python raises
+// FileNotFoundError for it).
+inline constexpr const char* kNoSuchFile = "cannot read the file: no such file";
 // plan.json files read back (`itplan render --plan`) larger than this are refused.
 inline constexpr std::size_t kMaxPlanBytes = 256u << 20;
 // Mappings and sequences nested deeper than this are refused.
