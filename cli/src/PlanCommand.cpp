@@ -32,7 +32,8 @@ void print_plan_summary(std::ostream& out, const scenario::Scenario& s, const pl
   for (const auto& t : r.tasks) {
     const auto& task = r.queried[t.task];
     if (t.status != planner::Status::solved) {
-      out << "task " << task.name << ": " << planner::to_string(t.status) << ": " << t.message << '\n';
+      // Why, once: on stderr, where the command says what went wrong.
+      out << "task " << task.name << ": " << planner::to_string(t.status) << " (why: on stderr)\n";
       continue;
     }
     std::size_t handoffs = 0;

@@ -341,6 +341,9 @@ TEST(CliPlan, RiverWithoutBoatIsInfeasible) {
   const CommandRun r = itplan("plan " + file + " --out " + dir.string());
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("task 'package': no chain of roadmaps"), std::string::npos) << r.err;
+  // Said once: stdout lists the task's status, stderr why.
+  EXPECT_EQ(r.out.find("no chain of roadmaps"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("task package: infeasible (why: on stderr)"), std::string::npos) << r.out;
   const std::string json = slurp(dir / "plan.json");
   EXPECT_NE(json.find("\"status\": \"infeasible\""), std::string::npos);
   EXPECT_NE(json.find("\"subtasks\": []"), std::string::npos);
