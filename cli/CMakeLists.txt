@@ -8,4 +8,5 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(itplan PRIVATE itplan::run itplan::render itplan::maps CLI11::CLI11 spdlog::spdlog
   PkgConfig::HTTPLIB)
 target_compile_options(itplan PRIVATE ${ITPLAN_WARNINGS})
+target_compile_definitions(itplan PRIVATE ITPLAN_VERSION="${PROJECT_VERSION}")
 install(TARGETS itplan RUNTIME DESTINATION bin)

@@ -22,6 +22,7 @@ set(ITPLAN_PYTHON_MODULE_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
 pybind11_add_module(_itplan NO_EXTRAS src/Module.cpp src/Planning.cpp)
 target_link_libraries(_itplan PRIVATE itplan::run itplan::render itplan::maps)
 target_compile_options(_itplan PRIVATE ${ITPLAN_WARNINGS})
+target_compile_definitions(_itplan PRIVATE ITPLAN_VERSION="${PROJECT_VERSION}")
 # build/python/itplan is the package: the extension beside the pure-Python files.
 set(package_dir ${PROJECT_BINARY_DIR}/python/itplan)
 set_target_properties(_itplan PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})

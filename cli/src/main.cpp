@@ -23,7 +23,7 @@
 int main(int argc, char** argv) {
   using namespace itplan::cli;
   CLI::App app{"itplan: multi-robot planning with hand-offs by Interaction Templates", "itplan"};
-  app.set_version_flag("--version", "itplan 0.1.0");
+  app.set_version_flag("--version", std::string("itplan ") + ITPLAN_VERSION);  // the project's, from CMake
   app.require_subcommand(1);
   // -v and -q also after the command's name (`itplan plan x.yaml --out o -v`);
   // subcommands made after this inherit it.

@@ -41,6 +41,7 @@ load = _itplan.load
 plan = _itplan.plan
 place = _itplan.place
 import_map = _itplan.import_map
+__version__ = _itplan.__version__
 DEFAULT_SEED = _itplan.DEFAULT_SEED  # the seed of a plan whose scenario and caller name none
 
 

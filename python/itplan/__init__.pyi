@@ -5,6 +5,7 @@ import numpy
 
 _Path = Union[str, "os.PathLike[str]"]
 
+__version__: str
 DEFAULT_SEED: int
 
 class InputError(ValueError):

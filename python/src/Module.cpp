@@ -24,6 +24,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <sstream>
 
 namespace py = pybind11;
 using namespace itplan;
@@ -334,6 +335,12 @@ class PyPlanner {
     in_session_ = true;
   }
   void close_session() { in_session_ = false; }
+  std::string repr() const {
+    const scenario::Scenario& sc = loaded_->scenario;
+    return "<itplan.Planner '" + sc.name + "': " + std::to_string(sc.robots.size()) + " robots, " +
+           std::to_string(planner_->roadmap().num_vertices()) + " roadmap vertices" +
+           (in_session_ ? ", in a session>" : ">");
+  }
 
  private:
   void refuse_in_session() const {
@@ -515,6 +522,7 @@ PYBIND11_MODULE(_itplan, m) {
       PyErr_SetString(PyExc_OSError, e.what());
     }
   });
+  m.attr("__version__") = ITPLAN_VERSION;  // the project's, from CMake
   m.def("_set_input_error", [](py::object cls, py::object missing) {
     Py_XINCREF(cls.ptr());
     g_input_error = cls.ptr();
@@ -593,7 +601,8 @@ PYBIND11_MODULE(_itplan, m) {
       .def(
           "forget", [](py::handle self) { planner_of(self).forget(); },
           "Drops the last query's task nodes; the roadmap and its verdicts stay.")
-      .def("_roadmap_graphml", [](py::handle self) { return planner_of(self).roadmap_graphml(); });
+      .def("_roadmap_graphml", [](py::handle self) { return planner_of(self).roadmap_graphml(); })
+      .def("__repr__", [](py::handle self) { return planner_of(self).repr(); });
 
   py::class_<PySession>(m, "Session",
                         "Online operation (docs/formats.md section 9): tasks added while the fleet works, at a clock "
@@ -611,6 +620,12 @@ PYBIND11_MODULE(_itplan, m) {
            "The committed part as a Plan: committed tasks solved, the others unscheduled (not begun).")
       .def_property_readonly("clock", &PySession::clock, "The session's clock, in seconds.")
       .def("close", &PySession::close, "Ends the session; the Planner plans again.")
+      .def("__repr__",
+           [](PySession& s) {
+             std::ostringstream text;
+             text << "<itplan.Session at clock " << s.clock() << " s>";
+             return text.str();
+           })
       .def("__enter__", [](py::object self) { return self; })
       .def("__exit__", [](PySession& s, py::args) { s.close(); });
 

@@ -127,3 +127,18 @@ def test_help_reads_well():
     assert "Plans every task" in itplan.plan.__doc__
     assert "numpy array" in itplan.Plan.trajectory.__doc__
     assert os.path.exists(os.path.join(os.path.dirname(itplan.__file__), "__init__.pyi"))
+
+
+def test_version_and_reprs_say_what_they_are():
+    cli = subprocess.run([ITPLAN, "--version"], capture_output=True, text=True, check=True).stdout.strip()
+    assert cli == f"itplan {itplan.__version__}" and itplan.__version__.count(".") == 2
+    s = itplan.load(os.path.join(EXAMPLES, "river.yaml"))
+    assert repr(s) == "<itplan.Scenario 'river': 3 robots, 1 tasks>"
+    planner = itplan.Planner(s, seed=7)
+    assert repr(planner).startswith("<itplan.Planner 'river': 3 robots, ") and repr(planner).endswith(" vertices>")
+    p = planner.plan()
+    assert repr(p).startswith("<itplan.Plan solved, makespan ")
+    with itplan.Session(planner) as session:
+        session.advance(12.5)
+        assert repr(session) == "<itplan.Session at clock 12.5 s>"
+        assert repr(planner).endswith(", in a session>")
