@@ -9,6 +9,7 @@
 See docs/formats.md section 5 for the whole interface.
 """
 import json as _json
+import warnings as _warnings
 
 from . import _itplan
 
@@ -37,7 +38,37 @@ Scenario = _itplan.Scenario
 Plan = _itplan.Plan
 Planner = _itplan.Planner
 Session = _itplan.Session
-load = _itplan.load
+
+
+class ScenarioWarning(UserWarning):
+    """What the loader warns of (an unknown key, say), as the command line
+    prints it; also kept in `Scenario.warnings`."""
+
+
+def _warned(scenario):
+    for text in scenario.warnings:
+        _warnings.warn(text, ScenarioWarning, stacklevel=3)
+    return scenario
+
+
+def load(path):
+    """Loads and checks a scenario file; raises InputError at its line
+    (MissingFileError when it is not there), warns ScenarioWarning for each
+    loader warning."""
+    return _warned(_itplan.load(path))
+
+
+_scenario_from_yaml = _itplan.Scenario.from_yaml
+
+
+def _from_yaml(text, name="<string>"):
+    """The scenario in YAML text; `name` stands for the file in messages.
+    Warns ScenarioWarning for each loader warning."""
+    return _warned(_scenario_from_yaml(text, name))
+
+
+Scenario.from_yaml = staticmethod(_from_yaml)
+
 plan = _itplan.plan
 place = _itplan.place
 import_map = _itplan.import_map

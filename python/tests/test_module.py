@@ -142,3 +142,15 @@ def test_version_and_reprs_say_what_they_are():
         session.advance(12.5)
         assert repr(session) == "<itplan.Session at clock 12.5 s>"
         assert repr(planner).endswith(", in a session>")
+
+
+def test_loader_warnings_are_python_warnings(tmp_path):
+    text = open(os.path.join(EXAMPLES, "river.yaml")).read().replace("  samples: 400", "  samples: 400\n  sample: 5")
+    with pytest.warns(itplan.ScenarioWarning, match="unknown key 'sample'; did you mean 'samples'") as caught:
+        s = itplan.Scenario.from_yaml(text, name="mine.yaml")
+    assert [str(w.message) for w in caught] == s.warnings
+    assert caught[0].filename == __file__  # said where the caller loads it
+    path = tmp_path / "mine.yaml"
+    path.write_text(text)
+    with pytest.warns(itplan.ScenarioWarning):
+        itplan.load(str(path))
