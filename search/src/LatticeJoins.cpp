@@ -46,13 +46,15 @@ void add_way(graph::Roadmap& roadmap, int type, const geometry::AgentType& agent
 }  // namespace
 
 std::vector<char> reached_by_robots(graph::Roadmap& roadmap, int type, const Fleet& fleet,
-                                    graph::EdgeValidator* validator) {
+                                    graph::EdgeValidator* validator, const core::StopCondition& stop) {
   std::vector<char> reached(roadmap.num_vertices(), 0);
   std::vector<graph::VertexId> todo;
   for (std::size_t r = 0; r < fleet.type.size(); ++r)
     if (fleet.type[r] == type && !reached[fleet.at[r]]) reached[fleet.at[r]] = 1, todo.push_back(fleet.at[r]);
   if (todo.empty()) return {};
+  long visits = 0;
   while (!todo.empty()) {
+    if (++visits % 1024 == 0) stop.check();
     const graph::VertexId v = todo.back();
     todo.pop_back();
     for (const graph::OutEdge& out : roadmap.out_edges(v)) {
@@ -67,7 +69,7 @@ std::vector<char> reached_by_robots(graph::Roadmap& roadmap, int type, const Fle
 
 std::vector<char> leaving_for_another_placement(graph::Roadmap& roadmap, int type,
                                                 const std::vector<graph::VertexId>& poses,
-                                                graph::EdgeValidator* validator) {
+                                                graph::EdgeValidator* validator, const core::StopCondition& stop) {
   // The layer's motion edges into each vertex, gathered once.
   std::vector<std::size_t> first(roadmap.num_vertices() + 1, 0);
   const auto ours = [&](graph::Edge e) {
@@ -92,7 +94,9 @@ std::vector<char> leaving_for_another_placement(graph::Roadmap& roadmap, int typ
     todo.emplace_back(v, placement);
   };
   for (const graph::VertexId v : poses) learn(v, roadmap.vertex(v).placement);
+  long visits = 0;
   while (!todo.empty()) {
+    if (++visits % 1024 == 0) stop.check();
     const auto [v, placement] = todo.back();
     todo.pop_back();
     for (std::size_t i = first[v]; i < first[v + 1]; ++i) {
@@ -115,12 +119,13 @@ std::vector<char> leaving_for_another_placement(graph::Roadmap& roadmap, int typ
 
 std::vector<UnjoinedPoses> unjoined_interaction_vertices(graph::Roadmap& roadmap,
                                                          const std::vector<geometry::AgentType>& types,
-                                                         const Fleet& fleet, graph::EdgeValidator* validator) {
+                                                         const Fleet& fleet, graph::EdgeValidator* validator,
+                                                         const core::StopCondition& stop) {
   std::vector<UnjoinedPoses> out(types.size());
   for (std::size_t t = 0; t < types.size(); ++t) {
     if (types[t].holonomic()) continue;
     const int type = static_cast<int>(t);
-    const std::vector<char> reached = reached_by_robots(roadmap, type, fleet, validator);
+    const std::vector<char> reached = reached_by_robots(roadmap, type, fleet, validator, stop);
     if (reached.empty()) continue;
     std::vector<graph::VertexId> poses;
     for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v) {
@@ -129,7 +134,7 @@ std::vector<UnjoinedPoses> unjoined_interaction_vertices(graph::Roadmap& roadmap
       (reached[v] ? poses : out[t].to).push_back(v);
     }
     if (types[t].reversible() || poses.size() < 2) continue;
-    const std::vector<char> leaves = leaving_for_another_placement(roadmap, type, poses, validator);
+    const std::vector<char> leaves = leaving_for_another_placement(roadmap, type, poses, validator, stop);
     for (const graph::VertexId v : poses)
       if (!leaves[v]) out[t].from.push_back(v);
   }
@@ -165,7 +170,7 @@ LatticeJoins::Outcome LatticeJoins::join(graph::Roadmap& roadmap, const std::vec
   for (const auto& space : spaces) types.push_back(space.agent_type());
   // Every motion a robot could drive checked first: a hand-off pose
   // unjoined here is unjoined in the roadmap, not only in its unchecked edges.
-  const std::vector<UnjoinedPoses> unjoined = unjoined_interaction_vertices(roadmap, types, fleet, &validator);
+  const std::vector<UnjoinedPoses> unjoined = unjoined_interaction_vertices(roadmap, types, fleet, &validator, stop);
   for (std::size_t t = 0; t < unjoined.size(); ++t) {
     const int type = static_cast<int>(t);
     const geometry::AgentType& agent = types[t];
@@ -176,7 +181,7 @@ LatticeJoins::Outcome LatticeJoins::join(graph::Roadmap& roadmap, const std::vec
     std::vector<graph::VertexId> starts, poses;
     const auto refresh = [&] {
       if (!reached.empty()) return;
-      reached = reached_by_robots(roadmap, type, fleet, &validator);
+      reached = reached_by_robots(roadmap, type, fleet, &validator, stop);
       starts = staffed_vertices(roadmap, type, fleet, reached);
       poses.clear();
       for (const auto u : starts)

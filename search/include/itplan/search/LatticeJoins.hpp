@@ -27,14 +27,15 @@ namespace itplan::search {
 // usable motion edges, checking each unchecked edge with `validator` first
 // (none: taken as valid); empty when the type has no robots.
 std::vector<char> reached_by_robots(graph::Roadmap& roadmap, int type, const Fleet& fleet,
-                                    graph::EdgeValidator* validator = nullptr);
+                                    graph::EdgeValidator* validator = nullptr, const core::StopCondition& stop = {});
 
 // Per vertex, whether it can drive over the type's usable motion edges to
 // one of `poses` (interaction vertices of the type) of a placement not its
 // own, checking edges as reached_by_robots does.
 std::vector<char> leaving_for_another_placement(graph::Roadmap& roadmap, int type,
                                                 const std::vector<graph::VertexId>& poses,
-                                                graph::EdgeValidator* validator = nullptr);
+                                                graph::EdgeValidator* validator = nullptr,
+                                                const core::StopCondition& stop = {});
 
 // A car type's interaction vertices its robots cannot drive to (`to`) and,
 // for a car that cannot reverse, those they reach but cannot drive from to
@@ -46,7 +47,8 @@ struct UnjoinedPoses {
 // Per agent type: empty for a type without a turning radius or without robots.
 std::vector<UnjoinedPoses> unjoined_interaction_vertices(graph::Roadmap& roadmap,
                                                          const std::vector<geometry::AgentType>& types,
-                                                         const Fleet& fleet, graph::EdgeValidator* validator = nullptr);
+                                                         const Fleet& fleet, graph::EdgeValidator* validator = nullptr,
+                                                         const core::StopCondition& stop = {});
 
 // What the lattice searches of one type found, by placement.
 struct LatticeVerdicts {
