@@ -22,12 +22,6 @@ std::string names(const std::vector<int>& types, const std::vector<geometry::Age
   return out.empty() ? "none" : out;
 }
 
-// For each type with a turning radius: the placements whose hand-off poses
-// of that type its layer does not join to any of its robots. A sampled
-// roadmap of a car may miss a way that exists (joins that need room to
-// turn), so the message says which poses were left unjoined and with how
-// many samples, and what the search of the type's lattice proved, rather
-// than only that no chain was found.
 // What a clause says of the placements whose hand-off poses a lattice search
 // was asked for: proven unjoined, unproven, or not searched.
 std::string lattice_verdict(const std::vector<int>& placements, const LatticeReport* report,
