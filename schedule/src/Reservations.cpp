@@ -25,6 +25,8 @@ constexpr std::size_t kMaxStepsMerged = 256;
 // Points of a reserved trajectory a segment may stand for: fewer, as a
 // trajectory extended is merged again this far back.
 constexpr std::size_t kMaxPointsMerged = 64;
+// Stale hash entries tolerated beyond as many as there are live ones.
+constexpr std::size_t kStaleEntriesKept = 1 << 16;
 
 geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
   if (!(t1 > t0) || std::isinf(t1)) return a;
@@ -252,23 +254,45 @@ void Reservations::append_segments(int robot, const Trajectory& trajectory, std:
 void Reservations::index(int robot, std::size_t keep) {
   Booking& b = robots_[robot];
   const std::size_t from = keep < b.segments.size() ? b.segments[keep].from : 0;
+  for (std::size_t s = keep; s < b.segments.size(); ++s) live_entries_ -= b.segments[s].entries;
   b.segments.resize(keep);
   append_segments(robot, b.trajectory, from, next_id_, b.segments);
-  for (std::size_t s = keep; s < b.segments.size(); ++s) {
-    const Segment& seg = b.segments[s];
-    const double r = movers_[robot].radius + seg.slack;
-    const Entry e{static_cast<std::uint32_t>(robot), static_cast<std::uint32_t>(s), seg.id};
-    const long cx0 = static_cast<long>(std::floor((std::min(seg.a.x, seg.b.x) - r) / cell_));
-    const long cx1 = static_cast<long>(std::floor((std::max(seg.a.x, seg.b.x) + r) / cell_));
-    const long cy0 = static_cast<long>(std::floor((std::min(seg.a.y, seg.b.y) - r) / cell_));
-    const long cy1 = static_cast<long>(std::floor((std::max(seg.a.y, seg.b.y) + r) / cell_));
-    if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
-      big_.push_back(e);
-      continue;
-    }
+  for (std::size_t s = keep; s < b.segments.size(); ++s) hash_segment(robot, s);
+  // Replaced segments leave stale entries behind: a session replanning all
+  // day would scan ever more of them, so the hash is rebuilt once they
+  // outnumber the live ones.
+  if (entries_ > 2 * live_entries_ + kStaleEntriesKept) rehash();
+}
+
+void Reservations::hash_segment(int robot, std::size_t s) {
+  Segment& seg = robots_[robot].segments[s];
+  const double r = movers_[robot].radius + seg.slack;
+  const Entry e{static_cast<std::uint32_t>(robot), static_cast<std::uint32_t>(s), seg.id};
+  const long cx0 = static_cast<long>(std::floor((std::min(seg.a.x, seg.b.x) - r) / cell_));
+  const long cx1 = static_cast<long>(std::floor((std::max(seg.a.x, seg.b.x) + r) / cell_));
+  const long cy0 = static_cast<long>(std::floor((std::min(seg.a.y, seg.b.y) - r) / cell_));
+  const long cy1 = static_cast<long>(std::floor((std::max(seg.a.y, seg.b.y) + r) / cell_));
+  if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
+    big_.push_back(e);
+    seg.entries = 1;
+  } else {
     for (long cx = cx0; cx <= cx1; ++cx)
       for (long cy = cy0; cy <= cy1; ++cy) cells_[key(cx, cy)].push_back(e);
+    seg.entries = static_cast<std::uint32_t>((cx1 - cx0 + 1) * (cy1 - cy0 + 1));
   }
+  entries_ += seg.entries;
+  live_entries_ += seg.entries;
+}
+
+void Reservations::rehash() {
+  // Queries sort what they find by robot and segment, so the order of
+  // entries in a cell, which this changes, changes no answer.
+  for (auto& [cell, entries] : cells_) entries.clear();
+  big_.clear();
+  entries_ = live_entries_ = 0;
+  for (std::size_t r = 0; r < robots_.size(); ++r)
+    for (std::size_t s = 0; s < robots_[r].segments.size(); ++s) hash_segment(static_cast<int>(r), s);
+  std::erase_if(cells_, [](const auto& cell) { return cell.second.empty(); });
 }
 
 bool Reservations::live(const Entry& e) const {

@@ -310,9 +310,11 @@ LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, 
                                           const core::StopCondition& stop) {
   // Long before the payload is there, it first tries leaving in time for
   // its drive (straight, or over the roadmap where the approach's distances
-  // know it): kept when it is there by then, as leaving at once would be. (A
-  // probe leaving at once would search every place it could wait at on the
-  // way: with a backlog, most of the layer.)
+  // know it): kept when it is there by then, or within the slack it was
+  // meant to spare (the giver waits that much longer at most; finding the
+  // exact departure instead takes three more searches of the leg). (A probe
+  // leaving at once would search every place it could wait at on the way:
+  // with a backlog, most of the layer.)
   const geometry::Pose2& at = roadmap_.vertex(request.start).pose;
   const geometry::Pose2& to = roadmap_.vertex(request.carry.front()).pose;
   double drive = std::hypot(at.x - to.x, at.y - to.y) / request.type->speed;
@@ -325,7 +327,7 @@ LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, 
     later.start_time = late_start;
     Failure ignored;
     LegResult leg = commit_leg(robot, later, holding, names, ignored, stop);
-    if (leg.found && leg.entry <= request.ready + reservations_.time_step()) return leg;
+    if (leg.found && leg.entry <= request.ready + kJustInTimeSlack) return leg;
     restore(std::move(before));
   }
   // How long would it wait on the way, leaving at once? (As if the robots

@@ -4,11 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <unordered_map>
 
 namespace itplan::schedule {
 namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+// Arrival times equal up to the rounding of departure plus duration.
+constexpr double kSameTime = 1e-9;
 
 // detour: carrying off the path, on the layer's roadmap (LegRequest::carry_distances).
 enum Phase : std::uint8_t { approach, carry, park, detour };
@@ -56,6 +61,17 @@ class LegSearch {
       for (std::size_t i = 0; i < c.size(); ++i) on_path_[c[i]] = static_cast<std::uint32_t>(i);
       for (std::size_t i = 0; i < c.size(); ++i) rest_[i] = std::min(rest_[i], to_end(c[i]));
     }
+    if (!c.empty()) {
+      // The soonest each safe interval at the hand-off pose lets the payload
+      // be taken over: once every such taking over has been reached that
+      // soon, no approach can improve any (approach_over_).
+      for (const SafeInterval& in : intervals(c.front())) {
+        const double done = std::max(req_.ready, in.lo) + req_.dwell;
+        const bool possible = done <= in.hi && in.lo <= req_.latest_entry;
+        soonest_taken_.push_back(possible ? done : -kInfinity);
+        if (possible) ++entries_to_reach_;
+      }
+    }
   }
 
   // The roadmap edges of the leg found.
@@ -77,6 +93,7 @@ class LegSearch {
       open_.pop();
       State& s = states_[top.state];
       if (s.closed || top.f > estimate(s).f + 1e-12) continue;
+      if (s.phase == approach && approach_over_) continue;
       s.closed = true;
       // Every expansion: a car's expansion computes its neighbours' dense curves.
       ++result.expansions;
@@ -171,6 +188,16 @@ class LegSearch {
     return true;
   }
 
+  // A receiver waiting for the payload ties every approach state that is in
+  // time (A*'s f is the payload's arrival for all of them): when the taking
+  // over is delayed after that, the search would visit each place it could
+  // wait at, though none can take over sooner than those already found.
+  void note_taken_over(std::uint32_t interval, double g) {
+    if (interval >= soonest_taken_.size() || g > soonest_taken_[interval] + kSameTime) return;
+    soonest_taken_[interval] = -kInfinity;  // counted once
+    approach_over_ = --entries_to_reach_ == 0;
+  }
+
   bool last_carry(const State& s) const { return s.phase == carry && s.node + 1 == req_.carry.size(); }
 
   bool is_goal(const State& s) {
@@ -192,6 +219,7 @@ class LegSearch {
     // An approach that cannot enter by latest_entry leads nowhere: a search
     // that must fail (a receiver too far to come in time) stops early.
     if (phase == approach && !req_.carry.empty() && g + straight_to_carry(node) > req_.latest_entry) return;
+    if (phase == approach && approach_over_) return;
     auto [it, inserted] = index_.emplace(key_of(phase, node, interval), static_cast<int>(states_.size()));
     if (inserted) {
       states_.push_back({phase, node, interval, g, parent, depart, moved, false});
@@ -204,6 +232,7 @@ class LegSearch {
       old.moved = moved;
     }
     State& s = states_[it->second];
+    if (phase == carry && node == 0 && parent >= 0 && states_[parent].phase == approach) note_taken_over(interval, g);
     s.on_roadmap = via != nullptr;
     if (via) s.via = *via;
     const Estimate e = estimate(s);
@@ -325,6 +354,9 @@ class LegSearch {
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open_;
   long order_ = 0;
   std::vector<graph::Edge> edges_;
+  std::vector<double> soonest_taken_;  // per safe interval at the hand-off pose; -inf once reached (or never)
+  int entries_to_reach_ = 0;
+  bool approach_over_ = false;
 };
 
 }  // namespace

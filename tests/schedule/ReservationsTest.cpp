@@ -381,6 +381,46 @@ RC_GTEST_PROP(ReservationsProperties, NoOneNearACurveMeansItLeavesAtOnce, ()) {
   RC_TAG("no one near");
 }
 
+// A session replans all day: each arrival reserves trajectories again. The
+// entries their old segments leave in the hash are dropped once they
+// outnumber the live ones, and the answers stay those of a table that only
+// ever held the last trajectories.
+TEST(Reservations, TrajectoriesReservedAgainAndAgainLeaveABoundedHash) {
+  TwoRobots w;
+  const auto zigzag = [](double shift) {
+    Trajectory t(0.0, {0, 0, 0});
+    for (int k = 1; k <= 200; ++k) t.append(k + shift, {0.5 * k, k % 2 == 0 ? 0.0 : 3.0, 0.0});
+    return t;
+  };
+  std::size_t most = 0;
+  for (int round = 0; round < 600; ++round) {
+    w.table.reserve(0, zigzag(round % 2 == 0 ? 0.0 : 0.25));
+    most = std::max(most, w.table.hash_entries());
+  }
+  const std::size_t live = w.table.live_hash_entries();
+  EXPECT_GT(live, 1000u);
+  // 600 rounds kept whole would be 600 times the live entries.
+  EXPECT_LE(most, 2 * live + (1u << 16) + live);
+  Reservations fresh{w.movers, {{0, 0, 0}, {5, -5, 0}}, w.table.time_step()};
+  fresh.reserve(0, zigzag(0.25));
+  EXPECT_EQ(fresh.live_hash_entries(), live);
+  for (int x = 0; x <= 100; x += 5)
+    for (const double y : {0.0, 1.5, 3.0}) {
+      const auto ours = w.table.safe_intervals({1}, {double(x), y, 0.0});
+      const auto theirs = fresh.safe_intervals({1}, {double(x), y, 0.0});
+      ASSERT_EQ(ours.size(), theirs.size());
+      for (std::size_t i = 0; i < ours.size(); ++i) {
+        EXPECT_EQ(ours[i].lo, theirs[i].lo);
+        EXPECT_EQ(ours[i].hi, theirs[i].hi);
+      }
+    }
+  const auto ours = w.table.earliest_departure({1}, {50, -2, 0}, {50, 5, 0}, 7.0, 95.0, 300.0);
+  const auto theirs = fresh.earliest_departure({1}, {50, -2, 0}, {50, 5, 0}, 7.0, 95.0, 300.0);
+  ASSERT_TRUE(theirs.has_value());
+  EXPECT_GT(*theirs, 95.0);
+  EXPECT_EQ(ours, theirs);
+}
+
 TEST(CurveCache, KeepsEachCurvesQueryStepsOnceAndAnswersAsTheTableDoes) {
   TwoRobots w;
   const geometry::AgentType truck = car(3.0);

@@ -63,6 +63,10 @@ class Reservations {
   // How many segments queries check the robot's reservation as (its standing tail included).
   std::size_t segment_count(int robot) const { return robots_[robot].segments.size(); }
   std::size_t size() const { return robots_.size(); }
+  // Entries in the spatial hash: all, and those of the segments queries use
+  // (the rest are stale, left by replaced trajectories until the hash is rebuilt).
+  std::size_t hash_entries() const { return entries_; }
+  std::size_t live_hash_entries() const { return live_entries_; }
 
   // The maximal intervals in which the viewer may stand at the pose, in time order.
   std::vector<SafeInterval> safe_intervals(const ReservationView& viewer, const geometry::Pose2& pose) const;
@@ -118,7 +122,8 @@ class Reservations {
     // to the segment's end, strays from the straight motion a -> b: every
     // check keeps this much more clearance. (A car's curve is tens of points.)
     double slack;
-    std::uint32_t from;  // the trajectory point the segment starts at
+    std::uint32_t from;         // the trajectory point the segment starts at
+    std::uint32_t entries = 0;  // how many hash entries it has
   };
   struct Booking {
     Trajectory trajectory;
@@ -141,6 +146,10 @@ class Reservations {
                        std::vector<Segment>& out) const;
   // Keeps the robot's first `keep` segments and indexes the rest of its trajectory.
   void index(int robot, std::size_t keep);
+  // Enters the robot's segment s into the hash.
+  void hash_segment(int robot, std::size_t s);
+  // The hash again from the live segments only.
+  void rehash();
   bool live(const Entry& e) const;
   // Other robots' segments that may come within reach of the box in the time
   // window, by robot and then segment (the order the answers depend on).
@@ -166,6 +175,7 @@ class Reservations {
   std::unordered_map<std::int64_t, std::vector<Entry>> cells_;  // swept boxes, grown by the robot's radius
   std::vector<Entry> big_;                                      // segments too large to hash, scanned by every query
   std::uint32_t next_id_ = 0;
+  std::size_t entries_ = 0, live_entries_ = 0;  // in cells_ and big_: all, and those of current segments
   double h_;
   double cell_;
   double reach_;  // the largest radius plus the largest pair margin: how far a query looks
