@@ -203,6 +203,20 @@ std::vector<int> Scheduler::in_the_way_of(int robot, const LegRequest& request, 
   return reservations_.robots_met(robot, whole, false);
 }
 
+void Scheduler::give_way(int robot, const LegResult& route, const std::vector<int>& in_the_way,
+                         const core::StopCondition& stop) {
+  const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
+  for (const int other : in_the_way) {
+    LegRequest aside = request_for(other);
+    aside.keep_off = samples;
+    aside.keep_off_robot = robot;
+    const LegResult moved = plan_leg(roadmap_, reservations_, aside, validator_, stop);
+    if (!moved.found) return;
+    commit(other, moved);
+    ++stats_.give_ways;
+  }
+}
+
 LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
                                 Failure& why, const core::StopCondition& stop, const LegResult* planned_through) {
   // First as if the robots standing about were not there: when the route
@@ -232,9 +246,24 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(robot, route);
     return route;
   }
-  // Someone stands on that route: go around them or wait, if there is a way
-  // that is as quick (searched only that far: where none is, an unbounded
-  // search would visit every state the robot can reach) ...
+  // Someone stands on that route. Let them move off it first: when it then
+  // meets no one, it is the quickest way around everyone (it was the
+  // quickest with fewer robots to avoid), found by their short moves alone
+  // rather than by searching the whole leg again ...
+  Snapshot before = save();
+  const long give_ways = stats_.give_ways;
+  give_way(robot, route, in_the_way, stop);
+  if (reservations_.robots_met(robot, whole, false).empty()) {
+    commit(robot, route);
+    return route;
+  }
+  Snapshot given_way = save();
+  const long given = stats_.give_ways;
+  restore(before);
+  stats_.give_ways = give_ways;
+  // ... else go around them or wait, if there is a way that is as quick
+  // (searched only that far: where none is, an unbounded search would visit
+  // every state the robot can reach) ...
   LegRequest as_quick = request;
   as_quick.arrive_by = arrival(route);
   LegResult around = plan_leg(roadmap_, reservations_, as_quick, validator_, stop);
@@ -242,20 +271,10 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
     commit(robot, around);
     return around;
   }
-  // ... else let them move off the route first and plan again around everyone,
-  // if that is quicker than going round ...
-  Snapshot before = save();
-  const long give_ways = stats_.give_ways;
-  const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
-  for (const int other : in_the_way) {
-    LegRequest aside = request_for(other);
-    aside.keep_off = samples;
-    aside.keep_off_robot = robot;
-    const LegResult moved = plan_leg(roadmap_, reservations_, aside, validator_, stop);
-    if (!moved.found) break;
-    commit(other, moved);
-    ++stats_.give_ways;
-  }
+  // ... else with them moved off the route, plan again around everyone, if
+  // that is quicker than going round ...
+  restore(std::move(given_way));
+  stats_.give_ways = given;
   LegRequest quicker = request;
   if (around.found) quicker.arrive_by = arrival(around);
   LegResult leg = plan_leg(roadmap_, reservations_, quicker, validator_, stop);
@@ -265,10 +284,10 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
   }
   // ... else the way round however slow, searched in full only now ...
   if (!around.found && !leg.found) {
-    Snapshot given_way = save();
+    Snapshot moved_aside = save();
     restore(before);
     around = plan_leg(roadmap_, reservations_, request, validator_, stop);
-    if (!around.found) restore(std::move(given_way));
+    if (!around.found) restore(std::move(moved_aside));
   }
   if (around.found) {
     restore(std::move(before));

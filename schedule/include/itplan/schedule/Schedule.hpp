@@ -6,9 +6,10 @@
 // task's subtasks in flow order;
 // each leg is planned around all trajectories planned before it and around
 // every robot standing where it last stopped. When the best route meets a
-// standing robot (one not holding a hand-off), the leg first goes around it
-// or waits; if it cannot, that robot moves off the route to a place where it
-// can stay and the leg is planned again; failing that, the leg takes the
+// standing robot (one not holding a hand-off), that robot first moves off
+// the route to a place where it can stay, and the route is kept when it then
+// meets no one; else the leg goes around it or waits, if that is as quick,
+// or is planned again with it moved off; failing that, the leg takes the
 // route and the robot dodges it as it comes. A hand-off starts when both
 // robots stand at their interaction poses and lasts the template's cost.
 // A robot giving way searches its whole roadmap component, outward from
@@ -155,6 +156,9 @@ class Scheduler {
   std::vector<char> standing_aside(int robot, int holding) const;
   // The robots in the way of the leg the robot would take if it were alone.
   std::vector<int> in_the_way_of(int robot, const LegRequest& request, const core::StopCondition& stop);
+  // The robots standing on the robot's route move off it, in turn, as far
+  // as each finds somewhere to stay (committed).
+  void give_way(int robot, const LegResult& route, const std::vector<int>& in_the_way, const core::StopCondition& stop);
   LegRequest request_for(int robot) const;
   // Seconds from vertices to `target` over its layer, for a leg's search:
   // exact within kDetourReach times `reach` (or the distance from `from`,
