@@ -1,6 +1,7 @@
 #include <itplan/planner/Session.hpp>
 
 #include <itplan/Error.hpp>
+#include <itplan/graph/Prm.hpp>
 #include <itplan/planner/Coordinator.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
@@ -83,6 +84,14 @@ Session::Session(Planner& planner, Method method) : planner_(planner), method_(m
     };
   // The baseline drives its paths as the paper's does.
   scheduler_->set_detours(s.planner.detours && method_ == Method::it);
+  // Every motion checked now, once, rather than by the flow searches of the
+  // first arrivals in each region, each re-searching the roadmap per invalid
+  // motion it finds (a dozen searches, 60 ms, at 250 robots; all 256,000
+  // motions take 0.17 s here).
+  std::vector<const geometry::FreeSpace*> by_layer;
+  for (const auto& space : planner_.spaces_) by_layer.push_back(&space);
+  eager_checks_ =
+      static_cast<long>(graph::check_motions(planner_.combined_.roadmap, by_layer, s.planner.prm.resolution));
   checkpoints_.push_back(scheduler_->save());
   stats_ = planner_.build_stats_;
   rebuild_plan();
@@ -275,7 +284,7 @@ void Session::rebuild_plan() {
   plan_.stats.schedule = scheduler_->stats();
   plan_.stats.schedule.reorders = reorders_;
   plan_.stats.schedule_time_step = scheduler_->time_step();
-  plan_.stats.edge_checks = validator_->checks();
+  plan_.stats.edge_checks = validator_->checks() + eager_checks_;
   plan_.stats.roadmap_vertices = planner_.combined_.roadmap.num_vertices();
   plan_.stats.roadmap_edges = planner_.combined_.roadmap.num_edges();
   plan_.warnings = planner_.combined_.warnings;

@@ -94,6 +94,29 @@ double motion_end(const schedule::Trajectory& trajectory, double t) {
   return p[j].t;
 }
 
+TEST(Session, EveryMotionIsCheckedWhenItStarts) {
+  // The first arrivals' flow searches would otherwise check them, each
+  // searching the roadmap again for every invalid one it meets.
+  const auto loaded = io::load_scenario_text(yard(kTwoCarts), "online.yaml");
+  planner::Planner planner(loaded.scenario, loaded.free_spaces, 7);
+  planner.build();
+  const auto count = [&](graph::Verdict verdict) {
+    std::size_t n = 0;
+    for (graph::VertexId v = 0; v < planner.roadmap().num_vertices(); ++v)
+      for (const auto [u, e, w] : planner.roadmap().out_edges(v))
+        if (planner.roadmap().usable(e, true) && planner.roadmap().verdict(e) == verdict) ++n;
+    return n;
+  };
+  const std::size_t lazy = count(graph::Verdict::unchecked);
+  ASSERT_GT(lazy, 100u);  // built lazily
+  planner::Session session(planner);
+  EXPECT_EQ(count(graph::Verdict::unchecked), 0u);
+  // Each motion appears in both its ends' lists.
+  EXPECT_GE(session.plan().stats.edge_checks, static_cast<long>(lazy / 2));
+  const auto& plan = session.add({task("across", 20, 15, 45, 15, 0)}, 0.0);
+  ASSERT_EQ(plan.tasks[0].status, planner::Status::solved) << plan.tasks[0].message;
+}
+
 TEST(Session, APayloadReleasedAt100IsNotPickedUpBefore) {
   Online online(yard(kTwoCarts));
   const auto& plan = online.session->add({task("late", 12, 30, 50, 50, 100.0)}, 0.0);

@@ -115,6 +115,7 @@ class Session {
   std::vector<std::string> robot_names_;
   search::Fleet fleet_;
   std::unique_ptr<graph::EdgeValidator> validator_;
+  long eager_checks_ = 0;  // motions checked when the session started
   std::unique_ptr<schedule::Scheduler> scheduler_;
   double clock_ = 0.0;
   std::vector<std::optional<TaskPlan>> flows_;           // by task, as first searched
