@@ -9,11 +9,11 @@ out=$(mktemp -d)
 build/cli/itplan plan examples/harbour.yaml --out "$out" --svg --html --no-roadmap >/dev/null
 cp "$out/plan.svg" docs/images/harbour-plan.svg
 cp "$out/timeline.svg" docs/images/harbour-timeline.svg
-chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1340,900 \
+chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1400,900 \
   --virtual-time-budget=5000 --screenshot="$out/viewer.png" "file://$out/plan.html#t=35" >/dev/null 2>&1
 cp "$out/viewer.png" docs/images/viewer.png
 build/cli/itplan plan examples/ferry-channel.yaml --out "$out/ferry" --html --no-roadmap >/dev/null
-chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1340,900 \
+chromium --headless --no-sandbox --disable-gpu --hide-scrollbars --window-size=1400,900 \
   --virtual-time-budget=5000 --screenshot="$out/ferry.png" "file://$out/ferry/plan.html#t=33" >/dev/null 2>&1
 cp "$out/ferry.png" docs/images/ferry-channel-viewer.png
 rm -rf "$out"

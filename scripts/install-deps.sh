@@ -15,7 +15,7 @@ packages=(
   libcairo2-dev librsvg2-bin libgdal-dev libgeos-dev
   clang clang-format libfuzzer-14-dev libclang-rt-14-dev
   python3 python3-networkx python3-matplotlib python3-pil
-  chromium fonts-dejavu-core
+  chromium chromium-driver python3-selenium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
   python3-geopandas python3-pandas libompl-dev locales libcpp-httplib-dev
 )

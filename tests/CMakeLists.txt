@@ -122,20 +122,25 @@ if(ITPLAN_PYTHON AND ITPLAN_RSVG)
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-${example})
   endforeach()
 endif()
-# The viewer opened by a real browser, offline; its screenshots' pixels checked.
+# The viewer opened by a real browser (WebDriver), offline, in windows of
+# 1400x900 and 800x600; its screenshots' pixels checked, real pointer and keys.
 find_program(ITPLAN_CHROMIUM NAMES chromium chromium-browser)
-if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM)
-  foreach(example river harbour)
+find_program(ITPLAN_CHROMEDRIVER NAMES chromedriver PATHS /usr/bin)
+if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM AND ITPLAN_CHROMEDRIVER)
+  # Every robot at least 100 pixels of its colour at 1400x900, 60 at 800x600:
+  # the examples, the East River (a real map of kilometres) and a world of
+  # 100 km, where robots at their true size would be under a pixel.
+  foreach(example river harbour east-river)
     add_test(NAME io.viewer_chromium.${example}
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-${example}
-              --min-pixels 40)  # at their true size, a payload's diamond on the one carrying it
+              --min-pixels 100 60)
     set_tests_properties(io.viewer_chromium.${example} PROPERTIES TIMEOUT 600)
   endforeach()
-  # A world of 100 km, where robots at their true size would be under a pixel.
   add_test(NAME io.viewer_chromium.strait_100km
     COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
-            ${CMAKE_CURRENT_SOURCE_DIR}/io/strait-100km.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-strait --min-pixels 100)
+            ${CMAKE_CURRENT_SOURCE_DIR}/io/strait-100km.yaml ${CMAKE_CURRENT_BINARY_DIR}/viewer-strait
+            --min-pixels 100 60)
   set_tests_properties(io.viewer_chromium.strait_100km PROPERTIES TIMEOUT 600)
   add_test(NAME io.viewer_chromium.hostile_names
     COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_viewer.py $<TARGET_FILE:itplan> ${ITPLAN_CHROMIUM}
@@ -147,7 +152,8 @@ if(ITPLAN_PYTHON AND ITPLAN_CHROMIUM)
             ${ITPLAN_CHROMIUM} ${PROJECT_SOURCE_DIR}/examples/river.yaml ${CMAKE_CURRENT_BINARY_DIR}/serve-viewer)
   set_tests_properties(io.serve_viewer_chromium PROPERTIES TIMEOUT 600)
 else()
-  message(WARNING "chromium not found: the viewer's browser test is left out (scripts/install-deps.sh installs it)")
+  message(WARNING "chromium or chromedriver not found: the viewer's browser tests are left out "
+                  "(scripts/install-deps.sh installs them)")
 endif()
 if(ITPLAN_PYTHON)
   # The script that reproduces the paper's figures 3 to 5, run with two trials each.

@@ -18,10 +18,8 @@ import sys
 import time
 import urllib.request
 
-from PIL import Image
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from check_viewer import frame_of, robot_problems  # noqa: E402
+from viewer_browser import Page, browser, robot_problems, scene_of  # noqa: E402
 
 
 def request(url, body=None):
@@ -44,25 +42,19 @@ def start(exe, scenario):
     return service, f"http://127.0.0.1:{match.group(1)}"
 
 
-def screenshot(chromium, url, size, out, wait_ms):
-    run = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-                          f"--window-size={size[0]},{size[1]}", f"--virtual-time-budget={wait_ms}",
-                          f"--screenshot={out}", url], capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0 and os.path.exists(out), f"chromium failed: {run.stderr[-2000:]}"
-    return Image.open(out).convert("RGB")
-
-
-def check_at_clock(chromium, base, bounds, workdir, tag):
-    page = request(base + "/")
-    scene, px, size = frame_of(page, bounds)
+def check_at_clock(driver, base, bounds, workdir, tag):
+    scene = scene_of(request(base + "/"))
     types = {r["name"]: scene["types"][r["type"]] for r in scene["robots"]}
     clock = json.loads(request(base + "/version"))["clock"]
     robots = json.loads(request(f"{base}/robots?t={clock}"))["robots"]
-    image = screenshot(chromium, base + "/", size, os.path.join(workdir, f"{tag}.png"), 3000)
+    page = Page(driver, base + "/", (1400, 900))
+    time.sleep(1.5)  # the page follows the service's clock once a second
+    image = page.screenshot(os.path.join(workdir, f"{tag}.png"))
+    px, scale = page.map_to_screen(bounds)
     problems = []
     for r in robots:
         problems += robot_problems(image, px, types[r["robot"]], r["robot"], r["pose"], f"{tag} (clock {clock} s)",
-                                   scene["frame"]["scale"])
+                                   scale, scene["types"], page.stage())
     return problems, robots
 
 
@@ -74,17 +66,19 @@ def main():
                                         validate.stdout).groups())
     bounds = [bx, by, bx + w, by + h]
     service, base = start(exe, scenario)
+    driver = browser(chromium)
     try:
         request(base + "/tasks", {"name": "east", "start": [5, 30], "goal": [95, 30]})
         request(base + "/tasks", [{"name": "west", "start": [95, 20], "goal": [5, 20], "release": 10}])
         request(base + "/advance", {"now": 18})
-        problems, first = check_at_clock(chromium, base, bounds, workdir, "clock-18")
+        problems, first = check_at_clock(driver, base, bounds, workdir, "clock-18")
         request(base + "/advance", {"now": 40})
-        more, second = check_at_clock(chromium, base, bounds, workdir, "clock-40")
+        more, second = check_at_clock(driver, base, bounds, workdir, "clock-40")
         problems += more
         moved = [a["robot"] for a, b in zip(first, second) if a["pose"][:2] != b["pose"][:2]]
         assert moved, "no robot moved between 18 s and 40 s: the check would not see a stale page"
     finally:
+        driver.quit()
         service.send_signal(signal.SIGTERM)
         status = service.wait(timeout=20)
     assert status == 0, f"SIGTERM should stop the service cleanly, exit {status}"

@@ -1,20 +1,27 @@
 #!/usr/bin/python3
 """Opens the viewer (`itplan plan --html`, and `itplan render --out FILE.html`)
-in headless Chromium, offline, at three times given as #t=SECONDS, and checks
-from the screenshots' pixels that every robot stands where plan.json's
-schedule has it at that time, in its type's colour, and that the map lies
-where the scenario's world does. Also: the file needs no network.
+in headless Chromium, offline, in windows of 1400x900 and 800x600, and checks
+as a person would see it:
 
-With --min-pixels N, each robot must also cover at least N pixels of its
-type's colour around where it stands: on a map of kilometres the viewer
-draws robots larger than their footprints, or nobody would see them.
+- at three times given as #t=SECONDS, from the screenshots' pixels, that
+  every robot stands where plan.json's schedule has it, in its type's colour,
+  on the map as the page fits it to the window;
+- with --min-pixels N (M), that each robot covers at least N pixels of its
+  type's colour at 1400x900 (M at 800x600, N * 0.6 unless given): on a map of
+  kilometres the viewer draws robots larger than their footprints;
+- that the event list is on screen, and a click on an event takes the
+  viewer to its time, the address's #t= with it;
+- that the address's #t= follows the slider moved by the keyboard;
+- that a real pointer over a robot shows its details (its name, what it does);
+- that zooming in keeps the robots where the schedule has them;
+- that the file needs no network.
 
 With --hostile-names, the scenario and its robots are renamed first to
 names holding "<!--<script>", which would put the HTML tokenizer in its
 double-escaped state inside the embedded JSON and keep the viewer from ever
 starting: the robots must still be drawn where the schedule has them.
 
-Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR [--hostile-names] [--min-pixels N]
+Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR [--hostile-names] [--min-pixels N [M]]
 """
 import json
 import math
@@ -22,122 +29,115 @@ import os
 import re
 import subprocess
 import sys
-import xml.etree.ElementTree as ET
 
-from PIL import Image
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
 
-CONTROLS = 48  # the viewer's layout: controls above the map, the map at the left edge
-SVG = "{http://www.w3.org/2000/svg}"
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from viewer_browser import (Page, browser, coloured_pixels, drawn_scale, hex_rgb, pose_at,  # noqa: E402
+                            robot_problems, scene_of)
 
-
-def pose_at(trajectory, t):
-    """The schedule's pose at t: linear between samples, heading the shorter way round."""
-    if t <= trajectory[0][0]:
-        return trajectory[0][1:]
-    for a, b in zip(trajectory, trajectory[1:]):
-        if a[0] <= t <= b[0]:
-            u = (t - a[0]) / (b[0] - a[0]) if b[0] > a[0] else 1.0
-            d = math.atan2(math.sin(b[3] - a[3]), math.cos(b[3] - a[3]))
-            return [a[1] + u * (b[1] - a[1]), a[2] + u * (b[2] - a[2]), a[3] + u * d]
-    return trajectory[-1][1:]
+SIZES = ((1400, 900), (800, 600))
 
 
-def hex_rgb(text):
-    return tuple(int(text[i:i + 2], 16) for i in (1, 3, 5))
+def robots_where_planned(page, plan, scene, t, tag, min_pixels, workdir):
+    image = page.screenshot(os.path.join(workdir, f"{tag}.png"))
+    px, scale = page.map_to_screen(plan["world_bounds"])
+    types = {r["name"]: scene["types"][r["type"]] for r in scene["robots"]}
+    problems = []
+    for r in plan["schedule"]["robots"]:
+        x, y, theta = pose_at(r["trajectory"], t)
+        kind = types[r["robot"]]
+        problems += robot_problems(image, px, kind, r["robot"], (x, y, theta), f"{tag} t={t}", scale, scene["types"],
+                                   page.stage())
+        if min_pixels:
+            half = int(math.ceil(kind["radius"] * drawn_scale(kind, scale, scene["types"]))) + 2  # a square holding it as drawn
+            n = coloured_pixels(image, px(x, y), hex_rgb(kind["colour"]), half)
+            if n < min_pixels:
+                problems.append(f"{tag} t={t}: {r['robot']} covers {n} pixels of its colour, fewer than {min_pixels}")
+    return problems
 
 
-def near(pixel, colour, tolerance):
-    return all(abs(p - c) <= tolerance for p, c in zip(pixel[:3], colour))
+def interactions(page, plan, scene, tag):
+    """The event list, the slider and the hash, the details under the pointer, zoom."""
+    problems = []
+    driver = page.driver
+    width, height = page.js("return [innerWidth, innerHeight]")
+    items = driver.find_elements(By.CSS_SELECTOR, "#events li")
+    events = plan["schedule"]["events"]
+    if items:
+        first = items[0].rect
+        if not (0 <= first["x"] < width and 0 <= first["y"] < height):
+            problems.append(f"{tag}: the event list starts at ({first['x']}, {first['y']}), off the window")
+        pick = len(items) // 2
+        driver.execute_script("arguments[0].scrollIntoView({block: 'center'})", items[pick])
+        items[pick].click()
+        clock = page.js("return document.getElementById('slider').value")
+        if abs(float(clock) - events[pick]["time"]) > 0.01:
+            problems.append(f"{tag}: a click on event {pick} went to {clock}, not {events[pick]['time']}")
+        if not re.fullmatch(r"#t=" + re.escape(f"{events[pick]['time']:.2f}"), page.js("return location.hash")):
+            problems.append(f"{tag}: after a click on event {pick} the address ends {page.js('return location.hash')}")
+    slider = driver.find_element(By.ID, "slider")
+    slider.send_keys(Keys.HOME)
+    for _ in range(5):
+        slider.send_keys(Keys.ARROW_RIGHT)
+    value = float(slider.get_attribute("value"))
+    hash_ = page.js("return location.hash")
+    if value <= 0 or hash_ != f"#t={value:.2f}":
+        problems.append(f"{tag}: the slider at {value} left the address at {hash_!r}")
+
+    # A real pointer moved over a robot where the schedule has it.
+    t = round(plan["schedule"]["makespan"] * 0.5, 2)
+    page.js(f"location.hash = 't={t}'")
+    page.wait_ready()
+    px, _ = page.map_to_screen(plan["world_bounds"])
+    robot = plan["schedule"]["robots"][0]
+    x, y, _ = pose_at(robot["trajectory"], t)
+    u, v = px(x, y)
+    ActionChains(driver).move_by_offset(0, 0).perform()  # from the window's corner
+    ActionChains(driver).move_to_element_with_offset(driver.find_element(By.TAG_NAME, "body"),
+                                                     int(u - width / 2), int(v - height / 2)).perform()
+    tip = driver.find_element(By.ID, "tip")
+    if not tip.is_displayed() or not tip.text.startswith(robot["robot"]):
+        problems.append(f"{tag}: the pointer over {robot['robot']} at ({u:.0f}, {v:.0f}) shows {tip.text!r}")
+    else:
+        image = page.screenshot()
+        box = tip.rect
+        dark = sum(1 for i in range(int(box["x"]), int(box["x"] + box["width"]))
+                   for j in range(int(box["y"]), int(box["y"] + box["height"]))
+                   if 0 <= i < image.width and 0 <= j < image.height and sum(image.getpixel((i, j))) < 200)
+        if dark < 50:
+            problems.append(f"{tag}: the details of {robot['robot']} are not to be seen ({dark} dark pixels)")
+    ActionChains(driver).move_to_element_with_offset(driver.find_element(By.TAG_NAME, "body"),
+                                                     -int(width / 2) + 2, -int(height / 2) + 2).perform()
+    # Zoomed in twice about the middle: the robots still where the schedule has them.
+    driver.find_element(By.ID, "zoom-in").click()
+    driver.find_element(By.ID, "zoom-in").click()
+    zoomed = robots_where_planned(page, plan, scene, t, f"{tag}-zoomed", 0, os.path.dirname(tag) or ".")
+    # Off the window is fine when zoomed in; anywhere drawn it must be right.
+    problems += [p for p in zoomed if "off the map's view" not in p]
+    driver.find_element(By.ID, "fit").click()
+    return problems
 
 
-def screenshot(chromium, html, t, size, out):
-    run = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
-                          "--host-resolver-rules=MAP * ~NOTFOUND", f"--window-size={size[0]},{size[1]}",
-                          "--virtual-time-budget=5000", f"--screenshot={out}", f"file://{html}#t={t}"],
-                         capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0 and os.path.exists(out), f"chromium failed: {run.stderr[-2000:]}"
-    return Image.open(out).convert("RGB")
-
-
-def coloured_pixels(image, centre, colour, half):
-    """Pixels of `colour` (within 40 a channel) in the square of side 2 * half around `centre`."""
-    u0, v0 = int(round(centre[0])), int(round(centre[1]))
-    count = 0
-    for u in range(max(0, u0 - half), min(image.width, u0 + half + 1)):
-        for v in range(max(0, v0 - half), min(image.height, v0 + half + 1)):
-            count += near(image.getpixel((u, v)), colour, 40)
-    return count
-
-
-def check(chromium, html, plan, workdir, tag, min_pixels=0):
+def check(driver, html, plan, workdir, tag, min_pixels):
     text = open(html).read()
     # Self-contained: nothing fetched (the only URL is the SVG namespace).
     urls = set(re.findall(r"https?://[^\s\"'<>)]+", text)) - {"http://www.w3.org/2000/svg"}
     assert not urls, f"{html} refers to {urls}"
     assert not re.search(r"<(script|link|img)[^>]+(src|href)=", text), f"{html} loads a file"
-    scene, px, size = frame_of(text, plan["world_bounds"])
-    robots = plan["schedule"]["robots"]
-    types = {r["name"]: scene["types"][r["type"]] for r in scene["robots"]}
+    scene = scene_of(text)
     makespan = plan["schedule"]["makespan"]
     problems = []
-    for fraction in (0.25, 0.5, 0.8):
-        t = round(makespan * fraction, 2)
-        image = screenshot(chromium, html, t, size, os.path.join(workdir, f"{tag}-t{t}.png"))
-        for r in robots:
-            x, y, theta = pose_at(r["trajectory"], t)
-            kind, scale = types[r["robot"]], scene["frame"]["scale"]
-            problems += robot_problems(image, px, kind, r["robot"], (x, y, theta), f"{tag} t={t}", scale)
-            if min_pixels:
-                # A square that holds the robot as drawn.
-                half = int(math.ceil(kind["radius"] * drawn_scale(kind, scale))) + 2
-                n = coloured_pixels(image, px(x, y), hex_rgb(types[r["robot"]]["colour"]), half)
-                if n < min_pixels:
-                    problems.append(f"{tag} t={t}: {r['robot']} covers {n} pixels of its colour, fewer than "
-                                    f"{min_pixels}")
+    for size, least in zip(SIZES, min_pixels):
+        where = f"{tag}-{size[0]}x{size[1]}"
+        for fraction in (0.25, 0.5, 0.8):
+            t = round(makespan * fraction, 2)
+            page = Page(driver, f"file://{html}#t={t}", size)
+            problems += robots_where_planned(page, plan, scene, t, f"{where}-t{t}", least, workdir)
+        problems += interactions(page, plan, scene, os.path.join(workdir, where))
     return problems
-
-
-def drawn_scale(kind, scale):
-    """Pixels a metre of a robot of this type is drawn at: the map's scale, or more
-    where the robot would be under 10 px in bounding radius or 8 px wide (docs/formats.md)."""
-    width = 2 * kind["circle"] if "circle" in kind else (max(p[1] for p in kind["polygon"]) -
-                                                         min(p[1] for p in kind["polygon"]))
-    return max(scale, 10 / kind["radius"], 8 / width)
-
-
-def robot_problems(image, px, kind, name, pose, where, scale):
-    """Whether the robot is drawn at the pose in its type's colour: a problem, or none."""
-    x, y, theta = pose
-    # Behind the centre (the payload's diamond and its outline sit on
-    # it, the bow ahead): three quarters of the way to the stern, as drawn.
-    back = 0.6 * kind["circle"] if "circle" in kind else 0.75 * max(p[0] for p in kind["polygon"])
-    back *= drawn_scale(kind, scale) / scale
-    u, v = px(x - back * math.cos(theta), y - back * math.sin(theta))
-    pixel = image.getpixel((int(round(u)), int(round(v))))
-    if near(pixel, hex_rgb(kind["colour"]), 40):
-        return []
-    return [f"{where}: {name} should stand at ({x:.2f}, {y:.2f}) [pixel ({u:.0f}, {v:.0f})] in {kind['colour']}, "
-            f"found {pixel}"]
-
-
-def frame_of(text, bounds):
-    """The viewer's scene, the world-to-pixel map of its screenshots, and the window size that shows it all."""
-    scene = json.loads(re.search(r'<script id="scene" type="application/json">(.*?)</script>', text, re.S).group(1))
-    base = re.search(r'<div id="base">(.*?)</div>', text, re.S).group(1)
-    svg = ET.fromstring(base)
-    width, height = float(svg.get("width")), float(svg.get("height"))
-    # The map's frame, from the SVG itself: the default terrain is the world's bounds.
-    terrain = next(g for g in svg.iter(SVG + "g") if g.get("class") == "terrain")
-    corners = [tuple(map(float, p.split(","))) for p in terrain.find(SVG + "path").get("d").strip("MZ").split("L")]
-    x0, x1 = min(c[0] for c in corners), max(c[0] for c in corners)
-    y0, y1 = min(c[1] for c in corners), max(c[1] for c in corners)
-    sx, sy = (x1 - x0) / (bounds[2] - bounds[0]), (y1 - y0) / (bounds[3] - bounds[1])
-    assert abs(sx - sy) < 1e-6 * sx, f"the map is not drawn to scale: {sx} against {sy}"
-
-    def px(x, y):
-        return x0 + (x - bounds[0]) * sx, CONTROLS + y0 + (bounds[3] - y) * sy
-
-    return scene, px, (int(width) + 20, int(CONTROLS + height + 220))
 
 
 def hostile_copy(scenario, workdir):
@@ -152,31 +152,45 @@ def hostile_copy(scenario, workdir):
     return path
 
 
+def world_bounds(exe, scenario):
+    validate = subprocess.run([exe, "validate", scenario], capture_output=True, text=True, timeout=600)
+    w, h, bx, by = map(float, re.search(r"world: ([0-9.]+) m x ([0-9.]+) m from \(([-0-9.]+), ([-0-9.]+)\)",
+                                        validate.stdout).groups())
+    return [bx, by, bx + w, by + h]
+
+
 def main():
     exe, chromium, scenario, workdir = sys.argv[1:5]
     options = sys.argv[5:]
-    min_pixels = int(options[options.index("--min-pixels") + 1]) if "--min-pixels" in options else 0
+    min_pixels = (0, 0)
+    if "--min-pixels" in options:
+        i = options.index("--min-pixels")
+        large = int(options[i + 1])
+        small = int(options[i + 2]) if i + 2 < len(options) and options[i + 2].isdigit() else int(0.6 * large)
+        min_pixels = (large, small)
     os.makedirs(workdir, exist_ok=True)
-    if "--hostile-names" in sys.argv[5:]:
+    if "--hostile-names" in options:
         scenario = hostile_copy(scenario, workdir)
     run = subprocess.run([exe, "plan", scenario, "--out", workdir, "--html", "--no-roadmap"], capture_output=True,
                          text=True, timeout=600)
     assert run.returncode == 0, run.stderr
     plan = json.load(open(os.path.join(workdir, "plan.json")))
-    validate = subprocess.run([exe, "validate", scenario], capture_output=True, text=True)
-    bounds = re.search(r"world: ([0-9.]+) m x ([0-9.]+) m from \(([-0-9.]+), ([-0-9.]+)\)", validate.stdout)
-    w, h, bx, by = map(float, bounds.groups())
-    plan["world_bounds"] = [bx, by, bx + w, by + h]
-    problems = check(chromium, os.path.abspath(os.path.join(workdir, "plan.html")), plan, workdir, "plan", min_pixels)
-
-    # render --plan ... --out FILE.html: the same viewer from plan.json.
-    rendered = os.path.abspath(os.path.join(workdir, "rendered.html"))
-    run = subprocess.run([exe, "render", scenario, "--plan", os.path.join(workdir, "plan.json"), "--out", rendered],
-                         capture_output=True, text=True, timeout=120)
-    assert run.returncode == 0, run.stderr
-    problems += check(chromium, rendered, plan, workdir, "render", min_pixels)
+    plan["world_bounds"] = world_bounds(exe, scenario)
+    driver = browser(chromium)
+    try:
+        problems = check(driver, os.path.abspath(os.path.join(workdir, "plan.html")), plan, workdir, "plan",
+                         min_pixels)
+        # render --plan ... --out FILE.html: the same viewer from plan.json.
+        rendered = os.path.abspath(os.path.join(workdir, "rendered.html"))
+        run = subprocess.run([exe, "render", scenario, "--plan", os.path.join(workdir, "plan.json"), "--out",
+                              rendered], capture_output=True, text=True, timeout=120)
+        assert run.returncode == 0, run.stderr
+        problems += check(driver, rendered, plan, workdir, "render", min_pixels)
+    finally:
+        driver.quit()
     assert not problems, "\n".join(problems)
-    print("viewer ok:", len(plan["schedule"]["robots"]), "robots at 3 times, twice")
+    print("viewer ok:", len(plan["schedule"]["robots"]), "robots at 3 times in 2 windows, twice; events, slider, "
+          "details on hover, zoom")
 
 
 if __name__ == "__main__":

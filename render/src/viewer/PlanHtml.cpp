@@ -117,7 +117,14 @@ json scene_of(const scenario::Scenario& s, const picture::MapFrame& f, double ho
   for (const auto& r : s.robots) robots.push_back({{"name", r.name}, {"type", s.agent_type_index(r.type)}});
   json colours = json::array();
   for (std::size_t k = 0; k < 8; ++k) colours.push_back(picture::task_colour(k).hex());
-  return {{"frame", {{"left", f.left}, {"top", f.top}, {"scale", f.scale}, {"xmin", f.xmin}, {"ymax", f.ymax}}},
+  return {{"frame",
+           {{"left", f.left},
+            {"top", f.top},
+            {"scale", f.scale},
+            {"xmin", f.xmin},
+            {"ymax", f.ymax},
+            {"width", f.width},
+            {"height", f.height}}},
           {"types", types},
           {"robots", robots},
           {"task_colours", colours},
@@ -173,13 +180,22 @@ std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, c
          "</title>\n<style>\n" + viewer::kStyle + "</style>\n</head>\n<body>\n";
   out +=
       "<div id=\"controls\"><button id=\"play\" type=\"button\">Play</button>"
+      "<select id=\"speed\" aria-label=\"speed\"><option value=\"auto\">auto</option><option value=\"1\">1x</option>"
+      "<option value=\"10\">10x</option><option value=\"60\">60x</option><option value=\"600\">600x</option>"
+      "</select>"
       "<input id=\"slider\" type=\"range\" min=\"0\" max=\"1\" step=\"0.01\" value=\"0\" aria-label=\"time\">"
-      "<span id=\"clock\">0.00 s</span><span>" +
+      "<span id=\"clock\">0.00 s</span>"
+      "<button id=\"zoom-in\" type=\"button\" title=\"zoom in\">+</button>"
+      "<button id=\"zoom-out\" type=\"button\" title=\"zoom out\">&#8722;</button>"
+      "<button id=\"fit\" type=\"button\" title=\"the whole map\">Fit</button>"
+      "<select id=\"follow\" aria-label=\"follow a robot\"><option value=\"\">follow: none</option></select>"
+      "<span id=\"title\">" +
       html_escape(title) + "</span></div>\n";
-  out += "<div id=\"stage\" style=\"width:" + width + "px;height:" + height + "px\">\n";
+  out += "<div id=\"main\">\n<div id=\"stage\">\n";
   out += "<div id=\"base\">" + svg + "</div>\n<svg id=\"live\" xmlns=\"http://www.w3.org/2000/svg\" " + size +
-         "></svg>\n</div>\n";
-  out += "<ol id=\"events\">\n" + events + "</ol>\n";
+         "></svg>\n<div id=\"scalebar\"></div>\n<div id=\"tip\" hidden></div>\n</div>\n";
+  out += "<div id=\"side\"><ol id=\"events\">\n" + events + "</ol></div>\n</div>\n";
+  out += "<svg id=\"strip\" xmlns=\"http://www.w3.org/2000/svg\" aria-label=\"timeline\"></svg>\n";
   out += "<script id=\"plan\" type=\"application/json\">" + script_safe(plan.dump()) + "</script>\n";
   out += "<script id=\"scene\" type=\"application/json\">" + script_safe(scene_of(s, frame, horizon).dump()) +
          "</script>\n";
