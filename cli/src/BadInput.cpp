@@ -24,9 +24,9 @@ int report_bad_input(const io::InputError& error, const std::string& file) {
   return kBadInput;
 }
 
-std::optional<io::LoadedScenario> load_or_report(const std::string& file) {
+std::optional<io::LoadedScenario> load_or_report(const std::string& file, const io::LoadOptions& options) {
   try {
-    io::LoadedScenario loaded = io::load_scenario_file(file);
+    io::LoadedScenario loaded = io::load_scenario_file(file, options);
     for (const auto& w : loaded.warnings) std::cerr << w.str() << '\n';
     return loaded;
   } catch (const io::InputError& e) {

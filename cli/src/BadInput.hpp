@@ -23,7 +23,7 @@ void report_placement_timeout(const std::string& file);
 
 // Loads a scenario for a command and prints its warnings; on bad input prints
 // the diagnostics and returns nothing (the exit status is then kBadInput).
-std::optional<io::LoadedScenario> load_or_report(const std::string& file);
+std::optional<io::LoadedScenario> load_or_report(const std::string& file, const io::LoadOptions& options = {});
 
 // A template that cannot be built, at its participant's line and column.
 void report_template_error(const io::LoadedScenario& loaded, const templates::TemplateError& e);

@@ -18,8 +18,12 @@ namespace itplan::cli {
 
 void add_render_command(CLI::App& app, std::function<int()>& run) {
   auto options = std::make_shared<RenderOptions>();
-  CLI::App* cmd = app.add_subcommand("render", "Draw a scenario, with a plan if given, as SVG or PNG");
-  cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
+  CLI::App* cmd = app.add_subcommand(
+      "render",
+      "Draw a scenario (or a world alone), with a plan if given, as SVG or PNG, or play it in an HTML viewer");
+  cmd->add_option("SCENARIO", options->scenario,
+                  "Scenario file (YAML, FORMATS version 1), or a world alone ('itplan import-map' writes one)")
+      ->required();
   cmd->add_option("--plan", options->plan, "plan.json written by 'itplan plan' for this scenario");
   cmd->add_option("--out", options->out,
                   "Picture to write: FILE.svg, FILE.png, or FILE.html (the animated viewer; needs --plan)")
@@ -34,7 +38,7 @@ int run_render(const RenderOptions& options) {
   if (html && options.plan.empty())
     return refuse_output("--out", "the viewer (" + options.out + ") plays a schedule: give it --plan plan.json");
   remove_partials_on_signal({options.out});
-  std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
+  std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario, {.world_only = true});
   if (!maybe) return kBadInput;
   io::LoadedScenario& loaded = *maybe;
   render::PlanDrawing drawing;

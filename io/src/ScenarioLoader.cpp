@@ -36,10 +36,11 @@ std::string index(const std::string& path, std::size_t i) { return path + "[" + 
 
 class Reader {
  public:
-  Reader(std::string file, std::size_t text_size, bool strict)
-      : file_(file), strict_(strict), node_budget_(text_size + 64), source_(std::move(file)) {}
+  Reader(std::string file, std::size_t text_size, bool strict, bool world_only = false)
+      : file_(file), strict_(strict), world_only_(world_only), node_budget_(text_size + 64), source_(std::move(file)) {}
 
   const SourceMap& source() const { return source_; }
+  bool world_alone() const { return world_alone_; }
 
   std::vector<Diagnostic>& diagnostics() { return out_; }
   bool has_errors() const {
@@ -305,6 +306,8 @@ class Reader {
 
   std::string file_;
   bool strict_;
+  bool world_only_;
+  bool world_alone_ = false;  // read as a world without a fleet (LoadOptions::world_only)
   std::vector<std::string> failed_;
   long node_budget_;
   std::vector<Diagnostic> out_;
@@ -530,11 +533,14 @@ scenario::Scenario Reader::read(const YAML::Node& root) {
   }
   if (const YAML::Node w = field(root, "", "world", true, "expected {bounds, default_terrain, ...}"); w.IsDefined())
     read_world(w, s.world);
-  const YAML::Node types = field(root, "", "agent_types", true, "expected a mapping of agent types by name");
+  // A world alone, where one is asked for: no fleet to read.
+  const bool fleet = !world_only_ || root["agent_types"].IsDefined() || root["robots"].IsDefined();
+  world_alone_ = !fleet;
+  const YAML::Node types = field(root, "", "agent_types", fleet, "expected a mapping of agent types by name");
   each_entry(
       types, "agent_types", "agent types",
       [&](const std::string& name, const YAML::Node& n, const std::string& p) { read_agent_type(name, n, p, s); });
-  const YAML::Node robots = field(root, "", "robots", true, "expected a list of {name, type, start}");
+  const YAML::Node robots = field(root, "", "robots", fleet, "expected a list of {name, type, start}");
   each_item(robots, "robots", "robots", [&](const YAML::Node& r, const std::string& path) {
     scenario::Robot robot;
     if (expect_map(r, path, {"name", "type", "start"})) {
@@ -607,7 +613,7 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
   for (std::size_t i = 0; i < raw.size(); ++i)
     if (!(raw[i] == '\r' && i + 1 < raw.size() && raw[i + 1] == '\n')) text.push_back(raw[i]);
 
-  Reader reader(file_name, text.size(), options.strict);
+  Reader reader(file_name, text.size(), options.strict, options.world_only);
   std::vector<YAML::Node> documents;
   try {
     const detail::PrescanResult scan = detail::prescan_yaml(text);
@@ -641,6 +647,8 @@ LoadedScenario load_scenario_text(std::string_view raw, const std::string& file_
     scenario::ScenarioCheck check = scenario::check_scenario(loaded.scenario);
     for (auto& p : check.problems) {
       if (!reader.trustworthy(p)) continue;
+      // A world alone has no fleet and no tasks by design.
+      if (reader.world_alone() && (p.path == "agent_types" || p.path == "robots" || p.path == "tasks")) continue;
       const auto [line, column] = reader.source().position(p.path);
       YAML::Mark mark;
       mark.line = line - 1;

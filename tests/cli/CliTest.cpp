@@ -309,6 +309,35 @@ TEST(CliRender, APlanOfAutomaticPlacementsIsDrawnWithThePlacementsItWasPlannedWi
   fs::remove_all(dir);
 }
 
+// A world alone (as `itplan import-map` writes one) is drawn to be looked
+// at; planning it still asks for the fleet.
+TEST(CliRender, AWorldAloneIsDrawnAndPlanningItAsksForTheFleet) {
+  const std::string world =
+      write_temp("itplan-world-alone.yaml",
+                 "version: 1\nname: quay\nworld:\n  bounds: [0, 0, 100, 60]\n  default_terrain: land\n"
+                 "  obstacles:\n    - polygon: [[30, 10], [36, 10], [36, 22], [30, 22]]\n");
+  const std::string out = temp_path("itplan-world-alone.svg").string();
+  fs::remove(out);
+  const CommandRun r = itplan("render " + world + " --out " + out);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string svg = slurp(out);
+  EXPECT_NE(svg.find("class=\"terrain\""), std::string::npos);
+  EXPECT_NE(svg.find("class=\"obstacle\""), std::string::npos);
+  EXPECT_EQ(svg.find("class=\"robot\""), std::string::npos);
+  const CommandRun plan = itplan("plan " + world + " --out " + temp_path("itplan-world-alone").string());
+  EXPECT_EQ(plan.status, 2);
+  EXPECT_NE(plan.err.find(world + ":1:1: error: missing key 'agent_types'"), std::string::npos) << plan.err;
+  // Half a fleet is no world alone: its robots' types are missing.
+  const std::string half = write_temp("itplan-world-half.yaml",
+                                      "version: 1\nworld:\n  bounds: [0, 0, 10, 10]\n"
+                                      "  default_terrain: land\nrobots: []\n");
+  const CommandRun refused = itplan("render " + half + " --out " + out);
+  EXPECT_EQ(refused.status, 2);
+  EXPECT_NE(refused.err.find("missing key 'agent_types'"), std::string::npos) << refused.err;
+  fs::remove(out);
+  EXPECT_NE(itplan("render --help").out.find("HTML viewer"), std::string::npos);
+}
+
 TEST(CliPlan, SameSeedSamePlanJsonApartFromTimings) {
   const auto a = temp_path("itplan-cli-plan-a");
   const auto b = temp_path("itplan-cli-plan-b");

@@ -7,6 +7,9 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
+
 namespace itplan::test {
 namespace {
 
@@ -24,6 +27,28 @@ TEST(ReservationView, OneFileWithTheMapTheDataAndTheScript) {
   for (std::size_t at = html.find("<li>"); at != std::string::npos; at = html.find("<li>", at + 1)) ++items;
   EXPECT_EQ(items, p.json["schedule"]["events"].size());
   EXPECT_NE(html.find("A package: hand-off A1, truck1 to boat1"), std::string::npos);
+}
+
+// Ten payloads on the harbour had A and I in one colour: sixteen apart now
+// (over 70 in RGB each pair), before the letters alone tell them apart.
+TEST(ReservationView, SixteenTasksHaveSixteenColoursWellApart) {
+  const Planned p = plan_scenario(example("river"));
+  const std::string html =
+      render::plan_html(p.loaded.scenario, render::drawing_of(p.loaded.scenario, p.result), p.text, "p");
+  const std::string open = "<script id=\"scene\" type=\"application/json\">";
+  const auto from = html.find(open) + open.size();
+  const auto scene = nlohmann::json::parse(html.substr(from, html.find("</script>", from) - from));
+  const auto& colours = scene["task_colours"];
+  ASSERT_EQ(colours.size(), 16u);
+  const auto rgb = [](const std::string& hex) {
+    const unsigned v = std::stoul(hex.substr(1), nullptr, 16);
+    return std::array<double, 3>{double(v >> 16 & 255), double(v >> 8 & 255), double(v & 255)};
+  };
+  for (std::size_t a = 0; a < colours.size(); ++a)
+    for (std::size_t b = a + 1; b < colours.size(); ++b) {
+      const auto x = rgb(colours[a].get<std::string>()), y = rgb(colours[b].get<std::string>());
+      EXPECT_GT(std::hypot(x[0] - y[0], x[1] - y[1], x[2] - y[2]), 70.0) << colours[a] << " " << colours[b];
+    }
 }
 
 TEST(ReservationView, NamesThatWouldCloseTheScriptAreEscaped) {

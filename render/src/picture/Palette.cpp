@@ -28,9 +28,11 @@ Rgb type_colour(std::size_t index) {
 }
 
 Rgb task_colour(std::size_t index) {
-  // Apart from the type colours, which outline the lines.
-  static const unsigned colours[] = {0x7b2cbf, 0xe7298a, 0x00a6a6, 0x9c6b00, 0x6a994e, 0xc1121f, 0x4361ee, 0x5f0f40};
-  return rgb(colours[index % 8]);
+  // Apart from the type colours, which outline the lines; sixteen before
+  // they repeat (the letters tell tasks apart beyond).
+  static const unsigned colours[] = {0x7b2cbf, 0xe7298a, 0x00a6a6, 0x9c6b00, 0x6a994e, 0xc1121f, 0x4361ee, 0x5f0f40,
+                                     0xf77f00, 0x264653, 0x8d99ae, 0xff99c8, 0x80ed99, 0x3a0ca3, 0xe9c46a, 0x55dde0};
+  return rgb(colours[index % kTaskColours]);
 }
 
 std::string task_letter(std::size_t index) {

@@ -13,6 +13,8 @@ Rgb terrain_colour(const std::string& kind, std::size_t index);
 Rgb type_colour(std::size_t index);
 
 // Tasks by index: the payload's line on the map, its events on the timeline.
+// How many task colours there are before they repeat.
+inline constexpr std::size_t kTaskColours = 16;
 Rgb task_colour(std::size_t index);
 // Tasks by index as letters: A to Z, then AA, AB, ... (hand-offs are A1, A2, B1, ...).
 std::string task_letter(std::size_t index);

@@ -116,7 +116,7 @@ json scene_of(const scenario::Scenario& s, const picture::MapFrame& f, double ho
   json robots = json::array();
   for (const auto& r : s.robots) robots.push_back({{"name", r.name}, {"type", s.agent_type_index(r.type)}});
   json colours = json::array();
-  for (std::size_t k = 0; k < 8; ++k) colours.push_back(picture::task_colour(k).hex());
+  for (std::size_t k = 0; k < picture::kTaskColours; ++k) colours.push_back(picture::task_colour(k).hex());
   return {{"frame",
            {{"left", f.left},
             {"top", f.top},

@@ -15,6 +15,9 @@ namespace itplan::io {
 
 struct LoadOptions {
   bool strict = false;  // warnings (unknown keys, ...) become errors
+  // A file without `agent_types` and `robots` (a world alone, as `itplan
+  // import-map` writes one) loads with none, to be drawn (`itplan render`).
+  bool world_only = false;
 };
 
 // Scenarios larger than this are refused before parsing. Loading is linear
