@@ -24,7 +24,6 @@ starting: the robots must still be drawn where the schedule has them.
 Usage: check_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR [--hostile-names] [--min-pixels N [M]]
 """
 import json
-import math
 import os
 import re
 import subprocess
@@ -35,8 +34,7 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from viewer_browser import (Page, browser, coloured_pixels, drawn_scale, hex_rgb, pose_at,  # noqa: E402
-                            robot_problems, scene_of)
+from viewer_browser import Page, browser, pixels_drawn, pose_at, robot_problems, scene_of  # noqa: E402
 
 SIZES = ((1400, 900), (800, 600))
 
@@ -52,14 +50,13 @@ def robots_where_planned(page, plan, scene, t, tag, min_pixels, workdir):
         problems += robot_problems(image, px, kind, r["robot"], (x, y, theta), f"{tag} t={t}", scale, scene["types"],
                                    page.stage())
         if min_pixels:
-            half = int(math.ceil(kind["radius"] * drawn_scale(kind, scale, scene["types"]))) + 2  # a square holding it as drawn
-            n = coloured_pixels(image, px(x, y), hex_rgb(kind["colour"]), half)
+            n = pixels_drawn(image, px, kind, (x, y, theta), scale, scene["types"])
             if n < min_pixels:
                 problems.append(f"{tag} t={t}: {r['robot']} covers {n} pixels of its colour, fewer than {min_pixels}")
     return problems
 
 
-def interactions(page, plan, scene, tag):
+def interactions(page, plan, scene, workdir, tag):
     """The event list, the slider and the hash, the details under the pointer, zoom."""
     problems = []
     driver = page.driver
@@ -114,7 +111,7 @@ def interactions(page, plan, scene, tag):
     # Zoomed in twice about the middle: the robots still where the schedule has them.
     driver.find_element(By.ID, "zoom-in").click()
     driver.find_element(By.ID, "zoom-in").click()
-    zoomed = robots_where_planned(page, plan, scene, t, f"{tag}-zoomed", 0, os.path.dirname(tag) or ".")
+    zoomed = robots_where_planned(page, plan, scene, t, f"{tag}-zoomed", 0, workdir)
     # Off the window is fine when zoomed in; anywhere drawn it must be right.
     problems += [p for p in zoomed if "off the map's view" not in p]
     driver.find_element(By.ID, "fit").click()
@@ -136,7 +133,7 @@ def check(driver, html, plan, workdir, tag, min_pixels):
             t = round(makespan * fraction, 2)
             page = Page(driver, f"file://{html}#t={t}", size)
             problems += robots_where_planned(page, plan, scene, t, f"{where}-t{t}", least, workdir)
-        problems += interactions(page, plan, scene, os.path.join(workdir, where))
+        problems += interactions(page, plan, scene, workdir, where)
     return problems
 
 

@@ -142,11 +142,16 @@ def robot_problems(image, px, kind, name, pose, where, scale, types, view=None):
         found.append(f"({u:.0f}, {v:.0f}) {pixel}")
     # Covered along its axis (a truck drawn over its ferry at a hand-off):
     # enough of its colour where it is drawn will do.
-    half = int(math.ceil(kind["radius"] * drawn_scale(kind, scale, types))) + 2
-    if coloured_pixels(image, px(x, y), hex_rgb(kind["colour"]), half) >= 40:
+    if pixels_drawn(image, px, kind, pose, scale, types) >= 40:
         return []
     return [f"{where}: {name} should stand at ({x:.2f}, {y:.2f}) in {kind['colour']} along its axis, found "
             + ", ".join(found)]
+
+
+def pixels_drawn(image, px, kind, pose, scale, types):
+    """Pixels of the robot's colour in a square that holds it as drawn at the pose."""
+    half = int(math.ceil(kind["radius"] * drawn_scale(kind, scale, types))) + 2
+    return coloured_pixels(image, px(pose[0], pose[1]), hex_rgb(kind["colour"]), half)
 
 
 def coloured_pixels(image, centre, colour, half):

@@ -99,10 +99,11 @@
   function draw_shapes(z) {
     // Drawn larger than they are, robots meeting at a hand-off overlap: the
     // larger ones go below, so that a truck beside its ferry stays in view.
-    const area = (r) => r.type.radius * r.type.radius * pixels_a_metre(r.type, z) ** 2;
-    for (const r of robots.slice().sort((a, b) => area(a) - area(b))) live.insertBefore(r.g, live.firstChild);
+    for (const r of robots) r.k = pixels_a_metre(r.type, z);
+    const drawn = (r) => r.type.radius * r.k;
+    for (const r of robots.slice().sort((a, b) => drawn(a) - drawn(b))) live.insertBefore(r.g, live.firstChild);
     for (const r of robots) {
-      const k = (r.k = pixels_a_metre(r.type, z));
+      const k = r.k;
       let front;
       if (r.type.circle) {
         r.body.setAttribute("r", r.type.circle * k);
@@ -163,10 +164,15 @@
     return { task, what };
   }
 
-  function apply_view() {
+  // The map and the overlay show the same part of the map's pixels.
+  function set_view_box() {
     const box = `${view.x} ${view.y} ${view.w} ${view.h}`;
     base.setAttribute("viewBox", box);
     live.setAttribute("viewBox", box);
+  }
+
+  function apply_view() {
+    set_view_box();
     const z = zoom();
     draw_shapes(z);
     // A scale bar of a round length near 120 px.
@@ -202,9 +208,7 @@
     if (!p) return;
     const [x, y] = px(p[0], p[1]);
     view = { x: x - view.w / 2, y: y - view.h / 2, w: view.w, h: view.h };
-    const box = `${view.x} ${view.y} ${view.w} ${view.h}`;
-    base.setAttribute("viewBox", box);
-    live.setAttribute("viewBox", box);
+    set_view_box();
   }
 
   function show(time) {
@@ -370,9 +374,7 @@
     follow.value = "";
     view = Object.assign({}, drag.view, { x: drag.view.x - (ev.clientX - drag.x) / z,
       y: drag.view.y - (ev.clientY - drag.y) / z });
-    const box = `${view.x} ${view.y} ${view.w} ${view.h}`;
-    base.setAttribute("viewBox", box);
-    live.setAttribute("viewBox", box);
+    set_view_box();
   });
   stage.addEventListener("pointerup", () => { drag = null; });
   // The layout follows the window: the map keeps its zoom, the strip is drawn again.
