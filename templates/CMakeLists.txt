@@ -1,3 +1,3 @@
 itplan_module(templates
-  SOURCES src/TemplateBuilder.cpp src/CombinedRoadmap.cpp
+  SOURCES src/TemplateSpec.cpp src/TemplateBuilder.cpp src/CombinedRoadmap.cpp
   PUBLIC itplan_geometry itplan_graph)

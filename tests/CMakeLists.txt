@@ -77,14 +77,14 @@ itplan_tests(planner
           planner/PlannerFacadeTest.cpp planner/CoordinatorTest.cpp planner/PlannedScheduleTest.cpp
           planner/FfrobPlannerTest.cpp planner/FfrobPropertyTest.cpp planner/CombinedRoadmapBglTest.cpp
           planner/SmoothedPlanPropertyTest.cpp planner/CoordinatorPolicyTest.cpp
-          planner/MakespanBoundTest.cpp planner/SessionTest.cpp planner/DetourGuidesTest.cpp
+          planner/MakespanBoundTest.cpp planner/SessionTest.cpp planner/DetourGuidesTest.cpp planner/MixedFleetTest.cpp
   LIBRARIES itplan::planner itplan::io itplan_test_checker)
 itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io itplan_test_checker)
 itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp LIBRARIES itplan::io)
 itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp LIBRARIES itplan::render itplan_test_checker)
 # GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
 find_package(GEOS CONFIG REQUIRED)
-itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp
+itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp maps/GeorefTest.cpp
   LIBRARIES itplan::maps GEOS::geos_c COMMAND)
 itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run itplan_test_checker COMMAND)
 itplan_tests(cli
@@ -121,6 +121,10 @@ if(ITPLAN_PYTHON AND ITPLAN_RSVG)
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_pictures.py $<TARGET_FILE:itplan> ${ITPLAN_RSVG}
               ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-${example})
   endforeach()
+  # A 100 km world over hours: axes in km, robots that show, times on a clock.
+  add_test(NAME io.pictures_rsvg.strait_100km
+    COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_picture_scales.py $<TARGET_FILE:itplan>
+            ${ITPLAN_RSVG} ${CMAKE_CURRENT_SOURCE_DIR}/io/strait-100km.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-strait)
 endif()
 # The viewer opened by a real browser (WebDriver), offline, in windows of
 # 1400x900 and 800x600; its screenshots' pixels checked, real pointer and keys.

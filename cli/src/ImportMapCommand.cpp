@@ -103,6 +103,8 @@ void add_import_map_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--classes", o->classes,
                   "Raster cell value to kind or obstacle, VALUE=KIND,...; a ROS map's are free, occupied, unknown");
   cmd->add_option("--name", o->map.name, "The world's name (default: the source's file name)");
+  cmd->add_flag("--keep-origin", o->map.keep_origin,
+                "Keep the CRS's own coordinates (a ROS map's frame) instead of shifting the world to start at (0, 0)");
   cmd->add_option("--time-limit", o->time_limit,
                   "Seconds for reading, repairing and clipping; when they run out, nothing is written (exit 4)")
       ->check(seconds_check());

@@ -193,13 +193,10 @@ int run_plan(const PlanOptions& options) {
     print_diagnostics(e);
     return kBadInput;
   }
-  if (!run.planner) {
-    report_placement_timeout(options.scenario);
-    return kTimeout;
-  }
-  planner::Planner& planner = *run.planner;
-  const scenario::Scenario& s = planner.scenario();
-  const planner::Status built = run.built;
+  // Placing ran out of time: plan.json still lists every task, `timeout`.
+  if (!run.planner) report_placement_timeout(options.scenario);
+  const scenario::Scenario s = run::planned_scenario(loaded, run);
+  const bool built = run.planner && run.built == planner::Status::solved;
   const std::uint64_t seed = run.seed;
   const planner::PlanResult& result = run.result;
   for (const auto& t : result.tasks)
@@ -215,8 +212,9 @@ int run_plan(const PlanOptions& options) {
   const std::string plan_text = io::plan_json(s, result, seed);
   io::write_file_atomically(out / "plan.json", plan_text);
   std::string wrote = (out / "plan.json").string();
-  if ((options.graphml || options.graphml_gz) && built == planner::Status::solved) {
-    const std::string graphml = io::roadmap_graphml(s, planner.roadmap(), result.queried, seed, planner.robot_starts());
+  if ((options.graphml || options.graphml_gz) && built) {
+    const std::string graphml =
+        io::roadmap_graphml(s, run.planner->roadmap(), result.queried, seed, run.planner->robot_starts());
     if (options.graphml) io::write_file_atomically(out / "roadmap.graphml", graphml);
     if (options.graphml_gz) io::write_file_atomically(out / "roadmap.graphml.gz", io::gzip(graphml));
     if (options.graphml) wrote += ", " + (out / "roadmap.graphml").string();
@@ -224,7 +222,7 @@ int run_plan(const PlanOptions& options) {
   }
   if (options.svg || options.png || options.html) {
     render::PlanDrawing drawing = render::drawing_of(s, result);
-    if (!options.no_roadmap && built == planner::Status::solved) render::add_roadmap(drawing, planner.roadmap());
+    if (!options.no_roadmap && built) render::add_roadmap(drawing, run.planner->roadmap());
     const render::PictureOptions picture{.roadmaps = !options.no_roadmap};
     if (options.svg) {
       write_map(out / "plan.svg", s, drawing, picture);

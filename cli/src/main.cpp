@@ -2,6 +2,7 @@
 // No planning logic lives here.
 #include "BenchCommand.hpp"
 #include "ExitStatus.hpp"
+#include "GeorefCommand.hpp"
 #include "ImportMapCommand.hpp"
 #include "Logging.hpp"
 #include "PlaceCommand.hpp"
@@ -42,6 +43,7 @@ int main(int argc, char** argv) {
   add_import_map_command(app, run);
   add_simulate_command(app, run);
   add_serve_command(app, run);
+  add_georef_command(app, run);
 
   try {
     app.parse(argc, argv);

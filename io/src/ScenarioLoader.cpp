@@ -439,8 +439,23 @@ void Reader::read_template(const std::string& name, const YAML::Node& node, cons
     each_item(ps, join(path, "participants"), "participants", [&](const YAML::Node& p, const std::string& pp) {
       if (!expect_map(p, pp, {"type", "start", "goal"})) return;
       templates::Participant participant;
-      if (const YAML::Node t = field(p, pp, "type", true, "expected an agent type"); t.IsDefined())
-        participant.type = text(t, join(pp, "type")).value_or("");
+      if (const YAML::Node t = field(p, pp, "type", true, "expected an agent type or a list of them"); t.IsDefined()) {
+        if (t.IsSequence()) {
+          // Several types may take the part: the template is built for each.
+          std::vector<std::string> types;
+          each_item(t, join(pp, "type"), "agent types", [&](const YAML::Node& k, const std::string& kp) {
+            if (const auto type = text(k, kp)) types.push_back(*type);
+          });
+          if (types.empty()) {
+            error(t, join(pp, "type"), "expected at least one agent type, found an empty list");
+          } else {
+            participant.type = types.front();
+            participant.alternatives.assign(types.begin() + 1, types.end());
+          }
+        } else {
+          participant.type = text(t, join(pp, "type")).value_or("");
+        }
+      }
       if (const YAML::Node a = field(p, pp, "start", true, "expected a pose [x, y, theta]"); a.IsDefined())
         participant.start = pose(a, join(pp, "start")).value_or(Pose2{});
       if (const YAML::Node g = field(p, pp, "goal", true, "expected a pose [x, y, theta]"); g.IsDefined())

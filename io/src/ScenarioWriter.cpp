@@ -94,8 +94,12 @@ std::string scenario_yaml(const scenario::Scenario& s) {
   for (const auto& t : s.templates) {
     y << "  " << quoted(t.name) << ":\n    handoff_cost: " << core::exact_text(t.handoff_cost)
       << "\n    participants:\n";
-    for (const auto& p : t.participants)
-      y << "      - {type: " << quoted(p.type) << ", start: " << pose(p.start) << ", goal: " << pose(p.goal) << "}\n";
+    for (const auto& p : t.participants) {
+      std::string types = quoted(p.type);
+      for (const auto& other : p.alternatives) types += ", " + quoted(other);
+      if (!p.alternatives.empty()) types = "[" + types + "]";
+      y << "      - {type: " << types << ", start: " << pose(p.start) << ", goal: " << pose(p.goal) << "}\n";
+    }
   }
   y << "\nplacements:" << (s.placements.empty() ? " []" : "") << '\n';
   for (const auto& p : s.placements) {

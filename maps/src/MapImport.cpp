@@ -28,6 +28,7 @@ constexpr double kPerMetre = 1000.0;  // coordinates are written in millimetres
 constexpr double kMinArea = 1e-4;     // m²: what is left of a ring without simplification
 // UTM zones are defined from 80°S to 84°N; beyond, a projection bends the box out of shape.
 constexpr double kUtmSouth = -80.0, kUtmNorth = 84.0;
+constexpr double kMaxCoordinate = 1e6;  // the loader's limit of world coordinates
 
 SpatialRef spatial_ref(const std::string& text) {
   SpatialRef srs(new OGRSpatialReference());
@@ -144,10 +145,21 @@ class Importer {
     const std::array<double, 4> box = o_.bbox.value_or(data.extent);
     choose_crs(data, box, out);
     const OGREnvelope rect = metric_rectangle(data, box);
-    origin_ = {round(rect.MinX), round(rect.MinY)};
+    if (o_.keep_origin) {
+      const double reach =
+          std::max({std::abs(rect.MinX), std::abs(rect.MinY), std::abs(rect.MaxX), std::abs(rect.MaxY)});
+      if (!(reach <= kMaxCoordinate))
+        throw MapImportError(o_.source, "--keep-origin: the map reaches " + core::number_text(reach, 9) +
+                                            " m from its CRS's origin, beyond the ±10^6 m a world's coordinates "
+                                            "may take; without --keep-origin it is shifted to start at (0, 0)");
+    } else {
+      origin_ = {round(rect.MinX), round(rect.MinY)};
+    }
     const Geometry clip = rectangle(rect);
     // Rounding is monotone: no rounded point can leave the rounded bounds.
-    out.world.bounds = {0.0, 0.0, round(rect.MaxX - origin_.x()), round(rect.MaxY - origin_.y())};
+    out.world.bounds = o_.keep_origin
+                           ? geometry::Bounds{round(rect.MinX), round(rect.MinY), round(rect.MaxX), round(rect.MaxY)}
+                           : geometry::Bounds{0.0, 0.0, round(rect.MaxX - origin_.x()), round(rect.MaxY - origin_.y())};
     out.world.default_terrain = o_.default_terrain;
     out.world.georef->origin = {origin_.x(), origin_.y()};
     report.source_crs = data.srs ? data.srs->GetName() : "";

@@ -1,6 +1,7 @@
 // A ROS map_server YAML and its image: every key checked and located (line,
 // column) as the scenario loader does, the image a plain local file beside
-// it, then the cells classed free, occupied or unknown by map_server's rule.
+// it, then the cells classed free, occupied or unknown by map_server's rule
+// for its `mode` (trinary, scale or raw).
 #include "ClassedGrid.hpp"
 
 #include <itplan/core/Numbers.hpp>
@@ -62,12 +63,37 @@ class RosYaml {
   YAML::Node root_;
 };
 
+// How a cell's value becomes its occupancy (map_server's `mode`).
+enum class Mode { trinary, scale, raw };
+
 struct RosMap {
   std::filesystem::path image;
   double resolution = 0.0, occupied = 0.65, free = 0.196;
   bool negate = false;
+  Mode mode = Mode::trinary;
   std::array<double, 2> origin{};
 };
+
+enum class Occupancy { free, occupied, unknown };
+
+// map_server's rule for a cell of colour `v` (the mean of its colour
+// channels, 0 to 255) and `alpha` (255: opaque). Trinary and scale take
+// p = (255 - v) / 255 (v / 255 with negate): above occupied_thresh it is
+// occupied, below free_thresh free; between them trinary says unknown and
+// scale grades the occupancy, which with three classes is unknown too, and
+// scale also takes a cell that is not opaque as unknown. Raw takes v as the
+// occupancy in percent (negate does not apply), over 100 unknown.
+Occupancy occupancy(const RosMap& m, double v, double alpha) {
+  double p = 0.0;
+  if (m.mode == Mode::raw) {
+    if (v > 100.0) return Occupancy::unknown;
+    p = v / 100.0;
+  } else {
+    if (m.mode == Mode::scale && alpha < 255.0) return Occupancy::unknown;
+    p = m.negate ? v / 255.0 : (255.0 - v) / 255.0;
+  }
+  return p > m.occupied ? Occupancy::occupied : p < m.free ? Occupancy::free : Occupancy::unknown;
+}
 
 RosMap read_yaml(const MapImportOptions& options) {
   const RosYaml y(options.source);
@@ -107,6 +133,17 @@ RosMap read_yaml(const MapImportOptions& options) {
     if (value < 0.0 || value > 1.0)
       y.fail(n.Mark(), std::string("'") + key + "': expected a probability from 0 to 1, found " + n.Scalar());
   };
+  if (const YAML::Node n = y.optional("mode"); n.IsDefined()) {
+    const std::string t = y.text(n, "mode", "trinary, scale or raw");
+    if (t == "trinary")
+      m.mode = Mode::trinary;
+    else if (t == "scale")
+      m.mode = Mode::scale;
+    else if (t == "raw")
+      m.mode = Mode::raw;
+    else
+      y.fail(n.Mark(), "'mode': expected trinary, scale or raw, found '" + t + "'");
+  }
   threshold("occupied_thresh", m.occupied);
   threshold("free_thresh", m.free);
   if (!(m.free < m.occupied)) {
@@ -135,9 +172,27 @@ SourceData read_ros_map(const MapImportOptions& options) {
   const std::array<double, 6> gt{m.origin[0], m.resolution, 0.0, m.origin[1] + rows * m.resolution, 0.0, -m.resolution};
   const Window w = window_of(options, gt, columns, rows);
   if (w.columns == 0 || w.rows == 0) throw MapImportError(options.source, "the box holds none of the map's cells");
-  const std::vector<double> values = read_band(options, *dataset->GetRasterBand(1), w);
+  // A colour image's cell is the mean of its colour channels, as map_server takes it; its alpha apart.
+  std::vector<double> values, alpha;
+  int colours = 0;
+  for (int b = 1; b <= dataset->GetRasterCount(); ++b) {
+    GDALRasterBand& band = *dataset->GetRasterBand(b);
+    std::vector<double> read = read_band(options, band, w);
+    if (band.GetColorInterpretation() == GCI_AlphaBand) {
+      alpha = std::move(read);
+    } else if (values.empty()) {
+      values = std::move(read);
+      colours = 1;
+    } else {
+      for (std::size_t i = 0; i < values.size(); ++i) values[i] += read[i];
+      ++colours;
+    }
+  }
+  if (values.empty()) throw MapImportError(options.source, "its image '" + m.image.string() + "' has no colour band");
+  if (colours > 1)
+    for (double& v : values) v /= colours;
 
-  // map_server's trinary rule, then the class table (free, occupied, unknown).
+  // map_server's rule for the mode, then the class table (free, occupied, unknown).
   std::map<std::string, std::string> kind_of{{"free", options.kind}, {"occupied", "obstacle"}, {"unknown", "obstacle"}};
   std::map<std::string, bool> given;
   for (const auto& [name, kind] : options.classes) {
@@ -157,8 +212,10 @@ SourceData read_ros_map(const MapImportOptions& options) {
   const int unknown_id = class_id(grid, kind_of["unknown"]);
   grid.cells.resize(values.size());
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const double p = m.negate ? values[i] / 255.0 : (255.0 - values[i]) / 255.0;
-    grid.cells[i] = static_cast<GByte>(p > m.occupied ? occupied_id : p < m.free ? free_id : unknown_id);
+    const Occupancy o = occupancy(m, values[i], alpha.empty() ? 255.0 : alpha[i]);
+    grid.cells[i] = static_cast<GByte>(o == Occupancy::occupied ? occupied_id
+                                       : o == Occupancy::free   ? free_id
+                                                                : unknown_id);
   }
   SourceData data = polygonise(options, grid, "the map's image");
   data.extent = grid_extent(gt, columns, rows);

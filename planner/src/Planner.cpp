@@ -90,7 +90,8 @@ void Planner::build_all(const core::StopCondition& stop) {
   templates_.clear();
   for (std::size_t t = 0; t < scenario_.templates.size(); ++t) {
     stop.check();
-    templates_.push_back(build_scenario_template(scenario_, t, seed_, stop));
+    for (auto& variant : build_scenario_template_variants(scenario_, t, seed_, stop))
+      templates_.push_back(std::move(variant));
   }
   build_stats_.templates_s = since(t0);
 
@@ -148,7 +149,8 @@ search::TaskFlow Planner::task_flow(const scenario::Task& task, const search::Ta
                                             static_cast<std::uint64_t>(combined_.roadmap.vertex(nodes.start).task)),
         .smoothing = scenario_.planner.smoothing,
         .samples = scenario_.planner.prm.samples,
-        .lattice = &lattice_joins_};
+        .lattice = &lattice_joins_,
+        .templates = &scenario_.templates};
     const auto search = [&] {
       search::TaskFlowStats flow_stats;
       search::TaskFlow flow = search::plan_task_flow(combined_.roadmap, query, fleet, validator, flow_stats, stop);

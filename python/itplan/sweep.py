@@ -1,11 +1,15 @@
-"""Experiment sweeps (scenarios x seeds x methods) as Dask distributed tasks.
+"""Experiment sweeps (scenarios x parameter grid x seeds x methods) as Dask distributed tasks.
 
     python3 -m itplan.sweep SCENARIO... --trials N [--seed S] [--method it|tmp|both]
-                            [--scheduler tcp://HOST:8786] --out FILE.csv
+                            [--set KEY=V1,V2,...]... [--scheduler tcp://HOST:8786] --out FILE.csv
 
 Each trial is one task: it plans the scenario with its seed and method and
-returns the row `itplan bench` writes for it, with `scenario` first; the same
-values for the same seeds apart from the timing columns. Without
+returns the row `itplan bench` writes for it, with `scenario` first, then
+one column per --set key; the same values for the same seeds apart from the
+timing columns. --set varies a key of the scenario file, named by its path
+(planner.samples, agent_types.boat.speed, templates.dock.handoff_cost,
+robots.0.start): every combination of the values given is swept. Rows are
+written as they finish, in order, and a summary is printed at the end. Without
 --scheduler, a local cluster of this machine's cores (one process each) runs
 them; with it, a running scheduler and its workers (start `dask-scheduler` on
 one machine, `dask-worker tcp://HOST:8786` on the others). A worker that dies
@@ -17,19 +21,115 @@ import csv
 import os
 import sys
 
+import itertools
+
 COLUMNS = ["scenario", "seed", "method", "solved", "preprocessing_s", "planning_s", "makespan", "cost",
            "motion_queries", "handoffs", "task_planning_s", "schedule_s", "graph_searches", "edge_checks", "status",
            "makespan_lower_bound"]
 TIMINGS = {"preprocessing_s", "planning_s", "task_planning_s", "schedule_s"}
+# The row's numbers as Python numbers; the rest are text. A figure the row
+# leaves empty (the makespan of an unsolved trial) is None.
+INTEGERS = {"seed", "solved", "motion_queries", "handoffs", "graph_searches", "edge_checks"}
+FLOATS = {"preprocessing_s", "planning_s", "makespan", "cost", "task_planning_s", "schedule_s",
+          "makespan_lower_bound"}
+
+
+def _typed(column, text):
+    if column in INTEGERS:
+        return int(text)
+    if column in FLOATS:
+        return float(text) if text != "" else None
+    return text
 
 
 def trial(name, text, seed, method):
     """One trial, as `itplan bench` runs it: the row for `seed` and `method`,
-    computed by the library's own bench row (the same code as the CSV's).
-    Takes the scenario's text, so that workers on other machines need no file."""
+    computed by the library's own bench row (the same code as the CSV's),
+    its numbers as ints and floats. Takes the scenario's text, so that
+    workers on other machines need no file."""
     from . import _itplan
 
-    return dict(zip(COLUMNS, [name] + _itplan._bench_fields(text, name, seed, method)))
+    fields = _itplan._bench_fields(text, name, seed, method)
+    return dict([("scenario", name)] + [(c, _typed(c, v)) for c, v in zip(COLUMNS[1:], fields)])
+
+
+def _csv_text(column, value):
+    """A row's value as bench writes it: six decimals for its figures."""
+    if value is None:
+        return ""
+    if column in FLOATS:
+        return f"{value:.6f}"
+    return str(value)
+
+
+def parse_setting(text):
+    """`KEY=V1,V2,...` (a --set) as (key, [values]); each value read as YAML
+    (400 an int, 2.5 a float, [5, 30, 0] a list, fast a string)."""
+    import yaml
+
+    key, equals, values = text.partition("=")
+    key = key.strip()
+    if not equals or not key or not values.strip():
+        raise SweepError(f"--set {text!r}: expected KEY=VALUE[,VALUE...], e.g. planner.samples=400,800")
+    try:
+        parsed = yaml.safe_load("[" + values + "]")
+    except yaml.YAMLError as e:
+        raise SweepError(f"--set {key}: the values {values!r} are not YAML ({e.problem})") from None
+    if not parsed or any(v is None for v in parsed):
+        raise SweepError(f"--set {key}: expected values after '=', found {values!r}")
+    return key, parsed
+
+
+def _with_setting(data, key, value, where):
+    """Sets `key` (a dotted path; numbers index lists) in the parsed scenario.
+    Every key on the way must be there; the last may be new (the loader then
+    says whether it knows it)."""
+    parts = key.split(".")
+    node = data
+    for depth, part in enumerate(parts):
+        last = depth == len(parts) - 1
+        at = ".".join(parts[:depth + 1])
+        if isinstance(node, list):
+            if not part.isdigit() or int(part) >= len(node):
+                raise SweepError(f"--set {key}: {where} has no {at} (a list of {len(node)}: give an index from 0)")
+            part = int(part)
+        elif isinstance(node, dict):
+            if part not in node and not last:
+                raise SweepError(f"--set {key}: {where} has no key {at}")
+        else:
+            raise SweepError(f"--set {key}: {'.'.join(parts[:depth])} in {where} is a value, not a mapping or list")
+        if last:
+            node[part] = value
+        else:
+            node = node[part]
+
+
+def with_settings(name, text, settings):
+    """The scenario text with each (key, value) of `settings` set, checked by
+    the loader (bad input raises itplan.InputError, an unknown key
+    SweepError), and the name that stands for it in messages."""
+    if not settings:
+        return name, text
+    import yaml
+
+    import itplan
+
+    data = yaml.safe_load(text)
+    for key, value in settings:
+        _with_setting(data, key, value, name)
+    label = f"{name} [{', '.join(f'{k}={_value_text(v)}' for k, v in settings)}]"
+    changed = yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
+    warnings = itplan._itplan.Scenario.from_yaml(changed, label).warnings
+    for key, _ in settings:
+        leaf = key.rsplit(".", 1)[-1]
+        for w in warnings:
+            if f"'{leaf}'" in w and "unknown" in w:
+                raise SweepError(f"--set {key}: {w}")
+    return label, changed
+
+
+def _value_text(value):
+    return str(value).replace(" ", "") if isinstance(value, list) else str(value)
 
 
 def _methods(method):
@@ -80,14 +180,23 @@ def _check_seeds(seed, trials):
                          "--trials")
 
 
+def _combinations(grid):
+    """Every combination of the grid's values, as lists of (key, value), the
+    last key varying fastest; one empty combination for no grid."""
+    keys = list(grid)
+    for values in itertools.product(*(grid[k] for k in keys)):
+        yield list(zip(keys, values))
+
+
 def _jobs(texts, trials, method):
     """The trials in bench's order, made one at a time (a sweep of 10^8
-    trials never holds them all); `texts` holds (path, text, first seed)."""
+    trials never holds them all); `texts` holds (path, settings, name,
+    text, first seed): scenario by scenario, combination by combination."""
     methods = _methods(method)
-    for path, text, first in texts:
+    for path, settings, name, text, first in texts:
         for i in range(trials):
             for m in methods:
-                yield path, text, first + i, m
+                yield (path, settings), (name, text, first + i, m)
 
 
 _GUARD = 'if __name__ == "__main__":'
@@ -125,7 +234,32 @@ def _workers_without_the_main_script():
             setattr(main, k, v)
 
 
-def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None, window=None):
+def _scenario_text(scenario):
+    """(name, text) of a path or an itplan.Scenario."""
+    import itplan
+
+    if isinstance(scenario, itplan.Scenario):
+        return scenario.name, scenario.to_yaml()
+    path = os.fspath(scenario)
+    return path, _read_scenario(path)
+
+
+def _grid(grid):
+    """The grid as {key: [values]}, checked."""
+    if not grid:
+        return {}
+    out = {}
+    for key, values in dict(grid).items():
+        if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+            values = [values]
+        values = list(values)
+        if not values:
+            raise SweepError(f"grid {key}: expected at least one value")
+        out[str(key)] = values
+    return out
+
+
+def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None, window=None, grid=None):
     """The rows of `run`, yielded in order as they come in; at most `window`
     trials (default: four per worker thread, at least 16) are submitted
     ahead of the first row not yet yielded."""
@@ -137,12 +271,15 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
     if trials < 1:
         raise ValueError("trials must be at least 1")
     _methods(method)
+    grid = _grid(grid)
     texts = []
-    for path in scenarios:
-        text = _read_scenario(path)
-        first = _first_seed(path, text, seed)
-        _check_seeds(first, trials)
-        texts.append((path, text, first))
+    for scenario in scenarios:
+        path, text = _scenario_text(scenario)
+        for settings in _combinations(grid):
+            name, changed = with_settings(path, text, settings)
+            first = _first_seed(name, changed, seed)
+            _check_seeds(first, trials)
+            texts.append((path, settings, name, changed, first))
     total = len(texts) * trials * len(_methods(method))
     own = client is None
     cluster = None
@@ -166,8 +303,10 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
             while submitted < total and submitted - next_row < window:
                 # Not pure: two equal trials are two runs (their timings
                 # differ); a task whose worker dies is run again, up to three times.
-                future = client.submit(trial, *next(jobs), pure=False, retries=3)
+                (path, settings), job = next(jobs)
+                future = client.submit(trial, *job, pure=False, retries=3)
                 future.index = submitted
+                future.labels = path, settings
                 pending[submitted] = future
                 queue.add(future)
                 submitted += 1
@@ -175,7 +314,11 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
         submit_more()
         while next_row < total:
             future = next(queue)
-            done[future.index] = future.result()
+            path, settings = future.labels
+            row = future.result()
+            # The scenario as given (its path), then the grid's values.
+            done[future.index] = dict([("scenario", path)] + settings + [(k, v) for k, v in row.items()
+                                                                         if k != "scenario"])
             del pending[future.index]
             finished += 1
             if progress:
@@ -190,14 +333,54 @@ def iter_rows(scenarios, trials, seed=1, method="it", client=None, progress=None
             cluster.close()
 
 
-def run(scenarios, trials, seed=1, method="it", client=None, progress=None):
-    """Every trial of every scenario (paths) on Dask: rows as dicts, in the
-    order `itplan bench` writes them (scenario by scenario, seed by seed, it
-    before tmp). `seed` is the first trial's (1 by default, as
+def run(scenarios, trials, seed=1, method="it", client=None, progress=None, grid=None):
+    """Every trial of every scenario on Dask: rows as dicts, in the order
+    `itplan bench` writes them (scenario by scenario, seed by seed, it
+    before tmp), numbers as ints and floats (None for a figure an unsolved
+    trial has not). `scenarios` are paths or itplan.Scenario objects (the
+    column `scenario` is then its name). `grid` maps a key of the scenario
+    file (a dotted path, as --set takes it) to the values to sweep: each
+    combination is a scenario of its own, and each key a column after
+    `scenario`. `seed` is the first trial's (1 by default, as
     docs/formats.md section 5 gives it; None: each scenario's own, else
     itplan.DEFAULT_SEED, as `itplan bench` and `python3 -m itplan.sweep`
     take it). `client` is a distributed.Client; None: a local cluster."""
-    return list(iter_rows(scenarios, trials, seed, method, client, progress))
+    return list(iter_rows(scenarios, trials, seed, method, client, progress, grid=grid))
+
+
+def _mean_sd(values, digits, unit=""):
+    values = [v for v in values if v is not None]
+    if not values:
+        return "-"
+    mean = sum(values) / len(values)
+    sd = (sum((v - mean) ** 2 for v in values) / (len(values) - 1)) ** 0.5 if len(values) > 1 else 0.0
+    return f"{mean:.{digits}f} +- {sd:.{digits}f}{unit}"
+
+
+def summary(rows):
+    """What `itplan bench` prints, for each scenario, combination of the
+    grid and method in the rows' order: trials solved, then the mean and
+    sample standard deviation over the solved ones of the timings, the
+    makespan (and its worst), the cost, motion queries and hand-offs."""
+    groups = {}
+    for r in rows:
+        settings = tuple((k, _value_text(v)) for k, v in r.items() if k not in COLUMNS)
+        groups.setdefault((r["scenario"], settings, r["method"]), []).append(r)
+    lines = []
+    for (scenario, settings, method), group in groups.items():
+        solved = [r for r in group if r["solved"]]
+        label = scenario + "".join(f", {k}={v}" for k, v in settings)
+        lines.append(f"{label}, method {method}: {len(solved)}/{len(group)} trials solved (mean +- sd over the "
+                     "solved)")
+        figure = lambda column: [r[column] for r in solved]  # noqa: E731
+        worst = max(figure("makespan"), default=None)
+        lines.append(f"  preprocessing {_mean_sd(figure('preprocessing_s'), 4, ' s')}, task planning "
+                     f"{_mean_sd(figure('task_planning_s'), 4, ' s')}, schedule {_mean_sd(figure('schedule_s'), 4, ' s')}")
+        lines.append(f"  makespan {_mean_sd(figure('makespan'), 2, ' s')}"
+                     f"{'' if worst is None else f' (worst {worst:.2f} s)'}, cost {_mean_sd(figure('cost'), 2, ' s')}, "
+                     f"motion queries {_mean_sd(figure('motion_queries'), 1)}, hand-offs "
+                     f"{_mean_sd(figure('handoffs'), 2)}")
+    return "\n".join(lines) + ("\n" if lines else "")
 
 
 def _output_problem(path):
@@ -217,11 +400,14 @@ def _output_problem(path):
     return None
 
 
-def write_csv(rows, path):
-    """Writes the rows (any iterable: each is written as it comes) through
-    PATH.partial and a rename; on any failure or interruption the partial
-    file is removed. A file that cannot be written raises SweepError with
-    the reason; the rows' own errors pass through."""
+def write_csv(rows, path, columns=COLUMNS, kept=None):
+    """Writes the rows (any iterable: each is written and flushed as it
+    comes, so PATH.partial fills as trials finish) through PATH.partial and
+    a rename. A file that cannot be written raises SweepError with the
+    reason and removes the partial file; the rows' own errors pass through
+    and remove it too. An interruption (KeyboardInterrupt, SystemExit from a
+    signal) keeps the rows written so far in PATH.partial and calls
+    kept(count). Returns the number of rows."""
     partial = path + ".partial"
 
     def cannot(e):
@@ -235,17 +421,28 @@ def write_csv(rows, path):
     count = 0
     done = False
     try:
-        w = csv.DictWriter(f, fieldnames=COLUMNS, lineterminator="\n")
+        w = csv.DictWriter(f, fieldnames=columns, lineterminator="\n")
         try:
             w.writeheader()
         except OSError as e:
             raise cannot(e) from None
-        for row in rows:
-            try:
-                w.writerow(row)
-            except OSError as e:
-                raise cannot(e) from None
-            count += 1
+        try:
+            for row in rows:
+                try:
+                    w.writerow({k: _csv_text(k, v) for k, v in row.items()})
+                    f.flush()
+                except OSError as e:
+                    raise cannot(e) from None
+                count += 1
+        except (KeyboardInterrupt, SystemExit):
+            if kept is not None and count > 0:
+                try:
+                    f.close()
+                    kept(count)
+                    done = True  # the partial file stays, with its rows
+                except OSError:
+                    pass
+            raise
         try:
             f.close()
             os.replace(partial, path)
@@ -278,6 +475,9 @@ def main(argv=None, connect_timeout="30s"):
     parser.add_argument("--seed", type=int, default=None,
                         help="the first trial's seed; the next count up (default: the scenario's, else 1)")
     parser.add_argument("--method", default="it", choices=["it", "tmp", "both"], help="(default: it)")
+    parser.add_argument("--set", action="append", default=[], metavar="KEY=V1,V2,...", dest="settings",
+                        help="sweep a key of the scenario file over these values (YAML; repeat for a grid of "
+                             "every combination), e.g. planner.samples=400,800 agent_types.boat.speed=2,3")
     parser.add_argument("--scheduler", help="a running Dask scheduler, tcp://HOST:8786 (default: a local cluster)")
     parser.add_argument("--out", required=True, help="the CSV to write")
     args = parser.parse_args(argv)
@@ -301,10 +501,31 @@ def main(argv=None, connect_timeout="30s"):
         def progress(done, total):
             print(f"\ritplan sweep: {done}/{total} trials", end="", file=sys.stderr, flush=True)
     client = None
+    rows = []
+
+    def kept(count):
+        print(f"itplan sweep: interrupted; the {count} rows written so far are in {args.out}.partial",
+              file=sys.stderr)
+
+    def collected(rows_in_order):
+        for row in rows_in_order:
+            rows.append(row)
+            yield row
+
     try:
         try:
+            grid = {}
+            for text in args.settings:
+                key, values = parse_setting(text)
+                if key in grid:
+                    raise SweepError(f"--set {key} is given twice: give all its values in one, separated by commas")
+                grid[key] = values
+            # Every combination loads (and its seeds fit) before any trial runs.
             for path in args.scenarios:
-                _check_seeds(_first_seed(path, _read_scenario(path), args.seed), args.trials)
+                text = _read_scenario(path)
+                for settings in _combinations(grid):
+                    name, changed = with_settings(path, text, settings)
+                    _check_seeds(_first_seed(name, changed, args.seed), args.trials)
             if args.scheduler:
                 import distributed
 
@@ -313,11 +534,14 @@ def main(argv=None, connect_timeout="30s"):
                 except (OSError, TimeoutError) as e:
                     raise SweepError(f"--scheduler: no Dask scheduler answered at {args.scheduler} within "
                                      f"{connect_timeout} ({type(e).__name__})") from None
-            count = write_csv(iter_rows(args.scenarios, args.trials, args.seed, args.method, client, progress),
-                              args.out)
+            columns = COLUMNS[:1] + list(grid) + COLUMNS[1:]
+            count = write_csv(collected(iter_rows(args.scenarios, args.trials, args.seed, args.method, client,
+                                                  progress, grid=grid)), args.out, columns, kept)
         finally:
             if client is not None:
                 client.close()
+    except KeyboardInterrupt:
+        return 130
     except SweepError as e:
         print(f"itplan sweep: {e}", file=sys.stderr)
         return 2
@@ -327,6 +551,7 @@ def main(argv=None, connect_timeout="30s"):
     if progress:
         print(file=sys.stderr)
     print(f"wrote {args.out}: {count} rows")
+    print(summary(rows), end="")
     return 0
 
 

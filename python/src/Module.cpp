@@ -1,11 +1,13 @@
 // The `itplan` Python module's compiled part (`itplan._itplan`): scenarios,
 // plans and the library's errors; itplan/__init__.py is the public face.
 #include "Planning.hpp"
+#include "Views.hpp"
 
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/maps/Georef.hpp>
 #include <itplan/maps/MapImport.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/planner/Session.hpp>
@@ -187,9 +189,10 @@ std::string import_map(const std::filesystem::path& source, const std::optional<
                        double simplify, const std::string& kind, const std::optional<std::string>& kind_field,
                        const std::string& default_terrain,
                        const std::optional<std::map<std::string, std::string>>& classes,
-                       const std::optional<std::string>& name, std::optional<double> time_limit) {
+                       const std::optional<std::string>& name, std::optional<double> time_limit, bool keep_origin) {
   check_time_limit(time_limit);
   maps::MapImportOptions o;
+  o.keep_origin = keep_origin;
   o.source = source.string();
   o.layer = layer.value_or("");
   o.bbox = bbox;
@@ -451,34 +454,6 @@ class PySession {
   std::unique_ptr<planner::Session> session_;
 };
 
-// The world as Python objects, for itplan.plot: bounds, the default terrain,
-// terrain regions (kind, polygon, holes) in painting order, obstacles.
-py::dict world_of(const PyPlan& p) {
-  const auto& w = p.planned->scenario.world;
-  const auto points = [](const geometry::Polygon& polygon) {
-    py::list out;
-    for (const auto& q : polygon) out.append(py::make_tuple(q.x(), q.y()));
-    return out;
-  };
-  py::list terrain, obstacles;
-  for (const auto& r : w.terrain) {
-    py::list holes;
-    for (const auto& h : r.holes) holes.append(points(h));
-    py::dict region;
-    region["kind"] = r.kind;
-    region["polygon"] = points(r.polygon);
-    region["holes"] = holes;
-    terrain.append(region);
-  }
-  for (const auto& o : w.obstacles) obstacles.append(points(o.polygon));
-  py::dict out;
-  out["bounds"] = py::make_tuple(w.bounds.xmin, w.bounds.ymin, w.bounds.xmax, w.bounds.ymax);
-  out["default_terrain"] = w.default_terrain;
-  out["terrain"] = terrain;
-  out["obstacles"] = obstacles;
-  return out;
-}
-
 void write_svg(const PyPlan& p, const std::filesystem::path& path) {
   const auto& planned = *p.planned;
   io::write_file_atomically(path,
@@ -492,22 +467,35 @@ void write_html(const PyPlan& p, const std::filesystem::path& path) {
                               "plan.json"));
 }
 
-py::array_t<double> trajectory(const PyPlan& p, const std::string& robot) {
+py::array_t<double> trajectory(const PyPlan& p, const std::string& robot, std::optional<double> dt) {
   const auto& robots = p.planned->scenario.robots;
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    if (robots[i].name != robot) continue;
-    const auto& points = p.planned->result.schedule.robots.at(i).points();
-    py::array_t<double> out({static_cast<py::ssize_t>(points.size()), static_cast<py::ssize_t>(4)});
-    auto a = out.mutable_unchecked<2>();
-    for (std::size_t k = 0; k < points.size(); ++k) {
-      a(k, 0) = points[k].t;
-      a(k, 1) = points[k].pose.x;
-      a(k, 2) = points[k].pose.y;
-      a(k, 3) = points[k].pose.theta;
+  const auto& schedule = p.planned->result.schedule;
+  for (std::size_t i = 0; i < robots.size(); ++i)
+    if (robots[i].name == robot) {
+      if (i >= schedule.robots.size())
+        throw py::key_error("robot '" + robot + "' has no trajectory: the plan has no schedule");
+      return python::trajectory_array(schedule.robots[i], dt, python::horizon_of(schedule));
     }
-    return out;
-  }
   throw py::key_error("no robot '" + robot + "' in the scenario");
+}
+
+// Points between the scenario's frames (maps/Georef.hpp), as an (n, 2) array.
+py::array_t<double> georef(const PyScenario& s, const std::vector<std::array<double, 2>>& points,
+                           const std::string& from, const std::string& to) {
+  const auto a = maps::frame_from_string(from), b = maps::frame_from_string(to);
+  if (!a || !b) throw py::value_error("frames are 'wgs84', 'map' and 'local', not '" + (a ? to : from) + "'");
+  std::vector<geometry::Point2> in;
+  for (const auto& p : points) in.emplace_back(p[0], p[1]);
+  std::vector<geometry::Point2> converted;
+  try {
+    converted = maps::convert_points(s.loaded->scenario.world.georef, *a, *b, in);
+  } catch (const maps::GeorefError& e) {
+    throw py::value_error(e.what());
+  }
+  py::array_t<double> out({static_cast<py::ssize_t>(converted.size()), static_cast<py::ssize_t>(2)});
+  auto o = out.mutable_unchecked<2>();
+  for (std::size_t k = 0; k < converted.size(); ++k) o(k, 0) = converted[k].x(), o(k, 1) = converted[k].y();
+  return out;
 }
 
 }  // namespace
@@ -553,6 +541,16 @@ PYBIND11_MODULE(_itplan, m) {
             return out;
           },
           "What loading warned of, as the command line prints it.")
+      .def_property_readonly(
+          "agent_types", [](const PyScenario& s) { return python::agent_types_of(s.loaded->scenario); },
+          "name -> {terrain, footprint, speed, angular_speed, kinematics}, with the scenario file's keys.")
+      .def_property_readonly(
+          "placements", [](const PyScenario& s) { return python::placements_of(s.loaded->scenario); },
+          "Each placement: {template, pose (x, y, theta) or None, auto {count, between} or None}; "
+          "itplan.place(s).placements has every pose.")
+      .def(
+          "to_yaml", [](const PyScenario& s) { return io::scenario_yaml(s.loaded->scenario); },
+          "The scenario as YAML that loads back to the same values (as `itplan place` writes it).")
       .def("__repr__", [](const PyScenario& s) {
         return "<itplan.Scenario '" + s.loaded->scenario.name +
                "': " + std::to_string(s.loaded->scenario.robots.size()) + " robots, " +
@@ -576,9 +574,13 @@ PYBIND11_MODULE(_itplan, m) {
           "to_json", [](const PyPlan& p) { return p.planned->json; },
           "The text of plan.json: equal to `itplan plan`'s for the same scenario and seed, apart from the "
           "timing figures in `stats`.")
-      .def("trajectory", &trajectory, py::arg("robot"),
-           "The robot's trajectory as a numpy array of shape (n, 4): t, x, y, theta.")
-      .def("_world", &world_of)
+      .def("trajectory", &trajectory, py::arg("robot"), py::arg("dt") = py::none(),
+           "The robot's trajectory as a numpy array of shape (n, 4): t, x, y, theta; its waypoints, or with dt "
+           "its poses every dt seconds from 0 and at the plan's end (every robot's samples at the same times).")
+      .def_property_readonly(
+          "horizon", [](const PyPlan& p) { return python::horizon_of(p.planned->result.schedule); },
+          "The last time of any trajectory or event, in seconds: where trajectory(robot, dt) ends.")
+      .def("_scene", [](const PyPlan& p) { return python::scene_of(p.planned->scenario, p.planned->result.queried); })
       .def("write_svg", &write_svg, py::arg("path"), "Writes the map with the plan, as plan.svg.")
       .def("write_html", &write_html, py::arg("path"), "Writes the animated viewer, as plan.html.")
       .def("__repr__", [](const PyPlan& p) {
@@ -647,13 +649,18 @@ PYBIND11_MODULE(_itplan, m) {
   m.def("import_map", &import_map, py::arg("source"), py::kw_only(), py::arg("layer") = py::none(),
         py::arg("bbox") = py::none(), py::arg("crs") = py::none(), py::arg("simplify") = 0.0, py::arg("kind") = "land",
         py::arg("kind_field") = py::none(), py::arg("default_terrain") = "water", py::arg("classes") = py::none(),
-        py::arg("name") = py::none(), py::arg("time_limit") = py::none(),
+        py::arg("name") = py::none(), py::arg("time_limit") = py::none(), py::arg("keep_origin") = false,
         "The scenario text `itplan import-map` writes for a GIS vector file, a raster or a ROS map "
         "(docs/formats.md section 6): version, name and the world in metres with world.georef. "
         "bbox is (xmin, ymin, xmax, ymax) in the source's coordinates; classes maps raster cell values "
         "(or free/occupied/unknown) to kinds. Add agent types, robots and tasks, then Scenario.from_yaml. "
         "Raises InputError naming the source, layer and feature (and line and column in a ROS map YAML), "
         "TimeoutError when time_limit seconds run out; releases the GIL, Ctrl-C stops it within a second.");
+  m.def("georef", &georef, py::arg("scenario"), py::arg("points"), py::kw_only(), py::arg("from_") = "wgs84",
+        py::arg("to") = "local",
+        "The points ((x, y) pairs) converted between the world's frames: 'wgs84' (longitude, latitude in "
+        "degrees), 'map' (world.georef's CRS) and 'local' (the world's metres); an (n, 2) numpy array. "
+        "ValueError when the world has no georef, or no place on the Earth for wgs84.");
   m.def("plan", &plan, py::arg("scenario"), py::arg("seed") = py::none(), py::arg("method") = "it",
         py::arg("time_limit") = py::none(),
         "Plans every task of the scenario as `itplan plan` does (automatic placements resolved first). "

@@ -93,24 +93,65 @@ def test_pictures_are_the_librarys(tmp_path):
     assert html.startswith("<!DOCTYPE html>") and 'id="live"' in html
 
 
-def test_plot_draws_the_plan(tmp_path):
+def _svg_fills(svg, cls):
+    """title -> fill colour of each group of class `cls` in plan.svg (read by Python's XML parser)."""
+    import xml.etree.ElementTree as ET
+
+    ns = "{http://www.w3.org/2000/svg}"
+    out = {}
+    for g in ET.parse(svg).getroot().iter(ns + "g"):
+        if g.get("class") == cls:
+            shape = next(e for e in g if e.tag in (ns + "path", ns + "circle"))
+            out[g.find(ns + "title").text] = shape.get("fill")
+    return out
+
+
+def _rgb(hex_colour):
+    return tuple(int(hex_colour[i:i + 2], 16) for i in (1, 3, 5))
+
+
+def test_plot_draws_the_plan_in_plan_svgs_colours(tmp_path):
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    p = itplan.plan(itplan.load(os.path.join(EXAMPLES, "river.yaml")), seed=7)
-    ax = itplan.plot(p)
-    subtasks = sum(len(t["subtasks"]) for t in p.to_dict()["tasks"])
-    paths = [line for line in ax.get_lines() if len(line.get_xdata()) > 1]
-    assert len(paths) == subtasks
-    assert ax.get_xlim() == (0.0, 100.0) and ax.get_ylim() == (0.0, 60.0)
-    # What a person sees: the water's blue in the middle of the picture, a truck's path in orange.
-    ax.figure.savefig(tmp_path / "plot.png", dpi=80)
     from PIL import Image
 
+    path = os.path.join(EXAMPLES, "harbour.yaml")
+    p = itplan.plan(itplan.load(path), seed=7)
+    subprocess.run([ITPLAN, "plan", path, "--out", str(tmp_path), "--svg", "--seed", "7"], check=True,
+                   capture_output=True)
+    fills = _svg_fills(tmp_path / "plan.svg", "robot")  # "truck1 (truck)" -> "#d95f02"
+    fig, ax = plt.subplots(figsize=(10, 6))
+    itplan.plot(p, ax=ax)
+    d = p.to_dict()
+    flows = [line for line in ax.get_lines() if line.get_gid() == "flow"]
+    assert len(flows) == sum(len(t["subtasks"]) for t in d["tasks"])
+    # Both tasks' lines, each in its own colour.
+    assert len({line.get_color() for line in flows}) == 2
+    assert sum(1 for line in ax.get_lines() if line.get_gid() == "placement") == len(d["placements"]) == 4
+    assert sum(1 for text in ax.texts if text.get_gid() == "handoff") == sum(
+        1 for e in d["schedule"]["events"] if e["event"] == "handoff")
+    assert sum(1 for line in ax.get_lines() if line.get_gid() in ("task-start", "task-goal")) == 4
+    legend = [t.get_text() for t in ax.get_legend().get_texts()]
+    for text in ("truck", "boat", "A: eastbound", "B: westbound", "hand-off", "template placement"):
+        assert text in legend, legend
+    assert ax.get_xlim() == (0.0, 100.0) and ax.get_ylim() == (0.0, 60.0)
+    # What a person sees: each robot in the colour plan.svg gives its type, a dock in white.
+    fig.savefig(tmp_path / "plot.png", dpi=100)
     image = Image.open(tmp_path / "plot.png").convert("RGB")
-    colours = set(image.getdata())
-    assert any(abs(r - 0x9e) < 12 and abs(g - 0xca) < 12 and abs(b - 0xe1) < 12 for r, g, b in colours)
-    assert any(abs(r - 0xd9) < 12 and abs(g - 0x5f) < 12 and b < 20 for r, g, b in colours)
-    plt.close(ax.figure)
+    height = image.height
+
+    def pixel(x, y):
+        px, py = ax.transData.transform((x, y))
+        return image.getpixel((int(round(px)), int(round(height - py))))
+
+    for robot in d["schedule"]["robots"]:
+        _, x, y, _ = robot["trajectory"][0]
+        title = next(t for t in fills if t.startswith(robot["robot"] + " "))
+        seen, wanted = pixel(x, y), _rgb(fills[title])
+        assert all(abs(a - b) < 25 for a, b in zip(seen, wanted)), (robot["robot"], seen, wanted)
+    for placement in d["placements"]:
+        x, y, _ = placement["pose"]
+        assert all(v > 235 for v in pixel(x, y)), (placement, pixel(x, y))
+    plt.close(fig)

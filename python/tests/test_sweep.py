@@ -7,6 +7,7 @@ import signal
 import socket
 import subprocess
 import sys
+import time
 
 import pytest
 
@@ -60,8 +61,18 @@ def bench_rows(path, trials, seed, method, tmp_path):
         return [dict(r, scenario=path) for r in csv.DictReader(f)]
 
 
+WHOLE = {"seed", "solved", "motion_queries", "handoffs", "graph_searches", "edge_checks"}
+TEXT = {"scenario", "method", "status"}
+
+
+def numbers(row):
+    """A CSV row (all text) as run() gives it: counts as ints, figures as floats, an empty figure None."""
+    return {k: v if k in TEXT or k not in itplan.sweep.COLUMNS else int(v) if k in WHOLE else
+            (float(v) if v != "" else None) for k, v in row.items()}
+
+
 def untimed(rows):
-    return [{k: v for k, v in r.items() if k not in TIMINGS} for r in rows]
+    return [{k: v for k, v in numbers(r).items() if k not in TIMINGS} for r in rows]
 
 
 def test_a_sweep_through_a_scheduler_gives_benchs_rows(cluster, tmp_path):
@@ -148,7 +159,7 @@ def test_a_sweep_of_a_hundred_million_trials_makes_them_as_it_goes(cluster):
     rows = itplan.sweep.iter_rows([os.path.join(EXAMPLES, "river.yaml")], 10**8, seed=5, client=client)
     first = [next(rows) for _ in range(3)]
     rows.close()
-    assert [r["seed"] for r in first] == ["5", "6", "7"]
+    assert [r["seed"] for r in first] == [5, 6, 7]
 
 
 def test_a_full_disk_is_a_sentence_and_leaves_no_partial_file(cluster, tmp_path):
@@ -174,8 +185,8 @@ def test_without_a_seed_a_sweep_starts_where_bench_does(cluster, tmp_path):
     assert itplan.Scenario.from_yaml(open(river).read().replace("seed: 7\n", "")).seed is None
     assert itplan.DEFAULT_SEED == 1
     rows = itplan.sweep.run([river], 2, seed=None, client=client)
-    assert [r["seed"] for r in rows] == ["7", "8"]
-    assert [r["seed"] for r in itplan.sweep.run([river], 1, client=client)] == ["1"]  # the documented default
+    assert [r["seed"] for r in rows] == [7, 8]
+    assert [r["seed"] for r in itplan.sweep.run([river], 1, client=client)] == [1]  # the documented default
     out = tmp_path / "b.csv"
     subprocess.run([ITPLAN, "bench", river, "--trials", "2", "--out", str(out)], check=True, capture_output=True,
                    timeout=600)
@@ -217,3 +228,116 @@ def test_a_sweep_started_from_a_worker_process_is_refused(tmp_path):
     run = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, capture_output=True, text=True,
                          timeout=60)
     assert "REFUSED" in run.stdout and 'if __name__ == "__main__":' in run.stdout, run.stdout + run.stderr
+
+
+def test_run_sweeps_a_grid_of_parameters_with_numeric_rows(cluster, tmp_path):
+    """grid: every combination of the values, each key a column; the rows
+    equal bench's on scenario files edited by hand to those values."""
+    _, client, _ = cluster
+    river = os.path.join(EXAMPLES, "river.yaml")
+    text = open(river).read()
+    assert "samples: 400" in text and "speed: 1.5" in text
+    grid = {"planner.samples": [300, 500], "agent_types.truck.speed": [1.5, 2.5]}
+    rows = itplan.sweep.run([river], 2, seed=3, client=client, grid=grid)
+    assert len(rows) == 8
+    assert list(rows[0])[:3] == ["scenario", "planner.samples", "agent_types.truck.speed"]
+    expected = []
+    for samples in (300, 500):
+        for speed in (1.5, 2.5):
+            edited = tmp_path / f"river-{samples}-{speed}.yaml"
+            edited.write_text(text.replace("samples: 400", f"samples: {samples}").replace(
+                "speed: 1.5", f"speed: {speed}", 1))
+            for r in bench_rows(str(edited), 2, 3, "it", tmp_path):
+                expected.append(dict(r, scenario=river, **{"planner.samples": samples,
+                                                          "agent_types.truck.speed": speed}))
+    assert untimed(rows) == [{k: v for k, v in numbers(r).items() if k not in TIMINGS} for r in expected]
+    assert all(isinstance(r["makespan"], float) and isinstance(r["seed"], int) for r in rows)
+    # A different speed gives different makespans: the setting reached the planner.
+    assert rows[0]["makespan"] != rows[2]["makespan"]
+    import pandas
+
+    frame = pandas.DataFrame(rows)
+    assert pandas.api.types.is_float_dtype(frame["makespan"]) and pandas.api.types.is_integer_dtype(frame["seed"])
+
+
+def test_run_takes_scenario_objects(cluster):
+    _, client, _ = cluster
+    river = os.path.join(EXAMPLES, "river.yaml")
+    from_path = itplan.sweep.run([river], 2, seed=4, client=client)
+    from_object = itplan.sweep.run([itplan.load(river)], 2, seed=4, client=client)
+    assert [r["scenario"] for r in from_object] == ["river", "river"]
+    assert untimed([dict(r, scenario="") for r in from_object]) == untimed([dict(r, scenario="") for r in from_path])
+
+
+def test_set_on_the_command_line_writes_its_columns_and_a_summary(cluster, tmp_path):
+    address, _, _ = cluster
+    out = tmp_path / "grid.csv"
+    run = sweep(os.path.join(EXAMPLES, "river.yaml"), "--trials", "2", "--seed", "1", "--set",
+                "planner.samples=300,500", "--set", "templates.dock.handoff_cost=2,9", "--scheduler", address,
+                "--out", str(out))
+    assert run.returncode == 0, run.stderr
+    import pandas
+
+    frame = pandas.read_csv(out)  # pandas' own reader: numeric columns, not text
+    assert list(frame.columns[:3]) == ["scenario", "planner.samples", "templates.dock.handoff_cost"]
+    assert len(frame) == 8 and pandas.api.types.is_float_dtype(frame["makespan"])
+    assert sorted(set(zip(frame["planner.samples"], frame["templates.dock.handoff_cost"]))) == [
+        (300, 2), (300, 9), (500, 2), (500, 9)]
+    # A summary as bench prints, one per combination, its makespan the mean pandas computes.
+    assert run.stdout.count("trials solved") == 4, run.stdout
+    for (samples, cost), group in frame.groupby(["planner.samples", "templates.dock.handoff_cost"]):
+        line = next(i for i, l in enumerate(run.stdout.splitlines())
+                    if f"planner.samples={samples}, templates.dock.handoff_cost={cost}," in l)
+        figures = run.stdout.splitlines()[line + 2]
+        assert f"makespan {group['makespan'].mean():.2f} +- {group['makespan'].std():.2f} s" in figures, figures
+        assert f"(worst {group['makespan'].max():.2f} s)" in figures
+
+
+def test_bad_settings_are_sentences_before_any_trial(tmp_path):
+    river = os.path.join(EXAMPLES, "river.yaml")
+    out = tmp_path / "rows.csv"
+    for setting, message in (("planner.samples", "expected KEY=VALUE"),
+                             ("planner.sampels=300", "sampels"),
+                             ("agent_types.lorry.speed=2", "has no key agent_types.lorry"),
+                             ("robots.9.start=[1,2,0]", "has no robots.9"),
+                             ("planner.samples=-5", "planner.samples")):
+        run = sweep(river, "--trials", "1", "--set", setting, "--out", str(out))
+        assert run.returncode == 2, (setting, run.stdout, run.stderr)
+        assert message in run.stderr, (setting, run.stderr)
+        assert "Traceback" not in run.stderr
+        assert not os.path.exists(out) and not os.path.exists(str(out) + ".partial")
+
+
+def test_rows_are_written_as_they_finish_and_kept_when_interrupted(cluster, tmp_path):
+    address, _, _ = cluster
+    text = open(os.path.join(EXAMPLES, "river.yaml")).read().replace("samples: 400", "samples: 3000")
+    path = tmp_path / "river-dense.yaml"
+    path.write_text(text)
+    out = tmp_path / "rows.csv"
+    partial = tmp_path / "rows.csv.partial"
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join(sys.path))
+    proc = subprocess.Popen([sys.executable, "-m", "itplan.sweep", str(path), "--trials", "200", "--seed", "1",
+                             "--scheduler", address, "--out", str(out)], env=env, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True)
+    try:
+        deadline = time.monotonic() + 300
+        while time.monotonic() < deadline:
+            if partial.exists() and len(partial.read_text().splitlines()) >= 3:  # the header and two rows
+                break
+            time.sleep(0.2)
+        else:
+            raise AssertionError("no rows appeared in the partial file while the sweep ran")
+        proc.send_signal(signal.SIGTERM)
+        _, err = proc.communicate(timeout=120)
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+    assert proc.returncode == 128 + signal.SIGTERM, err
+    assert "rows written so far are in" in err, err
+    assert not out.exists()
+    with open(partial, newline="") as f:
+        kept = list(csv.DictReader(f))
+    assert 2 <= len(kept) < 200
+    assert untimed([dict(r, scenario=str(path)) for r in kept]) == untimed(bench_rows(str(path), len(kept), 1, "it",
+                                                                                      tmp_path))

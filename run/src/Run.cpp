@@ -37,12 +37,24 @@ RunResult build_scenario(const io::LoadedScenario& loaded, const RunOptions& opt
 
 RunResult run_scenario(const io::LoadedScenario& loaded, const RunOptions& options) {
   RunResult out = build_scenario(loaded, options);
-  if (!out.planner) return out;
+  if (!out.planner) {
+    out.result.method = options.method;
+    out.result.queried = loaded.scenario.tasks;
+    planner::mark_unplanned(out.result, 0, out.placement->status);
+    return out;
+  }
   if (options.stage) options.stage(Stage::planning, out);
   planner::PlanRequest request{.method = options.method, .stop = options.stop};
   request.progress = options.progress;
   out.result = planner::plan_or_unplanned(*out.planner, out.built, request);
   return out;
+}
+
+scenario::Scenario planned_scenario(const io::LoadedScenario& loaded, const RunResult& run) {
+  if (run.planner) return run.planner->scenario();
+  scenario::Scenario s = loaded.scenario;
+  std::erase_if(s.placements, [](const templates::Placement& p) { return !p.pose; });
+  return s;
 }
 
 }  // namespace itplan::run

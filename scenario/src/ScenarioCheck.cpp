@@ -17,6 +17,7 @@ using geometry::Point2;
 using geometry::Polygon;
 
 constexpr std::size_t kMaxParticipants = 16;
+constexpr std::size_t kMaxTemplateVariants = 64;
 // Poses tried around a task's point before saying no type can stand near it:
 // the point at evenly spread headings (as the planner tries first), then
 // points of the disc on a sunflower spiral, each at those headings.
@@ -315,30 +316,92 @@ class Checker {
         error(path + ".participants", "expected 2 to " + std::to_string(kMaxParticipants) + " participants, found " +
                                           std::to_string(t.participants.size()));
       }
+      double variants = 1;
       for (std::size_t j = 0; j < t.participants.size(); ++j) {
         const auto& p = t.participants[j];
-        if (!s_.find_agent_type(p.type))
-          error(path + ".participants[" + std::to_string(j) + "].type",
-                "unknown agent type '" + p.type + "'; defined: " + type_names());
+        const auto types = p.types();
+        const std::string type_path = path + ".participants[" + std::to_string(j) + "].type";
+        for (std::size_t k = 0; k < types.size(); ++k) {
+          const std::string at = p.alternatives.empty() ? type_path : type_path + "[" + std::to_string(k) + "]";
+          if (!s_.find_agent_type(types[k]))
+            error(at, "unknown agent type '" + types[k] + "'; defined: " + type_names());
+          else if (std::find(types.begin(), types.begin() + static_cast<std::ptrdiff_t>(k), types[k]) !=
+                   types.begin() + static_cast<std::ptrdiff_t>(k))
+            error(at, "agent type '" + types[k] + "' is listed twice");
+        }
+        variants *= static_cast<double>(types.size());
       }
+      if (variants > kMaxTemplateVariants)
+        error(path + ".participants", "the participants' type lists give " + num(variants) +
+                                          " combinations; expected at most " + std::to_string(kMaxTemplateVariants) +
+                                          " (each is a template built on its own)");
       // Both robots of a hand-off stand at their interaction poses at once,
-      // kept apart by the schedule's clearance (at most the resolution).
+      // kept apart by the schedule's clearance (at most the resolution):
+      // whichever of their types take the parts.
       const double clearance = s_.planner.prm.resolution;
       for (std::size_t j = 0; j < t.participants.size(); ++j) {
         for (std::size_t k = 0; k < j; ++k) {
-          const auto* a = s_.find_agent_type(t.participants[j].type);
-          const auto* b = s_.find_agent_type(t.participants[k].type);
-          if (!a || !b) continue;
-          const double d =
-              geometry::footprint_distance(a->footprint, t.participants[j].goal, b->footprint, t.participants[k].goal);
-          if (d <= clearance)
+          if (const auto close = closest_types(t.participants[j], t.participants[k]); close && close->d <= clearance)
             error(path + ".participants[" + std::to_string(j) + "].goal",
-                  "at their interaction poses participants " + std::to_string(k) + " and " + std::to_string(j) +
-                      " are " + num(d) + " m apart; robots handing over need more than the resolution (" +
-                      num(clearance) + " m) between them");
+                  "at their interaction poses participants " + std::to_string(k) + " (" + close->type_b + ") and " +
+                      std::to_string(j) + " (" + close->type_a + ") are " + num(close->d) +
+                      " m apart; robots handing over need more than the resolution (" + num(clearance) +
+                      " m) between them");
         }
       }
     }
+    warn_types_in_no_template();
+  }
+
+  struct Closest {
+    std::string type_a, type_b;
+    double d;
+  };
+  // The types of two parts that come closest at their interaction poses.
+  std::optional<Closest> closest_types(const templates::Participant& a, const templates::Participant& b) const {
+    std::optional<Closest> out;
+    for (const auto& type_a : a.types())
+      for (const auto& type_b : b.types()) {
+        const auto* ta = s_.find_agent_type(type_a);
+        const auto* tb = s_.find_agent_type(type_b);
+        if (!ta || !tb) continue;
+        const double d = geometry::footprint_distance(ta->footprint, a.goal, tb->footprint, b.goal);
+        if (!out || d < out->d) out = Closest{type_a, type_b, d};
+      }
+    return out;
+  }
+
+  // A type no template names hands over nowhere: its robots carry a payload
+  // only where they can drive the whole way. Said when there are templates,
+  // for types that have robots, since it often means a template forgot one.
+  void warn_types_in_no_template() {
+    if (s_.templates.empty()) return;
+    std::set<std::string> used;
+    for (const auto& t : s_.templates)
+      for (const auto& p : t.participants)
+        for (const auto& type : p.types()) used.insert(type);
+    for (const auto& type : s_.agent_types) {
+      if (used.count(type.name)) continue;
+      const bool staffed =
+          std::any_of(s_.robots.begin(), s_.robots.end(), [&](const auto& r) { return r.type == type.name; });
+      if (staffed)
+        warning("agent_types." + type.name,
+                "agent type '" + type.name + "' takes part in no template, so its robots never hand over (templates: " +
+                    templates::templates_text(s_.templates) + "); list it in a participant's type, e.g. type: [" +
+                    peer_on_same_terrain(type.name) + ", " + type.name + "]");
+    }
+  }
+
+  // A type of a participant that stands on terrain `name` stands on, for the
+  // warning's example; else the first participant's type.
+  std::string peer_on_same_terrain(const std::string& name) const {
+    const auto* type = s_.find_agent_type(name);
+    for (const auto& t : s_.templates)
+      for (const auto& p : t.participants) {
+        const auto* other = s_.find_agent_type(p.type);
+        if (type && other && other->terrain == type->terrain) return p.type;
+      }
+    return s_.templates.front().participants.empty() ? "..." : s_.templates.front().participants.front().type;
   }
 
   void check_placements() {
@@ -382,12 +445,21 @@ class Checker {
     if (!spec) return;
     for (std::size_t j = 0; j < spec->participants.size(); ++j) {
       const auto& part = spec->participants[j];
-      const geometry::FreeSpace* space = free_space(part.type);
-      if (!space) continue;
       const geometry::Pose2 pose = geometry::compose(at, part.goal);
-      if (space->is_valid(pose)) continue;
+      // Where one of a part's types cannot stand, another may hand over instead.
+      const geometry::FreeSpace* refused = nullptr;
+      bool stands = false;
+      for (const auto& type : part.types()) {
+        const geometry::FreeSpace* space = free_space(type);
+        if (!space || space->is_valid(pose)) {
+          stands = true;
+          break;
+        }
+        if (!refused) refused = space;
+      }
+      if (stands || !refused) continue;
       error(path, "participant " + std::to_string(j) + " (" + part.type + ") of template '" + name +
-                      "' would hand over at " + pose_text(pose) + ", where it cannot stand: " + space->explain(pose));
+                      "' would hand over at " + pose_text(pose) + ", where it cannot stand: " + refused->explain(pose));
       return;
     }
   }

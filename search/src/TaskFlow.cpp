@@ -86,6 +86,43 @@ std::string unjoined_car_poses(graph::Roadmap& roadmap, const TaskFlowQuery& q, 
   return s.str();
 }
 
+// The link a chain most often lacks: a type with robots at the task's start
+// or goal that no hand-off its robots can reach joins to another (no
+// template names it, or no placement they reach has room for it). Reads the
+// interaction edges StaffedComponents left open.
+std::string types_that_never_hand_over(const graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
+  const auto& types = *q.types;
+  std::vector<char> hands_over(types.size(), 0);
+  for (const graph::Edge e : roadmap.edges())
+    if (roadmap.edge(e).kind == graph::EdgeKind::interaction && !roadmap.edge(e).forbidden)
+      hands_over[static_cast<std::size_t>(roadmap.vertex(roadmap.source(e)).layer)] = 1;
+  std::vector<int> alone;
+  for (const auto& ends : {q.nodes->start_types, q.nodes->goal_types})
+    for (const int t : ends)
+      if (!hands_over[static_cast<std::size_t>(t)] &&
+          std::find(fleet.type.begin(), fleet.type.end(), t) != fleet.type.end() &&
+          std::find(alone.begin(), alone.end(), t) == alone.end())
+        alone.push_back(t);
+  static const std::vector<templates::TemplateSpec> kNone;
+  const auto& specs = q.templates ? *q.templates : kNone;
+  std::ostringstream s;
+  for (const int t : alone) {
+    const std::string& name = types[static_cast<std::size_t>(t)].name;
+    const bool named = std::any_of(specs.begin(), specs.end(), [&](const templates::TemplateSpec& spec) {
+      return std::any_of(spec.participants.begin(), spec.participants.end(), [&](const templates::Participant& p) {
+        const auto all = p.types();
+        return std::find(all.begin(), all.end(), name) != all.end();
+      });
+    });
+    const std::string a = std::string("aeiouAEIOU").find(name.front()) == std::string::npos ? "a " : "an ";
+    s << "; "
+      << (named ? "no placement that " + a + name + " can reach has room for it to hand over"
+                : "no template lets " + a + name + " hand over")
+      << " (templates: " << templates::templates_text(specs) << ")";
+  }
+  return s.str();
+}
+
 std::string why_infeasible(graph::Roadmap& roadmap, const TaskFlowQuery& q, const Fleet& fleet) {
   const scenario::Task& task = *q.task;
   const TaskNodes& nodes = *q.nodes;
@@ -108,7 +145,8 @@ std::string why_infeasible(graph::Roadmap& roadmap, const TaskFlowQuery& q, cons
       unstaffed.push_back(static_cast<int>(t));
   s << "no chain of roadmaps and hand-offs that robots can reach joins its start to its goal (types at the start: "
     << names(nodes.start_types, types) << "; at the goal: " << names(nodes.goal_types, types)
-    << "; types without robots: " << names(unstaffed, types) << ")" << unjoined_car_poses(roadmap, q, fleet);
+    << "; types without robots: " << names(unstaffed, types) << ")" << types_that_never_hand_over(roadmap, q, fleet)
+    << unjoined_car_poses(roadmap, q, fleet);
   return s.str();
 }
 

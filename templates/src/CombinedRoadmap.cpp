@@ -3,6 +3,8 @@
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Prm.hpp>
 
+#include <algorithm>
+
 namespace itplan::templates {
 
 CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
@@ -14,53 +16,59 @@ CombinedRoadmap build_combined_roadmap(const CombinedRoadmapInput& in) {
 
   // Tiles: each participant's roadmap, transformed; vertices invalid in the
   // world are dropped, edges among the rest are left for the search to check.
-  for (std::size_t p = 0; p < in.placements.size(); ++p) {
-    const PlacedTemplate& placed = in.placements[p];
-    const BuiltTemplate& t = (*in.templates)[placed.template_index];
-    std::vector<graph::VertexId> interaction;  // per participant, kNone if its pose is invalid
-    for (std::size_t j = 0; j < t.participants.size(); ++j) {
-      const ParticipantRoadmap& part = t.participants[j];
-      const geometry::FreeSpace& space = spaces[part.type];
-      std::vector<graph::VertexId> ids(part.poses.size(), graph::kNone);
-      for (std::size_t k = 0; k < part.poses.size(); ++k) {
-        const geometry::Pose2 pose = tile_pose(placed.pose, part.poses[k]);
-        if (!space.is_valid(pose)) {
-          if (k == part.goal) {
-            out.warnings.push_back("placement " + std::to_string(p) + " (" + t.name +
-                                   "): the interaction pose of participant " + std::to_string(j) + " (" +
-                                   types[part.type].name + ") at " + geometry::to_string(pose) +
-                                   " is invalid: " + space.explain(pose) + "; no hand-off there");
+  // Every variant of the placed template (one per choice of its
+  // participants' types) is tiled at the placement.
+  for (std::size_t p = 0; p < in.placements.size(); ++p)
+    for (const BuiltTemplate& t : *in.templates) {
+      const PlacedTemplate& placed = in.placements[p];
+      if (t.spec != static_cast<std::size_t>(placed.template_index)) continue;
+      std::vector<graph::VertexId> interaction;  // per participant, kNone if its pose is invalid
+      for (std::size_t j = 0; j < t.participants.size(); ++j) {
+        const ParticipantRoadmap& part = t.participants[j];
+        const geometry::FreeSpace& space = spaces[part.type];
+        std::vector<graph::VertexId> ids(part.poses.size(), graph::kNone);
+        for (std::size_t k = 0; k < part.poses.size(); ++k) {
+          const geometry::Pose2 pose = tile_pose(placed.pose, part.poses[k]);
+          if (!space.is_valid(pose)) {
+            if (k == part.goal) {
+              std::string warning = "placement " + std::to_string(p) + " (" + t.name +
+                                    "): the interaction pose of participant " + std::to_string(j) + " (" +
+                                    types[part.type].name + ") at " + geometry::to_string(pose) +
+                                    " is invalid: " + space.explain(pose) + "; no hand-off there";
+              // A participant's type in several variants: said once.
+              if (std::find(out.warnings.begin(), out.warnings.end(), warning) == out.warnings.end())
+                out.warnings.push_back(std::move(warning));
+            }
+            continue;
           }
-          continue;
+          graph::VertexData data;
+          data.layer = part.type;
+          data.pose = pose;
+          data.role = k == part.goal ? graph::VertexRole::interaction : graph::VertexRole::template_vertex;
+          data.template_index = placed.template_index;
+          data.placement = static_cast<int>(p);
+          data.participant = static_cast<int>(j);
+          ids[k] = roadmap.add_vertex(data);
+          members[part.type].push_back(ids[k]);
         }
-        graph::VertexData data;
-        data.layer = part.type;
-        data.pose = pose;
-        data.role = k == part.goal ? graph::VertexRole::interaction : graph::VertexRole::template_vertex;
-        data.template_index = placed.template_index;
-        data.placement = static_cast<int>(p);
-        data.participant = static_cast<int>(j);
-        ids[k] = roadmap.add_vertex(data);
-        members[part.type].push_back(ids[k]);
+        for (const auto& [a, b] : part.edges) {
+          if (ids[a] == graph::kNone || ids[b] == graph::kNone) continue;
+          graph::add_type_motion(roadmap, types[part.type], ids[a], ids[b]);
+        }
+        interaction.push_back(ids[part.goal]);
       }
-      for (const auto& [a, b] : part.edges) {
-        if (ids[a] == graph::kNone || ids[b] == graph::kNone) continue;
-        graph::add_type_motion(roadmap, types[part.type], ids[a], ids[b]);
-      }
-      interaction.push_back(ids[part.goal]);
-    }
-    for (std::size_t i = 0; i < interaction.size(); ++i) {
-      for (std::size_t j = 0; j < interaction.size(); ++j) {
-        if (i == j || interaction[i] == graph::kNone || interaction[j] == graph::kNone) continue;
-        graph::EdgeData e;
-        e.kind = graph::EdgeKind::interaction;
-        e.weight = t.handoff_cost;
-        e.template_index = placed.template_index;
-        e.placement = static_cast<int>(p);
-        roadmap.add_edge(interaction[i], interaction[j], e);
+      for (std::size_t i = 0; i < interaction.size(); ++i) {
+        for (std::size_t j = 0; j < interaction.size(); ++j) {
+          if (i == j || interaction[i] == graph::kNone || interaction[j] == graph::kNone) continue;
+          graph::EdgeData e;
+          e.kind = graph::EdgeKind::interaction;
+          e.weight = t.handoff_cost;
+          e.template_index = placed.template_index;
+          e.placement = static_cast<int>(p);
+          roadmap.add_edge(interaction[i], interaction[j], e);
+        }
       }
     }
-  }
 
   // Anchors (robots' starts) must be valid; the caller has checked them.
   for (const AnchorPose& s : in.anchors) {

@@ -253,6 +253,26 @@ TEST(CliPlan, TimeLimitGivesTimeoutAndExitFour) {
   fs::remove_all(dir);
 }
 
+TEST(CliPlan, TimeLimitRunningOutWhilePlacingStillWritesPlanJson) {
+  const auto dir = temp_path("itplan-cli-place-timeout");
+  fs::remove_all(dir);
+  // Automatic placement evaluates thousands of candidates: not in a microsecond.
+  const CommandRun r =
+      itplan("plan " + kExamples + "river-auto.yaml --out " + dir.string() + " --svg --time-limit 0.000001");
+  EXPECT_EQ(r.status, 4) << r.out << r.err;
+  EXPECT_NE(r.err.find("the time limit ran out while placing templates"), std::string::npos) << r.err;
+  const auto plan = nlohmann::json::parse(slurp(dir / "plan.json"));
+  EXPECT_EQ(plan["status"], "timeout");
+  ASSERT_FALSE(plan["tasks"].empty());
+  for (const auto& t : plan["tasks"]) {
+    EXPECT_EQ(t["status"], "timeout") << t;
+    EXPECT_TRUE(t["subtasks"].empty()) << t;
+  }
+  EXPECT_TRUE(plan["placements"].empty()) << plan["placements"];  // river-auto's are all automatic
+  EXPECT_TRUE(fs::exists(dir / "plan.svg"));
+  fs::remove_all(dir);
+}
+
 TEST(CliRender, ABrokenPlanIsBadInputAtItsLineAndColumn) {
   const std::string plan =
       write_temp("itplan-broken-plan.json",

@@ -53,6 +53,26 @@ TEST(LoaderErrors, DuplicateAgentTypeName) {
   EXPECT_TRUE(rejects_at(text, 15, 3, "duplicate key 'truck'"));
 }
 
+TEST(LoaderErrors, AParticipantsTypeListNamesKnownTypesOnce) {
+  const std::string unknown = with_line(26, "      - {type: [truck, lory], start: [-8, 0, 0], goal: [-1.8, 0, 0]}");
+  EXPECT_TRUE(rejects_at(unknown, 26, column_of(unknown, 26, "lory"),
+                         "templates.dock.participants[0].type[1]: unknown agent type 'lory'; defined: truck, boat"));
+  const std::string twice = with_line(26, "      - {type: [truck, truck], start: [-8, 0, 0], goal: [-1.8, 0, 0]}");
+  EXPECT_TRUE(rejects_at(twice, 26, column_of(twice, 26, "truck", 2), "agent type 'truck' is listed twice"));
+  const std::string empty = with_line(26, "      - {type: [], start: [-8, 0, 0], goal: [-1.8, 0, 0]}");
+  EXPECT_TRUE(rejects_at(empty, 26, column_of(empty, 26, "[]"), "expected at least one agent type"));
+  const std::string number = with_line(26, "      - {type: [truck, 3], start: [-8, 0, 0], goal: [-1.8, 0, 0]}");
+  EXPECT_TRUE(rejects_at(number, 26, column_of(number, 26, "3]"), "unknown agent type '3'"));
+}
+
+TEST(LoaderErrors, ATypeListCloserThanTheResolutionAtTheHandOffIsRefusedByName) {
+  // A second land type so long that it would stand on the boat at the interaction pose.
+  std::string text = insert_line(15, "  lorry: {terrain: [land], footprint: {box: [7.0, 1.0]}, speed: 2}");
+  text = with_line(27, "      - {type: [truck, lorry], start: [-8, 0, 0], goal: [-1.8, 0, 0]}", text);
+  EXPECT_TRUE(rejects_at(text, 28, column_of(text, 28, "[2.0"),
+                         "at their interaction poses participants 0 (lorry) and 1 (boat) are"));
+}
+
 TEST(LoaderErrors, DuplicateTemplateName) {
   const std::string text = insert_line(28, "  dock: {handoff_cost: 1, participants: []}");
   EXPECT_TRUE(rejects_at(text, 28, 3, "duplicate key 'dock'"));
@@ -76,9 +96,10 @@ TEST(LoaderErrors, UndefinedAgentTypeOfParticipant) {
 TEST(LoaderErrors, ParticipantsThatOverlapAtTheirInteractionPoses) {
   // The truck's front is at x = -0.8; the boat (radius 0.6) at -0.5 reaches -1.1.
   const std::string text = with_line(27, "      - {type: boat, start: [8, 0, 3.14159], goal: [-0.5, 0, 3.14159]}");
-  EXPECT_TRUE(rejects_at(text, 27, column_of(text, 27, "[-0.5"),
-                         "at their interaction poses participants 0 and 1 are 0 m apart; robots handing over need "
-                         "more than the resolution (0.1 m) between them"));
+  EXPECT_TRUE(rejects_at(
+      text, 27, column_of(text, 27, "[-0.5"),
+      "at their interaction poses participants 0 (truck) and 1 (boat) are 0 m apart; robots handing over need "
+      "more than the resolution (0.1 m) between them"));
 }
 
 TEST(LoaderErrors, UndefinedTemplate) {

@@ -117,6 +117,32 @@ def check_timeline(rsvg, svg, plan):
             pixel = image.getpixel((x + 1, int((rows[r] - 5) * scale)))
             if not near(pixel, HANDOFF):
                 problems.append(f"hand-off {e['robot']} to {e['to']} not on {r}'s row: pixel {pixel}")
+    problems += check_handoff_labels(root, image, scale, len(events))
     if not groups(root, "legend"):
         problems.append("the timeline has no legend")
+    return problems
+
+
+def check_handoff_labels(root, image, scale, handoffs):
+    """Each hand-off labelled on both its bars; no label cut by the picture's
+    edge or by another label, and each on its hand-off-coloured tab."""
+    problems = []
+    width = float(root.get("width"))
+    labels = groups(root, "handoff-label")
+    if len(labels) != 2 * handoffs:
+        problems.append(f"{len(labels)} hand-off labels, expected 2 for each of {handoffs} hand-offs")
+    boxes = []
+    for g in labels:
+        t = g.find(SVG + "text")
+        box = text_box(t)
+        if box[0] < 0 or box[2] > width:
+            problems.append(f"hand-off label {t.text!r} is cut by the picture's edge")
+        for other_text, other in boxes:
+            if overlap(box, other):
+                problems.append(f"hand-off labels {t.text!r} and {other_text!r} overlap")
+        boxes.append((t.text, box))
+        # Just above the text's top, inside the tab: the hand-off colour.
+        pixel = image.getpixel((int(0.5 * (box[0] + box[2]) * scale), int((box[1] - 1) * scale)))
+        if not near(pixel, HANDOFF):
+            problems.append(f"hand-off label {t.text!r} is not on its tab: pixel {pixel}")
     return problems

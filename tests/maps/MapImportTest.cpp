@@ -2,6 +2,8 @@
 // reprojection against the meridian arc; repair, slivers, kinds; every bad
 // input of docs/formats.md section 6 as the command line reports it.
 #include "support/Command.hpp"
+#include "support/Geodesy.hpp"
+#include "support/MapFiles.hpp"
 
 #include <itplan/geometry/PolygonCheck.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -27,17 +29,6 @@ std::string geojson(const std::string& name, const std::vector<std::string>& fea
   return write_temp(name, text + "]}");
 }
 
-// UTM northing on a zone's central meridian: 0.9996 times the WGS84 meridian
-// arc (the classical series, millimetre-accurate), independent of PROJ.
-double utm_northing_on_central_meridian(double latitude_degrees) {
-  const double a = 6378137.0, f = 1 / 298.257223563, e2 = f * (2 - f), e4 = e2 * e2, e6 = e4 * e2;
-  const double p = latitude_degrees * std::numbers::pi / 180;
-  const double m = a * ((1 - e2 / 4 - 3 * e4 / 64 - 5 * e6 / 256) * p -
-                        (3 * e2 / 8 + 3 * e4 / 32 + 45 * e6 / 1024) * std::sin(2 * p) +
-                        (15 * e4 / 256 + 45 * e6 / 1024) * std::sin(4 * p) - (35 * e6 / 3072) * std::sin(6 * p));
-  return 0.9996 * m;
-}
-
 double area(const geometry::Polygon& p) { return std::abs(geometry::signed_area(p)); }
 
 double kind_area(const geometry::World& w, const std::string& kind) {
@@ -54,23 +45,6 @@ double obstacle_area(const geometry::World& w) {
   double sum = 0.0;
   for (const auto& o : w.obstacles) sum += area(o.polygon);
   return sum;
-}
-
-bool in_obstacle(const geometry::World& w, const geometry::Point2& p) {
-  for (const auto& o : w.obstacles)
-    if (geometry::polygon_contains(o.polygon, p)) return true;
-  return false;
-}
-
-// A binary PGM (P5) of width x height cells, value(column, row) with row 0 at the top.
-template <class Value>
-std::string pgm(const std::string& name, int width, int height, Value value) {
-  std::string text = "P5\n" + std::to_string(width) + " " + std::to_string(height) + "\n255\n";
-  for (int row = 0; row < height; ++row)
-    for (int column = 0; column < width; ++column) text += static_cast<char>(value(column, row));
-  const fs::path p = temp_path(name);
-  std::ofstream(p, std::ios::binary) << text;
-  return p.string();
 }
 
 TEST(MapImport, GeoJsonIsReprojectedToTheUtmZoneOfTheBoxAndShiftedToTheOrigin) {

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 #include <string>
@@ -164,7 +165,12 @@ CheckReport check_plan(const scenario::Scenario& s, const std::vector<geometry::
           if (a == b) continue;
           const auto& pa = spec->participants[a];
           const auto& pb = spec->participants[b];
-          matched = pa.type == sub.at("agent_type") && pb.type == next.at("agent_type") &&
+          // A part lists one type, or several that may take it (type: [truck, lorry]).
+          const auto takes = [](const templates::Participant& part, const std::string& wanted) {
+            return part.type == wanted ||
+                   std::find(part.alternatives.begin(), part.alternatives.end(), wanted) != part.alternatives.end();
+          };
+          matched = takes(pa, sub.at("agent_type")) && takes(pb, next.at("agent_type")) &&
                     same_pose(last, geometry::compose(*placements[p].pose, pa.goal)) &&
                     same_pose(next_first, geometry::compose(*placements[p].pose, pb.goal));
         }

@@ -61,6 +61,28 @@ struct Layout {
 };
 
 constexpr double kMarkerRadius = 10;
+// A robot is drawn at least this large (its bounding radius, and across
+// its narrowest, in pixels), so that a truck and a long thin ferry show on
+// a 150 km map; at its true size where that is larger.
+constexpr double kMinRobotRadius = 7, kMinRobotWidth = 5;
+
+// The footprint's extent across its narrowest, in metres (about, for polygons: of its box).
+double narrowest(const geometry::Footprint& fp) {
+  if (const auto* box = std::get_if<geometry::BoxFootprint>(&fp)) return std::min(box->length, box->width);
+  if (const auto* circle = std::get_if<geometry::CircleFootprint>(&fp)) return 2 * circle->radius;
+  const auto& points = std::get<geometry::PolygonFootprint>(fp).points;
+  if (points.empty()) return 0.0;
+  Point2 lo = points.front(), hi = points.front();
+  for (const auto& p : points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  return std::min(hi.x() - lo.x(), hi.y() - lo.y());
+}
+
+// How much a robot of this footprint is enlarged to be seen (1: true size).
+double enlargement(const Frame& f, const geometry::Footprint& fp) {
+  const double r = geometry::bounding_radius(fp) * f.scale, w = narrowest(fp) * f.scale;
+  if (!(r > 0) || !(w > 0)) return 1.0;
+  return std::max({1.0, kMinRobotRadius / r, kMinRobotWidth / w});
+}
 
 Frame frame_of(const scenario::Scenario& s, const PictureOptions& o) {
   const auto& b = s.world.bounds;
@@ -70,12 +92,17 @@ Frame frame_of(const scenario::Scenario& s, const PictureOptions& o) {
   return {b, scale};
 }
 
-void footprint(Canvas& c, const Frame& f, const geometry::Footprint& fp, const geometry::Pose2& pose, const Style& s) {
+// The footprint at `pose`, enlarged `times` about the pose's origin.
+void footprint(Canvas& c, const Frame& f, const geometry::Footprint& fp, const geometry::Pose2& pose, const Style& s,
+               double times = 1) {
   if (const auto* circle = std::get_if<geometry::CircleFootprint>(&fp)) {
-    c.circle(f.px(pose.x, pose.y), circle->radius * f.scale, s);
+    c.circle(f.px(pose.x, pose.y), circle->radius * f.scale * times, s);
     return;
   }
-  c.polygon({f.ring(geometry::world_vertices(fp, pose))}, s);
+  const Point2 o = f.px(pose.x, pose.y);
+  Ring ring = f.ring(geometry::world_vertices(fp, pose));
+  for (auto& p : ring) p = o + times * (p - o);
+  c.polygon({ring}, s);
 }
 
 // A heading tick from the pose's origin, so that orientation shows.
@@ -244,14 +271,24 @@ void flow(Canvas& c, const Frame& f, const PlanDrawing& d, const Layout& layout)
 }
 
 void robots(Canvas& c, const Frame& f, const scenario::Scenario& s, const Layout& layout) {
+  // Larger robots first, so that a truck on its ferry shows on it.
+  std::vector<std::size_t> order(s.robots.size());
+  std::vector<double> drawn(s.robots.size(), 0.0);
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
+    order[i] = i;
+    if (const auto* type = s.find_agent_type(s.robots[i].type))
+      drawn[i] = geometry::bounding_radius(type->footprint) * enlargement(f, type->footprint);
+  }
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return drawn[a] > drawn[b]; });
+  for (const std::size_t i : order) {
     const auto& r = s.robots[i];
     const auto* type = s.find_agent_type(r.type);
     if (!type) continue;
     const auto t = static_cast<std::size_t>(type - s.agent_types.data());
-    c.begin("robot", r.name + " (" + r.type + ")");
-    footprint(c, f, type->footprint, r.start, {picture::type_colour(t), picture::kInk, 1.2});
-    heading(c, f, r.start, geometry::bounding_radius(type->footprint) * 1.6, picture::kInk);
+    const double times = enlargement(f, type->footprint);
+    c.begin("robot", r.name + " (" + r.type + ")" + (times > 1 ? ", drawn larger than its size" : ""));
+    footprint(c, f, type->footprint, r.start, {picture::type_colour(t), picture::kInk, 1.2}, times);
+    heading(c, f, r.start, geometry::bounding_radius(type->footprint) * 1.6 * times, picture::kInk);
     c.text(layout.robots[i].at, r.name, 11, picture::kInk, layout.robots[i].anchor);
     c.end();
   }
@@ -285,23 +322,27 @@ void scale_bar(Canvas& c, const Frame& f) {
 
 std::string coordinate_text(double v) { return core::number_text(std::abs(v) < 1e-9 ? 0.0 : v); }
 
-// Ticks along the bottom and the left of the map, in metres of the world.
+// Ticks along the bottom and the left of the map, in metres of the world,
+// or in kilometres where the ticks are a kilometre or more apart.
 void axes(Canvas& c, const Frame& f) {
   const double step = picture::nice_step(std::max(f.b.width(), f.b.height()) / 8);
+  const bool km = step >= 1000;
+  const double unit = km ? 1000 : 1;
+  const std::string suffix = km ? " (km)" : " (m)";
   const double bottom = kMargin + f.map_height();
-  c.begin("axis", "x and y in metres");
+  c.begin("axis", km ? "x and y in kilometres" : "x and y in metres");
   for (double x = std::ceil(f.b.xmin / step) * step; x <= f.b.xmax + 1e-9 * step; x += step) {
     const double px = f.px(x, f.b.ymin).x();
     c.polyline({{px, bottom}, {px, bottom + 5}}, {std::nullopt, picture::kInk, 1});
-    c.text({px, bottom + 18}, coordinate_text(x), 11, picture::kInk, Anchor::middle);
+    c.text({px, bottom + 18}, coordinate_text(x / unit), 11, picture::kInk, Anchor::middle);
   }
   for (double y = std::ceil(f.b.ymin / step) * step; y <= f.b.ymax + 1e-9 * step; y += step) {
     const double py = f.px(f.b.xmin, y).y();
     c.polyline({{kLeft - 5, py}, {kLeft, py}}, {std::nullopt, picture::kInk, 1});
-    c.text({kLeft - 8, py + 4}, coordinate_text(y), 11, picture::kInk, Anchor::end);
+    c.text({kLeft - 8, py + 4}, coordinate_text(y / unit), 11, picture::kInk, Anchor::end);
   }
-  c.text({kLeft + f.map_width(), bottom + 34}, "x (m)", 11, picture::kInk, Anchor::end);
-  c.text({kLeft - 8, kMargin - 10}, "y (m)", 11, picture::kInk, Anchor::end);
+  c.text({kLeft + f.map_width(), bottom + 34}, "x" + suffix, 11, picture::kInk, Anchor::end);
+  c.text({kLeft - 8, kMargin - 10}, "y" + suffix, 11, picture::kInk, Anchor::end);
   c.end();
 }
 
@@ -378,7 +419,7 @@ Layout layout_of(const Frame& f, const scenario::Scenario& s, const PlanDrawing&
   std::vector<double> radius(s.robots.size(), 0.0);
   for (std::size_t i = 0; i < s.robots.size(); ++i) {
     if (const auto* type = s.find_agent_type(s.robots[i].type))
-      radius[i] = geometry::bounding_radius(type->footprint) * f.scale;
+      radius[i] = geometry::bounding_radius(type->footprint) * f.scale * enlargement(f, type->footprint);
     placer.block_circle(f.px(s.robots[i].start.x, s.robots[i].start.y), radius[i]);
   }
   for (std::size_t i = 0; i < s.robots.size(); ++i)

@@ -27,5 +27,14 @@ inline const Rgb kHandoff = rgb(0xffb000);
 // A round length for a scale or an axis: 1, 2 or 5 times a power of ten, near `about`.
 double nice_step(double about);
 std::string length_text(double metres);
+// A time on a clock: "1:51:23", or "1:51" with `seconds` false.
+std::string clock_text(double seconds, bool with_seconds = true);
+// Times as people read them, as the viewer shows them: "42.5 s" under an
+// hour, "1:51:23" from one on.
+std::string time_text(double seconds);
+// A round step for a time axis: 1, 2 or 5 times a power of ten under a
+// minute, then 1, 2, 5, 10, 15, 30 minutes, then 1, 2, 3, 6, 12 hours and
+// whole days, near `about` seconds.
+double nice_time_step(double about);
 
 }  // namespace itplan::render::picture

@@ -2,8 +2,10 @@
 // the robot's type colour, waiting grey, carrying outlined in the task's
 // colour, each hand-off as a bar on the giver's row and on the receiver's
 // joined by a connector and labelled A1, A2, B1 (task letter, number within
-// the task), the makespan as a red line; a legend and the tasks below.
+// the task) on both, the makespan as a red line; a legend and the tasks
+// below. Times read in seconds under an hour, on a clock (h:mm:ss) from one.
 #include "Canvas.hpp"
+#include "Labels.hpp"
 #include "Palette.hpp"
 
 #include <itplan/core/Numbers.hpp>
@@ -24,7 +26,7 @@ using picture::Rgb;
 constexpr double kLeft = 130, kTop = 50, kRow = 30, kBar = 16, kPlotWidth = 900, kRight = 40;
 constexpr double kLegendRow = 20;
 
-std::string seconds(double t) { return core::number_text(t) + " s"; }
+std::string seconds(double t) { return picture::time_text(t); }
 
 struct Size {
   double width, height;
@@ -119,6 +121,7 @@ class Chart {
         pickup_or_dropoff(e);
     }
     makespan();
+    handoff_labels(size.width);
     legend(c_, s_, tasks_, axis_y_ + 44);
   }
 
@@ -134,14 +137,17 @@ class Chart {
             picture::kInk, Anchor::start, true);
   }
 
-  // Axis with round ticks.
+  // Axis with round ticks: in seconds, or on a clock when the chart spans an hour.
   void axis() {
-    const double step = picture::nice_step(horizon_ / 8);
-    c_.begin("axis");
+    const bool clock = horizon_ >= 3600;
+    const double step = clock ? picture::nice_time_step(horizon_ / 8) : picture::nice_step(horizon_ / 8);
+    const bool with_seconds = std::fmod(step, 60) != 0;
+    c_.begin("axis", clock ? (with_seconds ? "time (h:mm:ss)" : "time (h:mm)") : "time (s)");
     c_.polyline({{x(0), axis_y_}, {x(horizon_), axis_y_}}, {std::nullopt, picture::kInk, 1});
     for (double t = 0; t <= horizon_ + 1e-9; t += step) {
       c_.polyline({{x(t), kTop}, {x(t), axis_y_ + 4}}, {std::nullopt, Rgb{0.85, 0.85, 0.85}, 0.8});
-      c_.text({x(t), axis_y_ + 18}, seconds(t), 11, picture::kInk, Anchor::middle);
+      c_.text({x(t), axis_y_ + 18}, clock ? picture::clock_text(t, with_seconds) : seconds(t), 11, picture::kInk,
+              Anchor::middle);
     }
     c_.end();
   }
@@ -189,8 +195,29 @@ class Chart {
     for (const double y : {y0, y1})
       c_.polygon({{{x0, y - 1}, {x1, y - 1}, {x1, y + kBar + 1}, {x0, y + kBar + 1}}},
                  {picture::kHandoff, picture::kInk, 1});
-    c_.text({mid, y0 + kBar - 4}, label, 10, picture::kInk, Anchor::middle, true);
     c_.end();
+    for (const int r : {e.robot, e.to}) labels_.push_back({label, mid, static_cast<std::size_t>(r), e.task});
+  }
+
+  // The hand-offs' labels, drawn over everything else so that nothing cuts
+  // them: each on a tab of the hand-off colour as wide as its text, moved
+  // right past an earlier one on its row and kept inside the picture.
+  void handoff_labels(double width) {
+    constexpr double kSize = 10, kPad = 2;
+    std::map<std::size_t, double> free_from;  // row -> the first x no label takes
+    for (const auto& l : labels_) {
+      const double w = picture::text_width(l.text, kSize, true) + 2 * kPad;
+      double left = std::clamp(l.x - w / 2, 1.0, width - w - 1);
+      if (const auto taken = free_from.find(l.row); taken != free_from.end())
+        left = std::min(std::max(left, taken->second + 1), width - w - 1);
+      free_from[l.row] = left + w;
+      const double y = row_y(l.row);
+      c_.begin("handoff-label", l.text);
+      c_.polygon({{{left, y + 1}, {left + w, y + 1}, {left + w, y + kBar - 1}, {left, y + kBar - 1}}},
+                 {picture::kHandoff, picture::task_colour(static_cast<std::size_t>(l.task)), 1});
+      c_.text({left + w / 2, y + kBar - 4}, l.text, kSize, picture::kInk, Anchor::middle, true);
+      c_.end();
+    }
   }
 
   // A triangle above the row: white for a pickup, the task's colour for a dropoff.
@@ -210,15 +237,24 @@ class Chart {
     if (!(m > 0)) return;
     c_.begin("makespan", "makespan " + seconds(m));
     c_.polyline({{x(m), kTop - 8}, {x(m), axis_y_}}, {std::nullopt, picture::kProblem, 2, 1.0, true});
-    c_.text({x(m), kTop - 12}, "makespan " + core::fixed_text(m, 2) + " s", 12, picture::kProblem, Anchor::end, true);
+    c_.text({x(m), kTop - 12}, "makespan " + (m < 3600 ? core::fixed_text(m, 2) + " s" : picture::clock_text(m)), 12,
+            picture::kProblem, Anchor::end, true);
     c_.end();
   }
+
+  struct Label {
+    std::string text;
+    double x;
+    std::size_t row;
+    int task;
+  };
 
   Canvas& c_;
   const scenario::Scenario& s_;
   const schedule::Schedule& schedule_;
   const std::vector<scenario::Task>& tasks_;
   const double horizon_, scale_, axis_y_;
+  std::vector<Label> labels_;  // the hand-offs', drawn last
 };
 
 void draw(Canvas& c, const scenario::Scenario& s, const schedule::Schedule& schedule,

@@ -58,6 +58,9 @@ struct MapImportOptions {
   // A ROS map's classes are named free, occupied and unknown.
   std::vector<std::pair<std::string, std::string>> classes;
   std::string name;  // the world's name; empty: the source's file stem
+  // The world's coordinates are the CRS's own (a ROS map's frame) rather than
+  // shifted to start at (0, 0); they must then lie within the loader's ±10^6 m.
+  bool keep_origin = false;
   // Checked between features and inside GEOS's repair, clipping and
   // simplification and GDAL's polygonising: MapImportStopped when it fires.
   core::StopCondition stop;
@@ -76,7 +79,7 @@ struct MapImportReport {
 
 struct ImportedMap {
   std::string name;
-  geometry::World world;  // bounds from (0, 0); world.georef says where that is
+  geometry::World world;  // bounds from (0, 0) (or the CRS's own: keep_origin); world.georef says where that is
   MapImportReport report;
 };
 

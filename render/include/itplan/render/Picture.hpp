@@ -60,6 +60,16 @@ void add_roadmap(PlanDrawing& drawing, const graph::Roadmap& roadmap);
 // participant at its first placement); none for paths without a place.
 std::optional<geometry::Point2> place_of(const scenario::Scenario& scenario, const std::string& path);
 
+// The pictures' colours as "#rrggbb" and their task letters, for drawings
+// made elsewhere to match them (itplan.plot): a terrain kind of the
+// scenario's world, an agent type and a task by index.
+std::string terrain_colour_hex(const scenario::Scenario& scenario, const std::string& kind);
+std::string type_colour_hex(std::size_t type);
+std::string task_colour_hex(std::size_t task);
+std::string task_letter(std::size_t task);
+std::string handoff_colour_hex();
+std::string obstacle_colour_hex();
+
 struct PictureOptions {
   double map_width_px = 1000;  // the world's width on the picture
   bool roadmaps = true;        // draw the roadmap edges the drawing holds

@@ -42,7 +42,8 @@ struct RunResult {
   std::uint64_t seed = kDefaultSeed;
   // The resolved placements, when the scenario had `auto:` ones.
   std::optional<placement::PlacementReport> placement;
-  // Empty when placing ran out of time (status() is then the placement's).
+  // Empty when placing ran out of time (status() is then the placement's,
+  // and run_scenario's result has every task unplanned with it).
   std::optional<planner::Planner> planner;
   planner::Status built = planner::Status::solved;  // timeout: the tasks are marked unplanned
   planner::PlanResult result;
@@ -60,8 +61,13 @@ struct RunResult {
 // participant in the scenario's text).
 RunResult build_scenario(const io::LoadedScenario& loaded, const RunOptions& options);
 
-// build_scenario, then the scenario's tasks planned (unplanned when building
-// ran out of time). Throws as build_scenario does.
+// build_scenario, then the scenario's tasks planned (unplanned when placing
+// or building ran out of time). Throws as build_scenario does.
 RunResult run_scenario(const io::LoadedScenario& loaded, const RunOptions& options);
+
+// The scenario the result's plan is of: the planner's (placements resolved),
+// or, when placing ran out of time, the loaded one with only the
+// placements that have a pose (the automatic ones were not resolved).
+scenario::Scenario planned_scenario(const io::LoadedScenario& loaded, const RunResult& run);
 
 }  // namespace itplan::run

@@ -14,6 +14,7 @@
 #include <itplan/search/PathSmoothing.hpp>
 #include <itplan/search/Subtask.hpp>
 #include <itplan/search/TaskNodes.hpp>
+#include <itplan/templates/TemplateSpec.hpp>
 
 #include <cstdint>
 #include <optional>
@@ -62,6 +63,8 @@ struct TaskFlowQuery {
   long samples = 0;
   // What the searches of the car types' lattices found, for the same message; may be null.
   const LatticeJoins* lattice = nullptr;
+  // The scenario's templates, which that message names; may be null.
+  const std::vector<templates::TemplateSpec>* templates = nullptr;
 };
 
 // An upper bound on how fast a payload can travel over the combined roadmap:

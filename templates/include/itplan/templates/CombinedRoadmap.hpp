@@ -19,7 +19,7 @@ namespace itplan::templates {
 
 // A placement with its pose resolved: the template frame's pose in the world.
 struct PlacedTemplate {
-  int template_index = -1;  // into the built templates
+  int template_index = -1;  // the scenario's template: every built one whose `spec` it is is tiled
   geometry::Pose2 pose;
 };
 

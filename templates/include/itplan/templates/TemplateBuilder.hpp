@@ -34,6 +34,9 @@ struct BuiltTemplate {
   std::string name;
   double handoff_cost = 0.0;
   std::vector<ParticipantRoadmap> participants;
+  // The scenario's template this is a variant of (placements name it); set by
+  // the caller that builds a scenario's templates.
+  std::size_t spec = 0;
 };
 
 // A template that cannot be built (a participant cannot reach its goal).
