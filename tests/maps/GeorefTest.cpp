@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 namespace itplan::test {
 namespace {
 
@@ -184,6 +186,27 @@ TEST(GeorefCli, PointsGoFromLongitudeAndLatitudeToTheWorldAndBack) {
                                       " 1,2");
   EXPECT_EQ(no_georef.status, 2);
   EXPECT_NE(no_georef.err.find("the world has no world.georef"), std::string::npos) << no_georef.err;
+}
+
+TEST(GeorefCli, TheDesignDocsExampleGivesWhatItShows) {
+  std::ifstream in(std::string(source_dir()) + "/docs/design.md");
+  std::string line, command, shown;
+  while (std::getline(in, line) && shown.empty()) {
+    if (line.starts_with("itplan georef examples/"))
+      command = line.substr(0, line.find("   #"));
+    else if (!command.empty() && line.starts_with("# "))
+      shown = line.substr(2);
+  }
+  ASSERT_FALSE(command.empty()) << "docs/design.md shows no itplan georef";
+  std::string args = command.substr(std::string("itplan ").size());
+  args.replace(args.find("examples/"), std::string("examples/").size(), kExamples);
+  const CommandRun r = itplan(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  double x = 0, y = 0, shown_x = 0, shown_y = 0;
+  std::istringstream(r.out) >> x >> y;
+  std::istringstream(shown) >> shown_x >> shown_y;
+  EXPECT_NEAR(x, shown_x, 0.01) << command << " printed " << r.out;
+  EXPECT_NEAR(y, shown_y, 0.01) << command << " printed " << r.out;
 }
 
 }  // namespace
