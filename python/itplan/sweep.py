@@ -59,6 +59,8 @@ def _csv_text(column, value):
         return ""
     if column in FLOATS:
         return f"{value:.6f}"
+    if column not in COLUMNS:  # a grid's value, as YAML reads it back
+        return _flow_text(value)
     return str(value)
 
 
@@ -80,28 +82,69 @@ def parse_setting(text):
     return key, parsed
 
 
-def _with_setting(data, key, value, where):
-    """Sets `key` (a dotted path; numbers index lists) in the parsed scenario.
-    Every key on the way must be there; the last may be new (the loader then
-    says whether it knows it)."""
+def _flow_text(value):
+    """`value` as YAML on one line ('yes' quoted, so that no reader takes it for a boolean)."""
+    import yaml
+
+    text = yaml.safe_dump(value, default_flow_style=True, width=float("inf"), allow_unicode=True, sort_keys=False)
+    return text.replace("\n...\n", "").strip()
+
+
+def _with_setting(text, key, value, where):
+    """The text with `key` (a dotted path; numbers index lists) set to
+    `value`: the value's own characters are replaced and nothing else, so
+    comments, the order and every other number stay as they were. Every
+    key on the way must be there; the last may be new (the loader then says
+    whether it knows it), and is added to its mapping."""
+    import yaml
+
+    node = yaml.compose(text)
     parts = key.split(".")
-    node = data
     for depth, part in enumerate(parts):
         last = depth == len(parts) - 1
         at = ".".join(parts[:depth + 1])
-        if isinstance(node, list):
-            if not part.isdigit() or int(part) >= len(node):
-                raise SweepError(f"--set {key}: {where} has no {at} (a list of {len(node)}: give an index from 0)")
-            part = int(part)
-        elif isinstance(node, dict):
-            if part not in node and not last:
+        if isinstance(node, yaml.SequenceNode):
+            if not part.isdigit() or int(part) >= len(node.value):
+                raise SweepError(f"--set {key}: {where} has no {at} (a list of {len(node.value)}: give an index "
+                                 "from 0)")
+            child = node.value[int(part)]
+        elif isinstance(node, yaml.MappingNode):
+            child = next((v for k, v in node.value if isinstance(k, yaml.ScalarNode) and k.value == part), None)
+            if child is None and not last:
                 raise SweepError(f"--set {key}: {where} has no key {at}")
+            if child is None:
+                return _with_new_key(text, node, part, _flow_text(value))
         else:
-            raise SweepError(f"--set {key}: {'.'.join(parts[:depth])} in {where} is a value, not a mapping or list")
+            raise SweepError(f"--set {key}: {'.'.join(parts[:depth]) or 'the file'} in {where} is a value, not a "
+                             "mapping or list")
         if last:
-            node[part] = value
-        else:
-            node = node[part]
+            return text[:child.start_mark.index] + _flow_text(value) + text[_end_of(child):]
+        node = child
+    return text
+
+
+def _end_of(node):
+    """Where a node's own text ends: a block list or mapping's marks reach
+    over the blank lines and comments after it, which stay."""
+    import yaml
+
+    if isinstance(node, yaml.ScalarNode) or node.flow_style or not node.value:
+        return node.end_mark.index
+    last = node.value[-1]
+    return _end_of(last[1] if isinstance(node, yaml.MappingNode) else last)
+
+
+def _with_new_key(text, mapping, key, value):
+    """The text with `key: value` added at the end of `mapping`."""
+    end = mapping.end_mark.index
+    if mapping.flow_style:  # {a: 1}: before the closing brace
+        close = text.rindex("}", 0, end)
+        return text[:close] + (", " if mapping.value else "") + f"{key}: {value}" + text[close:]
+    # A block mapping: a line of its own, indented as its first key.
+    column = mapping.value[0][0].start_mark.column if mapping.value else 0
+    line = " " * column + f"{key}: {value}\n"
+    at_line_start = end == 0 or text[end - 1] == "\n"
+    return text[:end] + ("" if at_line_start else "\n") + line + text[end:]
 
 
 def with_settings(name, text, settings):
@@ -110,26 +153,23 @@ def with_settings(name, text, settings):
     SweepError), and the name that stands for it in messages."""
     if not settings:
         return name, text
-    import yaml
-
     import itplan
 
-    data = yaml.safe_load(text)
     for key, value in settings:
-        _with_setting(data, key, value, name)
+        text = _with_setting(text, key, value, name)
     label = f"{name} [{', '.join(f'{k}={_value_text(v)}' for k, v in settings)}]"
-    changed = yaml.safe_dump(data, sort_keys=False, allow_unicode=True)
-    warnings = itplan._itplan.Scenario.from_yaml(changed, label).warnings
+    warnings = itplan._scenario_from_yaml(text, label).warnings  # the unwrapped loader: no Python warnings here
     for key, _ in settings:
         leaf = key.rsplit(".", 1)[-1]
         for w in warnings:
             if f"'{leaf}'" in w and "unknown" in w:
                 raise SweepError(f"--set {key}: {w}")
-    return label, changed
+    return label, text
 
 
 def _value_text(value):
-    return str(value).replace(" ", "") if isinstance(value, list) else str(value)
+    """A grid value in a label or a summary: its YAML, without spaces."""
+    return _flow_text(value).replace(" ", "")
 
 
 def _methods(method):

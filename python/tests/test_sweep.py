@@ -341,3 +341,28 @@ def test_rows_are_written_as_they_finish_and_kept_when_interrupted(cluster, tmp_
     assert 2 <= len(kept) < 200
     assert untimed([dict(r, scenario=str(path)) for r in kept]) == untimed(bench_rows(str(path), len(kept), 1, "it",
                                                                                       tmp_path))
+
+
+def test_a_setting_changes_its_value_and_nothing_else():
+    """The scenario's text keeps its comments, layout and every other value;
+    a whole list (a fleet of another size) is a value like any other, and a
+    key the mapping lacks is added to it."""
+    river = os.path.join(EXAMPLES, "river.yaml")
+    text = open(river).read()
+    fleet = [{"name": "truck1", "type": "truck", "start": [10, 30, 0]},
+             {"name": "truck2", "type": "truck", "start": [90, 30, 3.14159]},
+             {"name": "boat1", "type": "boat", "start": [50, 50, 1.5708]},
+             {"name": "boat2", "type": "boat", "start": [50, 10, 1.5708]}]
+    name, changed = itplan.sweep.with_settings(river, text, [("planner.samples", 300), ("robots", fleet),
+                                                             ("planner.smoothing", False)])
+    assert name == river + " [planner.samples=300, robots=" + itplan.sweep._value_text(fleet) + \
+        ", planner.smoothing=false]"
+    before, after = text.splitlines(), changed.splitlines()
+    assert after[0] == before[0] and after[0].startswith("#")  # comments stay
+    removed = [line for line in before if line not in after]
+    assert removed == ["  - {name: truck1, type: truck, start: [10, 30, 0]}",
+                       "  - {name: truck2, type: truck, start: [90, 30, 3.14159]}",
+                       "  - {name: boat1,  type: boat,  start: [50, 50, 1.5708]}", "  samples: 400"], removed
+    assert "  samples: 300" in after and "  smoothing: false" in after
+    s = itplan.Scenario.from_yaml(changed)
+    assert s.robots == ["truck1", "truck2", "boat1", "boat2"]
