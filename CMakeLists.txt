@@ -59,6 +59,7 @@ add_subdirectory(placement)
 add_subdirectory(io)
 add_subdirectory(render)
 add_subdirectory(maps)
+add_subdirectory(export)
 add_subdirectory(run)
 add_subdirectory(cli)
 add_subdirectory(python)
@@ -68,7 +69,7 @@ add_subdirectory(python)
 add_library(itplan_all INTERFACE)
 target_link_libraries(itplan_all INTERFACE
   itplan_core itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline
-  itplan_planner itplan_placement itplan_io itplan_render itplan_maps itplan_run)
+  itplan_planner itplan_placement itplan_io itplan_render itplan_maps itplan_export itplan_run itplan_run_export)
 add_library(itplan::itplan ALIAS itplan_all)
 
 if(ITPLAN_BUILD_TESTS)

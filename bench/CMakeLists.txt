@@ -40,6 +40,7 @@ itplan_benchmark(itplan_bench_validity_limit validity_limit.cpp LIBRARIES itplan
 itplan_benchmark(itplan_bench_search search.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_online online.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_narrow_water narrow_water.cpp LIBRARIES itplan::itplan)
+itplan_benchmark(itplan_bench_export export.cpp LIBRARIES itplan::itplan)
 
 include(${PROJECT_SOURCE_DIR}/cmake/Ompl.cmake)
 if(TARGET itplan_ompl)

@@ -20,7 +20,7 @@ set(ITPLAN_PYTHON_MODULE_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
 
 # NO_EXTRAS: no link-time optimisation, which would make every build slower for little.
 pybind11_add_module(_itplan NO_EXTRAS src/Module.cpp src/Planning.cpp src/Views.cpp)
-target_link_libraries(_itplan PRIVATE itplan::run itplan::render itplan::maps)
+target_link_libraries(_itplan PRIVATE itplan::run itplan::run_export itplan::render itplan::maps)
 target_compile_options(_itplan PRIVATE ${ITPLAN_WARNINGS})
 target_compile_definitions(_itplan PRIVATE ITPLAN_VERSION="${PROJECT_VERSION}")
 # build/python/itplan is the package: the extension beside the pure-Python files.

@@ -3,7 +3,7 @@
 # together (default 60): three eighths over scenario loading and validation,
 # seeded with the examples, an eighth over arrivals files (simulate
 # --arrivals, serve's POST /tasks), a quarter over reading plan.json for
-# pictures, a quarter over import-map's GeoJSON and ROS map readers. Corpora
+# pictures and exports, a quarter over import-map's GeoJSON and ROS map readers. Corpora
 # are kept in fuzz-corpus/, fuzz-corpus-arrivals/, fuzz-corpus-plan/ and
 # fuzz-corpus-map/ (outside git).
 # Exits non-zero on a finding.

@@ -17,8 +17,12 @@ packages=(
   python3 python3-networkx python3-matplotlib python3-pil
   chromium chromium-driver python3-selenium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
-  python3-geopandas python3-pandas python3-yaml libompl-dev locales libcpp-httplib-dev
+  python3-geopandas python3-pandas python3-yaml gdal-bin libompl-dev locales libcpp-httplib-dev
 )
+
+# Node.js and npm for the MCAP export's tests (scripts/npm-readers.sh): Debian's,
+# unless a Node.js that has npm is there already (its packages would clash).
+if ! command -v npm >/dev/null; then packages+=(nodejs npm); fi
 
 # A locale whose decimal mark is a comma, for the test that numbers in text
 # do not follow the process's locale (tests/core/NumbersTest.cpp).

@@ -6,6 +6,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$SECONDS
 scripts/install-deps.sh
+scripts/npm-readers.sh
 
 step() { printf '\n== %s (%ds)\n' "$1" $((SECONDS - start)); }
 

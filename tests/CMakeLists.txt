@@ -126,6 +126,17 @@ if(ITPLAN_PYTHON AND ITPLAN_RSVG)
     COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/io/check_picture_scales.py $<TARGET_FILE:itplan>
             ${ITPLAN_RSVG} ${CMAKE_CURRENT_SOURCE_DIR}/io/strait-100km.yaml ${CMAKE_CURRENT_BINARY_DIR}/pictures-strait)
 endif()
+# The MCAP export decoded by the MCAP reference reader and Foxglove's ROS 2 CDR
+# deserialiser (Node.js; scripts/npm-readers.sh installs them, pinned).
+if(ITPLAN_PYTHON)
+  foreach(example harbour east-river ferry-channel mixed-fleet)
+    add_test(NAME export.mcap_reference_reader.${example}
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/export/check_mcap_export.py $<TARGET_FILE:itplan>
+              ${PROJECT_SOURCE_DIR}/examples/${example}.yaml ${CMAKE_CURRENT_BINARY_DIR}/mcap-${example}
+              ${CMAKE_CURRENT_SOURCE_DIR}/export/npm/node_modules)
+    set_tests_properties(export.mcap_reference_reader.${example} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
+  endforeach()
+endif()
 # The viewer opened by a real browser (WebDriver), offline, in windows of
 # 1400x900 and 800x600; its screenshots' pixels checked, real pointer and keys.
 find_program(ITPLAN_CHROMIUM NAMES chromium chromium-browser)

@@ -9,6 +9,7 @@
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/run/Export.hpp>
 #include <itplan/run/Run.hpp>
 
 #include <spdlog/spdlog.h>
@@ -111,6 +112,9 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
                 "Also write DIR/plan.html: the map with the robots and payloads moving along the schedule "
                 "(one self-contained file; open plan.html#t=SECONDS at a time)");
   cmd->add_flag("--no-roadmap", options->no_roadmap, "Leave the roadmaps out of the pictures");
+  cmd->add_option("--export", options->exports,
+                  "Also export the plan to FILE (repeatable): .mcap (ROS 2, Foxglove), .csv trajectories, "
+                  ".geojson or .gpkg on the map (as 'itplan export' writes them)");
   cmd->add_option("--method", options->method,
                   "it: Interaction Templates (one search of the combined roadmap and an auction); tmp: the "
                   "FFRob-style task-and-motion planner of the report's comparison")
@@ -147,9 +151,17 @@ int run_plan(const PlanOptions& options) {
   const std::filesystem::path out(options.out);
   if (const auto problem = folder_problem(out)) return refuse_output("--out", *problem);
   // What the folder holds after this run is this run's alone, even if it fails.
+  std::vector<exports::Format> export_formats;
+  for (const auto& file : options.exports) {
+    const run::ExportFormat chosen = run::export_format(file, std::nullopt);
+    if (!chosen.format) return refuse_output("--export", chosen.problem);
+    if (const auto problem = file_problem(file, {})) return refuse_output("--export", *problem);
+    export_formats.push_back(*chosen.format);
+  }
   if (const auto problem = remove_outputs(out, plan_output_names())) return refuse_output("--out", *problem);
   std::vector<std::filesystem::path> outputs;
   for (const auto& name : plan_output_names()) outputs.push_back(out / name);
+  for (const auto& file : options.exports) outputs.push_back(file);
   remove_partials_on_signal(outputs);
 
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
@@ -239,6 +251,10 @@ int run_plan(const PlanOptions& options) {
       io::write_file_atomically(out / "timeline.png", render::timeline_png(s, result.schedule, result.queried));
       wrote += ", " + (out / "plan.png").string() + ", " + (out / "timeline.png").string();
     }
+  }
+  for (std::size_t i = 0; i < options.exports.size(); ++i) {
+    run::write_export(s, plan_text, (out / "plan.json").string(), options.exports[i], export_formats[i], 10.0);
+    wrote += ", " + options.exports[i];
   }
   print_plan_summary(std::cout, s, result, seed);
   std::cout << "wrote " << wrote << '\n';

@@ -9,6 +9,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace itplan::cli {
 
@@ -24,6 +25,7 @@ struct PlanOptions {
   bool no_roadmap = false;           // leave the roadmaps out of the pictures
   std::optional<double> time_limit;  // seconds for building and planning together
   std::string method = "it";         // it or tmp
+  std::vector<std::string> exports;  // files to export the plan to (docs/formats.md section 10)
 };
 
 void add_plan_command(CLI::App& app, std::function<int()>& run);

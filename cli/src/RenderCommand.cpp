@@ -4,6 +4,7 @@
 #include "ExitStatus.hpp"
 #include "Outputs.hpp"
 #include "Pictures.hpp"
+#include "PlanFile.hpp"
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -43,25 +44,15 @@ int run_render(const RenderOptions& options) {
   io::LoadedScenario& loaded = *maybe;
   render::PlanDrawing drawing;
   if (!options.plan.empty()) {
-    std::error_code ec;
-    if (std::filesystem::file_size(options.plan, ec) > io::kMaxPlanBytes && !ec) {
-      std::cerr << options.plan << ":1:1: error: the plan is larger than " << (io::kMaxPlanBytes >> 20) << " MiB\n";
-      return kBadInput;
-    }
-    std::ifstream in(options.plan, std::ios::binary);
-    if (!in) {
-      std::cerr << options.plan << ":1:1: error: cannot read the plan\n";
-      return kBadInput;
-    }
-    std::stringstream text;
-    text << in.rdbuf();
+    const std::optional<std::string> plan = read_plan_file(options.plan);
+    if (!plan) return kBadInput;
     try {
       std::string note;
-      loaded.scenario = render::with_plan_placements(loaded.scenario, text.str(), options.plan, note);
+      loaded.scenario = render::with_plan_placements(loaded.scenario, *plan, options.plan, note);
       if (!note.empty()) std::cout << options.plan << ": " << note << '\n';
-      drawing = render::drawing_from_plan_json(loaded.scenario, text.str(), options.plan);
+      drawing = render::drawing_from_plan_json(loaded.scenario, *plan, options.plan);
       if (html) {
-        io::write_file_atomically(options.out, render::plan_html(loaded.scenario, drawing, text.str(), options.plan));
+        io::write_file_atomically(options.out, render::plan_html(loaded.scenario, drawing, *plan, options.plan));
         std::cout << "wrote " << options.out << '\n';
         return kSolved;
       }

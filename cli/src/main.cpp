@@ -2,6 +2,7 @@
 // No planning logic lives here.
 #include "BenchCommand.hpp"
 #include "ExitStatus.hpp"
+#include "ExportCommand.hpp"
 #include "GeorefCommand.hpp"
 #include "ImportMapCommand.hpp"
 #include "Logging.hpp"
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
   add_simulate_command(app, run);
   add_serve_command(app, run);
   add_georef_command(app, run);
+  add_export_command(app, run);
 
   try {
     app.parse(argc, argv);

@@ -12,6 +12,7 @@
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/planner/Session.hpp>
 #include <itplan/render/Picture.hpp>
+#include <itplan/run/Export.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -20,6 +21,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <future>
 #include <map>
@@ -479,6 +481,19 @@ py::array_t<double> trajectory(const PyPlan& p, const std::string& robot, std::o
   throw py::key_error("no robot '" + robot + "' in the scenario");
 }
 
+// The plan in an export format (run/Export.hpp), as `itplan export` writes it.
+void export_plan(const PyPlan& p, const std::filesystem::path& path, const std::optional<std::string>& format,
+                 double rate) {
+  const run::ExportFormat chosen = run::export_format(path.string(), format);
+  if (!chosen.format) throw py::value_error(chosen.problem);
+  if (!(rate > 0) || !std::isfinite(rate)) throw py::value_error("rate must be a positive number of samples a second");
+  try {
+    run::write_export(p.planned->scenario, p.planned->json, "plan.json", path.string(), *chosen.format, rate);
+  } catch (const maps::GeorefError& e) {
+    throw py::value_error(e.what());
+  }
+}
+
 // Points between the scenario's frames (maps/Georef.hpp), as an (n, 2) array.
 py::array_t<double> georef(const PyScenario& s, const std::vector<std::array<double, 2>>& points,
                            const std::string& from, const std::string& to) {
@@ -583,6 +598,10 @@ PYBIND11_MODULE(_itplan, m) {
       .def("_scene", [](const PyPlan& p) { return python::scene_of(p.planned->scenario, p.planned->result.queried); })
       .def("write_svg", &write_svg, py::arg("path"), "Writes the map with the plan, as plan.svg.")
       .def("write_html", &write_html, py::arg("path"), "Writes the animated viewer, as plan.html.")
+      .def("export", &export_plan, py::arg("path"), py::arg("format") = py::none(), py::arg("rate") = 10.0,
+           "Writes the plan for other tools, as `itplan export` does: .csv trajectories (pandas), .geojson or "
+           ".gpkg on the map (QGIS; in world.georef's CRS); format csv, geojson or gpkg, else from the "
+           "extension.")
       .def("__repr__", [](const PyPlan& p) {
         return "<itplan.Plan " + std::string(planner::to_string(p.planned->result.status)) + ", makespan " +
                std::to_string(p.planned->result.schedule.makespan) + " s>";

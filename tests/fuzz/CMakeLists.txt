@@ -3,7 +3,7 @@ target_link_libraries(fuzz_scenario PRIVATE itplan::io)
 target_link_options(fuzz_scenario PRIVATE -fsanitize=fuzzer)
 
 add_executable(fuzz_plan_picture FuzzPlanPicture.cpp)
-target_link_libraries(fuzz_plan_picture PRIVATE itplan::render)
+target_link_libraries(fuzz_plan_picture PRIVATE itplan::render itplan::export)
 target_link_options(fuzz_plan_picture PRIVATE -fsanitize=fuzzer)
 
 add_executable(fuzz_map_import FuzzMapImport.cpp)

@@ -1,9 +1,13 @@
 // libFuzzer target over reading plan.json for a picture (itplan render
-// --plan): any input must either be drawn or be rejected with a located
-// diagnostic; anything else is a finding.
+// --plan) and for an export (itplan export, as CSV): any input must either
+// be drawn and written or be rejected with a located diagnostic; anything
+// else is a finding.
+#include <itplan/export/Csv.hpp>
+#include <itplan/io/PlanRecord.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/render/Picture.hpp>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -43,6 +47,17 @@ tasks:
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static const itplan::io::LoadedScenario loaded = itplan::io::load_scenario_text(kScenario, "river.yaml");
   const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    // As `export` reads it: every sample that is read is written.
+    const itplan::io::PlanRecord record = itplan::io::read_plan_record(loaded.scenario, text, "fuzz.json");
+    std::size_t samples = 0;
+    for (const auto& r : record.robots) samples += r.trajectory.size();
+    const std::string csv = itplan::exports::trajectories_csv(record);
+    if (static_cast<std::size_t>(std::count(csv.begin(), csv.end(), '\n')) < samples + 1) std::abort();
+  } catch (const itplan::io::InputError& e) {
+    for (const auto& d : e.diagnostics())
+      if (d.line < 1 || d.column < 1 || d.message.empty()) std::abort();
+  }
   try {
     // As `render` reads it: the plan's placements first, then its legs.
     std::string note;

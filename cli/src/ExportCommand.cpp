@@ -1,0 +1,54 @@
+#include "ExportCommand.hpp"
+
+#include "BadInput.hpp"
+#include "ExitStatus.hpp"
+#include "Outputs.hpp"
+#include "PlanFile.hpp"
+
+#include <itplan/maps/Georef.hpp>
+#include <itplan/run/Export.hpp>
+
+#include <iostream>
+#include <memory>
+
+namespace itplan::cli {
+
+void add_export_command(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<ExportOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "export",
+      "Write a plan for other tools: an MCAP bag (ROS 2, Foxglove), CSV trajectories (pandas), GeoJSON or "
+      "GeoPackage on the map (QGIS)");
+  cmd->add_option("PLAN", options->plan, "plan.json written by 'itplan plan'")->required();
+  cmd->add_option("--scenario", options->scenario, "The scenario it is a plan of")->required();
+  cmd->add_option("--out", options->out, "File to write: .mcap, .csv, .geojson or .gpkg")->required();
+  cmd->add_option("--format", options->format, "mcap, csv, geojson or gpkg (default: from --out's extension)")
+      ->check(CLI::IsMember({"csv", "geojson", "gpkg", "mcap"}));
+  cmd->add_option("--rate", options->rate, "Poses a second in the MCAP bag (default 10)")
+      ->check(CLI::Range(0.001, 1000.0));
+  cmd->callback([options, &run] { run = [options] { return run_export(*options); }; });
+}
+
+int run_export(const ExportOptions& options) {
+  const run::ExportFormat chosen = run::export_format(options.out, options.format);
+  if (!chosen.format) return refuse_output("--out", chosen.problem);
+  const exports::Format format = *chosen.format;
+  if (const auto problem = file_problem(options.out, {})) return refuse_output("--out", *problem);
+  remove_partials_on_signal({options.out});
+  std::optional<io::LoadedScenario> loaded = load_or_report(options.scenario);
+  if (!loaded) return kBadInput;
+  const std::optional<std::string> plan = read_plan_file(options.plan);
+  if (!plan) return kBadInput;
+  try {
+    run::write_export(loaded->scenario, *plan, options.plan, options.out, format, options.rate);
+  } catch (const io::InputError& e) {
+    return report_bad_input(e, options.plan);
+  } catch (const maps::GeorefError& e) {
+    std::cerr << options.scenario << ": " << e.what() << '\n';
+    return kBadInput;
+  }
+  std::cout << "wrote " << options.out << " (" << exports::to_string(format) << ")\n";
+  return kSolved;
+}
+
+}  // namespace itplan::cli

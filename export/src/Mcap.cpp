@@ -1,0 +1,202 @@
+#include "McapWriter.hpp"
+#include "RosMessages.hpp"
+
+#include <itplan/export/Mcap.hpp>
+#include <itplan/schedule/Trajectory.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <map>
+
+namespace itplan::exports {
+namespace {
+
+const std::string kFrame = "map";
+
+std::uint64_t nanoseconds(double t) { return static_cast<std::uint64_t>(std::llround(std::max(t, 0.0) * 1e9)); }
+
+// Task colours for the payload markers: strong, and apart from each other.
+ros::Rgba task_colour(std::size_t k) {
+  static const unsigned colours[] = {0x7b2cbf, 0xe7298a, 0x00a6a6, 0x9c6b00, 0x6a994e, 0xc1121f, 0x4361ee, 0xf77f00};
+  const unsigned c = colours[k % std::size(colours)];
+  return {((c >> 16) & 0xFF) / 255.0f, ((c >> 8) & 0xFF) / 255.0f, (c & 0xFF) / 255.0f, 1.0f};
+}
+
+ros::Rgba kind_colour(const std::string& kind) {
+  std::string k;
+  for (const char c : kind) k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  if (k.find("water") != std::string::npos || k.find("sea") != std::string::npos ||
+      k.find("river") != std::string::npos)
+    return {0.2f, 0.45f, 0.85f, 1.0f};
+  return {0.55f, 0.45f, 0.3f, 1.0f};
+}
+
+ros::Marker outline(const std::string& ns, int id, const geometry::Polygon& polygon, ros::Rgba colour, double width) {
+  ros::Marker m;
+  m.ns = ns;
+  m.id = id;
+  m.type = 4;  // LINE_STRIP
+  m.scale_x = width;
+  m.color = colour;
+  m.points.assign(polygon.begin(), polygon.end());
+  if (!polygon.empty()) m.points.push_back(polygon.front());  // closed
+  return m;
+}
+
+// Terrain outlines, obstacles and the placements' frames.
+std::vector<ros::Marker> world_markers(const scenario::Scenario& s, const io::PlanRecord& plan) {
+  const auto& b = s.world.bounds;
+  const double width = std::max(b.width(), b.height()) / 500;
+  std::vector<ros::Marker> out;
+  out.push_back(outline("bounds", 0, {{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}},
+                        kind_colour(s.world.default_terrain), width));
+  for (std::size_t i = 0; i < s.world.terrain.size(); ++i)
+    out.push_back(outline("terrain", static_cast<int>(i), s.world.terrain[i].polygon,
+                          kind_colour(s.world.terrain[i].kind), width));
+  for (std::size_t i = 0; i < s.world.obstacles.size(); ++i)
+    out.push_back(
+        outline("obstacles", static_cast<int>(i), s.world.obstacles[i].polygon, {0.3f, 0.3f, 0.3f, 1.0f}, width));
+  for (std::size_t i = 0; i < plan.placements.size(); ++i) {
+    ros::Marker m;
+    m.ns = "placements";
+    m.id = static_cast<int>(i);
+    m.type = 0;  // ARROW along the template frame's x axis
+    m.pose = plan.placements[i].pose;
+    m.scale_x = 20 * width, m.scale_y = 4 * width, m.scale_z = 4 * width;
+    m.color = {1.0f, 0.69f, 0.0f, 1.0f};
+    out.push_back(std::move(m));
+  }
+  return out;
+}
+
+// Where each payload is at time t: at its start before the pickup, with its
+// holder (the receiver from a hand-off's start) until the dropoff, then at its goal.
+class Payloads {
+ public:
+  Payloads(const io::PlanRecord& plan, const std::map<std::string, schedule::Trajectory>& trajectories)
+      : trajectories_(trajectories) {
+    for (const auto& s : plan.subtasks) {
+      if (s.path.empty()) continue;
+      auto& task = tasks_[s.task];
+      if (s.index == 0) task.start = s.path.front();
+      task.goal = s.path.back();
+    }
+    for (const auto& e : plan.events) tasks_[e.task].events.push_back(&e);
+    for (const auto& s : plan.subtasks)
+      if (std::find(order_.begin(), order_.end(), s.task) == order_.end()) order_.push_back(s.task);
+  }
+
+  std::vector<ros::Marker> at(double t) const {
+    std::vector<ros::Marker> out;
+    for (std::size_t k = 0; k < order_.size(); ++k) {
+      const Task& task = tasks_.at(order_[k]);
+      ros::Marker m;
+      m.ns = "payloads";
+      m.id = static_cast<int>(k);
+      m.type = 2;  // SPHERE
+      m.pose = where(task, t);
+      m.z = 1.0;
+      m.scale_x = m.scale_y = m.scale_z = 1.5;
+      m.color = task_colour(k);
+      m.text = order_[k];
+      out.push_back(std::move(m));
+    }
+    return out;
+  }
+
+ private:
+  struct Task {
+    geometry::Pose2 start, goal;
+    std::vector<const io::PlanRecord::Event*> events;
+  };
+  geometry::Pose2 where(const Task& task, double t) const {
+    const std::string* holder = nullptr;
+    for (const auto* e : task.events) {
+      if (e->time > t) break;
+      if (e->kind == "pickup") holder = &e->robot;
+      if (e->kind == "handoff") holder = &*e->to;
+      if (e->kind == "dropoff") return task.goal;
+    }
+    if (!holder) return task.start;
+    const auto found = trajectories_.find(*holder);
+    return found == trajectories_.end() ? task.start : found->second.at(t);
+  }
+  const std::map<std::string, schedule::Trajectory>& trajectories_;
+  std::map<std::string, Task> tasks_;
+  std::vector<std::string> order_;
+};
+
+}  // namespace
+
+std::string ros_name(const std::string& name) {
+  std::string out;
+  for (const char c : name) out += std::isalnum(static_cast<unsigned char>(c)) || c == '_' ? c : '_';
+  if (out.empty() || std::isdigit(static_cast<unsigned char>(out.front()))) out.insert(out.begin(), '_');
+  return out;
+}
+
+McapSummary write_plan_mcap(std::ostream& out, const scenario::Scenario& scenario, const io::PlanRecord& plan,
+                            double rate, const std::string& library) {
+  mcap::Writer w(out, "ros2", library);
+  const auto schema = [&](const ros::Schema& s) { return w.add_schema(s.name, "ros2msg", s.text); };
+  const std::uint16_t path_schema = schema(ros::path_schema()), pose_schema = schema(ros::pose_stamped_schema()),
+                      tf_schema = schema(ros::tf_schema()), marker_schema = schema(ros::marker_array_schema());
+  const std::uint16_t world = w.add_channel(marker_schema, "/world", "cdr");
+  const std::uint16_t payloads = w.add_channel(marker_schema, "/payloads", "cdr");
+  const std::uint16_t tf = w.add_channel(tf_schema, "/tf", "cdr");
+  std::vector<std::uint16_t> plan_channel, pose_channel;
+  std::map<std::string, schedule::Trajectory> trajectories;
+  for (const auto& r : plan.robots) {
+    const std::string name = ros_name(r.name);
+    plan_channel.push_back(w.add_channel(path_schema, "/" + name + "/plan", "cdr"));
+    pose_channel.push_back(w.add_channel(pose_schema, "/" + name + "/pose", "cdr"));
+    if (r.trajectory.empty()) continue;
+    schedule::Trajectory t(r.trajectory.front().t, r.trajectory.front().pose);
+    for (std::size_t k = 1; k < r.trajectory.size(); ++k) t.append(r.trajectory[k].t, r.trajectory[k].pose);
+    trajectories.emplace(r.name, std::move(t));
+  }
+
+  w.message(world, 0, ros::marker_array_cdr(kFrame, 0.0, world_markers(scenario, plan)));
+  for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+    std::vector<ros::PoseAt> poses;
+    for (const auto& s : plan.robots[i].trajectory) poses.push_back({s.t, s.pose});
+    w.message(plan_channel[i], 0, ros::path_cdr(kFrame, 0.0, poses));
+  }
+
+  // Samples at k / rate and at the schedule's end; the payloads at each
+  // event, merged in time order.
+  const Payloads where(plan, trajectories);
+  std::vector<double> times;
+  for (std::uint64_t k = 0;; ++k) {
+    const double t = static_cast<double>(k) / rate;
+    if (t > plan.horizon + 1e-9) break;
+    times.push_back(t);
+  }
+  if (times.empty() || times.back() < plan.horizon - 1e-9) times.push_back(plan.horizon);
+  std::size_t next_event = 0;
+  const auto payloads_until = [&](double t) {
+    for (; next_event < plan.events.size() && plan.events[next_event].time <= t; ++next_event) {
+      const double at = plan.events[next_event].time;
+      if (next_event + 1 < plan.events.size() && plan.events[next_event + 1].time == at) continue;  // once a time
+      w.message(payloads, nanoseconds(at), ros::marker_array_cdr(kFrame, at, where.at(at)));
+    }
+  };
+  for (const double t : times) {
+    payloads_until(t - 1e-12);
+    std::vector<ros::Transform> transforms;
+    for (std::size_t i = 0; i < plan.robots.size(); ++i) {
+      const auto found = trajectories.find(plan.robots[i].name);
+      if (found == trajectories.end()) continue;
+      const geometry::Pose2 pose = found->second.at(t);
+      w.message(pose_channel[i], nanoseconds(t), ros::pose_stamped_cdr(kFrame, {t, pose}));
+      transforms.push_back({ros_name(plan.robots[i].name), pose});
+    }
+    w.message(tf, nanoseconds(t), ros::tf_cdr(kFrame, t, transforms));
+  }
+  payloads_until(plan.horizon + 1.0);
+  w.finish();
+  return {w.messages(), w.bytes_written()};
+}
+
+}  // namespace itplan::exports

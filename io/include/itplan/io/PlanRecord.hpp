@@ -1,0 +1,70 @@
+// plan.json read back as values, for the exports (export/, maps/): each
+// robot's trajectory, each subtask with its path and the times its robot
+// held the payload, the events, the placements it was planned with.
+// Everything is checked against the scenario it claims to be of; what does
+// not fit is an io::InputError naming the key path, line and column.
+#pragma once
+
+#include <itplan/geometry/Pose2.hpp>
+#include <itplan/scenario/Scenario.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace itplan::io {
+
+struct PlanRecord {
+  struct Sample {
+    double t = 0.0;
+    geometry::Pose2 pose;
+  };
+  struct Robot {
+    std::string name, type;
+    std::vector<Sample> trajectory;  // times from 0, not decreasing
+  };
+  struct Handoff {
+    std::string template_name;
+    int placement = -1;  // into `placements`
+    double cost = 0.0;
+  };
+  struct Subtask {
+    std::string task;
+    int index = 0;  // within its task
+    std::string robot, agent_type;
+    std::vector<geometry::Pose2> path;
+    double duration = 0.0;
+    std::optional<Handoff> handoff;  // the one that ends it
+    // When its robot held the payload: from the pickup (or the end of the
+    // hand-off it received it in) to the start of the hand-off it gives it
+    // in (or the dropoff); none when the task was not scheduled.
+    std::optional<double> start_time, end_time;
+  };
+  struct Event {
+    double time = 0.0;
+    std::string kind, task, robot;  // kind: pickup, handoff, dropoff
+    std::optional<std::string> to;  // handoffs: the receiver
+    int placement = -1;             // handoffs
+    double duration = 0.0;          // handoffs
+  };
+  struct Placement {
+    std::string template_name;
+    geometry::Pose2 pose;
+  };
+
+  std::string scenario;
+  std::vector<Robot> robots;  // the schedule's, in plan.json's order
+  std::vector<Subtask> subtasks;
+  std::vector<Event> events;  // in time order
+  std::vector<Placement> placements;
+  double makespan = 0.0;
+  double horizon = 0.0;  // the last time of any trajectory or event
+};
+
+// Throws io::InputError (at `file`, line, column, key path) for text that is
+// not plan.json, and for a plan of another scenario: a robot, agent type or
+// template it does not have, a sample that is not [t, x, y, theta] of finite
+// numbers (coordinates within ±10^6 m, times from 0 that do not go back).
+PlanRecord read_plan_record(const scenario::Scenario& scenario, const std::string& text, const std::string& file);
+
+}  // namespace itplan::io

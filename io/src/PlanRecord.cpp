@@ -1,0 +1,192 @@
+#include <itplan/io/PlanRecord.hpp>
+#include <itplan/io/PlanText.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace itplan::io {
+namespace {
+
+using nlohmann::json;
+
+// Reads plan.json's parts, each refusal at its key path in the text.
+class Reader {
+ public:
+  Reader(const scenario::Scenario& s, const std::string& text, const std::string& file)
+      : s_(s), text_(text), file_(file) {}
+
+  [[noreturn]] void reject(const std::string& path, const std::string& message) const {
+    reject_at_path(text_, file_, path, message);
+  }
+
+  const json& member(const json& object, const std::string& key, const std::string& path) const {
+    if (!object.is_object() || !object.contains(key)) reject(path, "expected '" + key + "'");
+    return object[key];
+  }
+  std::string text(const json& v, const std::string& path) const {
+    if (!v.is_string()) reject(path, "expected a string");
+    return v.get<std::string>();
+  }
+  double number(const json& v, const std::string& path, double limit = 1e6) const {
+    if (!v.is_number()) reject(path, "expected a number");
+    const double value = v.get<double>();
+    if (!std::isfinite(value) || std::abs(value) > limit)
+      reject(path, "expected a finite number within ±" + std::string(limit > 1e6 ? "10^12" : "10^6"));
+    return value;
+  }
+  const json& list(const json& v, const std::string& path, const char* what) const {
+    if (!v.is_array()) reject(path, std::string("expected a list of ") + what);
+    return v;
+  }
+  geometry::Pose2 pose(const json& v, const std::string& path) const {
+    if (!v.is_array() || v.size() != 3) reject(path, "expected a pose [x, y, theta]");
+    return {number(v[0], path + "[0]"), number(v[1], path + "[1]"), number(v[2], path + "[2]")};
+  }
+
+  const scenario::Robot& robot(const json& v, const std::string& path) const {
+    const std::string name = text(v, path);
+    for (const auto& r : s_.robots)
+      if (r.name == name) return r;
+    reject(path, "robot '" + name + "' is not in the scenario" + (s_.name.empty() ? "" : " '" + s_.name + "'"));
+  }
+
+  PlanRecord read(const json& plan) const {
+    if (!plan.is_object() || plan.value("format", "") != "itplan-plan")
+      reject("format", "expected an itplan plan (\"format\": \"itplan-plan\")");
+    PlanRecord out;
+    if (plan.contains("scenario") && plan["scenario"].is_string()) out.scenario = plan["scenario"].get<std::string>();
+    read_placements(plan, out);
+    const json& schedule = member(plan, "schedule", "schedule");
+    out.makespan = number(member(schedule, "makespan", "schedule.makespan"), "schedule.makespan", 1e12);
+    read_robots(schedule, out);
+    read_events(schedule, out);
+    read_subtasks(plan, out);
+    out.horizon = out.makespan;
+    for (const auto& r : out.robots)
+      if (!r.trajectory.empty()) out.horizon = std::max(out.horizon, r.trajectory.back().t);
+    for (const auto& e : out.events) out.horizon = std::max(out.horizon, e.time + e.duration);
+    return out;
+  }
+
+ private:
+  void read_placements(const json& plan, PlanRecord& out) const {
+    const json& placements = list(member(plan, "placements", "placements"), "placements", "placements");
+    for (std::size_t i = 0; i < placements.size(); ++i) {
+      const std::string path = "placements[" + std::to_string(i) + "]";
+      PlanRecord::Placement p;
+      p.template_name = text(member(placements[i], "template", path), path + ".template");
+      if (!s_.find_template(p.template_name))
+        reject(path + ".template", "template '" + p.template_name + "' is not in the scenario");
+      p.pose = pose(member(placements[i], "pose", path), path + ".pose");
+      out.placements.push_back(std::move(p));
+    }
+  }
+
+  void read_robots(const json& schedule, PlanRecord& out) const {
+    const json& robots = list(member(schedule, "robots", "schedule"), "schedule.robots", "robots");
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const std::string path = "schedule.robots[" + std::to_string(i) + "]";
+      const scenario::Robot& r = robot(member(robots[i], "robot", path), path + ".robot");
+      PlanRecord::Robot robot{r.name, r.type, {}};
+      const json& samples = list(member(robots[i], "trajectory", path), path + ".trajectory", "[t, x, y, theta]");
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const std::string sp = path + ".trajectory[" + std::to_string(k) + "]";
+        const json& v = samples[k];
+        if (!v.is_array() || v.size() != 4) reject(sp, "expected a sample [t, x, y, theta]");
+        PlanRecord::Sample sample{number(v[0], sp + "[0]", 1e12),
+                                  {number(v[1], sp + "[1]"), number(v[2], sp + "[2]"), number(v[3], sp + "[3]")}};
+        if (sample.t < 0 || (!robot.trajectory.empty() && sample.t < robot.trajectory.back().t))
+          reject(sp + "[0]", "expected a time from 0 that does not go back");
+        robot.trajectory.push_back(sample);
+      }
+      if (std::any_of(out.robots.begin(), out.robots.end(), [&](const auto& o) { return o.name == r.name; }))
+        reject(path + ".robot", "robot '" + r.name + "' has two trajectories");
+      out.robots.push_back(std::move(robot));
+    }
+  }
+
+  void read_events(const json& schedule, PlanRecord& out) const {
+    const json& events = list(member(schedule, "events", "schedule"), "schedule.events", "events");
+    for (std::size_t i = 0; i < events.size(); ++i) {
+      const std::string path = "schedule.events[" + std::to_string(i) + "]";
+      const json& e = events[i];
+      PlanRecord::Event event;
+      event.time = number(member(e, "time", path), path + ".time", 1e12);
+      event.kind = text(member(e, "event", path), path + ".event");
+      if (event.kind != "pickup" && event.kind != "handoff" && event.kind != "dropoff")
+        reject(path + ".event", "expected pickup, handoff or dropoff");
+      event.task = text(member(e, "task", path), path + ".task");
+      event.robot = robot(member(e, "robot", path), path + ".robot").name;
+      if (event.kind == "handoff") {
+        event.to = robot(member(e, "to", path), path + ".to").name;
+        event.duration = number(member(e, "duration", path), path + ".duration", 1e12);
+        const json& p = member(e, "placement", path);
+        if (!p.is_number_integer() || p.get<long>() < 0 || p.get<long>() >= static_cast<long>(out.placements.size()))
+          reject(path + ".placement", "expected the index of one of the plan's placements");
+        event.placement = p.get<int>();
+      }
+      out.events.push_back(std::move(event));
+    }
+  }
+
+  void read_subtasks(const json& plan, PlanRecord& out) const {
+    // The times the payload changes hands, per task: pickup, hand-offs, dropoff.
+    std::map<std::string, std::vector<std::pair<double, double>>> changes;
+    for (const auto& e : out.events) changes[e.task].push_back({e.time, e.time + e.duration});
+    const json& tasks = list(member(plan, "tasks", "tasks"), "tasks", "tasks");
+    for (std::size_t i = 0; i < tasks.size(); ++i) {
+      const std::string tp = "tasks[" + std::to_string(i) + "]";
+      const std::string task = text(member(tasks[i], "task", tp), tp + ".task");
+      const json& subtasks = list(member(tasks[i], "subtasks", tp), tp + ".subtasks", "subtasks");
+      const auto& times = changes[task];
+      const bool scheduled = times.size() == subtasks.size() + 1;
+      for (std::size_t k = 0; k < subtasks.size(); ++k) {
+        const std::string sp = tp + ".subtasks[" + std::to_string(k) + "]";
+        const json& sub = subtasks[k];
+        PlanRecord::Subtask s;
+        s.task = task;
+        s.index = static_cast<int>(k);
+        s.robot = robot(member(sub, "robot", sp), sp + ".robot").name;
+        s.agent_type = text(member(sub, "agent_type", sp), sp + ".agent_type");
+        if (!s_.find_agent_type(s.agent_type))
+          reject(sp + ".agent_type", "agent type '" + s.agent_type + "' is not in the scenario");
+        const json& path = list(member(sub, "path", sp), sp + ".path", "poses");
+        for (std::size_t p = 0; p < path.size(); ++p)
+          s.path.push_back(pose(path[p], sp + ".path[" + std::to_string(p) + "]"));
+        s.duration = number(member(sub, "duration", sp), sp + ".duration", 1e12);
+        const json& h = member(sub, "handoff", sp);
+        if (!h.is_null()) {
+          PlanRecord::Handoff handoff;
+          handoff.template_name = text(member(h, "template", sp + ".handoff"), sp + ".handoff.template");
+          const json& p = member(h, "placement", sp + ".handoff");
+          if (!p.is_number_integer() || p.get<long>() < 0 || p.get<long>() >= static_cast<long>(out.placements.size()))
+            reject(sp + ".handoff.placement", "expected the index of one of the plan's placements");
+          handoff.placement = p.get<int>();
+          handoff.cost = number(member(h, "cost", sp + ".handoff"), sp + ".handoff.cost", 1e12);
+          s.handoff = std::move(handoff);
+        }
+        if (scheduled) {
+          s.start_time = times[k].second;
+          s.end_time = times[k + 1].first;
+        }
+        out.subtasks.push_back(std::move(s));
+      }
+    }
+  }
+
+  const scenario::Scenario& s_;
+  const std::string& text_;
+  const std::string& file_;
+};
+
+}  // namespace
+
+PlanRecord read_plan_record(const scenario::Scenario& scenario, const std::string& text, const std::string& file) {
+  const Reader reader(scenario, text, file);
+  return reader.read(parse_plan_text(text, file));
+}
+
+}  // namespace itplan::io
