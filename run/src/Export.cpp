@@ -19,8 +19,8 @@ ExportFormat export_format(const std::string& file, const std::optional<std::str
   const auto chosen = format ? exports::format_from_string(*format) : exports::format_of_path(file);
   if (!chosen)
     return {std::nullopt, "'" + file +
-                              "': expected a file ending .csv, .geojson or .gpkg (or a format: csv, geojson, "
-                              "gpkg)"};
+                              "': expected a file ending .mcap, .csv, .geojson or .gpkg (or a format: mcap, csv, "
+                              "geojson, gpkg)"};
   return {chosen, ""};
 }
 

@@ -392,8 +392,8 @@ class Checker {
     }
   }
 
-  // A type of a participant that stands on terrain `name` stands on, for the
-  // warning's example; else the first participant's type.
+  // For the warning's example: a template's type that stands on the same
+  // terrain as type `name`, else the first template's first type.
   std::string peer_on_same_terrain(const std::string& name) const {
     const auto* type = s_.find_agent_type(name);
     for (const auto& t : s_.templates)
