@@ -38,8 +38,9 @@ function poseAt(trajectory, t) {
   const [t0, x0, y0, a0] = trajectory[k];
   const [t1, x1, y1, a1] = trajectory[k + 1];
   const f = t1 > t0 ? (t - t0) / (t1 - t0) : 1;
+  // The short way round; an exact half turn the way its difference says (as geometry::angle_difference).
   let turn = a1 - a0;
-  turn -= 2 * Math.PI * Math.round(turn / (2 * Math.PI));
+  if (Math.abs(turn) > Math.PI) turn -= 2 * Math.PI * Math.round(turn / (2 * Math.PI));
   return [x0 + f * (x1 - x0), y0 + f * (y1 - y0), a0 + f * turn];
 }
 const yawOf = (q) => 2 * Math.atan2(q.z, q.w);
