@@ -61,6 +61,7 @@ add_subdirectory(render)
 add_subdirectory(maps)
 add_subdirectory(export)
 add_subdirectory(run)
+add_subdirectory(service)
 add_subdirectory(cli)
 add_subdirectory(python)
 
@@ -69,7 +70,8 @@ add_subdirectory(python)
 add_library(itplan_all INTERFACE)
 target_link_libraries(itplan_all INTERFACE
   itplan_core itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline
-  itplan_planner itplan_placement itplan_io itplan_render itplan_maps itplan_export itplan_run itplan_run_export)
+  itplan_planner itplan_placement itplan_io itplan_render itplan_maps itplan_export itplan_run itplan_run_export
+  itplan_service)
 add_library(itplan::itplan ALIAS itplan_all)
 
 if(ITPLAN_BUILD_TESTS)

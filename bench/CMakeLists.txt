@@ -7,6 +7,19 @@
 function(itplan_benchmark name source)
   cmake_parse_arguments(arg "THIRD_PARTY_SHADOWS" "" "LIBRARIES" ${ARGN})
   add_executable(${name} ${source})
+  # --help prints the source's opening comment: what it measures and its usage.
+  file(READ ${source} content)
+  string(REGEX MATCH "^(//[^\n]*\n)+" head "${content}")
+  string(REGEX REPLACE "(^|\n)// ?" "\\1" help "${head}")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${source})
+  # Written only when it changes, so that a configure recompiles nothing.
+  file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/help/${name}/BenchHelp.hpp @ONLY CONTENT
+       "// Generated from ${source}'s opening comment.\n#pragma once\ninline constexpr const char* kBenchHelp = R\"itplan(${help})itplan\";\n")
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/help/${name} ${CMAKE_CURRENT_SOURCE_DIR})
+  if(ITPLAN_BUILD_TESTS)
+    add_test(NAME bench.help.${name} COMMAND ${name} --help)
+    set_tests_properties(bench.help.${name} PROPERTIES TIMEOUT 10 PASS_REGULAR_EXPRESSION "[A-Za-z]")
+  endif()
   target_link_libraries(${name} PRIVATE ${arg_LIBRARIES})
   target_compile_options(${name} PRIVATE ${ITPLAN_WARNINGS})
   # The generated worlds the tests share (tests/support/*World*.hpp).

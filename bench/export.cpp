@@ -5,6 +5,8 @@
 // schedule's length).
 //
 // Usage: itplan_bench_export [--sizes 25x6,100x20,250x50] [--rate HZ] (default 10)
+#include "Help.hpp"
+
 #include "support/FleetWorld.hpp"
 
 #include <itplan/export/Csv.hpp>
@@ -48,6 +50,7 @@ std::vector<bench::FleetSize> sizes_of(const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   std::string sizes = "25x6,100x20,250x50";
   double rate = 10.0;
   for (int i = 1; i + 1 < argc; i += 2) {

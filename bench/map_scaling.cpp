@@ -7,6 +7,8 @@
 // stages read about 1.
 //
 //   build/bench/itplan_bench_map_scaling [examples]
+#include "Help.hpp"
+
 #include <itplan/core/Rng.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -173,7 +175,8 @@ std::string nyc_scenario(const maps::ImportedMap& map) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   std::vector<Row> rows;
   for (const long n : {1000L, 10000L, 99000L}) rows.push_back(measure("coast, generated", generated_coast(n), NAN));
   const std::string zip = "/usr/lib/python3/dist-packages/geopandas/datasets/nybb_16a.zip";

@@ -8,6 +8,8 @@
 // in the same run.
 //
 // Usage: itplan_bench_narrow_water [WORLDS [SEEDS [SAMPLES]]]   (default 20 x 10, the default samples)
+#include "Help.hpp"
+
 #include <itplan/core/Rng.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/planner/Planner.hpp>
@@ -105,6 +107,7 @@ Outcome plan(const std::string& text, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const int worlds = argc > 1 ? std::atoi(argv[1]) : 20;
   const int seeds = argc > 2 ? std::atoi(argv[2]) : 10;
   const long samples_asked = argc > 3 ? std::atol(argv[3]) : 0;

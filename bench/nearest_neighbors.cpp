@@ -10,6 +10,8 @@
 // Usage: itplan_bench_knn [--quick]   (--quick: up to 10^5 poses)
 // Last lines: "case knn_N_poses: itplan/nanoflann time ratio R" and
 // ".../cgal ..." (R < 1: itplan is faster).
+#include "Help.hpp"
+
 #include <itplan/core/Rng.hpp>
 #include <itplan/graph/NearestNeighbors.hpp>
 
@@ -67,6 +69,7 @@ double d2(const Embedded& a, const Embedded& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const bool quick = argc > 1 && !std::strcmp(argv[1], "--quick");
   const double w = 1.118;  // a 2 m x 1 m box's bounding radius
   const std::size_t k = 10;

@@ -10,6 +10,8 @@
 //                            [--improve N (candidates per replanning)]
 //                            [--trace]     (each replanning to stderr)
 //                            [--out DIR]   (DIR/online.csv, DIR/online.svg)
+#include "Help.hpp"
+
 #include "support/FleetWorld.hpp"
 
 #include <itplan/core/Rng.hpp>
@@ -139,6 +141,7 @@ std::string plot(const std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   std::vector<double> sizes{100, 250}, rates{2, 5, 10, 20, 40};
   int payloads = 60;
   std::uint64_t seed = 1;

@@ -9,6 +9,8 @@
 //
 // Costs are planned, not estimated: each placement is resolved, then planned
 // with the Interaction Templates planner on the same seed.
+#include "Help.hpp"
+
 #include "support/PlacementWorlds.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -192,6 +194,7 @@ void compare(const std::string& name, const std::string& text, const std::string
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const std::string examples = argc > 1 ? argv[1] : "examples";
   std::printf(
       "| world | auto | dense (the limit) | random valid | by hand | auto s | auto evaluations | dense s | "

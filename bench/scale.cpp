@@ -12,6 +12,8 @@
 //                           [--insertion regret|order]  (the task tried next; default regret)
 //                           [--out DIR]   (DIR/scale.csv, DIR/scale.svg, DIR/worlds/*.yaml)
 //        itplan_bench_scale --replot DIR  (DIR/scale.svg again from DIR/scale.csv)
+#include "Help.hpp"
+
 #include "support/FleetWorld.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
@@ -242,6 +244,7 @@ std::string plot(const std::vector<Row>& rows) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   std::string sizes = "10x2,25x6,50x10,100x20,250x50,500x100,1000x200", method = "it", out, insertion = "regret";
   const std::uint64_t default_layout = bench::FleetSize{}.layout_seed;
   std::uint64_t layout = default_layout;

@@ -7,6 +7,8 @@
 //
 // Usage: itplan_bench_schedule EXAMPLES_DIR [LAYOUTS]: the cars' ratios
 // also over LAYOUTS yards of other boxes and payloads (1: the one yard).
+#include "Help.hpp"
+
 #include "support/LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -105,6 +107,7 @@ void print(const Row& r) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const std::string dir = argc > 1 ? argv[1] : "examples";
   std::printf("%-8s %6s %9s %9s %9s %8s %8s %6s %6s %9s\n", "world", "robots", "solved", "sched_s", "plan_s",
               "makespan", "estimate", "legs", "gives", "expanded");

@@ -12,6 +12,8 @@
 // timed runs once and returns a valid path.
 //
 // Usage: itplan_bench_search [--quick | --samples N]   Last lines: "case NAME: ... ratio R".
+#include "Help.hpp"
+
 #include "support/LargeWorld.hpp"
 #include "support/PerformanceWorlds.hpp"
 
@@ -156,6 +158,7 @@ double best_time(int rounds, F&& f, double& cost_sum) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   std::vector<long> sizes{50000, 500000};  // samples per layer: two layers make 10^5 and 10^6 vertices
   if (argc > 1 && !std::strcmp(argv[1], "--quick"))
     sizes = {20000};

@@ -16,6 +16,8 @@
 // at most a little longer than the true shortest path (taut any-angle paths
 // on such a grid are within about 1% of it): the ratios below err, by that
 // little, in smoothing's favour.
+#include "Help.hpp"
+
 #include "support/PlacementWorlds.hpp"
 
 #include <itplan/core/Rng.hpp>
@@ -215,6 +217,7 @@ Run plan(const io::LoadedScenario& loaded, bool smoothing, std::uint64_t seed) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const std::string examples = argc > 1 ? argv[1] : "examples";
   std::vector<std::pair<std::string, std::string>> worlds;
   for (const char* name : {"river", "field", "lake", "harbour", "tutorial"})

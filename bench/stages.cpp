@@ -5,6 +5,8 @@
 // printed first: these are absolute times on it.
 //
 // Usage: itplan_bench_stages EXAMPLES_DIR [--csv FILE] [--quick] [--series samples|robots|tasks|placements]
+#include "Help.hpp"
+
 #include "support/LargeWorld.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
@@ -72,6 +74,7 @@ std::string machine() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   std::string dir = "examples";
   std::FILE* csv = nullptr;
   bool quick = false;

@@ -9,6 +9,8 @@
 //
 // Usage: itplan_bench_validity_limit [poses]   (default 400000)
 // Last lines: "case NAME: itplan/loop time ratio R".
+#include "Help.hpp"
+
 #include "support/PerformanceWorlds.hpp"
 
 #include <itplan/geometry/FreeSpace.hpp>
@@ -127,6 +129,7 @@ double seconds(F&& f) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const long n = argc > 1 ? std::atol(argv[1]) : 400000;
   if (n <= 0) {
     std::fprintf(stderr, "usage: itplan_bench_validity_limit [poses > 0]\n");

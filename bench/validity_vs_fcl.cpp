@@ -5,6 +5,8 @@
 //
 // Usage: itplan_bench_validity [poses]   (default 200000)
 // Last lines: "case NAME: itplan/fcl time ratio R" (R < 1: itplan is faster).
+#include "Help.hpp"
+
 #include <itplan/geometry/FreeSpace.hpp>
 
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>
@@ -89,6 +91,7 @@ bool naive_valid(const std::vector<Polygon>& obstacles, const Bounds& b, double 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   const int poses = argc > 1 ? std::atoi(argv[1]) : 200000;
   const double length = 2.0, width = 1.0;
   std::printf("pose validity, %d random poses of a %.0f x %.0f m box in a 500 m x 500 m world\n", poses, length, width);

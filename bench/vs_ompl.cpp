@@ -26,6 +26,8 @@
 // found at steps of 2 mm of footprint travel.
 //
 // Usage: itplan_bench_vs_ompl [--quick] [--csv FILE]
+#include "Help.hpp"
+
 #include "support/PerformanceWorlds.hpp"
 
 #include <itplan/geometry/FreeSpace.hpp>
@@ -328,6 +330,7 @@ void print(const Case& c, const std::string& who, const Result& r, std::FILE* cs
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
   bool quick = false;
   std::FILE* csv = nullptr;
   for (int i = 1; i < argc; ++i) {

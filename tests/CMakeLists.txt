@@ -80,16 +80,20 @@ itplan_tests(planner
           planner/MakespanBoundTest.cpp planner/SessionTest.cpp planner/DetourGuidesTest.cpp planner/MixedFleetTest.cpp
   LIBRARIES itplan::planner itplan::io itplan_test_checker)
 itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io itplan_test_checker)
-itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp LIBRARIES itplan::io)
+itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp io/JsonTextTest.cpp
+  io/OutputFileTest.cpp LIBRARIES itplan::io)
 itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp LIBRARIES itplan::render itplan_test_checker)
 # GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
 find_package(GEOS CONFIG REQUIRED)
 itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp maps/GeorefTest.cpp
   LIBRARIES itplan::maps GEOS::geos_c COMMAND)
 itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run itplan_test_checker COMMAND)
+itplan_tests(service SOURCES service/PlanningServiceTest.cpp service/RequestPolicyTest.cpp
+  LIBRARIES itplan::service itplan_test_checker)
 itplan_tests(cli
   SOURCES cli/CliTest.cpp cli/CliOutputTest.cpp cli/CliBenchTest.cpp cli/CliPlaceTest.cpp cli/CliHardeningTest.cpp
-          cli/CliSimulateTest.cpp cli/CliServeTest.cpp
+          cli/CliSimulateTest.cpp cli/CliServeTest.cpp cli/CliServeHardeningTest.cpp
+          cli/CliOutputPlacesTest.cpp
   LIBRARIES itplan::io itplan_test_checker COMMAND)
 
 # No module includes a floor above its own (the layer rule, CONTRIBUTING.md).

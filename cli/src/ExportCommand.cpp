@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "PlanFile.hpp"
 
@@ -25,7 +26,11 @@ void add_export_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--format", options->format, "mcap, csv, geojson or gpkg (default: from --out's extension)")
       ->check(CLI::IsMember({"csv", "geojson", "gpkg", "mcap"}));
   cmd->add_option("--rate", options->rate, "Poses a second in the MCAP bag (default 10)")
-      ->check(CLI::Range(0.001, 1000.0));
+      ->check(number_check(0.001, 1000.0, "samples a second"));
+  cmd->add_option("--max-size", options->max_size_mb,
+                  "Megabytes an MCAP bag may take, as estimated before writing (default 2000); beyond, a lower "
+                  "--rate or a larger --max-size")
+      ->check(number_check(1.0, 1e9, "megabytes"));
   cmd->callback([options, &run] { run = [options] { return run_export(*options); }; });
 }
 
@@ -40,7 +45,8 @@ int run_export(const ExportOptions& options) {
   const std::optional<std::string> plan = read_plan_file(options.plan);
   if (!plan) return kBadInput;
   try {
-    run::write_export(loaded->scenario, *plan, options.plan, options.out, format, options.rate);
+    run::write_export(loaded->scenario, *plan, options.plan, options.out, format, options.rate,
+                      options.max_size_mb * 1e6);
   } catch (const io::InputError& e) {
     return report_bad_input(e, options.plan);
   } catch (const maps::GeorefError& e) {

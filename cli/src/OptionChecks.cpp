@@ -1,6 +1,8 @@
 #include "OptionChecks.hpp"
 
 #include <itplan/core/Numbers.hpp>
+#include <itplan/run/Simulation.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <charconv>
 #include <cstdint>
@@ -30,6 +32,29 @@ CLI::Validator seconds_check() {
         return {};
       },
       "SECONDS > 0", "seconds");
+}
+
+CLI::Validator number_check(double least, double most, const std::string& what) {
+  const std::string range = core::number_text(least) + " to " + core::number_text(most);
+  return CLI::Validator(
+      [least, most, what, range](std::string& text) -> std::string {
+        const auto value = core::parse_number(text);
+        if (!value || !(*value >= least) || !(*value <= most))
+          return "expected " + range + " " + what + ", found '" + text + "'";
+        return {};
+      },
+      "NUMBER in [" + range + "]", what);
+}
+
+CLI::Validator window_check() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        const auto value = core::parse_number(text);
+        if (!value || !(*value >= run::kMinWindow) || !(*value <= scenario::ScenarioLimits::max_time))
+          return "expected a window of 0.001 to 1e8 seconds, found '" + text + "'";
+        return {};
+      },
+      "SECONDS in [0.001, 1e8]", "window");
 }
 
 CLI::Validator metres_check() {

@@ -13,6 +13,12 @@ CLI::Validator seed_check();
 // A finite number of seconds above 0 ("nan" and "inf" are refused).
 CLI::Validator seconds_check();
 
+// A number from `least` to `most` ("nan" refused, which CLI::Range lets through).
+CLI::Validator number_check(double least, double most, const std::string& what);
+
+// simulate's --window: run::kMinWindow to the longest time a scenario holds.
+CLI::Validator window_check();
+
 // A finite number of metres, 0 or more ("nan" and "-1" are refused, without
 // CLI11's range message that prints the largest double in full).
 CLI::Validator metres_check();

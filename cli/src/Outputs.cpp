@@ -2,6 +2,9 @@
 
 #include "ExitStatus.hpp"
 
+#include <itplan/Error.hpp>
+#include <itplan/io/OutputFile.hpp>
+
 #include <unistd.h>
 #include <algorithm>
 #include <csignal>
@@ -67,6 +70,11 @@ std::optional<std::string> file_problem(const fs::path& file, std::initializer_l
   }
   std::error_code ec;
   if (fs::is_directory(file, ec)) return quoted(file) + " is a folder, expected a file";
+  try {
+    io::output_place(file);  // a block device, a link to nothing
+  } catch (const OutputError& e) {
+    return e.what();
+  }
   if (fs::exists(file, ec)) return std::nullopt;
   return ancestor_problem(file);
 }

@@ -2,19 +2,25 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "GuardedHttpServer.hpp"
 #include "OptionChecks.hpp"
 #include "Placing.hpp"
-#include "PlanningService.hpp"
 
 #include <itplan/run/Run.hpp>
+#include <itplan/service/PlanningService.hpp>
 
-#include <httplib.h>
+#include <arpa/inet.h>
+#include <netdb.h>
 #include <pthread.h>
 #include <spdlog/spdlog.h>
+#include <sys/socket.h>
+#include <unistd.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <thread>
@@ -22,12 +28,22 @@
 namespace itplan::cli {
 namespace {
 
-// Request bodies beyond this are refused (413) rather than read.
 constexpr std::size_t kMaxBody = 16u << 20;
 
-void reply(httplib::Response& res, const ServiceResponse& r) {
+void reply(httplib::Response& res, const service::Response& r) {
   res.status = r.status;
+  for (const auto& [name, value] : r.headers) res.set_header(name, value);
   res.set_content(r.body, r.content_type.c_str());
+}
+
+service::Request request_of(const httplib::Request& q) {
+  service::Request r;
+  r.method = q.method;
+  r.path = q.path;
+  for (const auto& [key, value] : q.params) r.params.emplace(key, value);  // the first of each
+  for (const auto& [key, value] : q.headers) r.headers.emplace_back(key, value);
+  r.body = q.body;
+  return r;
 }
 
 // Waits for SIGTERM or SIGINT (blocked in every other thread) and then
@@ -67,6 +83,43 @@ class SignalStop {
   std::atomic<bool> signalled_{false};
 };
 
+bool is_loopback(const std::string& host) {
+  in_addr v4{};
+  if (inet_pton(AF_INET, host.c_str(), &v4) == 1) return (ntohl(v4.s_addr) >> 24) == 127;
+  return host == "::1" || host == "localhost";
+}
+
+// The address as a URL writes it: [v6] in brackets.
+std::string url_host(const std::string& host) {
+  in6_addr v6{};
+  return inet_pton(AF_INET6, host.c_str(), &v6) == 1 ? "[" + host + "]" : host;
+}
+
+// Why binding host:port fails, as the system says it (httplib does not).
+std::string why_not_bound(const std::string& host, int port) {
+  addrinfo hints{}, *found = nullptr;
+  hints.ai_socktype = SOCK_STREAM;
+  hints.ai_flags = AI_PASSIVE;
+  const std::string service = std::to_string(port);
+  if (const int e = getaddrinfo(host.c_str(), service.c_str(), &hints, &found); e != 0) return gai_strerror(e);
+  std::string why = "unknown";
+  for (addrinfo* a = found; a; a = a->ai_next) {
+    const int sock = socket(a->ai_family, a->ai_socktype, a->ai_protocol);
+    if (sock < 0) {
+      why = std::strerror(errno);
+      continue;
+    }
+    const int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    const bool bound = bind(sock, a->ai_addr, a->ai_addrlen) == 0;
+    why = bound ? "it could be bound a moment later; try again" : std::strerror(errno);
+    close(sock);
+    if (!bound) break;
+  }
+  freeaddrinfo(found);
+  return why;
+}
+
 }  // namespace
 
 void add_serve_command(CLI::App& app, std::function<int()>& run) {
@@ -74,7 +127,8 @@ void add_serve_command(CLI::App& app, std::function<int()>& run) {
   CLI::App* cmd = app.add_subcommand(
       "serve", "The planning service: an online session behind a JSON HTTP API, with the live viewer at /");
   cmd->add_option("SCENARIO", options->scenario, "Scenario file (YAML, FORMATS version 1)")->required();
-  cmd->add_option("--host", options->host, "Address to listen on (another than 127.0.0.1 only when asked)")
+  cmd->add_option("--host", options->host,
+                  "Address to listen on (another than 127.0.0.1 only when asked: the API has no authentication)")
       ->capture_default_str();
   cmd->add_option("--port", options->port, "Port to listen on; 0: any free one (printed)")
       ->check(CLI::Range(0, 65535))
@@ -82,6 +136,19 @@ void add_serve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
   cmd->add_flag("--realtime", options->realtime,
                 "The clock follows the wall clock (seconds since the service started) instead of POST /advance");
+  cmd->add_option("--allow-host", options->allow_host,
+                  "A host name requests may address the service by (Host), besides IP addresses and localhost "
+                  "(repeatable; names are what DNS rebinding needs, so none is taken unless given)");
+  cmd->add_option("--request-time-limit", options->request_time_limit,
+                  "Seconds of planning a POST /tasks may take; tasks it leaves are answered timeout")
+      ->check(seconds_check())
+      ->capture_default_str();
+  cmd->add_option("--read-timeout", options->read_timeout, "Seconds a client has to send a whole request")
+      ->check(seconds_check())
+      ->capture_default_str();
+  cmd->add_option("--max-tasks", options->max_tasks, "Tasks a POST /tasks may hold (413 beyond)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   cmd->callback([options, &run] { run = [options] { return run_serve(*options); }; });
 }
 
@@ -89,11 +156,14 @@ int run_serve(const ServeOptions& options) {
   SignalStop signals;  // before any thread starts, so that all inherit the mask
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
-  httplib::Server server;
+  ConnectionLimits connection_limits;
+  connection_limits.read_deadline = std::chrono::milliseconds(static_cast<long>(options.read_timeout * 1e3));
+  connection_limits.max_request_bytes = kMaxBody + (64u << 10);
+  GuardedHttpServer server(connection_limits);
   core::CancelToken cancel;
   signals.start([&] {
     cancel.cancel();
-    server.stop();
+    server.shut_down();
   });
   run::RunOptions run_options;
   run_options.seed = options.seed;
@@ -103,7 +173,11 @@ int run_serve(const ServeOptions& options) {
   if (!maybe_built) return status;
   run::RunResult& built = *maybe_built;
   if (!built.planner || built.built != planner::Status::solved) return signals.signalled() ? kSolved : kTimeout;
-  PlanningService service(*built.planner, built.seed);
+  service::ServiceLimits limits;
+  limits.max_tasks = options.max_tasks;
+  limits.request_time_limit = options.request_time_limit;
+  limits.busy_wait = options.request_time_limit;
+  service::PlanningService service(*built.planner, built.seed, limits, cancel);
   if (options.realtime) {
     const auto start = std::chrono::steady_clock::now();
     service.set_clock_source(
@@ -117,27 +191,54 @@ int run_serve(const ServeOptions& options) {
     const int yes = 1;
     setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
-  server.Post("/tasks", [&](const httplib::Request& q, httplib::Response& r) { reply(r, service.post_tasks(q.body)); });
-  server.Post("/advance",
-              [&](const httplib::Request& q, httplib::Response& r) { reply(r, service.post_advance(q.body)); });
-  server.Get("/plan", [&](const httplib::Request&, httplib::Response& r) { reply(r, service.get_plan()); });
-  server.Get("/robots", [&](const httplib::Request& q, httplib::Response& r) {
-    reply(r, service.get_robots(q.has_param("t") ? std::optional(q.get_param_value("t")) : std::nullopt));
+  // What the policy refuses is answered before the body is read.
+  server.set_pre_routing_handler([&](const httplib::Request& q, httplib::Response& r) {
+    if (auto refused = service::refusal(service.policy(), request_of(q))) {
+      reply(r, *refused);
+      return httplib::Server::HandlerResponse::Handled;
+    }
+    return httplib::Server::HandlerResponse::Unhandled;
   });
-  server.Get("/version", [&](const httplib::Request&, httplib::Response& r) { reply(r, service.get_version()); });
-  server.Get("/", [&](const httplib::Request&, httplib::Response& r) { reply(r, service.get_viewer()); });
+  const auto handle = [&](const httplib::Request& q, httplib::Response& r) { reply(r, service.handle(request_of(q))); };
+  server.Get(".*", handle);
+  server.Post(".*", handle);
+  server.Put(".*", handle);
+  server.Patch(".*", handle);
+  server.Delete(".*", handle);
+  server.Options(".*", handle);
+  // Answers httplib makes itself (a malformed request line, a URI too long) in JSON too.
+  server.set_error_handler([](const httplib::Request&, httplib::Response& r) {
+    if (!r.body.empty()) return;
+    const std::string why = r.status == 413   ? "the body is larger than " + std::to_string(kMaxBody) + " bytes"
+                            : r.status == 414 ? "the URI is too long"
+                            : r.status == 404 ? "no such route"
+                                              : "a request that is not HTTP/1.1 as the service reads it";
+    r.set_content(service::error_response(r.status, "", why).body, "application/json");
+  });
   server.set_exception_handler([](const httplib::Request&, httplib::Response& r, std::exception_ptr) {
-    reply(r, {500, "{\"error\": \"internal error\"}\n"});
+    reply(r, service::error_response(500, "", "internal error"));
   });
 
   const int port = options.port == 0                                 ? server.bind_to_any_port(options.host)
                    : server.bind_to_port(options.host, options.port) ? options.port
                                                                      : -1;
   if (port < 0) {
-    std::cerr << "itplan: cannot listen on " << options.host << ":" << options.port << '\n';
+    std::cerr << "itplan: cannot listen on " << url_host(options.host) << ":" << options.port << ": "
+              << why_not_bound(options.host, options.port) << '\n';
     return kBadInput;
   }
-  std::cout << "itplan: serving " << options.scenario << " at http://" << options.host << ":" << port << "/"
+  server.widen_backlog(256);
+  service::RequestPolicy policy;
+  policy.port = port;
+  policy.allowed_names = options.allow_host;
+  policy.max_body = kMaxBody;
+  service.set_policy(policy);
+  if (!is_loopback(options.host))
+    std::cerr << "itplan: warning: listening on " << options.host
+              << ", beyond this machine: the API has no authentication, so anyone who can reach the port can add "
+                 "tasks and move the clock (docs/formats.md section 9: put a proxy with a token and TLS in front)\n";
+  if (const std::string note = service.start_note(); !note.empty()) spdlog::warn("{}", note);
+  std::cout << "itplan: serving " << options.scenario << " at http://" << url_host(options.host) << ":" << port << "/"
             << std::endl;
   if (!signals.signalled()) server.listen_after_bind();
   spdlog::info("stopped");

@@ -12,6 +12,7 @@
 #include <itplan/run/Run.hpp>
 #include <itplan/run/Simulation.hpp>
 
+#include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdio>
@@ -27,19 +28,18 @@ const std::vector<std::string>& simulate_output_names() {
   return names;
 }
 
+// Whole numbers, however long: a line is never cut.
 void print_summary(const run::SimulationSummary& s) {
-  char line[256];
-  std::snprintf(line, sizeof line, "delivered %d of %d payloads in %.2f s: %.1f an hour\n", s.delivered, s.payloads,
-                s.span_s, s.throughput_per_hour);
-  std::cout << line;
-  std::snprintf(line, sizeof line,
-                "service time: mean %.2f s, p95 %.2f s (offline, all known at 0: mean %.2f s; "
-                "online/offline %.3f)\n",
-                s.mean_service_s, s.p95_service_s, s.offline_mean_service_s, s.service_ratio);
-  std::cout << line;
-  std::snprintf(line, sizeof line, "replanning: %d times, p50 %.1f ms, p99 %.1f ms\n", s.replannings,
-                s.p50_replan_s * 1e3, s.p99_replan_s * 1e3);
-  std::cout << line;
+  std::cout << fmt::format("delivered {} of {} payloads in {:.2f} s: {:.1f} an hour\n", s.delivered, s.payloads,
+                           s.span_s, s.throughput_per_hour);
+  const std::string offline = s.offline_computed
+                                  ? fmt::format("offline, all known at 0: mean {:.2f} s; online/offline {:.3f}",
+                                                s.offline_mean_service_s, s.service_ratio)
+                                  : std::string("offline reference not computed: the time limit ran out");
+  std::cout << fmt::format("service time over the {} delivered: mean {:.2f} s, p95 {:.2f} s ({})\n", s.delivered,
+                           s.mean_service_s, s.p95_service_s, offline);
+  std::cout << fmt::format("replanning: {} times, p50 {:.1f} ms, p99 {:.1f} ms\n", s.replannings, s.p50_replan_s * 1e3,
+                           s.p99_replan_s * 1e3);
 }
 
 }  // namespace
@@ -65,7 +65,7 @@ void add_simulate_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--seed", options->seed, "Seed (default: the scenario's seed, else 1)")->check(seed_check());
   cmd->add_option("--window", options->window,
                   "Replan once per this many seconds, gathering the releases in it (default: at each release)")
-      ->check(seconds_check());
+      ->check(window_check());
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for the whole run; what it cuts short is not delivered (exit 1)")
       ->check(seconds_check());

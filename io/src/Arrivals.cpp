@@ -1,5 +1,6 @@
 #include <itplan/io/Arrivals.hpp>
 
+#include <itplan/io/JsonText.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <nlohmann/json.hpp>
@@ -15,11 +16,13 @@ namespace {
 
 // Larger files are refused rather than read (a stream of 100,000 payloads is some 10 MiB).
 constexpr std::uintmax_t kMaxArrivalsBytes = 64u << 20;
+// A task object nests two levels ({"start": [x, y]}); a list of them three.
+constexpr int kMaxArrivalDepth = 8;
 
 double number(const nlohmann::json& object, const char* key) {
   const auto& v = object.at(key);
   if (!v.is_number() || !std::isfinite(v.get<double>()))
-    throw ArrivalError(key, "expected a number, found " + v.dump());
+    throw ArrivalError(key, "expected a number, found " + json_excerpt(v));
   return v.get<double>();
 }
 
@@ -27,7 +30,7 @@ geometry::Point2 point(const nlohmann::json& object, const char* key) {
   const auto& v = object.at(key);
   if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() || !std::isfinite(v[0].get<double>()) ||
       !std::isfinite(v[1].get<double>()))
-    throw ArrivalError(key, "expected [x, y] (two numbers), found " + v.dump());
+    throw ArrivalError(key, "expected [x, y] (two numbers), found " + json_excerpt(v));
   return {v[0].get<double>(), v[1].get<double>()};
 }
 
@@ -55,7 +58,7 @@ scenario::Task arrival_from_json(const nlohmann::json& object, std::optional<dou
     if (!object.contains(key)) throw ArrivalError(key, "missing; a task needs a name, a start and a goal");
   scenario::Task task;
   if (!object["name"].is_string() || object["name"].get<std::string>().empty())
-    throw ArrivalError("name", "expected a non-empty string, found " + object["name"].dump());
+    throw ArrivalError("name", "expected a non-empty string, found " + json_excerpt(object["name"]));
   task.name = object["name"].get<std::string>();
   task.start = point(object, "start");
   task.goal = point(object, "goal");
@@ -67,8 +70,9 @@ scenario::Task arrival_from_json(const nlohmann::json& object, std::optional<dou
   } else {
     throw ArrivalError("release", "missing; each line of an arrivals file needs its release time in seconds");
   }
-  if (task.release < 0)
-    throw ArrivalError("release", "expected a release time of at least 0 seconds, found " + object["release"].dump());
+  if (task.release < 0 || task.release > scenario::ScenarioLimits::max_time)
+    throw ArrivalError("release", "expected a release time from 0 to " + seconds(scenario::ScenarioLimits::max_time) +
+                                      ", found " + seconds(task.release));
   return task;
 }
 
@@ -87,13 +91,10 @@ std::vector<scenario::Task> read_arrivals_text(const std::string& text, const st
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     nlohmann::json object;
     try {
-      object = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::parse_error& e) {
-      fail(number, static_cast<int>(std::min<std::size_t>(std::max<std::size_t>(e.byte, 1), line.size() + 1)), "",
-           "expected one JSON object a line: " + std::string(e.what()));
-      continue;
-    } catch (const nlohmann::json::exception& e) {  // a number too large for a double, say
-      fail(number, 1, "", "expected one JSON object a line: " + std::string(e.what()));
+      object = parse_json_text(line, kMaxArrivalDepth);
+    } catch (const JsonTextError& e) {
+      fail(number, static_cast<int>(std::min(e.offset + 1, line.size() + 1)), e.field,
+           "expected one JSON object a line: " + e.message);
       continue;
     }
     try {

@@ -1,4 +1,5 @@
 #include <itplan/Error.hpp>
+#include <itplan/io/OutputFile.hpp>
 #include <itplan/io/PlanWriter.hpp>
 
 #include <nlohmann/json.hpp>
@@ -170,28 +171,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  if (path.empty()) throw OutputError("expected a file name, found an empty path");
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) throw OutputError("cannot write '" + path.string() + "': it is a folder");
-  const fs::path temporary = path.string() + ".partial";
-  const auto fail = [&](const std::string& why) {
-    fs::remove(temporary, ec);  // never leave it behind
-    throw OutputError("cannot write '" + path.string() + "': " + why);
-  };
-  std::FILE* out = std::fopen(temporary.c_str(), "wb");
-  if (!out) {
-    const int error = errno;  // fopen made nothing to remove, unless it is not ours
-    throw OutputError("cannot write '" + path.string() + "': " + std::strerror(error));
-  }
-  const bool written = std::fwrite(text.data(), 1, text.size(), out) == text.size() && std::fflush(out) == 0;
-  const int write_error = errno;
-  const bool closed = std::fclose(out) == 0;
-  const int close_error = errno;
-  if (!written) fail(std::strerror(write_error));
-  if (!closed) fail(std::strerror(close_error));
-  fs::rename(temporary, path, ec);
-  if (ec) fail(ec.message());
+  write_output(path, [&](std::ostream& out) { out.write(text.data(), static_cast<std::streamsize>(text.size())); });
 }
 
 }  // namespace itplan::io

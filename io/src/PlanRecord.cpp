@@ -1,4 +1,6 @@
 #include <itplan/io/PlanRecord.hpp>
+
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/PlanText.hpp>
 
 #include <nlohmann/json.hpp>
@@ -115,6 +117,10 @@ class Reader {
       const json& e = events[i];
       PlanRecord::Event event;
       event.time = number(member(e, "time", path), path + ".time", 1e12);
+      // plan.json lists them in time order; the exports' streams rely on it.
+      if (!out.events.empty() && event.time < out.events.back().time)
+        reject(path + ".time", "expected events in time order: " + core::number_text(event.time) + " s comes after " +
+                                   core::number_text(out.events.back().time) + " s");
       event.kind = text(member(e, "event", path), path + ".event");
       if (event.kind != "pickup" && event.kind != "handoff" && event.kind != "dropoff")
         reject(path + ".event", "expected pickup, handoff or dropoff");

@@ -1,6 +1,7 @@
 #include <itplan/io/PlanText.hpp>
 
 #include <itplan/io/Diagnostic.hpp>
+#include <itplan/io/JsonText.hpp>
 
 #include <cstdlib>
 
@@ -11,30 +12,6 @@ namespace {
                             const std::string& message) {
   const auto [line, column] = line_column(text, offset);
   throw InputError({Diagnostic{scenario::Severity::error, file, line, column, "", message}});
-}
-
-// The first bracket that opens a level deeper than kMaxPlanDepth, if any.
-std::size_t too_deep_at(const std::string& text) {
-  int depth = 0;
-  bool in_string = false, escaped = false;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    if (in_string) {
-      if (escaped)
-        escaped = false;
-      else if (c == '\\')
-        escaped = true;
-      else if (c == '"')
-        in_string = false;
-    } else if (c == '"') {
-      in_string = true;
-    } else if (c == '[' || c == '{') {
-      if (++depth > kMaxPlanDepth) return i;
-    } else if (c == ']' || c == '}') {
-      --depth;
-    }
-  }
-  return std::string::npos;
 }
 
 // A JSON scanner just good enough to find where a key path's value starts;
@@ -156,7 +133,7 @@ std::pair<int, int> line_column(const std::string& text, std::size_t offset) {
 }
 
 nlohmann::json parse_plan_text(const std::string& text, const std::string& file) {
-  if (const std::size_t at = too_deep_at(text); at != std::string::npos)
+  if (const std::size_t at = first_too_deep(text, kMaxPlanDepth); at != std::string::npos)
     reject_at(text, file, at,
               "expected plan.json, found values nested more than " + std::to_string(kMaxPlanDepth) + " levels deep");
   try {

@@ -2,6 +2,7 @@
 
 #include <ogrsf_frmts.h>
 
+#include <itplan/io/OutputFile.hpp>
 #include <itplan/maps/Georef.hpp>
 #include <itplan/maps/PlanGeodata.hpp>
 
@@ -45,13 +46,20 @@ class Writer {
         throw GeorefError("world.georef.crs '" + georef->crs + "' is not a CRS GDAL knows");
       srs_->SetAxisMappingStrategy(OAMS_TRADITIONAL_GIS_ORDER);
     }
+    // Without a georef a GeoPackage would say "Undefined geographic SRS",
+    // and QGIS would read the metres as degrees: an engineering CRS in
+    // metres says what they are. (GeoJSON has no such CRS; it stays plain.)
+    local_.reset(new OGRSpatialReference());
+    local_->SetLocalCS("itplan local metres");
+    local_->SetLinearUnits(SRS_UL_METER, 1.0);
   }
 
   OGRLayer* layer(GDALDataset& d, const char* name, OGRwkbGeometryType type, std::span<const Field> a,
                   std::span<const Field> b = {}) const {
     char** options = nullptr;
     if (std::string(d.GetDriverName()) == "GeoJSON") options = CSLSetNameValue(options, "RFC7946", "NO");
-    OGRLayer* l = d.CreateLayer(name, srs_.get(), type, options);
+    const bool geopackage = std::string(d.GetDriverName()) == "GPKG";
+    OGRLayer* l = d.CreateLayer(name, srs_ ? srs_.get() : geopackage ? local_.get() : nullptr, type, options);
     CSLDestroy(options);
     if (!l) fail("cannot make the layer '" + std::string(name) + "'");
     std::map<std::string, bool> made;
@@ -79,6 +87,7 @@ class Writer {
   geometry::Point2 origin_;
   std::filesystem::path path_;
   map::SpatialRef srs_;
+  map::SpatialRef local_;  // for a GeoPackage without srs_
 };
 
 void set(OGRFeature& f, const char* field, const std::optional<double>& v) {
@@ -153,7 +162,10 @@ void write_plan_geodata(const io::PlanRecord& plan, const std::optional<geometry
   map::register_gdal();
   map::QuietGdal quiet;
   const Writer w(georef, path);
-  const std::string partial = path.string() + ".partial";
+  // GDAL makes files (a GeoPackage is a database): never a device or FIFO.
+  const io::OutputPlace place = io::output_place(path);
+  if (place.kind != io::OutputKind::file) w.fail("GeoJSON and GeoPackage are written to files, not devices or FIFOs");
+  const std::string partial = place.path.string() + ".partial";
   std::error_code ignored;
   std::filesystem::remove(partial, ignored);
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(format == GeodataFormat::geojson ? "GeoJSON" : "GPKG");
@@ -177,7 +189,7 @@ void write_plan_geodata(const io::PlanRecord& plan, const std::optional<geometry
       if (CPLGetLastErrorType() >= CE_Failure) w.fail("cannot write it out");
     }  // closed here: GDAL writes GeoJSON's closing brackets on close
     std::error_code ec;
-    std::filesystem::rename(partial, path, ec);
+    std::filesystem::rename(partial, place.path, ec);
     if (ec) w.fail(ec.message());
     done = true;
   } catch (...) {

@@ -119,7 +119,17 @@ std::vector<char> Session::begun(double now) const {
   return begun;
 }
 
+void Session::check_clock(double now) const {
+  if (!(now >= 0.0) || !(now <= scenario::ScenarioLimits::max_time))
+    throw UsageError("Session: expected a clock from 0 to " + std::to_string(scenario::ScenarioLimits::max_time) +
+                     " s, found " + std::to_string(now));
+  if (now < clock_)
+    throw UsageError("Session: the clock moves forward only; " + std::to_string(now) + " s is before the clock, " +
+                     std::to_string(clock_) + " s");
+}
+
 void Session::advance(double now) {
+  check_clock(now);
   if (commit(now)) replan({});
 }
 
@@ -181,7 +191,7 @@ void Session::finish() {
 }
 
 void Session::check_new(const std::vector<scenario::Task>& tasks) const {
-  std::vector<scenario::Problem> problems = scenario::check_tasks(planner_.scenario_, tasks);
+  std::vector<scenario::Problem> problems = scenario::check_tasks(planner_.scenario_, tasks, &planner_.spaces_);
   std::erase_if(problems, [](const scenario::Problem& p) { return p.severity != scenario::Severity::error; });
   std::set<std::string> names;
   for (const auto& t : plan_.queried) names.insert(t.name);
@@ -193,6 +203,7 @@ void Session::check_new(const std::vector<scenario::Task>& tasks) const {
 }
 
 const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, const core::StopCondition& stop) {
+  check_clock(now);
   check_new(tasks);
   const auto t0 = std::chrono::steady_clock::now();
   commit(now);

@@ -19,6 +19,7 @@ import argparse
 import contextlib
 import csv
 import os
+import re
 import sys
 
 import itertools
@@ -64,6 +65,21 @@ def _csv_text(column, value):
     return str(value)
 
 
+_KEY_PART = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*|[0-9]+")
+
+
+def check_key(key, origin="--set"):
+    """A key path of names and list indices joined by dots, nothing else: a
+    newline, a '#', a ':' or a quote would edit the YAML around the value
+    (a hidden setting, a setting commented out)."""
+    parts = str(key).split(".")
+    bad = next((p for p in parts if not _KEY_PART.fullmatch(p)), None)
+    if bad is not None:
+        raise SweepError(f"{origin} {key!r}: expected a key path of names (letters, digits, _ and -) and list "
+                         f"indices joined by dots, e.g. planner.samples or robots.0.start; found {bad!r}")
+    return str(key)
+
+
 def parse_setting(text):
     """`KEY=V1,V2,...` (a --set) as (key, [values]); each value read as YAML
     (400 an int, 2.5 a float, [5, 30, 0] a list, fast a string)."""
@@ -73,6 +89,7 @@ def parse_setting(text):
     key = key.strip()
     if not equals or not key or not values.strip():
         raise SweepError(f"--set {text!r}: expected KEY=VALUE[,VALUE...], e.g. planner.samples=400,800")
+    check_key(key)
     try:
         parsed = yaml.safe_load("[" + values + "]")
     except yaml.YAMLError as e:
@@ -87,7 +104,10 @@ def _flow_text(value):
     import yaml
 
     text = yaml.safe_dump(value, default_flow_style=True, width=float("inf"), allow_unicode=True, sort_keys=False)
-    return text.replace("\n...\n", "").strip()
+    text = text.replace("\n...\n", "").strip()
+    if "\n" in text or "\r" in text:  # a value must stay on its line, whatever it holds
+        raise SweepError(f"the value {value!r} does not fit on one line of YAML")
+    return text
 
 
 def _with_setting(text, key, value, where):
@@ -295,7 +315,7 @@ def _grid(grid):
         values = list(values)
         if not values:
             raise SweepError(f"grid {key}: expected at least one value")
-        out[str(key)] = values
+        out[check_key(key, "grid")] = values
     return out
 
 

@@ -13,6 +13,7 @@
 #include <itplan/planner/Session.hpp>
 #include <itplan/render/Picture.hpp>
 #include <itplan/run/Export.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -256,6 +257,12 @@ scenario::Task task_of(const py::dict& t, std::size_t i, double release) {
   };
   scenario::Task task;
   task.release = release;
+  for (const auto& [key, value] : t) {
+    const std::string name = py::str(key);
+    if (name != "name" && name != "start" && name != "goal" && name != "radius" && name != "release")
+      throw py::value_error("tasks[" + std::to_string(i) + "]: unknown key '" + name +
+                            "'; expected name, start, goal, radius, release");
+  }
   try {
     if (!t.contains("name") || !t.contains("start") || !t.contains("goal")) throw bad();
     task.name = py::cast<std::string>(t["name"]);
@@ -433,8 +440,14 @@ class PySession {
   }
 
  private:
-  static void check_now(double now) {
-    if (!(now >= 0 && std::isfinite(now))) throw py::value_error("now must be a number of seconds, at least 0");
+  void check_now(double now) {
+    if (!(now >= 0 && now <= scenario::ScenarioLimits::max_time))
+      throw py::value_error("now must be a number of seconds from 0 to " +
+                            std::to_string(scenario::ScenarioLimits::max_time));
+    const auto guard = locked();
+    if (now < open().clock())
+      throw py::value_error("now (" + std::to_string(now) + " s) is before the clock, " +
+                            std::to_string(open().clock()) + " s: the clock moves forward only");
   }
   std::unique_lock<std::mutex> locked() {
     std::unique_lock<std::mutex> busy(planner_.lock(), std::try_to_lock);
@@ -483,12 +496,14 @@ py::array_t<double> trajectory(const PyPlan& p, const std::string& robot, std::o
 
 // The plan in an export format (run/Export.hpp), as `itplan export` writes it.
 void export_plan(const PyPlan& p, const std::filesystem::path& path, const std::optional<std::string>& format,
-                 double rate) {
+                 double rate, double max_size_mb) {
   const run::ExportFormat chosen = run::export_format(path.string(), format);
   if (!chosen.format) throw py::value_error(chosen.problem);
   if (!(rate > 0) || !std::isfinite(rate)) throw py::value_error("rate must be a positive number of samples a second");
+  if (!(max_size_mb > 0) || !std::isfinite(max_size_mb)) throw py::value_error("max_size_mb must be a positive number");
   try {
-    run::write_export(p.planned->scenario, p.planned->json, "plan.json", path.string(), *chosen.format, rate);
+    run::write_export(p.planned->scenario, p.planned->json, "plan.json", path.string(), *chosen.format, rate,
+                      max_size_mb * 1e6);
   } catch (const maps::GeorefError& e) {
     throw py::value_error(e.what());
   }
@@ -599,9 +614,11 @@ PYBIND11_MODULE(_itplan, m) {
       .def("write_svg", &write_svg, py::arg("path"), "Writes the map with the plan, as plan.svg.")
       .def("write_html", &write_html, py::arg("path"), "Writes the animated viewer, as plan.html.")
       .def("export", &export_plan, py::arg("path"), py::arg("format") = py::none(), py::arg("rate") = 10.0,
-           "Writes the plan for other tools, as `itplan export` does: .csv trajectories (pandas), .geojson or "
-           ".gpkg on the map (QGIS; in world.georef's CRS); format csv, geojson or gpkg, else from the "
-           "extension.")
+           py::arg("max_size_mb") = run::kDefaultMaxExportBytes / 1e6,
+           "Writes the plan for other tools, as `itplan export` does: .mcap (ROS 2, Foxglove), .csv "
+           "trajectories (pandas), .geojson or .gpkg on the map (QGIS; in world.georef's CRS); format mcap, "
+           "csv, geojson or gpkg, else from the extension. An MCAP bag estimated larger than max_size_mb is "
+           "refused (OSError).")
       .def("__repr__", [](const PyPlan& p) {
         return "<itplan.Plan " + std::string(planner::to_string(p.planned->result.status)) + ", makespan " +
                std::to_string(p.planned->result.schedule.makespan) + " s>";

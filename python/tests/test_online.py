@@ -60,8 +60,21 @@ def test_a_session_borrows_its_planner_and_refuses_bad_tasks_unchanged():
         session.add([{"name": "far", "start": [500, 20], "goal": [95, 20]}], now=5.0)
     with pytest.raises(ValueError, match="now"):
         session.add([{"name": "x", "start": [5, 20], "goal": [95, 20]}], now=float("nan"))
+    with pytest.raises(ValueError, match="unknown key 'colour'"):
+        session.add([{"name": "x", "start": [5, 20], "goal": [95, 20], "colour": "red"}], now=0.0)
+    with pytest.raises(ValueError, match="no agent type can stand"):  # inside the river example's obstacle
+        session.add([{"name": "walled", "start": [22.5, 25], "goal": [95, 20], "radius": 0.5}], now=0.0)
+    with pytest.raises(ValueError, match="now must be"):
+        session.advance(1e300)
     assert without_timings(json.loads(session.plan().to_json())) == before
     assert session.clock == 0.0
+    session.advance(10.0)
+    # The clock moves forward only: going back is an error, not ignored.
+    with pytest.raises(ValueError, match="before the clock"):
+        session.advance(5.0)
+    with pytest.raises(ValueError, match="before the clock"):
+        session.add([{"name": "y", "start": [5, 20], "goal": [95, 20]}], now=5.0)
+    assert session.clock == 10.0
     session.close()
     with pytest.raises(RuntimeError, match="closed"):
         session.plan()

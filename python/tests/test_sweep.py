@@ -300,12 +300,23 @@ def test_bad_settings_are_sentences_before_any_trial(tmp_path):
                              ("planner.sampels=300", "sampels"),
                              ("agent_types.lorry.speed=2", "has no key agent_types.lorry"),
                              ("robots.9.start=[1,2,0]", "has no robots.9"),
-                             ("planner.samples=-5", "planner.samples")):
+                             ("planner.samples=-5", "planner.samples"),
+                             # A key that would edit the YAML around its value: a hidden
+                             # setting after a newline, the setting commented out by '#'.
+                             ("planner.samples\n  k=3", "expected a key path"),
+                             ("planner.samples #=3", "expected a key path"),
+                             ("planner.k: 99, samples=3", "expected a key path")):
         run = sweep(river, "--trials", "1", "--set", setting, "--out", str(out))
         assert run.returncode == 2, (setting, run.stdout, run.stderr)
         assert message in run.stderr, (setting, run.stderr)
         assert "Traceback" not in run.stderr
         assert not os.path.exists(out) and not os.path.exists(str(out) + ".partial")
+
+
+def test_a_grid_key_that_is_not_a_key_path_is_refused():
+    for key in ("planner.samples\nk", "planner.#samples", "planner..samples", "robots.0.start: [1, 2]"):
+        with pytest.raises(itplan.sweep.SweepError, match="expected a key path"):
+            list(itplan.sweep.iter_rows([os.path.join(EXAMPLES, "river.yaml")], 1, grid={key: [300]}))
 
 
 def test_rows_are_written_as_they_finish_and_kept_when_interrupted(cluster, tmp_path):

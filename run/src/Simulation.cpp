@@ -1,7 +1,9 @@
 #include <itplan/run/Simulation.hpp>
 
+#include <itplan/Error.hpp>
 #include <itplan/core/Rng.hpp>
 #include <itplan/geometry/World.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -67,46 +69,61 @@ std::vector<scenario::Task> poisson_stream(const planner::Planner& planner, doub
 }
 
 Simulation simulate(planner::Planner& planner, std::vector<scenario::Task> tasks, const SimulationOptions& options) {
+  if (options.window && !(*options.window >= kMinWindow && *options.window <= scenario::ScenarioLimits::max_time))
+    throw UsageError("simulate: expected a window from " + std::to_string(kMinWindow) + " to " +
+                     std::to_string(scenario::ScenarioLimits::max_time) + " s, found " +
+                     std::to_string(*options.window));
   std::stable_sort(tasks.begin(), tasks.end(),
                    [](const scenario::Task& a, const scenario::Task& b) { return a.release < b.release; });
   Simulation sim;
   sim.tasks = tasks;
   std::vector<double> replan_of(tasks.size(), 0.0);
+  std::size_t revealed = 0;  // tasks given to the session before the stop
   {
     planner::Session session(planner);
     // Releases together (equal, or in one window) are planned at once: at
     // the release, or when the window closes.
     std::size_t i = 0;
-    while (i < tasks.size()) {
-      const double at = options.window && *options.window > 0
-                            ? (std::floor(tasks[i].release / *options.window) + 1.0) * *options.window
-                            : tasks[i].release;
-      std::size_t j = i;
+    while (i < tasks.size() && !options.stop.expired()) {
+      const double at =
+          options.window ? (std::floor(tasks[i].release / *options.window) + 1.0) * *options.window : tasks[i].release;
+      std::size_t j = i + 1;  // the window holds tasks[i] even where rounding says otherwise
       while (j < tasks.size() && (options.window ? tasks[j].release < at : tasks[j].release == at)) ++j;
-      session.add({tasks.begin() + static_cast<std::ptrdiff_t>(i), tasks.begin() + static_cast<std::ptrdiff_t>(j)}, at,
-                  options.stop);
+      session.add({tasks.begin() + static_cast<std::ptrdiff_t>(i), tasks.begin() + static_cast<std::ptrdiff_t>(j)},
+                  std::max(at, session.clock()), options.stop);
       for (std::size_t k = i; k < j; ++k) replan_of[k] = session.replannings().back().seconds;
       i = j;
     }
+    revealed = i;
     session.finish();
     sim.history = session.history();
     sim.replannings = session.replannings();
   }
-  sim.offline = planner.plan({.tasks = tasks, .stop = options.stop});
+  // The reference only when there is time for it: a plan cut short is no reference.
+  sim.offline_computed = !options.stop.expired();
+  if (sim.offline_computed) sim.offline = planner.plan({.tasks = tasks, .stop = options.stop});
+  sim.offline_computed = sim.offline_computed && !options.stop.expired();
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const int t = static_cast<int>(i);
     ArrivalRow row;
     row.task = tasks[i].name;
     row.release = tasks[i].release;
-    row.pickup = event_time(sim.history, t, schedule::EventKind::pickup);
-    row.delivered = event_time(sim.history, t, schedule::EventKind::dropoff);
-    if (row.delivered >= 0) row.service_time = row.delivered - row.release;
     row.replan_s = replan_of[i];
-    const planner::TaskPlan* plan = plan_of(sim.history, t);
-    row.status = plan ? planner::to_string(plan->status) : "unscheduled";
+    if (i < revealed) {
+      row.pickup = event_time(sim.history, t, schedule::EventKind::pickup);
+      row.delivered = event_time(sim.history, t, schedule::EventKind::dropoff);
+      if (row.delivered >= 0) row.service_time = row.delivered - row.release;
+      const planner::TaskPlan* plan = plan_of(sim.history, t);
+      row.status = plan ? planner::to_string(plan->status) : "unscheduled";
+    } else {
+      row.status = planner::to_string(planner::Status::timeout);  // never revealed: the run stopped first
+    }
     sim.rows.push_back(std::move(row));
   }
   sim.summary = summarise(sim.rows, sim.offline, static_cast<int>(sim.replannings.size()));
+  sim.summary.offline_computed = sim.offline_computed;
+  if (!sim.offline_computed) sim.summary.offline_delivered = 0, sim.summary.offline_mean_service_s = 0.0;
+  if (!sim.offline_computed) sim.summary.service_ratio = 0.0;
   return sim;
 }
 
@@ -170,18 +187,20 @@ std::string arrivals_csv(const std::vector<ArrivalRow>& rows) {
 }
 
 std::string summary_json(const SimulationSummary& s) {
-  const nlohmann::json j = {
-      {"payloads", s.payloads},
-      {"delivered", s.delivered},
-      {"span_s", s.span_s},
-      {"throughput_per_hour", s.throughput_per_hour},
-      {"mean_service_s", s.mean_service_s},
-      {"p95_service_s", s.p95_service_s},
-      {"p50_replan_s", s.p50_replan_s},
-      {"p99_replan_s", s.p99_replan_s},
-      {"replannings", s.replannings},
-      {"offline", {{"delivered", s.offline_delivered}, {"mean_service_s", s.offline_mean_service_s}}},
-      {"service_ratio", s.service_ratio}};
+  const nlohmann::json j = {{"payloads", s.payloads},
+                            {"delivered", s.delivered},
+                            {"span_s", s.span_s},
+                            {"throughput_per_hour", s.throughput_per_hour},
+                            {"mean_service_s", s.mean_service_s},
+                            {"p95_service_s", s.p95_service_s},
+                            {"p50_replan_s", s.p50_replan_s},
+                            {"p99_replan_s", s.p99_replan_s},
+                            {"replannings", s.replannings},
+                            {"offline",
+                             {{"delivered", s.offline_delivered},
+                              {"mean_service_s", s.offline_mean_service_s},
+                              {"computed", s.offline_computed}}},
+                            {"service_ratio", s.service_ratio}};
   return j.dump(2) + "\n";
 }
 

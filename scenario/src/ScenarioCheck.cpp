@@ -65,8 +65,10 @@ class Checker {
     return std::move(out_);
   }
 
-  // For a scenario that passed run(): only `tasks`, at key paths "tasks[i]...".
-  std::vector<Problem> run_tasks(const std::vector<Task>& tasks) {
+  // For a scenario that passed run(): only `tasks`, at key paths "tasks[i]...",
+  // their points checked against `spaces` when given.
+  std::vector<Problem> run_tasks(const std::vector<Task>& tasks, const std::vector<geometry::FreeSpace>* spaces) {
+    borrowed_spaces_ = spaces;
     check_tasks(tasks);
     return std::move(out_.problems);
   }
@@ -467,9 +469,10 @@ class Checker {
   // Whether some agent type can stand within `radius` of `point`; if none can,
   // why not at the point itself, for each type.
   std::optional<std::string> why_nobody_stands_near(const Point2& point, double radius) const {
-    if (out_.free_spaces.empty()) return std::nullopt;
+    const std::vector<geometry::FreeSpace>& spaces = borrowed_spaces_ ? *borrowed_spaces_ : out_.free_spaces;
+    if (spaces.empty()) return std::nullopt;
     const double golden = std::numbers::pi * (3.0 - std::sqrt(5.0));
-    for (const auto& space : out_.free_spaces) {
+    for (const auto& space : spaces) {
       for (int k = 0; k <= kTaskDiscPoints; ++k) {
         // k = 0 is the point itself; then a sunflower spiral over the disc.
         const double r = k == 0 ? 0.0 : radius * std::sqrt((k - 0.5) / kTaskDiscPoints);
@@ -482,7 +485,7 @@ class Checker {
       }
     }
     std::string why;
-    for (const auto& space : out_.free_spaces)
+    for (const auto& space : spaces)
       why += (why.empty() ? "" : "; ") + space.agent_type().name + ": " + space.explain({point.x(), point.y(), 0.0});
     return why;
   }
@@ -497,6 +500,8 @@ class Checker {
         error(path + ".name", "expected a task name");
       else if (!seen.insert(t.name).second)
         error(path + ".name", "task '" + t.name + "' is defined twice");
+      else if (std::any_of(t.name.begin(), t.name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; }))
+        error(path + ".name", "expected a name without control characters (U+0000 to U+001F)");
       if (bounds_ok_) {
         if (!s_.world.bounds.contains(t.start))
           error(path + ".start", "point " + point_text(t.start) + " lies outside the world bounds");
@@ -504,8 +509,9 @@ class Checker {
           error(path + ".goal", "point " + point_text(t.goal) + " lies outside the world bounds");
       }
       check_positive(path + ".radius", t.radius, "radius");
-      if (!(t.release >= 0.0) || !std::isfinite(t.release))
-        error(path + ".release", "expected a release time of at least 0 seconds, found " + num(t.release));
+      if (!(t.release >= 0.0) || !(t.release <= ScenarioLimits::max_time))
+        error(path + ".release", "expected a release time from 0 to " + num(ScenarioLimits::max_time) +
+                                     " seconds, found " + num(t.release));
       if (!bounds_ok_ || !(t.radius > 0.0) || !std::isfinite(t.radius)) continue;
       for (const bool at_start : {true, false}) {
         const Point2& p = at_start ? t.start : t.goal;
@@ -564,6 +570,7 @@ class Checker {
   bool bounds_ok_ = true;
   std::size_t geometry_errors_ = 0;  // problems of the world, or a type's name, terrain or footprint
   int unreachable_points_ = 0;       // task points no type can stand near, found so far
+  const std::vector<geometry::FreeSpace>* borrowed_spaces_ = nullptr;  // run_tasks: the caller's
 };
 
 }  // namespace
@@ -574,8 +581,9 @@ bool ScenarioCheck::ok() const {
 
 ScenarioCheck check_scenario(const Scenario& scenario) { return Checker(scenario).run(); }
 
-std::vector<Problem> check_tasks(const Scenario& scenario, const std::vector<Task>& tasks) {
-  return Checker(scenario).run_tasks(tasks);
+std::vector<Problem> check_tasks(const Scenario& scenario, const std::vector<Task>& tasks,
+                                 const std::vector<geometry::FreeSpace>* free_spaces) {
+  return Checker(scenario).run_tasks(tasks, free_spaces);
 }
 
 namespace {

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <poll.h>
 #include <signal.h>
+#include <sys/inotify.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -150,42 +152,61 @@ TEST(CliOutput, ValidateBuildsTheTemplates) {
 // terminal or ssh session, Ctrl-\\.
 class CliSignal : public ::testing::TestWithParam<int> {};
 
+// The run is caught in the middle of writing: stopped (SIGSTOP) as soon as
+// inotify tells that its roadmap.graphml.partial was made, which takes some
+// 10 ms to fill (a dense roadmap); tried again in the rare run that
+// renamed it first. Then the signal, and the run resumed to meet it.
 TEST_P(CliSignal, WhileWritingLeavesNoPartialFile) {
   const int signal = GetParam();
-  // plan.json.partial is a FIFO: opening it to write blocks until a reader
-  // comes, so the run is caught in the middle of writing, deterministically.
-  const fs::path dir = fresh_temp_dir("itplan-cli-signal");
-  fs::create_directories(dir);
-  const fs::path partial = dir / "plan.json.partial";
-  ASSERT_EQ(::mkfifo(partial.c_str(), 0600), 0);
-  const pid_t child = ::fork();
-  ASSERT_GE(child, 0);
-  if (child == 0) {
-    const rlimit no_core{0, 0};  // SIGQUIT would dump one
-    ::setrlimit(RLIMIT_CORE, &no_core);
-    const std::string out = dir.string();
-    ::execl(itplan_exe(), "itplan", "plan", kRiver.c_str(), "--out", out.c_str(), "-q", static_cast<char*>(nullptr));
-    ::_exit(127);
-  }
-  // Wait (at most 60 s) until the run blocks opening the FIFO: its wait
-  // channel in /proc is then the kernel's wait_for_partner.
-  int status = 0;
-  bool exited = false;
-  for (int i = 0; i < 600; ++i) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    if (::waitpid(child, &status, WNOHANG) == child) {
-      exited = true;
-      break;
+  std::string text = slurp(kRiver);
+  const auto at = text.find("samples: 400");
+  ASSERT_NE(at, std::string::npos);
+  const std::string dense = write_temp("river-dense.yaml", text.replace(at, 12, "samples: 6000"));
+  bool caught = false;
+  for (int attempt = 0; attempt < 10 && !caught; ++attempt) {
+    const fs::path dir = fresh_temp_dir("itplan-cli-signal");
+    fs::create_directories(dir);
+    const fs::path partial = dir / "roadmap.graphml.partial";
+    const int watch = inotify_init1(IN_CLOEXEC);
+    ASSERT_GE(watch, 0);
+    ASSERT_GE(inotify_add_watch(watch, dir.c_str(), IN_CREATE), 0);
+    const pid_t child = ::fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+      const rlimit no_core{0, 0};  // SIGQUIT would dump one
+      ::setrlimit(RLIMIT_CORE, &no_core);
+      const std::string out = dir.string();
+      ::execl(itplan_exe(), "itplan", "plan", dense.c_str(), "--out", out.c_str(), "--graphml", "-q",
+              static_cast<char*>(nullptr));
+      ::_exit(127);
     }
-    if (slurp("/proc/" + std::to_string(child) + "/wchan").find("wait_for_partner") != std::string::npos) break;
+    // Events until the partial appears (at most 120 s: the run plans first).
+    bool made = false;
+    for (int waited = 0; waited < 1200 && !made; ++waited) {
+      pollfd p{watch, POLLIN, 0};
+      if (::poll(&p, 1, 100) <= 0) continue;
+      alignas(inotify_event) char buffer[4096];
+      const ssize_t n = ::read(watch, buffer, sizeof buffer);
+      for (ssize_t offset = 0; offset < n;) {
+        const auto* e = reinterpret_cast<const inotify_event*>(buffer + offset);
+        if (e->len > 0 && std::string(e->name) == partial.filename().string()) made = true;
+        offset += static_cast<ssize_t>(sizeof(inotify_event) + e->len);
+      }
+    }
+    if (made) ::kill(child, SIGSTOP);
+    ::close(watch);
+    caught = made && fs::exists(partial);
+    ::kill(child, caught ? signal : SIGKILL);
+    ::kill(child, SIGCONT);
+    int status = 0;
+    ASSERT_EQ(::waitpid(child, &status, 0), child);
+    if (!caught) continue;
+    EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal) << status;
+    EXPECT_FALSE(fs::exists(fs::symlink_status(partial)));
+    EXPECT_FALSE(fs::exists(dir / "roadmap.graphml"));
+    fs::remove_all(dir);
   }
-  ASSERT_FALSE(exited) << "the run ended before it blocked on the FIFO";
-  ::kill(child, signal);
-  ASSERT_EQ(::waitpid(child, &status, 0), child);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == signal);
-  EXPECT_FALSE(fs::exists(fs::symlink_status(partial)));
-  EXPECT_FALSE(fs::exists(dir / "plan.json"));
-  fs::remove_all(dir);
+  EXPECT_TRUE(caught) << "ten runs renamed their partial file before they could be stopped";
 }
 
 INSTANTIATE_TEST_SUITE_P(Signals, CliSignal, ::testing::Values(SIGINT, SIGTERM, SIGHUP, SIGQUIT));

@@ -98,6 +98,61 @@ TEST(CliSimulate, AnArrivalsFileErrorIsLocatedAndNothingIsWritten) {
   EXPECT_EQ(itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --rate 2").status, 2);
 }
 
+TEST(CliSimulate, DeepLinesHugeTimesAndTinyWindowsAreBadInputNotCrashesOrHangs) {
+  const fs::path dir = fresh_temp_dir("simulate-bounds");
+  const std::string river = kExamples + "river.yaml";
+  const std::string deep =
+      write_temp("arrivals-deep.jsonl", "{\"name\": \"a\", \"start\": " + std::string(70000, '[') +
+                                            std::string(70000, ']') + ", \"goal\": [95, 30], \"release\": 0}\n");
+  const CommandRun d = itplan("simulate " + river + " --out " + dir.string() + " --arrivals " + deep);
+  EXPECT_EQ(d.status, 2) << d.err.substr(0, 300);
+  EXPECT_NE(d.err.find(deep + ":1:"), std::string::npos) << d.err.substr(0, 300);
+  EXPECT_NE(d.err.find("start: expected one JSON object a line: expected values nested at most"), std::string::npos)
+      << d.err.substr(0, 300);
+  const std::string late = write_temp(
+      "arrivals-late.jsonl", "{\"name\": \"a\", \"start\": [5, 30], \"goal\": [95, 30], \"release\": 1e300}\n");
+  const CommandRun l = itplan("simulate " + river + " --out " + dir.string() + " --arrivals " + late);
+  EXPECT_EQ(l.status, 2);
+  EXPECT_NE(l.err.find(late + ":1:51: error: release: expected a release time from 0 to 1e+08 s"), std::string::npos)
+      << l.err;
+  for (const std::string window : {"1e-14", "0", "nan", "-3", "1e300"}) {
+    const CommandRun w = itplan("simulate " + river + " --out " + dir.string() + " --window " + window);
+    EXPECT_EQ(w.status, 2) << window;
+    EXPECT_NE(w.err.find("expected a window of 0.001 to 1e8 seconds"), std::string::npos) << w.err;
+  }
+  EXPECT_FALSE(fs::exists(dir / "plan.json"));
+}
+
+TEST(CliSimulate, ATimeLimitThatRunsOutSaysWhatWasNotComputed) {
+  const fs::path dir = fresh_temp_dir("simulate-limit");
+  std::string lines;
+  for (int i = 0; i < 2000; ++i)
+    lines += "{\"name\": \"p" + std::to_string(i) + "\", \"start\": [5, " + std::to_string(5 + i % 50) +
+             "], \"goal\": [95, " + std::to_string(5 + (i * 7) % 50) + "], \"release\": " + std::to_string(i) + "}\n";
+  const std::string file = write_temp("arrivals-many.jsonl", lines);
+  const CommandRun r =
+      itplan("simulate " + kExamples + "river.yaml --out " + dir.string() + " --arrivals " + file + " --time-limit 1");
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.out.find("offline reference not computed: the time limit ran out"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("online/offline 0.000"), std::string::npos) << r.out;
+  const nlohmann::json summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["offline"]["computed"], false);
+  EXPECT_LT(summary["delivered"].get<int>(), 2000);
+  EXPECT_NE(r.out.find("over the " + std::to_string(summary["delivered"].get<int>()) + " delivered"), std::string::npos)
+      << r.out;
+  // Every line of arrivals.csv whole, the tasks never revealed `timeout`.
+  std::istringstream csv(slurp(dir / "arrivals.csv"));
+  std::string row;
+  int rows = 0, timeouts = 0;
+  std::getline(csv, row);
+  while (std::getline(csv, row)) {
+    ++rows;
+    timeouts += row.ends_with(",timeout");
+  }
+  EXPECT_EQ(rows, 2000);
+  EXPECT_GT(timeouts, 0);
+}
+
 TEST(CliSimulate, TheScenarioTasksArriveAtTheirReleasesAndAWindowGathersThem) {
   const fs::path dir = fresh_temp_dir("simulate-window");
   const std::string file = write_temp("arrivals-window.jsonl",

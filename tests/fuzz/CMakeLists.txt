@@ -13,3 +13,7 @@ target_link_options(fuzz_map_import PRIVATE -fsanitize=fuzzer)
 add_executable(fuzz_arrivals FuzzArrivals.cpp)
 target_link_libraries(fuzz_arrivals PRIVATE itplan::io)
 target_link_options(fuzz_arrivals PRIVATE -fsanitize=fuzzer)
+
+add_executable(fuzz_service_request FuzzServiceRequest.cpp)
+target_link_libraries(fuzz_service_request PRIVATE itplan::service)
+target_link_options(fuzz_service_request PRIVATE -fsanitize=fuzzer)

@@ -127,7 +127,7 @@ TEST(LoaderErrors, DetoursThatAreNotTrueOrFalseAreRejected) {
 TEST(LoaderErrors, ANegativeReleaseIsRejectedWhereItStands) {
   const std::string text = with_line(31, "  - {name: package, start: [5, 30], goal: [95, 30], release: -5}");
   EXPECT_TRUE(
-      rejects_at(text, 31, column_of(text, 31, "-5"), "expected a release time of at least 0 seconds, found -5"));
+      rejects_at(text, 31, column_of(text, 31, "-5"), "expected a release time from 0 to 100000000 seconds, found -5"));
 }
 
 TEST(LoaderErrors, AnUnknownInsertionIsRejectedNamingTheChoices) {

@@ -24,8 +24,9 @@ from viewer_browser import Page, browser, robot_problems, scene_of  # noqa: E402
 
 def request(url, body=None):
     data = None if body is None else json.dumps(body).encode()
-    with urllib.request.urlopen(urllib.request.Request(url, data=data, method="POST" if data else "GET"),
-                                timeout=60) as reply:
+    headers = {"Content-Type": "application/json"} if data else {}
+    with urllib.request.urlopen(urllib.request.Request(url, data=data, method="POST" if data else "GET",
+                                                       headers=headers), timeout=60) as reply:
         return reply.read().decode()
 
 

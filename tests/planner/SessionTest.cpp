@@ -240,9 +240,13 @@ TEST(Session, HistoryBeforeTheEndHoldsWhatIsCommitted) {
   EXPECT_LT(event_time(h, 1, schedule::EventKind::pickup), 0.0);
   const CheckReport report = online.check(h);
   EXPECT_TRUE(report.ok()) << report.str();
-  // The clock never goes back.
-  session.advance(1.0);
+  // The clock never goes back, nor beyond its bound: refused, changing nothing.
+  EXPECT_THROW(session.advance(1.0), UsageError);
+  EXPECT_THROW(session.advance(std::nan("")), UsageError);
+  EXPECT_THROW(session.advance(1e300), UsageError);
+  EXPECT_THROW(session.add({task("back", 14, 30, 80, 50, 1.0)}, 1.0), UsageError);
   EXPECT_EQ(session.clock(), 5.0);
+  EXPECT_EQ(session.plan().queried.size(), 2u);
 }
 
 TEST(Session, BadTasksChangeNothing) {

@@ -178,6 +178,7 @@ std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, c
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>" + html_escape(title) +
          "</title>\n<style>\n" + viewer::kStyle + "</style>\n</head>\n<body>\n";
+  out += options.viewer_prelude;
   out +=
       "<div id=\"controls\"><button id=\"play\" type=\"button\">Play</button>"
       "<select id=\"speed\" aria-label=\"speed\"><option value=\"auto\">auto</option><option value=\"1\">1x</option>"

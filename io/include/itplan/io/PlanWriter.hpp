@@ -30,9 +30,10 @@ std::string roadmap_graphml(const scenario::Scenario& scenario, const graph::Roa
 std::string gzip(const std::string& text);
 
 // Writes through a temporary file (PATH.partial) and a rename, so that a
-// reader never sees half a file. On any failure (a full disk, a folder where
-// the file goes, an empty path) the temporary is removed and OutputError
-// says why, naming `path`.
+// reader never sees half a file; a device or FIFO is written in place
+// (io/OutputFile.hpp). On any failure (a full disk, a folder where the file
+// goes, an empty path) the temporary is removed and OutputError says why,
+// naming `path`.
 void write_file_atomically(const std::filesystem::path& path, const std::string& text);
 
 }  // namespace itplan::io

@@ -66,7 +66,10 @@ class Session {
   ~Session();
 
   double clock() const { return clock_; }
-  // Moves the clock to `now` (never back) and commits what has begun by then.
+  // Moves the clock to `now` and commits what has begun by then. The clock
+  // moves forward only, to at most ScenarioLimits::max_time: UsageError,
+  // changing nothing, for a `now` before the clock, beyond it, or NaN (as
+  // for add()).
   void advance(double now);
   // advance(now), then plans the new tasks with every task not yet begun
   // around what is committed; no robot moves before `now` for them. A task
@@ -102,6 +105,7 @@ class Session {
   // change the past.
   bool commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end);
   void check_new(const std::vector<scenario::Task>& tasks) const;
+  void check_clock(double now) const;
   // The scheduler's detour guides for the tasks at order_[from, to), just
   // committed: they are never scheduled again.
   void forget_guides(std::size_t from, std::size_t to);

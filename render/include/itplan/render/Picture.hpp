@@ -73,6 +73,9 @@ std::string obstacle_colour_hex();
 struct PictureOptions {
   double map_width_px = 1000;  // the world's width on the picture
   bool roadmaps = true;        // draw the roadmap edges the drawing holds
+  // The viewer only: a script (with its <script> tags) run before the
+  // viewer's own, which may set location.hash first (serve's live following).
+  std::string viewer_prelude = {};
 };
 
 std::string map_svg(const scenario::Scenario& scenario, const PlanDrawing& drawing, const PictureOptions& options = {});

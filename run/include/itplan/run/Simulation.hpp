@@ -23,9 +23,15 @@ namespace itplan::run {
 std::vector<scenario::Task> poisson_stream(const planner::Planner& planner, double per_minute, int count,
                                            std::uint64_t seed);
 
+// The shortest window: one replanning a millisecond is already more than
+// any stream needs.
+inline constexpr double kMinWindow = 1e-3;
+
 struct SimulationOptions {
-  std::optional<double> window;  // seconds; none: replan at each release
-  core::StopCondition stop{};    // the whole run; what it cuts short is not delivered
+  std::optional<double> window;  // seconds, kMinWindow to max_time (UsageError else); none: replan at each release
+  // The whole run: tasks not yet revealed when it stops are `timeout`, and
+  // the offline reference is then not computed.
+  core::StopCondition stop{};
 };
 
 // One task of the run, as arrivals.csv has it.
@@ -51,13 +57,15 @@ struct SimulationSummary {
   int replannings = 0;
   int offline_delivered = 0;
   double offline_mean_service_s = 0.0;
-  double service_ratio = 0.0;  // online mean / offline mean (0 when the offline mean is 0)
+  double service_ratio = 0.0;    // online mean / offline mean (0 when the offline mean is 0)
+  bool offline_computed = true;  // false: the time limit ran out first (its figures are then 0)
 };
 
 struct Simulation {
   std::vector<scenario::Task> tasks;  // in release order
   planner::PlanResult history;        // the executed plan
-  planner::PlanResult offline;        // the clairvoyant reference
+  planner::PlanResult offline;        // the clairvoyant reference (when offline_computed)
+  bool offline_computed = false;
   std::vector<planner::Replanning> replannings;
   std::vector<ArrivalRow> rows;  // one a task, in release order
   SimulationSummary summary;

@@ -30,6 +30,9 @@ struct ScenarioLimits {
   // paths are written one pose per resolution along their curves.
   static constexpr double max_car_steps_per_edge = 1e5;
   static constexpr std::size_t max_polygon_points = 100'000;
+  // Any time in seconds (a release, the online clock): about three years,
+  // where a double still resolves microseconds.
+  static constexpr double max_time = 1e8;
 };
 
 enum class Severity { warning, error };
@@ -53,8 +56,11 @@ ScenarioCheck check_scenario(const Scenario& scenario);
 
 // The rules of the scenario's `tasks` applied to other tasks, for a scenario
 // check_scenario accepted: names of their own, points in the bounds, radii
-// above 0. Paths are "tasks[i].radius", indices into `tasks`.
-std::vector<Problem> check_tasks(const Scenario& scenario, const std::vector<Task>& tasks);
+// above 0; with `free_spaces` (the scenario's, one per agent type, as
+// check_scenario built them), points some type can stand near. Paths are
+// "tasks[i].radius", indices into `tasks`.
+std::vector<Problem> check_tasks(const Scenario& scenario, const std::vector<Task>& tasks,
+                                 const std::vector<geometry::FreeSpace>* free_spaces = nullptr);
 
 // A scenario (or a query's tasks) that the checks reject; every problem with
 // its key path, and all of them in what().

@@ -1,0 +1,30 @@
+// Writing an output where the user said, without harm to what is there: a
+// regular file (or none yet) is written through PATH.partial, made anew,
+// and a rename, so that a reader never sees half a file; a character
+// device or a FIFO (/dev/null, /dev/stdout, a pipe) is written in place,
+// as there is nothing to rename over; a symbolic link is followed to its
+// target. A folder, a block device, a socket and a link to nothing are
+// refused. Every failure (a full disk, /dev/full) is an OutputError naming
+// the path, and leaves no .partial behind.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <ostream>
+
+namespace itplan::io {
+
+enum class OutputKind { file, stream };  // stream: a device or FIFO, written in place
+
+struct OutputPlace {
+  std::filesystem::path path;  // the link's target, for a link
+  OutputKind kind = OutputKind::file;
+};
+
+// Where `path` is written, or OutputError saying why it cannot be.
+OutputPlace output_place(const std::filesystem::path& path);
+
+// Writes what `write` puts into the stream to `path`, as above.
+void write_output(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
+
+}  // namespace itplan::io

@@ -1,0 +1,296 @@
+#include <itplan/service/PlanningService.hpp>
+
+#include <itplan/Error.hpp>
+#include <itplan/io/Arrivals.hpp>
+#include <itplan/io/JsonText.hpp>
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/render/Picture.hpp>
+#include <itplan/scenario/ScenarioCheck.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <charconv>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace itplan::service {
+
+using nlohmann::json;
+
+struct PlanningService::Snapshot {
+  long version = 0;
+  double clock = 0.0;
+  scenario::Scenario scenario;  // with the session's tasks
+  planner::PlanResult plan;
+  std::string plan_text;
+  std::vector<std::string> robot_names;
+};
+
+namespace {
+
+Response ok(const json& body) { return {200, body.dump(-1, ' ', false, json::error_handler_t::replace) + "\n"}; }
+
+double event_time(const planner::PlanResult& r, int task, schedule::EventKind kind) {
+  for (const auto& e : r.schedule.events)
+    if (e.task == task && e.kind == kind) return e.time;
+  return -1.0;
+}
+
+json time_or_null(double t) { return t >= 0 ? json(t) : json(nullptr); }
+
+std::string seconds_text(double t) {
+  std::ostringstream out;
+  out << t;
+  return out.str();
+}
+
+// A number of seconds as text, all of it ("12abc", "nan" are not).
+std::optional<double> seconds_of(const std::string& text) {
+  double value = 0.0;
+  const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) return std::nullopt;
+  return value;
+}
+
+// A field of the request from a scenario key path: "tasks[i].goal" is
+// "goal", or "[i].goal" in a list.
+std::string request_field(const std::string& path, bool list) {
+  const auto open = path.find('['), close = path.find(']');
+  if (open == std::string::npos || close == std::string::npos) return path;
+  const std::string key = close + 2 <= path.size() ? path.substr(close + 2) : "";
+  return list ? path.substr(open, close - open + 1) + (key.empty() ? "" : "." + key) : key;
+}
+
+Response busy(double waited) {
+  Response r = error_response(
+      429, "", "busy: another state change is under way (waited " + seconds_text(waited) + " s); try again");
+  r.headers.push_back({"Retry-After", "1"});
+  return r;
+}
+
+const char* const kRoutes = "GET /plan, GET /robots?t=T, GET /version, GET /, POST /tasks, POST /advance";
+
+}  // namespace
+
+PlanningService::PlanningService(planner::Planner& planner, std::uint64_t seed, ServiceLimits limits,
+                                 core::CancelToken cancel)
+    : planner_(planner), seed_(seed), limits_(limits), cancel_(std::move(cancel)), session_(planner) {
+  publish();
+}
+
+PlanningService::~PlanningService() = default;
+
+std::string PlanningService::start_note() const {
+  const std::size_t n = planner_.scenario().tasks.size();
+  if (n == 0) return {};
+  return "the scenario's " + std::to_string(n) + (n == 1 ? " task is" : " tasks are") +
+         " not served: the service plans only what is posted to /tasks";
+}
+
+std::shared_ptr<const PlanningService::Snapshot> PlanningService::snapshot() const {
+  const std::lock_guard<std::mutex> guard(snapshot_lock_);
+  return snapshot_;
+}
+
+void PlanningService::publish() {
+  auto s = std::make_shared<Snapshot>();
+  s->version = version_;
+  s->clock = session_.clock();
+  s->scenario = planner_.scenario();
+  s->scenario.tasks = session_.plan().queried;  // files and pictures name the session's tasks
+  s->plan = session_.plan();
+  s->plan_text = io::plan_json(s->scenario, s->plan, seed_);
+  for (const auto& robot : planner_.scenario().robots) s->robot_names.push_back(robot.name);
+  const std::lock_guard<std::mutex> guard(snapshot_lock_);
+  snapshot_ = std::move(s);
+}
+
+void PlanningService::catch_up() {
+  if (!wall_) return;
+  const double now = std::min(wall_(), scenario::ScenarioLimits::max_time);
+  if (now > session_.clock()) session_.advance(now);
+}
+
+double PlanningService::clock_now(const Snapshot& s) const {
+  return wall_ ? std::max(s.clock, std::min(wall_(), scenario::ScenarioLimits::max_time)) : s.clock;
+}
+
+Response PlanningService::handle(const Request& request) {
+  if (auto refused = refusal(policy_, request)) return *refused;
+  const std::string& path = request.path;
+  const bool get = request.method == "GET" || request.method == "HEAD";
+  const bool post = request.method == "POST";
+  if (path == "/tasks" || path == "/advance") {
+    if (post) return path == "/tasks" ? post_tasks(request.body) : post_advance(request.body);
+  } else if (path == "/plan" || path == "/robots" || path == "/version" || path == "/") {
+    if (get) {
+      if (path == "/plan") return get_plan();
+      if (path == "/version") return get_version();
+      if (path == "/") return get_viewer();
+      const auto t = request.params.find("t");
+      return get_robots(t == request.params.end() ? std::nullopt : std::optional(t->second));
+    }
+  } else {
+    return error_response(404, "", "no such route: " + path + "; the routes are " + kRoutes);
+  }
+  Response r = error_response(405, "", request.method + " is not taken at " + path + "; the routes are " + kRoutes);
+  r.headers.push_back({"Allow", path == "/tasks" || path == "/advance" ? "POST" : "GET, HEAD"});
+  return r;
+}
+
+Response PlanningService::post_tasks(const std::string& body) {
+  json parsed;
+  try {
+    parsed = io::parse_json_text(body, limits_.max_depth);
+  } catch (const io::JsonTextError& e) {
+    return error_response(400, e.field, e.message);
+  }
+  const bool list = parsed.is_array();
+  if (list && parsed.empty()) return error_response(400, "", "expected at least one task");
+  const std::size_t count = list ? parsed.size() : 1;
+  if (count > static_cast<std::size_t>(limits_.max_tasks))
+    return error_response(413, "",
+                          "expected at most " + std::to_string(limits_.max_tasks) + " tasks a request, found " +
+                              std::to_string(count) + "; post them in several requests");
+
+  const auto waited_from = std::chrono::steady_clock::now();
+  std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
+  if (!guard.try_lock_for(std::chrono::duration<double>(limits_.busy_wait)))
+    return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
+  if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
+  catch_up();
+  const double clock = session_.clock();
+  std::vector<scenario::Task> tasks;
+  const json items = list ? parsed : json::array({parsed});
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string where = list ? "[" + std::to_string(i) + "]" : "";
+    const auto field = [&](const std::string& key) {
+      return where.empty() ? key : where + (key.empty() ? "" : "." + key);
+    };
+    try {
+      tasks.push_back(io::arrival_from_json(items[i], clock));
+    } catch (const io::ArrivalError& e) {
+      return error_response(400, field(e.field), e.message);
+    }
+    // A release before the clock would count waiting that never was.
+    if (tasks.back().release < clock)
+      return error_response(400, field("release"),
+                            "expected no earlier than the clock, " + seconds_text(clock) + " s; found " +
+                                seconds_text(tasks.back().release) + " (leave it out for the clock)");
+  }
+  const int first = static_cast<int>(session_.plan().queried.size());
+  core::StopCondition stop = core::StopCondition::after(limits_.request_time_limit);
+  stop.cancelled_by(cancel_);
+  try {
+    session_.add(tasks, clock, stop);
+  } catch (const scenario::InvalidScenario& e) {
+    const scenario::Problem& p = e.problems().front();
+    return error_response(400, request_field(p.path, list), p.message);
+  }
+  ++version_;
+  publish();
+  json out = json::array();
+  const planner::PlanResult& plan = session_.plan();
+  for (int t = first; t < static_cast<int>(plan.queried.size()); ++t) {
+    const planner::TaskPlan& task = plan.tasks[t];
+    json entry = {{"task", plan.queried[t].name},
+                  {"status", planner::to_string(task.status)},
+                  {"release", plan.queried[t].release},
+                  {"pickup", time_or_null(event_time(plan, t, schedule::EventKind::pickup))},
+                  {"delivered", time_or_null(event_time(plan, t, schedule::EventKind::dropoff))}};
+    if (task.status != planner::Status::solved) {
+      std::string why = task.message;
+      if (task.status == planner::Status::timeout)
+        why += (why.empty() ? "" : "; ") + std::string("planning took longer than the service's limit of ") +
+               seconds_text(limits_.request_time_limit) +
+               " s a request (serve --request-time-limit); it is planned again with the next tasks posted";
+      entry["message"] = why;
+    }
+    out.push_back(std::move(entry));
+  }
+  return ok({{"clock", session_.clock()}, {"tasks", out}});
+}
+
+Response PlanningService::post_advance(const std::string& body) {
+  json parsed;
+  try {
+    parsed = io::parse_json_text(body, limits_.max_depth);
+  } catch (const io::JsonTextError& e) {
+    return error_response(400, e.field, e.message);
+  }
+  if (!parsed.is_object() || !parsed.contains("now"))
+    return error_response(400, "now", "missing; expected {\"now\": SECONDS}");
+  for (const auto& [key, value] : parsed.items())
+    if (key != "now") return error_response(400, key, "unknown key; expected only now");
+  const json& now_value = parsed["now"];
+  if (!now_value.is_number() || !std::isfinite(now_value.get<double>()))
+    return error_response(400, "now", "expected a number of seconds, found " + io::json_excerpt(now_value));
+  const double now = now_value.get<double>();
+  if (now > scenario::ScenarioLimits::max_time)
+    return error_response(400, "now",
+                          "expected at most " + seconds_text(scenario::ScenarioLimits::max_time) + " s, found " +
+                              io::json_excerpt(now_value));
+  const auto waited_from = std::chrono::steady_clock::now();
+  std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
+  if (!guard.try_lock_for(std::chrono::duration<double>(limits_.busy_wait)))
+    return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
+  if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
+  catch_up();
+  if (now < session_.clock())
+    return error_response(400, "now",
+                          "expected no earlier than the clock, " + seconds_text(session_.clock()) + " s; found " +
+                              io::json_excerpt(now_value));
+  session_.advance(now);
+  ++version_;
+  publish();
+  return ok({{"clock", session_.clock()}});
+}
+
+Response PlanningService::get_plan() const { return {200, snapshot()->plan_text}; }
+
+Response PlanningService::get_robots(const std::optional<std::string>& t) const {
+  const auto s = snapshot();
+  double at = clock_now(*s);
+  if (t) {
+    const auto value = seconds_of(*t);
+    if (!value || *value < 0 || *value > scenario::ScenarioLimits::max_time)
+      return error_response(400, "t",
+                            "expected a time from 0 to " + seconds_text(scenario::ScenarioLimits::max_time) +
+                                " seconds, found '" + *t + "'");
+    at = *value;
+  }
+  json robots = json::array();
+  const auto& schedule = s->plan.schedule;
+  for (std::size_t r = 0; r < schedule.robots.size() && r < s->robot_names.size(); ++r) {
+    const geometry::Pose2 p = schedule.robots[r].at(at);
+    robots.push_back({{"robot", s->robot_names[r]}, {"pose", {p.x, p.y, p.theta}}});
+  }
+  return ok({{"t", at}, {"robots", robots}});
+}
+
+Response PlanningService::get_version() const {
+  const auto s = snapshot();
+  return ok({{"version", s->version}, {"clock", clock_now(*s)}});
+}
+
+Response PlanningService::get_viewer() const {
+  const auto s = snapshot();
+  const double clock = clock_now(*s);
+  // Live: opens at the clock, follows it, and reloads when the plan changes.
+  const std::string clock_text = std::to_string(clock);
+  render::PictureOptions options;
+  options.viewer_prelude = "<script>\n(function () {\n  const version = " + std::to_string(s->version) +
+                           ";\n  let clock = " + clock_text +
+                           ";\n  if (!location.hash) location.hash = 't=" + clock_text +
+                           "';\n  setInterval(async function () {\n    try {\n"
+                           "      const v = await (await fetch('/version')).json();\n"
+                           "      if (v.clock !== clock) { clock = v.clock; location.hash = 't=' + clock; }\n"
+                           "      if (v.version !== version) location.reload();\n"
+                           "    } catch (e) { /* the service stopped: stay as it was */ }\n"
+                           "  }, 1000);\n})();\n</script>\n";
+  return {200, render::plan_html(s->scenario, render::drawing_of(s->scenario, s->plan), s->plan_text, "/plan", options),
+          "text/html; charset=utf-8"};
+}
+
+}  // namespace itplan::service
