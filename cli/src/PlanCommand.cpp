@@ -265,6 +265,7 @@ int run_plan(const PlanOptions& options) {
       return kSolved;
     case planner::Status::infeasible:
     case planner::Status::unscheduled:
+    case planner::Status::pending:  // a session's, never a plan's
       return kInfeasible;
     case planner::Status::timeout:
     case planner::Status::cancelled:

@@ -54,7 +54,7 @@ bool same_until(const schedule::Trajectory& a, const schedule::Trajectory& b, do
 TaskPlan not_begun(int task, const std::string& name, double clock) {
   TaskPlan plan;
   plan.task = task;
-  plan.status = Status::unscheduled;
+  plan.status = Status::pending;
   plan.message = "task '" + name + "': not begun by t = " + std::to_string(clock) + " s";
   return plan;
 }

@@ -15,6 +15,8 @@ const char* to_string(Status status) {
       return "timeout";
     case Status::cancelled:
       return "cancelled";
+    case Status::pending:
+      return "pending";
   }
   return "unknown";
 }

@@ -591,7 +591,8 @@ PYBIND11_MODULE(_itplan, m) {
                      made_by_the_module_only())
       .def_property_readonly(
           "status", [](const PyPlan& p) { return std::string(planner::to_string(p.planned->result.status)); },
-          "'solved', 'infeasible', 'unscheduled' or 'timeout'.")
+          "'solved', 'infeasible', 'unscheduled' or 'timeout'; 'pending' in a session's history while a task "
+          "has not begun.")
       .def_property_readonly(
           "seed", [](const PyPlan& p) { return p.planned->seed; }, "The seed it was planned with.")
       .def_property_readonly(
@@ -655,7 +656,7 @@ PYBIND11_MODULE(_itplan, m) {
       .def("finish", &PySession::finish, "Commits everything planned: the history is then the whole plan.")
       .def("plan", &PySession::plan, "The plan as it stands: what is committed and what is planned.")
       .def("history", &PySession::history,
-           "The committed part as a Plan: committed tasks solved, the others unscheduled (not begun).")
+           "The committed part as a Plan: committed tasks as planned, the others 'pending' (not begun by the clock).")
       .def_property_readonly("clock", &PySession::clock, "The session's clock, in seconds.")
       .def("close", &PySession::close, "Ends the session; the Planner plans again.")
       .def("__repr__",

@@ -235,7 +235,8 @@ TEST(Session, HistoryBeforeTheEndHoldsWhatIsCommitted) {
   EXPECT_FALSE(session.committed(1));
   const planner::PlanResult h = session.history();
   EXPECT_EQ(h.tasks[0].status, planner::Status::solved);
-  EXPECT_EQ(h.tasks[1].status, planner::Status::unscheduled);
+  EXPECT_EQ(h.tasks[1].status, planner::Status::pending);
+  EXPECT_EQ(online.json(h)["tasks"][1]["status"], "pending");
   EXPECT_NE(h.tasks[1].message.find("not begun"), std::string::npos);
   EXPECT_LT(event_time(h, 1, schedule::EventKind::pickup), 0.0);
   const CheckReport report = online.check(h);

@@ -86,7 +86,7 @@ class Session {
   // stands: what is committed and what is planned after it.
   const PlanResult& plan() const { return plan_; }
   // The committed part: every committed task with its plan, the others
-  // unscheduled ("not begun"), and the trajectories as far as they are
+  // pending ("not begun"), and the trajectories as far as they are
   // committed; with the makespan's lower bound over the committed tasks.
   PlanResult history() const;
   bool committed(int task) const;

@@ -13,8 +13,10 @@ namespace itplan::planner {
 // roadmap, or no robot of a needed type can reach it); unscheduled (a flow
 // and robots exist, but no collision-free schedule was found within the
 // coordinator's limits); timeout (the time limit ran out first); cancelled
-// (the caller's CancelToken was raised; never written by the command line).
-enum class Status { solved, infeasible, unscheduled, timeout, cancelled };
+// (the caller's CancelToken was raised; never written by the command line);
+// pending (a session's task planned but not begun by the clock: in its
+// history, where only what has begun is committed; never in a batch plan).
+enum class Status { solved, infeasible, unscheduled, timeout, cancelled, pending };
 const char* to_string(Status status);
 // The status of work a stop condition cut short.
 Status status_of(core::StopReason reason);
