@@ -6,9 +6,11 @@
 #include "Outputs.hpp"
 #include "PlanFile.hpp"
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/maps/Georef.hpp>
 #include <itplan/run/Export.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
@@ -53,7 +55,12 @@ int run_export(const ExportOptions& options) {
     std::cerr << options.scenario << ": " << e.what() << '\n';
     return kBadInput;
   }
-  std::cout << "wrote " << options.out << " (" << exports::to_string(format) << ")\n";
+  std::error_code ec;
+  const auto bytes =
+      std::filesystem::is_regular_file(options.out, ec) ? std::filesystem::file_size(options.out, ec) : 0;
+  std::cout << "wrote " << options.out << " (" << exports::to_string(format);
+  if (bytes > 0 && !ec) std::cout << ", " << core::number_text(static_cast<double>(bytes) / 1e6, 3) << " MB";
+  std::cout << ")\n";
   return kSolved;
 }
 

@@ -130,8 +130,15 @@ int run_simulate(const SimulateOptions& options) {
   }
   print_summary(sim.summary);
   std::cout << "wrote " << wrote << '\n';
+  // Each payload not delivered, the first ten by name (a stream cut short leaves thousands).
+  std::vector<std::string> missed;
   for (const auto& row : sim.rows)
-    if (row.delivered < 0) std::cerr << options.scenario << ": payload " << row.task << " was not delivered\n";
+    if (row.delivered < 0) missed.push_back(row.task + " (" + row.status + ")");
+  for (std::size_t i = 0; i < missed.size() && i < 10; ++i)
+    std::cerr << options.scenario << ": payload " << missed[i] << " was not delivered\n";
+  if (missed.size() > 10)
+    std::cerr << options.scenario << ": and " << missed.size() - 10
+              << " more payloads were not delivered (arrivals.csv)\n";
   return sim.summary.delivered == sim.summary.payloads ? kSolved : kInfeasible;
 }
 
