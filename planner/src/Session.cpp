@@ -1,6 +1,7 @@
 #include <itplan/planner/Session.hpp>
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/graph/Prm.hpp>
 #include <itplan/planner/Coordinator.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
@@ -55,7 +56,7 @@ TaskPlan not_begun(int task, const std::string& name, double clock) {
   TaskPlan plan;
   plan.task = task;
   plan.status = Status::pending;
-  plan.message = "task '" + name + "': not begun by t = " + std::to_string(clock) + " s";
+  plan.message = "task '" + name + "': not begun by t = " + core::number_text(clock) + " s";
   return plan;
 }
 
@@ -121,11 +122,11 @@ std::vector<char> Session::begun(double now) const {
 
 void Session::check_clock(double now) const {
   if (!(now >= 0.0) || !(now <= scenario::ScenarioLimits::max_time))
-    throw UsageError("Session: expected a clock from 0 to " + std::to_string(scenario::ScenarioLimits::max_time) +
-                     " s, found " + std::to_string(now));
+    throw UsageError("Session: expected a clock from 0 to " + core::number_text(scenario::ScenarioLimits::max_time) +
+                     " s, found " + core::number_text(now));
   if (now < clock_)
-    throw UsageError("Session: the clock moves forward only; " + std::to_string(now) + " s is before the clock, " +
-                     std::to_string(clock_) + " s");
+    throw UsageError("Session: the clock moves forward only; " + core::number_text(now) + " s is before the clock, " +
+                     core::number_text(clock_) + " s");
 }
 
 void Session::advance(double now) {

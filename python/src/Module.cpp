@@ -3,6 +3,7 @@
 #include "Planning.hpp"
 #include "Views.hpp"
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/Diagnostic.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -443,11 +444,11 @@ class PySession {
   void check_now(double now) {
     if (!(now >= 0 && now <= scenario::ScenarioLimits::max_time))
       throw py::value_error("now must be a number of seconds from 0 to " +
-                            std::to_string(scenario::ScenarioLimits::max_time));
+                            core::number_text(scenario::ScenarioLimits::max_time));
     const auto guard = locked();
     if (now < open().clock())
-      throw py::value_error("now (" + std::to_string(now) + " s) is before the clock, " +
-                            std::to_string(open().clock()) + " s: the clock moves forward only");
+      throw py::value_error("now (" + core::number_text(now) + " s) is before the clock, " +
+                            core::number_text(open().clock()) + " s: the clock moves forward only");
   }
   std::unique_lock<std::mutex> locked() {
     std::unique_lock<std::mutex> busy(planner_.lock(), std::try_to_lock);

@@ -1,6 +1,7 @@
 #include <itplan/run/Simulation.hpp>
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/core/Rng.hpp>
 #include <itplan/geometry/World.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
@@ -70,9 +71,9 @@ std::vector<scenario::Task> poisson_stream(const planner::Planner& planner, doub
 
 Simulation simulate(planner::Planner& planner, std::vector<scenario::Task> tasks, const SimulationOptions& options) {
   if (options.window && !(*options.window >= kMinWindow && *options.window <= scenario::ScenarioLimits::max_time))
-    throw UsageError("simulate: expected a window from " + std::to_string(kMinWindow) + " to " +
-                     std::to_string(scenario::ScenarioLimits::max_time) + " s, found " +
-                     std::to_string(*options.window));
+    throw UsageError("simulate: expected a window from " + core::number_text(kMinWindow) + " to " +
+                     core::number_text(scenario::ScenarioLimits::max_time) + " s, found " +
+                     core::number_text(*options.window));
   std::stable_sort(tasks.begin(), tasks.end(),
                    [](const scenario::Task& a, const scenario::Task& b) { return a.release < b.release; });
   Simulation sim;

@@ -1,6 +1,7 @@
 #include <itplan/service/PlanningService.hpp>
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/Arrivals.hpp>
 #include <itplan/io/JsonText.hpp>
 #include <itplan/io/PlanWriter.hpp>
@@ -12,7 +13,6 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 namespace itplan::service {
 
@@ -39,11 +39,7 @@ double event_time(const planner::PlanResult& r, int task, schedule::EventKind ki
 
 json time_or_null(double t) { return t >= 0 ? json(t) : json(nullptr); }
 
-std::string seconds_text(double t) {
-  std::ostringstream out;
-  out << t;
-  return out.str();
-}
+std::string seconds_text(double t) { return core::number_text(t); }
 
 // A number of seconds as text, all of it ("12abc", "nan" are not).
 std::optional<double> seconds_of(const std::string& text) {
@@ -204,7 +200,7 @@ Response PlanningService::post_tasks(const std::string& body) {
       if (task.status == planner::Status::timeout)
         why += (why.empty() ? "" : "; ") + std::string("planning took longer than the service's limit of ") +
                seconds_text(limits_.request_time_limit) +
-               " s a request (serve --request-time-limit); it is planned again with the next tasks posted";
+               " s a request (serve --request-time-limit); post fewer tasks at a time";
       entry["message"] = why;
     }
     out.push_back(std::move(entry));
@@ -278,7 +274,7 @@ Response PlanningService::get_viewer() const {
   const auto s = snapshot();
   const double clock = clock_now(*s);
   // Live: opens at the clock, follows it, and reloads when the plan changes.
-  const std::string clock_text = std::to_string(clock);
+  const std::string clock_text = core::exact_text(clock);  // as JSON and JavaScript read it
   render::PictureOptions options;
   options.viewer_prelude = "<script>\n(function () {\n  const version = " + std::to_string(s->version) +
                            ";\n  let clock = " + clock_text +

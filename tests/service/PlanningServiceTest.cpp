@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <clocale>
 #include <future>
 #include <thread>
 
@@ -182,6 +183,17 @@ TEST(PlanningService, TheClockMovesForwardWithinItsBound) {
   EXPECT_EQ(s.service->handle(robots).status, 200);
   robots.params["t"] = "1e300";
   EXPECT_EQ(s.service->handle(robots).status, 400);
+}
+
+TEST(PlanningService, TheViewersClockIsJavaScriptWhateverTheLocale) {
+  Served s;
+  ASSERT_EQ(s.send("POST", "/advance", R"({"now": 12.5})").status, 200);
+  const char* was = std::setlocale(LC_ALL, nullptr);
+  const std::string saved = was ? was : "C";
+  if (!std::setlocale(LC_ALL, "de_DE.UTF-8")) GTEST_SKIP() << "no de_DE.UTF-8 locale (install-deps makes one)";
+  const Response viewer = s.send("GET", "/");
+  std::setlocale(LC_ALL, saved.c_str());
+  EXPECT_NE(viewer.body.find("let clock = 12.5;"), std::string::npos) << viewer.body.substr(0, 400);
 }
 
 TEST(PlanningService, UnknownRoutesAndMethodsAreAnsweredInJson) {
