@@ -16,6 +16,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cerrno>
 #include <chrono>
@@ -157,7 +158,9 @@ int run_serve(const ServeOptions& options) {
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
   ConnectionLimits connection_limits;
-  connection_limits.read_deadline = std::chrono::milliseconds(static_cast<long>(options.read_timeout * 1e3));
+  // A day at most: beyond, the milliseconds would not fit.
+  connection_limits.read_deadline =
+      std::chrono::milliseconds(static_cast<long>(std::min(options.read_timeout, 86400.0) * 1e3));
   connection_limits.max_request_bytes = kMaxBody + (64u << 10);
   GuardedHttpServer server(connection_limits);
   core::CancelToken cancel;

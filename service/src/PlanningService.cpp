@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <cmath>
@@ -76,6 +77,12 @@ PlanningService::PlanningService(planner::Planner& planner, std::uint64_t seed, 
 }
 
 PlanningService::~PlanningService() = default;
+
+std::chrono::milliseconds PlanningService::busy_wait() const {
+  // An hour at most: a longer wait would overflow the clock's arithmetic.
+  const double seconds = limits_.busy_wait >= 0 ? std::min(limits_.busy_wait, 3600.0) : 0.0;  // NaN: none
+  return std::chrono::milliseconds(static_cast<long>(seconds * 1e3));
+}
 
 std::string PlanningService::start_note() const {
   const std::size_t n = planner_.scenario().tasks.size();
@@ -152,7 +159,7 @@ Response PlanningService::post_tasks(const std::string& body) {
 
   const auto waited_from = std::chrono::steady_clock::now();
   std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
-  if (!guard.try_lock_for(std::chrono::duration<double>(limits_.busy_wait)))
+  if (!guard.try_lock_for(busy_wait()))
     return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
   if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
   catch_up();
@@ -229,7 +236,7 @@ Response PlanningService::post_advance(const std::string& body) {
                               io::json_excerpt(now_value));
   const auto waited_from = std::chrono::steady_clock::now();
   std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
-  if (!guard.try_lock_for(std::chrono::duration<double>(limits_.busy_wait)))
+  if (!guard.try_lock_for(busy_wait()))
     return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
   if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
   catch_up();

@@ -239,15 +239,19 @@ TEST(PlanningService, ReadsAreAnsweredWhileARequestPlans) {
     many.push_back(
         {{"name", "p" + std::to_string(i)}, {"start", {5, 10.0 + (i % 40)}}, {"goal", {95, 10.0 + ((i * 7) % 40)}}});
   auto posting = std::async(std::launch::async, [&] { return s.send("POST", "/tasks", many.dump()); });
-  // Reads while it plans: each answered from the snapshot before the post ends.
+  // Reads while it plans, answered from the snapshot: the plan as it stood
+  // (version 0) until the post publishes its own (1). Reads that waited for
+  // the planning would all see 1.
   int answered_during = 0;
+  long last = 0;
   while (posting.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
     const Response r = s.send("GET", "/version");
     ASSERT_EQ(r.status, 200);
-    if (posting.wait_for(std::chrono::milliseconds(0)) != std::future_status::ready) {
-      EXPECT_EQ(body_of(r)["version"], 0);  // the plan as it stood
-      ++answered_during;
-    }
+    const long version = body_of(r)["version"];
+    EXPECT_GE(version, last);
+    EXPECT_LE(version, 1);
+    last = version;
+    answered_during += version == 0;
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
   }
   EXPECT_EQ(posting.get().status, 200);

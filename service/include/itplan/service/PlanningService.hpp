@@ -17,6 +17,7 @@
 #include <itplan/service/HttpMessage.hpp>
 #include <itplan/service/RequestPolicy.hpp>
 
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -29,7 +30,7 @@ namespace itplan::service {
 struct ServiceLimits {
   int max_tasks = 64;              // a POST /tasks: more is 413
   double request_time_limit = 10;  // seconds of planning a request; tasks it leaves are `timeout`
-  double busy_wait = 10;           // seconds a state change waits for another; 429 after
+  double busy_wait = 10;           // seconds a state change waits for another, at most 3600; 429 after
   int max_depth = 8;               // nesting of a request body (a task list is 3 deep)
 };
 
@@ -77,6 +78,7 @@ class PlanningService {
   // Under the session lock: the wall clock's time, when later (--realtime).
   void catch_up();
   double clock_now(const Snapshot& s) const;
+  std::chrono::milliseconds busy_wait() const;
 
   planner::Planner& planner_;
   std::uint64_t seed_;
