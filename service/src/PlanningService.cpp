@@ -14,6 +14,7 @@
 #include <charconv>
 #include <chrono>
 #include <cmath>
+#include <variant>
 
 namespace itplan::service {
 
@@ -142,13 +143,27 @@ Response PlanningService::handle(const Request& request) {
   return r;
 }
 
-Response PlanningService::post_tasks(const std::string& body) {
-  json parsed;
+std::variant<json, Response> PlanningService::parsed_body(const std::string& body) const {
   try {
-    parsed = io::parse_json_text(body, limits_.max_depth);
+    return io::parse_json_text(body, limits_.max_depth);
   } catch (const io::JsonTextError& e) {
     return error_response(400, e.field, e.message);
   }
+}
+
+std::optional<Response> PlanningService::hold_session(std::unique_lock<std::timed_mutex>& guard) {
+  const auto waited_from = std::chrono::steady_clock::now();
+  if (!guard.try_lock_for(busy_wait()))
+    return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
+  if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
+  catch_up();
+  return std::nullopt;
+}
+
+Response PlanningService::post_tasks(const std::string& body) {
+  auto body_json = parsed_body(body);
+  if (auto* refused = std::get_if<Response>(&body_json)) return *refused;
+  const json& parsed = std::get<json>(body_json);
   const bool list = parsed.is_array();
   if (list && parsed.empty()) return error_response(400, "", "expected at least one task");
   const std::size_t count = list ? parsed.size() : 1;
@@ -157,12 +172,8 @@ Response PlanningService::post_tasks(const std::string& body) {
                           "expected at most " + std::to_string(limits_.max_tasks) + " tasks a request, found " +
                               std::to_string(count) + "; post them in several requests");
 
-  const auto waited_from = std::chrono::steady_clock::now();
   std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
-  if (!guard.try_lock_for(busy_wait()))
-    return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
-  if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
-  catch_up();
+  if (auto refused = hold_session(guard)) return *refused;
   const double clock = session_.clock();
   std::vector<scenario::Task> tasks;
   const json items = list ? parsed : json::array({parsed});
@@ -216,12 +227,9 @@ Response PlanningService::post_tasks(const std::string& body) {
 }
 
 Response PlanningService::post_advance(const std::string& body) {
-  json parsed;
-  try {
-    parsed = io::parse_json_text(body, limits_.max_depth);
-  } catch (const io::JsonTextError& e) {
-    return error_response(400, e.field, e.message);
-  }
+  auto body_json = parsed_body(body);
+  if (auto* refused = std::get_if<Response>(&body_json)) return *refused;
+  const json& parsed = std::get<json>(body_json);
   if (!parsed.is_object() || !parsed.contains("now"))
     return error_response(400, "now", "missing; expected {\"now\": SECONDS}");
   for (const auto& [key, value] : parsed.items())
@@ -234,12 +242,8 @@ Response PlanningService::post_advance(const std::string& body) {
     return error_response(400, "now",
                           "expected at most " + seconds_text(scenario::ScenarioLimits::max_time) + " s, found " +
                               io::json_excerpt(now_value));
-  const auto waited_from = std::chrono::steady_clock::now();
   std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
-  if (!guard.try_lock_for(busy_wait()))
-    return busy(std::chrono::duration<double>(std::chrono::steady_clock::now() - waited_from).count());
-  if (cancel_.cancelled()) return error_response(503, "", "the service is stopping");
-  catch_up();
+  if (auto refused = hold_session(guard)) return *refused;
   if (now < session_.clock())
     return error_response(400, "now",
                           "expected no earlier than the clock, " + seconds_text(session_.clock()) + " s; found " +

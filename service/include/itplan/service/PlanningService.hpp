@@ -22,8 +22,10 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <variant>
 
 namespace itplan::service {
 
@@ -79,6 +81,11 @@ class PlanningService {
   void catch_up();
   double clock_now(const Snapshot& s) const;
   std::chrono::milliseconds busy_wait() const;
+  // A request body as JSON, or its 400.
+  std::variant<nlohmann::json, Response> parsed_body(const std::string& body) const;
+  // Takes the session for a state change (waiting at most busy_wait()) and
+  // catches the clock up; or the answer why not (429, 503).
+  std::optional<Response> hold_session(std::unique_lock<std::timed_mutex>& guard);
 
   planner::Planner& planner_;
   std::uint64_t seed_;
