@@ -2,7 +2,10 @@
 """The layer rule (CONTRIBUTING.md): a module includes and links only
 modules on floors below its own. Fails, naming file and line, when a
 module's sources or headers include a higher floor's header (or one beside
-it), or its CMakeLists.txt links such a module's target.
+it), or its CMakeLists.txt links such a module's target. A module may
+declare more than one target (run declares itplan_run_export); each is on
+its module's floor, and a target the check cannot place is a problem too,
+so that none is invisible to it.
 
 Usage: scripts/check_layers.py ROOT     check the tree at ROOT
        scripts/check_layers.py --self-test
@@ -20,6 +23,7 @@ FLOORS = {
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]itplan/(?:([a-z_]+)/|(Error)\.hpp)')
 TARGET = re.compile(r"\bitplan_([a-z_]+)\b")
+DECLARED = re.compile(r"\bitplan_module\(\s*([a-z_]+)")
 SOURCES = (".hpp", ".cpp", ".h", ".in")
 
 
@@ -27,8 +31,21 @@ def used_module(match):
     return "core" if match.group(2) else match.group(1)
 
 
+def declared_targets(root):
+    """Each target itplan_module() declares (its name without itplan_), with the module whose folder declares it."""
+    owner = {}
+    for module in FLOORS:
+        for folder, _, files in os.walk(os.path.join(root, module)):
+            if "CMakeLists.txt" in files:
+                with open(os.path.join(folder, "CMakeLists.txt"), encoding="utf-8") as f:
+                    for name in DECLARED.findall(f.read()):
+                        owner[name] = module
+    return owner
+
+
 def check_tree(root):
     problems = []
+    owner = declared_targets(root)
     for module, floor in FLOORS.items():
         top = os.path.join(root, module)
         if not os.path.isdir(top):
@@ -51,14 +68,22 @@ def check_tree(root):
                     with open(path, encoding="utf-8") as f:
                         for n, line in enumerate(f, 1):
                             code = line.split("#", 1)[0]
-                            for other in TARGET.findall(code):
-                                if other in FLOORS and not allowed(other):
-                                    problems.append(f"{rel}:{n}: {module} links itplan_{other}, a floor not below it")
+                            for target in TARGET.findall(code):
+                                if target == "module":  # the function that declares targets
+                                    continue
+                                other = owner.get(target, target if target in FLOORS else None)
+                                if other is None:
+                                    problems.append(f"{rel}:{n}: {module} names itplan_{target}, "
+                                                    "a target no module declares")
+                                elif not allowed(other):
+                                    named = target if target == other else f"{target} ({other}'s)"
+                                    problems.append(f"{rel}:{n}: {module} links itplan_{named}, a floor not below it")
     return problems
 
 
 def self_test():
-    """The check finds what it is for: an upward include, a sideways one, an upward link."""
+    """The check finds what it is for: an upward include, a sideways one, an upward link (to a
+    module's second target too), a target no module declares."""
     with tempfile.TemporaryDirectory() as root:
         def write(rel, text):
             path = os.path.join(root, rel)
@@ -72,14 +97,19 @@ def self_test():
         write("geometry/src/Up.cpp", "// a comment\n#include <itplan/planner/Planner.hpp>\n")
         write("maps/src/Beside.cpp", '#include "itplan/render/Picture.hpp"\n')
         write("core/CMakeLists.txt", "itplan_module(core SOURCES a.cpp PUBLIC itplan_geometry)  # itplan_run\n")
+        write("run/CMakeLists.txt", "itplan_module(run SOURCES a.cpp PUBLIC itplan_io)\n"
+                                    "itplan_module(run_export SOURCES b.cpp PUBLIC itplan_maps)\n")
+        write("io/CMakeLists.txt", "itplan_module(io SOURCES a.cpp PUBLIC itplan_run_export itplan_nowhere)\n")
         found = check_tree(root)
         expected = [
             "core/CMakeLists.txt:1: core links itplan_geometry, a floor not below it",
+            "io/CMakeLists.txt:1: io links itplan_run_export (run's), a floor not below it",
+            "io/CMakeLists.txt:1: io names itplan_nowhere, a target no module declares",
             "geometry/src/Up.cpp:2: geometry includes planner, a floor not below it",
             "maps/src/Beside.cpp:1: maps includes render, a floor not below it",
         ]
-        assert sorted(found) == expected, found
-    print("the layer check finds an upward include, a sideways include and an upward link")
+        assert sorted(found) == sorted(expected), found
+    print("the layer check finds an upward include, a sideways include, upward links and unknown targets")
 
 
 def main():

@@ -1,6 +1,6 @@
 #!/usr/bin/python3
 """Digests of everything `itplan plan` writes for every example and seeds 1,
-7 and 42: plan.json (without the timing figures of `stats`), roadmap.graphml,
+7, 42, 5, 13 and 100: plan.json (without the timing figures of `stats`), roadmap.graphml,
 plan.svg, timeline.svg and plan.html (its embedded plan.json likewise), one
 line each. Two builds that print the same lines write the same files byte
 for byte, which is what a change that must not change behaviour shows.
@@ -17,7 +17,7 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-SEEDS = (1, 7, 42)
+SEEDS = (1, 7, 42, 5, 13, 100)
 
 
 def untimed(plan):

@@ -2,8 +2,6 @@
 
 #include <itplan/Error.hpp>
 #include <itplan/core/Numbers.hpp>
-#include <itplan/graph/Prm.hpp>
-#include <itplan/planner/Coordinator.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <algorithm>
@@ -60,46 +58,18 @@ TaskPlan not_begun(int task, const std::string& name, double clock) {
   return plan;
 }
 
-// The result's status from its tasks', as Planner::plan gives it.
-Status status_of_tasks(const std::vector<TaskPlan>& plans) {
-  Status status = Status::solved;
-  for (const TaskPlan& p : plans)
-    if (p.status == Status::infeasible || (p.status != Status::solved && status == Status::solved)) status = p.status;
-  return status;
-}
-
 }  // namespace
 
-Session::Session(Planner& planner, Method method) : planner_(planner), method_(method) {
-  if (!planner.built()) throw UsageError("Session: build() the planner first");
-  planner_.forget();
-  fleet_ = planner_.fleet_of(robot_names_);
-  const scenario::Scenario& s = planner_.scenario_;
-  validator_ = std::make_unique<graph::EdgeValidator>(planner_.spaces_, s.planner.prm.resolution);
-  scheduler_ =
-      std::make_unique<schedule::Scheduler>(planner_.combined_.roadmap, s.agent_types, fleet_.type,
-                                            planner_.combined_.anchor_vertices, s.planner.prm.resolution, *validator_);
-  if (method_ == Method::it)
-    fleet_.free_to_stand = [this](graph::VertexId v, int robot, double from, double stay) {
-      return scheduler_->free_to_stand(robot, v, from, stay);
-    };
-  // The baseline drives its paths as the paper's does.
-  scheduler_->set_detours(s.planner.detours && method_ == Method::it);
+Session::Session(Planner& planner, Method method) : context_(planner.lease(RoadmapLease::OnReturn::forget), method) {
   // Every motion checked now, once, rather than by the flow searches of the
   // first arrivals in each region, each re-searching the roadmap per invalid
   // motion it finds (a dozen searches, 60 ms, at 250 robots; all 256,000
   // motions take 0.17 s here).
-  std::vector<const geometry::FreeSpace*> by_layer;
-  for (const auto& space : planner_.spaces_) by_layer.push_back(&space);
-  eager_checks_ =
-      static_cast<long>(graph::check_motions(planner_.combined_.roadmap, by_layer, s.planner.prm.resolution));
-  checkpoints_.push_back(scheduler_->save());
-  stats_ = planner_.build_stats_;
+  context_.check_every_motion();
+  checkpoints_.push_back(context_.scheduler().save());
+  stats_ = context_.built().build_stats;
   rebuild_plan();
 }
-
-// The task nodes the session added go with it.
-Session::~Session() { planner_.forget(); }
 
 bool Session::committed(int task) const {
   const auto end = order_.begin() + static_cast<std::ptrdiff_t>(committed_);
@@ -155,20 +125,20 @@ bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t fr
   // idle ones among them: kept when no robot's past (to the end of the
   // motion it is on) changes; else the idle ones stay committed too.
   const schedule::Scheduler::Snapshot& was = checkpoints_[end];
-  scheduler_->restore(checkpoints_[from]);
+  context_.scheduler().restore(checkpoints_[from]);
   std::vector<int> idle, kept;
   for (std::size_t k = from; k < end; ++k) (begun[k] ? kept : idle).push_back(order_[committed_ + k]);
   bool same = true;
   for (const int task : kept)
-    same = same && !scheduler_->add_task(task, scheduled_[task], robot_names_, {}).has_value();
-  const schedule::Scheduler::Snapshot now = scheduler_->save();
+    same = same && !context_.scheduler().add_task(task, scheduled_[task], context_.robot_names(), {}).has_value();
+  const schedule::Scheduler::Snapshot now = context_.scheduler().save();
   for (std::size_t r = 0; r < now.trajectories.size() && same; ++r)
     same = same_until(was.trajectories[r], now.trajectories[r], motion_end(was.trajectories[r], clock_));
   for (const auto& e : was.events)
     same = same && (e.time > clock_ || std::find_if(now.events.begin(), now.events.end(), [&](const auto& f) {
                                          return f.task == e.task && f.kind == e.kind && f.time == e.time;
                                        }) != now.events.end());
-  scheduler_->restore(checkpoints_.back());
+  context_.scheduler().restore(checkpoints_.back());
   if (!same) return false;
   // Committed: everything before `from` and the begun ones; the idle ones
   // come first among the tasks to plan, which replan() schedules again.
@@ -183,7 +153,7 @@ bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t fr
 }
 
 void Session::forget_guides(std::size_t from, std::size_t to) {
-  for (std::size_t k = from; k < to; ++k) scheduler_->forget_distances_of(scheduled_[order_[k]]);
+  for (std::size_t k = from; k < to; ++k) context_.scheduler().forget_distances_of(scheduled_[order_[k]]);
 }
 
 void Session::finish() {
@@ -192,7 +162,8 @@ void Session::finish() {
 }
 
 void Session::check_new(const std::vector<scenario::Task>& tasks) const {
-  std::vector<scenario::Problem> problems = scenario::check_tasks(planner_.scenario_, tasks, &planner_.spaces_);
+  std::vector<scenario::Problem> problems =
+      scenario::check_tasks(context_.built().scenario, tasks, &context_.built().spaces);
   std::erase_if(problems, [](const scenario::Problem& p) { return p.severity != scenario::Severity::error; });
   std::set<std::string> names;
   for (const auto& t : plan_.queried) names.insert(t.name);
@@ -215,7 +186,7 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   }
   flows_.resize(plan_.queried.size());
   scheduled_.resize(plan_.queried.size());
-  planner_.task_nodes_.resize(plan_.queried.size());
+  context_.resize_tasks(plan_.queried.size());
   const PlanStats before = plan_.stats;
   const int replanned = replan(stop);
   const PlanStats& after = plan_.stats;
@@ -242,46 +213,26 @@ int Session::replan(const core::StopCondition& stop) {
   schedule::Scheduler::Snapshot base = checkpoints_[keep];
   for (auto& trajectory : base.trajectories)
     if (trajectory.end_time() < clock_) trajectory.append(clock_, trajectory.end_pose());
-  scheduler_->restore(std::move(base));
-  std::vector<double> releases;
-  for (const auto& t : plan_.queried) releases.push_back(t.release);
-  scheduler_->set_releases(std::move(releases));
+  context_.scheduler().restore(std::move(base));
 
   const std::size_t first = committed_ + keep;
-  const std::vector<int> ids(order_.begin() + static_cast<std::ptrdiff_t>(first), order_.end());
-  std::vector<std::string> names;
-  std::vector<std::optional<TaskPlan>> flows;
-  std::vector<double> suffix_releases;
-  for (const int id : ids) {
-    names.push_back(plan_.queried[id].name);
-    flows.push_back(flows_[id]);
-    suffix_releases.push_back(plan_.queried[id].release);
-  }
-  SchedulerCheckpoints checkpoints(*scheduler_, robot_names_, ids);
-  Coordinator coordinator(names, static_cast<int>(robot_names_.size()), checkpoints);
-  coordinator.set_rebid(planner_.rebid_for(method_, plan_.queried, *validator_, stats_, stop));
-  coordinator.set_flows(std::move(flows));
-  coordinator.set_releases(std::move(suffix_releases));
-  const auto plan_one = [&](int i, search::Fleet& fleet) {
-    return planner_.plan_task(plan_.queried, ids[i], method_, fleet, *validator_, stats_, stop);
-  };
+  CoordinatedRun run{.tasks = &plan_.queried};
+  run.ids.assign(order_.begin() + static_cast<std::ptrdiff_t>(first), order_.end());
+  for (const int id : run.ids) run.flows.push_back(flows_[id]);
+  const std::vector<int> ids = run.ids;
   // No improvement loop: each arrival plans the tasks not begun again
   // anyway, and on the fleets the loop's candidates cost up to five times
   // the replanning for under 2% of service time (docs/performance.md, Online).
-  std::vector<TaskPlan> planned = coordinator.run(plan_one, fleet_, stop, 0);
-  stats_.schedule_s += coordinator.scheduling_s();
-  reorders_ += coordinator.reorders();
+  CoordinatedOutcome outcome = context_.coordinate(std::move(run), stats_, stop);
+  reorders_ += outcome.reorders;
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    TaskPlan& plan = planned[i];
-    plan.task = ids[i];
-    if (coordinator.flows()[i]) flows_[ids[i]] = coordinator.flows()[i];
-    scheduled_[ids[i]] = plan.subtasks;  // as the scheduler drove them, to schedule again (advance)
-    if (plan.status == Status::solved) planner_.write_carried_paths(plan, scheduler_->carried_of(ids[i]));
-    plan_.tasks[ids[i]] = std::move(plan);
+    if (outcome.flows[i]) flows_[ids[i]] = outcome.flows[i];
+    scheduled_[ids[i]] = std::move(outcome.given[i]);  // to schedule again (advance)
+    plan_.tasks[ids[i]] = std::move(outcome.plans[i]);
   }
-  for (std::size_t k = 0; k < ids.size(); ++k) order_[first + k] = ids[coordinator.order()[k]];
+  for (std::size_t k = 0; k < ids.size(); ++k) order_[first + k] = ids[outcome.order[k]];
   checkpoints_.resize(keep);
-  for (const auto& c : checkpoints.checkpoints()) checkpoints_.push_back(c);
+  for (auto& c : outcome.checkpoints) checkpoints_.push_back(std::move(c));
   // A stop leaves the tasks not reached unplanned: no legs of theirs.
   while (checkpoints_.size() < keep + ids.size() + 1) checkpoints_.push_back(checkpoints_.back());
   rebuild_plan();
@@ -289,26 +240,18 @@ int Session::replan(const core::StopCondition& stop) {
 }
 
 void Session::rebuild_plan() {
-  plan_.method = method_;
-  plan_.status = status_of_tasks(plan_.tasks);
-  plan_.schedule = scheduler_->schedule();
+  plan_.status = overall_status(plan_.tasks);
   plan_.stats = stats_;
-  plan_.stats.schedule = scheduler_->stats();
-  plan_.stats.schedule.reorders = reorders_;
-  plan_.stats.schedule_time_step = scheduler_->time_step();
-  plan_.stats.edge_checks = validator_->checks() + eager_checks_;
-  plan_.stats.roadmap_vertices = planner_.combined_.roadmap.num_vertices();
-  plan_.stats.roadmap_edges = planner_.combined_.roadmap.num_edges();
-  plan_.warnings = planner_.combined_.warnings;
+  context_.write_figures(plan_, reorders_);
 }
 
 PlanResult Session::history() const {
   PlanResult h = plan_;
   for (TaskPlan& p : h.tasks)
     if (!committed(p.task)) p = not_begun(p.task, plan_.queried[p.task].name, clock_);
-  h.status = status_of_tasks(h.tasks);
+  h.status = overall_status(h.tasks);
   h.schedule = schedule::Scheduler::schedule_of(checkpoints_.front());
-  h.stats.makespan_bound = planner_.bound_for(h);
+  h.stats.makespan_bound = context_.bound_for(h);
   return h;
 }
 

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+
 namespace itplan::test {
 namespace {
 
@@ -43,6 +45,43 @@ TEST(Planner, SameSeedSamePlanByteForByteApartFromTimes) {
   EXPECT_EQ(without_times(a.json), without_times(b.json));
   const Planned c = plan_scenario(example("lake"), 12);
   EXPECT_NE(without_times(a.json), without_times(c.json));  // the seed matters
+}
+
+// Carts through a maze of walls on a fine resolution: long winding paths,
+// whose smoothing takes most of the query.
+std::string maze() {
+  std::string walls;
+  for (int i = 0, x = 10; x < 95; ++i, x += 8) {
+    const int y0 = i % 2 == 0 ? 0 : 10, y1 = y0 + 50;
+    walls += "    - polygon: [[" + std::to_string(x) + ", " + std::to_string(y0) + "], [" + std::to_string(x + 1) +
+             ", " + std::to_string(y0) + "], [" + std::to_string(x + 1) + ", " + std::to_string(y1) + "], [" +
+             std::to_string(x) + ", " + std::to_string(y1) + "]]\n";
+  }
+  return "version: 1\nname: maze\nworld:\n  bounds: [0, 0, 100, 60]\n  default_terrain: land\n  obstacles:\n" + walls +
+         "agent_types:\n  cart:\n    terrain: [land]\n    footprint: {box: [2.0, 1.0]}\n    speed: 1.5\n"
+         "    angular_speed: 1.0\n"
+         "robots:\n  - {name: a, type: cart, start: [4, 30, 0]}\n  - {name: b, type: cart, start: [4, 20, 0]}\n"
+         "tasks:\n  - {name: t1, start: [5, 40], goal: [97, 30]}\n  - {name: t2, start: [5, 15], goal: [97, 50]}\n"
+         "planner: {samples: 1500, k: 10, resolution: 0.005}\n";
+}
+
+TEST(Planner, TheTimingFiguresArePartsOfTheQuerysTime) {
+  // search_s, auction_s, smoothing_s and schedule_s are disjoint parts of
+  // the query (plan.json's planning_s is their sum), so together they never
+  // exceed its wall time; smoothing, most of it here, once counted in
+  // search_s as well.
+  const io::LoadedScenario loaded = io::load_scenario_text(maze(), "maze.yaml");
+  planner::Planner planner(loaded.scenario, loaded.free_spaces, 1);
+  planner.build();
+  const auto t0 = std::chrono::steady_clock::now();
+  const planner::PlanResult result = planner.plan();
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  ASSERT_EQ(result.status, planner::Status::solved);
+  const planner::PlanStats& st = result.stats;
+  ASSERT_GT(st.smoothing.checks, 1000);  // smoothing has work to do
+  EXPECT_LE(st.search_s + st.auction_s + st.smoothing_s + st.schedule_s, wall)
+      << "search " << st.search_s << " s, auction " << st.auction_s << " s, smoothing " << st.smoothing_s
+      << " s, schedule " << st.schedule_s << " s";
 }
 
 TEST(Planner, RiverWithoutBoatIsInfeasibleAndSaysWhy) {

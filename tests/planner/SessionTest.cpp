@@ -2,6 +2,7 @@
 // tasks not yet begun replanned, the history accepted by the checker.
 #include "support/Planning.hpp"
 
+#include <itplan/Error.hpp>
 #include <itplan/planner/Session.hpp>
 
 #include <gtest/gtest.h>
@@ -268,6 +269,63 @@ TEST(Session, BadTasksChangeNothing) {
   EXPECT_EQ(session.replannings().size(), 1u);
 }
 
+TEST(Session, ThePlannerAnswersNoOtherQueryWhileASessionIsOpen) {
+  // A batch query or forget() would rewind the roadmap to as built, under
+  // the task nodes the session's schedule stands on.
+  Online online(yard(kTwoCarts));
+  planner::Planner& planner = *online.planner;
+  const std::size_t as_built = planner.roadmap().num_vertices();
+  online.session->add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  const std::size_t with_task = planner.roadmap().num_vertices();
+  ASSERT_GT(with_task, as_built);
+  EXPECT_THROW(planner.plan({.tasks = {task("drum", 20, 20, 40, 40, 0.0)}}), UsageError);
+  EXPECT_THROW(planner.forget(), UsageError);
+  EXPECT_THROW(planner::Session second(planner), UsageError);
+  EXPECT_EQ(planner.roadmap().num_vertices(), with_task);
+  online.session->add({task("drum", 20, 20, 40, 40, 3.0)}, 3.0);
+  online.session->finish();
+  EXPECT_TRUE(online.check(online.session->history()).ok()) << online.check(online.session->history()).str();
+  // Closed, the session takes its task nodes with it and the planner plans again.
+  online.session.reset();
+  EXPECT_EQ(planner.roadmap().num_vertices(), as_built);
+  EXPECT_EQ(planner.plan({.tasks = {task("drum", 20, 20, 40, 40, 0.0)}}).status, planner::Status::solved);
+}
+
+TEST(Session, ASessionSurvivesAMoveOfItsPlanner) {
+  Online online(yard(kTwoCarts));
+  online.session->add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  planner::Planner moved(std::move(*online.planner));
+  online.session->add({task("drum", 20, 20, 40, 40, 3.0)}, 3.0);
+  online.session->finish();
+  const planner::PlanResult history = online.session->history();
+  EXPECT_EQ(history.status, planner::Status::solved);
+  EXPECT_TRUE(online.check(history).ok()) << online.check(history).str();
+  EXPECT_THROW(moved.plan(), UsageError);  // still the session's
+  online.session.reset();
+  EXPECT_FALSE(online.planner->built());
+  EXPECT_THROW(online.planner->plan(), UsageError);
+}
+
+TEST(Session, TheResultsStatusFollowsOneRuleForBatchAndSession) {
+  const auto status = [](std::vector<planner::Status> of) {
+    std::vector<planner::TaskPlan> plans;
+    for (const auto s : of) {
+      planner::TaskPlan plan;
+      plan.status = s;
+      plans.push_back(plan);
+    }
+    return planner::overall_status(plans);
+  };
+  using enum planner::Status;
+  EXPECT_EQ(status({}), solved);
+  EXPECT_EQ(status({solved, pending}), pending);
+  EXPECT_EQ(status({pending, unscheduled}), unscheduled);
+  EXPECT_EQ(status({unscheduled, infeasible}), infeasible);
+  // The query did not finish: more time may plan the rest, whatever one task proved.
+  EXPECT_EQ(status({infeasible, timeout}), timeout);
+  EXPECT_EQ(status({cancelled, infeasible}), cancelled);
+}
+
 TEST(Session, TheSameArrivalsGiveTheSameHistory) {
   const auto run = [] {
     Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
@@ -285,8 +343,12 @@ TEST(Session, TheSameArrivalsGiveTheSameHistory) {
 // Random streams: every replanning keeps the past (poses up to the clock)
 // and the finished history passes the checker with every payload delivered.
 RC_GTEST_PROP(SessionProperty, ReplanningKeepsThePastAndTheHistoryChecks, ()) {
-  // One built planner; a session per case.
-  static const Online shared(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+  // One built planner; a session per case, one at a time.
+  static const Online shared = [] {
+    Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+    online.session.reset();
+    return online;
+  }();
   planner::Session session(*shared.planner);
   const int n = *rc::gen::inRange(1, 5);
   double now = 0.0;

@@ -19,21 +19,16 @@
 
 #include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
+#include <itplan/planner/BuiltRoadmap.hpp>
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Scenario.hpp>
 #include <itplan/schedule/Schedule.hpp>
-#include <itplan/search/LatticeJoins.hpp>
-#include <itplan/search/StaffedComponents.hpp>
-#include <itplan/search/TaskFlow.hpp>
-#include <itplan/search/TaskNodes.hpp>
-#include <itplan/templates/CombinedRoadmap.hpp>
 
 #include <cstdint>
 #include <functional>
-#include <optional>
+#include <memory>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace itplan::planner {
@@ -56,8 +51,6 @@ struct PlanRequest {
   std::function<void(const PlanProgress&)> progress{};  // optional
 };
 
-class Session;
-
 class Planner {
  public:
   // Checks the scenario (throws scenario::InvalidScenario with every
@@ -78,7 +71,7 @@ class Planner {
   // Throws templates::TemplateError for a template that cannot be built.
   // Once built, returns solved at once.
   Status build(const core::StopCondition& stop = {});
-  bool built() const { return built_.on; }
+  bool built() const { return built_ && built_->built; }
 
   // Plans and schedules the request's tasks from the robots' starts: robots
   // are free once their earlier work is done, so tasks with different robots
@@ -88,74 +81,37 @@ class Planner {
   // the schedule is planned again from there (planner/Coordinator.hpp).
   // When the stop condition ends the query, the tasks not yet scheduled are
   // marked timeout (cancelled).
-  // The scenario is never changed. Throws UsageError before build(),
-  // scenario::InvalidScenario for tasks the scenario's rules reject.
+  // The scenario is never changed. Throws UsageError before build() or
+  // while a Session is open on this planner, scenario::InvalidScenario for
+  // tasks the scenario's rules reject.
   PlanResult plan(const PlanRequest& request = {});
   // Drops the last query's task nodes; the roadmap and its verdicts stay.
   // plan() does this first, so every query starts from the roadmap as built.
+  // UsageError while a Session is open on this planner.
   void forget();
+  // The built roadmap for one query context at a time (planner/QueryContext.hpp):
+  // a Session holds it while it is open. UsageError before build() or while
+  // another lease holds it. The built roadmap stays where it is when the
+  // planner is moved, so a lease survives the move.
+  RoadmapLease lease(RoadmapLease::OnReturn on_return);
 
-  const scenario::Scenario& scenario() const { return scenario_; }
-  const std::vector<geometry::FreeSpace>& free_spaces() const { return spaces_; }
-  std::uint64_t seed() const { return seed_; }
+  // UsageError on a moved-from planner, as for everything below.
+  const scenario::Scenario& scenario() const { return state().scenario; }
+  const std::vector<geometry::FreeSpace>& free_spaces() const { return state().spaces; }
+  std::uint64_t seed() const { return state().seed; }
   // The combined roadmap, with the last query's task nodes until forget().
-  const graph::Roadmap& roadmap() const { return combined_.roadmap; }
+  const graph::Roadmap& roadmap() const { return state().combined.roadmap; }
   // Each robot's start vertex in roadmap(), in the scenario's order (after build()).
-  const std::vector<graph::VertexId>& robot_starts() const { return combined_.anchor_vertices; }
-  const std::vector<templates::BuiltTemplate>& built_templates() const { return templates_; }
+  const std::vector<graph::VertexId>& robot_starts() const { return state().combined.anchor_vertices; }
+  const std::vector<templates::BuiltTemplate>& built_templates() const { return state().templates; }
   // Task nodes of each task of the last query (none for a task never planned).
-  const std::vector<search::TaskNodes>& task_nodes() const { return task_nodes_; }
+  const std::vector<search::TaskNodes>& task_nodes() const { return state().task_nodes; }
 
  private:
-  // The online session (Session.hpp) plans its tasks with the same steps.
-  friend class Session;
-
-  // A flag that a move leaves false in the moved-from planner.
-  struct Flag {
-    bool on = false;
-    Flag() = default;
-    Flag(Flag&& other) noexcept : on(std::exchange(other.on, false)) {}
-    Flag& operator=(Flag&& other) noexcept {
-      on = std::exchange(other.on, false);
-      return *this;
-    }
-  };
-
+  const BuiltRoadmap& state() const;
   void build_all(const core::StopCondition& stop);
-  // The task's flow and robots by the method asked for.
-  search::TaskFlow task_flow(const scenario::Task& task, const search::TaskNodes& nodes, Method method,
-                             search::Fleet& fleet, graph::EdgeValidator& validator, PlanStats& stats,
-                             const core::StopCondition& stop);
-  TaskPlan plan_task(const std::vector<scenario::Task>& tasks, int index, Method method, search::Fleet& fleet,
-                     graph::EdgeValidator& validator, PlanStats& stats, const core::StopCondition& stop);
-  const search::TaskNodes& add_nodes_for(const scenario::Task& task, int index);
-  // The robots as a fleet (types, speeds) and their names, in the scenario's order.
-  search::Fleet fleet_of(std::vector<std::string>& names) const;
-  // Regret insertion's rebid for this query's `tasks`: the auction alone, its
-  // time and searches counted in `stats`; empty where the query assigns in
-  // task order (the baseline, or `planner.insertion: order`).
-  std::function<bool(TaskPlan&, search::Fleet&)> rebid_for(Method method, const std::vector<scenario::Task>& tasks,
-                                                           graph::EdgeValidator& validator, PlanStats& stats,
-                                                           const core::StopCondition& stop);
-  // Candidates the improvement loop may make for this query.
-  long improvement_budget(Method method, std::size_t tasks) const;
-  // The subtasks' paths, durations and the task's cost as the schedule drove
-  // them (`carried`: Scheduler::carried_of), where a carrier went round someone.
-  void write_carried_paths(TaskPlan& plan, const std::vector<std::vector<graph::VertexId>>& carried) const;
-  // The makespan's lower bound for the tasks the result scheduled.
-  schedule::MakespanBound bound_for(const PlanResult& result) const;
-  scenario::Scenario scenario_;
-  std::vector<geometry::FreeSpace> spaces_;
-  std::uint64_t seed_ = 0;
-  std::vector<templates::BuiltTemplate> templates_;
-  templates::CombinedRoadmap combined_;
-  graph::Roadmap::Mark as_built_{};  // the combined roadmap as build() left it
-  std::vector<search::TaskNodes> task_nodes_;
-  PlanStats build_stats_;
-  std::optional<double> payload_speed_;  // the A* bound's speed; none without one
-  search::StaffedComponents staffed_;    // which layer components task flows may enter
-  search::LatticeJoins lattice_joins_;   // car layers' unjoined hand-off poses, searched on their lattices
-  Flag built_;
+  // Held by pointer so that a lease (an open Session) survives a move of the planner.
+  std::unique_ptr<BuiltRoadmap> built_;
 };
 
 }  // namespace itplan::planner

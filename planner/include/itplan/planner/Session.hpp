@@ -34,10 +34,10 @@
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/planner/QueryContext.hpp>
 #include <itplan/schedule/Schedule.hpp>
 #include <itplan/search/Auction.hpp>
 
-#include <memory>
 #include <optional>
 #include <vector>
 
@@ -57,13 +57,14 @@ struct Replanning {
 
 class Session {
  public:
-  // Over a built planner (UsageError otherwise), which it borrows: the
-  // planner must outlive the session and answer no other query meanwhile
-  // (the session's task nodes live in its roadmap).
+  // Over a built planner (UsageError otherwise), whose built roadmap it
+  // leases (Planner::lease): the planner must outlive the session, and its
+  // plan() and forget() throw UsageError while the session is open (the
+  // session's task nodes live in its roadmap). The session's task nodes go
+  // when it ends.
   explicit Session(Planner& planner, Method method = Method::it);
   Session(const Session&) = delete;
   Session& operator=(const Session&) = delete;
-  ~Session();
 
   double clock() const { return clock_; }
   // Moves the clock to `now` and commits what has begun by then. The clock
@@ -114,13 +115,7 @@ class Session {
   int replan(const core::StopCondition& stop);
   void rebuild_plan();
 
-  Planner& planner_;
-  Method method_;
-  std::vector<std::string> robot_names_;
-  search::Fleet fleet_;
-  std::unique_ptr<graph::EdgeValidator> validator_;
-  long eager_checks_ = 0;  // motions checked when the session started
-  std::unique_ptr<schedule::Scheduler> scheduler_;
+  QueryContext context_;
   double clock_ = 0.0;
   std::vector<std::optional<TaskPlan>> flows_;           // by task, as first searched
   std::vector<std::vector<search::Subtask>> scheduled_;  // by task, as last given to the scheduler
