@@ -9,5 +9,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 target_link_libraries(itplan PRIVATE itplan::run itplan::service itplan::render itplan::maps itplan::run_export CLI11::CLI11 spdlog::spdlog
   PkgConfig::HTTPLIB)
 target_compile_options(itplan PRIVATE ${ITPLAN_WARNINGS})
+# httplib.h defines macros that Eigen's headers (in the files beside it) then trip over.
+set_source_files_properties(src/GuardedHttpServer.cpp src/ServeCommand.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_definitions(itplan PRIVATE ITPLAN_VERSION="${PROJECT_VERSION}")
 install(TARGETS itplan RUNTIME DESTINATION bin)

@@ -12,7 +12,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 BUILD_TARGETS="fuzz_scenario fuzz_arrivals fuzz_service_request fuzz_plan_picture fuzz_map_import" scripts/build.sh build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ -DITPLAN_BUILD_FUZZ=ON -DITPLAN_BUILD_TESTS=OFF -DITPLAN_BUILD_BENCH=OFF
+  -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -gline-tables-only -DNDEBUG" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_UNITY_BUILD=ON -DITPLAN_BUILD_FUZZ=ON -DITPLAN_BUILD_TESTS=OFF -DITPLAN_BUILD_BENCH=OFF
 mkdir -p fuzz-corpus fuzz-corpus-arrivals fuzz-corpus-service fuzz-corpus-plan fuzz-corpus-map build-fuzz/findings
 run() {
   local target=$1 time=$2

@@ -17,8 +17,11 @@ ctest --test-dir build --output-on-failure -j"$(nproc)"
 step "sanitizer build and tests (ASan + UBSan)"
 # -O1 with line tables only: what ASan's own documentation advises, enough
 # for symbolised stacks, and half the compile time of -O2 -g on a cold cache.
+# A unity build (eight sources a unit: the heavy headers parsed once for
+# them) halves it again; the release build above stays one unit a source,
+# so that every file still compiles on its own.
 scripts/build.sh build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-  -DITPLAN_SANITIZE=ON -DITPLAN_BUILD_BENCH=OFF
+  -DITPLAN_SANITIZE=ON -DITPLAN_BUILD_BENCH=OFF -DCMAKE_UNITY_BUILD=ON
 # Left to the release suite: the same code on a real map of kilometres
 # (the East River's placement, viewer and bag, the NYC import: the harbour
 # and river run the same paths here) and the installed-package consumer.

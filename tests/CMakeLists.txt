@@ -82,7 +82,7 @@ itplan_tests(planner
 itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io itplan_test_checker)
 itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp io/JsonTextTest.cpp
   io/OutputFileTest.cpp LIBRARIES itplan::io)
-itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp LIBRARIES itplan::render itplan_test_checker)
+itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp render/PaletteTest.cpp LIBRARIES itplan::render itplan_test_checker)
 # GEOS's C API: MapImportHardeningTest chains a callback of its own before itplan's.
 find_package(GEOS CONFIG REQUIRED)
 itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp maps/GeorefTest.cpp

@@ -1,4 +1,5 @@
 #include "Summary.hpp"
+#include <itplan/core/Numbers.hpp>
 
 #include <iomanip>
 #include <sstream>
@@ -7,7 +8,7 @@ namespace itplan::cli {
 namespace {
 
 std::string fmt(double v) {
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   s << std::setprecision(6) << v;
   return s.str();
 }

@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <locale>
 
 namespace itplan::core {
 
@@ -30,6 +31,12 @@ std::string fixed_text(double v, int decimals) {
   char buffer[400];  // DBL_MAX in fixed notation has 309 digits
   const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, v, std::chars_format::fixed, decimals);
   return ec == std::errc() ? std::string(buffer, end) : std::string("?");
+}
+
+std::ostringstream text_stream() {
+  std::ostringstream s;
+  s.imbue(std::locale::classic());
+  return s;
 }
 
 }  // namespace itplan::core

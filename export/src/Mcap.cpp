@@ -2,6 +2,7 @@
 #include "RosMessages.hpp"
 
 #include <itplan/export/Mcap.hpp>
+#include <itplan/io/Palette.hpp>
 #include <itplan/schedule/Trajectory.hpp>
 
 #include <algorithm>
@@ -16,20 +17,14 @@ const std::string kFrame = "map";
 
 std::uint64_t nanoseconds(double t) { return static_cast<std::uint64_t>(std::llround(std::max(t, 0.0) * 1e9)); }
 
-// Task colours for the payload markers: strong, and apart from each other.
-ros::Rgba task_colour(std::size_t k) {
-  static const unsigned colours[] = {0x7b2cbf, 0xe7298a, 0x00a6a6, 0x9c6b00, 0x6a994e, 0xc1121f, 0x4361ee, 0xf77f00};
-  const unsigned c = colours[k % std::size(colours)];
-  return {((c >> 16) & 0xFF) / 255.0f, ((c >> 8) & 0xFF) / 255.0f, (c & 0xFF) / 255.0f, 1.0f};
+ros::Rgba rgba(unsigned hex) {
+  return {((hex >> 16) & 0xFF) / 255.0f, ((hex >> 8) & 0xFF) / 255.0f, (hex & 0xFF) / 255.0f, 1.0f};
 }
 
-ros::Rgba kind_colour(const std::string& kind) {
-  std::string k;
-  for (const char c : kind) k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (k.find("water") != std::string::npos || k.find("sea") != std::string::npos ||
-      k.find("river") != std::string::npos)
-    return {0.2f, 0.45f, 0.85f, 1.0f};
-  return {0.55f, 0.45f, 0.3f, 1.0f};
+// The pictures' colours (io/Palette.hpp): a lake is as blue as in plan.svg.
+ros::Rgba task_colour(std::size_t k) { return rgba(io::task_hex(k)); }
+ros::Rgba kind_colour(const geometry::World& world, const std::string& kind) {
+  return rgba(io::terrain_hex(world, kind));
 }
 
 ros::Marker outline(const std::string& ns, int id, const geometry::Polygon& polygon, ros::Rgba colour, double width) {
@@ -50,10 +45,10 @@ std::vector<ros::Marker> world_markers(const scenario::Scenario& s, const io::Pl
   const double width = std::max(b.width(), b.height()) / 500;
   std::vector<ros::Marker> out;
   out.push_back(outline("bounds", 0, {{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}},
-                        kind_colour(s.world.default_terrain), width));
+                        kind_colour(s.world, s.world.default_terrain), width));
   for (std::size_t i = 0; i < s.world.terrain.size(); ++i)
     out.push_back(outline("terrain", static_cast<int>(i), s.world.terrain[i].polygon,
-                          kind_colour(s.world.terrain[i].kind), width));
+                          kind_colour(s.world, s.world.terrain[i].kind), width));
   for (std::size_t i = 0; i < s.world.obstacles.size(); ++i)
     out.push_back(
         outline("obstacles", static_cast<int>(i), s.world.obstacles[i].polygon, {0.3f, 0.3f, 0.3f, 1.0f}, width));

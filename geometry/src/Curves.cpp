@@ -1,4 +1,5 @@
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Curves.hpp>
 
 #include <cmath>
@@ -10,7 +11,7 @@
 namespace itplan::geometry {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
+using core::kPi;
 constexpr double kTurn = 2.0 * std::numbers::pi;
 // Lengths (in radii) this much below zero still count as zero.
 constexpr double kZero = 1e-10;

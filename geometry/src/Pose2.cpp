@@ -1,3 +1,4 @@
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Pose2.hpp>
 
 #include <cmath>
@@ -47,7 +48,7 @@ Pose2 inverse(const Pose2& p) {
 }
 
 std::string to_string(const Pose2& p) {
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   s << "[" << p.x << ", " << p.y << ", " << p.theta << "]";
   return s.str();
 }

@@ -1,6 +1,7 @@
 #include <itplan/graph/Lattice.hpp>
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Motion.hpp>
 
 #include <algorithm>
@@ -14,7 +15,7 @@
 namespace itplan::graph {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 constexpr std::uint64_t kOrigin = std::numeric_limits<std::uint64_t>::max() - 1;
 constexpr std::uint64_t kGoal = std::numeric_limits<std::uint64_t>::max();
 // Ends a search measures its bound against one by one; more get none (Dijkstra).

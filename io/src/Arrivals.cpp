@@ -1,3 +1,4 @@
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/Arrivals.hpp>
 
 #include <itplan/io/JsonText.hpp>
@@ -42,7 +43,7 @@ int column_of(const std::string& line, const std::string& key) {
 }
 
 std::string seconds(double t) {
-  std::ostringstream out;
+  std::ostringstream out = core::text_stream();
   out << t << " s";
   return out.str();
 }

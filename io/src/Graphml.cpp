@@ -123,7 +123,7 @@ std::string roadmap_graphml(const scenario::Scenario& s, const graph::Roadmap& r
   dp.property("scenario", boost::make_constant_property<ExportGraph*>(s.name));
   dp.property("seed", boost::make_constant_property<ExportGraph*>(static_cast<unsigned long long>(seed)));
   dp.property("version", boost::make_constant_property<ExportGraph*>(1));
-  std::ostringstream out;
+  std::ostringstream out = core::text_stream();
   boost::write_graphml(out, g, dp, true);
   return out.str();
 }

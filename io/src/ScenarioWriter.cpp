@@ -49,7 +49,7 @@ std::string footprint(const geometry::Footprint& f) {
 }  // namespace
 
 std::string world_yaml(const geometry::World& w) {
-  std::ostringstream y;
+  std::ostringstream y = core::text_stream();
   const auto& b = w.bounds;
   y << "world:\n  bounds: [" << core::exact_text(b.xmin) << ", " << core::exact_text(b.ymin) << ", "
     << core::exact_text(b.xmax) << ", " << core::exact_text(b.ymax)
@@ -71,7 +71,7 @@ std::string world_yaml(const geometry::World& w) {
 }
 
 std::string scenario_yaml(const scenario::Scenario& s) {
-  std::ostringstream y;
+  std::ostringstream y = core::text_stream();
   y << "version: 1\n";
   if (!s.name.empty()) y << "name: " << quoted(s.name) << '\n';
   if (s.seed) y << "seed: " << *s.seed << '\n';

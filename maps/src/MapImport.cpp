@@ -489,7 +489,7 @@ ImportedMap import_map(const MapImportOptions& options) {
 
 std::string imported_map_yaml(const ImportedMap& map, const std::string& source) {
   const auto& r = map.report;
-  std::ostringstream y;
+  std::ostringstream y = core::text_stream();
   // A file name may hold any byte but '/': a newline would end the comment.
   std::string file = std::filesystem::path(source).filename().string();
   for (char& c : file)

@@ -14,6 +14,7 @@
 // moved, so a position costs the bids its last task disturbed (a bid does
 // not notice a hand-off place taken meanwhile). Priorities the coordinator
 // gave (a task put before another) are kept.
+#include <itplan/core/Numbers.hpp>
 #include <itplan/planner/Coordinator.hpp>
 
 #include <algorithm>
@@ -23,7 +24,7 @@
 namespace itplan::planner {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 
 }  // namespace
 

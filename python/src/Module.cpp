@@ -662,7 +662,7 @@ PYBIND11_MODULE(_itplan, m) {
       .def("close", &PySession::close, "Ends the session; the Planner plans again.")
       .def("__repr__",
            [](PySession& s) {
-             std::ostringstream text;
+             std::ostringstream text = core::text_stream();
              text << "<itplan.Session at clock " << s.clock() << " s>";
              return text.str();
            })

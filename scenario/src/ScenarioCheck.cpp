@@ -1,3 +1,4 @@
+#include <itplan/core/Numbers.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <itplan/geometry/FootprintDistance.hpp>
@@ -29,7 +30,7 @@ constexpr int kTaskDiscPoints = 64;
 constexpr int kMaxUnreachablePoints = 100;
 
 std::string num(double v) {
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   s.precision(10);
   s << v;
   return s.str();

@@ -1,4 +1,5 @@
 #include "FreeDistance.hpp"
+#include <itplan/core/Numbers.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -7,7 +8,7 @@
 namespace itplan::schedule {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 constexpr double kNear = 1e-6;
 
 double cross(const geometry::Point2& o, const geometry::Point2& a, const geometry::Point2& b) {

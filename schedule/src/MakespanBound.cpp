@@ -1,5 +1,6 @@
 #include <itplan/schedule/MakespanBound.hpp>
 
+#include <itplan/core/Numbers.hpp>
 #include "FreeDistance.hpp"
 
 #include <algorithm>
@@ -14,7 +15,7 @@
 namespace itplan::schedule {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 // Metres within which a point counts as on a free region's boundary.
 constexpr double kOnBoundary = 1e-6;
 constexpr int kAnyRegion = -1;

@@ -1,6 +1,7 @@
 #include <itplan/Error.hpp>
 #include <itplan/schedule/Reservations.hpp>
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/FootprintDistance.hpp>
 #include <itplan/geometry/Motion.hpp>
 
@@ -14,7 +15,7 @@
 namespace itplan::schedule {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 constexpr long long kNever = std::numeric_limits<long long>::max();
 // A segment covering more cells than this is kept in a list every query scans.
 constexpr long kMaxCellsPerSegment = 4096;

@@ -1,6 +1,7 @@
 #include <itplan/schedule/Schedule.hpp>
 
 #include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Motion.hpp>
 
 #include <algorithm>
@@ -10,7 +11,7 @@
 namespace itplan::schedule {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 // Attempts at one task's chain: the first, and one more per hand-off whose
 // giver must wait longer for its receiver.
 constexpr int kMaxChainAttempts = 4;

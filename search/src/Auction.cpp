@@ -1,5 +1,6 @@
 #include <itplan/search/Auction.hpp>
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/graph/DistanceFront.hpp>
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 namespace itplan::search {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 
 struct Bid {
   double finish = kInf, drive = kInf;

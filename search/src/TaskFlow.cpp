@@ -1,3 +1,4 @@
+#include <itplan/core/Numbers.hpp>
 #include <itplan/search/TaskFlow.hpp>
 
 #include <itplan/search/LatticeJoins.hpp>
@@ -29,7 +30,7 @@ std::string lattice_verdict(const std::vector<int>& placements, const LatticeRep
   const auto all_in = [&](const std::set<int>& set) {
     return std::all_of(placements.begin(), placements.end(), [&](int p) { return set.count(p) > 0; });
   };
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   if (verdicts && all_in(verdicts->none)) {
     s << ": a search of its state lattice (" << report->spacing << " m spacing, " << report->headings << " headings, "
       << report->states << " states expanded) found no way between them and its robots, so none exists whose poses "
@@ -49,7 +50,7 @@ std::string placement_list(const graph::Roadmap& roadmap, const std::vector<grap
   for (const graph::VertexId v : vertices) placements.push_back(roadmap.vertex(v).placement);
   std::sort(placements.begin(), placements.end());
   placements.erase(std::unique(placements.begin(), placements.end()), placements.end());
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   s << "placement" << (placements.size() > 1 ? "s " : " ");
   for (std::size_t i = 0; i < placements.size(); ++i) s << (i ? ", " : "") << placements[i];
   return s.str();
@@ -65,10 +66,10 @@ std::string unjoined_car_poses(graph::Roadmap& roadmap, const TaskFlowQuery& q, 
   const auto& types = *q.types;
   if (std::all_of(types.begin(), types.end(), [](const auto& t) { return t.holonomic(); })) return {};
   const std::vector<UnjoinedPoses> unjoined = unjoined_interaction_vertices(roadmap, types, fleet);
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   for (std::size_t t = 0; t < types.size(); ++t) {
     const LatticeReport* report = q.lattice ? q.lattice->report(static_cast<int>(t)) : nullptr;
-    std::ostringstream layer_text;
+    std::ostringstream layer_text = core::text_stream();
     layer_text << "; the layer of " << types[t].name << " (turning no tighter than "
                << types[t].kinematics.turning_radius << " m, " << q.samples << " samples) takes none of its robots ";
     const std::string layer = layer_text.str();
@@ -105,7 +106,7 @@ std::string types_that_never_hand_over(const graph::Roadmap& roadmap, const Task
         alone.push_back(t);
   static const std::vector<templates::TemplateSpec> kNone;
   const auto& specs = q.templates ? *q.templates : kNone;
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   for (const int t : alone) {
     const std::string& name = types[static_cast<std::size_t>(t)].name;
     const bool named = std::any_of(specs.begin(), specs.end(), [&](const templates::TemplateSpec& spec) {
@@ -127,7 +128,7 @@ std::string why_infeasible(graph::Roadmap& roadmap, const TaskFlowQuery& q, cons
   const scenario::Task& task = *q.task;
   const TaskNodes& nodes = *q.nodes;
   const auto& types = *q.types;
-  std::ostringstream s;
+  std::ostringstream s = core::text_stream();
   s << "task '" << task.name << "': ";
   if (nodes.start_types.empty()) {
     s << "no agent type can stand within " << task.radius << " m of its start (" << task.start.x() << ", "

@@ -15,8 +15,6 @@
 namespace itplan::test {
 namespace {
 
-const std::string kRiver = kExamples + "river.yaml";
-
 fs::path fresh_dir(const std::string& name) {
   const fs::path dir = fresh_temp_dir(name);
   fs::create_directories(dir);

@@ -14,8 +14,6 @@
 namespace itplan::test {
 namespace {
 
-const std::string kRiver = kExamples + "river.yaml";
-
 fs::path made_dir(const std::string& name) {
   const fs::path dir = fresh_temp_dir(name);
   fs::create_directories(dir);

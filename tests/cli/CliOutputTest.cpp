@@ -19,8 +19,6 @@
 namespace itplan::test {
 namespace {
 
-const std::string kRiver = kExamples + "river.yaml";
-
 TEST(CliOutput, SeedsAndTimeLimitsTheFileWouldRefuseAreBadInput) {
   const fs::path dir = fresh_temp_dir("itplan-cli-values");
   for (const std::string& command : {"plan " + kRiver + " --out " + dir.string(),

@@ -6,6 +6,7 @@
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
 
+#include <itplan/core/Numbers.hpp>
 #include "support/Worlds.hpp"
 
 #include <gtest/gtest.h>
@@ -17,10 +18,10 @@
 namespace itplan::test {
 namespace {
 
+using core::kPi;
 using geometry::Curve;
 using geometry::Pose2;
 using geometry::Steer;
-constexpr double kPi = std::numbers::pi;
 
 rc::Gen<double> in_range(double lo, double hi) {
   return rc::gen::map(rc::gen::inRange(0, 1000001), [=](int i) { return lo + (hi - lo) * i / 1000000.0; });

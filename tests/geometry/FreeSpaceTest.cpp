@@ -1,4 +1,5 @@
 // Every validity rule of docs/formats.md section 1, at its boundary cases.
+#include <itplan/core/Numbers.hpp>
 #include "support/Worlds.hpp"
 
 #include <gtest/gtest.h>
@@ -9,9 +10,9 @@
 namespace itplan::test {
 namespace {
 
+using core::kPi;
 using geometry::FreeSpace;
 using geometry::Pose2;
-constexpr double kPi = std::numbers::pi;
 
 TEST(FreeSpace, AreaFollowsPaintersOrderAndObstacles) {
   EXPECT_NEAR(FreeSpace(river_world(), truck()).area(), 6000 - 600 - 50, 1e-9);

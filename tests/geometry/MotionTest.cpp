@@ -1,5 +1,6 @@
 #include <itplan/geometry/Motion.hpp>
 
+#include <itplan/core/Numbers.hpp>
 #include "support/Worlds.hpp"
 
 #include <gtest/gtest.h>
@@ -9,8 +10,8 @@
 namespace itplan::test {
 namespace {
 
+using core::kPi;
 using geometry::Pose2;
-constexpr double kPi = std::numbers::pi;
 
 TEST(Motion, DurationIsTheSlowerOfDrivingAndTurning) {
   const auto t = truck();  // 1.5 m/s, 1 rad/s

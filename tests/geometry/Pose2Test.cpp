@@ -1,3 +1,4 @@
+#include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Pose2.hpp>
 
 #include <gtest/gtest.h>
@@ -9,8 +10,8 @@
 namespace itplan::test {
 namespace {
 
+using core::kPi;
 using geometry::Pose2;
-constexpr double kPi = std::numbers::pi;
 
 rc::Gen<Pose2> arbitrary_pose() {
   return rc::gen::map(rc::gen::tuple(rc::gen::inRange(-100000, 100000), rc::gen::inRange(-100000, 100000),

@@ -5,6 +5,7 @@
 #include "support/PlacementWorlds.hpp"
 #include "support/Planning.hpp"
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
 #include <itplan/placement/Shoreline.hpp>
@@ -18,8 +19,8 @@
 namespace itplan::test {
 namespace {
 
+using core::kPi;
 using geometry::Point2;
-constexpr double kPi = std::numbers::pi;
 
 geometry::World river_world() {
   geometry::World w;

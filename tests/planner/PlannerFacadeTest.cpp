@@ -83,7 +83,7 @@ TEST(PlannerFacade, RejectsBadScenariosAndBadQueries) {
 }
 
 // plan.json without the timings, which differ from run to run.
-std::string untimed(const planner::Planner& p, const planner::PlanResult& r) {
+std::string untimed_plan(const planner::Planner& p, const planner::PlanResult& r) {
   nlohmann::json j = as_json(p, r);
   for (auto& [key, value] : j["stats"].items())
     if (key.ends_with("_s")) value = 0;
@@ -93,12 +93,12 @@ std::string untimed(const planner::Planner& p, const planner::PlanResult& r) {
 TEST(PlannerFacade, AMovedPlannerPlansAsTheOneItWas) {
   planner::Planner reference(river_in_code(), 7);
   ASSERT_EQ(reference.build(), planner::Status::solved);
-  const std::string expected = untimed(reference, reference.plan());
+  const std::string expected = untimed_plan(reference, reference.plan());
 
   planner::Planner built(river_in_code(), 7);
   ASSERT_EQ(built.build(), planner::Status::solved);
   planner::Planner moved(std::move(built));
-  EXPECT_EQ(untimed(moved, moved.plan()), expected);
+  EXPECT_EQ(untimed_plan(moved, moved.plan()), expected);
   // The moved-from planner holds nothing to plan with, and says so.
   EXPECT_FALSE(built.built());  // NOLINT(bugprone-use-after-move): what a move leaves is the point
   EXPECT_THROW(built.plan(), UsageError);
@@ -109,10 +109,10 @@ TEST(PlannerFacade, AMovedPlannerPlansAsTheOneItWas) {
   planners.push_back(planner::Planner(river_in_code(), 7));
   planners.push_back(planner::Planner(river_in_code(), 7));
   // Its second query: as the reference's second (which knows more verdicts than its first).
-  EXPECT_EQ(untimed(planners[0], planners[0].plan()), untimed(reference, reference.plan()));
+  EXPECT_EQ(untimed_plan(planners[0], planners[0].plan()), untimed_plan(reference, reference.plan()));
   // Moved before it was built: builds and plans the same.
   ASSERT_EQ(planners[2].build(), planner::Status::solved);
-  EXPECT_EQ(untimed(planners[2], planners[2].plan()), expected);
+  EXPECT_EQ(untimed_plan(planners[2], planners[2].plan()), expected);
 }
 
 TEST(PlannerFacade, AQueryLeavesTheScenarioAsItWas) {

@@ -74,5 +74,6 @@ inline std::string write_temp(const std::string& name, const std::string& text) 
 }
 
 inline const std::string kExamples = std::string(source_dir()) + "/examples/";
+inline const std::string kRiver = kExamples + "river.yaml";
 
 }  // namespace itplan::test

@@ -4,6 +4,8 @@
 #include "MapFrame.hpp"
 #include "Palette.hpp"
 
+#include <itplan/io/Palette.hpp>
+
 #include <itplan/core/Numbers.hpp>
 #include <itplan/geometry/Footprint.hpp>
 #include <itplan/render/Picture.hpp>
@@ -113,11 +115,7 @@ void heading(Canvas& c, const Frame& f, const geometry::Pose2& pose, double leng
 }
 
 void world(Canvas& c, const Frame& f, const scenario::Scenario& s) {
-  const auto kinds = s.world.kinds();
-  const auto colour = [&](const std::string& kind) {
-    const auto at = std::find(kinds.begin(), kinds.end(), kind) - kinds.begin();
-    return picture::terrain_colour(kind, static_cast<std::size_t>(at));
-  };
+  const auto colour = [&](const std::string& kind) { return picture::rgb(io::terrain_hex(s.world, kind)); };
   const auto& b = s.world.bounds;
   c.begin("terrain", s.world.default_terrain);
   c.polygon({f.ring({{b.xmin, b.ymin}, {b.xmax, b.ymin}, {b.xmax, b.ymax}, {b.xmin, b.ymax}})},

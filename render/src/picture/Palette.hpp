@@ -1,7 +1,9 @@
-// Colours shared by the map and the timeline.
+// Colours shared by the map and the timeline: io/Palette.hpp's, as Rgb.
 #pragma once
 
 #include "Canvas.hpp"
+
+#include <itplan/io/Palette.hpp>
 
 #include <string>
 
@@ -14,7 +16,7 @@ Rgb type_colour(std::size_t index);
 
 // Tasks by index: the payload's line on the map, its events on the timeline.
 // How many task colours there are before they repeat.
-inline constexpr std::size_t kTaskColours = 16;
+inline constexpr std::size_t kTaskColours = io::kTaskColours;
 Rgb task_colour(std::size_t index);
 // Tasks by index as letters: A to Z, then AA, AB, ... (hand-offs are A1, A2, B1, ...).
 std::string task_letter(std::size_t index);

@@ -23,7 +23,7 @@ using picture::Anchor;
 using picture::Canvas;
 using picture::Rgb;
 
-constexpr double kLeft = 130, kTop = 50, kRow = 30, kBar = 16, kPlotWidth = 900, kRight = 40;
+constexpr double kRowsLeft = 130, kTop = 50, kRow = 30, kBar = 16, kPlotWidth = 900, kRight = 40;
 constexpr double kLegendRow = 20;
 
 std::string seconds(double t) { return picture::time_text(t); }
@@ -43,12 +43,12 @@ double horizon_of(const schedule::Schedule& schedule) {
 Size size_of(const schedule::Schedule& schedule, const std::vector<scenario::Task>& tasks) {
   const double n = static_cast<double>(schedule.robots.size());
   const double legend = 40 + kLegendRow * (2 + std::ceil(static_cast<double>(tasks.size()) / 3.0));
-  return {kLeft + kPlotWidth + kRight, kTop + kRow * n + 40 + legend};
+  return {kRowsLeft + kPlotWidth + kRight, kTop + kRow * n + 40 + legend};
 }
 
 void legend(Canvas& c, const scenario::Scenario& s, const std::vector<scenario::Task>& tasks, double top) {
   c.begin("legend");
-  double x = kLeft, y = top;
+  double x = kRowsLeft, y = top;
   const auto key = [&](const std::string& label, double width) {
     c.text({x + 30, y + 4}, label, 11, picture::kInk);
     x += width;
@@ -59,7 +59,7 @@ void legend(Canvas& c, const scenario::Scenario& s, const std::vector<scenario::
   }
   c.polygon({{{x, y - 6}, {x + 24, y - 6}, {x + 24, y + 6}, {x, y + 6}}}, {Rgb{0.82, 0.82, 0.82}, std::nullopt});
   key("waiting", 110);
-  x = kLeft, y += kLegendRow;
+  x = kRowsLeft, y += kLegendRow;
   c.polygon({{{x, y - 7}, {x + 24, y - 7}, {x + 24, y + 7}, {x, y + 7}}}, {std::nullopt, picture::kInk, 2});
   key("carrying (outline: task)", 200);
   c.polygon({{{x + 4, y - 6}, {x + 20, y - 6}, {x + 20, y + 6}, {x + 4, y + 6}}},
@@ -70,7 +70,7 @@ void legend(Canvas& c, const scenario::Scenario& s, const std::vector<scenario::
   c.polygon({{{x + 12, y + 4}, {x + 7, y - 4}, {x + 17, y - 4}}}, {picture::kInk, picture::kInk, 1.2});
   key("dropoff", 90);
   for (std::size_t k = 0; k < tasks.size(); ++k) {
-    if (k % 3 == 0) x = kLeft, y += kLegendRow;
+    if (k % 3 == 0) x = kRowsLeft, y += kLegendRow;
     c.polygon({{{x, y - 5}, {x + 24, y - 5}, {x + 24, y + 5}, {x, y + 5}}}, {picture::task_colour(k), std::nullopt});
     key(picture::task_letter(k) + ": " + tasks[k].name, 300);
   }
@@ -126,14 +126,14 @@ class Chart {
   }
 
  private:
-  double x(double t) const { return kLeft + t * scale_; }
+  double x(double t) const { return kRowsLeft + t * scale_; }
   static double row_y(std::size_t r) { return kTop + kRow * static_cast<double>(r) + (kRow - kBar) / 2; }
 
   void background(const Size& size) {
     c_.begin("background");
     c_.polygon({{{0, 0}, {size.width, 0}, {size.width, size.height}, {0, size.height}}}, {Rgb{1, 1, 1}, std::nullopt});
     c_.end();
-    c_.text({kLeft, 28}, (s_.name.empty() ? std::string("schedule") : s_.name) + ": robots against time", 15,
+    c_.text({kRowsLeft, 28}, (s_.name.empty() ? std::string("schedule") : s_.name) + ": robots against time", 15,
             picture::kInk, Anchor::start, true);
   }
 
@@ -160,7 +160,7 @@ class Chart {
       const std::size_t t = type ? static_cast<std::size_t>(type - s_.agent_types.data()) : 0;
       const double y = row_y(r);
       c_.begin("robot-row", s_.robots[r].name);
-      c_.text({kLeft - 10, y + kBar - 3}, s_.robots[r].name, 12, picture::kInk, Anchor::end);
+      c_.text({kRowsLeft - 10, y + kBar - 3}, s_.robots[r].name, 12, picture::kInk, Anchor::end);
       const auto& pts = schedule_.robots[r].points();
       for (std::size_t i = 1; i < pts.size(); ++i) {
         const auto& a = pts[i - 1];
