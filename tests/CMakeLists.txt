@@ -70,7 +70,8 @@ itplan_tests(scenario SOURCES scenario/ScenarioCheckTest.cpp LIBRARIES itplan::s
 itplan_tests(search SOURCES search/TaskFlowTest.cpp search/StaffedComponentsTest.cpp search/PathSmoothingTest.cpp
   search/AuctionTest.cpp
   LIBRARIES itplan::search)
-itplan_tests(schedule SOURCES schedule/ReservationsTest.cpp schedule/SchedulerTest.cpp schedule/SippTest.cpp LIBRARIES itplan::schedule)
+itplan_tests(schedule SOURCES schedule/ReservationsTest.cpp schedule/SchedulerTest.cpp schedule/SippTest.cpp
+  schedule/PlanFactsTest.cpp LIBRARIES itplan::schedule)
 itplan_tests(baseline SOURCES baseline/StripsTest.cpp LIBRARIES itplan::baseline)
 itplan_tests(planner
   SOURCES planner/PlanningTest.cpp planner/PlanningPropertyTest.cpp planner/KinematicsTest.cpp

@@ -21,12 +21,14 @@
 #include <functional>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace itplan::cli {
 namespace {
 
+// `placing_s`: the automatic placement's seconds, none without `auto:` placements.
 void print_plan_summary(std::ostream& out, const scenario::Scenario& s, const planner::PlanResult& r,
-                        std::uint64_t seed) {
+                        std::uint64_t seed, std::optional<double> placing_s) {
   char line[512];
   out << (s.name.empty() ? "scenario" : s.name) << ": " << planner::to_string(r.status) << " (seed " << seed
       << (r.method == planner::Method::ffrob ? ", task-and-motion baseline" : "") << ")\n";
@@ -73,12 +75,18 @@ void print_plan_summary(std::ostream& out, const scenario::Scenario& s, const pl
     }
   }
   const auto& st = r.stats;
-  std::snprintf(
-      line, sizeof line,
-      "time: templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s, smoothing %.3f s, schedule %.3f "
-      "s; roadmap %zu vertices, %zu edges, %ld edges checked\n",
-      st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.smoothing_s, st.schedule_s, st.roadmap_vertices,
-      st.roadmap_edges, st.edge_checks);
+  // Placing comes first and may take the longest (the East River's: 20 s).
+  if (placing_s) {
+    std::snprintf(line, sizeof line, "placement %.3f s, ", *placing_s);
+    out << "time: " << line;
+  } else {
+    out << "time: ";
+  }
+  std::snprintf(line, sizeof line,
+                "templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s, smoothing %.3f s, schedule %.3f "
+                "s; roadmap %zu vertices, %zu edges, %ld edges checked\n",
+                st.templates_s, st.roadmaps_s, st.search_s, st.auction_s, st.smoothing_s, st.schedule_s,
+                st.roadmap_vertices, st.roadmap_edges, st.edge_checks);
   out << line;
   if (st.lattice_states > 0) {
     std::snprintf(line, sizeof line, "car lattices searched: %ld states expanded in %.3f s (of the search's time)\n",
@@ -256,7 +264,7 @@ int run_plan(const PlanOptions& options) {
     run::write_export(s, plan_text, (out / "plan.json").string(), options.exports[i], export_formats[i], 10.0);
     wrote += ", " + options.exports[i];
   }
-  print_plan_summary(std::cout, s, result, seed);
+  print_plan_summary(std::cout, s, result, seed, run.placement ? std::optional<double>(run.placing_s()) : std::nullopt);
   std::cout << "wrote " << wrote << '\n';
   for (const auto& t : result.tasks)
     if (t.status != planner::Status::solved) std::cerr << options.scenario << ": " << t.message << '\n';

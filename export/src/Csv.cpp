@@ -1,21 +1,12 @@
 #include <itplan/core/Numbers.hpp>
 #include <itplan/export/Csv.hpp>
+#include <itplan/io/CsvField.hpp>
 
 #include <algorithm>
 #include <vector>
 
 namespace itplan::exports {
-namespace {
-
-// A name as one CSV field (RFC 4180): quoted when it holds a comma, a quote or a line break.
-std::string field(const std::string& text) {
-  if (text.find_first_of(",\"\r\n") == std::string::npos) return text;
-  std::string out = "\"";
-  for (const char c : text) out += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return out + "\"";
-}
-
-}  // namespace
+using io::csv_field;
 
 std::string trajectories_csv(const io::PlanRecord& plan) {
   std::vector<const io::PlanRecord::Robot*> robots;
@@ -23,7 +14,7 @@ std::string trajectories_csv(const io::PlanRecord& plan) {
   std::stable_sort(robots.begin(), robots.end(), [](const auto* a, const auto* b) { return a->name < b->name; });
   std::string out = "robot,t,x,y,theta\n";
   for (const auto* r : robots) {
-    const std::string name = field(r->name);
+    const std::string name = csv_field(r->name);
     for (const auto& s : r->trajectory)  // times do not go back: sorted already
       out += name + "," + core::exact_text(s.t) + "," + core::exact_text(s.pose.x) + "," + core::exact_text(s.pose.y) +
              "," + core::exact_text(s.pose.theta) + "\n";

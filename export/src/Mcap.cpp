@@ -3,6 +3,7 @@
 
 #include <itplan/export/Mcap.hpp>
 #include <itplan/io/Palette.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 #include <itplan/schedule/Trajectory.hpp>
 
 #include <algorithm>
@@ -65,36 +66,32 @@ std::vector<ros::Marker> world_markers(const scenario::Scenario& s, const io::Pl
   return out;
 }
 
-// Where each payload is at time t: at its start before the pickup, with its
-// holder (the receiver from a hand-off's start) until the dropoff, then at its goal.
+// Each payload at time t, where schedule::payload_position says (as the
+// viewer shows it): at its start before the pickup, with its holder, midway
+// between the two robots during a hand-off, where it was put down after.
 class Payloads {
  public:
-  Payloads(const io::PlanRecord& plan, const std::map<std::string, schedule::Trajectory>& trajectories)
-      : trajectories_(trajectories) {
+  Payloads(const io::PlanRecord& plan, const schedule::Schedule& schedule) : schedule_(schedule) {
     for (const auto& s : plan.subtasks) {
-      if (s.path.empty()) continue;
-      auto& task = tasks_[s.task];
-      if (s.index == 0) task.start = s.path.front();
-      task.goal = s.path.back();
+      if (s.index != 0 || s.path.empty()) continue;
+      const auto at = std::find(plan.tasks.begin(), plan.tasks.end(), s.task);
+      tasks_.push_back({s.task, static_cast<int>(at - plan.tasks.begin()), s.path.front().position()});
     }
-    for (const auto& e : plan.events) tasks_[e.task].events.push_back(&e);
-    for (const auto& s : plan.subtasks)
-      if (std::find(order_.begin(), order_.end(), s.task) == order_.end()) order_.push_back(s.task);
   }
 
   std::vector<ros::Marker> at(double t) const {
     std::vector<ros::Marker> out;
-    for (std::size_t k = 0; k < order_.size(); ++k) {
-      const Task& task = tasks_.at(order_[k]);
+    for (const Task& task : tasks_) {
+      const geometry::Point2 p = schedule::payload_position(schedule_, task.index, t, task.start);
       ros::Marker m;
       m.ns = "payloads";
-      m.id = static_cast<int>(k);
+      m.id = task.index;
       m.type = 2;  // SPHERE
-      m.pose = where(task, t);
+      m.pose = {p.x(), p.y(), 0.0};
       m.z = 1.0;
       m.scale_x = m.scale_y = m.scale_z = 1.5;
-      m.color = task_colour(k);
-      m.text = order_[k];
+      m.color = task_colour(static_cast<std::size_t>(task.index));  // as the pictures colour task `index`
+      m.text = task.name;
       out.push_back(std::move(m));
     }
     return out;
@@ -102,24 +99,12 @@ class Payloads {
 
  private:
   struct Task {
-    geometry::Pose2 start, goal;
-    std::vector<const io::PlanRecord::Event*> events;
+    std::string name;
+    int index = -1;  // into the plan's tasks
+    geometry::Point2 start;
   };
-  geometry::Pose2 where(const Task& task, double t) const {
-    const std::string* holder = nullptr;
-    for (const auto* e : task.events) {
-      if (e->time > t) break;
-      if (e->kind == "pickup") holder = &e->robot;
-      if (e->kind == "handoff") holder = &*e->to;
-      if (e->kind == "dropoff") return task.goal;
-    }
-    if (!holder) return task.start;
-    const auto found = trajectories_.find(*holder);
-    return found == trajectories_.end() ? task.start : found->second.at(t);
-  }
-  const std::map<std::string, schedule::Trajectory>& trajectories_;
-  std::map<std::string, Task> tasks_;
-  std::vector<std::string> order_;
+  const schedule::Schedule& schedule_;
+  std::vector<Task> tasks_;  // those with subtasks, in the plan's order
 };
 
 }  // namespace
@@ -141,16 +126,12 @@ McapSummary write_plan_mcap(std::ostream& out, const scenario::Scenario& scenari
   const std::uint16_t payloads = w.add_channel(marker_schema, "/payloads", "cdr");
   const std::uint16_t tf = w.add_channel(tf_schema, "/tf", "cdr");
   std::vector<std::uint16_t> plan_channel, pose_channel;
-  std::map<std::string, schedule::Trajectory> trajectories;
   for (const auto& r : plan.robots) {
     const std::string name = ros_name(r.name);
     plan_channel.push_back(w.add_channel(path_schema, "/" + name + "/plan", "cdr"));
     pose_channel.push_back(w.add_channel(pose_schema, "/" + name + "/pose", "cdr"));
-    if (r.trajectory.empty()) continue;
-    schedule::Trajectory t(r.trajectory.front().t, r.trajectory.front().pose);
-    for (std::size_t k = 1; k < r.trajectory.size(); ++k) t.append(r.trajectory[k].t, r.trajectory[k].pose);
-    trajectories.emplace(r.name, std::move(t));
   }
+  const schedule::Schedule schedule = io::schedule_of(plan);  // robots in the record's order
 
   w.message(world, 0, ros::marker_array_cdr(kFrame, 0.0, world_markers(scenario, plan)));
   for (std::size_t i = 0; i < plan.robots.size(); ++i) {
@@ -161,7 +142,7 @@ McapSummary write_plan_mcap(std::ostream& out, const scenario::Scenario& scenari
 
   // Samples at k / rate and at the schedule's end; the payloads at each
   // event, merged in time order.
-  const Payloads where(plan, trajectories);
+  const Payloads where(plan, schedule);
   std::vector<double> times;
   for (std::uint64_t k = 0;; ++k) {
     const double t = static_cast<double>(k) / rate;
@@ -181,9 +162,8 @@ McapSummary write_plan_mcap(std::ostream& out, const scenario::Scenario& scenari
     payloads_until(t - 1e-12);
     std::vector<ros::Transform> transforms;
     for (std::size_t i = 0; i < plan.robots.size(); ++i) {
-      const auto found = trajectories.find(plan.robots[i].name);
-      if (found == trajectories.end()) continue;
-      const geometry::Pose2 pose = found->second.at(t);
+      if (schedule.robots[i].empty()) continue;
+      const geometry::Pose2 pose = schedule.robots[i].at(t);
       w.message(pose_channel[i], nanoseconds(t), ros::pose_stamped_cdr(kFrame, {t, pose}));
       transforms.push_back({ros_name(plan.robots[i].name), pose});
     }

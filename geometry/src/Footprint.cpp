@@ -35,6 +35,15 @@ Point2 interior_point(const Footprint& footprint) {
   return Point2::Zero();
 }
 
+std::vector<Point2> regular_polygon(const Point2& centre, double radius, int sides) {
+  std::vector<Point2> out;
+  for (int k = 0; k < sides; ++k) {
+    const double a = 2.0 * std::numbers::pi * k / sides;
+    out.push_back(centre + radius * Point2(std::cos(a), std::sin(a)));
+  }
+  return out;
+}
+
 std::vector<Point2> world_vertices(const Footprint& footprint, const Pose2& pose) {
   std::vector<Point2> local;
   if (const auto* b = std::get_if<BoxFootprint>(&footprint)) {

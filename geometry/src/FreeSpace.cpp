@@ -1,6 +1,7 @@
 // Pose validity by separating axes against the boundary segments near the
 // footprint, plus one point-location test; see FreeSpace.hpp for the rules.
 #include <itplan/Error.hpp>
+#include <itplan/geometry/Footprint.hpp>
 #include <itplan/geometry/FreeSpace.hpp>
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/geometry/PolygonCheck.hpp>
@@ -489,10 +490,7 @@ std::string FreeSpace::explain(const Pose2& pose) const {
   // Look along the footprint's outline for the kind it reaches onto.
   std::vector<Point2> outline;
   if (f.circle) {
-    for (int k = 0; k < 64; ++k) {
-      const double a = 2.0 * std::numbers::pi * k / 64.0;
-      outline.push_back(f.centre + 0.999 * f.radius * Point2(std::cos(a), std::sin(a)));
-    }
+    outline = regular_polygon(f.centre, 0.999 * f.radius, 64);
   } else {
     for (std::size_t k = 0; k < f.vertices.size(); ++k) {
       const Point2& a = f.vertices[k];

@@ -1,4 +1,5 @@
 #include <itplan/io/PlanRecord.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <itplan/core/Numbers.hpp>
 #include <itplan/io/PlanText.hpp>
@@ -66,10 +67,7 @@ class Reader {
     read_robots(schedule, out);
     read_events(schedule, out);
     read_subtasks(plan, out);
-    out.horizon = out.makespan;
-    for (const auto& r : out.robots)
-      if (!r.trajectory.empty()) out.horizon = std::max(out.horizon, r.trajectory.back().t);
-    for (const auto& e : out.events) out.horizon = std::max(out.horizon, e.time + e.duration);
+    out.horizon = schedule::horizon(schedule_of(out));
     return out;
   }
 
@@ -146,6 +144,7 @@ class Reader {
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       const std::string tp = "tasks[" + std::to_string(i) + "]";
       const std::string task = text(member(tasks[i], "task", tp), tp + ".task");
+      out.tasks.push_back(task);
       const json& subtasks = list(member(tasks[i], "subtasks", tp), tp + ".subtasks", "subtasks");
       const auto& times = changes[task];
       const bool scheduled = times.size() == subtasks.size() + 1;
@@ -189,6 +188,40 @@ class Reader {
 };
 
 }  // namespace
+
+schedule::Schedule schedule_of(const PlanRecord& record) {
+  const auto index = [](const auto& names, const std::string& name, const auto& name_of) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (name_of(names[i]) == name) return static_cast<int>(i);
+    return -1;
+  };
+  const auto robot_name = [](const PlanRecord::Robot& r) -> const std::string& { return r.name; };
+  const auto task_name = [](const std::string& t) -> const std::string& { return t; };
+  schedule::Schedule out;
+  out.makespan = record.makespan;
+  for (const auto& r : record.robots) {
+    schedule::Trajectory t;
+    if (!r.trajectory.empty()) {
+      t = schedule::Trajectory(r.trajectory.front().t, r.trajectory.front().pose);
+      for (std::size_t k = 1; k < r.trajectory.size(); ++k) t.append(r.trajectory[k].t, r.trajectory[k].pose);
+    }
+    out.robots.push_back(std::move(t));
+  }
+  for (const auto& e : record.events) {
+    schedule::ScheduleEvent event;
+    event.time = e.time;
+    event.task = index(record.tasks, e.task, task_name);
+    event.kind = e.kind == "pickup"    ? schedule::EventKind::pickup
+                 : e.kind == "handoff" ? schedule::EventKind::handoff
+                                       : schedule::EventKind::dropoff;
+    event.robot = index(record.robots, e.robot, robot_name);
+    if (e.to) event.to = index(record.robots, *e.to, robot_name);
+    event.duration = e.duration;
+    event.placement = e.placement;
+    out.events.push_back(event);
+  }
+  return out;
+}
 
 PlanRecord read_plan_record(const scenario::Scenario& scenario, const std::string& text, const std::string& file) {
   const Reader reader(scenario, text, file);

@@ -4,6 +4,8 @@
 // depend on the file, whose key paths are mapped back to file positions.
 #include <itplan/io/ScenarioLoader.hpp>
 
+#include <itplan/core/Numbers.hpp>
+
 #include "detail/Utf8.hpp"
 #include "detail/YamlPrescan.hpp"
 #include "detail/YamlValues.hpp"
@@ -238,11 +240,10 @@ class Reader {
     const auto v = numbers(node, path, 3, "a pose [x, y, theta]");
     // A heading past a full turn is almost always degrees typed for radians.
     if (v && std::abs((*v)[2]) > 2 * std::numbers::pi) {
-      char text[160];
-      std::snprintf(text, sizeof text,
-                    "heading %g is more than a full turn: headings are in radians (%g degrees would be %.6g)", (*v)[2],
-                    (*v)[2], (*v)[2] * std::numbers::pi / 180);
-      report(Severity::warning, node[2].Mark(), path, text);
+      const std::string heading = core::number_text((*v)[2]);
+      report(Severity::warning, node[2].Mark(), path,
+             "heading " + heading + " is more than a full turn: headings are in radians (" + heading +
+                 " degrees would be " + core::number_text((*v)[2] * std::numbers::pi / 180) + ")");
     }
     return v ? std::optional(Pose2{(*v)[0], (*v)[1], (*v)[2]}) : std::nullopt;
   }

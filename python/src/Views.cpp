@@ -2,6 +2,7 @@
 
 #include <itplan/geometry/Footprint.hpp>
 #include <itplan/render/Picture.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <pybind11/stl.h>
 
@@ -35,12 +36,7 @@ py::dict footprint_of(const geometry::Footprint& f) {
 geometry::Polygon outline_of(const geometry::Footprint& f) {
   const auto* circle = std::get_if<geometry::CircleFootprint>(&f);
   if (!circle) return geometry::world_vertices(f, geometry::Pose2{});
-  geometry::Polygon out;
-  for (int k = 0; k < 32; ++k) {
-    const double a = 2 * std::numbers::pi * k / 32;
-    out.emplace_back(circle->radius * std::cos(a), circle->radius * std::sin(a));
-  }
-  return out;
+  return geometry::regular_polygon({0.0, 0.0}, circle->radius, 32);
 }
 
 py::tuple pose_of(const geometry::Pose2& p) { return py::make_tuple(p.x, p.y, p.theta); }
@@ -143,13 +139,7 @@ py::dict scene_of(const scenario::Scenario& s, const std::vector<scenario::Task>
   return out;
 }
 
-double horizon_of(const schedule::Schedule& schedule) {
-  double horizon = schedule.makespan;
-  for (const auto& t : schedule.robots)
-    if (!t.empty()) horizon = std::max(horizon, t.end_time());
-  for (const auto& e : schedule.events) horizon = std::max(horizon, e.time + e.duration);
-  return horizon;
-}
+double horizon_of(const schedule::Schedule& schedule) { return schedule::horizon(schedule); }
 
 py::array_t<double> trajectory_array(const schedule::Trajectory& trajectory, std::optional<double> dt, double until) {
   constexpr double kMaxSamples = 1e8;  // 3.2 GB of doubles: a dt that small is a mistake

@@ -42,27 +42,48 @@ BenchRow unplaceable_row(std::uint64_t seed, planner::Method method) {
   return row;
 }
 
+namespace {
+
+// The CSV's columns, each with its field: one list, so a column's name and
+// its value cannot drift apart. Makespan, cost and the bound only of a solved trial.
+struct Column {
+  const char* name;
+  std::string (*field)(const BenchRow&);
+};
+std::string if_solved(const BenchRow& r, double v) { return r.solved() ? fixed(v) : ""; }
+const Column kColumns[] = {
+    {"seed", [](const BenchRow& r) { return std::to_string(r.seed); }},
+    {"method", [](const BenchRow& r) { return std::string(planner::to_string(r.method)); }},
+    {"solved", [](const BenchRow& r) { return std::string(r.solved() ? "1" : "0"); }},
+    {"preprocessing_s", [](const BenchRow& r) { return fixed(r.preprocessing_s); }},
+    {"planning_s", [](const BenchRow& r) { return fixed(r.planning_s); }},
+    {"makespan", [](const BenchRow& r) { return if_solved(r, r.makespan); }},
+    {"cost", [](const BenchRow& r) { return if_solved(r, r.cost); }},
+    {"motion_queries", [](const BenchRow& r) { return std::to_string(r.motion_queries); }},
+    {"handoffs", [](const BenchRow& r) { return std::to_string(r.handoffs); }},
+    {"task_planning_s", [](const BenchRow& r) { return fixed(r.task_planning_s); }},
+    {"schedule_s", [](const BenchRow& r) { return fixed(r.schedule_s); }},
+    {"graph_searches", [](const BenchRow& r) { return std::to_string(r.graph_searches); }},
+    {"edge_checks", [](const BenchRow& r) { return std::to_string(r.edge_checks); }},
+    {"status", [](const BenchRow& r) { return std::string(planner::to_string(r.status)); }},
+    {"makespan_lower_bound", [](const BenchRow& r) { return if_solved(r, r.makespan_lower_bound); }},
+};
+
+}  // namespace
+
 const char* bench_csv_header() {
-  return "seed,method,solved,preprocessing_s,planning_s,makespan,cost,motion_queries,handoffs,"
-         "task_planning_s,schedule_s,graph_searches,edge_checks,status,makespan_lower_bound";
+  static const std::string header = [] {
+    std::string out;
+    for (const Column& c : kColumns) out += (out.empty() ? "" : ",") + std::string(c.name);
+    return out;
+  }();
+  return header.c_str();
 }
 
 std::vector<std::string> bench_csv_fields(const BenchRow& r) {
-  return {std::to_string(r.seed),
-          planner::to_string(r.method),
-          r.solved() ? "1" : "0",
-          fixed(r.preprocessing_s),
-          fixed(r.planning_s),
-          r.solved() ? fixed(r.makespan) : "",
-          r.solved() ? fixed(r.cost) : "",
-          std::to_string(r.motion_queries),
-          std::to_string(r.handoffs),
-          fixed(r.task_planning_s),
-          fixed(r.schedule_s),
-          std::to_string(r.graph_searches),
-          std::to_string(r.edge_checks),
-          planner::to_string(r.status),
-          r.solved() ? fixed(r.makespan_lower_bound) : ""};
+  std::vector<std::string> fields;
+  for (const Column& c : kColumns) fields.push_back(c.field(r));
+  return fields;
 }
 
 }  // namespace itplan::run

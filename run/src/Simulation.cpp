@@ -4,6 +4,7 @@
 #include <itplan/core/Numbers.hpp>
 #include <itplan/core/Rng.hpp>
 #include <itplan/geometry/World.hpp>
+#include <itplan/io/CsvField.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
 #include <nlohmann/json.hpp>
@@ -167,22 +168,11 @@ SimulationSummary summarise(const std::vector<ArrivalRow>& rows, const planner::
 
 std::string arrivals_csv(const std::vector<ArrivalRow>& rows) {
   std::string out = "task,release,pickup,delivered,service_time,replan_s,status\n";
-  const auto cell = [](double v) {
-    if (v < 0) return std::string();
-    char text[64];
-    std::snprintf(text, sizeof text, "%.6f", v);
-    return std::string(text);
-  };
+  // Six decimals whatever the locale (a decimal comma would split the field).
+  const auto cell = [](double v) { return v < 0 ? std::string() : core::fixed_text(v, 6); };
   for (const auto& r : rows) {
-    // Names are the user's: quoted as RFC 4180 says when they need it.
-    std::string name = r.task;
-    if (name.find_first_of(",\"\n\r") != std::string::npos) {
-      std::string quoted = "\"";
-      for (const char c : name) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-      name = quoted + "\"";
-    }
-    out += name + "," + cell(r.release) + "," + cell(r.pickup) + "," + cell(r.delivered) + "," + cell(r.service_time) +
-           "," + cell(r.replan_s) + "," + r.status + "\n";
+    out += io::csv_field(r.task) + "," + cell(r.release) + "," + cell(r.pickup) + "," + cell(r.delivered) + "," +
+           cell(r.service_time) + "," + cell(r.replan_s) + "," + r.status + "\n";
   }
   return out;
 }

@@ -17,15 +17,8 @@ using geometry::Pose2;
 
 // A footprint at a pose as a polygon obstacle; circles as a circumscribed 16-gon.
 Polygon footprint_polygon(const geometry::Footprint& footprint, const Pose2& pose) {
-  if (const auto* c = std::get_if<geometry::CircleFootprint>(&footprint)) {
-    Polygon out;
-    const double r = c->radius / std::cos(std::numbers::pi / 16);
-    for (int k = 0; k < 16; ++k) {
-      const double a = 2 * std::numbers::pi * k / 16;
-      out.push_back(pose.position() + r * Point2(std::cos(a), std::sin(a)));
-    }
-    return out;
-  }
+  if (const auto* c = std::get_if<geometry::CircleFootprint>(&footprint))
+    return geometry::regular_polygon(pose.position(), c->radius / std::cos(std::numbers::pi / 16), 16);
   return geometry::world_vertices(footprint, pose);
 }
 

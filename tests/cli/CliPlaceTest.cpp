@@ -37,8 +37,13 @@ TEST(CliPlace, WritesAScenarioThatLoadsAndPlansAsItIs) {
   // `plan` on the automatic scenario resolves it the same way: the same tasks as planning the written file.
   const fs::path a = temp_path("itplan-plan-auto");
   const fs::path b = temp_path("itplan-plan-placed");
-  ASSERT_EQ(itplan("plan " + kExamples + "river-auto.yaml --out " + a.string()).status, 0);
-  ASSERT_EQ(itplan("plan " + placed.string() + " --out " + b.string()).status, 0);
+  const CommandRun automatic = itplan("plan " + kExamples + "river-auto.yaml --out " + a.string());
+  ASSERT_EQ(automatic.status, 0);
+  const CommandRun resolved = itplan("plan " + placed.string() + " --out " + b.string());
+  ASSERT_EQ(resolved.status, 0);
+  // The time it prints counts the placing, which comes first; a scenario placed already has none.
+  EXPECT_NE(automatic.out.find("time: placement "), std::string::npos) << automatic.out;
+  EXPECT_NE(resolved.out.find("time: templates "), std::string::npos) << resolved.out;
   const auto ja = nlohmann::json::parse(slurp(a / "plan.json"));
   const auto jb = nlohmann::json::parse(slurp(b / "plan.json"));
   EXPECT_EQ(ja["tasks"], jb["tasks"]);

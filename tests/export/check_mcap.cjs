@@ -5,7 +5,8 @@
 // then checks it against plan.json: each robot's poses at its sample times
 // equal the trajectory interpolated here (to 1e-6), /tf the same, each
 // /<robot>/plan the trajectory's samples, the summary's index and counts
-// right, the chunks' CRCs valid (the stream reader checks them).
+// right, the chunks' CRCs valid (the stream reader checks them), and each
+// payload put down at its goal and midway between the robots at a hand-off.
 //
 // Usage: node check_mcap.cjs NODE_MODULES PLAN.json FILE.mcap RATE
 "use strict";
@@ -157,7 +158,22 @@ async function main() {
     else if (Math.hypot(marker.pose.position.x - last[0], marker.pose.position.y - last[1]) > 1e-6)
       fail(`/payloads: ${e.task} dropped at (${marker.pose.position.x}, ${marker.pose.position.y}), not its goal`);
   }
-  console.log(JSON.stringify({ records, messages: count, chunks: reader.chunkIndexes.length,
+  // At a hand-off's start the payload is midway between giver and receiver,
+  // as the viewer and itplan's schedule::payload_position have it.
+  let handoffs = 0;
+  for (const e of plan.schedule.events.filter((x) => x.event === "handoff" && x.duration > 0)) {
+    const at = payloads.find((p) => Math.abs(p.t - e.time) < 1e-6);
+    const marker = at && at.message.markers.find((mk) => mk.text === e.task);
+    const giver = robots.find((r) => r.robot === e.robot), receiver = robots.find((r) => r.robot === e.to);
+    if (!marker || !giver || !receiver) { fail(`/payloads: no marker of ${e.task} at its hand-off at ${e.time}`); continue; }
+    const a = poseAt(giver.trajectory, e.time), b = poseAt(receiver.trajectory, e.time);
+    const mid = [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+    if (Math.hypot(marker.pose.position.x - mid[0], marker.pose.position.y - mid[1]) > 1e-6)
+      fail(`/payloads: ${e.task} at (${marker.pose.position.x}, ${marker.pose.position.y}) at its hand-off at ` +
+           `${e.time}, not midway between ${e.robot} and ${e.to} (${mid[0]}, ${mid[1]})`);
+    handoffs++;
+  }
+  console.log(JSON.stringify({ records, messages: count, chunks: reader.chunkIndexes.length, handoffs,
     topics: [...byTopic.keys()].length, problems: problems.length }));
   if (problems.length) {
     console.error(problems.slice(0, 30).join("\n"));

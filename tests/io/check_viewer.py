@@ -14,6 +14,8 @@ as a person would see it:
 - that the address's #t= follows the slider moved by the keyboard;
 - that a real pointer over a robot shows its details (its name, what it does);
 - that zooming in keeps the robots where the schedule has them;
+- that halfway through a hand-off the payload is drawn midway between the
+  two robots (schedule::payload_position's rule, the bag's too);
 - that the file needs no network.
 
 With --hostile-names, the scenario and its robots are renamed first to
@@ -34,7 +36,8 @@ from selenium.webdriver.common.by import By
 from selenium.webdriver.common.keys import Keys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from viewer_browser import Page, browser, pixels_drawn, pose_at, robot_problems, scene_of  # noqa: E402
+from viewer_browser import (Page, browser, coloured_pixels, hex_rgb, pixels_drawn, pose_at, robot_problems,  # noqa: E402
+                            scene_of)
 
 SIZES = ((1400, 900), (800, 600))
 
@@ -54,6 +57,29 @@ def robots_where_planned(page, plan, scene, t, tag, min_pixels, workdir):
             if n < min_pixels:
                 problems.append(f"{tag} t={t}: {r['robot']} covers {n} pixels of its colour, fewer than {min_pixels}")
     return problems
+
+
+def payload_at_handoff(driver, html, plan, scene, size, workdir, tag):
+    """Halfway through the first hand-off the payload's diamond, in its task's
+    colour, is drawn midway between the giver and the receiver: where
+    schedule::payload_position (and so the ROS bag) puts it."""
+    events = [e for e in plan["schedule"]["events"] if e["event"] == "handoff" and e["duration"] > 0]
+    if not events:
+        return []
+    e = events[0]
+    t = round(e["time"] + e["duration"] / 2, 3)
+    page = Page(driver, f"file://{html}#t={t}", size)
+    image = page.screenshot(os.path.join(workdir, f"{tag}-handoff.png"))
+    px, _ = page.map_to_screen(plan["world_bounds"])
+    trajectory = {r["robot"]: r["trajectory"] for r in plan["schedule"]["robots"]}
+    a, b = pose_at(trajectory[e["robot"]], t), pose_at(trajectory[e["to"]], t)
+    k = next(i for i, task in enumerate(plan["tasks"]) if task["task"] == e["task"])
+    colour = hex_rgb(scene["task_colours"][k % len(scene["task_colours"])])
+    n = coloured_pixels(image, px((a[0] + b[0]) / 2, (a[1] + b[1]) / 2), colour, 4)
+    if n < 6:
+        return [f"{tag} t={t}: {n} pixels of {e['task']}'s colour midway between {e['robot']} and {e['to']}, "
+                "expected its payload there"]
+    return []
 
 
 def interactions(page, plan, scene, workdir, tag):
@@ -134,6 +160,7 @@ def check(driver, html, plan, workdir, tag, min_pixels):
             page = Page(driver, f"file://{html}#t={t}", size)
             problems += robots_where_planned(page, plan, scene, t, f"{where}-t{t}", least, workdir)
         problems += interactions(page, plan, scene, workdir, where)
+        problems += payload_at_handoff(driver, html, plan, scene, size, workdir, where)
     return problems
 
 

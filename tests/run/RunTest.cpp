@@ -9,9 +9,11 @@
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/run/BenchRow.hpp>
 #include <itplan/run/Run.hpp>
+#include <itplan/run/Simulation.hpp>
 
 #include <gtest/gtest.h>
 
+#include <clocale>
 #include <sstream>
 
 namespace itplan::test {
@@ -86,6 +88,31 @@ TEST(Run, ATemplateThatCannotBeBuiltIsBadInputAtItsParticipant) {
     EXPECT_EQ(d.path, "templates.dock.participants[0]") << d.str();
     EXPECT_NE(d.message.find("its start [2.5, 0, 0] is blocked"), std::string::npos) << d.str();
   }
+}
+
+TEST(Run, ArrivalsCsvQuotesNamesAndIgnoresTheLocale) {
+  const std::vector<run::ArrivalRow> rows = {{.task = "crate, large",
+                                              .release = 1.5,
+                                              .pickup = 12.25,
+                                              .delivered = 40.0,
+                                              .service_time = 38.5,
+                                              .replan_s = 0.004,
+                                              .status = "solved"},
+                                             {.task = "the \"late\" one", .release = 2.0, .status = "unscheduled"}};
+  const std::string expected =
+      "task,release,pickup,delivered,service_time,replan_s,status\n"
+      "\"crate, large\",1.500000,12.250000,40.000000,38.500000,0.004000,solved\n"
+      "\"the \"\"late\"\" one\",2.000000,,,,0.000000,unscheduled\n";
+  EXPECT_EQ(run::arrivals_csv(rows), expected);
+  // printf follows LC_NUMERIC: "1,500000" would split the field.
+  for (const char* name : {"de_DE.UTF-8", "de_DE.utf8"})
+    if (std::setlocale(LC_NUMERIC, name)) {
+      const std::string comma = run::arrivals_csv(rows);
+      std::setlocale(LC_NUMERIC, "C");
+      EXPECT_EQ(comma, expected) << name;
+      return;
+    }
+  GTEST_SKIP() << "no de_DE locale is installed (scripts/install-deps.sh makes it)";
 }
 
 TEST(Run, TheBenchRowIsTheOneTheBenchCsvHolds) {

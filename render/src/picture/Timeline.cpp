@@ -10,6 +10,7 @@
 
 #include <itplan/core/Numbers.hpp>
 #include <itplan/render/Picture.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -33,10 +34,8 @@ struct Size {
 };
 
 double horizon_of(const schedule::Schedule& schedule) {
-  double horizon = schedule.makespan;
-  for (const auto& t : schedule.robots) horizon = std::max(horizon, t.end_time());
-  for (const auto& e : schedule.events) horizon = std::max(horizon, e.time + e.duration);
-  return horizon > 0 ? horizon : 1;
+  const double horizon = schedule::horizon(schedule);
+  return horizon > 0 ? horizon : 1;  // an empty schedule still gets an axis
 }
 
 // The legend's rows (six keys, then one per task) below the axis.
@@ -84,15 +83,7 @@ struct Carry {
 };
 std::map<int, std::vector<Carry>> carrying_of(const schedule::Schedule& schedule) {
   std::map<int, std::vector<Carry>> carrying;
-  std::map<int, std::pair<int, double>> holder;  // task -> robot, since
-  for (const auto& e : schedule.events) {
-    if (e.kind == schedule::EventKind::pickup) holder[e.task] = {e.robot, e.time};
-    if (e.kind == schedule::EventKind::handoff || e.kind == schedule::EventKind::dropoff) {
-      const auto& [robot, since] = holder[e.task];
-      carrying[robot].push_back({since, e.time, e.task});
-      if (e.kind == schedule::EventKind::handoff) holder[e.task] = {e.to, e.time + e.duration};
-    }
-  }
+  for (const schedule::Holding& h : schedule::holdings(schedule)) carrying[h.robot].push_back({h.from, h.to, h.task});
   return carrying;
 }
 

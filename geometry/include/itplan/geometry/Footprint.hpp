@@ -39,6 +39,11 @@ Point2 interior_point(const Footprint& footprint);
 // The footprint's vertices at `pose`, counter-clockwise. Empty for circles.
 std::vector<Point2> world_vertices(const Footprint& footprint, const Pose2& pose);
 
+// A regular `sides`-gon whose vertices lie `radius` from `centre`,
+// counter-clockwise from the +x axis: a circle's outline through it. To
+// cover a circle of radius r instead, give r / cos(pi / sides).
+std::vector<Point2> regular_polygon(const Point2& centre, double radius, int sides);
+
 // The footprint's area in square metres.
 double footprint_area(const Footprint& footprint);
 

@@ -7,6 +7,7 @@
 
 #include <itplan/geometry/Pose2.hpp>
 #include <itplan/scenario/Scenario.hpp>
+#include <itplan/schedule/Schedule.hpp>
 
 #include <optional>
 #include <string>
@@ -53,13 +54,20 @@ struct PlanRecord {
   };
 
   std::string scenario;
-  std::vector<Robot> robots;  // the schedule's, in plan.json's order
+  std::vector<std::string> tasks;  // the plan's tasks, in plan.json's order
+  std::vector<Robot> robots;       // the schedule's, in plan.json's order
   std::vector<Subtask> subtasks;
   std::vector<Event> events;  // in time order
   std::vector<Placement> placements;
   double makespan = 0.0;
-  double horizon = 0.0;  // the last time of any trajectory or event
+  double horizon = 0.0;  // the last time of any trajectory or event (schedule::horizon)
 };
+
+// The record's schedule as the library's own (robots in the record's order,
+// tasks indexed into `tasks`), for the facts every reader derives alike
+// (schedule/PlanFacts.hpp). An event of a robot or task the record does not
+// list keeps index -1.
+schedule::Schedule schedule_of(const PlanRecord& record);
 
 // Throws io::InputError (at `file`, line, column, key path) for text that is
 // not plan.json, and for a plan of another scenario: a robot, agent type or
