@@ -104,29 +104,39 @@ void write_output(const fs::path& path, const std::function<void(std::ostream&)>
     if (error != 0) refuse(path, std::strerror(error));
     return;
   }
-  const fs::path partial = place.path.string() + ".partial";
-  std::error_code ec;
-  // Made anew: an old .partial, or a link planted there, is removed, never followed.
-  fs::remove(partial, ec);
-  const int fd = ::open(partial.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+  PartialFile file(path, place);
+  // O_EXCL and O_NOFOLLOW: the .partial is this call's own, never a link followed.
+  const int fd = ::open(file.partial().c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
   if (fd < 0) refuse(path, std::strerror(errno));
   int error = 0;
   try {
     error = write_into(fd, write);
   } catch (...) {
     ::close(fd);
-    fs::remove(partial, ec);
     throw;
   }
   if (::close(fd) != 0 && error == 0) error = errno;
-  if (error == 0) {
-    fs::rename(partial, place.path, ec);
-    if (!ec) return;
-    fs::remove(partial, ec);
-    refuse(path, ec.message());
-  }
-  fs::remove(partial, ec);
-  refuse(path, std::strerror(error));
+  if (error != 0) refuse(path, std::strerror(error));
+  file.commit();
+}
+
+PartialFile::PartialFile(fs::path path, const OutputPlace& place)
+    : path_(std::move(path)), place_(place.path), partial_(place.path.string() + ".partial") {
+  std::error_code ec;
+  fs::remove(partial_, ec);  // made anew: an old .partial, or a link planted there, goes
+}
+
+PartialFile::~PartialFile() {
+  if (committed_) return;
+  std::error_code ec;
+  fs::remove(partial_, ec);
+}
+
+void PartialFile::commit() {
+  std::error_code ec;
+  fs::rename(partial_, place_, ec);
+  if (ec) refuse(path_, ec.message());  // the destructor removes the .partial
+  committed_ = true;
 }
 
 }  // namespace itplan::io

@@ -165,37 +165,26 @@ void write_plan_geodata(const io::PlanRecord& plan, const std::optional<geometry
   // GDAL makes files (a GeoPackage is a database): never a device or FIFO.
   const io::OutputPlace place = io::output_place(path);
   if (place.kind != io::OutputKind::file) w.fail("GeoJSON and GeoPackage are written to files, not devices or FIFOs");
-  const std::string partial = place.path.string() + ".partial";
-  std::error_code ignored;
-  std::filesystem::remove(partial, ignored);
+  io::PartialFile file(path, place);
   GDALDriver* driver = GetGDALDriverManager()->GetDriverByName(format == GeodataFormat::geojson ? "GeoJSON" : "GPKG");
   if (!driver) w.fail("GDAL has no driver for it");
-  bool done = false;
-  try {
-    {
-      Dataset d(driver->Create(partial.c_str(), 0, 0, 0, GDT_Unknown, nullptr));
-      if (!d) w.fail("cannot make the file");
-      const std::span<const Field> subtask(kSubtaskFields), handoff(kHandoffFields);
-      if (format == GeodataFormat::geojson) {
-        // One layer of both kinds: GeoJSON holds one collection a file.
-        OGRLayer* l = w.layer(*d, "plan", wkbUnknown, subtask, handoff);
-        subtask_features(w, *l, plan);
-        handoff_features(w, *l, plan);
-      } else {
-        subtask_features(w, *w.layer(*d, "subtasks", wkbLineString, subtask), plan);
-        handoff_features(w, *w.layer(*d, "handoffs", wkbPoint, handoff), plan);
-      }
-      d->FlushCache();
-      if (CPLGetLastErrorType() >= CE_Failure) w.fail("cannot write it out");
-    }  // closed here: GDAL writes GeoJSON's closing brackets on close
-    std::error_code ec;
-    std::filesystem::rename(partial, place.path, ec);
-    if (ec) w.fail(ec.message());
-    done = true;
-  } catch (...) {
-    if (!done) std::filesystem::remove(partial, ignored);
-    throw;
-  }
+  {
+    Dataset d(driver->Create(file.partial().c_str(), 0, 0, 0, GDT_Unknown, nullptr));
+    if (!d) w.fail("cannot make the file");
+    const std::span<const Field> subtask(kSubtaskFields), handoff(kHandoffFields);
+    if (format == GeodataFormat::geojson) {
+      // One layer of both kinds: GeoJSON holds one collection a file.
+      OGRLayer* l = w.layer(*d, "plan", wkbUnknown, subtask, handoff);
+      subtask_features(w, *l, plan);
+      handoff_features(w, *l, plan);
+    } else {
+      subtask_features(w, *w.layer(*d, "subtasks", wkbLineString, subtask), plan);
+      handoff_features(w, *w.layer(*d, "handoffs", wkbPoint, handoff), plan);
+    }
+    d->FlushCache();
+    if (CPLGetLastErrorType() >= CE_Failure) w.fail("cannot write it out");
+  }  // closed here: GDAL writes GeoJSON's closing brackets on close
+  file.commit();
 }
 
 }  // namespace itplan::maps

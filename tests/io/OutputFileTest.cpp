@@ -102,6 +102,37 @@ TEST(OutputFile, APartialPlantedAsALinkIsNeverFollowed) {
   EXPECT_EQ(read(dir / "out.json"), "the output");
 }
 
+TEST(OutputFile, APartialFileThatIsNotCommittedGoesAndTheOldFileStays) {
+  // What a writer that makes its file itself (GDAL) goes through.
+  const fs::path dir = fresh_folder("partial-file");
+  write_file_atomically(dir / "plan.gpkg", "the old one");
+  fs::create_symlink(dir / "plan.gpkg", dir / "plan.gpkg.partial");  // planted: removed, never followed
+  try {
+    PartialFile file(dir / "plan.gpkg", output_place(dir / "plan.gpkg"));
+    EXPECT_FALSE(fs::exists(fs::symlink_status(file.partial())));
+    std::ofstream(file.partial()) << "half";
+    throw std::runtime_error("the writer failed");
+  } catch (const std::runtime_error&) {
+  }
+  EXPECT_EQ(read(dir / "plan.gpkg"), "the old one");
+  EXPECT_FALSE(fs::exists(fs::symlink_status(dir / "plan.gpkg.partial")));
+  {
+    PartialFile file(dir / "plan.gpkg", output_place(dir / "plan.gpkg"));
+    std::ofstream(file.partial()) << "the new one";
+    file.commit();
+  }
+  EXPECT_EQ(read(dir / "plan.gpkg"), "the new one");
+  EXPECT_FALSE(fs::exists(dir / "plan.gpkg.partial"));
+  // A commit that cannot rename names the path the user gave.
+  PartialFile lost(dir / "gone.gpkg", output_place(dir / "gone.gpkg"));
+  try {
+    lost.commit();  // nothing was written to its .partial
+    FAIL() << "a missing .partial was committed";
+  } catch (const OutputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gone.gpkg"), std::string::npos) << e.what();
+  }
+}
+
 TEST(OutputFile, FoldersAndBlockDevicesAreRefused) {
   const fs::path dir = fresh_folder("refused");
   EXPECT_THROW(write_file_atomically(dir, "x"), OutputError);

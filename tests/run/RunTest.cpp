@@ -13,7 +13,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <clocale>
+#include <set>
 #include <sstream>
 
 namespace itplan::test {
@@ -127,6 +129,16 @@ TEST(Run, TheBenchRowIsTheOneTheBenchCsvHolds) {
   std::string line;
   std::getline(csv, line);
   EXPECT_EQ(line, run::bench_csv_header());
+  std::vector<std::string> columns;
+  std::stringstream names(line);
+  for (std::string name; std::getline(names, name, ',');) columns.push_back(name);
+  const auto column = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(columns.begin(), columns.end(), name) - columns.begin());
+  };
+  const std::set<std::string> timings = {"preprocessing_s", "planning_s", "task_planning_s", "schedule_s"};
+  for (const char* name :
+       {"makespan", "makespan_lower_bound", "preprocessing_s", "planning_s", "task_planning_s", "schedule_s"})
+    ASSERT_LT(column(name), columns.size()) << name << " is not a column of " << line;
   for (const std::uint64_t seed : {11u, 12u})
     for (const auto method : {planner::Method::it, planner::Method::ffrob}) {
       ASSERT_TRUE(std::getline(csv, line));
@@ -138,13 +150,12 @@ TEST(Run, TheBenchRowIsTheOneTheBenchCsvHolds) {
       const auto ours = run::bench_csv_fields(row);
       ASSERT_EQ(theirs.size(), ours.size()) << line;
       for (std::size_t i = 0; i < ours.size(); ++i)
-        if (i != 3 && i != 4 && i != 9 && i != 10) {  // the timings
-          EXPECT_EQ(theirs[i], ours[i]) << "column " << i << " of " << line;
-        }
+        if (!timings.count(columns[i])) EXPECT_EQ(theirs[i], ours[i]) << columns[i] << " of " << line;
       // The bound column is the plan's bound, at most its makespan.
       if (row.solved()) {
-        EXPECT_GT(std::stod(theirs.back()), 0.0);
-        EXPECT_LE(std::stod(theirs.back()), std::stod(theirs[5]));
+        const double bound = std::stod(theirs[column("makespan_lower_bound")]);
+        EXPECT_GT(bound, 0.0);
+        EXPECT_LE(bound, std::stod(theirs[column("makespan")]));
       }
     }
   fs::remove_all(dir);

@@ -27,4 +27,25 @@ OutputPlace output_place(const std::filesystem::path& path);
 // Writes what `write` puts into the stream to `path`, as above.
 void write_output(const std::filesystem::path& path, const std::function<void(std::ostream&)>& write);
 
+// A regular file's PATH.partial, for a writer that makes the file itself
+// (GDAL): made anew (an old one, or a link planted there, is removed first),
+// renamed over the place by commit(), and removed when the object goes
+// without it, as when an exception leaves. Every file output goes through it.
+class PartialFile {
+ public:
+  // `path` as the user gave it, for messages; `place` from output_place (a file).
+  PartialFile(std::filesystem::path path, const OutputPlace& place);
+  PartialFile(const PartialFile&) = delete;
+  PartialFile& operator=(const PartialFile&) = delete;
+  ~PartialFile();
+
+  const std::filesystem::path& partial() const { return partial_; }
+  // Renames the .partial over the place; OutputError naming `path` on failure.
+  void commit();
+
+ private:
+  std::filesystem::path path_, place_, partial_;
+  bool committed_ = false;
+};
+
 }  // namespace itplan::io
