@@ -75,12 +75,11 @@ void print_plan_summary(std::ostream& out, const scenario::Scenario& s, const pl
     }
   }
   const auto& st = r.stats;
+  out << "time: ";
   // Placing comes first and may take the longest (the East River's: 20 s).
   if (placing_s) {
     std::snprintf(line, sizeof line, "placement %.3f s, ", *placing_s);
-    out << "time: " << line;
-  } else {
-    out << "time: ";
+    out << line;
   }
   std::snprintf(line, sizeof line,
                 "templates %.3f s, roadmaps %.3f s, search %.3f s, auction %.3f s, smoothing %.3f s, schedule %.3f "

@@ -2,39 +2,46 @@
 
 #include <algorithm>
 #include <cctype>
+#include <vector>
 
 namespace itplan::io {
+
+namespace {
+
+// Each class with the words that name it and its fill: one row each, so a
+// class's name and its colour cannot drift apart.
+struct ClassRow {
+  TerrainClass terrain;
+  std::vector<const char*> words;
+  unsigned hex;
+};
+const std::vector<ClassRow>& class_rows() {
+  static const std::vector<ClassRow> rows = {
+      {TerrainClass::water, {"water", "lake", "river", "sea", "ocean"}, 0x9ecae1},
+      {TerrainClass::land, {"land", "ground", "field"}, 0xf1e9d2},
+      {TerrainClass::green, {"grass", "forest", "park"}, 0xc7e6a3},
+      {TerrainClass::sand, {"sand", "beach"}, 0xf6dd9b},
+      {TerrainClass::road, {"road", "asphalt", "street"}, 0xd4d4d4},
+      {TerrainClass::mud, {"mud", "swamp", "marsh"}, 0xc4b49a},
+  };
+  return rows;
+}
+
+}  // namespace
 
 TerrainClass terrain_class(const std::string& kind) {
   std::string k;
   for (const char c : kind) k += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  const auto has = [&](const char* word) { return k.find(word) != std::string::npos; };
-  if (has("water") || has("lake") || has("river") || has("sea") || has("ocean")) return TerrainClass::water;
-  if (has("land") || has("ground") || has("field")) return TerrainClass::land;
-  if (has("grass") || has("forest") || has("park")) return TerrainClass::green;
-  if (has("sand") || has("beach")) return TerrainClass::sand;
-  if (has("road") || has("asphalt") || has("street")) return TerrainClass::road;
-  if (has("mud") || has("swamp") || has("marsh")) return TerrainClass::mud;
+  for (const ClassRow& row : class_rows())
+    for (const char* word : row.words)
+      if (k.find(word) != std::string::npos) return row.terrain;
   return TerrainClass::other;
 }
 
 unsigned terrain_hex(const std::string& kind, std::size_t index) {
-  switch (terrain_class(kind)) {
-    case TerrainClass::water:
-      return 0x9ecae1;
-    case TerrainClass::land:
-      return 0xf1e9d2;
-    case TerrainClass::green:
-      return 0xc7e6a3;
-    case TerrainClass::sand:
-      return 0xf6dd9b;
-    case TerrainClass::road:
-      return 0xd4d4d4;
-    case TerrainClass::mud:
-      return 0xc4b49a;
-    case TerrainClass::other:
-      break;
-  }
+  const TerrainClass terrain = terrain_class(kind);
+  for (const ClassRow& row : class_rows())
+    if (row.terrain == terrain) return row.hex;
   static const unsigned others[] = {0xe5d8f0, 0xfde0c5, 0xd0ece7, 0xf9d5e5, 0xe8e8c0};
   return others[index % 5];
 }

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <unordered_map>
 
 namespace itplan::io {
 namespace {
@@ -67,7 +68,10 @@ class Reader {
     read_robots(schedule, out);
     read_events(schedule, out);
     read_subtasks(plan, out);
-    out.horizon = schedule::horizon(schedule_of(out));
+    // What the exports need of the schedule, derived as every reader derives it.
+    const schedule::Schedule derived = schedule_of(out);
+    out.horizon = schedule::horizon(derived);
+    write_holding_times(derived, out);
     return out;
   }
 
@@ -136,18 +140,31 @@ class Reader {
     }
   }
 
+  // Each subtask's robot holds the payload alone from `start_time` to
+  // `end_time` (schedule::holdings), where its task's holdings are one a subtask.
+  static void write_holding_times(const schedule::Schedule& schedule, PlanRecord& out) {
+    std::vector<std::vector<schedule::Holding>> by_task(out.tasks.size());
+    for (const schedule::Holding& h : schedule::holdings(schedule))
+      if (h.task >= 0) by_task[static_cast<std::size_t>(h.task)].push_back(h);
+    std::map<std::string, std::size_t> subtasks;  // by task name
+    for (const auto& s : out.subtasks) ++subtasks[s.task];
+    std::map<std::string, std::size_t> task_index;  // the first task of each name, as schedule_of indexes them
+    for (std::size_t t = 0; t < out.tasks.size(); ++t) task_index.emplace(out.tasks[t], t);
+    for (auto& s : out.subtasks) {
+      const std::vector<schedule::Holding>& held = by_task[task_index.at(s.task)];
+      if (held.size() != subtasks[s.task]) continue;  // not scheduled
+      s.start_time = held[static_cast<std::size_t>(s.index)].from;
+      s.end_time = held[static_cast<std::size_t>(s.index)].to;
+    }
+  }
+
   void read_subtasks(const json& plan, PlanRecord& out) const {
-    // The times the payload changes hands, per task: pickup, hand-offs, dropoff.
-    std::map<std::string, std::vector<std::pair<double, double>>> changes;
-    for (const auto& e : out.events) changes[e.task].push_back({e.time, e.time + e.duration});
     const json& tasks = list(member(plan, "tasks", "tasks"), "tasks", "tasks");
     for (std::size_t i = 0; i < tasks.size(); ++i) {
       const std::string tp = "tasks[" + std::to_string(i) + "]";
       const std::string task = text(member(tasks[i], "task", tp), tp + ".task");
       out.tasks.push_back(task);
       const json& subtasks = list(member(tasks[i], "subtasks", tp), tp + ".subtasks", "subtasks");
-      const auto& times = changes[task];
-      const bool scheduled = times.size() == subtasks.size() + 1;
       for (std::size_t k = 0; k < subtasks.size(); ++k) {
         const std::string sp = tp + ".subtasks[" + std::to_string(k) + "]";
         const json& sub = subtasks[k];
@@ -173,10 +190,6 @@ class Reader {
           handoff.cost = number(member(h, "cost", sp + ".handoff"), sp + ".handoff.cost", 1e12);
           s.handoff = std::move(handoff);
         }
-        if (scheduled) {
-          s.start_time = times[k].second;
-          s.end_time = times[k + 1].first;
-        }
         out.subtasks.push_back(std::move(s));
       }
     }
@@ -190,13 +203,14 @@ class Reader {
 }  // namespace
 
 schedule::Schedule schedule_of(const PlanRecord& record) {
-  const auto index = [](const auto& names, const std::string& name, const auto& name_of) {
-    for (std::size_t i = 0; i < names.size(); ++i)
-      if (name_of(names[i]) == name) return static_cast<int>(i);
-    return -1;
+  std::unordered_map<std::string, int> robot_index, task_index;
+  for (std::size_t i = 0; i < record.robots.size(); ++i)
+    robot_index.emplace(record.robots[i].name, static_cast<int>(i));
+  for (std::size_t i = 0; i < record.tasks.size(); ++i) task_index.emplace(record.tasks[i], static_cast<int>(i));
+  const auto index = [](const std::unordered_map<std::string, int>& of, const std::string& name) {
+    const auto found = of.find(name);
+    return found == of.end() ? -1 : found->second;
   };
-  const auto robot_name = [](const PlanRecord::Robot& r) -> const std::string& { return r.name; };
-  const auto task_name = [](const std::string& t) -> const std::string& { return t; };
   schedule::Schedule out;
   out.makespan = record.makespan;
   for (const auto& r : record.robots) {
@@ -210,12 +224,12 @@ schedule::Schedule schedule_of(const PlanRecord& record) {
   for (const auto& e : record.events) {
     schedule::ScheduleEvent event;
     event.time = e.time;
-    event.task = index(record.tasks, e.task, task_name);
+    event.task = index(task_index, e.task);
     event.kind = e.kind == "pickup"    ? schedule::EventKind::pickup
                  : e.kind == "handoff" ? schedule::EventKind::handoff
                                        : schedule::EventKind::dropoff;
-    event.robot = index(record.robots, e.robot, robot_name);
-    if (e.to) event.to = index(record.robots, *e.to, robot_name);
+    event.robot = index(robot_index, e.robot);
+    if (e.to) event.to = index(robot_index, *e.to);
     event.duration = e.duration;
     event.placement = e.placement;
     out.events.push_back(event);

@@ -220,7 +220,6 @@ CoordinatedOutcome QueryContext::coordinate(CoordinatedRun run, PlanStats& stats
   out.flows = coordinator.flows();
   out.order = coordinator.order();
   out.checkpoints = checkpoints.checkpoints();
-  out.stopped = coordinator.stopped();
   out.reorders = coordinator.reorders();
   out.improvement = coordinator.improvement();
   return out;

@@ -45,7 +45,6 @@ struct CoordinatedOutcome {
   std::vector<int> order;  // positions in the run, in the priority order last tried
   // The schedule before the run and after each task of it, in that order.
   std::vector<schedule::Scheduler::Snapshot> checkpoints;
-  std::optional<Status> stopped;  // the stop that cut the run short
   long reorders = 0;
   ImprovementStats improvement;
 };
