@@ -17,7 +17,7 @@ packages=(
   python3 python3-networkx python3-matplotlib python3-pil
   chromium chromium-driver python3-selenium fonts-dejavu-core
   python3-dev pybind11-dev python3-numpy python3-pytest python3-distributed
-  python3-geopandas python3-pandas python3-yaml gdal-bin libompl-dev locales libcpp-httplib-dev
+  python3-geopandas python3-pandas python3-yaml gdal-bin libompl-dev ompl-demos locales libcpp-httplib-dev
 )
 
 # Node.js and npm for the MCAP export's tests (scripts/npm-readers.sh): Debian's,

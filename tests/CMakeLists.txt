@@ -79,6 +79,7 @@ itplan_tests(planner
           planner/FfrobPlannerTest.cpp planner/FfrobPropertyTest.cpp planner/CombinedRoadmapBglTest.cpp
           planner/SmoothedPlanPropertyTest.cpp planner/CoordinatorPolicyTest.cpp
           planner/MakespanBoundTest.cpp planner/SessionTest.cpp planner/DetourGuidesTest.cpp planner/MixedFleetTest.cpp
+          planner/MethodsTest.cpp
   LIBRARIES itplan::planner itplan::io itplan_test_checker)
 itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io itplan_test_checker)
 itplan_tests(io SOURCES io/LoaderTest.cpp io/LoaderErrorTest.cpp io/LoaderStandingTest.cpp io/JsonTextTest.cpp
@@ -190,6 +191,16 @@ if(ITPLAN_PYTHON)
     add_test(NAME bench.scale
       COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_scale.py ${PROJECT_BINARY_DIR}
               ${CMAKE_CURRENT_BINARY_DIR}/scale)
+  endif()
+  # `itplan bench --format ompl` read by OMPL's ompl_benchmark_statistics (Debian's ompl-demos).
+  find_program(ITPLAN_OMPL_STATISTICS ompl_benchmark_statistics)
+  if(ITPLAN_OMPL_STATISTICS)
+    add_test(NAME bench.ompl_log_reader
+      COMMAND ${ITPLAN_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/bench/check_ompl_log.py $<TARGET_FILE:itplan>
+              ${ITPLAN_OMPL_STATISTICS} ${PROJECT_SOURCE_DIR}/examples/harbour.yaml ${CMAKE_CURRENT_BINARY_DIR}/ompl-log)
+  else()
+    message(WARNING "ompl_benchmark_statistics not found: the OMPL log's reader test is left out "
+                    "(scripts/install-deps.sh installs ompl-demos)")
   endif()
   # The East River example re-imported from the NYC zip and compared with geopandas (skipped without the zip).
   add_test(NAME io.map_import_nyc

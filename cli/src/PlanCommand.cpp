@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "MethodOptions.hpp"
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "Pictures.hpp"
@@ -122,11 +123,8 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--export", options->exports,
                   "Also export the plan to FILE (repeatable): .mcap (ROS 2, Foxglove), .csv trajectories, "
                   ".geojson or .gpkg on the map (as 'itplan export' writes them)");
-  cmd->add_option("--method", options->method,
-                  "it: Interaction Templates (one search of the combined roadmap and an auction); tmp: the "
-                  "FFRob-style task-and-motion planner of the report's comparison")
-      ->check(CLI::IsMember({"it", "tmp", "ffrob"}))
-      ->capture_default_str();
+  add_method_option(cmd, options->method);
+  add_param_option(cmd, options->params);
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for building and planning together; when they run out, plan.json says timeout (exit 4)")
       ->check(seconds_check());
@@ -173,11 +171,13 @@ int run_plan(const PlanOptions& options) {
 
   std::optional<io::LoadedScenario> maybe = load_or_report(options.scenario);
   if (!maybe) return kBadInput;
+  const planner::MethodInfo& method = *planner::find_method(options.method);
+  if (!options.params.empty() && !(maybe = with_params(*maybe, method, options.params))) return kBadInput;
   const io::LoadedScenario& loaded = *maybe;
   const bool progress = ::isatty(STDERR_FILENO);
   run::RunOptions run_options;
   run_options.seed = options.seed;
-  run_options.method = *planner::method_from_string(options.method);
+  run_options.method = method.method;
   if (options.time_limit) run_options.stop = core::StopCondition::after(*options.time_limit);
   run_options.stage = [progress](run::Stage stage, const run::RunResult& so_far) {
     switch (stage) {

@@ -6,6 +6,7 @@
 #include "GeorefCommand.hpp"
 #include "ImportMapCommand.hpp"
 #include "Logging.hpp"
+#include "MethodOptions.hpp"
 #include "PlaceCommand.hpp"
 #include "PlanCommand.hpp"
 #include "RenderCommand.hpp"
@@ -46,6 +47,7 @@ int main(int argc, char** argv) {
   add_serve_command(app, run);
   add_georef_command(app, run);
   add_export_command(app, run);
+  add_methods_command(app, run);
 
   try {
     app.parse(argc, argv);

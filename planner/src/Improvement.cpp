@@ -40,9 +40,9 @@ std::tuple<int, double, double> Coordinator::score() const {
   return {unscheduled, makespan, sum};
 }
 
-void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop,
-                          long iterations) {
-  const int n = static_cast<int>(order_.size());
+void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const core::StopCondition& stop) {
+  const long iterations = options_.improvement_iterations;
+  const int n = order_.size();
   for (;;) {
     // The position of the task dropped off last (the later position on a tie).
     int last = -1;
@@ -72,7 +72,7 @@ void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const
         if (!uses) continue;
         // The last task may move before p unless a task from p on must precede it.
         bool may_move = p < last;
-        for (int q = p; q < last && may_move; ++q) may_move = before_.count({order_[q], order_[last]}) == 0;
+        for (int q = p; q < last && may_move; ++q) may_move = !order_.gave_priority(order_[q], order_[last]);
         for (const Candidate c : {Candidate{p, s.robot, false}, Candidate{p, -1, true}}) {
           if (c.move && !may_move) continue;
           if (std::find(candidates.begin(), candidates.end(), c) == candidates.end()) candidates.push_back(c);
@@ -85,13 +85,11 @@ void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const
       ++improvement_.iterations;
       // What to put back: the schedule from `from` on and the coordinator's own state.
       schedule_.stash(from);
-      const auto order = order_;
+      const TaskOrder order = order_;
       const auto plans = plans_;
-      const auto before = before_;
-      const long reorders = reorders_;
       const auto put_back = [&] {
         schedule_.unstash();
-        order_ = order, plans_ = plans, before_ = before, reorders_ = reorders;
+        order_ = order, plans_ = plans;
         pos_ = n;
         floor_ = 0;
         next_position();
@@ -102,10 +100,10 @@ void Coordinator::improve(const PlanTask& plan_task, search::Fleet& fleet, const
       floor_ = from;
       next_position();
       if (move) {
-        std::rotate(order_.begin() + from, order_.begin() + last, order_.begin() + last + 1);
+        order_.move(last, from);
         pinned_ = true;
       } else {
-        excluded_[robot] = 1;
+        repair_.exclude(robot);
       }
       try {
         advance(plan_task, fleet, stop);

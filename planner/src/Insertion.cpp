@@ -15,28 +15,26 @@
 // not notice a hand-off place taken meanwhile). Priorities the coordinator
 // gave (a task put before another) are kept.
 #include <itplan/core/Numbers.hpp>
-#include <itplan/planner/Coordinator.hpp>
+#include <itplan/planner/RegretInsertion.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace itplan::planner {
-namespace {
 
 using core::kInf;
 
-}  // namespace
-
-bool Coordinator::may_go_next(int t) const {
-  for (const auto& [a, b] : before_) {
-    if (b != t || a == t) continue;
-    if (std::find(order_.begin() + pos_, order_.end(), a) != order_.end()) return false;
-  }
-  return true;
+RegretInsertion::RegretInsertion(RegretOptions options, int tasks)
+    : rebid_(std::move(options.rebid)),
+      flows_(std::move(options.flows)),
+      bids_(tasks),
+      releases_(std::move(options.releases)) {
+  if (flows_.empty()) flows_.resize(tasks);
+  if (releases_.empty()) releases_.assign(tasks, 0.0);
+  timed_ = std::any_of(releases_.begin(), releases_.end(), [](double r) { return r > 0.0; });
 }
 
-double Coordinator::service_regret(const Bid& bid, int t) const {
+double RegretInsertion::service_regret(const Bid& bid, int t) const {
   if (!timed_) return bid.second;
   const double release = releases_[t];
   // With releases, a task with no other option is not put first for that
@@ -46,46 +44,47 @@ double Coordinator::service_regret(const Bid& bid, int t) const {
   return second - release;
 }
 
-TaskPlan Coordinator::rebid_flow(int task, const PlanTask& plan_task, search::Fleet& fleet) {
+TaskPlan RegretInsertion::flow_for(int task, const PlanTaskFn& plan_task, search::Fleet& fleet) {
   if (!flows_[task]) return plan_task(task, fleet);
   TaskPlan plan = *flows_[task];
   if (plan.status != Status::solved || rebid_(plan, fleet)) return plan;
   return plan_task(task, fleet);  // no robots for it now: the search says why
 }
 
-void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
-  const int n = static_cast<int>(order_.size());
+void RegretInsertion::choose_next(TaskOrder& order, int position, const CoordinatedSchedule& schedule,
+                                  const PlanTaskFn& plan_task, search::Fleet& fleet,
+                                  const std::function<void()>& load_fleet) {
+  const int n = order.size();
   const auto still_good = [&](const Bid& bid) {
     return std::all_of(bid.robots.begin(), bid.robots.end(), [&](const auto& r) {
-      return schedule_.parked_at(std::get<0>(r)) == std::get<1>(r) &&
-             schedule_.free_at(std::get<0>(r)) == std::get<2>(r);
+      return schedule.parked_at(std::get<0>(r)) == std::get<1>(r) && schedule.free_at(std::get<0>(r)) == std::get<2>(r);
     });
   };
   const auto noted = [&](Bid& bid, const TaskPlan& plan) {
     for (const auto& s : plan.subtasks)
       if (std::none_of(bid.robots.begin(), bid.robots.end(), [&](const auto& r) { return std::get<0>(r) == s.robot; }))
-        bid.robots.emplace_back(s.robot, schedule_.parked_at(s.robot), schedule_.free_at(s.robot));
+        bid.robots.emplace_back(s.robot, schedule.parked_at(s.robot), schedule.free_at(s.robot));
   };
   int best = -1;
   double latest = -kInf;  // the chosen task's second-best service time
   // One task that may go next goes without bidding (an online arrival
   // alone, the last task of a pass): its bids could only rank it first.
   std::vector<int> open;
-  for (int p = pos_; p < n; ++p)
-    if (may_go_next(order_[p])) open.push_back(p);
+  for (int p = position; p < n; ++p)
+    if (order.may_go_at(order[p], position)) open.push_back(p);
   if (open.size() == 1) {
     best = open.front();
-    if (const int t = order_[best]; !flows_[t]) {  // searched here, as a bidder's is, and auctioned by rebid_flow
-      load_fleet(fleet);
+    if (const int t = order[best]; !flows_[t]) {  // searched here, as a bidder's is, and auctioned by flow_for
+      load_fleet();
       flows_[t] = plan_task(t, fleet);
     }
   }
   std::vector<int> bidders;  // positions of the tasks that bid
-  for (int p = best < 0 ? pos_ : n; p < n; ++p) {
-    const int t = order_[p];
-    if (!may_go_next(t)) continue;
+  for (int p = best < 0 ? position : n; p < n; ++p) {
+    const int t = order[p];
+    if (!order.may_go_at(t, position)) continue;
     if (!flows_[t]) {
-      load_fleet(fleet);
+      load_fleet();
       flows_[t] = plan_task(t, fleet);
     }
     if (flows_[t]->status != Status::solved) {  // nothing to bid for: settled at once
@@ -94,7 +93,7 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
     }
     if (!bids_[t] || !still_good(*bids_[t])) {
       bids_[t].reset();
-      load_fleet(fleet);
+      load_fleet();
       TaskPlan with_all = *flows_[t];
       if (!rebid_(with_all, fleet)) {  // no robots for it now: let its search say why
         best = p;
@@ -106,7 +105,7 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
       for (const auto& s : with_all.subtasks) {
         if (std::find(tried.begin(), tried.end(), s.robot) != tried.end()) continue;  // serves two of its subtasks
         tried.push_back(s.robot);
-        load_fleet(fleet);
+        load_fleet();
         fleet.excluded[s.robot] = 1;
         TaskPlan without = *flows_[t];
         if (rebid_(without, fleet)) {
@@ -126,19 +125,19 @@ void Coordinator::choose_next(const PlanTask& plan_task, search::Fleet& fleet) {
   if (timed_ && !settled) {
     double first = kInf, shortest = kInf;
     for (const int p : bidders) {
-      const int t = order_[p];
+      const int t = order[p];
       first = std::min(first, releases_[t]);
       shortest = std::min(shortest, bids_[t]->best - releases_[t]);
     }
     horizon = first + shortest;
   }
   for (const int p : settled ? std::vector<int>{} : bidders) {
-    const int t = order_[p];
+    const int t = order[p];
     if (timed_ && releases_[t] > horizon) continue;
     const double second = service_regret(*bids_[t], t);
     if (best < 0 || second > latest) best = p, latest = second;
   }
-  if (best > pos_) std::rotate(order_.begin() + pos_, order_.begin() + best, order_.begin() + best + 1);
+  if (best > position) order.move(best, position);
 }
 
 }  // namespace itplan::planner

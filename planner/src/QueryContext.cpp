@@ -201,15 +201,16 @@ CoordinatedOutcome QueryContext::coordinate(CoordinatedRun run, PlanStats& stats
     run_releases.push_back(tasks[id].release);
   }
   SchedulerCheckpoints checkpoints(*scheduler_, robot_names_, run.ids);
-  Coordinator coordinator(std::move(names), static_cast<int>(robot_names_.size()), checkpoints,
-                          std::move(run.progress));
-  coordinator.set_rebid(rebid_for(tasks, stats, stop));
-  if (!run.flows.empty()) coordinator.set_flows(std::move(run.flows));
-  coordinator.set_releases(std::move(run_releases));
+  CoordinatorOptions options;
+  options.progress = std::move(run.progress);
+  options.improvement_iterations = run.improvement_iterations;
+  if (Coordinator::Rebid rebid = rebid_for(tasks, stats, stop))
+    options.regret = RegretOptions{std::move(rebid), std::move(run_releases), std::move(run.flows)};
+  Coordinator coordinator(std::move(names), static_cast<int>(robot_names_.size()), checkpoints, std::move(options));
   const auto plan_one = [&](int i, search::Fleet& fleet) { return plan_task(tasks, run.ids[i], fleet, stats, stop); };
 
   CoordinatedOutcome out;
-  out.plans = coordinator.run(plan_one, fleet_, stop, run.improvement_iterations);
+  out.plans = coordinator.run(plan_one, fleet_, stop);
   stats.schedule_s += coordinator.scheduling_s();
   for (std::size_t i = 0; i < out.plans.size(); ++i) {
     TaskPlan& plan = out.plans[i];

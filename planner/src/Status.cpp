@@ -1,3 +1,4 @@
+#include <itplan/planner/Methods.hpp>
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Status.hpp>
 
@@ -25,12 +26,11 @@ Status status_of(core::StopReason reason) {
   return reason == core::StopReason::cancelled ? Status::cancelled : Status::timeout;
 }
 
-const char* to_string(Method method) { return method == Method::it ? "it" : "tmp"; }
+const char* to_string(Method method) { return method_info(method).name.c_str(); }
 
 std::optional<Method> method_from_string(const std::string& name) {
-  if (name == "it") return Method::it;
-  if (name == "tmp" || name == "ffrob") return Method::ffrob;  // "tmp", as the paper says TMP
-  return std::nullopt;
+  const MethodInfo* m = find_method(name);
+  return m ? std::optional<Method>(m->method) : std::nullopt;
 }
 
 TaskPlan unplanned_task(int task, const std::string& name, Status status) {

@@ -221,6 +221,49 @@ TEST(CliPlan, FfrobIsAnotherNameOfTheBaseline) {
   fs::remove_all(b);
 }
 
+// --param NAME=VALUE is the scenario's planner.NAME, as the method registry declares it.
+TEST(CliPlan, AParamIsTheScenariosPlannerKey) {
+  std::string text = slurp(kExamples + "harbour.yaml");
+  const auto at = text.find("  samples: 500\n");
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, 15, "  samples: 300\n  insertion: order\n");
+  const std::string edited = write_temp("harbour-edited.yaml", text);
+  const auto a = temp_path("itplan-param"), b = temp_path("itplan-param-file"), c = temp_path("itplan-param-none");
+  ASSERT_EQ(itplan("plan " + kExamples + "harbour.yaml --param samples=300 --param insertion=order --out " + a.string())
+                .status,
+            0);
+  ASSERT_EQ(itplan("plan " + edited + " --out " + b.string()).status, 0);
+  ASSERT_EQ(itplan("plan " + kExamples + "harbour.yaml --out " + c.string()).status, 0);
+  const auto with_param = untimed(nlohmann::json::parse(slurp(a / "plan.json")));
+  EXPECT_EQ(with_param, untimed(nlohmann::json::parse(slurp(b / "plan.json"))));
+  EXPECT_NE(with_param, untimed(nlohmann::json::parse(slurp(c / "plan.json"))));
+  // Refused before anything is written: out of range, another method's, unknown, across limits.
+  for (const std::string& bad :
+       {std::string("--param samples=0"), std::string("--method tmp --param insertion=order"),
+        std::string("--param rewiring=1"), std::string("--param k=1000 --param samples=100000"),
+        std::string("--param samples")}) {
+    fs::remove_all(a);
+    const CommandRun r = itplan("plan " + kExamples + "harbour.yaml " + bad + " --out " + a.string());
+    EXPECT_EQ(r.status, 2) << bad;
+    EXPECT_EQ(r.err.rfind("itplan: --param: ", 0), 0u) << bad << ": " << r.err;
+    EXPECT_FALSE(fs::exists(a / "plan.json")) << bad;
+  }
+  for (const auto& d : {a, b, c}) fs::remove_all(d);
+}
+
+TEST(CliMethods, ListsEveryRegisteredMethodWithItsParametersAndDefaults) {
+  const CommandRun r = itplan("methods");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("it: Interaction Templates", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\ntmp (also ffrob): the FFRob-style"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("  improvement.iterations (integer, 0 to 10000, default 8): "), std::string::npos);
+  EXPECT_NE(r.out.find("  insertion (choice, regret | order, default regret): "), std::string::npos);
+  // The baseline's own list ends the output: its line and the roadmap's five.
+  const std::string tail = r.out.substr(r.out.find("\ntmp ") + 1);
+  EXPECT_EQ(std::count(tail.begin(), tail.end(), '\n'), 1 + 5);
+  EXPECT_EQ(tail.find("insertion"), std::string::npos);
+}
+
 TEST(CliPlan, QuietByDefaultTalkativeWithVerbose) {
   const auto dir = temp_path("itplan-cli-plan-verbose");
   const CommandRun quiet = itplan("plan " + kExamples + "river.yaml --out " + dir.string());

@@ -109,6 +109,12 @@ struct Planning {
   }
 };
 
+planner::CoordinatorOptions improving(long iterations) {
+  planner::CoordinatorOptions options;
+  options.improvement_iterations = iterations;
+  return options;
+}
+
 std::vector<TaskPlan> run(Coordinator& coordinator, Planning& planning) {
   search::Fleet fleet;
   return coordinator.run(std::ref(planning), fleet, {});
@@ -201,8 +207,9 @@ TEST(CoordinatorPolicy, AfterTwoExclusionsTheFirstFailureIsReportedAndTheNextTas
 TEST(CoordinatorPolicy, AStopLeavesTheTasksNotDoneUnplannedWithItsStatus) {
   ScriptedSchedule schedule;
   std::vector<std::pair<std::string, int>> progress;
-  Coordinator coordinator({"a", "b", "c"}, 1, schedule,
-                          [&](const planner::PlanProgress& p) { progress.emplace_back(p.stage, p.tasks_done); });
+  planner::CoordinatorOptions options;
+  options.progress = [&](const planner::PlanProgress& p) { progress.emplace_back(p.stage, p.tasks_done); };
+  Coordinator coordinator({"a", "b", "c"}, 1, schedule, options);
   Planning planning;
   planning.stop_at = 1;
   const auto plans = run(coordinator, planning);
@@ -220,10 +227,10 @@ TEST(CoordinatorPolicy, TheImprovementGivesTheLastTaskToAnIdleRobot) {
   // The greedy pass gives both tasks robot 0 (the first one free): b is
   // dropped off at 20 s while robot 1 stands idle.
   ScriptedSchedule schedule;
-  Coordinator coordinator({"a", "b"}, 2, schedule);
+  Coordinator coordinator({"a", "b"}, 2, schedule, improving(8));
   Planning planning;
   search::Fleet fleet;
-  const auto plans = coordinator.run(std::ref(planning), fleet, {}, 8);
+  const auto plans = coordinator.run(std::ref(planning), fleet, {});
   EXPECT_EQ(plans[0].subtasks[0].robot, 0);
   EXPECT_EQ(plans[1].subtasks[0].robot, 1);
   EXPECT_EQ(schedule.dropoff_of(1), 10.0);
@@ -239,10 +246,10 @@ TEST(CoordinatorPolicy, TheImprovementGivesTheLastTaskToAnIdleRobot) {
 TEST(CoordinatorPolicy, TheImprovementStopsAtItsBudgetAndWithoutItNothingChanges) {
   for (const long budget : {0L, 1L}) {
     ScriptedSchedule schedule;
-    Coordinator coordinator({"a", "b"}, 2, schedule);
+    Coordinator coordinator({"a", "b"}, 2, schedule, improving(budget));
     Planning planning;
     search::Fleet fleet;
-    const auto plans = coordinator.run(std::ref(planning), fleet, {}, budget);
+    const auto plans = coordinator.run(std::ref(planning), fleet, {});
     EXPECT_EQ(coordinator.improvement().iterations, budget);
     EXPECT_EQ(plans[1].subtasks[0].robot, budget == 0 ? 0 : 1);
   }
@@ -250,11 +257,11 @@ TEST(CoordinatorPolicy, TheImprovementStopsAtItsBudgetAndWithoutItNothingChanges
 
 TEST(CoordinatorPolicy, AStopWhileImprovingKeepsTheBestScheduleSoFar) {
   ScriptedSchedule schedule;
-  Coordinator coordinator({"a", "b"}, 2, schedule);
+  Coordinator coordinator({"a", "b"}, 2, schedule, improving(8));
   Planning planning;
   planning.stop_at = 2;  // the first candidate's planning
   search::Fleet fleet;
-  const auto plans = coordinator.run(std::ref(planning), fleet, {}, 8);
+  const auto plans = coordinator.run(std::ref(planning), fleet, {});
   EXPECT_FALSE(coordinator.stopped());  // the tasks were all planned before
   EXPECT_EQ(plans[1].status, Status::solved);
   EXPECT_EQ(plans[1].subtasks[0].robot, 0);
@@ -283,14 +290,19 @@ struct TableRebid {
   }
 };
 
+planner::CoordinatorOptions by_regret(TableRebid& table) {
+  planner::CoordinatorOptions options;
+  options.regret = planner::RegretOptions{std::ref(table), {}, {}};
+  return options;
+}
+
 TEST(CoordinatorPolicy, RegretInsertionTriesFirstTheTaskWhoseSecondBestIsWorst) {
   // Without robot 0, b would end at 50 s and a at 12 s; c without robot 2 at 30 s.
   ScriptedSchedule schedule;
-  Coordinator coordinator({"a", "b", "c"}, 3, schedule);
   Planning planning;
   TableRebid table;
   table.time = {{0, {{0, 10.0}, {1, 12.0}}}, {1, {{0, 10.0}, {1, 50.0}}}, {2, {{2, 5.0}, {1, 30.0}}}};
-  coordinator.set_rebid(std::ref(table));
+  Coordinator coordinator({"a", "b", "c"}, 3, schedule, by_regret(table));
   const auto plans = run(coordinator, planning);
   EXPECT_EQ(coordinator.order(), (std::vector<int>{1, 2, 0}));
   EXPECT_EQ(schedule.scheduled, (std::vector<int>{1, 2, 0}));
@@ -311,11 +323,10 @@ TEST(CoordinatorPolicy, RegretInsertionKeepsAPriorityGiven) {
   ScriptedSchedule schedule;
   schedule.moves = {{0, {5}}};
   schedule.blocked_by = {{1, {0}}};
-  Coordinator coordinator({"a", "b"}, 3, schedule);
   Planning planning;
   TableRebid table;
   table.time = {{0, {{0, 10.0}, {1, 60.0}}}, {1, {{0, 10.0}, {1, 20.0}}}};
-  coordinator.set_rebid(std::ref(table));
+  Coordinator coordinator({"a", "b"}, 3, schedule, by_regret(table));
   const auto plans = run(coordinator, planning);
   EXPECT_EQ(coordinator.reorders(), 1);
   EXPECT_TRUE(coordinator.gave_priority(1, 0));

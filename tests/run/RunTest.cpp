@@ -149,8 +149,10 @@ TEST(Run, TheBenchRowIsTheOneTheBenchCsvHolds) {
       if (line.ends_with(",")) theirs.emplace_back();
       const auto ours = run::bench_csv_fields(row);
       ASSERT_EQ(theirs.size(), ours.size()) << line;
-      for (std::size_t i = 0; i < ours.size(); ++i)
-        if (!timings.count(columns[i])) EXPECT_EQ(theirs[i], ours[i]) << columns[i] << " of " << line;
+      for (std::size_t i = 0; i < ours.size(); ++i) {
+        if (timings.count(columns[i])) continue;
+        EXPECT_EQ(theirs[i], ours[i]) << columns[i] << " of " << line;
+      }
       // The bound column is the plan's bound, at most its makespan.
       if (row.solved()) {
         const double bound = std::stod(theirs[column("makespan_lower_bound")]);
