@@ -96,7 +96,7 @@ Row run(const scenario::Scenario& s, planner::Method method) {
   r.payloads = static_cast<int>(s.tasks.size());
   r.total_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const auto& st = result.stats;
-  r.build_s = st.templates_s + st.roadmaps_s;
+  r.build_s = st.preprocessing_s();
   r.search_s = st.search_s, r.auction_s = st.auction_s, r.schedule_s = st.schedule_s;
   for (const auto& t : result.tasks) {
     r.solved += t.status == planner::Status::solved;

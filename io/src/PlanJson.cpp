@@ -123,8 +123,8 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
   for (const auto& p : s.placements) placements.push_back({{"template", p.template_name}, {"pose", pose(*p.pose)}});
   const auto& st = result.stats;
   json stats = {
-      {"preprocessing_s", st.templates_s + st.roadmaps_s},
-      {"planning_s", st.search_s + st.auction_s + st.smoothing_s + st.schedule_s},
+      {"preprocessing_s", st.preprocessing_s()},
+      {"planning_s", st.planning_s()},
       {"templates_s", st.templates_s},
       {"roadmaps_s", st.roadmaps_s},
       {"search_s", st.search_s},

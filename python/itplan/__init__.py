@@ -73,6 +73,7 @@ Scenario.from_yaml = staticmethod(_from_yaml)
 plan = _itplan.plan
 place = _itplan.place
 import_map = _itplan.import_map
+methods = _itplan.methods
 
 
 def georef(scenario, points, *, from_="wgs84", to="local"):
@@ -296,4 +297,4 @@ def plot(plan, ax=None, legend=True):
     return ax
 
 
-__all__ = ["InputError", "MissingFileError", "ScenarioWarning", "Scenario", "Plan", "Planner", "Session", "load", "plan", "place", "import_map", "georef", "plot", "DEFAULT_SEED"]
+__all__ = ["InputError", "MissingFileError", "ScenarioWarning", "Scenario", "Plan", "Planner", "Session", "load", "plan", "place", "import_map", "methods", "georef", "plot", "DEFAULT_SEED"]

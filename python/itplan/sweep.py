@@ -24,15 +24,18 @@ import sys
 
 import itertools
 
-COLUMNS = ["scenario", "seed", "method", "solved", "preprocessing_s", "planning_s", "makespan", "cost",
-           "motion_queries", "handoffs", "task_planning_s", "schedule_s", "graph_searches", "edge_checks", "status",
-           "makespan_lower_bound"]
-TIMINGS = {"preprocessing_s", "planning_s", "task_planning_s", "schedule_s"}
+from . import _itplan
+
+# The bench CSV's columns and their types, from the library's one table
+# (run::bench_columns), with `scenario` first. Timings are the columns
+# whose name ends in `_s`, as in plan.json's stats.
+_COLUMN_TYPES = _itplan._bench_columns()
+COLUMNS = ["scenario"] + [name for name, _ in _COLUMN_TYPES]
+TIMINGS = {name for name, _ in _COLUMN_TYPES if name.endswith("_s")}
 # The row's numbers as Python numbers; the rest are text. A figure the row
 # leaves empty (the makespan of an unsolved trial) is None.
-INTEGERS = {"seed", "solved", "motion_queries", "handoffs", "graph_searches", "edge_checks"}
-FLOATS = {"preprocessing_s", "planning_s", "makespan", "cost", "task_planning_s", "schedule_s",
-          "makespan_lower_bound"}
+INTEGERS = {name for name, kind in _COLUMN_TYPES if kind in ("INTEGER", "BOOLEAN")}
+FLOATS = {name for name, kind in _COLUMN_TYPES if kind == "REAL"}
 
 
 def _typed(column, text):
@@ -48,8 +51,6 @@ def trial(name, text, seed, method):
     computed by the library's own bench row (the same code as the CSV's),
     its numbers as ints and floats. Takes the scenario's text, so that
     workers on other machines need no file."""
-    from . import _itplan
-
     fields = _itplan._bench_fields(text, name, seed, method)
     return dict([("scenario", name)] + [(c, _typed(c, v)) for c, v in zip(COLUMNS[1:], fields)])
 
@@ -193,10 +194,11 @@ def _value_text(value):
 
 
 def _methods(method):
+    registered = [m["name"] for m in _itplan.methods()]
     if method == "both":
-        return ["it", "tmp"]
-    if method not in ("it", "tmp"):
-        raise ValueError(f"method must be it, tmp or both, not {method!r}")
+        return registered
+    if method not in registered:
+        raise ValueError(f"method must be {', '.join(registered)} or both, not {method!r}")
     return [method]
 
 
@@ -534,7 +536,8 @@ def main(argv=None, connect_timeout="30s"):
     parser.add_argument("--trials", type=int, required=True, help="trials per scenario and method")
     parser.add_argument("--seed", type=int, default=None,
                         help="the first trial's seed; the next count up (default: the scenario's, else 1)")
-    parser.add_argument("--method", default="it", choices=["it", "tmp", "both"], help="(default: it)")
+    parser.add_argument("--method", default="it", choices=[m["name"] for m in _itplan.methods()] + ["both"],
+                        help="a method `itplan methods` lists, or both: each in turn (default: it)")
     parser.add_argument("--set", action="append", default=[], metavar="KEY=V1,V2,...", dest="settings",
                         help="sweep a key of the scenario file over these values (YAML; repeat for a grid of "
                              "every combination), e.g. planner.samples=400,800 agent_types.boat.speed=2,3")

@@ -11,8 +11,10 @@
 #include <itplan/maps/Georef.hpp>
 #include <itplan/maps/MapImport.hpp>
 #include <itplan/placement/AutoPlacement.hpp>
+#include <itplan/planner/Methods.hpp>
 #include <itplan/planner/Session.hpp>
 #include <itplan/render/Picture.hpp>
+#include <itplan/run/BenchRow.hpp>
 #include <itplan/run/Export.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
@@ -165,9 +167,38 @@ auto run_interruptibly(const core::CancelToken& cancel, Work work) -> decltype(w
 }
 
 planner::Method method_of(const std::string& name) {
-  const std::optional<planner::Method> method = planner::method_from_string(name);
-  if (!method) throw py::value_error("method must be 'it' or 'tmp' (also 'ffrob'), not '" + name + "'");
-  return *method;
+  if (const planner::MethodInfo* m = planner::find_method(name)) return m->method;
+  std::string names;
+  for (const planner::MethodInfo& m : planner::registered_methods()) {
+    names += (names.empty() ? "'" : ", '") + m.name + "'";
+    for (const std::string& alias : m.aliases) names += " (also '" + alias + "')";
+  }
+  throw py::value_error("method must be one of " + names + ", not '" + name + "'");
+}
+
+// The method registry (planner/Methods.hpp) as plain Python values.
+py::list methods() {
+  py::list out;
+  const scenario::PlannerSettings defaults;
+  for (const planner::MethodInfo& m : planner::registered_methods()) {
+    py::list params;
+    for (const planner::MethodParam& p : m.params) {
+      py::dict param;
+      param["name"] = p.name;
+      param["kind"] = p.kind;
+      param["range"] = p.range;
+      param["default"] = p.get(defaults);
+      param["description"] = p.description;
+      params.append(param);
+    }
+    py::dict method;
+    method["name"] = m.name;
+    method["aliases"] = m.aliases;
+    method["summary"] = m.summary;
+    method["params"] = params;
+    out.append(method);
+  }
+  return out;
 }
 
 void check_time_limit(const std::optional<double>& time_limit) {
@@ -681,6 +712,17 @@ PYBIND11_MODULE(_itplan, m) {
       },
       py::arg("text"), py::arg("name"), py::arg("seed"), py::arg("method"),
       "One sweep trial: the fields of `itplan bench`'s CSV row (after `scenario`).");
+  m.def(
+      "_bench_columns",
+      [] {
+        std::vector<std::pair<std::string, std::string>> columns;
+        for (const run::BenchColumn& c : run::bench_columns()) columns.emplace_back(c.name, c.ompl_type);
+        return columns;
+      },
+      "The bench CSV's columns after `scenario`, each with its type (INTEGER, REAL, BOOLEAN, ENUM; empty: text).");
+  m.def("methods", &methods,
+        "The planning methods, each a dict: name, aliases, summary and params (name, kind, range, default as "
+        "text, description), as `itplan methods` lists them.");
   m.def("place", &place, py::arg("scenario"), py::arg("seed") = py::none(),
         "The scenario with its automatic placements resolved, as `itplan place` writes it.");
   m.def("load", &load, py::arg("path"), "Loads and checks a scenario file; raises InputError at its line.");

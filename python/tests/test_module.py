@@ -12,6 +12,7 @@ import numpy
 import pytest
 
 import itplan
+import itplan.sweep
 
 from support import EXAMPLES, ITPLAN, without_timings
 
@@ -40,8 +41,25 @@ def test_the_baseline_too(tmp_path):
         cli = json.load(f)
     p = itplan.plan(itplan.load(path), method="tmp")
     assert without_timings(p.to_dict()) == without_timings(cli)
-    with pytest.raises(ValueError, match="method must be 'it' or 'tmp'"):
+    with pytest.raises(ValueError, match="method must be one of 'it', 'tmp' \\(also 'ffrob'\\), not 'fast'"):
         itplan.plan(itplan.load(path), method="fast")
+
+
+def test_methods_are_the_registry_itplan_methods_prints():
+    methods = itplan.methods()
+    assert [m["name"] for m in methods] == ["it", "tmp"]
+    assert methods[1]["aliases"] == ["ffrob"]
+    it = {p["name"]: p for p in methods[0]["params"]}
+    assert it["improvement.iterations"]["default"] == "8" and it["insertion"]["range"] == "regret | order"
+    listed = subprocess.run([ITPLAN, "methods"], capture_output=True, text=True, check=True).stdout
+    for m in methods:
+        for p in m["params"]:
+            line = f"  {p['name']} ({p['kind']}, {p['range']}, default {p['default']}): {p['description']}"
+            assert line in listed, line
+    # The sweep's columns are the bench CSV's, typed by the same table.
+    assert itplan.sweep.COLUMNS[1:] == [name for name, _ in itplan._itplan._bench_columns()]
+    assert "makespan" in itplan.sweep.FLOATS and "handoffs" in itplan.sweep.INTEGERS
+    assert itplan.sweep.TIMINGS == {"preprocessing_s", "planning_s", "task_planning_s", "schedule_s"}
 
 
 def test_bad_input_has_its_place():

@@ -21,9 +21,9 @@ BenchRow bench_row(const RunResult& run, planner::Method method) {
   if (!run.planner) return row;  // placing ran out of time
   const planner::PlanResult& r = run.result;
   const auto& st = r.stats;
-  row.task_planning_s = st.search_s + st.auction_s + st.smoothing_s;
+  row.task_planning_s = st.task_planning_s();
   row.schedule_s = st.schedule_s;
-  row.planning_s = row.task_planning_s + row.schedule_s;
+  row.planning_s = st.planning_s();
   row.makespan = r.schedule.makespan;
   row.makespan_lower_bound = st.makespan_bound.value;
   for (const auto& task : r.tasks) {

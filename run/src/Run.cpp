@@ -8,9 +8,7 @@ std::uint64_t seed_for(const scenario::Scenario& scenario, std::optional<std::ui
   return given.value_or(scenario.seed.value_or(kDefaultSeed));
 }
 
-double RunResult::preprocessing_s() const {
-  return placing_s() + (planner ? result.stats.templates_s + result.stats.roadmaps_s : 0.0);
-}
+double RunResult::preprocessing_s() const { return placing_s() + (planner ? result.stats.preprocessing_s() : 0.0); }
 
 RunResult build_scenario(const io::LoadedScenario& loaded, const RunOptions& options) {
   RunResult out;

@@ -61,6 +61,13 @@ struct PlanStats {
   // No schedule of the scheduled tasks ends earlier (schedule/MakespanBound.hpp).
   schedule::MakespanBound makespan_bound;
   ImprovementStats improvement;  // the improvement loop's candidates (planner/Coordinator.hpp)
+
+  // The sums plan.json, the bench and the printed summary report, defined
+  // once: building (Alg. 1 and 2); the paper's planning time (search,
+  // auction, smoothing); and that with the schedule.
+  double preprocessing_s() const { return templates_s + roadmaps_s; }
+  double task_planning_s() const { return search_s + auction_s + smoothing_s; }
+  double planning_s() const { return task_planning_s() + schedule_s; }
 };
 
 struct PlanResult {
