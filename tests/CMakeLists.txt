@@ -89,7 +89,12 @@ itplan_tests(render SOURCES render/ViewerTest.cpp render/LocaleTest.cpp render/P
 find_package(GEOS CONFIG REQUIRED)
 itplan_tests(maps SOURCES maps/MapImportTest.cpp maps/MapImportHardeningTest.cpp maps/GeorefTest.cpp
   LIBRARIES itplan::maps GEOS::geos_c COMMAND)
-itplan_tests(run SOURCES run/RunTest.cpp LIBRARIES itplan::run itplan_test_checker COMMAND)
+itplan_tests(run SOURCES run/RunTest.cpp run/RunDirectTest.cpp LIBRARIES itplan::run itplan::run_export itplan_test_checker
+  COMMAND)
+# The MCAP writer and CDR encoder are export's own parts: tested through its internal headers.
+find_package(ZLIB REQUIRED)  # the chunks' CRC-32, computed by zlib itself
+itplan_tests(export SOURCES export/McapWriterTest.cpp LIBRARIES itplan::export ZLIB::ZLIB)
+target_include_directories(itplan_export_tests PRIVATE ${PROJECT_SOURCE_DIR}/export/src)
 itplan_tests(service SOURCES service/PlanningServiceTest.cpp service/RequestPolicyTest.cpp
   LIBRARIES itplan::service itplan_test_checker)
 itplan_tests(cli
@@ -104,6 +109,21 @@ add_test(NAME style.layers COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/
 add_test(NAME style.layers_self_test COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_layers.py --self-test)
 # Every relative link of the README, CONTRIBUTING and docs/ reaches its file and heading.
 add_test(NAME style.doc_links COMMAND ${ITPLAN_LAYER_PYTHON} ${PROJECT_SOURCE_DIR}/scripts/check_links.py ${PROJECT_SOURCE_DIR})
+
+# The C++ snippets of the README and docs/, each compiled as written against
+# the library's headers (tests/docs/doc_snippets.py): a snippet that no
+# longer compiles breaks the build.
+file(GLOB ITPLAN_DOC_PAGES ${PROJECT_SOURCE_DIR}/docs/*.md)
+add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/doc_snippets.cpp
+  COMMAND ${ITPLAN_LAYER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_snippets.py ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/doc_snippets.cpp
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/docs/doc_snippets.py ${PROJECT_SOURCE_DIR}/README.md ${ITPLAN_DOC_PAGES}
+  COMMENT "Writing the docs' C++ snippets as one source")
+add_library(itplan_doc_snippets OBJECT ${CMAKE_CURRENT_BINARY_DIR}/doc_snippets.cpp)
+target_link_libraries(itplan_doc_snippets PRIVATE itplan::planner itplan::io)
+target_compile_options(itplan_doc_snippets PRIVATE -Wall -Wno-unused)
+add_test(NAME docs.cpp_snippets_compile
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target itplan_doc_snippets)
 
 # examples/embedding configured, built and run against an installed prefix with find_package(itplan).
 add_test(NAME install.find_package_consumer

@@ -224,6 +224,11 @@ int run_plan(const PlanOptions& options) {
   spdlog::debug("schedule: {} legs, {} SIPP states expanded, {} give-ways, time step {:.4f} s",
                 result.stats.schedule.legs, result.stats.schedule.expansions, result.stats.schedule.give_ways,
                 result.stats.schedule_time_step);
+  const schedule::LegWays& ways = result.stats.schedule.ways;
+  spdlog::debug(
+      "schedule: legs committed clear {}, after a give-way {}, around {}, replanned {}, slow around {}, "
+      "dodged {}",
+      ways.clear, ways.given_way, ways.around, ways.replanned, ways.slow_around, ways.dodged);
   if (progress) std::cerr << std::string(72, ' ') << "\r" << std::flush;
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 

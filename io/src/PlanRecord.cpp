@@ -2,6 +2,7 @@
 #include <itplan/schedule/PlanFacts.hpp>
 
 #include <itplan/core/Numbers.hpp>
+#include <itplan/io/JsonReader.hpp>
 #include <itplan/io/PlanText.hpp>
 
 #include <nlohmann/json.hpp>
@@ -19,36 +20,18 @@ using nlohmann::json;
 // Reads plan.json's parts, each refusal at its key path in the text.
 class Reader {
  public:
-  Reader(const scenario::Scenario& s, const std::string& text, const std::string& file)
-      : s_(s), text_(text), file_(file) {}
+  Reader(const scenario::Scenario& s, const std::string& text, const std::string& file) : s_(s), json_(text, file) {}
 
-  [[noreturn]] void reject(const std::string& path, const std::string& message) const {
-    reject_at_path(text_, file_, path, message);
-  }
-
+  [[noreturn]] void reject(const std::string& path, const std::string& message) const { json_.reject(path, message); }
   const json& member(const json& object, const std::string& key, const std::string& path) const {
-    if (!object.is_object() || !object.contains(key)) reject(path, "expected '" + key + "'");
-    return object[key];
+    return json_.member(object, key, path);
   }
-  std::string text(const json& v, const std::string& path) const {
-    if (!v.is_string()) reject(path, "expected a string");
-    return v.get<std::string>();
-  }
+  std::string text(const json& v, const std::string& path) const { return json_.text(v, path); }
   double number(const json& v, const std::string& path, double limit = 1e6) const {
-    if (!v.is_number()) reject(path, "expected a number");
-    const double value = v.get<double>();
-    if (!std::isfinite(value) || std::abs(value) > limit)
-      reject(path, "expected a finite number within ±" + std::string(limit > 1e6 ? "10^12" : "10^6"));
-    return value;
+    return json_.number(v, path, limit);
   }
-  const json& list(const json& v, const std::string& path, const char* what) const {
-    if (!v.is_array()) reject(path, std::string("expected a list of ") + what);
-    return v;
-  }
-  geometry::Pose2 pose(const json& v, const std::string& path) const {
-    if (!v.is_array() || v.size() != 3) reject(path, "expected a pose [x, y, theta]");
-    return {number(v[0], path + "[0]"), number(v[1], path + "[1]"), number(v[2], path + "[2]")};
-  }
+  const json& list(const json& v, const std::string& path, const char* what) const { return json_.list(v, path, what); }
+  geometry::Pose2 pose(const json& v, const std::string& path) const { return json_.pose(v, path); }
 
   const scenario::Robot& robot(const json& v, const std::string& path) const {
     const std::string name = text(v, path);
@@ -131,10 +114,8 @@ class Reader {
       if (event.kind == "handoff") {
         event.to = robot(member(e, "to", path), path + ".to").name;
         event.duration = number(member(e, "duration", path), path + ".duration", 1e12);
-        const json& p = member(e, "placement", path);
-        if (!p.is_number_integer() || p.get<long>() < 0 || p.get<long>() >= static_cast<long>(out.placements.size()))
-          reject(path + ".placement", "expected the index of one of the plan's placements");
-        event.placement = p.get<int>();
+        event.placement = json_.index(member(e, "placement", path), path + ".placement", out.placements.size(),
+                                      "one of the plan's placements");
       }
       out.events.push_back(std::move(event));
     }
@@ -183,10 +164,8 @@ class Reader {
         if (!h.is_null()) {
           PlanRecord::Handoff handoff;
           handoff.template_name = text(member(h, "template", sp + ".handoff"), sp + ".handoff.template");
-          const json& p = member(h, "placement", sp + ".handoff");
-          if (!p.is_number_integer() || p.get<long>() < 0 || p.get<long>() >= static_cast<long>(out.placements.size()))
-            reject(sp + ".handoff.placement", "expected the index of one of the plan's placements");
-          handoff.placement = p.get<int>();
+          handoff.placement = json_.index(member(h, "placement", sp + ".handoff"), sp + ".handoff.placement",
+                                          out.placements.size(), "one of the plan's placements");
           handoff.cost = number(member(h, "cost", sp + ".handoff"), sp + ".handoff.cost", 1e12);
           s.handoff = std::move(handoff);
         }
@@ -196,8 +175,7 @@ class Reader {
   }
 
   const scenario::Scenario& s_;
-  const std::string& text_;
-  const std::string& file_;
+  JsonReader json_;
 };
 
 }  // namespace

@@ -7,8 +7,7 @@
 #include <itplan/planner/Planner.hpp>
 #include <itplan/planner/ScenarioTemplates.hpp>
 #include <itplan/templates/CombinedRoadmap.hpp>
-
-#include <nlopt.hpp>
+#include "PlacementSearch.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -20,10 +19,7 @@ namespace itplan::placement {
 namespace {
 
 constexpr int kHeadings = 8;             // poses tried at each task point, as the task nodes do
-constexpr double kCoarsePairs = 2500;    // station pairs the start tries for the first two slots
-constexpr double kDistinct = 3.0;        // metres along the shore between candidates planned for real
 constexpr double kMaxStations = 800;     // per template and boundary, corners aside
-constexpr double kNearStations = 12.0;   // metres along the shore that refine_on_stations looks
 constexpr std::size_t kNearCorners = 3;  // corner stations polish tries around each placement
 constexpr double kClose = 0.03;          // planned costs this close are judged over more seeds
 constexpr int kJudgeSeeds = 3;           // roadmap seeds that judge close candidates
@@ -50,174 +46,6 @@ std::vector<int> end_points(TravelTimes& times, int type, const geometry::Point2
     if (id >= 0) out.push_back(id);
   }
   return out;
-}
-
-// Counts evaluations, keeps the best point seen, and stops NLopt at the budget or the time limit.
-struct Evaluations {
-  const PlacementObjective& objective;
-  const core::StopCondition& stop;
-  long limit = 0;
-  long count = 0;
-  double best = kInvalidPlacement * 10;
-  std::vector<double> best_u;
-  // The best few distinct points seen, best first: the estimate's candidates for planning for real.
-  std::size_t keep = 1;
-  std::vector<std::pair<double, std::vector<double>>> top;
-
-  double operator()(const std::vector<double>& u) {
-    ++count;
-    double v = objective(u);
-    if (!std::isfinite(v)) v = kInvalidPlacement;  // NLopt fails opaquely on NaN
-    if (v < best) best = v, best_u = u;
-    remember(v, u);
-    return v;
-  }
-  void remember(double v, const std::vector<double>& u) {
-    if (v >= kNoFlow || (top.size() == keep && v >= top.back().first)) return;
-    for (auto& [tv, tu] : top) {
-      double apart = 0.0;
-      for (std::size_t i = 0; i < u.size(); ++i) apart = std::max(apart, std::abs(u[i] - tu[i]));
-      if (apart > kDistinct) continue;
-      if (v < tv) tv = v, tu = u;  // the same place, better
-      std::stable_sort(top.begin(), top.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-      return;
-    }
-    top.emplace_back(v, u);
-    std::stable_sort(top.begin(), top.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-    if (top.size() > keep) top.pop_back();
-  }
-  static double call(const std::vector<double>& u, std::vector<double>&, void* self) {
-    auto& e = *static_cast<Evaluations*>(self);
-    if (e.count >= e.limit || e.stop.expired()) throw nlopt::forced_stop();
-    return e(u);
-  }
-};
-
-std::vector<const Station*> valid_stations(const Slot& slot) {
-  std::vector<const Station*> out;
-  for (const auto& st : *slot.stations)
-    if (st.valid) out.push_back(&st);
-  return out;
-}
-
-// Greedy stations, then CRS2 (global, seeded) and Subplex (local) over the continuous positions.
-void optimise(const PlacementObjective& objective, Evaluations& eval, double spacing, std::uint64_t seed,
-              PlacementReport& report) {
-  const std::size_t dim = objective.automatic_slots();
-  if (dim == 0) {  // nothing to move: the fixed placements' worth
-    report.greedy_objective = eval({});
-    return;
-  }
-  // Start: the first two slots from a coarse grid of station pairs (alone, one
-  // dock often serves no flow at all, so greedy choices would be blind), then
-  // each further slot in turn at its best station, the later ones left out.
-  std::vector<double> u(dim, -1.0);
-  std::size_t placed = 0;
-  if (dim >= 2) {
-    const auto a = valid_stations(objective.automatic_slot(0));
-    const auto b = valid_stations(objective.automatic_slot(1));
-    const std::size_t stride = std::max<std::size_t>(
-        1, static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(a.size() * b.size()) / kCoarsePairs))));
-    double best = kInvalidPlacement * 10;
-    std::pair<double, double> best_pair{a.front()->u, b.front()->u};
-    for (std::size_t i = 0; i < a.size(); i += stride) {
-      eval.stop.check();
-      for (std::size_t j = 0; j < b.size(); j += stride) {
-        u[0] = a[i]->u;
-        u[1] = b[j]->u;
-        const double v = objective(u);
-        if (v < best) best = v, best_pair = {u[0], u[1]};
-      }
-    }
-    u[0] = best_pair.first;
-    u[1] = best_pair.second;
-    placed = 2;
-  }
-  for (std::size_t k = placed; k < dim; ++k) {
-    double best = kInvalidPlacement * 10, best_u = 0.0;
-    for (const Station* st : valid_stations(objective.automatic_slot(k))) {
-      u[k] = st->u;
-      const double v = objective(u);
-      if (v < best) best = v, best_u = st->u;
-    }
-    u[k] = best_u;
-    eval.stop.check();
-  }
-  report.greedy_objective = eval(u);
-
-  std::vector<double> lower(dim, 0.0), upper(dim);
-  for (std::size_t k = 0; k < dim; ++k) upper[k] = objective.automatic_slot(k).stations->back().u;
-  try {
-    nlopt::srand(seed);
-    nlopt::opt global(nlopt::GN_CRS2_LM, static_cast<unsigned>(dim));
-    global.set_lower_bounds(lower);
-    global.set_upper_bounds(upper);
-    global.set_min_objective(&Evaluations::call, &eval);
-    global.set_maxeval(static_cast<int>(eval.limit * 3 / 4));
-    std::vector<double> x = u;
-    double f = 0.0;
-    global.optimize(x, f);
-    nlopt::opt local(nlopt::LN_SBPLX, static_cast<unsigned>(dim));
-    local.set_lower_bounds(lower);
-    local.set_upper_bounds(upper);
-    local.set_min_objective(&Evaluations::call, &eval);
-    local.set_xtol_abs(spacing / 20);
-    local.set_maxeval(static_cast<int>(eval.limit / 4));
-    x = eval.best_u;
-    local.optimize(x, f);
-  } catch (const nlopt::forced_stop&) {
-    // The budget or the time limit: keep the best seen.
-  } catch (const std::exception&) {
-    report.fallback = true;  // NLopt gave up (roundoff, bad input): keep the best seen, the greedy start at worst
-  }
-}
-
-// NLopt moves positions continuously, between stations; a corner station
-// whose frame slid to fit a tip is a point of its own there. Each slot in
-// turn tries every valid station near where it stands.
-void refine_on_stations(const PlacementObjective& objective, Evaluations& eval) {
-  if (eval.best_u.empty()) return;
-  for (int pass = 0; pass < 2; ++pass) {
-    const double before = eval.best;
-    for (std::size_t k = 0; k < eval.best_u.size(); ++k) {
-      std::vector<double> u = eval.best_u;
-      for (const Station* st : valid_stations(objective.automatic_slot(k))) {
-        if (std::abs(st->u - u[k]) > kNearStations) continue;
-        std::vector<double> v = u;
-        v[k] = st->u;
-        eval(v);
-      }
-    }
-    if (eval.best >= before) break;
-  }
-}
-
-// Every station, or every pair of stations: the best the stations allow.
-void dense(const PlacementObjective& objective, Evaluations& eval) {
-  const std::size_t dim = objective.automatic_slots();
-  if (dim == 0 || dim > 2) throw UsageError("dense placement search: one or two automatic placements only");
-  const auto first = valid_stations(objective.automatic_slot(0));
-  const auto second = dim == 2 ? valid_stations(objective.automatic_slot(1)) : std::vector<const Station*>{nullptr};
-  for (const Station* a : first) {
-    eval.stop.check();
-    for (const Station* b : second) {
-      if (dim == 2)
-        eval({a->u, b->u});
-      else
-        eval({a->u});
-    }
-  }
-}
-
-// Valid stations drawn at random: what placing without thought gives.
-void random_stations(const PlacementObjective& objective, Evaluations& eval, std::uint64_t seed) {
-  core::Rng rng(core::derive_seed(seed, core::SeedStream::random_stations));
-  std::vector<double> u;
-  for (std::size_t k = 0; k < objective.automatic_slots(); ++k) {
-    const auto valid = valid_stations(objective.automatic_slot(k));
-    u.push_back(valid[rng.below(valid.size())]->u);
-  }
-  eval(u);
 }
 
 // One placement run: the scenario's groups of stations, the travel-time

@@ -218,10 +218,21 @@ void Scheduler::give_way(int robot, const LegResult& route, const std::vector<in
   }
 }
 
+LegResult Scheduler::committed(int robot, LegResult leg, long& way) {
+  commit(robot, leg);
+  ++way;
+  return leg;
+}
+
+// The ways a leg may be committed, tried in this order (each counted in
+// ScheduleStats::ways when it is the one taken): the route planned as if the
+// robots standing about were not there, when it meets none of them (clear);
+// they move off it and then it meets no one (given way); a way round them or
+// waiting that arrives as soon (around); planned again with them moved off,
+// when quicker than round (replanned); the way round however slow (slow
+// around); the route, with them dodging it as it comes (dodged).
 LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names,
                                 Failure& why, const core::StopCondition& stop, const LegResult* planned_through) {
-  // First as if the robots standing about were not there: when the route
-  // meets none of them, it is the best one around everyone.
   const std::vector<char> soft = standing_aside(robot, holding);
   LegRequest through = request;
   through.view = {robot, &soft};
@@ -243,47 +254,33 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
   std::vector<int> in_the_way;
   for (const int other : reservations_.robots_met(robot, whole, true))
     if (soft[other]) in_the_way.push_back(other);
-  if (in_the_way.empty()) {
-    commit(robot, route);
-    return route;
-  }
-  // Someone stands on that route. Let them move off it first: when it then
-  // meets no one, it is the quickest way around everyone (it was the
-  // quickest with fewer robots to avoid), found by their short moves alone
-  // rather than by searching the whole leg again ...
+  if (in_the_way.empty()) return committed(robot, route, stats_.ways.clear);
+  // Given way: their short moves alone, rather than a search of the whole
+  // leg again, make the route the quickest way around everyone (it was the
+  // quickest with fewer robots to avoid).
   Snapshot before = save();
   const long give_ways = stats_.give_ways;
   give_way(robot, route, in_the_way, stop);
-  if (reservations_.robots_met(robot, whole, false).empty()) {
-    commit(robot, route);
-    return route;
-  }
+  if (reservations_.robots_met(robot, whole, false).empty()) return committed(robot, route, stats_.ways.given_way);
   Snapshot given_way = save();
   const long given = stats_.give_ways;
   restore(before);
   stats_.give_ways = give_ways;
-  // ... else go around them or wait, if there is a way that is as quick
-  // (searched only that far: where none is, an unbounded search would visit
-  // every state the robot can reach) ...
+  // Around, searched only as far as the route arrives: where there is no
+  // such way, an unbounded search would visit every state the robot can reach.
   LegRequest as_quick = request;
   as_quick.arrive_by = arrival(route);
   LegResult around = plan_leg(roadmap_, reservations_, as_quick, validator_, stop);
-  if (around.found && arrival(around) <= arrival(route)) {
-    commit(robot, around);
-    return around;
-  }
-  // ... else with them moved off the route, plan again around everyone, if
-  // that is quicker than going round ...
+  if (around.found && arrival(around) <= arrival(route)) return committed(robot, around, stats_.ways.around);
+  // Replanned with them moved off the route, if quicker than going round.
   restore(std::move(given_way));
   stats_.give_ways = given;
   LegRequest quicker = request;
   if (around.found) quicker.arrive_by = arrival(around);
   LegResult leg = plan_leg(roadmap_, reservations_, quicker, validator_, stop);
-  if (leg.found && (!around.found || arrival(leg) < arrival(around))) {
-    commit(robot, leg);
-    return leg;
-  }
-  // ... else the way round however slow, searched in full only now ...
+  if (leg.found && (!around.found || arrival(leg) < arrival(around)))
+    return committed(robot, leg, stats_.ways.replanned);
+  // Slow around: the way round however slow, searched in full only now.
   if (!around.found && !leg.found) {
     Snapshot moved_aside = save();
     restore(before);
@@ -293,16 +290,25 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
   if (around.found) {
     restore(std::move(before));
     stats_.give_ways = give_ways;
-    commit(robot, around);
-    return around;
+    return committed(robot, around, stats_.ways.slow_around);
   }
-  // ... else take the route and let them dodge it as it comes.
+  // Dodged: the route, and they dodge it as it comes.
   leg = plan_leg(roadmap_, reservations_, through, validator_, stop);
   if (!leg.found) {
     no_way();
     return leg;
   }
   commit(robot, leg);
+  if (!let_them_dodge(robot, soft, names, why, stop)) {
+    leg.found = false;
+    return leg;
+  }
+  ++stats_.ways.dodged;
+  return leg;
+}
+
+bool Scheduler::let_them_dodge(int robot, const std::vector<char>& soft, const std::vector<std::string>& names,
+                               Failure& why, const core::StopCondition& stop) {
   for (const int other : reservations_.robots_met(robot, reservations_.reserved(robot), true)) {
     if (!soft[other]) continue;
     const geometry::Pose2 at = reservations_.reserved(other).end_pose();
@@ -316,13 +322,12 @@ LegResult Scheduler::commit_leg(int robot, LegRequest request, int holding, cons
                                               "the routes planned through it, clear of the hand-off places)");
       why.blockers = {other};
       why.robot = robot;
-      leg.found = false;
-      return leg;
+      return false;
     }
     commit(other, moved);
     ++stats_.give_ways;
   }
-  return leg;
+  return true;
 }
 
 LegResult Scheduler::commit_receiving_leg(int robot, const LegRequest& request, int holding,

@@ -367,7 +367,8 @@ TEST(CliRender, APlanOfAutomaticPlacementsIsDrawnWithThePlacementsItWasPlannedWi
   const std::string refused = (dir / "refused.svg").string();
   const CommandRun bad = itplan("render " + kExamples + "river-auto.yaml --plan " + wrong + " --out " + refused);
   EXPECT_EQ(bad.status, 2);
-  EXPECT_NE(bad.err.find("placements[0].template: no such template in the scenario"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("placements[0].template: template 'no-such-dock' is not in the scenario"), std::string::npos)
+      << bad.err;
   EXPECT_FALSE(fs::exists(refused));
   fs::remove_all(dir);
 }

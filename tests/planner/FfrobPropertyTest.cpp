@@ -1,6 +1,7 @@
 // Properties of the FFRob baseline over randomised worlds.
 #include "support/Planning.hpp"
 #include "support/RandomWorlds.hpp"
+#include "support/SolvedCases.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -10,7 +11,7 @@ namespace {
 
 bool search_failure(const std::string& message) { return message.find("task-and-motion planner") != std::string::npos; }
 
-RC_GTEST_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolvesNeverCheaper, ()) {
+RC_SOLVED_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolvesNeverCheaper) {
   const std::string text = random_river();
   RC_LOG() << text;
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
@@ -24,9 +25,10 @@ RC_GTEST_PROP(FfrobProperties, OnARandomRiverItSolvesWhatTheCombinedSearchSolves
     if (tmp.result.status == planner::Status::solved)
       RC_ASSERT(tmp.result.tasks[0].cost >= it.result.tasks[0].cost - 1e-9);
   }
+  return tmp.result.status == planner::Status::solved;
 }
 
-RC_GTEST_PROP(FfrobProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
+RC_SOLVED_PROP(FfrobProperties, EveryScheduleInARandomYardPassesTheChecker) {
   const std::string text = random_yard();
   RC_LOG() << text;
   const auto seed = *rc::gen::inRange<std::uint64_t>(1, 1000);
@@ -39,6 +41,7 @@ RC_GTEST_PROP(FfrobProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
   const bool first_tmp = p.result.tasks[0].status == planner::Status::solved;
   RC_TAG(p.json["status"].get<std::string>(), first_it == first_tmp ? "first task alike" : "first task differs");
   if (first_it) RC_ASSERT(!search_failure(p.result.tasks[0].message));
+  return first_tmp;
 }
 
 }  // namespace

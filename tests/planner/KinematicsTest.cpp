@@ -6,6 +6,7 @@
 #include "support/PlanJson.hpp"
 #include "support/Planning.hpp"
 #include "support/RandomWorlds.hpp"
+#include "support/SolvedCases.hpp"
 
 #include <itplan/io/ScenarioWriter.hpp>
 
@@ -235,7 +236,7 @@ TEST(Kinematics, AFleetOfTwentyFourCarsIsScheduledAndChecked) {
 // Random rivers whose boat turns no tighter than a random radius (with
 // reverse) and whose trucks are Reeds-Shepp cars: every plan passes the
 // checker, curves and schedule included.
-RC_GTEST_PROP(KinematicsProperties, EveryPlanOnARandomRiverWithCarsPassesTheChecker, ()) {
+RC_SOLVED_PROP(KinematicsProperties, EveryPlanOnARandomRiverWithCarsPassesTheChecker) {
   std::string text = random_river();
   const int boat_radius = *rc::gen::inRange(2, 8), truck_radius = *rc::gen::inRange(2, 6);
   text = replaced(text, "footprint: {circle: 0.8}, speed: ",
@@ -248,6 +249,7 @@ RC_GTEST_PROP(KinematicsProperties, EveryPlanOnARandomRiverWithCarsPassesTheChec
   const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
   if (!p.check.ok()) RC_FAIL(p.check.str());
   RC_TAG(p.json["status"].get<std::string>());
+  return p.result.status == planner::Status::solved;
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 // Properties of the planner over seeds and randomised worlds.
 #include "support/Planning.hpp"
 #include "support/RandomWorlds.hpp"
+#include "support/SolvedCases.hpp"
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
@@ -19,7 +20,7 @@ RC_GTEST_PROP(PlannerProperties, AStarAndDijkstraFindTheSameCost, ()) {
     RC_ASSERT(std::abs(astar.result.tasks[0].roadmap_cost - dijkstra.result.tasks[0].roadmap_cost) < 1e-9);
 }
 
-RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
+RC_SOLVED_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker) {
   const std::string text = random_river();
   RC_LOG() << text;
   const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
@@ -29,9 +30,10 @@ RC_GTEST_PROP(PlannerProperties, EveryPlanOnARandomRiverPassesTheChecker, ()) {
     RC_ASSERT(p.types().size() == 3u);  // the river is always crossed by boat
     RC_ASSERT(p.types()[1] == "boat");
   }
+  return p.result.status == planner::Status::solved;
 }
 
-RC_GTEST_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker, ()) {
+RC_SOLVED_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker) {
   const std::string text = random_yard();
   RC_LOG() << text;
   const Planned p = plan_scenario(text, *rc::gen::inRange<std::uint64_t>(1, 1000));
@@ -50,6 +52,7 @@ RC_GTEST_PROP(PlannerProperties, EveryScheduleInARandomYardPassesTheChecker, ())
                   (e["task"] == t["task"] && e["event"] == "dropoff" && e["robot"] == t["subtasks"].back()["robot"]);
     RC_ASSERT(delivered);
   }
+  return p.result.status == planner::Status::solved;
 }
 
 }  // namespace

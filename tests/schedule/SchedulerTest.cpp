@@ -56,6 +56,8 @@ TEST(Scheduler, ARobotStandingOnTheRouteMovesOffItAndTheRouteIsKept) {
   Scheduler alone(w.roadmap, w.types, {0, 0}, {0, Bend::kAside}, 0.1, w.validator);
   ASSERT_FALSE(alone.add_task(0, {w.carry()}, names, {}).has_value());
   EXPECT_NEAR(alone.dropoff_of(0), w.carry().duration, 1e-6);
+  EXPECT_EQ(alone.stats().ways.clear, 1);  // nobody stands on the route
+  EXPECT_EQ(alone.stats().ways.given_way, 0);
 
   Scheduler scheduler(w.roadmap, w.types, {0, 0}, {0, 5}, 0.1, w.validator);
   const auto failure = scheduler.add_task(0, {w.carry()}, names, {});
@@ -64,6 +66,10 @@ TEST(Scheduler, ARobotStandingOnTheRouteMovesOffItAndTheRouteIsKept) {
   // first (its short move found, the carry's leg is not searched again):
   // it gives way, and the carrier keeps to its lane, as soon as alone.
   EXPECT_EQ(scheduler.stats().give_ways, 1);
+  // The carrier's leg is counted as the second way tried, no other.
+  const LegWays& ways = scheduler.stats().ways;
+  EXPECT_EQ(ways.given_way, 1);
+  EXPECT_EQ(ways.clear + ways.around + ways.replanned + ways.slow_around + ways.dodged, 0);
   EXPECT_NEAR(scheduler.dropoff_of(0), alone.dropoff_of(0), 1e-9);
   const auto carried = scheduler.carried_of(0);
   ASSERT_EQ(carried.size(), 1u);

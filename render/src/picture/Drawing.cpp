@@ -1,4 +1,5 @@
 // What a map draws of a plan: from the planner's result, or read from plan.json.
+#include <itplan/io/JsonReader.hpp>
 #include <itplan/io/PlanText.hpp>
 
 #include <itplan/io/Diagnostic.hpp>
@@ -11,15 +12,6 @@
 #include <cmath>
 
 namespace itplan::render {
-namespace {
-
-// The value at `path` is wrong: located by the path in the text.
-[[noreturn]] void reject(const std::string& text, const std::string& file, const std::string& path,
-                         const nlohmann::json&, const std::string& message) {
-  io::reject_at_path(text, file, path, message);
-}
-
-}  // namespace
 
 PlanDrawing drawing_of(const scenario::Scenario& s, const planner::PlanResult& result) {
   PlanDrawing d;
@@ -36,55 +28,35 @@ PlanDrawing drawing_of(const scenario::Scenario& s, const planner::PlanResult& r
 }
 
 PlanDrawing drawing_from_plan_json(const scenario::Scenario& s, const std::string& text, const std::string& file) {
-  const nlohmann::json plan = io::parse_plan_text(text, file);
-  const auto number = [&](const nlohmann::json& v, const std::string& path) {
-    if (!v.is_number()) reject(text, file, path, v, "expected a number");
-    const double value = v.get<double>();
-    // The scenario's own limit on coordinates (docs/formats.md section 8).
-    if (!std::isfinite(value) || std::abs(value) > 1e6) reject(text, file, path, v, "expected a number within ±10^6");
-    return value;
-  };
+  using nlohmann::json;
+  const json plan = io::parse_plan_text(text, file);
+  const io::JsonReader read(text, file);
   if (!plan.is_object() || plan.value("format", "") != "itplan-plan")
-    reject(text, file, "format", plan.is_object() && plan.contains("format") ? plan["format"] : nlohmann::json(),
-           "expected an itplan plan (\"format\": \"itplan-plan\")");
+    read.reject("format", "expected an itplan plan (\"format\": \"itplan-plan\")");
   PlanDrawing d;
-  if (!plan.contains("tasks") || !plan["tasks"].is_array())
-    reject(text, file, "tasks", "tasks", "expected a list of tasks");
-  for (std::size_t i = 0; i < plan["tasks"].size(); ++i) {
-    const auto& t = plan["tasks"][i];
+  const json& tasks = read.list(read.member(plan, "tasks", "tasks"), "tasks", "tasks");
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
     const std::string tp = "tasks[" + std::to_string(i) + "]";
-    if (!t.is_object() || !t.contains("task") || !t["task"].is_string() || !t.contains("subtasks") ||
-        !t["subtasks"].is_array())
-      reject(text, file, tp, t.is_object() && t.contains("task") ? t["task"] : nlohmann::json("task"),
-             "expected a task with 'task' and 'subtasks'");
-    PlanDrawing::Task task{t["task"].get<std::string>(), {}};
+    PlanDrawing::Task task{read.text(read.member(tasks[i], "task", tp), tp + ".task"), {}};
     bool known = false;
     for (const auto& candidate : s.tasks) known = known || candidate.name == task.name;
-    if (!known) reject(text, file, tp + ".task", t["task"], "task '" + task.name + "' is not in the scenario");
-    for (std::size_t k = 0; k < t["subtasks"].size(); ++k) {
-      const auto& sub = t["subtasks"][k];
+    if (!known) read.reject(tp + ".task", "task '" + task.name + "' is not in the scenario");
+    const json& subtasks = read.list(read.member(tasks[i], "subtasks", tp), tp + ".subtasks", "subtasks");
+    for (std::size_t k = 0; k < subtasks.size(); ++k) {
+      const json& sub = subtasks[k];
       const std::string sp = tp + ".subtasks[" + std::to_string(k) + "]";
-      if (!sub.is_object() || !sub.contains("agent_type") || !sub["agent_type"].is_string() || !sub.contains("path") ||
-          !sub["path"].is_array())
-        reject(text, file, sp, "subtasks", "expected a subtask with 'agent_type' and 'path'");
       PlanDrawing::Leg leg;
-      const auto* type = s.find_agent_type(sub["agent_type"].get<std::string>());
-      if (!type) reject(text, file, sp + ".agent_type", sub["agent_type"], "unknown agent type");
+      const std::string type_name = read.text(read.member(sub, "agent_type", sp), sp + ".agent_type");
+      const auto* type = s.find_agent_type(type_name);
+      if (!type) read.reject(sp + ".agent_type", "agent type '" + type_name + "' is not in the scenario");
       leg.type = static_cast<int>(type - s.agent_types.data());
       if (sub.contains("robot") && sub["robot"].is_string()) leg.robot = sub["robot"].get<std::string>();
-      for (std::size_t p = 0; p < sub["path"].size(); ++p) {
-        const auto& pose = sub["path"][p];
-        const std::string pp = sp + ".path[" + std::to_string(p) + "]";
-        if (!pose.is_array() || pose.size() != 3) reject(text, file, pp, pose, "expected [x, y, theta]");
-        leg.path.push_back({number(pose[0], pp), number(pose[1], pp), number(pose[2], pp)});
-      }
-      if (sub.contains("handoff") && sub["handoff"].is_object() && sub["handoff"].contains("placement")) {
-        const auto& placement = sub["handoff"]["placement"];
-        if (!placement.is_number_integer() || placement.get<long>() < 0 ||
-            placement.get<long>() >= static_cast<long>(s.placements.size()))
-          reject(text, file, sp + ".handoff.placement", placement, "no such placement in the scenario");
-        leg.handoff_placement = placement.get<int>();
-      }
+      const json& path = read.list(read.member(sub, "path", sp), sp + ".path", "poses");
+      for (std::size_t p = 0; p < path.size(); ++p)
+        leg.path.push_back(read.pose(path[p], sp + ".path[" + std::to_string(p) + "]"));
+      if (sub.contains("handoff") && sub["handoff"].is_object() && sub["handoff"].contains("placement"))
+        leg.handoff_placement = read.index(sub["handoff"]["placement"], sp + ".handoff.placement", s.placements.size(),
+                                           "one of the scenario's placements");
       task.legs.push_back(std::move(leg));
     }
     d.tasks.push_back(std::move(task));
@@ -97,26 +69,14 @@ scenario::Scenario with_plan_placements(const scenario::Scenario& s, const std::
   note.clear();
   const nlohmann::json plan = io::parse_plan_text(text, file);
   if (!plan.is_object() || !plan.contains("placements")) return s;
-  const auto& list = plan["placements"];
-  if (!list.is_array()) reject(text, file, "placements", list, "expected a list of placements");
+  const io::JsonReader read(text, file);
+  const auto& list = read.list(plan["placements"], "placements", "placements");
   std::vector<templates::Placement> placements;
   for (std::size_t i = 0; i < list.size(); ++i) {
-    const auto& p = list[i];
     const std::string path = "placements[" + std::to_string(i) + "]";
-    if (!p.is_object() || !p.contains("template") || !p["template"].is_string() || !p.contains("pose"))
-      reject(text, file, path, p, "expected a placement with 'template' and 'pose'");
-    const std::string name = p["template"].get<std::string>();
-    if (!s.find_template(name))
-      reject(text, file, path + ".template", p["template"], "no such template in the scenario");
-    const auto& pose = p["pose"];
-    if (!pose.is_array() || pose.size() != 3) reject(text, file, path + ".pose", pose, "expected [x, y, theta]");
-    double v[3];
-    for (std::size_t k = 0; k < 3; ++k) {
-      if (!pose[k].is_number() || !std::isfinite(pose[k].get<double>()) || std::abs(pose[k].get<double>()) > 1e6)
-        reject(text, file, path + ".pose", pose, "expected [x, y, theta], numbers within ±10^6");
-      v[k] = pose[k].get<double>();
-    }
-    placements.push_back({name, geometry::Pose2{v[0], v[1], v[2]}, std::nullopt});
+    const std::string name = read.text(read.member(list[i], "template", path), path + ".template");
+    if (!s.find_template(name)) read.reject(path + ".template", "template '" + name + "' is not in the scenario");
+    placements.push_back({name, read.pose(read.member(list[i], "pose", path), path + ".pose"), std::nullopt});
   }
   bool same = placements.size() == s.placements.size();
   for (std::size_t i = 0; same && i < placements.size(); ++i) {

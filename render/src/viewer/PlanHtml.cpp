@@ -1,6 +1,7 @@
 // plan.html: the map as plan.svg draws it, with the schedule played over it
 // by a small script. One file: script, style and data inline, no network.
 #include <itplan/core/Numbers.hpp>
+#include <itplan/io/JsonReader.hpp>
 #include <itplan/io/PlanText.hpp>
 #include "../picture/MapFrame.hpp"
 #include "../picture/Palette.hpp"
@@ -56,16 +57,16 @@ bool finite_numbers(const json& v, std::size_t n) {
 // What the script reads of plan.json, checked so that it never meets a
 // shape it does not expect (render takes plan.json from anywhere).
 void check_schedule(const scenario::Scenario& s, const json& plan, const std::string& text, const std::string& file) {
+  const io::JsonReader read(text, file);
   const auto reject = [&](const std::string&, const std::string& path, const std::string& message) {
-    io::reject_at_path(text, file, path, message);
+    read.reject(path, message);
   };
   if (!plan.contains("schedule")) return;
   const json& sc = plan["schedule"];
   if (!sc.is_object() || !sc.contains("robots") || !sc["robots"].is_array() || !sc.contains("events") ||
       !sc["events"].is_array())
     reject(file, "schedule", "expected {makespan, robots, events}");
-  if (sc.contains("makespan") && !(sc["makespan"].is_number() && std::isfinite(sc["makespan"].get<double>())))
-    reject(file, "schedule.makespan", "expected a number of seconds");
+  if (sc.contains("makespan")) read.seconds(sc["makespan"], "schedule.makespan");
   for (std::size_t i = 0; i < sc["robots"].size(); ++i) {
     const json& r = sc["robots"][i];
     const std::string path = "schedule.robots[" + std::to_string(i) + "]";
@@ -85,9 +86,8 @@ void check_schedule(const scenario::Scenario& s, const json& plan, const std::st
         !e["event"].is_string() || !e.contains("robot") || !e["robot"].is_string() || !e.contains("task") ||
         !e["task"].is_string())
       reject(file, path, "expected {time, task, event, robot}");
-    if (!std::isfinite(e["time"].get<double>())) reject(file, path + ".time", "expected a number of seconds");
-    if (e.contains("duration") && !(e["duration"].is_number() && std::isfinite(e["duration"].get<double>())))
-      reject(file, path + ".duration", "expected a number of seconds");
+    read.seconds(e["time"], path + ".time");
+    if (e.contains("duration")) read.seconds(e["duration"], path + ".duration");
     if (!known_robot(s, e["robot"].get<std::string>()))
       reject(file, path + ".robot", "unknown robot '" + e["robot"].get<std::string>() + "'");
     if (e["event"] == "handoff" && (!e.contains("to") || !e["to"].is_string() || !e.contains("duration")))

@@ -70,11 +70,22 @@ struct ScheduleFailure {
   int robot = -1;  // whose leg could not be planned
 };
 
+// Which way each leg was committed (Scheduler::commit_leg, in the order they are tried).
+struct LegWays {
+  long clear = 0;        // the route met no one standing about
+  long given_way = 0;    // those on it moved off, and then it met no one
+  long around = 0;       // a way round them, or waiting, as quick as the route
+  long replanned = 0;    // planned again with them moved off, quicker than round
+  long slow_around = 0;  // the way round however slow
+  long dodged = 0;       // the route, those on it dodging as it came
+};
+
 struct ScheduleStats {
   long legs = 0;
   long expansions = 0;
   long give_ways = 0;  // legs of robots that moved aside
   long reorders = 0;   // tasks the coordinator planned again in a new priority order
+  LegWays ways;
 };
 
 class Scheduler {
@@ -147,6 +158,12 @@ class Scheduler {
   // the caller has planned it already (its first try).
   LegResult commit_leg(int robot, LegRequest request, int holding, const std::vector<std::string>& names, Failure& why,
                        const core::StopCondition& stop, const LegResult* planned_through = nullptr);
+  // Commits the leg and counts the way it was found.
+  LegResult committed(int robot, LegResult leg, long& way);
+  // The robots standing about that the robot's last leg meets move off it;
+  // false, with `why`, when one finds nowhere to go.
+  bool let_them_dodge(int robot, const std::vector<char>& soft, const std::vector<std::string>& names, Failure& why,
+                      const core::StopCondition& stop);
   // A receiver's leg: it leaves late enough to come to the hand-off just in
   // time (else as commit_leg does).
   LegResult commit_receiving_leg(int robot, const LegRequest& request, int holding,
