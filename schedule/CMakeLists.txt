@@ -1,5 +1,6 @@
 itplan_module(schedule
-  SOURCES src/Trajectory.cpp src/Reservations.cpp src/SpatialHash.cpp src/DepartureTrials.cpp src/Sipp.cpp src/Schedule.cpp src/PlanFacts.cpp
+  SOURCES src/Trajectory.cpp src/Reservations.cpp src/SpatialHash.cpp src/DepartureTrials.cpp src/Sipp.cpp src/Schedule.cpp
+    src/GuideCache.cpp src/PlanFacts.cpp
   PUBLIC itplan_geometry itplan_graph itplan_search)
 # The proven makespan bound (schedule/MakespanBound.hpp) needs no scheduler:
 # a target of its own, so that a program can bound a fleet without one.

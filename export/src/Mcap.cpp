@@ -143,13 +143,7 @@ McapSummary write_plan_mcap(std::ostream& out, const scenario::Scenario& scenari
   // Samples at k / rate and at the schedule's end; the payloads at each
   // event, merged in time order.
   const Payloads where(plan, schedule);
-  std::vector<double> times;
-  for (std::uint64_t k = 0;; ++k) {
-    const double t = static_cast<double>(k) / rate;
-    if (t > plan.horizon + 1e-9) break;
-    times.push_back(t);
-  }
-  if (times.empty() || times.back() < plan.horizon - 1e-9) times.push_back(plan.horizon);
+  const std::vector<double> times = schedule::sample_times(plan.horizon, 1.0 / rate);
   std::size_t next_event = 0;
   const auto payloads_until = [&](double t) {
     for (; next_event < plan.events.size() && plan.events[next_event].time <= t; ++next_event) {

@@ -1,6 +1,7 @@
 #include <itplan/Error.hpp>
 #include <itplan/io/OutputFile.hpp>
 #include <itplan/io/PlanWriter.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -111,11 +112,10 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
     if (t.planned_cost) task["planned_cost"] = *t.planned_cost;
     if (t.status == planner::Status::solved) task["estimated_finish"] = t.estimated_finish;
     // When the payload arrived, and how long it waited and travelled from its release.
-    for (const auto& e : result.schedule.events)
-      if (e.task == t.task && e.kind == schedule::EventKind::dropoff) {
-        task["delivered"] = e.time;
-        task["service_time"] = e.time - result.queried[t.task].release;
-      }
+    if (const double d = schedule::event_time(result.schedule, t.task, schedule::EventKind::dropoff); d >= 0) {
+      task["delivered"] = d;
+      task["service_time"] = d - result.queried[t.task].release;
+    }
     if (!t.message.empty()) task["message"] = t.message;
     tasks.push_back(task);
   }

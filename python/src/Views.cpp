@@ -148,17 +148,9 @@ py::array_t<double> trajectory_array(const schedule::Trajectory& trajectory, std
     rows = trajectory.points();
   } else {
     if (!(*dt > 0) || !std::isfinite(*dt)) throw py::value_error("dt must be a positive number of seconds");
-    const double steps = std::floor(until / *dt + 1e-9);
-    if (!(steps < kMaxSamples)) throw py::value_error("dt is too small: over 10^8 samples until the plan's end");
-    if (!trajectory.empty()) {
-      const auto n = static_cast<std::size_t>(std::max(steps, 0.0));
-      rows.reserve(n + 2);
-      for (std::size_t k = 0; k <= n; ++k) {
-        const double t = static_cast<double>(k) * *dt;
-        rows.push_back({t, trajectory.at(t)});
-      }
-      if (until - rows.back().t > 1e-9 * *dt) rows.push_back({until, trajectory.at(until)});
-    }
+    if (!(until / *dt < kMaxSamples)) throw py::value_error("dt is too small: over 10^8 samples until the plan's end");
+    if (!trajectory.empty())
+      for (const double t : schedule::sample_times(until, *dt)) rows.push_back({t, trajectory.at(t)});
   }
   py::array_t<double> out({static_cast<py::ssize_t>(rows.size()), static_cast<py::ssize_t>(4)});
   auto a = out.mutable_unchecked<2>();

@@ -1,4 +1,5 @@
 #include <itplan/run/Export.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <itplan/core/Numbers.hpp>
 #include <itplan/export/Csv.hpp>
@@ -35,7 +36,8 @@ constexpr double kMcapBytesPerSample = 216.0;
 
 void write_mcap(const scenario::Scenario& scenario, const io::PlanRecord& plan, const std::string& out, double rate,
                 double max_bytes) {
-  const double samples = std::floor(plan.horizon * rate) + 2;
+  // The poses and /tf at each sample time, and the plans' paths once.
+  const double samples = static_cast<double>(schedule::sample_count(plan.horizon, 1.0 / rate)) + 1;
   const double messages = samples * (static_cast<double>(plan.robots.size()) + 1);
   if (!(messages <= kMaxMcapMessages))
     throw OutputError("cannot write '" + out + "': " + core::number_text(rate) + " samples a second over the " +

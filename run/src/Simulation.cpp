@@ -1,4 +1,5 @@
 #include <itplan/run/Simulation.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <itplan/Error.hpp>
 #include <itplan/core/Numbers.hpp>
@@ -36,12 +37,6 @@ const planner::TaskPlan* plan_of(const planner::PlanResult& result, int task) {
   for (const auto& p : result.tasks)
     if (p.task == task) return &p;
   return nullptr;
-}
-
-double event_time(const planner::PlanResult& result, int task, schedule::EventKind kind) {
-  for (const auto& e : result.schedule.events)
-    if (e.task == task && e.kind == kind) return e.time;
-  return -1.0;
 }
 
 }  // namespace
@@ -112,8 +107,8 @@ Simulation simulate(planner::Planner& planner, std::vector<scenario::Task> tasks
     row.release = tasks[i].release;
     row.replan_s = replan_of[i];
     if (i < revealed) {
-      row.pickup = event_time(sim.history, t, schedule::EventKind::pickup);
-      row.delivered = event_time(sim.history, t, schedule::EventKind::dropoff);
+      row.pickup = schedule::event_time(sim.history.schedule, t, schedule::EventKind::pickup);
+      row.delivered = schedule::event_time(sim.history.schedule, t, schedule::EventKind::dropoff);
       if (row.delivered >= 0) row.service_time = row.delivered - row.release;
       const planner::TaskPlan* plan = plan_of(sim.history, t);
       row.status = plan ? planner::to_string(plan->status) : "unscheduled";
@@ -157,7 +152,7 @@ SimulationSummary summarise(const std::vector<ArrivalRow>& rows, const planner::
   s.p99_replan_s = quantile(replan, 0.99);
   std::vector<double> offline_service;
   for (std::size_t i = 0; i < offline.queried.size(); ++i) {
-    const double d = event_time(offline, static_cast<int>(i), schedule::EventKind::dropoff);
+    const double d = schedule::event_time(offline.schedule, static_cast<int>(i), schedule::EventKind::dropoff);
     if (d >= 0) offline_service.push_back(d - offline.queried[i].release);
   }
   s.offline_delivered = static_cast<int>(offline_service.size());

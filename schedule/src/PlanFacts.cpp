@@ -1,7 +1,9 @@
 #include <itplan/schedule/PlanFacts.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
+#include <utility>
 
 namespace itplan::schedule {
 
@@ -28,6 +30,37 @@ std::vector<Holding> holdings(const Schedule& schedule) {
     }
   }
   return out;
+}
+
+namespace {
+
+// The last k with k * step on the grid, and whether the horizon follows it.
+std::pair<std::size_t, bool> grid(double horizon, double step) {
+  if (!(horizon > 0)) return {0, false};
+  const double steps = std::floor(horizon / step + 1e-9);
+  return {static_cast<std::size_t>(steps), horizon - steps * step > 1e-9 * step};
+}
+
+}  // namespace
+
+std::size_t sample_count(double horizon, double step) {
+  const auto [last, then_horizon] = grid(horizon, step);
+  return last + 1 + (then_horizon ? 1 : 0);
+}
+
+std::vector<double> sample_times(double horizon, double step) {
+  const auto [last, then_horizon] = grid(horizon, step);
+  std::vector<double> times;
+  times.reserve(last + 2);
+  for (std::size_t k = 0; k <= last; ++k) times.push_back(static_cast<double>(k) * step);
+  if (then_horizon) times.push_back(horizon);
+  return times;
+}
+
+double event_time(const Schedule& schedule, int task, EventKind kind) {
+  for (const auto& e : schedule.events)
+    if (e.task == task && e.kind == kind) return e.time;
+  return -1.0;
 }
 
 geometry::Point2 payload_position(const Schedule& schedule, int task, double t, const geometry::Point2& start) {

@@ -19,13 +19,6 @@ constexpr int kMaxChainAttempts = 4;
 constexpr double kJustInTimeSlack = 3.0;
 // Metres between a parked robot's bounding circle and one at a hand-off place.
 constexpr double kParkingSpare = 0.5;
-// Distance fronts kept for detours, in vertices (9 bytes each): 288 MiB.
-constexpr std::size_t kMaxDistanceEntries = std::size_t{1} << 25;
-// How far a carry's detours are guided exactly: a detour that delivers no
-// later than the route seldom strays farther from the end than twice the
-// route's time; beyond, the front's radius is the (weaker) bound.
-constexpr double kDetourReach = 2.0;
-constexpr double kDetourReachSpare = 20.0;  // seconds
 
 std::vector<geometry::Pose2> poses_of(const graph::Roadmap& roadmap, const std::vector<graph::VertexId>& ids) {
   std::vector<geometry::Pose2> out;
@@ -132,42 +125,14 @@ LegRequest Scheduler::request_for(int robot) const {
 Scheduler::Distances Scheduler::carry_distances(int robot, graph::VertexId target, graph::VertexId from, double reach,
                                                 const core::StopCondition& stop) {
   if (!detours_) return nullptr;
-  auto it = distances_to_.find(target);
-  if (it == distances_to_.end()) {
-    if (distance_entries_ + roadmap_.num_vertices() > kMaxDistanceEntries) {
-      distances_to_.clear();
-      distance_entries_ = 0;
-    }
-    distance_entries_ += roadmap_.num_vertices();
-    // Reversible motions (holonomic, Reeds-Shepp) take as long either way,
-    // so distances from the target are distances to it; a Dubins car's way
-    // back is another curve, so its distances are found toward the target.
-    const graph::Toward toward = types_[robot_types_[robot]].reversible() ? graph::Toward::away : graph::Toward::source;
-    Guide guide{
-        std::make_shared<graph::DistanceFront>(roadmap_, target, graph::EdgeFilter{.motion_only = true}, toward),
-        roadmap_.num_vertices()};
-    it = distances_to_.emplace(target, std::move(guide)).first;
-  }
-  graph::DistanceFront& front = *it->second.front;
-  if (from != graph::kNone && front.covers(from)) {
-    front.settle(from, stop);
-    reach = std::max(reach, front.bound(from));
-  }
-  front.grow_to(kDetourReach * reach + kDetourReachSpare, stop);
-  return it->second.front;
+  // Reversible motions (holonomic, Reeds-Shepp) take as long either way,
+  // so distances from the target are distances to it; a Dubins car's way
+  // back is another curve, so its distances are found toward the target.
+  const graph::Toward toward = types_[robot_types_[robot]].reversible() ? graph::Toward::away : graph::Toward::source;
+  return guides_.to(target, toward, from, reach, stop);
 }
 
-void Scheduler::forget_distances_of(const std::vector<search::Subtask>& subtasks) {
-  for (const search::Subtask& s : subtasks) {
-    if (s.vertices.empty()) continue;
-    for (const graph::VertexId v : {s.vertices.front(), s.vertices.back()}) {
-      const auto it = distances_to_.find(v);
-      if (it == distances_to_.end() || roadmap_.vertex(v).role == graph::VertexRole::interaction) continue;
-      distance_entries_ -= it->second.entries;
-      distances_to_.erase(it);
-    }
-  }
-}
+void Scheduler::forget_distances_of(const std::vector<search::Subtask>& subtasks) { guides_.forget_ends_of(subtasks); }
 
 void Scheduler::commit(int robot, const LegResult& leg) {
   Trajectory t = reservations_.reserved(robot);

@@ -1,3 +1,4 @@
+#include <itplan/schedule/PlanFacts.hpp>
 #include <itplan/service/PlanningService.hpp>
 
 #include <itplan/Error.hpp>
@@ -32,12 +33,6 @@ struct PlanningService::Snapshot {
 namespace {
 
 Response ok(const json& body) { return {200, body.dump(-1, ' ', false, json::error_handler_t::replace) + "\n"}; }
-
-double event_time(const planner::PlanResult& r, int task, schedule::EventKind kind) {
-  for (const auto& e : r.schedule.events)
-    if (e.task == task && e.kind == kind) return e.time;
-  return -1.0;
-}
 
 json time_or_null(double t) { return t >= 0 ? json(t) : json(nullptr); }
 
@@ -211,8 +206,8 @@ Response PlanningService::post_tasks(const std::string& body) {
     json entry = {{"task", plan.queried[t].name},
                   {"status", planner::to_string(task.status)},
                   {"release", plan.queried[t].release},
-                  {"pickup", time_or_null(event_time(plan, t, schedule::EventKind::pickup))},
-                  {"delivered", time_or_null(event_time(plan, t, schedule::EventKind::dropoff))}};
+                  {"pickup", time_or_null(schedule::event_time(plan.schedule, t, schedule::EventKind::pickup))},
+                  {"delivered", time_or_null(schedule::event_time(plan.schedule, t, schedule::EventKind::dropoff))}};
     if (task.status != planner::Status::solved) {
       std::string why = task.message;
       if (task.status == planner::Status::timeout)

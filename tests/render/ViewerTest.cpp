@@ -4,6 +4,7 @@
 #include "support/Planning.hpp"
 
 #include <itplan/render/Picture.hpp>
+#include <itplan/schedule/PlanFacts.hpp>
 
 #include <gtest/gtest.h>
 
@@ -87,6 +88,25 @@ TEST(ReservationView, NoNameCanPutTheDataScriptInTheDoubleEscapedState) {
               id == "plan" ? "river<!--<script>" : "t<!--<script>1");
   }
   EXPECT_NE(html.find("t\\u003c!--\\u003cscript\\u003e1"), std::string::npos);
+}
+
+// The playback speed follows the plan's horizon as the script and
+// schedule::horizon define it: a robot still driving after the last event counts.
+TEST(ReservationView, ThePlaybackSpeedCountsRobotsThatDriveOnAfterTheLastEvent) {
+  const Planned p = plan_scenario(example("river"));
+  const auto speed = [&](const nlohmann::json& plan) {
+    const std::string html = render::plan_html(p.loaded.scenario, {}, plan.dump(), "p");
+    const std::string open = "<script id=\"scene\" type=\"application/json\">";
+    const auto from = html.find(open) + open.size();
+    return nlohmann::json::parse(html.substr(from, html.find("</script>", from) - from))["speed"].get<double>();
+  };
+  nlohmann::json later = p.json;
+  auto& trajectory = later["schedule"]["robots"][0]["trajectory"];
+  nlohmann::json last = trajectory.back();
+  last[0] = 600.0;  // stands where it was until 600 s
+  trajectory.push_back(last);
+  EXPECT_DOUBLE_EQ(speed(later), 600.0 / 30.0);
+  EXPECT_DOUBLE_EQ(speed(p.json), std::max(1.0, schedule::horizon(p.result.schedule) / 30.0));
 }
 
 TEST(ReservationView, ASchedulePlanJsonWouldNotWriteIsRefused) {

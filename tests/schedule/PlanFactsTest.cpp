@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <vector>
+
 namespace itplan::test {
 namespace {
 
@@ -67,6 +69,27 @@ TEST(PlanFacts, DuringAHandOffThePayloadIsMidwayBetweenTheRobots) {
   EXPECT_TRUE(at(18.0).isApprox(Point2(16, 0)));
   EXPECT_TRUE(at(26.0).isApprox(Point2(20, 0)));  // put down at 20; the boat moved on
   EXPECT_TRUE(schedule::payload_position(s, 7, 26.0, {3, 3}).isApprox(Point2(3, 3)));  // a task without events
+}
+
+TEST(PlanFacts, EventTimesAreTheFirstOfTheirKindOrMinusOne) {
+  const schedule::Schedule s = handed_over();
+  EXPECT_DOUBLE_EQ(schedule::event_time(s, 0, schedule::EventKind::pickup), s.events.front().time);
+  EXPECT_DOUBLE_EQ(schedule::event_time(s, 0, schedule::EventKind::dropoff), s.events.back().time);
+  EXPECT_EQ(schedule::event_time(s, 7, schedule::EventKind::dropoff), -1.0);
+}
+
+// One sampling grid for every reader: every step from 0, and the horizon
+// itself unless the grid is within a billionth of a step of it.
+TEST(PlanFacts, SampleTimesAreEveryStepAndTheHorizon) {
+  using V = std::vector<double>;
+  EXPECT_EQ(schedule::sample_times(2.0, 0.5), (V{0.0, 0.5, 1.0, 1.5, 2.0}));
+  EXPECT_EQ(schedule::sample_times(2.2, 0.5), (V{0.0, 0.5, 1.0, 1.5, 2.0, 2.2}));
+  EXPECT_EQ(schedule::sample_times(2.0 - 1e-12, 0.5), (V{0.0, 0.5, 1.0, 1.5, 2.0}));  // the grid's 2.0 stands for it
+  EXPECT_EQ(schedule::sample_times(0.0, 0.5), (V{0.0}));
+  EXPECT_EQ(schedule::sample_times(0.3, 1.0), (V{0.0, 0.3}));
+  for (const double h : {0.0, 0.3, 2.0, 2.2, 1e4 + 0.05})
+    for (const double step : {0.1, 0.5, 1.0 / 3})
+      EXPECT_EQ(schedule::sample_count(h, step), schedule::sample_times(h, step).size()) << h << " " << step;
 }
 
 }  // namespace

@@ -165,6 +165,10 @@ std::string plan_html(const scenario::Scenario& s, const PlanDrawing& drawing, c
       for (std::size_t k = 0; k < plan["tasks"].size(); ++k)
         if (plan["tasks"][k].is_object() && plan["tasks"][k].contains("task") && plan["tasks"][k]["task"].is_string())
           letters.emplace(plan["tasks"][k]["task"].get<std::string>(), k);
+    // The horizon as schedule::horizon and the script define it: robots
+    // still drive to where they stay after the last event.
+    for (const auto& r : plan["schedule"]["robots"])
+      if (!r["trajectory"].empty()) horizon = std::max(horizon, r["trajectory"].back()[0].get<double>());
     std::map<std::string, int> handoffs;
     for (const auto& e : plan["schedule"]["events"]) {
       horizon = std::max(horizon, e["time"].get<double>() + e.value("duration", 0.0));

@@ -24,6 +24,18 @@ struct Holding {
 };
 std::vector<Holding> holdings(const Schedule& schedule);
 
+// The times a reader samples a schedule at, every `step` seconds: k * step
+// for k = 0, 1, ... up to `horizon` (a time within a billionth of a step
+// short of it counts), then `horizon` itself unless the last one is within
+// a billionth of a step of it. The ROS bag's poses and Python's arrays use it.
+std::vector<double> sample_times(double horizon, double step);
+// How many sample_times gives, without making them (for an estimate).
+std::size_t sample_count(double horizon, double step);
+
+// When task `task`'s first event of `kind` happens (its pickup, its
+// dropoff: its delivery); -1 when the schedule has none.
+double event_time(const Schedule& schedule, int task, EventKind kind);
+
 // Where task `task`'s payload is at time t: at `start` before its pickup;
 // with the robot holding it; midway between the two robots during a hand-off;
 // from its dropoff on where its robot put it down.

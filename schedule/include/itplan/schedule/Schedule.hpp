@@ -21,6 +21,7 @@
 
 #include <itplan/core/StopCondition.hpp>
 #include <itplan/geometry/AgentType.hpp>
+#include <itplan/schedule/GuideCache.hpp>
 #include <itplan/schedule/Reservations.hpp>
 #include <itplan/schedule/Sipp.hpp>
 #include <itplan/search/Subtask.hpp>
@@ -116,7 +117,7 @@ class Scheduler {
   // session's committed ones), so that the memory serves the next guides.
   void forget_distances_of(const std::vector<search::Subtask>& subtasks);
   // Detour guides kept now.
-  std::size_t guides() const { return distances_to_.size(); }
+  std::size_t guides() const { return guides_.size(); }
   // The roadmap vertices each subtask of a scheduled task was driven
   // through while carrying (its path, unless it went round someone); empty
   // when the task is not scheduled.
@@ -177,12 +178,9 @@ class Scheduler {
   // as each finds somewhere to stay (committed).
   void give_way(int robot, const LegResult& route, const std::vector<int>& in_the_way, const core::StopCondition& stop);
   LegRequest request_for(int robot) const;
-  // Seconds from vertices to `target` over its layer, for a leg's search:
-  // exact within kDetourReach times `reach` (or the distance from `from`,
-  // when that is farther) plus a spare, a lower bound beyond; null when the
-  // robot's carries keep to their paths. Shared: the cache may drop it
-  // while a leg still uses it.
-  using Distances = std::shared_ptr<graph::DistanceFront>;
+  // Seconds from vertices to `target` over its layer, for a leg's search
+  // (GuideCache::to); null when the robot's carries keep to their paths.
+  using Distances = GuideCache::Distances;
   Distances carry_distances(int robot, graph::VertexId target, graph::VertexId from, double reach,
                             const core::StopCondition& stop);
   void commit(int robot, const LegResult& leg);
@@ -199,14 +197,7 @@ class Scheduler {
   std::vector<std::pair<int, std::vector<std::vector<graph::VertexId>>>> carried_;
   bool detours_ = true;
   std::vector<double> releases_;
-  // carry_distances by target vertex, each grown as far as asked; dropped
-  // when they hold more than kMaxDistanceEntries.
-  struct Guide {
-    Distances front;
-    std::size_t entries = 0;  // the roadmap's vertices when it was made
-  };
-  std::unordered_map<graph::VertexId, Guide> distances_to_;
-  std::size_t distance_entries_ = 0;
+  GuideCache guides_{roadmap_};  // carry_distances by target vertex
   ScheduleStats stats_;
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap
   double largest_radius_ = 0.0;
