@@ -122,7 +122,8 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_flag("--no-roadmap", options->no_roadmap, "Leave the roadmaps out of the pictures");
   cmd->add_option("--export", options->exports,
                   "Also export the plan to FILE (repeatable): .mcap (ROS 2, Foxglove), .csv trajectories, "
-                  ".geojson or .gpkg on the map (as 'itplan export' writes them)");
+                  ".geojson or .gpkg on the map (as 'itplan export' writes them)")
+      ->allow_extra_args(false);  // one file each time, so a scenario after it stays the scenario
   add_method_option(cmd, options->method);
   add_param_option(cmd, options->params);
   cmd->add_option("--time-limit", options->time_limit,

@@ -139,7 +139,8 @@ void add_serve_command(CLI::App& app, std::function<int()>& run) {
                 "The clock follows the wall clock (seconds since the service started) instead of POST /advance");
   cmd->add_option("--allow-host", options->allow_host,
                   "A host name requests may address the service by (Host), besides IP addresses and localhost "
-                  "(repeatable; names are what DNS rebinding needs, so none is taken unless given)");
+                  "(repeatable; names are what DNS rebinding needs, so none is taken unless given)")
+      ->allow_extra_args(false);  // one name each time, so a scenario after it stays the scenario
   cmd->add_option("--request-time-limit", options->request_time_limit,
                   "Seconds of planning a POST /tasks may take; tasks it leaves are answered timeout")
       ->check(seconds_check())

@@ -210,6 +210,19 @@ TEST(CliReadme, TheShortScenarioPlansAsSaid) {
 }
 
 // The baseline is Method::ffrob in the library and `tmp` in files; `--method ffrob` is the same run.
+// A repeatable option takes one value each time: the scenario after it is the scenario.
+TEST(CliPlan, RepeatableOptionsBeforeTheScenarioLeaveItTheScenario) {
+  const auto dir = temp_path("itplan-repeatable");
+  const std::string csv = (dir / "t.csv").string();
+  fs::remove_all(dir);
+  const CommandRun r =
+      itplan("plan --export " + csv + " --param samples=300 " + kExamples + "river.yaml --out " + dir.string() + " -q");
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir / "plan.json"));
+  EXPECT_TRUE(fs::exists(csv));
+  fs::remove_all(dir);
+}
+
 TEST(CliPlan, FfrobIsAnotherNameOfTheBaseline) {
   const auto a = temp_path("itplan-method-tmp"), b = temp_path("itplan-method-ffrob");
   ASSERT_EQ(itplan("plan " + kExamples + "river.yaml --method tmp --out " + a.string()).status, 0);
