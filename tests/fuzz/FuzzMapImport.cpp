@@ -26,6 +26,12 @@ const std::filesystem::path& scratch() {
   static const std::filesystem::path dir = [] {
     auto d = std::filesystem::temp_directory_path() / ("itplan-fuzz-map-" + std::to_string(::getpid()));
     std::filesystem::create_directories(d);
+    // Gone when the fuzzer exits.
+    std::atexit([] {
+      std::error_code ignored;
+      std::filesystem::remove_all(
+          std::filesystem::temp_directory_path() / ("itplan-fuzz-map-" + std::to_string(::getpid())), ignored);
+    });
     // A 4 x 4 room for ROS maps to name: walls black, the inside white.
     std::string pgm = "P5\n4 4\n255\n";
     for (int i = 0; i < 16; ++i) pgm += static_cast<char>(i / 4 % 3 == 0 || i % 4 % 3 == 0 ? 0 : 255);

@@ -15,16 +15,28 @@
 #include <fstream>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 namespace itplan::io {
 namespace {
 
 namespace fs = std::filesystem;
 
+// The folders made here, removed when the test program ends.
+struct MadeFolders {
+  std::vector<fs::path> folders;
+  ~MadeFolders() {
+    std::error_code ignored;
+    for (const fs::path& dir : folders) fs::remove_all(dir, ignored);
+  }
+};
+
 fs::path fresh_folder(const std::string& name) {
+  static MadeFolders made;
   const fs::path dir = fs::temp_directory_path() / ("itplan-output-" + name + "-" + std::to_string(getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  made.folders.push_back(dir);
   return dir;
 }
 
