@@ -35,6 +35,14 @@ bool boolean(std::string_view value) {
 
 std::string text(bool b) { return b ? "true" : "false"; }
 
+// One of two words: `search` and `insertion` take their values by name.
+template <class T>
+T one_of(std::string_view value, const char* a, T as_a, const char* b, T as_b) {
+  if (value == a) return as_a;
+  if (value == b) return as_b;
+  expected(value, (std::string(a) + " or " + b).c_str());
+}
+
 const MethodParam kSamples{"samples",
                            "integer",
                            "1 to 1000000",
@@ -79,12 +87,8 @@ const MethodParam kSearch{"search",
                             return std::string(s.search == graph::SearchAlgorithm::astar ? "astar" : "dijkstra");
                           },
                           [](PlannerSettings& s, std::string_view v) {
-                            if (v == "astar")
-                              s.search = graph::SearchAlgorithm::astar;
-                            else if (v == "dijkstra")
-                              s.search = graph::SearchAlgorithm::dijkstra;
-                            else
-                              expected(v, "astar or dijkstra");
+                            s.search = one_of(v, "astar", graph::SearchAlgorithm::astar, "dijkstra",
+                                              graph::SearchAlgorithm::dijkstra);
                           }};
 const MethodParam kSmoothing{"smoothing",
                              "boolean",
@@ -106,12 +110,8 @@ const MethodParam kInsertion{"insertion",
                                return std::string(s.insertion == scenario::Insertion::regret ? "regret" : "order");
                              },
                              [](PlannerSettings& s, std::string_view v) {
-                               if (v == "regret")
-                                 s.insertion = scenario::Insertion::regret;
-                               else if (v == "order")
-                                 s.insertion = scenario::Insertion::order;
-                               else
-                                 expected(v, "regret or order");
+                               s.insertion = one_of(v, "regret", scenario::Insertion::regret, "order",
+                                                    scenario::Insertion::order);
                              }};
 const MethodParam kImprovement{"improvement.iterations",
                                "integer",
