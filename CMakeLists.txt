@@ -54,6 +54,7 @@ add_subdirectory(scenario)
 add_subdirectory(search)
 add_subdirectory(schedule)
 add_subdirectory(baseline)
+add_subdirectory(execution)
 add_subdirectory(planner)
 add_subdirectory(placement)
 add_subdirectory(io)
@@ -69,7 +70,7 @@ add_subdirectory(python)
 # itplan's config defines it as the core and the components found.
 add_library(itplan_all INTERFACE)
 target_link_libraries(itplan_all INTERFACE
-  itplan_core itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline
+  itplan_core itplan_geometry itplan_graph itplan_templates itplan_scenario itplan_search itplan_schedule itplan_baseline itplan_execution
   itplan_planner itplan_placement itplan_io itplan_render itplan_maps itplan_export itplan_run itplan_run_export
   itplan_service)
 add_library(itplan::itplan ALIAS itplan_all)

@@ -61,3 +61,7 @@ if(TARGET itplan_ompl)
 else()
   message(STATUS "OMPL not found (scripts/install-deps.sh installs it): itplan_bench_vs_ompl is not built")
 endif()
+# Execution under faults checks every executed history with the tests' independent checker.
+if(TARGET itplan_test_checker)
+  itplan_benchmark(itplan_bench_execution execution.cpp LIBRARIES itplan::itplan itplan_test_checker)
+endif()

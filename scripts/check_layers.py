@@ -18,7 +18,7 @@ import tempfile
 # Floor of each module, lowest first; modules on one floor never use each other.
 FLOORS = {
     "core": 0, "geometry": 1, "graph": 2, "templates": 3, "scenario": 4, "search": 5,
-    "schedule": 6, "baseline": 7, "planner": 8, "placement": 9, "io": 10,
+    "schedule": 6, "baseline": 7, "execution": 7, "planner": 8, "placement": 9, "io": 10,
     "render": 11, "maps": 11, "export": 11, "run": 12, "service": 12, "cli": 13, "python": 13,
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]itplan/(?:([a-z_]+)/|(Error)\.hpp)')

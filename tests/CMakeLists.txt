@@ -73,6 +73,8 @@ itplan_tests(search SOURCES search/TaskFlowTest.cpp search/StaffedComponentsTest
 itplan_tests(schedule SOURCES schedule/ReservationsTest.cpp schedule/SchedulerTest.cpp schedule/SippTest.cpp
   schedule/PlanFactsTest.cpp LIBRARIES itplan::schedule)
 itplan_tests(baseline SOURCES baseline/StripsTest.cpp LIBRARIES itplan::baseline)
+itplan_tests(execution SOURCES execution/ExecutionGraphTest.cpp execution/ExecutorTest.cpp
+  LIBRARIES itplan::execution itplan::io itplan_test_checker)
 itplan_tests(planner
   SOURCES planner/PlanningTest.cpp planner/PlanningPropertyTest.cpp planner/KinematicsTest.cpp
           planner/PlannerFacadeTest.cpp planner/CoordinatorTest.cpp planner/PlannedScheduleTest.cpp
@@ -100,7 +102,7 @@ itplan_tests(service SOURCES service/PlanningServiceTest.cpp service/RequestPoli
 itplan_tests(cli
   SOURCES cli/CliTest.cpp cli/CliOutputTest.cpp cli/CliBenchTest.cpp cli/CliPlaceTest.cpp cli/CliHardeningTest.cpp
           cli/CliSimulateTest.cpp cli/CliServeTest.cpp cli/CliServeHardeningTest.cpp
-          cli/CliOutputPlacesTest.cpp
+          cli/CliOutputPlacesTest.cpp cli/CliExecuteTest.cpp
   LIBRARIES itplan::io itplan_test_checker COMMAND)
 
 # No module includes a floor above its own (the layer rule, CONTRIBUTING.md).

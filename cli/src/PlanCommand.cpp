@@ -10,6 +10,7 @@
 
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/run/Execute.hpp>
 #include <itplan/run/Export.hpp>
 #include <itplan/run/Run.hpp>
 
@@ -124,6 +125,9 @@ void add_plan_command(CLI::App& app, std::function<int()>& run) {
                   "Also export the plan to FILE (repeatable): .mcap (ROS 2, Foxglove), .csv trajectories, "
                   ".geojson or .gpkg on the map (as 'itplan export' writes them)")
       ->allow_extra_args(false);  // one file each time, so a scenario after it stays the scenario
+  cmd->add_flag("--execution", options->execution,
+                "Add the execution graph to plan.json: who must wait for whom at every crossing and hand-off "
+                "(docs/formats.md section 11)");
   add_method_option(cmd, options->method);
   add_param_option(cmd, options->params);
   cmd->add_option("--time-limit", options->time_limit,
@@ -234,7 +238,8 @@ int run_plan(const PlanOptions& options) {
   for (const auto& w : result.warnings) spdlog::warn("{}", w);
 
   std::filesystem::create_directories(out);
-  const std::string plan_text = io::plan_json(s, result, seed);
+  std::string plan_text = io::plan_json(s, result, seed);
+  if (options.execution) plan_text = run::plan_with_execution(s, result, plan_text);
   io::write_file_atomically(out / "plan.json", plan_text);
   std::string wrote = (out / "plan.json").string();
   if ((options.graphml || options.graphml_gz) && built) {

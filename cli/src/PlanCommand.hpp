@@ -1,6 +1,6 @@
-// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--html] [--method NAME] [--param
-// NAME=VALUE]... [--time-limit S]`: plans and schedules every task with Interaction Templates (or the FFRob baseline)
-// and writes DIR/plan.json (and roadmap.graphml).
+// `itplan plan SCENARIO --out DIR [--seed N] [--graphml] [--svg] [--png] [--html] [--execution] [--method NAME]
+// [--param NAME=VALUE]... [--time-limit S]`: plans and schedules every task with Interaction Templates (or the FFRob
+// baseline) and writes DIR/plan.json (and roadmap.graphml).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -23,6 +23,7 @@ struct PlanOptions {
   bool png = false;                  // plan.png and timeline.png
   bool html = false;                 // plan.html, the animated viewer
   bool no_roadmap = false;           // leave the roadmaps out of the pictures
+  bool execution = false;            // plan.json with its execution graph
   std::optional<double> time_limit;  // seconds for building and planning together
   std::string method = "it";         // a registered method (planner/Methods.hpp)
   std::vector<std::string> params;   // NAME=VALUE, the method's parameters

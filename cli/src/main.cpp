@@ -1,6 +1,7 @@
 // The itplan command: parses the command line and hands over to a command.
 // No planning logic lives here.
 #include "BenchCommand.hpp"
+#include "ExecuteCommand.hpp"
 #include "ExitStatus.hpp"
 #include "ExportCommand.hpp"
 #include "GeorefCommand.hpp"
@@ -47,6 +48,7 @@ int main(int argc, char** argv) {
   add_serve_command(app, run);
   add_georef_command(app, run);
   add_export_command(app, run);
+  add_execute_command(app, run);
   add_methods_command(app, run);
 
   try {

@@ -1,3 +1,5 @@
+#include "detail/PlanJsonParts.hpp"
+
 #include <itplan/Error.hpp>
 #include <itplan/io/OutputFile.hpp>
 #include <itplan/io/PlanWriter.hpp>
@@ -15,8 +17,7 @@
 namespace itplan::io {
 namespace {
 
-// Keys in the order docs/formats.md lists them.
-using json = nlohmann::ordered_json;
+using detail::json;
 
 json pose(const geometry::Pose2& p) { return json::array({p.x, p.y, p.theta}); }
 
@@ -67,8 +68,14 @@ std::string collapse_number_lists(const std::string& text) {
   return out;
 }
 
+}  // namespace
+
+namespace detail {
+
+std::string plan_text(const json& plan) { return collapse_number_lists(plan.dump(2)) + "\n"; }
+
 json schedule_json(const scenario::Scenario& s, const schedule::Schedule& schedule,
-                   const std::vector<scenario::Task>& tasks) {
+                   const std::vector<std::string>& task_names) {
   json robots = json::array();
   for (std::size_t r = 0; r < schedule.robots.size(); ++r) {
     json trajectory = json::array();
@@ -83,7 +90,7 @@ json schedule_json(const scenario::Scenario& s, const schedule::Schedule& schedu
   json events = json::array();
   for (const auto& e : schedule.events) {
     json event = {{"time", e.time},
-                  {"task", tasks[e.task].name},
+                  {"task", task_names[e.task]},
                   {"event", schedule::to_string(e.kind)},
                   {"robot", s.robots[e.robot].name}};
     if (e.kind == schedule::EventKind::handoff) {
@@ -96,7 +103,7 @@ json schedule_json(const scenario::Scenario& s, const schedule::Schedule& schedu
   return {{"makespan", schedule.makespan}, {"robots", robots}, {"events", events}};
 }
 
-}  // namespace
+}  // namespace detail
 
 std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& result, std::uint64_t seed) {
   json tasks = json::array();
@@ -156,6 +163,8 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                     {"hill_climbing_failures", st.ffrob.hill_climbing_failures}};
   json warnings = json::array();
   for (const auto& w : result.warnings) warnings.push_back(w);
+  std::vector<std::string> names;
+  for (const auto& t : result.queried) names.push_back(t.name);
   json plan = {{"format", "itplan-plan"},
                {"version", 1},
                {"scenario", s.name},
@@ -164,10 +173,10 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                {"status", planner::to_string(result.status)},
                {"placements", placements},
                {"tasks", tasks},
-               {"schedule", schedule_json(s, result.schedule, result.queried)},
+               {"schedule", detail::schedule_json(s, result.schedule, names)},
                {"warnings", warnings},
                {"stats", stats}};
-  return collapse_number_lists(plan.dump(2)) + "\n";
+  return detail::plan_text(plan);
 }
 
 void write_file_atomically(const std::filesystem::path& path, const std::string& text) {

@@ -45,6 +45,7 @@ class Reader {
       reject("format", "expected an itplan plan (\"format\": \"itplan-plan\")");
     PlanRecord out;
     if (plan.contains("scenario") && plan["scenario"].is_string()) out.scenario = plan["scenario"].get<std::string>();
+    if (plan.contains("seed") && plan["seed"].is_number_unsigned()) out.seed = plan["seed"].get<std::uint64_t>();
     read_placements(plan, out);
     const json& schedule = member(plan, "schedule", "schedule");
     out.makespan = number(member(schedule, "makespan", "schedule.makespan"), "schedule.makespan", 1e12);
@@ -218,6 +219,28 @@ schedule::Schedule schedule_of(const PlanRecord& record) {
 PlanRecord read_plan_record(const scenario::Scenario& scenario, const std::string& text, const std::string& file) {
   const Reader reader(scenario, text, file);
   return reader.read(parse_plan_text(text, file));
+}
+
+schedule::Schedule scenario_schedule_of(const PlanRecord& record, const scenario::Scenario& scenario) {
+  schedule::Schedule in_record = schedule_of(record);
+  std::vector<int> index_of(record.robots.size(), -1);
+  schedule::Schedule out;
+  out.makespan = in_record.makespan;
+  for (std::size_t r = 0; r < scenario.robots.size(); ++r) {
+    out.robots.emplace_back(0.0, scenario.robots[r].start);
+    for (std::size_t i = 0; i < record.robots.size(); ++i)
+      if (record.robots[i].name == scenario.robots[r].name) {
+        index_of[i] = static_cast<int>(r);
+        if (!in_record.robots[i].empty()) out.robots.back() = in_record.robots[i];
+      }
+  }
+  const auto mapped = [&](int i) { return i >= 0 && i < static_cast<int>(index_of.size()) ? index_of[i] : -1; };
+  for (auto e : in_record.events) {
+    e.robot = mapped(e.robot);
+    e.to = mapped(e.to);
+    out.events.push_back(e);
+  }
+  return out;
 }
 
 }  // namespace itplan::io

@@ -7,6 +7,7 @@
 #include <itplan/core/Numbers.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/run/BenchRow.hpp>
+#include <itplan/run/Execute.hpp>
 #include <itplan/run/Export.hpp>
 #include <itplan/scenario/ScenarioCheck.hpp>
 
@@ -91,6 +92,17 @@ PYBIND11_MODULE(_itplan, m) {
           "to_json", [](const PyPlan& p) { return p.planned->json; },
           "The text of plan.json: equal to `itplan plan`'s for the same scenario and seed, apart from the "
           "timing figures in `stats`.")
+      .def(
+          "execution",
+          [](const PyPlan& p) {
+            const auto& planned = *p.planned;
+            const std::string text = run::plan_with_execution(planned.scenario, planned.result, planned.json);
+            const py::object plan = py::module_::import("json").attr("loads")(text);
+            return py::object(plan["execution"]);  // not the accessor, which would outlive the dict
+          },
+          "The execution graph (docs/formats.md section 11) as a dict: each robot's steps with their planned "
+          "start and end, and the dependencies {robot, step, after: {robot, step}, kind}: a step may begin "
+          "only once the steps it depends on have finished. What `itplan plan --execution` writes.")
       .def("trajectory", &trajectory, py::arg("robot"), py::arg("dt") = py::none(),
            "The robot's trajectory as a numpy array of shape (n, 4): t, x, y, theta; its waypoints, or with dt "
            "its poses every dt seconds from 0 and at the plan's end (every robot's samples at the same times).")

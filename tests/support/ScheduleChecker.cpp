@@ -31,16 +31,34 @@ struct TimedPoseJ {
   geometry::Pose2 pose;
 };
 
-geometry::Pose2 pose_at(const std::vector<TimedPoseJ>& tr, double t) {
+// pose_at for times that only grow: `cursor` (from 1) remembers where the last one was.
+geometry::Pose2 pose_from(const std::vector<TimedPoseJ>& tr, double t, std::size_t& cursor) {
   if (t <= tr.front().t) return tr.front().pose;
   if (t >= tr.back().t) return tr.back().pose;
-  std::size_t i = 1;
-  while (tr[i].t < t) ++i;
-  const auto& a = tr[i - 1];
-  const auto& b = tr[i];
+  while (tr[cursor].t < t) ++cursor;
+  const auto& a = tr[cursor - 1];
+  const auto& b = tr[cursor];
   const double s = b.t > a.t ? (t - a.t) / (b.t - a.t) : 1.0;
   return {a.pose.x + s * (b.pose.x - a.pose.x), a.pose.y + s * (b.pose.y - a.pose.y),
           a.pose.theta + s * geometry::angle_difference(a.pose.theta, b.pose.theta)};
+}
+
+geometry::Pose2 pose_at(const std::vector<TimedPoseJ>& tr, double t) {
+  std::size_t cursor = 1;
+  return pose_from(tr, t, cursor);
+}
+
+// Whether p is a pose of the straight motion from a to b (geometry::interpolate).
+bool on_motion(const geometry::Pose2& a, const geometry::Pose2& b, const geometry::Pose2& p) {
+  const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
+  const double turn = geometry::angle_difference(a.theta, b.theta);
+  double s = 0.0;
+  if (length2 > 1e-12)
+    s = ((p.x - a.x) * dx + (p.y - a.y) * dy) / length2;
+  else if (std::abs(turn) > 1e-12)
+    s = geometry::angle_difference(a.theta, p.theta) / turn;
+  if (s < -1e-9 || s > 1 + 1e-9) return false;
+  return same_pose(p, {a.x + s * dx, a.y + s * dy, a.theta + s * turn});
 }
 
 // The footprint as a Boost.Geometry polygon; circles as a circumscribed 48-gon.
@@ -138,23 +156,44 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
   const double step = fastest > 0 ? s.planner.prm.resolution / 4 / fastest : 0.01;
   std::vector<std::string> names;
   for (const auto& [name, tr] : trajectories) names.push_back(name);
+  // Pairs are tested only within a grid cell of the largest reach or the
+  // next (many robots), and each trajectory is walked with a cursor.
+  double reach = 0.0;
+  for (const auto& at : s.agent_types) reach = std::max(reach, geometry::bounding_radius(at.footprint) * 1.05);
+  const double cell = std::max(2.0 * reach, 1e-3);
+  std::vector<std::size_t> cursor(names.size(), 1);
+  std::vector<geometry::Pose2> poses(names.size());
+  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
   long overlaps = 0;
   for (double t = 0.0; t <= horizon + step && overlaps < 5; t += step) {
+    grid.clear();
     for (std::size_t i = 0; i < names.size(); ++i) {
-      const auto& fa = s.agent_types[type_of[names[i]]].footprint;
-      const geometry::Pose2 pa = pose_at(trajectories[names[i]], t);
-      for (std::size_t j = i + 1; j < names.size(); ++j) {
-        const auto& fb = s.agent_types[type_of[names[j]]].footprint;
-        const geometry::Pose2 pb = pose_at(trajectories[names[j]], t);
-        if (std::hypot(pa.x - pb.x, pa.y - pb.y) >
-            geometry::bounding_radius(fa) * 1.05 + geometry::bounding_radius(fb) * 1.05)
-          continue;
-        if (bg::intersects(outline(fa, pa), outline(fb, pb))) {
-          fail("schedule: " + names[i] + " and " + names[j] + " overlap at t = " + std::to_string(t));
-          ++overlaps;
-        }
-      }
+      poses[i] = pose_from(trajectories[names[i]], t, cursor[i]);
+      grid[{static_cast<long>(std::floor(poses[i].x / cell)), static_cast<long>(std::floor(poses[i].y / cell))}]
+          .push_back(i);
     }
+    for (const auto& [key, here] : grid)
+      for (const std::size_t i : here)
+        for (long dx = -1; dx <= 1; ++dx)
+          for (long dy = -1; dy <= 1; ++dy) {
+            const auto near = grid.find({key.first + dx, key.second + dy});
+            if (near == grid.end()) continue;
+            for (const std::size_t j : near->second) {
+              if (j <= i) continue;
+              const auto& fa = s.agent_types[type_of[names[i]]].footprint;
+              const auto& fb = s.agent_types[type_of[names[j]]].footprint;
+              const geometry::Pose2& pa = poses[i];
+              const geometry::Pose2& pb = poses[j];
+              if (std::hypot(pa.x - pb.x, pa.y - pb.y) >
+                  geometry::bounding_radius(fa) * 1.05 + geometry::bounding_radius(fb) * 1.05)
+                continue;
+              if (bg::intersects(outline(fa, pa), outline(fb, pb))) {
+                fail("schedule: " + names[std::min(i, j)] + " and " + names[std::max(i, j)] +
+                     " overlap at t = " + std::to_string(t));
+                ++overlaps;
+              }
+            }
+          }
   }
 
   // Events: one chain per solved task, along its subtasks.
@@ -227,8 +266,19 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
         const geometry::Pose2 pose{q.at(0), q.at(1), q.at(2)};
         if (path.empty() || !same_pose(path.back(), pose)) path.push_back(pose);
       }
-      bool same = visited.size() == path.size();
-      for (std::size_t i = 0; same && i < path.size(); ++i) same = same_pose(visited[i], path[i]);
+      // The path's poses in order; between two of them, only poses on the
+      // straight motion from one to the next (a robot that stopped on the way).
+      std::size_t reached = 0;
+      bool same = true;
+      for (const auto& v : visited) {
+        if (reached < path.size() && same_pose(v, path[reached])) {
+          ++reached;
+        } else if (reached == 0 || reached == path.size() || !on_motion(path[reached - 1], path[reached], v)) {
+          same = false;
+          break;
+        }
+      }
+      same = same && reached == path.size();
       if (!same) {
         std::string seen;
         for (const auto& v : visited) seen += " " + geometry::to_string(v);

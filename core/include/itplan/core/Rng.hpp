@@ -29,14 +29,15 @@ class Rng {
 // the planner does) name the same stream. Indexed streams take an index (the
 // agent type, template or task) below the next stream's base.
 enum class SeedStream : std::uint64_t {
-  layer_samples = 1000,    // + agent type: the samples of its PRM layer
-  template_build = 2000,   // + template: Alg. 1's PRMs
-  task_poses = 5000,       // + task: the poses of its task nodes
-  sampled_tasks = 7000,    // placement: random task pairs to place for
-  random_stations = 7100,  // placement: the random-stations reference
-  judging = 7200,          // + k: placement: further roadmap seeds that judge close candidates
-  path_smoothing = 8000,   // + task: the random shortcuts of its subtasks' paths
-  arrivals = 9000,         // a simulated stream of payloads (itplan simulate --rate)
+  layer_samples = 1000,     // + agent type: the samples of its PRM layer
+  template_build = 2000,    // + template: Alg. 1's PRMs
+  task_poses = 5000,        // + task: the poses of its task nodes
+  sampled_tasks = 7000,     // placement: random task pairs to place for
+  random_stations = 7100,   // placement: the random-stations reference
+  judging = 7200,           // + k: placement: further roadmap seeds that judge close candidates
+  path_smoothing = 8000,    // + task: the random shortcuts of its subtasks' paths
+  arrivals = 9000,          // a simulated stream of payloads (itplan simulate --rate)
+  execution_delays = 9100,  // + robot: when its stops come while it drives and how long they last (itplan execute)
 };
 
 // The seed of stream `stream` (+ `index`) of a run seeded with `seed`.

@@ -9,6 +9,7 @@
 #include <itplan/scenario/Scenario.hpp>
 #include <itplan/schedule/Schedule.hpp>
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -54,8 +55,9 @@ struct PlanRecord {
   };
 
   std::string scenario;
-  std::vector<std::string> tasks;  // the plan's tasks, in plan.json's order
-  std::vector<Robot> robots;       // the schedule's, in plan.json's order
+  std::optional<std::uint64_t> seed;  // the plan's, when it names one
+  std::vector<std::string> tasks;     // the plan's tasks, in plan.json's order
+  std::vector<Robot> robots;          // the schedule's, in plan.json's order
   std::vector<Subtask> subtasks;
   std::vector<Event> events;  // in time order
   std::vector<Placement> placements;
@@ -68,6 +70,10 @@ struct PlanRecord {
 // (schedule/PlanFacts.hpp). An event of a robot or task the record does not
 // list keeps index -1.
 schedule::Schedule schedule_of(const PlanRecord& record);
+// The same with the robots in the scenario's order (its robot indices), a
+// robot the record leaves out standing at its start: as the planner's own
+// schedules are, for the execution graph and the executor.
+schedule::Schedule scenario_schedule_of(const PlanRecord& record, const scenario::Scenario& scenario);
 
 // Throws io::InputError (at `file`, line, column, key path) for text that is
 // not plan.json, and for a plan of another scenario: a robot, agent type or

@@ -1,0 +1,222 @@
+// Execution under faults (docs/performance.md, "Execution"): fleets planned
+// once, then executed by their execution graphs (policy keep) again and
+// again under seeded faults: stops while driving at 0.001, 0.01 and 0.02 a
+// second of driving, each 1 to 60 s, and in a third of the runs up to 5 % of
+// the robots down for 10 to 120 s at random times. Every executed history
+// goes through the independent checker (tests/support/PlanChecker.hpp).
+// Prints per world and delay rate the runs, collisions the checker found,
+// other problems it found, deadlocks, payloads not delivered, and the
+// executed makespan over the planned one (mean and worst); then per world
+// the graph's size and the time to build it and to execute one run as ratios
+// to the time the plan took. Then runs with 5 % of the robots down for good:
+// the payloads delivered, the rest stranded or waiting on them.
+// Two families of worlds: the archipelago (tests/support/FleetWorld.hpp) and
+// the winding river with obstacles (tests/support/LargeWorld.hpp).
+//
+// Usage: itplan_bench_execution [--runs N]  (seeded runs in all, spread over the worlds; default 1000)
+//                               [--sizes 25x6,50x10,100x20,250x50,1000x200]  (archipelago fleets)
+//                               [--layout SEED]  (the archipelagos' layout; default 21)
+//                               [--out DIR]  (DIR/execution.csv, one row a run)
+#include "Help.hpp"
+
+#include "support/FleetWorld.hpp"
+#include "support/LargeWorld.hpp"
+#include "support/PlanChecker.hpp"
+
+#include <itplan/core/Rng.hpp>
+#include <itplan/io/ExecutionJson.hpp>
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/io/ScenarioWriter.hpp>
+#include <itplan/planner/Planner.hpp>
+#include <itplan/run/Execute.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace itplan;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+struct World {
+  std::string name;
+  scenario::Scenario scenario;
+};
+
+struct Tally {
+  long runs = 0, collisions = 0, problems = 0, deadlocks = 0, undelivered = 0;
+  double loss_sum = 0.0, loss_worst = 0.0;
+  void add(double loss) {
+    loss_sum += loss;
+    loss_worst = std::max(loss_worst, loss);
+  }
+};
+
+std::vector<World> worlds_of(const std::string& sizes, std::uint64_t layout) {
+  std::vector<World> out;
+  std::size_t from = 0;
+  while (from < sizes.size()) {
+    const std::size_t comma = std::min(sizes.find(',', from), sizes.size());
+    int robots = 0, payloads = 0;
+    if (std::sscanf(sizes.substr(from, comma - from).c_str(), "%dx%d", &robots, &payloads) == 2 && robots > 0)
+      out.push_back({"archipelago " + std::to_string(robots) + "x" + std::to_string(payloads),
+                     bench::fleet_world(
+                         {.robots = robots, .payloads = payloads, .samples_per_island = 250, .layout_seed = layout})});
+    from = comma + 1;
+  }
+  for (const auto& [trucks, boats, tasks] : {std::tuple{6, 3, 4}, std::tuple{15, 6, 10}}) {
+    scenario::Scenario s =
+        bench::large_world(2500, {.trucks_per_bank = trucks, .boats = boats, .tasks = tasks, .docks_per_bank = 4});
+    out.push_back({"river " + std::to_string(2 * trucks + boats) + "x" + std::to_string(tasks), std::move(s)});
+  }
+  return out;
+}
+
+execution::Faults faults_for(core::Rng& rng, double rate, int robots, double horizon, bool breakdowns, bool for_good) {
+  execution::Faults f;
+  if (rate > 0.0) f.delays = execution::Delays{rate, 1.0, 60.0};
+  if (!breakdowns) return f;
+  const int down = std::max(1, static_cast<int>(std::floor(0.05 * robots * (for_good ? 1.0 : rng.uniform01()))));
+  std::vector<int> order(robots);
+  for (int i = 0; i < robots; ++i) order[i] = i;
+  for (int i = 0; i < down; ++i) {
+    std::swap(order[i], order[i + static_cast<int>(rng.below(static_cast<std::uint64_t>(robots - i)))]);
+    execution::Breakdown b{order[i], rng.uniform(0.0, horizon), std::nullopt};
+    if (!for_good) b.duration = rng.uniform(10.0, 120.0);
+    f.breakdowns.push_back(b);
+  }
+  return f;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (bench::help_asked(argc, argv)) return 0;
+  long total_runs = 1000;
+  std::string sizes = "25x6,50x10,100x20,250x50,1000x200", out_dir;
+  std::uint64_t layout = 21;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    if (!std::strcmp(argv[i], "--runs")) total_runs = std::atol(argv[i + 1]);
+    if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
+    if (!std::strcmp(argv[i], "--layout")) layout = std::strtoull(argv[i + 1], nullptr, 10);
+    if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
+  }
+  const std::vector<World> worlds = worlds_of(sizes, layout);
+  // Runs spread as 1 / robots: small fleets many times, the largest a few.
+  double weight = 0.0;
+  for (const auto& w : worlds) weight += 1.0 / static_cast<double>(w.scenario.robots.size());
+  std::FILE* csv = nullptr;
+  if (!out_dir.empty()) {
+    std::filesystem::create_directories(out_dir);
+    csv = std::fopen((std::filesystem::path(out_dir) / "execution.csv").c_str(), "w");
+    if (csv)
+      std::fputs(
+          "world,robots,run,rate,breakdowns,for_good,collisions,problems,deadlocked,undelivered,"
+          "planned_makespan,executed_makespan\n",
+          csv);
+  }
+  const double rates[] = {0.001, 0.01, 0.02};
+  std::printf("%-22s %6s %6s %5s %10s %8s %9s %11s %10s %10s\n", "world", "robots", "rate", "runs", "collisions",
+              "problems", "deadlocks", "undelivered", "loss mean", "loss worst");
+  long all_runs = 0, all_collisions = 0, all_problems = 0, all_deadlocks = 0;
+  struct Figures {
+    std::string world;
+    std::size_t robots, steps, dependencies;
+    double plan_s, graph_ratio, execute_ratio;
+    long good_delivered, good_payloads, stranded;
+    double good_loss;
+  };
+  std::vector<Figures> figures;
+  for (const auto& w : worlds) {
+    const io::LoadedScenario loaded = io::load_scenario_text(io::scenario_yaml(w.scenario), w.name + ".yaml");
+    const auto t0 = Clock::now();
+    planner::Planner planner(loaded.scenario, loaded.free_spaces, 7);
+    planner.build();
+    const planner::PlanResult result = planner.plan({});
+    const double plan_s = seconds_since(t0);
+    if (result.schedule.makespan <= 0.0) {
+      std::printf("%-22s: not scheduled, left out\n", w.name.c_str());
+      continue;
+    }
+    const scenario::Scenario& s = loaded.scenario;
+    const std::string plan_text = io::plan_json(s, result, 7);
+    const auto g0 = Clock::now();
+    const auto graph = run::execution_graph_of(s, result.schedule, result.stats.schedule_time_step);
+    const double graph_s = seconds_since(g0);
+    const int robots = static_cast<int>(s.robots.size());
+    const long runs =
+        std::max(6L, std::lround(static_cast<double>(total_runs) / (weight * static_cast<double>(robots))));
+    Tally tally[3];
+    double execute_s = 0.0;
+    for (long run = 0; run < runs; ++run) {
+      core::Rng rng(1000 + static_cast<std::uint64_t>(run));
+      const int k = static_cast<int>(run % 3);
+      const auto faults =
+          faults_for(rng, rates[k], robots, result.schedule.makespan, run % 3 == 1 || run % 9 == 0, false);
+      const auto e0 = Clock::now();
+      const auto executed = execution::execute(result.schedule, graph, faults, 1 + static_cast<std::uint64_t>(run));
+      execute_s += seconds_since(e0);
+      const auto json = nlohmann::json::parse(io::executed_plan_json(plan_text, s, graph, executed));
+      const test::CheckReport check = test::check_plan(s, loaded.free_spaces, json);
+      long collisions = 0;
+      for (const auto& p : check.problems) collisions += p.find("overlap") != std::string::npos;
+      auto& t = tally[k];
+      ++t.runs;
+      t.collisions += collisions;
+      t.problems += static_cast<long>(check.problems.size()) - collisions;
+      t.deadlocks += executed.summary.deadlocked;
+      t.undelivered += static_cast<long>(executed.undelivered.size());
+      t.add(executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0);
+      if (csv)
+        std::fprintf(csv, "%s,%d,%ld,%g,%zu,0,%ld,%zu,%ld,%zu,%.6f,%.6f\n", w.name.c_str(), robots, run, rates[k],
+                     faults.breakdowns.size(), collisions, check.problems.size() - collisions,
+                     executed.summary.deadlocked, executed.undelivered.size(), executed.summary.planned_makespan,
+                     executed.summary.executed_makespan);
+    }
+    for (int k = 0; k < 3; ++k) {
+      const auto& t = tally[k];
+      std::printf("%-22s %6d %6.3f %5ld %10ld %8ld %9ld %11ld %+9.1f%% %+9.1f%%\n", w.name.c_str(), robots, rates[k],
+                  t.runs, t.collisions, t.problems, t.deadlocks, t.undelivered,
+                  t.runs ? 100.0 * t.loss_sum / static_cast<double>(t.runs) : 0.0, 100.0 * t.loss_worst);
+      all_runs += t.runs;
+      all_collisions += t.collisions;
+      all_problems += t.problems;
+      all_deadlocks += t.deadlocks;
+    }
+    std::fflush(stdout);
+    // 5 % of the robots down for good, at 0.01 stops a second.
+    core::Rng rng(77);
+    const auto faults = faults_for(rng, 0.01, robots, result.schedule.makespan, true, true);
+    const auto executed = execution::execute(result.schedule, graph, faults, 77);
+    long stranded = 0;
+    for (const auto& u : executed.undelivered) stranded += u.stranded;
+    figures.push_back({w.name, s.robots.size(), graph.step_count(), graph.dependencies.size(), plan_s, graph_s / plan_s,
+                       execute_s / static_cast<double>(runs) / plan_s, executed.summary.delivered,
+                       executed.summary.payloads, stranded,
+                       executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0});
+  }
+  if (csv) std::fclose(csv);
+  std::printf("\nall: %ld runs, %ld collisions, %ld other problems, %ld deadlocks\n\n", all_runs, all_collisions,
+              all_problems, all_deadlocks);
+  std::printf("%-22s %6s %8s %12s %8s %12s %14s\n", "world", "robots", "steps", "dependencies", "plan s", "graph/plan",
+              "one run/plan");
+  for (const auto& f : figures)
+    std::printf("%-22s %6zu %8zu %12zu %8.2f %12.4f %14.4f\n", f.world.c_str(), f.robots, f.steps, f.dependencies,
+                f.plan_s, f.graph_ratio, f.execute_ratio);
+  std::printf("\n5 %% of the robots down for good at random times (keep; 0.01 stops a second):\n");
+  std::printf("%-22s %6s %10s %9s %14s\n", "world", "robots", "delivered", "stranded", "makespan loss");
+  for (const auto& f : figures)
+    std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%%\n", f.world.c_str(), f.robots, f.good_delivered,
+                f.good_payloads, f.stranded, 100.0 * f.good_loss);
+  return all_collisions + all_problems + all_deadlocks == 0 ? 0 : 1;
+}

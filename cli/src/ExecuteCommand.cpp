@@ -1,0 +1,118 @@
+#include "ExecuteCommand.hpp"
+
+#include "BadInput.hpp"
+#include "ExitStatus.hpp"
+#include "OptionChecks.hpp"
+#include "Outputs.hpp"
+#include "PlanFile.hpp"
+
+#include <itplan/Error.hpp>
+#include <itplan/io/PlanWriter.hpp>
+#include <itplan/run/Execute.hpp>
+
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace itplan::cli {
+namespace {
+
+const std::vector<std::string>& execute_output_names() {
+  static const std::vector<std::string> names{"plan.json", "faults.csv", "summary.json"};
+  return names;
+}
+
+// The faults the options name; on a bad one prints it with what was expected and returns nothing.
+std::optional<execution::Faults> faults_of(const ExecuteOptions& o, const scenario::Scenario& s,
+                                           const io::PlanRecord& plan) {
+  std::vector<std::string> robots;
+  for (const auto& r : s.robots) robots.push_back(r.name);
+  execution::Faults faults;
+  const char* option = "--delays";
+  try {
+    if (o.delays) faults.delays = execution::parse_delays(*o.delays);
+    option = "--breakdown";
+    for (const auto& b : o.breakdowns) faults.breakdowns.push_back(execution::parse_breakdown(b, robots));
+    option = "--close";
+    for (const auto& c : o.closures)
+      faults.closures.push_back(execution::parse_closure(c, static_cast<int>(plan.placements.size())));
+  } catch (const UsageError& e) {
+    std::cerr << "itplan: " << option << ": " << e.what() << '\n';
+    return std::nullopt;
+  }
+  return faults;
+}
+
+}  // namespace
+
+void add_execute_command(CLI::App& app, std::function<int()>& run) {
+  auto options = std::make_shared<ExecuteOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "execute",
+      "Execute a plan by its execution graph while robots are late, break down or find a dock closed; write "
+      "DIR/plan.json (the executed history), faults.csv and summary.json");
+  cmd->add_option("PLAN", options->plan, "plan.json written by 'itplan plan'")->required();
+  cmd->add_option("--scenario", options->scenario, "The scenario it is a plan of")->required();
+  cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
+  cmd->add_option("--delays", options->delays,
+                  "RATE:MIN:MAX: while a robot drives, stops come RATE a second (Poisson, seeded), each held for "
+                  "MIN to MAX seconds");
+  cmd->add_option("--breakdown", options->breakdowns,
+                  "ROBOT@T[:DURATION]: the robot stops where it is at T for DURATION seconds (for good without "
+                  "one); repeat for more")
+      ->allow_extra_args(false);
+  cmd->add_option("--close", options->closures,
+                  "PLACEMENT@T1:T2: no hand-off may begin at the placement (its index) from T1 to T2; repeat for more")
+      ->allow_extra_args(false);
+  cmd->add_option("--policy", options->policy, "keep: follow the execution graph as planned (default)")
+      ->check(CLI::IsMember(run::execution_policies()));
+  cmd->add_option("--seed", options->seed, "Seed of the delays (default: the plan's seed)")->check(seed_check());
+  cmd->add_option("--time-limit", options->time_limit,
+                  "Seconds for the whole run; what it cuts short is not delivered (exit 4)")
+      ->check(seconds_check());
+  cmd->callback([options, &run] { run = [options] { return run_execute(*options); }; });
+}
+
+int run_execute(const ExecuteOptions& options) {
+  const std::filesystem::path out(options.out);
+  if (const auto problem = folder_problem(out)) return refuse_output("--out", *problem);
+  std::optional<io::LoadedScenario> loaded = load_or_report(options.scenario);
+  if (!loaded) return kBadInput;
+  const scenario::Scenario& s = loaded->scenario;
+  const std::optional<std::string> plan = read_plan_file(options.plan);
+  if (!plan) return kBadInput;
+  std::optional<io::PlanRecord> record;
+  try {
+    record = io::read_plan_record(s, *plan, options.plan);
+  } catch (const io::InputError& e) {
+    return report_bad_input(e, options.plan);
+  }
+  const std::optional<execution::Faults> faults = faults_of(options, s, *record);
+  if (!faults) return kBadInput;
+  if (const auto problem = remove_outputs(out, execute_output_names())) return refuse_output("--out", *problem);
+  std::vector<std::filesystem::path> outputs;
+  for (const auto& name : execute_output_names()) outputs.push_back(out / name);
+  remove_partials_on_signal(outputs);
+
+  run::ExecuteRequest request;
+  request.faults = *faults;
+  request.policy = options.policy;
+  request.seed = options.seed.value_or(record->seed.value_or(1));
+  if (options.time_limit) request.stop = core::StopCondition::after(*options.time_limit);
+  const run::ExecutedPlan executed = run::execute_plan(s, *plan, *record, request);
+
+  std::filesystem::create_directories(out);
+  io::write_file_atomically(out / "plan.json", executed.plan_json);
+  io::write_file_atomically(out / "faults.csv", executed.faults_csv);
+  io::write_file_atomically(out / "summary.json", executed.summary_json);
+  std::cout << executed.summary_text;
+  std::cout << "wrote " << (out / "plan.json").string() << ", faults.csv, summary.json\n";
+  for (const auto& why : executed.undelivered) std::cerr << options.plan << ": " << why << '\n';
+  if (executed.run.summary.cut_short) {
+    std::cerr << options.plan << ": the time limit ran out before the execution ended\n";
+    return kTimeout;
+  }
+  return executed.undelivered.empty() ? kSolved : kInfeasible;
+}
+
+}  // namespace itplan::cli

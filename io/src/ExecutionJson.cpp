@@ -1,0 +1,164 @@
+#include "detail/PlanJsonParts.hpp"
+
+#include <itplan/core/Numbers.hpp>
+#include <itplan/io/CsvField.hpp>
+#include <itplan/io/ExecutionJson.hpp>
+
+#include <cmath>
+
+namespace itplan::io {
+namespace {
+
+using detail::json;
+
+json time_or_null(double t) { return t >= 0.0 && std::isfinite(t) ? json(t) : json(nullptr); }
+
+json execution_json(const scenario::Scenario& s, const execution::ExecutionGraph& graph,
+                    const execution::Execution* run) {
+  json robots = json::array();
+  for (std::size_t r = 0; r < graph.robots.size(); ++r) {
+    json steps = json::array();
+    for (std::size_t i = 0; i < graph.robots[r].size(); ++i) {
+      const auto& step = graph.robots[r][i];
+      json j = {{"start", step.start}, {"end", step.end}, {"kind", execution::to_string(step.kind)}};
+      if (run) {
+        j["executed_start"] = time_or_null(run->steps[r][i].start);
+        j["executed_end"] = time_or_null(run->steps[r][i].end);
+      }
+      steps.push_back(j);
+    }
+    robots.push_back({{"robot", s.robots[r].name}, {"steps", steps}});
+  }
+  json deps = json::array();
+  for (const auto& d : graph.dependencies)
+    deps.push_back({{"robot", s.robots[d.step.robot].name},
+                    {"step", d.step.step},
+                    {"after", {{"robot", s.robots[d.after.robot].name}, {"step", d.after.step}}},
+                    {"kind", execution::to_string(d.kind)}});
+  const auto& st = graph.stats;
+  return {{"time_step", graph.time_step},
+          {"steps", graph.step_count()},
+          {"robots", robots},
+          {"dependencies", deps},
+          {"stats",
+           {{"samples", st.samples},
+            {"sample_pairs", st.sample_pairs},
+            {"conflicts", st.conflicts},
+            {"plan_conflicts", st.plan_conflicts}}}};
+}
+
+std::vector<std::string> task_names_of(const json& plan) {
+  std::vector<std::string> names;
+  for (const auto& t : plan.at("tasks")) names.push_back(t.at("task").get<std::string>());
+  return names;
+}
+
+std::string robot_name(const scenario::Scenario& s, int r) { return r >= 0 ? s.robots[r].name : std::string("?"); }
+
+}  // namespace
+
+std::string undelivered_message(const scenario::Scenario& s, const execution::Undelivered& u) {
+  if (u.stranded)
+    return "stranded on " + robot_name(s, u.robot) + ", down for good since t = " + core::number_text(u.since) + " s";
+  std::string m = "not delivered";
+  if (u.robot >= 0) m += ": last held by " + robot_name(s, u.robot);
+  if (u.waits_on >= 0) m += "; its robots wait on " + robot_name(s, u.waits_on) + ", down for good";
+  return m;
+}
+
+std::string with_execution(const std::string& plan_text, const scenario::Scenario& s,
+                           const execution::ExecutionGraph& graph) {
+  json plan = json::parse(plan_text);
+  plan["execution"] = execution_json(s, graph, nullptr);
+  return detail::plan_text(plan);
+}
+
+std::string executed_plan_json(const std::string& plan_text, const scenario::Scenario& s,
+                               const execution::ExecutionGraph& graph, const execution::Execution& run) {
+  json plan = json::parse(plan_text);
+  const std::vector<std::string> names = task_names_of(plan);
+  plan["schedule"] = detail::schedule_json(s, run.executed, names);
+  auto& tasks = plan["tasks"];
+  for (std::size_t k = 0; k < tasks.size(); ++k) {
+    auto& task = tasks[k];
+    for (const auto& e : run.executed.events)
+      if (e.task == static_cast<int>(k) && e.kind == schedule::EventKind::dropoff) {
+        task["delivered"] = e.time;
+        task["service_time"] = e.time - task.value("release", 0.0);
+      }
+  }
+  bool stranded = false;
+  for (const auto& u : run.undelivered) {
+    auto& task = tasks.at(static_cast<std::size_t>(u.task));
+    task["status"] = u.stranded ? "stranded" : "unscheduled";
+    task.erase("delivered");
+    task.erase("service_time");
+    task["message"] = undelivered_message(s, u);
+    if (u.stranded) task["stranded"] = {{"robot", robot_name(s, u.robot)}, {"since", u.since}};
+    stranded = stranded || u.stranded;
+  }
+  if (!run.undelivered.empty()) plan["status"] = stranded ? "stranded" : "unscheduled";
+  plan["execution"] = execution_json(s, graph, &run);
+  return detail::plan_text(plan);
+}
+
+std::string faults_csv(const scenario::Scenario& s, const execution::Execution& run) {
+  std::string out = "robot,kind,start,end,where\n";
+  for (const auto& f : run.faults) {
+    const std::string end = std::isfinite(f.end) ? core::exact_text(f.end) : std::string();
+    const std::string where = f.kind == execution::FaultKind::closure
+                                  ? std::to_string(f.placement)
+                                  : core::exact_text(f.where.x) + " " + core::exact_text(f.where.y);
+    out += (f.robot >= 0 ? csv_field(s.robots[f.robot].name) : std::string()) + "," + execution::to_string(f.kind) +
+           "," + core::exact_text(f.start) + "," + end + "," + where + "\n";
+  }
+  return out;
+}
+
+std::string execution_summary_json(const scenario::Scenario& s, const std::vector<std::string>& task_names,
+                                   const execution::Execution& run, const std::string& policy) {
+  const auto& m = run.summary;
+  long stranded = 0;
+  for (const auto& u : run.undelivered) stranded += u.stranded;
+  json undelivered = json::array();
+  for (const auto& u : run.undelivered)
+    undelivered.push_back({{"task", task_names.at(static_cast<std::size_t>(u.task))},
+                           {"status", u.stranded ? "stranded" : "unscheduled"},
+                           {"robot", u.robot >= 0 ? json(s.robots[u.robot].name) : json(nullptr)},
+                           {"message", undelivered_message(s, u)}});
+  const double ratio = m.planned_makespan > 0.0 ? m.executed_makespan / m.planned_makespan : 1.0;
+  json out = {{"policy", policy},
+              {"planned_makespan", m.planned_makespan},
+              {"executed_makespan", m.executed_makespan},
+              {"makespan_ratio", ratio},
+              {"waiting_s", m.waiting_s},
+              {"delays", m.delays},
+              {"delayed_s", m.delayed_s},
+              {"breakdowns", m.breakdowns},
+              {"closures", m.closures},
+              {"reorders", m.reorders},
+              {"reassignments", m.reassignments},
+              {"payloads", m.payloads},
+              {"delivered", m.delivered},
+              {"stranded", stranded},
+              {"deadlocked_robots", m.deadlocked},
+              {"reaction_p50_s", nullptr},
+              {"reaction_p99_s", nullptr},
+              {"undelivered", undelivered}};
+  return out.dump(2) + "\n";
+}
+
+std::string execution_summary_text(const execution::Execution& run, const std::string& policy) {
+  const auto& m = run.summary;
+  const double ratio = m.planned_makespan > 0.0 ? m.executed_makespan / m.planned_makespan : 1.0;
+  std::string out = "policy " + policy + ": delivered " + std::to_string(m.delivered) + " of " +
+                    std::to_string(m.payloads) + " payloads; makespan " + core::fixed_text(m.executed_makespan, 2) +
+                    " s executed, " + core::fixed_text(m.planned_makespan, 2) + " s planned (x" +
+                    core::fixed_text(ratio, 3) + ")\n";
+  out += "faults: " + std::to_string(m.delays) + " delays (" + core::fixed_text(m.delayed_s, 1) + " s), " +
+         std::to_string(m.breakdowns) + " breakdowns, " + std::to_string(m.closures) + " closures; waiting on others " +
+         core::fixed_text(m.waiting_s, 1) + " s; deadlocked robots " + std::to_string(m.deadlocked) + "\n";
+  return out;
+}
+
+}  // namespace itplan::io

@@ -1,0 +1,70 @@
+#include <itplan/run/Execute.hpp>
+
+#include <itplan/Error.hpp>
+#include <itplan/io/ExecutionJson.hpp>
+#include <itplan/io/PlanRecord.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace itplan::run {
+namespace {
+
+std::vector<schedule::Mover> movers_for(const scenario::Scenario& s) {
+  std::vector<int> types;
+  for (const auto& r : s.robots) types.push_back(s.agent_type_index(r.type));
+  return schedule::movers_of(s.agent_types, types);
+}
+
+// The grid the plan was scheduled on: its own figure, else the scenario's.
+double time_step_of(const scenario::Scenario& s, const std::string& plan_text) {
+  const auto plan = nlohmann::json::parse(plan_text, nullptr, false);
+  if (plan.is_object() && plan.contains("stats") && plan["stats"].is_object()) {
+    const auto& h = plan["stats"].value("schedule_time_step", nlohmann::json());
+    if (h.is_number() && h.get<double>() > 0.0) return h.get<double>();
+  }
+  return schedule::schedule_time_step(movers_for(s), s.planner.prm.resolution);
+}
+
+}  // namespace
+
+execution::ExecutionGraph execution_graph_of(const scenario::Scenario& s, const schedule::Schedule& schedule,
+                                             double time_step) {
+  return execution::execution_graph(schedule, movers_for(s), time_step);
+}
+
+std::string plan_with_execution(const scenario::Scenario& s, const planner::PlanResult& result,
+                                const std::string& plan_text) {
+  execution::ExecutionGraph graph;
+  if (result.stats.schedule_time_step > 0.0)
+    graph = execution_graph_of(s, result.schedule, result.stats.schedule_time_step);
+  else
+    graph.robots.resize(s.robots.size());
+  return io::with_execution(plan_text, s, graph);
+}
+
+const std::vector<std::string>& execution_policies() {
+  static const std::vector<std::string> names{"keep"};
+  return names;
+}
+
+ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_text, const io::PlanRecord& record,
+                          const ExecuteRequest& request) {
+  const auto& policies = execution_policies();
+  if (std::find(policies.begin(), policies.end(), request.policy) == policies.end())
+    throw UsageError("there is no execution policy '" + request.policy + "' yet (there is: keep)");
+  const schedule::Schedule schedule = io::scenario_schedule_of(record, s);
+  ExecutedPlan out;
+  out.graph = execution_graph_of(s, schedule, time_step_of(s, plan_text));
+  out.run = execution::execute(schedule, out.graph, request.faults, request.seed, request.stop);
+  out.plan_json = io::executed_plan_json(plan_text, s, out.graph, out.run);
+  out.faults_csv = io::faults_csv(s, out.run);
+  out.summary_json = io::execution_summary_json(s, record.tasks, out.run, request.policy);
+  out.summary_text = io::execution_summary_text(out.run, request.policy);
+  for (const auto& u : out.run.undelivered)
+    out.undelivered.push_back("payload " + record.tasks[u.task] + ": " + io::undelivered_message(s, u));
+  return out;
+}
+
+}  // namespace itplan::run

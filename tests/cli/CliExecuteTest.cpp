@@ -1,0 +1,132 @@
+// `itplan execute` and `itplan plan --execution` as a user runs them: the
+// executed history checked by the independent checker, no faults giving the
+// plan back, a robot down for good naming its payload (exit 1), bad fault
+// options refused with what was expected and nothing written (exit 2).
+#include "support/Command.hpp"
+#include "support/PlanChecker.hpp"
+
+#include <itplan/io/ScenarioLoader.hpp>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+namespace itplan::test {
+namespace {
+
+const std::string kHarbour = kExamples + "harbour.yaml";
+
+// A harbour plan with its execution graph, planned once for the tests here.
+const fs::path& harbour_plan() {
+  static const fs::path dir = [] {
+    const fs::path d = fresh_temp_dir("execute-plan");
+    const CommandRun r = itplan("plan " + kHarbour + " --out " + d.string() + " --execution --seed 7");
+    EXPECT_EQ(r.status, 0) << r.err;
+    return d;
+  }();
+  return dir;
+}
+
+CheckReport check_file(const fs::path& plan) {
+  const io::LoadedScenario loaded = io::load_scenario_file(kHarbour);
+  return check_plan(loaded.scenario, loaded.free_spaces, nlohmann::json::parse(slurp(plan)));
+}
+
+TEST(CliExecute, PlanExecutionWritesTheGraphEveryStepOfWhichThePlanKeeps) {
+  const auto plan = nlohmann::json::parse(slurp(harbour_plan() / "plan.json"));
+  ASSERT_TRUE(plan.contains("execution"));
+  const auto& ex = plan["execution"];
+  EXPECT_GT(ex["time_step"].get<double>(), 0.0);
+  EXPECT_EQ(ex["robots"].size(), plan["schedule"]["robots"].size());
+  EXPECT_FALSE(ex["dependencies"].empty());
+  for (const auto& d : ex["dependencies"]) {
+    EXPECT_TRUE(d["kind"] == "space" || d["kind"] == "handoff");
+    EXPECT_NE(d["robot"], d["after"]["robot"]);
+  }
+  EXPECT_TRUE(check_file(harbour_plan() / "plan.json").ok());
+}
+
+TEST(CliExecute, DelaysAndABreakdownGiveAHistoryTheCheckerAcceptsTheSameWayEveryTime) {
+  const fs::path a = fresh_temp_dir("execute-a"), b = fresh_temp_dir("execute-b");
+  const std::string args = "execute " + (harbour_plan() / "plan.json").string() + " --scenario " + kHarbour +
+                           " --delays 0.05:1:30 --breakdown boat1@20:40 --close 0@5:15 --seed 3 --out ";
+  const CommandRun r = itplan(args + a.string());
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("policy keep: delivered 2 of 2 payloads"), std::string::npos) << r.out;
+  const CheckReport report = check_file(a / "plan.json");
+  EXPECT_TRUE(report.ok()) << report.str();
+  const auto summary = nlohmann::json::parse(slurp(a / "summary.json"));
+  EXPECT_EQ(summary["policy"], "keep");
+  EXPECT_EQ(summary["delivered"], 2);
+  EXPECT_EQ(summary["deadlocked_robots"], 0);
+  EXPECT_GT(summary["executed_makespan"].get<double>(), summary["planned_makespan"].get<double>());
+  const std::string faults = slurp(a / "faults.csv");
+  EXPECT_EQ(faults.rfind("robot,kind,start,end,where\n", 0), 0u) << faults;
+  EXPECT_NE(faults.find("boat1,breakdown,20,60,"), std::string::npos) << faults;
+  EXPECT_NE(faults.find(",closure,5,15,0\n"), std::string::npos) << faults;
+  EXPECT_NE(faults.find(",delay,"), std::string::npos) << faults;
+  ASSERT_EQ(itplan(args + b.string()).status, 0);
+  EXPECT_EQ(slurp(a / "plan.json"), slurp(b / "plan.json"));
+  EXPECT_EQ(slurp(a / "faults.csv"), slurp(b / "faults.csv"));
+}
+
+TEST(CliExecute, WithNoFaultsTheHistoryIsThePlan) {
+  const fs::path dir = fresh_temp_dir("execute-none");
+  const CommandRun r = itplan("execute " + (harbour_plan() / "plan.json").string() + " --scenario " + kHarbour +
+                              " --out " + dir.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto planned = nlohmann::json::parse(slurp(harbour_plan() / "plan.json"));
+  const auto executed = nlohmann::json::parse(slurp(dir / "plan.json"));
+  EXPECT_EQ(executed["schedule"], planned["schedule"]);
+  EXPECT_EQ(executed["tasks"], planned["tasks"]);
+  EXPECT_EQ(slurp(dir / "faults.csv"), "robot,kind,start,end,where\n");
+}
+
+TEST(CliExecute, ARobotDownForGoodWithAPayloadIsNamedAndTheRunExitsOne) {
+  const auto plan = nlohmann::json::parse(slurp(harbour_plan() / "plan.json"));
+  const auto& pickup = plan["schedule"]["events"][0];
+  const std::string robot = pickup["robot"], task = pickup["task"];
+  const double t = pickup["time"].get<double>() + 1.0;
+  const fs::path dir = fresh_temp_dir("execute-stranded");
+  const CommandRun r = itplan("execute " + (harbour_plan() / "plan.json").string() + " --scenario " + kHarbour +
+                              " --breakdown " + robot + "@" + std::to_string(t) + " --out " + dir.string());
+  EXPECT_EQ(r.status, 1) << r.out << r.err;
+  EXPECT_NE(r.err.find("payload " + task + ": stranded on " + robot), std::string::npos) << r.err;
+  const auto history = nlohmann::json::parse(slurp(dir / "plan.json"));
+  EXPECT_EQ(history["status"], "stranded");
+  for (const auto& x : history["tasks"]) {
+    if (x["task"] == task) {
+      EXPECT_EQ(x["stranded"]["robot"], robot);
+    }
+  }
+  EXPECT_TRUE(check_file(dir / "plan.json").ok());
+}
+
+TEST(CliExecute, BadFaultOptionsSayWhatWasExpectedAndWriteNothing) {
+  const std::string plan = (harbour_plan() / "plan.json").string();
+  struct Case {
+    std::string option, says;
+  };
+  for (const Case& c :
+       {Case{"--breakdown nobody@3", "--breakdown: 'nobody@3': the scenario has no robot nobody"},
+        Case{"--breakdown boat1@soon", "expected ROBOT@T or ROBOT@T:DURATION"},
+        Case{"--delays 0.1:5", "--delays: '0.1:5': expected RATE:MIN:MAX"},
+        Case{"--delays 0.1:9:3", "MAX is below MIN"}, Case{"--close 99@1:2", "--close: '99@1:2': the plan has"},
+        Case{"--close 0@5:1", "T2 is before T1"}}) {
+    const fs::path dir = fresh_temp_dir("execute-bad");
+    const CommandRun r =
+        itplan("execute " + plan + " --scenario " + kHarbour + " " + c.option + " --out " + dir.string());
+    EXPECT_EQ(r.status, 2) << c.option;
+    EXPECT_NE(r.err.find(c.says), std::string::npos) << c.option << ": " << r.err;
+    EXPECT_FALSE(fs::exists(dir / "plan.json")) << c.option;
+  }
+  const fs::path dir = fresh_temp_dir("execute-policy");
+  EXPECT_EQ(itplan("execute " + plan + " --scenario " + kHarbour + " --policy fastest --out " + dir.string()).status,
+            2);
+  // A plan of another scenario is refused where it does not fit.
+  const CommandRun other = itplan("execute " + plan + " --scenario " + kRiver + " --out " + dir.string());
+  EXPECT_EQ(other.status, 2);
+  EXPECT_NE(other.err.find("plan.json:"), std::string::npos) << other.err;
+}
+
+}  // namespace
+}  // namespace itplan::test

@@ -1,0 +1,86 @@
+// The execution graph of planned schedules: steps that tile each trajectory,
+// dependencies that the plan itself keeps (what is waited for ends no later
+// than the wait), none at one time (the schedule is clear), and hand-offs
+// whose robots meet.
+#include "execution/Executing.hpp"
+
+#include "support/FleetWorld.hpp"
+
+#include <itplan/io/ScenarioWriter.hpp>
+
+#include <gtest/gtest.h>
+
+namespace itplan::test {
+namespace {
+
+void expect_well_formed(const schedule::Schedule& schedule, const execution::ExecutionGraph& g) {
+  ASSERT_EQ(g.robots.size(), schedule.robots.size());
+  for (std::size_t r = 0; r < g.robots.size(); ++r) {
+    const auto& steps = g.robots[r];
+    if (steps.empty()) continue;
+    EXPECT_EQ(steps.front().start, 0.0);
+    EXPECT_GE(steps.back().end, schedule.robots[r].end_time());
+    for (std::size_t i = 0; i < steps.size(); ++i) {
+      EXPECT_LT(steps[i].start, steps[i].end) << "robot " << r << " step " << i;
+      if (i > 0) {
+        EXPECT_EQ(steps[i].start, steps[i - 1].end);
+      }
+      // A standing step does not move; a moving one does.
+      const auto a = schedule.robots[r].at(steps[i].start), b = schedule.robots[r].at(steps[i].end);
+      if (steps[i].kind != execution::StepKind::move) {
+        EXPECT_TRUE(a == b) << "robot " << r << " step " << i;
+      }
+    }
+  }
+  for (const auto& d : g.dependencies) {
+    const auto& waiting = g.robots[d.step.robot][d.step.step];
+    const auto& awaited = g.robots[d.after.robot][d.after.step];
+    EXPECT_NE(d.step.robot, d.after.robot);
+    EXPECT_LE(awaited.end, waiting.start) << "the plan breaks its own dependency";
+  }
+  EXPECT_EQ(g.stats.plan_conflicts, 0);
+}
+
+TEST(ExecutionGraph, AHarbourPlansStepsThatTileEveryTrajectoryAndDependenciesThePlanKeeps) {
+  const Planned p = plan_scenario(example("harbour"));
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto g = graph_of(p);
+  expect_well_formed(p.result.schedule, g);
+  // Every hand-off: each robot's hand-off step waits for the other's arrival, and each leaves after the other.
+  long handoffs = 0, meets = 0;
+  for (const auto& e : p.result.schedule.events) {
+    if (e.kind != schedule::EventKind::handoff) continue;
+    ++handoffs;
+    const int gi = g.step_starting_at(e.robot, e.time), ri = g.step_starting_at(e.to, e.time);
+    ASSERT_GT(gi, 0);
+    ASSERT_GT(ri, 0);
+    EXPECT_EQ(g.robots[e.robot][gi].kind, execution::StepKind::handoff);
+    for (const auto& d : g.dependencies)
+      if (d.kind == execution::DependencyKind::handoff &&
+          ((d.step == execution::StepRef{e.robot, gi} && d.after == execution::StepRef{e.to, ri - 1}) ||
+           (d.step == execution::StepRef{e.to, ri} && d.after == execution::StepRef{e.robot, gi - 1})))
+        ++meets;
+  }
+  EXPECT_GT(handoffs, 0);
+  EXPECT_EQ(meets, 2 * handoffs);
+}
+
+TEST(ExecutionGraph, AFleetOfFiftyHasSpaceDependenciesFoundWithoutComparingAllPairs) {
+  scenario::Scenario world =
+      bench::fleet_world({.robots = 52, .payloads = 10, .samples_per_island = 250, .layout_seed = 3});
+  const Planned p = plan_scenario(io::scenario_yaml(world));
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto g = graph_of(p);
+  expect_well_formed(p.result.schedule, g);
+  long space = 0;
+  for (const auto& d : g.dependencies) space += d.kind == execution::DependencyKind::space;
+  EXPECT_GT(space, 0);
+  // The hash compares samples that come near each other, not every sample with every other.
+  EXPECT_LT(g.stats.sample_pairs, g.stats.samples * g.stats.samples / 50);
+  // The same schedule, the same graph.
+  const auto again = graph_of(p);
+  EXPECT_EQ(again.dependencies, g.dependencies);
+}
+
+}  // namespace
+}  // namespace itplan::test
