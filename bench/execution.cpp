@@ -215,8 +215,13 @@ int main(int argc, char** argv) {
                 f.plan_s, f.graph_ratio, f.execute_ratio);
   std::printf("\n5 %% of the robots down for good at random times (keep; 0.01 stops a second):\n");
   std::printf("%-22s %6s %10s %9s %14s\n", "world", "robots", "delivered", "stranded", "makespan loss");
-  for (const auto& f : figures)
-    std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%%\n", f.world.c_str(), f.robots, f.good_delivered,
-                f.good_payloads, f.stranded, 100.0 * f.good_loss);
+  for (const auto& f : figures) {
+    if (f.good_delivered > 0)
+      std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%%\n", f.world.c_str(), f.robots, f.good_delivered,
+                  f.good_payloads, f.stranded, 100.0 * f.good_loss);
+    else
+      std::printf("%-22s %6zu %5ld of %-3ld %9ld %14s\n", f.world.c_str(), f.robots, f.good_delivered, f.good_payloads,
+                  f.stranded, "none arrived");
+  }
   return all_collisions + all_problems + all_deadlocks == 0 ? 0 : 1;
 }

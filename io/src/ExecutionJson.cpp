@@ -9,18 +9,19 @@
 namespace itplan::io {
 namespace {
 
-using detail::json;
+// Not `json`: a unity build puts this beside files that mean nlohmann::json by it.
+using Json = detail::json;
 
-json time_or_null(double t) { return t >= 0.0 && std::isfinite(t) ? json(t) : json(nullptr); }
+Json time_or_null(double t) { return t >= 0.0 && std::isfinite(t) ? Json(t) : Json(nullptr); }
 
-json execution_json(const scenario::Scenario& s, const execution::ExecutionGraph& graph,
+Json execution_json(const scenario::Scenario& s, const execution::ExecutionGraph& graph,
                     const execution::Execution* run) {
-  json robots = json::array();
+  Json robots = Json::array();
   for (std::size_t r = 0; r < graph.robots.size(); ++r) {
-    json steps = json::array();
+    Json steps = Json::array();
     for (std::size_t i = 0; i < graph.robots[r].size(); ++i) {
       const auto& step = graph.robots[r][i];
-      json j = {{"start", step.start}, {"end", step.end}, {"kind", execution::to_string(step.kind)}};
+      Json j = {{"start", step.start}, {"end", step.end}, {"kind", execution::to_string(step.kind)}};
       if (run) {
         j["executed_start"] = time_or_null(run->steps[r][i].start);
         j["executed_end"] = time_or_null(run->steps[r][i].end);
@@ -29,7 +30,7 @@ json execution_json(const scenario::Scenario& s, const execution::ExecutionGraph
     }
     robots.push_back({{"robot", s.robots[r].name}, {"steps", steps}});
   }
-  json deps = json::array();
+  Json deps = Json::array();
   for (const auto& d : graph.dependencies)
     deps.push_back({{"robot", s.robots[d.step.robot].name},
                     {"step", d.step.step},
@@ -47,7 +48,7 @@ json execution_json(const scenario::Scenario& s, const execution::ExecutionGraph
             {"plan_conflicts", st.plan_conflicts}}}};
 }
 
-std::vector<std::string> task_names_of(const json& plan) {
+std::vector<std::string> task_names_of(const Json& plan) {
   std::vector<std::string> names;
   for (const auto& t : plan.at("tasks")) names.push_back(t.at("task").get<std::string>());
   return names;
@@ -68,14 +69,14 @@ std::string undelivered_message(const scenario::Scenario& s, const execution::Un
 
 std::string with_execution(const std::string& plan_text, const scenario::Scenario& s,
                            const execution::ExecutionGraph& graph) {
-  json plan = json::parse(plan_text);
+  Json plan = Json::parse(plan_text);
   plan["execution"] = execution_json(s, graph, nullptr);
   return detail::plan_text(plan);
 }
 
 std::string executed_plan_json(const std::string& plan_text, const scenario::Scenario& s,
                                const execution::ExecutionGraph& graph, const execution::Execution& run) {
-  json plan = json::parse(plan_text);
+  Json plan = Json::parse(plan_text);
   const std::vector<std::string> names = task_names_of(plan);
   plan["schedule"] = detail::schedule_json(s, run.executed, names);
   auto& tasks = plan["tasks"];
@@ -120,14 +121,14 @@ std::string execution_summary_json(const scenario::Scenario& s, const std::vecto
   const auto& m = run.summary;
   long stranded = 0;
   for (const auto& u : run.undelivered) stranded += u.stranded;
-  json undelivered = json::array();
+  Json undelivered = Json::array();
   for (const auto& u : run.undelivered)
     undelivered.push_back({{"task", task_names.at(static_cast<std::size_t>(u.task))},
                            {"status", u.stranded ? "stranded" : "unscheduled"},
-                           {"robot", u.robot >= 0 ? json(s.robots[u.robot].name) : json(nullptr)},
+                           {"robot", u.robot >= 0 ? Json(s.robots[u.robot].name) : Json(nullptr)},
                            {"message", undelivered_message(s, u)}});
   const double ratio = m.planned_makespan > 0.0 ? m.executed_makespan / m.planned_makespan : 1.0;
-  json out = {{"policy", policy},
+  Json out = {{"policy", policy},
               {"planned_makespan", m.planned_makespan},
               {"executed_makespan", m.executed_makespan},
               {"makespan_ratio", ratio},
