@@ -1,12 +1,18 @@
 // Execution under faults (docs/performance.md, "Execution"): fleets planned
-// once, then executed by their execution graphs (policy keep) again and
-// again under seeded faults: stops while driving at 0.001, 0.01 and 0.02 a
+// once, then executed by their execution graphs again and again under
+// seeded faults, each run by every policy (keep, the reference, and
+// reorder) on the same faults: stops while driving at 0.001, 0.01 and 0.02 a
 // second of driving, each 1 to 60 s, and in a third of the runs up to 5 % of
 // the robots down for 10 to 120 s at random times. Every executed history
 // goes through the independent checker (tests/support/PlanChecker.hpp).
 // Prints per world and delay rate the runs, collisions the checker found,
-// other problems it found, deadlocks, payloads not delivered, and the
-// executed makespan over the planned one (mean and worst); then per world
+// other problems it found, deadlocks, payloads not delivered (all policies
+// together), and per policy the executed makespan's loss over the planned
+// one (mean and worst), with reorder's mean loss over keep's and its
+// crossings turned a run, and the mean loss with no space dependencies at
+// all (`free`: robots that could pass through each other, not checked: what
+// the stops alone cost with the plan's order of hand-offs, below what any
+// policy that keeps the plan's assignment can reach); then per world
 // the graph's size and the time to build it and to execute one run as ratios
 // to the time the plan took. Then runs with 5 % of the robots down for good:
 // the payloads delivered, the rest stranded or waiting on them.
@@ -53,13 +59,23 @@ struct World {
   scenario::Scenario scenario;
 };
 
+constexpr execution::Policy kPolicies[] = {execution::Policy::keep, execution::Policy::reorder};
+constexpr int kPolicyCount = 2;
+
+struct Loss {
+  double sum = 0.0, worst = 0.0;
+  long reorders = 0;
+  void add(double loss) {
+    sum += loss;
+    worst = std::max(worst, loss);
+  }
+};
+
 struct Tally {
   long runs = 0, collisions = 0, problems = 0, deadlocks = 0, undelivered = 0;
-  double loss_sum = 0.0, loss_worst = 0.0;
-  void add(double loss) {
-    loss_sum += loss;
-    loss_worst = std::max(loss_worst, loss);
-  }
+  Loss loss[kPolicyCount];
+  double free_sum = 0.0;
+  double mean(int policy) const { return runs ? loss[policy].sum / static_cast<double>(runs) : 0.0; }
 };
 
 std::vector<World> worlds_of(const std::string& sizes, std::uint64_t layout) {
@@ -121,20 +137,21 @@ int main(int argc, char** argv) {
     csv = std::fopen((std::filesystem::path(out_dir) / "execution.csv").c_str(), "w");
     if (csv)
       std::fputs(
-          "world,robots,run,rate,breakdowns,for_good,collisions,problems,deadlocked,undelivered,"
-          "planned_makespan,executed_makespan\n",
+          "world,robots,run,rate,breakdowns,for_good,policy,collisions,problems,deadlocked,undelivered,"
+          "reorders,planned_makespan,executed_makespan\n",
           csv);
   }
   const double rates[] = {0.001, 0.01, 0.02};
-  std::printf("%-22s %6s %6s %5s %10s %8s %9s %11s %10s %10s\n", "world", "robots", "rate", "runs", "collisions",
-              "problems", "deadlocks", "undelivered", "loss mean", "loss worst");
+  std::printf("%-22s %6s %6s %5s %10s %8s %9s %11s %10s %10s %10s %10s %8s %8s %10s\n", "world", "robots", "rate",
+              "runs", "collisions", "problems", "deadlocks", "undelivered", "keep mean", "keep worst", "reord mean",
+              "reord worst", "ratio", "turns", "free mean");
   long all_runs = 0, all_collisions = 0, all_problems = 0, all_deadlocks = 0;
   struct Figures {
     std::string world;
     std::size_t robots, steps, dependencies;
     double plan_s, graph_ratio, execute_ratio;
-    long good_delivered, good_payloads, stranded;
-    double good_loss;
+    long good_delivered[kPolicyCount], good_payloads, stranded[kPolicyCount];
+    double good_loss[kPolicyCount];
   };
   std::vector<Figures> figures;
   for (const auto& w : worlds) {
@@ -153,6 +170,10 @@ int main(int argc, char** argv) {
     const auto g0 = Clock::now();
     const auto graph = run::execution_graph_of(s, result.schedule, result.stats.schedule_time_step);
     const double graph_s = seconds_since(g0);
+    execution::ExecutionGraph unordered = graph;
+    std::erase_if(unordered.dependencies,
+                  [](const execution::Dependency& d) { return d.kind == execution::DependencyKind::space; });
+    unordered.crossings.clear();
     const int robots = static_cast<int>(s.robots.size());
     const long runs =
         std::max(6L, std::lround(static_cast<double>(total_runs) / (weight * static_cast<double>(robots))));
@@ -163,31 +184,43 @@ int main(int argc, char** argv) {
       const int k = static_cast<int>(run % 3);
       const auto faults =
           faults_for(rng, rates[k], robots, result.schedule.makespan, run % 3 == 1 || run % 9 == 0, false);
-      const auto e0 = Clock::now();
-      const auto executed = execution::execute(result.schedule, graph, faults, 1 + static_cast<std::uint64_t>(run));
-      execute_s += seconds_since(e0);
-      const auto json = nlohmann::json::parse(io::executed_plan_json(plan_text, s, graph, executed));
-      const test::CheckReport check = test::check_plan(s, loaded.free_spaces, json);
-      long collisions = 0;
-      for (const auto& p : check.problems) collisions += p.find("overlap") != std::string::npos;
       auto& t = tally[k];
       ++t.runs;
-      t.collisions += collisions;
-      t.problems += static_cast<long>(check.problems.size()) - collisions;
-      t.deadlocks += executed.summary.deadlocked;
-      t.undelivered += static_cast<long>(executed.undelivered.size());
-      t.add(executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0);
-      if (csv)
-        std::fprintf(csv, "%s,%d,%ld,%g,%zu,0,%ld,%zu,%ld,%zu,%.6f,%.6f\n", w.name.c_str(), robots, run, rates[k],
-                     faults.breakdowns.size(), collisions, check.problems.size() - collisions,
-                     executed.summary.deadlocked, executed.undelivered.size(), executed.summary.planned_makespan,
-                     executed.summary.executed_makespan);
+      for (int policy = 0; policy < kPolicyCount; ++policy) {
+        const auto e0 = Clock::now();
+        const auto executed =
+            execution::execute(result.schedule, graph, faults, 1 + static_cast<std::uint64_t>(run), kPolicies[policy]);
+        if (policy == 0) execute_s += seconds_since(e0);
+        const auto json = nlohmann::json::parse(io::executed_plan_json(plan_text, s, graph, executed));
+        const test::CheckReport check = test::check_plan(s, loaded.free_spaces, json);
+        long collisions = 0;
+        for (const auto& p : check.problems) collisions += p.find("overlap") != std::string::npos;
+        t.collisions += collisions;
+        t.problems += static_cast<long>(check.problems.size()) - collisions;
+        t.deadlocks += executed.summary.deadlocked;
+        t.undelivered += static_cast<long>(executed.undelivered.size());
+        t.loss[policy].add(executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0);
+        t.loss[policy].reorders += executed.summary.reorders;
+        if (csv)
+          std::fprintf(csv, "%s,%d,%ld,%g,%zu,0,%s,%ld,%zu,%ld,%zu,%ld,%.6f,%.6f\n", w.name.c_str(), robots, run,
+                       rates[k], faults.breakdowns.size(), execution::to_string(kPolicies[policy]), collisions,
+                       check.problems.size() - collisions, executed.summary.deadlocked, executed.undelivered.size(),
+                       executed.summary.reorders, executed.summary.planned_makespan,
+                       executed.summary.executed_makespan);
+      }
+      const auto free = execution::execute(result.schedule, unordered, faults, 1 + static_cast<std::uint64_t>(run),
+                                           execution::Policy::keep);
+      t.free_sum += free.summary.executed_makespan / free.summary.planned_makespan - 1.0;
     }
     for (int k = 0; k < 3; ++k) {
       const auto& t = tally[k];
-      std::printf("%-22s %6d %6.3f %5ld %10ld %8ld %9ld %11ld %+9.1f%% %+9.1f%%\n", w.name.c_str(), robots, rates[k],
-                  t.runs, t.collisions, t.problems, t.deadlocks, t.undelivered,
-                  t.runs ? 100.0 * t.loss_sum / static_cast<double>(t.runs) : 0.0, 100.0 * t.loss_worst);
+      const double ratio = t.mean(0) > 0.0 ? t.mean(1) / t.mean(0) : 1.0;
+      std::printf(
+          "%-22s %6d %6.3f %5ld %10ld %8ld %9ld %11ld %+9.1f%% %+9.1f%% %+9.1f%% %+10.1f%% %8.2f %8.1f %+9.1f%%\n",
+          w.name.c_str(), robots, rates[k], t.runs, t.collisions, t.problems, t.deadlocks, t.undelivered,
+          100.0 * t.mean(0), 100.0 * t.loss[0].worst, 100.0 * t.mean(1), 100.0 * t.loss[1].worst, ratio,
+          t.runs ? static_cast<double>(t.loss[1].reorders) / static_cast<double>(t.runs) : 0.0,
+          t.runs ? 100.0 * t.free_sum / static_cast<double>(t.runs) : 0.0);
       all_runs += t.runs;
       all_collisions += t.collisions;
       all_problems += t.problems;
@@ -197,13 +230,26 @@ int main(int argc, char** argv) {
     // 5 % of the robots down for good, at 0.01 stops a second.
     core::Rng rng(77);
     const auto faults = faults_for(rng, 0.01, robots, result.schedule.makespan, true, true);
-    const auto executed = execution::execute(result.schedule, graph, faults, 77);
-    long stranded = 0;
-    for (const auto& u : executed.undelivered) stranded += u.stranded;
-    figures.push_back({w.name, s.robots.size(), graph.step_count(), graph.dependencies.size(), plan_s, graph_s / plan_s,
-                       execute_s / static_cast<double>(runs) / plan_s, executed.summary.delivered,
-                       executed.summary.payloads, stranded,
-                       executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0});
+    Figures f{w.name,
+              s.robots.size(),
+              graph.step_count(),
+              graph.dependencies.size(),
+              plan_s,
+              graph_s / plan_s,
+              execute_s / static_cast<double>(runs) / plan_s,
+              {},
+              0,
+              {},
+              {}};
+    for (int policy = 0; policy < kPolicyCount; ++policy) {
+      const auto executed = execution::execute(result.schedule, graph, faults, 77, kPolicies[policy]);
+      f.stranded[policy] = 0;
+      for (const auto& u : executed.undelivered) f.stranded[policy] += u.stranded;
+      f.good_delivered[policy] = executed.summary.delivered;
+      f.good_payloads = executed.summary.payloads;
+      f.good_loss[policy] = executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0;
+    }
+    figures.push_back(f);
   }
   if (csv) std::fclose(csv);
   std::printf("\nall: %ld runs, %ld collisions, %ld other problems, %ld deadlocks\n\n", all_runs, all_collisions,
@@ -213,15 +259,17 @@ int main(int argc, char** argv) {
   for (const auto& f : figures)
     std::printf("%-22s %6zu %8zu %12zu %8.2f %12.4f %14.4f\n", f.world.c_str(), f.robots, f.steps, f.dependencies,
                 f.plan_s, f.graph_ratio, f.execute_ratio);
-  std::printf("\n5 %% of the robots down for good at random times (keep; 0.01 stops a second):\n");
-  std::printf("%-22s %6s %10s %9s %14s\n", "world", "robots", "delivered", "stranded", "makespan loss");
-  for (const auto& f : figures) {
-    if (f.good_delivered > 0)
-      std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%%\n", f.world.c_str(), f.robots, f.good_delivered,
-                  f.good_payloads, f.stranded, 100.0 * f.good_loss);
-    else
-      std::printf("%-22s %6zu %5ld of %-3ld %9ld %14s\n", f.world.c_str(), f.robots, f.good_delivered, f.good_payloads,
-                  f.stranded, "none arrived");
-  }
+  std::printf("\n5 %% of the robots down for good at random times (0.01 stops a second):\n");
+  std::printf("%-22s %6s %8s %10s %9s %14s\n", "world", "robots", "policy", "delivered", "stranded", "makespan loss");
+  for (const auto& f : figures)
+    for (int policy = 0; policy < kPolicyCount; ++policy) {
+      std::printf("%-22s %6zu %8s %5ld of %-3ld %9ld ", f.world.c_str(), f.robots,
+                  execution::to_string(kPolicies[policy]), f.good_delivered[policy], f.good_payloads,
+                  f.stranded[policy]);
+      if (f.good_delivered[policy] > 0)
+        std::printf("%+13.1f%%\n", 100.0 * f.good_loss[policy]);
+      else
+        std::printf("%14s\n", "none arrived");
+    }
   return all_collisions + all_problems + all_deadlocks == 0 ? 0 : 1;
 }

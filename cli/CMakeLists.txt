@@ -1,7 +1,7 @@
 add_executable(itplan src/main.cpp src/ValidateCommand.cpp src/Summary.cpp src/Logging.cpp
   src/BadInput.cpp src/PlanCommand.cpp src/RenderCommand.cpp src/Pictures.cpp src/BenchCommand.cpp
   src/Placing.cpp src/PlaceCommand.cpp src/OptionChecks.cpp src/Outputs.cpp src/ImportMapCommand.cpp
-  src/SimulateCommand.cpp src/ServeCommand.cpp src/GuardedHttpServer.cpp src/GeorefCommand.cpp src/PlanFile.cpp
+  src/SimulateCommand.cpp src/FaultOptions.cpp src/ServeCommand.cpp src/GuardedHttpServer.cpp src/GeorefCommand.cpp src/PlanFile.cpp
   src/ExportCommand.cpp src/MethodOptions.cpp src/ExecuteCommand.cpp)
 # cpp-httplib for `itplan serve`: Debian builds it as a library, found by pkg-config.
 find_package(PkgConfig REQUIRED)

@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "FaultOptions.hpp"
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "PlanFile.hpp"
@@ -22,27 +23,6 @@ const std::vector<std::string>& execute_output_names() {
   return names;
 }
 
-// The faults the options name; on a bad one prints it with what was expected and returns nothing.
-std::optional<execution::Faults> faults_of(const ExecuteOptions& o, const scenario::Scenario& s,
-                                           const io::PlanRecord& plan) {
-  std::vector<std::string> robots;
-  for (const auto& r : s.robots) robots.push_back(r.name);
-  execution::Faults faults;
-  const char* option = "--delays";
-  try {
-    if (o.delays) faults.delays = execution::parse_delays(*o.delays);
-    option = "--breakdown";
-    for (const auto& b : o.breakdowns) faults.breakdowns.push_back(execution::parse_breakdown(b, robots));
-    option = "--close";
-    for (const auto& c : o.closures)
-      faults.closures.push_back(execution::parse_closure(c, static_cast<int>(plan.placements.size())));
-  } catch (const UsageError& e) {
-    std::cerr << "itplan: " << option << ": " << e.what() << '\n';
-    return std::nullopt;
-  }
-  return faults;
-}
-
 }  // namespace
 
 void add_execute_command(CLI::App& app, std::function<int()>& run) {
@@ -54,18 +34,7 @@ void add_execute_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("PLAN", options->plan, "plan.json written by 'itplan plan'")->required();
   cmd->add_option("--scenario", options->scenario, "The scenario it is a plan of")->required();
   cmd->add_option("--out", options->out, "Output folder (created if missing)")->required();
-  cmd->add_option("--delays", options->delays,
-                  "RATE:MIN:MAX: while a robot drives, stops come RATE a second (Poisson, seeded), each held for "
-                  "MIN to MAX seconds");
-  cmd->add_option("--breakdown", options->breakdowns,
-                  "ROBOT@T[:DURATION]: the robot stops where it is at T for DURATION seconds (for good without "
-                  "one); repeat for more")
-      ->allow_extra_args(false);
-  cmd->add_option("--close", options->closures,
-                  "PLACEMENT@T1:T2: no hand-off may begin at the placement (its index) from T1 to T2; repeat for more")
-      ->allow_extra_args(false);
-  cmd->add_option("--policy", options->policy, "keep: follow the execution graph as planned (default)")
-      ->check(CLI::IsMember(run::execution_policies()));
+  add_fault_options(cmd, options->faults);
   cmd->add_option("--seed", options->seed, "Seed of the delays (default: the plan's seed)")->check(seed_check());
   cmd->add_option("--time-limit", options->time_limit,
                   "Seconds for the whole run; what it cuts short is not delivered (exit 4)")
@@ -87,7 +56,7 @@ int run_execute(const ExecuteOptions& options) {
   } catch (const io::InputError& e) {
     return report_bad_input(e, options.plan);
   }
-  const std::optional<execution::Faults> faults = faults_of(options, s, *record);
+  const std::optional<execution::Faults> faults = faults_of(options.faults, s, record->placements.size());
   if (!faults) return kBadInput;
   if (const auto problem = remove_outputs(out, execute_output_names())) return refuse_output("--out", *problem);
   std::vector<std::filesystem::path> outputs;
@@ -96,7 +65,7 @@ int run_execute(const ExecuteOptions& options) {
 
   run::ExecuteRequest request;
   request.faults = *faults;
-  request.policy = options.policy;
+  request.policy = options.faults.policy;
   request.seed = options.seed.value_or(record->seed.value_or(1));
   if (options.time_limit) request.stop = core::StopCondition::after(*options.time_limit);
   const run::ExecutedPlan executed = run::execute_plan(s, *plan, *record, request);

@@ -1,9 +1,11 @@
 // `itplan execute PLAN.json --scenario SCENARIO --out DIR [--delays RATE:MIN:MAX]
-// [--breakdown ROBOT@T[:DURATION]]... [--close PLACEMENT@T1:T2]... [--policy keep]
+// [--breakdown ROBOT@T[:DURATION]]... [--close PLACEMENT@T1:T2]... [--policy keep|reorder]
 // [--seed N] [--time-limit S]` (docs/formats.md section 11): the plan executed
 // under faults by its execution graph; DIR/plan.json (the executed history),
 // faults.csv and summary.json.
 #pragma once
+
+#include "FaultOptions.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -17,9 +19,7 @@ namespace itplan::cli {
 
 struct ExecuteOptions {
   std::string plan, scenario, out;
-  std::optional<std::string> delays;
-  std::vector<std::string> breakdowns, closures;
-  std::string policy = "keep";
+  FaultOptions faults;
   std::optional<std::uint64_t> seed;
   std::optional<double> time_limit;
 };

@@ -2,6 +2,7 @@
 
 #include "BadInput.hpp"
 #include "ExitStatus.hpp"
+#include "FaultOptions.hpp"
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
 #include "Pictures.hpp"
@@ -11,6 +12,7 @@
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/run/Run.hpp>
 #include <itplan/run/Simulation.hpp>
+#include <itplan/run/SimulationUnderFaults.hpp>
 
 #include <spdlog/fmt/fmt.h>
 #include <spdlog/spdlog.h>
@@ -24,7 +26,8 @@ namespace itplan::cli {
 namespace {
 
 const std::vector<std::string>& simulate_output_names() {
-  static const std::vector<std::string> names{"plan.json", "tasks.jsonl", "arrivals.csv", "summary.json", "plan.html"};
+  static const std::vector<std::string> names{"plan.json",    "tasks.jsonl", "arrivals.csv",
+                                              "summary.json", "plan.html",   "faults.csv"};
   return names;
 }
 
@@ -70,6 +73,8 @@ void add_simulate_command(CLI::App& app, std::function<int()>& run) {
                   "Seconds for the whole run; what it cuts short is not delivered (exit 1)")
       ->check(seconds_check());
   cmd->add_flag("--html", options->html, "Also write DIR/plan.html, the viewer of the history");
+  // The session plans knowing nothing of them; its history is then executed under them.
+  add_fault_options(cmd, options->faults);
   cmd->callback([options, &run] { run = [options] { return run_simulate(*options); }; });
 }
 
@@ -104,6 +109,11 @@ int run_simulate(const SimulateOptions& options) {
     return kTimeout;
   }
   planner::Planner& planner = *built.planner;
+  std::optional<execution::Faults> faults;
+  if (options.faults.any()) {
+    faults = faults_of(options.faults, planner.scenario(), planner.scenario().placements.size());
+    if (!faults) return kBadInput;
+  }
   if (options.rate) tasks = run::poisson_stream(planner, *options.rate, *options.payloads, built.seed);
   if (tasks.empty()) {
     std::cerr << options.scenario << ": no payloads to simulate (give the scenario tasks, --arrivals or --rate)\n";
@@ -115,31 +125,54 @@ int run_simulate(const SimulateOptions& options) {
   // The history's tasks are the stream's: files and pictures name them.
   scenario::Scenario s = planner.scenario();
   s.tasks = sim.tasks;
+  std::string plan_text = io::plan_json(s, sim.history, built.seed);
+  std::vector<run::ArrivalRow> rows = sim.rows;
+  run::SimulationSummary summary = sim.summary;
+  std::string summary_text = run::summary_json(summary);
+  std::optional<run::SimulationUnderFaults> executed;
+  if (faults) {
+    run::ExecuteRequest request;
+    request.faults = *faults;
+    request.policy = options.faults.policy;
+    request.seed = built.seed;
+    request.stop = run_options.stop;
+    executed = run::execute_simulation(s, sim, built.seed, request);
+    plan_text = executed->executed.plan_json;
+    rows = executed->rows;
+    summary = executed->summary;
+    summary_text = executed->summary_json;
+  }
   std::filesystem::create_directories(out);
-  const std::string plan_text = io::plan_json(s, sim.history, built.seed);
   io::write_file_atomically(out / "plan.json", plan_text);
   io::write_file_atomically(out / "tasks.jsonl", io::arrivals_jsonl(sim.tasks));
-  io::write_file_atomically(out / "arrivals.csv", run::arrivals_csv(sim.rows));
-  io::write_file_atomically(out / "summary.json", run::summary_json(sim.summary));
+  io::write_file_atomically(out / "arrivals.csv", run::arrivals_csv(rows));
+  io::write_file_atomically(out / "summary.json", summary_text);
   std::string wrote = (out / "plan.json").string() + ", tasks.jsonl, arrivals.csv, summary.json";
+  if (executed) {
+    io::write_file_atomically(out / "faults.csv", executed->executed.faults_csv);
+    wrote += ", faults.csv";
+  }
   if (options.html) {
-    const render::PlanDrawing drawing = render::drawing_of(s, sim.history);
+    planner::PlanResult drawn = sim.history;  // what happened: under faults, the executed schedule
+    if (executed) drawn.schedule = executed->executed.run.executed;
+    const render::PlanDrawing drawing = render::drawing_of(s, drawn);
     io::write_file_atomically(out / "plan.html",
                               render::plan_html(s, drawing, plan_text, (out / "plan.json").string(), {}));
     wrote += ", plan.html";
   }
-  print_summary(sim.summary);
+  print_summary(summary);
+  if (executed) std::cout << executed->executed.summary_text;
   std::cout << "wrote " << wrote << '\n';
   // Each payload not delivered, the first ten by name (a stream cut short leaves thousands).
   std::vector<std::string> missed;
-  for (const auto& row : sim.rows)
+  for (const auto& row : rows)
     if (row.delivered < 0) missed.push_back(row.task + " (" + row.status + ")");
   for (std::size_t i = 0; i < missed.size() && i < 10; ++i)
     std::cerr << options.scenario << ": payload " << missed[i] << " was not delivered\n";
   if (missed.size() > 10)
     std::cerr << options.scenario << ": and " << missed.size() - 10
               << " more payloads were not delivered (arrivals.csv)\n";
-  return sim.summary.delivered == sim.summary.payloads ? kSolved : kInfeasible;
+  return summary.delivered == summary.payloads ? kSolved : kInfeasible;
 }
 
 }  // namespace itplan::cli

@@ -58,11 +58,13 @@ std::vector<Step> steps_of(const detail::Timeline& line, std::vector<double> cut
     Step step{cuts[i], cuts[i + 1], StepKind::move, -1};
     const double mid = 0.5 * (step.start + step.end);
     if (line.standing_around(mid)) step.kind = StepKind::stand;
-    for (const int e : handoffs)
+    for (const int e : handoffs) {
       if (events[e].time <= step.start && step.end <= events[e].time + events[e].duration) {
         step.kind = StepKind::handoff;
         step.event = e;
       }
+      if (events[e].duration == 0.0 && events[e].time == step.start) step.event = e;  // it leaves an instant one
+    }
     steps.push_back(step);
   }
   return steps;
@@ -76,6 +78,42 @@ int index_starting_at(const std::vector<Step>& steps, double t) {
 int index_ending_at(const std::vector<Step>& steps, double t) {
   const auto it = std::lower_bound(steps.begin(), steps.end(), t, [](const Step& s, double v) { return s.end < v; });
   return it != steps.end() && it->end == t ? static_cast<int>(it - steps.begin()) : -1;
+}
+
+bool by_step(const Dependency& x, const Dependency& y) {
+  return std::tie(x.step.robot, x.step.step, x.after.robot, x.after.step, x.kind) <
+         std::tie(y.step.robot, y.step.step, y.after.robot, y.after.step, y.kind);
+}
+
+// A space dependency and the meeting whose order it keeps.
+struct Kept {
+  Dependency dependency;
+  int meeting;
+};
+
+// The meetings that can be turned round alone: their kept order is
+// dependencies of their own, and their turned order one dependency.
+std::vector<Crossing> crossings_of(const std::vector<Dependency>& deps, const std::vector<detail::Meeting>& meetings,
+                                   const std::vector<Kept>& kept,
+                                   const std::vector<std::optional<Dependency>>& turned) {
+  std::vector<std::vector<std::size_t>> keep(meetings.size());
+  std::vector<int> owner(deps.size(), -1);  // the meeting, or -2 for several
+  for (const auto& k : kept) {
+    const auto i =
+        static_cast<std::size_t>(std::lower_bound(deps.begin(), deps.end(), k.dependency, by_step) - deps.begin());
+    owner[i] = owner[i] == -1 || owner[i] == k.meeting ? k.meeting : -2;
+    keep[k.meeting].push_back(i);
+  }
+  std::vector<Crossing> out;
+  for (std::size_t m = 0; m < meetings.size(); ++m) {
+    auto& mine = keep[m];
+    if (!turned[m] || mine.empty()) continue;
+    std::sort(mine.begin(), mine.end());
+    mine.erase(std::unique(mine.begin(), mine.end()), mine.end());
+    if (std::any_of(mine.begin(), mine.end(), [&](std::size_t i) { return owner[i] != static_cast<int>(m); })) continue;
+    out.push_back({meetings[m].after, meetings[m].robot, std::move(mine), *turned[m]});
+  }
+  return out;
 }
 
 }  // namespace
@@ -112,16 +150,27 @@ ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::ve
   const std::vector<detail::Timeline> lines = detail::timelines_of(schedule);
   std::vector<schedule::Trajectory> trajectories;
   for (const auto& line : lines) trajectories.push_back(line.trajectory);
-  const auto precedences = detail::space_precedences(trajectories, movers, time_step, graph.stats);
+  const detail::SpaceOrder order = detail::space_order(trajectories, movers, time_step, graph.stats);
 
-  std::vector<Cut> cuts;
+  std::vector<Cut> cuts;  // with the meeting whose order each keeps
+  std::vector<int> cut_meeting;
   std::vector<std::vector<double>> cut_times(lines.size());
-  for (const auto& p : precedences)
-    if (const auto c = cut_of(p, lines, time_step)) {
-      cuts.push_back(*c);
-      cut_times[c->robot].push_back(c->depart);
-      cut_times[c->after].push_back(c->arrive);
-    }
+  auto add_cut = [&](const detail::Precedence& p, int meeting) {
+    const auto c = cut_of(p, lines, time_step);
+    if (!c) return false;
+    cuts.push_back(*c);
+    cut_meeting.push_back(meeting);
+    cut_times[c->robot].push_back(c->depart);
+    cut_times[c->after].push_back(c->arrive);
+    return true;
+  };
+  for (const auto& p : order.precedences) add_cut(p, p.meeting);
+  // The turned orders' cuts, one past the kept ones, by meeting.
+  const std::size_t kept_cuts = cuts.size();
+  std::vector<int> turned_cut(order.meetings.size(), -1);
+  for (std::size_t m = 0; m < order.meetings.size(); ++m)
+    if (order.meetings[m].turnable() && add_cut(order.meetings[m].turned(), static_cast<int>(m)))
+      turned_cut[m] = static_cast<int>(cuts.size()) - 1;
   for (const auto& e : schedule.events) {
     if (e.robot >= 0) cut_times[e.robot].push_back(e.time);
     if (e.kind == schedule::EventKind::handoff && e.to >= 0) {
@@ -136,11 +185,21 @@ ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::ve
                                : std::vector<Step>{});
 
   auto& deps = graph.dependencies;
-  for (const auto& c : cuts) {
+  auto dependency_of = [&](const Cut& c) -> std::optional<Dependency> {
     const int i = index_starting_at(graph.robots[c.robot], c.depart);
     const int j = index_ending_at(graph.robots[c.after], c.arrive);
-    if (i >= 0 && j >= 0) deps.push_back({{c.robot, i}, {c.after, j}, DependencyKind::space});
-  }
+    if (i < 0 || j < 0) return std::nullopt;
+    return Dependency{{c.robot, i}, {c.after, j}, DependencyKind::space};
+  };
+  std::vector<Kept> kept;
+  for (std::size_t c = 0; c < kept_cuts; ++c)
+    if (const auto d = dependency_of(cuts[c])) {
+      deps.push_back(*d);
+      kept.push_back({*d, cut_meeting[c]});
+    }
+  std::vector<std::optional<Dependency>> turned(order.meetings.size());
+  for (std::size_t m = 0; m < order.meetings.size(); ++m)
+    if (turned_cut[m] >= 0) turned[m] = dependency_of(cuts[static_cast<std::size_t>(turned_cut[m])]);
   // A hand-off: each robot begins it once the other has arrived, and leaves once the other has done it.
   for (const auto& e : schedule.events) {
     if (e.kind != schedule::EventKind::handoff || e.robot < 0 || e.to < 0) continue;
@@ -148,10 +207,12 @@ ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::ve
     const auto& r = graph.robots[e.to];
     const int g_first = index_starting_at(g, e.time), r_first = index_starting_at(r, e.time);
     const int g_last = index_ending_at(g, e.time + e.duration), r_last = index_ending_at(r, e.time + e.duration);
-    if (g_first > 0 && r_first > 0) {
-      deps.push_back({{e.robot, g_first}, {e.to, r_first - 1}, DependencyKind::handoff});
-      deps.push_back({{e.to, r_first}, {e.robot, g_first - 1}, DependencyKind::handoff});
-    }
+    // Where one's steps end at the hand-off (a giver with nothing after it), the other still waits for it.
+    const int g_arrives = index_ending_at(g, e.time), r_arrives = index_ending_at(r, e.time);
+    if (g_first >= 0 && r_arrives >= 0)
+      deps.push_back({{e.robot, g_first}, {e.to, r_arrives}, DependencyKind::handoff});
+    if (r_first >= 0 && g_arrives >= 0)
+      deps.push_back({{e.to, r_first}, {e.robot, g_arrives}, DependencyKind::handoff});
     if (e.duration > 0.0 && g_last >= 0 && r_last >= 0) {
       if (g_last + 1 < static_cast<int>(g.size()))
         deps.push_back({{e.robot, g_last + 1}, {e.to, r_last}, DependencyKind::handoff});
@@ -159,11 +220,9 @@ ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::ve
         deps.push_back({{e.to, r_last + 1}, {e.robot, g_last}, DependencyKind::handoff});
     }
   }
-  std::sort(deps.begin(), deps.end(), [](const Dependency& x, const Dependency& y) {
-    return std::tie(x.step.robot, x.step.step, x.after.robot, x.after.step, x.kind) <
-           std::tie(y.step.robot, y.step.step, y.after.robot, y.after.step, y.kind);
-  });
+  std::sort(deps.begin(), deps.end(), by_step);
   deps.erase(std::unique(deps.begin(), deps.end()), deps.end());
+  graph.crossings = crossings_of(deps, order.meetings, kept, turned);
   return graph;
 }
 

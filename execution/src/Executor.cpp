@@ -27,8 +27,9 @@ struct Window {
 
 class Simulation {
  public:
-  Simulation(const schedule::Schedule& schedule, const ExecutionGraph& graph, const Faults& faults, std::uint64_t seed)
-      : schedule_(schedule), graph_(graph), faults_(faults), lines_(detail::timelines_of(schedule)) {
+  Simulation(const schedule::Schedule& schedule, const ExecutionGraph& graph, const Faults& faults, std::uint64_t seed,
+             Policy policy)
+      : schedule_(schedule), graph_(graph), faults_(faults), policy_(policy), lines_(detail::timelines_of(schedule)) {
     const std::size_t n = graph.robots.size();
     if (n != schedule.robots.size()) throw UsageError("execute: the graph is of another schedule");
     prereqs_.resize(n);
@@ -41,15 +42,29 @@ class Simulation {
       times_[r].resize(graph.robots[r].size());
       begun_[r].assign(graph.robots[r].size(), 0);
     }
-    for (const auto& d : graph.dependencies) {
-      prereqs_[d.step.robot][d.step.step].push_back(d.after);
-      dependents_[d.after.robot][d.after.step].push_back(d.step);
+    // The graph's dependencies, then each crossing's turned order (not in force until it is turned).
+    deps_ = graph.dependencies;
+    active_.assign(deps_.size(), 1);
+    crossing_of_.assign(deps_.size(), -1);
+    for (std::size_t c = 0; c < graph.crossings.size(); ++c) {
+      for (const std::size_t i : graph.crossings[c].keep) crossing_of_.at(i) = static_cast<int>(c);
+      deps_.push_back(graph.crossings[c].turn);
+      active_.push_back(0);
+      crossing_of_.push_back(-1);
     }
+    turned_.assign(graph.crossings.size(), 0);
+    for (std::size_t i = 0; i < deps_.size(); ++i) {
+      prereqs_[deps_[i].step.robot][deps_[i].step.step].push_back(i);
+      dependents_[deps_[i].after.robot][deps_[i].after.step].push_back(i);
+    }
+    blocked_.assign(n, 0);
+    holds_.resize(n);
     robots_.resize(n);
     windows_.resize(n);
     for (const auto& b : faults.breakdowns) {
       if (b.robot < 0 || b.robot >= static_cast<int>(n)) throw UsageError("execute: a breakdown of no robot");
       windows_[b.robot].push_back({b.time, b.duration ? b.time + *b.duration : kInf});
+      if (policy_ == Policy::reorder) queue_.push({b.time, b.robot, 0, Happening::stopped});
     }
     for (auto& w : windows_)
       std::sort(w.begin(), w.end(), [](const Window& a, const Window& b) { return a.from < b.from; });
@@ -68,9 +83,13 @@ class Simulation {
         summary_.cut_short = true;
         break;
       }
-      const auto [t, r, s] = queue_.top();
+      const auto [t, r, s, what] = queue_.top();
       queue_.pop();
-      finish(r, s, t);
+      now_ = t;
+      if (what == Happening::finished)
+        finish(r, s, t);
+      else
+        stopped(r);
     }
     return result();
   }
@@ -117,29 +136,39 @@ class Simulation {
     return t;
   }
 
-  bool may_begin(int r, std::size_t s) const {
-    if (robots_[r].next != s || begun_[r][s]) return false;
-    for (const auto& p : prereqs_[r][s])
-      if (times_[p.robot][p.step].end < 0.0) return false;
-    return true;
+  bool done(const StepRef& step) const { return times_[step.robot][step.step].end >= 0.0; }
+  // A dependency in force that has not yet been met.
+  bool pending(std::size_t d) const { return active_[d] && !done(deps_[d].after); }
+
+  bool waits(int r, std::size_t s) const {
+    for (const std::size_t d : prereqs_[r][s])
+      if (pending(d)) return true;
+    return false;
   }
+
+  bool may_begin(int r, std::size_t s) const { return robots_[r].next == s && !begun_[r][s] && !waits(r, s); }
 
   // When the robot could begin step s, by its own clock and what it waits for.
   double earliest(int r, std::size_t s, double& waited_for_others) const {
     const Step& step = graph_.robots[r][s];
     const double own = std::max(robots_[r].ready, step.start);
     double others = own;
-    for (const auto& p : prereqs_[r][s]) others = std::max(others, times_[p.robot][p.step].end);
+    for (const std::size_t d : prereqs_[r][s])
+      if (active_[d]) others = std::max(others, times_[deps_[d].after.robot][deps_[d].after.step].end);
     waited_for_others = others - own;
     return others;
   }
 
   void try_begin(int r) {
     const std::size_t s = robots_[r].next;
-    if (s >= graph_.robots[r].size() || !may_begin(r, s)) return;
+    if (s >= graph_.robots[r].size() || begun_[r][s]) return;
+    if (policy_ == Policy::reorder && waits(r, s)) turn_for(r, s);
+    blocked_[r] = waits(r, s);
+    if (!may_begin(r, s)) return;
     const Step& step = graph_.robots[r][s];
     double waited = 0.0;
-    double start = earliest(r, s, waited);
+    // Never in the past: a turned crossing lets a robot go from when it was turned.
+    double start = std::max(earliest(r, s, waited), now_);
     // A hand-off begins for both its robots at once.
     int partner = -1;
     std::size_t ps = 0;
@@ -154,13 +183,13 @@ class Simulation {
         start = std::max(start, earliest(partner, ps, partner_waited));
       }
     }
+    // Leaving an instant hand-off: it happens once both are there, and not while its dock is closed.
+    const bool at_handoff = partner >= 0 || (step.event >= 0 && step.kind != StepKind::handoff);
     for (double before = -1.0; before != start;) {
       before = start;
       start = up_from(r, start);
-      if (partner >= 0) {
-        start = up_from(partner, start);
-        start = open_from(schedule_.events[step.event].placement, start);
-      }
+      if (partner >= 0) start = up_from(partner, start);
+      if (at_handoff) start = open_from(schedule_.events[step.event].placement, start);
     }
     if (!std::isfinite(start)) return;  // one of them is down for good: neither goes on
     begin(r, s, start, waited);
@@ -175,6 +204,7 @@ class Simulation {
     auto& robot = robots_[r];
     const Step& step = graph_.robots[r][s];
     begun_[r][s] = 1;
+    blocked_[r] = 0;
     times_[r][s].start = start;
     summary_.waiting_s += waited;
     knot(robot, {start, step.start});
@@ -182,7 +212,7 @@ class Simulation {
     if (step.kind != StepKind::stand) end = progress(r, step, start, step.kind == StepKind::move);
     if (!std::isfinite(end)) return;  // down for good on the way
     knot(robot, {end, step.end});
-    queue_.push({end, r, s});
+    queue_.push({end, r, s, Happening::finished});
   }
 
   // Moves (or stands, for a hand-off) through the step from `start` at the
@@ -215,6 +245,8 @@ class Simulation {
       if (to_stop <= to_breakdown) {
         const double at = sigma + offset;
         const double hold = robot.rng.uniform(faults_.delays->min, faults_.delays->max);
+        holds_[r].push_back({at, at + hold});
+        if (policy_ == Policy::reorder) queue_.push({at, r, 0, Happening::stopped});
         knot(robot, {at, sigma});
         offset += hold;
         knot(robot, {at + hold, sigma});
@@ -233,7 +265,132 @@ class Simulation {
     robots_[r].next = s + 1;
     robots_[r].ready = t;
     try_begin(r);
-    for (const auto& d : dependents_[r][s]) try_begin(d.robot);
+    for (const std::size_t d : dependents_[r][s]) try_begin(deps_[d].step.robot);
+  }
+
+  // Robot b has stopped (a delay or a breakdown): those waiting on it may now pass it.
+  void stopped(int b) {
+    for (std::size_t r = 0; r < robots_.size(); ++r) {
+      if (!blocked_[r]) continue;
+      const std::size_t s = robots_[r].next;
+      for (const std::size_t d : prereqs_[r][s])
+        if (pending(d) && deps_[d].after.robot == b) {
+          try_begin(static_cast<int>(r));
+          break;
+        }
+    }
+  }
+
+  // Policy reorder. Robot a waits at step s only on robots it follows at
+  // crossings they have not yet reached: turn those crossings round when
+  // each is worth it and the graph stays acyclic. The estimates use only
+  // what is known now: where each robot is, whether it is stopped, and for
+  // how long a stop lasts on average (a breakdown: until it is reported up).
+  void turn_for(int a, std::size_t s) {
+    std::vector<int> crossings;
+    for (const std::size_t d : prereqs_[a][s]) {
+      if (!pending(d)) continue;
+      const int c = crossing_of_[d];
+      if (c < 0 || turned_[c]) return;  // it waits on something that cannot be turned
+      const StepRef& turn = graph_.crossings[c].turn.step;
+      if (begun_[turn.robot][turn.step]) return;  // the other is at the crossing already
+      if (std::find(crossings.begin(), crossings.end(), c) == crossings.end()) crossings.push_back(c);
+    }
+    if (crossings.empty() || up_from(a, now_) > now_) return;
+    for (const int c : crossings)
+      if (!worth_turning(a, s, graph_.crossings[c])) return;
+    std::size_t turned = 0;
+    for (; turned < crossings.size(); ++turned) {
+      set_turned(crossings[turned], true);
+      if (closes_cycle(graph_.crossings[crossings[turned]])) break;
+    }
+    if (turned < crossings.size()) {
+      for (std::size_t i = 0; i <= turned; ++i) set_turned(crossings[i], false);
+      return;
+    }
+    summary_.reorders += static_cast<long>(crossings.size());
+  }
+
+  void set_turned(int c, bool on) {
+    for (const std::size_t i : graph_.crossings[c].keep) active_[i] = !on;
+    active_[graph_.dependencies.size() + static_cast<std::size_t>(c)] = on;
+    turned_[c] = on;
+  }
+
+  // Whether b, late for the crossing, is expected to get there only after
+  // a has left it, while a would wait for b under the kept order: then
+  // turning it costs b nothing and saves a its wait, as far as is known.
+  bool worth_turning(int a, std::size_t s, const Crossing& crossing) const {
+    const int b = crossing.first;
+    const auto& steps_a = graph_.robots[a];
+    const auto& steps_b = graph_.robots[b];
+    const double lag_a = std::max(now_, steps_a[s].start) - steps_a[s].start;
+    const double lag_b = now_ + expected_hold(b) - planned_time(b);
+    double wait_a = 0.0;  // kept: a passes once b has left every step a waits for
+    for (const std::size_t i : crossing.keep) {
+      const Dependency& d = graph_.dependencies[i];
+      if (done(d.after)) continue;
+      const double b_leaves = std::max(steps_b[d.after.step].end + lag_b, now_);
+      wait_a = std::max(wait_a, b_leaves - (steps_a[d.step.step].start + lag_a));
+    }
+    const double a_leaves = steps_a[crossing.turn.after.step].end + lag_a;
+    const double b_arrives = std::max(steps_b[crossing.turn.step.step].start + lag_b, now_);
+    constexpr double eps = 1e-9;
+    return wait_a > eps && a_leaves <= b_arrives + eps;
+  }
+
+  // Where robot r is in planned time now, by its clock.
+  double planned_time(int r) const {
+    const auto& knots = robots_[r].knots;
+    const auto it = std::upper_bound(knots.begin(), knots.end(), now_, [](double t, const Knot& k) { return t < k.t; });
+    if (it == knots.end()) return knots.back().sigma;
+    if (it == knots.begin()) return it->sigma;
+    const Knot& x = *(it - 1);
+    return x.sigma + (now_ - x.t) * (it->sigma - x.sigma) / (it->t - x.t);
+  }
+
+  // How much longer robot r is expected to stand still, as far as is known now.
+  double expected_hold(int r) const {
+    const double up = up_from(r, now_);
+    if (up > now_) return up - now_;  // a breakdown says when it is over, or that it is for good
+    for (const auto& h : holds_[r])
+      if (h.from <= now_ && now_ < h.until) {
+        // The rest of a stop uniform in [min, max] that has lasted e so far.
+        const double e = now_ - h.from;
+        return 0.5 * (std::max(faults_.delays->min, e) + faults_.delays->max) - e;
+      }
+    return 0.0;
+  }
+
+  // Whether, with `crossing` turned, its second robot cannot leave it
+  // before the first has entered it: a cycle. Followed from the second
+  // robot's last step there back through all it waits on, not yet done.
+  bool closes_cycle(const Crossing& crossing) {
+    constexpr long kMostSteps = 200000;  // so many to follow: not turned
+    const StepRef target = crossing.turn.step;
+    std::vector<long> reached(robots_.size(), -1);
+    std::vector<StepRef> todo{crossing.turn.after};
+    long followed = 0;
+    while (!todo.empty()) {
+      const StepRef at = todo.back();
+      todo.pop_back();
+      if (at.robot == target.robot && at.step >= target.step) return true;
+      const long from = std::max<long>(reached[at.robot] + 1, static_cast<long>(robots_[at.robot].next));
+      for (long s = from; s <= at.step; ++s) {
+        if (++followed > kMostSteps) return true;
+        for (const std::size_t d : prereqs_[at.robot][s])
+          if (pending(d)) todo.push_back(deps_[d].after);
+        const Step& step = graph_.robots[at.robot][s];
+        if (step.kind == StepKind::handoff && schedule_.events[step.event].time == step.start) {
+          const auto& e = schedule_.events[step.event];
+          const int partner = e.robot == at.robot ? e.to : e.robot;
+          const int ps = graph_.step_starting_at(partner, e.time);
+          if (ps >= 0) todo.push_back({partner, ps});  // they begin it together
+        }
+      }
+      reached[at.robot] = std::max<long>(reached[at.robot], at.step);
+    }
+    return false;
   }
 
   // The pose at planned time sigma, exactly a trajectory point's where it is one.
@@ -286,6 +443,22 @@ class Simulation {
     return steps.empty() && t == 0.0 ? 0.0 : -1.0;
   }
 
+  // An instant hand-off happens once both robots are there (each leaves
+  // only after the other has arrived) and its dock is open; -1 if it never did.
+  double instant_handoff_time(const schedule::ScheduleEvent& e) const {
+    double t = 0.0;
+    for (const int r : {e.robot, e.to}) {
+      const auto& steps = graph_.robots[r];
+      const auto it =
+          std::lower_bound(steps.begin(), steps.end(), e.time, [](const Step& x, double v) { return x.end < v; });
+      const double arrived =
+          it != steps.end() && it->end == e.time ? times_[r][it - steps.begin()].end : actual_time(r, e.time);
+      if (arrived < 0.0) return -1.0;
+      t = std::max(t, arrived);
+    }
+    return open_from(e.placement, t);
+  }
+
   bool down_for_good(int r) const {
     for (const auto& w : windows_[r])
       if (!std::isfinite(w.until)) return true;
@@ -301,8 +474,8 @@ class Simulation {
       const std::size_t s = robots_[r].next;
       if (s >= graph_.robots[r].size()) return -1;
       int next = -1;
-      for (const auto& p : prereqs_[r][s])
-        if (times_[p.robot][p.step].end < 0.0) next = p.robot;
+      for (const std::size_t d : prereqs_[r][s])
+        if (pending(d)) next = deps_[d].after.robot;
       const Step& step = graph_.robots[r][s];
       if (next < 0 && step.kind == StepKind::handoff) {
         const auto& e = schedule_.events[step.event];
@@ -316,6 +489,8 @@ class Simulation {
   Execution result() {
     Execution out;
     out.steps = times_;
+    for (std::size_t c = 0; c < turned_.size(); ++c)
+      if (turned_[c]) out.turned.push_back(static_cast<int>(c));
     const std::size_t n = robots_.size();
     for (std::size_t r = 0; r < n; ++r) out.executed.robots.push_back(executed_trajectory(static_cast<int>(r)));
     // Events that happened, by task: a payload's events are kept only when it was delivered.
@@ -324,7 +499,8 @@ class Simulation {
     std::vector<char> delivered(tasks, 0);
     std::vector<int> holder(tasks, -1);
     for (const auto& e : schedule_.events) {
-      const double t = actual_time(e.robot, e.time);
+      const double t = e.kind == schedule::EventKind::handoff && e.duration == 0.0 ? instant_handoff_time(e)
+                                                                                   : actual_time(e.robot, e.time);
       if (t < 0.0) continue;
       schedule::ScheduleEvent happened = e;
       happened.time = t;
@@ -392,14 +568,23 @@ class Simulation {
   const schedule::Schedule& schedule_;
   const ExecutionGraph& graph_;
   const Faults& faults_;
+  Policy policy_;
   std::vector<detail::Timeline> lines_;
-  std::vector<std::vector<std::vector<StepRef>>> prereqs_, dependents_;
+  std::vector<Dependency> deps_;  // the graph's, then each crossing's turned order
+  std::vector<char> active_;      // in force
+  std::vector<int> crossing_of_;  // the crossing whose order a dependency keeps, or -1
+  std::vector<char> turned_;      // by crossing
+  std::vector<std::vector<std::vector<std::size_t>>> prereqs_, dependents_;  // dependency indices by step
+  std::vector<char> blocked_;                                                // waits on others for its next step
+  std::vector<std::vector<Window>> holds_;                                   // each robot's stops by delays
+  double now_ = 0.0;
   std::vector<std::vector<StepTimes>> times_;
   std::vector<std::vector<char>> begun_;
   std::vector<RobotState> robots_;
   std::vector<std::vector<Window>> windows_;
-  using Ending = std::tuple<double, int, std::size_t>;
-  std::priority_queue<Ending, std::vector<Ending>, std::greater<>> queue_;
+  enum class Happening { finished, stopped };  // a step has ended; a robot has stopped (for reorder)
+  using Event = std::tuple<double, int, std::size_t, Happening>;
+  std::priority_queue<Event, std::vector<Event>, std::greater<>> queue_;
   std::vector<FaultRecord> faults_out_;
   ExecutionSummary summary_;
 };
@@ -418,9 +603,11 @@ const char* to_string(FaultKind kind) {
   return "?";
 }
 
+const char* to_string(Policy policy) { return policy == Policy::keep ? "keep" : "reorder"; }
+
 Execution execute(const schedule::Schedule& schedule, const ExecutionGraph& graph, const Faults& faults,
-                  std::uint64_t seed, const core::StopCondition& stop) {
-  return Simulation(schedule, graph, faults, seed).run(stop);
+                  std::uint64_t seed, Policy policy, const core::StopCondition& stop) {
+  return Simulation(schedule, graph, faults, seed, policy).run(stop);
 }
 
 }  // namespace itplan::execution

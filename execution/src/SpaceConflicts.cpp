@@ -24,6 +24,15 @@ struct Run {
   geometry::Pose2 pose;
 };
 
+// A run of `robot` from sample k to k_last in conflict with `after`'s
+// samples l_first..l, all before k.
+struct Found {
+  int robot;
+  long long k, k_last;
+  int after;
+  long long l_first, l;
+};
+
 struct Chunk {
   int robot;
   std::size_t first, last;  // runs [first, last)
@@ -61,7 +70,7 @@ class Finder {
     }
   }
 
-  std::vector<Precedence> precedences() {
+  SpaceOrder precedences() {
     std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
     for (std::size_t c = 0; c < chunks_.size(); ++c) {
       const Chunk& ch = chunks_[c];
@@ -86,7 +95,7 @@ class Finder {
           compare(b, a);
         }
     }
-    return staircase();
+    return order();
   }
 
  private:
@@ -109,7 +118,7 @@ class Finder {
   }
 
   // For each run of `a`, the latest sample of `b` before the run's first in
-  // conflict with it: a's robot waits there for b's.
+  // conflict with it (a's robot waits there for b's), and the earliest.
   void compare(const Chunk& a, const Chunk& b) {
     const auto& ra = runs_[a.robot];
     const auto& rb = runs_[b.robot];
@@ -123,40 +132,56 @@ class Finder {
       // Far from all of b's chunk: nothing to test.
       const double reach = ma.radius + 0.5 * h_ * ma.point_speed;
       if (p.x + reach < b.x0 || p.x - reach > b.x1 || p.y + reach < b.y0 || p.y - reach > b.y1) continue;
-      for (std::size_t j = b.last; j-- > b.first;) {
-        if (rb[j].lo >= k) continue;
+      auto conflict = [&](std::size_t j) {
         ++stats_.sample_pairs;
-        const double d =
-            geometry::footprint_separation(ma.footprint, p, ma.radius, mb.footprint, rb[j].pose, mb.radius, margin);
-        if (d > margin) continue;
+        return geometry::footprint_separation(ma.footprint, p, ma.radius, mb.footprint, rb[j].pose, mb.radius,
+                                              margin) <= margin;
+      };
+      for (std::size_t j = b.last; j-- > b.first;) {
+        if (rb[j].lo >= k || !conflict(j)) continue;
         if (rb[j].hi >= k) {
           ++stats_.plan_conflicts;  // b stands there while a arrives: the schedule is not clear
-        } else {
-          ++stats_.conflicts;
-          found_.push_back({a.robot, k, b.robot, rb[j].hi});
+          break;
         }
+        ++stats_.conflicts;
+        std::size_t first = b.first;
+        while (first < j && !conflict(first)) ++first;
+        found_.push_back({a.robot, k, ra[i].hi, b.robot, rb[first].lo, rb[j].hi});
         break;  // the latest conflict of this run: earlier ones are implied
       }
     }
   }
 
-  std::vector<Precedence> staircase() {
-    std::sort(found_.begin(), found_.end(), [](const Precedence& x, const Precedence& y) {
+  SpaceOrder order() {
+    std::sort(found_.begin(), found_.end(), [](const Found& x, const Found& y) {
       return std::tie(x.robot, x.after, x.k, x.l) < std::tie(y.robot, y.after, y.k, y.l);
     });
-    // A robot following another has a step of the staircase at every
-    // sample. Waiting at the first of a run of steps for the last one's l is
-    // safe and keeps the order (while that l is still before the first k),
-    // at the price of waiting up to kMergeSeconds of planned time sooner.
     const long long window = std::max(1LL, std::llround(kMergeSeconds / h_));
-    std::vector<Precedence> out;
-    for (const Precedence& p : found_) {
-      const bool same_pair = !out.empty() && out.back().robot == p.robot && out.back().after == p.after;
-      if (same_pair && p.l <= out.back().l) continue;  // implied by the wait before it
-      if (same_pair && (out.back().k == p.k || (p.k - out.back().k < window && p.l < out.back().k)))
-        out.back().l = p.l;
+    SpaceOrder out;
+    auto& meetings = out.meetings;
+    auto& stairs = out.precedences;
+    for (const Found& f : found_) {
+      if (meetings.empty() || meetings.back().robot != f.robot || meetings.back().after != f.after ||
+          f.k > meetings.back().kb + window) {
+        meetings.push_back({f.robot, f.after, f.k, f.k_last, f.l_first, f.l});
+      } else {
+        auto& m = meetings.back();
+        m.kb = std::max(m.kb, f.k_last);
+        m.la = std::min(m.la, f.l_first);
+        m.lb = std::max(m.lb, f.l);
+      }
+      // A robot following another has a step of the staircase at every
+      // sample. Waiting at the first of a run of steps for the last one's l
+      // is safe and keeps the order (while that l is still before the first
+      // k), at the price of waiting up to kMergeSeconds of planned time
+      // sooner. Within a meeting only: each meeting's order stands alone.
+      const int meeting = static_cast<int>(meetings.size()) - 1;
+      const bool same = !stairs.empty() && stairs.back().meeting == meeting;
+      if (same && f.l <= stairs.back().l) continue;  // implied by the wait before it
+      if (same && (stairs.back().k == f.k || (f.k - stairs.back().k < window && f.l < stairs.back().k)))
+        stairs.back().l = f.l;
       else
-        out.push_back(p);
+        stairs.push_back({f.robot, f.k, f.after, f.l, meeting});
     }
     return out;
   }
@@ -170,14 +195,17 @@ class Finder {
   double extent_ = 1.0, cell_ = 1.0;
   std::vector<std::vector<Run>> runs_;
   std::vector<Chunk> chunks_;
-  std::vector<Precedence> found_;
+  std::vector<Found> found_;
 };
 
 }  // namespace
 
-std::vector<Precedence> space_precedences(const std::vector<schedule::Trajectory>& robots,
-                                          const std::vector<schedule::Mover>& movers, double h,
-                                          ExecutionGraphStats& stats) {
+bool Meeting::turnable() const { return la > 0 && kb < kForever; }
+
+Precedence Meeting::turned() const { return {after, la, robot, kb, -1}; }
+
+SpaceOrder space_order(const std::vector<schedule::Trajectory>& robots, const std::vector<schedule::Mover>& movers,
+                       double h, ExecutionGraphStats& stats) {
   return Finder(robots, movers, h, stats).precedences();
 }
 

@@ -4,6 +4,7 @@
 #include <itplan/io/CsvField.hpp>
 #include <itplan/io/ExecutionJson.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 namespace itplan::io {
@@ -30,17 +31,30 @@ Json execution_json(const scenario::Scenario& s, const execution::ExecutionGraph
     }
     robots.push_back({{"robot", s.robots[r].name}, {"steps", steps}});
   }
+  auto dependency_json = [&](const execution::Dependency& d) {
+    return Json{{"robot", s.robots[d.step.robot].name},
+                {"step", d.step.step},
+                {"after", {{"robot", s.robots[d.after.robot].name}, {"step", d.after.step}}},
+                {"kind", execution::to_string(d.kind)}};
+  };
   Json deps = Json::array();
-  for (const auto& d : graph.dependencies)
-    deps.push_back({{"robot", s.robots[d.step.robot].name},
-                    {"step", d.step.step},
-                    {"after", {{"robot", s.robots[d.after.robot].name}, {"step", d.after.step}}},
-                    {"kind", execution::to_string(d.kind)}});
+  for (const auto& d : graph.dependencies) deps.push_back(dependency_json(d));
+  Json crossings = Json::array();
+  for (std::size_t c = 0; c < graph.crossings.size(); ++c) {
+    const auto& x = graph.crossings[c];
+    Json j = {{"first", s.robots[x.first].name},
+              {"second", s.robots[x.second].name},
+              {"keep", x.keep},
+              {"turn", dependency_json(x.turn)}};
+    if (run) j["turned"] = std::binary_search(run->turned.begin(), run->turned.end(), static_cast<int>(c));
+    crossings.push_back(j);
+  }
   const auto& st = graph.stats;
   return {{"time_step", graph.time_step},
           {"steps", graph.step_count()},
           {"robots", robots},
           {"dependencies", deps},
+          {"crossings", crossings},
           {"stats",
            {{"samples", st.samples},
             {"sample_pairs", st.sample_pairs},

@@ -45,7 +45,7 @@ std::string plan_with_execution(const scenario::Scenario& s, const planner::Plan
 }
 
 const std::vector<std::string>& execution_policies() {
-  static const std::vector<std::string> names{"keep"};
+  static const std::vector<std::string> names{"keep", "reorder"};
   return names;
 }
 
@@ -53,11 +53,12 @@ ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_t
                           const ExecuteRequest& request) {
   const auto& policies = execution_policies();
   if (std::find(policies.begin(), policies.end(), request.policy) == policies.end())
-    throw UsageError("there is no execution policy '" + request.policy + "' yet (there is: keep)");
+    throw UsageError("there is no execution policy '" + request.policy + "' yet (there are: keep, reorder)");
+  const auto policy = request.policy == "reorder" ? execution::Policy::reorder : execution::Policy::keep;
   const schedule::Schedule schedule = io::scenario_schedule_of(record, s);
   ExecutedPlan out;
   out.graph = execution_graph_of(s, schedule, time_step_of(s, plan_text));
-  out.run = execution::execute(schedule, out.graph, request.faults, request.seed, request.stop);
+  out.run = execution::execute(schedule, out.graph, request.faults, request.seed, policy, request.stop);
   out.plan_json = io::executed_plan_json(plan_text, s, out.graph, out.run);
   out.faults_csv = io::faults_csv(s, out.run);
   out.summary_json = io::execution_summary_json(s, record.tasks, out.run, request.policy);

@@ -1,11 +1,14 @@
 // `itplan execute` and `itplan plan --execution` as a user runs them: the
 // executed history checked by the independent checker, no faults giving the
 // plan back, a robot down for good naming its payload (exit 1), bad fault
-// options refused with what was expected and nothing written (exit 2).
+// options refused with what was expected and nothing written (exit 2), and
+// a fleet's crossings turned round by the default policy, reorder.
 #include "support/Command.hpp"
+#include "support/FleetWorld.hpp"
 #include "support/PlanChecker.hpp"
 
 #include <itplan/io/ScenarioLoader.hpp>
+#include <itplan/io/ScenarioWriter.hpp>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -48,7 +51,7 @@ TEST(CliExecute, PlanExecutionWritesTheGraphEveryStepOfWhichThePlanKeeps) {
 TEST(CliExecute, DelaysAndABreakdownGiveAHistoryTheCheckerAcceptsTheSameWayEveryTime) {
   const fs::path a = fresh_temp_dir("execute-a"), b = fresh_temp_dir("execute-b");
   const std::string args = "execute " + (harbour_plan() / "plan.json").string() + " --scenario " + kHarbour +
-                           " --delays 0.05:1:30 --breakdown boat1@20:40 --close 0@5:15 --seed 3 --out ";
+                           " --delays 0.05:1:30 --breakdown boat1@20:40 --close 0@5:15 --seed 3 --policy keep --out ";
   const CommandRun r = itplan(args + a.string());
   ASSERT_EQ(r.status, 0) << r.out << r.err;
   EXPECT_NE(r.out.find("policy keep: delivered 2 of 2 payloads"), std::string::npos) << r.out;
@@ -99,6 +102,44 @@ TEST(CliExecute, ARobotDownForGoodWithAPayloadIsNamedAndTheRunExitsOne) {
     }
   }
   EXPECT_TRUE(check_file(dir / "plan.json").ok());
+}
+
+TEST(CliExecute, TheDefaultPolicyReorderTurnsAFleetsCrossingsRoundAndTheCheckerAcceptsIt) {
+  const fs::path dir = fresh_temp_dir("execute-fleet");
+  const fs::path scenario = write_temp(
+      "execute-fleet.yaml", io::scenario_yaml(bench::fleet_world(
+                                {.robots = 30, .payloads = 8, .samples_per_island = 250, .layout_seed = 5})));
+  const fs::path planned = dir / "planned";
+  const CommandRun p = itplan("plan " + scenario.string() + " --out " + planned.string() + " --execution --seed 7");
+  ASSERT_EQ(p.status, 0) << p.err;
+  const auto plan = nlohmann::json::parse(slurp(planned / "plan.json"));
+  const auto& crossings = plan["execution"]["crossings"];
+  ASSERT_FALSE(crossings.empty());
+  for (const auto& x : crossings) {
+    EXPECT_EQ(x["turn"]["robot"], x["first"]);
+    EXPECT_EQ(x["turn"]["after"]["robot"], x["second"]);
+    for (const auto& i : x["keep"])
+      EXPECT_EQ(plan["execution"]["dependencies"][i.get<std::size_t>()]["robot"], x["second"]);
+  }
+  const io::LoadedScenario loaded = io::load_scenario_file(scenario);
+  long reorders = 0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    const fs::path out = dir / ("run" + std::to_string(seed));
+    const CommandRun r = itplan("execute " + (planned / "plan.json").string() + " --scenario " + scenario.string() +
+                                " --delays 0.02:1:60 --seed " + std::to_string(seed) + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("policy reorder:"), std::string::npos) << r.out;
+    const auto history = nlohmann::json::parse(slurp(out / "plan.json"));
+    const CheckReport report = check_plan(loaded.scenario, loaded.free_spaces, history);
+    EXPECT_TRUE(report.ok()) << "seed " << seed << ": " << report.str();
+    const auto summary = nlohmann::json::parse(slurp(out / "summary.json"));
+    EXPECT_EQ(summary["policy"], "reorder");
+    long turned = 0;
+    for (const auto& x : history["execution"]["crossings"]) turned += x["turned"].get<bool>();
+    EXPECT_EQ(turned, summary["reorders"].get<long>());
+    reorders += turned;
+  }
+  EXPECT_GT(reorders, 0);
 }
 
 TEST(CliExecute, BadFaultOptionsSayWhatWasExpectedAndWriteNothing) {

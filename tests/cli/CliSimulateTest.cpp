@@ -1,5 +1,6 @@
 // `itplan simulate` as a user runs it: a stream of payloads, the executed
-// history checked by the independent checker, arrivals files' errors located.
+// history checked by the independent checker, under faults too, arrivals
+// files' errors located.
 #include "support/Command.hpp"
 #include "support/PlanChecker.hpp"
 #include "support/PlanJson.hpp"
@@ -53,6 +54,44 @@ TEST(CliSimulate, APoissonStreamIsDeliveredAndTheHistoryChecks) {
   ASSERT_EQ(replay.status, 0) << replay.err;
   EXPECT_EQ(untimed(nlohmann::json::parse(slurp(again / "plan.json"))), untimed(plan));
   EXPECT_EQ(slurp(again / "tasks.jsonl"), slurp(dir / "tasks.jsonl"));
+}
+
+TEST(CliSimulate, FaultsDelayTheStreamItsHistoryChecksAndBadFaultsWriteNothing) {
+  const std::string river = kExamples + "river.yaml";
+  const std::string stream = " --rate 3 --payloads 5 --seed 4";
+  const fs::path planned = fresh_temp_dir("simulate-unfaulted"), dir = fresh_temp_dir("simulate-faults");
+  ASSERT_EQ(itplan("simulate " + river + " --out " + planned.string() + stream).status, 0);
+  const CommandRun r =
+      itplan("simulate " + river + " --out " + dir.string() + stream + " --delays 0.05:1:30 --breakdown boat1@20:40");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("delivered 5 of 5 payloads"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("policy reorder:"), std::string::npos) << r.out;
+  const CheckReport report = check_history(river, dir);
+  EXPECT_TRUE(report.ok()) << report.str();
+  EXPECT_NE(slurp(dir / "faults.csv").find("boat1,breakdown,20,60,"), std::string::npos);
+  const auto summary = nlohmann::json::parse(slurp(dir / "summary.json"));
+  EXPECT_EQ(summary["execution"]["policy"], "reorder");
+  EXPECT_EQ(summary["execution"]["breakdowns"], 1);
+  EXPECT_GT(summary["execution"]["executed_makespan"].get<double>(),
+            summary["execution"]["planned_makespan"].get<double>());
+  // Nothing happens sooner than the session planned it; the stream's figures are what happened.
+  const auto before = nlohmann::json::parse(slurp(planned / "plan.json"));
+  const auto after = nlohmann::json::parse(slurp(dir / "plan.json"));
+  ASSERT_EQ(after["tasks"].size(), before["tasks"].size());
+  double span = 0.0;
+  for (std::size_t i = 0; i < after["tasks"].size(); ++i) {
+    EXPECT_GE(after["tasks"][i]["delivered"].get<double>(), before["tasks"][i]["delivered"].get<double>());
+    span = std::max(span, after["tasks"][i]["delivered"].get<double>());
+  }
+  EXPECT_EQ(summary["span_s"].get<double>(), span);
+  EXPECT_TRUE(after.contains("execution"));
+  EXPECT_FALSE(fs::exists(planned / "faults.csv"));
+
+  const fs::path bad = fresh_temp_dir("simulate-bad-faults");
+  const CommandRun b = itplan("simulate " + river + " --out " + bad.string() + stream + " --breakdown nobody@3");
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("--breakdown: 'nobody@3': the scenario has no robot nobody"), std::string::npos) << b.err;
+  EXPECT_FALSE(fs::exists(bad / "plan.json"));
 }
 
 TEST(CliSimulate, AnArrivalsFileErrorIsLocatedAndNothingIsWritten) {

@@ -24,9 +24,9 @@ struct Executed {
 };
 
 inline Executed execute_plan(const Planned& p, const execution::ExecutionGraph& graph, const execution::Faults& faults,
-                             std::uint64_t seed) {
+                             std::uint64_t seed, execution::Policy policy = execution::Policy::keep) {
   Executed e;
-  e.run = execution::execute(p.result.schedule, graph, faults, seed);
+  e.run = execution::execute(p.result.schedule, graph, faults, seed, policy);
   e.json = nlohmann::json::parse(io::executed_plan_json(p.text, p.loaded.scenario, graph, e.run));
   e.check = check_plan(p.loaded.scenario, p.loaded.free_spaces, e.json);
   return e;

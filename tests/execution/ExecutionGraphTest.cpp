@@ -1,7 +1,7 @@
 // The execution graph of planned schedules: steps that tile each trajectory,
 // dependencies that the plan itself keeps (what is waited for ends no later
-// than the wait), none at one time (the schedule is clear), and hand-offs
-// whose robots meet.
+// than the wait), none at one time (the schedule is clear), hand-offs
+// whose robots meet, and crossings whose order may be turned round.
 #include "execution/Executing.hpp"
 
 #include "support/FleetWorld.hpp"
@@ -39,6 +39,23 @@ void expect_well_formed(const schedule::Schedule& schedule, const execution::Exe
     EXPECT_LE(awaited.end, waiting.start) << "the plan breaks its own dependency";
   }
   EXPECT_EQ(g.stats.plan_conflicts, 0);
+  // A crossing: the second robot's steps wait on the first's, by
+  // dependencies of its own; turned, one of the first's waits on the second.
+  std::vector<int> owner(g.dependencies.size(), -1);
+  for (std::size_t c = 0; c < g.crossings.size(); ++c) {
+    const auto& x = g.crossings[c];
+    ASSERT_FALSE(x.keep.empty());
+    EXPECT_EQ(x.turn.step.robot, x.first);
+    EXPECT_EQ(x.turn.after.robot, x.second);
+    for (const std::size_t i : x.keep) {
+      const auto& d = g.dependencies.at(i);
+      EXPECT_EQ(d.kind, execution::DependencyKind::space);
+      EXPECT_EQ(d.step.robot, x.second);
+      EXPECT_EQ(d.after.robot, x.first);
+      EXPECT_EQ(owner[i], -1) << "two crossings share a dependency";
+      owner[i] = static_cast<int>(c);
+    }
+  }
 }
 
 TEST(ExecutionGraph, AHarbourPlansStepsThatTileEveryTrajectoryAndDependenciesThePlanKeeps) {
@@ -75,11 +92,17 @@ TEST(ExecutionGraph, AFleetOfFiftyHasSpaceDependenciesFoundWithoutComparingAllPa
   long space = 0;
   for (const auto& d : g.dependencies) space += d.kind == execution::DependencyKind::space;
   EXPECT_GT(space, 0);
+  EXPECT_FALSE(g.crossings.empty());
   // The hash compares samples that come near each other, not every sample with every other.
   EXPECT_LT(g.stats.sample_pairs, g.stats.samples * g.stats.samples / 50);
   // The same schedule, the same graph.
   const auto again = graph_of(p);
   EXPECT_EQ(again.dependencies, g.dependencies);
+  ASSERT_EQ(again.crossings.size(), g.crossings.size());
+  for (std::size_t c = 0; c < g.crossings.size(); ++c) {
+    EXPECT_EQ(again.crossings[c].keep, g.crossings[c].keep);
+    EXPECT_EQ(again.crossings[c].turn, g.crossings[c].turn);
+  }
 }
 
 }  // namespace

@@ -1,8 +1,9 @@
-// Executing planned schedules by their execution graphs (policy keep): with
-// no faults the plan itself; with random stops, breakdowns and closures a
-// history the independent checker accepts, every robot where it was meant
-// to end, no deadlock; a late giver's receiver waits; a payload on a robot
-// down for good is stranded, named.
+// Executing planned schedules by their execution graphs (policies keep and
+// reorder): with no faults the plan itself; with random stops, breakdowns
+// and closures a history the independent checker accepts, every robot where
+// it was meant to end, no deadlock; a late giver's receiver waits; a payload
+// on a robot down for good is stranded, named; a robot late for a crossing
+// is passed by the one that waited for it.
 #include "execution/Executing.hpp"
 
 #include "support/FleetWorld.hpp"
@@ -35,10 +36,13 @@ void expect_ends_as_planned(const schedule::Schedule& planned, const schedule::S
 }
 
 TEST(Executor, WithNoFaultsTheExecutedScheduleIsThePlannedOne) {
-  for (const Planned* p : {&harbour(), &fleet()}) {
+  for (const auto& [p, policy] :
+       {std::pair{&harbour(), execution::Policy::keep}, std::pair{&fleet(), execution::Policy::keep},
+        std::pair{&fleet(), execution::Policy::reorder}}) {
     ASSERT_EQ(p->result.status, planner::Status::solved);
     const auto g = graph_of(*p);
-    const Executed e = execute_plan(*p, g, {}, 1);
+    const Executed e = execute_plan(*p, g, {}, 1, policy);
+    EXPECT_EQ(e.run.summary.reorders, 0);
     const auto& a = p->result.schedule;
     const auto& b = e.run.executed;
     for (std::size_t r = 0; r < a.robots.size(); ++r) {
@@ -59,11 +63,12 @@ TEST(Executor, WithNoFaultsTheExecutedScheduleIsThePlannedOne) {
 TEST(Executor, AFleetStoppedAtRandomStaysClearOfItselfAndDeliversEverything) {
   const Planned& p = fleet();
   const auto g = graph_of(p);
-  long delays = 0;
-  for (const std::uint64_t seed : {1u, 2u, 3u}) {
+  long delays = 0, reorders = 0;
+  for (const std::uint64_t seed : {1u, 2u, 3u, 4u}) {
     execution::Faults faults;
     faults.delays = execution::Delays{0.02, 1.0, 60.0};
-    const Executed e = execute_plan(p, g, faults, seed);
+    const auto policy = seed % 2 ? execution::Policy::keep : execution::Policy::reorder;
+    const Executed e = execute_plan(p, g, faults, seed, policy);
     EXPECT_TRUE(e.check.ok()) << "seed " << seed << ": " << e.check.str();
     EXPECT_EQ(e.run.summary.deadlocked, 0);
     EXPECT_EQ(e.run.summary.delivered, e.run.summary.payloads);
@@ -71,11 +76,17 @@ TEST(Executor, AFleetStoppedAtRandomStaysClearOfItselfAndDeliversEverything) {
     expect_ends_as_planned(p.result.schedule, e.run.executed);
     delays += e.run.summary.delays;
     // The same seed, the same execution.
-    const auto again = execution::execute(p.result.schedule, g, faults, seed);
+    const auto again = execution::execute(p.result.schedule, g, faults, seed, policy);
     EXPECT_EQ(again.executed.makespan, e.run.executed.makespan);
     EXPECT_EQ(again.summary.delays, e.run.summary.delays);
+    EXPECT_EQ(again.turned, e.run.turned);
+    reorders += e.run.summary.reorders;
+    if (policy == execution::Policy::keep) {
+      EXPECT_EQ(e.run.summary.reorders, 0);
+    }
   }
   EXPECT_GT(delays, 10);
+  EXPECT_GT(reorders, 0);
 }
 
 TEST(Executor, AGiverLateForItsHandOffIsWaitedForAndTheHandOffStillHappens) {
@@ -141,8 +152,39 @@ TEST(Executor, AClosedDockHoldsItsHandOffUntilItOpens) {
   EXPECT_EQ(e.run.faults[0].kind, execution::FaultKind::closure);
 }
 
-// Random rivers and yards, random stops of 1 to 60 s: the checker accepts
-// the executed history, every payload arrives, every robot ends where planned.
+TEST(Executor, ReorderLetsTheRobotThatWaitedPassOneLateForTheCrossing) {
+  const Planned& p = fleet();
+  const auto g = graph_of(p);
+  ASSERT_FALSE(g.crossings.empty());
+  int passed = 0;
+  for (std::size_t c = 0; c < g.crossings.size() && passed < 3; ++c) {
+    const auto& x = g.crossings[c];
+    // The robot meant to cross first breaks down for 90 s just before it gets there.
+    execution::Faults faults;
+    faults.breakdowns.push_back({x.first, std::max(0.0, g.robots[x.first][x.turn.step.step].start - 0.5), 90.0});
+    const Executed keep = execute_plan(p, g, faults, 1, execution::Policy::keep);
+    const Executed reorder = execute_plan(p, g, faults, 1, execution::Policy::reorder);
+    EXPECT_TRUE(reorder.check.ok()) << "crossing " << c << ": " << reorder.check.str();
+    EXPECT_EQ(reorder.run.summary.deadlocked, 0);
+    EXPECT_EQ(reorder.run.summary.delivered, reorder.run.summary.payloads);
+    EXPECT_EQ(reorder.run.summary.reorders, static_cast<long>(reorder.run.turned.size()));
+    if (std::find(reorder.run.turned.begin(), reorder.run.turned.end(), static_cast<int>(c)) ==
+        reorder.run.turned.end())
+      continue;  // it did not wait for it, or could not pass it
+    ++passed;
+    // It left the crossing sooner, and the late robot entered it after it had left.
+    const std::size_t leaves = static_cast<std::size_t>(x.turn.after.step);
+    const std::size_t enters = static_cast<std::size_t>(x.turn.step.step);
+    EXPECT_LT(reorder.run.steps[x.second][leaves].end, keep.run.steps[x.second][leaves].end) << "crossing " << c;
+    EXPECT_GE(reorder.run.steps[x.first][enters].start, reorder.run.steps[x.second][leaves].end);
+    EXPECT_LE(reorder.run.summary.executed_makespan, keep.run.summary.executed_makespan + 1e-9);
+  }
+  EXPECT_EQ(passed, 3);
+}
+
+// Random rivers and yards, random stops of 1 to 60 s, either policy: the
+// checker accepts the executed history, every payload arrives, every robot
+// ends where planned.
 RC_SOLVED_PROP(ExecutorProperty, RandomStopsOnRandomWorldsKeepEveryHistoryClear) {
   const std::string yaml = *rc::gen::inRange(0, 2) == 0 ? random_river() : random_yard();
   const Planned p = plan_scenario(yaml);
@@ -155,8 +197,11 @@ RC_SOLVED_PROP(ExecutorProperty, RandomStopsOnRandomWorldsKeepEveryHistoryClear)
   if (*rc::gen::inRange(0, 2) == 0)
     faults.breakdowns.push_back({*rc::gen::inRange(0, robots), static_cast<double>(*rc::gen::inRange(0, 60)),
                                  static_cast<double>(*rc::gen::inRange(1, 90))});
-  const Executed e = execute_plan(p, g, faults, *rc::gen::inRange<std::uint64_t>(1, 1000));
-  if (!e.check.ok()) RC_FAIL("the checker refuses the executed history:" + e.check.str());
+  const auto policy = *rc::gen::element(execution::Policy::keep, execution::Policy::reorder);
+  const Executed e = execute_plan(p, g, faults, *rc::gen::inRange<std::uint64_t>(1, 1000), policy);
+  if (!e.check.ok())
+    RC_FAIL(std::string("the checker refuses the executed history (") + execution::to_string(policy) +
+            "):" + e.check.str());
   RC_ASSERT(e.run.summary.deadlocked == 0L);
   RC_ASSERT(e.run.summary.delivered == e.run.summary.payloads);
   for (std::size_t r = 0; r < p.result.schedule.robots.size(); ++r)

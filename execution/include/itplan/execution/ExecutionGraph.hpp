@@ -20,6 +20,10 @@
 // hand-off's two robots meet: neither begins it before the other has
 // arrived, and neither leaves before the other has done it.
 //
+// The conflicts of two robots in one place (runs of samples no more than
+// half a second apart) form a crossing; the staircase is built within each,
+// so that its order may be turned round alone (Executor.hpp, `reorder`).
+//
 // Built with a spatial hash of the samples, a chunk of them at a time, and
 // only the conflicts that raise F (the staircase) become dependencies; a
 // robot following another would wait at every sample, so a wait stands in
@@ -43,7 +47,7 @@ const char* to_string(StepKind kind);
 struct Step {
   double start = 0.0, end = 0.0;
   StepKind kind = StepKind::stand;
-  int event = -1;  // hand-off steps: the schedule event
+  int event = -1;  // hand-off steps, and the step leaving an instant hand-off: the schedule event
 };
 
 enum class DependencyKind { space, handoff };
@@ -61,6 +65,18 @@ struct Dependency {
   friend bool operator==(const Dependency&, const Dependency&) = default;
 };
 
+// Where two robots pass the same place: `second` follows `first` there in
+// the plan, by the space dependencies `keep`. The order may be turned
+// round by dropping them for the one dependency `turn`: first's step
+// before it reaches the place waits until second has left it all, so every
+// conflict of the place is kept apart the other way. Only crossings that
+// can be turned are listed, each with dependencies no other one shares.
+struct Crossing {
+  int first = -1, second = -1;    // robots
+  std::vector<std::size_t> keep;  // indices into ExecutionGraph::dependencies, second's steps after first's
+  Dependency turn;                // first's step after second's
+};
+
 struct ExecutionGraphStats {
   long samples = 0;         // robot poses sampled (a standing run counts once)
   long sample_pairs = 0;    // pairs of samples whose distance was computed
@@ -72,6 +88,7 @@ struct ExecutionGraph {
   double time_step = 0.0;                 // h, the schedule's grid
   std::vector<std::vector<Step>> robots;  // per robot, in time order, from 0 to its last planned time
   std::vector<Dependency> dependencies;   // by step, then by what it waits for
+  std::vector<Crossing> crossings;        // by second, then first, then the first keep dependency
   ExecutionGraphStats stats;
 
   std::size_t step_count() const;

@@ -1,9 +1,8 @@
 // Executing a schedule by its execution graph under faults: a
 // discrete-event simulation of the fleet (docs/formats.md section 11).
-// Policy `keep`: every step begins once all it depends on have finished,
-// and never before its planned start; the order at every crossing and
-// hand-off is the schedule's. A robot stopped by a delay or a breakdown
-// holds back only the steps that depend on it.
+// Every step begins once all it depends on (in force) have finished, and
+// never before its planned start. A robot stopped by a delay or a
+// breakdown holds back only the steps that depend on it.
 // Not in the paper: executing its schedules when robots do not keep time.
 #pragma once
 
@@ -17,6 +16,19 @@
 #include <vector>
 
 namespace itplan::execution {
+
+// keep: the order at every crossing and hand-off is the schedule's (the
+// reference). reorder: a robot that waits at a crossing for one that has
+// not reached it yet goes first (ExecutionGraph's Crossing turned round)
+// when the late one is expected to get there only after it has left, and
+// the graph of what is still to do stays acyclic; the estimate knows where
+// each robot is, whether it is stopped, a stop's average length and when a
+// breakdown is over, not the future. Both are collision-free and
+// deadlock-free under any delays: every order kept or turned keeps each
+// conflict of the crossing apart, and an acyclic graph always has a step
+// that can go.
+enum class Policy { keep, reorder };
+const char* to_string(Policy policy);
 
 enum class FaultKind { delay, breakdown, closure };
 const char* to_string(FaultKind kind);
@@ -63,6 +75,7 @@ struct Execution {
   std::vector<std::vector<StepTimes>> steps;  // per robot and step of the graph
   std::vector<FaultRecord> faults;            // in time order
   std::vector<Undelivered> undelivered;       // by task
+  std::vector<int> turned;                    // the crossings turned round (reorder), in index order
   ExecutionSummary summary;
 };
 
@@ -71,6 +84,6 @@ struct Execution {
 // the planned one.
 // `stop` ends it early (ExecutionSummary::cut_short): what had not happened by then is not done.
 Execution execute(const schedule::Schedule& schedule, const ExecutionGraph& graph, const Faults& faults,
-                  std::uint64_t seed, const core::StopCondition& stop = {});
+                  std::uint64_t seed, Policy policy = Policy::reorder, const core::StopCondition& stop = {});
 
 }  // namespace itplan::execution

@@ -25,12 +25,14 @@ execution::ExecutionGraph execution_graph_of(const scenario::Scenario& s, const 
 std::string plan_with_execution(const scenario::Scenario& s, const planner::PlanResult& result,
                                 const std::string& plan_text);
 
-// The policies, by name; "keep" is the one there is so far.
+// The policies, by name: "keep", "reorder".
 const std::vector<std::string>& execution_policies();
+// "reorder": never behind keep on the mean makespan in docs/performance.md's runs.
+inline constexpr const char* kDefaultExecutionPolicy = "reorder";
 
 struct ExecuteRequest {
   execution::Faults faults;
-  std::string policy = "keep";
+  std::string policy = kDefaultExecutionPolicy;
   std::uint64_t seed = 1;
   core::StopCondition stop;  // the executed history ends where it ran out (ExecutionSummary::cut_short)
 };

@@ -1,0 +1,26 @@
+// `itplan simulate` with fault options (docs/formats.md section 11): the
+// session plans the stream as it comes, knowing nothing of the faults; its
+// history is then executed by its execution graph under them, and the
+// stream's figures are those of what happened.
+#pragma once
+
+#include <itplan/run/Execute.hpp>
+#include <itplan/run/Simulation.hpp>
+
+#include <string>
+#include <vector>
+
+namespace itplan::run {
+
+struct SimulationUnderFaults {
+  ExecutedPlan executed;         // plan.json (the executed history), faults.csv
+  std::vector<ArrivalRow> rows;  // arrivals.csv: pickups, deliveries and service times as they happened
+  SimulationSummary summary;     // of those rows
+  std::string summary_json;      // summary.json: the stream's figures, with the execution's under "execution"
+};
+
+// `s` is the scenario with the stream's tasks (what plan.json names).
+SimulationUnderFaults execute_simulation(const scenario::Scenario& s, const Simulation& sim, std::uint64_t seed,
+                                         const ExecuteRequest& request);
+
+}  // namespace itplan::run
