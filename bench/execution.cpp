@@ -22,6 +22,7 @@
 // Usage: itplan_bench_execution [--runs N]  (seeded runs in all, spread over the worlds; default 1000)
 //                               [--sizes 25x6,50x10,100x20,250x50,1000x200]  (archipelago fleets)
 //                               [--layout SEED]  (the archipelagos' layout; default 21)
+//                               [--rivers 0|1]  (the two river worlds too; default 1)
 //                               [--out DIR]  (DIR/execution.csv, one row a run)
 #include "Help.hpp"
 
@@ -46,6 +47,8 @@
 #include <fstream>
 #include <string>
 #include <vector>
+
+#include <sys/resource.h>
 
 using namespace itplan;
 
@@ -78,7 +81,7 @@ struct Tally {
   double mean(int policy) const { return runs ? loss[policy].sum / static_cast<double>(runs) : 0.0; }
 };
 
-std::vector<World> worlds_of(const std::string& sizes, std::uint64_t layout) {
+std::vector<World> worlds_of(const std::string& sizes, std::uint64_t layout, bool rivers) {
   std::vector<World> out;
   std::size_t from = 0;
   while (from < sizes.size()) {
@@ -90,6 +93,7 @@ std::vector<World> worlds_of(const std::string& sizes, std::uint64_t layout) {
                          {.robots = robots, .payloads = payloads, .samples_per_island = 250, .layout_seed = layout})});
     from = comma + 1;
   }
+  if (!rivers) return out;
   for (const auto& [trucks, boats, tasks] : {std::tuple{6, 3, 4}, std::tuple{15, 6, 10}}) {
     scenario::Scenario s =
         bench::large_world(2500, {.trucks_per_bank = trucks, .boats = boats, .tasks = tasks, .docks_per_bank = 4});
@@ -121,13 +125,15 @@ int main(int argc, char** argv) {
   long total_runs = 1000;
   std::string sizes = "25x6,50x10,100x20,250x50,1000x200", out_dir;
   std::uint64_t layout = 21;
+  bool rivers = true;
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--runs")) total_runs = std::atol(argv[i + 1]);
     if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
     if (!std::strcmp(argv[i], "--layout")) layout = std::strtoull(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--rivers")) rivers = std::atoi(argv[i + 1]) != 0;
   }
-  const std::vector<World> worlds = worlds_of(sizes, layout);
+  const std::vector<World> worlds = worlds_of(sizes, layout, rivers);
   // Runs spread as 1 / robots: small fleets many times, the largest a few.
   double weight = 0.0;
   for (const auto& w : worlds) weight += 1.0 / static_cast<double>(w.scenario.robots.size());
@@ -271,5 +277,8 @@ int main(int argc, char** argv) {
       else
         std::printf("%14s\n", "none arrived");
     }
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("\npeak memory: %.0f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
   return all_collisions + all_problems + all_deadlocks == 0 ? 0 : 1;
 }

@@ -435,12 +435,15 @@ class Simulation {
   // When the robot came to planned time t: the start of its step there, else the end of the one ending there.
   double actual_time(int r, double t) const {
     if (r < 0) return -1.0;
+    if (const int s = graph_.step_starting_at(r, t); s >= 0) return times_[r][s].start;
+    if (const int s = step_ending_at(r, t); s >= 0) return times_[r][s].end;
+    return graph_.robots[r].empty() && t == 0.0 ? 0.0 : -1.0;
+  }
+
+  int step_ending_at(int r, double t) const {
     const auto& steps = graph_.robots[r];
-    for (std::size_t s = 0; s < steps.size(); ++s) {
-      if (steps[s].start == t) return times_[r][s].start;
-      if (steps[s].end == t && (s + 1 == steps.size() || steps[s + 1].start != t)) return times_[r][s].end;
-    }
-    return steps.empty() && t == 0.0 ? 0.0 : -1.0;
+    const auto it = std::lower_bound(steps.begin(), steps.end(), t, [](const Step& x, double v) { return x.end < v; });
+    return it != steps.end() && it->end == t ? static_cast<int>(it - steps.begin()) : -1;
   }
 
   // An instant hand-off happens once both robots are there (each leaves
@@ -448,11 +451,8 @@ class Simulation {
   double instant_handoff_time(const schedule::ScheduleEvent& e) const {
     double t = 0.0;
     for (const int r : {e.robot, e.to}) {
-      const auto& steps = graph_.robots[r];
-      const auto it =
-          std::lower_bound(steps.begin(), steps.end(), e.time, [](const Step& x, double v) { return x.end < v; });
-      const double arrived =
-          it != steps.end() && it->end == e.time ? times_[r][it - steps.begin()].end : actual_time(r, e.time);
+      const int s = step_ending_at(r, e.time);
+      const double arrived = s >= 0 ? times_[r][s].end : actual_time(r, e.time);
       if (arrived < 0.0) return -1.0;
       t = std::max(t, arrived);
     }
@@ -497,10 +497,11 @@ class Simulation {
     const std::size_t tasks = task_count();
     std::vector<std::vector<schedule::ScheduleEvent>> by_task(tasks);
     std::vector<char> delivered(tasks, 0);
-    std::vector<int> holder(tasks, -1);
+    std::vector<int> holder(tasks, -1), first_robot(tasks, -1);
     for (const auto& e : schedule_.events) {
       const double t = e.kind == schedule::EventKind::handoff && e.duration == 0.0 ? instant_handoff_time(e)
                                                                                    : actual_time(e.robot, e.time);
+      if (first_robot[e.task] < 0) first_robot[e.task] = e.robot;
       if (t < 0.0) continue;
       schedule::ScheduleEvent happened = e;
       happened.time = t;
@@ -525,9 +526,7 @@ class Simulation {
           if (!std::isfinite(w.until)) u.since = w.from;
       } else {
         // Who holds it, or who was to pick it up, waits on whom.
-        int robot = u.robot;
-        for (const auto& e : schedule_.events)
-          if (robot < 0 && e.task == static_cast<int>(k)) robot = e.robot;
+        const int robot = u.robot >= 0 ? u.robot : first_robot[k];
         if (robot >= 0) u.waits_on = waits_on(robot);
       }
       out.undelivered.push_back(u);

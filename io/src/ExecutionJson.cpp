@@ -94,14 +94,12 @@ std::string executed_plan_json(const std::string& plan_text, const scenario::Sce
   const std::vector<std::string> names = task_names_of(plan);
   plan["schedule"] = detail::schedule_json(s, run.executed, names);
   auto& tasks = plan["tasks"];
-  for (std::size_t k = 0; k < tasks.size(); ++k) {
-    auto& task = tasks[k];
-    for (const auto& e : run.executed.events)
-      if (e.task == static_cast<int>(k) && e.kind == schedule::EventKind::dropoff) {
-        task["delivered"] = e.time;
-        task["service_time"] = e.time - task.value("release", 0.0);
-      }
-  }
+  for (const auto& e : run.executed.events)
+    if (e.kind == schedule::EventKind::dropoff) {
+      auto& task = tasks.at(static_cast<std::size_t>(e.task));
+      task["delivered"] = e.time;
+      task["service_time"] = e.time - task.value("release", 0.0);
+    }
   bool stranded = false;
   for (const auto& u : run.undelivered) {
     auto& task = tasks.at(static_cast<std::size_t>(u.task));

@@ -46,6 +46,10 @@ class Reader {
     PlanRecord out;
     if (plan.contains("scenario") && plan["scenario"].is_string()) out.scenario = plan["scenario"].get<std::string>();
     if (plan.contains("seed") && plan["seed"].is_number_unsigned()) out.seed = plan["seed"].get<std::uint64_t>();
+    if (plan.contains("stats") && plan["stats"].is_object()) {
+      const json& h = plan["stats"].value("schedule_time_step", json());
+      if (h.is_number() && h.get<double>() > 0.0) out.schedule_time_step = h.get<double>();
+    }
     read_placements(plan, out);
     const json& schedule = member(plan, "schedule", "schedule");
     out.makespan = number(member(schedule, "makespan", "schedule.makespan"), "schedule.makespan", 1e12);

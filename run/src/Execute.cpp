@@ -4,8 +4,6 @@
 #include <itplan/io/ExecutionJson.hpp>
 #include <itplan/io/PlanRecord.hpp>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 
 namespace itplan::run {
@@ -15,16 +13,6 @@ std::vector<schedule::Mover> movers_for(const scenario::Scenario& s) {
   std::vector<int> types;
   for (const auto& r : s.robots) types.push_back(s.agent_type_index(r.type));
   return schedule::movers_of(s.agent_types, types);
-}
-
-// The grid the plan was scheduled on: its own figure, else the scenario's.
-double time_step_of(const scenario::Scenario& s, const std::string& plan_text) {
-  const auto plan = nlohmann::json::parse(plan_text, nullptr, false);
-  if (plan.is_object() && plan.contains("stats") && plan["stats"].is_object()) {
-    const auto& h = plan["stats"].value("schedule_time_step", nlohmann::json());
-    if (h.is_number() && h.get<double>() > 0.0) return h.get<double>();
-  }
-  return schedule::schedule_time_step(movers_for(s), s.planner.prm.resolution);
 }
 
 }  // namespace
@@ -57,7 +45,10 @@ ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_t
   const auto policy = request.policy == "reorder" ? execution::Policy::reorder : execution::Policy::keep;
   const schedule::Schedule schedule = io::scenario_schedule_of(record, s);
   ExecutedPlan out;
-  out.graph = execution_graph_of(s, schedule, time_step_of(s, plan_text));
+  // The grid the plan was scheduled on: its own figure, else the scenario's.
+  const double h =
+      record.schedule_time_step.value_or(schedule::schedule_time_step(movers_for(s), s.planner.prm.resolution));
+  out.graph = execution_graph_of(s, schedule, h);
   out.run = execution::execute(schedule, out.graph, request.faults, request.seed, policy, request.stop);
   out.plan_json = io::executed_plan_json(plan_text, s, out.graph, out.run);
   out.faults_csv = io::faults_csv(s, out.run);

@@ -81,6 +81,15 @@ TEST(CliExecute, WithNoFaultsTheHistoryIsThePlan) {
   const auto executed = nlohmann::json::parse(slurp(dir / "plan.json"));
   EXPECT_EQ(executed["schedule"], planned["schedule"]);
   EXPECT_EQ(executed["tasks"], planned["tasks"]);
+  EXPECT_EQ(executed["execution"]["time_step"], planned["stats"]["schedule_time_step"]);
+  // The graph is on the grid the plan says it was scheduled on.
+  auto finer = planned;
+  const double h = planned["stats"]["schedule_time_step"].get<double>() / 2.0;
+  finer["stats"]["schedule_time_step"] = h;
+  const std::string finer_plan = write_temp("execute-finer.json", finer.dump());
+  const fs::path again = fresh_temp_dir("execute-finer");
+  ASSERT_EQ(itplan("execute " + finer_plan + " --scenario " + kHarbour + " --out " + again.string()).status, 0);
+  EXPECT_EQ(nlohmann::json::parse(slurp(again / "plan.json"))["execution"]["time_step"].get<double>(), h);
   EXPECT_EQ(slurp(dir / "faults.csv"), "robot,kind,start,end,where\n");
 }
 

@@ -55,9 +55,10 @@ struct PlanRecord {
   };
 
   std::string scenario;
-  std::optional<std::uint64_t> seed;  // the plan's, when it names one
-  std::vector<std::string> tasks;     // the plan's tasks, in plan.json's order
-  std::vector<Robot> robots;          // the schedule's, in plan.json's order
+  std::optional<std::uint64_t> seed;         // the plan's, when it names one
+  std::optional<double> schedule_time_step;  // stats.schedule_time_step, when positive
+  std::vector<std::string> tasks;            // the plan's tasks, in plan.json's order
+  std::vector<Robot> robots;                 // the schedule's, in plan.json's order
   std::vector<Subtask> subtasks;
   std::vector<Event> events;  // in time order
   std::vector<Placement> placements;
