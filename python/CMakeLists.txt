@@ -19,7 +19,7 @@ message(STATUS "itplan: the Python module is built for ${Python3_EXECUTABLE} (Py
 set(ITPLAN_PYTHON_MODULE_PYTHON ${Python3_EXECUTABLE} PARENT_SCOPE)
 
 # NO_EXTRAS: no link-time optimisation, which would make every build slower for little.
-pybind11_add_module(_itplan NO_EXTRAS src/Module.cpp src/Errors.cpp src/Objects.cpp src/Planning.cpp src/Views.cpp)
+pybind11_add_module(_itplan NO_EXTRAS src/Module.cpp src/Errors.cpp src/Objects.cpp src/Planning.cpp src/Views.cpp src/Execution.cpp)
 target_link_libraries(_itplan PRIVATE itplan::run itplan::run_export itplan::render itplan::maps)
 target_compile_options(_itplan PRIVATE ${ITPLAN_WARNINGS})
 target_compile_definitions(_itplan PRIVATE ITPLAN_VERSION="${PROJECT_VERSION}")

@@ -1,5 +1,5 @@
 import os
-from typing import Any, Dict, Optional, Tuple, Union
+from typing import Any, Dict, Optional, Sequence, Tuple, Union
 
 import numpy
 
@@ -49,6 +49,15 @@ class Plan:
     def to_json(self) -> str: ...
     def to_dict(self) -> dict[str, Any]: ...
     def execution(self) -> dict[str, Any]: ...
+    def execute(
+        self,
+        *,
+        delays: Union[str, tuple[float, float, float], None] = None,
+        breakdowns: Sequence[Union[str, tuple[Any, ...]]] = (),
+        closures: Sequence[Union[str, tuple[int, float, float]]] = (),
+        policy: str = "reorder",
+        seed: Optional[int] = None,
+    ) -> dict[str, Any]: ...
     @property
     def makespan_lower_bound(self) -> float: ...
     @property

@@ -1,6 +1,7 @@
 // The `itplan` Python module's compiled part (`itplan._itplan`): the
 // bindings of the objects and functions of python/src/Objects.hpp; the
 // errors' translation is in Errors.hpp. itplan/__init__.py is the public face.
+#include "Execution.hpp"
 #include "Objects.hpp"
 #include "Views.hpp"
 
@@ -103,6 +104,24 @@ PYBIND11_MODULE(_itplan, m) {
           "The execution graph (docs/formats.md section 11) as a dict: each robot's steps with their planned "
           "start and end, and the dependencies {robot, step, after: {robot, step}, kind}: a step may begin "
           "only once the steps it depends on have finished. What `itplan plan --execution` writes.")
+      .def(
+          "execute",
+          [](const PyPlan& p, const py::object& delays, const py::object& breakdowns, const py::object& closures,
+             const std::string& policy, std::optional<std::uint64_t> seed) {
+            // Any iterable of faults; a lone string is one fault.
+            auto listed = [](const py::object& o) {
+              return py::isinstance<py::str>(o) ? py::list(py::make_tuple(o)) : py::list(o);
+            };
+            return execute_planned(*p.planned, delays, listed(breakdowns), listed(closures), policy, seed);
+          },
+          py::kw_only(), py::arg("delays") = py::none(), py::arg("breakdowns") = py::tuple(),
+          py::arg("closures") = py::tuple(), py::arg("policy") = run::kDefaultExecutionPolicy,
+          py::arg("seed") = py::none(),
+          "The plan executed by its execution graph under faults, as `itplan execute` does (docs/formats.md "
+          "section 11): delays 'RATE:MIN:MAX' or (rate, min, max), breakdowns 'ROBOT@T[:DURATION]' or (robot, t[, "
+          "duration]), closures 'PLACEMENT@T1:T2' or (placement, t1, t2), policy 'reorder' or 'keep'. Returns "
+          "{'summary': summary.json, 'history': the executed plan.json, 'faults': [{robot, kind, start, end, "
+          "where}]}; ValueError for a bad fault.")
       .def("trajectory", &trajectory, py::arg("robot"), py::arg("dt") = py::none(),
            "The robot's trajectory as a numpy array of shape (n, 4): t, x, y, theta; its waypoints, or with dt "
            "its poses every dt seconds from 0 and at the plan's end (every robot's samples at the same times).")

@@ -152,6 +152,44 @@ TEST(Executor, AClosedDockHoldsItsHandOffUntilItOpens) {
   EXPECT_EQ(e.run.faults[0].kind, execution::FaultKind::closure);
 }
 
+// The harbour with hand-offs that take no time.
+const Planned& instant_harbour() {
+  static const Planned p = plan_scenario(replaced(example("harbour"), "handoff_cost: 4.0", "handoff_cost: 0.0"));
+  return p;
+}
+
+TEST(Executor, AnInstantHandOffHappensOnceBothAreThereAndNotWhileItsDockIsClosed) {
+  const Planned& p = instant_harbour();
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto g = graph_of(p);
+  const schedule::ScheduleEvent* handoff = nullptr;
+  for (const auto& e : p.result.schedule.events)
+    if (e.kind == schedule::EventKind::handoff) handoff = handoff ? handoff : &e;
+  ASSERT_NE(handoff, nullptr);
+  ASSERT_EQ(handoff->duration, 0.0);
+  auto executed_time = [&](const Executed& e) {
+    for (const auto& x : e.run.executed.events)
+      if (x.kind == schedule::EventKind::handoff && x.task == handoff->task && x.robot == handoff->robot) return x.time;
+    return -1.0;
+  };
+  for (const auto policy : {execution::Policy::keep, execution::Policy::reorder}) {
+    // The giver stops for 30 s right at the hand-off: the receiver takes the payload and goes.
+    execution::Faults stop;
+    stop.breakdowns.push_back({handoff->robot, handoff->time, 30.0});
+    const Executed late = execute_plan(p, g, stop, 1, policy);
+    EXPECT_TRUE(late.check.ok()) << late.check.str();
+    EXPECT_EQ(executed_time(late), handoff->time);
+    EXPECT_EQ(late.run.summary.delivered, late.run.summary.payloads);
+    // Its dock closed from just before it until 40 s later: both wait there.
+    execution::Faults closed;
+    closed.closures.push_back({handoff->placement, handoff->time - 1.0, handoff->time + 40.0});
+    const Executed held = execute_plan(p, g, closed, 1, policy);
+    EXPECT_TRUE(held.check.ok()) << held.check.str();
+    EXPECT_EQ(executed_time(held), handoff->time + 40.0);
+    EXPECT_EQ(held.run.summary.delivered, held.run.summary.payloads);
+  }
+}
+
 TEST(Executor, ReorderLetsTheRobotThatWaitedPassOneLateForTheCrossing) {
   const Planned& p = fleet();
   const auto g = graph_of(p);
