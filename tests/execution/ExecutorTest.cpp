@@ -29,6 +29,12 @@ const Planned& fleet() {
   return p;
 }
 
+const schedule::ScheduleEvent* first_handoff(const schedule::Schedule& schedule) {
+  for (const auto& e : schedule.events)
+    if (e.kind == schedule::EventKind::handoff) return &e;
+  return nullptr;
+}
+
 void expect_ends_as_planned(const schedule::Schedule& planned, const schedule::Schedule& executed) {
   ASSERT_EQ(planned.robots.size(), executed.robots.size());
   for (std::size_t r = 0; r < planned.robots.size(); ++r)
@@ -92,9 +98,7 @@ TEST(Executor, AFleetStoppedAtRandomStaysClearOfItselfAndDeliversEverything) {
 TEST(Executor, AGiverLateForItsHandOffIsWaitedForAndTheHandOffStillHappens) {
   const Planned& p = harbour();
   const auto g = graph_of(p);
-  const schedule::ScheduleEvent* handoff = nullptr;
-  for (const auto& e : p.result.schedule.events)
-    if (e.kind == schedule::EventKind::handoff) handoff = handoff ? handoff : &e;
+  const schedule::ScheduleEvent* handoff = first_handoff(p.result.schedule);
   ASSERT_NE(handoff, nullptr);
   execution::Faults faults;
   // The giver stands still for 25 s just before the hand-off was to begin.
@@ -135,9 +139,7 @@ TEST(Executor, ARobotDownForGoodWithAPayloadStrandsItNamingTheRobotAndTheTime) {
 TEST(Executor, AClosedDockHoldsItsHandOffUntilItOpens) {
   const Planned& p = harbour();
   const auto g = graph_of(p);
-  const schedule::ScheduleEvent* handoff = nullptr;
-  for (const auto& e : p.result.schedule.events)
-    if (e.kind == schedule::EventKind::handoff) handoff = handoff ? handoff : &e;
+  const schedule::ScheduleEvent* handoff = first_handoff(p.result.schedule);
   ASSERT_NE(handoff, nullptr);
   execution::Faults faults;
   faults.closures.push_back({handoff->placement, handoff->time - 5.0, handoff->time + 30.0});
@@ -162,9 +164,7 @@ TEST(Executor, AnInstantHandOffHappensOnceBothAreThereAndNotWhileItsDockIsClosed
   const Planned& p = instant_harbour();
   ASSERT_EQ(p.result.status, planner::Status::solved);
   const auto g = graph_of(p);
-  const schedule::ScheduleEvent* handoff = nullptr;
-  for (const auto& e : p.result.schedule.events)
-    if (e.kind == schedule::EventKind::handoff) handoff = handoff ? handoff : &e;
+  const schedule::ScheduleEvent* handoff = first_handoff(p.result.schedule);
   ASSERT_NE(handoff, nullptr);
   ASSERT_EQ(handoff->duration, 0.0);
   auto executed_time = [&](const Executed& e) {
