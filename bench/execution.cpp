@@ -13,8 +13,8 @@
 // all (`free`: robots that could pass through each other, not checked: what
 // the stops alone cost with the plan's order of hand-offs, below what any
 // policy that keeps the plan's assignment can reach); then per world
-// the graph's size and the time to build it and to execute one run as ratios
-// to the time the plan took. Then runs with 5 % of the robots down for good:
+// the graph's size and the time to build it and to execute one run (keep) as
+// ratios to the time the plan took, and reorder's run time over keep's. Then runs with 5 % of the robots down for good:
 // the payloads delivered, the rest stranded or waiting on them.
 // Two families of worlds: the archipelago (tests/support/FleetWorld.hpp) and
 // the winding river with obstacles (tests/support/LargeWorld.hpp).
@@ -155,7 +155,7 @@ int main(int argc, char** argv) {
   struct Figures {
     std::string world;
     std::size_t robots, steps, dependencies;
-    double plan_s, graph_ratio, execute_ratio;
+    double plan_s, graph_ratio, execute_ratio, reorder_ratio;
     long good_delivered[kPolicyCount], good_payloads, stranded[kPolicyCount];
     double good_loss[kPolicyCount];
   };
@@ -184,7 +184,7 @@ int main(int argc, char** argv) {
     const long runs =
         std::max(6L, std::lround(static_cast<double>(total_runs) / (weight * static_cast<double>(robots))));
     Tally tally[3];
-    double execute_s = 0.0;
+    double execute_s = 0.0, reorder_s = 0.0;
     for (long run = 0; run < runs; ++run) {
       core::Rng rng(1000 + static_cast<std::uint64_t>(run));
       const int k = static_cast<int>(run % 3);
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
         const auto e0 = Clock::now();
         const auto executed =
             execution::execute(result.schedule, graph, faults, 1 + static_cast<std::uint64_t>(run), kPolicies[policy]);
-        if (policy == 0) execute_s += seconds_since(e0);
+        (policy == 0 ? execute_s : reorder_s) += seconds_since(e0);
         const auto json = nlohmann::json::parse(io::executed_plan_json(plan_text, s, graph, executed));
         const test::CheckReport check = test::check_plan(s, loaded.free_spaces, json);
         long collisions = 0;
@@ -243,6 +243,7 @@ int main(int argc, char** argv) {
               plan_s,
               graph_s / plan_s,
               execute_s / static_cast<double>(runs) / plan_s,
+              execute_s > 0.0 ? reorder_s / execute_s : 1.0,
               {},
               0,
               {},
@@ -260,11 +261,11 @@ int main(int argc, char** argv) {
   if (csv) std::fclose(csv);
   std::printf("\nall: %ld runs, %ld collisions, %ld other problems, %ld deadlocks\n\n", all_runs, all_collisions,
               all_problems, all_deadlocks);
-  std::printf("%-22s %6s %8s %12s %8s %12s %14s\n", "world", "robots", "steps", "dependencies", "plan s", "graph/plan",
-              "one run/plan");
+  std::printf("%-22s %6s %8s %12s %8s %12s %14s %14s\n", "world", "robots", "steps", "dependencies", "plan s",
+              "graph/plan", "one run/plan", "reorder/keep");
   for (const auto& f : figures)
-    std::printf("%-22s %6zu %8zu %12zu %8.2f %12.4f %14.4f\n", f.world.c_str(), f.robots, f.steps, f.dependencies,
-                f.plan_s, f.graph_ratio, f.execute_ratio);
+    std::printf("%-22s %6zu %8zu %12zu %8.2f %12.4f %14.4f %14.2f\n", f.world.c_str(), f.robots, f.steps,
+                f.dependencies, f.plan_s, f.graph_ratio, f.execute_ratio, f.reorder_ratio);
   std::printf("\n5 %% of the robots down for good at random times (0.01 stops a second):\n");
   std::printf("%-22s %6s %8s %10s %9s %14s\n", "world", "robots", "policy", "delivered", "stranded", "makespan loss");
   for (const auto& f : figures)
