@@ -220,6 +220,30 @@ TEST(Executor, ReorderLetsTheRobotThatWaitedPassOneLateForTheCrossing) {
   EXPECT_EQ(passed, 3);
 }
 
+TEST(Executor, ReorderLetsRobotsPassOneDownForGoodBeforeItsCrossing) {
+  const Planned& p = fleet();
+  const auto g = graph_of(p);
+  int passed = 0;
+  for (std::size_t c = 0; c < g.crossings.size() && passed == 0; ++c) {
+    const auto& x = g.crossings[c];
+    execution::Faults faults;
+    faults.breakdowns.push_back(
+        {x.first, std::max(0.0, g.robots[x.first][x.turn.step.step].start - 0.5), std::nullopt});
+    const Executed keep = execute_plan(p, g, faults, 1, execution::Policy::keep);
+    const Executed reorder = execute_plan(p, g, faults, 1, execution::Policy::reorder);
+    EXPECT_TRUE(reorder.check.ok()) << "crossing " << c << ": " << reorder.check.str();
+    EXPECT_EQ(reorder.run.summary.deadlocked, 0);
+    const std::size_t leaves = static_cast<std::size_t>(x.turn.after.step);
+    if (keep.run.steps[x.second][leaves].end >= 0.0) continue;    // it did not wait for the broken robot there
+    if (reorder.run.steps[x.second][leaves].end < 0.0) continue;  // it could not pass it (a cycle, or begun)
+    ++passed;
+    EXPECT_GE(reorder.run.summary.delivered, keep.run.summary.delivered);
+    EXPECT_NE(std::find(reorder.run.turned.begin(), reorder.run.turned.end(), static_cast<int>(c)),
+              reorder.run.turned.end());
+  }
+  EXPECT_EQ(passed, 1);
+}
+
 // Random rivers and yards, random stops of 1 to 60 s, either policy: the
 // checker accepts the executed history, every payload arrives, every robot
 // ends where planned.

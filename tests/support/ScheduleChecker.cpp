@@ -156,6 +156,13 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
   const double step = fastest > 0 ? s.planner.prm.resolution / 4 / fastest : 0.01;
   std::vector<std::string> names;
   for (const auto& [name, tr] : trajectories) names.push_back(name);
+  // Looked up once, not by name at every step (a thousand robots' names at every step were most of the time).
+  std::vector<const decltype(trajectories.begin()->second)*> walked;
+  std::vector<const geometry::Footprint*> footprint;
+  for (const auto& name : names) {
+    walked.push_back(&trajectories[name]);
+    footprint.push_back(&s.agent_types[type_of[name]].footprint);
+  }
   // Pairs are tested only within a grid cell of the largest reach or the
   // next (many robots), and each trajectory is walked with a cursor.
   double reach = 0.0;
@@ -168,7 +175,7 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
   for (double t = 0.0; t <= horizon + step && overlaps < 5; t += step) {
     grid.clear();
     for (std::size_t i = 0; i < names.size(); ++i) {
-      poses[i] = pose_from(trajectories[names[i]], t, cursor[i]);
+      poses[i] = pose_from(*walked[i], t, cursor[i]);
       grid[{static_cast<long>(std::floor(poses[i].x / cell)), static_cast<long>(std::floor(poses[i].y / cell))}]
           .push_back(i);
     }
@@ -180,8 +187,8 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
             if (near == grid.end()) continue;
             for (const std::size_t j : near->second) {
               if (j <= i) continue;
-              const auto& fa = s.agent_types[type_of[names[i]]].footprint;
-              const auto& fb = s.agent_types[type_of[names[j]]].footprint;
+              const auto& fa = *footprint[i];
+              const auto& fb = *footprint[j];
               const geometry::Pose2& pa = poses[i];
               const geometry::Pose2& pb = poses[j];
               if (std::hypot(pa.x - pb.x, pa.y - pb.y) >
