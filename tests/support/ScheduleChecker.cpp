@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <numbers>
 
@@ -170,37 +171,43 @@ void check_schedule(const scenario::Scenario& s, const std::vector<geometry::Fre
   const double cell = std::max(2.0 * reach, 1e-3);
   std::vector<std::size_t> cursor(names.size(), 1);
   std::vector<geometry::Pose2> poses(names.size());
-  std::map<std::pair<long, long>, std::vector<std::size_t>> grid;
+  // (cell, robot), sorted by cell: the cells' robots found by bisection (a map of cells rebuilt at every step
+  // was most of the time at a thousand robots).
+  std::vector<std::pair<std::int64_t, std::size_t>> cells(names.size());
+  const auto cell_key = [](long cx, long cy) {
+    return static_cast<std::int64_t>((static_cast<std::uint64_t>(cx) << 32) ^
+                                     (static_cast<std::uint64_t>(cy) & 0xffffffffULL));
+  };
+  const auto cell_of = [&](double v) { return static_cast<long>(std::floor(v / cell)); };
   long overlaps = 0;
   for (double t = 0.0; t <= horizon + step && overlaps < 5; t += step) {
-    grid.clear();
     for (std::size_t i = 0; i < names.size(); ++i) {
       poses[i] = pose_from(*walked[i], t, cursor[i]);
-      grid[{static_cast<long>(std::floor(poses[i].x / cell)), static_cast<long>(std::floor(poses[i].y / cell))}]
-          .push_back(i);
+      cells[i] = {cell_key(cell_of(poses[i].x), cell_of(poses[i].y)), i};
     }
-    for (const auto& [key, here] : grid)
-      for (const std::size_t i : here)
-        for (long dx = -1; dx <= 1; ++dx)
-          for (long dy = -1; dy <= 1; ++dy) {
-            const auto near = grid.find({key.first + dx, key.second + dy});
-            if (near == grid.end()) continue;
-            for (const std::size_t j : near->second) {
-              if (j <= i) continue;
-              const auto& fa = *footprint[i];
-              const auto& fb = *footprint[j];
-              const geometry::Pose2& pa = poses[i];
-              const geometry::Pose2& pb = poses[j];
-              if (std::hypot(pa.x - pb.x, pa.y - pb.y) >
-                  geometry::bounding_radius(fa) * 1.05 + geometry::bounding_radius(fb) * 1.05)
-                continue;
-              if (bg::intersects(outline(fa, pa), outline(fb, pb))) {
-                fail("schedule: " + names[std::min(i, j)] + " and " + names[std::max(i, j)] +
-                     " overlap at t = " + std::to_string(t));
-                ++overlaps;
-              }
+    std::sort(cells.begin(), cells.end());
+    for (std::size_t i = 0; i < names.size(); ++i)
+      for (long dx = -1; dx <= 1; ++dx)
+        for (long dy = -1; dy <= 1; ++dy) {
+          const std::int64_t k = cell_key(cell_of(poses[i].x) + dx, cell_of(poses[i].y) + dy);
+          auto it = std::lower_bound(cells.begin(), cells.end(), std::pair<std::int64_t, std::size_t>{k, 0});
+          for (; it != cells.end() && it->first == k; ++it) {
+            const std::size_t j = it->second;
+            if (j <= i) continue;
+            const auto& fa = *footprint[i];
+            const auto& fb = *footprint[j];
+            const geometry::Pose2& pa = poses[i];
+            const geometry::Pose2& pb = poses[j];
+            if (std::hypot(pa.x - pb.x, pa.y - pb.y) >
+                geometry::bounding_radius(fa) * 1.05 + geometry::bounding_radius(fb) * 1.05)
+              continue;
+            if (bg::intersects(outline(fa, pa), outline(fb, pb))) {
+              fail("schedule: " + names[std::min(i, j)] + " and " + names[std::max(i, j)] +
+                   " overlap at t = " + std::to_string(t));
+              ++overlaps;
             }
           }
+        }
   }
 
   // Events: one chain per solved task, along its subtasks.
