@@ -136,7 +136,7 @@ int run_simulate(const SimulateOptions& options) {
     request.policy = options.faults.policy;
     request.seed = built.seed;
     request.stop = run_options.stop;
-    executed = run::execute_simulation(s, sim, built.seed, request);
+    executed = run::execute_simulation(s, sim, plan_text, request);
     plan_text = executed->executed.plan_json;
     rows = executed->rows;
     summary = executed->summary;

@@ -140,6 +140,8 @@ std::size_t ExecutionGraph::step_count() const {
 
 int ExecutionGraph::step_starting_at(int robot, double t) const { return index_starting_at(robots.at(robot), t); }
 
+int ExecutionGraph::step_ending_at(int robot, double t) const { return index_ending_at(robots.at(robot), t); }
+
 ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::vector<schedule::Mover>& movers,
                                double time_step) {
   if (!(time_step > 0.0)) throw UsageError("execution_graph: the time step must be positive");

@@ -136,6 +136,18 @@ class Simulation {
     return t;
   }
 
+  // Where step s of robot r begins a hand-off: the partner and its step
+  // that begin it together (the step -1 if the partner has none there);
+  // robot -1 elsewhere.
+  StepRef joins(int r, std::size_t s) const {
+    const Step& step = graph_.robots[r][s];
+    if (step.kind != StepKind::handoff) return {};
+    const auto& e = schedule_.events[step.event];
+    if (step.start != e.time) return {};
+    const int partner = e.robot == r ? e.to : e.robot;
+    return {partner, graph_.step_starting_at(partner, e.time)};
+  }
+
   bool done(const StepRef& step) const { return times_[step.robot][step.step].end >= 0.0; }
   // A dependency in force that has not yet been met.
   bool pending(std::size_t d) const { return active_[d] && !done(deps_[d].after); }
@@ -170,18 +182,13 @@ class Simulation {
     // Never in the past: a turned crossing lets a robot go from when it was turned.
     double start = std::max(earliest(r, s, waited), now_);
     // A hand-off begins for both its robots at once.
-    int partner = -1;
-    std::size_t ps = 0;
-    if (step.kind == StepKind::handoff) {
-      const auto& e = schedule_.events[step.event];
-      if (step.start == e.time) {
-        partner = e.robot == r ? e.to : e.robot;
-        const int found = graph_.step_starting_at(partner, e.time);
-        if (found < 0 || !may_begin(partner, static_cast<std::size_t>(found))) return;
-        ps = static_cast<std::size_t>(found);
-        double partner_waited = 0.0;
-        start = std::max(start, earliest(partner, ps, partner_waited));
-      }
+    const StepRef joint = joins(r, s);
+    const int partner = joint.robot;
+    const std::size_t ps = static_cast<std::size_t>(std::max(joint.step, 0));
+    if (partner >= 0) {
+      if (joint.step < 0 || !may_begin(partner, ps)) return;
+      double partner_waited = 0.0;
+      start = std::max(start, earliest(partner, ps, partner_waited));
     }
     // Leaving an instant hand-off: it happens once both are there, and not while its dock is closed.
     const bool at_handoff = partner >= 0 || (step.event >= 0 && step.kind != StepKind::handoff);
@@ -380,13 +387,8 @@ class Simulation {
         if (++followed > kMostSteps) return true;
         for (const std::size_t d : prereqs_[at.robot][s])
           if (pending(d)) todo.push_back(deps_[d].after);
-        const Step& step = graph_.robots[at.robot][s];
-        if (step.kind == StepKind::handoff && schedule_.events[step.event].time == step.start) {
-          const auto& e = schedule_.events[step.event];
-          const int partner = e.robot == at.robot ? e.to : e.robot;
-          const int ps = graph_.step_starting_at(partner, e.time);
-          if (ps >= 0) todo.push_back({partner, ps});  // they begin it together
-        }
+        if (const StepRef joint = joins(at.robot, static_cast<std::size_t>(s)); joint.step >= 0)
+          todo.push_back(joint);  // they begin it together
       }
       reached[at.robot] = std::max<long>(reached[at.robot], at.step);
     }
@@ -436,14 +438,8 @@ class Simulation {
   double actual_time(int r, double t) const {
     if (r < 0) return -1.0;
     if (const int s = graph_.step_starting_at(r, t); s >= 0) return times_[r][s].start;
-    if (const int s = step_ending_at(r, t); s >= 0) return times_[r][s].end;
+    if (const int s = graph_.step_ending_at(r, t); s >= 0) return times_[r][s].end;
     return graph_.robots[r].empty() && t == 0.0 ? 0.0 : -1.0;
-  }
-
-  int step_ending_at(int r, double t) const {
-    const auto& steps = graph_.robots[r];
-    const auto it = std::lower_bound(steps.begin(), steps.end(), t, [](const Step& x, double v) { return x.end < v; });
-    return it != steps.end() && it->end == t ? static_cast<int>(it - steps.begin()) : -1;
   }
 
   // An instant hand-off happens once both robots are there (each leaves
@@ -451,7 +447,7 @@ class Simulation {
   double instant_handoff_time(const schedule::ScheduleEvent& e) const {
     double t = 0.0;
     for (const int r : {e.robot, e.to}) {
-      const int s = step_ending_at(r, e.time);
+      const int s = graph_.step_ending_at(r, e.time);
       const double arrived = s >= 0 ? times_[r][s].end : actual_time(r, e.time);
       if (arrived < 0.0) return -1.0;
       t = std::max(t, arrived);

@@ -1,7 +1,6 @@
 #include <itplan/run/SimulationUnderFaults.hpp>
 
 #include <itplan/io/PlanRecord.hpp>
-#include <itplan/io/PlanWriter.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -9,9 +8,8 @@
 
 namespace itplan::run {
 
-SimulationUnderFaults execute_simulation(const scenario::Scenario& s, const Simulation& sim, std::uint64_t seed,
+SimulationUnderFaults execute_simulation(const scenario::Scenario& s, const Simulation& sim, const std::string& planned,
                                          const ExecuteRequest& request) {
-  const std::string planned = io::plan_json(s, sim.history, seed);
   const io::PlanRecord record = io::read_plan_record(s, planned, "plan.json");
   SimulationUnderFaults out;
   out.executed = execute_plan(s, planned, record, request);

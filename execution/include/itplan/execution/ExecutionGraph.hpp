@@ -92,8 +92,9 @@ struct ExecutionGraph {
   ExecutionGraphStats stats;
 
   std::size_t step_count() const;
-  // The robot's step that begins at planned time t; -1 if none does.
+  // The robot's step that begins (ends) at planned time t; -1 if none does.
   int step_starting_at(int robot, double t) const;
+  int step_ending_at(int robot, double t) const;
 };
 
 // The graph of `schedule`, whose robots move as `movers` say, checked on a

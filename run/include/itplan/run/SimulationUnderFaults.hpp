@@ -19,8 +19,9 @@ struct SimulationUnderFaults {
   std::string summary_json;      // summary.json: the stream's figures, with the execution's under "execution"
 };
 
-// `s` is the scenario with the stream's tasks (what plan.json names).
-SimulationUnderFaults execute_simulation(const scenario::Scenario& s, const Simulation& sim, std::uint64_t seed,
+// `s` is the scenario with the stream's tasks (what plan.json names);
+// `planned` is plan.json of the session's history (io::plan_json of sim.history).
+SimulationUnderFaults execute_simulation(const scenario::Scenario& s, const Simulation& sim, const std::string& planned,
                                          const ExecuteRequest& request);
 
 }  // namespace itplan::run
