@@ -52,6 +52,7 @@ itplan_benchmark(itplan_bench_map_scaling map_scaling.cpp LIBRARIES itplan::itpl
 itplan_benchmark(itplan_bench_validity_limit validity_limit.cpp LIBRARIES itplan::geometry)
 itplan_benchmark(itplan_bench_search search.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_online online.cpp LIBRARIES itplan::itplan)
+itplan_benchmark(itplan_bench_day day.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_narrow_water narrow_water.cpp LIBRARIES itplan::itplan)
 itplan_benchmark(itplan_bench_export export.cpp LIBRARIES itplan::itplan)
 

@@ -105,6 +105,13 @@ void Session::advance(double now) {
 }
 
 bool Session::commit(double now) {
+  // A task's legs begin no earlier than the clock of the replanning that
+  // planned it, and are never planned before it again: the motions that
+  // ended before the earliest such clock of the tasks not committed (and
+  // before the clock, for the legs to come) can meet none of them.
+  double horizon = clock_;
+  for (std::size_t k = committed_; k < order_.size(); ++k) horizon = std::min(horizon, planned_at_[order_[k]]);
+  context_.scheduler().forget_before(horizon);
   clock_ = std::max(clock_, now);
   const std::vector<char> begun = this->begun(clock_);
   const auto last = std::find(begun.rbegin(), begun.rend(), 1);
@@ -186,6 +193,7 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   }
   flows_.resize(plan_.queried.size());
   scheduled_.resize(plan_.queried.size());
+  planned_at_.resize(plan_.queried.size(), clock_);
   context_.resize_tasks(plan_.queried.size());
   const PlanStats before = plan_.stats;
   const int replanned = replan(stop);
@@ -226,6 +234,7 @@ int Session::replan(const core::StopCondition& stop) {
   CoordinatedOutcome outcome = context_.coordinate(std::move(run), stats_, stop);
   reorders_ += outcome.reorders;
   for (std::size_t i = 0; i < ids.size(); ++i) {
+    planned_at_[ids[i]] = clock_;
     if (outcome.flows[i]) flows_[ids[i]] = outcome.flows[i];
     scheduled_[ids[i]] = std::move(outcome.given[i]);  // to schedule again (advance)
     plan_.tasks[ids[i]] = std::move(outcome.plans[i]);

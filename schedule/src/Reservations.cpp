@@ -35,6 +35,7 @@ Reservations::Reservations(std::vector<Mover> movers, const std::vector<geometry
   }
   reach_ = radius + h_ * speed;
   cell_ = std::max(1.0, 2.0 * reach_);
+  first_current_.assign(robots_.size(), 0);
   for (std::size_t r = 0; r < robots_.size(); ++r) reserve(static_cast<int>(r), Trajectory(0.0, starts[r]));
 }
 

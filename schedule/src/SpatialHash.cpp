@@ -59,14 +59,37 @@ void Reservations::index(int robot, std::size_t keep) {
   b.segments.resize(keep);
   append_segments(robot, b.trajectory, from, next_id_, b.segments);
   for (std::size_t s = keep; s < b.segments.size(); ++s) hash_segment(robot, s);
+  first_current_[robot] = std::min(first_current_[robot], keep);
+  pass_past(robot);
   // Replaced segments leave stale entries behind: a session replanning all
   // day would scan ever more of them, so the hash is rebuilt once they
   // outnumber the live ones.
   if (entries_ > 2 * live_entries_ + kStaleEntriesKept) rehash();
 }
 
+void Reservations::forget_before(double t) {
+  if (!(t > horizon_)) return;
+  horizon_ = t;
+  for (std::size_t r = 0; r < robots_.size(); ++r) pass_past(static_cast<int>(r));
+  if (entries_ > 2 * live_entries_ + kStaleEntriesKept) rehash();
+}
+
+void Reservations::pass_past(int robot) {
+  auto& segments = robots_[robot].segments;
+  std::size_t& s = first_current_[robot];
+  // Segments lie in time order: the past ones come first. Their entries go stale.
+  for (; s < segments.size() && past(segments[s]); ++s) {
+    live_entries_ -= segments[s].entries;
+    segments[s].entries = 0;
+  }
+}
+
 void Reservations::hash_segment(int robot, std::size_t s) {
   Segment& seg = robots_[robot].segments[s];
+  if (past(seg)) {
+    seg.entries = 0;
+    return;
+  }
   const double r = movers_[robot].radius + seg.slack;
   const Entry e{static_cast<std::uint32_t>(robot), static_cast<std::uint32_t>(s), seg.id};
   const long cx0 = static_cast<long>(std::floor((std::min(seg.a.x, seg.b.x) - r) / cell_));
@@ -92,13 +115,13 @@ void Reservations::rehash() {
   big_.clear();
   entries_ = live_entries_ = 0;
   for (std::size_t r = 0; r < robots_.size(); ++r)
-    for (std::size_t s = 0; s < robots_[r].segments.size(); ++s) hash_segment(static_cast<int>(r), s);
+    for (std::size_t s = first_current_[r]; s < robots_[r].segments.size(); ++s) hash_segment(static_cast<int>(r), s);
   std::erase_if(cells_, [](const auto& cell) { return cell.second.empty(); });
 }
 
 bool Reservations::live(const Entry& e) const {
   const auto& segments = robots_[e.robot].segments;
-  return e.segment < segments.size() && segments[e.segment].id == e.id;
+  return e.segment < segments.size() && segments[e.segment].id == e.id && !past(segments[e.segment]);
 }
 
 void Reservations::candidates(int viewer, const Box& box, double t0, double t1, std::vector<Near>& out) const {
@@ -116,8 +139,10 @@ void Reservations::candidates(int viewer, const Box& box, double t0, double t1, 
   const long cy1 = static_cast<long>(std::floor((box.y1 + grow) / cell_));
   if ((cx1 - cx0 + 1) * (cy1 - cy0 + 1) > kMaxCellsPerSegment) {
     for (std::size_t j = 0; j < robots_.size(); ++j)
-      for (const Segment& seg : robots_[j].segments)
+      for (std::size_t s = first_current_[j]; s < robots_[j].segments.size(); ++s) {
+        const Segment& seg = robots_[j].segments[s];
         if (static_cast<int>(j) != viewer && seg.t1 >= t0 && seg.t0 <= t1) out.push_back({static_cast<int>(j), &seg});
+      }
   } else {
     for (long cx = cx0; cx <= cx1; ++cx)
       for (long cy = cy0; cy <= cy1; ++cy)

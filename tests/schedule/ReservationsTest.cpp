@@ -381,6 +381,50 @@ RC_GTEST_PROP(ReservationsProperties, NoOneNearACurveMeansItLeavesAtOnce, ()) {
   RC_TAG("no one near");
 }
 
+// A session forgets its past (forget_before at its clock): the table then
+// answers every question about times from the horizon on as the table that
+// remembers everything does, for cars' curves and straight motions alike,
+// and for trajectories reserved again after the cut (extended, as the
+// scheduler's legs are). Before it, a pose is at least as free.
+RC_GTEST_PROP(ReservationsProperties, ForgettingThePastChangesNoAnswerAboutTheFuture, ()) {
+  const CarCrowd cars(30.0);
+  const Crowd& crowd = cars.crowd;
+  Reservations forgetful = crowd.table;
+  const double horizon = tenths(0, 600);
+  forgetful.forget_before(horizon);
+  RC_ASSERT(forgetful.horizon() == horizon);
+  RC_ASSERT(forgetful.live_hash_entries() <= crowd.table.live_hash_entries());
+  RC_TAG(forgetful.live_hash_entries() < crowd.table.live_hash_entries() ? "forgot some" : "forgot none");
+  Reservations whole = crowd.table;
+  if (*rc::gen::arbitrary<bool>()) {
+    // Robot 1 waits and drives on after the cut; both tables learn it.
+    Trajectory more = crowd.others[0];
+    more.append(more.end_time() + 5.0, {15.0, 15.0, 0.0});
+    forgetful.reserve(1, more);
+    whole.reserve(1, more);
+  }
+  const double h = crowd.table.time_step();
+  for (int probe = 0; probe < 5; ++probe) {
+    const geometry::Pose2 p{tenths(0, 300), tenths(0, 300), tenths(-31, 31)};
+    // Safe intervals cut at the horizon's grid time.
+    const double from = std::ceil(horizon / h) * h;
+    const auto cut = [&](const std::vector<SafeInterval>& all) {
+      std::vector<SafeInterval> out;
+      for (SafeInterval i : all)
+        if (i.hi >= from) out.push_back({std::max(i.lo, from), i.hi});
+      return out;
+    };
+    const auto x = cut(forgetful.safe_intervals({0}, p)), y = cut(whole.safe_intervals({0}, p));
+    RC_ASSERT(x.size() == y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) RC_ASSERT(x[i].lo == y[i].lo && x[i].hi == y[i].hi);
+    const geometry::Pose2 q{p.x + tenths(-50, 50), p.y + tenths(-50, 50), p.theta};
+    const double lo = horizon + tenths(0, 300);
+    const double duration = std::hypot(q.x - p.x, q.y - p.y) / 1.5 + 0.5;
+    RC_ASSERT(forgetful.earliest_departure({0}, p, q, duration, lo, lo + 60.0) ==
+              whole.earliest_departure({0}, p, q, duration, lo, lo + 60.0));
+  }
+}
+
 // A session replans all day: each arrival reserves trajectories again. The
 // entries their old segments leave in the hash are dropped once they
 // outnumber the live ones, and the answers stay those of a table that only

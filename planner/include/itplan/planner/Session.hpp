@@ -119,6 +119,7 @@ class Session {
   double clock_ = 0.0;
   std::vector<std::optional<TaskPlan>> flows_;           // by task, as first searched
   std::vector<std::vector<search::Subtask>> scheduled_;  // by task, as last given to the scheduler
+  std::vector<double> planned_at_;                       // by task: the clock it was last planned at
   std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
   std::size_t committed_ = 0;
   // checkpoints_[k]: the schedule after the committed tasks and the first k

@@ -58,6 +58,13 @@ class Reservations {
   // Sets the robot's whole trajectory; what it shares with the one before is
   // kept as indexed, so extending (or restoring a shorter one) costs only the change.
   void reserve(int robot, Trajectory trajectory);
+  // Motions that end before `t` are no longer seen by any query: the past
+  // of a session that plans nothing before its clock (rmf_traffic's cull).
+  // Every answer about times from `t` on is unchanged (safe intervals from
+  // `t` on, departures no earlier than `t`); queries stay as fast all day
+  // as in its first hour. The horizon only moves forward.
+  void forget_before(double t);
+  double horizon() const { return horizon_; }
   const Trajectory& reserved(int robot) const { return robots_[robot].trajectory; }
   double time_step() const { return h_; }
   // How many segments queries check the robot's reservation as (its standing tail included).
@@ -174,6 +181,13 @@ class Reservations {
   std::vector<Booking> robots_;
   std::unordered_map<std::int64_t, std::vector<Entry>> cells_;  // swept boxes, grown by the robot's radius
   std::vector<Entry> big_;                                      // segments too large to hash, scanned by every query
+  // Before the horizon (and not a tail): in no query, out of the hash.
+  bool past(const Segment& s) const { return !s.tail && s.t1 < horizon_; }
+  // Steps the robot's first_current_ over its segments now in the past.
+  void pass_past(int robot);
+
+  std::vector<std::size_t> first_current_;  // by robot: its segments before this one are past
+  double horizon_ = -std::numeric_limits<double>::infinity();
   std::uint32_t next_id_ = 0;
   std::size_t entries_ = 0, live_entries_ = 0;  // in cells_ and big_: all, and those of current segments
   double h_;

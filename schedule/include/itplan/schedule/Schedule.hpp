@@ -118,6 +118,10 @@ class Scheduler {
   void forget_distances_of(const std::vector<search::Subtask>& subtasks);
   // Detour guides kept now.
   std::size_t guides() const { return guides_.size(); }
+  // Nothing will be planned before `t` again (an online session's clock
+  // when it last replanned): the table forgets the motions that end before
+  // it (Reservations::forget_before), which no later leg can meet.
+  void forget_before(double t) { reservations_.forget_before(t); }
   // The roadmap vertices each subtask of a scheduled task was driven
   // through while carrying (its path, unless it went round someone); empty
   // when the task is not scheduled.

@@ -1,0 +1,150 @@
+// A working day of the online session (docs/performance.md, "A day"): one
+// fleet fed a Poisson stream of payloads for hours, as an operator runs it
+// (issue 46: 50 robots, 960 payloads at 2 a minute, 8 hours). Each payload
+// is added to the session at its release. Prints per hour of the clock the
+// replannings' median, 99th percentile and worst wall time and the
+// process's resident memory at the hour's end, then the last hour's median
+// and memory over the first hour's: a session that never forgets its past
+// slows down and grows as the day goes on.
+//
+// Usage: itplan_bench_day [--robots 50] [--payloads 960] [--rate 2 (a minute)]
+//                         [--seed S] [--layout SEED (default 15)] [--out FILE.csv]
+#include "Help.hpp"
+
+#include "support/FleetWorld.hpp"
+
+#include <itplan/planner/Planner.hpp>
+#include <itplan/planner/Session.hpp>
+#include <itplan/run/Simulation.hpp>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace itplan;
+
+namespace {
+
+double resident_mb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages = 0, resident = 0;
+  statm >> pages >> resident;
+  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
+}
+
+struct Hour {
+  int hour = 0;
+  std::vector<double> ms;
+  double search_ms = 0.0, auction_ms = 0.0, schedule_ms = 0.0;  // summed over its replannings
+  long replanned = 0, expansions = 0;                           // the same
+  double resident_mb = 0.0;
+  int delivered = 0;  // tasks planned to be delivered by the hour's end
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (itplan::bench::help_asked(argc, argv)) return 0;
+  int robots = 50, payloads = 960;
+  double rate = 2.0;
+  std::uint64_t seed = 1, layout = 15;
+  std::string out;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string option = argv[i];
+    const char* value = argv[i + 1];
+    if (option == "--robots")
+      robots = std::stoi(value);
+    else if (option == "--payloads")
+      payloads = std::stoi(value);
+    else if (option == "--rate")
+      rate = std::stod(value);
+    else if (option == "--seed")
+      seed = std::stoull(value);
+    else if (option == "--layout")
+      layout = std::stoull(value);
+    else if (option == "--out")
+      out = value;
+    else {
+      std::fprintf(stderr,
+                   "usage: itplan_bench_day [--robots N] [--payloads N] [--rate PER_MIN] [--seed S] "
+                   "[--layout SEED] [--out FILE.csv]\n");
+      return 2;
+    }
+  }
+  if (argc % 2 == 0) {
+    std::fprintf(stderr, "itplan_bench_day: %s needs a value\n", argv[argc - 1]);
+    return 2;
+  }
+  scenario::Scenario world = bench::fleet_world({.robots = robots, .payloads = 1, .layout_seed = layout});
+  world.tasks.clear();
+  planner::Planner planner(world, 7);
+  planner.build();
+  std::vector<scenario::Task> tasks = run::poisson_stream(planner, rate, payloads, seed);
+  std::stable_sort(tasks.begin(), tasks.end(),
+                   [](const scenario::Task& a, const scenario::Task& b) { return a.release < b.release; });
+  const double base_mb = resident_mb();
+
+  std::vector<Hour> hours;
+  const auto t0 = std::chrono::steady_clock::now();
+  {
+    planner::Session session(planner);
+    for (const auto& task : tasks) {
+      const int hour = static_cast<int>(task.release / 3600.0);
+      while (static_cast<int>(hours.size()) <= hour) hours.push_back({static_cast<int>(hours.size()), {}, 0.0, 0});
+      const auto a = std::chrono::steady_clock::now();
+      const auto& plan = session.add({task}, task.release);
+      hours[hour].ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+      const planner::Replanning& r = session.replannings().back();
+      hours[hour].search_ms += r.search_s * 1e3;
+      hours[hour].auction_ms += r.auction_s * 1e3;
+      hours[hour].schedule_ms += r.schedule_s * 1e3;
+      hours[hour].replanned += r.replanned;
+      hours[hour].expansions += r.schedule_expansions;
+      hours[hour].resident_mb = resident_mb();
+      hours[hour].delivered = 0;
+      for (const auto& e : plan.schedule.events)
+        hours[hour].delivered += e.kind == schedule::EventKind::dropoff && e.time < (hour + 1) * 3600.0;
+    }
+    session.finish();
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  const char* header =
+      "hour,replannings,median_ms,p99_ms,worst_ms,mean_search_ms,mean_auction_ms,mean_schedule_ms,mean_other_ms,"
+      "mean_tasks_planned,mean_expansions,resident_mb,delivered";
+  std::printf("%s\n", header);
+  std::ofstream csv;
+  if (!out.empty()) csv.open(out), csv << header << '\n';
+  for (const auto& h : hours) {
+    if (h.ms.empty()) continue;
+    char line[256];
+    const double n = static_cast<double>(h.ms.size());
+    double total = 0.0;
+    for (const double ms : h.ms) total += ms;
+    std::snprintf(line, sizeof line, "%d,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%.0f,%d", h.hour, h.ms.size(),
+                  run::quantile(h.ms, 0.5), run::quantile(h.ms, 0.99), *std::max_element(h.ms.begin(), h.ms.end()),
+                  h.search_ms / n, h.auction_ms / n, h.schedule_ms / n,
+                  (total - h.search_ms - h.auction_ms - h.schedule_ms) / n, static_cast<double>(h.replanned) / n,
+                  static_cast<double>(h.expansions) / n, h.resident_mb, h.delivered);
+    std::printf("%s\n", line);
+    if (csv) csv << line << '\n';
+  }
+  std::vector<const Hour*> full;
+  for (const auto& h : hours)
+    if (!h.ms.empty()) full.push_back(&h);
+  if (full.size() >= 2) {
+    const Hour& first = *full.front();
+    const Hour& last = *full.back();
+    std::printf(
+        "# last hour / first: median %.2f, memory %.2f (above the %.0f MB of the built planner: %.2f); "
+        "%zu payloads, %.1f s of wall time\n",
+        run::quantile(last.ms, 0.5) / run::quantile(first.ms, 0.5), last.resident_mb / first.resident_mb, base_mb,
+        (last.resident_mb - base_mb) / std::max(1.0, first.resident_mb - base_mb), tasks.size(), wall);
+  }
+  return 0;
+}
