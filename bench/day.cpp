@@ -17,6 +17,7 @@
 #include <itplan/planner/Session.hpp>
 #include <itplan/run/Simulation.hpp>
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -30,6 +31,13 @@ using namespace itplan;
 
 namespace {
 
+// Bytes the heap holds in use (glibc), beside what is resident: the rest is
+// freed memory the allocator keeps.
+double heap_mb() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks + m.hblkhd) / (1024.0 * 1024.0);  // small blocks and mapped ones
+}
+
 double resident_mb() {
   std::ifstream statm("/proc/self/statm");
   long pages = 0, resident = 0;
@@ -42,8 +50,8 @@ struct Hour {
   std::vector<double> ms;
   double search_ms = 0.0, auction_ms = 0.0, schedule_ms = 0.0;  // summed over its replannings
   long replanned = 0, expansions = 0;                           // the same
-  double resident_mb = 0.0;
-  int delivered = 0;  // tasks planned to be delivered by the hour's end
+  double resident_mb = 0.0, heap_mb = 0.0, roadmap_mb = 0.0;    // at the hour's end
+  int delivered = 0;                                            // tasks planned to be delivered by the hour's end
 };
 
 }  // namespace
@@ -106,17 +114,24 @@ int main(int argc, char** argv) {
       hours[hour].replanned += r.replanned;
       hours[hour].expansions += r.schedule_expansions;
       hours[hour].resident_mb = resident_mb();
+      hours[hour].heap_mb = heap_mb();
+      hours[hour].roadmap_mb = static_cast<double>(planner.roadmap().memory_bytes()) / (1024.0 * 1024.0);
       hours[hour].delivered = 0;
       for (const auto& e : plan.schedule.events)
         hours[hour].delivered += e.kind == schedule::EventKind::dropoff && e.time < (hour + 1) * 3600.0;
     }
     session.finish();
+    std::size_t points = 0;
+    for (const auto& t : session.plan().schedule.robots) points += t.points().size();
+    std::printf("# the day's history: %zu trajectory points, %zu events; the roadmap %zu vertices, %zu edges\n", points,
+                session.plan().schedule.events.size(), session.plan().stats.roadmap_vertices,
+                session.plan().stats.roadmap_edges);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   const char* header =
       "hour,replannings,median_ms,p99_ms,worst_ms,mean_search_ms,mean_auction_ms,mean_schedule_ms,mean_other_ms,"
-      "mean_tasks_planned,mean_expansions,resident_mb,delivered";
+      "mean_tasks_planned,mean_expansions,resident_mb,heap_mb,roadmap_mb,delivered";
   std::printf("%s\n", header);
   std::ofstream csv;
   if (!out.empty()) csv.open(out), csv << header << '\n';
@@ -126,25 +141,28 @@ int main(int argc, char** argv) {
     const double n = static_cast<double>(h.ms.size());
     double total = 0.0;
     for (const double ms : h.ms) total += ms;
-    std::snprintf(line, sizeof line, "%d,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%.0f,%d", h.hour, h.ms.size(),
-                  run::quantile(h.ms, 0.5), run::quantile(h.ms, 0.99), *std::max_element(h.ms.begin(), h.ms.end()),
-                  h.search_ms / n, h.auction_ms / n, h.schedule_ms / n,
+    std::snprintf(line, sizeof line, "%d,%zu,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.2f,%.1f,%.0f,%.0f,%.1f,%.1f,%d", h.hour,
+                  h.ms.size(), run::quantile(h.ms, 0.5), run::quantile(h.ms, 0.99),
+                  *std::max_element(h.ms.begin(), h.ms.end()), h.search_ms / n, h.auction_ms / n, h.schedule_ms / n,
                   (total - h.search_ms - h.auction_ms - h.schedule_ms) / n, static_cast<double>(h.replanned) / n,
-                  static_cast<double>(h.expansions) / n, h.resident_mb, h.delivered);
+                  static_cast<double>(h.expansions) / n, h.resident_mb, h.heap_mb, h.roadmap_mb, h.delivered);
     std::printf("%s\n", line);
     if (csv) csv << line << '\n';
   }
+  // The last hour's payloads may stop part-way through it: compared are
+  // the hours the stream covers from end to end.
   std::vector<const Hour*> full;
+  const double stream_end = tasks.empty() ? 0.0 : tasks.back().release;
   for (const auto& h : hours)
-    if (!h.ms.empty()) full.push_back(&h);
+    if (!h.ms.empty() && (h.hour + 1) * 3600.0 <= stream_end) full.push_back(&h);
   if (full.size() >= 2) {
     const Hour& first = *full.front();
     const Hour& last = *full.back();
     std::printf(
-        "# last hour / first: median %.2f, memory %.2f (above the %.0f MB of the built planner: %.2f); "
+        "# last full hour (%d) / first: median %.2f, memory %.2f (above the %.0f MB of the built planner: %.2f); "
         "%zu payloads, %.1f s of wall time\n",
-        run::quantile(last.ms, 0.5) / run::quantile(first.ms, 0.5), last.resident_mb / first.resident_mb, base_mb,
-        (last.resident_mb - base_mb) / std::max(1.0, first.resident_mb - base_mb), tasks.size(), wall);
+        last.hour, run::quantile(last.ms, 0.5) / run::quantile(first.ms, 0.5), last.resident_mb / first.resident_mb,
+        base_mb, (last.resident_mb - base_mb) / std::max(1.0, first.resident_mb - base_mb), tasks.size(), wall);
   }
   return 0;
 }

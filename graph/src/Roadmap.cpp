@@ -101,6 +101,7 @@ void Roadmap::rewind(const Mark& m) {
   }
   vertices_.resize(m.vertices);
   out_.resize(m.vertices);
+  if (detached_.size() > m.vertices) detached_.resize(m.vertices);
   edges_.resize(m.edges);
   sources_.resize(m.edges);
   targets_.resize(m.edges);
@@ -110,6 +111,29 @@ void Roadmap::rewind(const Mark& m) {
   for (std::uint32_t e = 0; e < edges_.size(); ++e) allow(Edge{e});
   for (const std::uint32_t e : m.forbidden) forbid(Edge{e});
   ++revision_;
+}
+
+void Roadmap::detach(const std::vector<VertexId>& vertices) {
+  if (vertices.empty()) return;
+  detached_.resize(vertices_.size(), 0);
+  for (const VertexId v : vertices) detached_.at(v) = 1;
+  // Every edge with a detached end, whichever way it points (a car's
+  // motions may go one way only): out of its source's list, and flagged.
+  std::vector<char> touched(vertices_.size(), 0);
+  for (std::size_t e = 0; e < edges_.size(); ++e)
+    if (detached_[sources_[e]] || detached_[targets_[e]]) {
+      flags_[e] |= kDetached;
+      touched[sources_[e]] = 1;
+    }
+  for (std::size_t v = 0; v < out_.size(); ++v) {
+    if (!touched[v]) continue;
+    if (detached_[v]) {
+      std::vector<OutEdge>().swap(out_[v]);
+      continue;
+    }
+    std::erase_if(out_[v], [&](const OutEdge& o) { return detached_[o.target] != 0; });
+  }
+  ++revision_;  // joins are lost: what was derived from connectivity is out of date
 }
 
 std::size_t Roadmap::memory_bytes() const {

@@ -42,6 +42,12 @@ QueryContext::QueryContext(RoadmapLease lease, Method method) : lease_(std::move
 
 void QueryContext::resize_tasks(std::size_t tasks) { lease_->task_nodes.resize(tasks); }
 
+void QueryContext::detach(const std::vector<graph::VertexId>& vertices) {
+  if (vertices.empty()) return;
+  lease_->combined.roadmap.detach(vertices);
+  scheduler_->forget_all_distances();
+}
+
 void QueryContext::check_every_motion() {
   BuiltRoadmap& b = *lease_;
   std::vector<const geometry::FreeSpace*> by_layer;

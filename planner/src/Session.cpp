@@ -112,6 +112,8 @@ bool Session::commit(double now) {
   double horizon = clock_;
   for (std::size_t k = committed_; k < order_.size(); ++k) horizon = std::min(horizon, planned_at_[order_[k]]);
   context_.scheduler().forget_before(horizon);
+  detach_task_nodes();
+  move_out_past(horizon);
   clock_ = std::max(clock_, now);
   const std::vector<char> begun = this->begun(clock_);
   const auto last = std::find(begun.rbegin(), begun.rend(), 1);
@@ -121,7 +123,7 @@ bool Session::commit(double now) {
   if (first_idle != begun.begin() + static_cast<std::ptrdiff_t>(end) &&
       commit_without_idle(begun, static_cast<std::size_t>(first_idle - begun.begin()), end))
     return true;
-  forget_guides(committed_, committed_ + end);
+  retire(committed_, committed_ + end);
   committed_ += end;
   checkpoints_.erase(checkpoints_.begin(), checkpoints_.begin() + static_cast<std::ptrdiff_t>(end));
   return false;
@@ -152,15 +154,57 @@ bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t fr
   std::vector<int> rest(idle);
   rest.insert(rest.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_ + end), order_.end());
   std::copy(kept.begin(), kept.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_ + from));
-  forget_guides(committed_, committed_ + from + kept.size());
+  retire(committed_, committed_ + from + kept.size());
   committed_ += from + kept.size();
   std::copy(rest.begin(), rest.end(), order_.begin() + static_cast<std::ptrdiff_t>(committed_));
   checkpoints_ = {now};
   return true;
 }
 
-void Session::forget_guides(std::size_t from, std::size_t to) {
-  for (std::size_t k = from; k < to; ++k) context_.scheduler().forget_distances_of(scheduled_[order_[k]]);
+void Session::retire(std::size_t from, std::size_t to) {
+  for (std::size_t k = from; k < to; ++k) {
+    const int task = order_[k];
+    context_.scheduler().forget_distances_of(scheduled_[task]);
+    const search::TaskNodes& nodes = context_.built().task_nodes[static_cast<std::size_t>(task)];
+    for (graph::VertexId v = nodes.start; nodes.start != graph::kNone && v < nodes.end; ++v)
+      retired_nodes_.push_back(v);
+  }
+}
+
+void Session::move_out_past(double horizon) {
+  std::vector<char> committed(plan_.queried.size(), 0);
+  for (std::size_t k = 0; k < committed_; ++k) committed[order_[k]] = 1;
+  schedule::Scheduler::Snapshot live = context_.scheduler().save();
+  std::vector<schedule::Scheduler::Snapshot*> snapshots;
+  for (auto& checkpoint : checkpoints_) snapshots.push_back(&checkpoint);
+  snapshots.push_back(&live);
+  if (past_.move_out(horizon, committed, snapshots)) context_.scheduler().restore(std::move(live));
+}
+
+void Session::detach_task_nodes() {
+  // Each task adds some 30 vertices and 300 edges to the layers, which
+  // every search then passes (a day of 960 tasks triples the roadmap); a
+  // detach rescans the roadmap's edges, so it waits for an eighth of its
+  // vertices: a few edges' work for each vertex detached.
+  const std::size_t vertices = context_.built().combined.roadmap.num_vertices();
+  if (retired_nodes_.size() < std::max<std::size_t>(64, vertices / 8)) return;
+  std::vector<char> kept(vertices, 0);
+  for (const auto& checkpoint : checkpoints_)
+    for (const graph::VertexId v : checkpoint.parked)
+      if (v != graph::kNone) kept.at(v) = 1;
+  const auto keep_path = [&](const std::vector<search::Subtask>& subtasks) {
+    for (const auto& subtask : subtasks)
+      for (const graph::VertexId v : subtask.vertices) kept.at(v) = 1;
+  };
+  for (std::size_t k = committed_; k < order_.size(); ++k) {
+    const int task = order_[k];
+    keep_path(scheduled_[task]);
+    if (flows_[task]) keep_path(flows_[task]->subtasks);
+  }
+  std::vector<graph::VertexId> detach, wait;
+  for (const graph::VertexId v : retired_nodes_) (kept[v] ? wait : detach).push_back(v);
+  context_.detach(detach);
+  retired_nodes_ = std::move(wait);
 }
 
 void Session::finish() {
@@ -252,6 +296,7 @@ void Session::rebuild_plan() {
   plan_.status = overall_status(plan_.tasks);
   plan_.stats = stats_;
   context_.write_figures(plan_, reorders_);
+  plan_.schedule = past_.before(std::move(plan_.schedule));
 }
 
 PlanResult Session::history() const {
@@ -259,7 +304,7 @@ PlanResult Session::history() const {
   for (TaskPlan& p : h.tasks)
     if (!committed(p.task)) p = not_begun(p.task, plan_.queried[p.task].name, clock_);
   h.status = overall_status(h.tasks);
-  h.schedule = schedule::Scheduler::schedule_of(checkpoints_.front());
+  h.schedule = past_.before(schedule::Scheduler::schedule_of(checkpoints_.front()));
   h.stats.makespan_bound = context_.bound_for(h);
   return h;
 }

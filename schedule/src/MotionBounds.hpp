@@ -32,6 +32,8 @@ inline constexpr std::size_t kMaxStepsMerged = 256;
 inline constexpr std::size_t kMaxPointsMerged = 64;
 // Stale hash entries tolerated beyond as many as there are live ones.
 inline constexpr std::size_t kStaleEntriesKept = 1 << 16;
+// The same for entries of segments before the horizon (forget_before).
+inline constexpr std::size_t kPastEntriesKept = 1 << 10;
 
 inline geometry::Pose2 pose_on(const geometry::Pose2& a, const geometry::Pose2& b, double t0, double t1, double t) {
   if (!(t1 > t0) || std::isinf(t1)) return a;

@@ -71,7 +71,10 @@ void Reservations::forget_before(double t) {
   if (!(t > horizon_)) return;
   horizon_ = t;
   for (std::size_t r = 0; r < robots_.size(); ++r) pass_past(static_cast<int>(r));
-  if (entries_ > 2 * live_entries_ + kStaleEntriesKept) rehash();
+  // The past is gone for good: rebuilt from the live entries (a session's
+  // few thousand) once it outnumbers them, not after the thousands of stale
+  // entries replaced trajectories may leave.
+  if (entries_ > 2 * live_entries_ + kPastEntriesKept) rehash();
 }
 
 void Reservations::pass_past(int robot) {

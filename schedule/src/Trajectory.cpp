@@ -23,6 +23,19 @@ void Trajectory::append(double t, const geometry::Pose2& pose) {
   points_.push_back({t, pose});
 }
 
+Trajectory Trajectory::of_points(std::vector<TimedPose> points) {
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if (points[i].t < points[i - 1].t) throw UsageError("Trajectory::of_points: time runs backwards");
+  Trajectory t;
+  t.points_ = std::move(points);
+  return t;
+}
+
+void Trajectory::drop_front(std::size_t n) {
+  if (n >= points_.size()) throw UsageError("Trajectory::drop_front: would leave no point");
+  points_.erase(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(n));
+}
+
 void Trajectory::extend(const Trajectory& next) {
   for (const auto& p : next.points()) append(p.t, p.pose);
 }

@@ -61,6 +61,7 @@ TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario
       }
     }
   }
+  nodes.end = static_cast<graph::VertexId>(roadmap.num_vertices());
   return nodes;
 }
 

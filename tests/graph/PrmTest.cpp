@@ -5,12 +5,14 @@
 
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
+#include <itplan/graph/LazySearch.hpp>
 #include <itplan/graph/Prm.hpp>
 
 #include <gtest/gtest.h>
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <tuple>
 
 namespace itplan::test {
@@ -246,6 +248,49 @@ TEST(Roadmap, RewindRemovesWhatCameSinceAndKeepsWhatWasLearnt) {
   EXPECT_TRUE(r.usable(kept_allowed));
   EXPECT_EQ(r.verdict(r.motion_edge(old_motion)), graph::Verdict::invalid);
   EXPECT_EQ(r.add_vertex(d), 2u);  // ids continue from the mark
+}
+
+// A session's task nodes, once no task will use them: detached, no edge
+// leads to or from them, one-way edges into them included, and components
+// no longer join through them; their data stays, and a rewind past them
+// leaves the roadmap as it was.
+TEST(Roadmap, DetachedVerticesAreInNoSearchAndJoinNothing) {
+  Roadmap r;
+  graph::VertexData d;
+  const VertexId a = r.add_vertex(d), b = r.add_vertex(d);
+  const Roadmap::Mark mark = r.mark();
+  graph::VertexData pose = d;
+  pose.pose = {3.0, 4.0, 0.0};
+  const VertexId c = r.add_vertex(pose), e = r.add_vertex(d);
+  r.add_motion(a, c, 1.0);          // both ways
+  r.add_motion(c, b, 1.0);          // a and b join only through c
+  r.add_one_way_motion(e, c, 1.0);  // a car's curve into c
+  graph::EdgeData task;
+  task.kind = graph::EdgeKind::task;
+  r.add_edge(c, e, task);
+  ASSERT_EQ(graph::motion_components(r)[a], graph::motion_components(r)[b]);
+  const auto revision = r.revision();
+
+  r.detach({c});
+  EXPECT_TRUE(r.detached(c));
+  EXPECT_FALSE(r.detached(a));
+  EXPECT_TRUE(r.out_edges(c).empty());
+  EXPECT_FALSE(r.joined(a, c));
+  EXPECT_FALSE(r.joined(b, c));
+  EXPECT_FALSE(r.joined(e, c));  // the one-way edge, found from its target
+  EXPECT_TRUE(r.out_edges(a).empty());
+  EXPECT_NE(r.revision(), revision);
+  EXPECT_NE(graph::motion_components(r)[a], graph::motion_components(r)[b]);
+  for (const graph::Edge edge : r.edges()) EXPECT_FALSE(r.usable(edge));  // every edge here touches c
+  EXPECT_EQ(r.vertex(c).pose.x, 3.0);                                     // paths through it can still be read
+  EXPECT_TRUE(std::isinf(graph::distances_from(r, a)[b]));
+  EXPECT_TRUE(std::isinf(graph::distances_from(r, e)[c]));
+
+  r.rewind(mark);
+  EXPECT_EQ(r.num_vertices(), 2u);
+  EXPECT_FALSE(r.detached(a));
+  EXPECT_EQ(r.add_vertex(d), 2u);
+  EXPECT_FALSE(r.detached(2));  // a new vertex at a detached one's id is not detached
 }
 
 TEST(Roadmap, MemoryIsAFewDozenBytesAnEdgeVerticesIncluded) {

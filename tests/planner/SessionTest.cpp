@@ -326,6 +326,44 @@ TEST(Session, TheResultsStatusFollowsOneRuleForBatchAndSession) {
   EXPECT_EQ(status({cancelled, infeasible}), cancelled);
 }
 
+// A long stream, as a working day is: the session forgets what can no
+// longer matter (the reservations before its clock, the task nodes of
+// committed tasks once no robot stands at them) and keeps its past apart
+// from the scheduler, and what it plans is no worse for it: every payload
+// delivered, the history checked.
+TEST(Session, ALongStreamForgetsItsPastAndTheHistoryChecks) {
+  Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+  planner::Session& session = *online.session;
+  const int n = 60;
+  for (int i = 0; i < n; ++i) {
+    const double now = 25.0 * i;
+    // Points clear of the obstacle (x 30..34, y 10..20), spread over the yard.
+    const double sx = 36 + (i * 37) % 59, sy = 25 + (i * 13) % 30, gx = 5 + (i * 7) % 23, gy = 5 + (i * 11) % 50;
+    session.add({task("t" + std::to_string(i), sx, sy, gx, gy, now)}, now);
+  }
+  // Most committed tasks' nodes are out of the searches by now.
+  const graph::Roadmap& roadmap = online.planner->roadmap();
+  long nodes = 0, detached = 0;
+  for (int t = 0; t < n; ++t) {
+    if (!session.committed(t)) continue;
+    const search::TaskNodes& task_nodes = online.planner->task_nodes().at(t);
+    for (graph::VertexId v = task_nodes.start; v < task_nodes.end; ++v) {
+      ++nodes;
+      detached += roadmap.detached(v);
+    }
+  }
+  EXPECT_GT(nodes, 0);
+  EXPECT_GE(2 * detached, nodes) << detached << " of " << nodes;
+  // And the trajectories' past is out of the scheduler, put back in the history.
+  EXPECT_GT(session.points_moved_out(), 0u);
+  session.finish();
+  const planner::PlanResult h = session.history();
+  EXPECT_EQ(h.status, planner::Status::solved);
+  for (int t = 0; t < n; ++t) EXPECT_GE(event_time(h, t, schedule::EventKind::dropoff), 0.0) << t;
+  const CheckReport report = online.check(h);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
 TEST(Session, TheSameArrivalsGiveTheSameHistory) {
   const auto run = [] {
     Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));

@@ -128,6 +128,15 @@ class Roadmap {
   // is a truncation (instead of keeping a copy of the whole roadmap).
   void rewind(const Mark& mark);
 
+  // Takes the vertices out of every search for good: no edge leads to or
+  // from them any more (their data stays, so paths through them can still
+  // be read). For an online session's task nodes once no task will use
+  // them: the edges they added to the layers' vertices slow every search.
+  // Vertices added after a mark that is rewound to later are all it may
+  // take (a rewind does not bring edges back).
+  void detach(const std::vector<VertexId>& vertices);
+  bool detached(VertexId v) const { return v < detached_.size() && detached_[v]; }
+
   // Whether a search may use the edge: not forbidden and not found invalid.
   bool usable(Edge e) const { return (flags_[e.id] & kBlocked) == 0; }
   // ... and, with motion_only, a motion edge: one byte read either way.
@@ -148,7 +157,9 @@ class Roadmap {
   std::size_t memory_bytes() const;
 
  private:
-  static constexpr std::uint8_t kForbidden = 1, kInvalid = 2, kBlocked = 3, kNotMotion = 4;
+  // kDetached: an end was detached (kept out of components and searches that read the flags).
+  static constexpr std::uint8_t kForbidden = 1, kInvalid = 2, kDetached = 8,
+                                kBlocked = kForbidden | kInvalid | kDetached, kNotMotion = 4;
 
   std::vector<VertexData> vertices_;
   std::vector<std::vector<OutEdge>> out_;
@@ -157,6 +168,7 @@ class Roadmap {
   std::vector<std::uint8_t> flags_;          // per edge: kForbidden | kInvalid | kNotMotion
   std::vector<Verdict> verdicts_;            // per motion
   std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the way back, if any, follows)
+  std::vector<char> detached_;               // per vertex, once any was detached
   std::uint64_t revision_ = 0;
 };
 

@@ -60,6 +60,10 @@ class QueryContext {
   const std::vector<std::string>& robot_names() const { return robot_names_; }
   // Grows the task nodes to `tasks` tasks (an online session adds tasks).
   void resize_tasks(std::size_t tasks);
+  // Takes these vertices (of task nodes no task will search or drive
+  // through again) out of every search, and the detour guides that may
+  // have crossed them (Roadmap::detach).
+  void detach(const std::vector<graph::VertexId>& vertices);
   // Checks every motion of the roadmap now, once, rather than lazily; counted
   // in the result's edge_checks.
   void check_every_motion();

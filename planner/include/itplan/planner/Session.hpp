@@ -26,6 +26,11 @@
 // free to be given other work until it must leave. Each task's flow is
 // searched once, when it is first planned, and auctioned again at each
 // replanning (regret insertion, Coordinator.hpp).
+// A session runs for hours, so it forgets what can no longer matter, as
+// rmf_traffic's cull does: the reservation table drops the motions that
+// ended before the earliest clock a task not committed was planned at, and
+// the task nodes of committed tasks leave the roadmap (in batches, but
+// those a robot stands at). The history keeps everything.
 // Not in the paper (which plans one batch); in the spirit of lifelong
 // pickup and delivery (Ma, Li, Kumar and Koenig, AAMAS 2017).
 #pragma once
@@ -35,6 +40,7 @@
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Planner.hpp>
 #include <itplan/planner/QueryContext.hpp>
+#include <itplan/planner/SessionPast.hpp>
 #include <itplan/schedule/Schedule.hpp>
 #include <itplan/search/Auction.hpp>
 
@@ -93,6 +99,9 @@ class Session {
   bool committed(int task) const;
   // Each add()'s figures, in order.
   const std::vector<Replanning>& replannings() const { return replannings_; }
+  // Trajectory points moved out of the scheduler so far (SessionPast): what
+  // no replanning copies or compares any more.
+  std::size_t points_moved_out() const { return past_.points(); }
 
  private:
   // Per task after the committed ones, in order: whether it has begun by `now`.
@@ -107,9 +116,16 @@ class Session {
   bool commit_without_idle(const std::vector<char>& begun, std::size_t from, std::size_t end);
   void check_new(const std::vector<scenario::Task>& tasks) const;
   void check_clock(double now) const;
-  // The scheduler's detour guides for the tasks at order_[from, to), just
-  // committed: they are never scheduled again.
-  void forget_guides(std::size_t from, std::size_t to);
+  // The tasks at order_[from, to), just committed, are never searched or
+  // scheduled again: their detour guides go, and their task nodes wait to
+  // be taken out of the roadmap (detach_task_nodes).
+  void retire(std::size_t from, std::size_t to);
+  // Takes the waiting task nodes out of the roadmap, in batches, but those
+  // a robot stands at or a task not committed drives through.
+  void detach_task_nodes();
+  // Moves what lies long before the horizon out of the scheduler and the
+  // checkpoints (SessionPast::move_out).
+  void move_out_past(double horizon);
   // Plans the tasks not begun (the latest kReplanWindow scheduled of them)
   // and the new ones again; returns how many.
   int replan(const core::StopCondition& stop);
@@ -120,6 +136,8 @@ class Session {
   std::vector<std::optional<TaskPlan>> flows_;           // by task, as first searched
   std::vector<std::vector<search::Subtask>> scheduled_;  // by task, as last given to the scheduler
   std::vector<double> planned_at_;                       // by task: the clock it was last planned at
+  std::vector<graph::VertexId> retired_nodes_;           // committed tasks' roadmap vertices still attached
+  SessionPast past_;                                     // what plan_ and history() put before the scheduler's
   std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
   std::size_t committed_ = 0;
   // checkpoints_[k]: the schedule after the committed tasks and the first k

@@ -32,6 +32,11 @@ class GuideCache {
   // later tasks share): they are not wanted again.
   void forget_ends_of(const std::vector<search::Subtask>& subtasks);
   std::size_t size() const { return fronts_.size(); }
+  // Drops every front: the roadmap lost joins they may have crossed (Roadmap::detach).
+  void clear() {
+    fronts_.clear();
+    entries_ = 0;
+  }
 
  private:
   struct Guide {

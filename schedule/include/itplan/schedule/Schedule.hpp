@@ -118,6 +118,8 @@ class Scheduler {
   void forget_distances_of(const std::vector<search::Subtask>& subtasks);
   // Detour guides kept now.
   std::size_t guides() const { return guides_.size(); }
+  // Drops every detour guide, for a roadmap that lost joins (Roadmap::detach).
+  void forget_all_distances() { guides_.clear(); }
   // Nothing will be planned before `t` again (an online session's clock
   // when it last replanned): the table forgets the motions that end before
   // it (Reservations::forget_before), which no later leg can meet.

@@ -20,6 +20,9 @@ class Trajectory {
  public:
   Trajectory() = default;
   Trajectory(double t, const geometry::Pose2& pose) : points_{{t, pose}} {}
+  // These points as they are (in time order, none merged): a trajectory
+  // put together again from parts kept apart (Session's archived past).
+  static Trajectory of_points(std::vector<TimedPose> points);
 
   // Moves (or waits, for an unchanged pose) to `pose`, arriving at `t` (not before the end).
   void append(double t, const geometry::Pose2& pose);
@@ -30,6 +33,8 @@ class Trajectory {
   bool empty() const { return points_.empty(); }
   double end_time() const { return points_.back().t; }
   const geometry::Pose2& end_pose() const { return points_.back().pose; }
+  // Drops the first n points (fewer than it has): the past a session moves out.
+  void drop_front(std::size_t n);
   // The pose at time t.
   geometry::Pose2 at(double t) const;
 

@@ -16,8 +16,9 @@ namespace itplan::search {
 struct TaskNodes {
   graph::VertexId start = graph::kNone;
   graph::VertexId goal = graph::kNone;
-  std::vector<int> start_types;  // agent types that can pick the payload up
-  std::vector<int> goal_types;   // agent types that can drop it
+  graph::VertexId end = graph::kNone;  // the task's vertices are [start, end): its poses come after its goal
+  std::vector<int> start_types;        // agent types that can pick the payload up
+  std::vector<int> goal_types;         // agent types that can drop it
 };
 
 // Poses tried per agent type and task point.

@@ -1,0 +1,38 @@
+// What an online session will never plan around again, kept apart from its
+// scheduler: each robot's points long before the clock and the committed
+// tasks' events. Without this, every copy of the schedule (a checkpoint per
+// task not begun, a snapshot per leg tried) copies the whole day so far, and
+// a replanning slows as the day goes on; with it, a copy costs what is still
+// live. The session's plan and history put the two back together.
+#pragma once
+
+#include <itplan/schedule/Schedule.hpp>
+
+#include <cstddef>
+#include <vector>
+
+namespace itplan::planner {
+
+class SessionPast {
+ public:
+  // Moves out of every snapshot (the session's checkpoints and the
+  // scheduler's live state, which share their past) each robot's points
+  // before the last two at or before `horizon` (so that what is appended
+  // later merges with its waits as before), and the events and carried
+  // paths of the tasks `committed` marks. Does so only when that is at
+  // least half of the points, and only when every snapshot holds the same
+  // points there as the first (else changes nothing and returns false).
+  bool move_out(double horizon, const std::vector<char>& committed,
+                const std::vector<schedule::Scheduler::Snapshot*>& snapshots);
+  // `live` (of the scheduler or a checkpoint) with the past before it.
+  schedule::Schedule before(schedule::Schedule live) const;
+  // Points moved out so far.
+  std::size_t points() const { return points_moved_; }
+
+ private:
+  std::vector<std::vector<schedule::TimedPose>> points_;  // per robot
+  std::vector<schedule::ScheduleEvent> events_;           // in the order they were scheduled
+  std::size_t points_moved_ = 0;
+};
+
+}  // namespace itplan::planner
