@@ -8,10 +8,15 @@
 // slows down and grows as the day goes on.
 //
 // Usage: itplan_bench_day [--robots 50] [--payloads 960] [--rate 2 (a minute)]
-//                         [--seed S] [--layout SEED (default 15)] [--out FILE.csv]
+//                         [--seed S] [--layout SEED (default 15)]
+//                         [--world archipelago|river] [--out FILE.csv]
+// The river is another family: a 500 m river winding north between banks of
+// obstacles, six docks on each bank (tests/support/LargeWorld.hpp), a
+// seventh of the robots boats and the rest trucks, half on each bank.
 #include "Help.hpp"
 
 #include "support/FleetWorld.hpp"
+#include "support/LargeWorld.hpp"
 
 #include <itplan/planner/Planner.hpp>
 #include <itplan/planner/Session.hpp>
@@ -61,7 +66,7 @@ int main(int argc, char** argv) {
   int robots = 50, payloads = 960;
   double rate = 2.0;
   std::uint64_t seed = 1, layout = 15;
-  std::string out;
+  std::string out, family = "archipelago";
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string option = argv[i];
     const char* value = argv[i + 1];
@@ -77,10 +82,12 @@ int main(int argc, char** argv) {
       layout = std::stoull(value);
     else if (option == "--out")
       out = value;
+    else if (option == "--world")
+      family = value;
     else {
       std::fprintf(stderr,
                    "usage: itplan_bench_day [--robots N] [--payloads N] [--rate PER_MIN] [--seed S] "
-                   "[--layout SEED] [--out FILE.csv]\n");
+                   "[--layout SEED] [--world archipelago|river] [--out FILE.csv]\n");
       return 2;
     }
   }
@@ -88,7 +95,17 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "itplan_bench_day: %s needs a value\n", argv[argc - 1]);
     return 2;
   }
-  scenario::Scenario world = bench::fleet_world({.robots = robots, .payloads = 1, .layout_seed = layout});
+  if (family != "archipelago" && family != "river") {
+    std::fprintf(stderr, "itplan_bench_day: --world: expected archipelago or river, found '%s'\n", family.c_str());
+    return 2;
+  }
+  const int boats = std::max(1, robots / 7), trucks_per_bank = std::max(1, (robots - boats) / 2);
+  scenario::Scenario world = family == "river"
+                                 ? bench::large_world(2500, {.trucks_per_bank = trucks_per_bank,
+                                                             .boats = robots - 2 * trucks_per_bank,
+                                                             .tasks = 1,
+                                                             .docks_per_bank = 6})
+                                 : bench::fleet_world({.robots = robots, .payloads = 1, .layout_seed = layout});
   world.tasks.clear();
   planner::Planner planner(world, 7);
   planner.build();

@@ -231,6 +231,7 @@ std::size_t check_motions(Roadmap& roadmap, const std::vector<const geometry::Fr
   std::vector<std::uint32_t> todo;
   for (std::uint32_t m = 0; m < roadmap.num_motions(); ++m) {
     const Edge e = roadmap.motion_edge(m);
+    if (e.id == kNone) continue;  // dropped (Roadmap::compact)
     const int layer = roadmap.vertex(roadmap.source(e)).layer;
     if (roadmap.verdict(e) == Verdict::unchecked && layer >= 0 && static_cast<std::size_t>(layer) < spaces.size() &&
         spaces[layer])

@@ -1,5 +1,7 @@
 #include <itplan/graph/Roadmap.hpp>
 
+#include <itplan/Error.hpp>
+
 #include <algorithm>
 
 namespace itplan::graph {
@@ -62,6 +64,7 @@ Verdict Roadmap::verdict(Edge e) const {
 void Roadmap::set_verdict(std::uint32_t motion, Verdict v) {
   verdicts_.at(motion) = v;
   const std::uint32_t first = motion_edges_[motion];
+  if (first == kNone) return;  // its edges were dropped (compact)
   // The way back, if the motion has one, is the next edge.
   const bool two_way = first + 1 < edges_.size() && edges_[first + 1].motion == motion;
   for (std::uint32_t e = first; e <= first + (two_way ? 1u : 0u); ++e) {
@@ -87,13 +90,16 @@ void Roadmap::allow(Edge e) {
 }
 
 Roadmap::Mark Roadmap::mark() const {
-  Mark m{vertices_.size(), edges_.size(), verdicts_.size(), {}};
+  Mark m{vertices_.size(), edges_.size(), verdicts_.size(), {}, compacted_from_.size()};
   for (std::uint32_t e = 0; e < edges_.size(); ++e)
     if (edges_[e].forbidden) m.forbidden.push_back(e);
   return m;
 }
 
 void Roadmap::rewind(const Mark& m) {
+  for (std::size_t c = m.compactions; c < compacted_from_.size(); ++c)
+    if (compacted_from_[c] < m.edges)
+      throw UsageError("Roadmap::rewind: edges before the mark were dropped since (compact)");
   // Out-lists are in edge order: the edges since the mark are at their ends.
   for (std::size_t e = m.edges; e < edges_.size(); ++e) {
     auto& out = out_[sources_[e]];
@@ -134,6 +140,40 @@ void Roadmap::detach(const std::vector<VertexId>& vertices) {
     std::erase_if(out_[v], [&](const OutEdge& o) { return detached_[o.target] != 0; });
   }
   ++revision_;  // joins are lost: what was derived from connectivity is out of date
+}
+
+std::vector<std::uint32_t> Roadmap::compact() {
+  std::vector<std::uint32_t> to(edges_.size(), kNone);
+  std::uint32_t next = 0;
+  for (std::uint32_t e = 0; e < edges_.size(); ++e) {
+    if (flags_[e] & kDetached) continue;
+    to[e] = next;
+    if (next != e) {
+      edges_[next] = edges_[e];
+      sources_[next] = sources_[e];
+      targets_[next] = targets_[e];
+      flags_[next] = flags_[e];
+    }
+    ++next;
+  }
+  if (next == edges_.size()) return to;
+  const auto first = static_cast<std::uint32_t>(std::find(to.begin(), to.end(), kNone) - to.begin());
+  compacted_from_.push_back(first);
+  const auto shrink = [next](auto& v) {
+    v.resize(next);
+    v.shrink_to_fit();  // the point: the memory goes back
+  };
+  shrink(edges_);
+  shrink(sources_);
+  shrink(targets_);
+  shrink(flags_);
+  // Detached edges are in no out-list any more (detach took them out).
+  for (auto& out : out_)
+    for (auto& o : out) o.edge.id = to[o.edge.id];
+  for (auto& m : motion_edges_)
+    if (m != kNone) m = to[m];
+  ++revision_;
+  return to;
 }
 
 std::size_t Roadmap::memory_bytes() const {

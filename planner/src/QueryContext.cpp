@@ -42,10 +42,13 @@ QueryContext::QueryContext(RoadmapLease lease, Method method) : lease_(std::move
 
 void QueryContext::resize_tasks(std::size_t tasks) { lease_->task_nodes.resize(tasks); }
 
-void QueryContext::detach(const std::vector<graph::VertexId>& vertices) {
-  if (vertices.empty()) return;
-  lease_->combined.roadmap.detach(vertices);
+std::vector<std::uint32_t> QueryContext::detach(const std::vector<graph::VertexId>& vertices) {
+  graph::Roadmap& roadmap = lease_->combined.roadmap;
+  roadmap.detach(vertices);
+  std::vector<std::uint32_t> to = roadmap.compact();
+  lease_->staffed.renumber(to);
   scheduler_->forget_all_distances();
+  return to;
 }
 
 void QueryContext::check_every_motion() {

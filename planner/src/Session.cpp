@@ -165,6 +165,10 @@ void Session::retire(std::size_t from, std::size_t to) {
   for (std::size_t k = from; k < to; ++k) {
     const int task = order_[k];
     context_.scheduler().forget_distances_of(scheduled_[task]);
+    // Its plan stays in plan_.tasks; the copies to search and schedule it
+    // again with (paths of hundreds of poses) are not wanted.
+    flows_[task].reset();
+    std::vector<search::Subtask>().swap(scheduled_[task]);
     const search::TaskNodes& nodes = context_.built().task_nodes[static_cast<std::size_t>(task)];
     for (graph::VertexId v = nodes.start; nodes.start != graph::kNone && v < nodes.end; ++v)
       retired_nodes_.push_back(v);
@@ -203,8 +207,18 @@ void Session::detach_task_nodes() {
   }
   std::vector<graph::VertexId> detach, wait;
   for (const graph::VertexId v : retired_nodes_) (kept[v] ? wait : detach).push_back(v);
-  context_.detach(detach);
   retired_nodes_ = std::move(wait);
+  if (detach.empty()) return;
+  const std::vector<std::uint32_t> to = context_.detach(detach);
+  // The edges after the dropped ones have new ids.
+  const auto renumber = [&](std::vector<search::Subtask>& subtasks) {
+    for (auto& subtask : subtasks)
+      if (subtask.entry.id < to.size()) subtask.entry.id = to[subtask.entry.id];
+  };
+  for (auto& plan : plan_.tasks) renumber(plan.subtasks);
+  for (auto& flow : flows_)
+    if (flow) renumber(flow->subtasks);
+  for (auto& subtasks : scheduled_) renumber(subtasks);
 }
 
 void Session::finish() {

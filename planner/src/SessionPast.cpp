@@ -43,7 +43,9 @@ bool SessionPast::move_out(double horizon, const std::vector<char>& committed,
     points_[r].insert(points_[r].end(), p.begin(), p.begin() + static_cast<std::ptrdiff_t>(cut[r]));
   }
   points_moved_ += moving;
-  const auto done = [&](int task) { return task >= 0 && static_cast<std::size_t>(task) < committed.size() && committed[task]; };
+  const auto done = [&](int task) {
+    return task >= 0 && static_cast<std::size_t>(task) < committed.size() && committed[task];
+  };
   for (const auto& e : snapshots.front()->events)
     if (done(e.task)) events_.push_back(e);
   for (auto* s : snapshots) {
@@ -68,8 +70,9 @@ schedule::Schedule SessionPast::before(schedule::Schedule live) const {
     // order, ties in the order scheduled, as the whole schedule sorts them.
     std::vector<schedule::ScheduleEvent> events = events_;
     events.insert(events.end(), live.events.begin(), live.events.end());
-    std::stable_sort(events.begin(), events.end(),
-                     [](const schedule::ScheduleEvent& a, const schedule::ScheduleEvent& b) { return a.time < b.time; });
+    std::stable_sort(
+        events.begin(), events.end(),
+        [](const schedule::ScheduleEvent& a, const schedule::ScheduleEvent& b) { return a.time < b.time; });
     live.events = std::move(events);
     for (const auto& e : events_)
       if (e.kind == schedule::EventKind::dropoff) live.makespan = std::max(live.makespan, e.time);

@@ -56,6 +56,18 @@ void StaffedComponents::reopen(graph::Roadmap& roadmap) {
   revision_.reset();
 }
 
+void StaffedComponents::renumber(const std::vector<std::uint32_t>& to) {
+  std::vector<graph::Edge> kept;
+  for (const graph::Edge e : forbidden_)
+    if (e.id < to.size() && to[e.id] != graph::kNone) kept.push_back({to[e.id]});
+  forbidden_ = std::move(kept);
+  // As many as were seen and kept: the next call finds the components
+  // afresh (the revision moved) and checks only the edges after them.
+  std::size_t seen = 0;
+  for (std::size_t e = 0; e < edges_seen_ && e < to.size(); ++e) seen += to[e] != graph::kNone;
+  edges_seen_ = seen;
+}
+
 void forbid_unstaffed_components(graph::Roadmap& roadmap, const std::vector<graph::VertexId>& robot_vertices) {
   StaffedComponents().forbid_unstaffed(roadmap, robot_vertices);
 }

@@ -3,6 +3,7 @@
 // that agree with the free space.
 #include "support/Worlds.hpp"
 
+#include <itplan/Error.hpp>
 #include <itplan/geometry/Motion.hpp>
 #include <itplan/graph/Components.hpp>
 #include <itplan/graph/LazySearch.hpp>
@@ -291,6 +292,60 @@ TEST(Roadmap, DetachedVerticesAreInNoSearchAndJoinNothing) {
   EXPECT_FALSE(r.detached(a));
   EXPECT_EQ(r.add_vertex(d), 2u);
   EXPECT_FALSE(r.detached(2));  // a new vertex at a detached one's id is not detached
+}
+
+// Compacting after a detach: the dropped edges leave the arrays, the rest
+// keep their ends, weights, verdicts and order under lower ids, and a mark
+// from before the dropped edges still rewinds, while one after them says so.
+TEST(Roadmap, CompactingDropsDetachedEdgesAndRenumbersTheRest) {
+  Roadmap r;
+  graph::VertexData d;
+  const VertexId a = r.add_vertex(d), b = r.add_vertex(d);
+  const std::uint32_t ab = r.add_motion(a, b, 1.0);  // edges 0, 1
+  const Roadmap::Mark built = r.mark();
+  const VertexId c = r.add_vertex(d), e = r.add_vertex(d);
+  const std::uint32_t ac = r.add_motion(a, c, 2.0);  // edges 2, 3: dropped
+  const std::uint32_t be = r.add_motion(b, e, 3.0);  // edges 4, 5: become 2, 3
+  r.set_verdict(be, graph::Verdict::invalid);
+  graph::EdgeData task;
+  task.kind = graph::EdgeKind::task;
+  task.weight = 4.0;
+  r.add_edge(e, a, task);  // edge 6: becomes 4
+  const Roadmap::Mark later = r.mark();
+
+  r.detach({c});
+  const std::vector<std::uint32_t> to = r.compact();
+  ASSERT_EQ(to.size(), 7u);
+  EXPECT_EQ(to[1], 1u);
+  EXPECT_EQ(to[2], graph::kNone);
+  EXPECT_EQ(to[3], graph::kNone);
+  EXPECT_EQ(to[4], 2u);
+  EXPECT_EQ(to[6], 4u);
+  EXPECT_EQ(r.num_edges(), 5u);
+  EXPECT_EQ(r.motion_edge(ac).id, graph::kNone);
+  EXPECT_EQ(r.motion_edge(be).id, 2u);
+  EXPECT_EQ(r.motion_edge(ab).id, 0u);
+  r.set_verdict(ac, graph::Verdict::valid);  // a dropped motion: nothing to flag
+  // Every out-entry names an edge with its ends and weight.
+  for (VertexId v = 0; v < r.num_vertices(); ++v)
+    for (const auto& o : r.out_edges(v)) {
+      EXPECT_EQ(r.source(o.edge), v);
+      EXPECT_EQ(r.target(o.edge), o.target);
+      EXPECT_EQ(r.edge(o.edge).weight, o.weight);
+    }
+  EXPECT_EQ(r.out_edges(a).size(), 1u);  // to b; c's edge is gone
+  EXPECT_EQ(r.verdict(graph::Edge{2}), graph::Verdict::invalid);
+  EXPECT_FALSE(r.usable(graph::Edge{2}));
+  EXPECT_TRUE(r.usable(graph::Edge{4}));
+  EXPECT_EQ(r.edge(graph::Edge{4}).weight, 4.0);
+  EXPECT_TRUE(r.compact() == std::vector<std::uint32_t>({0, 1, 2, 3, 4}));  // nothing more to drop
+
+  EXPECT_THROW(r.rewind(later), UsageError);
+  r.rewind(built);
+  EXPECT_EQ(r.num_vertices(), 2u);
+  EXPECT_EQ(r.num_edges(), 2u);
+  EXPECT_TRUE(r.joined(a, b));
+  EXPECT_TRUE(r.joined(b, a));
 }
 
 TEST(Roadmap, MemoryIsAFewDozenBytesAnEdgeVerticesIncluded) {

@@ -26,16 +26,20 @@ Scheduler::Snapshot snapshot(bool later_task) {
   Scheduler::Snapshot s;
   s.trajectories = {shuttle(40, 500.0, later_task), shuttle(30, 450.0, false)};
   s.parked = {0, 1};
-  s.events = {{100.0, 0, EventKind::pickup, 0}, {300.0, 0, EventKind::dropoff, 0}, {200.0, 1, EventKind::pickup, 1},
+  s.events = {{100.0, 0, EventKind::pickup, 0},
+              {300.0, 0, EventKind::dropoff, 0},
+              {200.0, 1, EventKind::pickup, 1},
               {380.0, 1, EventKind::dropoff, 1}};
-  if (later_task) s.events.push_back({505.0, 2, EventKind::pickup, 0}), s.events.push_back({510.0, 2, EventKind::dropoff, 0});
+  if (later_task)
+    s.events.push_back({505.0, 2, EventKind::pickup, 0}), s.events.push_back({510.0, 2, EventKind::dropoff, 0});
   s.carried = {{0, {{1, 2}}}, {1, {{3}}}};
   if (later_task) s.carried.push_back({2, {{4}}});
   return s;
 }
 
 bool same(const schedule::Schedule& a, const schedule::Schedule& b) {
-  if (a.robots.size() != b.robots.size() || a.events.size() != b.events.size() || a.makespan != b.makespan) return false;
+  if (a.robots.size() != b.robots.size() || a.events.size() != b.events.size() || a.makespan != b.makespan)
+    return false;
   for (std::size_t r = 0; r < a.robots.size(); ++r) {
     const auto &p = a.robots[r].points(), &q = b.robots[r].points();
     if (p.size() != q.size()) return false;

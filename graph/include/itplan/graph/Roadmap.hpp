@@ -120,6 +120,7 @@ class Roadmap {
   struct Mark {
     std::size_t vertices = 0, edges = 0, motions = 0;
     std::vector<std::uint32_t> forbidden;  // edges forbidden then
+    std::size_t compactions = 0;           // compact() calls before it
   };
   Mark mark() const;
   // Removes every vertex, edge and motion added since the mark and forbids
@@ -136,6 +137,15 @@ class Roadmap {
   // take (a rewind does not bring edges back).
   void detach(const std::vector<VertexId>& vertices);
   bool detached(VertexId v) const { return v < detached_.size() && detached_[v]; }
+  // Drops the edges detach() took out from the arrays, so that a roadmap
+  // does not grow with what it has detached (a day's session detaches
+  // three quarters of its edges). The edges after them get lower ids, in
+  // order; motions keep theirs (a dropped motion has no edge: motion_edge
+  // is kNone). Returns each old edge id's new one (kNone for a dropped
+  // edge): whoever holds edge ids renumbers them with it. A mark taken
+  // before stays good when no edge before its end was dropped (rewind
+  // throws UsageError otherwise).
+  std::vector<std::uint32_t> compact();
 
   // Whether a search may use the edge: not forbidden and not found invalid.
   bool usable(Edge e) const { return (flags_[e.id] & kBlocked) == 0; }
@@ -165,10 +175,11 @@ class Roadmap {
   std::vector<std::vector<OutEdge>> out_;
   std::vector<EdgeData> edges_;
   std::vector<VertexId> sources_, targets_;
-  std::vector<std::uint8_t> flags_;          // per edge: kForbidden | kInvalid | kNotMotion
-  std::vector<Verdict> verdicts_;            // per motion
-  std::vector<std::uint32_t> motion_edges_;  // per motion: its first edge (the way back, if any, follows)
-  std::vector<char> detached_;               // per vertex, once any was detached
+  std::vector<std::uint8_t> flags_;            // per edge: kForbidden | kInvalid | kNotMotion
+  std::vector<Verdict> verdicts_;              // per motion
+  std::vector<std::uint32_t> motion_edges_;    // per motion: its first edge (the way back, if any, follows)
+  std::vector<char> detached_;                 // per vertex, once any was detached
+  std::vector<std::uint32_t> compacted_from_;  // per compact(): the first edge id it changed
   std::uint64_t revision_ = 0;
 };
 

@@ -62,8 +62,10 @@ class QueryContext {
   void resize_tasks(std::size_t tasks);
   // Takes these vertices (of task nodes no task will search or drive
   // through again) out of every search, and the detour guides that may
-  // have crossed them (Roadmap::detach).
-  void detach(const std::vector<graph::VertexId>& vertices);
+  // have crossed them (Roadmap::detach), and drops their edges from the
+  // roadmap (Roadmap::compact). Returns each old edge id's new one, for
+  // the edge ids the caller holds (subtasks' entries).
+  std::vector<std::uint32_t> detach(const std::vector<graph::VertexId>& vertices);
   // Checks every motion of the roadmap now, once, rather than lazily; counted
   // in the result's edge_checks.
   void check_every_motion();

@@ -117,8 +117,9 @@ class Session {
   void check_new(const std::vector<scenario::Task>& tasks) const;
   void check_clock(double now) const;
   // The tasks at order_[from, to), just committed, are never searched or
-  // scheduled again: their detour guides go, and their task nodes wait to
-  // be taken out of the roadmap (detach_task_nodes).
+  // scheduled again: their detour guides and the flows kept to plan them
+  // again go, and their task nodes wait to be taken out of the roadmap
+  // (detach_task_nodes).
   void retire(std::size_t from, std::size_t to);
   // Takes the waiting task nodes out of the roadmap, in batches, but those
   // a robot stands at or a task not committed drives through.

@@ -23,6 +23,9 @@ class StaffedComponents {
   // component to a robot (appends are otherwise taken to change nothing
   // about the edges forbidden before); the next call finds them afresh.
   void reopen(graph::Roadmap& roadmap);
+  // The roadmap dropped edges (graph::Roadmap::compact returned `to`): the
+  // edges it forbade keep being its own, under their new ids.
+  void renumber(const std::vector<std::uint32_t>& to);
 
  private:
   graph::VertexId root(graph::VertexId v);
