@@ -2,6 +2,8 @@
 
 #include "OpenList.hpp"
 
+#include <algorithm>
+#include <iterator>
 #include <limits>
 
 namespace itplan::graph {
@@ -14,12 +16,38 @@ DistanceFront::DistanceFront(const Roadmap& roadmap, VertexId source, EdgeFilter
     : roadmap_(&roadmap),
       filter_(filter),
       toward_(toward),
-      d_(roadmap.num_vertices(), std::numeric_limits<double>::infinity()),
-      done_(roadmap.num_vertices(), 0),
+      pages_((roadmap.num_vertices() + kPageMask) >> kPageBits),
+      size_(roadmap.num_vertices()),
       open_(std::make_unique<Heap>()) {
-  d_[source] = 0.0;
+  page(source).d[source & kPageMask] = 0.0;
   open_->list.push({0.0, source});
   update_radius();
+}
+
+DistanceFront::Page& DistanceFront::page(VertexId v) {
+  std::unique_ptr<Page>& p = pages_[v >> kPageBits];
+  if (!p) {
+    p = std::make_unique<Page>();  // done all zero
+    std::fill(std::begin(p->d), std::end(p->d), std::numeric_limits<double>::infinity());
+  }
+  return *p;
+}
+
+std::size_t DistanceFront::memory_bytes() const {
+  std::size_t bytes = pages_.capacity() * sizeof(pages_[0]);
+  for (const auto& p : pages_) bytes += p ? sizeof(Page) : 0;
+  return bytes;
+}
+
+std::vector<double> DistanceFront::take_distances() && {
+  std::vector<double> d(size_, std::numeric_limits<double>::infinity());
+  for (std::size_t i = 0; i < pages_.size(); ++i)
+    if (pages_[i]) {
+      const std::size_t from = i << kPageBits, n = std::min<std::size_t>(std::size_t{1} << kPageBits, size_ - from);
+      std::copy(pages_[i]->d, pages_[i]->d + n, d.begin() + static_cast<std::ptrdiff_t>(from));
+    }
+  pages_.clear();
+  return d;
 }
 
 DistanceFront::DistanceFront(DistanceFront&&) noexcept = default;
@@ -29,7 +57,7 @@ DistanceFront::~DistanceFront() = default;
 void DistanceFront::update_radius() {
   OpenList& open = open_->list;
   // Stale entries (reached more cheaply since) say nothing about the front.
-  while (!open.empty() && open.top().first > d_[open.top().second]) open.pop();
+  while (!open.empty() && open.top().first > distance(open.top().second)) open.pop();
   radius_ = open.empty() ? std::numeric_limits<double>::infinity() : open.top().first;
 }
 
@@ -41,17 +69,18 @@ VertexId DistanceFront::settle_next(const core::StopCondition& stop) {
   const auto popped = open.pop();
   const double dv = popped.first;
   const VertexId v = popped.second;
-  done_[v] = 1;
+  page(v).done[v & kPageMask] = 1;
   ++settled_count_;
   const auto relax = [&](VertexId u, double weight) {
-    if (dv + weight < d_[u]) {
-      d_[u] = dv + weight;
-      open.push({d_[u], u});
+    double& du = page(u).d[u & kPageMask];
+    if (dv + weight < du) {
+      du = dv + weight;
+      open.push({du, u});
     }
   };
   for (const auto [u, e, weight] : roadmap_->out_edges(v)) {
     // Vertices added since the front was made are not its to settle.
-    if (u >= d_.size()) continue;
+    if (u >= size_) continue;
     if (toward_ == Toward::away) {
       if (roadmap_->usable(e, filter_.motion_only)) relax(u, weight);
       continue;
@@ -81,7 +110,7 @@ void DistanceFront::grow_to(double r, const core::StopCondition& stop) {
 }
 
 void DistanceFront::settle(VertexId v, const core::StopCondition& stop) {
-  if (v < done_.size() && done_[v]) return;
+  if (settled(v)) return;
   for (VertexId u = settle_next(stop); u != kNone && u != v;) u = settle_next(stop);
 }
 

@@ -186,7 +186,7 @@ void Session::move_out_past(double horizon) {
 }
 
 void Session::detach_task_nodes() {
-  // Each task adds some 30 vertices and 300 edges to the layers, which
+  // Each task adds some 20 vertices and 330 edges to the layers, which
   // every search then passes (a day of 960 tasks triples the roadmap); a
   // detach rescans the roadmap's edges, so it waits for an eighth of its
   // vertices: a few edges' work for each vertex detached.

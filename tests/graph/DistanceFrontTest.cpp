@@ -123,5 +123,40 @@ TEST(DistanceFront, SettlesOnlyWhatIsAskedAlongAChain) {
   EXPECT_EQ(front.settle_next(), 7u);
 }
 
+// Over a roadmap of many thousand vertices a front holds what it reached:
+// distances along a chain of 6,000 (its pages of 512 vertices made as the
+// front gets there) are exact on every page, the last, partial one
+// included, and a front grown a little way holds a few pages only.
+TEST(DistanceFront, HoldsOnlyThePagesItReached) {
+  graph::Roadmap r;
+  const VertexId n = 6000;
+  for (VertexId i = 0; i < n; ++i) {
+    graph::VertexData d;
+    d.layer = 0;
+    r.add_vertex(d);
+  }
+  std::vector<double> along(n, 0.0);
+  for (VertexId i = 0; i + 1 < n; ++i) {
+    const double w = 1.0 + (i * 7919 % 13) / 4.0;
+    r.add_motion(i, i + 1, w);
+    along[i + 1] = along[i] + w;
+  }
+  graph::DistanceFront near_start(r, 3);
+  near_start.grow_to(100.0);
+  EXPECT_LT(near_start.memory_bytes(), 3 * 512 * (sizeof(double) + 1) + n / 512 * sizeof(void*) + 64);
+  EXPECT_EQ(near_start.bound(n - 1), near_start.radius());
+  EXPECT_FALSE(near_start.settled(n - 1));
+
+  for (const graph::Toward toward : {graph::Toward::away, graph::Toward::source}) {
+    graph::DistanceFront front(r, n - 1, {}, toward);
+    front.settle(0);
+    for (VertexId v = 0; v < n; ++v) ASSERT_TRUE(near(front.bound(v), along[n - 1] - along[v])) << v;
+    EXPECT_TRUE(front.settled(0));
+    const std::vector<double> all = std::move(front).take_distances();
+    ASSERT_EQ(all.size(), n);
+    for (VertexId v = 0; v < n; ++v) ASSERT_TRUE(near(all[v], along[n - 1] - along[v])) << v;
+  }
+}
+
 }  // namespace
 }  // namespace itplan::test

@@ -12,6 +12,7 @@
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/graph/Roadmap.hpp>
 
+#include <limits>
 #include <memory>
 #include <utility>
 #include <vector>
@@ -38,23 +39,46 @@ class DistanceFront {
   double radius() const { return radius_; }
   // The exact distance where settled, else radius(): a lower bound over the
   // roadmap as the front saw it (vertices added since are not covered).
-  double bound(VertexId v) const { return v < d_.size() && d_[v] < radius_ ? d_[v] : radius_; }
+  double bound(VertexId v) const {
+    const double d = v < size_ ? distance(v) : radius_;
+    return d < radius_ ? d : radius_;
+  }
   // Whether v was in the roadmap when the front was made.
-  bool covers(VertexId v) const { return v < d_.size(); }
+  bool covers(VertexId v) const { return v < size_; }
   // Whether v is settled (its distance exact).
-  bool settled(VertexId v) const { return v < done_.size() && done_[v]; }
+  bool settled(VertexId v) const {
+    const Page* p = v < size_ ? pages_[v >> kPageBits].get() : nullptr;
+    return p && p->done[v & kPageMask];
+  }
   // Every distance found (infinity where not reached), the front given up.
-  std::vector<double> take_distances() && { return std::move(d_); }
+  std::vector<double> take_distances() &&;
   // Vertices settled so far.
   long settled_count() const { return settled_count_; }
+  // Bytes its distances hold: the pages it reached, not the whole roadmap.
+  std::size_t memory_bytes() const;
 
  private:
   struct Heap;
   const Roadmap* roadmap_;
   EdgeFilter filter_;
   Toward toward_;
-  std::vector<double> d_;  // tentative; exact below radius_ and where done_
-  std::vector<char> done_;
+  // Distances by vertex, in pages made when the front first reaches one of
+  // theirs: a front that settles a corner of a large roadmap holds that
+  // corner only (a session keeps dozens of detour guides, over a roadmap
+  // whose detached task nodes keep their ids).
+  static constexpr unsigned kPageBits = 9;  // 512 vertices, 4.5 KB
+  static constexpr VertexId kPageMask = (VertexId{1} << kPageBits) - 1;
+  struct Page {
+    double d[1u << kPageBits];  // tentative; exact below radius_ and where done
+    char done[1u << kPageBits];
+  };
+  std::vector<std::unique_ptr<Page>> pages_;
+  std::size_t size_ = 0;  // the roadmap's vertices when the front was made
+  double distance(VertexId v) const {
+    const Page* p = pages_[v >> kPageBits].get();
+    return p ? p->d[v & kPageMask] : std::numeric_limits<double>::infinity();
+  }
+  Page& page(VertexId v);
   std::unique_ptr<Heap> open_;
   double radius_ = 0.0;
   long settled_count_ = 0;
