@@ -77,6 +77,13 @@ int run_execute(const ExecuteOptions& options) {
   std::cout << executed.summary_text;
   std::cout << "wrote " << (out / "plan.json").string() << ", faults.csv, summary.json\n";
   for (const auto& why : executed.undelivered) std::cerr << options.plan << ": " << why << '\n';
+  // Never in a plan itplan writes; a plan edited or made elsewhere may
+  // have robots meeting as planned, which no order of its steps keeps apart.
+  if (const long conflicts = executed.graph.stats.plan_conflicts; conflicts > 0)
+    std::cerr << options.plan << ": warning: the schedule itself has " << conflicts << " conflict"
+              << (conflicts == 1 ? "" : "s")
+              << " (robots closer than their footprints allow at one time, as planned), which executing by its "
+                 "dependencies cannot keep apart (execution.stats.plan_conflicts)\n";
   if (executed.run.summary.cut_short) {
     std::cerr << options.plan << ": the time limit ran out before the execution ended\n";
     return kTimeout;

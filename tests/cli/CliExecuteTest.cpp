@@ -1,8 +1,9 @@
 // `itplan execute` and `itplan plan --execution` as a user runs them: the
 // executed history checked by the independent checker, no faults giving the
 // plan back, a robot down for good naming its payload (exit 1), bad fault
-// options refused with what was expected and nothing written (exit 2), and
-// a fleet's crossings turned round by the default policy, reorder.
+// options refused with what was expected and nothing written (exit 2), a
+// plan whose robots meet as planned executed with a warning, and a fleet's
+// crossings turned round by the default policy, reorder.
 #include "support/Command.hpp"
 #include "support/FleetWorld.hpp"
 #include "support/PlanChecker.hpp"
@@ -12,6 +13,8 @@
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+
+#include <cmath>
 
 namespace itplan::test {
 namespace {
@@ -91,6 +94,30 @@ TEST(CliExecute, WithNoFaultsTheHistoryIsThePlan) {
   ASSERT_EQ(itplan("execute " + finer_plan + " --scenario " + kHarbour + " --out " + again.string()).status, 0);
   EXPECT_EQ(nlohmann::json::parse(slurp(again / "plan.json"))["execution"]["time_step"].get<double>(), h);
   EXPECT_EQ(slurp(dir / "faults.csv"), "robot,kind,start,end,where\n");
+}
+
+// A plan edited by hand so that a truck stands on another's way the whole
+// time: no order of steps keeps them apart, and execute says so (a plan
+// itplan writes never has such a conflict: the test above has no warning).
+TEST(CliExecute, APlanWhoseRobotsMeetAsPlannedIsExecutedWithAWarning) {
+  auto plan = nlohmann::json::parse(slurp(harbour_plan() / "plan.json"));
+  auto& robots = plan["schedule"]["robots"];
+  ASSERT_EQ(robots[0]["robot"], "truck1");
+  // truck1 drives along y = 30 through x = 37.
+  bool passes = false;
+  for (const auto& point : robots[0]["trajectory"])
+    passes =
+        passes || (std::abs(point[1].get<double>() - 37.0) < 1e-6 && std::abs(point[2].get<double>() - 30.0) < 1e-6);
+  ASSERT_TRUE(passes);
+  robots[2]["trajectory"] = nlohmann::json::array({{0.0, 37.0, 30.0, 0.0}, {80.0, 37.0, 30.0, 0.0}});
+  const std::string edited = write_temp("execute-meeting.json", plan.dump());
+  const fs::path dir = fresh_temp_dir("execute-meeting");
+  const CommandRun r = itplan("execute " + edited + " --scenario " + kHarbour + " --out " + dir.string());
+  EXPECT_NE(r.err.find("warning: the schedule itself has"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("execute-meeting.json"), std::string::npos) << r.err;
+  const CommandRun clean = itplan("execute " + (harbour_plan() / "plan.json").string() + " --scenario " + kHarbour +
+                                  " --out " + fresh_temp_dir("execute-clean").string());
+  EXPECT_EQ(clean.err.find("warning"), std::string::npos) << clean.err;
 }
 
 TEST(CliExecute, ARobotDownForGoodWithAPayloadIsNamedAndTheRunExitsOne) {
