@@ -188,10 +188,10 @@ void Session::move_out_past(double horizon) {
 void Session::detach_task_nodes() {
   // Each task adds some 20 vertices and 330 edges to the layers, which
   // every search then passes (a day of 960 tasks triples the roadmap); a
-  // detach rescans the roadmap's edges, so it waits for an eighth of its
-  // vertices: a few edges' work for each vertex detached.
+  // detach rescans the roadmap's edges, so it waits for an eighth of the
+  // vertices still attached: a few edges' work for each vertex detached.
   const std::size_t vertices = context_.built().combined.roadmap.num_vertices();
-  if (retired_nodes_.size() < std::max<std::size_t>(64, vertices / 8)) return;
+  if (retired_nodes_.size() < std::max<std::size_t>(64, (vertices - detached_count_) / 8)) return;
   std::vector<char> kept(vertices, 0);
   for (const auto& checkpoint : checkpoints_)
     for (const graph::VertexId v : checkpoint.parked)
@@ -209,6 +209,7 @@ void Session::detach_task_nodes() {
   for (const graph::VertexId v : retired_nodes_) (kept[v] ? wait : detach).push_back(v);
   retired_nodes_ = std::move(wait);
   if (detach.empty()) return;
+  detached_count_ += detach.size();
   const std::vector<std::uint32_t> to = context_.detach(detach);
   // The edges after the dropped ones have new ids.
   const auto renumber = [&](std::vector<search::Subtask>& subtasks) {

@@ -138,6 +138,7 @@ class Session {
   std::vector<std::vector<search::Subtask>> scheduled_;  // by task, as last given to the scheduler
   std::vector<double> planned_at_;                       // by task: the clock it was last planned at
   std::vector<graph::VertexId> retired_nodes_;           // committed tasks' roadmap vertices still attached
+  std::size_t detached_count_ = 0;                       // roadmap vertices detached so far
   SessionPast past_;                                     // what plan_ and history() put before the scheduler's
   std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
   std::size_t committed_ = 0;
