@@ -14,6 +14,7 @@
 // obstacles, six docks on each bank (tests/support/LargeWorld.hpp), a
 // seventh of the robots boats and the rest trucks, half on each bank.
 #include "Help.hpp"
+#include "Memory.hpp"
 
 #include "support/FleetWorld.hpp"
 #include "support/LargeWorld.hpp"
@@ -23,7 +24,6 @@
 #include <itplan/run/Simulation.hpp>
 
 #include <malloc.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -41,13 +41,6 @@ namespace {
 double heap_mb() {
   const struct mallinfo2 m = mallinfo2();
   return static_cast<double>(m.uordblks + m.hblkhd) / (1024.0 * 1024.0);  // small blocks and mapped ones
-}
-
-double resident_mb() {
-  std::ifstream statm("/proc/self/statm");
-  long pages = 0, resident = 0;
-  statm >> pages >> resident;
-  return static_cast<double>(resident) * static_cast<double>(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
 }
 
 struct Hour {
@@ -112,7 +105,7 @@ int main(int argc, char** argv) {
   std::vector<scenario::Task> tasks = run::poisson_stream(planner, rate, payloads, seed);
   std::stable_sort(tasks.begin(), tasks.end(),
                    [](const scenario::Task& a, const scenario::Task& b) { return a.release < b.release; });
-  const double base_mb = resident_mb();
+  const double base_mb = bench::resident_mib();
 
   std::vector<Hour> hours;
   const auto t0 = std::chrono::steady_clock::now();
@@ -130,7 +123,7 @@ int main(int argc, char** argv) {
       hours[hour].schedule_ms += r.schedule_s * 1e3;
       hours[hour].replanned += r.replanned;
       hours[hour].expansions += r.schedule_expansions;
-      hours[hour].resident_mb = resident_mb();
+      hours[hour].resident_mb = bench::resident_mib();
       hours[hour].heap_mb = heap_mb();
       hours[hour].roadmap_mb = static_cast<double>(planner.roadmap().memory_bytes()) / (1024.0 * 1024.0);
       hours[hour].delivered = 0;

@@ -13,6 +13,7 @@
 //
 // Usage: itplan_bench_search [--quick | --samples N]   Last lines: "case NAME: ... ratio R".
 #include "Help.hpp"
+#include "Memory.hpp"
 
 #include "support/LargeWorld.hpp"
 #include "support/PerformanceWorlds.hpp"
@@ -26,14 +27,12 @@
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/astar_search.hpp>
 
-#include <unistd.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
 #include <numeric>
 #include <string>
 #include <vector>
@@ -44,13 +43,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double resident_mib() {
-  std::ifstream statm("/proc/self/statm");
-  long pages_total = 0, pages_resident = 0;
-  statm >> pages_total >> pages_resident;
-  return double(pages_resident) * double(sysconf(_SC_PAGESIZE)) / (1024.0 * 1024.0);
-}
 
 struct Query {
   graph::VertexId from, to;
@@ -166,7 +158,7 @@ int main(int argc, char** argv) {
     sizes = {std::atol(argv[2])};
   std::vector<std::pair<std::string, double>> cases;
   for (const long samples : sizes) {
-    const double rss0 = resident_mib();
+    const double rss0 = bench::resident_mib();
     const scenario::Scenario s = bench::large_world(samples);
     auto check = scenario::check_scenario(s);
     if (!check.ok()) return 1;
@@ -175,7 +167,7 @@ int main(int argc, char** argv) {
     planner.build();
     const double setup_s = seconds_since(t0);
     const auto plan = planner.plan();
-    const double rss1 = resident_mib();
+    const double rss1 = bench::resident_mib();
     const graph::Roadmap& built = planner.roadmap();
     const std::size_t n = built.num_vertices(), m = built.num_edges();
     std::printf("\ncombined roadmap: %zu vertices, %zu directed edges, %zu motions; setup %.2f s; task %s\n", n, m,

@@ -176,6 +176,8 @@ void Session::retire(std::size_t from, std::size_t to) {
 }
 
 void Session::move_out_past(double horizon) {
+  // Most commits move nothing: the live schedule is copied only when some will go.
+  if (!past_.worth_moving(horizon, checkpoints_.front())) return;
   std::vector<char> committed(plan_.queried.size(), 0);
   for (std::size_t k = 0; k < committed_; ++k) committed[order_[k]] = 1;
   schedule::Scheduler::Snapshot live = context_.scheduler().save();

@@ -11,14 +11,11 @@ constexpr std::size_t kPointsWorthMoving = 64;
 
 }  // namespace
 
-bool SessionPast::move_out(double horizon, const std::vector<char>& committed,
-                           const std::vector<schedule::Scheduler::Snapshot*>& snapshots) {
-  if (snapshots.empty()) return false;
-  const auto& reference = snapshots.front()->trajectories;
-  std::vector<std::size_t> cut(reference.size(), 0);
+std::vector<std::size_t> SessionPast::cuts(double horizon, const schedule::Scheduler::Snapshot& reference) {
+  std::vector<std::size_t> cut(reference.trajectories.size(), 0);
   std::size_t moving = 0, points = 0;
-  for (std::size_t r = 0; r < reference.size(); ++r) {
-    const auto& p = reference[r].points();
+  for (std::size_t r = 0; r < cut.size(); ++r) {
+    const auto& p = reference.trajectories[r].points();
     const auto at_or_before = static_cast<std::size_t>(
         std::upper_bound(p.begin(), p.end(), horizon, [](double t, const schedule::TimedPose& q) { return t < q.t; }) -
         p.begin());
@@ -26,7 +23,22 @@ bool SessionPast::move_out(double horizon, const std::vector<char>& committed,
     moving += cut[r];
     points += p.size();
   }
-  if (moving < std::max(kPointsWorthMoving, points / 2)) return false;
+  if (moving < std::max(kPointsWorthMoving, points / 2)) cut.clear();
+  return cut;
+}
+
+bool SessionPast::worth_moving(double horizon, const schedule::Scheduler::Snapshot& reference) const {
+  return !cuts(horizon, reference).empty();
+}
+
+bool SessionPast::move_out(double horizon, const std::vector<char>& committed,
+                           const std::vector<schedule::Scheduler::Snapshot*>& snapshots) {
+  if (snapshots.empty()) return false;
+  const auto& reference = snapshots.front()->trajectories;
+  const std::vector<std::size_t> cut = cuts(horizon, *snapshots.front());
+  if (cut.empty()) return false;
+  std::size_t moving = 0;
+  for (const std::size_t c : cut) moving += c;
   // The point each robot's rest starts at must be the same everywhere: the
   // session fixes the past, and a snapshot that disagreed would lose its own.
   for (const auto* s : snapshots) {

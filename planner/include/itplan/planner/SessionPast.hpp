@@ -24,12 +24,19 @@ class SessionPast {
   // points there as the first (else changes nothing and returns false).
   bool move_out(double horizon, const std::vector<char>& committed,
                 const std::vector<schedule::Scheduler::Snapshot*>& snapshots);
+  // Whether move_out would move anything of `reference` (its first
+  // snapshot), so that a caller copies the others only then.
+  bool worth_moving(double horizon, const schedule::Scheduler::Snapshot& reference) const;
   // `live` (of the scheduler or a checkpoint) with the past before it.
   schedule::Schedule before(schedule::Schedule live) const;
   // Points moved out so far.
   std::size_t points() const { return points_moved_; }
 
  private:
+  // Per robot, how many of the reference's points go: all but the last two
+  // at or before the horizon; empty when too few would.
+  static std::vector<std::size_t> cuts(double horizon, const schedule::Scheduler::Snapshot& reference);
+
   std::vector<std::vector<schedule::TimedPose>> points_;  // per robot
   std::vector<schedule::ScheduleEvent> events_;           // in the order they were scheduled
   std::size_t points_moved_ = 0;
