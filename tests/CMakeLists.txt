@@ -80,7 +80,7 @@ itplan_tests(planner
           planner/PlannerFacadeTest.cpp planner/CoordinatorTest.cpp planner/PlannedScheduleTest.cpp
           planner/FfrobPlannerTest.cpp planner/FfrobPropertyTest.cpp planner/CombinedRoadmapBglTest.cpp
           planner/SmoothedPlanPropertyTest.cpp planner/CoordinatorPolicyTest.cpp
-          planner/MakespanBoundTest.cpp planner/SessionTest.cpp planner/SessionPastTest.cpp planner/DetourGuidesTest.cpp planner/MixedFleetTest.cpp
+          planner/MakespanBoundTest.cpp planner/SessionTest.cpp planner/SessionFaultsTest.cpp planner/SessionPastTest.cpp planner/DetourGuidesTest.cpp planner/MixedFleetTest.cpp
           planner/MethodsTest.cpp
   LIBRARIES itplan::planner itplan::io itplan_test_checker)
 itplan_tests(placement SOURCES placement/PlacementTest.cpp LIBRARIES itplan::placement itplan::io itplan_test_checker)

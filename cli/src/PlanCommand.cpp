@@ -284,6 +284,7 @@ int run_plan(const PlanOptions& options) {
     case planner::Status::infeasible:
     case planner::Status::unscheduled:
     case planner::Status::pending:  // a session's, never a plan's
+    case planner::Status::stranded:
       return kInfeasible;
     case planner::Status::timeout:
     case planner::Status::cancelled:

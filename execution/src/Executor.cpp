@@ -498,6 +498,7 @@ class Simulation {
       const double t = e.kind == schedule::EventKind::handoff && e.duration == 0.0 ? instant_handoff_time(e)
                                                                                    : actual_time(e.robot, e.time);
       if (first_robot[e.task] < 0) first_robot[e.task] = e.robot;
+      out.event_times.push_back(t < 0.0 ? -1.0 : t);
       if (t < 0.0) continue;
       schedule::ScheduleEvent happened = e;
       happened.time = t;

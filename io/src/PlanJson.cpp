@@ -113,7 +113,8 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
     json task = {{"task", result.queried[t.task].name},
                  {"status", planner::to_string(t.status)},
                  {"release", result.queried[t.task].release},
-                 {"cost", t.status == planner::Status::solved ? json(t.cost) : json(nullptr)},
+                 {"cost", t.status == planner::Status::solved || t.status == planner::Status::stranded ? json(t.cost)
+                                                                                                       : json(nullptr)},
                  {"subtasks", subtasks}};
     if (t.status == planner::Status::solved) task["roadmap_cost"] = t.roadmap_cost;
     if (t.planned_cost) task["planned_cost"] = *t.planned_cost;
@@ -124,6 +125,9 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
       task["service_time"] = d - result.queried[t.task].release;
     }
     if (!t.message.empty()) task["message"] = t.message;
+    if (t.stranded)
+      task["stranded"] = {{"robot", s.robots.at(static_cast<std::size_t>(t.stranded->robot)).name},
+                          {"since", t.stranded->since}};
     tasks.push_back(task);
   }
   json placements = json::array();

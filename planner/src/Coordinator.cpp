@@ -43,6 +43,8 @@ void Coordinator::next_position() {
 
 void Coordinator::load_fleet(search::Fleet& fleet) const {
   fleet.excluded = repair_.excluded();
+  for (std::size_t r = 0; r < options_.unavailable.size() && r < fleet.excluded.size(); ++r)
+    fleet.excluded[r] = fleet.excluded[r] || options_.unavailable[r];
   fleet.at.clear();
   fleet.free_at.clear();
   for (int r = 0; r < static_cast<int>(fleet.excluded.size()); ++r) {

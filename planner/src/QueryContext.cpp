@@ -18,6 +18,31 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
+// The interaction edges of closed placements, forbidden while a run plans
+// (a closed dock's hand-offs are planned elsewhere), and allowed again after.
+class ClosedPlacements {
+ public:
+  ClosedPlacements(graph::Roadmap& roadmap, const std::vector<int>& placements) : roadmap_(roadmap) {
+    if (placements.empty()) return;
+    for (const graph::Edge e : roadmap.edges()) {
+      const graph::EdgeData& d = roadmap.edge(e);
+      if (d.kind != graph::EdgeKind::interaction || d.forbidden) continue;
+      if (std::find(placements.begin(), placements.end(), d.placement) == placements.end()) continue;
+      roadmap.forbid(e);
+      forbidden_.push_back(e);
+    }
+  }
+  ClosedPlacements(const ClosedPlacements&) = delete;
+  ClosedPlacements& operator=(const ClosedPlacements&) = delete;
+  ~ClosedPlacements() {
+    for (const graph::Edge e : forbidden_) roadmap_.allow(e);
+  }
+
+ private:
+  graph::Roadmap& roadmap_;
+  std::vector<graph::Edge> forbidden_;
+};
+
 }  // namespace
 
 QueryContext::QueryContext(RoadmapLease lease, Method method) : lease_(std::move(lease)), method_(method) {
@@ -213,6 +238,8 @@ CoordinatedOutcome QueryContext::coordinate(CoordinatedRun run, PlanStats& stats
   CoordinatorOptions options;
   options.progress = std::move(run.progress);
   options.improvement_iterations = run.improvement_iterations;
+  options.unavailable = std::move(run.unavailable);
+  ClosedPlacements closed(lease_->combined.roadmap, run.closed);
   if (Coordinator::Rebid rebid = rebid_for(tasks, stats, stop))
     options.regret = RegretOptions{std::move(rebid), std::move(run_releases), std::move(run.flows)};
   Coordinator coordinator(std::move(names), static_cast<int>(robot_names_.size()), checkpoints, std::move(options));
@@ -268,7 +295,7 @@ Status overall_status(const std::vector<TaskPlan>& tasks) {
   };
   for (const TaskPlan& p : tasks)
     if (p.status == Status::timeout || p.status == Status::cancelled) return p.status;
-  for (const Status s : {Status::infeasible, Status::unscheduled, Status::pending})
+  for (const Status s : {Status::stranded, Status::infeasible, Status::unscheduled, Status::pending})
     if (any(s)) return s;
   return Status::solved;
 }

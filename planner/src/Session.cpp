@@ -67,6 +67,10 @@ Session::Session(Planner& planner, Method method) : context_(planner.lease(Roadm
   // motions take 0.17 s here).
   context_.check_every_motion();
   checkpoints_.push_back(context_.scheduler().save());
+  const std::size_t robots = context_.robot_names().size();
+  down_until_.resize(robots);
+  down_since_.assign(robots, 0.0);
+  unavailable_.assign(robots, 0);
   stats_ = context_.built().build_stats;
   rebuild_plan();
 }
@@ -149,6 +153,16 @@ bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t fr
                                        }) != now.events.end());
   context_.scheduler().restore(checkpoints_.back());
   if (!same) return false;
+  // Scheduled again, a begun task may go round others where it did not
+  // before, or no longer: its paths are those of the new schedule.
+  context_.scheduler().restore(now);
+  for (const int task : kept) {
+    TaskPlan& plan = plan_.tasks[task];
+    plan.subtasks = scheduled_[task];
+    if (plan.planned_cost) plan.cost = *plan.planned_cost;
+    plan.planned_cost.reset();
+    context_.write_carried_paths(plan);
+  }
   // Committed: everything before `from` and the begun ones; the idle ones
   // come first among the tasks to plan, which replan() schedules again.
   std::vector<int> rest(idle);
@@ -258,17 +272,23 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   context_.resize_tasks(plan_.queried.size());
   const PlanStats before = plan_.stats;
   const int replanned = replan(stop);
+  record("tasks", static_cast<int>(tasks.size()), replanned, t0, before);
+  return plan_;
+}
+
+void Session::record(const char* cause, int added, int replanned, std::chrono::steady_clock::time_point t0,
+                     const PlanStats& before) {
   const PlanStats& after = plan_.stats;
   replannings_.push_back({.now = clock_,
-                          .added = static_cast<int>(tasks.size()),
+                          .added = added,
                           .replanned = replanned,
                           .seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
                           .search_s = after.search_s - before.search_s,
                           .auction_s = after.auction_s - before.auction_s,
                           .schedule_s = after.schedule_s - before.schedule_s,
                           .schedule_expansions = after.schedule.expansions - before.schedule.expansions,
-                          .reorders = after.schedule.reorders - before.schedule.reorders});
-  return plan_;
+                          .reorders = after.schedule.reorders - before.schedule.reorders,
+                          .cause = cause});
 }
 
 int Session::replan(const core::StopCondition& stop) {
@@ -288,6 +308,9 @@ int Session::replan(const core::StopCondition& stop) {
   CoordinatedRun run{.tasks = &plan_.queried};
   run.ids.assign(order_.begin() + static_cast<std::ptrdiff_t>(first), order_.end());
   for (const int id : run.ids) run.flows.push_back(flows_[id]);
+  run.unavailable = unavailable_;
+  for (const auto& c : closures_)
+    if (c.until > clock_) run.closed.push_back(c.placement);
   const std::vector<int> ids = run.ids;
   // No improvement loop: each arrival plans the tasks not begun again
   // anyway, and on the fleets the loop's candidates cost up to five times

@@ -68,6 +68,11 @@ bool SessionPast::move_out(double horizon, const std::vector<char>& committed,
   return true;
 }
 
+void SessionPast::retime(const std::function<double(const schedule::ScheduleEvent&)>& time_of) {
+  for (auto& e : events_) e.time = time_of(e);
+  std::erase_if(events_, [](const schedule::ScheduleEvent& e) { return e.time < 0.0; });
+}
+
 schedule::Schedule SessionPast::before(schedule::Schedule live) const {
   for (std::size_t r = 0; r < points_.size() && r < live.robots.size(); ++r) {
     if (points_[r].empty()) continue;

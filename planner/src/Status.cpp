@@ -18,6 +18,8 @@ const char* to_string(Status status) {
       return "cancelled";
     case Status::pending:
       return "pending";
+    case Status::stranded:
+      return "stranded";
   }
   return "unknown";
 }

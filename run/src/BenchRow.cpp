@@ -85,8 +85,9 @@ const std::vector<BenchColumn>& bench_columns() {
 const std::vector<std::string>& ompl_status_names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> out;
-    for (const auto s : {planner::Status::solved, planner::Status::infeasible, planner::Status::unscheduled,
-                         planner::Status::timeout, planner::Status::cancelled, planner::Status::pending})
+    for (const auto s :
+         {planner::Status::solved, planner::Status::infeasible, planner::Status::unscheduled, planner::Status::timeout,
+          planner::Status::cancelled, planner::Status::pending, planner::Status::stranded})
       out.emplace_back(planner::to_string(s));
     return out;
   }();

@@ -103,6 +103,7 @@ Scheduler::Scheduler(graph::Roadmap& roadmap, const std::vector<geometry::AgentT
       validator_(validator),
       reservations_(reservations_for(movers_of(types, robot_types_), poses_of(roadmap, parked_), resolution)),
       resolution_(resolution) {
+  immovable_.assign(parked_.size(), 0);
   for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v)
     if (roadmap.vertex(v).role == graph::VertexRole::interaction) handoff_places_.push_back(roadmap.vertex(v).pose);
   for (const auto& m : movers_of(types, robot_types_)) largest_radius_ = std::max(largest_radius_, m.radius);
@@ -152,8 +153,15 @@ double Scheduler::free_to_stand(int robot, graph::VertexId v, double from, doubl
   return kInf;
 }
 
+void Scheduler::set_immovable(int robot, bool on) {
+  if (robot < 0 || robot >= static_cast<int>(immovable_.size()))
+    throw UsageError("Scheduler::set_immovable: no such robot");
+  immovable_[robot] = on;
+}
+
 std::vector<char> Scheduler::standing_aside(int robot, int holding) const {
   std::vector<char> soft(reservations_.size(), 1);
+  for (std::size_t r = 0; r < soft.size(); ++r) soft[r] = !immovable_[r];
   soft[robot] = 0;
   if (holding >= 0) soft[holding] = 0;
   return soft;
@@ -173,6 +181,7 @@ void Scheduler::give_way(int robot, const LegResult& route, const std::vector<in
                          const core::StopCondition& stop) {
   const std::vector<geometry::Pose2> samples = reservations_.route_samples(route.trajectory);
   for (const int other : in_the_way) {
+    if (immovable_[other]) continue;
     LegRequest aside = request_for(other);
     aside.keep_off = samples;
     aside.keep_off_robot = robot;

@@ -76,6 +76,9 @@ struct Execution {
   std::vector<FaultRecord> faults;            // in time order
   std::vector<Undelivered> undelivered;       // by task
   std::vector<int> turned;                    // the crossings turned round (reorder), in index order
+  // Per event of the schedule executed, in its order: when it happened; -1
+  // when it never did (a payload not delivered keeps the events it had).
+  std::vector<double> event_times;
   ExecutionSummary summary;
 };
 

@@ -33,6 +33,9 @@ struct CoordinatorOptions {
   std::optional<RegretOptions> regret;
   // Candidate schedules the improvement loop may make after the first pass; 0: none.
   long improvement_iterations = 0;
+  // Per robot, or empty: robots that may not be given any task (an online
+  // session's robots down for good).
+  std::vector<char> unavailable;
 };
 
 class Coordinator {

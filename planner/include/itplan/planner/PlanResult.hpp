@@ -27,6 +27,12 @@ struct TaskPlan {
   double estimated_finish = 0.0;  // the auction's dropoff time, as if no robot were in another's way
   std::vector<search::Subtask> subtasks;
   std::string message;  // why it is infeasible, or that time ran out
+  // Status::stranded: the robot down for good that holds the payload, and since when.
+  struct Stranded {
+    int robot = -1;
+    double since = 0.0;
+  };
+  std::optional<Stranded> stranded;
 };
 
 // What the improvement loop did.

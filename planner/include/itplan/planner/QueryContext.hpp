@@ -34,6 +34,8 @@ struct CoordinatedRun {
   std::vector<std::optional<TaskPlan>> flows{};        // each's flow as searched before, if any (else empty)
   long improvement_iterations = 0;
   std::function<void(const PlanProgress&)> progress{};
+  std::vector<char> unavailable{};  // per robot, or empty: robots given no task (CoordinatorOptions)
+  std::vector<int> closed{};        // placements no flow of the run may hand over at
 };
 
 struct CoordinatedOutcome {
@@ -79,6 +81,9 @@ class QueryContext {
   void write_figures(PlanResult& result, long reorders) const;
   // The makespan's lower bound for the tasks the result scheduled.
   schedule::MakespanBound bound_for(const PlanResult& result) const;
+  // The subtasks' paths, durations and the task's cost as the schedule drove
+  // them (Scheduler::carried_of), where a carrier went round someone.
+  void write_carried_paths(TaskPlan& plan) const;
 
  private:
   // The task's flow and robots by the query's method.
@@ -92,9 +97,6 @@ class QueryContext {
   // order (the baseline, or `planner.insertion: order`).
   Coordinator::Rebid rebid_for(const std::vector<scenario::Task>& tasks, PlanStats& stats,
                                const core::StopCondition& stop);
-  // The subtasks' paths, durations and the task's cost as the schedule drove
-  // them (Scheduler::carried_of), where a carrier went round someone.
-  void write_carried_paths(TaskPlan& plan) const;
 
   RoadmapLease lease_;
   Method method_;

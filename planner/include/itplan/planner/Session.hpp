@@ -31,11 +31,23 @@
 // ended before the earliest clock a task not committed was planned at, and
 // the task nodes of committed tasks leave the roadmap (in batches, but
 // those a robot stands at). The history keeps everything.
+//
+// The session also learns what happens (report, robot_down, robot_up,
+// close; docs/formats.md section 11): it executes its committed schedule
+// under what it was told, by the schedule's execution graph
+// (execution/Executor.hpp, policy reorder), so that whoever must wait for a
+// late or stopped robot, or a closed dock, waits; that outcome becomes the
+// committed schedule, and every task not begun is planned again around it:
+// a robot down for good (and one it holds up for good) is given no task
+// and gives way to no one, a closed dock takes no hand-off planned while it
+// is closed, and a payload on a robot down for good is stranded.
 // Not in the paper (which plans one batch); in the spirit of lifelong
 // pickup and delivery (Ma, Li, Kumar and Koenig, AAMAS 2017).
 #pragma once
 
 #include <itplan/core/StopCondition.hpp>
+#include <itplan/execution/Faults.hpp>
+#include <itplan/geometry/Pose2.hpp>
 #include <itplan/graph/LazySearch.hpp>
 #include <itplan/planner/PlanResult.hpp>
 #include <itplan/planner/Planner.hpp>
@@ -44,7 +56,9 @@
 #include <itplan/schedule/Schedule.hpp>
 #include <itplan/search/Auction.hpp>
 
+#include <chrono>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace itplan::planner {
@@ -59,6 +73,9 @@ struct Replanning {
   double search_s = 0.0, auction_s = 0.0, schedule_s = 0.0;
   long schedule_expansions = 0;  // SIPP states
   long reorders = 0;             // times the coordinator planned the schedule again from an earlier task
+  // What caused it: "tasks" (add), "advance", or what the session was told:
+  // "report", "down", "up", "close".
+  std::string cause = "tasks";
 };
 
 class Session {
@@ -85,6 +102,44 @@ class Session {
   // nothing, for tasks the scenario's rules reject or a name the session
   // has (paths "tasks[i]", indices into `tasks`). Returns plan().
   const PlanResult& add(std::vector<scenario::Task> tasks, double now, const core::StopCondition& stop = {});
+  // What happens while the fleet works. Each moves the clock to `t` (as
+  // advance() does; close() keeps the clock), applies what it is told to
+  // the committed schedule, plans every task not begun again around it,
+  // and returns plan(). Each throws UsageError, changing nothing, for a
+  // robot or placement the session does not have, a time before the clock
+  // or past ScenarioLimits::max_time, or (below) what cannot be so.
+  //
+  // The robot is at `pose` at `t`: where it was planned to be at an earlier
+  // time, so it is that much late from there on (others wait for it as the
+  // execution graph says). Not a pose on its way (farther from it than its
+  // footprint's radius), or one from before what the session still holds
+  // (what ended before the earliest clock a task not committed was planned
+  // at), is a UsageError; a robot on time or early changes nothing.
+  const PlanResult& report(int robot, double t, const geometry::Pose2& pose, const core::StopCondition& stop = {});
+  // The robot stops where it is at `t` until `until` (for good when none,
+  // or infinite). Its tasks not begun go to others; a payload it holds
+  // waits with it, and is stranded when it is down for good. UsageError
+  // for an `until` not after `t`, or a robot down already.
+  const PlanResult& robot_down(int robot, double t, std::optional<double> until, const core::StopCondition& stop = {});
+  // The robot, down, works again from `t`: it takes tasks from then (or
+  // from the end of the motion it was on, which resumes at the `until` it
+  // was reported down with). UsageError for a robot not down, and for one
+  // down for good that was not standing idle where it stopped (its
+  // interrupted motion, and any payload on it, are not resumed: report a
+  // breakdown that will end with its `until`).
+  const PlanResult& robot_up(int robot, double t, const core::StopCondition& stop = {});
+  // No hand-off may begin at the placement from `from` (from the clock, if
+  // earlier) until `until`: hand-offs committed there wait, and those
+  // planned while it is closed go elsewhere. UsageError for an `until` not
+  // after `from` or not after the clock.
+  const PlanResult& close(int placement, double from, double until, const core::StopCondition& stop = {});
+  // Robots that are down (until when: infinite for good), by robot; none when up.
+  const std::vector<std::optional<double>>& down() const { return down_until_; }
+  // Robots given no task: down for good, or held up for good by one that is.
+  const std::vector<char>& unavailable() const { return unavailable_; }
+  // Every closure told, in the order told (from the clock it was told at).
+  const std::vector<execution::Closure>& closures() const { return closures_; }
+
   // Commits everything planned: no more tasks will come, or the plan is to be
   // run as it stands. history() is then plan().
   void finish();
@@ -131,6 +186,21 @@ class Session {
   // and the new ones again; returns how many.
   int replan(const core::StopCondition& stop);
   void rebuild_plan();
+  // Fault handling (SessionFaults.cpp). Executes the committed schedule
+  // under `faults` (what was just told; the closures told before too),
+  // from `from` on, and makes that the committed schedule: events moved or
+  // dropped, the tasks it leaves undelivered stranded or unscheduled, the
+  // robots it leaves stuck for good unavailable.
+  void apply(execution::Faults faults, double from);
+  // Plans every task not yet begun again (after apply), timed as a Replanning.
+  const PlanResult& replan_after(const char* cause, std::chrono::steady_clock::time_point t0,
+                                 const core::StopCondition& stop);
+  void check_robot(int robot, const char* what) const;
+  // Appends a Replanning timed from t0, with the figures since `before`.
+  void record(const char* cause, int added, int replanned, std::chrono::steady_clock::time_point t0,
+              const PlanStats& before);
+  // The earliest time the scheduler still holds every robot's trajectory from.
+  double live_from() const;
 
   QueryContext context_;
   double clock_ = 0.0;
@@ -150,7 +220,11 @@ class Session {
   // planned) are the session's own, updated in place.
   PlanResult plan_;
   std::vector<Replanning> replannings_;
-  long reorders_ = 0;  // over every replanning
+  long reorders_ = 0;                              // over every replanning
+  std::vector<std::optional<double>> down_until_;  // per robot
+  std::vector<double> down_since_;                 // per robot: when it last went down
+  std::vector<char> unavailable_;                  // per robot
+  std::vector<execution::Closure> closures_;
 };
 
 }  // namespace itplan::planner

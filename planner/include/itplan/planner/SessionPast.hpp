@@ -9,6 +9,7 @@
 #include <itplan/schedule/Schedule.hpp>
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace itplan::planner {
@@ -29,6 +30,10 @@ class SessionPast {
   bool worth_moving(double horizon, const schedule::Scheduler::Snapshot& reference) const;
   // `live` (of the scheduler or a checkpoint) with the past before it.
   schedule::Schedule before(schedule::Schedule live) const;
+  // Gives the archived events the times `time_of` returns (what was to
+  // come moved: a fault), dropping those it gives a time below 0 (they
+  // will not happen).
+  void retime(const std::function<double(const schedule::ScheduleEvent&)>& time_of);
   // Points moved out so far.
   std::size_t points() const { return points_moved_; }
 

@@ -15,8 +15,9 @@ namespace itplan::planner {
 // coordinator's limits); timeout (the time limit ran out first); cancelled
 // (the caller's CancelToken was raised; never written by the command line);
 // pending (a session's task planned but not begun by the clock: in its
-// history, where only what has begun is committed; never in a batch plan).
-enum class Status { solved, infeasible, unscheduled, timeout, cancelled, pending };
+// history, where only what has begun is committed; never in a batch plan);
+// stranded (a session's payload on a robot down for good: TaskPlan::stranded).
+enum class Status { solved, infeasible, unscheduled, timeout, cancelled, pending, stranded };
 const char* to_string(Status status);
 // The status of work a stop condition cut short.
 Status status_of(core::StopReason reason);

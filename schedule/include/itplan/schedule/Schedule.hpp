@@ -120,6 +120,11 @@ class Scheduler {
   std::size_t guides() const { return guides_.size(); }
   // Drops every detour guide, for a roadmap that lost joins (Roadmap::detach).
   void forget_all_distances() { guides_.clear(); }
+  // A robot that cannot move (down for good, or held where it stands by
+  // one that is): no leg asks it to give way, and it stands in every leg's
+  // way as a fixed obstacle.
+  void set_immovable(int robot, bool on);
+  bool immovable(int robot) const { return immovable_[robot] != 0; }
   // Nothing will be planned before `t` again (an online session's clock
   // when it last replanned): the table forgets the motions that end before
   // it (Reservations::forget_before), which no later leg can meet.
@@ -205,6 +210,7 @@ class Scheduler {
   std::vector<double> releases_;
   GuideCache guides_{roadmap_};  // carry_distances by target vertex
   ScheduleStats stats_;
+  std::vector<char> immovable_;                  // per robot (set_immovable)
   std::vector<geometry::Pose2> handoff_places_;  // every interaction pose of the roadmap
   double largest_radius_ = 0.0;
   double resolution_ = 0.1;

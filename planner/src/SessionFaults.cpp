@@ -1,0 +1,272 @@
+// What the online session is told while the fleet works (Session.hpp):
+// robots late, down and up again, docks closed. Each is executed on the
+// committed schedule by its execution graph, and what has not begun is
+// planned again around the outcome.
+#include <itplan/planner/Session.hpp>
+
+#include <itplan/Error.hpp>
+#include <itplan/core/Numbers.hpp>
+#include <itplan/execution/ExecutionGraph.hpp>
+#include <itplan/execution/Executor.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <tuple>
+
+namespace itplan::planner {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+using EventKey = std::tuple<int, int, int, int, double>;
+EventKey key_of(const schedule::ScheduleEvent& e) { return {e.task, static_cast<int>(e.kind), e.robot, e.to, e.time}; }
+
+// The planned time at which the trajectory is nearest `pose` (within
+// `tolerance`) latest at or before `t`, from `from` on; none when it never
+// comes that near by `t`.
+std::optional<double> planned_time_at(const schedule::Trajectory& trajectory, const geometry::Pose2& pose, double t,
+                                      double from, double tolerance) {
+  const auto& p = trajectory.points();
+  std::optional<double> best;
+  const auto consider = [&](double tau, const geometry::Pose2& q) {
+    if (std::hypot(q.x - pose.x, q.y - pose.y) <= tolerance && (!best || tau > *best)) best = tau;
+  };
+  if (p.back().t <= t) consider(t, p.back().pose);  // standing at its end from then on
+  for (std::size_t i = 0; i + 1 < p.size(); ++i) {
+    const double t0 = p[i].t, t1 = p[i + 1].t;
+    if (t1 < from || t0 > t) continue;
+    const double dx = p[i + 1].pose.x - p[i].pose.x, dy = p[i + 1].pose.y - p[i].pose.y;
+    const double length2 = dx * dx + dy * dy;
+    if (length2 == 0.0) {  // standing: planned there until t1
+      consider(std::min(t, t1), p[i].pose);
+      continue;
+    }
+    const double u = std::clamp(((pose.x - p[i].pose.x) * dx + (pose.y - p[i].pose.y) * dy) / length2, 0.0, 1.0);
+    const double tau = t0 + u * (t1 - t0);
+    if (tau <= t && tau >= from) consider(tau, trajectory.at(tau));
+  }
+  return best;
+}
+
+}  // namespace
+
+void Session::check_robot(int robot, const char* what) const {
+  if (robot < 0 || robot >= static_cast<int>(down_until_.size()))
+    throw UsageError(std::string("Session::") + what + ": expected a robot from 0 to " +
+                     std::to_string(down_until_.size()) + " (exclusive), found " + std::to_string(robot));
+}
+
+double Session::live_from() const {
+  double from = 0.0;
+  for (const auto& trajectory : checkpoints_.front().trajectories) from = std::max(from, trajectory.points().front().t);
+  return from;
+}
+
+void Session::apply(execution::Faults faults, double from) {
+  const scenario::Scenario& s = context_.built().scenario;
+  std::vector<int> types;
+  for (const auto& robot : s.robots) types.push_back(s.agent_type_index(robot.type));
+  schedule::Scheduler::Snapshot live = checkpoints_.front();
+  const schedule::Schedule full = past_.before(schedule::Scheduler::schedule_of(live));
+  const execution::ExecutionGraph graph =
+      execution::execution_graph(full, schedule::movers_of(s.agent_types, types), context_.scheduler().time_step());
+  // Closures told before are kept too: they move nothing that already waits for them.
+  faults.closures = closures_;
+  const execution::Execution run = execution::execute(full, graph, faults, 0, execution::Policy::reorder);
+
+  // Before `from` nothing was faulted, so the outcome is the schedule as it was.
+  for (std::size_t r = 0; r < live.trajectories.size(); ++r) {
+    std::vector<schedule::TimedPose> points;
+    for (const auto& q : live.trajectories[r].points())
+      if (q.t < from) points.push_back(q);
+    const schedule::Trajectory& executed = run.executed.robots[r];
+    points.push_back({from, executed.at(from)});
+    for (const auto& q : executed.points())
+      if (q.t > from) points.push_back(q);
+    live.trajectories[r] = schedule::Trajectory::of_points(std::move(points));
+  }
+
+  // Events: when they now happen; those of payloads left undelivered go
+  // (as in an executed history, section 11).
+  std::vector<char> undelivered(plan_.queried.size(), 0);
+  for (const auto& u : run.undelivered) undelivered[u.task] = 1;
+  std::map<EventKey, double> moved;
+  for (std::size_t i = 0; i < full.events.size(); ++i) moved[key_of(full.events[i])] = run.event_times[i];
+  const auto time_of = [&](const schedule::ScheduleEvent& e) {
+    if (undelivered[e.task]) return -1.0;
+    const auto it = moved.find(key_of(e));
+    return it == moved.end() ? e.time : it->second;
+  };
+  past_.retime(time_of);
+  for (auto& e : live.events) e.time = time_of(e);
+  std::erase_if(live.events, [](const schedule::ScheduleEvent& e) { return e.time < 0.0; });
+  std::stable_sort(live.events.begin(), live.events.end(),
+                   [](const schedule::ScheduleEvent& a, const schedule::ScheduleEvent& b) { return a.time < b.time; });
+
+  for (const auto& u : run.undelivered) {
+    TaskPlan& plan = plan_.tasks[u.task];
+    const std::string& name = plan_.queried[u.task].name;
+    if (u.stranded) {
+      plan.status = Status::stranded;
+      plan.stranded = TaskPlan::Stranded{u.robot, u.since};
+      plan.message = "task '" + name + "': stranded on robot " + context_.robot_names()[u.robot] +
+                     ", down for good since t = " + core::number_text(u.since) + " s";
+    } else {
+      plan.status = Status::unscheduled;
+      plan.subtasks.clear();  // as a task no schedule was found for
+      plan.message = "task '" + name + "': its robots cannot go on" +
+                     (u.waits_on >= 0 ? ", held up by robot " + context_.robot_names()[u.waits_on] + ", down for good"
+                                      : std::string());
+    }
+  }
+  // A robot with a step it never ends stands where it stopped for good.
+  for (std::size_t r = 0; r < run.steps.size(); ++r) {
+    const bool stuck = std::any_of(run.steps[r].begin(), run.steps[r].end(),
+                                   [](const execution::StepTimes& st) { return st.end < 0.0; });
+    if (stuck) unavailable_[r] = 1;
+  }
+  for (const auto& b : faults.breakdowns)
+    if (!b.duration) unavailable_[b.robot] = 1;
+  for (std::size_t r = 0; r < unavailable_.size(); ++r)
+    context_.scheduler().set_immovable(static_cast<int>(r), unavailable_[r] != 0);
+  context_.scheduler().restore(live);
+  checkpoints_ = {std::move(live)};
+}
+
+const PlanResult& Session::replan_after(const char* cause, std::chrono::steady_clock::time_point t0,
+                                        const core::StopCondition& stop) {
+  const PlanStats before = plan_.stats;
+  const int replanned = replan(stop);
+  record(cause, 0, replanned, t0, before);
+  return plan_;
+}
+
+const PlanResult& Session::report(int robot, double t, const geometry::Pose2& pose, const core::StopCondition& stop) {
+  check_robot(robot, "report");
+  check_clock(t);
+  if (!std::isfinite(pose.x) || !std::isfinite(pose.y) || !std::isfinite(pose.theta))
+    throw UsageError("Session::report: expected a finite pose");
+  const auto t0 = std::chrono::steady_clock::now();
+  const scenario::Scenario& s = context_.built().scenario;
+  const double radius = geometry::bounding_radius(s.agent_types[s.agent_type_index(s.robots[robot].type)].footprint);
+  // Found before anything changes, so that a bad report changes nothing.
+  const double from = live_from();
+  const schedule::Trajectory& way = checkpoints_.back().trajectories[robot];
+  const std::optional<double> tau = planned_time_at(way, pose, t, from, radius);
+  if (!tau) {
+    const geometry::Pose2 planned = way.at(t);
+    throw UsageError("Session::report: robot " + context_.robot_names()[robot] + " at (" + core::number_text(pose.x) +
+                     ", " + core::number_text(pose.y) + ") at t = " + core::number_text(t) +
+                     " s is not on its planned way since t = " + core::number_text(from) + " s (planned at (" +
+                     core::number_text(planned.x) + ", " + core::number_text(planned.y) + ") then; expected within " +
+                     core::number_text(radius) + " m of it)");
+  }
+  commit(t);
+  // On time, within the schedule's grid, or early (a step never begins before its planned start): nothing to do.
+  if (t - *tau <= context_.scheduler().time_step()) return replan_after("report", t0, stop);
+  execution::Faults faults;
+  faults.breakdowns.push_back({robot, *tau, t - *tau});
+  apply(std::move(faults), *tau);
+  return replan_after("report", t0, stop);
+}
+
+const PlanResult& Session::robot_down(int robot, double t, std::optional<double> until,
+                                      const core::StopCondition& stop) {
+  check_robot(robot, "robot_down");
+  check_clock(t);
+  if (until && std::isinf(*until) && *until > 0) until.reset();
+  if (until && !(*until > t))
+    throw UsageError("Session::robot_down: expected `until` after t = " + core::number_text(t) + " s, found " +
+                     core::number_text(*until));
+  if (down_until_[robot] && *down_until_[robot] > t)
+    throw UsageError("Session::robot_down: robot " + context_.robot_names()[robot] + " is down already");
+  const auto t0 = std::chrono::steady_clock::now();
+  commit(t);
+  execution::Faults faults;
+  faults.breakdowns.push_back({robot, t, until ? std::optional<double>(*until - t) : std::optional<double>()});
+  apply(std::move(faults), t);
+  if (until) {
+    // Standing idle, it is held there until then too.
+    auto front = checkpoints_.front();
+    auto& trajectory = front.trajectories[robot];
+    if (trajectory.end_time() < *until) {
+      trajectory.append(*until, trajectory.end_pose());
+      context_.scheduler().restore(front);
+      checkpoints_ = {std::move(front)};
+    }
+  }
+  down_until_[robot] = until ? *until : kInf;
+  down_since_[robot] = t;
+  return replan_after("down", t0, stop);
+}
+
+const PlanResult& Session::robot_up(int robot, double t, const core::StopCondition& stop) {
+  check_robot(robot, "robot_up");
+  check_clock(t);
+  const std::string& name = context_.robot_names()[robot];
+  if (!down_until_[robot] || *down_until_[robot] <= t)
+    throw UsageError("Session::robot_up: robot " + name + " is not down at t = " + core::number_text(t) + " s");
+  const auto& front = checkpoints_.front();
+  const schedule::Trajectory& trajectory = front.trajectories[robot];
+  if (std::isinf(*down_until_[robot])) {
+    const geometry::Pose2& parked = context_.built().combined.roadmap.vertex(front.parked[robot]).pose;
+    const bool holds = std::any_of(plan_.tasks.begin(), plan_.tasks.end(), [&](const TaskPlan& p) {
+      return p.status == Status::stranded && p.stranded && p.stranded->robot == robot;
+    });
+    if (!(trajectory.end_pose() == parked) || holds)
+      throw UsageError("Session::robot_up: robot " + name + " broke down for good at t = " +
+                       core::number_text(down_since_[robot]) + " s " + (holds ? "holding a payload" : "on its way") +
+                       "; what it was doing is not resumed (a breakdown that ends is reported with its `until`)");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  commit(t);
+  auto live = checkpoints_.front();
+  auto& mine = live.trajectories[robot];
+  // Held only standing idle: it is free from now (a motion it was on resumes at its `until`, as planned).
+  const auto& p = mine.points();
+  const bool idle_after =
+      std::all_of(p.begin(), p.end(), [&](const schedule::TimedPose& q) { return q.t <= t || q.pose == mine.at(t); });
+  if (idle_after && mine.end_time() > t) {
+    std::vector<schedule::TimedPose> kept;
+    for (const auto& q : p)
+      if (q.t < t) kept.push_back(q);
+    kept.push_back({t, mine.at(t)});
+    mine = schedule::Trajectory::of_points(std::move(kept));
+  }
+  down_until_[robot].reset();
+  unavailable_[robot] = 0;
+  context_.scheduler().set_immovable(robot, false);
+  context_.scheduler().restore(live);
+  checkpoints_ = {std::move(live)};
+  return replan_after("up", t0, stop);
+}
+
+const PlanResult& Session::close(int placement, double from, double until, const core::StopCondition& stop) {
+  const int placements = static_cast<int>(context_.built().scenario.placements.size());
+  if (placement < 0 || placement >= placements)
+    throw UsageError("Session::close: expected a placement from 0 to " + std::to_string(placements) +
+                     " (exclusive), found " + std::to_string(placement));
+  if (!std::isfinite(from) || !std::isfinite(until) || !(until > from) || !(until > clock_))
+    throw UsageError(
+        "Session::close: expected `until` after `from` and after the clock, t = " + core::number_text(clock_) +
+        " s; found from " + core::number_text(from) + " until " + core::number_text(until));
+  const auto t0 = std::chrono::steady_clock::now();
+  commit(clock_);
+  from = std::max(from, clock_);
+  closures_.push_back({placement, from, until});
+  // Flows kept to plan tasks again with may hand over there: searched afresh.
+  for (std::size_t k = committed_; k < order_.size(); ++k) {
+    auto& flow = flows_[order_[k]];
+    if (!flow) continue;
+    const bool there = std::any_of(flow->subtasks.begin(), flow->subtasks.end(), [&](const search::Subtask& sub) {
+      return sub.handoff && sub.handoff->placement == placement;
+    });
+    if (there) flow.reset();
+  }
+  apply({}, from);
+  return replan_after("close", t0, stop);
+}
+
+}  // namespace itplan::planner

@@ -1,0 +1,283 @@
+// The online session told what happens: robots late, down, up again, docks
+// closed. Each answer is a plan the checker accepts, with the robots that
+// must wait for the fault waiting and the work not begun planned again.
+#include "Online.hpp"
+
+#include <itplan/Error.hpp>
+
+#include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace itplan::test {
+namespace {
+
+using planner::Status;
+using schedule::EventKind;
+
+void expect_checked(const Online& online, const planner::PlanResult& result) {
+  const CheckReport report = online.check(result);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
+TEST(SessionFaults, ABrokenRobotsTaskNotBegunGoesToAnother) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  // Near west, released later: west is to take it, and has not begun.
+  const planner::PlanResult first = session.add({task("crate", 14, 30, 50, 50, 60.0)}, 0.0);
+  ASSERT_EQ(first.status, Status::solved) << first.tasks[0].message;
+  ASSERT_EQ(robot_of(first, 0), 0);
+  const planner::PlanResult& after = session.robot_down(0, 5.0, std::nullopt);
+  ASSERT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
+  EXPECT_EQ(robot_of(after, 0), 1);  // east
+  EXPECT_TRUE(session.unavailable()[0]);
+  EXPECT_TRUE(std::isinf(*session.down()[0]));
+  // West stands where it broke down from then on.
+  const geometry::Pose2 at = after.schedule.robots[0].at(5.0);
+  for (const double t : {6.0, 50.0, 200.0}) EXPECT_EQ(after.schedule.robots[0].at(t), at);
+  EXPECT_EQ(session.replannings().back().cause, "down");
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, APayloadOnARobotDownForGoodIsStrandedAndNamed) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  ASSERT_EQ(first.status, Status::solved);
+  const int carrier = robot_of(first, 0);
+  const double pickup = event_time(first, 0, EventKind::pickup);
+  const double dropoff = event_time(first, 0, EventKind::dropoff);
+  const double t = 0.5 * (pickup + dropoff);
+  const planner::PlanResult& after = session.robot_down(carrier, t, std::nullopt);
+  EXPECT_EQ(after.tasks[0].status, Status::stranded);
+  ASSERT_TRUE(after.tasks[0].stranded);
+  EXPECT_EQ(after.tasks[0].stranded->robot, carrier);
+  EXPECT_EQ(after.tasks[0].stranded->since, t);
+  EXPECT_NE(after.tasks[0].message.find("crate"), std::string::npos) << after.tasks[0].message;
+  EXPECT_NE(after.tasks[0].message.find(online.loaded.scenario.robots[carrier].name), std::string::npos)
+      << after.tasks[0].message;
+  EXPECT_EQ(after.status, Status::stranded);
+  EXPECT_LT(event_time(after, 0, EventKind::dropoff), 0.0);  // no events of a payload not delivered
+  const nlohmann::json json = online.json(after);
+  EXPECT_EQ(json["tasks"][0]["status"], "stranded");
+  EXPECT_EQ(json["tasks"][0]["stranded"]["robot"], online.loaded.scenario.robots[carrier].name);
+  // It cannot come back holding it.
+  EXPECT_THROW(session.robot_up(carrier, t + 10.0), UsageError);
+  // Other payloads are still delivered, by the other robot.
+  const planner::PlanResult& more = session.add({task("drum", 60, 10, 20, 50, t + 1.0)}, t + 1.0);
+  ASSERT_EQ(more.tasks[1].status, Status::solved) << more.tasks[1].message;
+  EXPECT_NE(robot_of(more, 1), carrier);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, ABreakdownThatEndsDelaysTheDeliveryByItsLength) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  const int carrier = robot_of(first, 0);
+  const double pickup = event_time(first, 0, EventKind::pickup);
+  const double dropoff = event_time(first, 0, EventKind::dropoff);
+  const double t = 0.5 * (pickup + dropoff);
+  const planner::PlanResult& after = session.robot_down(carrier, t, t + 20.0);
+  ASSERT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
+  EXPECT_NEAR(event_time(after, 0, EventKind::dropoff), dropoff + 20.0, 1e-6);
+  const geometry::Pose2 at = first.schedule.robots[carrier].at(t);
+  EXPECT_EQ(after.schedule.robots[carrier].at(t + 19.0), at);
+  EXPECT_FALSE(session.unavailable()[carrier]);
+  // Down already: a second breakdown is refused.
+  EXPECT_THROW(session.robot_down(carrier, t + 1.0, t + 5.0), UsageError);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, ALateRobotIsExecutedLateFromWhereItIs) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  const int carrier = robot_of(first, 0);
+  const double pickup = event_time(first, 0, EventKind::pickup);
+  const double dropoff = event_time(first, 0, EventKind::dropoff);
+  // At the midpoint, it is where it was planned 8 s before.
+  const double t = 0.5 * (pickup + dropoff);
+  const geometry::Pose2 where = first.schedule.robots[carrier].at(t - 8.0);
+  const planner::PlanResult& after = session.report(carrier, t, where);
+  ASSERT_EQ(after.tasks[0].status, Status::solved);
+  EXPECT_NEAR(event_time(after, 0, EventKind::dropoff), dropoff + 8.0, 0.2);
+  const geometry::Pose2 now = after.schedule.robots[carrier].at(t);
+  EXPECT_LT(std::hypot(now.x - where.x, now.y - where.y), 0.2);
+  EXPECT_EQ(session.replannings().back().cause, "report");
+  // On time: nothing moves.
+  const double was = event_time(after, 0, EventKind::dropoff);
+  const geometry::Pose2 on_time = after.schedule.robots[carrier].at(t + 2.0);
+  EXPECT_EQ(event_time(session.report(carrier, t + 2.0, on_time), 0, EventKind::dropoff), was);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, AClosedDockSendsTheHandOffToAnother) {
+  Online online(example("harbour"));
+  planner::Session& session = *online.session;
+  // Released later, so not begun when the dock closes.
+  const planner::PlanResult first = session.add({task("east", 5, 30, 95, 30, 40.0)}, 0.0);
+  ASSERT_EQ(first.status, Status::solved) << first.tasks[0].message;
+  int used = -1;
+  for (const auto& sub : first.tasks[0].subtasks)
+    if (sub.handoff) {
+      used = sub.handoff->placement;
+      break;
+    }
+  ASSERT_GE(used, 0);
+  const planner::PlanResult& after = session.close(used, 0.0, 2000.0);
+  ASSERT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
+  for (const auto& sub : after.tasks[0].subtasks)
+    if (sub.handoff) {
+      EXPECT_NE(sub.handoff->placement, used);
+    }
+  for (const auto& e : after.schedule.events)
+    if (e.kind == EventKind::handoff) {
+      EXPECT_NE(e.placement, used);
+    }
+  ASSERT_EQ(session.closures().size(), 1u);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, AHandOffCommittedAtADockThatClosesWaitsForItToOpen) {
+  Online online(example("harbour"));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("east", 5, 30, 95, 30, 0.0)}, 0.0);
+  ASSERT_EQ(first.status, Status::solved) << first.tasks[0].message;
+  const schedule::ScheduleEvent* handoff = nullptr;
+  for (const auto& e : first.schedule.events)
+    if (e.kind == EventKind::handoff && !handoff) handoff = &e;
+  ASSERT_NE(handoff, nullptr);
+  // Begun (the truck is on its way) when the dock closes for 30 s around its hand-off.
+  const double at = handoff->time;
+  session.advance(1.0);
+  ASSERT_TRUE(session.committed(0));
+  const planner::PlanResult& after = session.close(handoff->placement, at - 5.0, at + 25.0);
+  ASSERT_EQ(after.tasks[0].status, Status::solved);
+  double moved = -1.0;
+  for (const auto& e : after.schedule.events)
+    if (e.kind == EventKind::handoff && e.placement == handoff->placement) moved = e.time;
+  EXPECT_GE(moved, at + 25.0);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, ARobotUpAgainTakesTasks) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  session.robot_down(0, 1.0, std::nullopt);
+  const planner::PlanResult& down = session.add({task("crate", 14, 30, 50, 50, 2.0)}, 2.0);
+  ASSERT_EQ(down.tasks[0].status, Status::solved);
+  EXPECT_EQ(robot_of(down, 0), 1);
+  session.robot_up(0, 3.0);
+  EXPECT_FALSE(session.unavailable()[0]);
+  EXPECT_FALSE(session.down()[0]);
+  const planner::PlanResult& up = session.add({task("drum", 12, 28, 30, 45, 4.0)}, 4.0);
+  ASSERT_EQ(up.tasks[1].status, Status::solved) << up.tasks[1].message;
+  EXPECT_EQ(robot_of(up, 1), 0);  // west is nearest again
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, BadReportsChangeNothing) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  const std::string before = online.json(session.plan()).dump();
+  const double clock = session.clock();
+  EXPECT_THROW(session.robot_down(7, 1.0, std::nullopt), UsageError);
+  EXPECT_THROW(session.robot_down(-1, 1.0, std::nullopt), UsageError);
+  EXPECT_THROW(session.robot_down(0, 5.0, 4.0), UsageError);
+  EXPECT_THROW(session.robot_up(1, 5.0), UsageError);  // not down
+  EXPECT_THROW(session.close(9, 0.0, 10.0), UsageError);
+  EXPECT_THROW(session.close(0, 10.0, 5.0), UsageError);
+  EXPECT_THROW(session.report(0, 5.0, {3.0, 55.0, 0.0}), UsageError);  // nowhere near its way
+  EXPECT_THROW(session.report(0, std::nan(""), {10.0, 30.0, 0.0}), UsageError);
+  EXPECT_EQ(session.clock(), clock);
+  EXPECT_EQ(online.json(session.plan()).dump(), before);
+  EXPECT_TRUE(session.replannings().size() == 1u);
+}
+
+RC_GTEST_PROP(SessionFaultsProperty, WhateverHappensTheAnswersCheckAndEveryOtherPayloadIsDelivered, ()) {
+  // One built harbour (hand-offs at four docks); a session per case.
+  static const Online shared = [] {
+    Online online(example("harbour"));
+    online.session.reset();
+    return online;
+  }();
+  planner::Session session(*shared.planner);
+  const int robots = static_cast<int>(shared.loaded.scenario.robots.size());
+  const auto x = [](int lo, int hi) { return static_cast<double>(*rc::gen::inRange(lo, hi)); };
+  double now = 0.0;
+  int tasks = 0;
+  const int steps = *rc::gen::inRange(2, 7);
+  for (int i = 0; i < steps; ++i) {
+    now += x(0, 25);
+    // Land on either bank, clear of the obstacles.
+    const bool east = *rc::gen::arbitrary<bool>();
+    const double sx = east ? x(2, 18) : x(82, 98), gx = east ? x(82, 98) : x(2, 18);
+    switch (*rc::gen::inRange(0, 5)) {
+      case 0:
+      case 1: {
+        const double sy = x(2, 58), gy = x(2, 58);
+        session.add({task("t" + std::to_string(tasks++), sx, sy, gx, gy, now)}, now);
+        RC_LOG() << "t = " << now << ": task t" << tasks - 1 << " (" << sx << ", " << sy << ") to (" << gx << ", " << gy
+                 << ")\n";
+      } break;
+      case 2: {
+        const int r = *rc::gen::inRange(0, robots);
+        if (session.down()[r]) break;
+        const bool for_good = *rc::gen::inRange(0, 4) == 0;
+        const std::optional<double> until = for_good ? std::optional<double>() : now + x(1, 60);
+        session.robot_down(r, now, until);
+        RC_LOG() << "t = " << now << ": robot " << r << " down until " << until.value_or(-1) << "\n";
+        break;
+      }
+      case 3: {
+        // Late by up to 20 s: where it was planned that much before.
+        const int r = *rc::gen::inRange(0, robots);
+        const double lag = std::min(now, x(0, 20));
+        const geometry::Pose2 where = session.plan().schedule.robots[r].at(now - lag);
+        try {
+          session.report(r, now, where);
+          RC_LOG() << "t = " << now << ": robot " << r << " late by " << lag << "\n";
+        } catch (const UsageError&) {
+          // From before what the session still holds: refused, nothing changed.
+        }
+        break;
+      }
+      default: {
+        const int placement = *rc::gen::inRange(0, 4);
+        const double from = now + x(0, 20), until = now + x(21, 80);
+        session.close(placement, from, until);
+        RC_LOG() << "t = " << now << ": placement " << placement << " closed " << from << " to " << until << "\n";
+        break;
+      }
+    }
+  }
+  session.finish();
+  const planner::PlanResult h = session.history();
+  const CheckReport report = shared.check(h);
+  RC_LOG() << report.str();
+  RC_ASSERT(report.ok());
+  // A payload not delivered is stranded on a robot down for good, or its
+  // robots are held up for good by one.
+  for (const auto& t : h.tasks) {
+    if (t.status == Status::solved) continue;
+    RC_ASSERT(t.status == Status::stranded || t.status == Status::unscheduled || t.status == Status::infeasible);
+    if (t.status == Status::stranded) RC_ASSERT(std::isinf(*session.down()[t.stranded->robot]));
+    if (t.status == Status::unscheduled)
+      RC_ASSERT(std::any_of(session.down().begin(), session.down().end(),
+                            [](const std::optional<double>& d) { return d && std::isinf(*d); }));
+  }
+}
+
+}  // namespace
+}  // namespace itplan::test
