@@ -323,6 +323,13 @@ int Session::replan(const core::StopCondition& stop) {
     scheduled_[ids[i]] = std::move(outcome.given[i]);  // to schedule again (advance)
     plan_.tasks[ids[i]] = std::move(outcome.plans[i]);
   }
+  std::string unavailable;
+  for (std::size_t r = 0; r < unavailable_.size(); ++r)
+    if (unavailable_[r]) unavailable += (unavailable.empty() ? "" : ", ") + context_.robot_names()[r];
+  for (const int id : ids)
+    if (plan_.tasks[id].status != Status::solved && !unavailable.empty())
+      plan_.tasks[id].message +=
+          " (given no task, being down for good or held up for good by one that is: " + unavailable + ")";
   for (std::size_t k = 0; k < ids.size(); ++k) order_[first + k] = ids[outcome.order[k]];
   checkpoints_.resize(keep);
   for (auto& c : outcome.checkpoints) checkpoints_.push_back(std::move(c));

@@ -14,24 +14,29 @@
 #include <limits>
 #include <map>
 #include <tuple>
+#include <utility>
+#include <vector>
 
 namespace itplan::planner {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// Metres within which two points of a way count as the same spot, for a report.
+constexpr double kSameSpot = 0.05;
 
 using EventKey = std::tuple<int, int, int, int, double>;
 EventKey key_of(const schedule::ScheduleEvent& e) { return {e.task, static_cast<int>(e.kind), e.robot, e.to, e.time}; }
 
-// The planned time at which the trajectory is nearest `pose` (within
-// `tolerance`) latest at or before `t`, from `from` on; none when it never
-// comes that near by `t`.
+// The planned time at which the trajectory comes nearest `pose`, from
+// `from` to `t` (the latest of those as near, for a way driven twice);
+// none when it never comes within `tolerance`.
 std::optional<double> planned_time_at(const schedule::Trajectory& trajectory, const geometry::Pose2& pose, double t,
                                       double from, double tolerance) {
   const auto& p = trajectory.points();
-  std::optional<double> best;
+  std::vector<std::pair<double, double>> near;  // (distance, planned time)
   const auto consider = [&](double tau, const geometry::Pose2& q) {
-    if (std::hypot(q.x - pose.x, q.y - pose.y) <= tolerance && (!best || tau > *best)) best = tau;
+    const double d = std::hypot(q.x - pose.x, q.y - pose.y);
+    if (d <= tolerance) near.emplace_back(d, tau);
   };
   if (p.back().t <= t) consider(t, p.back().pose);  // standing at its end from then on
   for (std::size_t i = 0; i + 1 < p.size(); ++i) {
@@ -47,6 +52,11 @@ std::optional<double> planned_time_at(const schedule::Trajectory& trajectory, co
     const double tau = t0 + u * (t1 - t0);
     if (tau <= t && tau >= from) consider(tau, trajectory.at(tau));
   }
+  if (near.empty()) return std::nullopt;
+  const double nearest = std::min_element(near.begin(), near.end())->first;
+  std::optional<double> best;
+  for (const auto& [d, tau] : near)
+    if (d <= nearest + kSameSpot && (!best || tau > *best)) best = tau;
   return best;
 }
 

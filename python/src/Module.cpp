@@ -175,6 +175,19 @@ PYBIND11_MODULE(_itplan, m) {
       .def("history", &PySession::history,
            "The committed part as a Plan: committed tasks as planned, the others 'pending' (not begun by the clock).")
       .def_property_readonly("clock", &PySession::clock, "The session's clock, in seconds.")
+      .def("report", &PySession::report, py::arg("robot"), py::arg("t"), py::arg("pose"),
+           "The robot (by name) is at pose [x, y, theta] at time t: late from where it was planned to be there. "
+           "Returns the plan as it stands; ValueError, nothing changed, for a pose off its way.")
+      .def("robot_down", &PySession::robot_down, py::arg("robot"), py::arg("t"), py::arg("until") = py::none(),
+           "The robot stops where it is at t until `until` (None: for good); its tasks not begun go to others. "
+           "Returns the plan as it stands.")
+      .def("robot_up", &PySession::robot_up, py::arg("robot"), py::arg("t"),
+           "The robot, down, works again from t. Returns the plan as it stands.")
+      .def("close", &PySession::close_placement, py::arg("placement"), py::arg("from_"), py::arg("until"),
+           "No hand-off may begin at the placement (its index) from `from_` until `until`: those committed there "
+           "wait, those planned meanwhile go elsewhere. Returns the plan as it stands. (close() without "
+           "arguments ends the session.)")
+      .def_property_readonly("down", &PySession::down, "Robots down, by name: until when (None: for good).")
       .def("close", &PySession::close, "Ends the session; the Planner plans again.")
       .def("__repr__",
            [](PySession& s) {

@@ -6,6 +6,7 @@
 #include "Errors.hpp"
 #include "Planning.hpp"
 
+#include <itplan/Error.hpp>
 #include <itplan/core/Numbers.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
@@ -16,6 +17,7 @@
 #include <pybind11/pybind11.h>
 
 #include <array>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -217,7 +219,50 @@ class PySession {
     return open().clock();
   }
 
+  // What happens (docs/formats.md section 11): each returns the plan as it
+  // stands; ValueError, nothing changed, for what the session refuses.
+  PyPlan report(const std::string& robot, double t, const std::vector<double>& pose) {
+    if (pose.size() != 3) throw py::value_error("pose must be [x, y, theta]");
+    return told([&](planner::Session& s) { s.report(robot_index(robot), t, {pose[0], pose[1], pose[2]}); });
+  }
+  PyPlan robot_down(const std::string& robot, double t, std::optional<double> until) {
+    return told([&](planner::Session& s) { s.robot_down(robot_index(robot), t, until); });
+  }
+  PyPlan robot_up(const std::string& robot, double t) {
+    return told([&](planner::Session& s) { s.robot_up(robot_index(robot), t); });
+  }
+  PyPlan close_placement(int placement, double from, double until) {
+    return told([&](planner::Session& s) { s.close(placement, from, until); });
+  }
+  // Robots down, by name: until when (None: for good).
+  py::dict down() {
+    const auto guard = locked();
+    py::dict out;
+    const auto& down = open().down();
+    const auto& robots = planner_.planner().scenario().robots;
+    for (std::size_t r = 0; r < down.size(); ++r)
+      if (down[r]) out[py::str(robots[r].name)] = std::isinf(*down[r]) ? py::object(py::none()) : py::float_(*down[r]);
+    return out;
+  }
+
  private:
+  template <class Tell>
+  PyPlan told(Tell&& tell) {
+    const auto guard = locked();
+    planner::Session& session = open();
+    try {
+      tell(session);
+    } catch (const UsageError& e) {
+      throw py::value_error(e.what());
+    }
+    return plan_of(planner_.planner(), session.plan());
+  }
+  int robot_index(const std::string& name) {
+    const auto& robots = planner_.planner().scenario().robots;
+    for (std::size_t r = 0; r < robots.size(); ++r)
+      if (robots[r].name == name) return static_cast<int>(r);
+    throw py::value_error("the scenario has no robot '" + name + "'");
+  }
   void check_now(double now) {
     if (!(now >= 0 && now <= scenario::ScenarioLimits::max_time))
       throw py::value_error("now must be a number of seconds from 0 to " +

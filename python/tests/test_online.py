@@ -109,3 +109,65 @@ def test_simulate_summary_is_what_its_arrivals_csv_says(tmp_path):
     assert (again / "tasks.jsonl").read_text() == (out / "tasks.jsonl").read_text()
     assert without_timings(json.loads((again / "plan.json").read_text())) == \
         without_timings(json.loads((out / "plan.json").read_text()))
+
+
+HARBOUR = os.path.join(EXAMPLES, "harbour.yaml")
+
+
+def robot_of(plan, task):
+    document = json.loads(plan.to_json())
+    return next(t for t in document["tasks"] if t["task"] == task)["subtasks"][0]["robot"]
+
+
+def test_a_session_told_of_a_breakdown_gives_the_task_to_another_and_strands_what_it_holds():
+    planner = itplan.Planner(itplan.load(HARBOUR), seed=7)
+    with itplan.Session(planner) as session:
+        # Released later: not begun when its truck breaks down; two trucks start on the east bank.
+        plan = session.add([{"name": "west", "start": [95, 14], "goal": [5, 14], "release": 60.0}], now=0.0)
+        first = robot_of(plan, "west")
+        plan = session.robot_down(first, t=5.0)
+        assert session.down == {first: None}
+        assert plan.status == "solved"
+        carrier = robot_of(plan, "west")
+        assert carrier != first
+        # A payload on a robot down for good is stranded, named.
+        pickup = events_of(plan, "west")["pickup"]
+        plan = session.robot_down(carrier, t=pickup + 3.0)
+        west = json.loads(plan.to_json())["tasks"][0]
+        assert west["status"] == "stranded"
+        assert west["stranded"] == {"robot": carrier, "since": pickup + 3.0}
+        assert carrier in west["message"] and "west" in west["message"]
+        assert plan.status == "stranded"
+        # No truck is left on the east bank: a new payload there cannot be served, and says why.
+        plan = session.add([{"name": "late", "start": [95, 40], "goal": [5, 40]}], now=pickup + 4.0)
+        late = json.loads(plan.to_json())["tasks"][1]
+        assert late["status"] == "infeasible"
+        assert first in late["message"] and carrier in late["message"]
+
+
+def test_a_session_told_of_a_late_robot_a_closed_dock_and_a_robot_up_again():
+    planner = itplan.Planner(itplan.load(HARBOUR), seed=7)
+    with itplan.Session(planner) as session:
+        plan = session.add([{"name": "east", "start": [5, 30], "goal": [95, 30]}], now=0.0)
+        carrier = robot_of(plan, "east")
+        pickup, dropoff = events_of(plan, "east")["pickup"], events_of(plan, "east")["dropoff"]
+        # 6 s after its pickup it is where it was planned 2 s after it: 4 s late.
+        trajectory = plan.trajectory(carrier)
+        x, y = (numpy.interp(pickup + 2.0, trajectory[:, 0], trajectory[:, k]) for k in (1, 2))
+        now = pickup + 6.0
+        plan = session.report(carrier, t=now, pose=[x, y, 0.0])
+        assert events_of(plan, "east")["dropoff"] == pytest.approx(dropoff + 4.0, abs=0.3)
+        with pytest.raises(ValueError, match="not on its planned way"):
+            session.report(carrier, t=now + 1.0, pose=[99.0, 59.0, 0.0])
+        with pytest.raises(ValueError, match="no robot 'nobody'"):
+            session.robot_down("nobody", t=now + 1.0)
+        with pytest.raises(ValueError, match="placement"):
+            session.close(17, from_=0.0, until=10.0)
+        plan = session.close(3, from_=now, until=now + 400.0)
+        plan = session.robot_down("truck3", t=now + 1.0, until=now + 100.0)
+        assert session.down == {"truck3": now + 100.0}
+        plan = session.robot_up("truck3", t=now + 20.0)
+        assert session.down == {}
+        session.finish()
+        document = json.loads(session.history().to_json())
+        assert document["tasks"][0]["status"] == "solved"

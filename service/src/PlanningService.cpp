@@ -62,7 +62,32 @@ Response busy(double waited) {
   return r;
 }
 
-const char* const kRoutes = "GET /plan, GET /robots?t=T, GET /version, GET /, POST /tasks, POST /advance";
+const char* const kRoutes =
+    "GET /plan, GET /robots?t=T, GET /version, GET /, POST /tasks, POST /advance, POST /robots/NAME/state, "
+    "POST /robots/NAME/down, POST /robots/NAME/up, POST /placements/I/close";
+
+// "/robots/NAME/WHAT" or "/placements/I/close" as (what, target); none for another path.
+std::optional<std::pair<std::string, std::string>> fault_route(const std::string& path) {
+  for (const std::string prefix : {"/robots/", "/placements/"}) {
+    if (path.rfind(prefix, 0) != 0) continue;
+    const std::string rest = path.substr(prefix.size());
+    const auto slash = rest.rfind('/');
+    if (slash == std::string::npos || slash == 0) return std::nullopt;
+    std::string what = rest.substr(slash + 1), target = rest.substr(0, slash);
+    const bool robot = prefix == "/robots/";
+    if (robot ? (what == "state" || what == "down" || what == "up") : what == "close")
+      return std::make_pair(std::move(what), std::move(target));
+  }
+  return std::nullopt;
+}
+
+// A time field: a finite number, or null when `nullable`; the error when not.
+std::optional<std::string> time_problem(const json& value, bool nullable) {
+  if (nullable && value.is_null()) return std::nullopt;
+  if (value.is_number() && std::isfinite(value.get<double>())) return std::nullopt;
+  return "expected a number of seconds" + std::string(nullable ? " or null" : "") + ", found " +
+         io::json_excerpt(value);
+}
 
 }  // namespace
 
@@ -120,8 +145,12 @@ Response PlanningService::handle(const Request& request) {
   const std::string& path = request.path;
   const bool get = request.method == "GET" || request.method == "HEAD";
   const bool post = request.method == "POST";
-  if (path == "/tasks" || path == "/advance") {
-    if (post) return path == "/tasks" ? post_tasks(request.body) : post_advance(request.body);
+  const auto fault = fault_route(path);
+  if (path == "/tasks" || path == "/advance" || fault) {
+    if (post) {
+      if (fault) return post_fault(fault->first, fault->second, request.body);
+      return path == "/tasks" ? post_tasks(request.body) : post_advance(request.body);
+    }
   } else if (path == "/plan" || path == "/robots" || path == "/version" || path == "/") {
     if (get) {
       if (path == "/plan") return get_plan();
@@ -134,7 +163,7 @@ Response PlanningService::handle(const Request& request) {
     return error_response(404, "", "no such route: " + path + "; the routes are " + kRoutes);
   }
   Response r = error_response(405, "", request.method + " is not taken at " + path + "; the routes are " + kRoutes);
-  r.headers.push_back({"Allow", path == "/tasks" || path == "/advance" ? "POST" : "GET, HEAD"});
+  r.headers.push_back({"Allow", path == "/tasks" || path == "/advance" || fault ? "POST" : "GET, HEAD"});
   return r;
 }
 
@@ -199,6 +228,10 @@ Response PlanningService::post_tasks(const std::string& body) {
   }
   ++version_;
   publish();
+  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(first)}});
+}
+
+json PlanningService::tasks_answer(int first) const {
   json out = json::array();
   const planner::PlanResult& plan = session_.plan();
   for (int t = first; t < static_cast<int>(plan.queried.size()); ++t) {
@@ -216,9 +249,94 @@ Response PlanningService::post_tasks(const std::string& body) {
                " s a request (serve --request-time-limit); post fewer tasks at a time";
       entry["message"] = why;
     }
+    if (task.stranded)
+      entry["stranded"] = {
+          {"robot", planner_.scenario().robots.at(static_cast<std::size_t>(task.stranded->robot)).name},
+          {"since", task.stranded->since}};
     out.push_back(std::move(entry));
   }
-  return ok({{"clock", session_.clock()}, {"tasks", out}});
+  return out;
+}
+
+Response PlanningService::post_fault(const std::string& what, const std::string& target, const std::string& body) {
+  auto body_json = parsed_body(body);
+  if (auto* refused = std::get_if<Response>(&body_json)) return *refused;
+  const json& parsed = std::get<json>(body_json);
+  const bool close = what == "close";
+  const std::vector<std::string> keys = close             ? std::vector<std::string>{"from", "until"}
+                                        : what == "state" ? std::vector<std::string>{"t", "pose"}
+                                        : what == "down"  ? std::vector<std::string>{"t", "until"}
+                                                          : std::vector<std::string>{"t"};
+  std::string expected;
+  for (const auto& k : keys) expected += (expected.empty() ? "" : ", ") + k;
+  if (!parsed.is_object()) return error_response(400, "", "expected an object with " + expected);
+  for (const auto& [key, value] : parsed.items())
+    if (std::find(keys.begin(), keys.end(), key) == keys.end())
+      return error_response(400, key, "unknown key; expected " + expected);
+  for (const char* key : {"t", "from", "until"})
+    if (parsed.contains(key))
+      if (auto problem = time_problem(parsed[key], std::string(key) == "until" && !close))
+        return error_response(400, key, *problem);
+  if (close && (!parsed.contains("from") || !parsed.contains("until")))
+    return error_response(400, parsed.contains("from") ? "until" : "from",
+                          "missing; expected {\"from\": T1, \"until\": T2}");
+  geometry::Pose2 pose;
+  if (what == "state") {
+    const json* p = parsed.contains("pose") ? &parsed["pose"] : nullptr;
+    const bool good = p && p->is_array() && p->size() == 3 && std::all_of(p->begin(), p->end(), [](const json& v) {
+                        return v.is_number() && std::isfinite(v.get<double>());
+                      });
+    if (!good)
+      return error_response(
+          400, "pose",
+          "expected [x, y, theta] in metres and radians, found " + (p ? io::json_excerpt(*p) : std::string("nothing")));
+    pose = {(*p)[0].get<double>(), (*p)[1].get<double>(), (*p)[2].get<double>()};
+  }
+  int index = -1;
+  if (close) {
+    const int placements = static_cast<int>(planner_.scenario().placements.size());
+    const auto value = seconds_of(target);
+    if (!value || *value != std::floor(*value) || *value < 0 || *value >= placements)
+      return error_response(
+          400, "placement",
+          "expected a placement's index from 0 to " + std::to_string(placements - 1) + ", found '" + target + "'");
+    index = static_cast<int>(*value);
+  } else {
+    const auto& robots = planner_.scenario().robots;
+    for (std::size_t r = 0; r < robots.size(); ++r)
+      if (robots[r].name == target) index = static_cast<int>(r);
+    if (index < 0) return error_response(400, "robot", "the scenario has no robot '" + target + "'");
+  }
+
+  std::unique_lock<std::timed_mutex> guard(session_lock_, std::defer_lock);
+  if (auto refused = hold_session(guard)) return *refused;
+  const double clock = session_.clock();
+  const double t = parsed.contains("t") ? parsed["t"].get<double>() : clock;
+  if (!close && t < clock)
+    return error_response(
+        400, "t", "expected no earlier than the clock, " + seconds_text(clock) + " s; found " + seconds_text(t));
+  core::StopCondition stop = core::StopCondition::after(limits_.request_time_limit);
+  stop.cancelled_by(cancel_);
+  try {
+    if (what == "state") {
+      session_.report(index, t, pose, stop);
+    } else if (what == "down") {
+      const json until = parsed.value("until", json(nullptr));
+      session_.robot_down(index, t, until.is_null() ? std::nullopt : std::optional<double>(until.get<double>()), stop);
+    } else if (what == "up") {
+      session_.robot_up(index, t, stop);
+    } else {
+      session_.close(index, parsed["from"].get<double>(), parsed["until"].get<double>(), stop);
+    }
+  } catch (const UsageError& e) {
+    std::string message = e.what();
+    if (const auto colon = message.find(": "); message.rfind("Session::", 0) == 0 && colon != std::string::npos)
+      message = message.substr(colon + 2);
+    return error_response(400, close ? "placement" : "robot", message);
+  }
+  ++version_;
+  publish();
+  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(0)}});
 }
 
 Response PlanningService::post_advance(const std::string& body) {

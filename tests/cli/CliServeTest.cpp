@@ -79,6 +79,15 @@ TEST(CliServe, TasksPostedAreDeliveredAndTheServedPlanChecks) {
   ASSERT_EQ(robots["robots"].size(), plan["schedule"]["robots"].size());
   EXPECT_EQ(robots["t"], 12.5);
 
+  // What happens, over HTTP: a robot down, and a bad report refused.
+  const Reply down = post(service, "/robots/truck2/down", R"({"t": 21, "until": 40})");
+  EXPECT_EQ(down.status, 200) << down.body;
+  EXPECT_EQ(nlohmann::json::parse(down.body)["tasks"].size(), 2u);  // every task, as it now stands
+  const Reply plan_before_fault = curl(service.url("/plan"));
+  const Reply bad_down = post(service, "/robots/truck9/down", R"({"t": 22})");
+  EXPECT_EQ(bad_down.status, 400) << bad_down.body;
+  EXPECT_EQ(curl(service.url("/plan")).body, plan_before_fault.body);
+
   // Concurrent clients are served one at a time: every task lands.
   std::vector<std::thread> clients;
   std::vector<int> statuses(4, 0);

@@ -14,6 +14,7 @@
 #include <clocale>
 #include <future>
 #include <thread>
+#include <tuple>
 
 namespace itplan::test {
 namespace {
@@ -271,6 +272,79 @@ TEST(PlanningService, ACancelStopsPlanningUnderWayAndLaterStateChanges) {
   ASSERT_EQ(posting.wait_for(std::chrono::seconds(5)), std::future_status::ready) << "planning did not stop";
   EXPECT_EQ(s.send("POST", "/advance", R"({"now": 5})").status, 503);
   EXPECT_EQ(s.send("GET", "/plan").status, 200);
+}
+
+// The delivery the service's answer gives the task.
+double delivered_in(const json& answer, const std::string& task) {
+  for (const auto& t : answer["tasks"])
+    if (t["task"] == task) return t["delivered"].is_null() ? -1.0 : t["delivered"].get<double>();
+  return -2.0;
+}
+
+TEST(PlanningService, RobotsReportedLateDownAndUpAndADockClosedMoveTheDeliveryAndThePlanChecks) {
+  Served s;
+  const json posted = body_of(s.send("POST", "/tasks", kEast));
+  const double planned = posted["tasks"][0]["delivered"].get<double>();
+  // truck1, whose payload it is, is down from 1 s to 31 s: it is delivered 30 s later.
+  const Response down = s.send("POST", "/robots/truck1/down", R"({"t": 1, "until": 31})");
+  ASSERT_EQ(down.status, 200) << down.body;
+  EXPECT_NEAR(delivered_in(body_of(down), "east"), planned + 30.0, 1e-6);
+  EXPECT_EQ(body_of(down)["clock"], 1.0);
+  const Response up = s.send("POST", "/robots/truck1/up", R"({"t": 2})");
+  ASSERT_EQ(up.status, 200) << up.body;
+  // Where it was planned at 31 s, at 35 s: 4 s later again.
+  geometry::Pose2 at;
+  const json robots = body_of(s.service->get_robots("31"));
+  for (const auto& robot : robots["robots"])
+    if (robot["robot"] == "truck1") at = {robot["pose"][0], robot["pose"][1], robot["pose"][2]};
+  const Response late =
+      s.send("POST", "/robots/truck1/state", json{{"t", 35.0}, {"pose", {at.x, at.y, at.theta}}}.dump());
+  ASSERT_EQ(late.status, 200) << late.body;
+  EXPECT_NEAR(delivered_in(body_of(late), "east"), planned + 34.0, 0.3);
+  const Response closed = s.send("POST", "/placements/1/close", R"({"from": 40, "until": 60})");
+  ASSERT_EQ(closed.status, 200) << closed.body;
+  EXPECT_GE(delivered_in(body_of(closed), "east"), delivered_in(body_of(late), "east"));
+  EXPECT_EQ(body_of(s.send("GET", "/version"))["version"], 5);
+  scenario::Scenario with_tasks = s.loaded.scenario;
+  with_tasks.tasks = {{"east", {5, 30}, {95, 30}, 1.0, 0.0}};
+  const CheckReport report = check_plan(with_tasks, s.loaded.free_spaces, json::parse(s.plan()));
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
+TEST(PlanningService, BadFaultReportsAreAnswered400NamingTheFieldAndChangeNothing) {
+  Served s;
+  ASSERT_EQ(s.send("POST", "/tasks", kEast).status, 200);
+  ASSERT_EQ(s.send("POST", "/advance", R"({"now": 10})").status, 200);
+  const std::string before = s.plan();
+  const auto version = body_of(s.send("GET", "/version"))["version"];
+  const std::vector<std::tuple<std::string, std::string, std::string>> bad = {
+      {"/robots/nobody/down", R"({"t": 11})", "robot"},
+      {"/robots/truck1/down", R"({"t": 5})", "t"},                    // before the clock
+      {"/robots/truck1/down", R"({"t": 12, "until": 11})", "robot"},  // ends before it begins
+      {"/robots/truck1/down", R"({"t": "soon"})", "t"},
+      {"/robots/truck1/down", R"({"t": 11, "why": "flat tyre"})", "why"},
+      {"/robots/truck1/down", R"([11])", ""},
+      {"/robots/truck1/up", R"({"t": 11})", "robot"},  // not down
+      {"/robots/truck1/state", R"({"t": 11, "pose": [1, 2]})", "pose"},
+      {"/robots/truck1/state", R"({"t": 11})", "pose"},
+      {"/robots/truck1/state", R"({"t": 11, "pose": [99, 59, 0]})", "robot"},  // nowhere near its way
+      {"/placements/7/close", R"({"from": 0, "until": 20})", "placement"},
+      {"/placements/x/close", R"({"from": 0, "until": 20})", "placement"},
+      {"/placements/0/close", R"({"from": 30, "until": 20})", "placement"},
+      {"/placements/0/close", R"({"until": 20})", "from"},
+      {"/robots/truck1/down", R"({"t": 11)", ""},
+  };
+  for (const auto& [path, body, field] : bad) {
+    const Response r = s.send("POST", path, body);
+    EXPECT_EQ(r.status, 400) << path << " " << body << ": " << r.body;
+    if (r.status == 400) EXPECT_EQ(body_of(r)["field"], field) << path << " " << body << ": " << r.body;
+  }
+  EXPECT_EQ(s.plan(), before);
+  EXPECT_EQ(body_of(s.send("GET", "/version"))["version"], version);
+  // The routes take POST only.
+  const Response get = s.send("GET", "/robots/truck1/down");
+  EXPECT_EQ(get.status, 405);
+  EXPECT_EQ(s.send("POST", "/robots/truck1/fly", "{}").status, 404);
 }
 
 }  // namespace

@@ -60,6 +60,13 @@ class PlanningService {
   Response post_tasks(const std::string& body);
   // POST /advance {"now": T}, T from the clock to ScenarioLimits::max_time.
   Response post_advance(const std::string& body);
+  // What happens (section 11), each answered as POST /tasks is, for every
+  // task of the session: POST /robots/NAME/state {"t", "pose"}, POST
+  // /robots/NAME/down {"t", "until"}, POST /robots/NAME/up {"t"}, POST
+  // /placements/I/close {"from", "until"}. "t" defaults to the clock.
+  // `what` is "state", "down", "up" or "close"; `target` the robot's name
+  // or the placement's index, as in the path.
+  Response post_fault(const std::string& what, const std::string& target, const std::string& body);
   Response get_plan() const;
   // GET /robots?t=T (`t` as given; none: the clock).
   Response get_robots(const std::optional<std::string>& t) const;
@@ -83,6 +90,8 @@ class PlanningService {
   std::chrono::milliseconds busy_wait() const;
   // A request body as JSON, or its 400.
   std::variant<nlohmann::json, Response> parsed_body(const std::string& body) const;
+  // Each task from `first` on: its status, planned pickup and delivery, and why when not solved.
+  nlohmann::json tasks_answer(int first) const;
   // Takes the session for a state change (waiting at most busy_wait()) and
   // catches the clock up; or the answer why not (429, 503).
   std::optional<Response> hold_session(std::unique_lock<std::timed_mutex>& guard);
