@@ -5,11 +5,13 @@
 #include "FaultOptions.hpp"
 #include "OptionChecks.hpp"
 #include "Outputs.hpp"
+#include "Placing.hpp"
 #include "PlanFile.hpp"
 
 #include <itplan/Error.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/run/Execute.hpp>
+#include <itplan/run/SimulationUnderFaults.hpp>
 
 #include <filesystem>
 #include <iostream>
@@ -68,7 +70,23 @@ int run_execute(const ExecuteOptions& options) {
   request.policy = options.faults.policy;
   request.seed = options.seed.value_or(record->seed.value_or(1));
   if (options.time_limit) request.stop = core::StopCondition::after(*options.time_limit);
-  const run::ExecutedPlan executed = run::execute_plan(s, *plan, *record, request);
+  run::ExecutedPlan executed;
+  if (request.policy == "replan") {
+    // The session that replans needs the roadmaps: built as `itplan plan` builds them, with the plan's seed.
+    run::RunOptions run_options;
+    run_options.seed = record->seed.value_or(run::kDefaultSeed);
+    run_options.stop = request.stop;
+    int status = kSolved;
+    std::optional<run::RunResult> built = build_or_report(*loaded, run_options, status);
+    if (!built) return status;
+    if (!built->planner || built->built != planner::Status::solved) {
+      std::cerr << options.scenario << ": the time limit ran out before the roadmaps were built\n";
+      return kTimeout;
+    }
+    executed = run::execute_replanning(*built->planner, *record, built->seed, request);
+  } else {
+    executed = run::execute_plan(s, *plan, *record, request);
+  }
 
   std::filesystem::create_directories(out);
   io::write_file_atomically(out / "plan.json", executed.plan_json);

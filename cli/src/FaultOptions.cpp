@@ -19,7 +19,9 @@ void add_fault_options(CLI::App* cmd, FaultOptions& options) {
       ->allow_extra_args(false);
   cmd->add_option("--policy", options.policy,
                   "keep: every crossing in the planned order; reorder (default): a robot waiting at a crossing for "
-                  "a late one goes first when that is safe and the late one would not wait for it")
+                  "a late one goes first when that is safe and the late one would not wait for it; replan: as "
+                  "reorder, and the online session is told of each breakdown and closure as it happens and plans "
+                  "what has not begun again around it")
       ->check(CLI::IsMember(run::execution_policies()));
 }
 

@@ -119,7 +119,10 @@ int run_simulate(const SimulateOptions& options) {
     std::cerr << options.scenario << ": no payloads to simulate (give the scenario tasks, --arrivals or --rate)\n";
     return kBadInput;
   }
-  const run::Simulation sim = run::simulate(planner, tasks, {.window = options.window, .stop = run_options.stop});
+  // Policy replan: the session is told of breakdowns and closures as they happen.
+  const bool replan = faults && options.faults.policy == "replan";
+  const run::Simulation sim = run::simulate(
+      planner, tasks, {.window = options.window, .stop = run_options.stop, .told = replan ? &*faults : nullptr});
   for (const auto& w : sim.history.warnings) spdlog::warn("{}", w);
 
   // The history's tasks are the stream's: files and pictures name them.

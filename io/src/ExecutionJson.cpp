@@ -129,7 +129,8 @@ std::string faults_csv(const scenario::Scenario& s, const execution::Execution& 
 }
 
 std::string execution_summary_json(const scenario::Scenario& s, const std::vector<std::string>& task_names,
-                                   const execution::Execution& run, const std::string& policy) {
+                                   const execution::Execution& run, const std::string& policy,
+                                   std::optional<std::pair<double, double>> reaction_p50_p99) {
   const auto& m = run.summary;
   long stranded = 0;
   for (const auto& u : run.undelivered) stranded += u.stranded;
@@ -155,8 +156,8 @@ std::string execution_summary_json(const scenario::Scenario& s, const std::vecto
               {"delivered", m.delivered},
               {"stranded", stranded},
               {"deadlocked_robots", m.deadlocked},
-              {"reaction_p50_s", nullptr},
-              {"reaction_p99_s", nullptr},
+              {"reaction_p50_s", reaction_p50_p99 ? Json(reaction_p50_p99->first) : Json(nullptr)},
+              {"reaction_p99_s", reaction_p50_p99 ? Json(reaction_p50_p99->second) : Json(nullptr)},
               {"undelivered", undelivered}};
   return out.dump(2) + "\n";
 }

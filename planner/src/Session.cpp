@@ -308,13 +308,14 @@ int Session::replan(const core::StopCondition& stop) {
   CoordinatedRun run{.tasks = &plan_.queried};
   run.ids.assign(order_.begin() + static_cast<std::ptrdiff_t>(first), order_.end());
   for (const int id : run.ids) run.flows.push_back(flows_[id]);
+  run.improvement_iterations = run.ids.size() >= 2 ? improvement_iterations_ : 0;
   run.unavailable = unavailable_;
   for (const auto& c : closures_)
     if (c.until > clock_) run.closed.push_back(c.placement);
   const std::vector<int> ids = run.ids;
-  // No improvement loop: each arrival plans the tasks not begun again
-  // anyway, and on the fleets the loop's candidates cost up to five times
-  // the replanning for under 2% of service time (docs/performance.md, Online).
+  // No improvement loop by default: each arrival plans the tasks not begun
+  // again anyway, and on the fleets the loop's candidates cost up to five
+  // times the replanning for under 2% of service time (docs/performance.md, Online).
   CoordinatedOutcome outcome = context_.coordinate(std::move(run), stats_, stop);
   reorders_ += outcome.reorders;
   for (std::size_t i = 0; i < ids.size(); ++i) {

@@ -3,6 +3,7 @@
 #include <itplan/Error.hpp>
 #include <itplan/io/ExecutionJson.hpp>
 #include <itplan/io/PlanRecord.hpp>
+#include <itplan/run/Simulation.hpp>
 
 #include <algorithm>
 
@@ -33,7 +34,7 @@ std::string plan_with_execution(const scenario::Scenario& s, const planner::Plan
 }
 
 const std::vector<std::string>& execution_policies() {
-  static const std::vector<std::string> names{"keep", "reorder"};
+  static const std::vector<std::string> names{"keep", "reorder", "replan"};
   return names;
 }
 
@@ -41,8 +42,10 @@ ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_t
                           const ExecuteRequest& request) {
   const auto& policies = execution_policies();
   if (std::find(policies.begin(), policies.end(), request.policy) == policies.end())
-    throw UsageError("there is no execution policy '" + request.policy + "' yet (there are: keep, reorder)");
-  const auto policy = request.policy == "reorder" ? execution::Policy::reorder : execution::Policy::keep;
+    throw UsageError("there is no execution policy '" + request.policy + "' (there are: keep, reorder, replan)");
+  // Under replan the session has planned around what it was told; what it
+  // was not (stops while driving) is executed as reorder does.
+  const auto policy = request.policy == "keep" ? execution::Policy::keep : execution::Policy::reorder;
   const schedule::Schedule schedule = io::scenario_schedule_of(record, s);
   ExecutedPlan out;
   // The grid the plan was scheduled on: its own figure, else the scenario's.
@@ -50,9 +53,21 @@ ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_t
       record.schedule_time_step.value_or(schedule::schedule_time_step(movers_for(s), s.planner.prm.resolution));
   out.graph = execution_graph_of(s, schedule, h);
   out.run = execution::execute(schedule, out.graph, request.faults, request.seed, policy, request.stop);
+  std::optional<std::pair<double, double>> reaction;
+  if (request.policy == "replan") {
+    out.run.summary.reassignments = request.reassignments;
+    for (const auto& u : request.undelivered_before) {
+      out.run.undelivered.push_back(u);
+      ++out.run.summary.payloads;
+    }
+    std::sort(out.run.undelivered.begin(), out.run.undelivered.end(),
+              [](const execution::Undelivered& a, const execution::Undelivered& b) { return a.task < b.task; });
+    reaction = std::make_pair(quantile(request.reaction_s, 0.5), quantile(request.reaction_s, 0.99));
+  }
+  if (request.planned_makespan) out.run.summary.planned_makespan = *request.planned_makespan;
   out.plan_json = io::executed_plan_json(plan_text, s, out.graph, out.run);
   out.faults_csv = io::faults_csv(s, out.run);
-  out.summary_json = io::execution_summary_json(s, record.tasks, out.run, request.policy);
+  out.summary_json = io::execution_summary_json(s, record.tasks, out.run, request.policy, reaction);
   out.summary_text = io::execution_summary_text(out.run, request.policy);
   for (const auto& u : out.run.undelivered)
     out.undelivered.push_back("payload " + record.tasks[u.task] + ": " + io::undelivered_message(s, u));

@@ -39,6 +39,61 @@ const planner::TaskPlan* plan_of(const planner::PlanResult& result, int task) {
   return nullptr;
 }
 
+// Tells the session of breakdowns and closures as they happen.
+class FaultTeller {
+ public:
+  FaultTeller(planner::Session& session, const execution::Faults* faults, FaultReplanning& out)
+      : session_(session), out_(out) {
+    if (!faults) return;
+    for (const auto& b : faults->breakdowns) happenings_.push_back({b.time, &b, nullptr});
+    for (const auto& c : faults->closures) happenings_.push_back({c.from, nullptr, &c});
+    std::stable_sort(happenings_.begin(), happenings_.end(),
+                     [](const Happening& a, const Happening& b) { return a.at < b.at; });
+  }
+  // Everything that happens by `t`, in time order.
+  void tell_until(double t, const core::StopCondition& stop) {
+    for (; next_ < happenings_.size() && happenings_[next_].at <= t && !stop.expired(); ++next_) {
+      const Happening& h = happenings_[next_];
+      const double at = std::max(h.at, session_.clock());
+      const std::vector<std::vector<int>> before = robots_of_tasks();
+      if (h.breakdown) {
+        const auto& down = session_.down()[h.breakdown->robot];
+        if (down && *down > at) continue;  // down already: the later end stands
+        session_.robot_down(
+            h.breakdown->robot, at,
+            h.breakdown->duration ? std::optional<double>(at + *h.breakdown->duration) : std::optional<double>(), stop);
+      } else {
+        if (!(h.closure->until > at)) continue;  // over before it could be told
+        session_.advance(at);
+        session_.close(h.closure->placement, h.closure->from, h.closure->until, stop);
+      }
+      out_.reaction_s.push_back(session_.replannings().back().seconds);
+      const std::vector<std::vector<int>> after = robots_of_tasks();
+      for (std::size_t k = 0; k < before.size(); ++k) out_.reassignments += before[k] != after[k];
+    }
+  }
+
+ private:
+  struct Happening {
+    double at;
+    const execution::Breakdown* breakdown;
+    const execution::Closure* closure;
+  };
+  std::vector<std::vector<int>> robots_of_tasks() const {
+    std::vector<std::vector<int>> out;
+    for (const auto& plan : session_.plan().tasks) {
+      std::vector<int> robots;
+      for (const auto& sub : plan.subtasks) robots.push_back(sub.robot);
+      out.push_back(std::move(robots));
+    }
+    return out;
+  }
+  planner::Session& session_;
+  FaultReplanning& out_;
+  std::vector<Happening> happenings_;
+  std::size_t next_ = 0;
+};
+
 }  // namespace
 
 std::vector<scenario::Task> poisson_stream(const planner::Planner& planner, double per_minute, int count,
@@ -78,26 +133,31 @@ Simulation simulate(planner::Planner& planner, std::vector<scenario::Task> tasks
   std::size_t revealed = 0;  // tasks given to the session before the stop
   {
     planner::Session session(planner);
+    session.set_improvement_iterations(options.improvement_iterations);
+    FaultTeller teller(session, options.told, sim.fault_replanning);
     // Releases together (equal, or in one window) are planned at once: at
     // the release, or when the window closes.
     std::size_t i = 0;
     while (i < tasks.size() && !options.stop.expired()) {
-      const double at =
-          options.window ? (std::floor(tasks[i].release / *options.window) + 1.0) * *options.window : tasks[i].release;
-      std::size_t j = i + 1;  // the window holds tasks[i] even where rounding says otherwise
+      const double at = options.known_at_start ? 0.0
+                        : options.window ? (std::floor(tasks[i].release / *options.window) + 1.0) * *options.window
+                                         : tasks[i].release;
+      std::size_t j = options.known_at_start ? tasks.size() : i + 1;  // a window holds tasks[i] whatever the rounding
       while (j < tasks.size() && (options.window ? tasks[j].release < at : tasks[j].release == at)) ++j;
+      teller.tell_until(at, options.stop);  // what happened before (or at) the arrival, first
       session.add({tasks.begin() + static_cast<std::ptrdiff_t>(i), tasks.begin() + static_cast<std::ptrdiff_t>(j)},
                   std::max(at, session.clock()), options.stop);
       for (std::size_t k = i; k < j; ++k) replan_of[k] = session.replannings().back().seconds;
       i = j;
     }
     revealed = i;
+    if (!options.stop.expired()) teller.tell_until(scenario::ScenarioLimits::max_time, options.stop);
     session.finish();
     sim.history = session.history();
     sim.replannings = session.replannings();
   }
   // The reference only when there is time for it: a plan cut short is no reference.
-  sim.offline_computed = !options.stop.expired();
+  sim.offline_computed = options.offline && !options.stop.expired();
   if (sim.offline_computed) sim.offline = planner.plan({.tasks = tasks, .stop = options.stop});
   sim.offline_computed = sim.offline_computed && !options.stop.expired();
   for (std::size_t i = 0; i < tasks.size(); ++i) {

@@ -140,6 +140,37 @@ TEST(CliExecute, ARobotDownForGoodWithAPayloadIsNamedAndTheRunExitsOne) {
   EXPECT_TRUE(check_file(dir / "plan.json").ok());
 }
 
+TEST(CliExecute, ReplanGivesABrokenRobotsTaskToAnotherWhereReorderLeavesItUndelivered) {
+  // Both payloads released at 40 s: not begun when the robot breaks down at 5 s.
+  std::string text = slurp(kHarbour);
+  for (std::size_t at = text.find("radius: 1.0}"); at != std::string::npos; at = text.find("radius: 1.0}", at + 1))
+    text.replace(at, 12, "radius: 1.0, release: 40}");
+  const std::string scenario = write_temp("harbour-released.yaml", text);
+  const fs::path planned = fresh_temp_dir("execute-replan-plan");
+  ASSERT_EQ(itplan("plan " + scenario + " --out " + planned.string() + " --seed 7").status, 0);
+  const auto plan = nlohmann::json::parse(slurp(planned / "plan.json"));
+  const std::string broken = plan["tasks"][0]["subtasks"].back()["robot"];
+  const std::string args = "execute " + (planned / "plan.json").string() + " --scenario " + scenario + " --breakdown " +
+                           broken + "@5 --out ";
+  const fs::path reorder = fresh_temp_dir("execute-replan-reorder"), replan = fresh_temp_dir("execute-replan");
+  const CommandRun kept = itplan(args + reorder.string() + " --policy reorder");
+  EXPECT_EQ(kept.status, 1) << kept.out << kept.err;
+  const CommandRun r = itplan(args + replan.string() + " --policy replan");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;
+  EXPECT_NE(r.out.find("policy replan: delivered 2 of 2 payloads"), std::string::npos) << r.out;
+  const auto summary = nlohmann::json::parse(slurp(replan / "summary.json"));
+  EXPECT_EQ(summary["policy"], "replan");
+  EXPECT_GE(summary["reassignments"].get<long>(), 1);
+  EXPECT_TRUE(summary["reaction_p50_s"].is_number());
+  EXPECT_EQ(summary["planned_makespan"], plan["schedule"]["makespan"]);
+  const auto history = nlohmann::json::parse(slurp(replan / "plan.json"));
+  for (const auto& task : history["tasks"])
+    for (const auto& sub : task["subtasks"]) EXPECT_NE(sub["robot"], broken) << task["task"];
+  const io::LoadedScenario loaded = io::load_scenario_file(scenario);
+  const CheckReport report = check_plan(loaded.scenario, loaded.free_spaces, history);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
 TEST(CliExecute, TheDefaultPolicyReorderTurnsAFleetsCrossingsRoundAndTheCheckerAcceptsIt) {
   const fs::path dir = fresh_temp_dir("execute-fleet");
   const fs::path scenario = write_temp(

@@ -94,6 +94,30 @@ TEST(CliSimulate, FaultsDelayTheStreamItsHistoryChecksAndBadFaultsWriteNothing) 
   EXPECT_FALSE(fs::exists(bad / "plan.json"));
 }
 
+TEST(CliSimulate, UnderReplanTheSessionIsToldOfABreakdownAndGivesItsPayloadsToOthers) {
+  // The harbour's east bank has two trucks; truck2 breaks down for good early.
+  const std::string harbour = kExamples + "harbour.yaml";
+  const std::string stream = " --rate 4 --payloads 6 --seed 5 --breakdown truck2@2";
+  const fs::path reorder = fresh_temp_dir("simulate-reorder"), replan = fresh_temp_dir("simulate-replan");
+  const CommandRun kept = itplan("simulate " + harbour + " --out " + reorder.string() + stream + " --policy reorder");
+  const CommandRun r = itplan("simulate " + harbour + " --out " + replan.string() + stream + " --policy replan");
+  ASSERT_EQ(r.status, 0) << r.out << r.err;  // every payload delivered
+  EXPECT_EQ(kept.status, 1) << kept.out << kept.err;
+  const auto summary = nlohmann::json::parse(slurp(replan / "summary.json"));
+  const auto kept_summary = nlohmann::json::parse(slurp(reorder / "summary.json"));
+  EXPECT_EQ(summary["execution"]["policy"], "replan");
+  EXPECT_TRUE(summary["execution"]["reaction_p50_s"].is_number());
+  EXPECT_TRUE(kept_summary["execution"]["reaction_p50_s"].is_null());
+  EXPECT_EQ(summary["delivered"], 6);
+  EXPECT_LT(kept_summary["delivered"].get<int>(), 6);  // what waits on truck2 waits for good
+  // Nothing is carried by the broken truck after it broke down.
+  const auto history = nlohmann::json::parse(slurp(replan / "plan.json"));
+  for (const auto& e : history["schedule"]["events"])
+    if (e["robot"] == "truck2" || e.value("to", "") == "truck2") EXPECT_LT(e["time"].get<double>(), 2.0) << e;
+  const CheckReport report = check_history(harbour, replan);
+  EXPECT_TRUE(report.ok()) << report.str();
+}
+
 TEST(CliSimulate, AnArrivalsFileErrorIsLocatedAndNothingIsWritten) {
   const fs::path dir = fresh_temp_dir("simulate-bad");
   fs::create_directories(dir);

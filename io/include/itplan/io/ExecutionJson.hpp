@@ -5,7 +5,9 @@
 #include <itplan/execution/Executor.hpp>
 #include <itplan/scenario/Scenario.hpp>
 
+#include <optional>
 #include <string>
+#include <utility>
 
 namespace itplan::io {
 
@@ -31,7 +33,8 @@ std::string faults_csv(const scenario::Scenario& s, const execution::Execution& 
 
 // summary.json, with the policy's name.
 std::string execution_summary_json(const scenario::Scenario& s, const std::vector<std::string>& task_names,
-                                   const execution::Execution& run, const std::string& policy);
+                                   const execution::Execution& run, const std::string& policy,
+                                   std::optional<std::pair<double, double>> reaction_p50_p99 = std::nullopt);
 
 // The summary's lines for standard output.
 std::string execution_summary_text(const execution::Execution& run, const std::string& policy);

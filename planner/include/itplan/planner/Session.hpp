@@ -140,6 +140,13 @@ class Session {
   // Every closure told, in the order told (from the clock it was told at).
   const std::vector<execution::Closure>& closures() const { return closures_; }
 
+  // Candidate schedules the improvement loop may make at each replanning
+  // (Coordinator.hpp; 0, the default, none: an arrival plans the tasks not
+  // begun again anyway). A batch of tasks added at once, before anything
+  // happens, plans as well as Planner::plan with the scenario's
+  // planner.improvement_iterations.
+  void set_improvement_iterations(long iterations) { improvement_iterations_ = iterations; }
+
   // Commits everything planned: no more tasks will come, or the plan is to be
   // run as it stands. history() is then plan().
   void finish();
@@ -220,7 +227,8 @@ class Session {
   // planned) are the session's own, updated in place.
   PlanResult plan_;
   std::vector<Replanning> replannings_;
-  long reorders_ = 0;                              // over every replanning
+  long reorders_ = 0;  // over every replanning
+  long improvement_iterations_ = 0;
   std::vector<std::optional<double>> down_until_;  // per robot
   std::vector<double> down_since_;                 // per robot: when it last went down
   std::vector<char> unavailable_;                  // per robot

@@ -10,6 +10,7 @@
 #include <itplan/schedule/Schedule.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,8 @@ execution::ExecutionGraph execution_graph_of(const scenario::Scenario& s, const 
 std::string plan_with_execution(const scenario::Scenario& s, const planner::PlanResult& result,
                                 const std::string& plan_text);
 
-// The policies, by name: "keep", "reorder".
+// The policies, by name: "keep", "reorder", "replan" (a session's: simulate,
+// and execute through one, run/ExecuteReplanning.hpp).
 const std::vector<std::string>& execution_policies();
 // "reorder": never behind keep on the mean makespan in docs/performance.md's runs.
 inline constexpr const char* kDefaultExecutionPolicy = "reorder";
@@ -35,6 +37,14 @@ struct ExecuteRequest {
   std::string policy = kDefaultExecutionPolicy;
   std::uint64_t seed = 1;
   core::StopCondition stop;  // the executed history ends where it ran out (ExecutionSummary::cut_short)
+  // Policy replan: what the session's replanning did (summary.json's
+  // reassignments and reaction times), and the payloads it left
+  // undelivered, with no events in the plan (Undelivered::task indexes the
+  // plan's tasks).
+  long reassignments = 0;
+  std::vector<double> reaction_s;
+  std::vector<execution::Undelivered> undelivered_before;
+  std::optional<double> planned_makespan;  // the summary's, when not the executed plan's own
 };
 
 struct ExecutedPlan {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <itplan/core/StopCondition.hpp>
+#include <itplan/execution/Faults.hpp>
 #include <itplan/planner/Planner.hpp>
 #include <itplan/planner/Session.hpp>
 
@@ -32,6 +33,20 @@ struct SimulationOptions {
   // The whole run: tasks not yet revealed when it stops are `timeout`, and
   // the offline reference is then not computed.
   core::StopCondition stop{};
+  // Policy replan (docs/formats.md section 11): breakdowns and closures the
+  // session is told of as they happen (a breakdown at its time, a closure
+  // at its start), each answered by replanning what has not begun. Null:
+  // the session knows nothing of the faults.
+  const execution::Faults* told = nullptr;
+  bool offline = true;              // false: no offline reference (its figures are then 0)
+  long improvement_iterations = 0;  // the session's (Session::set_improvement_iterations)
+  bool known_at_start = false;      // every task added at 0 (releases kept), as a plan knows them
+};
+
+// What telling the session of the faults did (SimulationOptions::told).
+struct FaultReplanning {
+  std::vector<double> reaction_s;  // wall time of each fault's replanning, in order
+  long reassignments = 0;          // tasks whose robots a fault's replanning changed
 };
 
 // One task of the run, as arrivals.csv has it.
@@ -66,7 +81,8 @@ struct Simulation {
   planner::PlanResult history;        // the executed plan
   planner::PlanResult offline;        // the clairvoyant reference (when offline_computed)
   bool offline_computed = false;
-  std::vector<planner::Replanning> replannings;
+  std::vector<planner::Replanning> replannings;  // the faults' too, with their cause
+  FaultReplanning fault_replanning;
   std::vector<ArrivalRow> rows;  // one a task, in release order
   SimulationSummary summary;
 };

@@ -7,6 +7,7 @@
 #include <itplan/run/Execute.hpp>
 #include <itplan/run/Simulation.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,16 @@ struct SimulationUnderFaults {
 // `planned` is plan.json of the session's history (io::plan_json of sim.history).
 SimulationUnderFaults execute_simulation(const scenario::Scenario& s, const Simulation& sim, const std::string& planned,
                                          const ExecuteRequest& request);
+
+// `request` with what the session's replanning did in `sim` (policy replan).
+ExecuteRequest with_replanning(ExecuteRequest request, const Simulation& sim);
+
+// `itplan execute --policy replan`: the plan's tasks planned again by an
+// online session over the built planner, at their releases, told of each
+// breakdown and closure as it happens; its history then executed under
+// every fault as reorder does. The summary's planned makespan is the
+// plan's own (`record`'s), which the session's may differ from.
+ExecutedPlan execute_replanning(planner::Planner& planner, const io::PlanRecord& record, std::uint64_t seed,
+                                const ExecuteRequest& request);
 
 }  // namespace itplan::run
