@@ -15,7 +15,10 @@
 // policy that keeps the plan's assignment can reach); then per world
 // the graph's size and the time to build it and to execute one run (keep) as
 // ratios to the time the plan took, and reorder's run time over keep's. Then runs with 5 % of the robots down for good:
-// the payloads delivered, the rest stranded or waiting on them.
+// the payloads delivered, the rest stranded or waiting on them, by keep and
+// reorder and by replan (the plan's tasks planned again by an online
+// session told of each breakdown as it happens: run::execute_replanning),
+// with replan's reassignments and reaction times.
 // Two families of worlds: the archipelago (tests/support/FleetWorld.hpp) and
 // the winding river with obstacles (tests/support/LargeWorld.hpp).
 //
@@ -32,11 +35,13 @@
 
 #include <itplan/core/Rng.hpp>
 #include <itplan/io/ExecutionJson.hpp>
+#include <itplan/io/PlanRecord.hpp>
 #include <itplan/io/PlanWriter.hpp>
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/planner/Planner.hpp>
 #include <itplan/run/Execute.hpp>
+#include <itplan/run/SimulationUnderFaults.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -158,6 +163,9 @@ int main(int argc, char** argv) {
     double plan_s, graph_ratio, execute_ratio, reorder_ratio;
     long good_delivered[kPolicyCount], good_payloads, stranded[kPolicyCount];
     double good_loss[kPolicyCount];
+    // Policy replan on the same faults (run::execute_replanning): the session told of each breakdown.
+    long replan_delivered = 0, replan_stranded = 0, replan_reassignments = 0, replan_problems = 0;
+    double replan_loss = 0.0, replan_p50_s = 0.0, replan_p99_s = 0.0;
   };
   std::vector<Figures> figures;
   for (const auto& w : worlds) {
@@ -256,6 +264,24 @@ int main(int argc, char** argv) {
       f.good_payloads = executed.summary.payloads;
       f.good_loss[policy] = executed.summary.executed_makespan / executed.summary.planned_makespan - 1.0;
     }
+    {
+      run::ExecuteRequest request;
+      request.faults = faults;
+      request.policy = "replan";
+      request.seed = 77;
+      const io::PlanRecord record = io::read_plan_record(s, plan_text, "plan.json");
+      const run::ExecutedPlan replanned = run::execute_replanning(planner, record, 7, request);
+      const auto& m = replanned.run.summary;
+      f.replan_delivered = m.delivered;
+      for (const auto& u : replanned.run.undelivered) f.replan_stranded += u.stranded;
+      f.replan_reassignments = m.reassignments;
+      f.replan_loss = m.executed_makespan / m.planned_makespan - 1.0;
+      const auto summary = nlohmann::json::parse(replanned.summary_json);
+      f.replan_p50_s = summary["reaction_p50_s"].get<double>();
+      f.replan_p99_s = summary["reaction_p99_s"].get<double>();
+      const auto json = nlohmann::json::parse(replanned.plan_json);
+      f.replan_problems = static_cast<long>(test::check_plan(s, loaded.free_spaces, json).problems.size());
+    }
     figures.push_back(f);
   }
   if (csv) std::fclose(csv);
@@ -278,8 +304,17 @@ int main(int argc, char** argv) {
       else
         std::printf("%14s\n", "none arrived");
     }
+  std::printf("\npolicy replan on the same faults (the session told of each breakdown as it happens):\n");
+  std::printf("%-22s %6s %10s %9s %14s %13s %14s %14s %9s\n", "world", "robots", "delivered", "stranded",
+              "makespan loss", "reassigned", "reaction p50", "reaction p99", "problems");
+  for (const auto& f : figures)
+    std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%% %13ld %12.1f ms %12.1f ms %9ld\n", f.world.c_str(), f.robots,
+                f.replan_delivered, f.good_payloads, f.replan_stranded, 100.0 * f.replan_loss, f.replan_reassignments,
+                1e3 * f.replan_p50_s, 1e3 * f.replan_p99_s, f.replan_problems);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\npeak memory: %.0f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
-  return all_collisions + all_problems + all_deadlocks == 0 ? 0 : 1;
+  long replan_problems = 0;
+  for (const auto& f : figures) replan_problems += f.replan_problems;
+  return all_collisions + all_problems + all_deadlocks + replan_problems == 0 ? 0 : 1;
 }

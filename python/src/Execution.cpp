@@ -48,6 +48,10 @@ py::dict execute_planned(const PlannedScenario& planned, const py::object& delay
       request.faults.closures.push_back(
           execution::parse_closure(fault_text(c, "@", ":"), static_cast<int>(s.placements.size())));
     which = "policy";
+    if (policy == "replan")
+      throw UsageError(
+          "'replan' plans again with the online session, which Plan.execute has not: tell an itplan.Session "
+          "(robot_down, close, report), or run `itplan execute --policy replan`");
     const io::PlanRecord record = io::read_plan_record(s, planned.json, "plan.json");
     const run::ExecutedPlan executed = run::execute_plan(s, planned.json, record, request);
     const py::object loads = py::module_::import("json").attr("loads");

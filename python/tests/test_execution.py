@@ -69,7 +69,8 @@ def test_execute_names_a_bad_fault():
     for kwargs, says in [({"breakdowns": ["nobody@3"]}, "the scenario has no robot nobody"),
                          ({"delays": (0.1, 9, 3)}, "MAX is below MIN"),
                          ({"closures": [(99, 1, 2)]}, "closures"),
-                         ({"policy": "fastest"}, "no execution policy 'fastest'")]:
+                         ({"policy": "fastest"}, "no execution policy 'fastest'"),
+                         ({"policy": "replan"}, "itplan.Session")]:
         try:
             plan.execute(**kwargs)
         except ValueError as e:

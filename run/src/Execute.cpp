@@ -6,6 +6,8 @@
 #include <itplan/run/Simulation.hpp>
 
 #include <algorithm>
+#include <limits>
+#include <tuple>
 
 namespace itplan::run {
 namespace {
@@ -52,9 +54,27 @@ ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_t
   const double h =
       record.schedule_time_step.value_or(schedule::schedule_time_step(movers_for(s), s.planner.prm.resolution));
   out.graph = execution_graph_of(s, schedule, h);
-  out.run = execution::execute(schedule, out.graph, request.faults, request.seed, policy, request.stop);
+  // Under replan the session was told of the breakdowns: its history has
+  // each robot standing from then on (where the plan had it), and the
+  // others planned around it there. Executed again, a robot late by its
+  // stops would stand elsewhere, in ways nobody planned round: only what
+  // the session was not told (the stops) is executed; the breakdowns are
+  // recorded as they were told.
+  execution::Faults executed_faults = request.faults;
+  if (request.policy == "replan") executed_faults.breakdowns.clear();
+  out.run = execution::execute(schedule, out.graph, executed_faults, request.seed, policy, request.stop);
   std::optional<std::pair<double, double>> reaction;
   if (request.policy == "replan") {
+    for (const auto& b : request.faults.breakdowns) {
+      ++out.run.summary.breakdowns;
+      out.run.faults.push_back({b.robot, execution::FaultKind::breakdown, b.time,
+                                b.duration ? b.time + *b.duration : std::numeric_limits<double>::infinity(),
+                                out.run.executed.robots[b.robot].at(b.time), -1});
+    }
+    std::stable_sort(out.run.faults.begin(), out.run.faults.end(),
+                     [](const execution::FaultRecord& a, const execution::FaultRecord& b) {
+                       return std::tie(a.start, a.robot) < std::tie(b.start, b.robot);
+                     });
     out.run.summary.reassignments = request.reassignments;
     for (const auto& u : request.undelivered_before) {
       out.run.undelivered.push_back(u);
