@@ -67,6 +67,13 @@ QueryContext::QueryContext(RoadmapLease lease, Method method) : lease_(std::move
 
 void QueryContext::resize_tasks(std::size_t tasks) { lease_->task_nodes.resize(tasks); }
 
+bool QueryContext::renew_detached_nodes(int task) {
+  search::TaskNodes& nodes = lease_->task_nodes.at(static_cast<std::size_t>(task));
+  if (nodes.start == graph::kNone || !lease_->combined.roadmap.detached(nodes.start)) return false;
+  nodes = {};
+  return true;
+}
+
 std::vector<std::uint32_t> QueryContext::detach(const std::vector<graph::VertexId>& vertices) {
   graph::Roadmap& roadmap = lease_->combined.roadmap;
   roadmap.detach(vertices);

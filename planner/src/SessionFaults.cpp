@@ -4,6 +4,8 @@
 // planned again around the outcome.
 #include <itplan/planner/Session.hpp>
 
+#include "StopsForGood.hpp"
+
 #include <itplan/Error.hpp>
 #include <itplan/core/Numbers.hpp>
 #include <itplan/execution/ExecutionGraph.hpp>
@@ -145,6 +147,105 @@ void Session::apply(execution::Faults faults, double from) {
   checkpoints_ = {std::move(live)};
 }
 
+void Session::stand_for_good(int robot, double t) {
+  const scenario::Scenario& s = context_.built().scenario;
+  std::vector<int> types;
+  for (const auto& r : s.robots) types.push_back(s.agent_type_index(r.type));
+  schedule::Scheduler::Snapshot live = checkpoints_.front();
+  const schedule::Schedule full = past_.before(schedule::Scheduler::schedule_of(live));
+  std::vector<double> broken(live.trajectories.size(), kInf);
+  broken[robot] = t;
+  std::vector<double> stops =
+      detail::stops_for_good(full, schedule::movers_of(s.agent_types, types), context_.scheduler().time_step(), broken);
+  // A hand-off under way stands its robots at the dock: the same poses from now on.
+  for (double& stop : stops) stop = std::isfinite(stop) ? std::max(stop, t) : stop;
+  for (std::size_t r = 0; r < stops.size(); ++r) {
+    if (!std::isfinite(stops[r])) continue;
+    std::vector<schedule::TimedPose> points;
+    for (const auto& q : live.trajectories[r].points())
+      if (q.t < stops[r]) points.push_back(q);
+    points.push_back({stops[r], live.trajectories[r].at(stops[r])});
+    live.trajectories[r] = schedule::Trajectory::of_points(std::move(points));
+  }
+  // Each committed payload's events up to the first that no longer happens.
+  const std::size_t tasks = plan_.queried.size();
+  std::vector<int> holder(tasks, -1);
+  std::vector<char> cut(tasks, 0), had(tasks, 0), delivered(tasks, 0);
+  for (const auto& e : full.events) {
+    had[e.task] = 1;
+    if (cut[e.task] || !detail::happens(e, stops)) {
+      cut[e.task] = 1;
+      continue;
+    }
+    holder[e.task] = e.kind == schedule::EventKind::handoff ? e.to : e.robot;
+    delivered[e.task] = e.kind == schedule::EventKind::dropoff;
+  }
+  // A payload not delivered keeps no events (as in an executed history, section 11).
+  const auto gone = [&](const schedule::ScheduleEvent& e) { return cut[e.task] && !delivered[e.task]; };
+  past_.retime([&](const schedule::ScheduleEvent& e) { return gone(e) ? -1.0 : e.time; });
+  std::erase_if(live.events, gone);
+  std::vector<int> again;  // committed tasks whose payload no robot took yet: planned again
+  for (std::size_t task = 0; task < tasks; ++task) {
+    if (!had[task] || !cut[task] || delivered[task]) continue;
+    TaskPlan& plan = plan_.tasks[task];
+    const std::string& name = plan_.queried[task].name;
+    const int h = holder[task];
+    if (h < 0) {
+      again.push_back(static_cast<int>(task));
+    } else if (h == robot || (down_until_[h] && std::isinf(*down_until_[h]))) {
+      plan.status = Status::stranded;
+      plan.stranded = TaskPlan::Stranded{h, h == robot ? t : down_since_[h]};
+      plan.message = "task '" + name + "': stranded on robot " + context_.robot_names()[h] +
+                     ", down for good since t = " + core::number_text(plan.stranded->since) + " s";
+    } else {
+      plan.status = Status::unscheduled;
+      plan.subtasks.clear();
+      plan.message = "task '" + name + "': its payload waits on robot " + context_.robot_names()[h] +
+                     ", held where it stands for good since t = " + core::number_text(stops[h]) + " s: robot " +
+                     context_.robot_names()[robot] + ", down for good, is in its way or was to take it";
+    }
+  }
+  // A robot held where it stands that holds no payload and stands at a
+  // roadmap pose works on from there (its way was blocked, not it); else
+  // it stands for good too.
+  std::vector<char> holds(stops.size(), 0);
+  for (std::size_t task = 0; task < tasks; ++task)
+    if (cut[task] && !delivered[task] && holder[task] >= 0) holds[holder[task]] = 1;
+  const graph::Roadmap& roadmap = context_.built().combined.roadmap;
+  for (std::size_t r = 0; r < stops.size(); ++r) {
+    if (!std::isfinite(stops[r])) continue;
+    const geometry::Pose2 at = live.trajectories[r].end_pose();
+    graph::VertexId there = graph::kNone;
+    for (graph::VertexId v = 0;
+         v < roadmap.num_vertices() && there == graph::kNone && !holds[r] && static_cast<int>(r) != robot; ++v)
+      if (roadmap.vertex(v).layer == types[r] && roadmap.vertex(v).pose == at && !roadmap.detached(v)) there = v;
+    if (there != graph::kNone)
+      live.parked[r] = there;
+    else
+      unavailable_[r] = 1;
+  }
+  // What the cut payloads were carried through is no one's any more.
+  std::erase_if(live.carried, [&](const auto& c) { return cut[c.first] && !delivered[c.first]; });
+  for (const int task : again) {
+    // Out of the committed ones, first among those to plan.
+    const auto end = order_.begin() + static_cast<std::ptrdiff_t>(committed_);
+    order_.erase(std::find(order_.begin(), end, task));
+    order_.insert(order_.begin() + static_cast<std::ptrdiff_t>(--committed_), task);
+    const search::TaskNodes nodes = context_.built().task_nodes[static_cast<std::size_t>(task)];
+    std::erase_if(retired_nodes_, [&](graph::VertexId v) { return v >= nodes.start && v < nodes.end; });
+    context_.renew_detached_nodes(task);
+    plan_.tasks[task].status = Status::pending;
+    plan_.tasks[task].subtasks.clear();
+    plan_.tasks[task].message = "task '" + plan_.queried[task].name + "': planned again";
+    planned_at_[task] = clock_;
+  }
+  unavailable_[robot] = 1;
+  for (std::size_t r = 0; r < unavailable_.size(); ++r)
+    context_.scheduler().set_immovable(static_cast<int>(r), unavailable_[r] != 0);
+  context_.scheduler().restore(live);
+  checkpoints_ = {std::move(live)};
+}
+
 const PlanResult& Session::replan_after(const char* cause, std::chrono::steady_clock::time_point t0,
                                         const core::StopCondition& stop) {
   const PlanStats before = plan_.stats;
@@ -194,9 +295,13 @@ const PlanResult& Session::robot_down(int robot, double t, std::optional<double>
     throw UsageError("Session::robot_down: robot " + context_.robot_names()[robot] + " is down already");
   const auto t0 = std::chrono::steady_clock::now();
   commit(t);
-  execution::Faults faults;
-  faults.breakdowns.push_back({robot, t, until ? std::optional<double>(*until - t) : std::optional<double>()});
-  apply(std::move(faults), t);
+  if (until) {
+    execution::Faults faults;
+    faults.breakdowns.push_back({robot, t, *until - t});
+    apply(std::move(faults), t);
+  } else {
+    stand_for_good(robot, t);
+  }
   if (until) {
     // Standing idle, it is held there until then too.
     auto front = checkpoints_.front();

@@ -74,6 +74,43 @@ TEST(SessionFaults, APayloadOnARobotDownForGoodIsStrandedAndNamed) {
   expect_checked(online, session.history());
 }
 
+TEST(SessionFaults, ABegunTaskWhosePayloadNoRobotTookYetIsPlannedAgainWithAnother) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("crate", 30, 30, 60, 50, 0.0)}, 0.0);
+  const int carrier = robot_of(first, 0);
+  const double pickup = event_time(first, 0, EventKind::pickup);
+  ASSERT_GT(pickup, 4.0);
+  // On its way to the pickup: begun, and committed.
+  session.advance(2.0);
+  ASSERT_TRUE(session.committed(0));
+  const planner::PlanResult& after = session.robot_down(carrier, 3.0, std::nullopt);
+  ASSERT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
+  EXPECT_NE(robot_of(after, 0), carrier);
+  EXPECT_GT(event_time(after, 0, EventKind::dropoff), 0.0);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
+TEST(SessionFaults, ARobotDownForGoodHoldsUpOnlyThoseWhoseWayItBlocks) {
+  // Three carts in a row along y = 30; the middle one breaks down where it stands.
+  Online online(
+      yard("  - {name: west, type: cart, start: [10, 30, 0]}\n"
+           "  - {name: middle, type: cart, start: [50, 30, 0]}\n"
+           "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+  planner::Session& session = *online.session;
+  // North's payload goes along the top, nowhere near the middle cart; west's straight through it.
+  const planner::PlanResult first =
+      session.add({task("top", 52, 55, 95, 55, 0.0), task("through", 12, 30, 90, 30, 0.0)}, 0.0);
+  ASSERT_EQ(first.status, Status::solved);
+  const planner::PlanResult& after = session.robot_down(1, 0.5, std::nullopt);
+  EXPECT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
+  EXPECT_EQ(event_time(after, 0, EventKind::dropoff), event_time(first, 0, EventKind::dropoff));  // untouched
+  EXPECT_EQ(after.tasks[1].status, Status::solved) << after.tasks[1].message;
+  session.finish();
+  expect_checked(online, session.history());
+}
+
 TEST(SessionFaults, ABreakdownThatEndsDelaysTheDeliveryByItsLength) {
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;

@@ -62,6 +62,9 @@ class QueryContext {
   const std::vector<std::string>& robot_names() const { return robot_names_; }
   // Grows the task nodes to `tasks` tasks (an online session adds tasks).
   void resize_tasks(std::size_t tasks);
+  // Whether the task's nodes were taken out of the roadmap (detach);
+  // then the next plan of it adds new ones.
+  bool renew_detached_nodes(int task);
   // Takes these vertices (of task nodes no task will search or drive
   // through again) out of every search, and the detour guides that may
   // have crossed them (Roadmap::detach), and drops their edges from the

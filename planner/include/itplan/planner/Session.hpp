@@ -37,10 +37,12 @@
 // under what it was told, by the schedule's execution graph
 // (execution/Executor.hpp, policy reorder), so that whoever must wait for a
 // late or stopped robot, or a closed dock, waits; that outcome becomes the
-// committed schedule, and every task not begun is planned again around it:
-// a robot down for good (and one it holds up for good) is given no task
-// and gives way to no one, a closed dock takes no hand-off planned while it
-// is closed, and a payload on a robot down for good is stranded.
+// committed schedule, and every task not begun is planned again around it.
+// A robot down for good stands where it is, and only those whose way it
+// blocks stand too (planner/src/StopsForGood.hpp); it (and a robot held
+// with a payload) is given no task and gives way to no one, a closed dock
+// takes no hand-off planned while it is closed, and a payload on a robot
+// down for good is stranded.
 // Not in the paper (which plans one batch); in the spirit of lifelong
 // pickup and delivery (Ma, Li, Kumar and Koenig, AAMAS 2017).
 #pragma once
@@ -199,6 +201,11 @@ class Session {
   // dropped, the tasks it leaves undelivered stranded or unscheduled, the
   // robots it leaves stuck for good unavailable.
   void apply(execution::Faults faults, double from);
+  // A robot down for good from `t` (detail::stops_for_good): it, and every
+  // robot whose way it then blocks, stands for good; a committed task whose
+  // payload was not yet picked up is planned again with those not begun,
+  // one whose payload is on a robot that stands is stranded or held up.
+  void stand_for_good(int robot, double t);
   // Plans every task not yet begun again (after apply), timed as a Replanning.
   const PlanResult& replan_after(const char* cause, std::chrono::steady_clock::time_point t0,
                                  const core::StopCondition& stop);
