@@ -17,6 +17,15 @@ namespace {
 using planner::Status;
 using schedule::EventKind;
 
+// Who carries the task and when it is picked up and dropped off.
+struct Carry {
+  int robot;
+  double pickup, dropoff;
+};
+Carry carry_of(const planner::PlanResult& plan, int task) {
+  return {robot_of(plan, task), event_time(plan, task, EventKind::pickup), event_time(plan, task, EventKind::dropoff)};
+}
+
 void expect_checked(const Online& online, const planner::PlanResult& result) {
   const CheckReport report = online.check(result);
   EXPECT_TRUE(report.ok()) << report.str();
@@ -47,9 +56,7 @@ TEST(SessionFaults, APayloadOnARobotDownForGoodIsStrandedAndNamed) {
   planner::Session& session = *online.session;
   const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
   ASSERT_EQ(first.status, Status::solved);
-  const int carrier = robot_of(first, 0);
-  const double pickup = event_time(first, 0, EventKind::pickup);
-  const double dropoff = event_time(first, 0, EventKind::dropoff);
+  const auto [carrier, pickup, dropoff] = carry_of(first, 0);
   const double t = 0.5 * (pickup + dropoff);
   const planner::PlanResult& after = session.robot_down(carrier, t, std::nullopt);
   EXPECT_EQ(after.tasks[0].status, Status::stranded);
@@ -78,9 +85,9 @@ TEST(SessionFaults, ABegunTaskWhosePayloadNoRobotTookYetIsPlannedAgainWithAnothe
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;
   const planner::PlanResult first = session.add({task("crate", 30, 30, 60, 50, 0.0)}, 0.0);
-  const int carrier = robot_of(first, 0);
-  const double pickup = event_time(first, 0, EventKind::pickup);
+  const auto [carrier, pickup, dropoff] = carry_of(first, 0);
   ASSERT_GT(pickup, 4.0);
+  ASSERT_GT(dropoff, pickup);
   // On its way to the pickup: begun, and committed.
   session.advance(2.0);
   ASSERT_TRUE(session.committed(0));
@@ -115,9 +122,7 @@ TEST(SessionFaults, ABreakdownThatEndsDelaysTheDeliveryByItsLength) {
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;
   const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
-  const int carrier = robot_of(first, 0);
-  const double pickup = event_time(first, 0, EventKind::pickup);
-  const double dropoff = event_time(first, 0, EventKind::dropoff);
+  const auto [carrier, pickup, dropoff] = carry_of(first, 0);
   const double t = 0.5 * (pickup + dropoff);
   const planner::PlanResult& after = session.robot_down(carrier, t, t + 20.0);
   ASSERT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
@@ -135,9 +140,7 @@ TEST(SessionFaults, ALateRobotIsExecutedLateFromWhereItIs) {
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;
   const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
-  const int carrier = robot_of(first, 0);
-  const double pickup = event_time(first, 0, EventKind::pickup);
-  const double dropoff = event_time(first, 0, EventKind::dropoff);
+  const auto [carrier, pickup, dropoff] = carry_of(first, 0);
   // At the midpoint, it is where it was planned 8 s before.
   const double t = 0.5 * (pickup + dropoff);
   const geometry::Pose2 where = first.schedule.robots[carrier].at(t - 8.0);
