@@ -22,7 +22,7 @@
 namespace itplan::planner {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 // Metres within which two points of a way count as the same spot, for a report.
 constexpr double kSameSpot = 0.05;
 

@@ -1,5 +1,7 @@
 #include "StopsForGood.hpp"
 
+#include <itplan/core/Numbers.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +9,7 @@
 namespace itplan::planner::detail {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+using core::kInf;
 
 double distance_to_segment(const geometry::Pose2& p, const geometry::Pose2& a, const geometry::Pose2& b) {
   const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;

@@ -113,7 +113,9 @@ TEST(CliSimulate, UnderReplanTheSessionIsToldOfABreakdownAndGivesItsPayloadsToOt
   // Nothing is carried by the broken truck after it broke down.
   const auto history = nlohmann::json::parse(slurp(replan / "plan.json"));
   for (const auto& e : history["schedule"]["events"])
-    if (e["robot"] == "truck2" || e.value("to", "") == "truck2") EXPECT_LT(e["time"].get<double>(), 2.0) << e;
+    if (e["robot"] == "truck2" || e.value("to", "") == "truck2") {
+      EXPECT_LT(e["time"].get<double>(), 2.0) << e;
+    }
   const CheckReport report = check_history(harbour, replan);
   EXPECT_TRUE(report.ok()) << report.str();
 }

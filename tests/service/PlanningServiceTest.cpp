@@ -337,7 +337,9 @@ TEST(PlanningService, BadFaultReportsAreAnswered400NamingTheFieldAndChangeNothin
   for (const auto& [path, body, field] : bad) {
     const Response r = s.send("POST", path, body);
     EXPECT_EQ(r.status, 400) << path << " " << body << ": " << r.body;
-    if (r.status == 400) EXPECT_EQ(body_of(r)["field"], field) << path << " " << body << ": " << r.body;
+    if (r.status == 400) {
+      EXPECT_EQ(body_of(r)["field"], field) << path << " " << body << ": " << r.body;
+    }
   }
   EXPECT_EQ(s.plan(), before);
   EXPECT_EQ(body_of(s.send("GET", "/version"))["version"], version);
