@@ -63,7 +63,8 @@ ExecutedPlan execute_replanning(planner::Planner& planner, const io::PlanRecord&
       if (t.name == name) tasks.push_back(t);
   // The plan's tasks are known at once, as to Planner::plan, which improves them.
   const Simulation sim = simulate(planner, tasks,
-                                  {.stop = request.stop,
+                                  {.window = std::nullopt,
+                                   .stop = request.stop,
                                    .told = &request.faults,
                                    .offline = false,
                                    .improvement_iterations = planner.scenario().planner.improvement_iterations,
