@@ -545,9 +545,7 @@ class Simulation {
       ++summary_.closures;
       faults_out_.push_back({-1, FaultKind::closure, c.from, c.until, {}, c.placement});
     }
-    std::stable_sort(faults_out_.begin(), faults_out_.end(), [](const FaultRecord& a, const FaultRecord& b) {
-      return std::tie(a.start, a.robot) < std::tie(b.start, b.robot);
-    });
+    sort_faults(faults_out_);
     out.faults = std::move(faults_out_);
     summary_.planned_makespan = schedule_.makespan;
     summary_.executed_makespan = out.executed.makespan;
@@ -597,6 +595,12 @@ const char* to_string(FaultKind kind) {
       return "closure";
   }
   return "?";
+}
+
+void sort_faults(std::vector<FaultRecord>& faults) {
+  std::stable_sort(faults.begin(), faults.end(), [](const FaultRecord& a, const FaultRecord& b) {
+    return std::tie(a.start, a.robot) < std::tie(b.start, b.robot);
+  });
 }
 
 const char* to_string(Policy policy) { return policy == Policy::keep ? "keep" : "reorder"; }

@@ -70,6 +70,29 @@ void Session::check_robot(int robot, const char* what) const {
                      std::to_string(down_until_.size()) + " (exclusive), found " + std::to_string(robot));
 }
 
+std::vector<int> Session::robot_types() const {
+  const scenario::Scenario& s = context_.built().scenario;
+  std::vector<int> types;
+  for (const auto& robot : s.robots) types.push_back(s.agent_type_index(robot.type));
+  return types;
+}
+
+std::vector<schedule::Mover> Session::movers() const {
+  return schedule::movers_of(context_.built().scenario.agent_types, robot_types());
+}
+
+schedule::Schedule Session::committed_schedule() const {
+  return past_.before(schedule::Scheduler::schedule_of(checkpoints_.front()));
+}
+
+void Session::strand(int task, int robot, double since) {
+  TaskPlan& plan = plan_.tasks[task];
+  plan.status = Status::stranded;
+  plan.stranded = TaskPlan::Stranded{robot, since};
+  plan.message = "task '" + plan_.queried[task].name + "': stranded on robot " + context_.robot_names()[robot] +
+                 ", down for good since t = " + core::number_text(since) + " s";
+}
+
 double Session::live_from() const {
   double from = 0.0;
   for (const auto& trajectory : checkpoints_.front().trajectories) from = std::max(from, trajectory.points().front().t);
@@ -77,25 +100,17 @@ double Session::live_from() const {
 }
 
 void Session::apply(execution::Faults faults, double from) {
-  const scenario::Scenario& s = context_.built().scenario;
-  std::vector<int> types;
-  for (const auto& robot : s.robots) types.push_back(s.agent_type_index(robot.type));
   schedule::Scheduler::Snapshot live = checkpoints_.front();
-  const schedule::Schedule full = past_.before(schedule::Scheduler::schedule_of(live));
-  const execution::ExecutionGraph graph =
-      execution::execution_graph(full, schedule::movers_of(s.agent_types, types), context_.scheduler().time_step());
+  const schedule::Schedule full = committed_schedule();
+  const execution::ExecutionGraph graph = execution::execution_graph(full, movers(), context_.scheduler().time_step());
   // Closures told before are kept too: they move nothing that already waits for them.
   faults.closures = closures_;
   const execution::Execution run = execution::execute(full, graph, faults, 0, execution::Policy::reorder);
 
   // Before `from` nothing was faulted, so the outcome is the schedule as it was.
   for (std::size_t r = 0; r < live.trajectories.size(); ++r) {
-    std::vector<schedule::TimedPose> points;
-    for (const auto& q : live.trajectories[r].points())
-      if (q.t < from) points.push_back(q);
-    const schedule::Trajectory& executed = run.executed.robots[r];
-    points.push_back({from, executed.at(from)});
-    for (const auto& q : executed.points())
+    std::vector<schedule::TimedPose> points = live.trajectories[r].until(from).points();
+    for (const auto& q : run.executed.robots[r].points())
       if (q.t > from) points.push_back(q);
     live.trajectories[r] = schedule::Trajectory::of_points(std::move(points));
   }
@@ -121,10 +136,7 @@ void Session::apply(execution::Faults faults, double from) {
     TaskPlan& plan = plan_.tasks[u.task];
     const std::string& name = plan_.queried[u.task].name;
     if (u.stranded) {
-      plan.status = Status::stranded;
-      plan.stranded = TaskPlan::Stranded{u.robot, u.since};
-      plan.message = "task '" + name + "': stranded on robot " + context_.robot_names()[u.robot] +
-                     ", down for good since t = " + core::number_text(u.since) + " s";
+      strand(u.task, u.robot, u.since);
     } else {
       plan.status = Status::unscheduled;
       plan.subtasks.clear();  // as a task no schedule was found for
@@ -148,25 +160,16 @@ void Session::apply(execution::Faults faults, double from) {
 }
 
 void Session::stand_for_good(int robot, double t) {
-  const scenario::Scenario& s = context_.built().scenario;
-  std::vector<int> types;
-  for (const auto& r : s.robots) types.push_back(s.agent_type_index(r.type));
+  const std::vector<int> types = robot_types();
   schedule::Scheduler::Snapshot live = checkpoints_.front();
-  const schedule::Schedule full = past_.before(schedule::Scheduler::schedule_of(live));
+  const schedule::Schedule full = committed_schedule();
   std::vector<double> broken(live.trajectories.size(), kInf);
   broken[robot] = t;
-  std::vector<double> stops =
-      detail::stops_for_good(full, schedule::movers_of(s.agent_types, types), context_.scheduler().time_step(), broken);
+  std::vector<double> stops = detail::stops_for_good(full, movers(), context_.scheduler().time_step(), broken);
   // A hand-off under way stands its robots at the dock: the same poses from now on.
   for (double& stop : stops) stop = std::isfinite(stop) ? std::max(stop, t) : stop;
-  for (std::size_t r = 0; r < stops.size(); ++r) {
-    if (!std::isfinite(stops[r])) continue;
-    std::vector<schedule::TimedPose> points;
-    for (const auto& q : live.trajectories[r].points())
-      if (q.t < stops[r]) points.push_back(q);
-    points.push_back({stops[r], live.trajectories[r].at(stops[r])});
-    live.trajectories[r] = schedule::Trajectory::of_points(std::move(points));
-  }
+  for (std::size_t r = 0; r < stops.size(); ++r)
+    if (std::isfinite(stops[r])) live.trajectories[r] = live.trajectories[r].until(stops[r]);
   // Each committed payload's events up to the first that no longer happens.
   const std::size_t tasks = plan_.queried.size();
   std::vector<int> holder(tasks, -1);
@@ -193,10 +196,7 @@ void Session::stand_for_good(int robot, double t) {
     if (h < 0) {
       again.push_back(static_cast<int>(task));
     } else if (h == robot || (down_until_[h] && std::isinf(*down_until_[h]))) {
-      plan.status = Status::stranded;
-      plan.stranded = TaskPlan::Stranded{h, h == robot ? t : down_since_[h]};
-      plan.message = "task '" + name + "': stranded on robot " + context_.robot_names()[h] +
-                     ", down for good since t = " + core::number_text(plan.stranded->since) + " s";
+      strand(static_cast<int>(task), h, h == robot ? t : down_since_[h]);
     } else {
       plan.status = Status::unscheduled;
       plan.subtasks.clear();
@@ -343,13 +343,7 @@ const PlanResult& Session::robot_up(int robot, double t, const core::StopConditi
   const auto& p = mine.points();
   const bool idle_after =
       std::all_of(p.begin(), p.end(), [&](const schedule::TimedPose& q) { return q.t <= t || q.pose == mine.at(t); });
-  if (idle_after && mine.end_time() > t) {
-    std::vector<schedule::TimedPose> kept;
-    for (const auto& q : p)
-      if (q.t < t) kept.push_back(q);
-    kept.push_back({t, mine.at(t)});
-    mine = schedule::Trajectory::of_points(std::move(kept));
-  }
+  if (idle_after && mine.end_time() > t) mine = mine.until(t);
   down_until_[robot].reset();
   unavailable_[robot] = 0;
   context_.scheduler().set_immovable(robot, false);

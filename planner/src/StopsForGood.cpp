@@ -1,6 +1,7 @@
 #include "StopsForGood.hpp"
 
 #include <itplan/core/Numbers.hpp>
+#include <itplan/geometry/World.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -10,12 +11,6 @@ namespace itplan::planner::detail {
 namespace {
 
 using core::kInf;
-
-double distance_to_segment(const geometry::Pose2& p, const geometry::Pose2& a, const geometry::Pose2& b) {
-  const double dx = b.x - a.x, dy = b.y - a.y, length2 = dx * dx + dy * dy;
-  const double u = length2 > 0.0 ? std::clamp(((p.x - a.x) * dx + (p.y - a.y) * dy) / length2, 0.0, 1.0) : 0.0;
-  return std::hypot(a.x + u * dx - p.x, a.y + u * dy - p.y);
-}
 
 // The first time in [from, until) from which the trajectory comes within
 // `reach` of `p`, as the start of the piece that does (where it was still
@@ -41,7 +36,7 @@ double first_reach(const schedule::Trajectory& trajectory, const geometry::Pose2
     const bool end = it == last;
     const double t1 = end ? std::min(until, trajectory.end_time()) : it->t;
     const geometry::Pose2 b = end ? at_until : it->pose;
-    if (t1 > t0 && distance_to_segment(p, a, b) <= reach) return t0;
+    if (t1 > t0 && geometry::point_segment_distance(p.position(), a.position(), b.position()) <= reach) return t0;
     if (end) return kInf;
     t0 = t1;
     a = b;

@@ -258,10 +258,9 @@ class PySession {
     return plan_of(planner_.planner(), session.plan());
   }
   int robot_index(const std::string& name) {
-    const auto& robots = planner_.planner().scenario().robots;
-    for (std::size_t r = 0; r < robots.size(); ++r)
-      if (robots[r].name == name) return static_cast<int>(r);
-    throw py::value_error("the scenario has no robot '" + name + "'");
+    const int r = planner_.planner().scenario().robot_index(name);
+    if (r < 0) throw py::value_error("the scenario has no robot '" + name + "'");
+    return r;
   }
   void check_now(double now) {
     if (!(now >= 0 && now <= scenario::ScenarioLimits::max_time))

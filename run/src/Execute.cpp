@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <limits>
-#include <tuple>
 
 namespace itplan::run {
 namespace {
@@ -71,10 +70,7 @@ ExecutedPlan execute_plan(const scenario::Scenario& s, const std::string& plan_t
                                 b.duration ? b.time + *b.duration : std::numeric_limits<double>::infinity(),
                                 out.run.executed.robots[b.robot].at(b.time), -1});
     }
-    std::stable_sort(out.run.faults.begin(), out.run.faults.end(),
-                     [](const execution::FaultRecord& a, const execution::FaultRecord& b) {
-                       return std::tie(a.start, a.robot) < std::tie(b.start, b.robot);
-                     });
+    execution::sort_faults(out.run.faults);
     out.run.summary.reassignments = request.reassignments;
     for (const auto& u : request.undelivered_before) {
       out.run.undelivered.push_back(u);

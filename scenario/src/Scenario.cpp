@@ -21,6 +21,12 @@ int Scenario::agent_type_index(const std::string& type_name) const {
   return type ? static_cast<int>(type - agent_types.data()) : -1;
 }
 
+int Scenario::robot_index(const std::string& robot_name) const {
+  for (std::size_t r = 0; r < robots.size(); ++r)
+    if (robots[r].name == robot_name) return static_cast<int>(r);
+  return -1;
+}
+
 int Scenario::template_index(const std::string& template_name) const {
   const auto* spec = find_template(template_name);
   return spec ? static_cast<int>(spec - templates.data()) : -1;

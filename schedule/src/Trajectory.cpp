@@ -36,6 +36,14 @@ void Trajectory::drop_front(std::size_t n) {
   points_.erase(points_.begin(), points_.begin() + static_cast<std::ptrdiff_t>(n));
 }
 
+Trajectory Trajectory::until(double t) const {
+  std::vector<TimedPose> points;
+  for (const auto& p : points_)
+    if (p.t < t) points.push_back(p);
+  points.push_back({t, at(t)});
+  return of_points(std::move(points));
+}
+
 void Trajectory::extend(const Trajectory& next) {
   for (const auto& p : next.points()) append(p.t, p.pose);
 }

@@ -302,9 +302,7 @@ Response PlanningService::post_fault(const std::string& what, const std::string&
           "expected a placement's index from 0 to " + std::to_string(placements - 1) + ", found '" + target + "'");
     index = static_cast<int>(*value);
   } else {
-    const auto& robots = planner_.scenario().robots;
-    for (std::size_t r = 0; r < robots.size(); ++r)
-      if (robots[r].name == target) index = static_cast<int>(r);
+    index = planner_.scenario().robot_index(target);
     if (index < 0) return error_response(400, "robot", "the scenario has no robot '" + target + "'");
   }
 

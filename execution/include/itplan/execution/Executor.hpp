@@ -42,6 +42,9 @@ struct FaultRecord {
   int placement = -1;             // closures
 };
 
+// Faults in faults.csv's order: by start, then robot (stable otherwise).
+void sort_faults(std::vector<FaultRecord>& faults);
+
 struct StepTimes {
   double start = -1.0, end = -1.0;  // actual; -1 when it never began (or never ended)
 };

@@ -210,6 +210,13 @@ class Session {
   const PlanResult& replan_after(const char* cause, std::chrono::steady_clock::time_point t0,
                                  const core::StopCondition& stop);
   void check_robot(int robot, const char* what) const;
+  // Each robot's agent type, and their movers (footprints, radii, speeds).
+  std::vector<int> robot_types() const;
+  std::vector<schedule::Mover> movers() const;
+  // The committed schedule, its archived past put back (SessionPast::before).
+  schedule::Schedule committed_schedule() const;
+  // The task's payload is stranded on the robot, down for good since `since`.
+  void strand(int task, int robot, double since);
   // Appends a Replanning timed from t0, with the figures since `before`.
   void record(const char* cause, int added, int replanned, std::chrono::steady_clock::time_point t0,
               const PlanStats& before);

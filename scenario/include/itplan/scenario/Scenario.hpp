@@ -52,6 +52,8 @@ struct Scenario {
   // Indices into agent_types and templates; -1 for an unknown name.
   int agent_type_index(const std::string& name) const;
   int template_index(const std::string& name) const;
+  // Index into robots; -1 for an unknown name.
+  int robot_index(const std::string& name) const;
 };
 
 }  // namespace itplan::scenario

@@ -37,6 +37,9 @@ class Trajectory {
   void drop_front(std::size_t n);
   // The pose at time t.
   geometry::Pose2 at(double t) const;
+  // This trajectory before `t`, ending at its pose at `t` (to stand there
+  // from then on: a session's robot that stops).
+  Trajectory until(double t) const;
 
  private:
   std::vector<TimedPose> points_;
