@@ -45,6 +45,7 @@ void Coordinator::load_fleet(search::Fleet& fleet) const {
   fleet.excluded = repair_.excluded();
   for (std::size_t r = 0; r < options_.unavailable.size() && r < fleet.excluded.size(); ++r)
     fleet.excluded[r] = fleet.excluded[r] || options_.unavailable[r];
+  fleet.reserved = options_.reserved;
   fleet.at.clear();
   fleet.free_at.clear();
   for (int r = 0; r < static_cast<int>(fleet.excluded.size()); ++r) {

@@ -65,7 +65,20 @@ QueryContext::QueryContext(RoadmapLease lease, Method method) : lease_(std::move
   scheduler_->set_detours(s.planner.detours && method_ == Method::it);
 }
 
-void QueryContext::resize_tasks(std::size_t tasks) { lease_->task_nodes.resize(tasks); }
+void QueryContext::resize_tasks(std::size_t tasks) {
+  lease_->task_nodes.resize(tasks);
+  carriers_.resize(tasks);
+}
+
+void QueryContext::continue_from(int task, int robot, graph::VertexId at) {
+  carriers_.at(static_cast<std::size_t>(task)) = Carrier{robot, at};
+  lease_->task_nodes.at(static_cast<std::size_t>(task)) = {};
+}
+
+void QueryContext::start_afresh(int task) {
+  carriers_.at(static_cast<std::size_t>(task)).reset();
+  lease_->task_nodes.at(static_cast<std::size_t>(task)) = {};
+}
 
 bool QueryContext::renew_detached_nodes(int task) {
   search::TaskNodes& nodes = lease_->task_nodes.at(static_cast<std::size_t>(task));
@@ -99,8 +112,12 @@ const search::TaskNodes& QueryContext::add_nodes_for(const scenario::Task& task,
   // to the layers, which later searches may use, so the order counts.
   search::TaskNodes& nodes = b.task_nodes[static_cast<std::size_t>(index)];
   if (nodes.start != graph::kNone) return nodes;
-  nodes = search::add_task_nodes(b.combined.roadmap, index, task, b.scenario.agent_types, b.spaces, b.combined.layers,
-                                 static_cast<std::size_t>(b.scenario.planner.prm.k), rng);
+  const auto k = static_cast<std::size_t>(b.scenario.planner.prm.k);
+  const auto& carrier = carriers_.at(static_cast<std::size_t>(index));
+  nodes = carrier ? search::add_continuation_nodes(b.combined.roadmap, index, carrier->at, task, b.scenario.agent_types,
+                                                   b.spaces, b.combined.layers, k, rng)
+                  : search::add_task_nodes(b.combined.roadmap, index, task, b.scenario.agent_types, b.spaces,
+                                           b.combined.layers, k, rng);
   return nodes;
 }
 
@@ -125,7 +142,8 @@ search::TaskFlow QueryContext::task_flow(const scenario::Task& task, const searc
         .smoothing = settings.smoothing,
         .samples = settings.prm.samples,
         .lattice = &b.lattice_joins,
-        .templates = &b.scenario.templates};
+        .templates = &b.scenario.templates,
+        .first_carrier = carrier_of(b.combined.roadmap.vertex(nodes.start).task)};
     const auto search = [&] {
       search::TaskFlowStats flow_stats;
       search::TaskFlow flow = search::plan_task_flow(b.combined.roadmap, query, fleet, *validator_, flow_stats, stop);
@@ -179,6 +197,12 @@ TaskPlan QueryContext::plan_task(const std::vector<scenario::Task>& tasks, int i
   TaskPlan plan;
   plan.task = index;
   plan.message = std::move(flow.message);
+  if (!flow.solved && carrier_of(index) >= 0) {
+    // Not proven: the search went on from one robot at one place.
+    plan.status = Status::unscheduled;
+    plan.message = "task '" + tasks[index].name + "': no way on found for its payload from robot " +
+                   robot_names_[static_cast<std::size_t>(carrier_of(index))] + ", where it stands";
+  }
   if (!flow.solved) return plan;
   plan.status = Status::solved;
   plan.cost = flow.cost;
@@ -246,6 +270,7 @@ CoordinatedOutcome QueryContext::coordinate(CoordinatedRun run, PlanStats& stats
   options.progress = std::move(run.progress);
   options.improvement_iterations = run.improvement_iterations;
   options.unavailable = std::move(run.unavailable);
+  options.reserved = std::move(run.reserved);
   ClosedPlacements closed(lease_->combined.roadmap, run.closed);
   if (Coordinator::Rebid rebid = rebid_for(tasks, stats, stop))
     options.regret = RegretOptions{std::move(rebid), std::move(run_releases), std::move(run.flows)};

@@ -49,6 +49,16 @@ bool same_until(const schedule::Trajectory& a, const schedule::Trajectory& b, do
   return true;
 }
 
+// The schedule without the pickup of a payload that goes on from the robot
+// it is on (Session::merge_done): that robot has had it since its hand-off.
+schedule::Schedule without_second_pickups(schedule::Schedule schedule) {
+  std::set<int> seen;
+  std::erase_if(schedule.events, [&](const schedule::ScheduleEvent& e) {
+    return !seen.insert(e.task).second && e.kind == schedule::EventKind::pickup;
+  });
+  return schedule;
+}
+
 // A task the session has but has not (or not yet) committed to.
 TaskPlan not_begun(int task, const std::string& name, double clock) {
   TaskPlan plan;
@@ -86,8 +96,11 @@ std::vector<char> Session::begun(double now) const {
     const auto& before = checkpoints_[k];
     const auto& after = checkpoints_[k + 1];
     const int task = order_[committed_ + k];
-    begun[k] = std::any_of(after.events.begin(), after.events.end(),
-                           [&](const schedule::ScheduleEvent& e) { return e.task == task && e.time <= now; });
+    // A payload that goes on from the robot it is on is on its way.
+    begun[k] = carrier_[task] >= 0;
+    begun[k] = begun[k] || std::any_of(after.events.begin(), after.events.end(), [&](const schedule::ScheduleEvent& e) {
+                 return e.task == task && e.time <= now;
+               });
     for (std::size_t r = 0; r < after.trajectories.size() && !begun[k]; ++r)
       begun[k] = first_motion_after(before.trajectories[r], after.trajectories[r]) < now;
   }
@@ -158,10 +171,12 @@ bool Session::commit_without_idle(const std::vector<char>& begun, std::size_t fr
   context_.scheduler().restore(now);
   for (const int task : kept) {
     TaskPlan& plan = plan_.tasks[task];
+    unmerge_done(plan);
     plan.subtasks = scheduled_[task];
     if (plan.planned_cost) plan.cost = *plan.planned_cost;
     plan.planned_cost.reset();
     context_.write_carried_paths(plan);
+    merge_done(plan);
   }
   // Committed: everything before `from` and the begun ones; the idle ones
   // come first among the tasks to plan, which replan() schedules again.
@@ -183,6 +198,7 @@ void Session::retire(std::size_t from, std::size_t to) {
     // again with (paths of hundreds of poses) are not wanted.
     flows_[task].reset();
     std::vector<search::Subtask>().swap(scheduled_[task]);
+    carrier_[task] = -1;  // committed: its carrier is one of its robots like any other
     const search::TaskNodes& nodes = context_.built().task_nodes[static_cast<std::size_t>(task)];
     for (graph::VertexId v = nodes.start; nodes.start != graph::kNone && v < nodes.end; ++v)
       retired_nodes_.push_back(v);
@@ -268,6 +284,8 @@ const PlanResult& Session::add(std::vector<scenario::Task> tasks, double now, co
   }
   flows_.resize(plan_.queried.size());
   scheduled_.resize(plan_.queried.size());
+  done_.resize(plan_.queried.size());
+  carrier_.resize(plan_.queried.size(), -1);
   planned_at_.resize(plan_.queried.size(), clock_);
   context_.resize_tasks(plan_.queried.size());
   const PlanStats before = plan_.stats;
@@ -310,19 +328,30 @@ int Session::replan(const core::StopCondition& stop) {
   for (const int id : run.ids) run.flows.push_back(flows_[id]);
   run.improvement_iterations = run.ids.size() >= 2 ? improvement_iterations_ : 0;
   run.unavailable = unavailable_;
+  run.reserved.assign(unavailable_.size(), 0);
+  for (std::size_t k = committed_; k < order_.size(); ++k)
+    if (carrier_[order_[k]] >= 0) run.reserved[carrier_[order_[k]]] = 1;
   for (const auto& c : closures_)
     if (c.until > clock_) run.closed.push_back(c.placement);
   const std::vector<int> ids = run.ids;
+  // A robot holding a payload that goes on gives way to no one meanwhile:
+  // it would carry the payload off its way.
+  for (std::size_t r = 0; r < run.reserved.size(); ++r)
+    if (run.reserved[r]) context_.scheduler().set_immovable(static_cast<int>(r), true);
+  const std::vector<char> reserved = run.reserved;
   // No improvement loop by default: each arrival plans the tasks not begun
   // again anyway, and on the fleets the loop's candidates cost up to five
   // times the replanning for under 2% of service time (docs/performance.md, Online).
   CoordinatedOutcome outcome = context_.coordinate(std::move(run), stats_, stop);
+  for (std::size_t r = 0; r < reserved.size(); ++r)
+    if (reserved[r]) context_.scheduler().set_immovable(static_cast<int>(r), unavailable_[r] != 0);
   reorders_ += outcome.reorders;
   for (std::size_t i = 0; i < ids.size(); ++i) {
     planned_at_[ids[i]] = clock_;
     if (outcome.flows[i]) flows_[ids[i]] = outcome.flows[i];
     scheduled_[ids[i]] = std::move(outcome.given[i]);  // to schedule again (advance)
     plan_.tasks[ids[i]] = std::move(outcome.plans[i]);
+    merge_done(plan_.tasks[ids[i]]);
   }
   std::string unavailable;
   for (std::size_t r = 0; r < unavailable_.size(); ++r)
@@ -336,15 +365,32 @@ int Session::replan(const core::StopCondition& stop) {
   for (auto& c : outcome.checkpoints) checkpoints_.push_back(std::move(c));
   // A stop leaves the tasks not reached unplanned: no legs of theirs.
   while (checkpoints_.size() < keep + ids.size() + 1) checkpoints_.push_back(checkpoints_.back());
+  for (const int id : ids)
+    if (carrier_[id] >= 0 && plan_.tasks[id].status != Status::solved) stay_with_carrier(id);
   rebuild_plan();
   return static_cast<int>(ids.size());
+}
+
+void Session::stay_with_carrier(int task) {
+  // Undelivered, it keeps no events (as in an executed history, section 11).
+  const auto mine = [task](const schedule::ScheduleEvent& e) { return e.task == task; };
+  past_.retime([&](const schedule::ScheduleEvent& e) { return mine(e) ? -1.0 : e.time; });
+  for (auto& checkpoint : checkpoints_) std::erase_if(checkpoint.events, mine);
+  context_.scheduler().restore(checkpoints_.back());
+  const int h = carrier_[task];
+  carrier_[task] = -1;
+  done_[task].clear();
+  unavailable_[h] = 1;
+  context_.scheduler().set_immovable(h, true);
+  plan_.tasks[task].subtasks.clear();
+  plan_.tasks[task].message += "; it waits there on robot " + context_.robot_names()[h] + ", which stands for good";
 }
 
 void Session::rebuild_plan() {
   plan_.status = overall_status(plan_.tasks);
   plan_.stats = stats_;
   context_.write_figures(plan_, reorders_);
-  plan_.schedule = past_.before(std::move(plan_.schedule));
+  plan_.schedule = without_second_pickups(past_.before(std::move(plan_.schedule)));
 }
 
 PlanResult Session::history() const {
@@ -352,7 +398,7 @@ PlanResult Session::history() const {
   for (TaskPlan& p : h.tasks)
     if (!committed(p.task)) p = not_begun(p.task, plan_.queried[p.task].name, clock_);
   h.status = overall_status(h.tasks);
-  h.schedule = past_.before(schedule::Scheduler::schedule_of(checkpoints_.front()));
+  h.schedule = without_second_pickups(past_.before(schedule::Scheduler::schedule_of(checkpoints_.front())));
   h.stats.makespan_bound = context_.bound_for(h);
   return h;
 }

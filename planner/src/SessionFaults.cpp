@@ -15,6 +15,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <set>
 #include <tuple>
 #include <utility>
 #include <vector>
@@ -172,28 +173,64 @@ void Session::stand_for_good(int robot, double t) {
     if (std::isfinite(stops[r])) live.trajectories[r] = live.trajectories[r].until(stops[r]);
   // Each committed payload's events up to the first that no longer happens.
   const std::size_t tasks = plan_.queried.size();
-  std::vector<int> holder(tasks, -1);
+  std::vector<int> holder(tasks, -1), handoffs(tasks, 0);
   std::vector<char> cut(tasks, 0), had(tasks, 0), delivered(tasks, 0);
+  std::set<EventKey> happened;
   for (const auto& e : full.events) {
     had[e.task] = 1;
     if (cut[e.task] || !detail::happens(e, stops)) {
       cut[e.task] = 1;
       continue;
     }
+    happened.insert(key_of(e));
     holder[e.task] = e.kind == schedule::EventKind::handoff ? e.to : e.robot;
+    handoffs[e.task] += e.kind == schedule::EventKind::handoff;
     delivered[e.task] = e.kind == schedule::EventKind::dropoff;
   }
-  // A payload not delivered keeps no events (as in an executed history, section 11).
-  const auto gone = [&](const schedule::ScheduleEvent& e) { return cut[e.task] && !delivered[e.task]; };
+  // A robot held where it stands at a roadmap pose, the vertex; kNone else.
+  const graph::Roadmap& roadmap = context_.built().combined.roadmap;
+  const auto vertex_at = [&](std::size_t r) {
+    const geometry::Pose2 at = live.trajectories[r].end_pose();
+    for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v)
+      if (roadmap.vertex(v).layer == types[r] && roadmap.vertex(v).pose == at && !roadmap.detached(v)) return v;
+    return graph::kNone;
+  };
+  // A payload on a robot that stands where its part ends (at the dock, its
+  // next carrier down or held up) goes on from there: planned again, that
+  // robot carrying it first.
+  std::vector<graph::VertexId> from(tasks, graph::kNone);
+  for (std::size_t task = 0; task < tasks; ++task) {
+    const int h = holder[task];
+    if (!had[task] || !cut[task] || delivered[task] || h < 0 || h == robot || context_.method() != Method::it) continue;
+    if (down_until_[h] && std::isinf(*down_until_[h])) continue;
+    const auto& subtasks = plan_.tasks[task].subtasks;
+    const auto m = static_cast<std::size_t>(handoffs[task]);
+    if (m >= subtasks.size() || subtasks[m].robot != h || subtasks[m].vertices.empty()) continue;
+    const graph::VertexId there = vertex_at(static_cast<std::size_t>(h));
+    if (there == graph::kNone || subtasks[m].vertices.back() != there) continue;
+    from[task] = there;
+  }
+  // A payload not delivered keeps no events (as in an executed history,
+  // section 11), but one that goes on keeps those that happened.
+  const auto gone = [&](const schedule::ScheduleEvent& e) {
+    return cut[e.task] && !delivered[e.task] && (from[e.task] == graph::kNone || !happened.count(key_of(e)));
+  };
   past_.retime([&](const schedule::ScheduleEvent& e) { return gone(e) ? -1.0 : e.time; });
   std::erase_if(live.events, gone);
-  std::vector<int> again;  // committed tasks whose payload no robot took yet: planned again
+  std::vector<int> again;  // committed tasks whose payload no robot took yet, or goes on: planned again
   for (std::size_t task = 0; task < tasks; ++task) {
     if (!had[task] || !cut[task] || delivered[task]) continue;
     TaskPlan& plan = plan_.tasks[task];
     const std::string& name = plan_.queried[task].name;
     const int h = holder[task];
     if (h < 0) {
+      again.push_back(static_cast<int>(task));
+    } else if (from[task] != graph::kNone) {
+      auto& done = done_[task];
+      done.assign(plan.subtasks.begin(), plan.subtasks.begin() + handoffs[task] + 1);
+      done.back().handoff.reset();
+      carrier_[task] = h;
+      context_.continue_from(static_cast<int>(task), h, from[task]);
       again.push_back(static_cast<int>(task));
     } else if (h == robot || (down_until_[h] && std::isinf(*down_until_[h]))) {
       strand(static_cast<int>(task), h, h == robot ? t : down_since_[h]);
@@ -205,20 +242,15 @@ void Session::stand_for_good(int robot, double t) {
                      context_.robot_names()[robot] + ", down for good, is in its way or was to take it";
     }
   }
-  // A robot held where it stands that holds no payload and stands at a
-  // roadmap pose works on from there (its way was blocked, not it); else
-  // it stands for good too.
+  // A robot held where it stands that holds no payload, or one that goes
+  // on, and stands at a roadmap pose works on from there (its way was
+  // blocked, not it); else it stands for good too.
   std::vector<char> holds(stops.size(), 0);
   for (std::size_t task = 0; task < tasks; ++task)
-    if (cut[task] && !delivered[task] && holder[task] >= 0) holds[holder[task]] = 1;
-  const graph::Roadmap& roadmap = context_.built().combined.roadmap;
+    if (cut[task] && !delivered[task] && holder[task] >= 0 && from[task] == graph::kNone) holds[holder[task]] = 1;
   for (std::size_t r = 0; r < stops.size(); ++r) {
     if (!std::isfinite(stops[r])) continue;
-    const geometry::Pose2 at = live.trajectories[r].end_pose();
-    graph::VertexId there = graph::kNone;
-    for (graph::VertexId v = 0;
-         v < roadmap.num_vertices() && there == graph::kNone && !holds[r] && static_cast<int>(r) != robot; ++v)
-      if (roadmap.vertex(v).layer == types[r] && roadmap.vertex(v).pose == at && !roadmap.detached(v)) there = v;
+    const graph::VertexId there = holds[r] || static_cast<int>(r) == robot ? graph::kNone : vertex_at(r);
     if (there != graph::kNone)
       live.parked[r] = there;
     else
@@ -229,11 +261,22 @@ void Session::stand_for_good(int robot, double t) {
   for (const int task : again) {
     // Out of the committed ones, first among those to plan.
     const auto end = order_.begin() + static_cast<std::ptrdiff_t>(committed_);
-    order_.erase(std::find(order_.begin(), end, task));
-    order_.insert(order_.begin() + static_cast<std::ptrdiff_t>(--committed_), task);
-    const search::TaskNodes nodes = context_.built().task_nodes[static_cast<std::size_t>(task)];
-    std::erase_if(retired_nodes_, [&](graph::VertexId v) { return v >= nodes.start && v < nodes.end; });
-    context_.renew_detached_nodes(task);
+    if (const auto at = std::find(order_.begin(), end, task); at != end) {
+      order_.erase(at);
+      order_.insert(order_.begin() + static_cast<std::ptrdiff_t>(--committed_), task);
+    }
+    if (carrier_[task] >= 0) {
+      // Planned from where its payload stands (continue_from above).
+    } else if (context_.carrier_of(task) >= 0) {
+      // Its payload went on once and is not picked up now: from its start afresh.
+      context_.start_afresh(task);
+      done_[task].clear();
+    } else {
+      // Its nodes again, those it was planned with.
+      const search::TaskNodes nodes = context_.built().task_nodes[static_cast<std::size_t>(task)];
+      std::erase_if(retired_nodes_, [&](graph::VertexId v) { return v >= nodes.start && v < nodes.end; });
+      context_.renew_detached_nodes(task);
+    }
     plan_.tasks[task].status = Status::pending;
     plan_.tasks[task].subtasks.clear();
     plan_.tasks[task].message = "task '" + plan_.queried[task].name + "': planned again";
@@ -244,6 +287,41 @@ void Session::stand_for_good(int robot, double t) {
     context_.scheduler().set_immovable(static_cast<int>(r), unavailable_[r] != 0);
   context_.scheduler().restore(live);
   checkpoints_ = {std::move(live)};
+}
+
+double Session::done_cost(int task) const {
+  double cost = 0.0;
+  for (const auto& s : done_[static_cast<std::size_t>(task)]) cost += s.duration + (s.handoff ? s.handoff->cost : 0.0);
+  return cost;
+}
+
+void Session::unmerge_done(TaskPlan& plan) const {
+  const double before = done_cost(plan.task);
+  if (before == 0.0 || plan.subtasks.empty()) return;
+  plan.cost -= before;
+  plan.roadmap_cost -= before;
+  if (plan.planned_cost) *plan.planned_cost -= before;
+}
+
+void Session::merge_done(TaskPlan& plan) const {
+  const auto& done = done_[static_cast<std::size_t>(plan.task)];
+  if (done.empty() || plan.subtasks.empty()) return;
+  // The carrier's part so far and its part from where it stood are one part.
+  std::vector<search::Subtask> merged(done.begin(), done.end());
+  search::Subtask& joined = merged.back();
+  const search::Subtask& first = plan.subtasks.front();
+  const double before = done_cost(plan.task);  // what was carried so far
+  if (first.planned_duration) joined.planned_duration = joined.duration + *first.planned_duration;
+  joined.duration += first.duration;
+  joined.vertices.insert(joined.vertices.end(), first.vertices.begin() + 1, first.vertices.end());
+  joined.path.insert(joined.path.end(), first.path.begin() + 1, first.path.end());
+  joined.handoff = first.handoff;
+  joined.carrier = -1;
+  merged.insert(merged.end(), plan.subtasks.begin() + 1, plan.subtasks.end());
+  plan.subtasks = std::move(merged);
+  plan.cost += before;
+  plan.roadmap_cost += before;
+  if (plan.planned_cost) *plan.planned_cost += before;
 }
 
 const PlanResult& Session::replan_after(const char* cause, std::chrono::steady_clock::time_point t0,

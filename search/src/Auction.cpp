@@ -56,6 +56,8 @@ AuctionOutcome run_auction(graph::Roadmap& roadmap, std::vector<Subtask>& subtas
     for (std::size_t r = 0; r < fleet.type.size(); ++r) {
       if (fleet.type[r] != s.type || static_cast<int>(r) == previous) continue;
       if (!fleet.excluded.empty() && fleet.excluded[r]) continue;
+      const bool reserved = !fleet.reserved.empty() && fleet.reserved[r];
+      if (s.carrier >= 0 ? s.carrier != static_cast<int>(r) : reserved) continue;
       waiting.push_back(static_cast<int>(r));
       at_vertex[at[r]].push_back(static_cast<int>(r));
     }

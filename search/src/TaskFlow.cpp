@@ -211,6 +211,7 @@ TaskFlow plan_task_flow(graph::Roadmap& roadmap, const TaskFlowQuery& query, Fle
       return flow;
     }
     std::vector<Subtask> subtasks = decompose(roadmap, path);
+    if (query.first_carrier >= 0) subtasks.front().carrier = query.first_carrier;
     if (query.spaces) {
       // Before the auction, so that it weighs the paths the robots will drive.
       t0 = Clock::now();

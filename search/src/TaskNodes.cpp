@@ -28,14 +28,18 @@ std::vector<geometry::Pose2> poses_near(const geometry::FreeSpace& space, const 
 
 }  // namespace
 
-TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
-                         const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
-                         const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k, core::Rng& rng) {
+namespace {
+
+// The task's nodes; with `from`, the start joins that vertex alone.
+TaskNodes add_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task, graph::VertexId from,
+                    const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
+                    const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k, core::Rng& rng) {
   TaskNodes nodes;
   graph::VertexData data;
   data.task = task_index;
   data.role = graph::VertexRole::task_start;
   data.pose = {task.start.x(), task.start.y(), 0.0};
+  if (from != graph::kNone) data.pose = {roadmap.vertex(from).pose.x, roadmap.vertex(from).pose.y, 0.0};
   nodes.start = roadmap.add_vertex(data);
   data.role = graph::VertexRole::task_goal;
   data.pose = {task.goal.x(), task.goal.y(), 0.0};
@@ -44,8 +48,13 @@ TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario
   graph::EdgeData task_edge;
   task_edge.kind = graph::EdgeKind::task;
   task_edge.weight = 0.0;
+  if (from != graph::kNone) {
+    nodes.start_types.push_back(roadmap.vertex(from).layer);
+    roadmap.add_edge(nodes.start, from, task_edge);
+  }
   for (std::size_t t = 0; t < types.size(); ++t) {
     for (const bool at_start : {true, false}) {
+      if (at_start && from != graph::kNone) continue;
       const auto poses = poses_near(spaces[t], at_start ? task.start : task.goal, task.radius, rng);
       if (!poses.empty()) (at_start ? nodes.start_types : nodes.goal_types).push_back(static_cast<int>(t));
       for (const auto& pose : poses) {
@@ -63,6 +72,22 @@ TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario
   }
   nodes.end = static_cast<graph::VertexId>(roadmap.num_vertices());
   return nodes;
+}
+
+}  // namespace
+
+TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario::Task& task,
+                         const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
+                         const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k, core::Rng& rng) {
+  return add_nodes(roadmap, task_index, task, graph::kNone, types, spaces, layers, k, rng);
+}
+
+TaskNodes add_continuation_nodes(graph::Roadmap& roadmap, int task_index, graph::VertexId from,
+                                 const scenario::Task& task, const std::vector<geometry::AgentType>& types,
+                                 const std::vector<geometry::FreeSpace>& spaces,
+                                 const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,
+                                 core::Rng& rng) {
+  return add_nodes(roadmap, task_index, task, from, types, spaces, layers, k, rng);
 }
 
 }  // namespace itplan::search

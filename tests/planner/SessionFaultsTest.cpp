@@ -99,6 +99,59 @@ TEST(SessionFaults, ABegunTaskWhosePayloadNoRobotTookYetIsPlannedAgainWithAnothe
   expect_checked(online, session.history());
 }
 
+// On the harbour, "east" goes truck1 -> boat2 -> truck3 (hand-offs at docks 2
+// and 3); truck2 is the other truck on the east bank.
+TEST(SessionFaults, APayloadWhoseNextCarrierBreaksDownForGoodGoesOnWithAnother) {
+  for (const double down_at : {1.0, 52.0}) {  // before the payload is on the boat, and after
+    SCOPED_TRACE(down_at);
+    Online online(example("harbour"));
+    planner::Session& session = *online.session;
+    const planner::PlanResult first = session.add({task("east", 2, 2, 82, 2, 0.0)}, 0.0);
+    ASSERT_EQ(first.status, Status::solved) << first.tasks[0].message;
+    const auto robots = [&](const planner::PlanResult& r) {
+      std::vector<std::string> names;
+      for (const auto& s : r.tasks[0].subtasks) names.push_back(online.loaded.scenario.robots[s.robot].name);
+      return names;
+    };
+    ASSERT_EQ(robots(first), (std::vector<std::string>{"truck1", "boat2", "truck3"}));
+    const double handoff = first.schedule.events[1].time;
+    ASSERT_LT(handoff, 52.0);  // the payload is on the boat at 52 s
+    const planner::PlanResult& after = session.robot_down(online.loaded.scenario.robot_index("truck3"), down_at, {});
+    ASSERT_EQ(after.tasks[0].status, Status::solved) << after.tasks[0].message;
+    EXPECT_EQ(robots(after), (std::vector<std::string>{"truck1", "boat2", "truck2"}));
+    // What was carried stays as it was; one pickup, two hand-offs, one dropoff.
+    std::vector<EventKind> kinds;
+    for (const auto& e : after.schedule.events) kinds.push_back(e.kind);
+    EXPECT_EQ(kinds,
+              (std::vector<EventKind>{EventKind::pickup, EventKind::handoff, EventKind::handoff, EventKind::dropoff}));
+    EXPECT_EQ(after.schedule.events[0].time, first.schedule.events[0].time);
+    EXPECT_EQ(after.schedule.events[1].time, handoff);
+    expect_checked(online, after);
+    session.finish();
+    expect_checked(online, session.history());
+  }
+}
+
+TEST(SessionFaults, APayloadThatFindsNoWayOnWaitsWithItsRobotAndSaysSo) {
+  Online online(example("harbour"));
+  planner::Session& session = *online.session;
+  const auto index = [&](const char* name) { return online.loaded.scenario.robot_index(name); };
+  ASSERT_EQ(session.add({task("east", 2, 2, 82, 2, 0.0)}, 0.0).status, Status::solved);
+  session.robot_down(index("truck2"), 1.0, {});
+  // No truck is left on the east bank to take it from the boat.
+  const planner::PlanResult& after = session.robot_down(index("truck3"), 52.0, {});
+  EXPECT_EQ(after.tasks[0].status, Status::unscheduled);
+  EXPECT_NE(after.tasks[0].message.find("boat2"), std::string::npos) << after.tasks[0].message;
+  EXPECT_TRUE(after.tasks[0].subtasks.empty());
+  EXPECT_LT(event_time(after, 0, EventKind::pickup), 0.0);  // no events of a payload not delivered
+  EXPECT_TRUE(session.unavailable()[index("boat2")]);
+  // The boat stands with it at the dock from then on.
+  const geometry::Pose2 at = after.schedule.robots[index("boat2")].at(60.0);
+  EXPECT_EQ(after.schedule.robots[index("boat2")].at(500.0), at);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
 TEST(SessionFaults, ARobotDownForGoodHoldsUpOnlyThoseWhoseWayItBlocks) {
   // Three carts in a row along y = 30; the middle one breaks down where it stands.
   Online online(

@@ -74,6 +74,33 @@ TEST(Auction, TheBoatThatFinishesFirstWinsNearOrFar) {
   EXPECT_DOUBLE_EQ(b.outcome.finish, 85.0);
 }
 
+TEST(Auction, ASubtaskWithACarrierTakesOnlyThatRobotAndAReservedRobotNoOther) {
+  // Boat 2, far and later, is the one the payload is on: it alone may carry it.
+  graph::Roadmap r = two_lines();
+  const std::vector<geometry::FreeSpace> none;
+  graph::EdgeValidator validator(none, 0.1);
+  std::vector<search::Subtask> subtasks = flow();
+  subtasks[1].carrier = 2;
+  search::Fleet f = fleet_of({0, 5, 9}, {0.0, 0.0, 0.0});
+  ASSERT_TRUE(search::run_auction(r, subtasks, f, validator, graph::SearchAlgorithm::astar).staffed);
+  EXPECT_EQ(subtasks[1].robot, 2);
+  // Reserved, boat 1 (the nearer) bids on no subtask but its own: boat 2 wins.
+  search::Fleet g = fleet_of({0, 5, 9}, {0.0, 0.0, 0.0});
+  g.reserved = {0, 1, 0};
+  const Auctioned a = auction(g);
+  ASSERT_TRUE(a.outcome.staffed);
+  EXPECT_EQ(a.subtasks[1].robot, 2);
+  // Its carrier excluded, the subtask cannot be staffed.
+  std::vector<search::Subtask> pinned = flow();
+  pinned[1].carrier = 1;
+  search::Fleet h = fleet_of({0, 5, 9}, {0.0, 0.0, 0.0});
+  h.excluded = {0, 1, 0};
+  const search::AuctionOutcome none_left =
+      search::run_auction(r, pinned, h, validator, graph::SearchAlgorithm::astar);
+  EXPECT_FALSE(none_left.staffed);
+  EXPECT_EQ(none_left.unstaffed, 1);
+}
+
 TEST(Auction, AReceiverWaitsUntilTheHandoffPlaceIsFree) {
   search::Fleet f = fleet_of({0, 5, 9}, {0.0, 0.0, 0.0});
   std::vector<std::tuple<VertexId, int, double>> asked;

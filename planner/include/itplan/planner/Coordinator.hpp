@@ -36,6 +36,8 @@ struct CoordinatorOptions {
   // Per robot, or empty: robots that may not be given any task (an online
   // session's robots down for good).
   std::vector<char> unavailable;
+  // Per robot, or empty: robots that hold a payload already (search::Fleet::reserved).
+  std::vector<char> reserved;
 };
 
 class Coordinator {

@@ -36,6 +36,9 @@ struct CoordinatedRun {
   std::function<void(const PlanProgress&)> progress{};
   std::vector<char> unavailable{};  // per robot, or empty: robots given no task (CoordinatorOptions)
   std::vector<int> closed{};        // placements no flow of the run may hand over at
+  // Per robot, or empty: robots holding a payload that a continued task
+  // carries on (QueryContext::continue_from); they take no other task.
+  std::vector<char> reserved{};
 };
 
 struct CoordinatedOutcome {
@@ -65,6 +68,18 @@ class QueryContext {
   // Whether the task's nodes were taken out of the roadmap (detach);
   // then the next plan of it adds new ones.
   bool renew_detached_nodes(int task);
+  // The task's payload is on `robot`, standing at roadmap vertex `at` (an
+  // online session's payload whose next carrier broke down for good): its
+  // next plan goes on from there, that robot carrying the first part
+  // (search::add_continuation_nodes). Its former nodes stay until detached.
+  void continue_from(int task, int robot, graph::VertexId at);
+  // The task planned from its own start again, with new nodes.
+  void start_afresh(int task);
+  // The robot the task's payload is on when planned (continue_from); -1: none.
+  int carrier_of(int task) const {
+    const auto i = static_cast<std::size_t>(task);
+    return i < carriers_.size() && carriers_[i] ? carriers_[i]->robot : -1;
+  }
   // Takes these vertices (of task nodes no task will search or drive
   // through again) out of every search, and the detour guides that may
   // have crossed them (Roadmap::detach), and drops their edges from the
@@ -108,7 +123,12 @@ class QueryContext {
   // Held by pointer: the scheduler and the fleet's free_to_stand refer to them.
   std::unique_ptr<graph::EdgeValidator> validator_;
   std::unique_ptr<schedule::Scheduler> scheduler_;
-  long eager_checks_ = 0;  // motions check_every_motion() checked
+  struct Carrier {
+    int robot = -1;
+    graph::VertexId at = graph::kNone;
+  };
+  std::vector<std::optional<Carrier>> carriers_;  // by task: continue_from's
+  long eager_checks_ = 0;                         // motions check_every_motion() checked
 };
 
 // The result's status from its tasks': a stop (timeout or cancelled) first,

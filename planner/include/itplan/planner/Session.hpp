@@ -42,7 +42,9 @@
 // blocks stand too (planner/src/StopsForGood.hpp); it (and a robot held
 // with a payload) is given no task and gives way to no one, a closed dock
 // takes no hand-off planned while it is closed, and a payload on a robot
-// down for good is stranded.
+// down for good is stranded. A payload that waits at a dock on a robot
+// whose next carrier broke down for good goes on from there: the rest of
+// its way is planned again, that robot carrying it first.
 // Not in the paper (which plans one batch); in the spirit of lifelong
 // pickup and delivery (Ma, Li, Kumar and Koenig, AAMAS 2017).
 #pragma once
@@ -217,6 +219,16 @@ class Session {
   schedule::Schedule committed_schedule() const;
   // The task's payload is stranded on the robot, down for good since `since`.
   void strand(int task, int robot, double since);
+  // A task whose payload went on from a robot standing with it (stand_for_good):
+  // its plan from there with what was carried before, as one plan.
+  void merge_done(TaskPlan& plan) const;
+  // The costs of merge_done's plan taken back to its plan from there, and
+  // the cost of what was carried before (done_).
+  void unmerge_done(TaskPlan& plan) const;
+  double done_cost(int task) const;
+  // A task whose payload found no way on from the robot it stands on: it
+  // waits there, keeping no events, and the robot stands for good.
+  void stay_with_carrier(int task);
   // Appends a Replanning timed from t0, with the figures since `before`.
   void record(const char* cause, int added, int replanned, std::chrono::steady_clock::time_point t0,
               const PlanStats& before);
@@ -247,6 +259,11 @@ class Session {
   std::vector<double> down_since_;                 // per robot: when it last went down
   std::vector<char> unavailable_;                  // per robot
   std::vector<execution::Closure> closures_;
+  // By task, for a payload that went on from the robot it stood on
+  // (stand_for_good): the parts carried before, the last that robot's to
+  // where it stood; and that robot (-1: none).
+  std::vector<std::vector<search::Subtask>> done_;
+  std::vector<int> carrier_;
 };
 
 }  // namespace itplan::planner

@@ -5,7 +5,8 @@
 // subtask's start, waits for the payload (and the hand-off) if it is early,
 // and carries it. The earliest finish wins, then the shortest drive, then the
 // robot listed first. A robot never hands over to itself, nor bids when the
-// fleet excludes it (the coordinator's retry with other robots). A receiver's
+// fleet excludes it (the coordinator's retry with other robots); a subtask
+// with a carrier takes only that robot, and a reserved robot bids on no other. A receiver's
 // bid waits until the hand-off place is free of the motions already
 // scheduled (Fleet::free_to_stand); otherwise bids ignore the other robots'
 // motions, and the schedule accounts for them. One Dijkstra per
@@ -27,6 +28,9 @@ struct Fleet {
   std::vector<double> free_at;      // per robot: from when
   std::vector<double> speed;        // per robot: its type's speed, for the bidding heuristic
   std::vector<char> excluded;       // per robot, or empty: robots that may not bid
+  // Per robot, or empty: robots that hold a payload already, which bid only
+  // on the subtask that carries it on (Subtask::carrier).
+  std::vector<char> reserved;
   // The earliest time from `from` on at which the robot could stand at the
   // vertex for `stay` seconds among the motions already scheduled (a hand-off
   // place another robot holds then); empty: at once.

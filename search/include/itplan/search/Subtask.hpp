@@ -20,6 +20,9 @@ struct Handoff {
 struct Subtask {
   int type = -1;
   int robot = -1;  // set by the auction
+  // Set before the auction: the only robot that may carry it (one that holds
+  // the payload already, an online session's payload on its way); -1: any.
+  int carrier = -1;
   std::vector<graph::VertexId> vertices;
   std::vector<geometry::Pose2> path;
   double duration = 0.0;  // sum of the motion edges' weights

@@ -65,6 +65,9 @@ struct TaskFlowQuery {
   const LatticeJoins* lattice = nullptr;
   // The scenario's templates, which that message names; may be null.
   const std::vector<templates::TemplateSpec>* templates = nullptr;
+  // The robot the payload is on already (its nodes from add_continuation_nodes),
+  // which alone may carry the first subtask; -1: none.
+  int first_carrier = -1;
 };
 
 // An upper bound on how fast a payload can travel over the combined roadmap:

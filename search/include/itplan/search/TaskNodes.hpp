@@ -28,4 +28,14 @@ TaskNodes add_task_nodes(graph::Roadmap& roadmap, int task_index, const scenario
                          const std::vector<geometry::AgentType>& types, const std::vector<geometry::FreeSpace>& spaces,
                          const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k, core::Rng& rng);
 
+// The same for a payload already on a robot that stands at roadmap vertex
+// `from` (an online session's payload whose next carrier broke down): the
+// start node joins that vertex alone, so that the flow goes on from there
+// in its layer; the goal's nodes as add_task_nodes adds them.
+TaskNodes add_continuation_nodes(graph::Roadmap& roadmap, int task_index, graph::VertexId from,
+                                 const scenario::Task& task, const std::vector<geometry::AgentType>& types,
+                                 const std::vector<geometry::FreeSpace>& spaces,
+                                 const std::vector<std::unique_ptr<graph::LayerIndex>>& layers, std::size_t k,
+                                 core::Rng& rng);
+
 }  // namespace itplan::search
