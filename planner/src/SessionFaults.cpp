@@ -10,6 +10,8 @@
 #include <itplan/core/Numbers.hpp>
 #include <itplan/execution/ExecutionGraph.hpp>
 #include <itplan/execution/Executor.hpp>
+#include <itplan/geometry/Motion.hpp>
+#include <itplan/search/PathSmoothing.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -166,9 +168,49 @@ void Session::stand_for_good(int robot, double t) {
   const schedule::Schedule full = committed_schedule();
   std::vector<double> broken(live.trajectories.size(), kInf);
   broken[robot] = t;
-  std::vector<double> stops = detail::stops_for_good(full, movers(), context_.scheduler().time_step(), broken);
-  // A hand-off under way stands its robots at the dock: the same poses from now on.
-  for (double& stop : stops) stop = std::isfinite(stop) ? std::max(stop, t) : stop;
+  // Roadmap vertices by layer and pose: where a robot that stands may work on from.
+  const graph::Roadmap& roadmap = context_.built().combined.roadmap;
+  std::map<std::tuple<int, double, double, double>, graph::VertexId> vertices;
+  for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v) {
+    const graph::VertexData& d = roadmap.vertex(v);
+    if (d.layer >= 0 && !roadmap.detached(v))
+      vertices.emplace(std::make_tuple(d.layer, d.pose.x, d.pose.y, d.pose.theta), v);
+  }
+  const auto vertex_of = [&](int r, const geometry::Pose2& p) {
+    const auto it = vertices.find({types[r], p.x, p.y, p.theta});
+    return it == vertices.end() ? graph::kNone : it->second;
+  };
+  const auto stands_from = [&] {
+    std::vector<double> stops = detail::stops_for_good(full, movers(), context_.scheduler().time_step(), broken);
+    // A hand-off under way stands its robots at the dock: the same poses from now on.
+    for (double& stop : stops) stop = std::isfinite(stop) ? std::max(stop, t) : stop;
+    return stops;
+  };
+  std::vector<double> stops = stands_from();
+  // A robot held up between roadmap poses stands at the last it passed (from
+  // the clock on) instead, so that it can work on or its payload go on from
+  // there; standing earlier, it may be in others' way: again to a fixed point.
+  for (bool snapped = true; snapped;) {
+    snapped = false;
+    for (std::size_t r = 0; r < stops.size(); ++r) {
+      if (!std::isfinite(stops[r]) || static_cast<int>(r) == robot) continue;
+      const int rr = static_cast<int>(r);
+      if (vertex_of(rr, full.robots[r].at(stops[r])) != graph::kNone) continue;
+      const auto& points = full.robots[r].points();
+      for (auto q = points.rbegin(); q != points.rend(); ++q) {
+        if (q->t >= stops[r]) continue;
+        if (q->t < t) break;
+        if (vertex_of(rr, q->pose) == graph::kNone) continue;
+        broken[r] = q->t;
+        snapped = true;
+        break;
+      }
+    }
+    if (snapped) {
+      for (std::size_t r = 0; r < stops.size(); ++r) broken[r] = std::min(broken[r], stops[r]);
+      stops = stands_from();
+    }
+  }
   for (std::size_t r = 0; r < stops.size(); ++r)
     if (std::isfinite(stops[r])) live.trajectories[r] = live.trajectories[r].until(stops[r]);
   // Each committed payload's events up to the first that no longer happens.
@@ -188,13 +230,7 @@ void Session::stand_for_good(int robot, double t) {
     delivered[e.task] = e.kind == schedule::EventKind::dropoff;
   }
   // A robot held where it stands at a roadmap pose, the vertex; kNone else.
-  const graph::Roadmap& roadmap = context_.built().combined.roadmap;
-  const auto vertex_at = [&](std::size_t r) {
-    const geometry::Pose2 at = live.trajectories[r].end_pose();
-    for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v)
-      if (roadmap.vertex(v).layer == types[r] && roadmap.vertex(v).pose == at && !roadmap.detached(v)) return v;
-    return graph::kNone;
-  };
+  const auto vertex_at = [&](std::size_t r) { return vertex_of(static_cast<int>(r), live.trajectories[r].end_pose()); };
   // A payload on a robot that stands where its part ends (at the dock, its
   // next carrier down or held up) goes on from there: planned again, that
   // robot carrying it first.
@@ -207,7 +243,8 @@ void Session::stand_for_good(int robot, double t) {
     const auto m = static_cast<std::size_t>(handoffs[task]);
     if (m >= subtasks.size() || subtasks[m].robot != h || subtasks[m].vertices.empty()) continue;
     const graph::VertexId there = vertex_at(static_cast<std::size_t>(h));
-    if (there == graph::kNone || subtasks[m].vertices.back() != there) continue;
+    const auto& way = subtasks[m].vertices;
+    if (there == graph::kNone || std::find(way.begin(), way.end(), there) == way.end()) continue;
     from[task] = there;
   }
   // A payload not delivered keeps no events (as in an executed history,
@@ -229,6 +266,7 @@ void Session::stand_for_good(int robot, double t) {
       auto& done = done_[task];
       done.assign(plan.subtasks.begin(), plan.subtasks.begin() + handoffs[task] + 1);
       done.back().handoff.reset();
+      cut_at(done.back(), from[task]);
       carrier_[task] = h;
       context_.continue_from(static_cast<int>(task), h, from[task]);
       again.push_back(static_cast<int>(task));
@@ -287,6 +325,23 @@ void Session::stand_for_good(int robot, double t) {
     context_.scheduler().set_immovable(static_cast<int>(r), unavailable_[r] != 0);
   context_.scheduler().restore(live);
   checkpoints_ = {std::move(live)};
+}
+
+void Session::cut_at(search::Subtask& part, graph::VertexId at) const {
+  auto& way = part.vertices;
+  const auto last = std::find(way.rbegin(), way.rend(), at);
+  if (last == way.rbegin()) return;  // it stands where its part ends: as it was
+  way.erase(last.base(), way.end());
+  const BuiltRoadmap& b = context_.built();
+  const geometry::AgentType& type = b.scenario.agent_types[part.type];
+  part.duration = 0.0;
+  for (std::size_t i = 1; i < way.size(); ++i)
+    part.duration += geometry::motion_duration(type, b.combined.roadmap.vertex(way[i - 1]).pose,
+                                               b.combined.roadmap.vertex(way[i]).pose);
+  part.planned_duration.reset();
+  std::vector<search::Subtask> one{part};
+  search::write_subtask_paths(b.combined.roadmap, one, b.spaces, b.scenario.planner.prm.resolution);
+  part = std::move(one.front());
 }
 
 double Session::done_cost(int task) const {

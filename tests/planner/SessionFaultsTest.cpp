@@ -132,6 +132,43 @@ TEST(SessionFaults, APayloadWhoseNextCarrierBreaksDownForGoodGoesOnWithAnother) 
   }
 }
 
+TEST(SessionFaults, APayloadWhoseCarrierIsHeldUpOnItsWayGoesOnFromWhereItStands) {
+  // "west" goes truck2 -> boat2 -> truck1; truck3 down for good at 110 s
+  // stands in truck2's way to its dock while truck2 carries the payload.
+  Online online(example("harbour"));
+  planner::Session& session = *online.session;
+  const auto index = [&](const char* name) { return online.loaded.scenario.robot_index(name); };
+  const planner::PlanResult first = session.add(
+      {task("east", 2, 2, 82, 2, 0.0), task("west", 95, 14, 5, 14, 0.0), task("north", 5, 50, 95, 45, 0.0)}, 0.0);
+  ASSERT_EQ(first.status, Status::solved);
+  const auto robots = [&](const planner::PlanResult& r, int k) {
+    std::vector<std::string> names;
+    for (const auto& s : r.tasks[k].subtasks) names.push_back(online.loaded.scenario.robots[s.robot].name);
+    return names;
+  };
+  ASSERT_EQ(robots(first, 1), (std::vector<std::string>{"truck2", "boat2", "truck1"}));
+  const double pickup = event_time(first, 1, EventKind::pickup);
+  ASSERT_LT(pickup, 110.0);
+  const planner::PlanResult& after = session.robot_down(index("truck3"), 110.0, {});
+  ASSERT_EQ(after.tasks[1].status, Status::solved) << after.tasks[1].message;
+  EXPECT_EQ(robots(after, 1), (std::vector<std::string>{"truck2", "boat1", "truck1"}));
+  EXPECT_EQ(event_time(after, 1, EventKind::pickup), pickup);
+  // Truck2 carried it as planned until the clock, and hands it over at another dock.
+  const int truck2 = index("truck2");
+  EXPECT_EQ(after.schedule.robots[truck2].at(110.0), first.schedule.robots[truck2].at(110.0));
+  EXPECT_NE(after.tasks[1].subtasks[0].handoff->placement, first.tasks[1].subtasks[0].handoff->placement);
+  // It carried it to a roadmap pose of its way, and on from there.
+  const auto& was = first.tasks[1].subtasks[0].vertices;
+  const auto& now = after.tasks[1].subtasks[0].vertices;
+  std::size_t same = 0;
+  while (same < was.size() && same < now.size() && was[same] == now[same]) ++same;
+  EXPECT_GE(same, 1u);
+  EXPECT_LT(same, was.size());
+  expect_checked(online, after);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
 TEST(SessionFaults, APayloadThatFindsNoWayOnWaitsWithItsRobotAndSaysSo) {
   Online online(example("harbour"));
   planner::Session& session = *online.session;

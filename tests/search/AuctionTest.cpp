@@ -95,8 +95,7 @@ TEST(Auction, ASubtaskWithACarrierTakesOnlyThatRobotAndAReservedRobotNoOther) {
   pinned[1].carrier = 1;
   search::Fleet h = fleet_of({0, 5, 9}, {0.0, 0.0, 0.0});
   h.excluded = {0, 1, 0};
-  const search::AuctionOutcome none_left =
-      search::run_auction(r, pinned, h, validator, graph::SearchAlgorithm::astar);
+  const search::AuctionOutcome none_left = search::run_auction(r, pinned, h, validator, graph::SearchAlgorithm::astar);
   EXPECT_FALSE(none_left.staffed);
   EXPECT_EQ(none_left.unstaffed, 1);
 }

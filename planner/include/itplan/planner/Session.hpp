@@ -225,6 +225,8 @@ class Session {
   // The costs of merge_done's plan taken back to its plan from there, and
   // the cost of what was carried before (done_).
   void unmerge_done(TaskPlan& plan) const;
+  // A part cut where its robot stands, at `at` on its way (the last time it passes there).
+  void cut_at(search::Subtask& part, graph::VertexId at) const;
   double done_cost(int task) const;
   // A task whose payload found no way on from the robot it stands on: it
   // waits there, keeping no events, and the robot stands for good.
