@@ -111,6 +111,7 @@ std::string executed_plan_json(const std::string& plan_text, const scenario::Sce
     stranded = stranded || u.stranded;
   }
   if (!run.undelivered.empty()) plan["status"] = stranded ? "stranded" : "unscheduled";
+  if (!run.faults.empty()) plan["faults"] = detail::faults_json(s, run.faults);
   plan["execution"] = execution_json(s, graph, &run);
   return detail::plan_text(plan);
 }

@@ -9,6 +9,7 @@
 
 #include <cctype>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -73,6 +74,22 @@ std::string collapse_number_lists(const std::string& text) {
 namespace detail {
 
 std::string plan_text(const json& plan) { return collapse_number_lists(plan.dump(2)) + "\n"; }
+
+json faults_json(const scenario::Scenario& s, const std::vector<execution::FaultRecord>& faults) {
+  json out = json::array();
+  for (const auto& f : faults) {
+    json entry = {{"kind", execution::to_string(f.kind)}};
+    if (f.kind == execution::FaultKind::closure)
+      entry["placement"] = f.placement;
+    else
+      entry["robot"] = s.robots.at(static_cast<std::size_t>(f.robot)).name;
+    entry["start"] = f.start;
+    entry["end"] = std::isfinite(f.end) ? json(f.end) : json(nullptr);
+    if (f.kind != execution::FaultKind::closure) entry["at"] = {f.where.x, f.where.y, f.where.theta};
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
 
 json schedule_json(const scenario::Scenario& s, const schedule::Schedule& schedule,
                    const std::vector<std::string>& task_names) {
@@ -180,6 +197,7 @@ std::string plan_json(const scenario::Scenario& s, const planner::PlanResult& re
                {"schedule", detail::schedule_json(s, result.schedule, names)},
                {"warnings", warnings},
                {"stats", stats}};
+  if (!result.faults.empty()) plan["faults"] = detail::faults_json(s, result.faults);
   return detail::plan_text(plan);
 }
 

@@ -170,13 +170,16 @@ void Session::stand_for_good(int robot, double t) {
   broken[robot] = t;
   // Roadmap vertices by layer and pose: where a robot that stands may work on from.
   const graph::Roadmap& roadmap = context_.built().combined.roadmap;
+  // Made when first asked (4 ms at 250 robots): most breakdowns hold no one else up.
   std::map<std::tuple<int, double, double, double>, graph::VertexId> vertices;
-  for (graph::VertexId v = 0; v < roadmap.num_vertices(); ++v) {
-    const graph::VertexData& d = roadmap.vertex(v);
-    if (d.layer >= 0 && !roadmap.detached(v))
-      vertices.emplace(std::make_tuple(d.layer, d.pose.x, d.pose.y, d.pose.theta), v);
-  }
+  bool made = false;
   const auto vertex_of = [&](int r, const geometry::Pose2& p) {
+    for (graph::VertexId v = 0; !made && v < roadmap.num_vertices(); ++v) {
+      const graph::VertexData& d = roadmap.vertex(v);
+      if (d.layer >= 0 && !roadmap.detached(v))
+        vertices.emplace(std::make_tuple(d.layer, d.pose.x, d.pose.y, d.pose.theta), v);
+    }
+    made = true;
     const auto it = vertices.find({types[r], p.x, p.y, p.theta});
     return it == vertices.end() ? graph::kNone : it->second;
   };
@@ -413,6 +416,7 @@ const PlanResult& Session::report(int robot, double t, const geometry::Pose2& po
   execution::Faults faults;
   faults.breakdowns.push_back({robot, *tau, t - *tau});
   apply(std::move(faults), *tau);
+  plan_.faults.push_back({robot, execution::FaultKind::delay, *tau, t, pose, -1});
   return replan_after("report", t0, stop);
 }
 
@@ -428,6 +432,8 @@ const PlanResult& Session::robot_down(int robot, double t, std::optional<double>
     throw UsageError("Session::robot_down: robot " + context_.robot_names()[robot] + " is down already");
   const auto t0 = std::chrono::steady_clock::now();
   commit(t);
+  plan_.faults.push_back({robot, execution::FaultKind::breakdown, t, until.value_or(kInf),
+                          checkpoints_.front().trajectories[robot].at(t), -1});
   if (until) {
     execution::Faults faults;
     faults.breakdowns.push_back({robot, t, *until - t});
@@ -478,6 +484,11 @@ const PlanResult& Session::robot_up(int robot, double t, const core::StopConditi
       std::all_of(p.begin(), p.end(), [&](const schedule::TimedPose& q) { return q.t <= t || q.pose == mine.at(t); });
   if (idle_after && mine.end_time() > t) mine = mine.until(t);
   down_until_[robot].reset();
+  for (auto f = plan_.faults.rbegin(); f != plan_.faults.rend(); ++f)
+    if (f->robot == robot && f->kind == execution::FaultKind::breakdown) {
+      f->end = std::min(f->end, t);  // up again from t
+      break;
+    }
   unavailable_[robot] = 0;
   context_.scheduler().set_immovable(robot, false);
   context_.scheduler().restore(live);
@@ -498,6 +509,7 @@ const PlanResult& Session::close(int placement, double from, double until, const
   commit(clock_);
   from = std::max(from, clock_);
   closures_.push_back({placement, from, until});
+  plan_.faults.push_back({-1, execution::FaultKind::closure, from, until, {}, placement});
   // Flows kept to plan tasks again with may hand over there: searched afresh.
   for (std::size_t k = committed_; k < order_.size(); ++k) {
     auto& flow = flows_[order_[k]];

@@ -4,7 +4,9 @@ started on 127.0.0.1 (a free port, stopped by SIGTERM, all bounded in
 time), given two payloads by Python's urllib and its clock moved; then
 headless Chromium opens http://127.0.0.1:PORT/ and the screenshot's pixels
 must show every robot where GET /robots says it is at the clock, and, after
-the clock moves again, the page follows it to the new poses.
+the clock moves again, the page follows it to the new poses. Then a robot
+is reported down for good and a dock closed: the page marks both in red
+where they are, as it did not before.
 
 Usage: check_serve_viewer.py ITPLAN CHROMIUM SCENARIO WORKDIR
 """
@@ -59,6 +61,35 @@ def check_at_clock(driver, base, bounds, workdir, tag):
     return problems, robots
 
 
+FAULT_RED = (0xd0, 0x00, 0x00)
+
+
+def red_pixels(image, centre, half):
+    """Pixels of the viewer's fault red (within 20 a channel) in the square of side 2 * half round `centre`."""
+    u0, v0 = int(round(centre[0])), int(round(centre[1]))
+    count = 0
+    for u in range(max(0, u0 - half), min(image.width, u0 + half + 1)):
+        for v in range(max(0, v0 - half), min(image.height, v0 + half + 1)):
+            count += all(abs(p - c) <= 20 for p, c in zip(image.getpixel((u, v))[:3], FAULT_RED))
+    return count
+
+
+def marks(driver, base, bounds, workdir, tag, robot, dock):
+    """Red pixels round the robot and round the dock as the live page draws them, and the robot's label."""
+    scene = scene_of(request(base + "/"))
+    clock = json.loads(request(base + "/version"))["clock"]
+    pose = next(r["pose"] for r in json.loads(request(f"{base}/robots?t={clock}"))["robots"] if r["robot"] == robot)
+    page = Page(driver, base + "/", (1400, 900))
+    time.sleep(1.5)
+    image = page.screenshot(os.path.join(workdir, f"{tag}.png"))
+    px, scale = page.map_to_screen(bounds)
+    kind = next(scene["types"][r["type"]] for r in scene["robots"] if r["name"] == robot)
+    half = int(kind["radius"] * max(scale, 14 / kind["radius"])) + 20
+    label = page.js("return [...document.querySelectorAll('.live-label')].map((e) => e.textContent)"
+                    ".find((text) => text.startsWith(arguments[0]))", robot)
+    return red_pixels(image, px(*pose[:2]), half), red_pixels(image, px(*dock[:2]), 20), label
+
+
 def main():
     exe, chromium, scenario, workdir = sys.argv[1:5]
     os.makedirs(workdir, exist_ok=True)
@@ -78,13 +109,27 @@ def main():
         problems += more
         moved = [a["robot"] for a, b in zip(first, second) if a["pose"][:2] != b["pose"][:2]]
         assert moved, "no robot moved between 18 s and 40 s: the check would not see a stale page"
+        dock = json.loads(request(base + "/plan"))["placements"][0]["pose"]
+        before = marks(driver, base, bounds, workdir, "before-faults", "boat1", dock)
+        request(base + "/robots/boat1/down", {"t": 40})
+        request(base + "/placements/0/close", {"from": 40, "until": 400})
+        after = marks(driver, base, bounds, workdir, "after-faults", "boat1", dock)
+        if before[0] > 5 or before[1] > 5:
+            problems.append(f"red round boat1 or dock 0 before any fault: {before[0]} and {before[1]} pixels")
+        if after[0] < 40:
+            problems.append(f"boat1, down for good, has {after[0]} red pixels round it (expected a red ring)")
+        if after[1] < 20:
+            problems.append(f"dock 0, closed, has {after[1]} red pixels on it (expected a red no-entry sign)")
+        if after[2] != "boat1 (down for good)":
+            problems.append(f"boat1's label reads {after[2]!r}, expected 'boat1 (down for good)'")
     finally:
         driver.quit()
         service.send_signal(signal.SIGTERM)
         status = service.wait(timeout=20)
     assert status == 0, f"SIGTERM should stop the service cleanly, exit {status}"
     assert not problems, "\n".join(problems)
-    print("live viewer ok: robots where GET /robots has them at 18 s and 40 s; moved:", ", ".join(moved))
+    print("live viewer ok: robots where GET /robots has them at 18 s and 40 s; moved:", ", ".join(moved),
+          f"; red round boat1 down {after[0]} px (before {before[0]}), on dock 0 closed {after[1]} px (before {before[1]})")
 
 
 if __name__ == "__main__":

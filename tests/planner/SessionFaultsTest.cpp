@@ -316,6 +316,40 @@ TEST(SessionFaults, ARobotUpAgainTakesTasks) {
   expect_checked(online, session.history());
 }
 
+TEST(SessionFaults, WhatTheSessionIsToldIsInPlanJsonInTheOrderTold) {
+  Online online(example("harbour"));
+  planner::Session& session = *online.session;
+  const auto index = [&](const char* name) { return online.loaded.scenario.robot_index(name); };
+  const planner::PlanResult& first = session.add({task("east", 2, 2, 82, 2, 0.0)}, 0.0);
+  EXPECT_FALSE(online.json(first).contains("faults"));  // nothing told: as before
+  const geometry::Pose2 at = first.schedule.robots[index("truck1")].at(5.0);
+  session.report(index("truck1"), 15.0, at);  // where it was to be at 5 s
+  session.robot_down(index("truck2"), 20.0, 50.0);
+  session.close(1, 30.0, 60.0);
+  session.robot_down(index("boat1"), 25.0, std::nullopt);
+  session.robot_up(index("truck2"), 40.0);
+  const nlohmann::json faults = online.json(session.plan())["faults"];
+  ASSERT_EQ(faults.size(), 4u) << faults.dump();
+  EXPECT_EQ(faults[0]["kind"], "delay");
+  EXPECT_EQ(faults[0]["robot"], "truck1");
+  EXPECT_NEAR(faults[0]["start"].get<double>(), 5.0, 0.05);
+  EXPECT_EQ(faults[0]["end"], 15.0);
+  EXPECT_EQ(faults[0]["at"][0], at.x);
+  EXPECT_EQ(faults[1]["kind"], "breakdown");
+  EXPECT_EQ(faults[1]["robot"], "truck2");
+  EXPECT_EQ(faults[1]["end"], 40.0);  // up again before its 50 s
+  EXPECT_EQ(faults[2]["kind"], "closure");
+  EXPECT_EQ(faults[2]["placement"], 1);
+  EXPECT_FALSE(faults[2].contains("robot"));
+  EXPECT_EQ(faults[2]["start"], 30.0);
+  EXPECT_EQ(faults[2]["end"], 60.0);
+  EXPECT_EQ(faults[3]["robot"], "boat1");
+  EXPECT_TRUE(faults[3]["end"].is_null());  // for good
+  session.finish();
+  EXPECT_EQ(online.json(session.history())["faults"], faults);
+  expect_checked(online, session.history());
+}
+
 TEST(SessionFaults, BadReportsChangeNothing) {
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;

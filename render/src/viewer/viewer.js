@@ -2,7 +2,8 @@
 // time t over the map, which fits the window and zooms and pans; a slider,
 // play and pause at a chosen speed, a timeline strip with the hand-offs,
 // the events (click one to go to it), a robot to follow, and details of a
-// robot under the pointer. #t=SECONDS follows the slider.
+// robot under the pointer, robots down or late and placements closed
+// (plan.faults). #t=SECONDS follows the slider.
 // Data: #plan (plan.json as written) and #scene (the map's frame, footprints, colours).
 (function () {
   "use strict";
@@ -91,10 +92,62 @@
     const bow = element("polygon", { fill: "#fff" }, g);
     const ring = element("circle", { cx: 0, cy: 0, fill: "none", stroke: "#ffb000", "stroke-width": 3,
       "vector-effect": "non-scaling-stroke", visibility: "hidden" }, g);
+    // Down (red) or late (amber): a thick ring outside the event ring (plan.faults).
+    const fault = element("circle", { cx: 0, cy: 0, fill: "none", "stroke-width": 4, class: "live-fault",
+      "vector-effect": "non-scaling-stroke", visibility: "hidden" }, g);
     const label = element("text", { class: "live-label" });
     label.textContent = r.name;
-    return { name: r.name, type, g, body, bow, ring, label, k: f.scale };
+    return { name: r.name, type, g, body, bow, ring, fault, label, k: f.scale };
   });
+
+  // What the fleet was told or what happened (plan.faults, docs/formats.md
+  // section 11): a robot down from a breakdown's start to its end (null:
+  // for good); stopped by a delay (a late report: from the time it was
+  // planned to be where it was, to the report), and late by the delays so
+  // far from then on; a placement closed from its start to its end.
+  const faults = plan.faults || [];
+  const FAULT_RED = "#d00000", LATE_AMBER = "#e08000";
+  function robot_fault(name, t) {
+    let down = null, stopped = false, late = 0;
+    for (const f of faults) {
+      if (f.robot !== name || t < f.start) continue;
+      const over = f.end !== null && t >= f.end;
+      if (f.kind === "breakdown" && !over) down = f.end === null ? "down for good" : "down";
+      if (f.kind === "delay") {
+        if (over) late += f.end - f.start; else stopped = true;
+      }
+    }
+    if (down) return { text: down, colour: FAULT_RED };
+    if (stopped) return { text: "stopped", colour: LATE_AMBER };
+    if (late > 0) return { text: `late ${late.toFixed(0)} s`, colour: LATE_AMBER };
+    return null;
+  }
+  // A closed placement: a red no-entry sign over its dock while it is closed.
+  const closures = faults.filter((f) => f.kind === "closure" && plan.placements && plan.placements[f.placement])
+    .map((f) => {
+      const g = element("g", { class: "live-closed", "data-placement": f.placement, visibility: "hidden" });
+      const disc = element("circle", { cx: 0, cy: 0, fill: "none", stroke: FAULT_RED, "stroke-width": 4,
+        "vector-effect": "non-scaling-stroke" }, g);
+      const bar = element("line", { stroke: FAULT_RED, "stroke-width": 4, "vector-effect": "non-scaling-stroke" }, g);
+      const label = element("text", { class: "live-label", fill: FAULT_RED });
+      label.textContent = `closed until ${f.end === null ? "further notice" : time_text(f.end, 0)}`;
+      return { f, g, disc, bar, label, at: plan.placements[f.placement].pose };
+    });
+  function draw_closures(z) {
+    for (const c of closures) {
+      const [x, y] = px(c.at[0], c.at[1]), r = 12 / z;
+      c.g.setAttribute("transform", `translate(${x},${y})`);
+      c.disc.setAttribute("r", r);
+      c.bar.setAttribute("x1", -0.7 * r);
+      c.bar.setAttribute("y1", -0.7 * r);
+      c.bar.setAttribute("x2", 0.7 * r);
+      c.bar.setAttribute("y2", 0.7 * r);
+      c.label.setAttribute("x", x + r + 4 / z);
+      c.label.setAttribute("y", y + r);
+      c.label.setAttribute("font-size", 12 / z);
+      c.label.setAttribute("stroke-width", 3 / z);
+    }
+  }
 
   function draw_shapes(z) {
     // Drawn larger than they are, robots meeting at a hand-off overlap: the
@@ -116,9 +169,11 @@
       const n = 5 / z, w = 3 / z;
       r.bow.setAttribute("points", `${front},0 ${front - n},${-w} ${front - n},${w}`);
       r.ring.setAttribute("r", r.type.radius * k + 6 / z);
+      r.fault.setAttribute("r", r.type.radius * k + 11 / z);
       r.label.setAttribute("font-size", 12 / z);
       r.label.setAttribute("stroke-width", 3 / z);
     }
+    draw_closures(z);
     // The payload: a diamond 8 px across on whoever holds it.
     for (const p of payloads) p.d.setAttribute("d", `M0,${-4 / z} L${4 / z},0 L0,${4 / z} L${-4 / z},0 Z`);
   }
@@ -221,9 +276,16 @@
       const [x, y] = px(p[0], p[1]);
       r.g.setAttribute("transform", `translate(${x},${y}) rotate(${(-p[2] * 180) / Math.PI})`);
       r.ring.setAttribute("visibility", "hidden");
+      const fault = robot_fault(r.name, t);
+      r.fault.setAttribute("visibility", fault ? "visible" : "hidden");
+      if (fault) r.fault.setAttribute("stroke", fault.colour);
+      r.label.textContent = fault ? `${r.name} (${fault.text})` : r.name;
       r.label.setAttribute("x", x + (r.type.radius * r.k + 4 / z));
       r.label.setAttribute("y", y - (r.type.radius * r.k + 2 / z));
     }
+    for (const c of closures)
+      c.g.setAttribute("visibility", t >= c.f.start && (c.f.end === null || t < c.f.end) ? "visible" : "hidden");
+    for (const c of closures) c.label.setAttribute("visibility", c.g.getAttribute("visibility"));
     for (const p of payloads) {
       const w = payload_at(p, t);
       p.d.setAttribute("visibility", w && t >= p.release ? "visible" : "hidden");
@@ -313,6 +375,8 @@
     tip.textContent = "";
     const lines = [`${r.name} (${r.type.name})`, what, `${v.toFixed(2)} m/s`];
     if (p) lines.push(`at (${p[0].toFixed(1)}, ${p[1].toFixed(1)})`);
+    const fault = robot_fault(r.name, t);
+    if (fault) lines.splice(1, 0, fault.text);
     for (const line of lines) {
       const div = document.createElement("div");
       div.textContent = line;

@@ -30,21 +30,6 @@ namespace itplan::execution {
 enum class Policy { keep, reorder };
 const char* to_string(Policy policy);
 
-enum class FaultKind { delay, breakdown, closure };
-const char* to_string(FaultKind kind);
-
-// One fault as it happened (faults.csv).
-struct FaultRecord {
-  int robot = -1;  // none for closures
-  FaultKind kind = FaultKind::delay;
-  double start = 0.0, end = 0.0;  // end infinite: for good
-  geometry::Pose2 where;          // the robot's pose
-  int placement = -1;             // closures
-};
-
-// Faults in faults.csv's order: by start, then robot (stable otherwise).
-void sort_faults(std::vector<FaultRecord>& faults);
-
 struct StepTimes {
   double start = -1.0, end = -1.0;  // actual; -1 when it never began (or never ended)
 };

@@ -3,6 +3,8 @@
 // places that close.
 #pragma once
 
+#include <itplan/geometry/Pose2.hpp>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -35,6 +37,22 @@ struct Faults {
   std::vector<Closure> closures;
   bool none() const { return !delays && breakdowns.empty() && closures.empty(); }
 };
+
+enum class FaultKind { delay, breakdown, closure };
+const char* to_string(FaultKind kind);
+
+// One fault as it happened (faults.csv), or as an online session was told it
+// (PlanResult::faults).
+struct FaultRecord {
+  int robot = -1;  // none for closures
+  FaultKind kind = FaultKind::delay;
+  double start = 0.0, end = 0.0;  // end infinite: for good
+  geometry::Pose2 where;          // the robot's pose
+  int placement = -1;             // closures
+};
+
+// Faults in faults.csv's order: by start, then robot (stable otherwise).
+void sort_faults(std::vector<FaultRecord>& faults);
 
 // Parsers of the command line's forms, throwing itplan::UsageError that
 // says what was expected: "RATE:MIN:MAX", "ROBOT@T[:DURATION]" (the robot's

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <itplan/baseline/FfrobPlanner.hpp>
+#include <itplan/execution/Faults.hpp>
 #include <itplan/planner/Status.hpp>
 #include <itplan/scenario/Task.hpp>
 #include <itplan/schedule/MakespanBound.hpp>
@@ -85,6 +86,10 @@ struct PlanResult {
   schedule::Schedule schedule;  // the solved tasks' execution
   PlanStats stats;
   std::vector<std::string> warnings;  // e.g. placements whose interaction poses are invalid
+  // What an online session was told (Session::report as a delay from the
+  // planned time to the reported one, robot_down, close), in the order
+  // told; plan.json's `faults` when any.
+  std::vector<execution::FaultRecord> faults;
 };
 
 // Marks queried tasks `from` onwards as cut short by `status` (timeout or
