@@ -36,6 +36,10 @@ Response ok(const json& body) { return {200, body.dump(-1, ' ', false, json::err
 
 json time_or_null(double t) { return t >= 0 ? json(t) : json(nullptr); }
 
+json promise_json(const Promise& p) {
+  return {{"status", p.status}, {"pickup", time_or_null(p.pickup)}, {"delivered", time_or_null(p.delivered)}};
+}
+
 std::string seconds_text(double t) { return core::number_text(t); }
 
 // A number of seconds as text, all of it ("12abc", "nan" are not).
@@ -63,7 +67,8 @@ Response busy(double waited) {
 }
 
 const char* const kRoutes =
-    "GET /plan, GET /robots?t=T, GET /version, GET /, POST /tasks, POST /advance, POST /robots/NAME/state, "
+    "GET /plan, GET /robots?t=T, GET /version, GET /changes?since=V, GET /, POST /tasks, POST /advance, POST "
+    "/robots/NAME/state, "
     "POST /robots/NAME/down, POST /robots/NAME/up, POST /placements/I/close";
 
 // "/robots/NAME/WHAT" or "/placements/I/close" as (what, target); none for another path.
@@ -126,6 +131,13 @@ void PlanningService::publish() {
   s->plan = session_.plan();
   s->plan_text = io::plan_json(s->scenario, s->plan, seed_);
   for (const auto& robot : planner_.scenario().robots) s->robot_names.push_back(robot.name);
+  // What this version moved, against the one published before; recorded
+  // with the snapshot at once, so that a reader sees both of one version.
+  std::vector<Promise> promises = promises_of(s->plan);
+  const auto before = snapshot();
+  std::vector<int> robots = before ? robots_changed(before->plan, s->plan) : std::vector<int>{};
+  const std::lock_guard<std::mutex> changes(changes_lock_);
+  changes_.record(version_, std::move(promises), std::move(robots));
   const std::lock_guard<std::mutex> guard(snapshot_lock_);
   snapshot_ = std::move(s);
 }
@@ -151,10 +163,14 @@ Response PlanningService::handle(const Request& request) {
       if (fault) return post_fault(fault->first, fault->second, request.body);
       return path == "/tasks" ? post_tasks(request.body) : post_advance(request.body);
     }
-  } else if (path == "/plan" || path == "/robots" || path == "/version" || path == "/") {
+  } else if (path == "/plan" || path == "/robots" || path == "/version" || path == "/changes" || path == "/") {
     if (get) {
       if (path == "/plan") return get_plan();
       if (path == "/version") return get_version();
+      if (path == "/changes") {
+        const auto since = request.params.find("since");
+        return get_changes(since == request.params.end() ? std::nullopt : std::optional(since->second));
+      }
       if (path == "/") return get_viewer();
       const auto t = request.params.find("t");
       return get_robots(t == request.params.end() ? std::nullopt : std::optional(t->second));
@@ -228,7 +244,7 @@ Response PlanningService::post_tasks(const std::string& body) {
   }
   ++version_;
   publish();
-  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(first)}});
+  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(first)}, {"moved", moved_answer(first)}});
 }
 
 json PlanningService::tasks_answer(int first) const {
@@ -334,7 +350,8 @@ Response PlanningService::post_fault(const std::string& what, const std::string&
   }
   ++version_;
   publish();
-  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(0)}});
+  const int tasks = static_cast<int>(session_.plan().queried.size());
+  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(0)}, {"moved", moved_answer(tasks)}});
 }
 
 Response PlanningService::post_advance(const std::string& body) {
@@ -385,6 +402,50 @@ Response PlanningService::get_robots(const std::optional<std::string>& t) const 
     robots.push_back({{"robot", s->robot_names[r]}, {"pose", {p.x, p.y, p.theta}}});
   }
   return ok({{"t", at}, {"robots", robots}});
+}
+
+json PlanningService::moved_answer(int first) const {
+  const std::lock_guard<std::mutex> guard(changes_lock_);
+  const auto& queried = session_.plan().queried;
+  json out = json::array();
+  for (const auto& [task, was] : changes_.latest()) {
+    if (task >= first || !was) continue;
+    json entry = promise_json(changes_.promises()[static_cast<std::size_t>(task)]);
+    entry["task"] = queried[static_cast<std::size_t>(task)].name;
+    entry["was"] = promise_json(*was);
+    out.push_back(std::move(entry));
+  }
+  return out;
+}
+
+Response PlanningService::get_changes(const std::optional<std::string>& since) const {
+  const std::lock_guard<std::mutex> guard(changes_lock_);  // before the snapshot's, as publish() takes them
+  const auto s = snapshot();
+  const long version = changes_.version();
+  const auto value = since ? seconds_of(*since) : std::nullopt;
+  if (!value || *value != std::floor(*value) || *value < 0 || *value > static_cast<double>(version))
+    return error_response(400, "since",
+                          "expected a version from 0 to " + std::to_string(version) + " (GET /version), found " +
+                              (since ? "'" + *since + "'" : std::string("nothing")));
+  const PlanChanges::Since changed = changes_.since(static_cast<long>(*value));
+  json answer = {
+      {"version", version}, {"since", static_cast<long>(*value)}, {"clock", clock_now(*s)}, {"reload", changed.reload}};
+  if (changed.reload) {
+    answer["message"] = "changes that old are no longer kept: GET /plan for the whole plan";
+    return ok(answer);
+  }
+  json tasks = json::array();
+  for (const auto& [task, was] : changed.tasks) {
+    json entry = promise_json(changes_.promises()[static_cast<std::size_t>(task)]);
+    entry["task"] = s->scenario.tasks.at(static_cast<std::size_t>(task)).name;
+    entry["was"] = was ? promise_json(*was) : json(nullptr);
+    tasks.push_back(std::move(entry));
+  }
+  json robots = json::array();
+  for (const int r : changed.robots) robots.push_back(s->robot_names.at(static_cast<std::size_t>(r)));
+  answer["tasks"] = std::move(tasks);
+  answer["robots"] = std::move(robots);
+  return ok(answer);
 }
 
 Response PlanningService::get_version() const {

@@ -311,6 +311,69 @@ TEST(PlanningService, RobotsReportedLateDownAndUpAndADockClosedMoveTheDeliveryAn
   EXPECT_TRUE(report.ok()) << report.str();
 }
 
+json changes_since(const Served& s, const std::string& since) {
+  const Response r = s.service->get_changes(since);
+  EXPECT_EQ(r.status, 200) << r.body;
+  return body_of(r);
+}
+
+TEST(PlanningService, APromiseThatMovesIsSaidInTheAnswerAndInTheChangesSinceAVersion) {
+  Served s;
+  const json posted = body_of(s.send("POST", "/tasks", kEast));
+  EXPECT_TRUE(posted["moved"].empty());  // a new task moved no one
+  const double planned = posted["tasks"][0]["delivered"].get<double>();
+  // truck1 down from 1 s to 31 s: east's delivery moves, and the answer says so.
+  const json down = body_of(s.send("POST", "/robots/truck1/down", R"({"t": 1, "until": 31})"));
+  ASSERT_EQ(down["moved"].size(), 1u) << down.dump();
+  EXPECT_EQ(down["moved"][0]["task"], "east");
+  EXPECT_EQ(down["moved"][0]["was"]["delivered"], planned);
+  EXPECT_NEAR(down["moved"][0]["delivered"].get<double>(), planned + 30.0, 1e-6);
+  // Versions: 1 the task, 2 the breakdown.
+  const json since1 = changes_since(s, "1");
+  EXPECT_EQ(since1["version"], 2);
+  EXPECT_FALSE(since1["reload"]);
+  ASSERT_EQ(since1["tasks"].size(), 1u);
+  EXPECT_EQ(since1["tasks"][0]["was"]["delivered"], planned);
+  EXPECT_EQ(since1["tasks"][0]["delivered"], down["moved"][0]["delivered"]);
+  EXPECT_NE(std::find(since1["robots"].begin(), since1["robots"].end(), "truck1"), since1["robots"].end());
+  // From the start the task is new (nothing was); at the latest, nothing moved.
+  const json since0 = changes_since(s, "0");
+  ASSERT_EQ(since0["tasks"].size(), 1u);
+  EXPECT_TRUE(since0["tasks"][0]["was"].is_null());
+  const json since2 = changes_since(s, "2");
+  EXPECT_TRUE(since2["tasks"].empty());
+  EXPECT_TRUE(since2["robots"].empty());
+  // A version that is not one is 400, naming `since`.
+  for (const std::optional<std::string> bad : {std::optional<std::string>("3"), std::optional<std::string>("1.5"),
+                                               std::optional<std::string>("x"), std::optional<std::string>()}) {
+    const Response r = s.service->get_changes(bad);
+    EXPECT_EQ(r.status, 400) << r.body;
+    EXPECT_EQ(body_of(r)["field"], "since") << r.body;
+  }
+  // Over the route, with the query.
+  Request r{"GET", "/changes", {{"since", "1"}}, {{"Host", "127.0.0.1:8080"}}, ""};
+  EXPECT_EQ(body_of(s.service->handle(r))["tasks"], since1["tasks"]);
+}
+
+TEST(PlanChanges, KeepsTheLatestVersionsAndForgetsWhatMovedBack) {
+  service::PlanChanges changes(2);
+  const service::Promise a{"solved", 10.0, 50.0}, b{"solved", 10.0, 80.0};
+  changes.record(0, {}, {});
+  changes.record(1, {a}, {0});
+  changes.record(2, {b}, {1});
+  changes.record(3, {a}, {});            // back as it was at 1
+  EXPECT_TRUE(changes.since(0).reload);  // version 1's change is no longer kept
+  const auto since1 = changes.since(1);
+  EXPECT_FALSE(since1.reload);
+  EXPECT_TRUE(since1.tasks.empty());  // moved and moved back
+  EXPECT_EQ(since1.robots, (std::vector<int>{1}));
+  const auto since2 = changes.since(2);
+  ASSERT_EQ(since2.tasks.size(), 1u);
+  EXPECT_EQ(*since2.tasks[0].second, b);
+  EXPECT_TRUE(changes.since(3).tasks.empty());
+  EXPECT_FALSE(changes.since(3).reload);
+}
+
 TEST(PlanningService, BadFaultReportsAreAnswered400NamingTheFieldAndChangeNothing) {
   Served s;
   ASSERT_EQ(s.send("POST", "/tasks", kEast).status, 200);

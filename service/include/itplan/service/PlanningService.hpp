@@ -6,7 +6,7 @@
 // Safe for concurrent callers. One state change (POST /tasks, POST
 // /advance) at a time holds the session, bounded in tasks and in planning
 // time; another waits for it a bounded time, then is told busy (429).
-// Reads (GET /plan, /robots, /version, /) never wait for planning: they
+// Reads (GET /plan, /robots, /version, /changes, /) never wait for planning: they
 // answer from a snapshot of the plan made once per version. A refused
 // request changes nothing.
 #pragma once
@@ -15,6 +15,7 @@
 #include <itplan/planner/Planner.hpp>
 #include <itplan/planner/Session.hpp>
 #include <itplan/service/HttpMessage.hpp>
+#include <itplan/service/PlanChanges.hpp>
 #include <itplan/service/RequestPolicy.hpp>
 
 #include <chrono>
@@ -72,6 +73,11 @@ class PlanningService {
   Response get_robots(const std::optional<std::string>& t) const;
   // GET /version: {"version": n, "clock": t}; n grows with every change of the plan.
   Response get_version() const;
+  // GET /changes?since=V: the tasks whose promise (status, pickup,
+  // delivery) moved after version V, with what it was at V, and the robots
+  // whose trajectories changed; "reload" when V is older than the versions
+  // kept (PlanChanges).
+  Response get_changes(const std::optional<std::string>& since) const;
   // GET /: the viewer of the plan as it stands, following it live.
   Response get_viewer() const;
 
@@ -92,6 +98,9 @@ class PlanningService {
   std::variant<nlohmann::json, Response> parsed_body(const std::string& body) const;
   // Each task from `first` on: its status, planned pickup and delivery, and why when not solved.
   nlohmann::json tasks_answer(int first) const;
+  // The tasks before `first` whose promise the latest version moved, each
+  // with what it was (a POST's "moved").
+  nlohmann::json moved_answer(int first) const;
   // Takes the session for a state change (waiting at most busy_wait()) and
   // catches the clock up; or the answer why not (429, 503).
   std::optional<Response> hold_session(std::unique_lock<std::timed_mutex>& guard);
@@ -107,6 +116,8 @@ class PlanningService {
   long version_ = 0;
   mutable std::mutex snapshot_lock_;
   std::shared_ptr<const Snapshot> snapshot_;
+  mutable std::mutex changes_lock_;
+  PlanChanges changes_;
 };
 
 }  // namespace itplan::service
