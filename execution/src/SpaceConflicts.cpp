@@ -39,16 +39,33 @@ struct Chunk {
   double x0, y0, x1, y1;    // the samples' box grown by the robot's reach
 };
 
+// The samples at every k h, as runs of one pose. A stretch where the robot
+// stands (before its first point, or between two points of one pose) is
+// passed at once: a session's live part begins hours into the day, and a
+// robot may wait long between motions.
 std::vector<Run> runs_of(const schedule::Trajectory& trajectory, double h) {
   std::vector<Run> runs;
+  const auto& p = trajectory.points();
   const double end = trajectory.end_time();
   const long long samples = end > 0.0 ? static_cast<long long>(std::ceil(end / h)) : 0;
+  std::size_t a = 0;  // the last point at or before the sample
   for (long long k = 0; k <= samples; ++k) {
-    const geometry::Pose2 pose = trajectory.at(static_cast<double>(k) * h);
+    const double t = static_cast<double>(k) * h;
+    const geometry::Pose2 pose = trajectory.at(t);
     if (!runs.empty() && runs.back().pose == pose)
       runs.back().hi = k;
     else
       runs.push_back({k, k, pose});
+    while (a + 1 < p.size() && p[a + 1].t <= t) ++a;
+    const double until = t < p.front().t                                  ? p.front().t
+                         : a + 1 < p.size() && p[a].pose == p[a + 1].pose ? p[a + 1].t
+                                                                          : t;
+    // Every sample before `until` is this pose (the one at it may not be: a jump).
+    const long long last = std::min(samples, static_cast<long long>(std::ceil(until / h)) - 1);
+    if (last > k) {
+      runs.back().hi = last;
+      k = last;
+    }
   }
   runs.back().hi = kForever;
   return runs;

@@ -104,7 +104,12 @@ double Session::live_from() const {
 
 void Session::apply(execution::Faults faults, double from) {
   schedule::Scheduler::Snapshot live = checkpoints_.front();
-  const schedule::Schedule full = committed_schedule();
+  // The live part alone, from where every robot's live trajectory has
+  // begun: what the session archived before it has happened, is done before
+  // `from`, and cannot wait for the fault (a day's history made each
+  // fault's graph grow with the day).
+  const schedule::Schedule full =
+      past_.events_from(schedule::Scheduler::schedule_of(checkpoints_.front()), live_from());
   const execution::ExecutionGraph graph = execution::execution_graph(full, movers(), context_.scheduler().time_step());
   // Closures told before are kept too: they move nothing that already waits for them.
   faults.closures = closures_;

@@ -68,6 +68,18 @@ bool SessionPast::move_out(double horizon, const std::vector<char>& committed,
   return true;
 }
 
+schedule::Schedule SessionPast::events_from(schedule::Schedule live, double from) const {
+  std::vector<schedule::ScheduleEvent> events;
+  for (const auto& e : events_)
+    if (e.time >= from) events.push_back(e);
+  if (events.empty()) return live;
+  events.insert(events.end(), live.events.begin(), live.events.end());
+  std::stable_sort(events.begin(), events.end(),
+                   [](const schedule::ScheduleEvent& a, const schedule::ScheduleEvent& b) { return a.time < b.time; });
+  live.events = std::move(events);
+  return live;
+}
+
 void SessionPast::retime(const std::function<double(const schedule::ScheduleEvent&)>& time_of) {
   for (auto& e : events_) e.time = time_of(e);
   std::erase_if(events_, [](const schedule::ScheduleEvent& e) { return e.time < 0.0; });

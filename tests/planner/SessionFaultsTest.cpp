@@ -350,6 +350,39 @@ TEST(SessionFaults, WhatTheSessionIsToldIsInPlanJsonInTheOrderTold) {
   expect_checked(online, session.history());
 }
 
+// A long stream with faults told through it, as a working day is: the
+// faults are executed on the live part of the schedule (what the session
+// archived has happened), and the history still checks with every payload
+// delivered.
+TEST(SessionFaults, FaultsThroughALongStreamAreExecutedOnItsLivePartAndTheHistoryChecks) {
+  Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
+  planner::Session& session = *online.session;
+  const int n = 60;
+  int told = 0;
+  for (int i = 0; i < n; ++i) {
+    const double now = 25.0 * i;
+    const double sx = 36 + (i * 37) % 59, sy = 25 + (i * 13) % 30, gx = 5 + (i * 7) % 23, gy = 5 + (i * 11) % 50;
+    session.add({task("t" + std::to_string(i), sx, sy, gx, gy, now)}, now);
+    if (i % 6 != 5) continue;
+    const int robot = (i / 6) % 3;
+    const double t = now + 3.0;
+    if (i % 12 == 5) {
+      session.robot_down(robot, t, t + 20.0);
+    } else {
+      // Where it was to be 4 s ago: 4 s late, unless it stood there anyway.
+      session.report(robot, t, session.plan().schedule.robots[robot].at(t - 4.0));
+    }
+    ++told;
+  }
+  EXPECT_EQ(told, 10);
+  EXPECT_GT(session.points_moved_out(), 0u);
+  session.finish();
+  const planner::PlanResult h = session.history();
+  EXPECT_EQ(h.status, planner::Status::solved);
+  for (int t = 0; t < n; ++t) EXPECT_GE(event_time(h, t, EventKind::dropoff), 0.0) << t;
+  expect_checked(online, h);
+}
+
 TEST(SessionFaults, BadReportsChangeNothing) {
   Online online(yard(kTwoCarts));
   planner::Session& session = *online.session;

@@ -30,6 +30,9 @@ class SessionPast {
   bool worth_moving(double horizon, const schedule::Scheduler::Snapshot& reference) const;
   // `live` (of the scheduler or a checkpoint) with the past before it.
   schedule::Schedule before(schedule::Schedule live) const;
+  // `live` with the archived events from `from` on, not the points: what is
+  // still to happen from there (an execution of the live part).
+  schedule::Schedule events_from(schedule::Schedule live, double from) const;
   // Gives the archived events the times `time_of` returns (what was to
   // come moved: a fault), dropping those it gives a time below 0 (they
   // will not happen).
