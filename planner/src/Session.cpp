@@ -121,12 +121,12 @@ void Session::advance(double now) {
   if (commit(now)) replan({});
 }
 
-bool Session::commit(double now) {
+bool Session::commit(double now, double keep_from) {
   // A task's legs begin no earlier than the clock of the replanning that
   // planned it, and are never planned before it again: the motions that
   // ended before the earliest such clock of the tasks not committed (and
   // before the clock, for the legs to come) can meet none of them.
-  double horizon = clock_;
+  double horizon = std::min(clock_, keep_from);
   for (std::size_t k = committed_; k < order_.size(); ++k) horizon = std::min(horizon, planned_at_[order_[k]]);
   context_.scheduler().forget_before(horizon);
   detach_task_nodes();

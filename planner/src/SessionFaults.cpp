@@ -415,7 +415,7 @@ const PlanResult& Session::report(int robot, double t, const geometry::Pose2& po
                      core::number_text(planned.x) + ", " + core::number_text(planned.y) + ") then; expected within " +
                      core::number_text(radius) + " m of it)");
   }
-  commit(t);
+  commit(t, *tau);  // what the lateness is executed from stays in the scheduler
   // On time, within the schedule's grid, or early (a step never begins before its planned start): nothing to do.
   if (t - *tau <= context_.scheduler().time_step()) return replan_after("report", t0, stop);
   execution::Faults faults;

@@ -363,18 +363,19 @@ TEST(SessionFaults, FaultsThroughALongStreamAreExecutedOnItsLivePartAndTheHistor
     const double now = 25.0 * i;
     const double sx = 36 + (i * 37) % 59, sy = 25 + (i * 13) % 30, gx = 5 + (i * 7) % 23, gy = 5 + (i * 11) % 50;
     session.add({task("t" + std::to_string(i), sx, sy, gx, gy, now)}, now);
-    if (i % 6 != 5) continue;
-    const int robot = (i / 6) % 3;
+    const int robot = i % 3;
     const double t = now + 3.0;
     if (i % 12 == 5) {
       session.robot_down(robot, t, t + 20.0);
     } else {
-      // Where it was to be 4 s ago: 4 s late, unless it stood there anyway.
-      session.report(robot, t, session.plan().schedule.robots[robot].at(t - 4.0));
+      // Where it was to be 20 s ago: 20 s late, unless it stood there anyway.
+      // (The clock moving to t may archive the past up to t: the report is
+      // executed from 20 s before, which must stay.)
+      session.report(robot, t, session.plan().schedule.robots[robot].at(t - 20.0));
     }
     ++told;
   }
-  EXPECT_EQ(told, 10);
+  EXPECT_EQ(told, n);
   EXPECT_GT(session.points_moved_out(), 0u);
   session.finish();
   const planner::PlanResult h = session.history();

@@ -61,6 +61,7 @@
 #include <itplan/search/Auction.hpp>
 
 #include <chrono>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -174,7 +175,9 @@ class Session {
   std::vector<char> begun(double now) const;
   // Moves the clock and commits what has begun; true when the tasks after
   // the committed ones must be scheduled again (commit_without_idle).
-  bool commit(double now);
+  // Nothing from `keep_from` on leaves the scheduler (a late report's
+  // planned time, which the fault is executed from).
+  bool commit(double now, double keep_from = std::numeric_limits<double>::infinity());
   // Commits the tasks up to `end` (of those after the committed ones) that
   // have begun, leaving the others among them (from `from` on) to be
   // planned again with the rest; false (nothing changed) when that would
