@@ -97,10 +97,9 @@ std::vector<char> Session::begun(double now) const {
     const auto& after = checkpoints_[k + 1];
     const int task = order_[committed_ + k];
     // A payload that goes on from the robot it is on is on its way.
-    begun[k] = carrier_[task] >= 0;
-    begun[k] = begun[k] || std::any_of(after.events.begin(), after.events.end(), [&](const schedule::ScheduleEvent& e) {
-                 return e.task == task && e.time <= now;
-               });
+    begun[k] = carrier_[task] >= 0 ||
+               std::any_of(after.events.begin(), after.events.end(),
+                           [&](const schedule::ScheduleEvent& e) { return e.task == task && e.time <= now; });
     for (std::size_t r = 0; r < after.trajectories.size() && !begun[k]; ++r)
       begun[k] = first_motion_after(before.trajectories[r], after.trajectories[r]) < now;
   }

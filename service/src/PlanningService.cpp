@@ -40,6 +40,14 @@ json promise_json(const Promise& p) {
   return {{"status", p.status}, {"pickup", time_or_null(p.pickup)}, {"delivered", time_or_null(p.delivered)}};
 }
 
+// A task whose promise moved: as now, and `was` (null: none, a task added since).
+json moved_json(const std::string& task, const Promise& now, const std::optional<Promise>& was) {
+  json entry = promise_json(now);
+  entry["task"] = task;
+  entry["was"] = was ? promise_json(*was) : json(nullptr);
+  return entry;
+}
+
 std::string seconds_text(double t) { return core::number_text(t); }
 
 // A number of seconds as text, all of it ("12abc", "nan" are not).
@@ -410,10 +418,8 @@ json PlanningService::moved_answer(int first) const {
   json out = json::array();
   for (const auto& [task, was] : changes_.latest()) {
     if (task >= first || !was) continue;
-    json entry = promise_json(changes_.promises()[static_cast<std::size_t>(task)]);
-    entry["task"] = queried[static_cast<std::size_t>(task)].name;
-    entry["was"] = promise_json(*was);
-    out.push_back(std::move(entry));
+    out.push_back(moved_json(queried[static_cast<std::size_t>(task)].name,
+                             changes_.promises()[static_cast<std::size_t>(task)], was));
   }
   return out;
 }
@@ -435,12 +441,9 @@ Response PlanningService::get_changes(const std::optional<std::string>& since) c
     return ok(answer);
   }
   json tasks = json::array();
-  for (const auto& [task, was] : changed.tasks) {
-    json entry = promise_json(changes_.promises()[static_cast<std::size_t>(task)]);
-    entry["task"] = s->scenario.tasks.at(static_cast<std::size_t>(task)).name;
-    entry["was"] = was ? promise_json(*was) : json(nullptr);
-    tasks.push_back(std::move(entry));
-  }
+  for (const auto& [task, was] : changed.tasks)
+    tasks.push_back(moved_json(s->scenario.tasks.at(static_cast<std::size_t>(task)).name,
+                               changes_.promises()[static_cast<std::size_t>(task)], was));
   json robots = json::array();
   for (const int r : changed.robots) robots.push_back(s->robot_names.at(static_cast<std::size_t>(r)));
   answer["tasks"] = std::move(tasks);

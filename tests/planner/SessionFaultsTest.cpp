@@ -26,6 +26,13 @@ Carry carry_of(const planner::PlanResult& plan, int task) {
   return {robot_of(plan, task), event_time(plan, task, EventKind::pickup), event_time(plan, task, EventKind::dropoff)};
 }
 
+// The names of the robots that carry the task, part by part.
+std::vector<std::string> carriers_of(const Online& online, const planner::PlanResult& plan, int task) {
+  std::vector<std::string> names;
+  for (const auto& s : plan.tasks.at(task).subtasks) names.push_back(online.loaded.scenario.robots[s.robot].name);
+  return names;
+}
+
 void expect_checked(const Online& online, const planner::PlanResult& result) {
   const CheckReport report = online.check(result);
   EXPECT_TRUE(report.ok()) << report.str();
@@ -108,11 +115,7 @@ TEST(SessionFaults, APayloadWhoseNextCarrierBreaksDownForGoodGoesOnWithAnother) 
     planner::Session& session = *online.session;
     const planner::PlanResult first = session.add({task("east", 2, 2, 82, 2, 0.0)}, 0.0);
     ASSERT_EQ(first.status, Status::solved) << first.tasks[0].message;
-    const auto robots = [&](const planner::PlanResult& r) {
-      std::vector<std::string> names;
-      for (const auto& s : r.tasks[0].subtasks) names.push_back(online.loaded.scenario.robots[s.robot].name);
-      return names;
-    };
+    const auto robots = [&](const planner::PlanResult& r) { return carriers_of(online, r, 0); };
     ASSERT_EQ(robots(first), (std::vector<std::string>{"truck1", "boat2", "truck3"}));
     const double handoff = first.schedule.events[1].time;
     ASSERT_LT(handoff, 52.0);  // the payload is on the boat at 52 s
@@ -141,11 +144,7 @@ TEST(SessionFaults, APayloadWhoseCarrierIsHeldUpOnItsWayGoesOnFromWhereItStands)
   const planner::PlanResult first = session.add(
       {task("east", 2, 2, 82, 2, 0.0), task("west", 95, 14, 5, 14, 0.0), task("north", 5, 50, 95, 45, 0.0)}, 0.0);
   ASSERT_EQ(first.status, Status::solved);
-  const auto robots = [&](const planner::PlanResult& r, int k) {
-    std::vector<std::string> names;
-    for (const auto& s : r.tasks[k].subtasks) names.push_back(online.loaded.scenario.robots[s.robot].name);
-    return names;
-  };
+  const auto robots = [&](const planner::PlanResult& r, int k) { return carriers_of(online, r, k); };
   ASSERT_EQ(robots(first, 1), (std::vector<std::string>{"truck2", "boat2", "truck1"}));
   const double pickup = event_time(first, 1, EventKind::pickup);
   ASSERT_LT(pickup, 110.0);
