@@ -27,6 +27,8 @@
 //                               [--layout SEED]  (the archipelagos' layout; default 21)
 //                               [--rivers 0|1]  (the two river worlds too; default 1)
 //                               [--out DIR]  (DIR/execution.csv, one row a run)
+//                               [--write-worlds DIR]  (each world as DIR/NAME.yaml, then ends: for
+//                                                      bench/serve_reports.py and `itplan serve`)
 #include "Help.hpp"
 
 #include "support/FleetWorld.hpp"
@@ -123,12 +125,25 @@ execution::Faults faults_for(core::Rng& rng, double rate, int robots, double hor
   return f;
 }
 
+// Each world as a scenario file named after it ("archipelago-250x50.yaml").
+int write_worlds(const std::vector<World>& worlds, const std::string& dir) {
+  std::filesystem::create_directories(dir);
+  for (const auto& w : worlds) {
+    std::string name = w.name;
+    std::replace(name.begin(), name.end(), ' ', '-');
+    const auto path = std::filesystem::path(dir) / (name + ".yaml");
+    std::ofstream(path) << io::scenario_yaml(w.scenario);
+    std::printf("%s\n", path.c_str());
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (bench::help_asked(argc, argv)) return 0;
   long total_runs = 1000;
-  std::string sizes = "25x6,50x10,100x20,250x50,1000x200", out_dir;
+  std::string sizes = "25x6,50x10,100x20,250x50,1000x200", out_dir, worlds_dir;
   std::uint64_t layout = 21;
   bool rivers = true;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -137,8 +152,10 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--layout")) layout = std::strtoull(argv[i + 1], nullptr, 10);
     if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--rivers")) rivers = std::atoi(argv[i + 1]) != 0;
+    if (!std::strcmp(argv[i], "--write-worlds")) worlds_dir = argv[i + 1];
   }
   const std::vector<World> worlds = worlds_of(sizes, layout, rivers);
+  if (!worlds_dir.empty()) return write_worlds(worlds, worlds_dir);
   // Runs spread as 1 / robots: small fleets many times, the largest a few.
   double weight = 0.0;
   for (const auto& w : worlds) weight += 1.0 / static_cast<double>(w.scenario.robots.size());

@@ -148,6 +148,11 @@ void add_serve_command(CLI::App& app, std::function<int()>& run) {
   cmd->add_option("--read-timeout", options->read_timeout, "Seconds a client has to send a whole request")
       ->check(seconds_check())
       ->capture_default_str();
+  cmd->add_option("--late-tolerance", options->late_tolerance,
+                  "Seconds a robot reported by POST /robots/NAME/state may be late and count as on time "
+                  "(a report is some milliseconds on its way; each late one replans)")
+      ->check(seconds_check())
+      ->capture_default_str();
   cmd->add_option("--max-tasks", options->max_tasks, "Tasks a POST /tasks may hold (413 beyond)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
@@ -180,6 +185,7 @@ int run_serve(const ServeOptions& options) {
   service::ServiceLimits limits;
   limits.max_tasks = options.max_tasks;
   limits.request_time_limit = options.request_time_limit;
+  limits.late_tolerance = options.late_tolerance;
   limits.busy_wait = options.request_time_limit;
   service::PlanningService service(*built.planner, built.seed, limits, cancel);
   if (options.realtime) {

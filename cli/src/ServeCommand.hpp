@@ -25,6 +25,7 @@ struct ServeOptions {
   bool realtime = false;                // the clock follows the wall clock
   std::vector<std::string> allow_host;  // Host names taken besides addresses and localhost
   double request_time_limit = 10.0;     // seconds of planning a request
+  double late_tolerance = 1.0;          // seconds a state report may be late and count as on time
   double read_timeout = 10.0;           // seconds to read a whole request
   int max_tasks = 64;                   // a POST /tasks
 };

@@ -386,6 +386,7 @@ void Session::stay_with_carrier(int task) {
 }
 
 void Session::rebuild_plan() {
+  ++revision_;
   plan_.status = overall_status(plan_.tasks);
   plan_.stats = stats_;
   context_.write_figures(plan_, reorders_);

@@ -53,9 +53,12 @@ std::optional<double> planned_time_at(const schedule::Trajectory& trajectory, co
       consider(std::min(t, t1), p[i].pose);
       continue;
     }
+    // The nearest point of the piece driven from `from` to `t`: a robot
+    // reported a little ahead of its plan (clocks differ by milliseconds) is
+    // where its plan has it at `t`, give or take.
     const double u = std::clamp(((pose.x - p[i].pose.x) * dx + (pose.y - p[i].pose.y) * dy) / length2, 0.0, 1.0);
-    const double tau = t0 + u * (t1 - t0);
-    if (tau <= t && tau >= from) consider(tau, trajectory.at(tau));
+    const double tau = std::clamp(t0 + u * (t1 - t0), std::max(t0, from), std::min(t1, t));
+    consider(tau, trajectory.at(tau));
   }
   if (near.empty()) return std::nullopt;
   const double nearest = std::min_element(near.begin(), near.end())->first;
@@ -395,6 +398,13 @@ const PlanResult& Session::replan_after(const char* cause, std::chrono::steady_c
   return plan_;
 }
 
+void Session::set_late_tolerance(double seconds) {
+  if (std::isnan(seconds)) throw UsageError("Session::set_late_tolerance: expected a number of seconds, found NaN");
+  late_tolerance_ = seconds;
+}
+
+double Session::late_tolerance() const { return std::max(late_tolerance_, context_.scheduler().time_step()); }
+
 const PlanResult& Session::report(int robot, double t, const geometry::Pose2& pose, const core::StopCondition& stop) {
   check_robot(robot, "report");
   check_clock(t);
@@ -415,9 +425,15 @@ const PlanResult& Session::report(int robot, double t, const geometry::Pose2& po
                      core::number_text(planned.x) + ", " + core::number_text(planned.y) + ") then; expected within " +
                      core::number_text(radius) + " m of it)");
   }
-  commit(t, *tau);  // what the lateness is executed from stays in the scheduler
-  // On time, within the schedule's grid, or early (a step never begins before its planned start): nothing to do.
-  if (t - *tau <= context_.scheduler().time_step()) return replan_after("report", t0, stop);
+  const bool again = commit(t, *tau);  // what the lateness is executed from stays in the scheduler
+  // On time, within the schedule's grid, or early (a step never begins
+  // before its planned start): nothing to do but what advance() does.
+  // Vehicles report many times a second; a report that changes nothing
+  // is no replanning.
+  if (t - *tau <= late_tolerance()) {
+    if (again) return replan_after("report", t0, stop);
+    return plan_;
+  }
   execution::Faults faults;
   faults.breakdowns.push_back({robot, *tau, t - *tau});
   apply(std::move(faults), *tau);

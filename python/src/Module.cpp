@@ -178,6 +178,9 @@ PYBIND11_MODULE(_itplan, m) {
       .def("report", &PySession::report, py::arg("robot"), py::arg("t"), py::arg("pose"),
            "The robot (by name) is at pose [x, y, theta] at time t: late from where it was planned to be there. "
            "Returns the plan as it stands; ValueError, nothing changed, for a pose off its way.")
+      .def_property("late_tolerance", &PySession::late_tolerance, &PySession::set_late_tolerance,
+                    "Seconds a reported robot may be late and count as on time (no replanning); at least the "
+                    "schedule's time step, the default.")
       .def("robot_down", &PySession::robot_down, py::arg("robot"), py::arg("t"), py::arg("until") = py::none(),
            "The robot stops where it is at t until `until` (None: for good); its tasks not begun go to others. "
            "Returns the plan as it stands.")

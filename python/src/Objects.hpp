@@ -219,6 +219,16 @@ class PySession {
     return open().clock();
   }
 
+  double late_tolerance() {
+    const auto guard = locked();
+    return open().late_tolerance();
+  }
+  void set_late_tolerance(double seconds) {
+    if (std::isnan(seconds)) throw py::value_error("late_tolerance: expected a number of seconds, found NaN");
+    const auto guard = locked();
+    open().set_late_tolerance(seconds);
+  }
+
   // What happens (docs/formats.md section 11): each returns the plan as it
   // stands; ValueError, nothing changed, for what the session refuses.
   PyPlan report(const std::string& robot, double t, const std::vector<double>& pose) {

@@ -155,6 +155,15 @@ def test_a_session_told_of_a_late_robot_a_closed_dock_and_a_robot_up_again():
         trajectory = plan.trajectory(carrier)
         x, y = (numpy.interp(pickup + 2.0, trajectory[:, 0], trajectory[:, k]) for k in (1, 2))
         now = pickup + 6.0
+        # Within a tolerance of 5 s, that is on time: the plan stays.
+        assert 0.0 < session.late_tolerance < 1.0  # the schedule's time step
+        session.late_tolerance = 5.0
+        assert session.late_tolerance == 5.0
+        plan = session.report(carrier, t=now - 1.0, pose=[x, y, 0.0])
+        assert events_of(plan, "east")["dropoff"] == dropoff
+        with pytest.raises(ValueError, match="NaN"):
+            session.late_tolerance = float("nan")
+        session.late_tolerance = 0.0
         plan = session.report(carrier, t=now, pose=[x, y, 0.0])
         assert events_of(plan, "east")["dropoff"] == pytest.approx(dropoff + 4.0, abs=0.3)
         with pytest.raises(ValueError, match="not on its planned way"):

@@ -44,15 +44,15 @@ void PlanChanges::record(long version, std::vector<Promise> promises, std::vecto
   }
   promises_ = std::move(promises);
   version_ = version;
+  if (change.was.empty() && change.robots.empty()) return;
   changes_.push_back(std::move(change));
-  while (changes_.size() > kept_) changes_.pop_front();
+  for (; changes_.size() > kept_; changes_.pop_front()) known_from_ = changes_.front().version;
 }
 
 PlanChanges::Since PlanChanges::since(long since) const {
   Since out;
-  // The changes after `since` must all be kept: the first kept is the one
-  // right after its version, or earlier.
-  if (since < version_ && (changes_.empty() || changes_.front().version > since + 1)) {
+  // The changes after `since` must all be kept.
+  if (since < known_from_) {
     out.reload = true;
     return out;
   }

@@ -21,13 +21,20 @@ namespace itplan::service {
 
 using nlohmann::json;
 
-struct PlanningService::Snapshot {
-  long version = 0;
-  double clock = 0.0;
+// What the plan says as of a version; shared by the versions after it that
+// changed nothing (robots reporting on time, many a second).
+struct PlanningService::Published {
+  long version = 0;             // the version the plan last changed at
   scenario::Scenario scenario;  // with the session's tasks
   planner::PlanResult plan;
   std::string plan_text;
   std::vector<std::string> robot_names;
+};
+
+struct PlanningService::Snapshot {
+  long version = 0;
+  double clock = 0.0;
+  std::shared_ptr<const Published> published;
 };
 
 namespace {
@@ -107,6 +114,7 @@ std::optional<std::string> time_problem(const json& value, bool nullable) {
 PlanningService::PlanningService(planner::Planner& planner, std::uint64_t seed, ServiceLimits limits,
                                  core::CancelToken cancel)
     : planner_(planner), seed_(seed), limits_(limits), cancel_(std::move(cancel)), session_(planner) {
+  session_.set_late_tolerance(limits_.late_tolerance);
   publish();
 }
 
@@ -134,16 +142,28 @@ void PlanningService::publish() {
   auto s = std::make_shared<Snapshot>();
   s->version = version_;
   s->clock = session_.clock();
-  s->scenario = planner_.scenario();
-  s->scenario.tasks = session_.plan().queried;  // files and pictures name the session's tasks
-  s->plan = session_.plan();
-  s->plan_text = io::plan_json(s->scenario, s->plan, seed_);
-  for (const auto& robot : planner_.scenario().robots) s->robot_names.push_back(robot.name);
+  const auto before = snapshot();
+  if (before && published_revision_ == session_.revision()) {
+    s->published = before->published;
+    const std::lock_guard<std::mutex> changes(changes_lock_);
+    changes_.record_same(version_);
+    const std::lock_guard<std::mutex> guard(snapshot_lock_);
+    snapshot_ = std::move(s);
+    return;
+  }
+  auto p = std::make_shared<Published>();
+  p->version = version_;
+  p->scenario = planner_.scenario();
+  p->scenario.tasks = session_.plan().queried;  // files and pictures name the session's tasks
+  p->plan = session_.plan();
+  p->plan_text = io::plan_json(p->scenario, p->plan, seed_);
+  for (const auto& robot : planner_.scenario().robots) p->robot_names.push_back(robot.name);
+  published_revision_ = session_.revision();
   // What this version moved, against the one published before; recorded
   // with the snapshot at once, so that a reader sees both of one version.
-  std::vector<Promise> promises = promises_of(s->plan);
-  const auto before = snapshot();
-  std::vector<int> robots = before ? robots_changed(before->plan, s->plan) : std::vector<int>{};
+  std::vector<Promise> promises = promises_of(p->plan);
+  std::vector<int> robots = before ? robots_changed(before->published->plan, p->plan) : std::vector<int>{};
+  s->published = std::move(p);
   const std::lock_guard<std::mutex> changes(changes_lock_);
   changes_.record(version_, std::move(promises), std::move(robots));
   const std::lock_guard<std::mutex> guard(snapshot_lock_);
@@ -390,7 +410,7 @@ Response PlanningService::post_advance(const std::string& body) {
   return ok({{"clock", session_.clock()}});
 }
 
-Response PlanningService::get_plan() const { return {200, snapshot()->plan_text}; }
+Response PlanningService::get_plan() const { return {200, snapshot()->published->plan_text}; }
 
 Response PlanningService::get_robots(const std::optional<std::string>& t) const {
   const auto s = snapshot();
@@ -404,10 +424,11 @@ Response PlanningService::get_robots(const std::optional<std::string>& t) const 
     at = *value;
   }
   json robots = json::array();
-  const auto& schedule = s->plan.schedule;
-  for (std::size_t r = 0; r < schedule.robots.size() && r < s->robot_names.size(); ++r) {
+  const Published& published = *s->published;
+  const auto& schedule = published.plan.schedule;
+  for (std::size_t r = 0; r < schedule.robots.size() && r < published.robot_names.size(); ++r) {
     const geometry::Pose2 p = schedule.robots[r].at(at);
-    robots.push_back({{"robot", s->robot_names[r]}, {"pose", {p.x, p.y, p.theta}}});
+    robots.push_back({{"robot", published.robot_names[r]}, {"pose", {p.x, p.y, p.theta}}});
   }
   return ok({{"t", at}, {"robots", robots}});
 }
@@ -442,10 +463,10 @@ Response PlanningService::get_changes(const std::optional<std::string>& since) c
   }
   json tasks = json::array();
   for (const auto& [task, was] : changed.tasks)
-    tasks.push_back(moved_json(s->scenario.tasks.at(static_cast<std::size_t>(task)).name,
+    tasks.push_back(moved_json(s->published->scenario.tasks.at(static_cast<std::size_t>(task)).name,
                                changes_.promises()[static_cast<std::size_t>(task)], was));
   json robots = json::array();
-  for (const int r : changed.robots) robots.push_back(s->robot_names.at(static_cast<std::size_t>(r)));
+  for (const int r : changed.robots) robots.push_back(s->published->robot_names.at(static_cast<std::size_t>(r)));
   answer["tasks"] = std::move(tasks);
   answer["robots"] = std::move(robots);
   return ok(answer);
@@ -453,25 +474,29 @@ Response PlanningService::get_changes(const std::optional<std::string>& since) c
 
 Response PlanningService::get_version() const {
   const auto s = snapshot();
-  return ok({{"version", s->version}, {"clock", clock_now(*s)}});
+  return ok({{"version", s->version}, {"clock", clock_now(*s)}, {"plan", s->published->version}});
 }
 
 Response PlanningService::get_viewer() const {
   const auto s = snapshot();
   const double clock = clock_now(*s);
-  // Live: opens at the clock, follows it, and reloads when the plan changes.
+  // Live: opens at the clock, follows it, and reloads when the plan changes
+  // (not at each version: robots on time change nothing, many times a second).
   const std::string clock_text = core::exact_text(clock);  // as JSON and JavaScript read it
   render::PictureOptions options;
-  options.viewer_prelude = "<script>\n(function () {\n  const version = " + std::to_string(s->version) +
+  const Published& published = *s->published;
+  options.viewer_prelude = "<script>\n(function () {\n  const plan = " + std::to_string(published.version) +
                            ";\n  let clock = " + clock_text +
                            ";\n  if (!location.hash) location.hash = 't=" + clock_text +
                            "';\n  setInterval(async function () {\n    try {\n"
                            "      const v = await (await fetch('/version')).json();\n"
                            "      if (v.clock !== clock) { clock = v.clock; location.hash = 't=' + clock; }\n"
-                           "      if (v.version !== version) location.reload();\n"
+                           "      if (v.plan !== plan) location.reload();\n"
                            "    } catch (e) { /* the service stopped: stay as it was */ }\n"
                            "  }, 1000);\n})();\n</script>\n";
-  return {200, render::plan_html(s->scenario, render::drawing_of(s->scenario, s->plan), s->plan_text, "/plan", options),
+  return {200,
+          render::plan_html(published.scenario, render::drawing_of(published.scenario, published.plan),
+                            published.plan_text, "/plan", options),
           "text/html; charset=utf-8"};
 }
 

@@ -247,6 +247,36 @@ TEST(SessionFaults, ALateRobotIsExecutedLateFromWhereItIs) {
   expect_checked(online, session.history());
 }
 
+TEST(SessionFaults, AReportALittleAheadOrLateWithinTheToleranceChangesNothing) {
+  Online online(yard(kTwoCarts));
+  planner::Session& session = *online.session;
+  const planner::PlanResult first = session.add({task("crate", 14, 30, 80, 50, 0.0)}, 0.0);
+  const auto [carrier, pickup, dropoff] = carry_of(first, 0);
+  const double t = 0.5 * (pickup + dropoff);
+  const std::uint64_t revision = session.revision();
+  const std::size_t replannings = session.replannings().size();
+  // Where it is planned 50 ms later: the clocks differ, the robot is on time.
+  session.report(carrier, t, first.schedule.robots[carrier].at(t + 0.05));
+  // 2 s late, within a tolerance of 3 s.
+  EXPECT_THROW(session.set_late_tolerance(std::nan("")), UsageError);
+  session.set_late_tolerance(3.0);
+  EXPECT_EQ(session.late_tolerance(), 3.0);
+  session.report(carrier, t + 1.0, first.schedule.robots[carrier].at(t - 1.0));
+  EXPECT_EQ(session.revision(), revision);
+  EXPECT_EQ(session.replannings().size(), replannings);
+  EXPECT_EQ(event_time(session.plan(), 0, EventKind::dropoff), dropoff);
+  // 5 s late is late: replanned.
+  const planner::PlanResult& late = session.report(carrier, t + 2.0, first.schedule.robots[carrier].at(t - 3.0));
+  EXPECT_GT(session.revision(), revision);
+  EXPECT_EQ(session.replannings().back().cause, "report");
+  EXPECT_NEAR(event_time(late, 0, EventKind::dropoff), dropoff + 5.0, 0.2);
+  // Below the schedule's time step, the time step.
+  session.set_late_tolerance(-1.0);
+  EXPECT_GT(session.late_tolerance(), 0.0);
+  session.finish();
+  expect_checked(online, session.history());
+}
+
 TEST(SessionFaults, AClosedDockSendsTheHandOffToAnother) {
   Online online(example("harbour"));
   planner::Session& session = *online.session;

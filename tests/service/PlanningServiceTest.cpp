@@ -5,6 +5,7 @@
 // independent checker.
 #include "support/Planning.hpp"
 
+#include <itplan/core/Numbers.hpp>
 #include <itplan/service/PlanningService.hpp>
 
 #include <gtest/gtest.h>
@@ -372,6 +373,47 @@ TEST(PlanChanges, KeepsTheLatestVersionsAndForgetsWhatMovedBack) {
   EXPECT_EQ(*since2.tasks[0].second, b);
   EXPECT_TRUE(changes.since(3).tasks.empty());
   EXPECT_FALSE(changes.since(3).reload);
+  // Versions that changed nothing push out none of the changes kept.
+  for (long v = 4; v < 100; ++v) changes.record_same(v);
+  EXPECT_EQ(changes.version(), 99);
+  EXPECT_FALSE(changes.since(1).reload);
+  EXPECT_EQ(changes.since(1).robots, (std::vector<int>{1}));
+  EXPECT_TRUE(changes.latest().empty());
+}
+
+TEST(PlanningService, ARobotReportedOnTimeIsAVersionOfTheSamePlan) {
+  Served s;
+  ASSERT_EQ(s.send("POST", "/tasks", kEast).status, 200);
+  const json before = body_of(s.send("GET", "/version"));
+  const std::string plan = s.plan();
+  // Where the plan has truck1 at `planned`, reported at `t`.
+  const auto report_at = [&](double t, double planned) {
+    const json robots = body_of(s.service->get_robots(core::exact_text(planned)));
+    geometry::Pose2 p;
+    for (const auto& robot : robots["robots"])
+      if (robot["robot"] == "truck1") p = {robot["pose"][0], robot["pose"][1], robot["pose"][2]};
+    return s.send("POST", "/robots/truck1/state", json{{"t", t}, {"pose", {p.x, p.y, p.theta}}}.dump());
+  };
+  const Response r = report_at(12.0, 12.0);
+  ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_TRUE(body_of(r)["moved"].empty());
+  const json after = body_of(s.send("GET", "/version"));
+  EXPECT_EQ(after["version"], before["version"].get<long>() + 1);
+  EXPECT_EQ(after["plan"], before["plan"]);  // what the live viewer reloads at
+  EXPECT_EQ(after["clock"], 12.0);
+  EXPECT_EQ(s.plan(), plan);
+  const json changed = changes_since(s, std::to_string(before["version"].get<long>()));
+  EXPECT_TRUE(changed["tasks"].empty());
+  EXPECT_TRUE(changed["robots"].empty());
+  // Reported 0.5 s late while it drives: within serve's tolerance of 1 s,
+  // the same plan; 3 s late is a new one.
+  const auto report = [&](double t, double planned) {
+    const Response answer = report_at(t, planned);
+    EXPECT_EQ(answer.status, 200) << answer.body;
+    return body_of(s.send("GET", "/version"))["plan"].get<long>();
+  };
+  EXPECT_EQ(report(32.0, 31.5), before["plan"]);
+  EXPECT_GT(report(35.0, 32.0), before["plan"]);
 }
 
 TEST(PlanningService, BadFaultReportsAreAnswered400NamingTheFieldAndChangeNothing) {

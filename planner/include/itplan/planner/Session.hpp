@@ -61,6 +61,7 @@
 #include <itplan/search/Auction.hpp>
 
 #include <chrono>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -119,8 +120,16 @@ class Session {
   // execution graph says). Not a pose on its way (farther from it than its
   // footprint's radius), or one from before what the session still holds
   // (what ended before the earliest clock a task not committed was planned
-  // at), is a UsageError; a robot on time or early changes nothing.
+  // at), is a UsageError; a robot on time or early changes nothing, and so
+  // does one late by at most late_tolerance().
   const PlanResult& report(int robot, double t, const geometry::Pose2& pose, const core::StopCondition& stop = {});
+  // Seconds a report may be late and count as on time: reports sent over a
+  // network arrive some milliseconds after the pose was true, and a
+  // replanning for each would plan a fleet's every report again. At least
+  // the schedule's time step (the default; a negative value is that too);
+  // infinite: reports never replan. UsageError for NaN.
+  void set_late_tolerance(double seconds);
+  double late_tolerance() const;
   // The robot stops where it is at `t` until `until` (for good when none,
   // or infinite). Its tasks not begun go to others; a payload it holds
   // waits with it, and is stranded when it is down for good. UsageError
@@ -159,6 +168,9 @@ class Session {
   // Every task added so far (in the order added) and the schedule as it
   // stands: what is committed and what is planned after it.
   const PlanResult& plan() const { return plan_; }
+  // Grows each time plan() changes (a replanning); the same number, the
+  // same plan: what a reader of plan() may keep until it grows.
+  std::uint64_t revision() const { return revision_; }
   // The committed part: every committed task with its plan, the others
   // pending ("not begun"), and the trajectories as far as they are
   // committed; with the makespan's lower bound over the committed tasks.
@@ -258,6 +270,8 @@ class Session {
   // planned) are the session's own, updated in place.
   PlanResult plan_;
   std::vector<Replanning> replannings_;
+  std::uint64_t revision_ = 0;
+  double late_tolerance_ = 0.0;
   long reorders_ = 0;  // over every replanning
   long improvement_iterations_ = 0;
   std::vector<std::optional<double>> down_until_;  // per robot

@@ -33,12 +33,14 @@ std::vector<int> robots_changed(const planner::PlanResult& before, const planner
 
 class PlanChanges {
  public:
-  // Keeps the changes of the latest `kept` versions.
+  // Keeps the changes of the latest `kept` versions that changed something.
   explicit PlanChanges(std::size_t kept = 4096) : kept_(kept) {}
 
   // Version `version` (one more than the last recorded) has these promises
   // and these robots changed since the version before.
   void record(long version, std::vector<Promise> promises, std::vector<int> robots);
+  // Version `version` changed nothing (a report of a robot on time).
+  void record_same(long version) { version_ = version; }
 
   struct Since {
     bool reload = false;  // `since` is older than what is kept: fetch the whole plan
@@ -63,7 +65,8 @@ class PlanChanges {
   std::size_t kept_;
   long version_ = 0;
   std::vector<Promise> promises_;  // as of version_
-  std::deque<Change> changes_;     // the latest kept_, oldest first
+  std::deque<Change> changes_;     // the latest kept_ that changed something, oldest first
+  long known_from_ = 0;            // every change after this version is kept
 };
 
 }  // namespace itplan::service

@@ -35,6 +35,9 @@ struct ServiceLimits {
   double request_time_limit = 10;  // seconds of planning a request; tasks it leaves are `timeout`
   double busy_wait = 10;           // seconds a state change waits for another, at most 3600; 429 after
   int max_depth = 8;               // nesting of a request body (a task list is 3 deep)
+  // Seconds a state report may be late and count as on time
+  // (Session::set_late_tolerance): what a report spends on its way.
+  double late_tolerance = 1.0;
 };
 
 class PlanningService {
@@ -86,6 +89,7 @@ class PlanningService {
   std::string start_note() const;
 
  private:
+  struct Published;
   struct Snapshot;
   std::shared_ptr<const Snapshot> snapshot() const;
   // Under the session lock: a snapshot of the plan as it stands, published.
@@ -114,6 +118,7 @@ class PlanningService {
   std::timed_mutex session_lock_;
   planner::Session session_;
   long version_ = 0;
+  std::uint64_t published_revision_ = 0;  // the session's revision() last published
   mutable std::mutex snapshot_lock_;
   std::shared_ptr<const Snapshot> snapshot_;
   mutable std::mutex changes_lock_;
