@@ -143,7 +143,7 @@ int ExecutionGraph::step_starting_at(int robot, double t) const { return index_s
 int ExecutionGraph::step_ending_at(int robot, double t) const { return index_ending_at(robots.at(robot), t); }
 
 ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::vector<schedule::Mover>& movers,
-                               double time_step) {
+                               double time_step, ExecutionGraphCache* cache) {
   if (!(time_step > 0.0)) throw UsageError("execution_graph: the time step must be positive");
   if (movers.size() != schedule.robots.size())
     throw UsageError("execution_graph: one mover per robot of the schedule is needed");
@@ -152,7 +152,8 @@ ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::ve
   const std::vector<detail::Timeline> lines = detail::timelines_of(schedule);
   std::vector<schedule::Trajectory> trajectories;
   for (const auto& line : lines) trajectories.push_back(line.trajectory);
-  const detail::SpaceOrder order = detail::space_order(trajectories, movers, time_step, graph.stats);
+  const detail::SpaceOrder order =
+      detail::space_order(trajectories, movers, time_step, graph.stats, cache ? cache->state() : nullptr);
 
   std::vector<Cut> cuts;  // with the meeting whose order each keeps
   std::vector<int> cut_meeting;

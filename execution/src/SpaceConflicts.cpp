@@ -6,22 +6,17 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <tuple>
 #include <unordered_map>
 
 namespace itplan::execution::detail {
-namespace {
-
-constexpr long long kForever = std::numeric_limits<long long>::max() / 4;
-// Samples a chunk holds at most: its runs are compared with another chunk's all against all.
-constexpr std::size_t kChunkRuns = 24;
-// How far ahead in planned time one wait may stand in for the staircase's next ones.
-constexpr double kMergeSeconds = 0.5;
 
 // Consecutive samples at one pose, k = lo..hi (a robot's last run lasts forever).
 struct Run {
   long long lo, hi;
   geometry::Pose2 pose;
+  geometry::Heading heading;  // of pose, once for all its comparisons
 };
 
 // A run of `robot` from sample k to k_last in conflict with `after`'s
@@ -39,6 +34,43 @@ struct Chunk {
   double x0, y0, x1, y1;    // the samples' box grown by the robot's reach
 };
 
+// What the comparisons of one robot's runs with another's found, and what they cost.
+struct PairFound {
+  std::vector<Found> found;
+  long sample_pairs = 0, conflicts = 0, plan_conflicts = 0;
+};
+
+// The order between one robot and one it waits for (meetings numbered from
+// 0 within it), and what finding it cost: meetings never span two pairs.
+struct PairOrder {
+  SpaceOrder order;
+  long sample_pairs = 0, conflicts = 0, plan_conflicts = 0;
+};
+
+}  // namespace itplan::execution::detail
+
+namespace itplan::execution {
+
+struct ExecutionGraphCache::State {
+  double h = 0.0;
+  std::vector<schedule::Trajectory> seen;  // per robot, as last seen (all of it)
+  std::vector<std::vector<detail::Run>> runs;
+  std::vector<std::vector<detail::Chunk>> chunks;
+  std::map<std::uint64_t, detail::PairOrder> pairs;  // by robot, then the robot it waits for
+  std::size_t reused = 0;
+};
+
+}  // namespace itplan::execution
+
+namespace itplan::execution::detail {
+namespace {
+
+constexpr long long kForever = std::numeric_limits<long long>::max() / 4;
+// Samples a chunk holds at most: its runs are compared with another chunk's all against all.
+constexpr std::size_t kChunkRuns = 24;
+// How far ahead in planned time one wait may stand in for the staircase's next ones.
+constexpr double kMergeSeconds = 0.5;
+
 // The samples at every k h, as runs of one pose. A stretch where the robot
 // stands (before its first point, or between two points of one pose) is
 // passed at once: a session's live part begins hours into the day, and a
@@ -55,7 +87,7 @@ std::vector<Run> runs_of(const schedule::Trajectory& trajectory, double h) {
     if (!runs.empty() && runs.back().pose == pose)
       runs.back().hi = k;
     else
-      runs.push_back({k, k, pose});
+      runs.push_back({k, k, pose, geometry::Heading::of(pose.theta)});
     while (a + 1 < p.size() && p[a + 1].t <= t) ++a;
     const double until = t < p.front().t                                  ? p.front().t
                          : a + 1 < p.size() && p[a].pose == p[a + 1].pose ? p[a + 1].t
@@ -71,26 +103,75 @@ std::vector<Run> runs_of(const schedule::Trajectory& trajectory, double h) {
   return runs;
 }
 
+// Whether the trajectories are one from `since` on: the pose at it, and the
+// points after it up to where the robot stands for good (a session lengthens
+// an idle robot's last wait to its clock: the same samples).
+bool same_from(const schedule::Trajectory& a, const schedule::Trajectory& b, double since) {
+  using It = std::vector<schedule::TimedPose>::const_iterator;
+  const auto range = [since](const schedule::Trajectory& t) {
+    const auto& p = t.points();
+    It first =
+        std::upper_bound(p.begin(), p.end(), since, [](double v, const schedule::TimedPose& q) { return v < q.t; });
+    It last = p.end() - 1;  // the first point of the last wait
+    while (last != p.begin() && (last - 1)->pose == p.back().pose) --last;
+    return std::pair{first, std::max(first, last + 1)};
+  };
+  const auto [fa, la] = range(a);
+  const auto [fb, lb] = range(b);
+  return a.at(since) == b.at(since) && a.points().back().pose == b.points().back().pose && la - fa == lb - fb &&
+         std::equal(fa, la, fb, [](const auto& p, const auto& q) { return p.t == q.t && p.pose == q.pose; });
+}
+
 class Finder {
  public:
+  // With a cache, the robots whose trajectories are those it saw last keep
+  // their samples, and each pair of them what was found between them.
   Finder(const std::vector<schedule::Trajectory>& robots, const std::vector<schedule::Mover>& movers, double h,
-         ExecutionGraphStats& stats)
-      : movers_(movers), h_(h), stats_(stats) {
+         ExecutionGraphStats& stats, ExecutionGraphCache::State* cache)
+      : movers_(movers), h_(h), stats_(stats), state_(cache ? *cache : own_) {
     double growth = 0.0;
     for (const auto& m : movers) growth = std::max(growth, m.radius + 0.5 * h * m.point_speed);
     extent_ = std::max(4.0 * growth, 1.0);
     cell_ = extent_ + 2.0 * growth;
-    for (std::size_t r = 0; r < robots.size(); ++r) {
-      runs_.push_back(runs_of(robots[r], h));
-      stats_.samples += static_cast<long>(runs_.back().size());
-      chunk(static_cast<int>(r));
+    if (state_.h != h || state_.seen.size() != robots.size()) {
+      state_ = {};
+      state_.h = h;
+      state_.seen.resize(robots.size());
+      state_.runs.resize(robots.size());
+      state_.chunks.resize(robots.size());
     }
+    // Where every robot's trajectory is its own: before it, a session has
+    // moved what happened out of some (not all) of them, and what the cache
+    // saw of that is what happened.
+    double since = 0.0;
+    for (const auto& trajectory : robots)
+      if (!trajectory.points().empty()) since = std::max(since, trajectory.points().front().t);
+    changed_.assign(robots.size(), 1);
+    state_.reused = 0;
+    for (std::size_t r = 0; r < robots.size(); ++r) {
+      if (cache && !state_.runs[r].empty() && same_from(state_.seen[r], robots[r], since)) {
+        changed_[r] = 0;
+        ++state_.reused;
+      } else {
+        if (cache) state_.seen[r] = robots[r];
+        state_.runs[r] = runs_of(robots[r], h);
+        state_.chunks[r] = chunks_of(static_cast<int>(r));
+      }
+      stats_.samples += static_cast<long>(state_.runs[r].size());
+    }
+    std::erase_if(state_.pairs, [&](const auto& entry) {
+      const auto [a, b] = robots_of(entry.first);
+      return changed_[a] || changed_[b];
+    });
   }
 
   SpaceOrder precedences() {
+    std::vector<const Chunk*> chunks;
+    for (const auto& mine : state_.chunks)
+      for (const auto& c : mine) chunks.push_back(&c);
     std::unordered_map<std::int64_t, std::vector<std::size_t>> cells;
-    for (std::size_t c = 0; c < chunks_.size(); ++c) {
-      const Chunk& ch = chunks_[c];
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      const Chunk& ch = *chunks[c];
       for (long cx = cell(ch.x0); cx <= cell(ch.x1); ++cx)
         for (long cy = cell(ch.y0); cy <= cell(ch.y1); ++cy) cells[key(cx, cy)].push_back(c);
     }
@@ -99,25 +180,49 @@ class Finder {
     keys.reserve(cells.size());
     for (const auto& [k, list] : cells) keys.push_back(k);
     std::sort(keys.begin(), keys.end());
+    std::unordered_map<std::uint64_t, PairFound> found;  // by robot, then the robot it waits for
     for (const std::int64_t k : keys) {
       const auto& list = cells[k];
       for (std::size_t i = 0; i < list.size(); ++i)
         for (std::size_t j = i + 1; j < list.size(); ++j) {
-          const Chunk& a = chunks_[list[i]];
-          const Chunk& b = chunks_[list[j]];
-          if (a.robot == b.robot) continue;
+          const Chunk& a = *chunks[list[i]];
+          const Chunk& b = *chunks[list[j]];
+          if (a.robot == b.robot || (!changed_[a.robot] && !changed_[b.robot])) continue;
           if (a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0) continue;
           if (key(cell(std::max(a.x0, b.x0)), cell(std::max(a.y0, b.y0))) != k) continue;
-          compare(a, b);
-          compare(b, a);
+          compare(a, b, found[pair_key(a.robot, b.robot)]);
+          compare(b, a, found[pair_key(b.robot, a.robot)]);
         }
     }
-    return order();
+    for (auto& [pair, f] : found) {
+      PairOrder& kept = state_.pairs[pair];
+      kept.order = order(std::move(f.found));
+      kept.sample_pairs = f.sample_pairs;
+      kept.conflicts = f.conflicts;
+      kept.plan_conflicts = f.plan_conflicts;
+    }
+    // Pair after pair, by robot and then the robot it waits for: the order
+    // one sort of every conflict gave.
+    SpaceOrder out;
+    for (const auto& [pair, kept] : state_.pairs) {
+      const int offset = static_cast<int>(out.meetings.size());
+      out.meetings.insert(out.meetings.end(), kept.order.meetings.begin(), kept.order.meetings.end());
+      for (Precedence p : kept.order.precedences) {
+        p.meeting += offset;
+        out.precedences.push_back(p);
+      }
+      stats_.sample_pairs += kept.sample_pairs;
+      stats_.conflicts += kept.conflicts;
+      stats_.plan_conflicts += kept.plan_conflicts;
+    }
+    if (&state_ == &own_) own_ = {};
+    return out;
   }
 
  private:
-  void chunk(int robot) {
-    const auto& runs = runs_[robot];
+  std::vector<Chunk> chunks_of(int robot) const {
+    std::vector<Chunk> out;
+    const auto& runs = state_.runs[robot];
     const double g = movers_[robot].radius + 0.5 * h_ * movers_[robot].point_speed;
     std::size_t first = 0;
     while (first < runs.size()) {
@@ -129,16 +234,17 @@ class Finder {
         if (nx1 - nx0 > extent_ || ny1 - ny0 > extent_) break;
         x0 = nx0, x1 = nx1, y0 = ny0, y1 = ny1;
       }
-      chunks_.push_back({robot, first, last, x0 - g, y0 - g, x1 + g, y1 + g});
+      out.push_back({robot, first, last, x0 - g, y0 - g, x1 + g, y1 + g});
       first = last;
     }
+    return out;
   }
 
   // For each run of `a`, the latest sample of `b` before the run's first in
   // conflict with it (a's robot waits there for b's), and the earliest.
-  void compare(const Chunk& a, const Chunk& b) {
-    const auto& ra = runs_[a.robot];
-    const auto& rb = runs_[b.robot];
+  void compare(const Chunk& a, const Chunk& b, PairFound& out) const {
+    const auto& ra = state_.runs[a.robot];
+    const auto& rb = state_.runs[b.robot];
     const auto& ma = movers_[a.robot];
     const auto& mb = movers_[b.robot];
     const double margin = 0.5 * h_ * (ma.point_speed + mb.point_speed);
@@ -150,34 +256,37 @@ class Finder {
       const double reach = ma.radius + 0.5 * h_ * ma.point_speed;
       if (p.x + reach < b.x0 || p.x - reach > b.x1 || p.y + reach < b.y0 || p.y - reach > b.y1) continue;
       auto conflict = [&](std::size_t j) {
-        ++stats_.sample_pairs;
-        return geometry::footprint_separation(ma.footprint, p, ma.radius, mb.footprint, rb[j].pose, mb.radius,
-                                              margin) <= margin;
+        ++out.sample_pairs;
+        return geometry::footprint_separation(ma.footprint, p, ra[i].heading, ma.radius, mb.footprint, rb[j].pose,
+                                              rb[j].heading, mb.radius, margin) <= margin;
       };
       for (std::size_t j = b.last; j-- > b.first;) {
         if (rb[j].lo >= k || !conflict(j)) continue;
         if (rb[j].hi >= k) {
-          ++stats_.plan_conflicts;  // b stands there while a arrives: the schedule is not clear
+          ++out.plan_conflicts;  // b stands there while a arrives: the schedule is not clear
           break;
         }
-        ++stats_.conflicts;
+        ++out.conflicts;
         std::size_t first = b.first;
         while (first < j && !conflict(first)) ++first;
-        found_.push_back({a.robot, k, ra[i].hi, b.robot, rb[first].lo, rb[j].hi});
+        out.found.push_back({a.robot, k, ra[i].hi, b.robot, rb[first].lo, rb[j].hi});
         break;  // the latest conflict of this run: earlier ones are implied
       }
     }
   }
 
-  SpaceOrder order() {
-    std::sort(found_.begin(), found_.end(), [](const Found& x, const Found& y) {
-      return std::tie(x.robot, x.after, x.k, x.l) < std::tie(y.robot, y.after, y.k, y.l);
+  SpaceOrder order(std::vector<Found> found) const {
+    // Every field, so that the order (and so the graph) does not depend on
+    // the order the pairs were compared in.
+    std::sort(found.begin(), found.end(), [](const Found& x, const Found& y) {
+      return std::tie(x.robot, x.after, x.k, x.l, x.k_last, x.l_first) <
+             std::tie(y.robot, y.after, y.k, y.l, y.k_last, y.l_first);
     });
     const long long window = std::max(1LL, std::llround(kMergeSeconds / h_));
     SpaceOrder out;
     auto& meetings = out.meetings;
     auto& stairs = out.precedences;
-    for (const Found& f : found_) {
+    for (const Found& f : found) {
       if (meetings.empty() || meetings.back().robot != f.robot || meetings.back().after != f.after ||
           f.k > meetings.back().kb + window) {
         meetings.push_back({f.robot, f.after, f.k, f.k_last, f.l_first, f.l});
@@ -205,14 +314,22 @@ class Finder {
 
   long cell(double v) const { return static_cast<long>(std::floor(v / cell_)); }
   static std::int64_t key(long cx, long cy) { return (static_cast<std::int64_t>(cx) << 32) ^ (cy & 0xffffffffL); }
+  std::uint64_t pair_key(int robot, int after) const {
+    return static_cast<std::uint64_t>(robot) * static_cast<std::uint64_t>(changed_.size()) +
+           static_cast<std::uint64_t>(after);
+  }
+  std::pair<std::size_t, std::size_t> robots_of(std::uint64_t pair) const {
+    const auto n = static_cast<std::uint64_t>(changed_.size());
+    return {static_cast<std::size_t>(pair / n), static_cast<std::size_t>(pair % n)};
+  }
 
   const std::vector<schedule::Mover>& movers_;
   double h_;
   ExecutionGraphStats& stats_;
+  ExecutionGraphCache::State own_;  // without a cache
+  ExecutionGraphCache::State& state_;
   double extent_ = 1.0, cell_ = 1.0;
-  std::vector<std::vector<Run>> runs_;
-  std::vector<Chunk> chunks_;
-  std::vector<Found> found_;
+  std::vector<char> changed_;  // by robot: its samples are new, its pairs compared again
 };
 
 }  // namespace
@@ -222,8 +339,18 @@ bool Meeting::turnable() const { return la > 0 && kb < kForever; }
 Precedence Meeting::turned() const { return {after, la, robot, kb, -1}; }
 
 SpaceOrder space_order(const std::vector<schedule::Trajectory>& robots, const std::vector<schedule::Mover>& movers,
-                       double h, ExecutionGraphStats& stats) {
-  return Finder(robots, movers, h, stats).precedences();
+                       double h, ExecutionGraphStats& stats, ExecutionGraphCache::State* cache) {
+  return Finder(robots, movers, h, stats, cache).precedences();
 }
 
 }  // namespace itplan::execution::detail
+
+namespace itplan::execution {
+
+ExecutionGraphCache::ExecutionGraphCache() : state_(std::make_unique<State>()) {}
+ExecutionGraphCache::~ExecutionGraphCache() = default;
+ExecutionGraphCache::ExecutionGraphCache(ExecutionGraphCache&&) noexcept = default;
+ExecutionGraphCache& ExecutionGraphCache::operator=(ExecutionGraphCache&&) noexcept = default;
+std::size_t ExecutionGraphCache::reused() const { return state_->reused; }
+
+}  // namespace itplan::execution

@@ -40,7 +40,9 @@ struct SpaceOrder {
   std::vector<Meeting> meetings;
 };
 
+// With a cache (ExecutionGraphCache), only the pairs with a robot whose
+// trajectory changed are compared again; the order is the same.
 SpaceOrder space_order(const std::vector<schedule::Trajectory>& robots, const std::vector<schedule::Mover>& movers,
-                       double h, ExecutionGraphStats& stats);
+                       double h, ExecutionGraphStats& stats, ExecutionGraphCache::State* cache = nullptr);
 
 }  // namespace itplan::execution::detail

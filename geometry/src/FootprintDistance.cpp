@@ -16,9 +16,9 @@ struct Corners {
   std::size_t n = 0;
 };
 
-Corners corners_of(const Footprint& f, const Pose2& pose) {
+Corners corners_of(const Footprint& f, const Pose2& pose, const Heading& h) {
   Corners c;
-  const double cs = std::cos(pose.theta), sn = std::sin(pose.theta);  // once, not per vertex
+  const double cs = h.cos, sn = h.sin;  // once, not per vertex
   const auto place = [&](const Point2& v) {
     return Point2(pose.x + cs * v.x() - sn * v.y(), pose.y + sn * v.x() + cs * v.y());
   };
@@ -33,6 +33,8 @@ Corners corners_of(const Footprint& f, const Pose2& pose) {
   }
   return c;
 }
+
+Corners corners_of(const Footprint& f, const Pose2& pose) { return corners_of(f, pose, Heading::of(pose.theta)); }
 
 // The largest gap between the polygons along the unit normals of a's edges
 // (negative when every normal sees them overlap); a lower bound on their distance.
@@ -96,8 +98,9 @@ double polygon_distance(const Corners& a, const Corners& b) {
 // Two boxes: the widest gap along the four edge normals in closed form (the
 // projection of a box on a unit axis n is its centre's +- l/2 |n.u| + w/2
 // |n.v|), the same value widest_gap_along_edges_of gives, without corners.
-double box_gap(const BoxFootprint& a, const Pose2& pa, const BoxFootprint& b, const Pose2& pb) {
-  const double ca = std::cos(pa.theta), sa = std::sin(pa.theta), cb = std::cos(pb.theta), sb = std::sin(pb.theta);
+double box_gap(const BoxFootprint& a, const Pose2& pa, const Heading& ha, const BoxFootprint& b, const Pose2& pb,
+               const Heading& hb) {
+  const double ca = ha.cos, sa = ha.sin, cb = hb.cos, sb = hb.sin;
   const double dx = pb.x - pa.x, dy = pb.y - pa.y;
   const double al = 0.5 * a.length, aw = 0.5 * a.width, bl = 0.5 * b.length, bw = 0.5 * b.width;
   // Axes: a's (ca, sa), (-sa, ca); b's (cb, sb), (-sb, cb). cos and sin of the angle between them:
@@ -128,6 +131,14 @@ double footprint_separation(const Footprint& a, const Pose2& pa, double ra, cons
                             double rb, double margin) {
   const double reach = ra + rb + margin;
   const double dx = pa.x - pb.x, dy = pa.y - pb.y;
+  if (dx * dx + dy * dy > reach * reach) return std::sqrt(dx * dx + dy * dy) - ra - rb;
+  return footprint_separation(a, pa, Heading::of(pa.theta), ra, b, pb, Heading::of(pb.theta), rb, margin);
+}
+
+double footprint_separation(const Footprint& a, const Pose2& pa, const Heading& ha, double ra, const Footprint& b,
+                            const Pose2& pb, const Heading& hb, double rb, double margin) {
+  const double reach = ra + rb + margin;
+  const double dx = pa.x - pb.x, dy = pa.y - pb.y;
   const double d2 = dx * dx + dy * dy;
   if (d2 > reach * reach) return std::sqrt(d2) - ra - rb;
   const auto* ca = std::get_if<CircleFootprint>(&a);
@@ -139,11 +150,11 @@ double footprint_separation(const Footprint& a, const Pose2& pa, double ra, cons
   const auto* ba = std::get_if<BoxFootprint>(&a);
   const auto* bb = std::get_if<BoxFootprint>(&b);
   if (ba && bb) {
-    const double gap = box_gap(*ba, pa, *bb, pb);
+    const double gap = box_gap(*ba, pa, ha, *bb, pb, hb);
     if (gap > margin || gap <= 0.0) return gap;
-    return polygon_distance(corners_of(a, pa), corners_of(b, pb));
+    return polygon_distance(corners_of(a, pa, ha), corners_of(b, pb, hb));
   }
-  const Corners pa_corners = corners_of(a, pa), pb_corners = corners_of(b, pb);
+  const Corners pa_corners = corners_of(a, pa, ha), pb_corners = corners_of(b, pb, hb);
   const double gap =
       std::max(widest_gap_along_edges_of(pa_corners, pb_corners), widest_gap_along_edges_of(pb_corners, pa_corners));
   if (gap > margin) return gap;

@@ -113,7 +113,8 @@ void Session::apply(execution::Faults faults, double from) {
   // fault's graph grow with the day).
   const schedule::Schedule full =
       past_.events_from(schedule::Scheduler::schedule_of(checkpoints_.front()), live_from());
-  const execution::ExecutionGraph graph = execution::execution_graph(full, movers(), context_.scheduler().time_step());
+  const execution::ExecutionGraph graph =
+      execution::execution_graph(full, movers(), context_.scheduler().time_step(), &graph_cache_);
   // Closures told before are kept too: they move nothing that already waits for them.
   faults.closures = closures_;
   const execution::Execution run = execution::execute(full, graph, faults, 0, execution::Policy::reorder);

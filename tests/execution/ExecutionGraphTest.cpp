@@ -105,5 +105,55 @@ TEST(ExecutionGraph, AFleetOfFiftyHasSpaceDependenciesFoundWithoutComparingAllPa
   }
 }
 
+void expect_same_graph(const execution::ExecutionGraph& a, const execution::ExecutionGraph& b) {
+  EXPECT_EQ(a.dependencies, b.dependencies);
+  ASSERT_EQ(a.robots.size(), b.robots.size());
+  for (std::size_t r = 0; r < a.robots.size(); ++r) {
+    ASSERT_EQ(a.robots[r].size(), b.robots[r].size()) << r;
+    for (std::size_t i = 0; i < a.robots[r].size(); ++i) {
+      EXPECT_EQ(a.robots[r][i].start, b.robots[r][i].start);
+      EXPECT_EQ(a.robots[r][i].end, b.robots[r][i].end);
+    }
+  }
+  ASSERT_EQ(a.crossings.size(), b.crossings.size());
+  for (std::size_t c = 0; c < a.crossings.size(); ++c) {
+    EXPECT_EQ(a.crossings[c].keep, b.crossings[c].keep);
+    EXPECT_EQ(a.crossings[c].turn, b.crossings[c].turn);
+  }
+  EXPECT_EQ(a.stats.samples, b.stats.samples);
+  EXPECT_EQ(a.stats.sample_pairs, b.stats.sample_pairs);
+  EXPECT_EQ(a.stats.conflicts, b.stats.conflicts);
+}
+
+TEST(ExecutionGraph, ACacheComparesOnlyTheRobotsThatChangedAndBuildsTheSameGraph) {
+  scenario::Scenario world =
+      bench::fleet_world({.robots = 52, .payloads = 10, .samples_per_island = 250, .layout_seed = 3});
+  const Planned p = plan_scenario(io::scenario_yaml(world));
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto movers = movers_of_plan(p);
+  const double h = p.result.stats.schedule_time_step;
+  execution::ExecutionGraphCache cache;
+  const auto first = execution::execution_graph(p.result.schedule, movers, h, &cache);
+  EXPECT_EQ(cache.reused(), 0u);
+  expect_same_graph(first, graph_of(p));
+  // The same schedule again: every robot from the cache.
+  expect_same_graph(execution::execution_graph(p.result.schedule, movers, h, &cache), first);
+  EXPECT_EQ(cache.reused(), world.robots.size());
+  // A robot down for 30 s a third of the way: it and those that wait for
+  // it change, the others do not.
+  int busiest = 0;
+  for (std::size_t r = 0; r < first.robots.size(); ++r)
+    if (first.robots[r].size() > first.robots[busiest].size()) busiest = static_cast<int>(r);
+  execution::Faults faults;
+  faults.breakdowns.push_back({busiest, p.result.schedule.makespan / 3.0, 30.0});
+  const execution::Execution run = execution::execute(p.result.schedule, first, faults, 1);
+  const auto cached = execution::execution_graph(run.executed, movers, h, &cache);
+  EXPECT_GT(cache.reused(), 0u);
+  EXPECT_LT(cache.reused(), world.robots.size());
+  expect_same_graph(cached, execution::execution_graph(run.executed, movers, h));
+  // And back: the robots that changed back are compared again.
+  expect_same_graph(execution::execution_graph(p.result.schedule, movers, h, &cache), first);
+}
+
 }  // namespace
 }  // namespace itplan::test

@@ -36,6 +36,7 @@
 #include <itplan/schedule/Schedule.hpp>
 
 #include <cstddef>
+#include <memory>
 #include <vector>
 
 namespace itplan::execution {
@@ -97,9 +98,34 @@ struct ExecutionGraph {
   int step_ending_at(int robot, double t) const;
 };
 
+// What a graph found between robots, kept for the next graph of a schedule
+// most of whose trajectories are the same (a session's, fault after fault):
+// a robot whose trajectory is as last seen keeps its samples, and a pair of
+// such robots what was found between them; only pairs with a robot that
+// changed are compared again. The graph is the one built without it, but
+// where a trajectory lost points before the latest first point of any
+// (a session moves what happened out of its trajectories): there the cache
+// keeps what it saw, which orders only steps that have happened.
+class ExecutionGraphCache {
+ public:
+  ExecutionGraphCache();
+  ~ExecutionGraphCache();
+  ExecutionGraphCache(ExecutionGraphCache&&) noexcept;
+  ExecutionGraphCache& operator=(ExecutionGraphCache&&) noexcept;
+  // Robots whose samples the last graph took from the cache.
+  std::size_t reused() const;
+
+  struct State;  // SpaceConflicts.cpp
+  State* state() { return state_.get(); }
+
+ private:
+  std::unique_ptr<State> state_;
+};
+
 // The graph of `schedule`, whose robots move as `movers` say, checked on a
-// grid of `time_step` (schedule_time_step of the same movers and resolution).
+// grid of `time_step` (schedule_time_step of the same movers and resolution);
+// with a cache, from what it kept of the last graph built with it.
 ExecutionGraph execution_graph(const schedule::Schedule& schedule, const std::vector<schedule::Mover>& movers,
-                               double time_step);
+                               double time_step, ExecutionGraphCache* cache = nullptr);
 
 }  // namespace itplan::execution

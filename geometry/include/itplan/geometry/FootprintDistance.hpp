@@ -5,6 +5,8 @@
 
 #include <itplan/geometry/Footprint.hpp>
 
+#include <cmath>
+
 namespace itplan::geometry {
 
 // The Euclidean distance between the two footprints; 0 when they touch or overlap.
@@ -20,6 +22,16 @@ double footprint_distance(const Footprint& a, const Pose2& pa, const Footprint& 
 // caller can skip the times at which that cannot change.
 double footprint_separation(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb,
                             double rb, double margin);
+
+// A heading's cosine and sine, for a caller that compares one pose with many.
+struct Heading {
+  double cos = 1.0, sin = 0.0;
+  static Heading of(double theta) { return {std::cos(theta), std::sin(theta)}; }
+};
+
+// The same, with the poses' headings given (Heading::of(pa.theta), ...).
+double footprint_separation(const Footprint& a, const Pose2& pa, const Heading& ha, double ra, const Footprint& b,
+                            const Pose2& pb, const Heading& hb, double rb, double margin);
 
 // Whether the footprints are more than `margin` apart (footprint_separation > margin).
 bool footprints_apart(const Footprint& a, const Pose2& pa, double ra, const Footprint& b, const Pose2& pb, double rb,

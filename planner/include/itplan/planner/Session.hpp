@@ -50,6 +50,7 @@
 #pragma once
 
 #include <itplan/core/StopCondition.hpp>
+#include <itplan/execution/ExecutionGraph.hpp>
 #include <itplan/execution/Faults.hpp>
 #include <itplan/geometry/Pose2.hpp>
 #include <itplan/graph/LazySearch.hpp>
@@ -259,7 +260,10 @@ class Session {
   std::vector<double> planned_at_;                       // by task: the clock it was last planned at
   std::vector<graph::VertexId> retired_nodes_;           // committed tasks' roadmap vertices still attached
   std::size_t detached_count_ = 0;                       // roadmap vertices detached so far
-  SessionPast past_;                                     // what plan_ and history() put before the scheduler's
+  // What the last fault's execution graph found: the next fault compares
+  // again only the robots whose live trajectories changed since.
+  execution::ExecutionGraphCache graph_cache_;
+  SessionPast past_;        // what plan_ and history() put before the scheduler's
   std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
   std::size_t committed_ = 0;
   // checkpoints_[k]: the schedule after the committed tasks and the first k
