@@ -18,7 +18,10 @@
 // the payloads delivered, the rest stranded or waiting on them, by keep and
 // reorder and by replan (the plan's tasks planned again by an online
 // session told of each breakdown as it happens: run::execute_replanning),
-// with replan's reassignments and reaction times.
+// with replan's reassignments and reaction times. Last, a session told of
+// robots late and down for a while, each call timed (the reaction to a
+// fault that the execution graph carries), with the share of it that is
+// replanning (search, auction, schedule; the rest mostly the graph).
 // Two families of worlds: the archipelago (tests/support/FleetWorld.hpp) and
 // the winding river with obstacles (tests/support/LargeWorld.hpp).
 //
@@ -42,6 +45,7 @@
 #include <itplan/io/ScenarioLoader.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 #include <itplan/planner/Planner.hpp>
+#include <itplan/planner/Session.hpp>
 #include <itplan/run/Execute.hpp>
 #include <itplan/run/SimulationUnderFaults.hpp>
 
@@ -138,6 +142,50 @@ int write_worlds(const std::vector<World>& worlds, const std::string& dir) {
   return 0;
 }
 
+// What an operator's fleet tells a session: at eight times spread over the
+// plan, a robot that drives there reported 5 s late, and in turn one down
+// for 30 s; each call timed. The plan's tasks are added at 0, as `serve`
+// is posted them; the history is checked at the end.
+struct Reaction {
+  std::vector<double> late_s, down_s;
+  double planning_s = 0.0, all_s = 0.0;  // of all calls: the replannings' search, auction and schedule
+  long problems = 0;
+};
+
+Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& loaded) {
+  Reaction out;
+  planner::Session session(planner);
+  const double makespan = session.add(loaded.scenario.tasks, 0.0).schedule.makespan;
+  const int robots = static_cast<int>(loaded.scenario.robots.size());
+  for (int k = 0; k < 8; ++k) {
+    const double t = std::max(session.clock(), makespan * (0.05 + 0.08 * k));
+    session.advance(t);
+    const auto& ways = session.plan().schedule.robots;
+    int robot = -1;
+    for (int i = 0; i < robots && robot < 0; ++i) {
+      const int r = (k * 37 + i) % robots;
+      const geometry::Pose2 a = ways[r].at(t - 5.0), b = ways[r].at(t);
+      if (!session.down()[r] && std::hypot(a.x - b.x, a.y - b.y) > 2.0) robot = r;
+    }
+    if (robot < 0) continue;
+    const auto t0 = Clock::now();
+    if (k % 2 == 0) {
+      session.report(robot, t, ways[robot].at(t - 5.0));
+      out.late_s.push_back(seconds_since(t0));
+    } else {
+      session.robot_down(robot, t, t + 30.0);
+      out.down_s.push_back(seconds_since(t0));
+    }
+    const planner::Replanning& r = session.replannings().back();
+    out.planning_s += r.search_s + r.auction_s + r.schedule_s;
+    out.all_s += seconds_since(t0);
+  }
+  session.finish();
+  const auto json = nlohmann::json::parse(io::plan_json(loaded.scenario, session.history(), 7));
+  out.problems = static_cast<long>(test::check_plan(loaded.scenario, loaded.free_spaces, json).problems.size());
+  return out;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -183,6 +231,7 @@ int main(int argc, char** argv) {
     // Policy replan on the same faults (run::execute_replanning): the session told of each breakdown.
     long replan_delivered = 0, replan_stranded = 0, replan_reassignments = 0, replan_problems = 0;
     double replan_loss = 0.0, replan_p50_s = 0.0, replan_p99_s = 0.0;
+    Reaction reaction{};  // a session told of late robots and breakdowns that end
   };
   std::vector<Figures> figures;
   for (const auto& w : worlds) {
@@ -299,6 +348,7 @@ int main(int argc, char** argv) {
       const auto json = nlohmann::json::parse(replanned.plan_json);
       f.replan_problems = static_cast<long>(test::check_plan(s, loaded.free_spaces, json).problems.size());
     }
+    f.reaction = session_reaction(planner, loaded);
     figures.push_back(f);
   }
   if (csv) std::fclose(csv);
@@ -330,6 +380,22 @@ int main(int argc, char** argv) {
                 1e3 * f.replan_p50_s, 1e3 * f.replan_p99_s, f.replan_problems);
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
+  std::printf("\na session told of a robot 5 s late and one down for 30 s, four times each over the plan:\n");
+  std::printf("%-22s %6s %14s %14s %14s %14s %10s %9s\n", "world", "robots", "late median", "late worst", "down median",
+              "down worst", "replanning", "problems");
+  const auto median = [](std::vector<double> v) {
+    if (v.empty()) return 0.0;
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  const auto worst = [](const std::vector<double>& v) {
+    return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
+  };
+  for (const auto& f : figures)
+    std::printf("%-22s %6zu %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.0f%% %9ld\n", f.world.c_str(), f.robots,
+                1e3 * median(f.reaction.late_s), 1e3 * worst(f.reaction.late_s), 1e3 * median(f.reaction.down_s),
+                1e3 * worst(f.reaction.down_s),
+                f.reaction.all_s > 0.0 ? 100.0 * f.reaction.planning_s / f.reaction.all_s : 0.0, f.reaction.problems);
   std::printf("\npeak memory: %.0f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
   long replan_problems = 0;
   for (const auto& f : figures) replan_problems += f.replan_problems;

@@ -66,8 +66,11 @@ namespace itplan::execution::detail {
 namespace {
 
 constexpr long long kForever = std::numeric_limits<long long>::max() / 4;
-// Samples a chunk holds at most: its runs are compared with another chunk's all against all.
-constexpr std::size_t kChunkRuns = 24;
+// Samples a chunk holds at most: its runs are compared with another chunk's
+// all against all. Each run finds one conflict a chunk, and those cost more
+// than the tests (most rejected by the bounding circles): 48 built a
+// 250-robot graph in 0.39 s, 24 in 0.47 s, 12 in 0.63 s (docs/performance.md).
+constexpr std::size_t kChunkRuns = 48;
 // How far ahead in planned time one wait may stand in for the staircase's next ones.
 constexpr double kMergeSeconds = 0.5;
 
@@ -248,6 +251,7 @@ class Finder {
     const auto& ma = movers_[a.robot];
     const auto& mb = movers_[b.robot];
     const double margin = 0.5 * h_ * (ma.point_speed + mb.point_speed);
+    const double reach2 = (ma.radius + mb.radius + margin) * (ma.radius + mb.radius + margin);
     for (std::size_t i = a.first; i < a.last; ++i) {
       const long long k = ra[i].lo;
       if (k == 0 || rb[b.first].lo >= k) continue;
@@ -257,6 +261,9 @@ class Finder {
       if (p.x + reach < b.x0 || p.x - reach > b.x1 || p.y + reach < b.y0 || p.y - reach > b.y1) continue;
       auto conflict = [&](std::size_t j) {
         ++out.sample_pairs;
+        // The bounding circles' test first, as footprint_separation's own, without the call.
+        const double dx = p.x - rb[j].pose.x, dy = p.y - rb[j].pose.y;
+        if (dx * dx + dy * dy > reach2) return false;
         return geometry::footprint_separation(ma.footprint, p, ra[i].heading, ma.radius, mb.footprint, rb[j].pose,
                                               rb[j].heading, mb.radius, margin) <= margin;
       };

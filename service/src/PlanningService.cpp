@@ -28,6 +28,7 @@ struct PlanningService::Published {
   scenario::Scenario scenario;  // with the session's tasks
   planner::PlanResult plan;
   std::string plan_text;
+  std::string tasks_text;  // every task's answer (tasks_answer(0)), as a state change's answer has it
   std::vector<std::string> robot_names;
 };
 
@@ -39,7 +40,9 @@ struct PlanningService::Snapshot {
 
 namespace {
 
-Response ok(const json& body) { return {200, body.dump(-1, ' ', false, json::error_handler_t::replace) + "\n"}; }
+std::string json_text(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+Response ok(const json& body) { return {200, json_text(body) + "\n"}; }
 
 json time_or_null(double t) { return t >= 0 ? json(t) : json(nullptr); }
 
@@ -157,6 +160,7 @@ void PlanningService::publish() {
   p->scenario.tasks = session_.plan().queried;  // files and pictures name the session's tasks
   p->plan = session_.plan();
   p->plan_text = io::plan_json(p->scenario, p->plan, seed_);
+  p->tasks_text = json_text(tasks_answer(0));
   for (const auto& robot : planner_.scenario().robots) p->robot_names.push_back(robot.name);
   published_revision_ = session_.revision();
   // What this version moved, against the one published before; recorded
@@ -379,7 +383,11 @@ Response PlanningService::post_fault(const std::string& what, const std::string&
   ++version_;
   publish();
   const int tasks = static_cast<int>(session_.plan().queried.size());
-  return ok({{"clock", session_.clock()}, {"tasks", tasks_answer(0)}, {"moved", moved_answer(tasks)}});
+  // Every task's answer as published: a fleet reports many times a second
+  // and a day's session holds hundreds of tasks, each answer the same until
+  // the plan changes. Keys in the order ok() writes them.
+  return {200, "{\"clock\":" + json_text(session_.clock()) + ",\"moved\":" + json_text(moved_answer(tasks)) +
+                   ",\"tasks\":" + snapshot()->published->tasks_text + "}\n"};
 }
 
 Response PlanningService::post_advance(const std::string& body) {

@@ -396,6 +396,7 @@ TEST(PlanningService, ARobotReportedOnTimeIsAVersionOfTheSamePlan) {
   };
   const Response r = report_at(12.0, 12.0);
   ASSERT_EQ(r.status, 200) << r.body;
+  EXPECT_EQ(r.body, json::parse(r.body).dump() + "\n");  // written as every other answer is
   EXPECT_TRUE(body_of(r)["moved"].empty());
   const json after = body_of(s.send("GET", "/version"));
   EXPECT_EQ(after["version"], before["version"].get<long>() + 1);
