@@ -143,16 +143,16 @@ class Finder {
       state_.runs.resize(robots.size());
       state_.chunks.resize(robots.size());
     }
-    // Where every robot's trajectory is its own: before it, a session has
-    // moved what happened out of some (not all) of them, and what the cache
-    // saw of that is what happened.
-    double since = 0.0;
-    for (const auto& trajectory : robots)
-      if (!trajectory.points().empty()) since = std::max(since, trajectory.points().front().t);
     changed_.assign(robots.size(), 1);
     state_.reused = 0;
     for (std::size_t r = 0; r < robots.size(); ++r) {
-      if (cache && !state_.runs[r].empty() && same_from(state_.seen[r], robots[r], since)) {
+      // The same from its first point on: a trajectory that lost points at
+      // its front (a session moves what happened out) is sampled again, so
+      // that what the cache holds stays as long as what is live.
+      const auto& seen = state_.seen[r];
+      const auto& now = robots[r];
+      if (cache && !state_.runs[r].empty() && !now.points().empty() &&
+          seen.points().front().t == now.points().front().t && same_from(seen, now, now.points().front().t)) {
         changed_[r] = 0;
         ++state_.reused;
       } else {

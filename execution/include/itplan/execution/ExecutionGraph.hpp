@@ -102,10 +102,9 @@ struct ExecutionGraph {
 // most of whose trajectories are the same (a session's, fault after fault):
 // a robot whose trajectory is as last seen keeps its samples, and a pair of
 // such robots what was found between them; only pairs with a robot that
-// changed are compared again. The graph is the one built without it, but
-// where a trajectory lost points before the latest first point of any
-// (a session moves what happened out of its trajectories): there the cache
-// keeps what it saw, which orders only steps that have happened.
+// changed are compared again (one that lost points at its front, as a
+// session moves what happened out, is a change). The graph is the one built
+// without it.
 class ExecutionGraphCache {
  public:
   ExecutionGraphCache();
