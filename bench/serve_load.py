@@ -10,46 +10,10 @@ serves one request a connection.
 Usage: serve_load.py ITPLAN SCENARIO [--clients 64] [--seconds 10]
 """
 import argparse
-import http.client
-import json
-import re
-import subprocess
-import sys
 import threading
 import time
 
-import yaml
-
-
-def start(itplan, scenario):
-    proc = subprocess.Popen([itplan, "serve", scenario, "--port", "0", "-q"], stdout=subprocess.PIPE, text=True)
-    line = proc.stdout.readline()
-    m = re.search(r"http://127\.0\.0\.1:([0-9]+)/", line)
-    if not m:
-        proc.kill()
-        sys.exit(f"serve_load: the service did not start: {line!r}")
-    return proc, int(m.group(1))
-
-
-def request(port, method, path, body=None):
-    c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
-    headers = {"Content-Type": "application/json"} if body is not None else {}
-    c.request(method, path, body=None if body is None else json.dumps(body), headers=headers)
-    r = c.getresponse()
-    data = r.read()
-    c.close()
-    return r.status, data
-
-
-def post_tasks(port, scenario):
-    tasks = yaml.safe_load(open(scenario)).get("tasks") or []
-    for k in range(0, len(tasks), 64):
-        chunk = [{"name": t["name"], "start": t["start"], "goal": t["goal"], "radius": t.get("radius", 1.0)}
-                 for t in tasks[k:k + 64]]
-        status, data = request(port, "POST", "/tasks", chunk)
-        if status != 200:
-            sys.exit(f"serve_load: POST /tasks answered {status}: {data[:200]!r}")
-    return len(tasks)
+from serve_client import percentile, post_tasks, request, start
 
 
 def hammer(port, path, clients, seconds):
@@ -74,10 +38,6 @@ def hammer(port, path, clients, seconds):
     for t in threads:
         t.join()
     return sorted(out)
-
-
-def percentile(values, q):
-    return values[min(len(values) - 1, int(q * (len(values) - 1) + 0.5))]
 
 
 def main():

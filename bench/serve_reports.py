@@ -18,48 +18,12 @@ Usage: serve_reports.py ITPLAN SCENARIO [--rate 1000] [--seconds 10] [--clients 
 """
 import argparse
 import bisect
-import http.client
 import json
 import random
-import re
-import subprocess
-import sys
 import threading
 import time
 
-import yaml
-
-
-def start(itplan, scenario):
-    proc = subprocess.Popen([itplan, "serve", scenario, "--port", "0", "-q", "--realtime"], stdout=subprocess.PIPE,
-                            text=True)
-    line = proc.stdout.readline()
-    m = re.search(r"http://127\.0\.0\.1:([0-9]+)/", line)
-    if not m:
-        proc.kill()
-        sys.exit(f"serve_reports: the service did not start: {line!r}")
-    return proc, int(m.group(1))
-
-
-def request(port, method, path, body=None):
-    c = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
-    headers = {"Content-Type": "application/json"} if body is not None else {}
-    c.request(method, path, body=None if body is None else json.dumps(body), headers=headers)
-    r = c.getresponse()
-    data = r.read()
-    c.close()
-    return r.status, data
-
-
-def post_tasks(port, scenario):
-    tasks = yaml.safe_load(open(scenario)).get("tasks") or []
-    for k in range(0, len(tasks), 64):
-        chunk = [{"name": t["name"], "start": t["start"], "goal": t["goal"], "radius": t.get("radius", 1.0)}
-                 for t in tasks[k:k + 64]]
-        status, data = request(port, "POST", "/tasks", chunk)
-        if status != 200:
-            sys.exit(f"serve_reports: POST /tasks answered {status}: {data[:200]!r}")
-    return len(tasks)
+from serve_client import percentile, post_tasks, request, start
 
 
 class Plan:
@@ -136,10 +100,6 @@ def timetable(port, rate, clients, seconds, send):
     return sorted(out), refused, time.monotonic() - t0 - 0.2
 
 
-def percentile(values, q):
-    return values[min(len(values) - 1, int(q * (len(values) - 1) + 0.5))]
-
-
 def line(what, ms, refused, took):
     return (f"{what:18s} {len(ms):6d} requests ({len(ms) / took:.0f}/s), {len(refused)} refused: p50 "
             f"{percentile(ms, 0.5):.2f} ms, p99 {percentile(ms, 0.99):.2f} ms, max {ms[-1]:.1f} ms")
@@ -155,7 +115,7 @@ def main():
     a.add_argument("--late", type=float, default=0.0)
     a.add_argument("--seed", type=int, default=1)
     args = a.parse_args()
-    proc, port = start(args.itplan, args.scenario)
+    proc, port = start(args.itplan, args.scenario, "--realtime")
     try:
         posted = post_tasks(port, args.scenario)
         plan = Plan(port)
@@ -186,8 +146,6 @@ def main():
         late = [f for f in faults if f["kind"] == "delay"]
         print(f"  the session took {len(late)} of them as late (a replanning each), "
               f"{sum(f['end'] - f['start'] for f in late):.1f} s of lateness in all")
-        for f in late[:8]:
-            print("   ", f)
         for status, data in refused[:5]:
             print(f"  refused {status}: {data!r}")
         base, base_refused, base_took = timetable(port, args.rate, args.clients, args.seconds,

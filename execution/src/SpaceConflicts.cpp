@@ -37,14 +37,14 @@ struct Chunk {
 // What the comparisons of one robot's runs with another's found, and what they cost.
 struct PairFound {
   std::vector<Found> found;
-  long sample_pairs = 0, conflicts = 0, plan_conflicts = 0;
+  ExecutionGraphStats cost;  // its samples not counted (they are the robots')
 };
 
 // The order between one robot and one it waits for (meetings numbered from
 // 0 within it), and what finding it cost: meetings never span two pairs.
 struct PairOrder {
   SpaceOrder order;
-  long sample_pairs = 0, conflicts = 0, plan_conflicts = 0;
+  ExecutionGraphStats cost;
 };
 
 }  // namespace itplan::execution::detail
@@ -199,10 +199,7 @@ class Finder {
     }
     for (auto& [pair, f] : found) {
       PairOrder& kept = state_.pairs[pair];
-      kept.order = order(std::move(f.found));
-      kept.sample_pairs = f.sample_pairs;
-      kept.conflicts = f.conflicts;
-      kept.plan_conflicts = f.plan_conflicts;
+      kept = {order(std::move(f.found)), f.cost};
     }
     // Pair after pair, by robot and then the robot it waits for: the order
     // one sort of every conflict gave.
@@ -214,9 +211,9 @@ class Finder {
         p.meeting += offset;
         out.precedences.push_back(p);
       }
-      stats_.sample_pairs += kept.sample_pairs;
-      stats_.conflicts += kept.conflicts;
-      stats_.plan_conflicts += kept.plan_conflicts;
+      stats_.sample_pairs += kept.cost.sample_pairs;
+      stats_.conflicts += kept.cost.conflicts;
+      stats_.plan_conflicts += kept.cost.plan_conflicts;
     }
     if (&state_ == &own_) own_ = {};
     return out;
@@ -260,7 +257,7 @@ class Finder {
       const double reach = ma.radius + 0.5 * h_ * ma.point_speed;
       if (p.x + reach < b.x0 || p.x - reach > b.x1 || p.y + reach < b.y0 || p.y - reach > b.y1) continue;
       auto conflict = [&](std::size_t j) {
-        ++out.sample_pairs;
+        ++out.cost.sample_pairs;
         // The bounding circles' test first, as footprint_separation's own, without the call.
         const double dx = p.x - rb[j].pose.x, dy = p.y - rb[j].pose.y;
         if (dx * dx + dy * dy > reach2) return false;
@@ -270,10 +267,10 @@ class Finder {
       for (std::size_t j = b.last; j-- > b.first;) {
         if (rb[j].lo >= k || !conflict(j)) continue;
         if (rb[j].hi >= k) {
-          ++out.plan_conflicts;  // b stands there while a arrives: the schedule is not clear
+          ++out.cost.plan_conflicts;  // b stands there while a arrives: the schedule is not clear
           break;
         }
-        ++out.conflicts;
+        ++out.cost.conflicts;
         std::size_t first = b.first;
         while (first < j && !conflict(first)) ++first;
         out.found.push_back({a.robot, k, ra[i].hi, b.robot, rb[first].lo, rb[j].hi});

@@ -146,30 +146,32 @@ void PlanningService::publish() {
   s->version = version_;
   s->clock = session_.clock();
   const auto before = snapshot();
-  if (before && published_revision_ == session_.revision()) {
+  const bool same = before && published_revision_ == session_.revision();
+  std::vector<Promise> promises;
+  std::vector<int> robots;
+  if (same) {
     s->published = before->published;
-    const std::lock_guard<std::mutex> changes(changes_lock_);
-    changes_.record_same(version_);
-    const std::lock_guard<std::mutex> guard(snapshot_lock_);
-    snapshot_ = std::move(s);
-    return;
+  } else {
+    auto p = std::make_shared<Published>();
+    p->version = version_;
+    p->scenario = planner_.scenario();
+    p->scenario.tasks = session_.plan().queried;  // files and pictures name the session's tasks
+    p->plan = session_.plan();
+    p->plan_text = io::plan_json(p->scenario, p->plan, seed_);
+    p->tasks_text = json_text(tasks_answer(0));
+    for (const auto& robot : planner_.scenario().robots) p->robot_names.push_back(robot.name);
+    published_revision_ = session_.revision();
+    promises = promises_of(p->plan);
+    if (before) robots = robots_changed(before->published->plan, p->plan);
+    s->published = std::move(p);
   }
-  auto p = std::make_shared<Published>();
-  p->version = version_;
-  p->scenario = planner_.scenario();
-  p->scenario.tasks = session_.plan().queried;  // files and pictures name the session's tasks
-  p->plan = session_.plan();
-  p->plan_text = io::plan_json(p->scenario, p->plan, seed_);
-  p->tasks_text = json_text(tasks_answer(0));
-  for (const auto& robot : planner_.scenario().robots) p->robot_names.push_back(robot.name);
-  published_revision_ = session_.revision();
   // What this version moved, against the one published before; recorded
   // with the snapshot at once, so that a reader sees both of one version.
-  std::vector<Promise> promises = promises_of(p->plan);
-  std::vector<int> robots = before ? robots_changed(before->published->plan, p->plan) : std::vector<int>{};
-  s->published = std::move(p);
   const std::lock_guard<std::mutex> changes(changes_lock_);
-  changes_.record(version_, std::move(promises), std::move(robots));
+  if (same)
+    changes_.record_same(version_);
+  else
+    changes_.record(version_, std::move(promises), std::move(robots));
   const std::lock_guard<std::mutex> guard(snapshot_lock_);
   snapshot_ = std::move(s);
 }

@@ -82,29 +82,6 @@ TEST(ExecutionGraph, AHarbourPlansStepsThatTileEveryTrajectoryAndDependenciesThe
   EXPECT_EQ(meets, 2 * handoffs);
 }
 
-TEST(ExecutionGraph, AFleetOfFiftyHasSpaceDependenciesFoundWithoutComparingAllPairs) {
-  scenario::Scenario world =
-      bench::fleet_world({.robots = 52, .payloads = 10, .samples_per_island = 250, .layout_seed = 3});
-  const Planned p = plan_scenario(io::scenario_yaml(world));
-  ASSERT_EQ(p.result.status, planner::Status::solved);
-  const auto g = graph_of(p);
-  expect_well_formed(p.result.schedule, g);
-  long space = 0;
-  for (const auto& d : g.dependencies) space += d.kind == execution::DependencyKind::space;
-  EXPECT_GT(space, 0);
-  EXPECT_FALSE(g.crossings.empty());
-  // The hash compares samples that come near each other, not every sample with every other.
-  EXPECT_LT(g.stats.sample_pairs, g.stats.samples * g.stats.samples / 50);
-  // The same schedule, the same graph.
-  const auto again = graph_of(p);
-  EXPECT_EQ(again.dependencies, g.dependencies);
-  ASSERT_EQ(again.crossings.size(), g.crossings.size());
-  for (std::size_t c = 0; c < g.crossings.size(); ++c) {
-    EXPECT_EQ(again.crossings[c].keep, g.crossings[c].keep);
-    EXPECT_EQ(again.crossings[c].turn, g.crossings[c].turn);
-  }
-}
-
 void expect_same_graph(const execution::ExecutionGraph& a, const execution::ExecutionGraph& b) {
   EXPECT_EQ(a.dependencies, b.dependencies);
   ASSERT_EQ(a.robots.size(), b.robots.size());
@@ -125,10 +102,30 @@ void expect_same_graph(const execution::ExecutionGraph& a, const execution::Exec
   EXPECT_EQ(a.stats.conflicts, b.stats.conflicts);
 }
 
+// A planned fleet of 52 robots on an archipelago.
+Planned fleet_of_fifty() {
+  return plan_scenario(io::scenario_yaml(
+      bench::fleet_world({.robots = 52, .payloads = 10, .samples_per_island = 250, .layout_seed = 3})));
+}
+
+TEST(ExecutionGraph, AFleetOfFiftyHasSpaceDependenciesFoundWithoutComparingAllPairs) {
+  const Planned p = fleet_of_fifty();
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto g = graph_of(p);
+  expect_well_formed(p.result.schedule, g);
+  long space = 0;
+  for (const auto& d : g.dependencies) space += d.kind == execution::DependencyKind::space;
+  EXPECT_GT(space, 0);
+  EXPECT_FALSE(g.crossings.empty());
+  // The hash compares samples that come near each other, not every sample with every other.
+  EXPECT_LT(g.stats.sample_pairs, g.stats.samples * g.stats.samples / 50);
+  // The same schedule, the same graph.
+  expect_same_graph(graph_of(p), g);
+}
+
 TEST(ExecutionGraph, ACacheComparesOnlyTheRobotsThatChangedAndBuildsTheSameGraph) {
-  scenario::Scenario world =
-      bench::fleet_world({.robots = 52, .payloads = 10, .samples_per_island = 250, .layout_seed = 3});
-  const Planned p = plan_scenario(io::scenario_yaml(world));
+  const Planned p = fleet_of_fifty();
+  const std::size_t robots = p.loaded.scenario.robots.size();
   ASSERT_EQ(p.result.status, planner::Status::solved);
   const auto movers = movers_of_plan(p);
   const double h = p.result.stats.schedule_time_step;
@@ -138,7 +135,7 @@ TEST(ExecutionGraph, ACacheComparesOnlyTheRobotsThatChangedAndBuildsTheSameGraph
   expect_same_graph(first, graph_of(p));
   // The same schedule again: every robot from the cache.
   expect_same_graph(execution::execution_graph(p.result.schedule, movers, h, &cache), first);
-  EXPECT_EQ(cache.reused(), world.robots.size());
+  EXPECT_EQ(cache.reused(), robots);
   // A robot down for 30 s a third of the way: it and those that wait for
   // it change, the others do not.
   int busiest = 0;
@@ -149,7 +146,7 @@ TEST(ExecutionGraph, ACacheComparesOnlyTheRobotsThatChangedAndBuildsTheSameGraph
   const execution::Execution run = execution::execute(p.result.schedule, first, faults, 1);
   const auto cached = execution::execution_graph(run.executed, movers, h, &cache);
   EXPECT_GT(cache.reused(), 0u);
-  EXPECT_LT(cache.reused(), world.robots.size());
+  EXPECT_LT(cache.reused(), robots);
   expect_same_graph(cached, execution::execution_graph(run.executed, movers, h));
   // And back: the robots that changed back are compared again.
   expect_same_graph(execution::execution_graph(p.result.schedule, movers, h, &cache), first);
