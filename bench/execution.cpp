@@ -29,6 +29,7 @@
 //                               [--sizes 25x6,50x10,100x20,250x50,1000x200]  (archipelago fleets)
 //                               [--layout SEED]  (the archipelagos' layout; default 21)
 //                               [--rivers 0|1]  (the two river worlds too; default 1)
+//                               [--reaction-only N]  (only the last table, N faults told in all; 0: every table, 8)
 //                               [--out DIR]  (DIR/execution.csv, one row a run)
 //                               [--write-worlds DIR]  (each world as DIR/NAME.yaml, then ends: for
 //                                                      bench/serve_reports.py and `itplan serve`)
@@ -152,13 +153,13 @@ struct Reaction {
   long problems = 0;
 };
 
-Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& loaded) {
+Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& loaded, int told) {
   Reaction out;
   planner::Session session(planner);
   const double makespan = session.add(loaded.scenario.tasks, 0.0).schedule.makespan;
   const int robots = static_cast<int>(loaded.scenario.robots.size());
-  for (int k = 0; k < 8; ++k) {
-    const double t = std::max(session.clock(), makespan * (0.05 + 0.08 * k));
+  for (int k = 0; k < told; ++k) {
+    const double t = std::max(session.clock(), makespan * (0.05 + 0.64 * k / told));
     session.advance(t);
     const auto& ways = session.plan().schedule.robots;
     int robot = -1;
@@ -194,6 +195,7 @@ int main(int argc, char** argv) {
   std::string sizes = "25x6,50x10,100x20,250x50,1000x200", out_dir, worlds_dir;
   std::uint64_t layout = 21;
   bool rivers = true;
+  int reaction_only = 0;  // faults told the session in the last table; its tables alone
   for (int i = 1; i + 1 < argc; i += 2) {
     if (!std::strcmp(argv[i], "--runs")) total_runs = std::atol(argv[i + 1]);
     if (!std::strcmp(argv[i], "--sizes")) sizes = argv[i + 1];
@@ -201,6 +203,7 @@ int main(int argc, char** argv) {
     if (!std::strcmp(argv[i], "--out")) out_dir = argv[i + 1];
     if (!std::strcmp(argv[i], "--rivers")) rivers = std::atoi(argv[i + 1]) != 0;
     if (!std::strcmp(argv[i], "--write-worlds")) worlds_dir = argv[i + 1];
+    if (!std::strcmp(argv[i], "--reaction-only")) reaction_only = std::atoi(argv[i + 1]);
   }
   const std::vector<World> worlds = worlds_of(sizes, layout, rivers);
   if (!worlds_dir.empty()) return write_worlds(worlds, worlds_dir);
@@ -246,6 +249,14 @@ int main(int argc, char** argv) {
       continue;
     }
     const scenario::Scenario& s = loaded.scenario;
+    if (reaction_only > 0) {
+      Figures f{};
+      f.world = w.name;
+      f.robots = s.robots.size();
+      f.reaction = session_reaction(planner, loaded, reaction_only);
+      figures.push_back(f);
+      continue;
+    }
     const std::string plan_text = io::plan_json(s, result, 7);
     const auto g0 = Clock::now();
     const auto graph = run::execution_graph_of(s, result.schedule, result.stats.schedule_time_step);
@@ -348,39 +359,42 @@ int main(int argc, char** argv) {
       const auto json = nlohmann::json::parse(replanned.plan_json);
       f.replan_problems = static_cast<long>(test::check_plan(s, loaded.free_spaces, json).problems.size());
     }
-    f.reaction = session_reaction(planner, loaded);
+    f.reaction = session_reaction(planner, loaded, 8);
     figures.push_back(f);
   }
   if (csv) std::fclose(csv);
-  std::printf("\nall: %ld runs, %ld collisions, %ld other problems, %ld deadlocks\n\n", all_runs, all_collisions,
-              all_problems, all_deadlocks);
-  std::printf("%-22s %6s %8s %12s %8s %12s %14s %14s\n", "world", "robots", "steps", "dependencies", "plan s",
-              "graph/plan", "one run/plan", "reorder/keep");
-  for (const auto& f : figures)
-    std::printf("%-22s %6zu %8zu %12zu %8.2f %12.4f %14.4f %14.2f\n", f.world.c_str(), f.robots, f.steps,
-                f.dependencies, f.plan_s, f.graph_ratio, f.execute_ratio, f.reorder_ratio);
-  std::printf("\n5 %% of the robots down for good at random times (0.01 stops a second):\n");
-  std::printf("%-22s %6s %8s %10s %9s %14s\n", "world", "robots", "policy", "delivered", "stranded", "makespan loss");
-  for (const auto& f : figures)
-    for (int policy = 0; policy < kPolicyCount; ++policy) {
-      std::printf("%-22s %6zu %8s %5ld of %-3ld %9ld ", f.world.c_str(), f.robots,
-                  execution::to_string(kPolicies[policy]), f.good_delivered[policy], f.good_payloads,
-                  f.stranded[policy]);
-      if (f.good_delivered[policy] > 0)
-        std::printf("%+13.1f%%\n", 100.0 * f.good_loss[policy]);
-      else
-        std::printf("%14s\n", "none arrived");
-    }
-  std::printf("\npolicy replan on the same faults (the session told of each breakdown as it happens):\n");
-  std::printf("%-22s %6s %10s %9s %14s %13s %14s %14s %9s\n", "world", "robots", "delivered", "stranded",
-              "makespan loss", "reassigned", "reaction p50", "reaction p99", "problems");
-  for (const auto& f : figures)
-    std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%% %13ld %12.1f ms %12.1f ms %9ld\n", f.world.c_str(), f.robots,
-                f.replan_delivered, f.good_payloads, f.replan_stranded, 100.0 * f.replan_loss, f.replan_reassignments,
-                1e3 * f.replan_p50_s, 1e3 * f.replan_p99_s, f.replan_problems);
+  if (reaction_only == 0) {
+    std::printf("\nall: %ld runs, %ld collisions, %ld other problems, %ld deadlocks\n\n", all_runs, all_collisions,
+                all_problems, all_deadlocks);
+    std::printf("%-22s %6s %8s %12s %8s %12s %14s %14s\n", "world", "robots", "steps", "dependencies", "plan s",
+                "graph/plan", "one run/plan", "reorder/keep");
+    for (const auto& f : figures)
+      std::printf("%-22s %6zu %8zu %12zu %8.2f %12.4f %14.4f %14.2f\n", f.world.c_str(), f.robots, f.steps,
+                  f.dependencies, f.plan_s, f.graph_ratio, f.execute_ratio, f.reorder_ratio);
+    std::printf("\n5 %% of the robots down for good at random times (0.01 stops a second):\n");
+    std::printf("%-22s %6s %8s %10s %9s %14s\n", "world", "robots", "policy", "delivered", "stranded", "makespan loss");
+    for (const auto& f : figures)
+      for (int policy = 0; policy < kPolicyCount; ++policy) {
+        std::printf("%-22s %6zu %8s %5ld of %-3ld %9ld ", f.world.c_str(), f.robots,
+                    execution::to_string(kPolicies[policy]), f.good_delivered[policy], f.good_payloads,
+                    f.stranded[policy]);
+        if (f.good_delivered[policy] > 0)
+          std::printf("%+13.1f%%\n", 100.0 * f.good_loss[policy]);
+        else
+          std::printf("%14s\n", "none arrived");
+      }
+    std::printf("\npolicy replan on the same faults (the session told of each breakdown as it happens):\n");
+    std::printf("%-22s %6s %10s %9s %14s %13s %14s %14s %9s\n", "world", "robots", "delivered", "stranded",
+                "makespan loss", "reassigned", "reaction p50", "reaction p99", "problems");
+    for (const auto& f : figures)
+      std::printf("%-22s %6zu %5ld of %-3ld %9ld %+13.1f%% %13ld %12.1f ms %12.1f ms %9ld\n", f.world.c_str(), f.robots,
+                  f.replan_delivered, f.good_payloads, f.replan_stranded, 100.0 * f.replan_loss, f.replan_reassignments,
+                  1e3 * f.replan_p50_s, 1e3 * f.replan_p99_s, f.replan_problems);
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("\na session told of a robot 5 s late and one down for 30 s, four times each over the plan:\n");
+  std::printf("\na session told of a robot 5 s late and one down for 30 s, %d times each over the plan:\n",
+              std::max(reaction_only, 8) / 2);
   std::printf("%-22s %6s %14s %14s %14s %14s %10s %9s\n", "world", "robots", "late median", "late worst", "down median",
               "down worst", "replanning", "problems");
   const auto median = [](std::vector<double> v) {

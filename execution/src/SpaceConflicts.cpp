@@ -145,17 +145,22 @@ class Finder {
     }
     changed_.assign(robots.size(), 1);
     state_.reused = 0;
+    std::vector<char> cut(robots.size(), 0);
+    std::vector<double> front(robots.size(), 0.0);
     for (std::size_t r = 0; r < robots.size(); ++r) {
-      // The same from its first point on: a trajectory that lost points at
-      // its front (a session moves what happened out) is sampled again, so
-      // that what the cache holds stays as long as what is live.
       const auto& seen = state_.seen[r];
       const auto& now = robots[r];
-      if (cache && !state_.runs[r].empty() && !now.points().empty() &&
-          seen.points().front().t == now.points().front().t && same_from(seen, now, now.points().front().t)) {
+      if (!now.points().empty()) front[r] = now.points().front().t;
+      // The same from its first point on. One that lost points at its front
+      // (a session moves what happened out) keeps what its pairs found, but
+      // is sampled again, so that the samples stay as long as what is live.
+      if (cache && !state_.runs[r].empty() && !now.points().empty() && seen.points().front().t <= front[r] &&
+          same_from(seen, now, front[r])) {
         changed_[r] = 0;
         ++state_.reused;
-      } else {
+        cut[r] = seen.points().front().t < front[r];
+      }
+      if (changed_[r] || cut[r]) {
         if (cache) state_.seen[r] = robots[r];
         state_.runs[r] = runs_of(robots[r], h);
         state_.chunks[r] = chunks_of(static_cast<int>(r));
@@ -166,6 +171,10 @@ class Finder {
       const auto [a, b] = robots_of(entry.first);
       return changed_[a] || changed_[b];
     });
+    for (auto& [pair, kept] : state_.pairs) {
+      const auto [a, b] = robots_of(pair);
+      if (cut[a] || cut[b]) drop_before(kept.order, front[a], front[b]);
+    }
   }
 
   SpaceOrder precedences() {
@@ -314,6 +323,32 @@ class Finder {
         stairs.push_back({f.robot, f.k, f.after, f.l, meeting});
     }
     return out;
+  }
+
+  // A kept pair's meetings that lie before the robots' fronts, now moved
+  // out: the robot's samples all half a step before its first point, or
+  // the awaited robot's all before its own. Their waits were in what has
+  // happened, before any fault a session executes, and so are kept by the
+  // plan's times alone (a fresh graph drops most of them too: what a
+  // trajectory stands at before its first point is there from the start).
+  // The others stay as the samples the pair was compared on found them;
+  // from the fronts on those are the samples of now.
+  void drop_before(SpaceOrder& order, double front, double front_after) const {
+    std::vector<int> index(order.meetings.size(), -1);
+    std::vector<Meeting> meetings;
+    for (std::size_t m = 0; m < order.meetings.size(); ++m) {
+      const Meeting& x = order.meetings[m];
+      if ((static_cast<double>(x.kb) + 0.5) * h_ <= front || (static_cast<double>(x.lb) + 0.5) * h_ < front_after)
+        continue;
+      index[m] = static_cast<int>(meetings.size());
+      meetings.push_back(x);
+    }
+    if (meetings.size() == order.meetings.size()) return;
+    std::erase_if(order.precedences, [&](Precedence& p) {
+      p.meeting = index[static_cast<std::size_t>(p.meeting)];
+      return p.meeting < 0;
+    });
+    order.meetings = std::move(meetings);
   }
 
   long cell(double v) const { return static_cast<long>(std::floor(v / cell_)); }

@@ -305,7 +305,10 @@ void Session::record(const char* cause, int added, int replanned, std::chrono::s
                           .schedule_s = after.schedule_s - before.schedule_s,
                           .schedule_expansions = after.schedule.expansions - before.schedule.expansions,
                           .reorders = after.schedule.reorders - before.schedule.reorders,
+                          .execution_s = executed_.execution_s,
+                          .graph_reused = executed_.graph_reused,
                           .cause = cause});
+  executed_ = {};
 }
 
 int Session::replan(const core::StopCondition& stop) {

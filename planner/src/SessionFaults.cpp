@@ -14,6 +14,7 @@
 #include <itplan/search/PathSmoothing.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -113,14 +114,29 @@ void Session::apply(execution::Faults faults, double from) {
   // fault's graph grow with the day).
   const schedule::Schedule full =
       past_.events_from(schedule::Scheduler::schedule_of(checkpoints_.front()), live_from());
+  const auto t0 = std::chrono::steady_clock::now();
   const execution::ExecutionGraph graph =
       execution::execution_graph(full, movers(), context_.scheduler().time_step(), &graph_cache_);
   // Closures told before are kept too: they move nothing that already waits for them.
   faults.closures = closures_;
   const execution::Execution run = execution::execute(full, graph, faults, 0, execution::Policy::reorder);
+  executed_.execution_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  executed_.graph_reused = graph_cache_.reused();
 
   // Before `from` nothing was faulted, so the outcome is the schedule as it was.
   for (std::size_t r = 0; r < live.trajectories.size(); ++r) {
+    // A robot that began every step at its planned time, and ended every
+    // motion and hand-off then, keeps its trajectory as it was, point for
+    // point: the next fault's graph then finds it as it last saw it (a
+    // step standing ends when the next begins).
+    const auto& planned = graph.robots[r];
+    const auto& actual = run.steps[r];
+    const bool kept =
+        std::equal(planned.begin(), planned.end(), actual.begin(), actual.end(),
+                   [](const execution::Step& p, const execution::StepTimes& a) {
+                     return p.start == a.start && (p.kind == execution::StepKind::stand || p.end == a.end);
+                   });
+    if (kept) continue;
     std::vector<schedule::TimedPose> points = live.trajectories[r].until(from).points();
     for (const auto& q : run.executed.robots[r].points())
       if (q.t > from) points.push_back(q);

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace itplan::test {
 namespace {
 
@@ -150,6 +152,64 @@ TEST(ExecutionGraph, ACacheComparesOnlyTheRobotsThatChangedAndBuildsTheSameGraph
   expect_same_graph(cached, execution::execution_graph(run.executed, movers, h));
   // And back: the robots that changed back are compared again.
   expect_same_graph(execution::execution_graph(p.result.schedule, movers, h, &cache), first);
+}
+
+TEST(ExecutionGraph, ACacheKeepsWhatItFoundOfRobotsWhosePastWasMovedOut) {
+  const Planned p = fleet_of_fifty();
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto movers = movers_of_plan(p);
+  const double h = p.result.stats.schedule_time_step;
+  execution::ExecutionGraphCache cache;
+  execution::execution_graph(p.result.schedule, movers, h, &cache);
+  // As a session moves out what has happened: each robot's points before
+  // the horizon but the last two.
+  const double horizon = p.result.schedule.makespan / 3.0;
+  schedule::Schedule live = p.result.schedule;
+  std::size_t cut = 0;
+  for (auto& trajectory : live.robots) {
+    const auto& q = trajectory.points();
+    const auto before = static_cast<std::size_t>(
+        std::count_if(q.begin(), q.end(), [&](const schedule::TimedPose& x) { return x.t <= horizon; }));
+    if (before > 2) trajectory.drop_front(before - 2), ++cut;
+  }
+  ASSERT_GT(cut, live.robots.size() / 3);
+  double from = 0.0;
+  for (const auto& trajectory : live.robots) from = std::max(from, trajectory.points().front().t);
+  const auto kept = execution::execution_graph(live, movers, h, &cache);
+  const auto fresh = execution::execution_graph(live, movers, h);
+  // Every robot's pairs from the cache, its samples those of now.
+  EXPECT_EQ(cache.reused(), live.robots.size());
+  EXPECT_EQ(kept.stats.samples, fresh.stats.samples);
+  // Not the fresh graph (its staircases begin at the fronts), but as safe:
+  // robots that others wait for after the horizon, down just before they
+  // pass, and every other robot executed by the graph collides with no one
+  // (checked: the past as it was, then the execution from the fronts on).
+  // Dropping the kept pairs' meetings makes boats collide.
+  execution::Faults faults;
+  std::set<int> awaited;
+  for (const auto& d : fresh.dependencies) {
+    const auto& step = fresh.robots[d.after.robot][d.after.step];
+    if (d.kind == execution::DependencyKind::space && step.end - 1.0 > from && awaited.size() < 12 &&
+        awaited.insert(d.after.robot).second)
+      faults.breakdowns.push_back({d.after.robot, step.end - 1.0, 30.0});
+  }
+  ASSERT_GE(awaited.size(), 4u);
+  for (const auto* graph : {&kept, &fresh}) {
+    execution::Execution run = execution::execute(live, *graph, faults, 1, execution::Policy::keep);
+    EXPECT_GT(run.summary.waiting_s, 0.0);
+    EXPECT_EQ(run.summary.delivered, run.summary.payloads);
+    for (std::size_t r = 0; r < live.robots.size(); ++r) {
+      const double front = live.robots[r].points().front().t;
+      std::vector<schedule::TimedPose> points = p.result.schedule.robots[r].until(front).points();
+      for (const auto& q : run.executed.robots[r].points())
+        if (q.t > front) points.push_back(q);
+      run.executed.robots[r] = schedule::Trajectory::of_points(std::move(points));
+    }
+    const CheckReport check =
+        check_plan(p.loaded.scenario, p.loaded.free_spaces,
+                   nlohmann::json::parse(io::executed_plan_json(p.text, p.loaded.scenario, *graph, run)));
+    EXPECT_TRUE(check.ok()) << (graph == &kept ? "kept" : "fresh") << check.str();
+  }
 }
 
 }  // namespace

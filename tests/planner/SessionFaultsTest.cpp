@@ -387,8 +387,9 @@ TEST(SessionFaults, FaultsThroughALongStreamAreExecutedOnItsLivePartAndTheHistor
   Online online(yard(kTwoCarts + "  - {name: north, type: cart, start: [50, 55, 0]}\n"));
   planner::Session& session = *online.session;
   const int n = 60;
-  int told = 0;
+  int told = 0, reused_after_moving_out = 0;
   for (int i = 0; i < n; ++i) {
+    const std::size_t moved = session.points_moved_out();
     const double now = 25.0 * i;
     const double sx = 36 + (i * 37) % 59, sy = 25 + (i * 13) % 30, gx = 5 + (i * 7) % 23, gy = 5 + (i * 11) % 50;
     session.add({task("t" + std::to_string(i), sx, sy, gx, gy, now)}, now);
@@ -403,8 +404,14 @@ TEST(SessionFaults, FaultsThroughALongStreamAreExecutedOnItsLivePartAndTheHistor
       session.report(robot, t, session.plan().schedule.robots[robot].at(t - 20.0));
     }
     ++told;
+    // The fault's execution graph, and what it took from the last one's:
+    // a robot whose past was moved out since is found again as it was.
+    const planner::Replanning& r = session.replannings().back();
+    EXPECT_LE(r.execution_s, r.seconds);
+    if (session.points_moved_out() > moved && r.graph_reused > 0) ++reused_after_moving_out;
   }
   EXPECT_EQ(told, n);
+  EXPECT_GT(reused_after_moving_out, 0);
   EXPECT_GT(session.points_moved_out(), 0u);
   session.finish();
   const planner::PlanResult h = session.history();

@@ -102,9 +102,14 @@ struct ExecutionGraph {
 // most of whose trajectories are the same (a session's, fault after fault):
 // a robot whose trajectory is as last seen keeps its samples, and a pair of
 // such robots what was found between them; only pairs with a robot that
-// changed are compared again (one that lost points at its front, as a
-// session moves what happened out, is a change). The graph is the one built
-// without it.
+// changed are compared again. The graph is then the one built without it.
+// A trajectory that lost points at its front and is the same from its new
+// first point on (a session moves out what has happened) is no change: it
+// is sampled again, and its pairs keep what they found but the meetings
+// that lie before the fronts. That graph orders every conflict from the
+// fronts on as a fresh one does, by staircases that began earlier, so its
+// waits may differ by a merge window (kMergeSeconds); what lies before
+// the fronts is the past, which no fault executed from after it changes.
 class ExecutionGraphCache {
  public:
   ExecutionGraphCache();

@@ -80,6 +80,12 @@ struct Replanning {
   double search_s = 0.0, auction_s = 0.0, schedule_s = 0.0;
   long schedule_expansions = 0;  // SIPP states
   long reorders = 0;             // times the coordinator planned the schedule again from an earlier task
+  // A fault's execution on the committed schedule (report of a robot late,
+  // down, close), within `seconds`: its execution graph and run; and the
+  // robots whose part of the graph came from the session's cache, their
+  // trajectories as at the graph before (0 for other causes).
+  double execution_s = 0.0;
+  std::size_t graph_reused = 0;
   // What caused it: "tasks" (add), "advance", or what the session was told:
   // "report", "down", "up", "close".
   std::string cause = "tasks";
@@ -263,6 +269,7 @@ class Session {
   // What the last fault's execution graph found: the next fault compares
   // again only the robots whose live trajectories changed since.
   execution::ExecutionGraphCache graph_cache_;
+  Replanning executed_;     // apply()'s execution_s and graph_reused, for record() to take
   SessionPast past_;        // what plan_ and history() put before the scheduler's
   std::vector<int> order_;  // the tasks as last scheduled; the first committed_ are committed
   std::size_t committed_ = 0;
