@@ -143,12 +143,14 @@ int write_worlds(const std::vector<World>& worlds, const std::string& dir) {
   return 0;
 }
 
-// What an operator's fleet tells a session: at eight times spread over the
-// plan, a robot that drives there reported 5 s late, and in turn one down
-// for 30 s; each call timed. The plan's tasks are added at 0, as `serve`
-// is posted them; the history is checked at the end.
+// What an operator's fleet tells a session: at eight (or `told`) times
+// spread over the plan, a robot that drives there reported 5 s late, and in
+// turn one down for 30 s; each call timed. The plan's tasks are added at 0,
+// as `serve` is posted them; the history is checked at the end. The first
+// call builds the session's execution graph whole; the others mend it.
 struct Reaction {
-  std::vector<double> late_s, down_s;
+  double first_s = 0.0;
+  std::vector<double> late_s, down_s;    // after the first
   double planning_s = 0.0, all_s = 0.0;  // of all calls: the replannings' search, auction and schedule
   long problems = 0;
 };
@@ -170,13 +172,15 @@ Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& l
     }
     if (robot < 0) continue;
     const auto t0 = Clock::now();
-    if (k % 2 == 0) {
+    if (k % 2 == 0)
       session.report(robot, t, ways[robot].at(t - 5.0));
-      out.late_s.push_back(seconds_since(t0));
-    } else {
+    else
       session.robot_down(robot, t, t + 30.0);
-      out.down_s.push_back(seconds_since(t0));
-    }
+    const double took = seconds_since(t0);
+    if (out.first_s == 0.0)
+      out.first_s = took;
+    else
+      (k % 2 == 0 ? out.late_s : out.down_s).push_back(took);
     const planner::Replanning& r = session.replannings().back();
     out.planning_s += r.search_s + r.auction_s + r.schedule_s;
     out.all_s += seconds_since(t0);
@@ -393,10 +397,11 @@ int main(int argc, char** argv) {
   }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  std::printf("\na session told of a robot 5 s late and one down for 30 s, %d times each over the plan:\n",
+  std::printf("\na session told of a robot 5 s late and one down for 30 s, %d times each over the plan\n",
               std::max(reaction_only, 8) / 2);
-  std::printf("%-22s %6s %14s %14s %14s %14s %10s %9s\n", "world", "robots", "late median", "late worst", "down median",
-              "down worst", "replanning", "problems");
+  std::printf("(the first call builds its execution graph whole, the others mend it):\n");
+  std::printf("%-22s %6s %12s %14s %14s %14s %14s %10s %9s\n", "world", "robots", "first", "late median", "late worst",
+              "down median", "down worst", "replanning", "problems");
   const auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -406,9 +411,9 @@ int main(int argc, char** argv) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   };
   for (const auto& f : figures)
-    std::printf("%-22s %6zu %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.0f%% %9ld\n", f.world.c_str(), f.robots,
-                1e3 * median(f.reaction.late_s), 1e3 * worst(f.reaction.late_s), 1e3 * median(f.reaction.down_s),
-                1e3 * worst(f.reaction.down_s),
+    std::printf("%-22s %6zu %9.1f ms %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.0f%% %9ld\n", f.world.c_str(), f.robots,
+                1e3 * f.reaction.first_s, 1e3 * median(f.reaction.late_s), 1e3 * worst(f.reaction.late_s),
+                1e3 * median(f.reaction.down_s), 1e3 * worst(f.reaction.down_s),
                 f.reaction.all_s > 0.0 ? 100.0 * f.reaction.planning_s / f.reaction.all_s : 0.0, f.reaction.problems);
   std::printf("\npeak memory: %.0f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
   long replan_problems = 0;

@@ -187,23 +187,25 @@ class Finder {
       for (long cx = cell(ch.x0); cx <= cell(ch.x1); ++cx)
         for (long cy = cell(ch.y0); cy <= cell(ch.y1); ++cy) cells[key(cx, cy)].push_back(c);
     }
-    // Each pair once: in the cell of their boxes' overlap's lower corner. Cells in key order, for one answer.
-    std::vector<std::int64_t> keys;
-    keys.reserve(cells.size());
-    for (const auto& [k, list] : cells) keys.push_back(k);
-    std::sort(keys.begin(), keys.end());
+    // The chunks of each robot that changed against those near them; each
+    // pair once: in the cell of their boxes' overlap's lower corner, and
+    // from the first when both changed. What is found is sorted (order()),
+    // so the order of the comparisons does not matter.
     std::unordered_map<std::uint64_t, PairFound> found;  // by robot, then the robot it waits for
-    for (const std::int64_t k : keys) {
-      const auto& list = cells[k];
-      for (std::size_t i = 0; i < list.size(); ++i)
-        for (std::size_t j = i + 1; j < list.size(); ++j) {
-          const Chunk& a = *chunks[list[i]];
-          const Chunk& b = *chunks[list[j]];
-          if (a.robot == b.robot || (!changed_[a.robot] && !changed_[b.robot])) continue;
-          if (a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0) continue;
-          if (key(cell(std::max(a.x0, b.x0)), cell(std::max(a.y0, b.y0))) != k) continue;
-          compare(a, b, found[pair_key(a.robot, b.robot)]);
-          compare(b, a, found[pair_key(b.robot, a.robot)]);
+    for (std::size_t c = 0; c < chunks.size(); ++c) {
+      const Chunk& a = *chunks[c];
+      if (!changed_[a.robot]) continue;
+      for (long cx = cell(a.x0); cx <= cell(a.x1); ++cx)
+        for (long cy = cell(a.y0); cy <= cell(a.y1); ++cy) {
+          const std::int64_t k = key(cx, cy);
+          for (const std::size_t d : cells[k]) {
+            const Chunk& b = *chunks[d];
+            if (b.robot == a.robot || (changed_[b.robot] && d < c)) continue;
+            if (a.x1 < b.x0 || b.x1 < a.x0 || a.y1 < b.y0 || b.y1 < a.y0) continue;
+            if (key(cell(std::max(a.x0, b.x0)), cell(std::max(a.y0, b.y0))) != k) continue;
+            compare(a, b, found[pair_key(a.robot, b.robot)]);
+            compare(b, a, found[pair_key(b.robot, a.robot)]);
+          }
         }
     }
     for (auto& [pair, f] : found) {
