@@ -6,6 +6,7 @@
 
 #include "support/FleetWorld.hpp"
 
+#include <itplan/core/Rng.hpp>
 #include <itplan/io/ScenarioWriter.hpp>
 
 #include <gtest/gtest.h>
@@ -152,6 +153,33 @@ TEST(ExecutionGraph, ACacheComparesOnlyTheRobotsThatChangedAndBuildsTheSameGraph
   expect_same_graph(cached, execution::execution_graph(run.executed, movers, h));
   // And back: the robots that changed back are compared again.
   expect_same_graph(execution::execution_graph(p.result.schedule, movers, h, &cache), first);
+}
+
+TEST(ExecutionGraph, ACacheMendedFaultAfterFaultBuildsTheGraphBuiltAfresh) {
+  const Planned p = fleet_of_fifty();
+  ASSERT_EQ(p.result.status, planner::Status::solved);
+  const auto movers = movers_of_plan(p);
+  const double h = p.result.stats.schedule_time_step;
+  const int robots = static_cast<int>(p.loaded.scenario.robots.size());
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    core::Rng rng(seed);
+    execution::ExecutionGraphCache cache;
+    schedule::Schedule schedule = p.result.schedule;
+    auto graph = execution::execution_graph(schedule, movers, h, &cache);
+    // Each fault executed on the schedule the last left: robots down for
+    // a while at random times, later and later.
+    for (int k = 1; k <= 4; ++k) {
+      execution::Faults faults;
+      for (int b = 0; b < 3; ++b)
+        faults.breakdowns.push_back({static_cast<int>(rng.uniform01() * robots) % robots,
+                                     schedule.makespan * (0.15 * k + 0.1 * rng.uniform01()),
+                                     5.0 + 40.0 * rng.uniform01()});
+      schedule = execution::execute(schedule, graph, faults, seed).executed;
+      graph = execution::execution_graph(schedule, movers, h, &cache);
+      SCOPED_TRACE("seed " + std::to_string(seed) + ", fault " + std::to_string(k));
+      expect_same_graph(graph, execution::execution_graph(schedule, movers, h));
+    }
+  }
 }
 
 TEST(ExecutionGraph, ACacheKeepsWhatItFoundOfRobotsWhosePastWasMovedOut) {
