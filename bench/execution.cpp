@@ -57,6 +57,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -148,9 +149,12 @@ int write_worlds(const std::vector<World>& worlds, const std::string& dir) {
 // turn one down for 30 s; each call timed. The plan's tasks are added at 0,
 // as `serve` is posted them; the history is checked at the end. The first
 // call builds the session's execution graph whole; the others mend it.
+// Last, a robot that drives down for good (which stands robots rather than
+// executing a graph).
 struct Reaction {
   double first_s = 0.0;
   std::vector<double> late_s, down_s;    // after the first
+  double for_good_s = 0.0;               // last, one down for good
   double planning_s = 0.0, all_s = 0.0;  // of all calls: the replannings' search, auction and schedule
   long problems = 0;
 };
@@ -160,16 +164,21 @@ Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& l
   planner::Session session(planner);
   const double makespan = session.add(loaded.scenario.tasks, 0.0).schedule.makespan;
   const int robots = static_cast<int>(loaded.scenario.robots.size());
+  // A robot that drove over 2 m in the 5 s before t, from the k-th on.
+  const auto driving = [&](int k, double t) {
+    const auto& ways = session.plan().schedule.robots;
+    for (int i = 0; i < robots; ++i) {
+      const int r = (k * 37 + i) % robots;
+      const geometry::Pose2 a = ways[r].at(t - 5.0), b = ways[r].at(t);
+      if (!session.down()[r] && std::hypot(a.x - b.x, a.y - b.y) > 2.0) return r;
+    }
+    return -1;
+  };
   for (int k = 0; k < told; ++k) {
     const double t = std::max(session.clock(), makespan * (0.05 + 0.64 * k / told));
     session.advance(t);
     const auto& ways = session.plan().schedule.robots;
-    int robot = -1;
-    for (int i = 0; i < robots && robot < 0; ++i) {
-      const int r = (k * 37 + i) % robots;
-      const geometry::Pose2 a = ways[r].at(t - 5.0), b = ways[r].at(t);
-      if (!session.down()[r] && std::hypot(a.x - b.x, a.y - b.y) > 2.0) robot = r;
-    }
+    const int robot = driving(k, t);
     if (robot < 0) continue;
     const auto t0 = Clock::now();
     if (k % 2 == 0)
@@ -184,6 +193,13 @@ Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& l
     const planner::Replanning& r = session.replannings().back();
     out.planning_s += r.search_s + r.auction_s + r.schedule_s;
     out.all_s += seconds_since(t0);
+  }
+  const double t = std::max(session.clock(), makespan * 0.75);
+  session.advance(t);
+  if (const int robot = driving(told, t); robot >= 0) {
+    const auto t0 = Clock::now();
+    session.robot_down(robot, t, std::nullopt);
+    out.for_good_s = seconds_since(t0);
   }
   session.finish();
   const auto json = nlohmann::json::parse(io::plan_json(loaded.scenario, session.history(), 7));
@@ -400,8 +416,8 @@ int main(int argc, char** argv) {
   std::printf("\na session told of a robot 5 s late and one down for 30 s, %d times each over the plan\n",
               std::max(reaction_only, 8) / 2);
   std::printf("(the first call builds its execution graph whole, the others mend it):\n");
-  std::printf("%-22s %6s %12s %14s %14s %14s %14s %10s %9s\n", "world", "robots", "first", "late median", "late worst",
-              "down median", "down worst", "replanning", "problems");
+  std::printf("%-22s %6s %12s %14s %14s %14s %14s %12s %10s %9s\n", "world", "robots", "first", "late median",
+              "late worst", "down median", "down worst", "for good", "replanning", "problems");
   const auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -411,9 +427,9 @@ int main(int argc, char** argv) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   };
   for (const auto& f : figures)
-    std::printf("%-22s %6zu %9.1f ms %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.0f%% %9ld\n", f.world.c_str(), f.robots,
-                1e3 * f.reaction.first_s, 1e3 * median(f.reaction.late_s), 1e3 * worst(f.reaction.late_s),
-                1e3 * median(f.reaction.down_s), 1e3 * worst(f.reaction.down_s),
+    std::printf("%-22s %6zu %9.1f ms %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.1f ms %9.0f%% %9ld\n", f.world.c_str(),
+                f.robots, 1e3 * f.reaction.first_s, 1e3 * median(f.reaction.late_s), 1e3 * worst(f.reaction.late_s),
+                1e3 * median(f.reaction.down_s), 1e3 * worst(f.reaction.down_s), 1e3 * f.reaction.for_good_s,
                 f.reaction.all_s > 0.0 ? 100.0 * f.reaction.planning_s / f.reaction.all_s : 0.0, f.reaction.problems);
   std::printf("\npeak memory: %.0f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
   long replan_problems = 0;
