@@ -80,10 +80,11 @@ struct Replanning {
   double search_s = 0.0, auction_s = 0.0, schedule_s = 0.0;
   long schedule_expansions = 0;  // SIPP states
   long reorders = 0;             // times the coordinator planned the schedule again from an earlier task
-  // A fault's execution on the committed schedule (report of a robot late,
-  // down, close), within `seconds`: its execution graph and run; and the
-  // robots whose part of the graph came from the session's cache, their
-  // trajectories as at the graph before (0 for other causes).
+  // A fault's execution on the committed schedule (a robot reported late,
+  // down for a while, a dock closed), within `seconds`: its execution graph
+  // and run; and the robots whose part of the graph came from the session's
+  // cache, their trajectories as at the graph before. 0 for other causes,
+  // and for a robot down for good (which stands robots, executing no graph).
   double execution_s = 0.0;
   std::size_t graph_reused = 0;
   // What caused it: "tasks" (add), "advance", or what the session was told:
