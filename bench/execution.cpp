@@ -39,6 +39,7 @@
 #include "support/LargeWorld.hpp"
 #include "support/PlanChecker.hpp"
 
+#include <itplan/Error.hpp>
 #include <itplan/core/Rng.hpp>
 #include <itplan/io/ExecutionJson.hpp>
 #include <itplan/io/PlanRecord.hpp>
@@ -157,6 +158,9 @@ struct Reaction {
   double for_good_s = 0.0;               // last, one down for good
   double planning_s = 0.0, all_s = 0.0;  // of all calls: the replannings' search, auction and schedule
   long problems = 0;
+  // Late reports the session refused: the pose 5 s back lay before its
+  // live part (what it has moved out), so it is on no way it still holds.
+  long refused = 0;
 };
 
 Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& loaded, int told) {
@@ -181,10 +185,15 @@ Reaction session_reaction(planner::Planner& planner, const io::LoadedScenario& l
     const int robot = driving(k, t);
     if (robot < 0) continue;
     const auto t0 = Clock::now();
-    if (k % 2 == 0)
-      session.report(robot, t, ways[robot].at(t - 5.0));
-    else
-      session.robot_down(robot, t, t + 30.0);
+    try {
+      if (k % 2 == 0)
+        session.report(robot, t, ways[robot].at(t - 5.0));
+      else
+        session.robot_down(robot, t, t + 30.0);
+    } catch (const UsageError&) {
+      ++out.refused;  // refused before anything changed
+      continue;
+    }
     const double took = seconds_since(t0);
     if (out.first_s == 0.0)
       out.first_s = took;
@@ -416,8 +425,8 @@ int main(int argc, char** argv) {
   std::printf("\na session told of a robot 5 s late and one down for 30 s, %d times each over the plan\n",
               std::max(reaction_only, 8) / 2);
   std::printf("(the first call builds its execution graph whole, the others mend it):\n");
-  std::printf("%-22s %6s %12s %14s %14s %14s %14s %12s %10s %9s\n", "world", "robots", "first", "late median",
-              "late worst", "down median", "down worst", "for good", "replanning", "problems");
+  std::printf("%-22s %6s %12s %14s %14s %14s %14s %12s %10s %9s %8s\n", "world", "robots", "first", "late median",
+              "late worst", "down median", "down worst", "for good", "replanning", "problems", "refused");
   const auto median = [](std::vector<double> v) {
     if (v.empty()) return 0.0;
     std::sort(v.begin(), v.end());
@@ -427,10 +436,12 @@ int main(int argc, char** argv) {
     return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end());
   };
   for (const auto& f : figures)
-    std::printf("%-22s %6zu %9.1f ms %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.1f ms %9.0f%% %9ld\n", f.world.c_str(),
-                f.robots, 1e3 * f.reaction.first_s, 1e3 * median(f.reaction.late_s), 1e3 * worst(f.reaction.late_s),
-                1e3 * median(f.reaction.down_s), 1e3 * worst(f.reaction.down_s), 1e3 * f.reaction.for_good_s,
-                f.reaction.all_s > 0.0 ? 100.0 * f.reaction.planning_s / f.reaction.all_s : 0.0, f.reaction.problems);
+    std::printf("%-22s %6zu %9.1f ms %11.1f ms %11.1f ms %11.1f ms %11.1f ms %9.1f ms %9.0f%% %9ld %8ld\n",
+                f.world.c_str(), f.robots, 1e3 * f.reaction.first_s, 1e3 * median(f.reaction.late_s),
+                1e3 * worst(f.reaction.late_s), 1e3 * median(f.reaction.down_s), 1e3 * worst(f.reaction.down_s),
+                1e3 * f.reaction.for_good_s,
+                f.reaction.all_s > 0.0 ? 100.0 * f.reaction.planning_s / f.reaction.all_s : 0.0, f.reaction.problems,
+                f.reaction.refused);
   std::printf("\npeak memory: %.0f MB\n", static_cast<double>(usage.ru_maxrss) / 1024.0);
   long replan_problems = 0;
   for (const auto& f : figures) replan_problems += f.replan_problems;
